@@ -1,0 +1,18 @@
+# sim: MuJoCo world, headless renderer, RGB-D frames and clouds, sensor noise, arms, ground truth.
+seeksim_library(seeksim_sim
+  SOURCES
+    world.cc
+    gl_context.cc
+    renderer.cc
+    camera_model.cc
+    sensor_noise.cc
+    arm.cc
+    ground_truth.cc
+    point_cloud.cc
+    frame_io.cc
+  DEPS mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc
+  PRIVATE_DEPS PkgConfig::OSMESA ${CMAKE_DL_LIBS} opencv_imgcodecs nlohmann_json::nlohmann_json
+    ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
+# PCL headers are only needed by the cloud translation units (point_cloud.cc, frame_io.cc).
+target_include_directories(seeksim_sim SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+target_compile_definitions(seeksim_sim PUBLIC SEEKSIM_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")

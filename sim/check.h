@@ -1,0 +1,40 @@
+#pragma once
+// One throw-unless macro for the whole project: it names the condition, the
+// function and a message built from stream operands, and throws
+// std::runtime_error. Used at every input boundary and for misuse.
+//
+//   SEEKSIM_THROW_UNLESS(width <= max_width,
+//                        "width " << width << " exceeds offscreen buffer " << max_width);
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace seeksim {
+
+// Errors at input boundaries (files, fields, values) and API misuse.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace internal {
+[[noreturn]] inline void ThrowFailedCheck(const char* condition, const char* function,
+                                          const std::string& message) {
+  std::ostringstream os;
+  os << message << " [" << function << ": " << condition << " failed]";
+  throw Error(os.str());
+}
+}  // namespace internal
+
+}  // namespace seeksim
+
+#define SEEKSIM_THROW_UNLESS(condition, message)                                  \
+  do {                                                                            \
+    if (!(condition)) {                                                           \
+      std::ostringstream seeksim_check_os_;                                       \
+      seeksim_check_os_ << message;                                               \
+      ::seeksim::internal::ThrowFailedCheck(#condition, __func__,                 \
+                                            seeksim_check_os_.str());             \
+    }                                                                             \
+  } while (false)

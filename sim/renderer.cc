@@ -1,0 +1,169 @@
+#include "sim/renderer.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "sim/check.h"
+#include "sim/gl_context.h"
+
+namespace seeksim::sim {
+
+struct Renderer::Impl {
+  const mjModel* model = nullptr;
+  GlContext* gl = nullptr;
+  mjvScene scene;
+  mjrContext context;
+  mjvOption option;
+  mjvCamera camera;
+  std::vector<unsigned char> rgb;
+  std::vector<unsigned char> ids;
+  std::vector<float> depth;
+
+  explicit Impl(const mjModel& m) : model(&m), gl(&SharedGlContext()) {
+    mjv_defaultScene(&scene);
+    mjr_defaultContext(&context);
+    mjv_defaultOption(&option);
+    mjv_defaultCamera(&camera);
+    // Sites are markers for code, not things a camera sees.
+    for (int i = 0; i < mjNGROUP; ++i) option.sitegroup[i] = 0;
+    mjv_makeScene(&m, &scene, 4000);
+    mjr_makeContext(&m, &context, mjFONTSCALE_100);
+    SEEKSIM_THROW_UNLESS(context.offFBO != 0,
+                         "offscreen framebuffer could not be created (GL: " << gl->renderer_string()
+                                                                           << ")");
+    mjr_setBuffer(mjFB_OFFSCREEN, &context);
+    SEEKSIM_THROW_UNLESS(context.currentBuffer == mjFB_OFFSCREEN,
+                         "offscreen framebuffer is incomplete (GL: " << gl->renderer_string() << ")");
+  }
+  ~Impl() {
+    mjr_freeContext(&context);
+    mjv_freeScene(&scene);
+  }
+
+  void Check(const World& world, int camera_id, int width, int height) const {
+    SEEKSIM_THROW_UNLESS(&world.model() == model,
+                         "world '" << world.source() << "' is not the model this Renderer was made for");
+    SEEKSIM_THROW_UNLESS(camera_id >= 0 && camera_id < model->ncam,
+                         "camera id " << camera_id << " is not in [0, " << model->ncam << ")");
+    SEEKSIM_THROW_UNLESS(width > 0 && height > 0 && width <= context.offWidth &&
+                             height <= context.offHeight,
+                         "image size " << width << "x" << height << " exceeds the offscreen buffer "
+                                       << context.offWidth << "x" << context.offHeight << " of '"
+                                       << world.source()
+                                       << "' (raise <visual><global offwidth offheight>)");
+  }
+
+  void DrawScene(World& world, int camera_id, int width, int height, double light_scale) {
+    gl->MakeCurrent();
+    camera.type = mjCAMERA_FIXED;
+    camera.fixedcamid = camera_id;
+    mjv_updateScene(model, &world.data(), &option, nullptr, &camera, mjCAT_ALL, &scene);
+    if (light_scale != 1.0) {
+      for (int i = 0; i < scene.nlight; ++i) {
+        for (int c = 0; c < 3; ++c) {
+          scene.lights[i].ambient[c] *= static_cast<float>(light_scale);
+          scene.lights[i].diffuse[c] *= static_cast<float>(light_scale);
+          scene.lights[i].specular[c] *= static_cast<float>(light_scale);
+        }
+      }
+    }
+    scene.flags[mjRND_SEGMENT] = 0;
+    scene.flags[mjRND_IDCOLOR] = 0;
+    mjr_render(mjrRect{0, 0, width, height}, &scene, &context);
+  }
+};
+
+Renderer::Renderer(const World& world) : impl_(std::make_unique<Impl>(world.model())) {}
+Renderer::~Renderer() = default;
+
+int Renderer::max_width() const { return impl_->context.offWidth; }
+int Renderer::max_height() const { return impl_->context.offHeight; }
+std::string Renderer::gl_renderer() const {
+  return GlBackendName(impl_->gl->backend()) + ": " + impl_->gl->renderer_string();
+}
+
+RgbdFrame Renderer::Render(World& world, const std::string& camera, const RenderOptions& options) {
+  return Render(world, world.camera_id(camera), options);
+}
+
+void Renderer::RenderRaw(World& world, int camera_id, int width, int height, unsigned char* rgb,
+                         float* depth_buffer) {
+  impl_->Check(world, camera_id, width, height);
+  impl_->DrawScene(world, camera_id, width, height, 1.0);
+  mjr_readPixels(rgb, depth_buffer, mjrRect{0, 0, width, height}, &impl_->context);
+}
+
+RgbdFrame Renderer::Render(World& world, int camera_id, const RenderOptions& options) {
+  Impl& r = *impl_;
+  const int w = options.width, h = options.height;
+  r.Check(world, camera_id, w, h);
+  SEEKSIM_THROW_UNLESS(std::isfinite(options.light_scale) && options.light_scale >= 0,
+                       "light scale " << options.light_scale << " must be finite and >= 0");
+  const mjModel& m = *r.model;
+  const size_t n = static_cast<size_t>(w) * h;
+  r.rgb.resize(3 * n);
+  r.depth.resize(n);
+  const mjrRect viewport{0, 0, w, h};
+
+  // Colour and depth pass.
+  r.DrawScene(world, camera_id, w, h, options.light_scale);
+  mjr_readPixels(r.rgb.data(), r.depth.data(), viewport, &r.context);
+
+  RgbdFrame frame;
+  frame.camera = world.name_of(mjOBJ_CAMERA, camera_id);
+  frame.time = world.time();
+  frame.intrinsics = CameraIntrinsics::FromFovy(m.cam_fovy[camera_id] * M_PI / 180.0, w, h);
+  frame.X_BC = world.camera_pose_mujoco(camera_id) * MujocoCameraToOptical();
+
+  // MuJoCo reads back bottom row first: flip once here, row 0 = top from now on.
+  frame.rgb.create(h, w, CV_8UC3);
+  frame.depth.create(h, w, CV_32FC1);
+  const float near = static_cast<float>(m.stat.extent * m.vis.map.znear);
+  const float far = static_cast<float>(m.stat.extent * m.vis.map.zfar);
+  const float k = 1.0f - near / far;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int row = 0; row < h; ++row) {
+    const int src = h - 1 - row;
+    std::copy_n(&r.rgb[3 * static_cast<size_t>(src) * w], 3 * w, frame.rgb.ptr<unsigned char>(row));
+    const float* d = &r.depth[static_cast<size_t>(src) * w];
+    float* z = frame.depth.ptr<float>(row);
+    // Depth buffer d in [0, 1] to metres along the optical axis; d = 1 is the cleared far plane.
+    for (int col = 0; col < w; ++col) z[col] = d[col] >= 1.0f ? nan : near / (1.0f - d[col] * k);
+  }
+
+  if (!options.labels) return frame;
+
+  // Segmentation pass: flat colours that encode the scene geom index + 1.
+  r.ids.resize(3 * n);
+  r.scene.flags[mjRND_SEGMENT] = 1;
+  r.scene.flags[mjRND_IDCOLOR] = 1;
+  mjr_render(viewport, &r.scene, &r.context);
+  mjr_readPixels(r.ids.data(), nullptr, viewport, &r.context);
+  r.scene.flags[mjRND_SEGMENT] = 0;
+  r.scene.flags[mjRND_IDCOLOR] = 0;
+
+  // Scene geom index -> model geom id (-1 for decor that is not a model geom).
+  std::vector<int> geom_of_segment(r.scene.ngeom, -1);
+  for (int i = 0; i < r.scene.ngeom; ++i) {
+    if (r.scene.geoms[i].objtype == mjOBJ_GEOM) geom_of_segment[i] = r.scene.geoms[i].objid;
+  }
+  frame.geom_labels.create(h, w, CV_32SC1);
+  frame.body_labels.create(h, w, CV_32SC1);
+  for (int row = 0; row < h; ++row) {
+    const unsigned char* px = &r.ids[3 * static_cast<size_t>(h - 1 - row) * w];
+    int* geom = frame.geom_labels.ptr<int>(row);
+    int* body = frame.body_labels.ptr<int>(row);
+    for (int col = 0; col < w; ++col, px += 3) {
+      const int id = px[0] + 256 * px[1] + 65536 * px[2];
+      const int g = (id > 0 && id <= r.scene.ngeom) ? geom_of_segment[id - 1] : -1;
+      geom[col] = g;
+      body[col] = g >= 0 ? m.geom_bodyid[g] : -1;
+    }
+  }
+  return frame;
+}
+
+}  // namespace seeksim::sim

@@ -1,0 +1,57 @@
+#pragma once
+// sim::Renderer draws a World's MJCF cameras headlessly (see gl_context.h for
+// the back-ends) into RgbdFrames: RGB, metric depth along the optical axis,
+// per-pixel geom/body labels from MuJoCo's segmentation pass, K, X_BC, time.
+//
+// A Renderer is bound to the model it was made for (MuJoCo uploads the
+// model's textures into its context); render only Worlds of that model.
+
+#include <memory>
+#include <string>
+
+#include "sim/rgbd_frame.h"
+#include "sim/world.h"
+
+namespace seeksim::sim {
+
+struct RenderOptions {
+  int width = 640;
+  int height = 480;
+  // Run the segmentation pass and fill geom_labels / body_labels.
+  bool labels = true;
+  // Multiplies every light's ambient, diffuse and specular colour (luminosity).
+  double light_scale = 1.0;
+};
+
+class Renderer {
+ public:
+  // Makes (or reuses) the process GL context and MuJoCo's render context for
+  // this model. Throws when no GL back-end is available.
+  explicit Renderer(const World& world);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders camera `camera` of `world` in its current state (call Forward()
+  // first after changing qpos). Throws on an unknown camera, a size above the
+  // model's offscreen buffer (<visual><global offwidth offheight>), a
+  // non-finite or non-positive light scale, or a world of another model.
+  RgbdFrame Render(World& world, const std::string& camera, const RenderOptions& options = {});
+  RgbdFrame Render(World& world, int camera_id, const RenderOptions& options = {});
+
+  // The bare MuJoCo cost, for benchmarks: mjv_updateScene, mjr_render and
+  // mjr_readPixels of RGB and raw depth, with no conversion or flip.
+  void RenderRaw(World& world, int camera_id, int width, int height, unsigned char* rgb,
+                 float* depth_buffer);
+
+  int max_width() const;
+  int max_height() const;
+  // GL_RENDERER and GL_VERSION of the context in use.
+  std::string gl_renderer() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace seeksim::sim

@@ -1,0 +1,27 @@
+#pragma once
+// One rendered RGB-D frame with per-pixel labels, intrinsics and camera pose.
+// Images are row 0 = top row.
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "sim/camera_model.h"
+
+namespace seeksim::sim {
+
+struct RgbdFrame {
+  cv::Mat rgb;          // CV_8UC3, R-G-B byte order
+  cv::Mat depth;        // CV_32FC1, metres along the optical axis, NaN = no return
+  cv::Mat geom_labels;  // CV_32SC1, model geom id, -1 = background
+  cv::Mat body_labels;  // CV_32SC1, model body id of that geom, -1 = background
+  CameraIntrinsics intrinsics;
+  Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();  // optical frame C in base B
+  double time = 0;      // simulated time, seconds
+  std::string camera;   // MJCF camera name
+
+  int width() const { return rgb.cols; }
+  int height() const { return rgb.rows; }
+};
+
+}  // namespace seeksim::sim

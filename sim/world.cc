@@ -1,0 +1,137 @@
+#include "sim/world.h"
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+
+#include "sim/check.h"
+
+namespace seeksim::sim {
+namespace {
+
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+// Loads through mj_loadXML and turns MuJoCo's error buffer into an exception.
+MjModelPtr LoadXml(const char* filename, const mjVFS* vfs, const std::string& label) {
+  std::array<char, 1024> error{};
+  MjModelPtr model(mj_loadXML(filename, vfs, error.data(), static_cast<int>(error.size())));
+  SEEKSIM_THROW_UNLESS(model != nullptr,
+                       "cannot load MJCF '" << label << "': " << error.data());
+  return model;
+}
+
+int Lookup(const mjModel& m, mjtObj type, const char* kind, const std::string& name) {
+  const int id = mj_name2id(&m, type, name.c_str());
+  SEEKSIM_THROW_UNLESS(id >= 0, "unknown " << kind << " '" << name << "' in the model");
+  return id;
+}
+
+}  // namespace
+
+Eigen::Isometry3d PoseFromMujoco(const mjtNum* pos, const mjtNum* mat) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(mat);
+  X.translation() = Eigen::Map<const Eigen::Vector3d>(pos);
+  return X;
+}
+
+World World::FromFile(const std::string& path) {
+  SEEKSIM_THROW_UNLESS(std::filesystem::is_regular_file(path),
+                       "cannot load MJCF '" << path << "': no such file");
+  return World(LoadXml(path.c_str(), nullptr, path), path);
+}
+
+World World::FromString(const std::string& xml, const std::string& label) {
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  const std::string name = "model.xml";
+  SEEKSIM_THROW_UNLESS(mj_makeEmptyFileVFS(vfs.get(), name.c_str(),
+                                           static_cast<int>(xml.size())) == 0,
+                       "cannot load MJCF '" << label << "': string of " << xml.size()
+                                            << " bytes does not fit MuJoCo's VFS");
+  const int index = mj_findFileVFS(vfs.get(), name.c_str());
+  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[index]));
+  return World(LoadXml(name.c_str(), vfs.get(), label), label);
+}
+
+World::World(MjModelPtr model, std::string source)
+    : model_(std::move(model)), data_(mj_makeData(model_.get())), source_(std::move(source)) {
+  SEEKSIM_THROW_UNLESS(data_ != nullptr, "cannot allocate mjData for '" << source_ << "'");
+  mj_forward(model_.get(), data_.get());
+}
+
+int World::body_id(const std::string& name) const { return Lookup(*model_, mjOBJ_BODY, "body", name); }
+int World::geom_id(const std::string& name) const { return Lookup(*model_, mjOBJ_GEOM, "geom", name); }
+int World::camera_id(const std::string& name) const {
+  return Lookup(*model_, mjOBJ_CAMERA, "camera", name);
+}
+int World::site_id(const std::string& name) const { return Lookup(*model_, mjOBJ_SITE, "site", name); }
+int World::joint_id(const std::string& name) const {
+  return Lookup(*model_, mjOBJ_JOINT, "joint", name);
+}
+int World::actuator_id(const std::string& name) const {
+  return Lookup(*model_, mjOBJ_ACTUATOR, "actuator", name);
+}
+int World::key_id(const std::string& name) const { return Lookup(*model_, mjOBJ_KEY, "keyframe", name); }
+
+std::string World::name_of(mjtObj type, int id) const {
+  const char* name = mj_id2name(model_.get(), type, id);
+  return name ? name : "";
+}
+
+std::vector<std::string> World::camera_names() const {
+  std::vector<std::string> names;
+  for (int i = 0; i < model_->ncam; ++i) names.push_back(name_of(mjOBJ_CAMERA, i));
+  return names;
+}
+
+void World::Reset(const std::string& keyframe) {
+  if (keyframe.empty()) {
+    mj_resetData(model_.get(), data_.get());
+  } else {
+    mj_resetDataKeyframe(model_.get(), data_.get(), key_id(keyframe));
+  }
+  mj_forward(model_.get(), data_.get());
+  CheckState("Reset");
+}
+
+void World::Step(int n) {
+  SEEKSIM_THROW_UNLESS(n >= 0, "step count " << n << " is negative");
+  for (int i = 0; i < n; ++i) mj_step(model_.get(), data_.get());
+  CheckState("Step");
+}
+
+void World::Forward() {
+  mj_forward(model_.get(), data_.get());
+  CheckState("Forward");
+}
+
+void World::CheckState(const char* where) const {
+  for (int i = 0; i < mjNWARNING; ++i) {
+    SEEKSIM_THROW_UNLESS(data_->warning[i].number == 0,
+                         "MuJoCo warning in " << where << " of '" << source_ << "': "
+                                              << mju_warningText(i, data_->warning[i].lastinfo));
+  }
+  for (int i = 0; i < model_->nq; ++i) {
+    SEEKSIM_THROW_UNLESS(std::isfinite(data_->qpos[i]),
+                         "simulation of '" << source_ << "' became unstable in " << where
+                                           << ": qpos[" << i << "] = " << data_->qpos[i]);
+  }
+}
+
+Eigen::Isometry3d World::body_pose(int body) const {
+  return PoseFromMujoco(data_->xpos + 3 * body, data_->xmat + 9 * body);
+}
+Eigen::Isometry3d World::site_pose(int site) const {
+  return PoseFromMujoco(data_->site_xpos + 3 * site, data_->site_xmat + 9 * site);
+}
+Eigen::Isometry3d World::camera_pose_mujoco(int camera) const {
+  return PoseFromMujoco(data_->cam_xpos + 3 * camera, data_->cam_xmat + 9 * camera);
+}
+
+}  // namespace seeksim::sim
