@@ -14,7 +14,9 @@ set(SEEKSIM_WARNINGS -Wall -Wextra -Werror)
 
 find_package(mujoco 2.2.2 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OSMesa and EGL are opened with dlopen at run time (sim/gl_context.cc); their headers must exist.
+pkg_check_modules(OSMESA REQUIRED osmesa)
+pkg_check_modules(EGL REQUIRED egl)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io)

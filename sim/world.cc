@@ -62,7 +62,16 @@ World World::FromString(const std::string& xml, const std::string& label) {
 World::World(MjModelPtr model, std::string source)
     : model_(std::move(model)), data_(mj_makeData(model_.get())), source_(std::move(source)) {
   SEEKSIM_THROW_UNLESS(data_ != nullptr, "cannot allocate mjData for '" << source_ << "'");
-  mj_forward(model_.get(), data_.get());
+  const mjModel& m = *model_;
+  for (int a = 0; a < m.nu; ++a) {
+    const int j = m.actuator_trnid[2 * a];
+    const bool servo = m.actuator_trntype[a] == mjTRN_JOINT && m.actuator_biastype[a] == mjBIAS_AFFINE &&
+                       m.actuator_biasprm[a * mjNBIAS + 1] < 0;
+    if (servo && (m.jnt_type[j] == mjJNT_HINGE || m.jnt_type[j] == mjJNT_SLIDE)) {
+      servos_.push_back({a, m.jnt_qposadr[j], m.jnt_dofadr[j]});
+    }
+  }
+  Reset();
 }
 
 int World::body_id(const std::string& name) const { return Lookup(*model_, mjOBJ_BODY, "body", name); }
@@ -97,12 +106,21 @@ void World::Reset(const std::string& keyframe) {
     mj_resetDataKeyframe(model_.get(), data_.get(), key_id(keyframe));
   }
   mj_forward(model_.get(), data_.get());
+  HoldServos();
   CheckState("Reset");
+}
+
+void World::HoldServos() {
+  for (const Servo& s : servos_) data_->ctrl[s.actuator] = data_->qpos[s.qpos];
 }
 
 void World::Step(int n) {
   SEEKSIM_THROW_UNLESS(n >= 0, "step count " << n << " is negative");
-  for (int i = 0; i < n; ++i) mj_step(model_.get(), data_.get());
+  for (int i = 0; i < n; ++i) {
+    // qfrc_bias is from the previous step's forward pass: exact once settled.
+    for (const Servo& s : servos_) data_->qfrc_applied[s.dof] = data_->qfrc_bias[s.dof];
+    mj_step(model_.get(), data_.get());
+  }
   CheckState("Step");
 }
 

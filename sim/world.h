@@ -51,10 +51,16 @@ class World {
   std::string name_of(mjtObj type, int id) const;
   std::vector<std::string> camera_names() const;
 
-  // Resets to the named keyframe (or to qpos0 with an empty name) and runs mj_forward.
+  // Resets to the named keyframe (or to qpos0 with an empty name), sets every
+  // joint position servo to hold its joint where it is, and runs mj_forward.
   void Reset(const std::string& keyframe = "");
-  // Advances physics by n steps. Throws if the state becomes non-finite or
-  // MuJoCo raised a warning (instability is an error, not something to hide).
+  // Sets each position servo's target (ctrl) to its joint's current position.
+  void HoldServos();
+  // Advances physics by n steps. The robots' controllers compensate gravity:
+  // before each step, the dofs of servo-driven joints get qfrc_applied =
+  // qfrc_bias, as Baxter's and industrial arms' controllers do. Throws if the
+  // state becomes non-finite or MuJoCo raised a warning (instability is an
+  // error, not something to hide).
   void Step(int n = 1);
   void Forward();
   double time() const { return data_->time; }
@@ -73,6 +79,11 @@ class World {
   MjModelPtr model_;
   MjDataPtr data_;
   std::string source_;
+  // Position servos on hinge/slide joints: actuator id, joint qpos address, joint dof address.
+  struct Servo {
+    int actuator, qpos, dof;
+  };
+  std::vector<Servo> servos_;
 };
 
 // Pose from a MuJoCo position (3) and row-major rotation matrix (9).

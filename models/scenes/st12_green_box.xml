@@ -1,0 +1,41 @@
+<mujoco model="st12_green_box">
+  <!-- Seed 001: an ST12 (ST Robotics R12) 5-axis arm with a camera in its hand searches the floor for a green
+       box inside the 1.14 m square workspace centred on its base (x, y in [-0.57, 0.57]). Floor at z = 0. -->
+  <compiler angle="radian" eulerseq="XYZ" autolimits="true"/>
+  <option timestep="0.002" integrator="implicit"/>
+  <visual>
+    <global offwidth="1280" offheight="960"/>
+    <map znear="0.01" zfar="50"/>
+    <quality shadowsize="2048" offsamples="0"/>
+    <headlight ambient="0.25 0.25 0.25" diffuse="0.25 0.25 0.25" specular="0.05 0.05 0.05"/>
+  </visual>
+  <statistic extent="2" center="0 0 0"/>
+
+  <asset>
+    <texture name="scene_tex_floor" type="2d" builtin="flat" mark="random" random="0.04" rgb1="0.74 0.70 0.62"
+             markrgb="0.66 0.62 0.55" width="512" height="512"/>
+    <material name="scene_mat_floor" texture="scene_tex_floor" texrepeat="4 4" texuniform="true" specular="0.05" shininess="0.05"/>
+    <material name="scene_mat_marker" rgba="0.25 0.25 0.28 1" specular="0"/>
+  </asset>
+
+  <include file="../st12/st12.xml"/>
+  <include file="../objects/green_box.xml"/>
+  <include file="../objects/clutter.xml"/>
+
+  <worldbody>
+    <geom name="floor" type="plane" pos="0 0 0" size="4 4 0.1" material="scene_mat_floor" contype="1" conaffinity="1"/>
+    <!-- workspace corner marks (visual only): L-shaped 2 mm tape strips at the corners of the 1.14 m square -->
+    <geom name="ws_mark_0x" type="box" pos="0.54 0.56 0.0005" size="0.03 0.01 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
+    <geom name="ws_mark_0y" type="box" pos="0.56 0.54 0.0005" size="0.01 0.03 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
+    <geom name="ws_mark_1x" type="box" pos="-0.54 0.56 0.0005" size="0.03 0.01 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
+    <geom name="ws_mark_1y" type="box" pos="-0.56 0.54 0.0005" size="0.01 0.03 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
+    <geom name="ws_mark_2x" type="box" pos="-0.54 -0.56 0.0005" size="0.03 0.01 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
+    <geom name="ws_mark_2y" type="box" pos="-0.56 -0.54 0.0005" size="0.01 0.03 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
+    <geom name="ws_mark_3x" type="box" pos="0.54 -0.56 0.0005" size="0.03 0.01 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
+    <geom name="ws_mark_3y" type="box" pos="0.56 -0.54 0.0005" size="0.01 0.03 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
+    <light name="sun" directional="true" castshadow="true" pos="0 0 4" dir="0.3 -0.25 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
+    <light name="fill" directional="false" castshadow="true" pos="1.6 -1.4 2.4" dir="-0.5 0.45 -0.75" cutoff="60" exponent="2"
+           diffuse="0.3 0.3 0.3" specular="0.1 0.1 0.1"/>
+    <camera name="overview" pos="1.9 -1.6 1.7" xyaxes="0.6542 0.7564 -0.0000 -0.3857 0.3336 0.8602" fovy="45"/>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,15 @@
+# scenarios: scene catalogue, the render / bench / demo verbs and the seeksim CLI.
+seeksim_library(seeksim_scenarios
+  SOURCES
+    scene_catalog.cc
+    render_command.cc
+    render_benchmark.cc
+    demo.cc
+  DEPS seeksim_planner seeksim_sim)
+target_compile_definitions(seeksim_scenarios PUBLIC
+  SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}")
+
+add_executable(seeksim seeksim_main.cc)
+target_compile_options(seeksim PRIVATE ${SEEKSIM_WARNINGS})
+target_link_libraries(seeksim PRIVATE seeksim_scenarios CLI11::CLI11)
+set_target_properties(seeksim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,42 @@
+#include "scenarios/scene_catalog.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "sim/check.h"
+
+namespace seeksim::scenarios {
+namespace fs = std::filesystem;
+
+std::string ModelsDirectory() {
+  const char* env = std::getenv("SEEKSIM_MODELS_DIR");
+  return (env && *env) ? env : SEEKSIM_MODELS_DIR;
+}
+
+std::vector<SceneInfo> ShippedScenes() {
+  const std::string dir = ModelsDirectory() + "/scenes/";
+  return {
+      {"baxter_drawer", dir + "baxter_drawer.xml", "left_wrist_camera", "home", "xtion"},
+      {"baxter_pointing", dir + "baxter_pointing.xml", "left_wrist_camera", "home", "xtion"},
+      {"st12_green_box", dir + "st12_green_box.xml", "st12_hand_camera", "home", "none"},
+      {"st12_empty", dir + "st12_empty.xml", "st12_hand_camera", "home", "none"},
+  };
+}
+
+SceneInfo ResolveScene(const std::string& name_or_path) {
+  for (const SceneInfo& s : ShippedScenes()) {
+    if (s.name == name_or_path) {
+      SEEKSIM_THROW_UNLESS(fs::is_regular_file(s.path),
+                           "scene '" << s.name << "': model file '" << s.path << "' is missing");
+      return s;
+    }
+  }
+  std::string known;
+  for (const SceneInfo& s : ShippedScenes()) known += (known.empty() ? "" : ", ") + s.name;
+  SEEKSIM_THROW_UNLESS(fs::is_regular_file(name_or_path),
+                       "scene '" << name_or_path << "' is neither a shipped scene (" << known
+                                 << ") nor an existing MJCF file");
+  return SceneInfo{"", name_or_path, "", "", "none"};
+}
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,100 @@
+// The seeksim command line. Every verb turns seeksim::Error (bad input) into
+// one line on stderr and exit status 1; usage errors are reported by CLI11
+// with its own non-zero status.
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+
+#include "scenarios/build_info.h"
+#include "scenarios/demo.h"
+#include "scenarios/render_benchmark.h"
+#include "scenarios/render_command.h"
+#include "scenarios/scene_catalog.h"
+#include "sim/check.h"
+#include "sim/frame_io.h"
+#include "sim/world.h"
+
+namespace {
+
+using namespace seeksim::scenarios;
+
+void WriteJson(const nlohmann::json& json, const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  seeksim::sim::WriteTextAtomically(json.dump(2) + "\n", path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"seeksim: simulation-in-the-loop testbed for task-specific robot perception"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(kVersion) + " (" + kGitRevision + ")");
+
+  RenderRequest render;
+  CLI::App* render_cmd = app.add_subcommand("render", "render one camera of a scene to RGB-D files");
+  render_cmd->add_option("--scene", render.scene, "shipped scene name or MJCF file")->required();
+  render_cmd->add_option("--camera", render.camera, "MJCF camera (default: the scene's robot camera)");
+  render_cmd->add_option("--width", render.width, "image width")->check(CLI::PositiveNumber);
+  render_cmd->add_option("--height", render.height, "image height")->check(CLI::PositiveNumber);
+  render_cmd->add_option("--seed", render.seed, "seed of the sensor noise");
+  render_cmd->add_option("--noise", render.noise, "sensor model (default: the scene's; bare files: none)")
+      ->check(CLI::IsMember({"none", "xtion"}));
+  render_cmd->add_option("--out", render.out, "output directory")->required();
+
+  CLI::App* bench_cmd = app.add_subcommand("bench", "benchmarks");
+  bench_cmd->require_subcommand(1);
+  RenderBenchmarkOptions bench;
+  std::string bench_json;
+  CLI::App* bench_render = bench_cmd->add_subcommand("render", "bare render vs full RGB-D frame");
+  bench_render->add_option("--width", bench.width)->check(CLI::PositiveNumber);
+  bench_render->add_option("--height", bench.height)->check(CLI::PositiveNumber);
+  bench_render->add_option("--frames", bench.frames, "timed frames per scene")->check(CLI::PositiveNumber);
+  bench_render->add_option("--scene", bench.scenes, "scenes (default: all shipped)");
+  bench_render->add_option("--json", bench_json, "write the figures as JSON");
+
+  std::string demo_out = "out/demo";
+  std::uint64_t demo_seed = 1;
+  CLI::App* demo_cmd = app.add_subcommand("demo", "render every shipped scene from every camera");
+  demo_cmd->add_option("--out", demo_out, "output directory");
+  demo_cmd->add_option("--seed", demo_seed, "seed of the sensor noise");
+
+  CLI::App* scenes_cmd = app.add_subcommand("scenes", "list the shipped scenes and their cameras");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (render_cmd->parsed()) {
+      const RenderReport r = RenderToDirectory(render);
+      std::cout << "rendered " << r.scene_path << " camera " << r.camera << " (" << render.width << "x"
+                << render.height << ", noise " << r.noise << ", seed " << render.seed << ", "
+                << r.gl << ")\n"
+                << "  " << r.files.rgb << "\n  " << r.files.depth << "\n  " << r.files.labels << "\n  "
+                << r.files.cloud << "\n  " << r.files.camera << "\n"
+                << "  valid depth pixels: " << r.valid_depth_pixels << "\n";
+    } else if (bench_render->parsed()) {
+      const RenderBenchmarkResult result = RunRenderBenchmark(bench);
+      std::cout << FormatTable(result);
+      if (!bench_json.empty()) {
+        WriteJson(ToJson(result), bench_json);
+        std::cout << "wrote " << bench_json << "\n";
+      }
+    } else if (demo_cmd->parsed()) {
+      const int n = RunDemo(demo_out, demo_seed, std::cout);
+      std::cout << "demo: " << n << " frames under " << demo_out << "/ (rgb.png, depth.png, labels.png, "
+                << "cloud.pcd, camera.json each)\n";
+    } else if (scenes_cmd->parsed()) {
+      for (const SceneInfo& s : ShippedScenes()) {
+        const seeksim::sim::World world = seeksim::sim::World::FromFile(s.path);
+        std::cout << s.name << "  (" << s.path << ")\n  cameras:";
+        for (const std::string& c : world.camera_names()) std::cout << " " << c;
+        std::cout << "\n  robot camera: " << s.robot_camera << ", sensor: " << s.default_noise << "\n";
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "seeksim: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

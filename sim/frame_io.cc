@@ -1,0 +1,111 @@
+#include "sim/frame_io.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/check.h"
+#include "sim/point_cloud.h"
+
+namespace seeksim::sim {
+namespace fs = std::filesystem;
+
+cv::Mat DepthToMillimetres(const cv::Mat& depth) {
+  SEEKSIM_THROW_UNLESS(depth.type() == CV_32FC1 && !depth.empty(), "depth image must be non-empty float32");
+  cv::Mat mm(depth.size(), CV_16UC1);
+  for (int r = 0; r < depth.rows; ++r) {
+    const float* z = depth.ptr<float>(r);
+    uint16_t* out = mm.ptr<uint16_t>(r);
+    for (int c = 0; c < depth.cols; ++c) {
+      const double v = std::isfinite(z[c]) ? std::round(z[c] * 1000.0) : 0.0;
+      out[c] = (v > 0 && v <= 65535) ? static_cast<uint16_t>(v) : 0;
+    }
+  }
+  return mm;
+}
+
+cv::Mat LabelsToPng16(const cv::Mat& geom_labels) {
+  SEEKSIM_THROW_UNLESS(geom_labels.type() == CV_32SC1 && !geom_labels.empty(),
+                       "label image must be non-empty int32");
+  cv::Mat out(geom_labels.size(), CV_16UC1);
+  for (int r = 0; r < geom_labels.rows; ++r) {
+    const int* g = geom_labels.ptr<int>(r);
+    uint16_t* o = out.ptr<uint16_t>(r);
+    for (int c = 0; c < geom_labels.cols; ++c) {
+      SEEKSIM_THROW_UNLESS(g[c] >= -1 && g[c] < 65535, "geom label " << g[c] << " does not fit 16 bits");
+      o[c] = static_cast<uint16_t>(g[c] + 1);
+    }
+  }
+  return out;
+}
+
+nlohmann::json CameraJson(const RgbdFrame& frame, const nlohmann::json& metadata) {
+  nlohmann::json j = metadata.is_object() ? metadata : nlohmann::json::object();
+  j["schema_version"] = kCameraJsonSchemaVersion;
+  j["camera"] = frame.camera;
+  j["width"] = frame.width();
+  j["height"] = frame.height();
+  const Eigen::Matrix3d K = frame.intrinsics.K();
+  const Eigen::Matrix4d X = frame.X_BC.matrix();
+  j["K"] = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) j["K"].push_back({K(r, 0), K(r, 1), K(r, 2)});
+  j["X_BC"] = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) j["X_BC"].push_back({X(r, 0), X(r, 1), X(r, 2), X(r, 3)});
+  j["time_s"] = frame.time;
+  j["depth_unit_m"] = 0.001;
+  return j;
+}
+
+void WriteImageAtomically(const cv::Mat& image, const std::string& path) {
+  const std::string tmp = path + ".tmp.png";
+  bool ok = false;
+  try {
+    ok = cv::imwrite(tmp, image);
+  } catch (const cv::Exception& e) {
+    ok = false;
+  }
+  SEEKSIM_THROW_UNLESS(ok, "cannot write image '" << path << "'");
+  fs::rename(tmp, path);
+}
+
+void WriteTextAtomically(const std::string& text, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    SEEKSIM_THROW_UNLESS(out.good(), "cannot write file '" << path << "'");
+  }
+  fs::rename(tmp, path);
+}
+
+WrittenFrame WriteFrame(const RgbdFrame& frame, const std::string& directory,
+                        const nlohmann::json& metadata, bool with_cloud) {
+  SEEKSIM_THROW_UNLESS(!frame.rgb.empty() && !frame.depth.empty(),
+                       "frame of camera '" << frame.camera << "' is empty");
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  SEEKSIM_THROW_UNLESS(fs::is_directory(directory),
+                       "cannot create output directory '" << directory << "': " << ec.message());
+  const fs::path dir(directory);
+  WrittenFrame out{(dir / "rgb.png").string(), (dir / "depth.png").string(),
+                   (dir / "labels.png").string(), with_cloud ? (dir / "cloud.pcd").string() : "",
+                   (dir / "camera.json").string()};
+  cv::Mat bgr;
+  cv::cvtColor(frame.rgb, bgr, cv::COLOR_RGB2BGR);
+  WriteImageAtomically(bgr, out.rgb);
+  WriteImageAtomically(DepthToMillimetres(frame.depth), out.depth);
+  if (!frame.geom_labels.empty()) {
+    WriteImageAtomically(LabelsToPng16(frame.geom_labels), out.labels);
+  } else {
+    out.labels.clear();
+  }
+  if (with_cloud) SavePcd(*CloudInBase(frame), out.cloud);
+  WriteTextAtomically(CameraJson(frame, metadata).dump(2) + "\n", out.camera);
+  return out;
+}
+
+}  // namespace seeksim::sim

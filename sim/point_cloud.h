@@ -1,0 +1,26 @@
+#pragma once
+// Organized point clouds (width x height, NaN where depth is invalid) from an
+// RgbdFrame, in the camera optical frame or the robot base frame, and PCD I/O.
+// This header and point_cloud.cc are the only sim/ files that include PCL.
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <string>
+
+#include "sim/rgbd_frame.h"
+
+namespace seeksim::sim {
+
+using PointCloud = pcl::PointCloud<pcl::PointXYZRGB>;
+
+// Points p_C in the optical frame C (x right, y down, z forward), metres.
+PointCloud::Ptr CloudInCamera(const RgbdFrame& frame);
+// Points p_B = X_BC * p_C in the base frame B (x forward, y left, z up).
+PointCloud::Ptr CloudInBase(const RgbdFrame& frame);
+
+// Writes a binary PCD atomically (temporary name, then rename). Throws naming the path.
+void SavePcd(const PointCloud& cloud, const std::string& path);
+PointCloud::Ptr LoadPcd(const std::string& path);
+
+}  // namespace seeksim::sim

@@ -1,0 +1,152 @@
+#include "sim/sensor_noise.h"
+
+#include <cmath>
+#include <limits>
+
+#include <opencv2/core.hpp>
+
+#include "sim/check.h"
+
+namespace seeksim::sim {
+namespace {
+
+constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+
+// True where a 4-neighbour is farther than (1 + jump) times this pixel's
+// depth or invalid: the shadowed side of an occluding edge.
+bool AtEdge(const cv::Mat& depth, int u, int v, double jump) {
+  const float z = depth.at<float>(v, u);
+  const int du[] = {1, -1, 0, 0}, dv[] = {0, 0, 1, -1};
+  for (int i = 0; i < 4; ++i) {
+    const int uu = u + du[i], vv = v + dv[i];
+    if (uu < 0 || vv < 0 || uu >= depth.cols || vv >= depth.rows) continue;
+    const float zn = depth.at<float>(vv, uu);
+    if (!std::isfinite(zn) || std::abs(zn - z) > jump * z) return true;
+  }
+  return false;
+}
+
+// Angle between the surface normal (from neighbouring back-projected points)
+// and the viewing ray; NaN where the neighbourhood is incomplete.
+double Incidence(const cv::Mat& depth, const CameraIntrinsics& k, int u, int v) {
+  if (u + 1 >= depth.cols || v + 1 >= depth.rows) return NAN;
+  const float z = depth.at<float>(v, u), zu = depth.at<float>(v, u + 1),
+              zv = depth.at<float>(v + 1, u);
+  if (!std::isfinite(zu) || !std::isfinite(zv)) return NAN;
+  const Eigen::Vector3d p = k.Backproject(u, v, z);
+  const Eigen::Vector3d n = (k.Backproject(u + 1, v, zu) - p).cross(k.Backproject(u, v + 1, zv) - p);
+  const double norm = n.norm() * p.norm();
+  if (norm <= 0) return NAN;
+  return std::acos(std::min(1.0, std::abs(n.dot(p)) / norm));
+}
+
+}  // namespace
+
+SensorNoiseOptions SensorNoiseOptions::Xtion() {
+  SensorNoiseOptions o;
+  o.min_range = 0.8;
+  o.max_range = 3.5;
+  o.depth_sigma_const = 0.0;
+  o.depth_sigma_quadratic = 0.0015;
+  o.baseline = 0.075;
+  o.subpixel = 8.0;
+  o.edge_jump = 0.03;
+  o.edge_dropout = 0.6;
+  o.grazing_start_deg = 70.0;
+  o.grazing_end_deg = 85.0;
+  o.random_dropout = 0.002;
+  o.color_sigma = 2.0;
+  return o;
+}
+
+SensorNoiseOptions SensorNoiseOptions::FromName(const std::string& name) {
+  if (name == "none") return Perfect();
+  if (name == "xtion") return Xtion();
+  SEEKSIM_THROW_UNLESS(false, "noise model '" << name << "' is not known (use none or xtion)");
+}
+
+bool SensorNoiseOptions::enabled() const {
+  return min_range > 0 || max_range > 0 || depth_sigma_const > 0 || depth_sigma_quadratic > 0 ||
+         baseline > 0 || (edge_jump > 0 && edge_dropout > 0) || grazing_start_deg < 90 ||
+         random_dropout > 0 || color_sigma > 0;
+}
+
+void SensorNoiseOptions::Validate() const {
+  auto finite_nonneg = [](double x) { return std::isfinite(x) && x >= 0; };
+  auto probability = [](double p) { return std::isfinite(p) && p >= 0 && p <= 1; };
+  SEEKSIM_THROW_UNLESS(finite_nonneg(min_range), "noise.min_range = " << min_range << " must be >= 0");
+  SEEKSIM_THROW_UNLESS(finite_nonneg(max_range) && (max_range == 0 || max_range > min_range),
+                       "noise.max_range = " << max_range << " must be 0 (off) or > min_range " << min_range);
+  SEEKSIM_THROW_UNLESS(finite_nonneg(depth_sigma_const),
+                       "noise.depth_sigma_const = " << depth_sigma_const << " must be >= 0");
+  SEEKSIM_THROW_UNLESS(finite_nonneg(depth_sigma_quadratic),
+                       "noise.depth_sigma_quadratic = " << depth_sigma_quadratic << " must be >= 0");
+  SEEKSIM_THROW_UNLESS(finite_nonneg(baseline), "noise.baseline = " << baseline << " must be >= 0");
+  SEEKSIM_THROW_UNLESS(std::isfinite(subpixel) && subpixel >= 1,
+                       "noise.subpixel = " << subpixel << " must be >= 1");
+  SEEKSIM_THROW_UNLESS(finite_nonneg(edge_jump), "noise.edge_jump = " << edge_jump << " must be >= 0");
+  SEEKSIM_THROW_UNLESS(probability(edge_dropout),
+                       "noise.edge_dropout = " << edge_dropout << " must be in [0, 1]");
+  SEEKSIM_THROW_UNLESS(std::isfinite(grazing_start_deg) && grazing_start_deg >= 0 &&
+                           grazing_start_deg <= grazing_end_deg && grazing_end_deg <= 90,
+                       "noise.grazing_start_deg = " << grazing_start_deg << ", grazing_end_deg = "
+                                                    << grazing_end_deg
+                                                    << " must satisfy 0 <= start <= end <= 90");
+  SEEKSIM_THROW_UNLESS(probability(random_dropout),
+                       "noise.random_dropout = " << random_dropout << " must be in [0, 1]");
+  SEEKSIM_THROW_UNLESS(finite_nonneg(color_sigma), "noise.color_sigma = " << color_sigma << " must be >= 0");
+}
+
+void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, RgbdFrame& frame) {
+  o.Validate();
+  SEEKSIM_THROW_UNLESS(!frame.depth.empty() && frame.depth.type() == CV_32FC1,
+                       "frame of camera '" << frame.camera << "' has no float depth image");
+  const int w = frame.depth.cols, h = frame.depth.rows;
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const CameraIntrinsics& k = frame.intrinsics;
+  const double start = o.grazing_start_deg * M_PI / 180, end = o.grazing_end_deg * M_PI / 180;
+
+  // Dropout decisions read the noiseless depth, so they are made on a copy.
+  const cv::Mat clean = frame.depth.clone();
+  for (int v = 0; v < h; ++v) {
+    float* z = frame.depth.ptr<float>(v);
+    for (int u = 0; u < w; ++u) {
+      const float z0 = clean.at<float>(v, u);
+      if (!std::isfinite(z0)) continue;
+      bool drop = (o.min_range > 0 && z0 < o.min_range) || (o.max_range > 0 && z0 > o.max_range);
+      if (!drop && o.edge_jump > 0 && o.edge_dropout > 0 && AtEdge(clean, u, v, o.edge_jump)) {
+        drop = uniform(rng) < o.edge_dropout;
+      }
+      if (!drop && start < M_PI / 2) {
+        const double angle = Incidence(clean, k, u, v);
+        if (std::isfinite(angle) && angle > start) {
+          drop = angle >= end || uniform(rng) < (angle - start) / (end - start);
+        }
+      }
+      if (!drop && o.random_dropout > 0) drop = uniform(rng) < o.random_dropout;
+      if (drop) {
+        z[u] = kNan;
+        continue;
+      }
+      double noisy = z0 + o.DepthSigma(z0) * normal(rng);
+      if (o.baseline > 0 && noisy > 0) {
+        const double step = 1.0 / o.subpixel;
+        const double disparity = std::max(step, std::round(k.fx * o.baseline / noisy / step) * step);
+        noisy = k.fx * o.baseline / disparity;
+      }
+      z[u] = noisy > 0 ? static_cast<float>(noisy) : kNan;
+    }
+  }
+
+  if (o.color_sigma > 0) {
+    for (int v = 0; v < h; ++v) {
+      unsigned char* px = frame.rgb.ptr<unsigned char>(v);
+      for (int i = 0; i < 3 * w; ++i) {
+        px[i] = cv::saturate_cast<unsigned char>(px[i] + o.color_sigma * normal(rng));
+      }
+    }
+  }
+}
+
+}  // namespace seeksim::sim

@@ -1,0 +1,55 @@
+#pragma once
+// A structured-light RGB-D sensor model in the manner of the ASUS Xtion PRO
+// that seed 000 used, applied to a perfect rendered frame:
+//  - range limits: no return nearer than min_range or beyond max_range;
+//  - dropout at depth discontinuities (the projector/camera baseline shadows
+//    the far side of an edge) and at grazing incidence;
+//  - axial Gaussian noise with sigma(z) = depth_sigma_const + depth_sigma_quadratic * z^2;
+//  - disparity quantization: z is rounded to the depth of the nearest
+//    1/subpixel disparity step, disparity = fx * baseline / z;
+//  - random pixel dropout; Gaussian colour noise in 8-bit units.
+// Labels are ground truth and are not touched. Every draw comes from the
+// generator passed in; the same seed gives the same frame.
+
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "sim/rgbd_frame.h"
+
+namespace seeksim::sim {
+
+struct SensorNoiseOptions {
+  double min_range = 0.0;              // m; 0 = no limit
+  double max_range = 0.0;              // m; 0 = no limit
+  double depth_sigma_const = 0.0;      // m
+  double depth_sigma_quadratic = 0.0;  // 1/m (sigma in m at z metres: c + q z^2)
+  double baseline = 0.0;               // m, projector to IR camera; 0 = no quantization
+  double subpixel = 8.0;               // disparity steps per pixel
+  double edge_jump = 0.0;              // relative depth jump that marks an edge; 0 = off
+  double edge_dropout = 0.0;           // probability an edge pixel is dropped
+  double grazing_start_deg = 90.0;     // incidence where grazing dropout starts
+  double grazing_end_deg = 90.0;       // incidence where every pixel is dropped
+  double random_dropout = 0.0;         // probability any valid pixel is dropped
+  double color_sigma = 0.0;            // 8-bit units
+
+  // Everything off: the frame is returned as rendered.
+  static SensorNoiseOptions Perfect() { return {}; }
+  // ASUS Xtion PRO-like defaults (0.8-3.5 m, 7.5 cm baseline, 1/8 px disparity,
+  // ~1.5 mm noise at 1 m growing with z^2).
+  static SensorNoiseOptions Xtion();
+  // By preset name: "none" or "xtion". Throws on others.
+  static SensorNoiseOptions FromName(const std::string& name);
+
+  bool enabled() const;
+  // Throws seeksim::Error naming the field and value of any invalid parameter.
+  void Validate() const;
+  // The axial standard deviation at depth z (before quantization).
+  double DepthSigma(double z) const { return depth_sigma_const + depth_sigma_quadratic * z * z; }
+};
+
+// Applies the model in place. Throws if the options are invalid or the frame
+// has no depth image.
+void ApplySensorNoise(const SensorNoiseOptions& options, std::mt19937_64& rng, RgbdFrame& frame);
+
+}  // namespace seeksim::sim

@@ -1,0 +1,173 @@
+#include "sim/renderer.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/check.h"
+#include "tests/support/mujoco_test.h"
+
+namespace seeksim::sim {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::SceneXml;
+
+class RendererTest : public testing::MujocoTest {};
+
+// A camera 1 m above the floor looking straight down (MuJoCo cameras look along -z),
+// a box whose top is 0.7 m below the camera, and a red marker in the image's top half.
+const char* kDownScene = R"(
+  <camera name="down" pos="0 0 1" fovy="60"/>
+  <geom name="box" type="box" pos="0.0 0.0 0.15" size="0.05 0.05 0.15" rgba="0 0 1 1"/>
+  <geom name="marker" type="box" pos="0 0.22 0.01" size="0.03 0.03 0.01" rgba="1 0 0 1"/>)";
+
+TEST_F(RendererTest, PlaneAndBoxReadTheirAnalyticDepthWithinOneMillimetre) {
+  World world = World::FromString(SceneXml(kDownScene));
+  Renderer renderer(world);
+  RenderOptions options;
+  options.width = 320;
+  options.height = 240;
+  const RgbdFrame frame = renderer.Render(world, "down", options);
+  ASSERT_EQ(frame.depth.rows, 240);
+  ASSERT_EQ(frame.depth.cols, 320);
+  // The floor is perpendicular to the optical axis: depth along the axis is 1.000 m everywhere on it.
+  int floor_pixels = 0;
+  for (int v = 0; v < frame.depth.rows; ++v) {
+    for (int u = 0; u < frame.depth.cols; ++u) {
+      if (frame.geom_labels.at<int>(v, u) != world.geom_id("floor")) continue;
+      ASSERT_NEAR(frame.depth.at<float>(v, u), 1.000, 0.001) << "pixel " << u << "," << v;
+      ++floor_pixels;
+    }
+  }
+  EXPECT_GT(floor_pixels, 30000);
+  // Box top at z = 0.3: 0.700 m from the camera, at the image centre.
+  EXPECT_NEAR(frame.depth.at<float>(120, 160), 0.700, 0.001);
+  EXPECT_EQ(frame.geom_labels.at<int>(120, 160), world.geom_id("box"));
+  EXPECT_EQ(frame.body_labels.at<int>(120, 160), 0);  // the world body owns static geoms
+}
+
+TEST_F(RendererTest, RowZeroIsTheTopOfTheImage) {
+  World world = World::FromString(SceneXml(kDownScene));
+  Renderer renderer(world);
+  const RgbdFrame frame = renderer.Render(world, "down");
+  // The marker is at +y in the world; the MuJoCo camera's up (+y) is world +y,
+  // so the marker is in the top half of a top-first image.
+  const int marker = world.geom_id("marker");
+  int top = 0, bottom = 0;
+  cv::Point first(-1, -1);
+  for (int v = 0; v < frame.height(); ++v) {
+    for (int u = 0; u < frame.width(); ++u) {
+      if (frame.geom_labels.at<int>(v, u) != marker) continue;
+      (v < frame.height() / 2 ? top : bottom)++;
+      if (first.x < 0) first = cv::Point(u, v + 5);
+    }
+  }
+  EXPECT_GT(top, 100);
+  EXPECT_EQ(bottom, 0);
+  // And it is red there, in R-G-B byte order.
+  const cv::Vec3b px = frame.rgb.at<cv::Vec3b>(first);
+  EXPECT_GT(px[0], 2 * px[2]);
+}
+
+TEST_F(RendererTest, KnownPointProjectsToAPixelLabelledWithItsGeom) {
+  World world = World::FromString(SceneXml(R"(
+    <camera name="tilted" pos="-1.2 0.3 1.1" xyaxes="0.3 -1 0 0.6 0.2 1" fovy="50"/>
+    <geom name="ball" type="sphere" pos="0.2 -0.1 0.4" size="0.06" rgba="0 1 0 1"/>)"));
+  Renderer renderer(world);
+  const RgbdFrame frame = renderer.Render(world, "tilted");
+  const Eigen::Vector3d p_B(0.2, -0.1, 0.4);  // the ball's centre
+  const Eigen::Vector3d p_C = frame.X_BC.inverse() * p_B;
+  const auto uv = frame.intrinsics.Project(p_C);
+  ASSERT_TRUE(uv.has_value());
+  const int u = static_cast<int>(std::lround(uv->x())), v = static_cast<int>(std::lround(uv->y()));
+  ASSERT_TRUE(u >= 0 && v >= 0 && u < frame.width() && v < frame.height()) << u << "," << v;
+  EXPECT_EQ(frame.geom_labels.at<int>(v, u), world.geom_id("ball"));
+  // The surface seen along the ray to the centre lies one radius in front of it; depth is
+  // that distance's component along the optical axis (within a pixel's slack).
+  EXPECT_NEAR(frame.depth.at<float>(v, u), (p_C.norm() - 0.06) * p_C.z() / p_C.norm(), 0.002);
+  const cv::Vec3b rgb = frame.rgb.at<cv::Vec3b>(v, u);
+  EXPECT_GT(rgb[1], 2 * rgb[0]);  // green: R-G-B order
+}
+
+TEST_F(RendererTest, BackgroundHasNoDepthAndNoLabel) {
+  World world = World::FromString(R"(<mujoco><visual><global offwidth="640" offheight="480"/></visual>
+    <worldbody><light pos="0 0 3"/><camera name="sky" pos="0 0 1" xyaxes="1 0 0 0 0 1"/></worldbody></mujoco>)");
+  Renderer renderer(world);
+  const RgbdFrame frame = renderer.Render(world, "sky");
+  EXPECT_TRUE(std::isnan(frame.depth.at<float>(10, 10)));
+  EXPECT_EQ(frame.geom_labels.at<int>(10, 10), -1);
+  EXPECT_EQ(frame.body_labels.at<int>(10, 10), -1);
+}
+
+TEST_F(RendererTest, SameStateRendersIdenticalFrames) {
+  World world = World::FromString(SceneXml(kDownScene));
+  Renderer renderer(world);
+  const RgbdFrame a = renderer.Render(world, "down");
+  const RgbdFrame b = renderer.Render(world, "down");
+  EXPECT_EQ(cv::norm(a.rgb, b.rgb, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(a.geom_labels, b.geom_labels, cv::NORM_INF), 0);
+  // NaN-safe depth comparison: identical bytes.
+  EXPECT_EQ(0, std::memcmp(a.depth.data, b.depth.data, a.depth.total() * sizeof(float)));
+}
+
+TEST_F(RendererTest, LightScaleDarkensTheImage) {
+  World world = World::FromString(SceneXml(kDownScene));
+  Renderer renderer(world);
+  RenderOptions dim;
+  dim.light_scale = 0.2;
+  const double bright = cv::mean(renderer.Render(world, "down").rgb)[0];
+  const double dark = cv::mean(renderer.Render(world, "down", dim).rgb)[0];
+  EXPECT_LT(dark, 0.6 * bright);
+}
+
+TEST_F(RendererTest, FramePoseIsTheOpticalFrame) {
+  World world = World::FromString(SceneXml(kDownScene));
+  Renderer renderer(world);
+  const RgbdFrame frame = renderer.Render(world, "down");
+  EXPECT_TRUE(frame.X_BC.translation().isApprox(Eigen::Vector3d(0, 0, 1)));
+  // Looking down: optical z is world -z; image down (optical y) is world -y.
+  EXPECT_TRUE((frame.X_BC.linear().col(2)).isApprox(-Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE((frame.X_BC.linear().col(1)).isApprox(-Eigen::Vector3d::UnitY()));
+  EXPECT_EQ(frame.camera, "down");
+}
+
+TEST_F(RendererTest, OversizeResolutionAndUnknownCameraAreClearErrors) {
+  World world = World::FromString(SceneXml(kDownScene));
+  Renderer renderer(world);
+  EXPECT_EQ(renderer.max_width(), 1280);
+  EXPECT_EQ(renderer.max_height(), 960);
+  RenderOptions big;
+  big.width = 1281;
+  big.height = 960;
+  try {
+    renderer.Render(world, "down", big);
+    FAIL() << "oversize render did not throw";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("1281x960 exceeds the offscreen buffer 1280x960"));
+  }
+  RenderOptions max;
+  max.width = 1280;
+  max.height = 960;
+  EXPECT_EQ(renderer.Render(world, "down", max).width(), 1280);
+  try {
+    renderer.Render(world, "nope");
+    FAIL() << "unknown camera did not throw";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("unknown camera 'nope'"));
+  }
+  RenderOptions nan_light;
+  nan_light.light_scale = NAN;
+  EXPECT_THROW(renderer.Render(world, "down", nan_light), Error);
+}
+
+TEST_F(RendererTest, RefusesAWorldOfAnotherModel) {
+  World a = World::FromString(SceneXml(kDownScene));
+  World b = World::FromString(SceneXml(kDownScene));
+  Renderer renderer(a);
+  EXPECT_THROW(renderer.Render(b, "down"), Error);
+}
+
+}  // namespace
+}  // namespace seeksim::sim

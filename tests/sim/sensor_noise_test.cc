@@ -1,0 +1,167 @@
+#include "sim/sensor_noise.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/check.h"
+#include "sim/renderer.h"
+#include "tests/support/mujoco_test.h"
+
+namespace seeksim::sim {
+namespace {
+
+using testing::SceneXml;
+
+class SensorNoiseTest : public testing::MujocoTest {};
+
+// A frame of the floor seen straight down from `height`: constant true depth.
+RgbdFrame FloorFrame(double height) {
+  World world = World::FromString(SceneXml("<camera name='down' pos='0 0 " + std::to_string(height) +
+                                           "' fovy='45'/>"));
+  Renderer renderer(world);
+  return renderer.Render(world, "down");
+}
+
+// Standard deviation of the finite depths.
+double DepthStd(const cv::Mat& depth, int* count) {
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int v = 0; v < depth.rows; ++v) {
+    for (int u = 0; u < depth.cols; ++u) {
+      const double z = depth.at<float>(v, u);
+      if (!std::isfinite(z)) continue;
+      sum += z;
+      sum2 += z * z;
+      ++n;
+    }
+  }
+  *count = n;
+  const double mean = sum / n;
+  return std::sqrt(sum2 / n - mean * mean);
+}
+
+TEST_F(SensorNoiseTest, DepthSigmaMatchesItsFormulaAtOneAndTwoMetres) {
+  SensorNoiseOptions o;
+  o.depth_sigma_const = 0.0005;
+  o.depth_sigma_quadratic = 0.0015;
+  for (double z : {1.0, 2.0}) {
+    RgbdFrame frame = FloorFrame(z);
+    std::mt19937_64 rng(7);
+    ApplySensorNoise(o, rng, frame);
+    int n = 0;
+    const double sigma = DepthStd(frame.depth, &n);
+    EXPECT_GT(n, 300000);
+    EXPECT_NEAR(sigma, o.DepthSigma(z), 0.10 * o.DepthSigma(z)) << "at " << z << " m";
+  }
+}
+
+TEST_F(SensorNoiseTest, XtionDepthStaysOnTheDisparityLattice) {
+  RgbdFrame frame = FloorFrame(1.5);
+  const SensorNoiseOptions o = SensorNoiseOptions::Xtion();
+  std::mt19937_64 rng(3);
+  ApplySensorNoise(o, rng, frame);
+  const double fb = frame.intrinsics.fx * o.baseline;
+  int checked = 0;
+  for (int v = 0; v < frame.height(); v += 7) {
+    for (int u = 0; u < frame.width(); u += 7) {
+      const double z = frame.depth.at<float>(v, u);
+      if (!std::isfinite(z)) continue;
+      const double steps = fb / z * o.subpixel;  // disparity in 1/8 px
+      EXPECT_NEAR(steps, std::round(steps), 1e-3 * steps);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST_F(SensorNoiseTest, RangeLimitsDropEverythingOutside) {
+  SensorNoiseOptions o;
+  o.min_range = 0.8;
+  RgbdFrame near = FloorFrame(0.5);
+  std::mt19937_64 rng(1);
+  ApplySensorNoise(o, rng, near);
+  EXPECT_EQ(cv::countNonZero(near.depth == near.depth), 0);  // NaN != NaN
+}
+
+TEST_F(SensorNoiseTest, EdgesOfABoxLoseReturnsFlatRegionsKeepThem) {
+  World world = World::FromString(SceneXml(R"(<camera name="down" pos="0 0 1.5" fovy="45"/>
+      <geom type="box" pos="0 0 0.2" size="0.15 0.15 0.2"/>)"));
+  Renderer renderer(world);
+  RgbdFrame frame = renderer.Render(world, "down");
+  SensorNoiseOptions o;
+  o.edge_jump = 0.03;
+  o.edge_dropout = 1.0;
+  std::mt19937_64 rng(1);
+  const cv::Mat before = frame.depth.clone();
+  ApplySensorNoise(o, rng, frame);
+  int dropped = 0;
+  for (int v = 0; v < frame.height(); ++v) {
+    for (int u = 0; u < frame.width(); ++u) {
+      if (std::isfinite(before.at<float>(v, u)) && !std::isfinite(frame.depth.at<float>(v, u))) ++dropped;
+    }
+  }
+  // The box outline is roughly 4 x 140 px long, one pixel each side.
+  EXPECT_GT(dropped, 400);
+  EXPECT_LT(dropped, 3000);
+  EXPECT_TRUE(std::isfinite(frame.depth.at<float>(240, 320)));
+  EXPECT_TRUE(std::isfinite(frame.depth.at<float>(10, 10)));
+}
+
+TEST_F(SensorNoiseTest, SameSeedSameFrameOtherSeedOtherFrame) {
+  const RgbdFrame clean = FloorFrame(1.2);
+  auto noisy = [&](std::uint64_t seed) {
+    RgbdFrame f = clean;
+    f.depth = clean.depth.clone();
+    f.rgb = clean.rgb.clone();
+    std::mt19937_64 rng(seed);
+    ApplySensorNoise(SensorNoiseOptions::Xtion(), rng, f);
+    return f;
+  };
+  const RgbdFrame a = noisy(5), b = noisy(5), c = noisy(6);
+  EXPECT_EQ(0, std::memcmp(a.depth.data, b.depth.data, a.depth.total() * 4));
+  EXPECT_EQ(cv::norm(a.rgb, b.rgb, cv::NORM_INF), 0);
+  EXPECT_NE(0, std::memcmp(a.depth.data, c.depth.data, a.depth.total() * 4));
+}
+
+TEST_F(SensorNoiseTest, PerfectSensorChangesNothing) {
+  RgbdFrame frame = FloorFrame(1.0);
+  const cv::Mat before = frame.depth.clone();
+  EXPECT_FALSE(SensorNoiseOptions::Perfect().enabled());
+  std::mt19937_64 rng(1);
+  ApplySensorNoise(SensorNoiseOptions::Perfect(), rng, frame);
+  EXPECT_EQ(0, std::memcmp(before.data, frame.depth.data, before.total() * 4));
+}
+
+TEST_F(SensorNoiseTest, ColourNoiseHasItsSigma) {
+  RgbdFrame frame = FloorFrame(1.0);
+  const cv::Mat before = frame.rgb.clone();
+  SensorNoiseOptions o;
+  o.color_sigma = 4.0;
+  std::mt19937_64 rng(2);
+  ApplySensorNoise(o, rng, frame);
+  cv::Mat diff;
+  cv::subtract(frame.rgb, before, diff, cv::noArray(), CV_32FC3);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(diff.reshape(1), mean, stddev);
+  EXPECT_NEAR(stddev[0], 4.0, 0.4);
+}
+
+TEST_F(SensorNoiseTest, InvalidParametersNameTheField) {
+  SensorNoiseOptions o;
+  o.edge_dropout = 1.5;
+  try {
+    o.Validate();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("noise.edge_dropout = 1.5"), std::string::npos) << e.what();
+  }
+  o = SensorNoiseOptions();
+  o.depth_sigma_quadratic = NAN;
+  EXPECT_THROW(o.Validate(), Error);
+  EXPECT_THROW(SensorNoiseOptions::FromName("kinect"), Error);
+  EXPECT_NO_THROW(SensorNoiseOptions::Xtion().Validate());
+}
+
+}  // namespace
+}  // namespace seeksim::sim

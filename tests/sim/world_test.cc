@@ -1,0 +1,106 @@
+#include "sim/world.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/check.h"
+#include "tests/support/mujoco_test.h"
+
+namespace seeksim::sim {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::SceneXml;
+
+class WorldTest : public testing::MujocoTest {};
+
+// Message of the seeksim::Error thrown by f, or "" when nothing was thrown.
+template <typename F>
+std::string ErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(WorldTest, LoadsFromStringAndLooksUpNames) {
+  World world = World::FromString(SceneXml(R"(
+    <body name="ball" pos="0 0 1"><freejoint name="ball_free"/><geom name="ball_geom" type="sphere" size="0.05"/></body>
+    <camera name="cam" pos="0 0 2"/>)"));
+  EXPECT_EQ(world.body_id("ball"), 1);
+  EXPECT_GE(world.geom_id("ball_geom"), 0);
+  EXPECT_EQ(world.camera_id("cam"), 0);
+  EXPECT_GE(world.joint_id("ball_free"), 0);
+  EXPECT_THAT(world.camera_names(), ::testing::ElementsAre("cam"));
+  EXPECT_NEAR(world.body_pose(world.body_id("ball")).translation().z(), 1.0, 1e-12);
+}
+
+TEST_F(WorldTest, UnknownNamesThrowNamingKindAndName) {
+  World world = World::FromString(SceneXml(""));
+  EXPECT_THAT(ErrorOf([&] { world.body_id("nope"); }), HasSubstr("unknown body 'nope'"));
+  EXPECT_THAT(ErrorOf([&] { world.camera_id("wrist"); }), HasSubstr("unknown camera 'wrist'"));
+  EXPECT_THAT(ErrorOf([&] { world.joint_id("j"); }), HasSubstr("unknown joint 'j'"));
+  EXPECT_THAT(ErrorOf([&] { world.Reset("nokey"); }), HasSubstr("unknown keyframe 'nokey'"));
+}
+
+TEST_F(WorldTest, StepAdvancesSimulatedTimeAndPhysicsActs) {
+  World world = World::FromString(SceneXml(R"(
+    <body name="ball" pos="0 0 1"><freejoint/><geom type="sphere" size="0.05"/></body>)"));
+  world.Step(150);  // 0.3 s at the default 2 ms step
+  EXPECT_NEAR(world.time(), 0.3, 1e-9);
+  // Free fall from 1 m for 0.3 s: z = 1 - g t^2 / 2 = 0.5586 (before it reaches the floor).
+  EXPECT_NEAR(world.data().qpos[2], 1.0 - 0.5 * 9.81 * 0.09, 0.01);
+}
+
+TEST_F(WorldTest, MissingFileNamesThePath) {
+  EXPECT_THAT(ErrorOf([] { World::FromFile("/no/such/scene.xml"); }),
+              HasSubstr("cannot load MJCF '/no/such/scene.xml': no such file"));
+}
+
+TEST_F(WorldTest, MalformedXmlNamesTheFileAndMujocosMessage) {
+  const std::string path = ::testing::TempDir() + "/malformed.xml";
+  std::ofstream(path) << "<mujoco><worldbody><body></worldbody></mujoco>";
+  const std::string error = ErrorOf([&] { World::FromFile(path); });
+  EXPECT_THAT(error, HasSubstr("cannot load MJCF '" + path + "'"));
+  EXPECT_THAT(error, HasSubstr("XML"));
+}
+
+TEST_F(WorldTest, SchemaErrorsCarryMujocosMessage) {
+  const std::string error = ErrorOf([] {
+    World::FromString("<mujoco><worldbody><geom type=\"box\" size=\"-1 1 1\"/></worldbody></mujoco>",
+                      "negative.xml");
+  });
+  EXPECT_THAT(error, HasSubstr("cannot load MJCF 'negative.xml'"));
+}
+
+TEST_F(WorldTest, NonFiniteStateIsAnErrorNotHidden) {
+  World world = World::FromString(SceneXml(R"(
+    <body name="ball" pos="0 0 1"><freejoint/><geom type="sphere" size="0.05"/></body>)"));
+  world.data().qvel[0] = std::numeric_limits<double>::quiet_NaN();
+  // MuJoCo's own handler would print and reset; the fixture's handler records
+  // a failure, so install a quiet one for this expected warning.
+  mju_user_warning = [](const char*) {};
+  EXPECT_THAT(ErrorOf([&] { world.Step(1); }), HasSubstr("MuJoCo warning in Step"));
+}
+
+TEST_F(WorldTest, ResetToKeyframeHoldsServos) {
+  World held = World::FromString(R"(<mujoco>
+    <worldbody><body name="link" pos="0 0 1">
+      <joint name="hinge" type="hinge" axis="0 1 0" damping="2" armature="0.01"/>
+      <geom type="capsule" fromto="0 0 0 0.5 0 0" size="0.03"/></body></worldbody>
+    <actuator><position name="hinge" joint="hinge" kp="200"/></actuator>
+    <keyframe><key name="up" qpos="0.7"/></keyframe></mujoco>)");
+  held.Reset("up");
+  EXPECT_DOUBLE_EQ(held.data().ctrl[0], 0.7);
+  // Gravity compensation plus the servo hold the link where the keyframe put it.
+  held.Step(1000);
+  EXPECT_NEAR(held.data().qpos[0], 0.7, 1e-4);
+}
+
+}  // namespace
+}  // namespace seeksim::sim
