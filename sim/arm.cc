@@ -194,15 +194,22 @@ IkResult Arm::SolveIk(const Eigen::Isometry3d& X_BC_target, const IkOptions& o) 
 
 MotionResult Arm::MoveTo(const Eigen::VectorXd& q, const MotionOptions& o) {
   CheckJoints(q, "MoveTo");
-  SEEKSIM_THROW_UNLESS(o.timeout > 0 && o.settle_error > 0 && o.settle_velocity > 0 &&
+  SEEKSIM_THROW_UNLESS(o.max_joint_speed > 0 && o.timeout > 0 && o.settle_error > 0 && o.settle_velocity > 0 &&
                            o.pose_error_position >= 0 && o.pose_error_angle >= 0,
                        "MoveTo: invalid motion options (timeout " << o.timeout << ")");
   mjData& d = world_->data();
-  for (int i = 0; i < dof(); ++i) d.ctrl[actuator_[i]] = q[i];
+  // Servo targets ramp along the joint-space line; the arm follows in physics.
+  Eigen::VectorXd start(dof());
+  for (int i = 0; i < dof(); ++i) start[i] = d.ctrl[actuator_[i]];
+  const Eigen::VectorXd delta = q - start;
+  const double ramp = delta.cwiseAbs().maxCoeff() / o.max_joint_speed;
   MotionResult result;
   const double t0 = world_->time();
   while (world_->time() - t0 < o.timeout) {
+    const double s = ramp > 0 ? std::min(1.0, (world_->time() - t0 + world_->timestep()) / ramp) : 1.0;
+    for (int i = 0; i < dof(); ++i) d.ctrl[actuator_[i]] = start[i] + s * delta[i];
     world_->Step(1);
+    if (s < 1.0) continue;
     double err = 0, vel = 0;
     for (int i = 0; i < dof(); ++i) {
       err = std::max(err, std::abs(d.qpos[qpos_adr_[i]] - q[i]));

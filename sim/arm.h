@@ -44,7 +44,11 @@ struct IkResult {
 };
 
 struct MotionOptions {
-  double timeout = 5.0;            // s of simulated time
+  // The servo targets move from the current joints to the goal along a
+  // straight line in joint space at this speed for the joint that moves most
+  // (Baxter's arm joints are rated 1.5-4 rad/s; 1 rad/s is a cautious default).
+  double max_joint_speed = 1.0;    // rad/s (m/s for slide joints)
+  double timeout = 10.0;           // s of simulated time
   double settle_error = 2e-5;      // rad (or m), |q - target| to count as settled
   double settle_velocity = 1e-3;   // rad/s
   // Injected pose error (seed 001: limited precision of arm movement): the

@@ -11,7 +11,7 @@ function(seeksim_test name)
   target_compile_definitions(${name} PRIVATE
     SEEKSIM_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
     SEEKSIM_CLI="$<TARGET_FILE:seeksim>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 endfunction()
 include(GoogleTest)
 

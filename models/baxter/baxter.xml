@@ -10,13 +10,13 @@
     </default>
     <default class="baxter_joint">
       <joint type="hinge" axis="0 0 1" limited="true" damping="10" armature="0.05"/>
-      <default class="baxter_s0"><joint damping="60" armature="0.1"/></default>
-      <default class="baxter_s1"><joint damping="120" armature="0.1"/></default>
-      <default class="baxter_e0"><joint damping="40" armature="0.08"/></default>
-      <default class="baxter_e1"><joint damping="60" armature="0.08"/></default>
-      <default class="baxter_w0"><joint damping="10" armature="0.05"/></default>
-      <default class="baxter_w1"><joint damping="10" armature="0.05"/></default>
-      <default class="baxter_w2"><joint damping="5" armature="0.03"/></default>
+      <default class="baxter_s0"><joint damping="110" armature="0.1"/></default>
+      <default class="baxter_s1"><joint damping="220" armature="0.1"/></default>
+      <default class="baxter_e0"><joint damping="90" armature="0.08"/></default>
+      <default class="baxter_e1"><joint damping="130" armature="0.08"/></default>
+      <default class="baxter_w0"><joint damping="30" armature="0.05"/></default>
+      <default class="baxter_w1"><joint damping="35" armature="0.05"/></default>
+      <default class="baxter_w2"><joint damping="12" armature="0.03"/></default>
     </default>
     <default class="baxter_act">
       <position ctrllimited="true"/>
@@ -51,9 +51,9 @@
       <geom name="baxter_head" class="baxter_vis" type="box" pos="0.09 0 0.70" size="0.04 0.15 0.10" euler="0 0.35 0" material="baxter_mat_black" mass="1"/>
       <geom name="baxter_screen" class="baxter_vis" type="box" pos="0.132 0 0.685" size="0.003 0.125 0.078" euler="0 0.35 0" material="baxter_mat_screen" mass="0.05"/>
       <geom name="baxter_head_cam_housing" class="baxter_vis" type="box" pos="0.15 0 0.82" size="0.025 0.03 0.015" material="baxter_mat_dark" mass="0.05"/>
-      <!-- head camera: looks forward and 0.6 rad (34 deg) down; image right = -y -->
-      <camera name="head_camera" pos="0.18 0 0.82" xyaxes="0 -1 0 0.5646425 0 0.8253356" fovy="45"/>
-      <site name="head_camera" pos="0.18 0 0.82" xyaxes="0 -1 0 0.5646425 0 0.8253356" size="0.006" rgba="0 1 1 1" group="4"/>
+      <!-- head camera: looks forward and 0.75 rad (43 deg) down; image right = -y -->
+      <camera name="head_camera" pos="0.18 0 0.82" xyaxes="0 -1 0 0.6816388 0 0.7316889" fovy="45"/>
+      <site name="head_camera" pos="0.18 0 0.82" xyaxes="0 -1 0 0.6816388 0 0.7316889" size="0.006" rgba="0 1 1 1" group="4"/>
       <body name="left_arm_mount" pos="0.024645 0.219645 0.118588" euler="0 0 0.7854">
         <geom class="baxter_vis" type="cylinder" fromto="0.055695 0 -0.05 0.055695 0 0.005" size="0.078" material="baxter_mat_grey" mass="0.5"/>
         <body name="left_upper_shoulder" pos="0.055695 0 0.011038">

@@ -1,10 +1,11 @@
 <mujoco model="drawer_cabinet">
-  <!-- Seed 000 target: a static chest of three drawers with horizontal bar handles. Front faces -x (the robot
-       at the origin). Body origin = centre of the cabinet's footprint on the floor (front face at x = 0.89): (1.1, 0, -0.93) in the
-       Baxter base frame. Carcass 0.40 (x, depth) x 0.50 (y, width) x 0.57 m; top board 0.41 x 0.51 x 0.03 m,
-       so the cabinet spans z = -0.93 .. -0.33 and the top surface is 0.51 x 0.41 m (seed 000 accepts a top of
-       length 0.3-0.7 and width 0.25-0.6). Drawer fronts are 18 mm proud with 8 mm gaps; each handle is a
-       0.20 m bar, 16 mm diameter, standing 35 mm off its front on two posts. -->
+  <!-- Seed 000 target: a static chest of three drawers with horizontal bar handles. Front faces -x (towards
+       the robot at the origin). Body origin = centre of the cabinet's footprint on the floor, at (1.1, 0, -0.93)
+       in the Baxter base frame, so the drawer fronts are at x = 0.89 and the back at x = 1.30.
+       Carcass 0.40 (x, depth) x 0.50 (y, width) x 0.57 m; top board 0.41 x 0.51 x 0.03 m, so the cabinet spans
+       z = -0.93 .. -0.33 and the top surface (drawer_top) is 0.51 x 0.41 m (seed 000 accepts a top of length
+       0.3-0.7 and width 0.25-0.6). Drawer fronts are 18 mm proud with 8 mm gaps; each handle is a 0.20 m bar,
+       16 mm diameter, standing 35 mm off its front on two posts (bar front face at x = 0.841). -->
   <compiler angle="radian" eulerseq="XYZ" autolimits="true"/>
   <default>
     <default class="drawer">

@@ -32,7 +32,7 @@
       <geom name="hand_thumb_1" type="capsule" fromto="0.048 0.046 -0.022 0.078 0.026 -0.036" size="0.0095"/>
       <!-- extended index finger -->
       <body name="hand_index" pos="0.09 0.027 0.002">
-        <joint name="hand_finger" type="hinge" axis="0 1 0" range="-0.2 1.2" damping="0.2" armature="0.001"/>
+        <joint name="hand_finger" type="hinge" axis="0 1 0" range="-0.2 1.2" damping="0.4" armature="0.001"/>
         <geom name="hand_index_0" type="capsule" fromto="0 0 0 0.043 0 0" size="0.0095"/>
         <geom name="hand_index_1" type="capsule" fromto="0.043 0 0 0.069 0 0" size="0.0088"/>
         <geom name="hand_index_2" type="capsule" fromto="0.069 0 0 0.088 0 0" size="0.008"/>

@@ -25,8 +25,13 @@
   <worldbody>
     <geom name="floor" type="plane" pos="0 0 -0.93" size="6 6 0.1" material="scene_mat_floor" contype="1" conaffinity="1"/>
     <light name="sun" directional="true" castshadow="true" pos="0 0 4" dir="0.45 -0.25 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
-    <light name="fill" directional="false" castshadow="true" pos="-0.6 -1.2 2.2" dir="0.55 0.45 -0.7" cutoff="60" exponent="2"
+    <light name="fill" directional="false" castshadow="false" pos="-0.6 -1.2 2.2" dir="0.55 0.45 -0.7" cutoff="60" exponent="2"
            diffuse="0.35 0.35 0.35" specular="0.1 0.1 0.1"/>
-    <camera name="overview" pos="2.6 -1.9 1.1" xyaxes="0.6887 0.7250 0 -0.3637 0.3456 0.8650" fovy="45"/>
+    <camera name="overview" pos="2.4 -1.7 1.0" xyaxes="0.7071 0.7071 -0.0000 -0.3652 0.3652 0.8563" fovy="45"/>
   </worldbody>
+
+  <!-- home: qpos lists every joint of the scene in model order (see models/README.md); ctrl = actuated joints -->
+  <keyframe>
+    <key name="home" qpos="-1.4064 -1.3617 -0.8476 2.5681 -1.8443 -0.9793 0.5390 1.0 -2.07 -3.0 2.55 0 0.01 0" ctrl="-1.4064 -1.3617 -0.8476 2.5681 -1.8443 -0.9793 0.5390 1.0 -2.07 -3.0 2.55 0 0.01 0"/>
+  </keyframe>
 </mujoco>

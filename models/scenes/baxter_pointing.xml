@@ -25,8 +25,13 @@
   <worldbody>
     <geom name="floor" type="plane" pos="0 0 -0.93" size="6 6 0.1" material="scene_mat_floor" contype="1" conaffinity="1"/>
     <light name="sun" directional="true" castshadow="true" pos="0 0 4" dir="0.45 -0.25 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
-    <light name="fill" directional="false" castshadow="true" pos="-0.6 -1.2 2.2" dir="0.55 0.45 -0.7" cutoff="60" exponent="2"
+    <light name="fill" directional="false" castshadow="false" pos="-0.6 -1.2 2.2" dir="0.55 0.45 -0.7" cutoff="60" exponent="2"
            diffuse="0.35 0.35 0.35" specular="0.1 0.1 0.1"/>
-    <camera name="overview" pos="2.6 -1.9 1.1" xyaxes="0.6887 0.7250 0 -0.3637 0.3456 0.8650" fovy="45"/>
+    <camera name="overview" pos="2.3 0.35 1.0" xyaxes="-0.1455 0.9894 0.0000 -0.5969 -0.0878 0.7975" fovy="45"/>
   </worldbody>
+
+  <!-- home: qpos lists every joint of the scene in model order (see models/README.md); ctrl = actuated joints -->
+  <keyframe>
+    <key name="home" qpos="-0.0176 -2.0972 0.9207 1.8639 -0.4768 1.9316 1.8019 1.0 -2.07 -3.0 2.55 0 0.01 0 0" ctrl="-0.0176 -2.0972 0.9207 1.8639 -0.4768 1.9316 1.8019 1.0 -2.07 -3.0 2.55 0 0.01 0 0"/>
+  </keyframe>
 </mujoco>

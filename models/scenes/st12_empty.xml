@@ -33,8 +33,13 @@
     <geom name="ws_mark_3x" type="box" pos="0.54 -0.56 0.0005" size="0.03 0.01 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
     <geom name="ws_mark_3y" type="box" pos="0.56 -0.54 0.0005" size="0.01 0.03 0.0005" material="scene_mat_marker" contype="0" conaffinity="0"/>
     <light name="sun" directional="true" castshadow="true" pos="0 0 4" dir="0.3 -0.25 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
-    <light name="fill" directional="false" castshadow="true" pos="1.6 -1.4 2.4" dir="-0.5 0.45 -0.75" cutoff="60" exponent="2"
+    <light name="fill" directional="false" castshadow="false" pos="1.6 -1.4 2.4" dir="-0.5 0.45 -0.75" cutoff="60" exponent="2"
            diffuse="0.3 0.3 0.3" specular="0.1 0.1 0.1"/>
-    <camera name="overview" pos="1.9 -1.6 1.7" xyaxes="0.6542 0.7564 -0.0000 -0.3857 0.3336 0.8602" fovy="45"/>
+    <camera name="overview" pos="1.3 -1.1 1.2" xyaxes="0.6606 0.7507 -0.0000 -0.3808 0.3351 0.8618" fovy="45"/>
   </worldbody>
+
+  <!-- home: qpos lists every joint of the scene in model order (see models/README.md); ctrl = actuated joints -->
+  <keyframe>
+    <key name="home" qpos="0 -0.3015 1.6017 1.8414 -1.5708" ctrl="0 -0.3015 1.6017 1.8414 -1.5708"/>
+  </keyframe>
 </mujoco>

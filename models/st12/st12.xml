@@ -16,11 +16,11 @@
     </default>
     <default class="st12_joint">
       <joint type="hinge" limited="true"/>
-      <default class="st12_waist"><joint axis="0 0 1" damping="40" armature="0.1"/></default>
-      <default class="st12_shoulder"><joint axis="0 1 0" damping="80" armature="0.1"/></default>
-      <default class="st12_elbow"><joint axis="0 1 0" damping="30" armature="0.05"/></default>
-      <default class="st12_wrist_pitch"><joint axis="0 1 0" damping="4" armature="0.02"/></default>
-      <default class="st12_wrist_roll"><joint axis="0 0 1" damping="1" armature="0.01"/></default>
+      <default class="st12_waist"><joint axis="0 0 1" damping="90" armature="0.1"/></default>
+      <default class="st12_shoulder"><joint axis="0 1 0" damping="160" armature="0.1"/></default>
+      <default class="st12_elbow"><joint axis="0 1 0" damping="75" armature="0.05"/></default>
+      <default class="st12_wrist_pitch"><joint axis="0 1 0" damping="10" armature="0.02"/></default>
+      <default class="st12_wrist_roll"><joint axis="0 0 1" damping="3" armature="0.01"/></default>
     </default>
     <default class="st12_act">
       <position ctrllimited="true"/>
@@ -50,7 +50,7 @@
           <geom class="st12_vis" type="box" pos="0 0 0.225" size="0.03 0.045 0.19" material="st12_mat_white" mass="1.2"/>
           <geom class="st12_vis" type="cylinder" fromto="0 -0.06 0.45 0 0.06 0.45" size="0.04" material="st12_mat_blue" mass="0.3"/>
           <body name="st12_forearm" pos="0 0 0.45">
-            <joint name="st12_elbow" class="st12_elbow" range="-2.6 2.6"/>
+            <joint name="st12_elbow" class="st12_elbow" range="-2.7 2.7"/>
             <geom class="st12_vis" type="box" pos="0 0 0.22" size="0.024 0.032 0.19" material="st12_mat_white" mass="0.8"/>
             <geom class="st12_vis" type="cylinder" fromto="0 -0.045 0.45 0 0.045 0.45" size="0.03" material="st12_mat_blue" mass="0.15"/>
             <body name="st12_wrist" pos="0 0 0.45">
@@ -77,7 +77,7 @@
   <actuator>
     <position name="st12_waist" joint="st12_waist" class="st12_act" kp="2000" ctrlrange="-3.0 3.0"/>
     <position name="st12_shoulder" joint="st12_shoulder" class="st12_act" kp="8000" ctrlrange="-2.6 2.6"/>
-    <position name="st12_elbow" joint="st12_elbow" class="st12_act" kp="4000" ctrlrange="-2.6 2.6"/>
+    <position name="st12_elbow" joint="st12_elbow" class="st12_act" kp="4000" ctrlrange="-2.7 2.7"/>
     <position name="st12_wrist_pitch" joint="st12_wrist_pitch" class="st12_act" kp="800" ctrlrange="-2.4 2.4"/>
     <position name="st12_wrist_roll" joint="st12_wrist_roll" class="st12_act" kp="200" ctrlrange="-3.0 3.0"/>
   </actuator>

@@ -1,1 +1,128 @@
+// The seeksim binary end to end: bad input gets one clear line on stderr and
+// a non-zero exit; good input writes what it says it writes.
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "tests/support/mujoco_test.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct CliRun {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CliRun Seeksim(const std::string& args) {
+  CliRun run;
+  const std::string command = std::string(SEEKSIM_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return run;
+}
+
+std::string TempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const std::string kBareScene =
+    testing::SceneXml(R"(<camera name="down" pos="0 0 1" fovy="45"/>
+                         <geom name="box" type="box" pos="0 0 0.1" size="0.1 0.1 0.1"/>)");
+
+TEST(CliTest, MissingMjcfIsNamed) {
+  const CliRun r = Seeksim("render --scene /no/such/scene.xml --camera down --out " + ::testing::TempDir() + "/x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("seeksim: error: scene '/no/such/scene.xml' is neither a shipped scene"));
+}
+
+TEST(CliTest, MalformedXmlNamesTheFile) {
+  const std::string path = TempFile("cli_malformed.xml", "<mujoco><worldbody><geom></mujoco>");
+  const CliRun r = Seeksim("render --scene " + path + " --camera down --out " + ::testing::TempDir() + "/x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("cannot load MJCF '" + path + "'"));
+}
+
+TEST(CliTest, UnknownCameraIsNamed) {
+  const std::string path = TempFile("cli_scene.xml", kBareScene);
+  const CliRun r = Seeksim("render --scene " + path + " --camera wrist --out " + ::testing::TempDir() + "/x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("unknown camera 'wrist'"));
+}
+
+TEST(CliTest, BareFileNeedsACamera) {
+  const std::string path = TempFile("cli_scene.xml", kBareScene);
+  const CliRun r = Seeksim("render --scene " + path + " --out " + ::testing::TempDir() + "/x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("--camera"));
+}
+
+TEST(CliTest, OversizeResolutionIsAClearError) {
+  const std::string path = TempFile("cli_scene.xml", kBareScene);
+  const std::string out = ::testing::TempDir() + "/cli_oversize";
+  fs::remove_all(out);
+  const CliRun r = Seeksim("render --scene " + path + " --camera down --width 1920 --height 1080 --out " + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("1920x1080 exceeds the offscreen buffer 1280x960"));
+  EXPECT_FALSE(fs::exists(out + "/rgb.png"));  // nothing half-written
+}
+
+TEST(CliTest, UnknownNoiseModelIsRejected) {
+  const std::string path = TempFile("cli_scene.xml", kBareScene);
+  const CliRun r = Seeksim("render --scene " + path + " --camera down --noise kinect --out " + ::testing::TempDir());
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.output, HasSubstr("kinect"));
+}
+
+TEST(CliTest, RenderWritesTheFiveFilesWithTheSeed) {
+  const std::string path = TempFile("cli_scene.xml", kBareScene);
+  const std::string out = ::testing::TempDir() + "/cli_render";
+  fs::remove_all(out);
+  const CliRun r = Seeksim("render --scene " + path + " --camera down --width 320 --height 240 --seed 9 "
+                        "--noise xtion --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"rgb.png", "depth.png", "labels.png", "cloud.pcd", "camera.json"}) {
+    EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
+    EXPECT_THAT(r.output, HasSubstr(out + "/" + f));
+  }
+  std::ifstream in(out + "/camera.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["seed"], 9);
+  EXPECT_EQ(j["noise"], "xtion");
+  EXPECT_EQ(j["width"], 320);
+}
+
+TEST(CliTest, BenchRenderWritesItsFiguresAsJson) {
+  const std::string json = ::testing::TempDir() + "/cli_bench.json";
+  fs::remove(json);
+  const CliRun r = Seeksim("bench render --scene st12_green_box --frames 2 --width 160 --height 120 --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("full/bare"));
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_GT(j["ratio"].get<double>(), 0.0);
+  ASSERT_EQ(j["scenes"].size(), 1u);
+  EXPECT_GT(j["scenes"][0]["bare_ms"].get<double>(), 0.0);
+  EXPECT_GT(j["scenes"][0]["physics_realtime_factor"].get<double>(), 0.0);
+  EXPECT_TRUE(j.contains("git_revision"));
+}
+
+}  // namespace
+}  // namespace seeksim::scenarios
