@@ -24,6 +24,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
+find_package(TBB REQUIRED)
 
 # The git revision goes into every JSON output.
 execute_process(COMMAND git rev-parse --short=12 HEAD

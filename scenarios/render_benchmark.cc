@@ -54,14 +54,17 @@ RenderBenchmarkResult RunRenderBenchmark(const RenderBenchmarkOptions& o) {
     options.width = o.width;
     options.height = o.height;
     std::vector<double> bare, full;
+    // Both paths keep their buffers across frames, as a streaming loop does.
+    sim::RgbdFrame frame;
+    sim::PointCloud cloud;
     // Interleaved, so that both methods see the same machine load.
     for (int i = -3; i < o.frames; ++i) {
       auto t0 = Clock::now();
       renderer.RenderRaw(world, camera, o.width, o.height, rgb.data(), depth.data());
       const double b = MillisecondsSince(t0);
       t0 = Clock::now();
-      const sim::RgbdFrame frame = renderer.Render(world, camera, options);
-      const sim::PointCloud::Ptr cloud = sim::CloudInBase(frame);
+      renderer.Render(world, camera, options, frame,
+                      [&cloud](const sim::RgbdFrame& f) { sim::CloudInBase(f, cloud); });
       const double f = MillisecondsSince(t0);
       if (i >= 0) {
         bare.push_back(b);

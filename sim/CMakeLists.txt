@@ -11,7 +11,7 @@ seeksim_library(seeksim_sim
     point_cloud.cc
     frame_io.cc
   DEPS mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
-  PRIVATE_DEPS ${CMAKE_DL_LIBS} opencv_imgcodecs
+  PRIVATE_DEPS ${CMAKE_DL_LIBS} opencv_imgcodecs TBB::tbb
     ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
 # PCL headers are only needed by the cloud translation units (point_cloud.cc, frame_io.cc).
 target_include_directories(seeksim_sim SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})

@@ -1,6 +1,7 @@
 #include "sim/point_cloud.h"
 
 #include <pcl/io/pcd_io.h>
+#include <tbb/parallel_for.h>
 
 #include <filesystem>
 #include <limits>
@@ -10,22 +11,24 @@
 namespace seeksim::sim {
 namespace {
 
-PointCloud::Ptr MakeCloud(const RgbdFrame& frame, const Eigen::Isometry3d& X) {
+void FillCloud(const RgbdFrame& frame, const Eigen::Isometry3d& X, PointCloud& cloud) {
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() && frame.depth.size == frame.rgb.size,
                        "frame of camera '" << frame.camera << "' has an empty or mismatched depth image");
   const CameraIntrinsics& k = frame.intrinsics;
   const int w = frame.depth.cols, h = frame.depth.rows;
-  auto cloud = std::make_shared<PointCloud>(w, h);
-  cloud->is_dense = false;
+  if (cloud.width != static_cast<unsigned>(w) || cloud.height != static_cast<unsigned>(h)) {
+    cloud.resize(static_cast<unsigned>(w), static_cast<unsigned>(h));
+  }
+  cloud.is_dense = false;
   const Eigen::Matrix3f R = X.linear().cast<float>();
   const Eigen::Vector3f t = X.translation().cast<float>();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inv_fx = static_cast<float>(1 / k.fx), inv_fy = static_cast<float>(1 / k.fy);
   const float cx = static_cast<float>(k.cx), cy = static_cast<float>(k.cy);
-  for (int v = 0; v < h; ++v) {
+  tbb::parallel_for(0, h, [&](int v) {
     const float* z = frame.depth.ptr<float>(v);
     const unsigned char* rgb = frame.rgb.ptr<unsigned char>(v);
-    pcl::PointXYZRGB* out = &(*cloud)(0, v);
+    pcl::PointXYZRGB* out = &cloud(0, v);
     for (int u = 0; u < w; ++u, ++out, rgb += 3) {
       out->r = rgb[0];
       out->g = rgb[1];
@@ -37,17 +40,24 @@ PointCloud::Ptr MakeCloud(const RgbdFrame& frame, const Eigen::Isometry3d& X) {
       const Eigen::Vector3f p_C((u - cx) * z[u] * inv_fx, (v - cy) * z[u] * inv_fy, z[u]);
       out->getVector3fMap() = R * p_C + t;
     }
-  }
-  return cloud;
+  });
 }
 
 }  // namespace
 
 PointCloud::Ptr CloudInCamera(const RgbdFrame& frame) {
-  return MakeCloud(frame, Eigen::Isometry3d::Identity());
+  auto cloud = std::make_shared<PointCloud>();
+  FillCloud(frame, Eigen::Isometry3d::Identity(), *cloud);
+  return cloud;
 }
 
-PointCloud::Ptr CloudInBase(const RgbdFrame& frame) { return MakeCloud(frame, frame.X_BC); }
+PointCloud::Ptr CloudInBase(const RgbdFrame& frame) {
+  auto cloud = std::make_shared<PointCloud>();
+  FillCloud(frame, frame.X_BC, *cloud);
+  return cloud;
+}
+
+void CloudInBase(const RgbdFrame& frame, PointCloud& cloud) { FillCloud(frame, frame.X_BC, cloud); }
 
 void SavePcd(const PointCloud& cloud, const std::string& path) {
   const std::string tmp = path + ".tmp";

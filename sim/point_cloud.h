@@ -18,6 +18,8 @@ using PointCloud = pcl::PointCloud<pcl::PointXYZRGB>;
 PointCloud::Ptr CloudInCamera(const RgbdFrame& frame);
 // Points p_B = X_BC * p_C in the base frame B (x forward, y left, z up).
 PointCloud::Ptr CloudInBase(const RgbdFrame& frame);
+// The same into an existing cloud, reusing its storage when the size matches.
+void CloudInBase(const RgbdFrame& frame, PointCloud& cloud);
 
 // Writes a binary PCD atomically (temporary name, then rename). Throws naming the path.
 void SavePcd(const PointCloud& cloud, const std::string& path);

@@ -1,10 +1,12 @@
 #include "sim/renderer.h"
 
 #include <cmath>
+#include <future>
 #include <limits>
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <tbb/parallel_for.h>
 
 #include "sim/check.h"
 #include "sim/gl_context.h"
@@ -97,6 +99,13 @@ void Renderer::RenderRaw(World& world, int camera_id, int width, int height, uns
 }
 
 RgbdFrame Renderer::Render(World& world, int camera_id, const RenderOptions& options) {
+  RgbdFrame frame;
+  Render(world, camera_id, options, frame);
+  return frame;
+}
+
+void Renderer::Render(World& world, int camera_id, const RenderOptions& options, RgbdFrame& frame,
+                      const OverlapFn& overlap) {
   Impl& r = *impl_;
   const int w = options.width, h = options.height;
   r.Check(world, camera_id, w, h);
@@ -112,7 +121,6 @@ RgbdFrame Renderer::Render(World& world, int camera_id, const RenderOptions& opt
   r.DrawScene(world, camera_id, w, h, options.light_scale);
   mjr_readPixels(r.rgb.data(), r.depth.data(), viewport, &r.context);
 
-  RgbdFrame frame;
   frame.camera = world.name_of(mjOBJ_CAMERA, camera_id);
   frame.time = world.time();
   frame.intrinsics = CameraIntrinsics::FromFovy(m.cam_fovy[camera_id] * M_PI / 180.0, w, h);
@@ -125,34 +133,52 @@ RgbdFrame Renderer::Render(World& world, int camera_id, const RenderOptions& opt
   const float far = static_cast<float>(m.stat.extent * m.vis.map.zfar);
   const float k = 1.0f - near / far;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int row = 0; row < h; ++row) {
-    const int src = h - 1 - row;
-    std::copy_n(&r.rgb[3 * static_cast<size_t>(src) * w], 3 * w, frame.rgb.ptr<unsigned char>(row));
-    const float* d = &r.depth[static_cast<size_t>(src) * w];
-    float* z = frame.depth.ptr<float>(row);
-    // Depth buffer d in [0, 1] to metres along the optical axis; d = 1 is the cleared far plane.
-    for (int col = 0; col < w; ++col) z[col] = d[col] >= 1.0f ? nan : near / (1.0f - d[col] * k);
+  // Flip, metric depth and the caller's overlap work run on a worker while GL
+  // draws the segmentation pass.
+  auto convert = [&] {
+    tbb::parallel_for(0, h, [&](int row) {
+      const int src = h - 1 - row;
+      std::copy_n(&r.rgb[3 * static_cast<size_t>(src) * w], 3 * w, frame.rgb.ptr<unsigned char>(row));
+      const float* d = &r.depth[static_cast<size_t>(src) * w];
+      float* z = frame.depth.ptr<float>(row);
+      // Depth buffer d in [0, 1] to metres along the optical axis; d = 1 is the cleared far plane.
+      for (int col = 0; col < w; ++col) z[col] = d[col] >= 1.0f ? nan : near / (1.0f - d[col] * k);
+    });
+    if (overlap) overlap(frame);
+  };
+  if (!options.labels) {
+    convert();
+    frame.geom_labels.release();
+    frame.body_labels.release();
+    return;
   }
-
-  if (!options.labels) return frame;
+  std::future<void> converted = std::async(std::launch::async, convert);
 
   // Segmentation pass: flat colours that encode the scene geom index + 1.
   r.ids.resize(3 * n);
+  // Shadows, reflections and skybox change no label: skip their passes.
+  const mjtByte saved[] = {r.scene.flags[mjRND_SHADOW], r.scene.flags[mjRND_REFLECTION],
+                           r.scene.flags[mjRND_SKYBOX]};
+  r.scene.flags[mjRND_SHADOW] = r.scene.flags[mjRND_REFLECTION] = r.scene.flags[mjRND_SKYBOX] = 0;
   r.scene.flags[mjRND_SEGMENT] = 1;
   r.scene.flags[mjRND_IDCOLOR] = 1;
   mjr_render(viewport, &r.scene, &r.context);
   mjr_readPixels(r.ids.data(), nullptr, viewport, &r.context);
   r.scene.flags[mjRND_SEGMENT] = 0;
   r.scene.flags[mjRND_IDCOLOR] = 0;
+  r.scene.flags[mjRND_SHADOW] = saved[0];
+  r.scene.flags[mjRND_REFLECTION] = saved[1];
+  r.scene.flags[mjRND_SKYBOX] = saved[2];
 
   // Scene geom index -> model geom id (-1 for decor that is not a model geom).
   std::vector<int> geom_of_segment(r.scene.ngeom, -1);
   for (int i = 0; i < r.scene.ngeom; ++i) {
     if (r.scene.geoms[i].objtype == mjOBJ_GEOM) geom_of_segment[i] = r.scene.geoms[i].objid;
   }
+  converted.get();
   frame.geom_labels.create(h, w, CV_32SC1);
   frame.body_labels.create(h, w, CV_32SC1);
-  for (int row = 0; row < h; ++row) {
+  tbb::parallel_for(0, h, [&](int row) {
     const unsigned char* px = &r.ids[3 * static_cast<size_t>(h - 1 - row) * w];
     int* geom = frame.geom_labels.ptr<int>(row);
     int* body = frame.body_labels.ptr<int>(row);
@@ -162,8 +188,7 @@ RgbdFrame Renderer::Render(World& world, int camera_id, const RenderOptions& opt
       geom[col] = g;
       body[col] = g >= 0 ? m.geom_bodyid[g] : -1;
     }
-  }
-  return frame;
+  });
 }
 
 }  // namespace seeksim::sim

@@ -6,6 +6,7 @@
 // A Renderer is bound to the model it was made for (MuJoCo uploads the
 // model's textures into its context); render only Worlds of that model.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -38,6 +39,15 @@ class Renderer {
   // non-finite or non-positive light scale, or a world of another model.
   RgbdFrame Render(World& world, const std::string& camera, const RenderOptions& options = {});
   RgbdFrame Render(World& world, int camera_id, const RenderOptions& options = {});
+  // The same into an existing frame, reusing its image buffers when the size
+  // matches (streaming loops avoid reallocating four images per frame).
+  // `overlap`, when given, runs on a worker thread as soon as RGB, depth,
+  // K and X_BC are in `frame` (labels are not yet), while GL draws the
+  // segmentation pass: e.g. building the point cloud. It has finished when
+  // Render returns.
+  using OverlapFn = std::function<void(const RgbdFrame&)>;
+  void Render(World& world, int camera_id, const RenderOptions& options, RgbdFrame& frame,
+              const OverlapFn& overlap = nullptr);
 
   // The bare MuJoCo cost, for benchmarks: mjv_updateScene, mjr_render and
   // mjr_readPixels of RGB and raw depth, with no conversion or flip.
