@@ -29,6 +29,14 @@ namespace internal {
 
 }  // namespace seeksim
 
+// Unconditional form, for the end of a chain of cases: names the function.
+#define SEEKSIM_THROW(message)                                                    \
+  do {                                                                            \
+    std::ostringstream seeksim_check_os_;                                         \
+    seeksim_check_os_ << message << " [" << __func__ << "]";                      \
+    throw ::seeksim::Error(seeksim_check_os_.str());                              \
+  } while (false)
+
 #define SEEKSIM_THROW_UNLESS(condition, message)                                  \
   do {                                                                            \
     if (!(condition)) {                                                           \

@@ -27,7 +27,7 @@ void* OpenLibrary(const std::vector<const char*>& names, const char* what) {
     if (void* handle = dlopen(name, RTLD_NOW | RTLD_GLOBAL)) return handle;
     tried += std::string(tried.empty() ? "" : ", ") + name;
   }
-  SEEKSIM_THROW_UNLESS(false, "cannot open " << what << " (tried " << tried
+  SEEKSIM_THROW("cannot open " << what << " (tried " << tried
                                              << "); install it or choose another SEEKSIM_GL");
 }
 
@@ -146,7 +146,7 @@ class EglContext final : public GlContext {
 GlBackend ParseGlBackend(const std::string& name) {
   if (name == "osmesa") return GlBackend::kOsmesa;
   if (name == "egl") return GlBackend::kEgl;
-  SEEKSIM_THROW_UNLESS(false, "SEEKSIM_GL='" << name << "' is not a GL backend (use osmesa or egl)");
+  SEEKSIM_THROW("SEEKSIM_GL='" << name << "' is not a GL backend (use osmesa or egl)");
 }
 
 GlBackend GlBackendFromEnvironment() {

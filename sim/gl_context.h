@@ -2,7 +2,10 @@
 // A headless OpenGL context for MuJoCo's renderer: OSMesa (software, always
 // available) or EGL (a GPU, or Mesa's software device). Chosen at run time by
 // SEEKSIM_GL=osmesa|egl (default osmesa). One context per process is made on
-// first use and reused by every Renderer on the creating thread.
+// first use and reused by every Renderer on the creating thread. A process
+// uses one back-end only: MuJoCo resolves its GL entry points once.
+// On a machine without a GPU, Mesa's EGL offers a software device
+// (llvmpipe), so SEEKSIM_GL=egl also works there.
 
 #include <memory>
 #include <string>

@@ -62,7 +62,7 @@ SensorNoiseOptions SensorNoiseOptions::Xtion() {
 SensorNoiseOptions SensorNoiseOptions::FromName(const std::string& name) {
   if (name == "none") return Perfect();
   if (name == "xtion") return Xtion();
-  SEEKSIM_THROW_UNLESS(false, "noise model '" << name << "' is not known (use none or xtion)");
+  SEEKSIM_THROW("noise model '" << name << "' is not known (use none or xtion)");
 }
 
 bool SensorNoiseOptions::enabled() const {

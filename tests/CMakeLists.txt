@@ -17,6 +17,7 @@ include(GoogleTest)
 
 seeksim_test(sim_world_test sim/world_test.cc)
 seeksim_test(sim_camera_model_test sim/camera_model_test.cc)
+seeksim_test(sim_gl_context_test sim/gl_context_test.cc)
 seeksim_test(sim_renderer_test sim/renderer_test.cc)
 seeksim_test(sim_point_cloud_test sim/point_cloud_test.cc)
 seeksim_test(sim_sensor_noise_test sim/sensor_noise_test.cc)

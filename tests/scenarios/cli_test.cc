@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sys/wait.h>
 
 #include "tests/support/mujoco_test.h"
@@ -24,9 +26,9 @@ struct CliRun {
   std::string output;  // stdout and stderr together
 };
 
-CliRun Seeksim(const std::string& args) {
+CliRun Seeksim(const std::string& args, const std::string& env = "") {
   CliRun run;
-  const std::string command = std::string(SEEKSIM_CLI) + " " + args + " 2>&1";
+  const std::string command = env + (env.empty() ? "" : " ") + SEEKSIM_CLI + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
   std::array<char, 4096> buffer;
@@ -107,6 +109,55 @@ TEST(CliTest, RenderWritesTheFiveFilesWithTheSeed) {
   EXPECT_EQ(j["seed"], 9);
   EXPECT_EQ(j["noise"], "xtion");
   EXPECT_EQ(j["width"], 320);
+}
+
+// EGL (a GPU where there is one, Mesa's software device elsewhere) and OSMesa
+// draw the same scene to the same depth, within a millimetre.
+TEST(CliTest, EglAndOsmesaRenderTheSameDepth) {
+  const std::string path = TempFile("cli_scene.xml", kBareScene);
+  const std::string out = ::testing::TempDir() + "/cli_gl_";
+  const CliRun osmesa = Seeksim("render --scene " + path + " --camera down --out " + out + "osmesa");
+  ASSERT_EQ(osmesa.status, 0) << osmesa.output;
+  EXPECT_THAT(osmesa.output, HasSubstr("osmesa: "));
+  const CliRun egl = Seeksim("render --scene " + path + " --camera down --out " + out + "egl", "SEEKSIM_GL=egl");
+  ASSERT_EQ(egl.status, 0) << egl.output;
+  EXPECT_THAT(egl.output, HasSubstr("egl: "));
+  const cv::Mat a = cv::imread(out + "osmesa/depth.png", cv::IMREAD_UNCHANGED);
+  const cv::Mat b = cv::imread(out + "egl/depth.png", cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_LE(cv::norm(a, b, cv::NORM_INF), 1.0);
+}
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Same scene, same seed: byte-identical images, cloud and metadata; another
+// seed gives another noisy depth.
+TEST(CliTest, SameSeedRendersIdenticalFilesTwice) {
+  const std::string out = ::testing::TempDir() + "/cli_determinism_";
+  for (const char* run : {"a", "b", "c"}) {
+    const std::string seed = std::string(run) == "c" ? "8" : "7";
+    const CliRun r = Seeksim("render --scene baxter_drawer --width 320 --height 240 --noise xtion --seed " +
+                             seed + " --out " + out + run);
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  for (const char* f : {"rgb.png", "depth.png", "labels.png", "cloud.pcd", "camera.json"}) {
+    const std::string a = ReadBytes(out + "a/" + f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, ReadBytes(out + "b/" + f)) << f;
+  }
+  EXPECT_NE(ReadBytes(out + "a/depth.png"), ReadBytes(out + "c/depth.png"));
+  EXPECT_EQ(ReadBytes(out + "a/labels.png"), ReadBytes(out + "c/labels.png"));  // labels are truth
+}
+
+TEST(CliTest, UnknownGlBackendIsOneClearLine) {
+  const std::string path = TempFile("cli_scene.xml", kBareScene);
+  const CliRun r = Seeksim("render --scene " + path + " --camera down --out " + ::testing::TempDir() + "/x",
+                           "SEEKSIM_GL=vulkan");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("seeksim: error: SEEKSIM_GL='vulkan' is not a GL backend"));
 }
 
 TEST(CliTest, BenchRenderWritesItsFiguresAsJson) {
