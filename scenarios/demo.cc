@@ -17,6 +17,7 @@ int RunDemo(const std::string& out, std::uint64_t seed, std::ostream& log) {
       request.scene = scene.name;
       request.camera = camera;
       request.seed = seed;
+      request.previews = true;
       request.out = (std::filesystem::path(out) / scene.name / camera).string();
       const RenderReport report = RenderToDirectory(request);
       log << scene.name << " / " << camera << " (" << report.noise << "): " << request.out

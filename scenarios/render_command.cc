@@ -1,15 +1,53 @@
 #include "scenarios/render_command.h"
 
+#include <filesystem>
 #include <random>
 
 #include "scenarios/build_info.h"
 #include "scenarios/scene_catalog.h"
 #include "sim/check.h"
+#include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/sensor_noise.h"
 #include "sim/world.h"
 
 namespace seeksim::scenarios {
+namespace {
+
+nlohmann::json Rows(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// objects.json: every top-level body's pose, box and visible pixels in this frame.
+nlohmann::json GroundTruthJson(const sim::World& world, const sim::RgbdFrame& frame,
+                               const nlohmann::json& metadata) {
+  nlohmann::json j = metadata;
+  j["schema_version"] = 1;
+  j["frame"] = "base (x forward, y left, z up), metres";
+  j["objects"] = nlohmann::json::array();
+  for (const sim::VisibleTruth& v : sim::VisibleObjects(world, frame)) {
+    const sim::ObjectTruth& o = v.object;
+    nlohmann::json corners = nlohmann::json::array();
+    for (const Eigen::Vector3d& c : o.BoxCornersInBase()) corners.push_back({c.x(), c.y(), c.z()});
+    j["objects"].push_back({{"name", o.name},
+                            {"X_BO", Rows(o.X_BO.matrix())},
+                            {"box_center_O", {o.box_center_O.x(), o.box_center_O.y(), o.box_center_O.z()}},
+                            {"box_half_extents", {o.box_half_extents.x(), o.box_half_extents.y(),
+                                                  o.box_half_extents.z()}},
+                            {"box_corners_B", corners},
+                            {"visible_pixels", v.visible_pixels},
+                            {"bbox_xywh", {v.bbox.x, v.bbox.y, v.bbox.width, v.bbox.height}}});
+  }
+  return j;
+}
+
+}  // namespace
 
 RenderReport RenderToDirectory(const RenderRequest& request) {
   const SceneInfo scene = ResolveScene(request.scene);
@@ -42,6 +80,12 @@ RenderReport RenderToDirectory(const RenderRequest& request) {
   report.noise = noise;
   report.gl = renderer.gl_renderer();
   report.files = sim::WriteFrame(frame, request.out, metadata);
+  report.ground_truth = (std::filesystem::path(request.out) / "objects.json").string();
+  sim::WriteTextAtomically(GroundTruthJson(world, frame, metadata).dump(2) + "\n", report.ground_truth);
+  if (request.previews) {
+    sim::WriteImageAtomically(sim::DepthPreview(frame.depth), request.out + "/depth_preview.png");
+    sim::WriteImageAtomically(sim::LabelPreview(frame.geom_labels), request.out + "/labels_preview.png");
+  }
   report.valid_depth_pixels = cv::countNonZero(frame.depth == frame.depth);
   return report;
 }

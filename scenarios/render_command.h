@@ -16,11 +16,13 @@ struct RenderRequest {
   std::uint64_t seed = 0;
   std::string noise;          // "none" | "xtion"; empty = the scene's default (bare file: none)
   std::string out;            // directory
+  bool previews = false;      // also depth_preview.png and labels_preview.png
 };
 
 struct RenderReport {
   std::string scene_path, camera, noise, gl;
   sim::WrittenFrame files;
+  std::string ground_truth;   // objects.json
   int valid_depth_pixels = 0;
 };
 

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--noise", render.noise, "sensor model (default: the scene's; bare files: none)")
       ->check(CLI::IsMember({"none", "xtion"}));
   render_cmd->add_option("--out", render.out, "output directory")->required();
+  render_cmd->add_flag("--preview", render.previews, "also write depth_preview.png and labels_preview.png");
 
   CLI::App* bench_cmd = app.add_subcommand("bench", "benchmarks");
   bench_cmd->require_subcommand(1);
@@ -71,8 +72,9 @@ int main(int argc, char** argv) {
                 << render.height << ", noise " << r.noise << ", seed " << render.seed << ", "
                 << r.gl << ")\n"
                 << "  " << r.files.rgb << "\n  " << r.files.depth << "\n  " << r.files.labels << "\n  "
-                << r.files.cloud << "\n  " << r.files.camera << "\n"
+                << r.files.cloud << "\n  " << r.files.camera << "\n  " << r.ground_truth << "\n"
                 << "  valid depth pixels: " << r.valid_depth_pixels << "\n";
+      if (render.previews) std::cout << "  previews: depth_preview.png, labels_preview.png\n";
     } else if (bench_render->parsed()) {
       const RenderBenchmarkResult result = RunRenderBenchmark(bench);
       std::cout << FormatTable(result);

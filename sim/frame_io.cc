@@ -59,6 +59,34 @@ nlohmann::json CameraJson(const RgbdFrame& frame, const nlohmann::json& metadata
   return j;
 }
 
+cv::Mat DepthPreview(const cv::Mat& depth) {
+  SEEKSIM_THROW_UNLESS(depth.type() == CV_32FC1 && !depth.empty(), "depth image must be non-empty float32");
+  const cv::Mat valid = depth == depth;
+  double lo = 0, hi = 1;
+  cv::minMaxLoc(depth, &lo, &hi, nullptr, nullptr, valid);
+  cv::Mat scaled;
+  depth.convertTo(scaled, CV_8UC1, -255.0 / std::max(hi - lo, 1e-6), 255.0 * hi / std::max(hi - lo, 1e-6));
+  cv::Mat colour;
+  cv::applyColorMap(scaled, colour, cv::COLORMAP_JET);
+  colour.setTo(cv::Scalar::all(0), ~valid);
+  return colour;
+}
+
+cv::Mat LabelPreview(const cv::Mat& geom_labels) {
+  SEEKSIM_THROW_UNLESS(geom_labels.type() == CV_32SC1 && !geom_labels.empty(), "label image must be int32");
+  cv::Mat colour(geom_labels.size(), CV_8UC3);
+  for (int r = 0; r < geom_labels.rows; ++r) {
+    const int* g = geom_labels.ptr<int>(r);
+    cv::Vec3b* out = colour.ptr<cv::Vec3b>(r);
+    for (int c = 0; c < geom_labels.cols; ++c) {
+      // A fixed hash spreads neighbouring ids over the colour cube.
+      const uint32_t h = static_cast<uint32_t>(g[c] + 1) * 2654435761u;
+      out[c] = g[c] < 0 ? cv::Vec3b(0, 0, 0) : cv::Vec3b(64 + (h >> 8) % 192, 64 + (h >> 16) % 192, 64 + (h >> 24) % 192);
+    }
+  }
+  return colour;
+}
+
 void WriteImageAtomically(const cv::Mat& image, const std::string& path) {
   const std::string tmp = path + ".tmp.png";
   bool ok = false;

@@ -35,6 +35,12 @@ struct WrittenFrame {
 WrittenFrame WriteFrame(const RgbdFrame& frame, const std::string& directory,
                         const nlohmann::json& metadata, bool with_cloud = true);
 
+// Images for people to look at: depth as a colour map (near = warm,
+// invalid = black, scaled to the frame's own range) and labels in a distinct
+// colour per geom (background black). Both BGR, for cv::imwrite.
+cv::Mat DepthPreview(const cv::Mat& depth);
+cv::Mat LabelPreview(const cv::Mat& geom_labels);
+
 // Atomic writes used by every output of the project.
 void WriteImageAtomically(const cv::Mat& image, const std::string& path);
 void WriteTextAtomically(const std::string& text, const std::string& path);

@@ -100,7 +100,7 @@ TEST(CliTest, RenderWritesTheFiveFilesWithTheSeed) {
   const CliRun r = Seeksim("render --scene " + path + " --camera down --width 320 --height 240 --seed 9 "
                         "--noise xtion --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"rgb.png", "depth.png", "labels.png", "cloud.pcd", "camera.json"}) {
+  for (const char* f : {"rgb.png", "depth.png", "labels.png", "cloud.pcd", "camera.json", "objects.json"}) {
     EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
     EXPECT_THAT(r.output, HasSubstr(out + "/" + f));
   }
@@ -109,6 +109,10 @@ TEST(CliTest, RenderWritesTheFiveFilesWithTheSeed) {
   EXPECT_EQ(j["seed"], 9);
   EXPECT_EQ(j["noise"], "xtion");
   EXPECT_EQ(j["width"], 320);
+  std::ifstream gt_in(out + "/objects.json");
+  const nlohmann::json gt = nlohmann::json::parse(gt_in);
+  EXPECT_EQ(gt["seed"], 9);
+  ASSERT_EQ(gt["objects"].size(), 0u);  // the bare scene's box is a world geom, not a body
 }
 
 // EGL (a GPU where there is one, Mesa's software device elsewhere) and OSMesa
