@@ -37,8 +37,8 @@ int main(int argc, char** argv) {
   CLI::App* render_cmd = app.add_subcommand("render", "render one camera of a scene to RGB-D files");
   render_cmd->add_option("--scene", render.scene, "shipped scene name or MJCF file")->required();
   render_cmd->add_option("--camera", render.camera, "MJCF camera (default: the scene's robot camera)");
-  render_cmd->add_option("--width", render.width, "image width")->check(CLI::PositiveNumber);
-  render_cmd->add_option("--height", render.height, "image height")->check(CLI::PositiveNumber);
+  render_cmd->add_option("--width", render.width, "image width")->check(CLI::Range(1, 100000));
+  render_cmd->add_option("--height", render.height, "image height")->check(CLI::Range(1, 100000));
   render_cmd->add_option("--seed", render.seed, "seed of the sensor noise");
   render_cmd->add_option("--noise", render.noise, "sensor model (default: the scene's; bare files: none)")
       ->check(CLI::IsMember({"none", "xtion"}));
@@ -50,9 +50,9 @@ int main(int argc, char** argv) {
   RenderBenchmarkOptions bench;
   std::string bench_json;
   CLI::App* bench_render = bench_cmd->add_subcommand("render", "bare render vs full RGB-D frame");
-  bench_render->add_option("--width", bench.width)->check(CLI::PositiveNumber);
-  bench_render->add_option("--height", bench.height)->check(CLI::PositiveNumber);
-  bench_render->add_option("--frames", bench.frames, "timed frames per scene")->check(CLI::PositiveNumber);
+  bench_render->add_option("--width", bench.width)->check(CLI::Range(1, 100000));
+  bench_render->add_option("--height", bench.height)->check(CLI::Range(1, 100000));
+  bench_render->add_option("--frames", bench.frames, "timed frames per scene")->check(CLI::Range(1, 100000));
   bench_render->add_option("--scene", bench.scenes, "scenes (default: all shipped)");
   bench_render->add_option("--json", bench_json, "write the figures as JSON");
 

@@ -1,5 +1,6 @@
 #include "sim/world.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -20,8 +21,11 @@ struct VfsDeleter {
 MjModelPtr LoadXml(const char* filename, const mjVFS* vfs, const std::string& label) {
   std::array<char, 1024> error{};
   MjModelPtr model(mj_loadXML(filename, vfs, error.data(), static_cast<int>(error.size())));
-  SEEKSIM_THROW_UNLESS(model != nullptr,
-                       "cannot load MJCF '" << label << "': " << error.data());
+  // MuJoCo's message may span lines; errors here are one line.
+  std::string message(error.data());
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  while (!message.empty() && message.back() == ' ') message.pop_back();
+  SEEKSIM_THROW_UNLESS(model != nullptr, "cannot load MJCF '" << label << "': " << message);
   return model;
 }
 

@@ -60,6 +60,7 @@ TEST(CliTest, MalformedXmlNamesTheFile) {
   const CliRun r = Seeksim("render --scene " + path + " --camera down --out " + ::testing::TempDir() + "/x");
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.output, HasSubstr("cannot load MJCF '" + path + "'"));
+  EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "not one line: " << r.output;
 }
 
 TEST(CliTest, UnknownCameraIsNamed) {
