@@ -103,14 +103,19 @@ void Arm::ForwardKinematics(mjData& d, const Eigen::VectorXd& q) const {
   mj_comPos(&m, &d);
 }
 
-Eigen::Isometry3d Arm::CameraPoseAt(const Eigen::VectorXd& q) const {
-  SEEKSIM_THROW_UNLESS(q.size() == dof() && q.allFinite(),
-                       "CameraPoseAt: joint vector must have " << dof() << " finite entries");
-  mjData& d = *scratch_;
+mjData& Arm::SyncedScratch() const {
   const mjModel& m = world_->model();
+  mjData& d = *scratch_;
   std::copy_n(world_->data().qpos, m.nq, d.qpos);
   std::copy_n(world_->data().mocap_pos, 3 * m.nmocap, d.mocap_pos);
   std::copy_n(world_->data().mocap_quat, 4 * m.nmocap, d.mocap_quat);
+  return d;
+}
+
+Eigen::Isometry3d Arm::CameraPoseAt(const Eigen::VectorXd& q) const {
+  SEEKSIM_THROW_UNLESS(q.size() == dof() && q.allFinite(),
+                       "CameraPoseAt: joint vector must have " << dof() << " finite entries");
+  mjData& d = SyncedScratch();
   ForwardKinematics(d, q);
   return OpticalPose(d);
 }
@@ -122,10 +127,7 @@ IkResult Arm::SolveIk(const Eigen::Isometry3d& X_BC_target, const IkOptions& o) 
                                                                << o.restarts << ", damping " << o.damping
                                                                << ", max_step " << o.max_step << ")");
   const mjModel& m = world_->model();
-  mjData& d = *scratch_;
-  std::copy_n(world_->data().qpos, m.nq, d.qpos);
-  std::copy_n(world_->data().mocap_pos, 3 * m.nmocap, d.mocap_pos);
-  std::copy_n(world_->data().mocap_quat, 4 * m.nmocap, d.mocap_quat);
+  mjData& d = SyncedScratch();
 
   const int n = dof();
   const int body = m.site_bodyid[site_];

@@ -98,6 +98,8 @@ class Arm {
   MotionResult MoveTo(const Eigen::VectorXd& q, const MotionOptions& options = {});
 
  private:
+  // The scratch data with the world's current joint and mocap state copied in.
+  mjData& SyncedScratch() const;
   void ForwardKinematics(mjData& d, const Eigen::VectorXd& q) const;
   Eigen::Isometry3d OpticalPose(const mjData& d) const;
   void CheckJoints(const Eigen::VectorXd& q, const char* what) const;
