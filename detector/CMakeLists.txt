@@ -1,5 +1,14 @@
-# detector: graph-constraint detection (seed 000) and sensor fusion (seed 001).
-# The foundation issue only fixes the target and its place in the dependency order;
-# the detectors themselves arrive with their own issues.
-add_library(seeksim_detector INTERFACE)
-target_link_libraries(seeksim_detector INTERFACE seeksim_sim)
+# detector: graph-constraint detection (seed 000, arrives with its issue) and
+# sensor fusion (seed 001).
+find_package(OpenCV 4 REQUIRED COMPONENTS features2d ml)
+seeksim_library(seeksim_detector
+  SOURCES
+    fusion/levels.cc
+    fusion/bayes_net.cc
+    fusion/colour_sensor.cc
+    fusion/background_model.cc
+    fusion/shape_sensor.cc
+    fusion/texture_sensor.cc
+    fusion/fusion_detector.cc
+  DEPS seeksim_sim opencv_features2d
+  PRIVATE_DEPS opencv_ml opencv_imgcodecs)

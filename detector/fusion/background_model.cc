@@ -1,0 +1,145 @@
+#include "detector/fusion/background_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ml.hpp>
+#include <random>
+
+#include "sim/check.h"
+
+namespace seeksim::detector::fusion {
+namespace {
+constexpr int kBins = 32;
+constexpr int kShift = 3;  // 256 / 32
+}  // namespace
+
+BackgroundModel BackgroundModel::Train(const std::vector<cv::Mat>& rgb, const BackgroundOptions& o) {
+  SEEKSIM_THROW_UNLESS(!rgb.empty(), "BackgroundModel::Train: no background images");
+  SEEKSIM_THROW_UNLESS(o.components > 0 && o.samples_per_image > 0, "BackgroundModel::Train: bad options");
+  std::mt19937 rng(o.seed);
+  cv::Mat samples(0, 3, CV_64F);
+  for (const cv::Mat& image : rgb) {
+    SEEKSIM_THROW_UNLESS(!image.empty() && image.type() == CV_8UC3, "BackgroundModel::Train: empty or non-RGB image");
+    std::uniform_int_distribution<int> row(0, image.rows - 1), col(0, image.cols - 1);
+    for (int i = 0; i < o.samples_per_image; ++i) {
+      const cv::Vec3b p = image.at<cv::Vec3b>(row(rng), col(rng));
+      const double s[3] = {double(p[0]), double(p[1]), double(p[2])};
+      samples.push_back(cv::Mat(1, 3, CV_64F, const_cast<double*>(s)).clone());
+    }
+  }
+  cv::Ptr<cv::ml::EM> em = cv::ml::EM::create();
+  em->setClustersNumber(o.components);
+  em->setCovarianceMatrixType(cv::ml::EM::COV_MAT_GENERIC);
+  em->setTermCriteria(cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-4));
+  cv::theRNG().state = o.seed;  // EM's k-means initialisation draws from OpenCV's generator
+  SEEKSIM_THROW_UNLESS(em->trainEM(samples), "BackgroundModel::Train: EM did not converge");
+  BackgroundModel model;
+  model.open_px_ = o.open_px;
+  model.close_px_ = o.close_px;
+  const cv::Mat weights = em->getWeights(), means = em->getMeans();
+  std::vector<cv::Mat> covs;
+  em->getCovs(covs);
+  for (int k = 0; k < o.components; ++k) {
+    cv::Matx33d cov;
+    covs[k].convertTo(cv::Mat(cov), CV_64F);
+    cov += cv::Matx33d::eye() * 1.0;  // a floor of 1 (8-bit units)^2 keeps flat renders invertible
+    model.weights_.push_back(weights.at<double>(k));
+    model.means_.emplace_back(means.at<double>(k, 0), means.at<double>(k, 1), means.at<double>(k, 2));
+    model.inverse_covariances_.push_back(cov.inv());
+    model.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * cv::determinant(cov)));
+  }
+  // Threshold: the given percentile of the training pixels' own log-likelihood.
+  std::vector<double> ll;
+  for (int i = 0; i < samples.rows; ++i) {
+    ll.push_back(model.LogLikelihood(cv::Vec3d(samples.at<double>(i, 0), samples.at<double>(i, 1), samples.at<double>(i, 2))));
+  }
+  std::sort(ll.begin(), ll.end());
+  model.threshold_ = ll[static_cast<size_t>(o.threshold_percentile / 100.0 * (ll.size() - 1))];
+  model.BuildTable();
+  return model;
+}
+
+double BackgroundModel::LogLikelihood(const cv::Vec3d& x) const {
+  // log sum_k w_k N(x; mu_k, Sigma_k), computed stably.
+  double best = -INFINITY;
+  std::vector<double> terms(weights_.size());
+  for (size_t k = 0; k < weights_.size(); ++k) {
+    const cv::Vec3d d = x - means_[k];
+    const double m = (d.t() * inverse_covariances_[k] * d)(0);
+    terms[k] = std::log(std::max(weights_[k], 1e-300)) + log_normalizers_[k] - 0.5 * m;
+    best = std::max(best, terms[k]);
+  }
+  double sum = 0;
+  for (double t : terms) sum += std::exp(t - best);
+  return best + std::log(sum);
+}
+
+void BackgroundModel::BuildTable() {
+  table_.resize(kBins * kBins * kBins);
+  const double half = (1 << kShift) / 2.0;
+  for (int r = 0; r < kBins; ++r)
+    for (int g = 0; g < kBins; ++g)
+      for (int b = 0; b < kBins; ++b)
+        table_[(r * kBins + g) * kBins + b] = static_cast<float>(
+            LogLikelihood(cv::Vec3d((r << kShift) + half, (g << kShift) + half, (b << kShift) + half)));
+}
+
+cv::Mat BackgroundModel::Foreground(const cv::Mat& rgb) const {
+  SEEKSIM_THROW_UNLESS(!rgb.empty() && rgb.type() == CV_8UC3, "BackgroundModel::Foreground: empty or non-RGB image");
+  cv::Mat mask(rgb.size(), CV_8UC1);
+  const float threshold = static_cast<float>(threshold_);
+  for (int r = 0; r < rgb.rows; ++r) {
+    const cv::Vec3b* px = rgb.ptr<cv::Vec3b>(r);
+    unsigned char* m = mask.ptr<unsigned char>(r);
+    for (int c = 0; c < rgb.cols; ++c) {
+      const int index = ((px[c][0] >> kShift) * kBins + (px[c][1] >> kShift)) * kBins + (px[c][2] >> kShift);
+      m[c] = table_[index] < threshold ? 255 : 0;
+    }
+  }
+  if (open_px_ > 1) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {open_px_, open_px_}));
+  if (close_px_ > 1) cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {close_px_, close_px_}));
+  return mask;
+}
+
+nlohmann::json BackgroundModel::ToJson() const {
+  nlohmann::json j;
+  j["threshold_log_likelihood"] = threshold_;
+  j["open_px"] = open_px_;
+  j["close_px"] = close_px_;
+  for (size_t k = 0; k < weights_.size(); ++k) {
+    const cv::Matx33d cov = inverse_covariances_[k].inv();
+    nlohmann::json c = nlohmann::json::array();
+    for (int i = 0; i < 9; ++i) c.push_back(cov.val[i]);
+    j["components"].push_back({{"weight", weights_[k]}, {"mean_rgb", {means_[k][0], means_[k][1], means_[k][2]}}, {"covariance", c}});
+  }
+  return j;
+}
+
+BackgroundModel BackgroundModel::FromJson(const nlohmann::json& j, const std::string& source) {
+  SEEKSIM_THROW_UNLESS(j.contains("components") && j["components"].is_array() && !j["components"].empty(),
+                       source << ": field 'background.components' is missing or empty");
+  SEEKSIM_THROW_UNLESS(j.contains("threshold_log_likelihood") && j["threshold_log_likelihood"].is_number(),
+                       source << ": field 'background.threshold_log_likelihood' is missing");
+  BackgroundModel m;
+  m.threshold_ = j["threshold_log_likelihood"].get<double>();
+  m.open_px_ = j.value("open_px", 3);
+  m.close_px_ = j.value("close_px", 5);
+  for (const nlohmann::json& c : j["components"]) {
+    SEEKSIM_THROW_UNLESS(c.contains("weight") && c.contains("mean_rgb") && c.contains("covariance") &&
+                             c["mean_rgb"].size() == 3 && c["covariance"].size() == 9,
+                         source << ": a background component lacks weight, mean_rgb[3] or covariance[9]");
+    cv::Matx33d cov;
+    for (int i = 0; i < 9; ++i) cov.val[i] = c["covariance"][i].get<double>();
+    const double det = cv::determinant(cov);
+    SEEKSIM_THROW_UNLESS(std::isfinite(det) && det > 0, source << ": background covariance is not positive definite");
+    m.weights_.push_back(c["weight"].get<double>());
+    m.means_.emplace_back(c["mean_rgb"][0].get<double>(), c["mean_rgb"][1].get<double>(), c["mean_rgb"][2].get<double>());
+    m.inverse_covariances_.push_back(cov.inv());
+    m.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * det));
+  }
+  m.BuildTable();
+  return m;
+}
+
+}  // namespace seeksim::detector::fusion

@@ -1,0 +1,48 @@
+#pragma once
+// Seed 001's background model (section 4.1.4, equation 4): a Gaussian mixture
+// over the colours of the empty workspace (cv::ml::EM). A pixel whose colour
+// has a background log-likelihood below a threshold is object; morphology
+// removes speckle. The mixture is evaluated once on a 32^3 colour grid, so
+// a frame costs one table look-up per pixel.
+
+#include <opencv2/core.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace seeksim::detector::fusion {
+
+struct BackgroundOptions {
+  int components = 5;
+  int samples_per_image = 4000;     // random pixels per training image
+  double threshold_percentile = 0.5;  // % of training pixels called foreground
+  int open_px = 3;                  // morphological opening kernel
+  int close_px = 5;                 // closing kernel
+  unsigned seed = 1;
+};
+
+class BackgroundModel {
+ public:
+  // Trains on RGB images of the empty workspace. Throws on no images.
+  static BackgroundModel Train(const std::vector<cv::Mat>& rgb, const BackgroundOptions& options = {});
+  // 255 where a pixel is not background (after morphology).
+  cv::Mat Foreground(const cv::Mat& rgb) const;
+  double threshold() const { return threshold_; }
+
+  nlohmann::json ToJson() const;
+  static BackgroundModel FromJson(const nlohmann::json& j, const std::string& source);
+
+ private:
+  void BuildTable();
+  double LogLikelihood(const cv::Vec3d& rgb) const;
+
+  std::vector<double> weights_;
+  std::vector<cv::Vec3d> means_;
+  std::vector<cv::Matx33d> inverse_covariances_;
+  std::vector<double> log_normalizers_;
+  double threshold_ = 0;
+  int open_px_ = 3, close_px_ = 5;
+  std::vector<float> table_;  // 32^3 log-likelihoods
+};
+
+}  // namespace seeksim::detector::fusion

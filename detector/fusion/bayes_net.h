@@ -1,0 +1,57 @@
+#pragma once
+// Seed 001's naive Bayes network: object presence O with three children, the
+// discretized colour (C), shape (S) and texture (T) scores. Equation 5:
+//   p(O | C S T) = p(C|O) p(S|O) p(T|O) p(O) / p(C S T),
+// with equation 6's normalizer p(C S T) = sum_o p(C|o) p(S|o) p(T|o) p(o).
+// CPTs are trained by counting over labelled images (section 5.5) and each
+// row (one value of O) is normalized over the four levels. Smoothing: every
+// count starts at `laplace` (default 1, add-one), so an unseen level never
+// gives probability 0; laplace = 0 reproduces the paper's plain counts.
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "detector/fusion/levels.h"
+
+namespace seeksim::detector::fusion {
+
+enum class Sensor { kColour = 0, kShape = 1, kTexture = 2 };
+inline constexpr int kNumSensors = 3;
+inline constexpr std::array<const char*, kNumSensors> kSensorNames = {"colour", "shape", "texture"};
+
+struct Observation {
+  std::array<Level, kNumSensors> levels{};
+};
+
+class BayesNet {
+ public:
+  // counts[s][o][l]: training images of presence o (0 = absent, 1 = present)
+  // where sensor s gave level l.
+  using Counts = std::array<std::array<std::array<double, kNumLevels>, 2>, kNumSensors>;
+
+  explicit BayesNet(double prior_present = 0.5, double laplace = 1.0);
+
+  // Adds one labelled training image.
+  void Count(const Observation& observation, bool present);
+  const Counts& counts() const { return counts_; }
+  // p(level | O = present) for one sensor, row-normalized with smoothing.
+  double Likelihood(Sensor sensor, Level level, bool present) const;
+  // Equation 5 with the network's prior p(O = present).
+  double Posterior(const Observation& observation) const;
+  // Equation 5 with another prior (the search passes each region's prior).
+  double Posterior(const Observation& observation, double prior_present) const;
+  double prior() const { return prior_; }
+  double laplace() const { return laplace_; }
+
+  nlohmann::json ToJson() const;
+  // Throws naming `source` and the field on a malformed CPT document.
+  static BayesNet FromJson(const nlohmann::json& json, const std::string& source);
+
+ private:
+  Counts counts_{};
+  double prior_;
+  double laplace_;
+};
+
+}  // namespace seeksim::detector::fusion
