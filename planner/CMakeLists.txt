@@ -1,4 +1,8 @@
-# planner: region search (seed 001), view planning, pointing interaction (seed 000 section VII).
-# As with detector/, the target exists so that dependencies run one way from the start.
-add_library(seeksim_planner INTERFACE)
-target_link_libraries(seeksim_planner INTERFACE seeksim_detector)
+# planner: region search (seed 001 Algorithms 1-2) with its baselines and the
+# closed-loop analyzer; the pointing interaction (seed 000 section VII) arrives with its issue.
+seeksim_library(seeksim_planner
+  SOURCES
+    region.cc
+    region_search.cc
+    arm_region_analyzer.cc
+  DEPS seeksim_detector)

@@ -21,6 +21,17 @@ void FusionOptions::Validate() const {
                        "min_blob_fraction = " << min_blob_fraction << " must be in (0, 1)");
 }
 
+std::array<Eigen::Vector3d, 8> BoxCorners(const Eigen::Vector3d& centre, double yaw, const BoxDimensions& box) {
+  const Eigen::Vector3d half(box.length / 2, box.width / 2, box.height / 2);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::array<Eigen::Vector3d, 8> corners;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d sign(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+    corners[i] = centre + R * sign.cwiseProduct(half);
+  }
+  return corners;
+}
+
 std::vector<cv::Mat> GreyTemplates(const std::vector<cv::Mat>& rgb) {
   std::vector<cv::Mat> grey;
   for (const cv::Mat& t : rgb) {
@@ -233,12 +244,7 @@ std::optional<BoxEstimate> FusionDetector::Localize(const Prepared& p, const cv:
     const Eigen::Vector3d axis_B = p.X_BC.linear() * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
     e.yaw = std::atan2(axis_B.y(), axis_B.x());
   }
-  const Eigen::Vector3d half(model_.box.length / 2, model_.box.width / 2, model_.box.height / 2);
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(e.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d sign(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
-    e.corners_B[i] = e.centre_B + R * sign.cwiseProduct(half);
-  }
+  e.corners_B = BoxCorners(e.centre_B, e.yaw, model_.box);
   return e;
 }
 

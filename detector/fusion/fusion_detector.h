@@ -97,6 +97,9 @@ class FusionDetector {
   TextureSensor texture_;
 };
 
+// The 8 corners of a box of `box` dimensions at `centre` with yaw about z.
+std::array<Eigen::Vector3d, 8> BoxCorners(const Eigen::Vector3d& centre, double yaw, const BoxDimensions& box);
+
 // Grey copies of RGB templates.
 std::vector<cv::Mat> GreyTemplates(const std::vector<cv::Mat>& rgb);
 

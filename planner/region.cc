@@ -1,0 +1,59 @@
+#include "planner/region.h"
+
+#include <cmath>
+
+#include "sim/check.h"
+
+namespace seeksim::planner {
+
+std::vector<Region> InitialSplit(const Workspace& w, int n, double prior) {
+  SEEKSIM_THROW_UNLESS(n >= 1 && w.side > 0 && std::isfinite(w.side), "InitialSplit: n = " << n << ", side = " << w.side);
+  SEEKSIM_THROW_UNLESS(prior > 0 && prior <= 1, "InitialSplit: prior " << prior << " must be in (0, 1]");
+  std::vector<Region> regions;
+  const double cell = w.side / n;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      Region r;
+      r.centre = w.centre + Eigen::Vector2d(-w.side / 2 + cell * (i + 0.5), -w.side / 2 + cell * (j + 0.5));
+      r.half = cell / 2;
+      r.depth = 1;
+      r.probability = prior / (n * n);
+      regions.push_back(r);
+    }
+  }
+  return regions;
+}
+
+std::vector<Region> Split(const Region& parent, double margin) {
+  SEEKSIM_THROW_UNLESS(margin >= 0 && margin < 1, "Split: margin " << margin << " must be in [0, 1)");
+  std::vector<Region> children;
+  const double q = parent.half / 2;
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(-1, -1), Eigen::Vector2d(-1, 1), Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1)}) {
+    Region c;
+    c.centre = parent.centre + q * d;
+    c.half = q * (1 + margin);
+    c.depth = parent.depth + 1;
+    c.parent = parent.id;
+    children.push_back(c);
+  }
+  return children;
+}
+
+cv::Rect RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K, const Eigen::Isometry3d& X_BC) {
+  const Eigen::Isometry3d X_CB = X_BC.inverse();
+  double u0 = INFINITY, v0 = INFINITY, u1 = -INFINITY, v1 = -INFINITY;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d p_B(region.centre.x() + (i & 1 ? region.half : -region.half),
+                              region.centre.y() + (i & 2 ? region.half : -region.half), floor_z);
+    const auto uv = K.Project(X_CB * p_B);
+    if (!uv) return {};
+    u0 = std::min(u0, uv->x()), v0 = std::min(v0, uv->y());
+    u1 = std::max(u1, uv->x()), v1 = std::max(v1, uv->y());
+  }
+  const cv::Rect image(0, 0, K.width, K.height);
+  const cv::Rect rect(static_cast<int>(std::floor(u0)), static_cast<int>(std::floor(v0)),
+                      static_cast<int>(std::ceil(u1 - u0)) + 1, static_cast<int>(std::ceil(v1 - v0)) + 1);
+  return rect & image;
+}
+
+}  // namespace seeksim::planner

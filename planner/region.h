@@ -1,0 +1,43 @@
+#pragma once
+// Square regions of the floor workspace (seed 001 section 5.1): the initial
+// split, the split of a region into 4 with overlapping margins, and a
+// region's footprint in an image.
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "sim/camera_model.h"
+
+namespace seeksim::planner {
+
+struct Region {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // base frame x, y (m)
+  double half = 0;           // half the side (m), margins included
+  int depth = 1;             // 1 = from the initial split
+  double probability = 0;    // queue priority: prior share or posterior from the parent's image
+  int id = -1;
+  int parent = -1;
+  bool Contains(const Eigen::Vector2d& p) const {
+    return std::abs(p.x() - centre.x()) <= half && std::abs(p.y() - centre.y()) <= half;
+  }
+};
+
+struct Workspace {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double side = 1.14;   // m, seed 001's square
+  double floor_z = 0;   // m
+};
+
+// InitialSplit: n x n squares tiling the workspace, each with prior / n^2.
+std::vector<Region> InitialSplit(const Workspace& workspace, int n, double prior);
+// The 4 quadrants of `parent`, each grown by `margin` (a fraction of its half side)
+// so that neighbours overlap; depth + 1, probability 0 (the caller tags them).
+std::vector<Region> Split(const Region& parent, double margin);
+
+// Pixel rectangle that the region's floor square covers in an image taken at
+// X_BC with intrinsics K (clipped to the image; empty if not in view).
+cv::Rect RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K,
+                   const Eigen::Isometry3d& X_BC);
+
+}  // namespace seeksim::planner

@@ -1,0 +1,49 @@
+#pragma once
+// What the search asks of the world: look at a region (move the camera so it
+// frames it, take a snapshot) and say how probable the object is there and
+// in each of the given sub-regions, seen in that same image. The closed loop
+// implements it with the arm, renderer and fusion detector; tests with a
+// scripted double.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "detector/fusion/fusion_detector.h"
+#include "planner/region.h"
+
+namespace seeksim::planner {
+
+struct RegionAnalysis {
+  bool captured = false;       // false: the view was unreachable or the frame was lost
+  std::string message;         // why not captured
+  double probability = 0;      // posterior for the region itself
+  std::vector<double> child_probabilities;  // one per requested child
+  std::optional<detector::fusion::BoxEstimate> location;
+  double time_s = 0;           // simulated time spent (motion + capture)
+  double travel_m = 0;         // camera path length
+};
+
+class RegionAnalyzer {
+ public:
+  virtual ~RegionAnalyzer() = default;
+  RegionAnalysis Analyze(const Region& region, const std::vector<Region>& children) {
+    return DoAnalyze(region, children);
+  }
+  // After a FOUND: approach the estimate and refine it; returns the refined
+  // estimate and the snapshots it took.
+  std::optional<detector::fusion::BoxEstimate> Refine(const detector::fusion::BoxEstimate& estimate, int* snapshots) {
+    return DoRefine(estimate, snapshots);
+  }
+  virtual std::string name() const = 0;
+
+ protected:
+  virtual RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) = 0;
+  virtual std::optional<detector::fusion::BoxEstimate> DoRefine(const detector::fusion::BoxEstimate& estimate,
+                                                                int* snapshots) {
+    *snapshots = 0;
+    return estimate;
+  }
+};
+
+}  // namespace seeksim::planner

@@ -1,0 +1,87 @@
+#pragma once
+// Seed 001's search for a known object over workspace regions, and the
+// baselines, behind one interface.
+//
+// Best-first (Algorithms 1 and 2): the initial split enters a priority queue
+// with prior / #splits; the head region is looked at; its posterior p gives
+//   FOUND   p >= max_prob      -> stop, refine the location while approaching
+//   REJECT  p <  min_prob      -> the region is dropped
+//   LIKELY  otherwise          -> split into 4 with margins, each child tagged
+//                                 with the posterior of its part of the image
+//   at MAXDEPTH: UNKNOWN, and the best such p is kept (bestFound); with
+//   found_at_max_depth (default) a p >= max_prob there also stops the search.
+// Queue empty: the best found at MAXDEPTH if any, else absent.
+// Lawnmower: every region of the finest level in boustrophedon order.
+// Random: the finest regions in a seeded random order.
+// Every policy stops on a snapshot budget or simulated time, and says which.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/region.h"
+#include "planner/region_analyzer.h"
+
+namespace seeksim::planner {
+
+struct SearchOptions {
+  Workspace workspace;
+  int initial_splits = 2;        // n: the initial split is n x n
+  int max_depth = 3;             // MAXDEPTH
+  double max_prob = 0.9;         // MaxProbValue
+  double min_prob = 0.1;         // MinProbValue
+  double prior = 0.5;            // prior probability that the object is in the workspace
+  double margin = 0.15;          // overlap of split regions, fraction of their half side
+  bool found_at_max_depth = true;
+  int max_snapshots = 80;        // budget
+  double max_time_s = 600;       // budget, simulated seconds
+  std::uint64_t seed = 1;        // for the random policy
+  void Validate() const;
+};
+
+enum class SearchStatus { kFound, kBestFound, kAbsent, kBudgetExhausted };
+const char* SearchStatusName(SearchStatus status);
+
+enum class RegionOutcome { kFound, kRejected, kLikely, kUnknown, kUnreachable };
+const char* RegionOutcomeName(RegionOutcome outcome);
+
+struct SearchStep {
+  Region region;
+  RegionOutcome outcome = RegionOutcome::kUnknown;
+  double probability = 0;
+  std::string message;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::kAbsent;
+  std::string message;
+  double probability = 0;
+  std::optional<detector::fusion::BoxEstimate> location;
+  std::vector<SearchStep> steps;   // regions looked at, in order
+  int snapshots = 0;               // including the refinement
+  int refine_snapshots = 0;
+  double time_s = 0;               // simulated
+  double travel_m = 0;
+  bool declared_present() const { return status == SearchStatus::kFound || status == SearchStatus::kBestFound; }
+};
+
+class SearchPolicy {
+ public:
+  virtual ~SearchPolicy() = default;
+  // Validates the options, then runs the policy against the analyzer.
+  SearchResult Run(RegionAnalyzer& analyzer, const SearchOptions& options);
+  virtual std::string name() const = 0;
+
+ protected:
+  virtual SearchResult DoRun(RegionAnalyzer& analyzer, const SearchOptions& options) = 0;
+};
+
+std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name);  // best-first | lawnmower | random
+std::vector<std::string> SearchPolicyNames();
+
+// The finest-level regions (depth = max_depth) in boustrophedon order.
+std::vector<Region> FinestRegions(const SearchOptions& options);
+
+}  // namespace seeksim::planner
