@@ -11,6 +11,8 @@ ArmRegionAnalyzer::ArmRegionAnalyzer(sim::World& world, sim::Arm& arm, sim::Rend
                                      ViewOptions options)
     : world_(&world), arm_(&arm), renderer_(&renderer), detector_(&detector), floor_z_(floor_z),
       options_(std::move(options)), rng_(options_.seed) {
+  // The pose the arm starts in is a good starting guess for every view.
+  options_.ik.initial_guesses.push_back(arm.joint_positions());
   options_.noise.Validate();
   SEEKSIM_THROW_UNLESS(options_.min_height > 0 && options_.min_height <= options_.max_height,
                        "view heights [" << options_.min_height << ", " << options_.max_height << "] are invalid");

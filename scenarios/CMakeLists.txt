@@ -5,6 +5,8 @@ seeksim_library(seeksim_scenarios
     render_command.cc
     render_benchmark.cc
     demo.cc
+    green_box_setup.cc
+    green_box_training.cc
   DEPS seeksim_planner seeksim_sim)
 target_compile_definitions(seeksim_scenarios PUBLIC
   SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,7 @@
 
 #include "scenarios/build_info.h"
 #include "scenarios/demo.h"
+#include "scenarios/green_box_training.h"
 #include "scenarios/render_benchmark.h"
 #include "scenarios/render_command.h"
 #include "scenarios/scene_catalog.h"
@@ -64,6 +65,17 @@ int main(int argc, char** argv) {
 
   CLI::App* scenes_cmd = app.add_subcommand("scenes", "list the shipped scenes and their cameras");
 
+  GreenBoxTrainingOptions train;
+  std::string train_out = "out/green_box_model", train_json;
+  CLI::App* train_cmd = app.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
+  train_cmd->add_option("--seed", train.seed, "seed of the box placements");
+  train_cmd->add_option("--placements", train.placements, "box placements per view and luminosity")
+      ->check(CLI::Range(1, 1000));
+  train_cmd->add_option("--width", train.width)->check(CLI::Range(1, 100000));
+  train_cmd->add_option("--height", train.height)->check(CLI::Range(1, 100000));
+  train_cmd->add_option("--out", train_out, "model directory (model.json, template_*.png)");
+  train_cmd->add_option("--json", train_json, "write the CPT counts as JSON");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (render_cmd->parsed()) {
@@ -86,6 +98,21 @@ int main(int argc, char** argv) {
       const int n = RunDemo(demo_out, demo_seed, std::cout);
       std::cout << "demo: " << n << " frames under " << demo_out << "/ (rgb.png, depth.png, labels.png, "
                 << "cloud.pcd, camera.json each)\n";
+    } else if (train_cmd->parsed()) {
+      const GreenBoxTrainingResult r = TrainGreenBox(train, std::cout);
+      r.model.Save(train_out);
+      std::cout << "\ntrained on " << r.images << " images (" << r.samples.size() << " region samples), seed "
+                << train.seed << "\n\n"
+                << FormatCptTables(r.model.cpt) << FormatScoreQuantiles(r.samples) << "model: " << train_out
+                << "/model.json\n";
+      if (!train_json.empty()) {
+        nlohmann::json j = r.model.cpt.ToJson();
+        j["seed"] = train.seed;
+        j["images"] = r.images;
+        j["samples"] = r.samples.size();
+        j["git_revision"] = kGitRevision;
+        WriteJson(j, train_json);
+      }
     } else if (scenes_cmd->parsed()) {
       for (const SceneInfo& s : ShippedScenes()) {
         const seeksim::sim::World world = seeksim::sim::World::FromFile(s.path);

@@ -137,10 +137,16 @@ IkResult Arm::SolveIk(const Eigen::Isometry3d& X_BC_target, const IkOptions& o) 
 
   IkResult best;
   double best_score = INFINITY;
-  for (int start = 0; start <= o.restarts; ++start) {
+  const int guesses = static_cast<int>(o.initial_guesses.size());
+  for (int start = 0; start <= guesses + o.restarts; ++start) {
     Eigen::VectorXd q(n);
     if (start == 0) {
       q = joint_positions().cwiseMax(lower_).cwiseMin(upper_);
+    } else if (start <= guesses) {
+      const Eigen::VectorXd& guess = o.initial_guesses[start - 1];
+      SEEKSIM_THROW_UNLESS(guess.size() == n && guess.allFinite(), "SolveIk: initial guess " << start - 1
+                                                                       << " must have " << n << " finite entries");
+      q = guess.cwiseMax(lower_).cwiseMin(upper_);
     } else {
       for (int i = 0; i < n; ++i) q[i] = lower_[i] + unit(rng) * (upper_[i] - lower_[i]);
     }
@@ -189,7 +195,7 @@ IkResult Arm::SolveIk(const Eigen::Isometry3d& X_BC_target, const IkOptions& o) 
   }
   std::ostringstream os;
   os << "camera pose unreachable: best residual " << best.position_error * 1000 << " mm, "
-     << best.angle_error * 180 / M_PI << " deg after " << o.restarts + 1 << " starts";
+     << best.angle_error * 180 / M_PI << " deg after " << guesses + o.restarts + 1 << " starts";
   best.message = os.str();
   return best;
 }

@@ -28,7 +28,10 @@ struct IkOptions {
   double angle_tolerance = 1e-3;     // rad
   // Ignore rotation about the optical axis (5-axis arms looking at a point).
   bool free_roll = false;
-  int restarts = 12;  // extra random starts within joint limits after the first
+  // Starting points tried after the current joints and before random ones
+  // (e.g. a home configuration known to reach the workspace well).
+  std::vector<Eigen::VectorXd> initial_guesses;
+  int restarts = 12;  // extra random starts within joint limits after those
   std::uint64_t seed = 1;
 };
 

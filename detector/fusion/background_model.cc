@@ -19,8 +19,10 @@ BackgroundModel BackgroundModel::Train(const std::vector<cv::Mat>& rgb, const Ba
   SEEKSIM_THROW_UNLESS(o.components > 0 && o.samples_per_image > 0, "BackgroundModel::Train: bad options");
   std::mt19937 rng(o.seed);
   cv::Mat samples(0, 3, CV_64F);
-  for (const cv::Mat& image : rgb) {
-    SEEKSIM_THROW_UNLESS(!image.empty() && image.type() == CV_8UC3, "BackgroundModel::Train: empty or non-RGB image");
+  for (const cv::Mat& rgb_image : rgb) {
+    SEEKSIM_THROW_UNLESS(!rgb_image.empty() && rgb_image.type() == CV_8UC3, "BackgroundModel::Train: empty or non-RGB image");
+    cv::Mat image;
+    cv::cvtColor(rgb_image, image, cv::COLOR_RGB2HSV);
     std::uniform_int_distribution<int> row(0, image.rows - 1), col(0, image.cols - 1);
     for (int i = 0; i < o.samples_per_image; ++i) {
       const cv::Vec3b p = image.at<cv::Vec3b>(row(rng), col(rng));
@@ -43,36 +45,31 @@ BackgroundModel BackgroundModel::Train(const std::vector<cv::Mat>& rgb, const Ba
   for (int k = 0; k < o.components; ++k) {
     cv::Matx33d cov;
     covs[k].convertTo(cv::Mat(cov), CV_64F);
-    cov += cv::Matx33d::eye() * 1.0;  // a floor of 1 (8-bit units)^2 keeps flat renders invertible
+    // Rendered backgrounds have few distinct colours, so EM components collapse;
+    // a variance floor of (variance_floor)^2 stands for sensor colour noise.
+    cov += cv::Matx33d::eye() * (o.variance_floor * o.variance_floor);
     model.weights_.push_back(weights.at<double>(k));
     model.means_.emplace_back(means.at<double>(k, 0), means.at<double>(k, 1), means.at<double>(k, 2));
     model.inverse_covariances_.push_back(cov.inv());
     model.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * cv::determinant(cov)));
   }
-  // Threshold: the given percentile of the training pixels' own log-likelihood.
-  std::vector<double> ll;
-  for (int i = 0; i < samples.rows; ++i) {
-    ll.push_back(model.LogLikelihood(cv::Vec3d(samples.at<double>(i, 0), samples.at<double>(i, 1), samples.at<double>(i, 2))));
-  }
-  std::sort(ll.begin(), ll.end());
-  model.threshold_ = ll[static_cast<size_t>(o.threshold_percentile / 100.0 * (ll.size() - 1))];
+  model.threshold_ = o.threshold_sigma;
   model.BuildTable();
   return model;
 }
 
-double BackgroundModel::LogLikelihood(const cv::Vec3d& x) const {
-  // log sum_k w_k N(x; mu_k, Sigma_k), computed stably.
-  double best = -INFINITY;
-  std::vector<double> terms(weights_.size());
+double BackgroundModel::Distance(const cv::Vec3d& x) const {
+  // Mahalanobis distance to the nearest component (of weight >= 1%): a colour
+  // that no component explains within `threshold` sigmas has a background
+  // density (equation 4) below that component's density at that distance.
+  double best = INFINITY;
   for (size_t k = 0; k < weights_.size(); ++k) {
-    const cv::Vec3d d = x - means_[k];
-    const double m = (d.t() * inverse_covariances_[k] * d)(0);
-    terms[k] = std::log(std::max(weights_[k], 1e-300)) + log_normalizers_[k] - 0.5 * m;
-    best = std::max(best, terms[k]);
+    if (weights_[k] < 0.01) continue;
+    cv::Vec3d d = x - means_[k];
+    d[0] = std::min(std::abs(d[0]), 180 - std::abs(d[0]));  // hue is circular
+    best = std::min(best, std::sqrt((d.t() * inverse_covariances_[k] * d)(0)));
   }
-  double sum = 0;
-  for (double t : terms) sum += std::exp(t - best);
-  return best + std::log(sum);
+  return best;
 }
 
 void BackgroundModel::BuildTable() {
@@ -82,11 +79,13 @@ void BackgroundModel::BuildTable() {
     for (int g = 0; g < kBins; ++g)
       for (int b = 0; b < kBins; ++b)
         table_[(r * kBins + g) * kBins + b] = static_cast<float>(
-            LogLikelihood(cv::Vec3d((r << kShift) + half, (g << kShift) + half, (b << kShift) + half)));
+            Distance(cv::Vec3d((r << kShift) + half, (g << kShift) + half, (b << kShift) + half)));
 }
 
-cv::Mat BackgroundModel::Foreground(const cv::Mat& rgb) const {
-  SEEKSIM_THROW_UNLESS(!rgb.empty() && rgb.type() == CV_8UC3, "BackgroundModel::Foreground: empty or non-RGB image");
+cv::Mat BackgroundModel::Foreground(const cv::Mat& rgb_image) const {
+  SEEKSIM_THROW_UNLESS(!rgb_image.empty() && rgb_image.type() == CV_8UC3, "BackgroundModel::Foreground: empty or non-RGB image");
+  cv::Mat rgb;  // HSV from here on
+  cv::cvtColor(rgb_image, rgb, cv::COLOR_RGB2HSV);
   cv::Mat mask(rgb.size(), CV_8UC1);
   const float threshold = static_cast<float>(threshold_);
   for (int r = 0; r < rgb.rows; ++r) {
@@ -94,7 +93,7 @@ cv::Mat BackgroundModel::Foreground(const cv::Mat& rgb) const {
     unsigned char* m = mask.ptr<unsigned char>(r);
     for (int c = 0; c < rgb.cols; ++c) {
       const int index = ((px[c][0] >> kShift) * kBins + (px[c][1] >> kShift)) * kBins + (px[c][2] >> kShift);
-      m[c] = table_[index] < threshold ? 255 : 0;
+      m[c] = table_[index] > threshold ? 255 : 0;
     }
   }
   if (open_px_ > 1) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {open_px_, open_px_}));
@@ -104,14 +103,14 @@ cv::Mat BackgroundModel::Foreground(const cv::Mat& rgb) const {
 
 nlohmann::json BackgroundModel::ToJson() const {
   nlohmann::json j;
-  j["threshold_log_likelihood"] = threshold_;
+  j["threshold_sigma"] = threshold_;
   j["open_px"] = open_px_;
   j["close_px"] = close_px_;
   for (size_t k = 0; k < weights_.size(); ++k) {
     const cv::Matx33d cov = inverse_covariances_[k].inv();
     nlohmann::json c = nlohmann::json::array();
     for (int i = 0; i < 9; ++i) c.push_back(cov.val[i]);
-    j["components"].push_back({{"weight", weights_[k]}, {"mean_rgb", {means_[k][0], means_[k][1], means_[k][2]}}, {"covariance", c}});
+    j["components"].push_back({{"weight", weights_[k]}, {"mean_hsv", {means_[k][0], means_[k][1], means_[k][2]}}, {"covariance", c}});
   }
   return j;
 }
@@ -119,22 +118,23 @@ nlohmann::json BackgroundModel::ToJson() const {
 BackgroundModel BackgroundModel::FromJson(const nlohmann::json& j, const std::string& source) {
   SEEKSIM_THROW_UNLESS(j.contains("components") && j["components"].is_array() && !j["components"].empty(),
                        source << ": field 'background.components' is missing or empty");
-  SEEKSIM_THROW_UNLESS(j.contains("threshold_log_likelihood") && j["threshold_log_likelihood"].is_number(),
-                       source << ": field 'background.threshold_log_likelihood' is missing");
+  SEEKSIM_THROW_UNLESS(j.contains("threshold_sigma") && j["threshold_sigma"].is_number() &&
+                           j["threshold_sigma"].get<double>() > 0,
+                       source << ": field 'background.threshold_sigma' is missing or not positive");
   BackgroundModel m;
-  m.threshold_ = j["threshold_log_likelihood"].get<double>();
+  m.threshold_ = j["threshold_sigma"].get<double>();
   m.open_px_ = j.value("open_px", 3);
   m.close_px_ = j.value("close_px", 5);
   for (const nlohmann::json& c : j["components"]) {
-    SEEKSIM_THROW_UNLESS(c.contains("weight") && c.contains("mean_rgb") && c.contains("covariance") &&
-                             c["mean_rgb"].size() == 3 && c["covariance"].size() == 9,
-                         source << ": a background component lacks weight, mean_rgb[3] or covariance[9]");
+    SEEKSIM_THROW_UNLESS(c.contains("weight") && c.contains("mean_hsv") && c.contains("covariance") &&
+                             c["mean_hsv"].size() == 3 && c["covariance"].size() == 9,
+                         source << ": a background component lacks weight, mean_hsv[3] or covariance[9]");
     cv::Matx33d cov;
     for (int i = 0; i < 9; ++i) cov.val[i] = c["covariance"][i].get<double>();
     const double det = cv::determinant(cov);
     SEEKSIM_THROW_UNLESS(std::isfinite(det) && det > 0, source << ": background covariance is not positive definite");
     m.weights_.push_back(c["weight"].get<double>());
-    m.means_.emplace_back(c["mean_rgb"][0].get<double>(), c["mean_rgb"][1].get<double>(), c["mean_rgb"][2].get<double>());
+    m.means_.emplace_back(c["mean_hsv"][0].get<double>(), c["mean_hsv"][1].get<double>(), c["mean_hsv"][2].get<double>());
     m.inverse_covariances_.push_back(cov.inv());
     m.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * det));
   }

@@ -1,7 +1,9 @@
 #pragma once
 // Seed 001's background model (section 4.1.4, equation 4): a Gaussian mixture
-// over the colours of the empty workspace (cv::ml::EM). A pixel whose colour
-// has a background log-likelihood below a threshold is object; morphology
+// over the colours of the empty workspace (cv::ml::EM), in HSV: in RGB, dark
+// saturated colours (the box's dark checker squares) fall inside the mixture
+// of dark grey shadows and the arm; saturation separates them. A pixel whose colour
+// is farther than a threshold (in sigmas) from every component is object; morphology
 // removes speckle. The mixture is evaluated once on a 32^3 colour grid, so
 // a frame costs one table look-up per pixel.
 
@@ -13,9 +15,10 @@
 namespace seeksim::detector::fusion {
 
 struct BackgroundOptions {
-  int components = 5;
+  int components = 8;
+  double variance_floor = 6.0;      // added standard deviation per HSV channel
   int samples_per_image = 4000;     // random pixels per training image
-  double threshold_percentile = 0.5;  // % of training pixels called foreground
+  double threshold_sigma = 4.0;     // foreground: farther than this from every component
   int open_px = 3;                  // morphological opening kernel
   int close_px = 5;                 // closing kernel
   unsigned seed = 1;
@@ -34,7 +37,7 @@ class BackgroundModel {
 
  private:
   void BuildTable();
-  double LogLikelihood(const cv::Vec3d& rgb) const;
+  double Distance(const cv::Vec3d& hsv) const;
 
   std::vector<double> weights_;
   std::vector<cv::Vec3d> means_;
@@ -42,7 +45,7 @@ class BackgroundModel {
   std::vector<double> log_normalizers_;
   double threshold_ = 0;
   int open_px_ = 3, close_px_ = 5;
-  std::vector<float> table_;  // 32^3 log-likelihoods
+  std::vector<float> table_;  // 32^3 Mahalanobis distances to the nearest component
 };
 
 }  // namespace seeksim::detector::fusion

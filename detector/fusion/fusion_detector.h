@@ -28,9 +28,10 @@ struct BoxDimensions {
 };
 
 struct FusionOptions {
+  // Defaults from the score quantiles `seeksim train-cpt` prints (seed 1).
   LevelThresholds colour{0.15, 0.4, 0.7};
-  LevelThresholds shape{0.05, 0.15, 0.3};
-  LevelThresholds texture{0.3, 0.5, 0.7};
+  LevelThresholds shape{0.1, 0.2, 0.35};
+  LevelThresholds texture{0.65, 0.75, 0.85};
   double floor_z = 0.0;                 // m, workspace plane in the base frame (a fact of the set-up)
   double min_blob_fraction = 0.15;      // smallest box blob, fraction of the expected area
   void Validate() const;

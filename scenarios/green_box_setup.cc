@@ -1,0 +1,70 @@
+#include "scenarios/green_box_setup.h"
+
+#include <cmath>
+
+#include "scenarios/scene_catalog.h"
+#include "sim/check.h"
+#include "sim/ground_truth.h"
+
+namespace seeksim::scenarios {
+
+GreenBoxScene GreenBoxScene::Load() {
+  const SceneInfo info = ResolveScene("st12_green_box");
+  GreenBoxScene s;
+  s.world = std::make_unique<sim::World>(sim::World::FromFile(info.path));
+  s.world->Reset(info.keyframe);
+  s.arm = std::make_unique<sim::Arm>(
+      *s.world, std::vector<std::string>{"st12_waist", "st12_shoulder", "st12_elbow", "st12_wrist_pitch", "st12_wrist_roll"},
+      info.robot_camera);
+  s.renderer = std::make_unique<sim::Renderer>(*s.world);
+  s.box_body = s.world->body_id("green_box");
+  const int joint = s.world->model().body_jntadr[s.box_body];
+  SEEKSIM_THROW_UNLESS(joint >= 0 && s.world->model().jnt_type[joint] == mjJNT_FREE, "green_box has no free joint");
+  s.box_qpos = s.world->model().jnt_qposadr[joint];
+  return s;
+}
+
+void GreenBoxScene::PlaceBox(double x, double y, double yaw) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceBox: non-finite placement");
+  mjData& d = world->data();
+  const double half_height = world->model().geom_size[3 * world->model().body_geomadr[box_body] + 2];
+  d.qpos[box_qpos + 0] = x;
+  d.qpos[box_qpos + 1] = y;
+  d.qpos[box_qpos + 2] = half_height;
+  d.qpos[box_qpos + 3] = std::cos(yaw / 2);
+  d.qpos[box_qpos + 4] = 0;
+  d.qpos[box_qpos + 5] = 0;
+  d.qpos[box_qpos + 6] = std::sin(yaw / 2);
+  const int dof = world->model().jnt_dofadr[world->model().body_jntadr[box_body]];
+  for (int i = 0; i < 6; ++i) d.qvel[dof + i] = 0;
+  world->Forward();
+}
+
+void GreenBoxScene::RemoveBox() { PlaceBox(8.0, 8.0, 0.0); }
+
+Eigen::Vector3d GreenBoxScene::BoxCentre() const { return world->body_pose(box_body).translation(); }
+
+double GreenBoxScene::BoxYaw() const {
+  const Eigen::Matrix3d R = world->body_pose(box_body).linear();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+Eigen::Vector3d GreenBoxScene::RandomPlacement(std::mt19937_64& rng, double half_side) const {
+  std::uniform_real_distribution<double> xy(-half_side + 0.07, half_side - 0.07), yaw(-M_PI, M_PI);
+  const std::vector<sim::ObjectTruth> objects = sim::ObjectsInWorld(*world);
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    const Eigen::Vector2d p(xy(rng), xy(rng));
+    const double a = yaw(rng);
+    bool clear = p.norm() > 0.22;  // the ST12 base column and its footprint
+    for (const sim::ObjectTruth& o : objects) {
+      if (!clear || o.body == box_body || o.name == "st12") continue;
+      const Eigen::Vector3d c = o.X_BO * o.box_center_O;
+      const double reach = std::hypot(o.box_half_extents.x(), o.box_half_extents.y()) + 0.08;
+      if (c.z() < 0.5 && (c.head<2>() - p).norm() < reach) clear = false;
+    }
+    if (clear) return Eigen::Vector3d(p.x(), p.y(), a);
+  }
+  SEEKSIM_THROW("RandomPlacement: no clear spot found in 1000 draws");
+}
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,37 @@
+#pragma once
+// The ST12 green-box set-up shared by training and trials: the scene, its
+// arm, placing the box (or taking it away), and its ground truth (for
+// labels and scoring only).
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <random>
+
+#include "sim/arm.h"
+#include "sim/renderer.h"
+#include "sim/world.h"
+
+namespace seeksim::scenarios {
+
+struct GreenBoxScene {
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<sim::Arm> arm;
+  std::unique_ptr<sim::Renderer> renderer;
+  int box_body = -1;
+  int box_qpos = -1;
+
+  // Loads models/scenes/st12_green_box.xml at its home keyframe.
+  static GreenBoxScene Load();
+  // Puts the box on the floor at (x, y) with yaw; mj_forward.
+  void PlaceBox(double x, double y, double yaw);
+  // Moves the box far outside the workspace (the "absent" case).
+  void RemoveBox();
+  // Ground truth: the box centre and yaw.
+  Eigen::Vector3d BoxCentre() const;
+  double BoxYaw() const;
+  // A uniformly random placement in the workspace that keeps the box clear
+  // of the arm's base and of the clutter (by their ground-truth footprints).
+  Eigen::Vector3d RandomPlacement(std::mt19937_64& rng, double half_side = 0.57) const;
+};
+
+}  // namespace seeksim::scenarios
