@@ -4,6 +4,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS features2d ml)
 seeksim_library(seeksim_detector
   SOURCES
     fusion/levels.cc
+    fusion/image_region.cc
     fusion/bayes_net.cc
     fusion/colour_sensor.cc
     fusion/background_model.cc

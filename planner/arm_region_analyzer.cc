@@ -84,10 +84,10 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
   const auto prepared = detector_->Prepare(shot.frame, shot.X_BC_reported);
   const sim::CameraIntrinsics& K = shot.frame.intrinsics;
   const double prior = detector_->model().cpt.prior();
-  const cv::Rect roi = RegionRoi(region, floor_z_, K, shot.X_BC_reported);
+  const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, K, shot.X_BC_reported);
   a.probability = detector_->Posterior(detector_->Score(prepared, roi), prior);
   for (const Region& child : children) {
-    const cv::Rect child_roi = RegionRoi(child, floor_z_, K, shot.X_BC_reported);
+    const detector::fusion::ImageRegion child_roi = RegionRoi(child, floor_z_, K, shot.X_BC_reported);
     a.child_probabilities.push_back(detector_->Posterior(detector_->Score(prepared, child_roi), prior));
   }
   a.location = detector_->Localize(prepared, roi);
@@ -107,7 +107,7 @@ std::optional<detector::fusion::BoxEstimate> ArmRegionAnalyzer::DoRefine(const d
     if (!shot.ok) continue;
     ++*snapshots;
     const auto prepared = detector_->Prepare(shot.frame, shot.X_BC_reported);
-    const auto seen = detector_->Localize(prepared, cv::Rect(0, 0, shot.frame.width(), shot.frame.height()));
+    const auto seen = detector_->Localize(prepared, detector::fusion::ImageRegion::Whole(shot.frame.rgb.size()));
     if (!seen) continue;
     const double w = 1.0 / (height * height);
     sum += w * seen->centre_B;

@@ -39,21 +39,19 @@ std::vector<Region> Split(const Region& parent, double margin) {
   return children;
 }
 
-cv::Rect RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K, const Eigen::Isometry3d& X_BC) {
+detector::fusion::ImageRegion RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K,
+                                        const Eigen::Isometry3d& X_BC) {
   const Eigen::Isometry3d X_CB = X_BC.inverse();
-  double u0 = INFINITY, v0 = INFINITY, u1 = -INFINITY, v1 = -INFINITY;
+  std::vector<cv::Point> polygon;
+  // Corners in order around the square.
+  const double sx[] = {-1, 1, 1, -1}, sy[] = {-1, -1, 1, 1};
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d p_B(region.centre.x() + (i & 1 ? region.half : -region.half),
-                              region.centre.y() + (i & 2 ? region.half : -region.half), floor_z);
+    const Eigen::Vector3d p_B(region.centre.x() + sx[i] * region.half, region.centre.y() + sy[i] * region.half, floor_z);
     const auto uv = K.Project(X_CB * p_B);
     if (!uv) return {};
-    u0 = std::min(u0, uv->x()), v0 = std::min(v0, uv->y());
-    u1 = std::max(u1, uv->x()), v1 = std::max(v1, uv->y());
+    polygon.emplace_back(static_cast<int>(std::lround(uv->x())), static_cast<int>(std::lround(uv->y())));
   }
-  const cv::Rect image(0, 0, K.width, K.height);
-  const cv::Rect rect(static_cast<int>(std::floor(u0)), static_cast<int>(std::floor(v0)),
-                      static_cast<int>(std::ceil(u1 - u0)) + 1, static_cast<int>(std::ceil(v1 - v0)) + 1);
-  return rect & image;
+  return detector::fusion::ImageRegion::FromPolygon(std::move(polygon), cv::Size(K.width, K.height));
 }
 
 }  // namespace seeksim::planner

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "detector/fusion/image_region.h"
 #include "sim/camera_model.h"
 
 namespace seeksim::planner {
@@ -35,9 +36,9 @@ std::vector<Region> InitialSplit(const Workspace& workspace, int n, double prior
 // so that neighbours overlap; depth + 1, probability 0 (the caller tags them).
 std::vector<Region> Split(const Region& parent, double margin);
 
-// Pixel rectangle that the region's floor square covers in an image taken at
-// X_BC with intrinsics K (clipped to the image; empty if not in view).
-cv::Rect RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K,
+// The region's floor square as seen in an image taken at X_BC with intrinsics
+// K: its projected corners (empty if a corner is behind the camera).
+detector::fusion::ImageRegion RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K,
                    const Eigen::Isometry3d& X_BC);
 
 }  // namespace seeksim::planner

@@ -7,6 +7,7 @@ seeksim_library(seeksim_scenarios
     demo.cc
     green_box_setup.cc
     green_box_training.cc
+    green_box_trials.cc
   DEPS seeksim_planner seeksim_sim)
 target_compile_definitions(seeksim_scenarios PUBLIC
   SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}")

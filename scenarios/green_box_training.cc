@@ -155,7 +155,7 @@ GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& o, std::ostr
     std::vector<planner::Region> units = planner::Split(region, 0.15);
     units.push_back(region);
     for (const planner::Region& unit : units) {
-      const cv::Rect roi = planner::RegionRoi(unit, 0.0, frames[i].intrinsics, poses[i]);
+      const detector::fusion::ImageRegion roi = planner::RegionRoi(unit, 0.0, frames[i].intrinsics, poses[i]);
       const bool present = truths[i].allFinite() && unit.Contains(truths[i].head<2>());
       const fusion::SensorScores s = detector.Score(prepared, roi);
       cpt.Count(detector.Discretize(s), present);

@@ -10,11 +10,13 @@
 #include "scenarios/build_info.h"
 #include "scenarios/demo.h"
 #include "scenarios/green_box_training.h"
+#include "scenarios/green_box_trials.h"
 #include "scenarios/render_benchmark.h"
 #include "scenarios/render_command.h"
 #include "scenarios/scene_catalog.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
+#include "sim/sensor_noise.h"
 #include "sim/world.h"
 
 namespace {
@@ -65,6 +67,28 @@ int main(int argc, char** argv) {
 
   CLI::App* scenes_cmd = app.add_subcommand("scenes", "list the shipped scenes and their cameras");
 
+  GreenBoxTrialOptions trials;
+  std::string run_scenario, run_json;
+  CLI::App* run_cmd = app.add_subcommand("run", "closed-loop trials of a scenario (st12_green_box)");
+  run_cmd->add_option("scenario", run_scenario, "scenario: st12_green_box")->required()
+      ->check(CLI::IsMember({"st12_green_box"}));
+  run_cmd->add_option("--trials", trials.trials)->check(CLI::Range(1, 100000));
+  run_cmd->add_option("--seed", trials.seed);
+  run_cmd->add_option("--absent-rate", trials.absent_rate, "fraction of trials without the box")->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--policy", trials.policy, "best-first | lawnmower | random")
+      ->check(CLI::IsMember({"best-first", "lawnmower", "random"}));
+  run_cmd->add_option("--model", trials.model_dir, "trained detector (seeksim train-cpt --out)");
+  run_cmd->add_option("--out", trials.out_dir, "directory for per-trial JSON");
+  run_cmd->add_option("--max-depth", trials.search.max_depth, "MAXDEPTH")->check(CLI::Range(1, 6));
+  run_cmd->add_option("--max-prob", trials.search.max_prob, "MaxProbValue");
+  run_cmd->add_option("--min-prob", trials.search.min_prob, "MinProbValue");
+  run_cmd->add_option("--max-snapshots", trials.search.max_snapshots, "snapshot budget")->check(CLI::Range(1, 100000));
+  run_cmd->add_option("--width", trials.view.width)->check(CLI::Range(1, 100000));
+  run_cmd->add_option("--height", trials.view.height)->check(CLI::Range(1, 100000));
+  run_cmd->add_option("--json", run_json, "write the summary as JSON");
+  std::string run_noise = "none";
+  run_cmd->add_option("--noise", run_noise, "sensor model of the hand camera")->check(CLI::IsMember({"none", "xtion"}));
+
   GreenBoxTrainingOptions train;
   std::string train_out = "out/green_box_model", train_json;
   CLI::App* train_cmd = app.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
@@ -112,6 +136,14 @@ int main(int argc, char** argv) {
         j["samples"] = r.samples.size();
         j["git_revision"] = kGitRevision;
         WriteJson(j, train_json);
+      }
+    } else if (run_cmd->parsed()) {
+      trials.view.noise = seeksim::sim::SensorNoiseOptions::FromName(run_noise);
+      const GreenBoxSummary summary = RunGreenBoxTrials(trials, std::cout);
+      std::cout << "\n" << FormatSummary(summary, trials);
+      if (!run_json.empty()) {
+        WriteJson(SummaryJson(summary, trials), run_json);
+        std::cout << "wrote " << run_json << "\n";
       }
     } else if (scenes_cmd->parsed()) {
       for (const SceneInfo& s : ShippedScenes()) {

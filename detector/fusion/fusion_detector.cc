@@ -150,7 +150,6 @@ FusionDetector::Prepared FusionDetector::Prepare(const sim::RgbdFrame& frame, co
   const double f = frame.intrinsics.fx;
   p.expected_area = (f * model_.box.length / p.distance) * (f * model_.box.width / p.distance);
   cv::bitwise_and(ColourMask(frame.rgb, model_.colour), model_.background.Foreground(frame.rgb), p.object_mask);
-  cv::integral(p.object_mask / 255, p.object_integral, CV_32S);
   cv::Mat grey;
   cv::cvtColor(frame.rgb, grey, cv::COLOR_RGB2GRAY);
   p.shape = shape_.Prepare(grey, p.expected_area);
@@ -158,17 +157,15 @@ FusionDetector::Prepared FusionDetector::Prepare(const sim::RgbdFrame& frame, co
   return p;
 }
 
-SensorScores FusionDetector::Score(const Prepared& p, const cv::Rect& roi_in) const {
-  const cv::Rect roi = roi_in & cv::Rect(0, 0, p.object_mask.cols, p.object_mask.rows);
+SensorScores FusionDetector::Score(const Prepared& p, const ImageRegion& region) const {
   SensorScores s;
-  if (roi.area() <= 0) return s;
-  const cv::Mat& I = p.object_integral;
-  const int count = I.at<int>(roi.y + roi.height, roi.x + roi.width) - I.at<int>(roi.y, roi.x + roi.width) -
-                    I.at<int>(roi.y + roi.height, roi.x) + I.at<int>(roi.y, roi.x);
+  if (region.empty()) return s;
+  cv::Mat inside;
+  cv::bitwise_and(p.object_mask(region.bounds), region.MaskInBounds(), inside);
   // Colour: the fraction of the box's expected area that matches (seed 001).
-  s.colour = std::min(1.0, count / p.expected_area);
-  s.shape = shape_.Score(p.shape, roi);
-  s.texture = texture_.Score(p.texture, roi);
+  s.colour = std::min(1.0, cv::countNonZero(inside) / p.expected_area);
+  s.shape = shape_.Score(p.shape, region);
+  s.texture = texture_.Score(p.texture, region);
   return s;
 }
 
@@ -184,17 +181,16 @@ double FusionDetector::Posterior(const SensorScores& s, double prior) const {
   return model_.cpt.Posterior(Discretize(s), prior);
 }
 
-std::optional<BoxEstimate> FusionDetector::Localize(const Prepared& p, const cv::Rect& roi_in) const {
-  const cv::Rect roi = roi_in & cv::Rect(0, 0, p.object_mask.cols, p.object_mask.rows);
-  if (roi.area() <= 0) return std::nullopt;
+std::optional<BoxEstimate> FusionDetector::Localize(const Prepared& p, const ImageRegion& region) const {
+  if (region.empty()) return std::nullopt;
   // The largest object blob whose centre is in the region.
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(p.object_mask, labels, stats, centroids, 8, CV_32S);
   int best = -1, best_area = 0;
   for (int i = 1; i < n; ++i) {
-    const cv::Point c(static_cast<int>(centroids.at<double>(i, 0)), static_cast<int>(centroids.at<double>(i, 1)));
+    const cv::Point2f c(static_cast<float>(centroids.at<double>(i, 0)), static_cast<float>(centroids.at<double>(i, 1)));
     const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    if (roi.contains(c) && area > best_area) best = i, best_area = area;
+    if (region.Contains(c) && area > best_area) best = i, best_area = area;
   }
   if (best < 0 || best_area < model_.options.min_blob_fraction * p.expected_area) return std::nullopt;
 

@@ -15,6 +15,7 @@
 #include "detector/fusion/background_model.h"
 #include "detector/fusion/bayes_net.h"
 #include "detector/fusion/colour_sensor.h"
+#include "detector/fusion/image_region.h"
 #include "detector/fusion/levels.h"
 #include "detector/fusion/shape_sensor.h"
 #include "detector/fusion/texture_sensor.h"
@@ -79,16 +80,15 @@ class FusionDetector {
     double distance = 0;         // camera to box top along the view, m
     double expected_area = 0;    // box top face in pixels at that distance
     cv::Mat object_mask;         // colour AND foreground
-    cv::Mat object_integral;
     ShapeSensor::Prepared shape;
     TextureSensor::Prepared texture;
   };
   // Once per snapshot. X_BC is the camera pose the arm reports; the frame must outlive the result.
   Prepared Prepare(const sim::RgbdFrame& frame, const Eigen::Isometry3d& X_BC) const;
-  SensorScores Score(const Prepared& prepared, const cv::Rect& roi) const;
+  SensorScores Score(const Prepared& prepared, const ImageRegion& region) const;
   Observation Discretize(const SensorScores& scores) const;
   double Posterior(const SensorScores& scores, double prior) const;
-  std::optional<BoxEstimate> Localize(const Prepared& prepared, const cv::Rect& roi) const;
+  std::optional<BoxEstimate> Localize(const Prepared& prepared, const ImageRegion& region) const;
 
   const FusionModel& model() const { return model_; }
 

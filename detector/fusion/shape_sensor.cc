@@ -40,13 +40,13 @@ ShapeSensor::Prepared ShapeSensor::Prepare(const cv::Mat& grey, double expected_
   return p;
 }
 
-double ShapeSensor::Score(const Prepared& p, const cv::Rect& roi) const {
+double ShapeSensor::Score(const Prepared& p, const ImageRegion& region) const {
   double best = 0;
   cv::BFMatcher matcher(cv::NORM_HAMMING, /*crossCheck=*/true);
   for (const auto& polygon : p.candidates) {
     const cv::Rect box = cv::boundingRect(polygon);
     const cv::Point centre(box.x + box.width / 2, box.y + box.height / 2);
-    if (!roi.contains(centre)) continue;
+    if (!region.Contains(centre)) continue;
     // Keypoints on the candidate, with a margin of a quarter of its size.
     const cv::Rect grown(box.x - box.width / 4, box.y - box.height / 4, box.width * 3 / 2, box.height * 3 / 2);
     cv::Mat descriptors;

@@ -10,6 +10,8 @@
 #include <opencv2/features2d.hpp>
 #include <vector>
 
+#include "detector/fusion/image_region.h"
+
 namespace seeksim::detector::fusion {
 
 struct ShapeOptions {
@@ -33,7 +35,7 @@ class ShapeSensor {
   // Work done once per image; expected_area_px is the box's expected image area.
   Prepared Prepare(const cv::Mat& grey, double expected_area_px) const;
   // Score in [0, 1] for the candidates whose centre lies in `roi`.
-  double Score(const Prepared& prepared, const cv::Rect& roi) const;
+  double Score(const Prepared& prepared, const ImageRegion& region) const;
 
  private:
   ShapeOptions options_;

@@ -34,16 +34,24 @@ TextureSensor::Prepared TextureSensor::Prepare(const cv::Mat& rgb, double distan
   return p;
 }
 
-double TextureSensor::Score(const Prepared& p, const cv::Rect& roi) const {
+double TextureSensor::Score(const Prepared& p, const ImageRegion& region) const {
   double best = 1.0;
   for (size_t i = 0; i < p.responses.size(); ++i) {
-    // Template origins (half resolution) that keep the template's centre inside roi.
+    // Template origins (half resolution) that put the template's centre inside the region.
     const cv::Size& s = p.sizes[i];
-    cv::Rect origins(roi.x / 2 - s.width / 2, roi.y / 2 - s.height / 2, roi.width / 2, roi.height / 2);
-    origins &= cv::Rect(0, 0, p.responses[i].cols, p.responses[i].rows);
+    const cv::Rect& b = region.bounds;
+    const cv::Rect origins = cv::Rect(b.x / 2 - s.width / 2, b.y / 2 - s.height / 2, b.width / 2, b.height / 2) &
+                             cv::Rect(0, 0, p.responses[i].cols, p.responses[i].rows);
     if (origins.area() <= 0) continue;
+    cv::Mat mask = cv::Mat::zeros(origins.size(), CV_8UC1);
+    std::vector<cv::Point> polygon;
+    for (const cv::Point& q : region.polygon) {
+      polygon.emplace_back(q.x / 2 - s.width / 2 - origins.x, q.y / 2 - s.height / 2 - origins.y);
+    }
+    cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
+    if (cv::countNonZero(mask) == 0) continue;
     double lo = 1, hi = 1;
-    cv::minMaxLoc(p.responses[i](origins), &lo, &hi);
+    cv::minMaxLoc(p.responses[i](origins), &lo, &hi, nullptr, nullptr, mask);
     best = std::min(best, lo);
   }
   return std::clamp(1.0 - best, 0.0, 1.0);

@@ -7,6 +7,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "detector/fusion/image_region.h"
+
 namespace seeksim::detector::fusion {
 
 class TextureSensor {
@@ -20,7 +22,7 @@ class TextureSensor {
   };
   Prepared Prepare(const cv::Mat& rgb, double distance) const;
   // Score in [0, 1]: 1 - the least squared difference of a template placed inside roi.
-  double Score(const Prepared& prepared, const cv::Rect& roi) const;
+  double Score(const Prepared& prepared, const ImageRegion& region) const;
 
  private:
   std::vector<cv::Mat> templates_;

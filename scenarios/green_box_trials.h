@@ -1,0 +1,57 @@
+#pragma once
+// `seeksim run st12_green_box`: seeded closed-loop trials of the green-box
+// search. Each trial places the box uniformly at random in position and yaw
+// (or, at --absent-rate, leaves it out), runs the search with the ST12 and
+// the fusion detector, and scores against ground truth.
+// Success: a present box declared found within `success_error_mm` of its
+// true centre, or an absent box not declared found.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "planner/arm_region_analyzer.h"
+#include "planner/region_search.h"
+
+namespace seeksim::scenarios {
+
+struct GreenBoxTrialOptions {
+  int trials = 10;
+  std::uint64_t seed = 1;
+  double absent_rate = 0.0;
+  std::string policy = "best-first";
+  std::string model_dir = "out/green_box_model";
+  std::string out_dir;              // per-trial JSON; empty = none
+  double success_error_mm = 10.0;
+  planner::SearchOptions search;
+  planner::ViewOptions view;
+};
+
+struct GreenBoxTrial {
+  int index = 0;
+  bool present = false;
+  Eigen::Vector3d truth = Eigen::Vector3d::Zero();  // x, y, yaw
+  planner::SearchResult result;
+  double error_mm = 0;              // present and declared found only
+  bool success = false;
+  double wall_s = 0;
+};
+
+struct GreenBoxSummary {
+  int trials = 0, present = 0;
+  double success_rate = 0;
+  int false_found = 0, false_absent = 0;
+  double snapshots_present_median = 0, snapshots_present_max = 0, snapshots_absent_max = 0;
+  double error_mm_median = 0, error_mm_p95 = 0;
+  double wall_s_per_trial = 0, travel_m_per_trial = 0;
+  std::vector<GreenBoxTrial> runs;
+};
+
+GreenBoxSummary RunGreenBoxTrials(const GreenBoxTrialOptions& options, std::ostream& progress);
+std::string FormatSummary(const GreenBoxSummary& summary, const GreenBoxTrialOptions& options);
+nlohmann::json SummaryJson(const GreenBoxSummary& summary, const GreenBoxTrialOptions& options);
+nlohmann::json TrialJson(const GreenBoxTrial& trial);
+
+}  // namespace seeksim::scenarios
