@@ -61,10 +61,16 @@ struct SensorScores {
   double colour = 0, shape = 0, texture = 0;
 };
 
+inline std::array<Eigen::Vector3d, 8> ZeroCorners() {
+  std::array<Eigen::Vector3d, 8> corners;
+  corners.fill(Eigen::Vector3d::Zero());
+  return corners;
+}
+
 struct BoxEstimate {
   Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();
   double yaw = 0;                          // rad, of the long side about z
-  std::array<Eigen::Vector3d, 8> corners_B;
+  std::array<Eigen::Vector3d, 8> corners_B = ZeroCorners();
   double triangle_distance = 0;            // m, Algorithm 3 (width * F / pixels)
   bool from_depth = false;
   int pixels = 0;

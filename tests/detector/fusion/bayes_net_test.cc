@@ -1,0 +1,73 @@
+#include "detector/fusion/bayes_net.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/check.h"
+
+namespace seeksim::detector::fusion {
+namespace {
+
+Observation Obs(Level c, Level s, Level t) { return Observation{{c, s, t}}; }
+
+TEST(BayesNetTest, CountsAndRowNormalizationWithoutSmoothing) {
+  BayesNet net(0.5, /*laplace=*/0.0);
+  net.Count(Obs(Level::kFound, Level::kLikely, Level::kFound), true);
+  net.Count(Obs(Level::kFound, Level::kFound, Level::kFound), true);
+  net.Count(Obs(Level::kLikely, Level::kFound, Level::kUnlikely), true);
+  net.Count(Obs(Level::kRejected, Level::kRejected, Level::kRejected), false);
+  EXPECT_EQ(net.counts()[0][1][3], 2);
+  EXPECT_EQ(net.counts()[0][1][2], 1);
+  EXPECT_DOUBLE_EQ(net.Likelihood(Sensor::kColour, Level::kFound, true), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(net.Likelihood(Sensor::kColour, Level::kFound, false), 0.0);
+  double row = 0;
+  for (int l = 0; l < kNumLevels; ++l) row += net.Likelihood(Sensor::kShape, static_cast<Level>(l), true);
+  EXPECT_DOUBLE_EQ(row, 1.0);
+}
+
+TEST(BayesNetTest, PosteriorIsEquationFiveByHand) {
+  BayesNet net(0.5, 1.0);
+  // Colour: present counts {0,1,2,7}, absent {6,2,1,1}; shape and texture the same shape.
+  const int present[4] = {0, 1, 2, 7}, absent[4] = {6, 2, 1, 1};
+  for (int l = 0; l < 4; ++l) {
+    for (int k = 0; k < present[l]; ++k) net.Count(Obs(Level(l), Level(l), Level(l)), true);
+    for (int k = 0; k < absent[l]; ++k) net.Count(Obs(Level(l), Level(l), Level(l)), false);
+  }
+  // With add-one smoothing: p(Found|T) = 8/14, p(Found|F) = 2/14; p(Likely|T) = 3/14, p(Likely|F) = 2/14.
+  const double pt = (8.0 / 14) * (8.0 / 14) * (3.0 / 14), pf = (2.0 / 14) * (2.0 / 14) * (2.0 / 14);
+  const Observation o = Obs(Level::kFound, Level::kFound, Level::kLikely);
+  EXPECT_NEAR(net.Posterior(o), pt * 0.5 / (pt * 0.5 + pf * 0.5), 1e-12);
+  EXPECT_NEAR(net.Posterior(o, 0.2), pt * 0.2 / (pt * 0.2 + pf * 0.8), 1e-12);
+  // Evidence against: all Rejected.
+  EXPECT_LT(net.Posterior(Obs(Level::kRejected, Level::kRejected, Level::kRejected)), 0.01);
+}
+
+TEST(BayesNetTest, JsonRoundTripAndErrorsNameTheField) {
+  BayesNet net(0.4, 1.0);
+  net.Count(Obs(Level::kFound, Level::kFound, Level::kFound), true);
+  const BayesNet back = BayesNet::FromJson(net.ToJson(), "cpt.json");
+  EXPECT_EQ(back.counts(), net.counts());
+  EXPECT_DOUBLE_EQ(back.prior(), 0.4);
+  nlohmann::json bad = net.ToJson();
+  bad["sensors"]["shape"]["counts_absent"][2] = -3;
+  try {
+    BayesNet::FromJson(bad, "cpt.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cpt.json: field 'sensors.shape.counts_absent[2]' = -3"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(BayesNet(1.5), Error);
+}
+
+TEST(LevelsTest, DiscretizeAtTheThresholds) {
+  const LevelThresholds t{0.2, 0.5, 0.8};
+  EXPECT_EQ(Discretize(0.1, t), Level::kRejected);
+  EXPECT_EQ(Discretize(0.2, t), Level::kUnlikely);
+  EXPECT_EQ(Discretize(0.79, t), Level::kLikely);
+  EXPECT_EQ(Discretize(0.8, t), Level::kFound);
+  EXPECT_EQ(Discretize(NAN, t), Level::kRejected);
+  EXPECT_THROW((LevelThresholds{0.5, 0.2, 0.8}.Validate("thresholds.colour")), Error);
+}
+
+}  // namespace
+}  // namespace seeksim::detector::fusion
