@@ -6,11 +6,14 @@
 
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "scenarios/build_info.h"
 #include "scenarios/demo.h"
 #include "scenarios/green_box_training.h"
 #include "scenarios/green_box_trials.h"
+#include "scenarios/roc.h"
+#include "scenarios/search_benchmark.h"
 #include "scenarios/render_benchmark.h"
 #include "scenarios/render_command.h"
 #include "scenarios/scene_catalog.h"
@@ -59,6 +62,15 @@ int main(int argc, char** argv) {
   bench_render->add_option("--scene", bench.scenes, "scenes (default: all shipped)");
   bench_render->add_option("--json", bench_json, "write the figures as JSON");
 
+  GreenBoxTrialOptions bench_trials;
+  std::string bench_search_json;
+  CLI::App* bench_search = bench_cmd->add_subcommand("search", "green-box search goals against the lawnmower baseline");
+  bench_search->add_option("--trials", bench_trials.trials)->check(CLI::Range(1, 100000));
+  bench_search->add_option("--seed", bench_trials.seed);
+  bench_search->add_option("--absent-rate", bench_trials.absent_rate)->check(CLI::Range(0.0, 1.0));
+  bench_search->add_option("--model", bench_trials.model_dir, "trained detector");
+  bench_search->add_option("--json", bench_search_json, "write the figures as JSON (headline: ratio)");
+
   std::string demo_out = "out/demo";
   std::uint64_t demo_seed = 1;
   CLI::App* demo_cmd = app.add_subcommand("demo", "render every shipped scene from every camera");
@@ -86,6 +98,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--width", trials.view.width)->check(CLI::Range(1, 100000));
   run_cmd->add_option("--height", trials.view.height)->check(CLI::Range(1, 100000));
   run_cmd->add_option("--json", run_json, "write the summary as JSON");
+  double pose_error_mm = 0, pose_error_deg = 0;
+  run_cmd->add_option("--pose-error-mm", pose_error_mm, "injected arm pose error, per-axis sigma (mm)")
+      ->check(CLI::Range(0.0, 1000.0));
+  run_cmd->add_option("--pose-error-deg", pose_error_deg, "injected arm pose error, per-axis sigma (deg)")
+      ->check(CLI::Range(0.0, 90.0));
   std::string run_noise = "none";
   run_cmd->add_option("--noise", run_noise, "sensor model of the hand camera")->check(CLI::IsMember({"none", "xtion"}));
 
@@ -118,6 +135,18 @@ int main(int argc, char** argv) {
         WriteJson(ToJson(result), bench_json);
         std::cout << "wrote " << bench_json << "\n";
       }
+    } else if (bench_search->parsed()) {
+      std::ostringstream quiet;
+      const SearchBenchmarkResult r = RunSearchBenchmark(bench_trials, quiet);
+      std::cout << "green-box search, " << bench_trials.trials << " seeded trials (seed " << bench_trials.seed
+                << ", absent rate " << bench_trials.absent_rate << "), both policies on the same trials\n"
+                << FormatSearchBenchmark(r);
+      if (!bench_search_json.empty()) {
+        nlohmann::json j = SearchBenchmarkJson(r, bench_trials);
+        j["git_revision"] = kGitRevision;
+        WriteJson(j, bench_search_json);
+        std::cout << "wrote " << bench_search_json << "\n";
+      }
     } else if (demo_cmd->parsed()) {
       const int n = RunDemo(demo_out, demo_seed, std::cout);
       std::cout << "demo: " << n << " frames under " << demo_out << "/ (rgb.png, depth.png, labels.png, "
@@ -139,11 +168,19 @@ int main(int argc, char** argv) {
       }
     } else if (run_cmd->parsed()) {
       trials.view.noise = seeksim::sim::SensorNoiseOptions::FromName(run_noise);
+      trials.view.motion.pose_error_position = pose_error_mm / 1000;
+      trials.view.motion.pose_error_angle = pose_error_deg * M_PI / 180;
       const GreenBoxSummary summary = RunGreenBoxTrials(trials, std::cout);
       std::cout << "\n" << FormatSummary(summary, trials);
       if (!run_json.empty()) {
         WriteJson(SummaryJson(summary, trials), run_json);
         std::cout << "wrote " << run_json << "\n";
+      }
+      if (!trials.out_dir.empty() && summary.present > 0 && summary.present < summary.trials) {
+        const std::string csv = trials.out_dir + "/roc.csv", png = trials.out_dir + "/roc.png";
+        WriteRocCsv(ComputeRoc(summary.runs), csv);
+        PlotRoc(csv, png);
+        std::cout << "ROC over MaxProbValue: " << csv << ", " << png << "\n";
       }
     } else if (scenes_cmd->parsed()) {
       for (const SceneInfo& s : ShippedScenes()) {

@@ -1,0 +1,61 @@
+#include "scenarios/roc.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "sim/check.h"
+#include "sim/frame_io.h"
+
+namespace seeksim::scenarios {
+
+std::vector<RocPoint> ComputeRoc(const std::vector<GreenBoxTrial>& trials) {
+  std::vector<double> present, absent;
+  for (const GreenBoxTrial& t : trials) {
+    double best = 0;
+    for (const planner::SearchStep& s : t.result.steps) best = std::max(best, s.probability);
+    (t.present ? present : absent).push_back(best);
+  }
+  SEEKSIM_THROW_UNLESS(!present.empty() && !absent.empty(),
+                       "ROC needs trials with and without the box (use --absent-rate between 0 and 1); got "
+                           << present.size() << " present and " << absent.size() << " absent");
+  std::vector<RocPoint> roc;
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i / 100.0;
+    RocPoint p;
+    p.threshold = t;
+    p.false_positive_rate = std::count_if(absent.begin(), absent.end(), [&](double b) { return b >= t; }) /
+                            static_cast<double>(absent.size());
+    p.false_negative_rate = std::count_if(present.begin(), present.end(), [&](double b) { return b < t; }) /
+                            static_cast<double>(present.size());
+    roc.push_back(p);
+  }
+  return roc;
+}
+
+void WriteRocCsv(const std::vector<RocPoint>& roc, const std::string& path) {
+  std::ostringstream os;
+  os << "max_prob_value,false_positive_rate,false_negative_rate\n";
+  for (const RocPoint& p : roc) os << p.threshold << "," << p.false_positive_rate << "," << p.false_negative_rate << "\n";
+  sim::WriteTextAtomically(os.str(), path);
+}
+
+void PlotRoc(const std::string& csv, const std::string& png) {
+  const std::string script = png + ".gp";
+  const std::string tmp = png + ".tmp.png";
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 640,480\nset output '" << tmp << "'\nset datafile separator ','\n"
+     << "set title 'Green-box search ROC over MaxProbValue'\nset xlabel 'false positive rate'\n"
+     << "set ylabel 'false negative rate'\nset xrange [-0.02:1.02]\nset yrange [-0.02:1.02]\nset grid\n"
+     << "plot '" << csv << "' every ::1 using 2:3 with linespoints pt 7 ps 0.6 title 'ROC'\n";
+  sim::WriteTextAtomically(gp.str(), script);
+  const int status = std::system(("gnuplot '" + script + "' 2>&1").c_str());
+  std::filesystem::remove(script);
+  SEEKSIM_THROW_UNLESS(status == 0 && std::filesystem::exists(tmp),
+                       "gnuplot failed (status " << status << ") plotting '" << csv << "' (install gnuplot-nox)");
+  std::filesystem::rename(tmp, png);
+}
+
+}  // namespace seeksim::scenarios
