@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # seeksim set-up, build and run.
 #   ./run.sh            install missing Debian packages, build, run the default demo
+#                       (every scene rendered, then the closed-loop green-box search)
 #   ./run.sh test       same set-up, then the whole test suite with ctest
 #   ./run.sh bench ...  same set-up, then `seeksim bench ...`
 set -euo pipefail

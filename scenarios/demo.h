@@ -1,7 +1,11 @@
 #pragma once
-// The default demo (`./run.sh`, `seeksim demo`): every shipped scene rendered
-// from each of its cameras, with its sensor model, into OUT/<scene>/<camera>/.
-// Later issues turn it into the closed-loop runs.
+// The default demo (`./run.sh`, `seeksim demo`):
+//   1. every shipped scene rendered from each of its cameras, with its sensor
+//      model and previews, into OUT/<scene>/<camera>/;
+//   2. the green-box detector trained in simulation (OUT/green_box_model,
+//      reused when present) and a few closed-loop ST12 search trials with
+//      per-trial JSON and the ROC under OUT/green_box_run/, ending in a scorecard.
+// The drawer detection joins the scorecard with its issue.
 
 #include <cstdint>
 #include <ostream>
@@ -9,7 +13,13 @@
 
 namespace seeksim::scenarios {
 
-// Returns the number of frames written; prints one line per frame to `log`.
-int RunDemo(const std::string& out, std::uint64_t seed, std::ostream& log);
+struct DemoOptions {
+  std::string out = "out/demo";
+  std::uint64_t seed = 1;
+  int trials = 6;
+};
+
+// Returns the number of frames rendered; prints progress and the scorecard to `log`.
+int RunDemo(const DemoOptions& options, std::ostream& log);
 
 }  // namespace seeksim::scenarios

@@ -71,11 +71,11 @@ int main(int argc, char** argv) {
   bench_search->add_option("--model", bench_trials.model_dir, "trained detector");
   bench_search->add_option("--json", bench_search_json, "write the figures as JSON (headline: ratio)");
 
-  std::string demo_out = "out/demo";
-  std::uint64_t demo_seed = 1;
-  CLI::App* demo_cmd = app.add_subcommand("demo", "render every shipped scene from every camera");
-  demo_cmd->add_option("--out", demo_out, "output directory");
-  demo_cmd->add_option("--seed", demo_seed, "seed of the sensor noise");
+  DemoOptions demo;
+  CLI::App* demo_cmd = app.add_subcommand("demo", "render every scene, then train and run the green-box search");
+  demo_cmd->add_option("--out", demo.out, "output directory");
+  demo_cmd->add_option("--seed", demo.seed, "seed of sensor noise, training and trials");
+  demo_cmd->add_option("--trials", demo.trials, "closed-loop trials")->check(CLI::Range(1, 100000));
 
   CLI::App* scenes_cmd = app.add_subcommand("scenes", "list the shipped scenes and their cameras");
 
@@ -148,9 +148,7 @@ int main(int argc, char** argv) {
         std::cout << "wrote " << bench_search_json << "\n";
       }
     } else if (demo_cmd->parsed()) {
-      const int n = RunDemo(demo_out, demo_seed, std::cout);
-      std::cout << "demo: " << n << " frames under " << demo_out << "/ (rgb.png, depth.png, labels.png, "
-                << "cloud.pcd, camera.json each)\n";
+      RunDemo(demo, std::cout);
     } else if (train_cmd->parsed()) {
       const GreenBoxTrainingResult r = TrainGreenBox(train, std::cout);
       r.model.Save(train_out);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "sim/check.h"
 
 namespace seeksim::planner {
@@ -98,6 +100,34 @@ TEST(RegionSearchTest, LawnmowerCoversTheFinestGridInBoustrophedonOrder) {
   EXPECT_EQ(r.status, SearchStatus::kFound);
   EXPECT_GT(r.snapshots, 50);  // the target is in the last row
 }
+
+// Conformance: every search policy finds the object wherever it is in the
+// workspace, reports absence when it is not there, and names itself.
+class SearchPolicyConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SearchPolicyConformance, FindsTheObjectAnywhereAndReportsAbsence) {
+  const std::unique_ptr<SearchPolicy> policy = MakeSearchPolicy(GetParam());
+  EXPECT_EQ(policy->name(), GetParam());
+  for (const Eigen::Vector2d& target : {Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(-0.52, 0.1),
+                                        Eigen::Vector2d(0.05, -0.4), Eigen::Vector2d(-0.3, -0.3)}) {
+    ScriptedAnalyzer analyzer(target);
+    const SearchResult r = policy->Run(analyzer, SearchOptions());
+    ASSERT_EQ(r.status, SearchStatus::kFound) << target.transpose();
+    EXPECT_NEAR((r.location->centre_B.head<2>() - target).norm(), 0.0, 1e-12);
+    EXPECT_LE(r.snapshots, 64);
+  }
+  ScriptedAnalyzer nothing(std::nullopt);
+  const SearchResult r = policy->Run(nothing, SearchOptions());
+  EXPECT_EQ(r.status, SearchStatus::kAbsent);
+  EXPECT_FALSE(r.declared_present());
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPolicies, SearchPolicyConformance, ::testing::ValuesIn(SearchPolicyNames()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           n.erase(std::remove(n.begin(), n.end(), '-'), n.end());
+                           return n;
+                         });
 
 TEST(RegionSearchTest, BadOptionsAndPolicyNamesAreErrors) {
   ScriptedAnalyzer analyzer(std::nullopt);

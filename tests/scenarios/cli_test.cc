@@ -165,6 +165,32 @@ TEST(CliTest, UnknownGlBackendIsOneClearLine) {
   EXPECT_THAT(r.output, HasSubstr("seeksim: error: SEEKSIM_GL='vulkan' is not a GL backend"));
 }
 
+TEST(CliTest, RunWithoutATrainedModelSaysWhatToDo) {
+  const CliRun r = Seeksim("run st12_green_box --trials 1 --model /no/such/model");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("cannot read detector model '/no/such/model/model.json' (run seeksim train-cpt first)"));
+}
+
+TEST(CliTest, MalformedModelNamesTheFileAndField) {
+  const std::string dir = ::testing::TempDir() + "/cli_bad_model";
+  fs::create_directories(dir);
+  TempFile("cli_bad_model/model.json", R"({"seed": 1, "box": {"length": 0.12, "width": 0.08, "height": 0.05}})");
+  const CliRun r = Seeksim("run st12_green_box --trials 1 --model " + dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr(dir + "/model.json: field 'colour' is missing"));
+  TempFile("cli_bad_model/model.json", "{not json");
+  const CliRun r2 = Seeksim("run st12_green_box --trials 1 --model " + dir);
+  EXPECT_EQ(r2.status, 1);
+  EXPECT_THAT(r2.output, HasSubstr("is not valid JSON"));
+}
+
+TEST(CliTest, RunRejectsUnknownScenarioAndPolicy) {
+  EXPECT_NE(Seeksim("run kitchen --trials 1").status, 0);
+  const CliRun r = Seeksim("run st12_green_box --policy spiral");
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.output, HasSubstr("spiral"));
+}
+
 TEST(CliTest, BenchRenderWritesItsFiguresAsJson) {
   const std::string json = ::testing::TempDir() + "/cli_bench.json";
   fs::remove(json);
