@@ -1,6 +1,6 @@
-# detector: graph-constraint detection (seed 000, arrives with its issue) and
-# sensor fusion (seed 001).
+# detector: graph-constraint detection (seed 000) and sensor fusion (seed 001).
 find_package(OpenCV 4 REQUIRED COMPONENTS features2d ml)
+find_package(PCL 1.12 REQUIRED COMPONENTS common features segmentation)
 seeksim_library(seeksim_detector
   SOURCES
     fusion/levels.cc
@@ -11,5 +11,14 @@ seeksim_library(seeksim_detector
     fusion/shape_sensor.cc
     fusion/texture_sensor.cc
     fusion/fusion_detector.cc
-  DEPS seeksim_sim opencv_features2d
-  PRIVATE_DEPS opencv_ml opencv_imgcodecs)
+    graph/plane_segmentation.cc
+    graph/scene_graph.cc
+    graph/constraint_params.cc
+    graph/constraints.cc
+    graph/has_handle.cc
+    graph/template_graph.cc
+    graph/matcher.cc
+    graph/drawer_detection.cc
+  DEPS seeksim_sim opencv_features2d yaml-cpp
+  PRIVATE_DEPS opencv_ml opencv_imgcodecs ${PCL_FEATURES_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
+target_compile_definitions(seeksim_detector PUBLIC SEEKSIM_TEMPLATES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/graph/templates")

@@ -1,0 +1,30 @@
+#pragma once
+// Has_handle (seed 000 Table I): points in a 3D box in front of a surface
+// (standing off its plane by `offset` along its normal, within its
+// footprint) form a connected component whose length is handle-sized.
+
+#include <optional>
+
+#include "detector/graph/constraint.h"
+
+namespace seeksim::detector::graph {
+
+class HasHandleConstraint final : public Constraint {
+ public:
+  HasHandleConstraint(const YAML::Node& entry, const std::string& where);
+  std::string type() const override { return "has_handle"; }
+  Kind kind() const override { return Kind::kNode; }
+  // The centroid (base frame) of the first handle-sized component, if any.
+  std::optional<Eigen::Vector3d> FindHandle(const SceneGraph& graph, const SurfaceNode& node) const;
+
+ protected:
+  bool DoCheckNode(const SceneGraph& graph, const SurfaceNode& node) const override {
+    return FindHandle(graph, node).has_value();
+  }
+
+ private:
+  std::pair<double, double> offset_, length_;
+  int min_points_;
+};
+
+}  // namespace seeksim::detector::graph

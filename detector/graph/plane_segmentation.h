@@ -1,0 +1,36 @@
+#pragma once
+// Over-segmentation of an organized RGB-D frame into planar surfaces (seed
+// 000 section VI.B): normals by PCL's IntegralImageNormalEstimation with
+// depth-dependent smoothing, planes by OrganizedMultiPlaneSegmentation, in
+// the camera frame (where depth is z, as the depth-adaptive thresholds
+// assume); the caller transforms to the base frame.
+//
+// OpenCV's rgbd plane segmentation (cv::rgbd::RgbdPlane, in Debian's
+// libopencv-contrib) is the alternative the issue names; it has not been
+// measured against this one yet.
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "sim/rgbd_frame.h"
+
+namespace seeksim::detector::graph {
+
+struct SegmentationOptions {
+  int min_inliers = 300;               // pixels per plane
+  double angular_threshold_deg = 4.0;  // normals within this of the plane's
+  double distance_threshold = 0.015;   // m, point to plane
+  double max_depth_change = 0.02;      // normal estimation: relative depth change at edges
+  double normal_smoothing = 10.0;      // pixels, scaled with depth
+  void Validate() const;
+};
+
+struct PlaneSegments {
+  cv::Mat labels;  // CV_32SC1, plane index, -1 = no plane
+  int count = 0;
+};
+
+// Throws on an empty frame or invalid options.
+PlaneSegments SegmentPlanes(const sim::RgbdFrame& frame, const SegmentationOptions& options = {});
+
+}  // namespace seeksim::detector::graph

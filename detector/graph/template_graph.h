@@ -1,0 +1,58 @@
+#pragma once
+// A target's template graphs (seed 000 section IV), loaded from YAML:
+//
+//   target: handle_drawer
+//   nodes:                       # V_T: every template node, by id
+//     top:   {constraints: [{type: size, length: [0.3, 0.7], width: [0.25, 0.6]}, ...]}
+//     front: {constraints: [...]}
+//   edges:                       # E_T: template edges and their constraints
+//     - {nodes: [top, front], constraints: [{type: pairwise_vertical, max_angle_deg: 15}, ...]}
+//   templates:                   # the graphs G_i; a node id used by several shares its index
+//     - {name: top_front, nodes: [top, front], edges: [[top, front]]}
+//
+// The constraint set F is every node and edge constraint, in file order;
+// each is named "type(node)" or "type(a,b)".
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "detector/graph/constraint.h"
+
+namespace seeksim::detector::graph {
+
+struct TemplateConstraint {
+  std::string name;                       // e.g. "size(top)"
+  std::unique_ptr<Constraint> constraint;
+  int node = -1;                          // node constraint: its template node
+  int edge_a = -1, edge_b = -1;           // edge constraint: its template nodes (ordered)
+  bool is_edge() const { return edge_a >= 0; }
+};
+
+struct TemplateEdge {
+  int a = -1, b = -1;
+};
+
+struct TemplateGraph {
+  std::string name;
+  std::vector<int> nodes;                 // indices into TargetTemplates::node_ids
+  std::vector<TemplateEdge> edges;
+};
+
+class TargetTemplates {
+ public:
+  // Throws naming the file and the field of anything missing or malformed.
+  static TargetTemplates Load(const std::string& path);
+  static TargetTemplates Parse(const std::string& yaml, const std::string& source);
+
+  std::string target;
+  std::vector<std::string> node_ids;      // V_T
+  std::vector<TemplateConstraint> constraints;  // F
+  std::vector<TemplateGraph> templates;
+  int node_index(const std::string& id) const;  // -1 if unknown
+};
+
+// Path of a shipped template file: detector/graph/templates/NAME.yaml.
+std::string ShippedTemplatePath(const std::string& name);
+
+}  // namespace seeksim::detector::graph
