@@ -18,7 +18,8 @@ double Number(const YAML::Node& e, const std::string& key, const std::string& wh
 }
 
 std::pair<double, double> Range(const YAML::Node& e, const std::string& key, const std::string& where) {
-  SEEKSIM_THROW_UNLESS(e[key] && e[key].IsSequence() && e[key].size() == 2,
+  SEEKSIM_THROW_UNLESS(e[key], where << ": field '" << key << "' is missing");
+  SEEKSIM_THROW_UNLESS(e[key].IsSequence() && e[key].size() == 2,
                        where << ": field '" << key << "' must be [min, max]");
   const double lo = e[key][0].as<double>(), hi = e[key][1].as<double>();
   SEEKSIM_THROW_UNLESS(std::isfinite(lo) && std::isfinite(hi) && lo <= hi,
@@ -27,7 +28,8 @@ std::pair<double, double> Range(const YAML::Node& e, const std::string& key, con
 }
 
 Eigen::Vector3d Vector(const YAML::Node& e, const std::string& key, const std::string& where) {
-  SEEKSIM_THROW_UNLESS(e[key] && e[key].IsSequence() && e[key].size() == 3,
+  SEEKSIM_THROW_UNLESS(e[key], where << ": field '" << key << "' is missing");
+  SEEKSIM_THROW_UNLESS(e[key].IsSequence() && e[key].size() == 3,
                        where << ": field '" << key << "' must be [x, y, z]");
   const Eigen::Vector3d v(e[key][0].as<double>(), e[key][1].as<double>(), e[key][2].as<double>());
   SEEKSIM_THROW_UNLESS(v.allFinite(), where << ": field '" << key << "' is not finite");

@@ -34,7 +34,7 @@ std::vector<DrawerDetection> DescribeDrawers(const TargetTemplates& target, cons
     d.X_BD.linear().col(0) = x;
     d.X_BD.linear().col(1) = z.cross(x);
     d.X_BD.linear().col(2) = z;
-    d.X_BD.translation() = top.centroid_B;
+    d.X_BD.translation() = top.centre_B;
     d.front_normal_B = front.normal_B;
     if (handle) d.handle_B = handle->FindHandle(graph, front);
     by_top[d.top] = d;

@@ -12,7 +12,7 @@ namespace seeksim::detector::graph {
 
 struct DrawerDetection {
   int top = -1, front = -1;                   // scene nodes
-  // Box frame D: origin at the top surface's centroid, x into the box
+  // Box frame D: origin at the top surface's centre (middle of its extents), x into the box
   // (against the front normal), z up (the top's normal), y = z × x.
   Eigen::Isometry3d X_BD = Eigen::Isometry3d::Identity();
   Eigen::Vector3d front_normal_B = Eigen::Vector3d::Zero();

@@ -18,10 +18,10 @@ namespace seeksim::detector::graph {
 
 struct SegmentationOptions {
   int min_inliers = 300;               // pixels per plane
-  double angular_threshold_deg = 4.0;  // normals within this of the plane's
+  double angular_threshold_deg = 8.0;  // normals within this of the plane's
   double distance_threshold = 0.015;   // m, point to plane
   double max_depth_change = 0.02;      // normal estimation: relative depth change at edges
-  double normal_smoothing = 10.0;      // pixels, scaled with depth
+  double normal_smoothing = 20.0;      // pixels, scaled with depth
   void Validate() const;
 };
 

@@ -15,8 +15,10 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Robust extent along a direction: the 1st to 99th percentile of projections.
-double Extent(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& c, const Eigen::Vector3d& axis) {
+// Robust extent along a direction: the 1st to 99th percentile of projections;
+// `middle` gets the midpoint of that range (relative to c).
+double Extent(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& c, const Eigen::Vector3d& axis,
+              double* middle) {
   std::vector<double> t;
   t.reserve(points.size());
   for (const auto& p : points) t.push_back((p - c).dot(axis));
@@ -24,13 +26,15 @@ double Extent(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d&
   std::nth_element(t.begin(), t.begin() + lo, t.end());
   const double a = t[lo];
   std::nth_element(t.begin(), t.begin() + hi, t.end());
+  *middle = 0.5 * (t[hi] + a);
   return t[hi] - a;
 }
 
 }  // namespace
 
 void PrincipalExtents(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& centroid, Eigen::Vector3d& axis1,
-                      Eigen::Vector3d& axis2, Eigen::Vector3d& normal, double& extent1, double& extent2) {
+                      Eigen::Vector3d& axis2, Eigen::Vector3d& normal, double& extent1, double& extent2,
+                      Eigen::Vector3d* centre) {
   SEEKSIM_THROW_UNLESS(points.size() >= 3, "PrincipalExtents: " << points.size() << " points");
   centroid.setZero();
   for (const auto& p : points) centroid += p;
@@ -41,8 +45,10 @@ void PrincipalExtents(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3
   normal = eig.eigenvectors().col(0);
   axis2 = eig.eigenvectors().col(1);
   axis1 = eig.eigenvectors().col(2);
-  extent1 = Extent(points, centroid, axis1);
-  extent2 = Extent(points, centroid, axis2);
+  double m1 = 0, m2 = 0;
+  extent1 = Extent(points, centroid, axis1, &m1);
+  extent2 = Extent(points, centroid, axis2, &m2);
+  if (centre) *centre = centroid + m1 * axis1 + m2 * axis2;
 }
 
 SceneGraph SceneGraph::Build(const sim::RgbdFrame& frame, const SegmentationOptions& options) {
@@ -91,7 +97,7 @@ SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& la
   const Eigen::Vector3d camera = X.translation();
   for (SurfaceNode& n : g.nodes_) {
     if (n.points_B.size() < 3) continue;
-    PrincipalExtents(n.points_B, n.centroid_B, n.axis1_B, n.axis2_B, n.normal_B, n.extent1, n.extent2);
+    PrincipalExtents(n.points_B, n.centroid_B, n.axis1_B, n.axis2_B, n.normal_B, n.extent1, n.extent2, &n.centre_B);
     if (n.normal_B.dot(camera - n.centroid_B) < 0) n.normal_B = -n.normal_B;
     cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
     for (const cv::Point& p : n.pixels) mask.at<unsigned char>(p) = 255;
@@ -104,42 +110,54 @@ SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& la
     if (!contours.empty()) n.contour = contours[best];
     n.bbox = cv::boundingRect(n.pixels);
   }
-  // Edges: every pair; adjacency from pixels within 3 px of each other whose points are within 3 cm.
+  // Edges: every pair. Two surfaces are adjacent when each comes within
+  // `reach` (about 4 cm at the surface's depth, so a dropout band or a lip
+  // between them does not separate them) of the other in the image, and the
+  // touching pixels of each lie within 5 cm of the other's plane.
   g.edges_.resize(static_cast<size_t>(count) * count);
   for (int a = 0; a < count; ++a) {
     for (int b = 0; b < count; ++b) g.edges_[a * count + b] = SurfaceEdge{a, b, false, 0.0};
   }
-  constexpr int kReach = 3;
+  std::vector<cv::Mat> near(count);
+  std::vector<int> reach(count, 1);
+  std::vector<cv::Rect> near_box(count);
+  for (int a = 0; a < count; ++a) {
+    const SurfaceNode& n = g.nodes_[a];
+    if (n.points_B.size() < 3) continue;
+    const double depth = (X.inverse() * n.centroid_B).z();
+    reach[a] = std::clamp(static_cast<int>(0.04 * frame.intrinsics.fx / std::max(depth, 0.1)), 2, 40);
+    cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
+    for (const cv::Point& p : n.pixels) mask.at<unsigned char>(p) = 255;
+    // Dilate only around the surface's box.
+    const int r = reach[a];
+    near_box[a] = cv::Rect(n.bbox.x - r, n.bbox.y - r, n.bbox.width + 2 * r, n.bbox.height + 2 * r) & cv::Rect(0, 0, w, h);
+    cv::dilate(mask(near_box[a]), near[a], cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
+  }
+  // touching[a][b]: pixels of b within a's reach and within 5 cm of a's plane.
   std::vector<int> touching(static_cast<size_t>(count) * count, 0);
-  for (int v = kReach; v < h - kReach; ++v) {
-    for (int u = kReach; u < w - kReach; ++u) {
-      const int a = labels.at<int>(v, u);
-      if (a < 0 || a >= count) continue;
-      const cv::Vec3f& pa = g.points_B_.at<cv::Vec3f>(v, u);
-      if (!std::isfinite(pa[0])) continue;
-      bool seen[64] = {};
-      for (int dv = -kReach; dv <= kReach; ++dv) {
-        for (int du = -kReach; du <= kReach; ++du) {
-          const int b = labels.at<int>(v + dv, u + du);
-          if (b < 0 || b >= count || b == a || (b < 64 && seen[b])) continue;
-          const cv::Vec3f& pb = g.points_B_.at<cv::Vec3f>(v + dv, u + du);
-          if (!std::isfinite(pb[0]) || cv::norm(pa - pb) > 0.03) continue;
-          if (b < 64) seen[b] = true;
-          ++touching[a * count + b];
-          // Each boundary pixel of a covers about depth / f metres of boundary.
-          g.edges_[a * count + b].shared_boundary += frame.depth.at<float>(v, u) / frame.intrinsics.fx;
-        }
+  for (int b = 0; b < count; ++b) {
+    for (size_t i = 0; i < g.nodes_[b].pixels.size(); ++i) {
+      const cv::Point& p = g.nodes_[b].pixels[i];
+      for (int a = 0; a < count; ++a) {
+        if (a == b || near[a].empty() || !near_box[a].contains(p)) continue;
+        if (!near[a].at<unsigned char>(p.y - near_box[a].y, p.x - near_box[a].x)) continue;
+        const SurfaceNode& na = g.nodes_[a];
+        if (std::abs((g.nodes_[b].points_B[i] - na.centroid_B).dot(na.normal_B)) > 0.05) continue;
+        ++touching[a * count + b];
       }
     }
   }
   for (int a = 0; a < count; ++a) {
     for (int b = a + 1; b < count; ++b) {
-      // Symmetric: the boundary seen from both sides, averaged; every pixel
-      // within kReach of the boundary counted, so divide by the band's width.
-      const double length = 0.5 * (g.edges_[a * count + b].shared_boundary + g.edges_[b * count + a].shared_boundary) / kReach;
-      const bool adjacent = touching[a * count + b] + touching[b * count + a] >= 5;
-      g.edges_[a * count + b].shared_boundary = g.edges_[b * count + a].shared_boundary = length;
-      g.edges_[a * count + b].adjacent = g.edges_[b * count + a].adjacent = adjacent;
+      const int ab = touching[a * count + b], ba = touching[b * count + a];
+      if (ab == 0 || ba == 0) continue;
+      // The band of b near a is about reach[a] pixels wide: its length in pixels is ab / reach[a].
+      const double za = (X.inverse() * g.nodes_[a].centroid_B).z(), zb = (X.inverse() * g.nodes_[b].centroid_B).z();
+      const double length = 0.5 * (ab / static_cast<double>(reach[a]) * zb + ba / static_cast<double>(reach[b]) * za) /
+                            frame.intrinsics.fx;
+      const bool adjacent = std::min(ab, ba) >= 10;
+      g.edges_[a * count + b] = SurfaceEdge{a, b, adjacent, length};
+      g.edges_[b * count + a] = SurfaceEdge{b, a, adjacent, length};
     }
   }
   return g;

@@ -17,7 +17,8 @@ struct SurfaceNode {
   int id = -1;
   std::vector<cv::Point> pixels;            // inlier pixels
   std::vector<Eigen::Vector3d> points_B;    // their points in the base frame
-  Eigen::Vector3d centroid_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d centroid_B = Eigen::Vector3d::Zero();  // mean of the points (denser where nearer)
+  Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();    // middle of the extents: the surface's centre
   Eigen::Vector3d normal_B = Eigen::Vector3d::UnitZ();  // unit, towards the camera
   Eigen::Vector3d axis1_B = Eigen::Vector3d::UnitX();   // first principal direction
   Eigen::Vector3d axis2_B = Eigen::Vector3d::UnitY();   // second
@@ -59,8 +60,11 @@ class SceneGraph {
   cv::Mat labels_;
 };
 
-// Principal extents: PCA of points; returns axes and full extents (max - min along each).
+// Principal extents: PCA of points; axes, full extents (1st to 99th
+// percentile along each) and the centre of that extent box (in the plane
+// through the centroid).
 void PrincipalExtents(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& centroid, Eigen::Vector3d& axis1,
-                      Eigen::Vector3d& axis2, Eigen::Vector3d& normal, double& extent1, double& extent2);
+                      Eigen::Vector3d& axis2, Eigen::Vector3d& normal, double& extent1, double& extent2,
+                      Eigen::Vector3d* centre = nullptr);
 
 }  // namespace seeksim::detector::graph

@@ -1,0 +1,138 @@
+#include "detector/graph/matcher.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "detector/graph/drawer_detection.h"
+#include "sim/arm.h"
+#include "sim/check.h"
+#include "sim/ground_truth.h"
+#include "sim/renderer.h"
+#include "sim/sensor_noise.h"
+#include "tests/support/mujoco_test.h"
+
+namespace seeksim::detector::graph {
+namespace {
+
+using ::testing::HasSubstr;
+
+// The Baxter moves its wrist camera (IK from the zero pose to the pose of the
+// scene's "home" view, physics), then renders with the Xtion model.
+struct DrawerView {
+  sim::World world = sim::World::FromFile(testing::ScenePath("baxter_drawer"));
+  sim::RgbdFrame frame;
+  explicit DrawerView(bool with_cabinet) {
+    sim::Arm arm(world, {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"}, "left_wrist_camera");
+    world.Reset("home");
+    const Eigen::Isometry3d view = arm.camera_pose();
+    const Eigen::VectorXd home = arm.joint_positions();
+    world.Reset();
+    if (!with_cabinet) world.mutable_model().body_pos[3 * world.body_id("drawer_cabinet") + 1] = 5.0;
+    world.Forward();
+    sim::IkOptions ik;
+    ik.initial_guesses = {home};
+    const sim::IkResult solution = arm.SolveIk(view, ik);
+    EXPECT_TRUE(solution.solved()) << solution.message;
+    EXPECT_TRUE(arm.MoveTo(solution.q).settled());
+    sim::Renderer renderer(world);
+    frame = renderer.Render(world, "left_wrist_camera");
+    std::mt19937_64 rng(7);
+    sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
+  }
+};
+
+class DrawerDetectionTest : public testing::MujocoTest {};
+
+TEST_F(DrawerDetectionTest, DetectsTheDrawerAndItsHandleClosedLoop) {
+  DrawerView view(true);
+  const TargetTemplates target = TargetTemplates::Load(ShippedTemplatePath("handle_drawer"));
+  const SceneGraph graph = SceneGraph::Build(view.frame);
+  const MatchResult match = MatchTemplates(target, graph, FileOrder(target));
+  const std::vector<DrawerDetection> drawers = DescribeDrawers(target, graph, match);
+  ASSERT_EQ(drawers.size(), 1u);
+  const DrawerDetection& d = drawers[0];
+  // Ground truth, for scoring only.
+  const sim::World& w = view.world;
+  const Eigen::Vector3d top_centre = w.site_pose(w.site_id("drawer_top_center")).translation();
+  const Eigen::Matrix3d R_cabinet = w.body_pose(w.body_id("drawer_cabinet")).linear();
+  EXPECT_LT((d.X_BD.translation() - top_centre).norm(), 0.02);
+  // The front faces the robot: -x of the cabinet frame.
+  const double angle = std::acos(std::clamp(d.front_normal_B.dot(-R_cabinet.col(0)), -1.0, 1.0));
+  EXPECT_LT(angle * 180 / M_PI, 5.0);
+  ASSERT_TRUE(d.handle_B.has_value());
+  double nearest = 1e9;
+  for (int k = 0; k < 3; ++k) {
+    const int g = w.geom_id("drawer_handle_" + std::to_string(k));
+    nearest = std::min(nearest, (*d.handle_B - Eigen::Map<const Eigen::Vector3d>(w.data().geom_xpos + 3 * g)).norm());
+  }
+  EXPECT_LT(nearest, 0.02);
+}
+
+TEST_F(DrawerDetectionTest, BackgroundYieldsNoDrawer) {
+  DrawerView view(false);
+  const TargetTemplates target = TargetTemplates::Load(ShippedTemplatePath("handle_drawer"));
+  const SceneGraph graph = SceneGraph::Build(view.frame);
+  EXPECT_GT(graph.size(), 2);
+  const MatchResult match = MatchTemplates(target, graph, FileOrder(target));
+  EXPECT_TRUE(DescribeDrawers(target, graph, match).empty());
+}
+
+// Algorithm 1's final matches do not depend on the checking order. (The
+// intermediate sets U(s) can: an edge constraint keeps a label for s while
+// some other node still holds the partner label, and whether it still does
+// depends on which constraints ran first. Valid matches support each other,
+// so they survive every order.)
+TEST_F(DrawerDetectionTest, FinalMatchesDoNotDependOnTheOrder) {
+  DrawerView view(true);
+  const TargetTemplates target = TargetTemplates::Load(ShippedTemplatePath("handle_drawer"));
+  const SceneGraph graph = SceneGraph::Build(view.frame);
+  const MatchResult reference = MatchTemplates(target, graph, FileOrder(target));
+  std::vector<int> order = FileOrder(target);
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::shuffle(order.begin(), order.end(), rng);
+    const MatchResult r = MatchTemplates(target, graph, order);
+    ASSERT_EQ(r.matches.size(), reference.matches.size());
+    for (size_t i = 0; i < r.matches.size(); ++i) EXPECT_EQ(r.matches[i].scene_nodes, reference.matches[i].scene_nodes);
+  }
+}
+
+TEST(TemplateGraphTest, ShippedTemplateHasTableIsSevenConstraints) {
+  const TargetTemplates t = TargetTemplates::Load(ShippedTemplatePath("handle_drawer"));
+  EXPECT_EQ(t.target, "handle_drawer");
+  ASSERT_EQ(t.constraints.size(), 7u);
+  EXPECT_EQ(t.constraints[4].name, "has_handle(front)");
+  EXPECT_EQ(t.constraints[6].name, "convex_box(top,front)");
+  EXPECT_THROW(MatchTemplates(t, SceneGraph::FromParts({}, {}), {0, 1, 2}), Error);
+}
+
+TEST(TemplateGraphTest, ErrorsNameTheFileAndField) {
+  auto error = [](const std::string& yaml) {
+    try {
+      TargetTemplates::Parse(yaml, "bad.yaml");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_THAT(error("target: x\nnodes: {}\n"), HasSubstr("bad.yaml: field 'nodes' must be a non-empty map"));
+  EXPECT_THAT(error("target: x\nnodes: {a: {constraints: [{type: size, length: [1, 2]}]}}\ntemplates: [{nodes: [a]}]\n"),
+              HasSubstr("bad.yaml: nodes.a.constraints[0]: field 'width' is missing"));
+  EXPECT_THAT(error("target: x\nnodes: {a: {constraints: []}}\ntemplates: [{nodes: [b]}]\n"),
+              HasSubstr("names unknown node 'b'"));
+  EXPECT_THAT(error("target: [unclosed"), HasSubstr("bad.yaml: not valid YAML"));
+  EXPECT_THAT(error("target: x\nnodes: {a: {constraints: [{type: convex_box, min_shared_boundary: 1, tolerance: 1}]}}\ntemplates: [{nodes: [a]}]\n"),
+              HasSubstr("is an edge constraint"));
+  try {
+    TargetTemplates::Load("/no/such/template.yaml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cannot read template file '/no/such/template.yaml'"));
+  }
+}
+
+}  // namespace
+}  // namespace seeksim::detector::graph
