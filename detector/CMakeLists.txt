@@ -19,6 +19,7 @@ seeksim_library(seeksim_detector
     graph/template_graph.cc
     graph/matcher.cc
     graph/drawer_detection.cc
+    graph/check_order.cc
   DEPS seeksim_sim opencv_features2d yaml-cpp
   PRIVATE_DEPS opencv_ml opencv_imgcodecs ${PCL_FEATURES_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
 target_compile_definitions(seeksim_detector PUBLIC SEEKSIM_TEMPLATES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/graph/templates")

@@ -36,7 +36,8 @@ std::vector<int> FileOrder(const TargetTemplates& target) {
   return order;
 }
 
-MatchResult MatchTemplates(const TargetTemplates& target, const SceneGraph& graph, const std::vector<int>& order) {
+void RunChecks(const TargetTemplates& target, int n, const std::vector<int>& order, const NodeCheck& node_check,
+               const EdgeCheck& edge_check, std::vector<std::uint32_t>& candidates, CheckStats& stats) {
   const int nf = static_cast<int>(target.constraints.size());
   SEEKSIM_THROW_UNLESS(target.node_ids.size() <= 32, "MatchTemplates: more than 32 template nodes");
   {
@@ -44,57 +45,67 @@ MatchResult MatchTemplates(const TargetTemplates& target, const SceneGraph& grap
     std::sort(sorted.begin(), sorted.end());
     SEEKSIM_THROW_UNLESS(sorted == FileOrder(target), "MatchTemplates: order is not a permutation of the " << nf << " constraints");
   }
-  using Clock = std::chrono::steady_clock;
-  const int n = graph.size();
-  MatchResult r;
-  r.stats.Resize(nf);
+  stats.Resize(nf);
   const std::uint32_t all = target.node_ids.size() == 32 ? 0xffffffffu : ((1u << target.node_ids.size()) - 1);
-  r.candidates.assign(n, all);
-  // Pair results of each edge constraint: -1 unknown, 0 false, 1 true.
-  std::vector<std::vector<signed char>> pair(nf);
-
-  auto timed = [&](int f, const std::function<bool()>& check) {
-    const auto t0 = Clock::now();
-    const bool ok = check();
-    r.stats.seconds[f] += std::chrono::duration<double>(Clock::now() - t0).count();
-    ++r.stats.checks[f];
-    if (!ok) ++r.stats.rejections[f];
+  candidates.assign(n, all);
+  auto counted = [&](int f, bool ok) {
+    ++stats.checks[f];
+    if (!ok) ++stats.rejections[f];
     return ok;
   };
-  auto edge_result = [&](int f, int s, int t) {
-    signed char& cell = pair[f][s * n + t];
-    if (cell < 0) cell = timed(f, [&] { return target.constraints[f].constraint->Check(graph, s, t); }) ? 1 : 0;
-    return cell == 1;
-  };
-
-  const auto start = Clock::now();
+  std::vector<signed char> pair;  // -1 unknown, 0 false, 1 true (for the current edge constraint)
   for (int f : order) {
     const TemplateConstraint& c = target.constraints[f];
     if (!c.is_edge()) {
       const std::uint32_t bit = 1u << c.node;
       for (int s = 0; s < n; ++s) {
-        if (!(r.candidates[s] & bit)) continue;
-        if (!timed(f, [&] { return c.constraint->Check(graph, s); })) r.candidates[s] &= ~bit;
+        if ((candidates[s] & bit) && !counted(f, node_check(f, s))) candidates[s] &= ~bit;
       }
       continue;
     }
-    pair[f].assign(static_cast<size_t>(n) * n, -1);
+    pair.assign(static_cast<size_t>(n) * n, -1);
+    auto edge_result = [&](int s, int t) {
+      signed char& cell = pair[s * n + t];
+      if (cell < 0) cell = counted(f, edge_check(f, s, t)) ? 1 : 0;
+      return cell == 1;
+    };
     const std::uint32_t bit_a = 1u << c.edge_a, bit_b = 1u << c.edge_b;
     // R(F) = {a, b}: s keeps a if some t holding b passes F(s, t); t keeps b likewise.
     for (int role = 0; role < 2; ++role) {
       const std::uint32_t mine = role == 0 ? bit_a : bit_b, other = role == 0 ? bit_b : bit_a;
       for (int s = 0; s < n; ++s) {
-        if (!(r.candidates[s] & mine)) continue;
+        if (!(candidates[s] & mine)) continue;
         bool supported = false;
         for (int t = 0; t < n && !supported; ++t) {
-          if (t == s || !(r.candidates[t] & other)) continue;
-          supported = role == 0 ? edge_result(f, s, t) : edge_result(f, t, s);
+          if (t == s || !(candidates[t] & other)) continue;
+          supported = role == 0 ? edge_result(s, t) : edge_result(t, s);
         }
-        if (!supported) r.candidates[s] &= ~mine;
+        if (!supported) candidates[s] &= ~mine;
       }
     }
   }
+}
+
+MatchResult MatchTemplates(const TargetTemplates& target, const SceneGraph& graph, const std::vector<int>& order) {
+  using Clock = std::chrono::steady_clock;
+  const int n = graph.size();
+  const int nf = static_cast<int>(target.constraints.size());
+  MatchResult r;
+  std::vector<double> seconds(nf, 0.0);
+  auto timed = [&](int f, const std::function<bool()>& check) {
+    const auto t0 = Clock::now();
+    const bool ok = check();
+    seconds[f] += std::chrono::duration<double>(Clock::now() - t0).count();
+    return ok;
+  };
+  const auto start = Clock::now();
+  RunChecks(
+      target, n, order,
+      [&](int f, int s) { return timed(f, [&] { return target.constraints[f].constraint->Check(graph, s); }); },
+      [&](int f, int s, int t) { return timed(f, [&] { return target.constraints[f].constraint->Check(graph, s, t); }); },
+      r.candidates, r.stats);
   r.stats.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  r.stats.seconds = seconds;
 
   // Line 16: subgraphs forming a template (distinct scene nodes, every edge constraint true).
   for (size_t g = 0; g < target.templates.size(); ++g) {

@@ -10,6 +10,7 @@
 // Every check is instrumented: count, rejections, time.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "detector/graph/scene_graph.h"
@@ -40,6 +41,16 @@ struct MatchResult {
 // Checks F in `order` (a permutation of constraint indices). Throws if order
 // is not a permutation, or the target has more than 32 template nodes.
 MatchResult MatchTemplates(const TargetTemplates& target, const SceneGraph& graph, const std::vector<int>& order);
+
+// Algorithm 1's lines 1-15 over n scene nodes with the checks supplied by the
+// caller (the real constraints, or recorded outcomes when learning orders):
+// node_check(f, s) and edge_check(f, s, t) are called exactly when Algorithm
+// 1 needs them (each edge pair at most once per constraint). Fills U(s) and
+// the check and rejection counts.
+using NodeCheck = std::function<bool(int f, int s)>;
+using EdgeCheck = std::function<bool(int f, int s, int t)>;
+void RunChecks(const TargetTemplates& target, int n, const std::vector<int>& order, const NodeCheck& node_check,
+               const EdgeCheck& edge_check, std::vector<std::uint32_t>& candidates, CheckStats& stats);
 
 // The identity order 0, 1, ..., |F|-1.
 std::vector<int> FileOrder(const TargetTemplates& target);

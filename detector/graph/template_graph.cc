@@ -110,6 +110,12 @@ TargetTemplates TargetTemplates::Parse(const std::string& yaml, const std::strin
   } catch (const YAML::Exception& e) {
     SEEKSIM_THROW(source << ": malformed template: " << e.what());
   }
+  // Names identify constraints in order files: a repeated kind on one node becomes "size(top)#2".
+  for (size_t i = 0; i < t.constraints.size(); ++i) {
+    int repeats = 1;
+    for (size_t j = 0; j < i; ++j) repeats += t.constraints[j].name == t.constraints[i].name;
+    if (repeats > 1) t.constraints[i].name += "#" + std::to_string(repeats);
+  }
   return t;
 }
 

@@ -11,7 +11,7 @@
 //     - {name: top_front, nodes: [top, front], edges: [[top, front]]}
 //
 // The constraint set F is every node and edge constraint, in file order;
-// each is named "type(node)" or "type(a,b)".
+// each is named "type(node)" or "type(a,b)" ("#2", "#3" for repeats).
 
 #include <memory>
 #include <string>

@@ -1,0 +1,233 @@
+#include "detector/graph/check_order.h"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <random>
+
+#include "sim/check.h"
+#include "sim/frame_io.h"
+
+namespace seeksim::detector::graph {
+
+OrderTrainingSet OrderTrainingSet::Record(const TargetTemplates& target, const std::vector<const SceneGraph*>& graphs) {
+  using Clock = std::chrono::steady_clock;
+  const int nf = static_cast<int>(target.constraints.size());
+  OrderTrainingSet set;
+  std::vector<double> seconds(nf, 0.0);
+  std::vector<long> checks(nf, 0);
+  for (const SceneGraph* g : graphs) {
+    RecordedFrame frame;
+    frame.n = g->size();
+    frame.node.resize(nf);
+    frame.edge.resize(nf);
+    for (int f = 0; f < nf; ++f) {
+      const TemplateConstraint& c = target.constraints[f];
+      const auto t0 = Clock::now();
+      if (!c.is_edge()) {
+        frame.node[f].resize(frame.n);
+        for (int s = 0; s < frame.n; ++s) frame.node[f][s] = c.constraint->Check(*g, s);
+        checks[f] += frame.n;
+      } else {
+        frame.edge[f].assign(static_cast<size_t>(frame.n) * frame.n, 0);
+        for (int s = 0; s < frame.n; ++s) {
+          for (int t = 0; t < frame.n; ++t) {
+            if (s != t) frame.edge[f][s * frame.n + t] = c.constraint->Check(*g, s, t);
+          }
+        }
+        checks[f] += static_cast<long>(frame.n) * (frame.n - 1);
+      }
+      seconds[f] += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    set.frames.push_back(std::move(frame));
+  }
+  set.cost.resize(nf);
+  for (int f = 0; f < nf; ++f) set.cost[f] = checks[f] > 0 ? seconds[f] / checks[f] : 0.0;
+  return set;
+}
+
+ReplayResult Replay(const TargetTemplates& target, const OrderTrainingSet& data, const std::vector<int>& order) {
+  ReplayResult r;
+  r.stats.Resize(target.constraints.size());
+  std::vector<std::uint32_t> candidates;
+  for (const RecordedFrame& frame : data.frames) {
+    CheckStats stats;
+    RunChecks(
+        target, frame.n, order, [&](int f, int s) { return frame.node[f][s] != 0; },
+        [&](int f, int s, int t) { return frame.edge[f][s * frame.n + t] != 0; }, candidates, stats);
+    r.stats.Add(stats);
+  }
+  for (size_t f = 0; f < data.cost.size(); ++f) r.modelled_seconds += data.cost[f] * r.stats.checks[f];
+  return r;
+}
+
+LearnedOrder CheckOrderPolicy::Learn(const TargetTemplates& target, const OrderTrainingSet& data, std::uint64_t seed) const {
+  SEEKSIM_THROW_UNLESS(data.cost.size() == target.constraints.size(),
+                       "order learning: the training set was recorded for another template");
+  LearnedOrder o = DoLearn(target, data, seed);
+  o.policy = name();
+  o.seed = seed;
+  o.training_seconds = Replay(target, data, o.order).modelled_seconds;
+  return o;
+}
+
+namespace {
+
+std::vector<int> Identity(size_t n) {
+  std::vector<int> v(n);
+  std::iota(v.begin(), v.end(), 0);
+  return v;
+}
+
+class RandomOrder final : public CheckOrderPolicy {
+ public:
+  std::string name() const override { return "random"; }
+
+ protected:
+  LearnedOrder DoLearn(const TargetTemplates& t, const OrderTrainingSet&, std::uint64_t seed) const override {
+    LearnedOrder o;
+    o.order = Identity(t.constraints.size());
+    std::mt19937_64 rng(seed);
+    std::shuffle(o.order.begin(), o.order.end(), rng);
+    return o;
+  }
+};
+
+class SamplingOrder final : public CheckOrderPolicy {
+ public:
+  explicit SamplingOrder(int samples) : samples_(samples) {}
+  std::string name() const override { return "sampling"; }
+
+ protected:
+  LearnedOrder DoLearn(const TargetTemplates& t, const OrderTrainingSet& data, std::uint64_t seed) const override {
+    LearnedOrder best;
+    double best_cost = std::numeric_limits<double>::infinity();
+    std::mt19937_64 rng(seed);
+    std::vector<int> order = Identity(t.constraints.size());
+    for (int i = 0; i < samples_; ++i) {
+      std::shuffle(order.begin(), order.end(), rng);
+      const double cost = Replay(t, data, order).modelled_seconds;
+      if (cost < best_cost) best_cost = cost, best.order = order;
+    }
+    best.runs = samples_;
+    return best;
+  }
+
+ private:
+  int samples_;
+};
+
+// Algorithm 2: repeatedly append argmax h(F) = (n_F / N) / c(F), with n_F and
+// N counted by replaying the order chosen so far followed by F, i.e. only
+// where the earlier constraints passed.
+class GreedyOrder final : public CheckOrderPolicy {
+ public:
+  std::string name() const override { return "greedy"; }
+
+ protected:
+  LearnedOrder DoLearn(const TargetTemplates& t, const OrderTrainingSet& data, std::uint64_t) const override {
+    LearnedOrder o;
+    std::vector<int> remaining = Identity(t.constraints.size());
+    while (!remaining.empty()) {
+      int best = -1;
+      double best_h = -1;
+      for (int f : remaining) {
+        // Replay prefix + F + the rest (in file order, after F): only F's counts are read.
+        std::vector<int> order = o.order;
+        order.push_back(f);
+        for (int g : remaining) {
+          if (g != f) order.push_back(g);
+        }
+        const ReplayResult r = Replay(t, data, order);
+        ++o.runs;
+        const double N = static_cast<double>(r.stats.checks[f]);
+        // Never needed after the prefix: free, so it goes first.
+        const double h = N == 0 ? std::numeric_limits<double>::infinity()
+                                : (r.stats.rejections[f] / N) / std::max(data.cost[f], 1e-12);
+        if (h > best_h) best_h = h, best = f;
+      }
+      o.order.push_back(best);
+      remaining.erase(std::find(remaining.begin(), remaining.end(), best));
+    }
+    return o;
+  }
+};
+
+class OptimalOrder final : public CheckOrderPolicy {
+ public:
+  std::string name() const override { return "optimal"; }
+
+ protected:
+  LearnedOrder DoLearn(const TargetTemplates& t, const OrderTrainingSet& data, std::uint64_t) const override {
+    SEEKSIM_THROW_UNLESS(t.constraints.size() <= 9, "optimal order: " << t.constraints.size()
+                                                                      << " constraints are too many to enumerate (at most 9)");
+    LearnedOrder best;
+    double best_cost = std::numeric_limits<double>::infinity();
+    std::vector<int> order = Identity(t.constraints.size());
+    do {
+      const double cost = Replay(t, data, order).modelled_seconds;
+      ++best.runs;
+      if (cost < best_cost) best_cost = cost, best.order = order;
+    } while (std::next_permutation(order.begin(), order.end()));
+    return best;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<CheckOrderPolicy> MakeCheckOrderPolicy(const std::string& name, int samples) {
+  SEEKSIM_THROW_UNLESS(samples >= 1, "sampling policy: samples = " << samples << " must be >= 1");
+  if (name == "random") return std::make_unique<RandomOrder>();
+  if (name == "sampling") return std::make_unique<SamplingOrder>(samples);
+  if (name == "greedy") return std::make_unique<GreedyOrder>();
+  if (name == "optimal") return std::make_unique<OptimalOrder>();
+  SEEKSIM_THROW("check-order policy '" << name << "' is not known (random, sampling, greedy, optimal)");
+}
+
+void SaveOrder(const LearnedOrder& o, const TargetTemplates& t, const std::string& path) {
+  nlohmann::json j;
+  j["schema_version"] = 1;
+  j["target"] = t.target;
+  j["policy"] = o.policy;
+  j["seed"] = o.seed;
+  j["runs"] = o.runs;
+  j["training_seconds"] = o.training_seconds;
+  for (int f : o.order) j["order"].push_back(t.constraints[f].name);
+  sim::WriteTextAtomically(j.dump(2) + "\n", path);
+}
+
+LearnedOrder LoadOrder(const std::string& path, const TargetTemplates& t) {
+  std::ifstream in(path);
+  SEEKSIM_THROW_UNLESS(in.good(), "cannot read order file '" << path << "'");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    SEEKSIM_THROW("order file '" << path << "' is not valid JSON: " << e.what());
+  }
+  SEEKSIM_THROW_UNLESS(j.value("target", "") == t.target,
+                       path << ": field 'target' = " << j.value("target", "?") << " is not '" << t.target << "'");
+  SEEKSIM_THROW_UNLESS(j.contains("order") && j["order"].is_array(), path << ": field 'order' is missing");
+  LearnedOrder o;
+  o.policy = j.value("policy", "");
+  o.seed = j.value("seed", 0ull);
+  o.runs = j.value("runs", 0);
+  for (const nlohmann::json& name : j["order"]) {
+    int index = -1;
+    for (size_t f = 0; f < t.constraints.size(); ++f) {
+      if (name.is_string() && t.constraints[f].name == name.get<std::string>()) index = static_cast<int>(f);
+    }
+    SEEKSIM_THROW_UNLESS(index >= 0, path << ": field 'order' names unknown constraint " << name);
+    o.order.push_back(index);
+  }
+  std::vector<int> sorted = o.order;
+  std::sort(sorted.begin(), sorted.end());
+  SEEKSIM_THROW_UNLESS(sorted == Identity(t.constraints.size()),
+                       path << ": field 'order' must name each of the " << t.constraints.size() << " constraints once");
+  return o;
+}
+
+}  // namespace seeksim::detector::graph

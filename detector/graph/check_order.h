@@ -1,0 +1,65 @@
+#pragma once
+// Constraint-checking orders (seed 000 section V and VI.E) and the policies
+// that learn them: random, sampling (best of N random orders on training
+// data), greedy (Algorithm 2) and optimal (exhaustive), behind one interface.
+//
+// Learning replays Algorithm 1 (RunChecks) on recorded outcomes: every
+// constraint is evaluated once on every scene node (and pair) of every
+// training frame, and timed, so replays cost no geometry and the check costs
+// c(F) are measured means, not guesses. An order's cost is sum_F c(F) x its
+// number of checks under that order.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "detector/graph/matcher.h"
+
+namespace seeksim::detector::graph {
+
+struct RecordedFrame {
+  int n = 0;                                    // scene nodes
+  std::vector<std::vector<signed char>> node;   // [f][s]: outcome of node constraint f (empty for edge constraints)
+  std::vector<std::vector<signed char>> edge;   // [f][s * n + t]: outcome of edge constraint f
+};
+
+struct OrderTrainingSet {
+  std::vector<RecordedFrame> frames;
+  std::vector<double> cost;                     // c(F), seconds per check
+  // Evaluates and times every constraint on every node / pair of each graph.
+  static OrderTrainingSet Record(const TargetTemplates& target, const std::vector<const SceneGraph*>& graphs);
+};
+
+struct ReplayResult {
+  CheckStats stats;                             // summed over frames
+  double modelled_seconds = 0;                  // sum_F c(F) checks(F)
+};
+ReplayResult Replay(const TargetTemplates& target, const OrderTrainingSet& data, const std::vector<int>& order);
+
+struct LearnedOrder {
+  std::string policy;
+  std::vector<int> order;
+  int runs = 0;                                 // sequence-checking runs (replays over the training set) used
+  double training_seconds = 0;                  // modelled cost of the order on the training set
+  std::uint64_t seed = 0;
+};
+
+class CheckOrderPolicy {
+ public:
+  virtual ~CheckOrderPolicy() = default;
+  LearnedOrder Learn(const TargetTemplates& target, const OrderTrainingSet& data, std::uint64_t seed) const;
+  virtual std::string name() const = 0;
+
+ protected:
+  virtual LearnedOrder DoLearn(const TargetTemplates& target, const OrderTrainingSet& data, std::uint64_t seed) const = 0;
+};
+
+// "random", "sampling" (samples = 300), "greedy", "optimal".
+std::unique_ptr<CheckOrderPolicy> MakeCheckOrderPolicy(const std::string& name, int samples = 300);
+
+// Orders on disk: {"schema_version", "target", "policy", "seed", "runs", "order": [constraint names]}.
+void SaveOrder(const LearnedOrder& order, const TargetTemplates& target, const std::string& path);
+LearnedOrder LoadOrder(const std::string& path, const TargetTemplates& target);
+
+}  // namespace seeksim::detector::graph

@@ -1,0 +1,102 @@
+#include "detector/graph/check_order.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/check.h"
+
+namespace seeksim::detector::graph {
+namespace {
+
+// One template node with four node constraints (their geometry is not used:
+// the outcomes below are recorded by hand).
+TargetTemplates SingleNode() {
+  return TargetTemplates::Parse(R"(
+target: single
+nodes:
+  v:
+    constraints:
+      - {type: size, length: [0, 1], width: [0, 1]}
+      - {type: orientation, direction: up, max_angle_deg: 10}
+      - {type: location, min: [0, 0, 0], max: [1, 1, 1]}
+      - {type: size, length: [0, 2], width: [0, 2]}
+templates: [{nodes: [v]}]
+)", "single.yaml");
+}
+
+// Scene nodes whose outcomes follow the product distribution exactly:
+// constraint i fails with probability fail[i], independently of the others.
+OrderTrainingSet Independent(const std::vector<int>& fail_of_4, const std::vector<double>& cost) {
+  // fail_of_4[i] / 4 is the failure probability: enumerate 4^4 outcome patterns.
+  RecordedFrame frame;
+  frame.node.assign(4, {});
+  frame.edge.assign(4, {});
+  for (int code = 0; code < 256; ++code) {
+    for (int i = 0; i < 4; ++i) {
+      const int digit = (code >> (2 * i)) & 3;
+      frame.node[i].push_back(digit >= fail_of_4[i]);  // passes for 4 - fail of the 4 digits
+    }
+  }
+  frame.n = 256;
+  OrderTrainingSet set;
+  set.frames.push_back(frame);
+  set.cost = cost;
+  return set;
+}
+
+// Seed 000 Lemma 5.1: with one template node and independent constraints, the
+// greedy order is the optimum over all 4! orders.
+TEST(CheckOrderTest, GreedyEqualsOptimalOnASingleNodeWithIndependentConstraints) {
+  const TargetTemplates t = SingleNode();
+  for (const auto& [fail, cost] : std::vector<std::pair<std::vector<int>, std::vector<double>>>{
+           {{1, 3, 2, 1}, {1e-6, 4e-6, 2e-6, 3e-7}}, {{3, 1, 1, 2}, {5e-6, 1e-6, 2e-6, 2e-6}}}) {
+    const OrderTrainingSet data = Independent(fail, cost);
+    const LearnedOrder greedy = MakeCheckOrderPolicy("greedy")->Learn(t, data, 1);
+    const LearnedOrder optimal = MakeCheckOrderPolicy("optimal")->Learn(t, data, 1);
+    EXPECT_NEAR(greedy.training_seconds, optimal.training_seconds, 1e-15);
+    EXPECT_EQ(optimal.runs, 24);
+    EXPECT_EQ(greedy.runs, 4 + 3 + 2 + 1);
+    const LearnedOrder random = MakeCheckOrderPolicy("random")->Learn(t, data, 5);
+    EXPECT_GE(random.training_seconds, optimal.training_seconds - 1e-15);
+    const LearnedOrder sampling = MakeCheckOrderPolicy("sampling", 50)->Learn(t, data, 5);
+    EXPECT_GE(sampling.training_seconds, optimal.training_seconds - 1e-15);
+    EXPECT_EQ(sampling.runs, 50);
+  }
+}
+
+TEST(CheckOrderTest, ReplayCountsChecksOnlyWhereStillNeeded) {
+  const TargetTemplates t = SingleNode();
+  const OrderTrainingSet data = Independent({2, 0, 0, 0}, {1, 1, 1, 1});
+  // Constraint 0 first rejects half of the 256 nodes: the others see 128.
+  const ReplayResult r = Replay(t, data, {0, 1, 2, 3});
+  EXPECT_EQ(r.stats.checks[0], 256);
+  EXPECT_EQ(r.stats.rejections[0], 128);
+  EXPECT_EQ(r.stats.checks[1], 128);
+  EXPECT_DOUBLE_EQ(r.modelled_seconds, 256 + 3 * 128);
+}
+
+TEST(CheckOrderTest, OrdersRoundTripThroughJsonAndBadFilesAreNamed) {
+  const TargetTemplates t = SingleNode();
+  LearnedOrder o;
+  o.policy = "greedy";
+  o.order = {2, 0, 3, 1};
+  o.runs = 10;
+  o.seed = 4;
+  const std::string path = ::testing::TempDir() + "/order.json";
+  SaveOrder(o, t, path);
+  const LearnedOrder back = LoadOrder(path, t);
+  EXPECT_EQ(back.order, o.order);
+  EXPECT_EQ(back.policy, "greedy");
+  EXPECT_EQ(back.runs, 10);
+  std::ofstream(path) << R"json({"target": "single", "order": ["size(v)", "size(v)"]})json";
+  EXPECT_THROW(LoadOrder(path, t), Error);
+  std::ofstream(path) << "{broken";
+  EXPECT_THROW(LoadOrder(path, t), Error);
+  EXPECT_THROW(LoadOrder("/no/such/order.json", t), Error);
+  EXPECT_THROW(MakeCheckOrderPolicy("clever"), Error);
+}
+
+}  // namespace
+}  // namespace seeksim::detector::graph
