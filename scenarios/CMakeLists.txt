@@ -10,6 +10,8 @@ seeksim_library(seeksim_scenarios
     green_box_trials.cc
     roc.cc
     search_benchmark.cc
+    drawer_dataset.cc
+    table3.cc
   DEPS seeksim_planner seeksim_sim)
 target_compile_definitions(seeksim_scenarios PUBLIC
   SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}")

@@ -14,6 +14,7 @@
 #include "scenarios/green_box_trials.h"
 #include "scenarios/roc.h"
 #include "scenarios/search_benchmark.h"
+#include "scenarios/table3.h"
 #include "scenarios/render_benchmark.h"
 #include "scenarios/render_command.h"
 #include "scenarios/scene_catalog.h"
@@ -70,6 +71,19 @@ int main(int argc, char** argv) {
   bench_search->add_option("--absent-rate", bench_trials.absent_rate)->check(CLI::Range(0.0, 1.0));
   bench_search->add_option("--model", bench_trials.model_dir, "trained detector");
   bench_search->add_option("--json", bench_search_json, "write the figures as JSON (headline: ratio)");
+
+  Table3Options table3;
+  std::string table3_json;
+  CLI::App* table3_cmd = app.add_subcommand("table3", "seed 000 Table III: checking orders for the handle drawer");
+  table3_cmd->add_option("--seed", table3.seed);
+  table3_cmd->add_option("--train", table3.train_targets, "training frames with the drawer")->check(CLI::Range(1, 10000));
+  table3_cmd->add_option("--test", table3.test_targets, "test frames with the drawer")->check(CLI::Range(1, 10000));
+  table3_cmd->add_option("--backgrounds", table3.backgrounds, "background frames, half train, half test")
+      ->check(CLI::Range(0, 10000));
+  table3_cmd->add_option("--random-orders", table3.random_orders)->check(CLI::Range(1, 100000));
+  table3_cmd->add_option("--random-measured", table3.random_measured, "random orders timed for real")->check(CLI::Range(1, 100000));
+  table3_cmd->add_option("--orders-out", table3.orders_out, "directory for the learned orders (JSON)");
+  table3_cmd->add_option("--json", table3_json, "write the figures as JSON");
 
   DemoOptions demo;
   CLI::App* demo_cmd = app.add_subcommand("demo", "render every scene, then train and run the green-box search");
@@ -134,6 +148,13 @@ int main(int argc, char** argv) {
       if (!bench_json.empty()) {
         WriteJson(ToJson(result), bench_json);
         std::cout << "wrote " << bench_json << "\n";
+      }
+    } else if (table3_cmd->parsed()) {
+      const Table3Row row = RunHandleDrawerTable3(table3, std::cout);
+      std::cout << "\n" << FormatTable3(row);
+      if (!table3_json.empty()) {
+        WriteJson(Table3Json(row, table3), table3_json);
+        std::cout << "wrote " << table3_json << "\n";
       }
     } else if (bench_search->parsed()) {
       std::ostringstream quiet;
