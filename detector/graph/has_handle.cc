@@ -10,7 +10,9 @@ namespace seeksim::detector::graph {
 HasHandleConstraint::HasHandleConstraint(const YAML::Node& e, const std::string& w)
     : offset_(internal::Range(e, "offset", w)),
       length_(internal::Range(e, "length", w)),
-      min_points_(static_cast<int>(internal::Number(e, "min_points", w))) {}
+      min_points_(static_cast<int>(internal::Number(e, "min_points", w))),
+      max_width_(internal::Number(e, "max_width", w)),
+      margin_(internal::Number(e, "margin", w)) {}
 
 std::optional<Eigen::Vector3d> HasHandleConstraint::FindHandle(const SceneGraph& g, const SurfaceNode& n) const {
   // Pixels in the surface's image box (grown by a quarter) whose points stand off its plane.
@@ -25,7 +27,9 @@ std::optional<Eigen::Vector3d> HasHandleConstraint::FindHandle(const SceneGraph&
       if (!std::isfinite(p[0])) continue;
       const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - n.centroid_B;
       if (!internal::In(d.dot(n.normal_B), offset_)) continue;
-      if (std::abs(d.dot(n.axis1_B)) > n.extent1 / 2 || std::abs(d.dot(n.axis2_B)) > n.extent2 / 2) continue;
+      // Within the footprint shrunk by `margin` on each side: what stands in
+      // front of a surface's edge (the floor at a box's foot) is no handle.
+      if (std::abs(d.dot(n.axis1_B)) > n.extent1 / 2 - margin_ || std::abs(d.dot(n.axis2_B)) > n.extent2 / 2 - margin_) continue;
       mask.at<unsigned char>(v, u) = 255;
     }
   }
@@ -44,7 +48,7 @@ std::optional<Eigen::Vector3d> HasHandleConstraint::FindHandle(const SceneGraph&
     Eigen::Vector3d centroid, a1, a2, normal;
     double e1 = 0, e2 = 0;
     PrincipalExtents(pts, centroid, a1, a2, normal, e1, e2);
-    if (internal::In(e1, length_)) return centroid;
+    if (internal::In(e1, length_) && e2 <= max_width_) return centroid;
   }
   return std::nullopt;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Has_handle (seed 000 Table I): points in a 3D box in front of a surface
 // (standing off its plane by `offset` along its normal, within its
-// footprint) form a connected component whose length is handle-sized.
+// footprint, `margin` in from its edges) form a connected component that is
+// handle-shaped: length in `length`, width at most `max_width`.
 
 #include <optional>
 
@@ -25,6 +26,7 @@ class HasHandleConstraint final : public Constraint {
  private:
   std::pair<double, double> offset_, length_;
   int min_points_;
+  double max_width_, margin_;
 };
 
 }  // namespace seeksim::detector::graph

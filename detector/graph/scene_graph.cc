@@ -111,9 +111,9 @@ SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& la
     n.bbox = cv::boundingRect(n.pixels);
   }
   // Edges: every pair. Two surfaces are adjacent when each comes within
-  // `reach` (about 4 cm at the surface's depth, so a dropout band or a lip
+  // `reach` (about 6 cm at the surface's depth, so a dropout band or a lip
   // between them does not separate them) of the other in the image, and the
-  // touching pixels of each lie within 5 cm of the other's plane.
+  // touching pixels of each lie within 8 cm of the other's plane.
   g.edges_.resize(static_cast<size_t>(count) * count);
   for (int a = 0; a < count; ++a) {
     for (int b = 0; b < count; ++b) g.edges_[a * count + b] = SurfaceEdge{a, b, false, 0.0};
@@ -125,7 +125,7 @@ SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& la
     const SurfaceNode& n = g.nodes_[a];
     if (n.points_B.size() < 3) continue;
     const double depth = (X.inverse() * n.centroid_B).z();
-    reach[a] = std::clamp(static_cast<int>(0.04 * frame.intrinsics.fx / std::max(depth, 0.1)), 2, 40);
+    reach[a] = std::clamp(static_cast<int>(0.06 * frame.intrinsics.fx / std::max(depth, 0.1)), 2, 60);
     cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
     for (const cv::Point& p : n.pixels) mask.at<unsigned char>(p) = 255;
     // Dilate only around the surface's box.
@@ -133,7 +133,7 @@ SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& la
     near_box[a] = cv::Rect(n.bbox.x - r, n.bbox.y - r, n.bbox.width + 2 * r, n.bbox.height + 2 * r) & cv::Rect(0, 0, w, h);
     cv::dilate(mask(near_box[a]), near[a], cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
   }
-  // touching[a][b]: pixels of b within a's reach and within 5 cm of a's plane.
+  // touching[a][b]: pixels of b within a's reach and within 8 cm of a's plane.
   std::vector<int> touching(static_cast<size_t>(count) * count, 0);
   for (int b = 0; b < count; ++b) {
     for (size_t i = 0; i < g.nodes_[b].pixels.size(); ++i) {
@@ -142,7 +142,7 @@ SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& la
         if (a == b || near[a].empty() || !near_box[a].contains(p)) continue;
         if (!near[a].at<unsigned char>(p.y - near_box[a].y, p.x - near_box[a].x)) continue;
         const SurfaceNode& na = g.nodes_[a];
-        if (std::abs((g.nodes_[b].points_B[i] - na.centroid_B).dot(na.normal_B)) > 0.05) continue;
+        if (std::abs((g.nodes_[b].points_B[i] - na.centroid_B).dot(na.normal_B)) > 0.08) continue;
         ++touching[a * count + b];
       }
     }

@@ -97,7 +97,7 @@ SceneGraph BoardGraph(bool with_handle) {
 }
 
 TEST_F(HasHandleTest, FindsABarInFrontOfABoardAndNothingOnABareOne) {
-  const std::string yaml = "{type: has_handle, offset: [0.015, 0.07], length: [0.1, 0.3], min_points: 40}";
+  const std::string yaml = "{type: has_handle, offset: [0.015, 0.07], length: [0.1, 0.3], max_width: 0.05, margin: 0.03, min_points: 40}";
   for (bool with_handle : {true, false}) {
     const SceneGraph g = BoardGraph(with_handle);
     int board = -1;
