@@ -12,6 +12,7 @@ seeksim_library(seeksim_scenarios
     search_benchmark.cc
     drawer_dataset.cc
     table3.cc
+    detect_benchmark.cc
   DEPS seeksim_planner seeksim_sim)
 target_compile_definitions(seeksim_scenarios PUBLIC
   SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}")

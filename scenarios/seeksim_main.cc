@@ -10,6 +10,7 @@
 
 #include "scenarios/build_info.h"
 #include "scenarios/demo.h"
+#include "scenarios/detect_benchmark.h"
 #include "scenarios/green_box_training.h"
 #include "scenarios/green_box_trials.h"
 #include "scenarios/roc.h"
@@ -62,6 +63,14 @@ int main(int argc, char** argv) {
   bench_render->add_option("--frames", bench.frames, "timed frames per scene")->check(CLI::Range(1, 100000));
   bench_render->add_option("--scene", bench.scenes, "scenes (default: all shipped)");
   bench_render->add_option("--json", bench_json, "write the figures as JSON");
+
+  DetectBenchmarkOptions bench_detect_options;
+  std::string bench_detect_json;
+  CLI::App* bench_detect = bench_cmd->add_subcommand("detect", "whole drawer detection beside the bare segmentation");
+  bench_detect->add_option("--frames", bench_detect_options.frames)->check(CLI::Range(1, 100000));
+  bench_detect->add_option("--width", bench_detect_options.width)->check(CLI::Range(1, 100000));
+  bench_detect->add_option("--height", bench_detect_options.height)->check(CLI::Range(1, 100000));
+  bench_detect->add_option("--json", bench_detect_json, "write detect_ms and segment_ms as JSON");
 
   GreenBoxTrialOptions bench_trials;
   std::string bench_search_json;
@@ -155,6 +164,13 @@ int main(int argc, char** argv) {
       if (!table3_json.empty()) {
         WriteJson(Table3Json(row, table3), table3_json);
         std::cout << "wrote " << table3_json << "\n";
+      }
+    } else if (bench_detect->parsed()) {
+      const DetectBenchmarkResult r = RunDetectBenchmark(bench_detect_options);
+      std::cout << FormatDetectBenchmark(r, bench_detect_options);
+      if (!bench_detect_json.empty()) {
+        WriteJson(DetectBenchmarkJson(r, bench_detect_options), bench_detect_json);
+        std::cout << "wrote " << bench_detect_json << "\n";
       }
     } else if (bench_search->parsed()) {
       std::ostringstream quiet;

@@ -99,16 +99,17 @@ SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& la
     if (n.points_B.size() < 3) continue;
     PrincipalExtents(n.points_B, n.centroid_B, n.axis1_B, n.axis2_B, n.normal_B, n.extent1, n.extent2, &n.centre_B);
     if (n.normal_B.dot(camera - n.centroid_B) < 0) n.normal_B = -n.normal_B;
-    cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
-    for (const cv::Point& p : n.pixels) mask.at<unsigned char>(p) = 255;
+    // Contour on the surface's own box (offset back to image coordinates).
+    n.bbox = cv::boundingRect(n.pixels);
+    cv::Mat mask = cv::Mat::zeros(n.bbox.size(), CV_8UC1);
+    for (const cv::Point& p : n.pixels) mask.at<unsigned char>(p.y - n.bbox.y, p.x - n.bbox.x) = 255;
     std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, n.bbox.tl());
     size_t best = 0;
     for (size_t c = 0; c < contours.size(); ++c) {
       if (cv::contourArea(contours[c]) > cv::contourArea(contours[best])) best = c;
     }
     if (!contours.empty()) n.contour = contours[best];
-    n.bbox = cv::boundingRect(n.pixels);
   }
   // Edges: every pair. Two surfaces are adjacent when each comes within
   // `reach` (about 6 cm at the surface's depth, so a dropout band or a lip
@@ -126,12 +127,15 @@ SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& la
     if (n.points_B.size() < 3) continue;
     const double depth = (X.inverse() * n.centroid_B).z();
     reach[a] = std::clamp(static_cast<int>(0.06 * frame.intrinsics.fx / std::max(depth, 0.1)), 2, 60);
-    cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
-    for (const cv::Point& p : n.pixels) mask.at<unsigned char>(p) = 255;
     // Dilate only around the surface's box.
     const int r = reach[a];
     near_box[a] = cv::Rect(n.bbox.x - r, n.bbox.y - r, n.bbox.width + 2 * r, n.bbox.height + 2 * r) & cv::Rect(0, 0, w, h);
-    cv::dilate(mask(near_box[a]), near[a], cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
+    // Pixels within r of the surface: a distance transform costs the same for any r.
+    cv::Mat outside(near_box[a].size(), CV_8UC1, cv::Scalar(255));
+    for (const cv::Point& p : n.pixels) outside.at<unsigned char>(p.y - near_box[a].y, p.x - near_box[a].x) = 0;
+    cv::Mat distance;
+    cv::distanceTransform(outside, distance, cv::DIST_L2, 3);
+    near[a] = distance <= r;
   }
   // touching[a][b]: pixels of b within a's reach and within 8 cm of a's plane.
   std::vector<int> touching(static_cast<size_t>(count) * count, 0);

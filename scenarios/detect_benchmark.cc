@@ -1,0 +1,85 @@
+#include "scenarios/detect_benchmark.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "detector/graph/drawer_detection.h"
+#include "scenarios/build_info.h"
+#include "scenarios/scene_catalog.h"
+#include "sim/check.h"
+#include "sim/renderer.h"
+#include "sim/sensor_noise.h"
+
+namespace seeksim::scenarios {
+namespace {
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+}  // namespace
+
+DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
+  SEEKSIM_THROW_UNLESS(o.frames >= 1, "--frames = " << o.frames << " must be >= 1");
+  namespace graph = detector::graph;
+  using Clock = std::chrono::steady_clock;
+  const SceneInfo scene = ResolveScene("baxter_drawer");
+  sim::World world = sim::World::FromFile(scene.path);
+  world.Reset(scene.keyframe);
+  sim::Renderer renderer(world);
+  sim::RenderOptions render;
+  render.width = o.width;
+  render.height = o.height;
+  render.labels = false;
+  const graph::TargetTemplates target = graph::TargetTemplates::Load(graph::ShippedTemplatePath("handle_drawer"));
+  const std::vector<int> order = graph::FileOrder(target);
+  std::mt19937_64 rng(o.seed);
+  std::vector<double> segment, build, check, total;
+  DetectBenchmarkResult r;
+  for (int i = -1; i < o.frames; ++i) {
+    sim::RgbdFrame frame = renderer.Render(world, world.camera_id(scene.robot_camera), render);
+    sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
+    // Bare segmentation, then the whole detection, on the same frame.
+    auto t0 = Clock::now();
+    graph::SegmentPlanes(frame);
+    const double seg = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    t0 = Clock::now();
+    const graph::SceneGraph g = graph::SceneGraph::Build(frame);
+    const graph::MatchResult m = graph::MatchTemplates(target, g, order);
+    const auto drawers = graph::DescribeDrawers(target, g, m);
+    const double all = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    if (i < 0) continue;  // warm-up
+    segment.push_back(seg);
+    build.push_back(g.build_ms);
+    check.push_back(1000 * m.stats.total_seconds);
+    total.push_back(all);
+    r.detections += !drawers.empty();
+  }
+  r.frames = o.frames;
+  r.segment_ms = Median(segment);
+  r.graph_ms = Median(build);
+  r.check_ms = Median(check);
+  r.detect_ms = Median(total);
+  return r;
+}
+
+std::string FormatDetectBenchmark(const DetectBenchmarkResult& r, const DetectBenchmarkOptions& o) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "handle-drawer detection at %dx%d, median of %d frames (xtion noise), drawer found in %d\n"
+                "  bare segmentation   %8.1f ms\n  scene graph         %8.1f ms\n  constraint checking %8.2f ms\n"
+                "  whole detection     %8.1f ms   (%.2fx the bare segmentation; goal <= 30 ms)\n",
+                o.width, o.height, r.frames, r.detections, r.segment_ms, r.graph_ms, r.check_ms, r.detect_ms,
+                r.detect_ms / std::max(r.segment_ms, 1e-9));
+  return line;
+}
+
+nlohmann::json DetectBenchmarkJson(const DetectBenchmarkResult& r, const DetectBenchmarkOptions& o) {
+  return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"seed", o.seed}, {"width", o.width},
+          {"height", o.height}, {"frames", r.frames}, {"segment_ms", r.segment_ms}, {"graph_ms", r.graph_ms},
+          {"check_ms", r.check_ms}, {"detect_ms", r.detect_ms}, {"ratio", r.detect_ms / std::max(r.segment_ms, 1e-9)},
+          {"detections", r.detections}};
+}
+
+}  // namespace seeksim::scenarios

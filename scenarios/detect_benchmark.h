@@ -1,0 +1,31 @@
+#pragma once
+// `seeksim bench detect`: the whole handle-drawer detection (segmentation,
+// scene graph, constraint checking, description) on the Baxter's wrist
+// camera frame at the given resolution, beside the bare plane segmentation
+// (normals + OrganizedMultiPlaneSegmentation) measured in the same run.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace seeksim::scenarios {
+
+struct DetectBenchmarkOptions {
+  int width = 640, height = 480;
+  int frames = 10;
+  std::uint64_t seed = 1;
+};
+
+struct DetectBenchmarkResult {
+  double segment_ms = 0;   // median
+  double graph_ms = 0;     // median, scene graph after segmentation
+  double check_ms = 0;     // median, Algorithm 1 lines 2-15
+  double detect_ms = 0;    // median, everything
+  int detections = 0;      // frames with a drawer found
+  int frames = 0;
+};
+
+DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& options);
+std::string FormatDetectBenchmark(const DetectBenchmarkResult& r, const DetectBenchmarkOptions& o);
+nlohmann::json DetectBenchmarkJson(const DetectBenchmarkResult& r, const DetectBenchmarkOptions& o);
+
+}  // namespace seeksim::scenarios
