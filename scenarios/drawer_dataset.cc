@@ -43,6 +43,13 @@ std::vector<LabelledGraph> GenerateDrawerFrames(const DrawerDatasetOptions& o, s
   const std::vector<mjtNum> geom_size(m.geom_size, m.geom_size + 3 * m.ngeom), geom_pos(m.geom_pos, m.geom_pos + 3 * m.ngeom),
       site_pos(m.site_pos, m.site_pos + 3 * m.nsite), body_pos(m.body_pos, m.body_pos + 3 * m.nbody),
       body_quat(m.body_quat, m.body_quat + 4 * m.nbody);
+  auto restore = [&] {
+    std::copy(geom_size.begin(), geom_size.end(), m.geom_size);
+    std::copy(geom_pos.begin(), geom_pos.end(), m.geom_pos);
+    std::copy(site_pos.begin(), site_pos.end(), m.site_pos);
+    std::copy(body_pos.begin(), body_pos.end(), m.body_pos);
+    std::copy(body_quat.begin(), body_quat.end(), m.body_quat);
+  };
   const int top_site = world.site_id("drawer_top_center");
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -56,11 +63,7 @@ std::vector<LabelledGraph> GenerateDrawerFrames(const DrawerDatasetOptions& o, s
   int redraws = 0;
   for (int i = 0; i < total; ++i) {
     const bool present = i < o.targets;
-    std::copy(geom_size.begin(), geom_size.end(), m.geom_size);
-    std::copy(geom_pos.begin(), geom_pos.end(), m.geom_pos);
-    std::copy(site_pos.begin(), site_pos.end(), m.site_pos);
-    std::copy(body_pos.begin(), body_pos.end(), m.body_pos);
-    std::copy(body_quat.begin(), body_quat.end(), m.body_quat);
+    restore();
     world.Reset(scene.keyframe);
     Eigen::Vector3d look;
     if (present) {
@@ -116,12 +119,7 @@ std::vector<LabelledGraph> GenerateDrawerFrames(const DrawerDatasetOptions& o, s
     frames.push_back(std::move(item));
     if ((i + 1) % 10 == 0 || i + 1 == total) log << "  drawer frames: " << i + 1 << "/" << total << "\n" << std::flush;
   }
-  // Leave the model as loaded.
-  std::copy(geom_size.begin(), geom_size.end(), m.geom_size);
-  std::copy(geom_pos.begin(), geom_pos.end(), m.geom_pos);
-  std::copy(site_pos.begin(), site_pos.end(), m.site_pos);
-  std::copy(body_pos.begin(), body_pos.end(), m.body_pos);
-  std::copy(body_quat.begin(), body_quat.end(), m.body_quat);
+  restore();  // leave the model as loaded
   return frames;
 }
 

@@ -191,6 +191,32 @@ TEST(CliTest, RunRejectsUnknownScenarioAndPolicy) {
   EXPECT_THAT(r.output, HasSubstr("spiral"));
 }
 
+TEST(CliTest, Table3WritesTheIssuesKeys) {
+  const std::string json = ::testing::TempDir() + "/cli_table3.json";
+  fs::remove(json);
+  const CliRun r = Seeksim("table3 --train 2 --test 2 --backgrounds 2 --random-orders 3 --random-measured 1 --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("Algorithm 2"));
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"random_ms", "sampling_ms", "greedy_ms", "optimal_ms", "greedy_runs", "sampling_runs",
+                          "precision", "recall"}) {
+    EXPECT_TRUE(j["handle_box"].contains(key)) << key;
+  }
+  EXPECT_EQ(j["handle_box"]["greedy_runs"], 28);  // 7 + 6 + ... + 1 replays for 7 constraints
+  EXPECT_EQ(j["handle_box"]["sampling_runs"], 300);
+}
+
+TEST(CliTest, BenchDetectWritesDetectAndSegmentTimes) {
+  const std::string json = ::testing::TempDir() + "/cli_bench_detect.json";
+  const CliRun r = Seeksim("bench detect --frames 1 --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_GT(j["detect_ms"].get<double>(), j["segment_ms"].get<double>() * 0.5);
+  EXPECT_GT(j["segment_ms"].get<double>(), 0.0);
+}
+
 TEST(CliTest, BenchRenderWritesItsFiguresAsJson) {
   const std::string json = ::testing::TempDir() + "/cli_bench.json";
   fs::remove(json);
