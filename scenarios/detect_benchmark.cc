@@ -42,7 +42,7 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
     sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
     // Bare segmentation, then the whole detection, on the same frame.
     auto t0 = Clock::now();
-    graph::SegmentPlanes(frame);
+    graph::SegmentPlanes(graph::Subsample(frame, graph::SegmentationOptions().downsample));
     const double seg = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     t0 = Clock::now();
     const graph::SceneGraph g = graph::SceneGraph::Build(frame);

@@ -1,5 +1,6 @@
 #include "detector/graph/has_handle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -15,11 +16,25 @@ HasHandleConstraint::HasHandleConstraint(const YAML::Node& e, const std::string&
       margin_(internal::Number(e, "margin", w)) {}
 
 std::optional<Eigen::Vector3d> HasHandleConstraint::FindHandle(const SceneGraph& g, const SurfaceNode& n) const {
-  // Pixels in the surface's image box (grown by a quarter) whose points stand off its plane.
+  // Pixels around the surface's image box whose points stand off its plane.
   const cv::Mat& P = g.points_B();
-  const cv::Rect grown = cv::Rect(n.bbox.x - n.bbox.width / 4, n.bbox.y - n.bbox.height / 4, n.bbox.width * 3 / 2,
+  const cv::Rect grown = cv::Rect(n.bbox.x - n.bbox.width / 2, n.bbox.y - n.bbox.height / 4, n.bbox.width * 2,
                                   n.bbox.height * 3 / 2) &
                          cv::Rect(0, 0, P.cols, P.rows);
+  // The face's in-plane horizontal and vertical directions: the handle is a
+  // horizontal bar, so it may run past a (fragmented) face sideways by 10 cm,
+  // but must stay `margin` inside it vertically (what stands at a box's foot,
+  // such as the floor, is no handle).
+  Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(n.normal_B);
+  if (across.norm() < 1e-6) across = n.axis1_B;
+  across.normalize();
+  const Eigen::Vector3d up = n.normal_B.cross(across).normalized();
+  double lo_up = INFINITY, hi_up = -INFINITY, lo_across = INFINITY, hi_across = -INFINITY;
+  for (const Eigen::Vector3d& q : n.points_B) {
+    const Eigen::Vector3d d = q - n.centroid_B;
+    lo_up = std::min(lo_up, d.dot(up)), hi_up = std::max(hi_up, d.dot(up));
+    lo_across = std::min(lo_across, d.dot(across)), hi_across = std::max(hi_across, d.dot(across));
+  }
   cv::Mat mask = cv::Mat::zeros(grown.size(), CV_8UC1);
   for (int v = 0; v < grown.height; ++v) {
     for (int u = 0; u < grown.width; ++u) {
@@ -27,16 +42,21 @@ std::optional<Eigen::Vector3d> HasHandleConstraint::FindHandle(const SceneGraph&
       if (!std::isfinite(p[0])) continue;
       const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - n.centroid_B;
       if (!internal::In(d.dot(n.normal_B), offset_)) continue;
-      // Within the footprint shrunk by `margin` on each side: what stands in
-      // front of a surface's edge (the floor at a box's foot) is no handle.
-      if (std::abs(d.dot(n.axis1_B)) > n.extent1 / 2 - margin_ || std::abs(d.dot(n.axis2_B)) > n.extent2 / 2 - margin_) continue;
+      const double a = d.dot(across), h = d.dot(up);
+      if (h < lo_up + margin_ || h > hi_up - margin_ || a < lo_across - 0.1 || a > hi_across + 0.1) continue;
       mask.at<unsigned char>(v, u) = 255;
     }
   }
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  for (int c = 1; c < count; ++c) {
-    if (stats.at<int>(c, cv::CC_STAT_AREA) < min_points_) continue;
+  // Largest components first: a post or a speck must not stand in for the bar.
+  std::vector<int> order;
+  for (int c = 1; c < count; ++c) order.push_back(c);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return stats.at<int>(a, cv::CC_STAT_AREA) > stats.at<int>(b, cv::CC_STAT_AREA);
+  });
+  for (int c : order) {
+    if (stats.at<int>(c, cv::CC_STAT_AREA) < min_points_) break;
     std::vector<Eigen::Vector3d> pts;
     for (int v = 0; v < labels.rows; ++v) {
       for (int u = 0; u < labels.cols; ++u) {

@@ -1,8 +1,9 @@
 #pragma once
 // Has_handle (seed 000 Table I): points in a 3D box in front of a surface
-// (standing off its plane by `offset` along its normal, within its
-// footprint, `margin` in from its edges) form a connected component that is
-// handle-shaped: length in `length`, width at most `max_width`.
+// (standing off its plane by `offset` along its normal; vertically within
+// the surface, `margin` in from its edges; sideways up to 10 cm past it) form
+// a connected component shaped like a horizontal handle: length in `length`,
+// width at most `max_width`.
 
 #include <optional>
 
@@ -15,7 +16,7 @@ class HasHandleConstraint final : public Constraint {
   HasHandleConstraint(const YAML::Node& entry, const std::string& where);
   std::string type() const override { return "has_handle"; }
   Kind kind() const override { return Kind::kNode; }
-  // The centroid (base frame) of the first handle-sized component, if any.
+  // The centroid (base frame) of the largest handle-shaped component, if any.
   std::optional<Eigen::Vector3d> FindHandle(const SceneGraph& graph, const SurfaceNode& node) const;
 
  protected:

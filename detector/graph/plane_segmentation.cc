@@ -16,6 +16,7 @@ void SegmentationOptions::Validate() const {
                        "segmentation.angular_threshold_deg = " << angular_threshold_deg << " must be in (0, 90)");
   SEEKSIM_THROW_UNLESS(distance_threshold > 0, "segmentation.distance_threshold = " << distance_threshold << " must be > 0");
   SEEKSIM_THROW_UNLESS(max_depth_change > 0 && normal_smoothing > 0, "segmentation normal options must be > 0");
+  SEEKSIM_THROW_UNLESS(downsample >= 1 && downsample <= 8, "segmentation.downsample = " << downsample << " must be in [1, 8]");
 }
 
 PlaneSegments SegmentPlanes(const sim::RgbdFrame& frame, const SegmentationOptions& o) {

@@ -22,6 +22,9 @@ struct SegmentationOptions {
   double distance_threshold = 0.015;   // m, point to plane
   double max_depth_change = 0.02;      // normal estimation: relative depth change at edges
   double normal_smoothing = 20.0;      // pixels, scaled with depth
+  // The scene graph is built on every `downsample`-th pixel in each direction
+  // (surfaces are decimetres across; a 640x480 frame gives 320x240 points).
+  int downsample = 2;
   void Validate() const;
 };
 

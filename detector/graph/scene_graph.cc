@@ -51,9 +51,39 @@ void PrincipalExtents(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3
   if (centre) *centre = centroid + m1 * axis1 + m2 * axis2;
 }
 
-SceneGraph SceneGraph::Build(const sim::RgbdFrame& frame, const SegmentationOptions& options) {
+sim::RgbdFrame Subsample(const sim::RgbdFrame& frame, int step) {
+  SEEKSIM_THROW_UNLESS(step >= 1, "Subsample: step " << step << " must be >= 1");
+  if (step == 1) return frame;
+  sim::RgbdFrame small = frame;
+  const int w = (frame.depth.cols + step - 1) / step, h = (frame.depth.rows + step - 1) / step;
+  small.depth.create(h, w, CV_32FC1);
+  small.rgb.create(h, w, CV_8UC3);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      small.depth.at<float>(v, u) = frame.depth.at<float>(v * step, u * step);
+      small.rgb.at<cv::Vec3b>(v, u) = frame.rgb.at<cv::Vec3b>(v * step, u * step);
+    }
+  }
+  small.geom_labels.release();
+  small.body_labels.release();
+  // Pixel (u', v') is pixel (step u', step v'): x = (step u' - cx) / fx = (u' - cx/step) / (fx/step).
+  small.intrinsics.width = w;
+  small.intrinsics.height = h;
+  small.intrinsics.fx /= step;
+  small.intrinsics.fy /= step;
+  small.intrinsics.cx /= step;
+  small.intrinsics.cy /= step;
+  return small;
+}
+
+SceneGraph SceneGraph::Build(const sim::RgbdFrame& full, const SegmentationOptions& options) {
+  options.Validate();
   const auto t0 = std::chrono::steady_clock::now();
-  const PlaneSegments segments = SegmentPlanes(frame, options);
+  const sim::RgbdFrame frame = Subsample(full, options.downsample);
+  SegmentationOptions scaled = options;
+  scaled.min_inliers = std::max(3, options.min_inliers / (options.downsample * options.downsample));
+  scaled.normal_smoothing = std::max(2.0, options.normal_smoothing / options.downsample);
+  const PlaneSegments segments = SegmentPlanes(frame, scaled);
   const double seg_ms = MsSince(t0);
   const auto t1 = std::chrono::steady_clock::now();
   SceneGraph g = FromLabels(frame, segments.labels, segments.count);

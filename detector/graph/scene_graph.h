@@ -35,8 +35,10 @@ struct SurfaceEdge {
 
 class SceneGraph {
  public:
-  // Segments `frame`, builds nodes with PCA in the base frame (X_BC of the
-  // frame) and all edges. Points farther than `max_range` are ignored.
+  // Segments `frame` (every options.downsample-th pixel), builds nodes with
+  // PCA in the base frame (X_BC of the frame) and all edges. Pixel
+  // coordinates of the graph (pixels, contours, labels) are those of the
+  // downsampled image.
   static SceneGraph Build(const sim::RgbdFrame& frame, const SegmentationOptions& options = {});
   // From given segment labels (tests, other segmenters).
   static SceneGraph FromLabels(const sim::RgbdFrame& frame, const cv::Mat& labels, int count);
@@ -59,6 +61,9 @@ class SceneGraph {
   cv::Mat points_B_;                // CV_32FC3
   cv::Mat labels_;
 };
+
+// Every `step`-th pixel of a frame in each direction, with intrinsics to match.
+sim::RgbdFrame Subsample(const sim::RgbdFrame& frame, int step);
 
 // Principal extents: PCA of points; axes, full extents (1st to 99th
 // percentile along each) and the centre of that extent box (in the plane

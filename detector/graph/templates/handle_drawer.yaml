@@ -10,7 +10,7 @@ nodes:
     constraints:
       - {type: size, length: [0.2, 0.7], width: [0.08, 0.6]}
       - {type: orientation, direction: horizontal, max_angle_deg: 15}
-      - {type: has_handle, offset: [0.015, 0.07], length: [0.08, 0.35], max_width: 0.05, margin: 0.03, min_points: 40}
+      - {type: has_handle, offset: [0.015, 0.07], length: [0.08, 0.35], max_width: 0.05, margin: 0.03, min_points: 10}
 edges:
   - nodes: [top, front]
     constraints:

@@ -68,7 +68,9 @@ TEST_F(DrawerDetectionTest, DetectsTheDrawerAndItsHandleClosedLoop) {
     const int g = w.geom_id("drawer_handle_" + std::to_string(k));
     nearest = std::min(nearest, (*d.handle_B - Eigen::Map<const Eigen::Vector3d>(w.data().geom_xpos + 3 * g)).norm());
   }
-  EXPECT_LT(nearest, 0.02);
+  const SurfaceNode& front = graph.nodes()[d.front];
+  EXPECT_LT(nearest, 0.02) << "handle at " << d.handle_B->transpose() << " on front centred " << front.centre_B.transpose()
+                           << " (" << front.extent1 << " x " << front.extent2 << ")";
 }
 
 TEST_F(DrawerDetectionTest, BackgroundYieldsNoDrawer) {
