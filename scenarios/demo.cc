@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "detector/graph/drawer_detection.h"
+#include "scenarios/drawer_dataset.h"
 #include "scenarios/green_box_training.h"
 #include "scenarios/green_box_trials.h"
 #include "scenarios/render_command.h"
@@ -54,7 +56,33 @@ int RunDemo(const DemoOptions& options, std::ostream& log) {
     PlotRoc(trials.out_dir + "/roc.csv", trials.out_dir + "/roc.png");
     log << "  ROC: " << trials.out_dir << "/roc.png\n";
   }
-  log << "  drawer detection (seed 000): not part of the demo until its issue lands\n";
+
+  // Seed 000: the handle drawer from the Baxter's wrist camera, seeded frames with and without it.
+  DrawerDatasetOptions drawer;
+  drawer.seed = seed;
+  drawer.targets = 4;
+  drawer.backgrounds = 2;
+  log << "\ndrawer detection (seed 000), " << drawer.targets << " drawer and " << drawer.backgrounds
+      << " background frames:\n";
+  const std::vector<LabelledGraph> frames = GenerateDrawerFrames(drawer, log);
+  const detector::graph::TargetTemplates target =
+      detector::graph::TargetTemplates::Load(detector::graph::ShippedTemplatePath("handle_drawer"));
+  int correct = 0;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const LabelledGraph& f = frames[i];
+    const auto match = detector::graph::MatchTemplates(target, f.graph, detector::graph::FileOrder(target));
+    const auto drawers = detector::graph::DescribeDrawers(target, f.graph, match);
+    // Scoring only: a detection counts within 5 cm of the true top centre.
+    const bool found = !drawers.empty() && f.truth.present &&
+                       (drawers.front().X_BD.translation() - f.truth.top_centre_B).norm() < 0.05;
+    const bool ok = f.truth.present ? found : drawers.empty();
+    correct += ok;
+    log << "  frame " << i << ": " << (f.truth.present ? "drawer" : "background") << ", " << drawers.size()
+        << " detected";
+    if (found) log << ", top centre error " << 1000 * (drawers.front().X_BD.translation() - f.truth.top_centre_B).norm() << " mm";
+    log << (ok ? "" : "  MISS") << "\n";
+  }
+  log << "  drawer detection correct in " << correct << " of " << frames.size() << " frames\n";
   return written;
 }
 

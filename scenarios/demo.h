@@ -4,8 +4,9 @@
 //      model and previews, into OUT/<scene>/<camera>/;
 //   2. the green-box detector trained in simulation (OUT/green_box_model,
 //      reused when present) and a few closed-loop ST12 search trials with
-//      per-trial JSON and the ROC under OUT/green_box_run/, ending in a scorecard.
-// The drawer detection joins the scorecard with its issue.
+//      per-trial JSON and the ROC under OUT/green_box_run/, ending in a scorecard;
+//   3. seed 000's handle-drawer detection on a few seeded frames with and
+//      without the drawer, scored against ground truth.
 
 #include <cstdint>
 #include <ostream>
