@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake pkg-config ccache
-  libmujoco-dev libosmesa6-dev libegl-dev libgl-dev
+  libmujoco-dev libosmesa6-dev libegl-dev libgl-dev libegl1 libgl1-mesa-dri
   libeigen3-dev libopencv-dev libpcl-dev libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev gnuplot-nox)
 
