@@ -34,6 +34,9 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   render.labels = false;
   const graph::TargetTemplates target = graph::TargetTemplates::Load(graph::ShippedTemplatePath("handle_drawer"));
   const std::vector<int> order = graph::FileOrder(target);
+  SEEKSIM_THROW_UNLESS(o.method == "pcl" || o.method == "opencv", "--method '" << o.method << "' must be pcl or opencv");
+  graph::SegmentationOptions segmentation;
+  segmentation.method = o.method == "pcl" ? graph::SegmentationMethod::kPcl : graph::SegmentationMethod::kOpenCv;
   std::mt19937_64 rng(o.seed);
   std::vector<double> segment, build, check, total;
   DetectBenchmarkResult r;
@@ -42,10 +45,10 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
     sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
     // Bare segmentation, then the whole detection, on the same frame.
     auto t0 = Clock::now();
-    graph::SegmentPlanes(graph::Subsample(frame, graph::SegmentationOptions().downsample));
+    graph::SegmentPlanes(graph::Subsample(frame, segmentation.downsample), segmentation);
     const double seg = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     t0 = Clock::now();
-    const graph::SceneGraph g = graph::SceneGraph::Build(frame);
+    const graph::SceneGraph g = graph::SceneGraph::Build(frame, segmentation);
     const graph::MatchResult m = graph::MatchTemplates(target, g, order);
     const auto drawers = graph::DescribeDrawers(target, g, m);
     const double all = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -67,17 +70,17 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
 std::string FormatDetectBenchmark(const DetectBenchmarkResult& r, const DetectBenchmarkOptions& o) {
   char line[512];
   std::snprintf(line, sizeof line,
-                "handle-drawer detection at %dx%d, median of %d frames (xtion noise), drawer found in %d\n"
+                "handle-drawer detection (%s segmentation) at %dx%d, median of %d frames (xtion noise), drawer found in %d\n"
                 "  bare segmentation   %8.1f ms\n  scene graph         %8.1f ms\n  constraint checking %8.2f ms\n"
                 "  whole detection     %8.1f ms   (%.2fx the bare segmentation; goal <= 30 ms)\n",
-                o.width, o.height, r.frames, r.detections, r.segment_ms, r.graph_ms, r.check_ms, r.detect_ms,
+                o.method.c_str(), o.width, o.height, r.frames, r.detections, r.segment_ms, r.graph_ms, r.check_ms, r.detect_ms,
                 r.detect_ms / std::max(r.segment_ms, 1e-9));
   return line;
 }
 
 nlohmann::json DetectBenchmarkJson(const DetectBenchmarkResult& r, const DetectBenchmarkOptions& o) {
   return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"seed", o.seed}, {"width", o.width},
-          {"height", o.height}, {"frames", r.frames}, {"segment_ms", r.segment_ms}, {"graph_ms", r.graph_ms},
+          {"height", o.height}, {"method", o.method}, {"frames", r.frames}, {"segment_ms", r.segment_ms}, {"graph_ms", r.graph_ms},
           {"check_ms", r.check_ms}, {"detect_ms", r.detect_ms}, {"ratio", r.detect_ms / std::max(r.segment_ms, 1e-9)},
           {"detections", r.detections}};
 }

@@ -13,6 +13,7 @@ struct DetectBenchmarkOptions {
   int width = 640, height = 480;
   int frames = 10;
   std::uint64_t seed = 1;
+  std::string method = "pcl";  // pcl | opencv
 };
 
 struct DetectBenchmarkResult {

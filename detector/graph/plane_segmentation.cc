@@ -4,6 +4,7 @@
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 
 #include <cmath>
+#include <opencv2/rgbd.hpp>
 
 #include "sim/check.h"
 #include "sim/point_cloud.h"
@@ -19,9 +20,41 @@ void SegmentationOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(downsample >= 1 && downsample <= 8, "segmentation.downsample = " << downsample << " must be in [1, 8]");
 }
 
+namespace {
+
+PlaneSegments SegmentWithOpenCv(const sim::RgbdFrame& frame, const SegmentationOptions& o) {
+  const sim::CameraIntrinsics& k = frame.intrinsics;
+  const cv::Mat K = (cv::Mat_<float>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  cv::Mat points;
+  cv::rgbd::depthTo3d(frame.depth, K, points);
+  cv::rgbd::RgbdNormals normals_of(frame.depth.rows, frame.depth.cols, CV_32F, K, 5,
+                                   cv::rgbd::RgbdNormals::RGBD_NORMALS_METHOD_FALS);
+  cv::Mat normals;
+  normals_of(points, normals);
+  const int block = std::max(4, static_cast<int>(std::sqrt(static_cast<double>(o.min_inliers)) / 2));
+  cv::rgbd::RgbdPlane planes(cv::rgbd::RgbdPlane::RGBD_PLANE_METHOD_DEFAULT, block, o.min_inliers, o.distance_threshold,
+                             0.0015, 0, 0);
+  cv::Mat mask;
+  std::vector<cv::Vec4f> coefficients;
+  planes(points, normals, mask, coefficients);
+  PlaneSegments out;
+  out.labels = cv::Mat(frame.depth.size(), CV_32SC1, cv::Scalar(-1));
+  for (int v = 0; v < mask.rows; ++v) {
+    for (int u = 0; u < mask.cols; ++u) {
+      const unsigned char l = mask.at<unsigned char>(v, u);
+      if (l != 255) out.labels.at<int>(v, u) = l;  // 255 = no plane
+    }
+  }
+  out.count = static_cast<int>(coefficients.size());
+  return out;
+}
+
+}  // namespace
+
 PlaneSegments SegmentPlanes(const sim::RgbdFrame& frame, const SegmentationOptions& o) {
   o.Validate();
   SEEKSIM_THROW_UNLESS(!frame.depth.empty(), "SegmentPlanes: frame of camera '" << frame.camera << "' has no depth");
+  if (o.method == SegmentationMethod::kOpenCv) return SegmentWithOpenCv(frame, o);
   const sim::PointCloud::Ptr cloud = sim::CloudInCamera(frame);
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
   pcl::IntegralImageNormalEstimation<pcl::PointXYZRGB, pcl::Normal> ne;

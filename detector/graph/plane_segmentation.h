@@ -5,9 +5,8 @@
 // the camera frame (where depth is z, as the depth-adaptive thresholds
 // assume); the caller transforms to the base frame.
 //
-// OpenCV's rgbd plane segmentation (cv::rgbd::RgbdPlane, in Debian's
-// libopencv-contrib) is the alternative the issue names; it has not been
-// measured against this one yet.
+// OpenCV's rgbd plane segmentation (cv::rgbd::RgbdPlane) is the other
+// method; `seeksim bench detect --method opencv` measures it against PCL's.
 
 #include <opencv2/core.hpp>
 #include <vector>
@@ -16,7 +15,13 @@
 
 namespace seeksim::detector::graph {
 
+enum class SegmentationMethod { kPcl, kOpenCv };
+
 struct SegmentationOptions {
+  // kPcl: IntegralImageNormalEstimation + OrganizedMultiPlaneSegmentation.
+  // kOpenCv: cv::rgbd::RgbdNormals (FALS) + cv::rgbd::RgbdPlane with the
+  // depth-dependent sensor error a z^2 (the Xtion model's quadratic).
+  SegmentationMethod method = SegmentationMethod::kPcl;
   int min_inliers = 300;               // pixels per plane
   double angular_threshold_deg = 8.0;  // normals within this of the plane's
   double distance_threshold = 0.015;   // m, point to plane
