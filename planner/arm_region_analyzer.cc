@@ -19,11 +19,8 @@ ArmRegionAnalyzer::ArmRegionAnalyzer(sim::World& world, sim::Arm& arm, sim::Rend
 }
 
 Eigen::Isometry3d ArmRegionAnalyzer::ViewPose(const Eigen::Vector2d& centre, double height) const {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(centre.x(), centre.y(), floor_z_ + height);
   // Optical z straight down; the roll is left to IK (free roll).
-  X.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
-  return X;
+  return LookDownPose(centre, height, floor_z_);
 }
 
 double ArmRegionAnalyzer::ViewHeight(const Region& region) const {

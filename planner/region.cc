@@ -39,6 +39,13 @@ std::vector<Region> Split(const Region& parent, double margin) {
   return children;
 }
 
+Eigen::Isometry3d LookDownPose(const Eigen::Vector2d& centre, double height, double floor_z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(centre.x(), centre.y(), floor_z + height);
+  X.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+  return X;
+}
+
 detector::fusion::ImageRegion RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K,
                                         const Eigen::Isometry3d& X_BC) {
   const Eigen::Isometry3d X_CB = X_BC.inverse();

@@ -36,6 +36,10 @@ std::vector<Region> InitialSplit(const Workspace& workspace, int n, double prior
 // so that neighbours overlap; depth + 1, probability 0 (the caller tags them).
 std::vector<Region> Split(const Region& parent, double margin);
 
+// The optical-frame camera pose `height` above (x, y) on the floor at
+// floor_z, looking straight down (image right = world -y, image down = world -x).
+Eigen::Isometry3d LookDownPose(const Eigen::Vector2d& centre, double height, double floor_z);
+
 // The region's floor square as seen in an image taken at X_BC with intrinsics
 // K: its projected corners (empty if a corner is behind the camera).
 detector::fusion::ImageRegion RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K,

@@ -53,15 +53,14 @@ GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& o, std::ostr
     sim::IkOptions ik;
     ik.free_roll = true;
     ik.initial_guesses = {home};
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = Eigen::Vector3d(centre.x(), centre.y(), height);
-    X.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
-    const sim::IkResult solution = scene.arm->SolveIk(X, ik);
+    const sim::IkResult solution = scene.arm->SolveIk(planner::LookDownPose(centre, height, 0.0), ik);
     SEEKSIM_THROW_UNLESS(solution.solved(), "training view " << centre.transpose() << " at " << height << " m: "
                                                              << solution.message);
     scene.arm->MoveTo(solution.q);
   };
   const int camera = scene.world->camera_id(scene.arm->camera());
+  // tan of half the hand camera's vertical field of view: a view from h sees h * this on each side.
+  const double tan_half_fov = std::tan(0.5 * scene.world->model().cam_fovy[camera] * M_PI / 180);
 
   GreenBoxTrainingResult result;
   fusion::FusionModel& model = result.model;
@@ -116,7 +115,7 @@ GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& o, std::ostr
     move_to(v.centre, v.height);
     const Eigen::Isometry3d X_BC = scene.arm->camera_pose();
     // Placements inside what this view sees (the framed square).
-    const double half = v.height * std::tan(0.5 * 45.0 * M_PI / 180) * 0.9;
+    const double half = v.height * tan_half_fov * 0.9;
     std::uniform_real_distribution<double> dx(-half, half), yaw(-M_PI, M_PI);
     for (double lum : o.luminosities) {
       labelled.light_scale = lum;
@@ -151,7 +150,7 @@ GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& o, std::ostr
     const double height = poses[i].translation().z();
     planner::Region region;
     region.centre = poses[i].translation().head<2>();
-    region.half = height * std::tan(0.5 * 45.0 * M_PI / 180) - view.border;
+    region.half = height * tan_half_fov - view.border;
     std::vector<planner::Region> units = planner::Split(region, 0.15);
     units.push_back(region);
     for (const planner::Region& unit : units) {
