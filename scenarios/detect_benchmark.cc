@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <random>
 
+#include "detector/graph/check_order.h"
 #include "detector/graph/drawer_detection.h"
 #include "scenarios/build_info.h"
 #include "scenarios/scene_catalog.h"
@@ -33,7 +34,8 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   render.height = o.height;
   render.labels = false;
   const graph::TargetTemplates target = graph::TargetTemplates::Load(graph::ShippedTemplatePath("handle_drawer"));
-  const std::vector<int> order = graph::FileOrder(target);
+  const std::vector<int> order =
+      o.order_file.empty() ? graph::FileOrder(target) : graph::LoadOrder(o.order_file, target).order;
   SEEKSIM_THROW_UNLESS(o.method == "pcl" || o.method == "opencv", "--method '" << o.method << "' must be pcl or opencv");
   graph::SegmentationOptions segmentation;
   segmentation.method = o.method == "pcl" ? graph::SegmentationMethod::kPcl : graph::SegmentationMethod::kOpenCv;

@@ -14,6 +14,7 @@ struct DetectBenchmarkOptions {
   int frames = 10;
   std::uint64_t seed = 1;
   std::string method = "pcl";  // pcl | opencv
+  std::string order_file;      // a learned order (seeksim table3 --orders-out); empty = file order
 };
 
 struct DetectBenchmarkResult {

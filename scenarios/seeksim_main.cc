@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   bench_detect->add_option("--width", bench_detect_options.width)->check(CLI::Range(1, 100000));
   bench_detect->add_option("--height", bench_detect_options.height)->check(CLI::Range(1, 100000));
   bench_detect->add_option("--json", bench_detect_json, "write detect_ms and segment_ms as JSON");
+  bench_detect->add_option("--order", bench_detect_options.order_file, "check order JSON (seeksim table3 --orders-out)");
   bench_detect->add_option("--method", bench_detect_options.method, "plane segmentation: pcl | opencv")
       ->check(CLI::IsMember({"pcl", "opencv"}));
 

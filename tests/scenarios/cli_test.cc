@@ -207,6 +207,18 @@ TEST(CliTest, Table3WritesTheIssuesKeys) {
   EXPECT_EQ(j["handle_box"]["sampling_runs"], 300);
 }
 
+TEST(CliTest, BenchDetectLoadsALearnedOrderAndNamesABadOne) {
+  const std::string dir = ::testing::TempDir() + "/cli_orders";
+  ASSERT_EQ(Seeksim("table3 --train 2 --test 1 --backgrounds 2 --random-orders 2 --random-measured 1 --orders-out " + dir).status, 0);
+  const CliRun r = Seeksim("bench detect --frames 1 --order " + dir + "/handle_drawer_greedy.json");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("drawer found in 1"));
+  const std::string bad = TempFile("cli_bad_order.json", R"json({"target": "handle_drawer", "order": ["size(top)"]})json");
+  const CliRun b = Seeksim("bench detect --frames 1 --order " + bad);
+  EXPECT_EQ(b.status, 1);
+  EXPECT_THAT(b.output, HasSubstr("must name each of the 7 constraints once"));
+}
+
 TEST(CliTest, BenchDetectWritesDetectAndSegmentTimes) {
   const std::string json = ::testing::TempDir() + "/cli_bench_detect.json";
   const CliRun r = Seeksim("bench detect --frames 1 --json " + json);
