@@ -14,7 +14,12 @@ seeksim_library(seeksim_detector
     graph/plane_segmentation.cc
     graph/scene_graph.cc
     graph/constraint_params.cc
-    graph/constraints.cc
+    graph/constraint_factory.cc
+    graph/constraint_size.cc
+    graph/constraint_orientation.cc
+    graph/constraint_location.cc
+    graph/constraint_pairwise_vertical.cc
+    graph/constraint_convex_box.cc
     graph/has_handle.cc
     graph/template_graph.cc
     graph/matcher.cc
