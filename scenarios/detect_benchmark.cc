@@ -8,18 +8,13 @@
 #include "detector/graph/check_order.h"
 #include "detector/graph/drawer_detection.h"
 #include "scenarios/build_info.h"
+#include "scenarios/statistics.h"
 #include "scenarios/scene_catalog.h"
 #include "sim/check.h"
 #include "sim/renderer.h"
 #include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios {
-namespace {
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-}  // namespace
 
 DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   SEEKSIM_THROW_UNLESS(o.frames >= 1, "--frames = " << o.frames << " must be >= 1");

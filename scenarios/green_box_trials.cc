@@ -9,21 +9,12 @@
 #include <sstream>
 
 #include "scenarios/build_info.h"
+#include "scenarios/statistics.h"
 #include "scenarios/green_box_setup.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
 
 namespace seeksim::scenarios {
-namespace {
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * v.size())) - (q > 0 ? 1 : 0))];
-}
-
-}  // namespace
-
 GreenBoxSummary RunGreenBoxTrials(const GreenBoxTrialOptions& o, std::ostream& progress) {
   SEEKSIM_THROW_UNLESS(o.trials >= 1, "--trials = " << o.trials << " must be >= 1");
   SEEKSIM_THROW_UNLESS(o.absent_rate >= 0 && o.absent_rate <= 1, "--absent-rate = " << o.absent_rate << " must be in [0, 1]");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "scenarios/build_info.h"
+#include "scenarios/statistics.h"
 #include "scenarios/scene_catalog.h"
 #include "sim/check.h"
 #include "sim/point_cloud.h"
@@ -17,10 +18,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
 
 double MillisecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

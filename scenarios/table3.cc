@@ -8,6 +8,7 @@
 
 #include "detector/graph/drawer_detection.h"
 #include "scenarios/build_info.h"
+#include "scenarios/statistics.h"
 #include "sim/check.h"
 
 namespace seeksim::scenarios {
@@ -15,11 +16,6 @@ namespace graph = detector::graph;
 
 namespace {
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 // Mean checking time (ms per frame) of the real detector with `order` on the test frames.
 double MeasureMs(const graph::TargetTemplates& t, const std::vector<LabelledGraph>& test, const std::vector<int>& order) {
