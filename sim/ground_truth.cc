@@ -25,13 +25,18 @@ bool GeomHalfExtents(const mjModel& m, int g, Eigen::Vector3d& half) {
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> ObjectTruth::BoxCornersInBase() const {
-  std::vector<Eigen::Vector3d> corners;
+std::array<Eigen::Vector3d, 8> BoxCorners(const Eigen::Isometry3d& X, const Eigen::Vector3d& centre,
+                                          const Eigen::Vector3d& half) {
+  std::array<Eigen::Vector3d, 8> corners;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d sign(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
-    corners.push_back(X_BO * (box_center_O + sign.cwiseProduct(box_half_extents)));
+    corners[i] = X * (centre + sign.cwiseProduct(half));
   }
   return corners;
+}
+
+std::array<Eigen::Vector3d, 8> ObjectTruth::BoxCornersInBase() const {
+  return BoxCorners(X_BO, box_center_O, box_half_extents);
 }
 
 std::vector<ObjectTruth> ObjectsInWorld(const World& world) {

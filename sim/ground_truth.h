@@ -3,6 +3,7 @@
 // every top-level body's pose, its oriented 3D box, and its visible pixels in a frame.
 
 #include <Eigen/Geometry>
+#include <array>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -20,8 +21,13 @@ struct ObjectTruth {
   Eigen::Vector3d box_center_O = Eigen::Vector3d::Zero();
   Eigen::Vector3d box_half_extents = Eigen::Vector3d::Zero();
   // The 8 box corners in the base frame.
-  std::vector<Eigen::Vector3d> BoxCornersInBase() const;
+  std::array<Eigen::Vector3d, 8> BoxCornersInBase() const;
 };
+
+// The 8 corners X * (centre + (+-half_x, +-half_y, +-half_z)); corner i takes
+// + on axis k when bit k of i is set.
+std::array<Eigen::Vector3d, 8> BoxCorners(const Eigen::Isometry3d& X, const Eigen::Vector3d& centre,
+                                          const Eigen::Vector3d& half);
 
 struct VisibleTruth {
   ObjectTruth object;

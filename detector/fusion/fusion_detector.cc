@@ -8,6 +8,7 @@
 
 #include "sim/check.h"
 #include "sim/frame_io.h"
+#include "sim/ground_truth.h"
 
 namespace seeksim::detector::fusion {
 namespace fs = std::filesystem;
@@ -22,14 +23,10 @@ void FusionOptions::Validate() const {
 }
 
 std::array<Eigen::Vector3d, 8> BoxCorners(const Eigen::Vector3d& centre, double yaw, const BoxDimensions& box) {
-  const Eigen::Vector3d half(box.length / 2, box.width / 2, box.height / 2);
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  std::array<Eigen::Vector3d, 8> corners;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d sign(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
-    corners[i] = centre + R * sign.cwiseProduct(half);
-  }
-  return corners;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = centre;
+  return sim::BoxCorners(X, Eigen::Vector3d::Zero(), Eigen::Vector3d(box.length / 2, box.width / 2, box.height / 2));
 }
 
 std::vector<cv::Mat> GreyTemplates(const std::vector<cv::Mat>& rgb) {
