@@ -14,16 +14,6 @@
 namespace seeksim::scenarios {
 namespace {
 
-nlohmann::json Rows(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 // objects.json: every top-level body's pose, box and visible pixels in this frame.
 nlohmann::json GroundTruthJson(const sim::World& world, const sim::RgbdFrame& frame,
                                const nlohmann::json& metadata) {
@@ -36,7 +26,7 @@ nlohmann::json GroundTruthJson(const sim::World& world, const sim::RgbdFrame& fr
     nlohmann::json corners = nlohmann::json::array();
     for (const Eigen::Vector3d& c : o.BoxCornersInBase()) corners.push_back({c.x(), c.y(), c.z()});
     j["objects"].push_back({{"name", o.name},
-                            {"X_BO", Rows(o.X_BO.matrix())},
+                            {"X_BO", sim::MatrixRowsJson(o.X_BO.matrix())},
                             {"box_center_O", {o.box_center_O.x(), o.box_center_O.y(), o.box_center_O.z()}},
                             {"box_half_extents", {o.box_half_extents.x(), o.box_half_extents.y(),
                                                   o.box_half_extents.z()}},

@@ -42,18 +42,24 @@ cv::Mat LabelsToPng16(const cv::Mat& geom_labels) {
   return out;
 }
 
+nlohmann::json MatrixRowsJson(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 nlohmann::json CameraJson(const RgbdFrame& frame, const nlohmann::json& metadata) {
   nlohmann::json j = metadata.is_object() ? metadata : nlohmann::json::object();
   j["schema_version"] = kCameraJsonSchemaVersion;
   j["camera"] = frame.camera;
   j["width"] = frame.width();
   j["height"] = frame.height();
-  const Eigen::Matrix3d K = frame.intrinsics.K();
-  const Eigen::Matrix4d X = frame.X_BC.matrix();
-  j["K"] = nlohmann::json::array();
-  for (int r = 0; r < 3; ++r) j["K"].push_back({K(r, 0), K(r, 1), K(r, 2)});
-  j["X_BC"] = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) j["X_BC"].push_back({X(r, 0), X(r, 1), X(r, 2), X(r, 3)});
+  j["K"] = MatrixRowsJson(frame.intrinsics.K());
+  j["X_BC"] = MatrixRowsJson(frame.X_BC.matrix());
   j["time_s"] = frame.time;
   j["depth_unit_m"] = 0.001;
   return j;

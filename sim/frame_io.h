@@ -23,6 +23,9 @@ cv::Mat DepthToMillimetres(const cv::Mat& depth);
 // Encodes geom labels (-1 background) as 16-bit id + 1.
 cv::Mat LabelsToPng16(const cv::Mat& geom_labels);
 
+// A matrix as a JSON array of its rows.
+nlohmann::json MatrixRowsJson(const Eigen::MatrixXd& m);
+
 // The camera.json object for a frame: schema_version, camera, width, height,
 // K (row-major 3x3), X_BC (row-major 4x4), time_s; `metadata` is merged in.
 nlohmann::json CameraJson(const RgbdFrame& frame, const nlohmann::json& metadata);
