@@ -21,8 +21,7 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   namespace graph = detector::graph;
   using Clock = std::chrono::steady_clock;
   const SceneInfo scene = ResolveScene("baxter_drawer");
-  sim::World world = sim::World::FromFile(scene.path);
-  world.Reset(scene.keyframe);
+  sim::World world = LoadScene(scene);
   sim::Renderer renderer(world);
   sim::RenderOptions render;
   render.width = o.width;

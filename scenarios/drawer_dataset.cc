@@ -31,9 +31,8 @@ std::vector<LabelledGraph> GenerateDrawerFrames(const DrawerDatasetOptions& o, s
   SEEKSIM_THROW_UNLESS(o.targets >= 0 && o.backgrounds >= 0 && o.targets + o.backgrounds > 0,
                        "drawer dataset: --train/--test/--backgrounds must give at least one frame");
   const SceneInfo scene = ResolveScene("baxter_drawer");
-  sim::World world = sim::World::FromFile(scene.path);
-  sim::Arm arm(world, {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"}, scene.robot_camera);
-  world.Reset(scene.keyframe);
+  sim::World world = LoadScene(scene);
+  sim::Arm arm(world, scene.arm_joints, scene.robot_camera);
   const Eigen::VectorXd home = arm.joint_positions();
   const Eigen::Vector3d home_eye = arm.camera_pose().translation();
   sim::Renderer renderer(world);

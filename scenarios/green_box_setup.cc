@@ -11,11 +11,8 @@ namespace seeksim::scenarios {
 GreenBoxScene GreenBoxScene::Load() {
   const SceneInfo info = ResolveScene("st12_green_box");
   GreenBoxScene s;
-  s.world = std::make_unique<sim::World>(sim::World::FromFile(info.path));
-  s.world->Reset(info.keyframe);
-  s.arm = std::make_unique<sim::Arm>(
-      *s.world, std::vector<std::string>{"st12_waist", "st12_shoulder", "st12_elbow", "st12_wrist_pitch", "st12_wrist_roll"},
-      info.robot_camera);
+  s.world = std::make_unique<sim::World>(LoadScene(info));
+  s.arm = std::make_unique<sim::Arm>(*s.world, info.arm_joints, info.robot_camera);
   s.renderer = std::make_unique<sim::Renderer>(*s.world);
   s.box_body = s.world->body_id("green_box");
   const int joint = s.world->model().body_jntadr[s.box_body];

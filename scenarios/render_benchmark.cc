@@ -42,8 +42,7 @@ RenderBenchmarkResult RunRenderBenchmark(const RenderBenchmarkOptions& o) {
   std::vector<float> depth(static_cast<size_t>(o.width) * o.height);
   for (const SceneInfo& scene : scenes) {
     SEEKSIM_THROW_UNLESS(!scene.robot_camera.empty(), "bench: scene '" << scene.path << "' has no robot camera");
-    sim::World world = sim::World::FromFile(scene.path);
-    if (!scene.keyframe.empty()) world.Reset(scene.keyframe);
+    sim::World world = LoadScene(scene);
     sim::Renderer renderer(world);
     result.gl = renderer.gl_renderer();
     const int camera = world.camera_id(scene.robot_camera);

@@ -48,8 +48,7 @@ RenderReport RenderToDirectory(const RenderRequest& request) {
   const std::string noise = request.noise.empty() ? scene.default_noise : request.noise;
   const sim::SensorNoiseOptions sensor = sim::SensorNoiseOptions::FromName(noise);
 
-  sim::World world = sim::World::FromFile(scene.path);
-  if (!scene.keyframe.empty()) world.Reset(scene.keyframe);
+  sim::World world = LoadScene(scene);
   const int camera_id = world.camera_id(camera);
   sim::Renderer renderer(world);
   sim::RenderOptions options;

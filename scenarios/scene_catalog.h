@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/world.h"
+
 namespace seeksim::scenarios {
 
 struct SceneInfo {
@@ -13,7 +15,11 @@ struct SceneInfo {
   std::string robot_camera;    // the arm's camera used by default and by benchmarks
   std::string keyframe;        // applied after loading; empty = qpos0
   std::string default_noise;   // sensor preset for this scene: "xtion" or "none"
+  std::vector<std::string> arm_joints;  // the joints that move the robot camera
 };
+
+// The scene's world, reset to its keyframe (qpos0 when it has none).
+sim::World LoadScene(const SceneInfo& scene);
 
 // Directory of the shipped models: $SEEKSIM_MODELS_DIR, else the source tree's models/.
 std::string ModelsDirectory();
