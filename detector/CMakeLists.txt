@@ -21,6 +21,10 @@ seeksim_library(seeksim_detector
     graph/constraint_pairwise_vertical.cc
     graph/constraint_convex_box.cc
     graph/has_handle.cc
+    graph/hand_shape.cc
+    graph/constraint_hand_arm.cc
+    graph/pointing_detection.cc
+    graph/target_detector.cc
     graph/template_graph.cc
     graph/matcher.cc
     graph/drawer_detection.cc

@@ -10,9 +10,10 @@ seeksim_library(seeksim_scenarios
     green_box_trials.cc
     roc.cc
     search_benchmark.cc
-    drawer_dataset.cc
+    target_dataset.cc
     table3.cc
     detect_benchmark.cc
+    detect_command.cc
   DEPS seeksim_planner seeksim_sim)
 target_compile_definitions(seeksim_scenarios PUBLIC
   SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}")

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "detector/graph/drawer_detection.h"
-#include "scenarios/drawer_dataset.h"
+#include "scenarios/target_dataset.h"
 #include "scenarios/green_box_training.h"
 #include "scenarios/green_box_trials.h"
 #include "scenarios/render_command.h"
@@ -58,13 +58,13 @@ int RunDemo(const DemoOptions& options, std::ostream& log) {
   }
 
   // Seed 000: the handle drawer from the Baxter's wrist camera, seeded frames with and without it.
-  DrawerDatasetOptions drawer;
+  TargetDatasetOptions drawer;
   drawer.seed = seed;
   drawer.targets = 4;
   drawer.backgrounds = 2;
   log << "\ndrawer detection (seed 000), " << drawer.targets << " drawer and " << drawer.backgrounds
       << " background frames:\n";
-  const std::vector<LabelledGraph> frames = GenerateDrawerFrames(drawer, log);
+  const std::vector<LabelledGraph> frames = GenerateTargetFrames(drawer, log);
   const detector::graph::TargetTemplates target =
       detector::graph::TargetTemplates::Load(detector::graph::ShippedTemplatePath("handle_drawer"));
   int correct = 0;
@@ -74,12 +74,12 @@ int RunDemo(const DemoOptions& options, std::ostream& log) {
     const auto drawers = detector::graph::DescribeDrawers(target, f.graph, match);
     // Scoring only: a detection counts within 5 cm of the true top centre.
     const bool found = !drawers.empty() && f.truth.present &&
-                       (drawers.front().X_BD.translation() - f.truth.top_centre_B).norm() < 0.05;
+                       (drawers.front().X_BD.translation() - f.truth.drawer.top_centre_B).norm() < 0.05;
     const bool ok = f.truth.present ? found : drawers.empty();
     correct += ok;
     log << "  frame " << i << ": " << (f.truth.present ? "drawer" : "background") << ", " << drawers.size()
         << " detected";
-    if (found) log << ", top centre error " << 1000 * (drawers.front().X_BD.translation() - f.truth.top_centre_B).norm() << " mm";
+    if (found) log << ", top centre error " << 1000 * (drawers.front().X_BD.translation() - f.truth.drawer.top_centre_B).norm() << " mm";
     log << (ok ? "" : "  MISS") << "\n";
   }
   log << "  drawer detection correct in " << correct << " of " << frames.size() << " frames\n";

@@ -20,10 +20,10 @@ std::vector<SceneInfo> ShippedScenes() {
   const std::vector<std::string> st12 = {"st12_waist", "st12_shoulder", "st12_elbow", "st12_wrist_pitch",
                                          "st12_wrist_roll"};
   return {
-      {"baxter_drawer", dir + "baxter_drawer.xml", "left_wrist_camera", "home", "xtion", baxter_left},
-      {"baxter_pointing", dir + "baxter_pointing.xml", "left_wrist_camera", "home", "xtion", baxter_left},
-      {"st12_green_box", dir + "st12_green_box.xml", "st12_hand_camera", "home", "none", st12},
-      {"st12_empty", dir + "st12_empty.xml", "st12_hand_camera", "home", "none", st12},
+      {"baxter_drawer", dir + "baxter_drawer.xml", "left_wrist_camera", "home", "xtion", baxter_left, "handle_drawer"},
+      {"baxter_pointing", dir + "baxter_pointing.xml", "left_wrist_camera", "home", "xtion", baxter_left, "pointing_hand"},
+      {"st12_green_box", dir + "st12_green_box.xml", "st12_hand_camera", "home", "none", st12, ""},
+      {"st12_empty", dir + "st12_empty.xml", "st12_hand_camera", "home", "none", st12, ""},
   };
 }
 
@@ -40,7 +40,7 @@ SceneInfo ResolveScene(const std::string& name_or_path) {
   SEEKSIM_THROW_UNLESS(fs::is_regular_file(name_or_path),
                        "scene '" << name_or_path << "' is neither a shipped scene (" << known
                                  << ") nor an existing MJCF file");
-  return SceneInfo{"", name_or_path, "", "", "none", {}};
+  return SceneInfo{"", name_or_path, "", "", "none", {}, ""};
 }
 
 sim::World LoadScene(const SceneInfo& scene) {

@@ -16,6 +16,7 @@ struct SceneInfo {
   std::string keyframe;        // applied after loading; empty = qpos0
   std::string default_noise;   // sensor preset for this scene: "xtion" or "none"
   std::vector<std::string> arm_joints;  // the joints that move the robot camera
+  std::string graph_target;    // the seed 000 target its camera looks for (a template name); empty = none
 };
 
 // The scene's world, reset to its keyframe (qpos0 when it has none).

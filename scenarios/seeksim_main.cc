@@ -11,6 +11,7 @@
 #include "scenarios/build_info.h"
 #include "scenarios/demo.h"
 #include "scenarios/detect_benchmark.h"
+#include "scenarios/detect_command.h"
 #include "scenarios/green_box_training.h"
 #include "scenarios/green_box_trials.h"
 #include "scenarios/roc.h"
@@ -53,6 +54,19 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--out", render.out, "output directory")->required();
   render_cmd->add_flag("--preview", render.previews, "also write depth_preview.png and labels_preview.png");
 
+  DetectRequest detect;
+  std::string detect_json;
+  CLI::App* detect_cmd = app.add_subcommand("detect", "seed 000 graph detection on one robot-camera frame of a scene");
+  detect_cmd->add_option("--scene", detect.scene, "shipped scene name or MJCF file");
+  detect_cmd->add_option("--target", detect.target, "template name or YAML file (default: the scene's target)");
+  detect_cmd->add_option("--order", detect.order_file, "check order JSON (seeksim table3 --orders-out)");
+  detect_cmd->add_option("--seed", detect.seed, "seed of the sensor noise");
+  detect_cmd->add_option("--noise", detect.noise, "sensor model (default: the scene's)")->check(CLI::IsMember({"none", "xtion"}));
+  detect_cmd->add_option("--width", detect.width)->check(CLI::Range(1, 100000));
+  detect_cmd->add_option("--height", detect.height)->check(CLI::Range(1, 100000));
+  detect_cmd->add_option("--out", detect.out, "directory for rgb.png, overlay.png, detections.json");
+  detect_cmd->add_option("--json", detect_json, "write the detections as JSON");
+
   CLI::App* bench_cmd = app.add_subcommand("bench", "benchmarks");
   bench_cmd->require_subcommand(1);
   RenderBenchmarkOptions bench;
@@ -86,10 +100,12 @@ int main(int argc, char** argv) {
 
   Table3Options table3;
   std::string table3_json;
-  CLI::App* table3_cmd = app.add_subcommand("table3", "seed 000 Table III: checking orders for the handle drawer");
+  CLI::App* table3_cmd = app.add_subcommand("table3", "seed 000 Table III: checking orders for the handle drawer and the pointing hand");
+  table3_cmd->add_option("--target", table3.targets, "targets (default: handle_drawer pointing_hand)")
+      ->check(CLI::IsMember({"handle_drawer", "pointing_hand"}));
   table3_cmd->add_option("--seed", table3.seed);
-  table3_cmd->add_option("--train", table3.train_targets, "training frames with the drawer")->check(CLI::Range(1, 10000));
-  table3_cmd->add_option("--test", table3.test_targets, "test frames with the drawer")->check(CLI::Range(1, 10000));
+  table3_cmd->add_option("--train", table3.train_targets, "training frames with the target")->check(CLI::Range(1, 10000));
+  table3_cmd->add_option("--test", table3.test_targets, "test frames with the target")->check(CLI::Range(1, 10000));
   table3_cmd->add_option("--backgrounds", table3.backgrounds, "background frames, half train, half test")
       ->check(CLI::Range(0, 10000));
   table3_cmd->add_option("--random-orders", table3.random_orders)->check(CLI::Range(1, 100000));
@@ -154,6 +170,14 @@ int main(int argc, char** argv) {
                 << r.files.cloud << "\n  " << r.files.camera << "\n  " << r.ground_truth << "\n"
                 << "  valid depth pixels: " << r.valid_depth_pixels << "\n";
       if (render.previews) std::cout << "  previews: depth_preview.png, labels_preview.png\n";
+    } else if (detect_cmd->parsed()) {
+      const DetectReport r = RunDetect(detect);
+      std::cout << r.table;
+      if (!detect.out.empty()) std::cout << "wrote " << detect.out << "/overlay.png, detections.json\n";
+      if (!detect_json.empty()) {
+        WriteJson(r.json, detect_json);
+        std::cout << "wrote " << detect_json << "\n";
+      }
     } else if (bench_render->parsed()) {
       const RenderBenchmarkResult result = RunRenderBenchmark(bench);
       std::cout << FormatTable(result);
@@ -162,10 +186,11 @@ int main(int argc, char** argv) {
         std::cout << "wrote " << bench_json << "\n";
       }
     } else if (table3_cmd->parsed()) {
-      const Table3Row row = RunHandleDrawerTable3(table3, std::cout);
-      std::cout << "\n" << FormatTable3(row);
+      std::vector<Table3Row> rows;
+      for (const std::string& target : table3.targets) rows.push_back(RunTable3(target, table3, std::cout));
+      std::cout << "\n" << FormatTable3(rows);
       if (!table3_json.empty()) {
-        WriteJson(Table3Json(row, table3), table3_json);
+        WriteJson(Table3Json(rows, table3), table3_json);
         std::cout << "wrote " << table3_json << "\n";
       }
     } else if (bench_detect->parsed()) {

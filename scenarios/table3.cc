@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "detector/graph/drawer_detection.h"
+#include "detector/graph/target_detector.h"
 #include "scenarios/build_info.h"
 #include "scenarios/statistics.h"
 #include "sim/check.h"
@@ -16,26 +16,81 @@ namespace graph = detector::graph;
 
 namespace {
 
-
-// Mean checking time (ms per frame) of the real detector with `order` on the test frames.
+// Mean checking time (ms per frame) of the real detector with `order` on the test frames. Each
+// frame is checked kRepeats times and its fastest run counts: checks take microseconds, and the
+// first run of an order pays cache misses and timer jitter that are not the order's cost.
+constexpr int kRepeats = 5;
 double MeasureMs(const graph::TargetTemplates& t, const std::vector<LabelledGraph>& test, const std::vector<int>& order) {
   double seconds = 0;
-  for (const LabelledGraph& f : test) seconds += graph::MatchTemplates(t, f.graph, order).stats.total_seconds;
+  for (const LabelledGraph& f : test) {
+    double fastest = INFINITY;
+    for (int k = 0; k < kRepeats; ++k) fastest = std::min(fastest, graph::MatchTemplates(t, f.graph, order).stats.total_seconds);
+    seconds += fastest;
+  }
   return 1000 * seconds / test.size();
+}
+
+double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI;
+}
+
+// A detection is true within 5 cm of the truth (drawer top centre, fingertip), at most one per frame.
+constexpr double kHitDistance = 0.05;
+
+struct Quality {
+  int tp = 0, fp = 0, fn = 0;
+  std::vector<double> position_mm, angle_deg, handle_mm;
+};
+
+void Score(const graph::GraphDetections& d, const TargetTruth& truth, Quality& q) {
+  bool hit = false;
+  for (const graph::DrawerDetection& x : d.drawers) {
+    const double e = truth.present ? (x.X_BD.translation() - truth.drawer.top_centre_B).norm() : INFINITY;
+    if (e > kHitDistance || hit) {
+      ++q.fp;
+      continue;
+    }
+    hit = true;
+    q.position_mm.push_back(1000 * e);
+    q.angle_deg.push_back(AngleDeg(x.front_normal_B, truth.drawer.front_normal_B));
+    if (x.handle_B) {
+      double nearest = INFINITY;
+      for (const auto& h : truth.drawer.handles_B) nearest = std::min(nearest, (*x.handle_B - h).norm());
+      q.handle_mm.push_back(1000 * nearest);
+    }
+  }
+  for (const graph::PointingDetection& x : d.pointing) {
+    const double e = truth.present ? (x.fingertip_B - truth.pointing.fingertip_B).norm() : INFINITY;
+    if (e > kHitDistance || hit) {
+      ++q.fp;
+      continue;
+    }
+    hit = true;
+    q.position_mm.push_back(1000 * e);
+    q.angle_deg.push_back(AngleDeg(x.direction_B, truth.pointing.direction_B));
+  }
+  q.tp += hit;
+  if (truth.present && !hit) ++q.fn;
 }
 
 }  // namespace
 
-Table3Row RunHandleDrawerTable3(const Table3Options& o, std::ostream& log) {
+Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std::ostream& log) {
   SEEKSIM_THROW_UNLESS(o.random_orders >= 1 && o.random_measured >= 1 && o.sampling_orders >= 1,
                        "table3: order counts must be >= 1");
-  const graph::TargetTemplates target = graph::TargetTemplates::Load(graph::ShippedTemplatePath("handle_drawer"));
-  log << "generating training frames (seed " << o.seed << ")\n";
-  DrawerDatasetOptions train_options{o.seed, o.train_targets, o.backgrounds / 2};
-  const std::vector<LabelledGraph> train = GenerateDrawerFrames(train_options, log);
-  log << "generating test frames (seed " << o.seed + 1 << ")\n";
-  DrawerDatasetOptions test_options{o.seed + 1, o.test_targets, o.backgrounds - o.backgrounds / 2};
-  const std::vector<LabelledGraph> test = GenerateDrawerFrames(test_options, log);
+  const graph::TargetTemplates target = graph::TargetTemplates::Load(graph::ShippedTemplatePath(target_name));
+  TargetDatasetOptions data;
+  data.target = target_name;
+  log << target_name << ": generating training frames (seed " << o.seed << ")\n";
+  data.seed = o.seed;
+  data.targets = o.train_targets;
+  data.backgrounds = o.backgrounds / 2;
+  const std::vector<LabelledGraph> train = GenerateTargetFrames(data, log);
+  log << target_name << ": generating test frames (seed " << o.seed + 1 << ")\n";
+  data.seed = o.seed + 1;
+  data.targets = o.test_targets;
+  data.backgrounds = o.backgrounds - o.backgrounds / 2;
+  const std::vector<LabelledGraph> test = GenerateTargetFrames(data, log);
 
   std::vector<const graph::SceneGraph*> train_graphs, test_graphs;
   for (const auto& f : train) train_graphs.push_back(&f.graph);
@@ -44,7 +99,8 @@ Table3Row RunHandleDrawerTable3(const Table3Options& o, std::ostream& log) {
   const graph::OrderTrainingSet test_set = graph::OrderTrainingSet::Record(target, test_graphs);
 
   Table3Row row;
-  row.target = "handle_box";
+  row.target = target_name;
+  row.label = target_name == "handle_drawer" ? "handle_box" : target_name;
   row.test_frames = static_cast<int>(test.size());
   const graph::LearnedOrder sampling = graph::MakeCheckOrderPolicy("sampling", o.sampling_orders)->Learn(target, train_set, o.seed);
   const graph::LearnedOrder greedy = graph::MakeCheckOrderPolicy("greedy")->Learn(target, train_set, o.seed);
@@ -55,7 +111,7 @@ Table3Row RunHandleDrawerTable3(const Table3Options& o, std::ostream& log) {
   if (!o.orders_out.empty()) {
     std::filesystem::create_directories(o.orders_out);
     for (const auto* l : {&sampling, &greedy, &optimal}) {
-      graph::SaveOrder(*l, target, o.orders_out + "/handle_drawer_" + l->policy + ".json");
+      graph::SaveOrder(*l, target, o.orders_out + "/" + target_name + "_" + l->policy + ".json");
     }
   }
   row.sampling_ms = MeasureMs(target, test, sampling.order);
@@ -73,88 +129,85 @@ Table3Row RunHandleDrawerTable3(const Table3Options& o, std::ostream& log) {
   row.random_ms = measured / std::min(o.random_measured, o.random_orders);
 
   // Detection quality with the greedy order.
-  int tp = 0, fp = 0, fn = 0;
-  std::vector<double> top_errors, angle_errors, handle_errors;
+  const graph::TargetDetector detector(graph::TargetTemplates::Load(graph::ShippedTemplatePath(target_name)), greedy.order);
+  Quality q;
   double segment = 0;
   for (const LabelledGraph& f : test) {
     segment += f.segmentation_ms;
-    const graph::MatchResult m = graph::MatchTemplates(target, f.graph, greedy.order);
-    const std::vector<graph::DrawerDetection> found = graph::DescribeDrawers(target, f.graph, m);
-    bool hit = false;
-    for (const graph::DrawerDetection& d : found) {
-      const double e = f.truth.present ? (d.X_BD.translation() - f.truth.top_centre_B).norm() : INFINITY;
-      if (e > 0.05 || hit) {
-        ++fp;
-        continue;
-      }
-      hit = true;
-      ++tp;
-      top_errors.push_back(1000 * e);
-      angle_errors.push_back(std::acos(std::clamp(d.front_normal_B.dot(f.truth.front_normal_B), -1.0, 1.0)) * 180 / M_PI);
-      if (d.handle_B) {
-        double nearest = INFINITY;
-        for (const auto& h : f.truth.handles_B) nearest = std::min(nearest, (*d.handle_B - h).norm());
-        handle_errors.push_back(1000 * nearest);
-      }
-    }
-    if (f.truth.present && !hit) ++fn;
+    Score(detector.Detect(f.graph), f.truth, q);
   }
-  row.precision = tp + fp > 0 ? static_cast<double>(tp) / (tp + fp) : 0;
-  row.recall = tp + fn > 0 ? static_cast<double>(tp) / (tp + fn) : 0;
-  row.top_error_mm_median = Median(top_errors);
-  row.angle_error_deg_median = Median(angle_errors);
-  row.handle_error_mm_median = Median(handle_errors);
+  row.precision = q.tp + q.fp > 0 ? static_cast<double>(q.tp) / (q.tp + q.fp) : 0;
+  row.recall = q.tp + q.fn > 0 ? static_cast<double>(q.tp) / (q.tp + q.fn) : 0;
+  row.position_error_mm_median = Median(q.position_mm);
+  row.angle_error_deg_median = Median(q.angle_deg);
+  row.handle_error_mm_median = Median(q.handle_mm);
   row.segment_ms = segment / test.size();
   return row;
 }
 
-std::string FormatTable3(const Table3Row& r) {
+std::string FormatTable3(const std::vector<Table3Row>& rows) {
   std::ostringstream os;
-  char line[256];
-  os << "Table III: constraint checking time (ms per test frame, " << r.test_frames << " frames)\n";
-  std::snprintf(line, sizeof line, "%-14s %10s %10s %12s %10s\n", "time (ms)", "Random", "Sampling", "Algorithm 2", "Optimal");
+  char line[320];
+  os << "Table III: constraint checking time (ms per test frame)\n";
+  std::snprintf(line, sizeof line, "%-15s %10s %10s %12s %10s   %-28s %s\n", "time (ms)", "Random", "Sampling", "Algorithm 2",
+                "Optimal", "paper (R / S / A2 / O)", "test frames");
   os << line;
-  std::snprintf(line, sizeof line, "%-14s %10.3f %10.3f %12.3f %10.3f\n", r.target.c_str(), r.random_ms, r.sampling_ms,
-                r.greedy_ms, r.optimal_ms);
+  for (const Table3Row& r : rows) {
+    const char* paper = r.label == "handle_box" ? "382.6 / 28.0 / 24.6 / 19.3" : "43.2 / 8.1 / 8.8 / 8.1";
+    std::snprintf(line, sizeof line, "%-15s %10.3f %10.3f %12.3f %10.3f   %-28s %d\n", r.label.c_str(), r.random_ms,
+                  r.sampling_ms, r.greedy_ms, r.optimal_ms, paper, r.test_frames);
+    os << line;
+  }
+  os << "\n";
+  std::snprintf(line, sizeof line, "%-15s %10s %12s %12s %10s %14s %15s\n", "", "runs: S", "A2 (paper)", "optimal", "A2/opt",
+                "random/A2", "random modelled");
   os << line;
-  std::snprintf(line, sizeof line, "%-14s %10s %10.1f %12.1f %10.1f\n", "(paper)", "382.6", 28.0, 24.6, 19.3);
+  for (const Table3Row& r : rows) {
+    const char* paper_runs = r.label == "handle_box" ? "28" : "21";
+    std::snprintf(line, sizeof line, "%-15s %10d %7d (%s) %12d %10.3f %14.1f %12.3f ms\n", r.label.c_str(), r.sampling_runs,
+                  r.greedy_runs, paper_runs, r.optimal_runs, r.greedy_ms / std::max(r.optimal_ms, 1e-9),
+                  r.random_ms / std::max(r.greedy_ms, 1e-9), r.random_modelled_ms);
+    os << line;
+  }
+  os << "goals: Algorithm 2 / optimal <= 1.15 on both; random / Algorithm 2 >= 10 on the handle box\n\n";
+  std::snprintf(line, sizeof line, "%-15s %9s %7s %14s %11s %11s %12s\n", "detection", "precision", "recall",
+                "position (mm)", "angle (deg)", "handle (mm)", "segment (ms)");
   os << line;
-  std::snprintf(line, sizeof line, "random modelled over all random orders: %.3f ms\n", r.random_modelled_ms);
-  os << line;
-  std::snprintf(line, sizeof line, "learning runs: sampling %d, Algorithm 2 %d (paper 28), optimal %d\n", r.sampling_runs,
-                r.greedy_runs, r.optimal_runs);
-  os << line;
-  std::snprintf(line, sizeof line, "Algorithm 2 / optimal: %.3f (goal <= 1.15); random / Algorithm 2: %.1f (goal >= 10)\n",
-                r.greedy_ms / std::max(r.optimal_ms, 1e-9), r.random_ms / std::max(r.greedy_ms, 1e-9));
-  os << line;
-  std::snprintf(line, sizeof line,
-                "detection: precision %.3f, recall %.3f, top centre error %.1f mm, front angle %.2f deg, handle %.1f mm "
-                "(medians); segmentation %.1f ms per frame\n",
-                r.precision, r.recall, r.top_error_mm_median, r.angle_error_deg_median, r.handle_error_mm_median, r.segment_ms);
-  os << line;
+  for (const Table3Row& r : rows) {
+    std::snprintf(line, sizeof line, "%-15s %9.3f %7.3f %14.1f %11.2f %11.1f %12.1f\n", r.label.c_str(), r.precision,
+                  r.recall, r.position_error_mm_median, r.angle_error_deg_median, r.handle_error_mm_median, r.segment_ms);
+    os << line;
+  }
+  os << "(medians over true detections; position: drawer top centre or fingertip, angle: front normal or pointing "
+        "direction)\n";
   return os.str();
 }
 
-nlohmann::json Table3Json(const Table3Row& r, const Table3Options& o) {
-  return {{"schema_version", 1},
-          {"seed", o.seed},
-          {"git_revision", kGitRevision},
-          {"handle_box",
-           {{"random_ms", r.random_ms},
-            {"random_modelled_ms", r.random_modelled_ms},
-            {"sampling_ms", r.sampling_ms},
-            {"greedy_ms", r.greedy_ms},
-            {"optimal_ms", r.optimal_ms},
-            {"greedy_runs", r.greedy_runs},
-            {"sampling_runs", r.sampling_runs},
-            {"optimal_runs", r.optimal_runs},
-            {"precision", r.precision},
-            {"recall", r.recall},
-            {"top_error_mm_median", r.top_error_mm_median},
-            {"angle_error_deg_median", r.angle_error_deg_median},
-            {"handle_error_mm_median", r.handle_error_mm_median},
-            {"segment_ms", r.segment_ms},
-            {"test_frames", r.test_frames}}}};
+nlohmann::json Table3Json(const std::vector<Table3Row>& rows, const Table3Options& o) {
+  nlohmann::json j = {{"schema_version", 2}, {"seed", o.seed}, {"git_revision", kGitRevision}};
+  for (const Table3Row& r : rows) {
+    nlohmann::json row = {{"random_ms", r.random_ms},
+                          {"random_modelled_ms", r.random_modelled_ms},
+                          {"sampling_ms", r.sampling_ms},
+                          {"greedy_ms", r.greedy_ms},
+                          {"optimal_ms", r.optimal_ms},
+                          {"greedy_runs", r.greedy_runs},
+                          {"sampling_runs", r.sampling_runs},
+                          {"optimal_runs", r.optimal_runs},
+                          {"precision", r.precision},
+                          {"recall", r.recall},
+                          {"angle_error_deg_median", r.angle_error_deg_median},
+                          {"segment_ms", r.segment_ms},
+                          {"test_frames", r.test_frames}};
+    if (r.label == "handle_box") {
+      row["top_error_mm_median"] = r.position_error_mm_median;
+      row["handle_error_mm_median"] = r.handle_error_mm_median;
+    } else {
+      row["fingertip_error_mm_median"] = r.position_error_mm_median;
+    }
+    j[r.label] = row;
+  }
+  return j;
 }
 
 }  // namespace seeksim::scenarios

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -16,36 +17,65 @@ namespace seeksim::detector::graph {
 OrderTrainingSet OrderTrainingSet::Record(const TargetTemplates& target, const std::vector<const SceneGraph*>& graphs) {
   using Clock = std::chrono::steady_clock;
   const int nf = static_cast<int>(target.constraints.size());
+  auto timed = [](float& seconds, const std::function<bool()>& check) {
+    const auto t0 = Clock::now();
+    const bool ok = check();
+    seconds = std::chrono::duration<float>(Clock::now() - t0).count();
+    return ok;
+  };
   OrderTrainingSet set;
   std::vector<double> seconds(nf, 0.0);
   std::vector<long> checks(nf, 0);
   for (const SceneGraph* g : graphs) {
     RecordedFrame frame;
-    frame.n = g->size();
+    const int n = frame.n = g->size();
     frame.node.resize(nf);
     frame.edge.resize(nf);
+    frame.node_seconds.resize(nf);
+    frame.edge_seconds.resize(nf);
     for (int f = 0; f < nf; ++f) {
       const TemplateConstraint& c = target.constraints[f];
-      const auto t0 = Clock::now();
       if (!c.is_edge()) {
-        frame.node[f].resize(frame.n);
-        for (int s = 0; s < frame.n; ++s) frame.node[f][s] = c.constraint->Check(*g, s);
-        checks[f] += frame.n;
+        frame.node[f].resize(n);
+        frame.node_seconds[f].resize(n);
+        for (int s = 0; s < n; ++s) {
+          frame.node[f][s] = timed(frame.node_seconds[f][s], [&] { return c.constraint->Check(*g, s); });
+          seconds[f] += frame.node_seconds[f][s];
+        }
+        checks[f] += n;
       } else {
-        frame.edge[f].assign(static_cast<size_t>(frame.n) * frame.n, 0);
-        for (int s = 0; s < frame.n; ++s) {
-          for (int t = 0; t < frame.n; ++t) {
-            if (s != t) frame.edge[f][s * frame.n + t] = c.constraint->Check(*g, s, t);
+        frame.edge[f].assign(static_cast<size_t>(n) * n, 0);
+        frame.edge_seconds[f].assign(static_cast<size_t>(n) * n, 0.0f);
+        for (int s = 0; s < n; ++s) {
+          for (int t = 0; t < n; ++t) {
+            if (s == t) continue;
+            frame.edge[f][s * n + t] = timed(frame.edge_seconds[f][s * n + t], [&] { return c.constraint->Check(*g, s, t); });
+            seconds[f] += frame.edge_seconds[f][s * n + t];
           }
         }
-        checks[f] += static_cast<long>(frame.n) * (frame.n - 1);
+        checks[f] += static_cast<long>(n) * (n - 1);
       }
-      seconds[f] += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     set.frames.push_back(std::move(frame));
   }
   set.cost.resize(nf);
   for (int f = 0; f < nf; ++f) set.cost[f] = checks[f] > 0 ? seconds[f] / checks[f] : 0.0;
+  // The matcher's overhead per check: Algorithm 1 over the recorded outcomes with the matcher's
+  // instrumentation (a timer around each check) and no geometry, in file order.
+  float ignored = 0;
+  long overhead_checks = 0;
+  const auto t0 = Clock::now();
+  std::vector<std::uint32_t> candidates;
+  for (const RecordedFrame& frame : set.frames) {
+    CheckStats stats;
+    RunChecks(
+        target, frame.n, FileOrder(target),
+        [&](int f, int s) { return timed(ignored, [&] { return frame.node[f][s] != 0; }); },
+        [&](int f, int s, int t) { return timed(ignored, [&] { return frame.edge[f][s * frame.n + t] != 0; }); }, candidates,
+        stats);
+    for (long c : stats.checks) overhead_checks += c;
+  }
+  set.overhead_seconds = overhead_checks > 0 ? std::chrono::duration<double>(Clock::now() - t0).count() / overhead_checks : 0;
   return set;
 }
 
@@ -53,14 +83,26 @@ ReplayResult Replay(const TargetTemplates& target, const OrderTrainingSet& data,
   ReplayResult r;
   r.stats.Resize(target.constraints.size());
   std::vector<std::uint32_t> candidates;
+  std::vector<double> seconds(target.constraints.size(), 0.0);
   for (const RecordedFrame& frame : data.frames) {
     CheckStats stats;
     RunChecks(
-        target, frame.n, order, [&](int f, int s) { return frame.node[f][s] != 0; },
-        [&](int f, int s, int t) { return frame.edge[f][s * frame.n + t] != 0; }, candidates, stats);
+        target, frame.n, order,
+        [&](int f, int s) {
+          seconds[f] += frame.node_seconds[f][s];
+          return frame.node[f][s] != 0;
+        },
+        [&](int f, int s, int t) {
+          seconds[f] += frame.edge_seconds[f][s * frame.n + t];
+          return frame.edge[f][s * frame.n + t] != 0;
+        },
+        candidates, stats);
     r.stats.Add(stats);
   }
-  for (size_t f = 0; f < data.cost.size(); ++f) r.modelled_seconds += data.cost[f] * r.stats.checks[f];
+  r.stats.seconds = seconds;
+  for (size_t f = 0; f < seconds.size(); ++f) {
+    r.modelled_seconds += seconds[f] + data.overhead_seconds * r.stats.checks[f];
+  }
   return r;
 }
 
@@ -144,9 +186,10 @@ class GreedyOrder final : public CheckOrderPolicy {
         const ReplayResult r = Replay(t, data, order);
         ++o.runs;
         const double N = static_cast<double>(r.stats.checks[f]);
+        // c(F): the mean cost of F's checks after the prefix, with the matcher's overhead.
+        const double c = N == 0 ? 0 : r.stats.seconds[f] / N + data.overhead_seconds;
         // Never needed after the prefix: free, so it goes first.
-        const double h = N == 0 ? std::numeric_limits<double>::infinity()
-                                : (r.stats.rejections[f] / N) / std::max(data.cost[f], 1e-12);
+        const double h = N == 0 ? std::numeric_limits<double>::infinity() : (r.stats.rejections[f] / N) / std::max(c, 1e-12);
         if (h > best_h) best_h = h, best = f;
       }
       o.order.push_back(best);

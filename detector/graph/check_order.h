@@ -5,9 +5,12 @@
 //
 // Learning replays Algorithm 1 (RunChecks) on recorded outcomes: every
 // constraint is evaluated once on every scene node (and pair) of every
-// training frame, and timed, so replays cost no geometry and the check costs
-// c(F) are measured means, not guesses. An order's cost is sum_F c(F) x its
-// number of checks under that order.
+// training frame, and each check is timed, so replays cost no geometry and
+// costs are measured, not guessed. A check's cost depends on its surface (a
+// table's contour is longer than a hand's), so an order's cost is the sum of
+// the recorded times of exactly the checks it performs, plus the matcher's
+// measured per-check overhead; c(F) for Algorithm 2 is the mean over the
+// checks F gets after the prefix (conditional on the earlier checks passing).
 
 #include <cstdint>
 #include <memory>
@@ -22,18 +25,21 @@ struct RecordedFrame {
   int n = 0;                                    // scene nodes
   std::vector<std::vector<signed char>> node;   // [f][s]: outcome of node constraint f (empty for edge constraints)
   std::vector<std::vector<signed char>> edge;   // [f][s * n + t]: outcome of edge constraint f
+  std::vector<std::vector<float>> node_seconds; // [f][s]: time of that check
+  std::vector<std::vector<float>> edge_seconds; // [f][s * n + t]
 };
 
 struct OrderTrainingSet {
   std::vector<RecordedFrame> frames;
-  std::vector<double> cost;                     // c(F), seconds per check
+  std::vector<double> cost;                     // c(F) over every recorded check, seconds (for reports)
+  double overhead_seconds = 0;                  // the matcher's own time per check (loop, dispatch, timer)
   // Evaluates and times every constraint on every node / pair of each graph.
   static OrderTrainingSet Record(const TargetTemplates& target, const std::vector<const SceneGraph*>& graphs);
 };
 
 struct ReplayResult {
-  CheckStats stats;                             // summed over frames
-  double modelled_seconds = 0;                  // sum_F c(F) checks(F)
+  CheckStats stats;                             // summed over frames; seconds = recorded times of the checks made
+  double modelled_seconds = 0;                  // sum of those times + checks x overhead
 };
 ReplayResult Replay(const TargetTemplates& target, const OrderTrainingSet& data, const std::vector<int>& order);
 

@@ -2,6 +2,7 @@
 
 #include "detector/graph/constraint.h"
 #include "detector/graph/constraint_kinds.h"
+#include "detector/graph/hand_shape.h"
 #include "detector/graph/has_handle.h"
 #include "sim/check.h"
 
@@ -17,8 +18,10 @@ std::unique_ptr<Constraint> MakeConstraint(const YAML::Node& entry, const std::s
   if (type == "has_handle") return std::make_unique<HasHandleConstraint>(entry, where);
   if (type == "pairwise_vertical") return internal::MakePairwiseVertical(entry, where);
   if (type == "convex_box") return internal::MakeConvexBox(entry, where);
+  if (type == "hand_shape") return std::make_unique<HandShapeConstraint>(entry, where);
+  if (type == "hand_arm_relationship") return internal::MakeHandArmRelationship(entry, where);
   SEEKSIM_THROW(where << ": field 'type' = '" << type
-                      << "' is not a constraint (size, orientation, location, has_handle, pairwise_vertical, convex_box)");
+                      << "' is not a constraint (size, orientation, location, has_handle, hand_shape, pairwise_vertical, convex_box, hand_arm_relationship)");
 }
 
 }  // namespace seeksim::detector::graph

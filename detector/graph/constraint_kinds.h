@@ -14,5 +14,6 @@ std::unique_ptr<Constraint> MakeOrientation(const YAML::Node& entry, const std::
 std::unique_ptr<Constraint> MakeLocation(const YAML::Node& entry, const std::string& where);
 std::unique_ptr<Constraint> MakePairwiseVertical(const YAML::Node& entry, const std::string& where);
 std::unique_ptr<Constraint> MakeConvexBox(const YAML::Node& entry, const std::string& where);
+std::unique_ptr<Constraint> MakeHandArmRelationship(const YAML::Node& entry, const std::string& where);
 
 }  // namespace seeksim::detector::graph::internal

@@ -4,6 +4,8 @@
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 
 #include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/rgbd.hpp>
 
 #include "sim/check.h"
@@ -16,11 +18,31 @@ void SegmentationOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(angular_threshold_deg > 0 && angular_threshold_deg < 90,
                        "segmentation.angular_threshold_deg = " << angular_threshold_deg << " must be in (0, 90)");
   SEEKSIM_THROW_UNLESS(distance_threshold > 0, "segmentation.distance_threshold = " << distance_threshold << " must be > 0");
+  SEEKSIM_THROW_UNLESS(max_curvature > 0, "segmentation.max_curvature = " << max_curvature << " must be > 0");
   SEEKSIM_THROW_UNLESS(max_depth_change > 0 && normal_smoothing > 0, "segmentation normal options must be > 0");
+  SEEKSIM_THROW_UNLESS(bilateral_diameter >= 0 && bilateral_diameter <= 15,
+                       "segmentation.bilateral_diameter = " << bilateral_diameter << " must be in [0, 15]");
+  SEEKSIM_THROW_UNLESS(bilateral_sigma_depth > 0,
+                       "segmentation.bilateral_sigma_depth = " << bilateral_sigma_depth << " must be > 0");
   SEEKSIM_THROW_UNLESS(downsample >= 1 && downsample <= 8, "segmentation.downsample = " << downsample << " must be in [1, 8]");
 }
 
 namespace {
+
+// The frame with its depth bilaterally filtered (holes stay holes and are not smoothed into).
+sim::RgbdFrame SmoothDepth(const sim::RgbdFrame& frame, const SegmentationOptions& o) {
+  if (o.bilateral_diameter < 2) return frame;
+  cv::Mat valid = frame.depth == frame.depth;  // false at NaN
+  cv::Mat filled = frame.depth.clone();
+  filled.setTo(0, ~valid);
+  cv::Mat smooth;
+  // Holes are 0 m: far from any surface's depth, so they get no weight.
+  cv::bilateralFilter(filled, smooth, o.bilateral_diameter, o.bilateral_sigma_depth, o.bilateral_diameter / 2.0);
+  smooth.setTo(std::numeric_limits<float>::quiet_NaN(), ~valid);
+  sim::RgbdFrame out = frame;
+  out.depth = smooth;
+  return out;
+}
 
 PlaneSegments SegmentWithOpenCv(const sim::RgbdFrame& frame, const SegmentationOptions& o) {
   const sim::CameraIntrinsics& k = frame.intrinsics;
@@ -51,9 +73,10 @@ PlaneSegments SegmentWithOpenCv(const sim::RgbdFrame& frame, const SegmentationO
 
 }  // namespace
 
-PlaneSegments SegmentPlanes(const sim::RgbdFrame& frame, const SegmentationOptions& o) {
+PlaneSegments SegmentPlanes(const sim::RgbdFrame& raw, const SegmentationOptions& o) {
   o.Validate();
-  SEEKSIM_THROW_UNLESS(!frame.depth.empty(), "SegmentPlanes: frame of camera '" << frame.camera << "' has no depth");
+  SEEKSIM_THROW_UNLESS(!raw.depth.empty(), "SegmentPlanes: frame of camera '" << raw.camera << "' has no depth");
+  const sim::RgbdFrame frame = SmoothDepth(raw, o);
   if (o.method == SegmentationMethod::kOpenCv) return SegmentWithOpenCv(frame, o);
   const sim::PointCloud::Ptr cloud = sim::CloudInCamera(frame);
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
@@ -69,6 +92,7 @@ PlaneSegments SegmentPlanes(const sim::RgbdFrame& frame, const SegmentationOptio
   mps.setMinInliers(static_cast<unsigned>(o.min_inliers));
   mps.setAngularThreshold(o.angular_threshold_deg * M_PI / 180);
   mps.setDistanceThreshold(o.distance_threshold);
+  mps.setMaximumCurvature(o.max_curvature);
   mps.setInputNormals(normals);
   mps.setInputCloud(cloud);
   std::vector<pcl::PlanarRegion<pcl::PointXYZRGB>, Eigen::aligned_allocator<pcl::PlanarRegion<pcl::PointXYZRGB>>> regions;

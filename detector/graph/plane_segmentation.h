@@ -25,6 +25,12 @@ struct SegmentationOptions {
   int min_inliers = 300;               // pixels per plane
   double angular_threshold_deg = 8.0;  // normals within this of the plane's
   double distance_threshold = 0.015;   // m, point to plane
+  // Edge-preserving depth smoothing before normals (cv::bilateralFilter):
+  // sensor noise of a few mm per pixel otherwise scatters the normals of
+  // palm-sized surfaces past the angular threshold. 0 = off.
+  int bilateral_diameter = 5;          // pixels of the segmented (downsampled) image
+  double bilateral_sigma_depth = 0.03; // m: depth differences well above this are edges, not smoothed over
+  double max_curvature = 0.001;        // kPcl: points with a larger surface curvature start no plane
   double max_depth_change = 0.02;      // normal estimation: relative depth change at edges
   double normal_smoothing = 20.0;      // pixels, scaled with depth
   // The scene graph is built on every `downsample`-th pixel in each direction

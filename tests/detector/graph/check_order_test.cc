@@ -33,10 +33,13 @@ OrderTrainingSet Independent(const std::vector<int>& fail_of_4, const std::vecto
   RecordedFrame frame;
   frame.node.assign(4, {});
   frame.edge.assign(4, {});
+  frame.node_seconds.assign(4, {});
+  frame.edge_seconds.assign(4, {});
   for (int code = 0; code < 256; ++code) {
     for (int i = 0; i < 4; ++i) {
       const int digit = (code >> (2 * i)) & 3;
       frame.node[i].push_back(digit >= fail_of_4[i]);  // passes for 4 - fail of the 4 digits
+      frame.node_seconds[i].push_back(static_cast<float>(cost[i]));
     }
   }
   frame.n = 256;
@@ -75,6 +78,7 @@ TEST(CheckOrderTest, ReplayCountsChecksOnlyWhereStillNeeded) {
   EXPECT_EQ(r.stats.rejections[0], 128);
   EXPECT_EQ(r.stats.checks[1], 128);
   EXPECT_DOUBLE_EQ(r.modelled_seconds, 256 + 3 * 128);
+  EXPECT_DOUBLE_EQ(r.stats.seconds[1], 128);
 }
 
 TEST(CheckOrderTest, OrdersRoundTripThroughJsonAndBadFilesAreNamed) {

@@ -1,0 +1,39 @@
+#include "detector/graph/target_detector.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "sim/check.h"
+
+namespace seeksim::detector::graph {
+
+TargetDetector TargetDetector::Load(const std::string& templates, const std::string& order_file) {
+  const bool is_path = templates.find('/') != std::string::npos || templates.ends_with(".yaml");
+  TargetTemplates target = TargetTemplates::Load(is_path ? templates : ShippedTemplatePath(templates));
+  std::vector<int> order = order_file.empty() ? FileOrder(target) : LoadOrder(order_file, target).order;
+  return TargetDetector(std::move(target), std::move(order));
+}
+
+TargetDetector::TargetDetector(TargetTemplates target, std::vector<int> order)
+    : target_(std::move(target)), order_(std::move(order)) {
+  SEEKSIM_THROW_UNLESS(target_.target == "handle_drawer" || target_.target == "pointing_hand",
+                       "target '" << target_.target << "': the detector describes handle_drawer and pointing_hand matches");
+}
+
+GraphDetections TargetDetector::Detect(const SceneGraph& graph) const {
+  GraphDetections d;
+  d.target = target_.target;
+  d.match = MatchTemplates(target_, graph, order_);
+  if (d.target == "handle_drawer") {
+    d.drawers = DescribeDrawers(target_, graph, d.match);
+    for (const DrawerDetection& x : d.drawers) d.matched_nodes.insert(d.matched_nodes.end(), {x.top, x.front});
+  } else {
+    d.pointing = DescribePointing(target_, graph, d.match);
+    for (const PointingDetection& x : d.pointing) d.matched_nodes.insert(d.matched_nodes.end(), {x.arm, x.hand});
+  }
+  std::sort(d.matched_nodes.begin(), d.matched_nodes.end());
+  d.matched_nodes.erase(std::unique(d.matched_nodes.begin(), d.matched_nodes.end()), d.matched_nodes.end());
+  return d;
+}
+
+}  // namespace seeksim::detector::graph

@@ -1,0 +1,42 @@
+#pragma once
+// A seed 000 target detector: a target's template graphs, the constraint
+// checking order it uses (learned and loaded from JSON, or the file order),
+// and what its matches say (drawers: box pose and handle; pointing hands:
+// fingertip and arm direction).
+
+#include <string>
+#include <vector>
+
+#include "detector/graph/check_order.h"
+#include "detector/graph/drawer_detection.h"
+#include "detector/graph/pointing_detection.h"
+
+namespace seeksim::detector::graph {
+
+// Detections of one target (the other target's list stays empty).
+struct GraphDetections {
+  std::string target;
+  std::vector<DrawerDetection> drawers;
+  std::vector<PointingDetection> pointing;
+  std::vector<int> matched_nodes;   // scene nodes in some detection, ascending
+  MatchResult match;                // Algorithm 1's U(s) and check statistics
+  size_t count() const { return drawers.size() + pointing.size(); }
+};
+
+class TargetDetector {
+ public:
+  // `templates`: a shipped template name (handle_drawer, pointing_hand) or a
+  // YAML path; `order_file`: a learned order for it (empty = file order).
+  static TargetDetector Load(const std::string& templates, const std::string& order_file = "");
+  TargetDetector(TargetTemplates target, std::vector<int> order);
+
+  GraphDetections Detect(const SceneGraph& graph) const;
+  const TargetTemplates& target() const { return target_; }
+  const std::vector<int>& order() const { return order_; }
+
+ private:
+  TargetTemplates target_;
+  std::vector<int> order_;
+};
+
+}  // namespace seeksim::detector::graph

@@ -1,0 +1,247 @@
+#include "scenarios/target_dataset.h"
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "scenarios/scene_catalog.h"
+#include "sim/arm.h"
+#include "sim/check.h"
+#include "sim/renderer.h"
+#include "sim/sensor_noise.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+using Rng = std::mt19937_64;
+
+double Uniform(Rng& rng, double a, double b) { return a + (b - a) * std::uniform_real_distribution<double>(0, 1)(rng); }
+
+// Optical-frame pose at `eye` looking at `target` with image up near world up.
+Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // image right
+  const Eigen::Vector3d y = z.cross(x);                                        // image down
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = x;
+  X.linear().col(1) = y;
+  X.linear().col(2) = z;
+  X.translation() = eye;
+  return X;
+}
+
+// Moves one target in the world for a frame and reads its ground truth.
+class TargetPlacer {
+ public:
+  virtual ~TargetPlacer() = default;
+  // Places the target (or takes it out of view) and returns the point the camera looks at.
+  virtual Eigen::Vector3d Place(bool present, Rng& rng) = 0;
+  // Where the wrist camera looks from, given the arm's home eye and the look-at point.
+  virtual Eigen::Vector3d Eye(const Eigen::Vector3d& home_eye, const Eigen::Vector3d&, Rng& rng) const {
+    // The home eye moved by up to 10 cm.
+    return home_eye + Eigen::Vector3d(Uniform(rng, -0.1, 0.1), Uniform(rng, -0.1, 0.1), Uniform(rng, -0.08, 0.08));
+  }
+  virtual void ReadTruth(TargetTruth& truth) const = 0;
+  virtual bool IsTargetBody(int body) const = 0;
+  virtual void Restore() = 0;
+};
+
+// The drawer cabinet: moved, turned about z and scaled; its geometry is restored after every frame.
+class DrawerPlacer final : public TargetPlacer {
+ public:
+  explicit DrawerPlacer(sim::World& world)
+      : world_(world), m_(world.mutable_model()), cabinet_(world.body_id("drawer_cabinet")),
+        top_site_(world.site_id("drawer_top_center")), geom_size_(m_.geom_size, m_.geom_size + 3 * m_.ngeom),
+        geom_pos_(m_.geom_pos, m_.geom_pos + 3 * m_.ngeom), site_pos_(m_.site_pos, m_.site_pos + 3 * m_.nsite),
+        body_pos_(m_.body_pos, m_.body_pos + 3 * m_.nbody), body_quat_(m_.body_quat, m_.body_quat + 4 * m_.nbody) {}
+
+  void Restore() override {
+    std::copy(geom_size_.begin(), geom_size_.end(), m_.geom_size);
+    std::copy(geom_pos_.begin(), geom_pos_.end(), m_.geom_pos);
+    std::copy(site_pos_.begin(), site_pos_.end(), m_.site_pos);
+    std::copy(body_pos_.begin(), body_pos_.end(), m_.body_pos);
+    std::copy(body_quat_.begin(), body_quat_.end(), m_.body_quat);
+  }
+
+  Eigen::Vector3d Place(bool present, Rng& rng) override {
+    if (!present) {
+      m_.body_pos[3 * cabinet_ + 1] = 6.0;  // out of the workspace
+      world_.Forward();
+      return Eigen::Vector3d(Uniform(rng, 0.8, 1.4), Uniform(rng, -0.5, 0.5), Uniform(rng, -0.93, -0.5));
+    }
+    const double scale = Uniform(rng, 0.85, 1.15), yaw = Uniform(rng, -0.35, 0.35);
+    m_.body_pos[3 * cabinet_ + 0] = body_pos_[3 * cabinet_ + 0] + Uniform(rng, -0.1, 0.15);
+    m_.body_pos[3 * cabinet_ + 1] = body_pos_[3 * cabinet_ + 1] + Uniform(rng, -0.15, 0.15);
+    m_.body_quat[4 * cabinet_ + 0] = std::cos(yaw / 2);
+    m_.body_quat[4 * cabinet_ + 3] = std::sin(yaw / 2);
+    for (int g = 0; g < m_.ngeom; ++g) {
+      if (m_.geom_bodyid[g] != cabinet_) continue;
+      for (int k = 0; k < 3; ++k) m_.geom_size[3 * g + k] *= scale, m_.geom_pos[3 * g + k] *= scale;
+    }
+    for (int s = 0; s < m_.nsite; ++s) {
+      if (m_.site_bodyid[s] == cabinet_) {
+        for (int k = 0; k < 3; ++k) m_.site_pos[3 * s + k] *= scale;
+      }
+    }
+    world_.Forward();
+    return world_.site_pose(top_site_).translation() + Eigen::Vector3d(-0.15, 0, -0.15) * scale;
+  }
+
+  void ReadTruth(TargetTruth& t) const override {
+    t.drawer.top_centre_B = world_.site_pose(top_site_).translation();
+    t.drawer.front_normal_B = -world_.body_pose(cabinet_).linear().col(0);
+    for (int k = 0; k < 3; ++k) {
+      const int g = mj_name2id(&m_, mjOBJ_GEOM, ("drawer_handle_" + std::to_string(k)).c_str());
+      if (g >= 0) t.drawer.handles_B.emplace_back(world_.data().geom_xpos[3 * g], world_.data().geom_xpos[3 * g + 1],
+                                                  world_.data().geom_xpos[3 * g + 2]);
+    }
+  }
+
+  bool IsTargetBody(int body) const override { return body == cabinet_; }
+
+ private:
+  sim::World& world_;
+  mjModel& m_;
+  const int cabinet_, top_site_;
+  const std::vector<mjtNum> geom_size_, geom_pos_, site_pos_, body_pos_, body_quat_;
+};
+
+// The pointing forearm (a mocap body) above the kitchen table: position, heading, tilt and roll,
+// and the wrist and index-finger joints.
+class HandPlacer final : public TargetPlacer {
+ public:
+  explicit HandPlacer(sim::World& world)
+      : world_(world), m_(world.mutable_model()), arm_body_(world.body_id("hand_arm")),
+        mocap_(m_.body_mocapid[arm_body_]), tip_site_(world.site_id("hand_fingertip")),
+        wrist_qpos_(m_.jnt_qposadr[world.joint_id("hand_wrist")]), finger_qpos_(m_.jnt_qposadr[world.joint_id("hand_finger")]) {
+    SEEKSIM_THROW_UNLESS(mocap_ >= 0, "body 'hand_arm' is not a mocap body");
+  }
+
+  void Restore() override {}
+
+  // From the robot's side of the table, 0.9-1.1 m up and back from the hand (beyond the Xtion's 0.8 m
+  // minimum range), as a person's
+  // gesture is watched: a sleeve seen edge-on from table height shows no surface.
+  Eigen::Vector3d Eye(const Eigen::Vector3d&, const Eigen::Vector3d& look, Rng& rng) const override {
+    return look + Eigen::Vector3d(Uniform(rng, -0.65, -0.5), Uniform(rng, -0.1, 0.15), Uniform(rng, 0.65, 0.8));
+  }
+
+  Eigen::Vector3d Place(bool present, Rng& rng) override {
+    mjData& d = world_.data();
+    if (!present) {
+      d.mocap_pos[3 * mocap_ + 1] = 6.0;  // out of the room
+      world_.Forward();
+      return Eigen::Vector3d(Uniform(rng, 0.7, 1.1), Uniform(rng, -0.4, 0.45), -0.18);
+    }
+    const Eigen::Vector3d wrist(Uniform(rng, 0.72, 1.0), Uniform(rng, 0.12, 0.42), Uniform(rng, -0.08, 0.1));
+    const double yaw = -M_PI / 2 + Uniform(rng, -0.6, 0.6), pitch = Uniform(rng, 0.05, 0.3), roll = Uniform(rng, -0.15, 0.15);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+    for (int k = 0; k < 3; ++k) d.mocap_pos[3 * mocap_ + k] = wrist[k];
+    d.mocap_quat[4 * mocap_ + 0] = q.w();
+    d.mocap_quat[4 * mocap_ + 1] = q.x();
+    d.mocap_quat[4 * mocap_ + 2] = q.y();
+    d.mocap_quat[4 * mocap_ + 3] = q.z();
+    d.qpos[wrist_qpos_] = Uniform(rng, 0.1, 0.4);
+    d.qpos[finger_qpos_] = Uniform(rng, -0.06, 0.06);  // pointing: the index finger (nearly) straight
+    world_.Forward();
+    return wrist + Eigen::Vector3d(0, 0.05, -0.03);
+  }
+
+  void ReadTruth(TargetTruth& t) const override {
+    t.pointing.fingertip_B = world_.site_pose(tip_site_).translation();
+    t.pointing.direction_B = world_.body_pose(arm_body_).linear().col(0);
+    t.pointing.wrist = world_.data().qpos[wrist_qpos_];
+    t.pointing.finger = world_.data().qpos[finger_qpos_];
+  }
+
+  bool IsTargetBody(int body) const override {
+    for (int b = body; b > 0; b = m_.body_parentid[b]) {
+      if (b == arm_body_) return true;
+    }
+    return false;
+  }
+
+ private:
+  sim::World& world_;
+  mjModel& m_;
+  const int arm_body_, mocap_, tip_site_, wrist_qpos_, finger_qpos_;
+};
+
+std::unique_ptr<TargetPlacer> MakePlacer(const std::string& target, sim::World& world) {
+  if (target == "handle_drawer") return std::make_unique<DrawerPlacer>(world);
+  if (target == "pointing_hand") return std::make_unique<HandPlacer>(world);
+  SEEKSIM_THROW("target dataset: target '" << target << "' is not handle_drawer or pointing_hand");
+}
+
+// Surfaces most of whose pixels show the target's bodies (body labels at the graph's pixels).
+std::vector<int> TargetNodes(const detector::graph::SceneGraph& g, const cv::Mat& body_labels, int step,
+                             const TargetPlacer& placer) {
+  std::vector<int> out;
+  for (const detector::graph::SurfaceNode& n : g.nodes()) {
+    size_t on = 0;
+    for (const cv::Point& p : n.pixels) on += placer.IsTargetBody(body_labels.at<int>(p.y * step, p.x * step));
+    if (!n.pixels.empty() && 2 * on > n.pixels.size()) out.push_back(n.id);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string TargetScene(const std::string& target) {
+  if (target == "handle_drawer") return "baxter_drawer";
+  if (target == "pointing_hand") return "baxter_pointing";
+  SEEKSIM_THROW("target '" << target << "' has no scene (handle_drawer, pointing_hand)");
+}
+
+std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, std::ostream& log) {
+  SEEKSIM_THROW_UNLESS(o.targets >= 0 && o.backgrounds >= 0 && o.targets + o.backgrounds > 0,
+                       o.target << " dataset: --train/--test/--backgrounds must give at least one frame");
+  const SceneInfo scene = ResolveScene(TargetScene(o.target));
+  sim::World world = LoadScene(scene);
+  sim::Arm arm(world, scene.arm_joints, scene.robot_camera);
+  const Eigen::VectorXd home = arm.joint_positions();
+  const Eigen::Vector3d home_eye = arm.camera_pose().translation();
+  sim::Renderer renderer(world);
+  const std::unique_ptr<TargetPlacer> placer = MakePlacer(o.target, world);
+  Rng rng(o.seed);
+  sim::RenderOptions render;
+  render.width = o.width;
+  render.height = o.height;
+
+  std::vector<LabelledGraph> frames;
+  const int total = o.targets + o.backgrounds;
+  int redraws = 0;
+  for (int i = 0; i < total; ++i) {
+    const bool present = i < o.targets;
+    placer->Restore();
+    world.Reset(scene.keyframe);
+    const Eigen::Vector3d look = placer->Place(present, rng);
+    const Eigen::Vector3d eye = placer->Eye(home_eye, look, rng);
+    sim::IkOptions ik;
+    ik.initial_guesses = {home};
+    const sim::IkResult solution = arm.SolveIk(LookAt(eye, look), ik);
+    if (!solution.solved()) {
+      // Redraw this frame's randomization (the seed sequence stays deterministic).
+      SEEKSIM_THROW_UNLESS(++redraws < 20 * total, o.target << " dataset: the wrist camera cannot reach the sampled views");
+      --i;
+      continue;
+    }
+    arm.SetJointPositions(solution.q);
+    sim::RgbdFrame frame = renderer.Render(world, world.camera_id(scene.robot_camera), render);
+    Rng noise_rng(rng());
+    sim::ApplySensorNoise(o.noise, noise_rng, frame);
+    LabelledGraph item{detector::graph::SceneGraph::Build(frame, o.segmentation), {}, 0};
+    item.segmentation_ms = item.graph.segmentation_ms;
+    item.truth.present = present;
+    if (present) placer->ReadTruth(item.truth);
+    item.truth.target_nodes = TargetNodes(item.graph, frame.body_labels, o.segmentation.downsample, *placer);
+    if (o.on_frame) o.on_frame(i, frame, item);
+    frames.push_back(std::move(item));
+    if ((i + 1) % 10 == 0 || i + 1 == total) log << "  " << o.target << " frames: " << i + 1 << "/" << total << "\n" << std::flush;
+  }
+  placer->Restore();  // leave the model as loaded
+  return frames;
+}
+
+}  // namespace seeksim::scenarios
