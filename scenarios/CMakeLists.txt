@@ -11,6 +11,7 @@ seeksim_library(seeksim_scenarios
     roc.cc
     search_benchmark.cc
     target_dataset.cc
+    target_scoring.cc
     table3.cc
     detect_benchmark.cc
     detect_command.cc

@@ -2,8 +2,11 @@
 
 #include <filesystem>
 
-#include "detector/graph/drawer_detection.h"
+#include "detector/graph/target_detector.h"
+#include "scenarios/detect_command.h"
 #include "scenarios/target_dataset.h"
+#include "scenarios/target_scoring.h"
+#include "sim/frame_io.h"
 #include "scenarios/green_box_training.h"
 #include "scenarios/green_box_trials.h"
 #include "scenarios/render_command.h"
@@ -57,32 +60,37 @@ int RunDemo(const DemoOptions& options, std::ostream& log) {
     log << "  ROC: " << trials.out_dir << "/roc.png\n";
   }
 
-  // Seed 000: the handle drawer from the Baxter's wrist camera, seeded frames with and without it.
-  TargetDatasetOptions drawer;
-  drawer.seed = seed;
-  drawer.targets = 4;
-  drawer.backgrounds = 2;
-  log << "\ndrawer detection (seed 000), " << drawer.targets << " drawer and " << drawer.backgrounds
-      << " background frames:\n";
-  const std::vector<LabelledGraph> frames = GenerateTargetFrames(drawer, log);
-  const detector::graph::TargetTemplates target =
-      detector::graph::TargetTemplates::Load(detector::graph::ShippedTemplatePath("handle_drawer"));
-  int correct = 0;
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const LabelledGraph& f = frames[i];
-    const auto match = detector::graph::MatchTemplates(target, f.graph, detector::graph::FileOrder(target));
-    const auto drawers = detector::graph::DescribeDrawers(target, f.graph, match);
-    // Scoring only: a detection counts within 5 cm of the true top centre.
-    const bool found = !drawers.empty() && f.truth.present &&
-                       (drawers.front().X_BD.translation() - f.truth.drawer.top_centre_B).norm() < 0.05;
-    const bool ok = f.truth.present ? found : drawers.empty();
-    correct += ok;
-    log << "  frame " << i << ": " << (f.truth.present ? "drawer" : "background") << ", " << drawers.size()
-        << " detected";
-    if (found) log << ", top centre error " << 1000 * (drawers.front().X_BD.translation() - f.truth.drawer.top_centre_B).norm() << " mm";
-    log << (ok ? "" : "  MISS") << "\n";
+  // Seed 000: the handle drawer and the pointing hand from the Baxter's wrist camera, seeded frames
+  // with and without the target; overlays (surfaces, matches, detections) as PNGs.
+  for (const std::string target : {"handle_drawer", "pointing_hand"}) {
+    const detector::graph::TargetDetector detector = detector::graph::TargetDetector::Load(target);
+    const std::filesystem::path dir = std::filesystem::path(out) / (target + "_detection");
+    std::filesystem::create_directories(dir);
+    TargetDatasetOptions data;
+    data.target = target;
+    data.seed = seed;
+    data.targets = 4;
+    data.backgrounds = 2;
+    log << "\n" << target << " detection (seed 000), " << data.targets << " target and " << data.backgrounds
+        << " background frames:\n";
+    int correct = 0;
+    TargetScore score;
+    data.on_frame = [&](int i, const sim::RgbdFrame& frame, const LabelledGraph& item) {
+      const detector::graph::GraphDetections found = detector.Detect(item.graph);
+      const int before = score.tp;
+      ScoreFrame(found, item.truth, score);  // scoring only
+      const bool ok = item.truth.present ? score.tp > before && found.count() == 1 : found.count() == 0;
+      correct += ok;
+      const std::string png = (dir / ("frame_" + std::to_string(i) + ".png")).string();
+      sim::WriteImageAtomically(DrawDetections(frame, item.graph, data.segmentation.downsample, found), png);
+      log << "  frame " << i << ": " << (item.truth.present ? "target" : "background") << ", " << found.count()
+          << " detected";
+      if (score.tp > before) log << ", error " << score.position_mm.back() << " mm";
+      log << (ok ? "" : "  MISS") << "  " << png << "\n";
+    };
+    GenerateTargetFrames(data, log);
+    log << "  " << target << " detection correct in " << correct << " of " << data.targets + data.backgrounds << " frames\n";
   }
-  log << "  drawer detection correct in " << correct << " of " << frames.size() << " frames\n";
   return written;
 }
 

@@ -5,8 +5,9 @@
 //   2. the green-box detector trained in simulation (OUT/green_box_model,
 //      reused when present) and a few closed-loop ST12 search trials with
 //      per-trial JSON and the ROC under OUT/green_box_run/, ending in a scorecard;
-//   3. seed 000's handle-drawer detection on a few seeded frames with and
-//      without the drawer, scored against ground truth.
+//   3. seed 000's handle-drawer and pointing-hand detection on a few seeded
+//      frames with and without the target, scored against ground truth, with
+//      overlays under OUT/<target>_detection/.
 
 #include <cstdint>
 #include <ostream>

@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <random>
 
-#include "detector/graph/check_order.h"
-#include "detector/graph/drawer_detection.h"
+#include "detector/graph/target_detector.h"
 #include "scenarios/build_info.h"
 #include "scenarios/statistics.h"
 #include "scenarios/scene_catalog.h"
+#include "scenarios/target_dataset.h"
 #include "sim/check.h"
 #include "sim/renderer.h"
 #include "sim/sensor_noise.h"
@@ -20,16 +20,14 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   SEEKSIM_THROW_UNLESS(o.frames >= 1, "--frames = " << o.frames << " must be >= 1");
   namespace graph = detector::graph;
   using Clock = std::chrono::steady_clock;
-  const SceneInfo scene = ResolveScene("baxter_drawer");
+  const SceneInfo scene = ResolveScene(TargetScene(o.target));
   sim::World world = LoadScene(scene);
   sim::Renderer renderer(world);
   sim::RenderOptions render;
   render.width = o.width;
   render.height = o.height;
   render.labels = false;
-  const graph::TargetTemplates target = graph::TargetTemplates::Load(graph::ShippedTemplatePath("handle_drawer"));
-  const std::vector<int> order =
-      o.order_file.empty() ? graph::FileOrder(target) : graph::LoadOrder(o.order_file, target).order;
+  const graph::TargetDetector detector = graph::TargetDetector::Load(o.target, o.order_file);
   SEEKSIM_THROW_UNLESS(o.method == "pcl" || o.method == "opencv", "--method '" << o.method << "' must be pcl or opencv");
   graph::SegmentationOptions segmentation;
   segmentation.method = o.method == "pcl" ? graph::SegmentationMethod::kPcl : graph::SegmentationMethod::kOpenCv;
@@ -45,15 +43,14 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
     const double seg = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     t0 = Clock::now();
     const graph::SceneGraph g = graph::SceneGraph::Build(frame, segmentation);
-    const graph::MatchResult m = graph::MatchTemplates(target, g, order);
-    const auto drawers = graph::DescribeDrawers(target, g, m);
+    const graph::GraphDetections found = detector.Detect(g);
     const double all = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     if (i < 0) continue;  // warm-up
     segment.push_back(seg);
     build.push_back(g.build_ms);
-    check.push_back(1000 * m.stats.total_seconds);
+    check.push_back(1000 * found.match.stats.total_seconds);
     total.push_back(all);
-    r.detections += !drawers.empty();
+    r.detections += found.count() > 0;
   }
   r.frames = o.frames;
   r.segment_ms = Median(segment);
@@ -66,17 +63,17 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
 std::string FormatDetectBenchmark(const DetectBenchmarkResult& r, const DetectBenchmarkOptions& o) {
   char line[512];
   std::snprintf(line, sizeof line,
-                "handle-drawer detection (%s segmentation) at %dx%d, median of %d frames (xtion noise), drawer found in %d\n"
+                "%s detection (%s segmentation) at %dx%d, median of %d frames (xtion noise), found in %d\n"
                 "  bare segmentation   %8.1f ms\n  scene graph         %8.1f ms\n  constraint checking %8.2f ms\n"
                 "  whole detection     %8.1f ms   (%.2fx the bare segmentation; goal <= 30 ms)\n",
-                o.method.c_str(), o.width, o.height, r.frames, r.detections, r.segment_ms, r.graph_ms, r.check_ms, r.detect_ms,
+                o.target.c_str(), o.method.c_str(), o.width, o.height, r.frames, r.detections, r.segment_ms, r.graph_ms, r.check_ms, r.detect_ms,
                 r.detect_ms / std::max(r.segment_ms, 1e-9));
   return line;
 }
 
 nlohmann::json DetectBenchmarkJson(const DetectBenchmarkResult& r, const DetectBenchmarkOptions& o) {
   return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"seed", o.seed}, {"width", o.width},
-          {"height", o.height}, {"method", o.method}, {"frames", r.frames}, {"segment_ms", r.segment_ms}, {"graph_ms", r.graph_ms},
+          {"height", o.height}, {"target", o.target}, {"method", o.method}, {"frames", r.frames}, {"segment_ms", r.segment_ms}, {"graph_ms", r.graph_ms},
           {"check_ms", r.check_ms}, {"detect_ms", r.detect_ms}, {"ratio", r.detect_ms / std::max(r.segment_ms, 1e-9)},
           {"detections", r.detections}};
 }

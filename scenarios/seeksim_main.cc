@@ -80,12 +80,14 @@ int main(int argc, char** argv) {
 
   DetectBenchmarkOptions bench_detect_options;
   std::string bench_detect_json;
-  CLI::App* bench_detect = bench_cmd->add_subcommand("detect", "whole drawer detection beside the bare segmentation");
+  CLI::App* bench_detect = bench_cmd->add_subcommand("detect", "whole graph detection beside the bare segmentation");
   bench_detect->add_option("--frames", bench_detect_options.frames)->check(CLI::Range(1, 100000));
   bench_detect->add_option("--width", bench_detect_options.width)->check(CLI::Range(1, 100000));
   bench_detect->add_option("--height", bench_detect_options.height)->check(CLI::Range(1, 100000));
   bench_detect->add_option("--json", bench_detect_json, "write detect_ms and segment_ms as JSON");
   bench_detect->add_option("--order", bench_detect_options.order_file, "check order JSON (seeksim table3 --orders-out)");
+  bench_detect->add_option("--target", bench_detect_options.target, "handle_drawer | pointing_hand")
+      ->check(CLI::IsMember({"handle_drawer", "pointing_hand"}));
   bench_detect->add_option("--method", bench_detect_options.method, "plane segmentation: pcl | opencv")
       ->check(CLI::IsMember({"pcl", "opencv"}));
 

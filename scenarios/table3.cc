@@ -9,6 +9,7 @@
 #include "detector/graph/target_detector.h"
 #include "scenarios/build_info.h"
 #include "scenarios/statistics.h"
+#include "scenarios/target_scoring.h"
 #include "sim/check.h"
 
 namespace seeksim::scenarios {
@@ -28,49 +29,6 @@ double MeasureMs(const graph::TargetTemplates& t, const std::vector<LabelledGrap
     seconds += fastest;
   }
   return 1000 * seconds / test.size();
-}
-
-double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI;
-}
-
-// A detection is true within 5 cm of the truth (drawer top centre, fingertip), at most one per frame.
-constexpr double kHitDistance = 0.05;
-
-struct Quality {
-  int tp = 0, fp = 0, fn = 0;
-  std::vector<double> position_mm, angle_deg, handle_mm;
-};
-
-void Score(const graph::GraphDetections& d, const TargetTruth& truth, Quality& q) {
-  bool hit = false;
-  for (const graph::DrawerDetection& x : d.drawers) {
-    const double e = truth.present ? (x.X_BD.translation() - truth.drawer.top_centre_B).norm() : INFINITY;
-    if (e > kHitDistance || hit) {
-      ++q.fp;
-      continue;
-    }
-    hit = true;
-    q.position_mm.push_back(1000 * e);
-    q.angle_deg.push_back(AngleDeg(x.front_normal_B, truth.drawer.front_normal_B));
-    if (x.handle_B) {
-      double nearest = INFINITY;
-      for (const auto& h : truth.drawer.handles_B) nearest = std::min(nearest, (*x.handle_B - h).norm());
-      q.handle_mm.push_back(1000 * nearest);
-    }
-  }
-  for (const graph::PointingDetection& x : d.pointing) {
-    const double e = truth.present ? (x.fingertip_B - truth.pointing.fingertip_B).norm() : INFINITY;
-    if (e > kHitDistance || hit) {
-      ++q.fp;
-      continue;
-    }
-    hit = true;
-    q.position_mm.push_back(1000 * e);
-    q.angle_deg.push_back(AngleDeg(x.direction_B, truth.pointing.direction_B));
-  }
-  q.tp += hit;
-  if (truth.present && !hit) ++q.fn;
 }
 
 }  // namespace
@@ -130,14 +88,14 @@ Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std:
 
   // Detection quality with the greedy order.
   const graph::TargetDetector detector(graph::TargetTemplates::Load(graph::ShippedTemplatePath(target_name)), greedy.order);
-  Quality q;
+  TargetScore q;
   double segment = 0;
   for (const LabelledGraph& f : test) {
     segment += f.segmentation_ms;
-    Score(detector.Detect(f.graph), f.truth, q);
+    ScoreFrame(detector.Detect(f.graph), f.truth, q);
   }
-  row.precision = q.tp + q.fp > 0 ? static_cast<double>(q.tp) / (q.tp + q.fp) : 0;
-  row.recall = q.tp + q.fn > 0 ? static_cast<double>(q.tp) / (q.tp + q.fn) : 0;
+  row.precision = q.precision();
+  row.recall = q.recall();
   row.position_error_mm_median = Median(q.position_mm);
   row.angle_error_deg_median = Median(q.angle_deg);
   row.handle_error_mm_median = Median(q.handle_mm);

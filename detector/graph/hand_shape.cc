@@ -9,8 +9,10 @@
 namespace seeksim::detector::graph {
 
 HandShapeConstraint::HandShapeConstraint(const YAML::Node& e, const std::string& w)
-    : max_distance_(internal::Number(e, "max_distance", w)) {
+    : max_distance_(internal::Number(e, "max_distance", w)), max_solidity_(internal::Number(e, "max_solidity", w)) {
   SEEKSIM_THROW_UNLESS(max_distance_ > 0, w << ": field 'max_distance' = " << max_distance_ << " must be > 0");
+  SEEKSIM_THROW_UNLESS(max_solidity_ > 0 && max_solidity_ <= 1,
+                       w << ": field 'max_solidity' = " << max_solidity_ << " must be in (0, 1]");
   const YAML::Node outline = e["outline"];
   SEEKSIM_THROW_UNLESS(outline, w << ": field 'outline' is missing");
   SEEKSIM_THROW_UNLESS(outline.IsSequence() && outline.size() >= 4,
@@ -44,10 +46,16 @@ std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNod
   return out;
 }
 
-double HandShapeConstraint::Distance(const SceneGraph& graph, const SurfaceNode& node) const {
+HandShapeConstraint::ShapeMeasure HandShapeConstraint::Measure(const SceneGraph& graph, const SurfaceNode& node) const {
+  ShapeMeasure m;
   const std::vector<cv::Point2f> outline = PlanarOutline(graph, node);
-  if (outline.size() < 4 || std::abs(cv::contourArea(outline)) < 1e-6) return INFINITY;
-  return cv::matchShapes(outline, outline_, cv::CONTOURS_MATCH_I1, 0);
+  const double area = outline.size() >= 4 ? std::abs(cv::contourArea(outline)) : 0;
+  if (area < 1e-6) return m;
+  m.distance = cv::matchShapes(outline, outline_, cv::CONTOURS_MATCH_I1, 0);
+  std::vector<cv::Point2f> hull;
+  cv::convexHull(outline, hull);
+  m.solidity = area / std::max(std::abs(cv::contourArea(hull)), area);
+  return m;
 }
 
 }  // namespace seeksim::detector::graph

@@ -12,6 +12,7 @@
 // `outline`: the reference polygon in metres (at least 4 points), e.g. the
 // back of a hand with the index finger extended.
 
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -24,17 +25,21 @@ class HandShapeConstraint final : public Constraint {
   HandShapeConstraint(const YAML::Node& entry, const std::string& where);
   std::string type() const override { return "hand_shape"; }
   Kind kind() const override { return Kind::kNode; }
-  // The shape distance of the surface's outline to the reference (infinite without an outline).
-  double Distance(const SceneGraph& graph, const SurfaceNode& node) const;
+  struct ShapeMeasure {
+    double distance = INFINITY;  // Hu-moment distance to the reference (infinite without an outline)
+    double solidity = 1;
+  };
+  ShapeMeasure Measure(const SceneGraph& graph, const SurfaceNode& node) const;
 
  protected:
   bool DoCheckNode(const SceneGraph& graph, const SurfaceNode& node) const override {
-    return Distance(graph, node) <= max_distance_;
+    const ShapeMeasure m = Measure(graph, node);
+    return m.distance <= max_distance_ && m.solidity <= max_solidity_;
   }
 
  private:
   std::vector<cv::Point2f> outline_;
-  double max_distance_;
+  double max_distance_, max_solidity_;
 };
 
 // The surface's outer contour in its own plane: (along axis1, along axis2)

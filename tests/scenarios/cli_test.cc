@@ -202,17 +202,20 @@ TEST(CliTest, Table3WritesTheIssuesKeys) {
   for (const char* key : {"random_ms", "sampling_ms", "greedy_ms", "optimal_ms", "greedy_runs", "sampling_runs",
                           "precision", "recall"}) {
     EXPECT_TRUE(j["handle_box"].contains(key)) << key;
+    EXPECT_TRUE(j["pointing_hand"].contains(key)) << key;
   }
   EXPECT_EQ(j["handle_box"]["greedy_runs"], 28);  // 7 + 6 + ... + 1 replays for 7 constraints
+  EXPECT_EQ(j["pointing_hand"]["greedy_runs"], 21);  // 6 + 5 + ... + 1
   EXPECT_EQ(j["handle_box"]["sampling_runs"], 300);
 }
 
 TEST(CliTest, BenchDetectLoadsALearnedOrderAndNamesABadOne) {
   const std::string dir = ::testing::TempDir() + "/cli_orders";
-  ASSERT_EQ(Seeksim("table3 --train 2 --test 1 --backgrounds 2 --random-orders 2 --random-measured 1 --orders-out " + dir).status, 0);
+  ASSERT_EQ(Seeksim("table3 --target handle_drawer --train 2 --test 1 --backgrounds 2 --random-orders 2 --random-measured 1 "
+                    "--orders-out " + dir).status, 0);
   const CliRun r = Seeksim("bench detect --frames 1 --order " + dir + "/handle_drawer_greedy.json");
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("drawer found in 1"));
+  EXPECT_THAT(r.output, HasSubstr("found in 1"));
   const std::string bad = TempFile("cli_bad_order.json", R"json({"target": "handle_drawer", "order": ["size(top)"]})json");
   const CliRun b = Seeksim("bench detect --frames 1 --order " + bad);
   EXPECT_EQ(b.status, 1);
@@ -227,6 +230,23 @@ TEST(CliTest, BenchDetectWritesDetectAndSegmentTimes) {
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_GT(j["detect_ms"].get<double>(), j["segment_ms"].get<double>() * 0.5);
   EXPECT_GT(j["segment_ms"].get<double>(), 0.0);
+}
+
+TEST(CliTest, DetectFindsThePointingHandAndWritesTheOverlay) {
+  const std::string dir = ::testing::TempDir() + "/cli_detect";
+  fs::remove_all(dir);
+  const CliRun r = Seeksim("detect --scene baxter_pointing --out " + dir + " --json " + dir + "/copy.json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("pointing hand: arm"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/overlay.png"));
+  std::ifstream in(dir + "/detections.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["detections"].size(), 1u);
+  EXPECT_EQ(j["detections"][0]["fingertip_B"].size(), 3u);
+  EXPECT_EQ(j["seed"], 1);
+  const CliRun bad = Seeksim("detect --scene st12_green_box");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_THAT(bad.output, HasSubstr("has no graph target; give --target"));
 }
 
 TEST(CliTest, BenchRenderWritesItsFiguresAsJson) {

@@ -12,11 +12,13 @@ nodes:
     constraints:
       - {type: location, min: [0.3, -0.9, -0.15], max: [1.5, 0.9, 0.45]}
       - {type: size, length: [0.11, 0.24], width: [0.05, 0.11]}
-      # The back of the palm (0.09 x 0.08 m) with the index finger (0.09 x 0.019 m) along one side.
+      # The back of the palm (0.09 x 0.08 m) with the index finger (0.09 x 0.019 m) along one side;
+      # not convex (solidity about 0.7 where a board's is near 1).
       - type: hand_shape
         outline: [[0.005, -0.04], [0.095, -0.04], [0.095, 0.0175], [0.183, 0.0175],
                   [0.183, 0.0365], [0.095, 0.0365], [0.095, 0.04], [0.005, 0.04]]
         max_distance: 0.3
+        max_solidity: 0.85
 edges:
   - nodes: [arm, hand]
     constraints:

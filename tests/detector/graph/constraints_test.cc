@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "detector/graph/constraint.h"
+#include "detector/graph/hand_shape.h"
 #include "detector/graph/has_handle.h"
+#include <opencv2/imgproc.hpp>
 #include "sim/check.h"
 #include "sim/renderer.h"
 #include "tests/support/mujoco_test.h"
@@ -16,6 +18,7 @@ namespace {
 SurfaceNode Surface(const Eigen::Vector3d& c, const Eigen::Vector3d& normal, const Eigen::Vector3d& axis1, double a, double b) {
   SurfaceNode n;
   n.centroid_B = c;
+  n.centre_B = c;
   n.normal_B = normal.normalized();
   n.axis1_B = axis1.normalized();
   n.axis2_B = n.normal_B.cross(n.axis1_B);
@@ -114,6 +117,68 @@ TEST_F(HasHandleTest, FindsABarInFrontOfABoardAndNothingOnABareOne) {
   }
 }
 
+// A flat surface drawn as a mask at 2 mm per pixel, lying on the plane z = 0.1 of the base frame turned by
+// `yaw`: the graph (with organized points) and its one node, built as SceneGraph::FromLabels would.
+SceneGraph MaskGraph(const cv::Mat& mask, double yaw) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  cv::Mat points(mask.size(), CV_32FC3, cv::Scalar::all(NAN));
+  SurfaceNode n;
+  for (int v = 0; v < mask.rows; ++v) {
+    for (int u = 0; u < mask.cols; ++u) {
+      if (!mask.at<unsigned char>(v, u)) continue;
+      const Eigen::Vector3d p = R * Eigen::Vector3d(0.002 * u, 0.002 * v, 0) + Eigen::Vector3d(0.8, 0.2, 0.1);
+      points.at<cv::Vec3f>(v, u) = cv::Vec3f(p.x(), p.y(), p.z());
+      n.pixels.emplace_back(u, v);
+      n.points_B.push_back(p);
+    }
+  }
+  PrincipalExtents(n.points_B, n.centroid_B, n.axis1_B, n.axis2_B, n.normal_B, n.extent1, n.extent2, &n.centre_B);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  n.contour = contours.at(0);
+  return SceneGraph::FromParts({n}, {}, points);
+}
+
+// The back of a hand (90 x 80 mm) with the index finger (90 x 19 mm) along one side, or without it.
+cv::Mat HandMask(bool finger) {
+  cv::Mat mask = cv::Mat::zeros(60, 110, CV_8UC1);
+  cv::rectangle(mask, cv::Rect(5, 10, 45, 40), cv::Scalar(255), cv::FILLED);
+  if (finger) cv::rectangle(mask, cv::Rect(50, 10, 45, 10), cv::Scalar(255), cv::FILLED);
+  return mask;
+}
+
+constexpr const char* kHandShape = R"({type: hand_shape, max_distance: 0.3, max_solidity: 0.85,
+  outline: [[0.005, -0.04], [0.095, -0.04], [0.095, 0.0175], [0.183, 0.0175], [0.183, 0.0365], [0.095, 0.0365], [0.095, 0.04], [0.005, 0.04]]})";
+
+TEST(ConstraintTest, HandShapeMatchesAPointingHandInAnyPoseAndNotAPalmOrABoard) {
+  const HandShapeConstraint c(YAML::Load(kHandShape), "test");
+  for (double yaw : {0.0, 0.7, 2.5}) {
+    const SceneGraph hand = MaskGraph(HandMask(true), yaw);
+    EXPECT_TRUE(c.Check(hand, 0)) << "yaw " << yaw << ": distance " << c.Measure(hand, hand.nodes()[0]).distance;
+    const SceneGraph palm = MaskGraph(HandMask(false), yaw);
+    EXPECT_FALSE(c.Check(palm, 0)) << "yaw " << yaw << ": distance " << c.Measure(palm, palm.nodes()[0]).distance;
+  }
+  // Mirrored (a left hand) matches too.
+  cv::Mat left;
+  cv::flip(HandMask(true), left, 0);
+  EXPECT_TRUE(c.Check(MaskGraph(left, 0.3), 0));
+  cv::Mat board = cv::Mat::zeros(60, 110, CV_8UC1);
+  cv::rectangle(board, cv::Rect(5, 10, 90, 40), cv::Scalar(255), cv::FILLED);
+  EXPECT_FALSE(c.Check(MaskGraph(board, 0), 0));
+}
+
+TEST(ConstraintTest, HandArmRelationship) {
+  const std::string rel = "{type: hand_arm_relationship, gap: [-0.03, 0.2], max_offset: 0.08, max_angle_deg: 50}";
+  // A forearm 0.24 m long along -y (pointing towards -y), its end at y = 0.30.
+  const SurfaceNode arm = Surface({0.85, 0.42, 0.02}, kUp, Eigen::Vector3d::UnitY(), 0.24, 0.07);
+  auto hand_at = [](const Eigen::Vector3d& c, const Eigen::Vector3d& axis) { return Surface(c, kUp, axis, 0.18, 0.08); };
+  EXPECT_TRUE(CheckEdge(rel, arm, hand_at({0.85, 0.22, 0.0}, Eigen::Vector3d::UnitY()), false, 0));
+  EXPECT_TRUE(CheckEdge(rel, arm, hand_at({0.86, 0.22, 0.0}, Eigen::Vector3d(0.5, 1, 0)), false, 0));  // a bent wrist
+  EXPECT_FALSE(CheckEdge(rel, arm, hand_at({0.85, -0.10, 0.0}, Eigen::Vector3d::UnitY()), false, 0));  // too far ahead
+  EXPECT_FALSE(CheckEdge(rel, arm, hand_at({1.00, 0.25, 0.0}, Eigen::Vector3d::UnitY()), false, 0));   // off to the side
+  EXPECT_FALSE(CheckEdge(rel, arm, hand_at({0.85, 0.22, 0.0}, Eigen::Vector3d::UnitX()), false, 0));   // across the arm
+}
+
 TEST(ConstraintFactoryTest, BadParametersNameTheFieldAndValue) {
   try {
     MakeConstraint(YAML::Load("{type: size, length: [0.7, 0.3], width: [0.25, 0.6]}"), "drawer.yaml: nodes.top.constraints[0]");
@@ -124,6 +189,17 @@ TEST(ConstraintFactoryTest, BadParametersNameTheFieldAndValue) {
   EXPECT_THROW(MakeConstraint(YAML::Load("{type: size, width: [0.25, 0.6]}"), "x"), Error);
   EXPECT_THROW(MakeConstraint(YAML::Load("{type: colour}"), "x"), Error);
   EXPECT_THROW(MakeConstraint(YAML::Load("{type: orientation, direction: sideways, max_angle_deg: 5}"), "x"), Error);
+  try {
+    MakeConstraint(YAML::Load("{type: hand_shape, max_distance: 0.3, max_solidity: 0.85, outline: [[0, 0], [1, 0], [1, 1], [0]]}"), "hand.yaml: h");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("hand.yaml: h: field 'outline[3]' must be [x, y]"));
+  }
+  EXPECT_THROW(MakeConstraint(YAML::Load("{type: hand_shape, max_distance: 0.3, max_solidity: 0.85}"), "x"), Error);
+  EXPECT_THROW(MakeConstraint(YAML::Load("{type: hand_shape, max_distance: 0.3, max_solidity: 0.85, outline: [[0, 0], [1, 0], [2, 0], [3, 0]]}"), "x"),
+               Error);  // no area
+  EXPECT_THROW(MakeConstraint(YAML::Load("{type: hand_arm_relationship, gap: [0, 1], max_offset: -1, max_angle_deg: 30}"), "x"),
+               Error);
 }
 
 }  // namespace

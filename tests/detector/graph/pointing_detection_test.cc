@@ -1,0 +1,93 @@
+// Closed loop for seed 000's second target: the Baxter moves its wrist camera
+// to watch the pointing hand over the kitchen table, renders with the Xtion
+// model, and the pointing-hand templates find the fingertip and the arm's
+// direction; a frame without the hand yields nothing.
+
+#include "detector/graph/pointing_detection.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "detector/graph/target_detector.h"
+#include "sim/arm.h"
+#include "sim/renderer.h"
+#include "sim/sensor_noise.h"
+#include "tests/support/mujoco_test.h"
+
+namespace seeksim::detector::graph {
+namespace {
+
+struct PointingView {
+  sim::World world = sim::World::FromFile(testing::ScenePath("baxter_pointing"));
+  sim::RgbdFrame frame;
+  explicit PointingView(bool with_hand) {
+    sim::Arm arm(world, {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"}, "left_wrist_camera");
+    world.Reset("home");
+    const Eigen::Isometry3d view = arm.camera_pose();
+    const Eigen::VectorXd home = arm.joint_positions();
+    world.Reset();
+    // The scene's home hand pose (a mocap body, kept by Reset) with the keyframe's wrist angle.
+    world.data().qpos[world.mutable_model().jnt_qposadr[world.joint_id("hand_wrist")]] = 0.25;
+    if (!with_hand) world.data().mocap_pos[3 * world.model().body_mocapid[world.body_id("hand_arm")] + 1] = 6.0;
+    world.Forward();
+    world.HoldServos();
+    sim::IkOptions ik;
+    ik.initial_guesses = {home};
+    const sim::IkResult solution = arm.SolveIk(view, ik);
+    EXPECT_TRUE(solution.solved()) << solution.message;
+    EXPECT_TRUE(arm.MoveTo(solution.q).settled());
+    sim::Renderer renderer(world);
+    frame = renderer.Render(world, "left_wrist_camera");
+    std::mt19937_64 rng(11);
+    sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
+  }
+};
+
+class PointingDetectionTest : public testing::MujocoTest {};
+
+TEST_F(PointingDetectionTest, FindsTheFingertipAndTheArmDirectionClosedLoop) {
+  PointingView view(true);
+  const SceneGraph g = SceneGraph::Build(view.frame);
+  const TargetDetector detector = TargetDetector::Load("pointing_hand");
+  const GraphDetections found = detector.Detect(g);
+  ASSERT_EQ(found.pointing.size(), 1u);
+  const PointingDetection& d = found.pointing[0];
+  // Ground truth, for scoring only.
+  const Eigen::Vector3d tip = view.world.site_pose(view.world.site_id("hand_fingertip")).translation();
+  const Eigen::Vector3d forearm = view.world.body_pose(view.world.body_id("hand_arm")).linear().col(0);
+  EXPECT_LT((d.fingertip_B - tip).norm(), 0.02) << "fingertip " << d.fingertip_B.transpose() << " true " << tip.transpose();
+  EXPECT_GT(d.direction_B.dot(forearm), std::cos(10 * M_PI / 180)) << d.direction_B.transpose();
+}
+
+TEST_F(PointingDetectionTest, NoHandNoDetection) {
+  PointingView view(false);
+  EXPECT_EQ(TargetDetector::Load("pointing_hand").Detect(SceneGraph::Build(view.frame)).count(), 0u);
+}
+
+TEST_F(PointingDetectionTest, FinalMatchesDoNotDependOnTheOrder) {
+  PointingView view(true);
+  const SceneGraph g = SceneGraph::Build(view.frame);
+  const TargetTemplates t = TargetTemplates::Load(ShippedTemplatePath("pointing_hand"));
+  const MatchResult reference = MatchTemplates(t, g, FileOrder(t));
+  ASSERT_FALSE(reference.matches.empty());
+  std::mt19937_64 rng(3);
+  std::vector<int> order = FileOrder(t);
+  for (int k = 0; k < 30; ++k) {
+    std::shuffle(order.begin(), order.end(), rng);
+    const MatchResult m = MatchTemplates(t, g, order);
+    ASSERT_EQ(m.matches.size(), reference.matches.size());
+    for (size_t i = 0; i < m.matches.size(); ++i) EXPECT_EQ(m.matches[i].scene_nodes, reference.matches[i].scene_nodes);
+  }
+}
+
+TEST(PointingTemplateTest, ShippedTemplateHasTableIIsSixConstraints) {
+  const TargetTemplates t = TargetTemplates::Load(ShippedTemplatePath("pointing_hand"));
+  std::vector<std::string> names;
+  for (const TemplateConstraint& c : t.constraints) names.push_back(c.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"size(arm)", "location(arm)", "location(hand)", "size(hand)", "hand_shape(hand)",
+                                             "hand_arm_relationship(arm,hand)"}));
+}
+
+}  // namespace
+}  // namespace seeksim::detector::graph
