@@ -1,5 +1,5 @@
 # GoogleTest suites mirroring the source folders; each runs through ctest.
-add_library(seeksim_test_support STATIC support/mujoco_test.cc)
+add_library(seeksim_test_support STATIC support/mujoco_test.cc support/baxter_view.cc)
 target_include_directories(seeksim_test_support PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(seeksim_test_support PUBLIC seeksim_sim GTest::gtest GTest::gtest_main)
 target_compile_options(seeksim_test_support PRIVATE ${SEEKSIM_WARNINGS})

@@ -12,6 +12,7 @@
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/sensor_noise.h"
+#include "tests/support/baxter_view.h"
 #include "tests/support/mujoco_test.h"
 
 namespace seeksim::detector::graph {
@@ -25,22 +26,12 @@ struct DrawerView {
   sim::World world = sim::World::FromFile(testing::ScenePath("baxter_drawer"));
   sim::RgbdFrame frame;
   explicit DrawerView(bool with_cabinet) {
-    sim::Arm arm(world, {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"}, "left_wrist_camera");
-    world.Reset("home");
-    const Eigen::Isometry3d view = arm.camera_pose();
-    const Eigen::VectorXd home = arm.joint_positions();
-    world.Reset();
-    if (!with_cabinet) world.mutable_model().body_pos[3 * world.body_id("drawer_cabinet") + 1] = 5.0;
-    world.Forward();
-    sim::IkOptions ik;
-    ik.initial_guesses = {home};
-    const sim::IkResult solution = arm.SolveIk(view, ik);
-    EXPECT_TRUE(solution.solved()) << solution.message;
-    EXPECT_TRUE(arm.MoveTo(solution.q).settled());
-    sim::Renderer renderer(world);
-    frame = renderer.Render(world, "left_wrist_camera");
-    std::mt19937_64 rng(7);
-    sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
+    frame = testing::MoveToHomeViewAndRender(
+        world,
+        [&](sim::World& w) {
+          if (!with_cabinet) w.mutable_model().body_pos[3 * w.body_id("drawer_cabinet") + 1] = 5.0;
+        },
+        7);
   }
 };
 

@@ -10,9 +10,7 @@
 #include <random>
 
 #include "detector/graph/target_detector.h"
-#include "sim/arm.h"
-#include "sim/renderer.h"
-#include "sim/sensor_noise.h"
+#include "tests/support/baxter_view.h"
 #include "tests/support/mujoco_test.h"
 
 namespace seeksim::detector::graph {
@@ -22,25 +20,14 @@ struct PointingView {
   sim::World world = sim::World::FromFile(testing::ScenePath("baxter_pointing"));
   sim::RgbdFrame frame;
   explicit PointingView(bool with_hand) {
-    sim::Arm arm(world, {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"}, "left_wrist_camera");
-    world.Reset("home");
-    const Eigen::Isometry3d view = arm.camera_pose();
-    const Eigen::VectorXd home = arm.joint_positions();
-    world.Reset();
-    // The scene's home hand pose (a mocap body, kept by Reset) with the keyframe's wrist angle.
-    world.data().qpos[world.mutable_model().jnt_qposadr[world.joint_id("hand_wrist")]] = 0.25;
-    if (!with_hand) world.data().mocap_pos[3 * world.model().body_mocapid[world.body_id("hand_arm")] + 1] = 6.0;
-    world.Forward();
-    world.HoldServos();
-    sim::IkOptions ik;
-    ik.initial_guesses = {home};
-    const sim::IkResult solution = arm.SolveIk(view, ik);
-    EXPECT_TRUE(solution.solved()) << solution.message;
-    EXPECT_TRUE(arm.MoveTo(solution.q).settled());
-    sim::Renderer renderer(world);
-    frame = renderer.Render(world, "left_wrist_camera");
-    std::mt19937_64 rng(11);
-    sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
+    frame = testing::MoveToHomeViewAndRender(
+        world,
+        [&](sim::World& w) {
+          // The scene's hand pose (a mocap body, kept by Reset) with the keyframe's wrist angle.
+          w.data().qpos[w.model().jnt_qposadr[w.joint_id("hand_wrist")]] = 0.25;
+          if (!with_hand) w.data().mocap_pos[3 * w.model().body_mocapid[w.body_id("hand_arm")] + 1] = 6.0;
+        },
+        11);
   }
 };
 
