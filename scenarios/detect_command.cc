@@ -125,15 +125,21 @@ DetectReport RunDetect(const DetectRequest& r) {
       if (report.detections.match.candidates[n.id] & (1u << v)) roles += (roles.empty() ? "" : ",") + t.node_ids[v];
     }
     if (roles.empty()) {
-      for (const graph::TemplateConstraint& c : t.constraints) {
-        if (!c.is_edge() && !c.constraint->Check(g, n.id)) {
-          roles = "- (" + c.name + ")";
-          break;
+      // Per template node, its first failing node constraint; a node that fails none lost its role to an edge.
+      std::string failed;
+      for (size_t v = 0; v < t.node_ids.size(); ++v) {
+        std::string first;
+        for (const graph::TemplateConstraint& c : t.constraints) {
+          if (!c.is_edge() && c.node == static_cast<int>(v) && !c.constraint->Check(g, n.id)) {
+            first = c.name;
+            break;
+          }
         }
+        failed += (failed.empty() ? "" : ", ") + (first.empty() ? t.node_ids[v] + ": edges" : first);
       }
-      if (roles.empty()) roles = "- (edges)";
+      roles = "- (" + failed + ")";
     }
-    std::snprintf(line, sizeof line, "%4d %7zu %7.3f %7.3f  (%6.3f %6.3f %6.3f) %s\n", n.id, n.pixels.size(), n.extent1,
+    std::snprintf(line, sizeof line, "%4d %7zu %7.3f %7.3f  (%6.3f %6.3f %6.3f) %.120s\n", n.id, n.pixels.size(), n.extent1,
                   n.extent2, n.centre_B.x(), n.centre_B.y(), n.centre_B.z(), roles.c_str());
     os << line;
   }

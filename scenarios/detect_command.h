@@ -2,8 +2,8 @@
 // `seeksim detect`: one frame of a scene's robot camera through the seed 000
 // graph detector. Prints every surface of the scene graph with the template
 // nodes it can still play (U(s) after Algorithm 1) and, where it can play
-// none, the first node constraint (file order) it fails; then the
-// detections. Writes rgb.png, overlay.png (surfaces tinted, matched ones
+// none, for each template node the first of its node constraints (file
+// order) it fails, or "edges" where it passed them all; then the detections. Writes rgb.png, overlay.png (surfaces tinted, matched ones
 // outlined, detections drawn) and detections.json.
 
 #include <cstdint>
