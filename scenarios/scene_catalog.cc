@@ -43,6 +43,16 @@ SceneInfo ResolveScene(const std::string& name_or_path) {
   return SceneInfo{"", name_or_path, "", "", "none", {}, ""};
 }
 
+SceneInfo SceneOfTarget(const std::string& target) {
+  std::string known;
+  for (const SceneInfo& s : ShippedScenes()) {
+    if (s.graph_target.empty()) continue;
+    if (s.graph_target == target) return ResolveScene(s.name);
+    known += (known.empty() ? "" : ", ") + s.graph_target;
+  }
+  SEEKSIM_THROW("target '" << target << "' is not the target of a shipped scene (" << known << ")");
+}
+
 sim::World LoadScene(const SceneInfo& scene) {
   sim::World world = sim::World::FromFile(scene.path);
   world.Reset(scene.keyframe);

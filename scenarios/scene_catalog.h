@@ -30,5 +30,8 @@ std::vector<SceneInfo> ShippedScenes();
 // perfect sensor, camera must be given). Throws naming the argument when
 // it is neither a shipped scene nor an existing file.
 SceneInfo ResolveScene(const std::string& name_or_path);
+// The shipped scene whose graph_target is `target` (baxter_drawer for handle_drawer, ...); throws
+// naming the target and the known ones when no scene has it.
+SceneInfo SceneOfTarget(const std::string& target);
 
 }  // namespace seeksim::scenarios

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <utility>
 
 #include "detector/graph/target_detector.h"
 #include "scenarios/build_info.h"
@@ -36,7 +37,7 @@ double MeasureMs(const graph::TargetTemplates& t, const std::vector<LabelledGrap
 Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std::ostream& log) {
   SEEKSIM_THROW_UNLESS(o.random_orders >= 1 && o.random_measured >= 1 && o.sampling_orders >= 1,
                        "table3: order counts must be >= 1");
-  const graph::TargetTemplates target = graph::TargetTemplates::Load(graph::ShippedTemplatePath(target_name));
+  graph::TargetTemplates target = graph::TargetTemplates::Load(graph::ShippedTemplatePath(target_name));
   TargetDatasetOptions data;
   data.target = target_name;
   log << target_name << ": generating training frames (seed " << o.seed << ")\n";
@@ -87,7 +88,7 @@ Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std:
   row.random_ms = measured / std::min(o.random_measured, o.random_orders);
 
   // Detection quality with the greedy order.
-  const graph::TargetDetector detector(graph::TargetTemplates::Load(graph::ShippedTemplatePath(target_name)), greedy.order);
+  const graph::TargetDetector detector(std::move(target), greedy.order);  // takes `target`, not used below
   TargetScore q;
   double segment = 0;
   for (const LabelledGraph& f : test) {

@@ -188,16 +188,10 @@ std::vector<int> TargetNodes(const detector::graph::SceneGraph& g, const cv::Mat
 
 }  // namespace
 
-std::string TargetScene(const std::string& target) {
-  if (target == "handle_drawer") return "baxter_drawer";
-  if (target == "pointing_hand") return "baxter_pointing";
-  SEEKSIM_THROW("target '" << target << "' has no scene (handle_drawer, pointing_hand)");
-}
-
 std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, std::ostream& log) {
   SEEKSIM_THROW_UNLESS(o.targets >= 0 && o.backgrounds >= 0 && o.targets + o.backgrounds > 0,
                        o.target << " dataset: --train/--test/--backgrounds must give at least one frame");
-  const SceneInfo scene = ResolveScene(TargetScene(o.target));
+  const SceneInfo scene = SceneOfTarget(o.target);
   sim::World world = LoadScene(scene);
   sim::Arm arm(world, scene.arm_joints, scene.robot_camera);
   const Eigen::VectorXd home = arm.joint_positions();

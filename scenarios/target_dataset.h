@@ -64,7 +64,4 @@ struct TargetDatasetOptions {
 // Renders, applies the sensor model and builds scene graphs. Progress to `log`.
 std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& options, std::ostream& log);
 
-// The shipped scene of a target ("baxter_drawer" for handle_drawer, ...).
-std::string TargetScene(const std::string& target);
-
 }  // namespace seeksim::scenarios

@@ -14,6 +14,7 @@
 #include "sim/sensor_noise.h"
 #include "tests/support/baxter_view.h"
 #include "tests/support/mujoco_test.h"
+#include "tests/support/order_independence.h"
 
 namespace seeksim::detector::graph {
 namespace {
@@ -73,24 +74,10 @@ TEST_F(DrawerDetectionTest, BackgroundYieldsNoDrawer) {
   EXPECT_TRUE(DescribeDrawers(target, graph, match).empty());
 }
 
-// Algorithm 1's final matches do not depend on the checking order. (The
-// intermediate sets U(s) can: an edge constraint keeps a label for s while
-// some other node still holds the partner label, and whether it still does
-// depends on which constraints ran first. Valid matches support each other,
-// so they survive every order.)
 TEST_F(DrawerDetectionTest, FinalMatchesDoNotDependOnTheOrder) {
   DrawerView view(true);
-  const TargetTemplates target = TargetTemplates::Load(ShippedTemplatePath("handle_drawer"));
-  const SceneGraph graph = SceneGraph::Build(view.frame);
-  const MatchResult reference = MatchTemplates(target, graph, FileOrder(target));
-  std::vector<int> order = FileOrder(target);
-  std::mt19937 rng(3);
-  for (int trial = 0; trial < 40; ++trial) {
-    std::shuffle(order.begin(), order.end(), rng);
-    const MatchResult r = MatchTemplates(target, graph, order);
-    ASSERT_EQ(r.matches.size(), reference.matches.size());
-    for (size_t i = 0; i < r.matches.size(); ++i) EXPECT_EQ(r.matches[i].scene_nodes, reference.matches[i].scene_nodes);
-  }
+  testing::ExpectMatchesIndependentOfOrder(TargetTemplates::Load(ShippedTemplatePath("handle_drawer")),
+                                           SceneGraph::Build(view.frame), 40, 3);
 }
 
 TEST(TemplateGraphTest, ShippedTemplateHasTableIsSevenConstraints) {

@@ -12,6 +12,7 @@
 #include "detector/graph/target_detector.h"
 #include "tests/support/baxter_view.h"
 #include "tests/support/mujoco_test.h"
+#include "tests/support/order_independence.h"
 
 namespace seeksim::detector::graph {
 namespace {
@@ -54,18 +55,8 @@ TEST_F(PointingDetectionTest, NoHandNoDetection) {
 
 TEST_F(PointingDetectionTest, FinalMatchesDoNotDependOnTheOrder) {
   PointingView view(true);
-  const SceneGraph g = SceneGraph::Build(view.frame);
-  const TargetTemplates t = TargetTemplates::Load(ShippedTemplatePath("pointing_hand"));
-  const MatchResult reference = MatchTemplates(t, g, FileOrder(t));
-  ASSERT_FALSE(reference.matches.empty());
-  std::mt19937_64 rng(3);
-  std::vector<int> order = FileOrder(t);
-  for (int k = 0; k < 30; ++k) {
-    std::shuffle(order.begin(), order.end(), rng);
-    const MatchResult m = MatchTemplates(t, g, order);
-    ASSERT_EQ(m.matches.size(), reference.matches.size());
-    for (size_t i = 0; i < m.matches.size(); ++i) EXPECT_EQ(m.matches[i].scene_nodes, reference.matches[i].scene_nodes);
-  }
+  testing::ExpectMatchesIndependentOfOrder(TargetTemplates::Load(ShippedTemplatePath("pointing_hand")),
+                                           SceneGraph::Build(view.frame), 30, 3);
 }
 
 TEST(PointingTemplateTest, ShippedTemplateHasTableIIsSixConstraints) {
