@@ -9,7 +9,6 @@
 #include "scenarios/build_info.h"
 #include "scenarios/statistics.h"
 #include "scenarios/scene_catalog.h"
-#include "scenarios/target_dataset.h"
 #include "sim/check.h"
 #include "sim/renderer.h"
 #include "sim/sensor_noise.h"
@@ -20,7 +19,7 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   SEEKSIM_THROW_UNLESS(o.frames >= 1, "--frames = " << o.frames << " must be >= 1");
   namespace graph = detector::graph;
   using Clock = std::chrono::steady_clock;
-  const SceneInfo scene = ResolveScene(TargetScene(o.target));
+  const SceneInfo scene = SceneOfTarget(o.target);
   sim::World world = LoadScene(scene);
   sim::Renderer renderer(world);
   sim::RenderOptions render;
@@ -39,7 +38,7 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
     sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
     // Bare segmentation, then the whole detection, on the same frame.
     auto t0 = Clock::now();
-    graph::SegmentPlanes(graph::Subsample(frame, segmentation.downsample), segmentation);
+    graph::SegmentPlanes(graph::Subsample(frame, segmentation.downsample), segmentation.OnDownsampledGrid());
     const double seg = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     t0 = Clock::now();
     const graph::SceneGraph g = graph::SceneGraph::Build(frame, segmentation);

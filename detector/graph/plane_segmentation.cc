@@ -3,6 +3,7 @@
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -25,6 +26,13 @@ void SegmentationOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(bilateral_sigma_depth > 0,
                        "segmentation.bilateral_sigma_depth = " << bilateral_sigma_depth << " must be > 0");
   SEEKSIM_THROW_UNLESS(downsample >= 1 && downsample <= 8, "segmentation.downsample = " << downsample << " must be in [1, 8]");
+}
+
+SegmentationOptions SegmentationOptions::OnDownsampledGrid() const {
+  SegmentationOptions scaled = *this;
+  scaled.min_inliers = std::max(3, min_inliers / (downsample * downsample));
+  scaled.normal_smoothing = std::max(2.0, normal_smoothing / downsample);
+  return scaled;
 }
 
 namespace {

@@ -37,6 +37,9 @@ struct SegmentationOptions {
   // (surfaces are decimetres across; a 640x480 frame gives 320x240 points).
   int downsample = 2;
   void Validate() const;
+  // These options as they apply on the downsampled grid: min_inliers and
+  // normal_smoothing are given in full-resolution pixels and are scaled down.
+  SegmentationOptions OnDownsampledGrid() const;
 };
 
 struct PlaneSegments {

@@ -80,10 +80,7 @@ SceneGraph SceneGraph::Build(const sim::RgbdFrame& full, const SegmentationOptio
   options.Validate();
   const auto t0 = std::chrono::steady_clock::now();
   const sim::RgbdFrame frame = Subsample(full, options.downsample);
-  SegmentationOptions scaled = options;
-  scaled.min_inliers = std::max(3, options.min_inliers / (options.downsample * options.downsample));
-  scaled.normal_smoothing = std::max(2.0, options.normal_smoothing / options.downsample);
-  const PlaneSegments segments = SegmentPlanes(frame, scaled);
+  const PlaneSegments segments = SegmentPlanes(frame, options.OnDownsampledGrid());
   const double seg_ms = MsSince(t0);
   const auto t1 = std::chrono::steady_clock::now();
   SceneGraph g = FromLabels(frame, segments.labels, segments.count);
