@@ -24,6 +24,7 @@ std::optional<int> SelectObject(const PointingRay& ray, const std::vector<WorldO
   std::optional<int> best;
   double best_distance = max_distance;
   for (size_t i = 0; i < objects.size(); ++i) {
+    if (!objects[i].movable) continue;
     if ((objects[i].centre_B - ray.origin_B).dot(ray.direction_B) <= 0) continue;  // behind the fingertip
     const double d = DistanceToRay(ray, objects[i].centre_B);
     if (d <= best_distance) best_distance = d, best = static_cast<int>(i);

@@ -9,15 +9,9 @@
 #include <string>
 #include <vector>
 
-namespace seeksim::planner {
+#include "planner/world_model.h"
 
-// An object of the world model: large static ones (table, shelf, microwave,
-// fridge) and tabletop objects, from ground truth or the project's own detection.
-struct WorldObject {
-  std::string name;
-  Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // full extents, m
-};
+namespace seeksim::planner {
 
 struct PointingRay {
   Eigen::Vector3d origin_B = Eigen::Vector3d::Zero();     // the fingertip
@@ -29,8 +23,8 @@ struct PointingRay {
 // Distance from a point to the ray; points behind the origin are as far as the origin is.
 double DistanceToRay(const PointingRay& ray, const Eigen::Vector3d& p);
 
-// Index of the object whose centre is closest to the ray, within max_distance and ahead of the
-// fingertip; empty when none is.
+// Index of the movable object whose centre is closest to the ray, within max_distance and ahead of
+// the fingertip; empty when none is.
 std::optional<int> SelectObject(const PointingRay& ray, const std::vector<WorldObject>& objects, double max_distance);
 
 // Where the ray meets the plane through `point` with `normal` (ahead of the origin); empty when the

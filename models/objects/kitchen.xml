@@ -1,7 +1,7 @@
 <mujoco model="kitchen">
   <!-- Kitchen for baxter_pointing (Baxter base frame, floor at z = -0.93). All static.
        table: 0.80 (x) x 1.20 (y) m, top at z = -0.18 (0.75 m above the floor), centred at x = 0.9.
-       shelf (with microwave on its middle board) on the +y side, fridge on the -y side; fronts face -x.
+       shelf (with microwave) across the table from the robot, fridge on the -y side; fronts face -x.
        mug, bowl, bottle stand on the table top (body origins at the table surface). -->
   <compiler angle="radian" eulerseq="XYZ" autolimits="true"/>
   <default>
@@ -39,19 +39,20 @@
       <geom name="table_leg_3" pos="-0.36 -0.56 0.355" size="0.025 0.025 0.355" material="kitchen_mat_wood"/>
     </body>
 
-    <!-- open shelf unit: 0.40 deep, 0.80 wide, 1.20 tall; boards at 0.02, 0.40, 0.80, 1.19 m -->
-    <body name="shelf" pos="1.05 1.15 -0.93" childclass="kitchen">
-      <geom name="shelf_side_0" pos="0 0.39 0.60" size="0.20 0.01 0.60" material="kitchen_mat_shelf"/>
-      <geom name="shelf_side_1" pos="0 -0.39 0.60" size="0.20 0.01 0.60" material="kitchen_mat_shelf"/>
-      <geom name="shelf_back" pos="0.19 0 0.60" size="0.01 0.38 0.60" material="kitchen_mat_shelf"/>
-      <geom name="shelf_board_0" pos="0 0 0.02" size="0.20 0.38 0.02" material="kitchen_mat_shelf"/>
-      <geom name="shelf_board_1" pos="0 0 0.40" size="0.20 0.38 0.01" material="kitchen_mat_shelf"/>
-      <geom name="shelf_board_2" pos="0 0 0.80" size="0.20 0.38 0.01" material="kitchen_mat_shelf"/>
-      <geom name="shelf_board_3" pos="0 0 1.19" size="0.20 0.38 0.01" material="kitchen_mat_shelf"/>
+    <!-- open shelf unit across the table from the robot (front faces -x): 0.40 deep, 1.20 wide, 1.20 tall;
+         boards at 0.02, 0.40, 0.80, 1.19 m. The microwave stands on board_1 at its -y end. -->
+    <body name="shelf" pos="1.62 -0.30 -0.93" childclass="kitchen">
+      <geom name="shelf_side_0" pos="0 0.59 0.60" size="0.20 0.01 0.60" material="kitchen_mat_shelf"/>
+      <geom name="shelf_side_1" pos="0 -0.59 0.60" size="0.20 0.01 0.60" material="kitchen_mat_shelf"/>
+      <geom name="shelf_back" pos="0.19 0 0.60" size="0.01 0.58 0.60" material="kitchen_mat_shelf"/>
+      <geom name="shelf_board_0" pos="0 0 0.02" size="0.20 0.58 0.02" material="kitchen_mat_shelf"/>
+      <geom name="shelf_board_1" pos="0 0 0.40" size="0.20 0.58 0.01" material="kitchen_mat_shelf"/>
+      <geom name="shelf_board_2" pos="0 0 0.80" size="0.20 0.58 0.01" material="kitchen_mat_shelf"/>
+      <geom name="shelf_board_3" pos="0 0 1.19" size="0.20 0.58 0.01" material="kitchen_mat_shelf"/>
     </body>
 
-    <!-- microwave on the shelf's board_2 (top surface 0.81 m above the floor); door faces -x -->
-    <body name="microwave" pos="1.05 1.15 -0.12" childclass="kitchen">
+    <!-- microwave on the shelf's board_1 (top surface 0.41 m above the floor); door faces -x -->
+    <body name="microwave" pos="1.62 -0.58 -0.52" childclass="kitchen">
       <geom name="microwave_body" pos="0 0 0.14" size="0.17 0.25 0.14" mass="15" material="kitchen_mat_mw_body"/>
       <geom name="microwave_door" pos="-0.175 0.055 0.14" size="0.005 0.185 0.125" material="kitchen_mat_mw_body"/>
       <geom name="microwave_window" class="kitchen_deco" pos="-0.1805 0.075 0.14" size="0.0005 0.13 0.085" material="kitchen_mat_window"/>
@@ -76,14 +77,14 @@
     </body>
 
     <!-- table-top items (origins on the table surface z = -0.18) -->
-    <body name="mug" pos="0.78 -0.22 -0.18" childclass="kitchen">
+    <body name="mug" pos="0.82 -0.12 -0.18" childclass="kitchen">
       <geom name="mug_body" type="cylinder" pos="0 0 0.048" size="0.04 0.048" material="kitchen_mat_mug"/>
       <geom name="mug_inside" class="kitchen_deco" type="cylinder" pos="0 0 0.0965" size="0.034 0.0006" material="kitchen_mat_inside"/>
       <geom name="mug_handle_0" class="kitchen_deco" type="capsule" fromto="0 -0.036 0.078 0 -0.066 0.072" size="0.007" material="kitchen_mat_mug"/>
       <geom name="mug_handle_1" class="kitchen_deco" type="capsule" fromto="0 -0.066 0.072 0 -0.066 0.030" size="0.007" material="kitchen_mat_mug"/>
       <geom name="mug_handle_2" class="kitchen_deco" type="capsule" fromto="0 -0.066 0.030 0 -0.036 0.022" size="0.007" material="kitchen_mat_mug"/>
     </body>
-    <body name="bowl" pos="0.98 0.05 -0.18" childclass="kitchen">
+    <body name="bowl" pos="0.68 -0.40 -0.18" childclass="kitchen">
       <geom name="bowl_foot" type="cylinder" pos="0 0 0.006" size="0.045 0.006" material="kitchen_mat_bowl"/>
       <geom name="bowl_body" type="ellipsoid" pos="0 0 0.040" size="0.085 0.085 0.034" material="kitchen_mat_bowl"/>
       <geom name="bowl_rim" type="cylinder" pos="0 0 0.062" size="0.086 0.008" material="kitchen_mat_bowl"/>

@@ -27,7 +27,7 @@
     <light name="sun" directional="true" castshadow="true" pos="0 0 4" dir="0.45 -0.25 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
     <light name="fill" directional="false" castshadow="false" pos="-0.6 -1.2 2.2" dir="0.55 0.45 -0.7" cutoff="60" exponent="2"
            diffuse="0.35 0.35 0.35" specular="0.1 0.1 0.1"/>
-    <camera name="overview" pos="2.3 0.35 1.0" xyaxes="-0.1455 0.9894 0.0000 -0.5969 -0.0878 0.7975" fovy="45"/>
+    <camera name="overview" pos="0.1 1.9 1.2" xyaxes="-0.9255 -0.3786 0.0000 0.2021 -0.4939 0.8457" fovy="50"/>
   </worldbody>
 
   <!-- home: qpos lists every joint of the scene in model order (see models/README.md); ctrl = actuated joints -->
