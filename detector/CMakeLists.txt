@@ -13,7 +13,6 @@ seeksim_library(seeksim_detector
     fusion/fusion_detector.cc
     graph/plane_segmentation.cc
     graph/scene_graph.cc
-    graph/constraint_params.cc
     graph/constraint_factory.cc
     graph/constraint_size.cc
     graph/constraint_orientation.cc

@@ -10,6 +10,7 @@ seeksim_library(seeksim_scenarios
     green_box_trials.cc
     roc.cc
     search_benchmark.cc
+    hand_rig.cc
     target_dataset.cc
     target_scoring.cc
     table3.cc

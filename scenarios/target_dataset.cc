@@ -4,6 +4,7 @@
 #include <memory>
 #include <random>
 
+#include "scenarios/hand_rig.h"
 #include "scenarios/scene_catalog.h"
 #include "sim/arm.h"
 #include "sim/check.h"
@@ -16,19 +17,6 @@ namespace {
 using Rng = std::mt19937_64;
 
 double Uniform(Rng& rng, double a, double b) { return a + (b - a) * std::uniform_real_distribution<double>(0, 1)(rng); }
-
-// Optical-frame pose at `eye` looking at `target` with image up near world up.
-Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // image right
-  const Eigen::Vector3d y = z.cross(x);                                        // image down
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear().col(0) = x;
-  X.linear().col(1) = y;
-  X.linear().col(2) = z;
-  X.translation() = eye;
-  return X;
-}
 
 // Moves one target in the world for a frame and reads its ground truth.
 class TargetPlacer {
@@ -106,66 +94,42 @@ class DrawerPlacer final : public TargetPlacer {
   const std::vector<mjtNum> geom_size_, geom_pos_, site_pos_, body_pos_, body_quat_;
 };
 
-// The pointing forearm (a mocap body) above the kitchen table: position, heading, tilt and roll,
-// and the wrist and index-finger joints.
+// The pointing forearm above the kitchen table: position, heading, tilt and roll, and the wrist and
+// index-finger joints.
 class HandPlacer final : public TargetPlacer {
  public:
-  explicit HandPlacer(sim::World& world)
-      : world_(world), m_(world.mutable_model()), arm_body_(world.body_id("hand_arm")),
-        mocap_(m_.body_mocapid[arm_body_]), tip_site_(world.site_id("hand_fingertip")),
-        wrist_qpos_(m_.jnt_qposadr[world.joint_id("hand_wrist")]), finger_qpos_(m_.jnt_qposadr[world.joint_id("hand_finger")]) {
-    SEEKSIM_THROW_UNLESS(mocap_ >= 0, "body 'hand_arm' is not a mocap body");
-  }
+  explicit HandPlacer(sim::World& world) : rig_(world) {}
 
   void Restore() override {}
 
   // From the robot's side of the table, 0.9-1.1 m up and back from the hand (beyond the Xtion's 0.8 m
-  // minimum range), as a person's
-  // gesture is watched: a sleeve seen edge-on from table height shows no surface.
+  // minimum range), as a person's gesture is watched: a sleeve seen edge-on from table height shows
+  // no surface.
   Eigen::Vector3d Eye(const Eigen::Vector3d&, const Eigen::Vector3d& look, Rng& rng) const override {
     return look + Eigen::Vector3d(Uniform(rng, -0.65, -0.5), Uniform(rng, -0.1, 0.15), Uniform(rng, 0.65, 0.8));
   }
 
   Eigen::Vector3d Place(bool present, Rng& rng) override {
-    mjData& d = world_.data();
     if (!present) {
-      d.mocap_pos[3 * mocap_ + 1] = 6.0;  // out of the room
-      world_.Forward();
+      rig_.Hide();
       return Eigen::Vector3d(Uniform(rng, 0.7, 1.1), Uniform(rng, -0.4, 0.45), -0.18);
     }
-    const Eigen::Vector3d wrist(Uniform(rng, 0.72, 1.0), Uniform(rng, 0.12, 0.42), Uniform(rng, -0.08, 0.1));
-    const double yaw = -M_PI / 2 + Uniform(rng, -0.6, 0.6), pitch = Uniform(rng, 0.05, 0.3), roll = Uniform(rng, -0.15, 0.15);
-    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
-    for (int k = 0; k < 3; ++k) d.mocap_pos[3 * mocap_ + k] = wrist[k];
-    d.mocap_quat[4 * mocap_ + 0] = q.w();
-    d.mocap_quat[4 * mocap_ + 1] = q.x();
-    d.mocap_quat[4 * mocap_ + 2] = q.y();
-    d.mocap_quat[4 * mocap_ + 3] = q.z();
-    d.qpos[wrist_qpos_] = Uniform(rng, 0.1, 0.4);
-    d.qpos[finger_qpos_] = Uniform(rng, -0.06, 0.06);  // pointing: the index finger (nearly) straight
-    world_.Forward();
-    return wrist + Eigen::Vector3d(0, 0.05, -0.03);
+    HandPose pose;
+    pose.wrist_B = Eigen::Vector3d(Uniform(rng, 0.72, 1.0), Uniform(rng, 0.12, 0.42), Uniform(rng, -0.08, 0.1));
+    pose.heading = -M_PI / 2 + Uniform(rng, -0.6, 0.6);
+    pose.tilt = Uniform(rng, 0.05, 0.3);
+    pose.roll = Uniform(rng, -0.15, 0.15);
+    pose.wrist = Uniform(rng, 0.1, 0.4);
+    pose.finger = Uniform(rng, -0.06, 0.06);  // pointing: the index finger (nearly) straight
+    rig_.Apply(pose);
+    return pose.wrist_B + Eigen::Vector3d(0, 0.05, -0.03);
   }
 
-  void ReadTruth(TargetTruth& t) const override {
-    t.pointing.fingertip_B = world_.site_pose(tip_site_).translation();
-    t.pointing.direction_B = world_.body_pose(arm_body_).linear().col(0);
-    t.pointing.wrist = world_.data().qpos[wrist_qpos_];
-    t.pointing.finger = world_.data().qpos[finger_qpos_];
-  }
-
-  bool IsTargetBody(int body) const override {
-    for (int b = body; b > 0; b = m_.body_parentid[b]) {
-      if (b == arm_body_) return true;
-    }
-    return false;
-  }
+  void ReadTruth(TargetTruth& t) const override { t.pointing = rig_.Truth(); }
+  bool IsTargetBody(int body) const override { return rig_.IsHandBody(body); }
 
  private:
-  sim::World& world_;
-  mjModel& m_;
-  const int arm_body_, mocap_, tip_site_, wrist_qpos_, finger_qpos_;
+  HandRig rig_;
 };
 
 std::unique_ptr<TargetPlacer> MakePlacer(const std::string& target, sim::World& world) {
@@ -214,7 +178,7 @@ std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, s
     const Eigen::Vector3d eye = placer->Eye(home_eye, look, rng);
     sim::IkOptions ik;
     ik.initial_guesses = {home};
-    const sim::IkResult solution = arm.SolveIk(LookAt(eye, look), ik);
+    const sim::IkResult solution = arm.SolveIk(sim::LookAtPose(eye, look), ik);
     if (!solution.solved()) {
       // Redraw this frame's randomization (the seed sequence stays deterministic).
       SEEKSIM_THROW_UNLESS(++redraws < 20 * total, o.target << " dataset: the wrist camera cannot reach the sampled views");

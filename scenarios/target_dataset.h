@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "detector/graph/scene_graph.h"
+#include "scenarios/hand_rig.h"
 #include "sim/rgbd_frame.h"
 #include "sim/sensor_noise.h"
 
@@ -26,12 +27,6 @@ struct DrawerTruth {
   Eigen::Vector3d top_centre_B = Eigen::Vector3d::Zero();
   Eigen::Vector3d front_normal_B = Eigen::Vector3d::Zero();  // outward
   std::vector<Eigen::Vector3d> handles_B;
-};
-
-struct PointingTruth {
-  Eigen::Vector3d fingertip_B = Eigen::Vector3d::Zero();   // site hand_fingertip
-  Eigen::Vector3d direction_B = Eigen::Vector3d::Zero();   // the forearm's axis (hand_arm +x)
-  double wrist = 0, finger = 0;                            // joint angles, rad
 };
 
 struct TargetTruth {

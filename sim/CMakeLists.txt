@@ -1,4 +1,5 @@
-# sim: MuJoCo world, headless renderer, RGB-D frames and clouds, sensor noise, arms, ground truth.
+# sim: MuJoCo world, headless renderer, RGB-D frames and clouds, sensor noise, arms, ground truth;
+# the readers of human-edited YAML fields every loader shares.
 seeksim_library(seeksim_sim
   SOURCES
     world.cc
@@ -10,7 +11,8 @@ seeksim_library(seeksim_sim
     ground_truth.cc
     point_cloud.cc
     frame_io.cc
-  DEPS mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
+    yaml_fields.cc
+  DEPS mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE_DEPS ${CMAKE_DL_LIBS} opencv_imgcodecs TBB::tbb
     ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
 # PCL headers are only needed by the cloud translation units (point_cloud.cc, frame_io.cc).

@@ -7,6 +7,20 @@
 #include "sim/check.h"
 
 namespace seeksim::sim {
+
+Eigen::Isometry3d LookAtPose(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  SEEKSIM_THROW_UNLESS(eye.allFinite() && target.allFinite() && (target - eye).norm() > 1e-6,
+                       "look-at pose: eye (" << eye.transpose() << ") and target (" << target.transpose() << ") must be finite and apart");
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d right = z.cross(Eigen::Vector3d::UnitZ());
+  SEEKSIM_THROW_UNLESS(right.norm() > 1e-6, "look-at pose: the view from (" << eye.transpose() << ") is vertical");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = right.normalized();       // image right
+  X.linear().col(1) = z.cross(X.linear().col(0));  // image down
+  X.linear().col(2) = z;
+  X.translation() = eye;
+  return X;
+}
 namespace {
 
 // Rotation error as a world-frame rotation vector taking R to R_target, or

@@ -72,6 +72,10 @@ struct MotionResult {
   bool settled() const { return status == Status::kSettled; }
 };
 
+// Optical-frame camera pose at `eye` looking at `target`, image right horizontal (image up near world
+// up). Throws when eye and target coincide or the view is vertical.
+Eigen::Isometry3d LookAtPose(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
+
 class Arm {
  public:
   // Throws on unknown joints, a camera without a site of the same name, a

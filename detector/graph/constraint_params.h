@@ -1,18 +1,18 @@
 #pragma once
-// Readers of constraint parameters from a template entry; each names the
-// file and field (and value) of anything missing or malformed.
+// Readers of constraint parameters from a template entry: the shared YAML field
+// readers, which name the file and field (and value) of anything missing or malformed.
 
-#include <yaml-cpp/yaml.h>
-
-#include <Eigen/Core>
-#include <string>
 #include <utility>
+
+#include "sim/yaml_fields.h"
 
 namespace seeksim::detector::graph::internal {
 
-double Number(const YAML::Node& entry, const std::string& key, const std::string& where);
-std::pair<double, double> Range(const YAML::Node& entry, const std::string& key, const std::string& where);
-Eigen::Vector3d Vector(const YAML::Node& entry, const std::string& key, const std::string& where);
+using yaml::Number;
+using yaml::Range;
+inline Eigen::Vector3d Vector(const YAML::Node& entry, const std::string& key, const std::string& where) {
+  return yaml::Vector3(entry, key, where);
+}
 inline bool In(double x, const std::pair<double, double>& r) { return x >= r.first && x <= r.second; }
 
 }  // namespace seeksim::detector::graph::internal

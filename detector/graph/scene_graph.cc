@@ -126,12 +126,13 @@ SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& la
     if (n.points_B.size() < 3) continue;
     PrincipalExtents(n.points_B, n.centroid_B, n.axis1_B, n.axis2_B, n.normal_B, n.extent1, n.extent2, &n.centre_B);
     if (n.normal_B.dot(camera - n.centroid_B) < 0) n.normal_B = -n.normal_B;
-    // Contour on the surface's own box (offset back to image coordinates).
+    // Contour on the surface's own box (offset back to image coordinates), every boundary pixel: lifting
+    // a dense outline onto the plane stays faithful where some boundary pixels have no depth.
     n.bbox = cv::boundingRect(n.pixels);
     cv::Mat mask = cv::Mat::zeros(n.bbox.size(), CV_8UC1);
     for (const cv::Point& p : n.pixels) mask.at<unsigned char>(p.y - n.bbox.y, p.x - n.bbox.x) = 255;
     std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, n.bbox.tl());
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, n.bbox.tl());
     size_t best = 0;
     for (size_t c = 0; c < contours.size(); ++c) {
       if (cv::contourArea(contours[c]) > cv::contourArea(contours[best])) best = c;

@@ -23,7 +23,7 @@ struct SurfaceNode {
   Eigen::Vector3d axis1_B = Eigen::Vector3d::UnitX();   // first principal direction
   Eigen::Vector3d axis2_B = Eigen::Vector3d::UnitY();   // second
   double extent1 = 0, extent2 = 0;          // m, full extents along axis1 / axis2 (extent1 >= extent2)
-  std::vector<cv::Point> contour;           // outer image contour
+  std::vector<cv::Point> contour;           // outer image contour, every boundary pixel
   cv::Rect bbox;
 };
 

@@ -1,0 +1,40 @@
+#pragma once
+// Readers of the fields of human-edited YAML files (scenarios, template graphs,
+// trajectories). Every reader throws seeksim::Error naming `where` (the file and
+// the path to the map, e.g. "pointing_heat_mug.yaml: hand.keyframes[2]"), the
+// field and the bad value.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace seeksim::yaml {
+
+// Parses a file; a missing file or a syntax error names the file (and the line).
+YAML::Node LoadFile(const std::string& path);
+
+// Throws when `map` is not a map or has a key outside `allowed` (a typo must not be ignored).
+void CheckKeys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& where);
+
+double Number(const YAML::Node& map, const std::string& key, const std::string& where);
+// The number, which must lie in [lo, hi].
+double NumberIn(const YAML::Node& map, const std::string& key, double lo, double hi, const std::string& where);
+// `fallback` when the key is absent; otherwise as NumberIn.
+double NumberOr(const YAML::Node& map, const std::string& key, double fallback, double lo, double hi,
+                const std::string& where);
+int IntegerIn(const YAML::Node& map, const std::string& key, int lo, int hi, const std::string& where);
+std::string String(const YAML::Node& map, const std::string& key, const std::string& where);
+std::string StringOr(const YAML::Node& map, const std::string& key, const std::string& fallback, const std::string& where);
+// A [min, max] pair with min <= max.
+std::pair<double, double> Range(const YAML::Node& map, const std::string& key, const std::string& where);
+// An [x, y, z] list of finite numbers.
+Eigen::Vector3d Vector3(const YAML::Node& map, const std::string& key, const std::string& where);
+Eigen::Vector3d Vector3(const YAML::Node& value, const std::string& where);
+// A list of strings (an absent key is an empty list).
+std::vector<std::string> Strings(const YAML::Node& map, const std::string& key, const std::string& where);
+
+}  // namespace seeksim::yaml
