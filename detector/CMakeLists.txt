@@ -23,6 +23,7 @@ seeksim_library(seeksim_detector
     graph/hand_shape.cc
     graph/constraint_hand_arm.cc
     graph/pointing_detection.cc
+    graph/pointing_tracker.cc
     graph/target_detector.cc
     graph/template_graph.cc
     graph/matcher.cc

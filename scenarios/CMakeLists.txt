@@ -11,14 +11,22 @@ seeksim_library(seeksim_scenarios
     roc.cc
     search_benchmark.cc
     hand_rig.cc
+    hand_trajectory.cc
     target_dataset.cc
     target_scoring.cc
     table3.cc
     detect_benchmark.cc
     detect_command.cc
-  DEPS seeksim_planner seeksim_sim)
+    overlay_drawing.cc
+    interaction_scenario.cc
+    interaction_world.cc
+    interaction_view.cc
+    interaction_session.cc
+  DEPS seeksim_planner seeksim_sim
+  PRIVATE_DEPS opencv_videoio)
 target_compile_definitions(seeksim_scenarios PUBLIC
-  SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}")
+  SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}"
+  SEEKSIM_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/library")
 
 add_executable(seeksim seeksim_main.cc)
 target_compile_options(seeksim PRIVATE ${SEEKSIM_WARNINGS})

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "scenarios/build_info.h"
+#include "scenarios/overlay_drawing.h"
 #include "scenarios/scene_catalog.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
@@ -18,18 +19,6 @@ namespace graph = detector::graph;
 namespace {
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-std::optional<cv::Point> ProjectToImage(const sim::RgbdFrame& frame, const Eigen::Vector3d& p_B) {
-  const auto uv = frame.intrinsics.Project(frame.X_BC.inverse() * p_B);
-  if (!uv) return std::nullopt;
-  return cv::Point(static_cast<int>(std::lround(uv->x())), static_cast<int>(std::lround(uv->y())));
-}
-
-void Line3d(cv::Mat& image, const sim::RgbdFrame& frame, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-            const cv::Scalar& colour, int thickness) {
-  const auto pa = ProjectToImage(frame, a), pb = ProjectToImage(frame, b);
-  if (pa && pb) cv::line(image, *pa, *pb, colour, thickness, cv::LINE_AA);
-}
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #include "scenarios/hand_rig.h"
 
 #include <cmath>
+#include <tuple>
 
 #include "sim/check.h"
 
@@ -9,7 +10,8 @@ namespace seeksim::scenarios {
 HandRig::HandRig(sim::World& world)
     : world_(world), m_(world.model()), arm_body_(world.body_id("hand_arm")), mocap_(m_.body_mocapid[arm_body_]),
       tip_site_(world.site_id("hand_fingertip")), wrist_joint_(world.joint_id("hand_wrist")),
-      finger_joint_(world.joint_id("hand_finger")) {
+      finger_joint_(world.joint_id("hand_finger")), wrist_servo_(world.actuator_id("hand_wrist")),
+      finger_servo_(world.actuator_id("hand_finger")) {
   SEEKSIM_THROW_UNLESS(mocap_ >= 0, world.source() << ": body 'hand_arm' is not a mocap body");
 }
 
@@ -18,12 +20,14 @@ void HandRig::Apply(const HandPose& p) {
                        "hand pose: wrist (" << p.wrist_B.transpose() << "), heading " << p.heading << ", tilt " << p.tilt
                                             << ", roll " << p.roll << " must be finite");
   mjData& d = world_.data();
-  for (const auto& [joint, angle, name] : {std::tuple{wrist_joint_, p.wrist, "wrist"}, std::tuple{finger_joint_, p.finger, "finger"}}) {
+  for (const auto& [joint, servo, angle, name] :
+       {std::tuple{wrist_joint_, wrist_servo_, p.wrist, "wrist"}, std::tuple{finger_joint_, finger_servo_, p.finger, "finger"}}) {
     const double lo = m_.jnt_range[2 * joint], hi = m_.jnt_range[2 * joint + 1];
     SEEKSIM_THROW_UNLESS(std::isfinite(angle) && angle >= lo && angle <= hi,
                          "hand pose: " << name << " angle " << angle << " rad is outside the joint's range [" << lo << ", " << hi << "]");
     d.qpos[m_.jnt_qposadr[joint]] = angle;
     d.qvel[m_.jnt_dofadr[joint]] = 0;
+    d.ctrl[servo] = angle;  // the servo holds the joint there while physics steps
   }
   // Tilt is a rotation about the forearm's y that lowers its +x: positive about +y.
   const Eigen::Quaterniond q(Eigen::AngleAxisd(p.heading, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(p.tilt, Eigen::Vector3d::UnitY()) *
@@ -33,7 +37,6 @@ void HandRig::Apply(const HandPose& p) {
   d.mocap_quat[4 * mocap_ + 1] = q.x();
   d.mocap_quat[4 * mocap_ + 2] = q.y();
   d.mocap_quat[4 * mocap_ + 3] = q.z();
-  world_.HoldServos();
   world_.Forward();
 }
 

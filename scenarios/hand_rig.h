@@ -31,7 +31,8 @@ class HandRig {
   // Throws when the world has no mocap body hand_arm with the joints hand_wrist and hand_finger.
   explicit HandRig(sim::World& world);
 
-  // Sets the forearm, the joints (at rest, servo targets on them) and runs mj_forward.
+  // Sets the forearm and the hand's joints (at rest, their servos' targets on them) and runs
+  // mj_forward; the robot's servos are left alone.
   // Throws on non-finite values or joint angles outside the joints' ranges.
   void Apply(const HandPose& pose);
   // Takes the forearm out of the room.
@@ -47,7 +48,7 @@ class HandRig {
   sim::World& world_;
   const mjModel& m_;
   int arm_body_, mocap_, tip_site_;
-  int wrist_joint_, finger_joint_;
+  int wrist_joint_, finger_joint_, wrist_servo_, finger_servo_;
 };
 
 }  // namespace seeksim::scenarios

@@ -13,6 +13,8 @@
 #include "scenarios/detect_benchmark.h"
 #include "scenarios/detect_command.h"
 #include "scenarios/green_box_training.h"
+#include "scenarios/interaction_scenario.h"
+#include "scenarios/interaction_session.h"
 #include "scenarios/green_box_trials.h"
 #include "scenarios/roc.h"
 #include "scenarios/search_benchmark.h"
@@ -116,6 +118,18 @@ int main(int argc, char** argv) {
   table3_cmd->add_option("--json", table3_json, "write the figures as JSON");
 
   DemoOptions demo;
+  std::string interact_scenario = "pointing_heat_mug", interact_json;
+  InteractionRunOptions interact;
+  bool interact_no_frames = false, interact_no_video = false;
+  CLI::App* interact_cmd = app.add_subcommand("interact", "a scripted pointing session (seed 000 VII) in closed loop");
+  interact_cmd->add_option("--scenario", interact_scenario, "shipped scenario name or YAML file");
+  interact_cmd->add_option("--out", interact.out, "directory for frames/, feedback.mp4 and session.json");
+  interact_cmd->add_option("--width", interact.width, "override the scenario's image width")->check(CLI::Range(16, 4096));
+  interact_cmd->add_option("--height", interact.height, "override the scenario's image height")->check(CLI::Range(16, 4096));
+  interact_cmd->add_flag("--no-frames", interact_no_frames, "do not write the PNG sequence");
+  interact_cmd->add_flag("--no-video", interact_no_video, "do not write the MP4");
+  interact_cmd->add_option("--json", interact_json, "write command, command_time_s, expected_time_s, states, fps as JSON");
+
   CLI::App* demo_cmd = app.add_subcommand("demo", "render every scene, then train and run the green-box search");
   demo_cmd->add_option("--out", demo.out, "output directory");
   demo_cmd->add_option("--seed", demo.seed, "seed of sensor noise, training and trials");
@@ -214,6 +228,17 @@ int main(int argc, char** argv) {
         WriteJson(j, bench_search_json);
         std::cout << "wrote " << bench_search_json << "\n";
       }
+    } else if (interact_cmd->parsed()) {
+      interact.write_frames = !interact_no_frames;
+      interact.write_video = !interact_no_video;
+      const InteractionResult r = RunInteraction(InteractionScenario::Load(interact_scenario), interact, std::cout);
+      std::cout << "\n" << FormatInteraction(r);
+      if (!interact.out.empty()) std::cout << "wrote " << interact.out << "/session.json, frames/, feedback.mp4\n";
+      if (!interact_json.empty()) {
+        WriteJson(InteractionJson(r), interact_json);
+        std::cout << "wrote " << interact_json << "\n";
+      }
+      return r.passed ? 0 : 3;
     } else if (demo_cmd->parsed()) {
       RunDemo(demo, std::cout);
     } else if (train_cmd->parsed()) {

@@ -6,6 +6,7 @@ seeksim_library(seeksim_sim
     gl_context.cc
     renderer.cc
     camera_model.cc
+    rgbd_frame.cc
     sensor_noise.cc
     arm.cc
     ground_truth.cc

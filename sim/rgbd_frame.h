@@ -24,4 +24,9 @@ struct RgbdFrame {
   int height() const { return rgb.rows; }
 };
 
+// The part of `frame` inside `roi` (pixels, clipped to the frame), as a frame of its own: the images
+// share memory with the original and the principal point moves with the crop, so every pixel
+// back-projects to the same ray. Throws when the clipped region is empty.
+RgbdFrame CropFrame(const RgbdFrame& frame, const cv::Rect& roi);
+
 }  // namespace seeksim::sim

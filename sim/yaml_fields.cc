@@ -76,6 +76,11 @@ int IntegerIn(const YAML::Node& map, const std::string& key, int lo, int hi, con
   return static_cast<int>(v);
 }
 
+int IntegerOr(const YAML::Node& map, const std::string& key, int fallback, int lo, int hi, const std::string& where) {
+  SEEKSIM_THROW_UNLESS(map.IsMap(), where << ": must be a map, not " << Shown(map));
+  return map[key] ? IntegerIn(map, key, lo, hi, where) : fallback;
+}
+
 std::string String(const YAML::Node& map, const std::string& key, const std::string& where) {
   const YAML::Node n = Required(map, key, where);
   SEEKSIM_THROW_UNLESS(n.IsScalar() && !n.Scalar().empty(), where << ": field '" << key << "' must be a non-empty string, not " << Shown(n));

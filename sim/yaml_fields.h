@@ -27,6 +27,7 @@ double NumberIn(const YAML::Node& map, const std::string& key, double lo, double
 double NumberOr(const YAML::Node& map, const std::string& key, double fallback, double lo, double hi,
                 const std::string& where);
 int IntegerIn(const YAML::Node& map, const std::string& key, int lo, int hi, const std::string& where);
+int IntegerOr(const YAML::Node& map, const std::string& key, int fallback, int lo, int hi, const std::string& where);
 std::string String(const YAML::Node& map, const std::string& key, const std::string& where);
 std::string StringOr(const YAML::Node& map, const std::string& key, const std::string& fallback, const std::string& where);
 // A [min, max] pair with min <= max.

@@ -77,7 +77,7 @@
     </body>
 
     <!-- table-top items (origins on the table surface z = -0.18) -->
-    <body name="mug" pos="0.82 -0.12 -0.18" childclass="kitchen">
+    <body name="mug" pos="1.17 -0.16 -0.18" childclass="kitchen">
       <geom name="mug_body" type="cylinder" pos="0 0 0.048" size="0.04 0.048" material="kitchen_mat_mug"/>
       <geom name="mug_inside" class="kitchen_deco" type="cylinder" pos="0 0 0.0965" size="0.034 0.0006" material="kitchen_mat_inside"/>
       <geom name="mug_handle_0" class="kitchen_deco" type="capsule" fromto="0 -0.036 0.078 0 -0.066 0.072" size="0.007" material="kitchen_mat_mug"/>
@@ -90,7 +90,7 @@
       <geom name="bowl_rim" type="cylinder" pos="0 0 0.062" size="0.086 0.008" material="kitchen_mat_bowl"/>
       <geom name="bowl_inside" class="kitchen_deco" type="cylinder" pos="0 0 0.0705" size="0.076 0.0006" material="kitchen_mat_bowl_in"/>
     </body>
-    <body name="bottle" pos="1.12 -0.30 -0.18" childclass="kitchen">
+    <body name="bottle" pos="0.72 -0.06 -0.18" childclass="kitchen">
       <geom name="bottle_body" type="cylinder" pos="0 0 0.09" size="0.035 0.09" material="kitchen_mat_bottle"/>
       <geom name="bottle_shoulder" type="ellipsoid" pos="0 0 0.18" size="0.035 0.035 0.03" material="kitchen_mat_bottle"/>
       <geom name="bottle_neck" type="cylinder" pos="0 0 0.225" size="0.014 0.03" material="kitchen_mat_bottle"/>

@@ -1,0 +1,58 @@
+#include "detector/graph/pointing_tracker.h"
+
+#include "detector/graph/scene_graph.h"
+#include "sim/check.h"
+
+namespace seeksim::detector::graph {
+
+void PointingTrackerOptions::Validate() const {
+  search.Validate();
+  SEEKSIM_THROW_UNLESS(track_downsample >= 1 && track_downsample <= 8,
+                       "pointing tracker: track_downsample = " << track_downsample << " must be in [1, 8]");
+  SEEKSIM_THROW_UNLESS(margin_px >= 0, "pointing tracker: margin_px = " << margin_px << " must be >= 0");
+  SEEKSIM_THROW_UNLESS(arm_reach_m >= 0 && arm_reach_m < 5, "pointing tracker: arm_reach_m = " << arm_reach_m << " must be in [0, 5)");
+  SEEKSIM_THROW_UNLESS(max_lost_frames >= 0, "pointing tracker: max_lost_frames = " << max_lost_frames << " must be >= 0");
+}
+
+PointingTracker::PointingTracker(TargetDetector detector, PointingTrackerOptions options)
+    : detector_(std::move(detector)), options_(options) {
+  options_.Validate();
+}
+
+void PointingTracker::Reset() {
+  roi_.reset();
+  lost_ = 0;
+}
+
+TrackedPointing PointingTracker::Update(const sim::RgbdFrame& frame) {
+  SEEKSIM_THROW_UNLESS(!frame.depth.empty() && !frame.rgb.empty(), "pointing tracker: the frame of camera '" << frame.camera << "' is empty");
+  TrackedPointing out;
+  out.tracking = roi_.has_value();
+  out.roi = roi_ ? *roi_ : cv::Rect(0, 0, frame.width(), frame.height());
+  SegmentationOptions segmentation = options_.search;
+  if (out.tracking) segmentation.downsample = options_.track_downsample;
+  const SceneGraph g = SceneGraph::Build(out.tracking ? sim::CropFrame(frame, out.roi) : frame, segmentation);
+  out.surfaces = g.size();
+  const GraphDetections d = detector_.Detect(g);
+  if (!d.pointing.empty()) {
+    out.detection = d.pointing.front();
+    // The next region: this detection's arm and hand, in full-resolution pixels, grown by the margin.
+    const int step = segmentation.downsample;
+    const cv::Rect nodes = g.nodes()[out.detection->arm].bbox | g.nodes()[out.detection->hand].bbox;
+    cv::Rect box(nodes.x * step + out.roi.x, nodes.y * step + out.roi.y, nodes.width * step, nodes.height * step);
+    const Eigen::Isometry3d X_CB = frame.X_BC.inverse();
+    for (const double back : {0.0, options_.arm_reach_m}) {
+      const Eigen::Vector3d p_B = out.detection->fingertip_B - back * out.detection->direction_B;
+      if (const auto uv = frame.intrinsics.Project(X_CB * p_B)) box |= cv::Rect(static_cast<int>(uv->x()), static_cast<int>(uv->y()), 1, 1);
+    }
+    box = cv::Rect(box.x - options_.margin_px, box.y - options_.margin_px, box.width + 2 * options_.margin_px,
+                   box.height + 2 * options_.margin_px);
+    roi_ = box & cv::Rect(0, 0, frame.width(), frame.height());
+    lost_ = 0;
+  } else if (roi_ && ++lost_ > options_.max_lost_frames) {
+    Reset();
+  }
+  return out;
+}
+
+}  // namespace seeksim::detector::graph

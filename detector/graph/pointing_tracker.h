@@ -1,0 +1,57 @@
+#pragma once
+// Pointing-hand detection over a frame sequence (the interaction of seed 000
+// section VII): the whole frame is searched on the downsampled grid until a
+// pointing hand is found; after that each frame is segmented at full
+// resolution inside a region of interest around the last detection's arm and
+// hand. At 1 m an index finger is ~10 pixels wide: on the 2x grid the sensor's
+// edge dropout leaves too little of it for a plane, at full resolution it
+// stays. The region keeps the cost of the full-resolution graph near that of
+// the downsampled whole frame. The region is the last arm and hand surfaces, the
+// pointing line back from the fingertip over the forearm's reach, and a margin.
+
+#include <opencv2/core.hpp>
+#include <optional>
+
+#include "detector/graph/pointing_detection.h"
+#include "detector/graph/plane_segmentation.h"
+#include "detector/graph/target_detector.h"
+#include "sim/rgbd_frame.h"
+
+namespace seeksim::detector::graph {
+
+struct PointingTrackerOptions {
+  SegmentationOptions search;    // the whole frame (its downsample, 2 by default)
+  int track_downsample = 1;      // inside the region of interest
+  int margin_px = 48;            // full-resolution pixels added around the last arm and hand
+  // The region also covers the pointing line this far behind the fingertip (the whole forearm, even
+  // where the last region cut it short, which would bias the arm's direction).
+  double arm_reach_m = 0.45;
+  int max_lost_frames = 4;       // frames without a detection in the region before searching again
+  // Throws seeksim::Error naming the field when a value is out of range.
+  void Validate() const;
+};
+
+struct TrackedPointing {
+  std::optional<PointingDetection> detection;  // points in the base frame
+  bool tracking = false;   // this frame was segmented inside `roi` (else: the whole frame searched)
+  cv::Rect roi;            // full-resolution pixels of the segmented region
+  int surfaces = 0;        // scene-graph nodes
+};
+
+class PointingTracker {
+ public:
+  // `detector` must detect the pointing_hand target.
+  explicit PointingTracker(TargetDetector detector, PointingTrackerOptions options = {});
+
+  TrackedPointing Update(const sim::RgbdFrame& frame);
+  // Forgets the region: the next frame is searched whole.
+  void Reset();
+
+ private:
+  TargetDetector detector_;
+  PointingTrackerOptions options_;
+  std::optional<cv::Rect> roi_;
+  int lost_ = 0;
+};
+
+}  // namespace seeksim::detector::graph

@@ -1,0 +1,54 @@
+#pragma once
+// A scripted pointing session (seed 000 section VII) as a YAML scenario file:
+// the scene, the robot camera's view, the sensor, the world model's objects and
+// functional areas, the state machine's parameters and the human's keyframes.
+// See scenarios/library/pointing_heat_mug.yaml for a commented example; every
+// field is validated with the file, the field and the value named.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/interaction_state_machine.h"
+
+namespace seeksim::scenarios {
+
+struct AreaSpec {
+  std::string object;   // a static object of the world model
+  std::string verb;     // e.g. "heat"
+  double margin = 0.0;  // m, grown on every side of the object's footprint
+};
+
+struct InteractionScenario {
+  std::string file;   // where it was loaded from
+  std::string name;   // the file's stem
+  std::string scene = "baxter_pointing";
+  std::uint64_t seed = 1;
+  // The wrist camera's view: the arm moves there before the session; absent = the scene's keyframe.
+  std::optional<Eigen::Vector3d> camera_eye_B, camera_look_at_B;
+  std::string noise = "xtion";   // none | xtion
+  int width = 640, height = 480;
+  double frame_rate_hz = 15;
+  double duration_s = 10;
+  std::string world_model = "ground_truth";  // ground_truth | detection
+  std::string table = "table";               // the static object whose top is the drag plane
+  std::vector<std::string> static_objects, tabletop_objects;
+  std::vector<AreaSpec> areas;
+  planner::InteractionOptions interaction;
+  YAML::Node keyframes;          // the hand's keyframes, resolved against the world by the session
+  double jitter_position_m = 0;  // per-frame hand jitter, standard deviation per axis
+  double jitter_angle_deg = 0;   // ... of heading, tilt and roll
+  std::string expected_command;  // what the session should emit; "" = no command
+
+  // The directory of the shipped scenarios: $SEEKSIM_SCENARIOS_DIR, else the source tree's scenarios/library.
+  static std::string Directory();
+  // A shipped scenario's name (pointing_heat_mug) or a path to a YAML file.
+  static InteractionScenario Load(const std::string& name_or_path);
+  static InteractionScenario FromYaml(const YAML::Node& root, const std::string& file);
+};
+
+}  // namespace seeksim::scenarios
