@@ -114,7 +114,8 @@ InteractionScenario InteractionScenario::FromYaml(const YAML::Node& root, const 
                        w << ": hand.keyframes must be a non-empty list");
   if (const YAML::Node e = root["expect"]) {
     yaml::CheckKeys(e, {"command"}, w + ": expect");
-    s.expected_command = yaml::StringOr(e, "command", "", w + ": expect");
+    s.expected_command = yaml::String(e, "command", w + ": expect");
+    if (s.expected_command == "none") s.expected_command.clear();
   }
   return s;
 }

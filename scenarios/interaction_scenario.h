@@ -42,7 +42,7 @@ struct InteractionScenario {
   YAML::Node keyframes;          // the hand's keyframes, resolved against the world by the session
   double jitter_position_m = 0;  // per-frame hand jitter, standard deviation per axis
   double jitter_angle_deg = 0;   // ... of heading, tilt and roll
-  std::string expected_command;  // what the session should emit; "" = no command
+  std::string expected_command;  // what the session should emit; "" (expect.command: none) = no command
 
   // The directory of the shipped scenarios: $SEEKSIM_SCENARIOS_DIR, else the source tree's scenarios/library.
   static std::string Directory();

@@ -45,8 +45,10 @@ YAML::Node LoadFile(const std::string& path) {
 void CheckKeys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& where) {
   SEEKSIM_THROW_UNLESS(map.IsMap(), where << ": must be a map, not " << Shown(map));
   const std::set<std::string> keys(allowed.begin(), allowed.end());
+  std::set<std::string> seen;
   for (const auto& kv : map) {
     const std::string key = kv.first.as<std::string>();
+    SEEKSIM_THROW_UNLESS(seen.insert(key).second, where << ": field '" << key << "' appears twice");
     if (keys.count(key)) continue;
     std::ostringstream known;
     for (const char* k : allowed) known << (known.tellp() ? ", " : "") << k;

@@ -17,7 +17,8 @@ namespace seeksim::yaml {
 // Parses a file; a missing file or a syntax error names the file (and the line).
 YAML::Node LoadFile(const std::string& path);
 
-// Throws when `map` is not a map or has a key outside `allowed` (a typo must not be ignored).
+// Throws when `map` is not a map, has a key outside `allowed` (a typo must not be ignored) or has a
+// key twice (YAML parsers keep one of them silently).
 void CheckKeys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& where);
 
 double Number(const YAML::Node& map, const std::string& key, const std::string& where);
