@@ -24,6 +24,7 @@ seeksim_library(seeksim_detector
     graph/constraint_hand_arm.cc
     graph/pointing_detection.cc
     graph/pointing_tracker.cc
+    graph/tabletop_objects.cc
     graph/target_detector.cc
     graph/template_graph.cc
     graph/matcher.cc

@@ -22,6 +22,7 @@ seeksim_library(seeksim_scenarios
     interaction_world.cc
     interaction_view.cc
     interaction_session.cc
+    interact_benchmark.cc
   DEPS seeksim_planner seeksim_sim
   PRIVATE_DEPS opencv_videoio)
 target_compile_definitions(seeksim_scenarios PUBLIC

@@ -40,7 +40,7 @@ InteractionScenario InteractionScenario::FromYaml(const YAML::Node& root, const 
   s.name = std::filesystem::path(file).stem().string();
   const std::string& w = file;
   yaml::CheckKeys(root, {"kind", "scene", "seed", "camera", "sensor_noise", "width", "height", "frame_rate_hz", "duration_s",
-                         "world_model", "table", "objects", "areas", "interaction", "hand", "expect"},
+                         "world_model", "perception", "table", "objects", "areas", "interaction", "hand", "expect"},
                   w);
   const std::string kind = yaml::String(root, "kind", w);
   SEEKSIM_THROW_UNLESS(kind == "interaction", w << ": field 'kind' = '" << kind << "' must be 'interaction'");
@@ -63,6 +63,21 @@ InteractionScenario InteractionScenario::FromYaml(const YAML::Node& root, const 
   SEEKSIM_THROW_UNLESS(s.world_model == "ground_truth" || s.world_model == "detection",
                        w << ": field 'world_model' = '" << s.world_model << "' must be ground_truth or detection");
   s.table = yaml::StringOr(root, "table", s.table, w);
+  if (const YAML::Node p = root["perception"]) {
+    const std::string at = w + ": perception";
+    yaml::CheckKeys(p, {"views", "microwave_depth"}, at);
+    s.microwave_depth = yaml::NumberOr(p, "microwave_depth", s.microwave_depth, 0.05, 2, at);
+    if (const YAML::Node views = p["views"]) {
+      SEEKSIM_THROW_UNLESS(views.IsSequence(), at << ": field 'views' must be a list");
+      for (size_t i = 0; i < views.size(); ++i) {
+        const std::string v = at + ".views[" + std::to_string(i) + "]";
+        yaml::CheckKeys(views[i], {"eye", "look_at"}, v);
+        s.perception_views.push_back({yaml::Vector3(views[i], "eye", v), yaml::Vector3(views[i], "look_at", v)});
+        SEEKSIM_THROW_UNLESS((s.perception_views.back().eye_B - s.perception_views.back().look_at_B).norm() > 0.1,
+                             v << ": eye and look_at must be over 0.1 m apart");
+      }
+    }
+  }
 
   const YAML::Node objects = root["objects"];
   SEEKSIM_THROW_UNLESS(objects, w << ": field 'objects' is missing");

@@ -35,6 +35,13 @@ struct InteractionScenario {
   double frame_rate_hz = 15;
   double duration_s = 10;
   std::string world_model = "ground_truth";  // ground_truth | detection
+  // world_model: detection. The robot first looks from these views (and then from the session's
+  // camera view) with the person out of sight; the microwave's depth, which its front does not show.
+  struct View {
+    Eigen::Vector3d eye_B, look_at_B;
+  };
+  std::vector<View> perception_views;
+  double microwave_depth = 0.34;
   std::string table = "table";               // the static object whose top is the drag plane
   std::vector<std::string> static_objects, tabletop_objects;
   std::vector<AreaSpec> areas;

@@ -107,7 +107,21 @@ InteractionResult RunInteraction(const InteractionScenario& s, const Interaction
       s.keyframes, s.file + ": hand.keyframes", rig,
       [&](const std::string& name) { return truth_world.objects[truth_world.IndexOf(name)].centre_B; });
   planner::WorldModel world_model = truth_world;
-  r.world_model = "ground_truth";
+  r.world_model = s.world_model;
+  if (s.world_model == "detection") {
+    // The robot perceives the kitchen before the person comes; its own draws, from the scenario's seed.
+    std::mt19937_64 perception_rng(s.seed ^ 0x9e3779b97f4a7c15ull);
+    world_model = WorldModelFromDetection(world, arm, rig, renderer, s, truth_world, perception_rng, log);
+  }
+  for (const planner::WorldObject& o : world_model.objects) {
+    double error = NAN;
+    for (const planner::WorldObject& t : truth_world.objects) {
+      if (t.name == o.name) error = (t.centre_B - o.centre_B).norm();
+    }
+    // The table's box is its legs too: what matters is the height of the plane the drag moves on.
+    if (o.name == s.table) error = std::abs((world_model.table_point_B - truth_world.table_point_B).dot(truth_world.table_normal_B));
+    r.world_model_errors.emplace_back(o, error);
+  }
   sim::RenderOptions render;
   render.width = r.width;
   render.height = r.height;
@@ -241,6 +255,16 @@ std::string FormatInteraction(const InteractionResult& r) {
                   t.area.empty() ? "" : " in ", t.area.c_str());
     os << line;
   }
+  if (r.world_model != "ground_truth") {
+    std::snprintf(line, sizeof line, "%-12s %-13s %-24s %-20s %s\n", "world model", "source", "centre (base, m)", "size (m)",
+                  "error (mm)");
+    os << line;
+    for (const auto& [o, error] : r.world_model_errors) {
+      std::snprintf(line, sizeof line, "%-12s %-13s (%6.3f %6.3f %6.3f) (%5.3f %5.3f %5.3f) %8.1f\n", o.name.c_str(), o.source.c_str(),
+                    o.centre_B.x(), o.centre_B.y(), o.centre_B.z(), o.size.x(), o.size.y(), o.size.z(), 1000 * error);
+      os << line;
+    }
+  }
   std::string states;
   for (int v : r.states) states += (states.empty() ? "" : ", ") + std::to_string(v);
   os << "states visited: " << states << "\n";
@@ -289,6 +313,12 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
     objects.push_back({{"name", o.name}, {"centre_B", {o.centre_B.x(), o.centre_B.y(), o.centre_B.z()}},
                        {"size", {o.size.x(), o.size.y(), o.size.z()}}, {"movable", o.movable}, {"source", o.source}});
   }
+  nlohmann::json perceived = nlohmann::json::array();
+  for (const auto& [o, error] : r.world_model_errors) {
+    perceived.push_back({{"name", o.name}, {"source", o.source}, {"centre_B", {o.centre_B.x(), o.centre_B.y(), o.centre_B.z()}},
+                         {"size", {o.size.x(), o.size.y(), o.size.z()}},
+                         {"error_m", std::isfinite(error) ? nlohmann::json(error) : nlohmann::json(nullptr)}});
+  }
   const auto optional_number = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   const auto optional_text = [](const std::optional<std::string>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   return {{"schema_version", 1},
@@ -317,6 +347,7 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
           {"median_fingertip_error_m", std::isfinite(r.median_fingertip_error_m) ? nlohmann::json(r.median_fingertip_error_m) : nlohmann::json(nullptr)},
           {"median_direction_error_deg", std::isfinite(r.median_direction_error_deg) ? nlohmann::json(r.median_direction_error_deg) : nlohmann::json(nullptr)},
           {"frames", frames},
+          {"world_model_objects", perceived},
           {"world_objects", objects}};
 }
 

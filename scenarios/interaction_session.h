@@ -49,6 +49,9 @@ struct InteractionResult {
   std::vector<planner::InteractionTransition> transitions;
   std::vector<InteractionFrame> frames;
   planner::WorldModel world;            // as the interaction left it
+  // The world model the session started with, each object's distance from its true centre (scoring;
+  // the table: the height error of its plane; NaN for objects the truth does not name).
+  std::vector<std::pair<planner::WorldObject, double>> world_model_errors;
   // Wall-clock rates of the closed loop (this machine):
   double render_ms = 0;     // median bare render (RGB-D, no labels)
   double detect_ms = 0;     // median scene graph + pointing-hand detection (graph::PointingTracker)

@@ -13,6 +13,7 @@
 #include "scenarios/detect_benchmark.h"
 #include "scenarios/detect_command.h"
 #include "scenarios/green_box_training.h"
+#include "scenarios/interact_benchmark.h"
 #include "scenarios/interaction_scenario.h"
 #include "scenarios/interaction_session.h"
 #include "scenarios/green_box_trials.h"
@@ -73,6 +74,13 @@ int main(int argc, char** argv) {
   bench_cmd->require_subcommand(1);
   RenderBenchmarkOptions bench;
   std::string bench_json;
+  InteractBenchmarkOptions bench_interact_options;
+  std::string bench_interact_json;
+  CLI::App* bench_interact = bench_cmd->add_subcommand("interact", "detection plus interaction rate beside the bare render rate");
+  bench_interact->add_option("--scenario", bench_interact_options.scenario, "shipped scenario name or YAML file");
+  bench_interact->add_option("--width", bench_interact_options.width)->check(CLI::Range(16, 4096));
+  bench_interact->add_option("--height", bench_interact_options.height)->check(CLI::Range(16, 4096));
+  bench_interact->add_option("--json", bench_interact_json, "write fps, render_fps, ratio, goal_met as JSON");
   CLI::App* bench_render = bench_cmd->add_subcommand("render", "bare render vs full RGB-D frame");
   bench_render->add_option("--width", bench.width)->check(CLI::Range(1, 100000));
   bench_render->add_option("--height", bench.height)->check(CLI::Range(1, 100000));
@@ -227,6 +235,13 @@ int main(int argc, char** argv) {
         j["git_revision"] = kGitRevision;
         WriteJson(j, bench_search_json);
         std::cout << "wrote " << bench_search_json << "\n";
+      }
+    } else if (bench_interact->parsed()) {
+      const InteractBenchmarkResult r = RunInteractBenchmark(bench_interact_options);
+      std::cout << FormatInteractBenchmark(r, bench_interact_options);
+      if (!bench_interact_json.empty()) {
+        WriteJson(InteractBenchmarkJson(r, bench_interact_options), bench_interact_json);
+        std::cout << "wrote " << bench_interact_json << "\n";
       }
     } else if (interact_cmd->parsed()) {
       interact.write_frames = !interact_no_frames;

@@ -15,10 +15,7 @@ TargetDetector TargetDetector::Load(const std::string& templates, const std::str
 }
 
 TargetDetector::TargetDetector(TargetTemplates target, std::vector<int> order)
-    : target_(std::move(target)), order_(std::move(order)) {
-  SEEKSIM_THROW_UNLESS(target_.target == "handle_drawer" || target_.target == "pointing_hand",
-                       "target '" << target_.target << "': the detector describes handle_drawer and pointing_hand matches");
-}
+    : target_(std::move(target)), order_(std::move(order)) {}
 
 GraphDetections TargetDetector::Detect(const SceneGraph& graph) const {
   GraphDetections d;
@@ -27,9 +24,14 @@ GraphDetections TargetDetector::Detect(const SceneGraph& graph) const {
   if (d.target == "handle_drawer") {
     d.drawers = DescribeDrawers(target_, graph, d.match);
     for (const DrawerDetection& x : d.drawers) d.matched_nodes.insert(d.matched_nodes.end(), {x.top, x.front});
-  } else {
+  } else if (d.target == "pointing_hand") {
     d.pointing = DescribePointing(target_, graph, d.match);
     for (const PointingDetection& x : d.pointing) d.matched_nodes.insert(d.matched_nodes.end(), {x.arm, x.hand});
+  } else {
+    // Other targets are described by their matched surfaces alone.
+    for (int s = 0; s < graph.size(); ++s) {
+      if (d.match.candidates[s] != 0) d.matched_nodes.push_back(s);
+    }
   }
   std::sort(d.matched_nodes.begin(), d.matched_nodes.end());
   d.matched_nodes.erase(std::unique(d.matched_nodes.begin(), d.matched_nodes.end()), d.matched_nodes.end());

@@ -2,7 +2,8 @@
 // A seed 000 target detector: a target's template graphs, the constraint
 // checking order it uses (learned and loaded from JSON, or the file order),
 // and what its matches say (drawers: box pose and handle; pointing hands:
-// fingertip and arm direction).
+// fingertip and arm direction; any other target, e.g. the microwave: the
+// surfaces that can play one of its template nodes).
 
 #include <string>
 #include <vector>

@@ -40,7 +40,7 @@
     </body>
 
     <!-- open shelf unit across the table from the robot (front faces -x): 0.40 deep, 1.20 wide, 1.20 tall;
-         boards at 0.02, 0.40, 0.80, 1.19 m. The microwave stands on board_1 at its -y end. -->
+         boards at 0.02, 0.40, 0.80, 1.19 m. The microwave stands on board_2 at its -y end. -->
     <body name="shelf" pos="1.62 -0.30 -0.93" childclass="kitchen">
       <geom name="shelf_side_0" pos="0 0.59 0.60" size="0.20 0.01 0.60" material="kitchen_mat_shelf"/>
       <geom name="shelf_side_1" pos="0 -0.59 0.60" size="0.20 0.01 0.60" material="kitchen_mat_shelf"/>
@@ -51,8 +51,8 @@
       <geom name="shelf_board_3" pos="0 0 1.19" size="0.20 0.58 0.01" material="kitchen_mat_shelf"/>
     </body>
 
-    <!-- microwave on the shelf's board_1 (top surface 0.41 m above the floor); door faces -x -->
-    <body name="microwave" pos="1.62 -0.58 -0.52" childclass="kitchen">
+    <!-- microwave on the shelf's board_2 (top surface 0.81 m above the floor, just above the table); door faces -x -->
+    <body name="microwave" pos="1.62 -0.58 -0.12" childclass="kitchen">
       <geom name="microwave_body" pos="0 0 0.14" size="0.17 0.25 0.14" mass="15" material="kitchen_mat_mw_body"/>
       <geom name="microwave_door" pos="-0.175 0.055 0.14" size="0.005 0.185 0.125" material="kitchen_mat_mw_body"/>
       <geom name="microwave_window" class="kitchen_deco" pos="-0.1805 0.075 0.14" size="0.0005 0.13 0.085" material="kitchen_mat_window"/>
