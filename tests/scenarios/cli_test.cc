@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -262,6 +263,52 @@ TEST(CliTest, BenchRenderWritesItsFiguresAsJson) {
   EXPECT_GT(j["scenes"][0]["bare_ms"].get<double>(), 0.0);
   EXPECT_GT(j["scenes"][0]["physics_realtime_factor"].get<double>(), 0.0);
   EXPECT_TRUE(j.contains("git_revision"));
+}
+
+TEST(CliTest, InteractPrintsTheTransitionsAndWritesTheIssueKeys) {
+  const std::string json = ::testing::TempDir() + "/cli_interact.json";
+  fs::remove(json);
+  const CliRun r = Seeksim("interact --scenario pointing_away --no-frames --no-video --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("1 -> 2 (selected)"));
+  EXPECT_THAT(r.output, HasSubstr("scenario expects: no command -> PASS"));
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["command"].is_null());
+  EXPECT_TRUE(j["expected_time_s"].is_null());
+  EXPECT_EQ(j["states"], nlohmann::json::array({1, 2, 1}));
+  EXPECT_GT(j["fps"].get<double>(), 0.0);
+  EXPECT_TRUE(j.contains("command_time_s"));
+  EXPECT_EQ(j["seed"], 7);
+}
+
+TEST(CliTest, InteractAndItsBenchmarkRejectBadScenariosWithOneLine) {
+  CliRun r = Seeksim("interact --scenario no_such_scenario");
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.output, HasSubstr("'no_such_scenario' is neither a file nor a shipped scenario"));
+  const std::string bad = ::testing::TempDir() + "/bad_interaction.yaml";
+  std::ofstream(bad) << "kind: interaction\nframe_rate_hz: 500\n";
+  r = Seeksim("bench interact --scenario " + bad);
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.output, HasSubstr(bad + ": field 'frame_rate_hz' = 500 is outside [1, 120]"));
+}
+
+TEST(CliTest, BenchInteractPrintsTheRateBesideTheRenderRate) {
+  // A short copy of the shipped session keeps the test quick.
+  std::ifstream shipped(std::string(SEEKSIM_SCENARIOS_DIR) + "/pointing_heat_mug.yaml");
+  std::stringstream text;
+  text << shipped.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("duration_s: 9"), 13, "duration_s: 1");
+  const std::string path = ::testing::TempDir() + "/short_session.yaml", json = ::testing::TempDir() + "/cli_bench_interact.json";
+  std::ofstream(path) << yaml;
+  const CliRun r = Seeksim("bench interact --scenario " + path + " --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("bare render (baseline)"));
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"fps", "render_fps", "ratio", "goal_met"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["frames"], 16);
 }
 
 }  // namespace
