@@ -8,6 +8,7 @@
 #include "scenarios/target_scoring.h"
 #include "sim/frame_io.h"
 #include "scenarios/green_box_training.h"
+#include "scenarios/interaction_session.h"
 #include "scenarios/green_box_trials.h"
 #include "scenarios/render_command.h"
 #include "scenarios/roc.h"
@@ -91,6 +92,13 @@ int RunDemo(const DemoOptions& options, std::ostream& log) {
     GenerateTargetFrames(data, log);
     log << "  " << target << " detection correct in " << correct << " of " << data.targets + data.backgrounds << " frames\n";
   }
+
+  // Seed 000 section VII: the scripted heat-the-mug session, with the feedback view as PNGs and an MP4.
+  InteractionRunOptions interaction;
+  interaction.out = (std::filesystem::path(out) / "interaction").string();
+  log << "\npointing interaction (seed 000 VII), scenario pointing_heat_mug:\n";
+  const InteractionResult session = RunInteraction(InteractionScenario::Load("pointing_heat_mug"), interaction, log);
+  log << FormatInteraction(session) << "  feedback view: " << interaction.out << "/feedback.mp4, frames/\n";
   return written;
 }
 
