@@ -29,6 +29,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
+// A number, or null where there is none (NaN: not measured).
+nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 planner::PointingRay TruthRay(const HandRig& rig) {
   const PointingTruth t = rig.Truth();
   return planner::PointingRay::Make(t.fingertip_B, t.direction_B);
@@ -305,8 +308,8 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
   nlohmann::json frames = nlohmann::json::array();
   for (const InteractionFrame& f : r.frames) {
     frames.push_back({{"time_s", f.time_s}, {"detected", f.detected}, {"tracking", f.tracking}, {"state", f.state}, {"pointed", f.pointed},
-                      {"fingertip_error_m", f.detected ? nlohmann::json(f.fingertip_error_m) : nlohmann::json(nullptr)},
-                      {"direction_error_deg", f.detected ? nlohmann::json(f.direction_error_deg) : nlohmann::json(nullptr)}});
+                      {"fingertip_error_m", NumberOrNull(f.fingertip_error_m)},
+                      {"direction_error_deg", NumberOrNull(f.direction_error_deg)}});
   }
   nlohmann::json objects = nlohmann::json::array();
   for (const planner::WorldObject& o : r.world.objects) {
@@ -317,9 +320,9 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
   for (const auto& [o, error] : r.world_model_errors) {
     perceived.push_back({{"name", o.name}, {"source", o.source}, {"centre_B", {o.centre_B.x(), o.centre_B.y(), o.centre_B.z()}},
                          {"size", {o.size.x(), o.size.y(), o.size.z()}},
-                         {"error_m", std::isfinite(error) ? nlohmann::json(error) : nlohmann::json(nullptr)}});
+                         {"error_m", NumberOrNull(error)}});
   }
-  const auto optional_number = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  const auto optional_number = [](const std::optional<double>& v) { return v ? NumberOrNull(*v) : nlohmann::json(nullptr); };
   const auto optional_text = [](const std::optional<std::string>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   return {{"schema_version", 1},
           {"scenario", r.scenario},
@@ -344,8 +347,8 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
           {"interact_ms", r.interact_ms},
           {"render_ms", r.render_ms},
           {"detected_frames", r.detected_frames},
-          {"median_fingertip_error_m", std::isfinite(r.median_fingertip_error_m) ? nlohmann::json(r.median_fingertip_error_m) : nlohmann::json(nullptr)},
-          {"median_direction_error_deg", std::isfinite(r.median_direction_error_deg) ? nlohmann::json(r.median_direction_error_deg) : nlohmann::json(nullptr)},
+          {"median_fingertip_error_m", NumberOrNull(r.median_fingertip_error_m)},
+          {"median_direction_error_deg", NumberOrNull(r.median_direction_error_deg)},
           {"frames", frames},
           {"world_model_objects", perceived},
           {"world_objects", objects}};
