@@ -12,6 +12,19 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Warnings are errors in project code only (dependencies come in as SYSTEM includes).
 set(SEEKSIM_WARNINGS -Wall -Wextra -Werror)
 
+# SEEKSIM_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on everything built here
+# (./run.sh test --sanitize). With clang it also instruments for coverage and builds the libFuzzer
+# targets of tests/fuzz (./run.sh fuzz).
+option(SEEKSIM_SANITIZE "build with ASan and UBSan (and, with clang, the fuzz targets)" OFF)
+if(SEEKSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+    set(SEEKSIM_FUZZ ON)
+  endif()
+endif()
+
 find_package(mujoco 2.2.2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OSMesa and EGL are opened with dlopen at run time (sim/gl_context.cc); their headers must exist.
@@ -49,3 +62,6 @@ add_subdirectory(scenarios)
 
 enable_testing()
 add_subdirectory(tests)
+if(SEEKSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -3,6 +3,9 @@
 #   ./run.sh            install missing Debian packages, build, run the default demo
 #                       (every scene rendered, then the closed-loop green-box search)
 #   ./run.sh test       same set-up, then the whole test suite with ctest
+#   ./run.sh test --sanitize
+#                       the whole test suite built with clang, AddressSanitizer and UBSan (build-sanitize/)
+#   ./run.sh fuzz [S]   the sanitized build's libFuzzer targets, S seconds each (default 60)
 #   ./run.sh bench ...  same set-up, then `seeksim bench ...`
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -10,7 +13,8 @@ cd "$(dirname "$0")"
 PACKAGES=(build-essential cmake pkg-config ccache
   libmujoco-dev libosmesa6-dev libegl-dev libgl-dev libegl1 libgl1-mesa-dri
   libeigen3-dev libopencv-dev libpcl-dev libgtest-dev libbenchmark-dev
-  nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev gnuplot-nox)
+  nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev gnuplot-nox
+  clang libclang-rt-14-dev)
 
 install_missing() {
   local missing=()
@@ -32,12 +36,51 @@ build() {
   cmake --build build -j"$(nproc)"
 }
 
+# clang with ASan + UBSan (and coverage instrumentation for the fuzz targets) in build-sanitize/.
+build_sanitized() {
+  local launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DSEEKSIM_SANITIZE=ON "${launcher[@]}" >/dev/null
+  cmake --build build-sanitize -j"$(nproc)"
+}
+
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp"
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+
+# Each fuzz target for $1 seconds on a scratch corpus seeded from tests/fuzz/corpus/; a crash leaves
+# its input in out/fuzz/<target>/ and fails the run.
+fuzz() {
+  local seconds=${1:-60} failed=0
+  printf '%-24s %12s %8s\n' target executions crashes
+  for t in scenario_yaml_fuzz template_yaml_fuzz order_json_fuzz cpt_json_fuzz trajectory_yaml_fuzz mjcf_fuzz; do
+    local dir=out/fuzz/$t
+    mkdir -p "$dir/corpus"
+    local log=$dir/fuzz.log
+    if build-sanitize/fuzz/$t -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$dir/" \
+        "$dir/corpus" "tests/fuzz/corpus/$t" >"$log" 2>&1; then :; else failed=1; fi
+    local runs crashes
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+    crashes=$(find "$dir" -maxdepth 1 -name 'crash-*' -o -maxdepth 1 -name 'leak-*' -o -maxdepth 1 -name 'timeout-*' | wc -l)
+    printf '%-24s %12s %8s\n' "$t" "${runs:-?}" "$crashes"
+  done
+  [ $failed -eq 0 ] || { echo "run.sh: a fuzz target found a crash; see out/fuzz/*/fuzz.log" >&2; return 1; }
+}
+
 install_missing
 [ "${1:-}" = "--install-only" ] && exit 0
-build
 case "${1:-demo}" in
-  demo) ./build/seeksim demo --out out/demo ;;
-  test) cd build && ctest --output-on-failure -j"$(nproc)" ;;
-  bench) shift; ./build/seeksim bench "$@" ;;
-  *) echo "run.sh: unknown command '$1' (use: ./run.sh, ./run.sh test, ./run.sh bench render)" >&2; exit 2 ;;
+  test)
+    if [ "${2:-}" = "--sanitize" ]; then
+      build_sanitized
+      cd build-sanitize && ctest --output-on-failure -j"$(nproc)"
+    else
+      build
+      cd build && ctest --output-on-failure -j"$(nproc)"
+    fi ;;
+  fuzz) build_sanitized; fuzz "${2:-60}" ;;
+  demo) build; ./build/seeksim demo --out out/demo ;;
+  bench) build; shift; ./build/seeksim bench "$@" ;;
+  *) echo "run.sh: unknown command '$1' (use: ./run.sh, ./run.sh test [--sanitize], ./run.sh fuzz [seconds], ./run.sh bench VERB)" >&2; exit 2 ;;
 esac

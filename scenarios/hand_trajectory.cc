@@ -32,6 +32,15 @@ HandTrajectory::HandTrajectory(std::vector<HandKeyframe> keyframes) : keyframes_
 
 HandTrajectory HandTrajectory::FromYaml(const YAML::Node& list, const std::string& where, HandRig& rig,
                                         const std::function<Eigen::Vector3d(const std::string&)>& centre_of) {
+  try {
+    return Parse(list, where, rig, centre_of);
+  } catch (const YAML::Exception& e) {
+    SEEKSIM_THROW(where << ": malformed keyframes (line " << e.mark.line + 1 << "): " << e.msg);
+  }
+}
+
+HandTrajectory HandTrajectory::Parse(const YAML::Node& list, const std::string& where, HandRig& rig,
+                                     const std::function<Eigen::Vector3d(const std::string&)>& centre_of) {
   SEEKSIM_THROW_UNLESS(list.IsSequence() && list.size() > 0, where << ": must be a non-empty list of keyframes");
   std::vector<HandKeyframe> out;
   HandPose pose;

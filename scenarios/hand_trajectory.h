@@ -43,6 +43,8 @@ class HandTrajectory {
   const std::vector<HandKeyframe>& keyframes() const { return keyframes_; }
 
  private:
+  static HandTrajectory Parse(const YAML::Node& keyframes, const std::string& where, HandRig& rig,
+                              const std::function<Eigen::Vector3d(const std::string&)>& centre_of);
   std::vector<HandKeyframe> keyframes_;
 };
 

@@ -56,6 +56,9 @@ struct InteractionScenario {
   // A shipped scenario's name (pointing_heat_mug) or a path to a YAML file.
   static InteractionScenario Load(const std::string& name_or_path);
   static InteractionScenario FromYaml(const YAML::Node& root, const std::string& file);
+
+ private:
+  static InteractionScenario Parse(const YAML::Node& root, const std::string& file);
 };
 
 }  // namespace seeksim::scenarios

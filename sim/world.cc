@@ -51,6 +51,8 @@ World World::FromFile(const std::string& path) {
 }
 
 World World::FromString(const std::string& xml, const std::string& label) {
+  // MuJoCo's VFS treats an empty file as a fatal error (mju_error exits the process).
+  SEEKSIM_THROW_UNLESS(!xml.empty(), "cannot load MJCF '" << label << "': the string is empty");
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const std::string name = "model.xml";

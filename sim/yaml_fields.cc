@@ -47,7 +47,8 @@ void CheckKeys(const YAML::Node& map, std::initializer_list<const char*> allowed
   const std::set<std::string> keys(allowed.begin(), allowed.end());
   std::set<std::string> seen;
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    SEEKSIM_THROW_UNLESS(kv.first.IsScalar(), where << ": a field name must be a plain name, not " << Shown(kv.first));
+    const std::string key = kv.first.Scalar();
     SEEKSIM_THROW_UNLESS(seen.insert(key).second, where << ": field '" << key << "' appears twice");
     if (keys.count(key)) continue;
     std::ostringstream known;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <fstream>
+#include <sstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -245,11 +246,24 @@ void SaveOrder(const LearnedOrder& o, const TargetTemplates& t, const std::strin
 LearnedOrder LoadOrder(const std::string& path, const TargetTemplates& t) {
   std::ifstream in(path);
   SEEKSIM_THROW_UNLESS(in.good(), "cannot read order file '" << path << "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseOrder(text.str(), path, t);
+}
+
+LearnedOrder ParseOrder(const std::string& json_text, const std::string& path, const TargetTemplates& t) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(json_text);
   } catch (const nlohmann::json::exception& e) {
     SEEKSIM_THROW("order file '" << path << "' is not valid JSON: " << e.what());
+  }
+  SEEKSIM_THROW_UNLESS(j.is_object(), path << ": the document must be a JSON object");
+  for (const char* key : {"target", "policy"}) {
+    SEEKSIM_THROW_UNLESS(!j.contains(key) || j[key].is_string(), path << ": field '" << key << "' must be a string");
+  }
+  for (const char* key : {"seed", "runs"}) {
+    SEEKSIM_THROW_UNLESS(!j.contains(key) || j[key].is_number_unsigned(), path << ": field '" << key << "' must be a whole number >= 0");
   }
   SEEKSIM_THROW_UNLESS(j.value("target", "") == t.target,
                        path << ": field 'target' = " << j.value("target", "?") << " is not '" << t.target << "'");

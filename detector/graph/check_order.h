@@ -67,5 +67,7 @@ std::unique_ptr<CheckOrderPolicy> MakeCheckOrderPolicy(const std::string& name, 
 // Orders on disk: {"schema_version", "target", "policy", "seed", "runs", "order": [constraint names]}.
 void SaveOrder(const LearnedOrder& order, const TargetTemplates& target, const std::string& path);
 LearnedOrder LoadOrder(const std::string& path, const TargetTemplates& target);
+// The same from the file's text; `source` names it in errors.
+LearnedOrder ParseOrder(const std::string& json_text, const std::string& source, const TargetTemplates& target);
 
 }  // namespace seeksim::detector::graph

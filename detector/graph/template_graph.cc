@@ -36,11 +36,11 @@ TargetTemplates TargetTemplates::Parse(const std::string& yaml, const std::strin
   }
   SEEKSIM_THROW_UNLESS(root.IsMap(), source << ": the document must be a map");
   TargetTemplates t;
-  SEEKSIM_THROW_UNLESS(root["target"], source << ": field 'target' is missing");
-  t.target = root["target"].as<std::string>();
-  SEEKSIM_THROW_UNLESS(root["nodes"] && root["nodes"].IsMap() && root["nodes"].size() > 0,
-                       source << ": field 'nodes' must be a non-empty map of node ids");
   try {
+    SEEKSIM_THROW_UNLESS(root["target"], source << ": field 'target' is missing");
+    t.target = root["target"].as<std::string>();
+    SEEKSIM_THROW_UNLESS(root["nodes"] && root["nodes"].IsMap() && root["nodes"].size() > 0,
+                         source << ": field 'nodes' must be a non-empty map of node ids");
     for (const auto& kv : root["nodes"]) {
       const std::string id = kv.first.as<std::string>();
       t.node_ids.push_back(id);

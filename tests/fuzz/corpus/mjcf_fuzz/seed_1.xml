@@ -1,0 +1,1 @@
+<mujoco><option timestep="0.002"/><worldbody><geom type="plane" size="1 1 0.1"/><body name="arm"><joint name="j" type="hinge" axis="0 1 0"/><geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.02"/><site name="cam" pos="0.3 0 0"/></body><camera name="c" pos="0 0 2"/></worldbody><actuator><position name="j" joint="j" kp="10"/></actuator></mujoco>

@@ -1,0 +1,5 @@
+- {t: 0.0, wrist: [1.20, 0.38, 0.04], point_at: [0.60, 0.05, -0.18], wrist_deg: 14, finger_deg: 0}
+- {t: 1.0, point_at: mug}
+- {t: 4.6, point_at: mug}
+- {t: 6.0, point_at: [0.85, -0.30, -0.18]}  # the front of the table, in no area
+- {t: 8.0, point_at: [0.85, -0.30, -0.18]}

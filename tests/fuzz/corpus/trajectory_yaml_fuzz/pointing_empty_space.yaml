@@ -1,0 +1,3 @@
+- {t: 0.0, wrist: [1.20, 0.38, 0.04], point_at: [0.60, 0.05, -0.18], wrist_deg: 14, finger_deg: 0}
+- {t: 0.8, point_at: [1.00, 0.05, -0.18]}   # between the mug, the bottle and the bowl
+- {t: 5.0, point_at: [1.00, 0.05, -0.18]}

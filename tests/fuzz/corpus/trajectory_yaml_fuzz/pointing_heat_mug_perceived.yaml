@@ -1,0 +1,5 @@
+- {t: 0.0, wrist: [1.20, 0.38, 0.04], point_at: [0.60, 0.05, -0.18], wrist_deg: 14, finger_deg: 0}
+- {t: 1.0, point_at: mug}
+- {t: 4.6, point_at: mug}
+- {t: 6.2, point_at: [1.62, -0.58, -0.18]}   # the microwave's footprint on the tabletop plane
+- {t: 9.0, point_at: [1.62, -0.58, -0.18]}

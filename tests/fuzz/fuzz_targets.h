@@ -1,0 +1,27 @@
+#pragma once
+// One function per loader of user input, given arbitrary bytes. Each either
+// loads them or rejects them with seeksim::Error (which it swallows): any other
+// exception, a crash, a leak or undefined behaviour is a finding. The libFuzzer
+// targets (tests/fuzz/fuzz_main.cc, ./run.sh fuzz) and the regression test of
+// the inputs they found (tests/fuzz/fuzz_regression_test.cc) call the same ones.
+
+#include <string>
+#include <vector>
+
+namespace seeksim::fuzz {
+
+struct Target {
+  const char* name;                     // also the corpus and regression folder
+  void (*run)(const std::string& bytes);
+};
+
+void ScenarioYaml(const std::string& bytes);    // interaction scenario files
+void TemplateYaml(const std::string& bytes);    // template graph files
+void OrderJson(const std::string& bytes);       // learned check orders (pointing_hand)
+void CptJson(const std::string& bytes);         // the green-box detector's CPTs
+void TrajectoryYaml(const std::string& bytes);  // a scenario's hand.keyframes, posed in baxter_pointing
+void Mjcf(const std::string& bytes);            // MJCF through sim::World, stepped
+
+const std::vector<Target>& Targets();
+
+}  // namespace seeksim::fuzz
