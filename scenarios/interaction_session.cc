@@ -95,15 +95,7 @@ InteractionResult RunInteraction(const InteractionScenario& s, const Interaction
   r.scenario_expects = s.expected_command;
 
   // The robot looks where the scenario says (physics moves the arm there).
-  if (s.camera_eye_B) {
-    sim::IkOptions ik;
-    ik.initial_guesses = {arm.joint_positions()};
-    const sim::IkResult solution = arm.SolveIk(sim::LookAtPose(*s.camera_eye_B, *s.camera_look_at_B), ik);
-    SEEKSIM_THROW_UNLESS(solution.solved(), s.file << ": camera: the wrist camera cannot be at eye (" << s.camera_eye_B->transpose()
-                                                   << ") looking at (" << s.camera_look_at_B->transpose() << "): " << solution.message);
-    const sim::MotionResult motion = arm.MoveTo(solution.q);
-    SEEKSIM_THROW_UNLESS(motion.settled(), s.file << ": camera: the arm did not settle at the view within " << motion.duration << " s");
-  }
+  if (s.camera_eye_B) LookFrom(arm, *s.camera_eye_B, *s.camera_look_at_B, s.file + ": camera");
 
   const planner::WorldModel truth_world = WorldModelFromTruth(world, s);
   const HandTrajectory trajectory = HandTrajectory::FromYaml(

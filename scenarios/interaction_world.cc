@@ -29,16 +29,10 @@ void AddAreas(const InteractionScenario& s, planner::WorldModel& w) {
   }
 }
 
-// Moves the wrist camera to look from eye at look_at (physics) and renders the frame with the scenario's sensor.
+// Moves the wrist camera to look from eye at look_at and renders the frame with the scenario's sensor.
 sim::RgbdFrame LookAndRender(sim::World& world, sim::Arm& arm, sim::Renderer& renderer, const InteractionScenario& s,
                              const Eigen::Vector3d& eye, const Eigen::Vector3d& look_at, std::mt19937_64& rng) {
-  sim::IkOptions ik;
-  ik.initial_guesses = {arm.joint_positions()};
-  const sim::IkResult solution = arm.SolveIk(sim::LookAtPose(eye, look_at), ik);
-  SEEKSIM_THROW_UNLESS(solution.solved(), s.file << ": the wrist camera cannot be at eye (" << eye.transpose() << ") looking at ("
-                                                 << look_at.transpose() << "): " << solution.message);
-  const sim::MotionResult motion = arm.MoveTo(solution.q);
-  SEEKSIM_THROW_UNLESS(motion.settled(), s.file << ": the arm did not settle at the view from (" << eye.transpose() << ")");
+  LookFrom(arm, eye, look_at, s.file + ": perception");
   sim::RenderOptions render;
   render.width = s.width;
   render.height = s.height;
@@ -50,6 +44,17 @@ sim::RgbdFrame LookAndRender(sim::World& world, sim::Arm& arm, sim::Renderer& re
 }
 
 }  // namespace
+
+void LookFrom(sim::Arm& arm, const Eigen::Vector3d& eye, const Eigen::Vector3d& look_at, const std::string& where) {
+  sim::IkOptions ik;
+  ik.initial_guesses = {arm.joint_positions()};
+  const sim::IkResult solution = arm.SolveIk(sim::LookAtPose(eye, look_at), ik);
+  SEEKSIM_THROW_UNLESS(solution.solved(), where << ": the wrist camera cannot be at eye (" << eye.transpose() << ") looking at ("
+                                                << look_at.transpose() << "): " << solution.message);
+  const sim::MotionResult motion = arm.MoveTo(solution.q);
+  SEEKSIM_THROW_UNLESS(motion.settled(), where << ": the arm did not settle at the view from (" << eye.transpose() << ") within "
+                                               << motion.duration << " s");
+}
 
 planner::WorldModel WorldModelFromTruth(const sim::World& world, const InteractionScenario& s) {
   std::map<std::string, sim::ObjectTruth> bodies;

@@ -22,6 +22,10 @@
 
 namespace seeksim::scenarios {
 
+// Moves the wrist camera (IK from the current joints, then physics) to look from eye_B at look_at_B.
+// Throws naming `where` when the view cannot be reached or the arm does not settle.
+void LookFrom(sim::Arm& arm, const Eigen::Vector3d& eye_B, const Eigen::Vector3d& look_at_B, const std::string& where);
+
 // Every object the scenario names, from the bodies' boxes; the drag plane is the table's top; the
 // areas are the scenario's. Throws naming the scenario file and the object when a body is missing.
 planner::WorldModel WorldModelFromTruth(const sim::World& world, const InteractionScenario& scenario);
