@@ -18,7 +18,6 @@ namespace graph = detector::graph;
 
 namespace {
 
-nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
@@ -65,13 +64,13 @@ nlohmann::json DetectionsJson(const graph::GraphDetections& d) {
     nlohmann::json j = {{"top_node", x.top},
                         {"front_node", x.front},
                         {"X_BD", sim::MatrixRowsJson(x.X_BD.matrix())},
-                        {"front_normal_B", Vec(x.front_normal_B)}};
-    j["handle_B"] = x.handle_B ? Vec(*x.handle_B) : nlohmann::json(nullptr);
+                        {"front_normal_B", sim::VectorJson(x.front_normal_B)}};
+    j["handle_B"] = x.handle_B ? sim::VectorJson(*x.handle_B) : nlohmann::json(nullptr);
     list.push_back(j);
   }
   for (const graph::PointingDetection& x : d.pointing) {
-    list.push_back({{"arm_node", x.arm}, {"hand_node", x.hand}, {"fingertip_B", Vec(x.fingertip_B)},
-                    {"direction_B", Vec(x.direction_B)}});
+    list.push_back({{"arm_node", x.arm}, {"hand_node", x.hand}, {"fingertip_B", sim::VectorJson(x.fingertip_B)},
+                    {"direction_B", sim::VectorJson(x.direction_B)}});
   }
   return {{"target", d.target}, {"detections", list}, {"check_ms", 1000 * d.match.stats.total_seconds}};
 }

@@ -113,7 +113,7 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
     j["estimate"] = {{"x", l.centre_B.x()}, {"y", l.centre_B.y()}, {"z", l.centre_B.z()}, {"yaw", l.yaw},
                      {"from_depth", l.from_depth}, {"triangle_distance_m", l.triangle_distance}};
     nlohmann::json corners = nlohmann::json::array();
-    for (const auto& c : l.corners_B) corners.push_back({c.x(), c.y(), c.z()});
+    for (const auto& c : l.corners_B) corners.push_back(sim::VectorJson(c));
     j["estimate"]["corners_B"] = corners;
     if (t.present) j["error_mm"] = t.error_mm;
   }

@@ -32,6 +32,11 @@ double MsSince(Clock::time_point t) { return std::chrono::duration<double, std::
 // A number, or null where there is none (NaN: not measured).
 nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+nlohmann::json ObjectJson(const planner::WorldObject& o) {
+  return {{"name", o.name}, {"centre_B", sim::VectorJson(o.centre_B)}, {"size", sim::VectorJson(o.size)},
+          {"movable", o.movable}, {"source", o.source}};
+}
+
 planner::PointingRay TruthRay(const HandRig& rig) {
   const PointingTruth t = rig.Truth();
   return planner::PointingRay::Make(t.fingertip_B, t.direction_B);
@@ -304,15 +309,12 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
                       {"direction_error_deg", NumberOrNull(f.direction_error_deg)}});
   }
   nlohmann::json objects = nlohmann::json::array();
-  for (const planner::WorldObject& o : r.world.objects) {
-    objects.push_back({{"name", o.name}, {"centre_B", {o.centre_B.x(), o.centre_B.y(), o.centre_B.z()}},
-                       {"size", {o.size.x(), o.size.y(), o.size.z()}}, {"movable", o.movable}, {"source", o.source}});
-  }
+  for (const planner::WorldObject& o : r.world.objects) objects.push_back(ObjectJson(o));
   nlohmann::json perceived = nlohmann::json::array();
   for (const auto& [o, error] : r.world_model_errors) {
-    perceived.push_back({{"name", o.name}, {"source", o.source}, {"centre_B", {o.centre_B.x(), o.centre_B.y(), o.centre_B.z()}},
-                         {"size", {o.size.x(), o.size.y(), o.size.z()}},
-                         {"error_m", NumberOrNull(error)}});
+    nlohmann::json j = ObjectJson(o);
+    j["error_m"] = NumberOrNull(error);
+    perceived.push_back(j);
   }
   const auto optional_number = [](const std::optional<double>& v) { return v ? NumberOrNull(*v) : nlohmann::json(nullptr); };
   const auto optional_text = [](const std::optional<std::string>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };

@@ -6,6 +6,7 @@
 #include "scenarios/build_info.h"
 #include "scenarios/scene_catalog.h"
 #include "sim/check.h"
+#include "sim/frame_io.h"
 #include "sim/ground_truth.h"
 #include "sim/renderer.h"
 #include "sim/sensor_noise.h"
@@ -24,12 +25,11 @@ nlohmann::json GroundTruthJson(const sim::World& world, const sim::RgbdFrame& fr
   for (const sim::VisibleTruth& v : sim::VisibleObjects(world, frame)) {
     const sim::ObjectTruth& o = v.object;
     nlohmann::json corners = nlohmann::json::array();
-    for (const Eigen::Vector3d& c : o.BoxCornersInBase()) corners.push_back({c.x(), c.y(), c.z()});
+    for (const Eigen::Vector3d& c : o.BoxCornersInBase()) corners.push_back(sim::VectorJson(c));
     j["objects"].push_back({{"name", o.name},
                             {"X_BO", sim::MatrixRowsJson(o.X_BO.matrix())},
-                            {"box_center_O", {o.box_center_O.x(), o.box_center_O.y(), o.box_center_O.z()}},
-                            {"box_half_extents", {o.box_half_extents.x(), o.box_half_extents.y(),
-                                                  o.box_half_extents.z()}},
+                            {"box_center_O", sim::VectorJson(o.box_center_O)},
+                            {"box_half_extents", sim::VectorJson(o.box_half_extents)},
                             {"box_corners_B", corners},
                             {"visible_pixels", v.visible_pixels},
                             {"bbox_xywh", {v.bbox.x, v.bbox.y, v.bbox.width, v.bbox.height}}});

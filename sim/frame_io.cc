@@ -42,6 +42,8 @@ cv::Mat LabelsToPng16(const cv::Mat& geom_labels) {
   return out;
 }
 
+nlohmann::json VectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
 nlohmann::json MatrixRowsJson(const Eigen::MatrixXd& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < m.rows(); ++r) {

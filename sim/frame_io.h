@@ -25,6 +25,8 @@ cv::Mat LabelsToPng16(const cv::Mat& geom_labels);
 
 // A matrix as a JSON array of its rows.
 nlohmann::json MatrixRowsJson(const Eigen::MatrixXd& m);
+// A 3-vector as [x, y, z].
+nlohmann::json VectorJson(const Eigen::Vector3d& v);
 
 // The camera.json object for a frame: schema_version, camera, width, height,
 // K (row-major 3x3), X_BC (row-major 4x4), time_s; `metadata` is merged in.
