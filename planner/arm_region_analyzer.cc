@@ -14,6 +14,12 @@ ArmRegionAnalyzer::ArmRegionAnalyzer(sim::World& world, sim::Arm& arm, sim::Rend
   // The pose the arm starts in is a good starting guess for every view.
   options_.ik.initial_guesses.push_back(arm.joint_positions());
   options_.noise.Validate();
+  options_.faults.Validate("view faults");
+  // Luminosity and the arm's pose error compound what the options already set.
+  options_.light_scale *= options_.faults.luminosity;
+  options_.motion.pose_error_position =
+      std::hypot(options_.motion.pose_error_position, options_.faults.arm_position_mm / 1000);
+  options_.motion.pose_error_angle = std::hypot(options_.motion.pose_error_angle, options_.faults.arm_angle_deg * M_PI / 180);
   SEEKSIM_THROW_UNLESS(options_.min_height > 0 && options_.min_height <= options_.max_height,
                        "view heights [" << options_.min_height << ", " << options_.max_height << "] are invalid");
 }
@@ -62,10 +68,21 @@ ArmRegionAnalyzer::Shot ArmRegionAnalyzer::Capture(const Eigen::Vector2d& centre
   render.light_scale = options_.light_scale;
   shot.frame = renderer_->Render(*world_, world_->camera_id(arm_->camera()), render);
   if (options_.noise.enabled()) sim::ApplySensorNoise(options_.noise, rng_, shot.frame);
+  sim::ApplyFrameFaults(options_.faults, rng_, shot.frame);
+  ++snapshots_;
+  if (sim::DrawDroppedFrame(options_.faults, rng_)) {
+    shot.lost = true;
+    shot.message = "frame lost (injected fault)";
+    return shot;
+  }
   shot.X_BC_reported = moved.X_BC_reported;
   shot.ok = true;
-  ++snapshots_;
   return shot;
+}
+
+detector::fusion::FusionDetector::Prepared ArmRegionAnalyzer::Prepare(const Shot& shot) {
+  sim::MaybeThrowDetectorFault(options_.faults, rng_);
+  return detector_->Prepare(shot.frame, shot.X_BC_reported);
 }
 
 RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vector<Region>& children) {
@@ -74,20 +91,31 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
   a.time_s = shot.time_s;
   a.travel_m = shot.travel_m;
   if (!shot.ok) {
+    a.lost = shot.lost;
     a.message = shot.message;
     return a;
   }
-  a.captured = true;
-  const auto prepared = detector_->Prepare(shot.frame, shot.X_BC_reported);
-  const sim::CameraIntrinsics& K = shot.frame.intrinsics;
-  const double prior = detector_->model().cpt.prior();
-  const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, K, shot.X_BC_reported);
-  a.probability = detector_->Posterior(detector_->Score(prepared, roi), prior);
-  for (const Region& child : children) {
-    const detector::fusion::ImageRegion child_roi = RegionRoi(child, floor_z_, K, shot.X_BC_reported);
-    a.child_probabilities.push_back(detector_->Posterior(detector_->Score(prepared, child_roi), prior));
+  try {
+    const auto prepared = Prepare(shot);
+    const sim::CameraIntrinsics& K = shot.frame.intrinsics;
+    const double prior = detector_->model().cpt.prior();
+    const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, K, shot.X_BC_reported);
+    a.probability = detector_->Posterior(detector_->Score(prepared, roi), prior);
+    for (const Region& child : children) {
+      const detector::fusion::ImageRegion child_roi = RegionRoi(child, floor_z_, K, shot.X_BC_reported);
+      a.child_probabilities.push_back(detector_->Posterior(detector_->Score(prepared, child_roi), prior));
+    }
+    a.location = detector_->Localize(prepared, roi);
+  } catch (const std::exception& e) {
+    // A detector failure is a failed view, recorded with its reason, not the end of the search.
+    RegionAnalysis failed;
+    failed.time_s = a.time_s;
+    failed.travel_m = a.travel_m;
+    failed.lost = true;
+    failed.message = std::string("detector failed: ") + e.what();
+    return failed;
   }
-  a.location = detector_->Localize(prepared, roi);
+  a.captured = true;
   return a;
 }
 
@@ -101,10 +129,15 @@ std::optional<detector::fusion::BoxEstimate> ArmRegionAnalyzer::DoRefine(const d
   double yaw_x = 0, yaw_y = 0, weights = 0;
   for (double height : options_.refine_heights) {
     Shot shot = Capture(current.centre_B.head<2>(), height);
+    if (shot.lost) ++*snapshots;
     if (!shot.ok) continue;
     ++*snapshots;
-    const auto prepared = detector_->Prepare(shot.frame, shot.X_BC_reported);
-    const auto seen = detector_->Localize(prepared, detector::fusion::ImageRegion::Whole(shot.frame.rgb.size()));
+    std::optional<detector::fusion::BoxEstimate> seen;
+    try {
+      seen = detector_->Localize(Prepare(shot), detector::fusion::ImageRegion::Whole(shot.frame.rgb.size()));
+    } catch (const std::exception&) {
+      continue;  // a failed refinement view leaves the estimate as it was
+    }
     if (!seen) continue;
     const double w = 1.0 / (height * height);
     sum += w * seen->centre_B;

@@ -12,6 +12,7 @@
 #include "detector/fusion/fusion_detector.h"
 #include "planner/region_analyzer.h"
 #include "sim/arm.h"
+#include "sim/fault_injection.h"
 #include "sim/renderer.h"
 #include "sim/sensor_noise.h"
 
@@ -29,7 +30,8 @@ struct ViewOptions {
   sim::MotionOptions motion;
   // Refinement after FOUND: views straight above the estimate from these heights.
   std::vector<double> refine_heights = {0.35, 0.25};
-  std::uint64_t seed = 1;         // sensor noise and pose-error draws
+  sim::FaultOptions faults;       // injected faults (luminosity and arm error add to the above)
+  std::uint64_t seed = 1;         // sensor noise, fault and pose-error draws
 };
 
 class ArmRegionAnalyzer final : public RegionAnalyzer {
@@ -51,6 +53,7 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
  private:
   struct Shot {
     bool ok = false;
+    bool lost = false;  // the camera got there but the frame was lost
     std::string message;
     sim::RgbdFrame frame;
     Eigen::Isometry3d X_BC_reported;
@@ -58,6 +61,8 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
   };
   // Moves the camera to look down at `centre` from `height` (lower if unreachable) and renders.
   Shot Capture(const Eigen::Vector2d& centre, double height);
+  // The detector's work on a shot, with the injected detector fault drawn first.
+  detector::fusion::FusionDetector::Prepared Prepare(const Shot& shot);
 
   sim::World* world_;
   sim::Arm* arm_;

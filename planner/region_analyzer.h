@@ -16,6 +16,8 @@ namespace seeksim::planner {
 
 struct RegionAnalysis {
   bool captured = false;       // false: the view was unreachable or the frame was lost
+  bool lost = false;           // not captured although the camera got there: the frame was lost or
+                               // the detector failed on it (worth another look)
   std::string message;         // why not captured
   double probability = 0;      // posterior for the region itself
   std::vector<double> child_probabilities;  // one per requested child

@@ -18,6 +18,7 @@ void SearchOptions::Validate() const {
                                          << " must satisfy 0 <= MinProbValue < MaxProbValue <= 1");
   SEEKSIM_THROW_UNLESS(prior > 0 && prior <= 1, "prior = " << prior << " must be in (0, 1]");
   SEEKSIM_THROW_UNLESS(margin >= 0 && margin < 1, "margin = " << margin << " must be in [0, 1)");
+  SEEKSIM_THROW_UNLESS(view_retries >= 0 && view_retries <= 10, "view_retries = " << view_retries << " must be in [0, 10]");
   SEEKSIM_THROW_UNLESS(max_snapshots >= 1, "max_snapshots = " << max_snapshots << " must be >= 1");
   SEEKSIM_THROW_UNLESS(max_time_s > 0, "max_time_s = " << max_time_s << " must be > 0");
   SEEKSIM_THROW_UNLESS(workspace.side > 0, "workspace side = " << workspace.side << " must be > 0");
@@ -68,10 +69,17 @@ class Ledger {
   }
   RegionAnalysis Look(Region& region, const std::vector<Region>& children) {
     region.id = next_id_++;
-    RegionAnalysis a = analyzer_.Analyze(region, children);
-    result_.time_s += a.time_s;
-    result_.travel_m += a.travel_m;
-    if (a.captured) ++result_.snapshots;
+    RegionAnalysis a;
+    for (int attempt = 0; attempt <= o_.view_retries; ++attempt) {
+      a = analyzer_.Analyze(region, children);
+      result_.time_s += a.time_s;
+      result_.travel_m += a.travel_m;
+      // A lost frame was taken all the same.
+      if (a.captured || a.lost) ++result_.snapshots;
+      result_.lost_views += a.lost;
+      if (!a.lost) break;
+      if (attempt > 0) a.message += " (look " + std::to_string(attempt + 1) + ")";
+    }
     return a;
   }
   void Record(const Region& r, RegionOutcome outcome, double p, std::string message = "") {

@@ -36,6 +36,7 @@ struct SearchOptions {
   double margin = 0.15;          // overlap of split regions, fraction of their half side
   bool found_at_max_depth = true;
   int max_snapshots = 80;        // budget
+  int view_retries = 1;          // another look at a region whose frame was lost or whose detection failed
   double max_time_s = 600;       // budget, simulated seconds
   std::uint64_t seed = 1;        // for the random policy
   void Validate() const;
@@ -62,6 +63,7 @@ struct SearchResult {
   std::vector<SearchStep> steps;   // regions looked at, in order
   int snapshots = 0;               // including the refinement
   int refine_snapshots = 0;
+  int lost_views = 0;              // looks whose frame was lost or whose detection failed
   double time_s = 0;               // simulated
   double travel_m = 0;
   bool declared_present() const { return status == SearchStatus::kFound || status == SearchStatus::kBestFound; }

@@ -18,6 +18,14 @@ seeksim_library(seeksim_scenarios
     detect_benchmark.cc
     detect_command.cc
     overlay_drawing.cc
+    scenario_file.cc
+    scenario_fields.cc
+    green_box_scenario.cc
+    detection_scenario.cc
+    detection_trials.cc
+    gnuplot.cc
+    sweep_levels.cc
+    robustness.cc
     interaction_scenario.cc
     interaction_world.cc
     interaction_view.cc

@@ -18,6 +18,14 @@ GreenBoxScene GreenBoxScene::Load() {
   const int joint = s.world->model().body_jntadr[s.box_body];
   SEEKSIM_THROW_UNLESS(joint >= 0 && s.world->model().jnt_type[joint] == mjJNT_FREE, "green_box has no free joint");
   s.box_qpos = s.world->model().jnt_qposadr[joint];
+  s.distractor_body = s.world->body_id("green_distractor");
+  const mjModel& m = s.world->model();
+  for (int b = 1; b < m.nbody; ++b) {
+    if (m.body_parentid[b] == 0 && s.world->name_of(mjOBJ_BODY, b).rfind("clutter_", 0) == 0) {
+      s.clutter_bodies.push_back(b);
+      s.clutter_home.emplace_back(m.body_pos[3 * b], m.body_pos[3 * b + 1], m.body_pos[3 * b + 2]);
+    }
+  }
   return s;
 }
 
@@ -38,6 +46,25 @@ void GreenBoxScene::PlaceBox(double x, double y, double yaw) {
 }
 
 void GreenBoxScene::RemoveBox() { PlaceBox(8.0, 8.0, 0.0); }
+
+void GreenBoxScene::PlaceDistractor(double x, double y) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y), "PlaceDistractor: non-finite placement");
+  mjModel& m = world->mutable_model();
+  m.body_pos[3 * distractor_body] = x;
+  m.body_pos[3 * distractor_body + 1] = y;
+  world->Forward();
+}
+
+void GreenBoxScene::RemoveDistractor() { PlaceDistractor(6.0, 6.0); }
+
+void GreenBoxScene::SetClutter(bool present) {
+  mjModel& m = world->mutable_model();
+  for (size_t i = 0; i < clutter_bodies.size(); ++i) {
+    const Eigen::Vector3d p = present ? clutter_home[i] : Eigen::Vector3d(-6.0 - 0.5 * i, 6.0, 0.0);
+    for (int k = 0; k < 3; ++k) m.body_pos[3 * clutter_bodies[i] + k] = p[k];
+  }
+  world->Forward();
+}
 
 Eigen::Vector3d GreenBoxScene::BoxCentre() const { return world->body_pose(box_body).translation(); }
 

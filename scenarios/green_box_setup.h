@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "sim/arm.h"
 #include "sim/renderer.h"
@@ -19,6 +20,9 @@ struct GreenBoxScene {
   std::unique_ptr<sim::Renderer> renderer;
   int box_body = -1;
   int box_qpos = -1;
+  int distractor_body = -1;
+  std::vector<int> clutter_bodies;       // clutter_*
+  std::vector<Eigen::Vector3d> clutter_home;
 
   // Loads models/scenes/st12_green_box.xml at its home keyframe.
   static GreenBoxScene Load();
@@ -26,6 +30,11 @@ struct GreenBoxScene {
   void PlaceBox(double x, double y, double yaw);
   // Moves the box far outside the workspace (the "absent" case).
   void RemoveBox();
+  // The green distractor on the floor at (x, y), or back at (6, 6).
+  void PlaceDistractor(double x, double y);
+  void RemoveDistractor();
+  // The clutter where the scene has it, or all of it far outside the workspace.
+  void SetClutter(bool present);
   // Ground truth: the box centre and yaw.
   Eigen::Vector3d BoxCentre() const;
   double BoxYaw() const;

@@ -34,23 +34,51 @@ GreenBoxSummary RunGreenBoxTrials(const GreenBoxTrialOptions& o, std::ostream& p
     trial.index = i;
     const std::uint64_t trial_seed = rng();
     std::mt19937_64 trial_rng(trial_seed);
-    scene.world->Reset("home");
     trial.present = unit(rng) >= o.absent_rate;
-    if (trial.present) {
-      trial.truth = scene.RandomPlacement(trial_rng, o.search.workspace.side / 2);
-      scene.PlaceBox(trial.truth.x(), trial.truth.y(), trial.truth.z());
-    } else {
-      scene.RemoveBox();
+    try {
+      scene.world->Reset("home");
+      scene.SetClutter(o.clutter);
+      scene.RemoveDistractor();
+      if (!trial.present) {
+        scene.RemoveBox();
+      } else if (o.positions.empty()) {
+        trial.truth = scene.RandomPlacement(trial_rng, o.search.workspace.side / 2);
+        scene.PlaceBox(trial.truth.x(), trial.truth.y(), trial.truth.z());
+      } else {
+        trial.truth = o.positions[i % o.positions.size()];
+        scene.PlaceBox(trial.truth.x(), trial.truth.y(), trial.truth.z());
+      }
+      if (o.distractor) {
+        const Eigen::Vector3d d = scene.RandomPlacement(trial_rng, o.search.workspace.side / 2);
+        scene.PlaceDistractor(d.x(), d.y());
+      }
+      if (!o.luminosities.empty()) {
+        const size_t p = std::max<size_t>(1, o.positions.size());
+        trial.luminosity = o.luminosities[(i / p) % o.luminosities.size()];
+      } else if (o.luminosity_max > o.luminosity_min) {
+        trial.luminosity = std::uniform_real_distribution<double>(o.luminosity_min, o.luminosity_max)(trial_rng);
+      } else {
+        trial.luminosity = o.luminosity_min;
+      }
+      planner::ViewOptions view = o.view;
+      view.seed = trial_seed;
+      view.light_scale *= trial.luminosity;
+      planner::SearchOptions search = o.search;
+      search.seed = trial_seed;
+      planner::ArmRegionAnalyzer analyzer(*scene.world, *scene.arm, *scene.renderer, detector,
+                                          o.search.workspace.floor_z, view);
+      trial.result = policy->Run(analyzer, search);
+    } catch (const std::exception& e) {
+      // A trial that fails (the simulation went unstable, a view could not be made) is an outcome
+      // of the experiment, recorded with its reason; the other trials go on.
+      trial.error = e.what();
+      trial.result = planner::SearchResult{};
+      trial.result.message = trial.error;
     }
-    planner::ViewOptions view = o.view;
-    view.seed = trial_seed;
-    planner::SearchOptions search = o.search;
-    search.seed = trial_seed;
-    planner::ArmRegionAnalyzer analyzer(*scene.world, *scene.arm, *scene.renderer, detector,
-                                        o.search.workspace.floor_z, view);
-    trial.result = policy->Run(analyzer, search);
-    const bool declared = trial.result.declared_present() && trial.result.location.has_value();
-    if (trial.present && declared) {
+    const bool declared = trial.error.empty() && trial.result.declared_present() && trial.result.location.has_value();
+    if (!trial.error.empty()) {
+      ++summary.trial_errors;
+    } else if (trial.present && declared) {
       // Scoring only: the true centre from the simulator.
       trial.error_mm = 1000 * (trial.result.location->centre_B.head<2>() - scene.BoxCentre().head<2>()).norm();
       trial.success = trial.error_mm <= o.success_error_mm;
@@ -58,8 +86,9 @@ GreenBoxSummary RunGreenBoxTrials(const GreenBoxTrialOptions& o, std::ostream& p
     } else {
       trial.success = !trial.present && !declared;
     }
-    if (!trial.present && declared) ++summary.false_found;
-    if (trial.present && !declared) ++summary.false_absent;
+    summary.lost_views += trial.result.lost_views;
+    if (trial.error.empty() && !trial.present && declared) ++summary.false_found;
+    if (trial.error.empty() && trial.present && !declared) ++summary.false_absent;
     (trial.present ? snapshots_present : snapshots_absent).push_back(trial.result.snapshots);
     trial.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     walls.push_back(trial.wall_s);
@@ -73,9 +102,13 @@ GreenBoxSummary RunGreenBoxTrials(const GreenBoxTrialOptions& o, std::ostream& p
       j["seed"] = trial_seed;
       sim::WriteTextAtomically(j.dump(2) + "\n", (std::filesystem::path(o.out_dir) / name).string());
     }
-    progress << "trial " << i + 1 << "/" << o.trials << ": " << (trial.present ? "present" : "absent") << ", "
-             << planner::SearchStatusName(trial.result.status) << " after " << trial.result.snapshots << " snapshots";
-    if (trial.present && declared) progress << ", error " << trial.error_mm << " mm";
+    progress << "trial " << i + 1 << "/" << o.trials << ": " << (trial.present ? "present" : "absent") << ", ";
+    if (!trial.error.empty()) {
+      progress << "ERROR " << trial.error;
+    } else {
+      progress << planner::SearchStatusName(trial.result.status) << " after " << trial.result.snapshots << " snapshots";
+      if (trial.present && declared) progress << ", error " << trial.error_mm << " mm";
+    }
     progress << (trial.success ? "" : "  FAIL") << " (" << trial.wall_s << " s)\n";
     summary.runs.push_back(std::move(trial));
   }
@@ -99,10 +132,13 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
   j["index"] = t.index;
   j["present"] = t.present;
   if (t.present) j["truth"] = {{"x", t.truth.x()}, {"y", t.truth.y()}, {"yaw", t.truth.z()}};
-  j["status"] = planner::SearchStatusName(t.result.status);
+  j["luminosity"] = t.luminosity;
+  if (!t.error.empty()) j["error"] = t.error;
+  j["status"] = t.error.empty() ? planner::SearchStatusName(t.result.status) : "error";
   j["message"] = t.result.message;
   j["probability"] = t.result.probability;
   j["snapshots"] = t.result.snapshots;
+  j["lost_views"] = t.result.lost_views;
   j["refine_snapshots"] = t.result.refine_snapshots;
   j["sim_time_s"] = t.result.time_s;
   j["travel_m"] = t.result.travel_m;
@@ -129,6 +165,7 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
 nlohmann::json SummaryJson(const GreenBoxSummary& s, const GreenBoxTrialOptions& o) {
   return {{"schema_version", 1},
           {"git_revision", kGitRevision},
+          {"scenario", o.scenario},
           {"seed", o.seed},
           {"policy", o.policy},
           {"trials", s.trials},
@@ -139,6 +176,8 @@ nlohmann::json SummaryJson(const GreenBoxSummary& s, const GreenBoxTrialOptions&
           {"success_rate", s.success_rate},
           {"false_found", s.false_found},
           {"false_absent", s.false_absent},
+          {"trial_errors", s.trial_errors},
+          {"lost_views", s.lost_views},
           {"snapshots_present_median", s.snapshots_present_median},
           {"snapshots_present_max", s.snapshots_present_max},
           {"snapshots_absent_max", s.snapshots_absent_max},
@@ -151,7 +190,7 @@ nlohmann::json SummaryJson(const GreenBoxSummary& s, const GreenBoxTrialOptions&
 std::string FormatSummary(const GreenBoxSummary& s, const GreenBoxTrialOptions& o) {
   std::ostringstream os;
   char line[256];
-  os << "st12_green_box: " << s.trials << " trials (" << s.present << " with the box), policy " << o.policy
+  os << o.scenario << ": " << s.trials << " trials (" << s.present << " with the box), policy " << o.policy
      << ", MAXDEPTH " << o.search.max_depth << ", MaxProb " << o.search.max_prob << ", MinProb " << o.search.min_prob
      << ", seed " << o.seed << "\n";
   auto row = [&](const char* name, double value, const char* paper) {
@@ -161,6 +200,8 @@ std::string FormatSummary(const GreenBoxSummary& s, const GreenBoxTrialOptions& 
   row("success rate", s.success_rate, "");
   row("false FOUND", s.false_found, "");
   row("false absent", s.false_absent, "");
+  row("trials ended by an error", s.trial_errors, "");
+  row("views lost (frame, detector)", s.lost_views, "");
   row("snapshots present, median", s.snapshots_present_median, "(paper 15)");
   row("snapshots present, worst", s.snapshots_present_max, "(paper 21)");
   row("snapshots absent, worst", s.snapshots_absent_max, "(paper 6)");

@@ -18,6 +18,7 @@
 namespace seeksim::scenarios {
 
 struct GreenBoxTrialOptions {
+  std::string scenario = "st12_green_box";  // the name it came from (written into the outputs)
   int trials = 10;
   std::uint64_t seed = 1;
   double absent_rate = 0.0;
@@ -25,8 +26,16 @@ struct GreenBoxTrialOptions {
   std::string model_dir = "out/green_box_model";
   std::string out_dir;              // per-trial JSON; empty = none
   double success_error_mm = 10.0;
+  // Box placements (x, y, yaw): empty = uniformly random; otherwise trial i uses
+  // positions[i % P] under luminosities[(i / P) % L] (seed 001's 6 positions x 3 luminosities).
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<double> luminosities;
+  // Without fixed luminosities: each trial's luminosity is drawn uniformly from this range.
+  double luminosity_min = 1.0, luminosity_max = 1.0;
+  bool clutter = true;              // the scene's non-green clutter stays in the workspace
+  bool distractor = false;          // a second, plain green object at a random clear spot
   planner::SearchOptions search;
-  planner::ViewOptions view;
+  planner::ViewOptions view;        // view.faults: the injected faults
 };
 
 struct GreenBoxTrial {
@@ -34,15 +43,18 @@ struct GreenBoxTrial {
   bool present = false;
   Eigen::Vector3d truth = Eigen::Vector3d::Zero();  // x, y, yaw
   planner::SearchResult result;
+  double luminosity = 1;
   double error_mm = 0;              // present and declared found only
   bool success = false;
+  std::string error;                // the trial failed with this error (simulation, IK, ...); not success
   double wall_s = 0;
 };
 
 struct GreenBoxSummary {
   int trials = 0, present = 0;
   double success_rate = 0;
-  int false_found = 0, false_absent = 0;
+  int false_found = 0, false_absent = 0, trial_errors = 0;
+  int lost_views = 0;               // views whose frame was lost or whose detection failed
   double snapshots_present_median = 0, snapshots_present_max = 0, snapshots_absent_max = 0;
   double error_mm_median = 0, error_mm_p95 = 0;
   double wall_s_per_trial = 0, travel_m_per_trial = 0;

@@ -1,37 +1,18 @@
 #include "scenarios/interaction_scenario.h"
 
-#include <cstdlib>
 #include <filesystem>
 #include <set>
 
+#include "scenarios/scenario_fields.h"
+#include "scenarios/scenario_file.h"
 #include "sim/check.h"
 #include "sim/yaml_fields.h"
 
 namespace seeksim::scenarios {
 
-std::string InteractionScenario::Directory() {
-  const char* env = std::getenv("SEEKSIM_SCENARIOS_DIR");
-  return (env && *env) ? env : SEEKSIM_SCENARIOS_DIR;
-}
-
 InteractionScenario InteractionScenario::Load(const std::string& name_or_path) {
-  SEEKSIM_THROW_UNLESS(!name_or_path.empty(), "interaction scenario: no name or file given");
-  const std::filesystem::path shipped = std::filesystem::path(Directory()) / (name_or_path + ".yaml");
-  const std::string file = std::filesystem::is_regular_file(name_or_path) ? name_or_path
-                           : std::filesystem::is_regular_file(shipped)   ? shipped.string()
-                                                                          : "";
-  if (file.empty()) {
-    std::string known;
-    if (std::filesystem::is_directory(Directory())) {
-      std::set<std::string> names;
-      for (const auto& e : std::filesystem::directory_iterator(Directory())) {
-        if (e.path().extension() == ".yaml") names.insert(e.path().stem().string());
-      }
-      for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-    }
-    SEEKSIM_THROW("interaction scenario '" << name_or_path << "' is neither a file nor a shipped scenario (shipped: " << known << ")");
-  }
-  return FromYaml(yaml::LoadFile(file), file);
+  const ScenarioFile f = OpenScenario(name_or_path, "interaction");
+  return FromYaml(f.root, f.file);
 }
 
 InteractionScenario InteractionScenario::FromYaml(const YAML::Node& root, const std::string& file) {
@@ -62,8 +43,7 @@ InteractionScenario InteractionScenario::Parse(const YAML::Node& root, const std
     s.camera_look_at_B = yaml::Vector3(c, "look_at", at);
     SEEKSIM_THROW_UNLESS((*s.camera_eye_B - *s.camera_look_at_B).norm() > 0.1, at << ": eye and look_at must be over 0.1 m apart");
   }
-  s.noise = yaml::StringOr(root, "sensor_noise", s.noise, w);
-  SEEKSIM_THROW_UNLESS(s.noise == "none" || s.noise == "xtion", w << ": field 'sensor_noise' = '" << s.noise << "' must be none or xtion");
+  s.noise = ReadSensorNoise(root, s.noise, w);
   s.width = yaml::IntegerOr(root, "width", s.width, 16, 4096, w);
   s.height = yaml::IntegerOr(root, "height", s.height, 16, 4096, w);
   s.frame_rate_hz = yaml::NumberOr(root, "frame_rate_hz", s.frame_rate_hz, 1, 120, w);

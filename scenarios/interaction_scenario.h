@@ -51,8 +51,6 @@ struct InteractionScenario {
   double jitter_angle_deg = 0;   // ... of heading, tilt and roll
   std::string expected_command;  // what the session should emit; "" (expect.command: none) = no command
 
-  // The directory of the shipped scenarios: $SEEKSIM_SCENARIOS_DIR, else the source tree's scenarios/library.
-  static std::string Directory();
   // A shipped scenario's name (pointing_heat_mug) or a path to a YAML file.
   static InteractionScenario Load(const std::string& name_or_path);
   static InteractionScenario FromYaml(const YAML::Node& root, const std::string& file);

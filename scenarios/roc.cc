@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "scenarios/gnuplot.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
 
@@ -43,19 +44,12 @@ void WriteRocCsv(const std::vector<RocPoint>& roc, const std::string& path) {
 }
 
 void PlotRoc(const std::string& csv, const std::string& png) {
-  const std::string script = png + ".gp";
-  const std::string tmp = png + ".tmp.png";
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 640,480\nset output '" << tmp << "'\nset datafile separator ','\n"
+  gp << "set datafile separator ','\n"
      << "set title 'Green-box search ROC over MaxProbValue'\nset xlabel 'false positive rate'\n"
      << "set ylabel 'false negative rate'\nset xrange [-0.02:1.02]\nset yrange [-0.02:1.02]\nset grid\n"
      << "plot '" << csv << "' every ::1 using 2:3 with linespoints pt 7 ps 0.6 title 'ROC'\n";
-  sim::WriteTextAtomically(gp.str(), script);
-  const int status = std::system(("gnuplot '" + script + "' 2>&1").c_str());
-  std::filesystem::remove(script);
-  SEEKSIM_THROW_UNLESS(status == 0 && std::filesystem::exists(tmp),
-                       "gnuplot failed (status " << status << ") plotting '" << csv << "' (install gnuplot-nox)");
-  std::filesystem::rename(tmp, png);
+  RunGnuplot(gp.str(), png);
 }
 
 }  // namespace seeksim::scenarios

@@ -12,12 +12,17 @@
 #include "scenarios/demo.h"
 #include "scenarios/detect_benchmark.h"
 #include "scenarios/detect_command.h"
+#include "scenarios/detection_scenario.h"
+#include "scenarios/detection_trials.h"
+#include "scenarios/green_box_scenario.h"
 #include "scenarios/green_box_training.h"
 #include "scenarios/interact_benchmark.h"
 #include "scenarios/interaction_scenario.h"
 #include "scenarios/interaction_session.h"
 #include "scenarios/green_box_trials.h"
+#include "scenarios/robustness.h"
 #include "scenarios/roc.h"
+#include "scenarios/scenario_file.h"
 #include "scenarios/search_benchmark.h"
 #include "scenarios/table3.h"
 #include "scenarios/render_benchmark.h"
@@ -147,9 +152,9 @@ int main(int argc, char** argv) {
 
   GreenBoxTrialOptions trials;
   std::string run_scenario, run_json;
-  CLI::App* run_cmd = app.add_subcommand("run", "closed-loop trials of a scenario (st12_green_box)");
-  run_cmd->add_option("scenario", run_scenario, "scenario: st12_green_box")->required()
-      ->check(CLI::IsMember({"st12_green_box"}));
+  CLI::App* run_cmd = app.add_subcommand("run", "closed-loop trials of a green_box or detection scenario");
+  run_cmd->add_option("scenario", run_scenario, "shipped scenario name (st12_green_box, drawer_detection, ...) or YAML file")
+      ->required();
   run_cmd->add_option("--trials", trials.trials)->check(CLI::Range(1, 100000));
   run_cmd->add_option("--seed", trials.seed);
   run_cmd->add_option("--absent-rate", trials.absent_rate, "fraction of trials without the box")->check(CLI::Range(0.0, 1.0));
@@ -171,6 +176,18 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 90.0));
   std::string run_noise = "none";
   run_cmd->add_option("--noise", run_noise, "sensor model of the hand camera")->check(CLI::IsMember({"none", "xtion"}));
+
+  RobustnessOptions robust;
+  std::vector<std::string> robust_faults;
+  std::string robust_json, robust_out = "out/robustness";
+  CLI::App* robust_cmd = app.add_subcommand("robustness", "success, snapshots and error per level of injected faults");
+  robust_cmd->add_option("--scenario", robust.scenario, "green_box or detection scenario (name or YAML file)")->required();
+  robust_cmd->add_option("--fault", robust_faults, "NAME=LEVELS, mild to severe (a,b,c | lo:hi[:step]); repeatable")
+      ->required();
+  robust_cmd->add_option("--trials", robust.trials, "trials per level (default: the scenario's)")->check(CLI::Range(1, 100000));
+  robust_cmd->add_option("--model", robust.model_dir, "trained green-box detector (default: the scenario's)");
+  robust_cmd->add_option("--out", robust_out, "directory for robustness.png");
+  robust_cmd->add_option("--json", robust_json, "write the levels as JSON");
 
   GreenBoxTrainingOptions train;
   std::string train_out = "out/green_box_model", train_json;
@@ -271,10 +288,40 @@ int main(int argc, char** argv) {
         j["git_revision"] = kGitRevision;
         WriteJson(j, train_json);
       }
+    } else if (run_cmd->parsed() && OpenScenario(run_scenario).kind == "detection") {
+      DetectionScenario d = LoadDetectionScenario(run_scenario);
+      if (run_cmd->count("--trials")) d.trials = trials.trials;
+      if (run_cmd->count("--seed")) d.seed = trials.seed;
+      if (run_cmd->count("--absent-rate")) d.absent_rate = trials.absent_rate;
+      if (run_cmd->count("--width")) d.width = trials.view.width;
+      if (run_cmd->count("--height")) d.height = trials.view.height;
+      if (run_cmd->count("--noise")) d.noise = run_noise;
+      const DetectionSummary summary = RunDetectionTrials(d, std::cout);
+      std::cout << "\n" << FormatDetectionSummary(summary, d);
+      if (!run_json.empty()) {
+        WriteJson(DetectionSummaryJson(summary, d), run_json);
+        std::cout << "wrote " << run_json << "\n";
+      }
     } else if (run_cmd->parsed()) {
-      trials.view.noise = seeksim::sim::SensorNoiseOptions::FromName(run_noise);
-      trials.view.motion.pose_error_position = pose_error_mm / 1000;
-      trials.view.motion.pose_error_angle = pose_error_deg * M_PI / 180;
+      // The scenario file gives every field; the options given on the command line override it.
+      GreenBoxTrialOptions o = LoadGreenBoxScenario(run_scenario);
+      auto given = [&](const char* flag) { return run_cmd->count(flag) > 0; };
+      if (given("--trials")) o.trials = trials.trials;
+      if (given("--seed")) o.seed = trials.seed;
+      if (given("--absent-rate")) o.absent_rate = trials.absent_rate;
+      if (given("--policy")) o.policy = trials.policy;
+      if (given("--model")) o.model_dir = trials.model_dir;
+      if (given("--out")) o.out_dir = trials.out_dir;
+      if (given("--max-depth")) o.search.max_depth = trials.search.max_depth;
+      if (given("--max-prob")) o.search.max_prob = trials.search.max_prob;
+      if (given("--min-prob")) o.search.min_prob = trials.search.min_prob;
+      if (given("--max-snapshots")) o.search.max_snapshots = trials.search.max_snapshots;
+      if (given("--width")) o.view.width = trials.view.width;
+      if (given("--height")) o.view.height = trials.view.height;
+      if (given("--noise")) o.view.noise = seeksim::sim::SensorNoiseOptions::FromName(run_noise);
+      if (given("--pose-error-mm")) o.view.motion.pose_error_position = pose_error_mm / 1000;
+      if (given("--pose-error-deg")) o.view.motion.pose_error_angle = pose_error_deg * M_PI / 180;
+      trials = o;
       const GreenBoxSummary summary = RunGreenBoxTrials(trials, std::cout);
       std::cout << "\n" << FormatSummary(summary, trials);
       if (!run_json.empty()) {
@@ -286,6 +333,18 @@ int main(int argc, char** argv) {
         WriteRocCsv(ComputeRoc(summary.runs), csv);
         PlotRoc(csv, png);
         std::cout << "ROC over MaxProbValue: " << csv << ", " << png << "\n";
+      }
+    } else if (robust_cmd->parsed()) {
+      for (const std::string& f : robust_faults) robust.faults.push_back(ParseSweptParameter(f, "--fault"));
+      const RobustnessReport report = RunRobustness(robust, std::cout);
+      std::cout << "\n" << FormatRobustness(report);
+      std::filesystem::create_directories(robust_out);
+      const std::string png = robust_out + "/robustness.png";
+      PlotRobustness(report, png);
+      std::cout << "plot: " << png << "\n";
+      if (!robust_json.empty()) {
+        WriteJson(RobustnessJson(report), robust_json);
+        std::cout << "wrote " << robust_json << "\n";
       }
     } else if (scenes_cmd->parsed()) {
       for (const SceneInfo& s : ShippedScenes()) {

@@ -152,53 +152,83 @@ std::vector<int> TargetNodes(const detector::graph::SceneGraph& g, const cv::Mat
 
 }  // namespace
 
+struct TargetScene::Impl {
+  SceneInfo info;
+  sim::World world;
+  sim::Arm arm;
+  Eigen::VectorXd home;
+  Eigen::Vector3d home_eye;
+  sim::Renderer renderer;
+  std::unique_ptr<TargetPlacer> placer;
+  bool present = false;
+  explicit Impl(const std::string& target)
+      : info(SceneOfTarget(target)), world(LoadScene(info)), arm(world, info.arm_joints, info.robot_camera),
+        home(arm.joint_positions()), home_eye(arm.camera_pose().translation()), renderer(world),
+        placer(MakePlacer(target, world)) {}
+};
+
+TargetScene::TargetScene(const std::string& target) : impl_(std::make_unique<Impl>(target)) {}
+TargetScene::~TargetScene() { impl_->placer->Restore(); }
+
+Eigen::Vector3d TargetScene::Place(bool present, Rng& rng) {
+  impl_->placer->Restore();
+  impl_->world.Reset(impl_->info.keyframe);
+  impl_->present = present;
+  return impl_->placer->Place(present, rng);
+}
+
+std::optional<sim::RgbdFrame> TargetScene::View(const Eigen::Vector3d& look, Rng& rng, int width, int height,
+                                                double light_scale) {
+  const Eigen::Vector3d eye = impl_->placer->Eye(impl_->home_eye, look, rng);
+  sim::IkOptions ik;
+  ik.initial_guesses = {impl_->home};
+  const sim::IkResult solution = impl_->arm.SolveIk(sim::LookAtPose(eye, look), ik);
+  if (!solution.solved()) return std::nullopt;
+  impl_->arm.SetJointPositions(solution.q);
+  sim::RenderOptions render;
+  render.width = width;
+  render.height = height;
+  render.light_scale = light_scale;
+  return impl_->renderer.Render(impl_->world, impl_->world.camera_id(impl_->info.robot_camera), render);
+}
+
+TargetTruth TargetScene::Truth(const detector::graph::SceneGraph* graph, const sim::RgbdFrame& frame, int step) const {
+  TargetTruth truth;
+  truth.present = impl_->present;
+  if (truth.present) impl_->placer->ReadTruth(truth);
+  if (graph) truth.target_nodes = TargetNodes(*graph, frame.body_labels, step, *impl_->placer);
+  return truth;
+}
+
+sim::World& TargetScene::world() { return impl_->world; }
+
 std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, std::ostream& log) {
   SEEKSIM_THROW_UNLESS(o.targets >= 0 && o.backgrounds >= 0 && o.targets + o.backgrounds > 0,
                        o.target << " dataset: --train/--test/--backgrounds must give at least one frame");
-  const SceneInfo scene = SceneOfTarget(o.target);
-  sim::World world = LoadScene(scene);
-  sim::Arm arm(world, scene.arm_joints, scene.robot_camera);
-  const Eigen::VectorXd home = arm.joint_positions();
-  const Eigen::Vector3d home_eye = arm.camera_pose().translation();
-  sim::Renderer renderer(world);
-  const std::unique_ptr<TargetPlacer> placer = MakePlacer(o.target, world);
+  TargetScene scene(o.target);
   Rng rng(o.seed);
-  sim::RenderOptions render;
-  render.width = o.width;
-  render.height = o.height;
-
   std::vector<LabelledGraph> frames;
   const int total = o.targets + o.backgrounds;
   int redraws = 0;
   for (int i = 0; i < total; ++i) {
     const bool present = i < o.targets;
-    placer->Restore();
-    world.Reset(scene.keyframe);
-    const Eigen::Vector3d look = placer->Place(present, rng);
-    const Eigen::Vector3d eye = placer->Eye(home_eye, look, rng);
-    sim::IkOptions ik;
-    ik.initial_guesses = {home};
-    const sim::IkResult solution = arm.SolveIk(sim::LookAtPose(eye, look), ik);
-    if (!solution.solved()) {
+    const Eigen::Vector3d look = scene.Place(present, rng);
+    std::optional<sim::RgbdFrame> frame = scene.View(look, rng, o.width, o.height);
+    if (!frame) {
       // Redraw this frame's randomization (the seed sequence stays deterministic).
       SEEKSIM_THROW_UNLESS(++redraws < 20 * total, o.target << " dataset: the wrist camera cannot reach the sampled views");
       --i;
       continue;
     }
-    arm.SetJointPositions(solution.q);
-    sim::RgbdFrame frame = renderer.Render(world, world.camera_id(scene.robot_camera), render);
     Rng noise_rng(rng());
-    sim::ApplySensorNoise(o.noise, noise_rng, frame);
-    LabelledGraph item{detector::graph::SceneGraph::Build(frame, o.segmentation), {}, 0};
+    sim::ApplySensorNoise(o.noise, noise_rng, *frame);
+    LabelledGraph item{detector::graph::SceneGraph::Build(*frame, o.segmentation), {}, 0};
     item.segmentation_ms = item.graph.segmentation_ms;
-    item.truth.present = present;
-    if (present) placer->ReadTruth(item.truth);
-    item.truth.target_nodes = TargetNodes(item.graph, frame.body_labels, o.segmentation.downsample, *placer);
-    if (o.on_frame) o.on_frame(i, frame, item);
+    item.truth = scene.Truth(&item.graph, *frame, o.segmentation.downsample);
+    if (o.on_frame) o.on_frame(i, *frame, item);
     frames.push_back(std::move(item));
     if ((i + 1) % 10 == 0 || i + 1 == total) log << "  " << o.target << " frames: " << i + 1 << "/" << total << "\n" << std::flush;
   }
-  placer->Restore();  // leave the model as loaded
   return frames;
 }
 

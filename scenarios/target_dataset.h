@@ -12,6 +12,9 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
+#include <random>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -20,6 +23,7 @@
 #include "scenarios/hand_rig.h"
 #include "sim/rgbd_frame.h"
 #include "sim/sensor_noise.h"
+#include "sim/world.h"
 
 namespace seeksim::scenarios {
 
@@ -54,6 +58,30 @@ struct TargetDatasetOptions {
   sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::Xtion();
   // Called with every frame (after the sensor model) and its labelled graph, e.g. to write images.
   std::function<void(int index, const sim::RgbdFrame& frame, const LabelledGraph& item)> on_frame;
+};
+
+// The target's scene with its arm and renderer: places the target (or takes it out of view) and the
+// wrist camera as the dataset randomizes them, one draw at a time, so a caller can render one frame
+// per seed (datasets, detection trials) or a sequence (Table III).
+class TargetScene {
+ public:
+  explicit TargetScene(const std::string& target);  // handle_drawer | pointing_hand
+  ~TargetScene();                                    // leaves the model as loaded
+  TargetScene(const TargetScene&) = delete;
+  TargetScene& operator=(const TargetScene&) = delete;
+  // Resets the scene and places the target; returns the point the camera should look at.
+  Eigen::Vector3d Place(bool present, std::mt19937_64& rng);
+  // Draws an eye near the arm's home view of `look`, moves the arm there by IK and renders (before
+  // any sensor model), the lights scaled by `light_scale`. nullopt when the arm cannot reach the view (draw again).
+  std::optional<sim::RgbdFrame> View(const Eigen::Vector3d& look, std::mt19937_64& rng, int width, int height,
+                                     double light_scale = 1.0);
+  // Ground truth of the last placement (scoring and labels only); with a graph, its target surfaces.
+  TargetTruth Truth(const detector::graph::SceneGraph* graph, const sim::RgbdFrame& frame, int step) const;
+  sim::World& world();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // Renders, applies the sensor model and builds scene graphs. Progress to `log`.

@@ -127,4 +127,28 @@ std::vector<std::string> Strings(const YAML::Node& map, const std::string& key, 
   return out;
 }
 
+std::vector<double> Numbers(const YAML::Node& map, const std::string& key, double lo, double hi, const std::string& where) {
+  SEEKSIM_THROW_UNLESS(map.IsMap(), where << ": must be a map, not " << Shown(map));
+  std::vector<double> out;
+  const YAML::Node n = map[key];
+  if (!n) return out;
+  SEEKSIM_THROW_UNLESS(n.IsSequence(), where << ": field '" << key << "' must be a list of numbers, not " << Shown(n));
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string at = where + ": field '" + key + "'[" + std::to_string(i) + "]";
+    const double v = AsNumber(n[i], at);
+    SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, at << " = " << v << " is outside [" << lo << ", " << hi << "]");
+    out.push_back(v);
+  }
+  return out;
+}
+
+bool BooleanOr(const YAML::Node& map, const std::string& key, bool fallback, const std::string& where) {
+  SEEKSIM_THROW_UNLESS(map.IsMap(), where << ": must be a map, not " << Shown(map));
+  if (!map[key]) return fallback;
+  const YAML::Node n = map[key];
+  SEEKSIM_THROW_UNLESS(n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false"),
+                       where << ": field '" << key << "' must be true or false, not " << Shown(n));
+  return n.Scalar() == "true";
+}
+
 }  // namespace seeksim::yaml

@@ -39,4 +39,9 @@ Eigen::Vector3d Vector3(const YAML::Node& value, const std::string& where);
 // A list of strings (an absent key is an empty list).
 std::vector<std::string> Strings(const YAML::Node& map, const std::string& key, const std::string& where);
 
+// A list of numbers, each in [lo, hi] (an absent key is an empty list).
+std::vector<double> Numbers(const YAML::Node& map, const std::string& key, double lo, double hi, const std::string& where);
+// true or false; `fallback` when the key is absent.
+bool BooleanOr(const YAML::Node& map, const std::string& key, bool fallback, const std::string& where);
+
 }  // namespace seeksim::yaml

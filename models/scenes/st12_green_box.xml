@@ -21,6 +21,7 @@
   <include file="../st12/st12.xml"/>
   <include file="../objects/green_box.xml"/>
   <include file="../objects/clutter.xml"/>
+  <include file="../objects/green_distractor.xml"/>
 
   <worldbody>
     <geom name="floor" type="plane" pos="0 0 0" size="4 4 0.1" material="scene_mat_floor" contype="1" conaffinity="1"/>

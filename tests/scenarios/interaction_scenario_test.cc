@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "scenarios/scenario_file.h"
 #include "sim/check.h"
 
 namespace seeksim::scenarios {
@@ -30,10 +31,9 @@ std::string ErrorOf(const std::string& yaml) {
 
 TEST(InteractionScenarioTest, EveryShippedScenarioLoads) {
   int n = 0;
-  for (const auto& e : std::filesystem::directory_iterator(InteractionScenario::Directory())) {
-    if (e.path().extension() != ".yaml") continue;
-    const InteractionScenario s = InteractionScenario::Load(e.path().stem().string());
-    EXPECT_EQ(s.name, e.path().stem().string());
+  for (const std::string& name : ShippedScenarios("interaction")) {
+    const InteractionScenario s = InteractionScenario::Load(name);
+    EXPECT_EQ(s.name, name);
     EXPECT_FALSE(s.tabletop_objects.empty());
     ++n;
   }

@@ -1,0 +1,34 @@
+#pragma once
+// Seed 000's target detection on random views as a scenario file
+// (`kind: detection`): the target, how many frames show it and how many do
+// not, the image size and sensor, the check order, views per trial, and
+// injected faults. Each trial renders the target (or a background) as
+// target_dataset.h randomizes it and runs the real detector; a lost frame or a
+// failed detection is retried from a new view up to `views` times.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+
+#include "sim/fault_injection.h"
+
+namespace seeksim::scenarios {
+
+struct DetectionScenario {
+  std::string name = "drawer_detection";
+  std::string target = "handle_drawer";  // handle_drawer | pointing_hand
+  std::uint64_t seed = 1;
+  int trials = 20;
+  double absent_rate = 0.0;               // fraction of trials without the target
+  int width = 640, height = 480;
+  std::string noise = "xtion";            // none | xtion
+  std::string order_file;                 // check order JSON; empty = the greedy order learned on the fly
+  int views = 3;                          // views per trial (retries after a lost frame or failed detection)
+  sim::FaultOptions faults;
+};
+
+DetectionScenario LoadDetectionScenario(const std::string& name_or_path);
+DetectionScenario DetectionScenarioFromYaml(const YAML::Node& root, const std::string& file);
+
+}  // namespace seeksim::scenarios

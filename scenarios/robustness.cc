@@ -1,0 +1,155 @@
+#include "scenarios/robustness.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenarios/build_info.h"
+#include "scenarios/detection_scenario.h"
+#include "scenarios/detection_trials.h"
+#include "scenarios/gnuplot.h"
+#include "scenarios/green_box_scenario.h"
+#include "scenarios/green_box_trials.h"
+#include "scenarios/scenario_file.h"
+#include "scenarios/statistics.h"
+#include "sim/check.h"
+#include "sim/frame_io.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+RobustnessLevel GreenBoxLevel(GreenBoxTrialOptions o, const std::string& fault, double level) {
+  o.view.faults.Set(fault, level, "--fault " + fault);
+  o.out_dir.clear();
+  std::ostringstream quiet;
+  const GreenBoxSummary s = RunGreenBoxTrials(o, quiet);
+  RobustnessLevel r{level, s.trials, s.success_rate, 0, s.error_mm_median, s.trial_errors, s.lost_views};
+  for (const GreenBoxTrial& t : s.runs) r.snapshots_mean += static_cast<double>(t.result.snapshots) / s.trials;
+  return r;
+}
+
+RobustnessLevel DetectionLevel(DetectionScenario d, const std::string& fault, double level) {
+  d.faults.Set(fault, level, "--fault " + fault);
+  std::ostringstream quiet;
+  const DetectionSummary s = RunDetectionTrials(d, quiet);
+  return {level, s.trials, s.success_rate, s.views_mean, s.error_mm_median, s.trial_errors, s.lost_views};
+}
+
+}  // namespace
+
+RobustnessReport RunRobustness(const RobustnessOptions& o, std::ostream& progress) {
+  SEEKSIM_THROW_UNLESS(!o.faults.empty(), "robustness: give at least one --fault NAME=LEVELS");
+  SEEKSIM_THROW_UNLESS(o.trials >= 0, "robustness: --trials = " << o.trials << " must be >= 1");
+  for (const SweptParameter& f : o.faults) {
+    sim::FaultOptions check;
+    for (double v : f.values) check.Set(f.name, v, "--fault " + f.name);
+  }
+  const ScenarioFile file = OpenScenario(o.scenario);
+  RobustnessReport report;
+  report.scenario = file.name;
+  report.kind = file.kind;
+  std::optional<GreenBoxTrialOptions> box;
+  std::optional<DetectionScenario> detection;
+  if (file.kind == "green_box") {
+    box = LoadGreenBoxScenario(file.file);
+    if (o.trials > 0) box->trials = o.trials;
+    if (!o.model_dir.empty()) box->model_dir = o.model_dir;
+    report.seed = box->seed;
+    report.trials = box->trials;
+  } else if (file.kind == "detection") {
+    detection = LoadDetectionScenario(file.file);
+    if (o.trials > 0) detection->trials = o.trials;
+    report.seed = detection->seed;
+    report.trials = detection->trials;
+  } else {
+    SEEKSIM_THROW(file.file << ": robustness runs green_box and detection scenarios, not kind '" << file.kind << "'");
+  }
+  for (const SweptParameter& f : o.faults) {
+    RobustnessCurve curve;
+    curve.fault = f.name;
+    bool holding = true;
+    for (double level : f.values) {
+      const RobustnessLevel r = box ? GreenBoxLevel(*box, f.name, level) : DetectionLevel(*detection, f.name, level);
+      holding = holding && r.success_rate >= 0.9;
+      if (holding) curve.last_level_at_90 = level;
+      progress << "  " << f.name << " = " << level << ": success " << r.success_rate << ", snapshots "
+               << r.snapshots_mean << ", errors " << r.trial_errors << ", lost views " << r.lost_views << "\n"
+               << std::flush;
+      curve.levels.push_back(r);
+    }
+    report.curves.push_back(std::move(curve));
+  }
+  return report;
+}
+
+std::string FormatRobustness(const RobustnessReport& r) {
+  std::ostringstream os;
+  os << r.scenario << " (" << r.kind << "): " << r.trials << " trials per level, seed " << r.seed << "\n";
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-20s %8s %9s %10s %10s %8s %6s\n", "fault", "level", "success", "snapshots",
+                "error mm", "errors", "lost");
+  os << line;
+  for (const RobustnessCurve& c : r.curves) {
+    for (const RobustnessLevel& l : c.levels) {
+      std::snprintf(line, sizeof line, "  %-20s %8.3g %9.3f %10.2f %10.2f %8d %6d\n", c.fault.c_str(), l.level,
+                    l.success_rate, l.snapshots_mean, l.error_mm_median, l.trial_errors, l.lost_views);
+      os << line;
+    }
+    os << "  " << c.fault << ": success stays >= 90% up to level ";
+    if (c.last_level_at_90) {
+      os << *c.last_level_at_90 << "\n";
+    } else {
+      os << "(none: below 90% at the first level)\n";
+    }
+  }
+  return os.str();
+}
+
+nlohmann::json RobustnessJson(const RobustnessReport& r) {
+  nlohmann::json faults = nlohmann::json::array();
+  for (const RobustnessCurve& c : r.curves) {
+    nlohmann::json levels = nlohmann::json::array();
+    for (const RobustnessLevel& l : c.levels) {
+      levels.push_back({{"level", l.level}, {"trials", l.trials}, {"success_rate", l.success_rate},
+                        {"snapshots_mean", l.snapshots_mean}, {"error_mm_median", l.error_mm_median},
+                        {"trial_errors", l.trial_errors}, {"lost_views", l.lost_views}});
+    }
+    faults.push_back({{"fault", c.fault}, {"levels", levels},
+                      {"last_level_at_90", c.last_level_at_90 ? nlohmann::json(*c.last_level_at_90) : nlohmann::json()}});
+  }
+  return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"scenario", r.scenario}, {"kind", r.kind},
+          {"seed", r.seed}, {"trials", r.trials}, {"faults", faults}};
+}
+
+void PlotRobustness(const RobustnessReport& r, const std::string& png) {
+  const std::string data = png + ".dat";
+  std::ostringstream d;
+  for (const RobustnessCurve& c : r.curves) {
+    d << "# " << c.fault << "\n";
+    for (const RobustnessLevel& l : c.levels) d << l.level << " " << l.success_rate << " " << l.snapshots_mean << "\n";
+    d << "\n\n";
+  }
+  sim::WriteTextAtomically(d.str(), data);
+  const int n = static_cast<int>(r.curves.size());
+  std::ostringstream gp;
+  gp << "set multiplot layout " << n << ",1 title '" << r.scenario << ": success rate against injected fault ("
+     << r.trials << " trials per level)'\nset yrange [-0.02:1.05]\nset y2range [0:*]\nset ytics nomirror\n"
+     << "set y2tics\nset ylabel 'success rate'\nset y2label 'snapshots per trial'\nset grid\nset key bottom left\n";
+  for (int i = 0; i < n; ++i) {
+    gp << "set xlabel '" << r.curves[i].fault << "'\n"
+       << "plot '" << data << "' index " << i << " using 1:2 with linespoints pt 7 lw 2 title 'success', "
+       << "'' index " << i << " using 1:3 axes x1y2 with linespoints pt 5 dt 2 title 'snapshots', "
+       << "0.9 with lines lc rgb '#606060' dt 3 lw 2 title '90%'\n";
+  }
+  gp << "unset multiplot\n";
+  try {
+    RunGnuplot(gp.str(), png, 720, 320 * n + 60);
+  } catch (...) {
+    std::filesystem::remove(data);
+    throw;
+  }
+  std::filesystem::remove(data);
+}
+
+}  // namespace seeksim::scenarios
