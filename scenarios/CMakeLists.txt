@@ -26,6 +26,11 @@ seeksim_library(seeksim_scenarios
     gnuplot.cc
     sweep_levels.cc
     robustness.cc
+    frame_source.cc
+    bop_dataset.cc
+    worker_processes.cc
+    progress_bar.cc
+    dataset_generation.cc
     interaction_scenario.cc
     interaction_world.cc
     interaction_view.cc

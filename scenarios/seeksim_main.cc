@@ -3,12 +3,15 @@
 // with its own non-zero status.
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "scenarios/build_info.h"
+#include "scenarios/bop_dataset.h"
+#include "scenarios/dataset_generation.h"
 #include "scenarios/demo.h"
 #include "scenarios/detect_benchmark.h"
 #include "scenarios/detect_command.h"
@@ -25,6 +28,7 @@
 #include "scenarios/scenario_file.h"
 #include "scenarios/search_benchmark.h"
 #include "scenarios/table3.h"
+#include "scenarios/worker_processes.h"
 #include "scenarios/render_benchmark.h"
 #include "scenarios/render_command.h"
 #include "scenarios/scene_catalog.h"
@@ -189,6 +193,27 @@ int main(int argc, char** argv) {
   robust_cmd->add_option("--out", robust_out, "directory for robustness.png");
   robust_cmd->add_option("--json", robust_json, "write the levels as JSON");
 
+  GenerateOptions gen;
+  std::string gen_shard = "0/1", gen_json;
+  CLI::App* gen_cmd = app.add_subcommand("generate", "render a labelled dataset of a scenario in the BOP layout");
+  gen_cmd->add_option("--scenario", gen.scenario, "green_box or detection scenario (name or YAML file)")->required();
+  gen_cmd->add_option("--frames", gen.frames, "frames in the whole dataset")->check(CLI::Range(1, 10000000));
+  gen_cmd->add_option("--out", gen.out, "dataset directory (rerun with the same arguments to resume)")->required();
+  gen_cmd->add_option("--shard", gen_shard, "I/N: this process renders frames i with i % N == I (seeksim merge joins them)");
+  gen_cmd->add_option("--workers", gen.workers, "local worker processes, merged at the end")->check(CLI::Range(1, 64));
+  gen_cmd->add_option("--seed", gen.seed, "seed (default: the scenario's)");
+  gen_cmd->add_option("--width", gen.width, "override the scenario's image width")->check(CLI::Range(16, 1280));
+  gen_cmd->add_option("--height", gen.height, "override the scenario's image height")->check(CLI::Range(16, 960));
+  gen_cmd->add_flag("--pcd", gen.pcd, "also write each frame's cloud (cloud/NNNNNN.pcd)");
+  gen_cmd->add_option("--json", gen_json, "write frames, rendered, wall_s, fps as JSON");
+  gen_cmd->add_flag("--quiet", gen.quiet, "no progress line");
+
+  std::string merge_out;
+  std::vector<std::string> merge_shards;
+  CLI::App* merge_cmd = app.add_subcommand("merge", "join the shard outputs of seeksim generate --shard I/N");
+  merge_cmd->add_option("--out", merge_out, "merged dataset directory (empty or new)")->required();
+  merge_cmd->add_option("shards", merge_shards, "the N shard directories")->required();
+
   GreenBoxTrainingOptions train;
   std::string train_out = "out/green_box_model", train_json;
   CLI::App* train_cmd = app.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
@@ -334,6 +359,23 @@ int main(int argc, char** argv) {
         PlotRoc(csv, png);
         std::cout << "ROC over MaxProbValue: " << csv << ", " << png << "\n";
       }
+    } else if (gen_cmd->parsed()) {
+      std::tie(gen.shard_index, gen.shard_count) = ParseShard(gen_shard);
+      gen.terminal = isatty(STDERR_FILENO);
+      const GenerateReport r = GenerateDataset(gen, std::cerr);
+      char line[200];
+      std::snprintf(line, sizeof line, "  %-24s %10d\n  %-24s %10d\n  %-24s %10.2f\n  %-24s %10.2f\n", "frames", r.frames,
+                    "rendered by this run", r.rendered, "wall s", r.wall_s, "frames per second", r.fps);
+      std::cout << gen.out << (r.already_complete ? ": already complete\n" : ":\n") << line;
+      if (!gen_json.empty()) {
+        WriteJson({{"schema_version", 1}, {"git_revision", kGitRevision}, {"scenario", gen.scenario}, {"out", gen.out},
+                   {"shard", gen_shard}, {"workers", gen.workers}, {"frames", r.frames}, {"rendered", r.rendered},
+                   {"wall_s", r.wall_s}, {"fps", r.fps}, {"already_complete", r.already_complete}},
+                  gen_json);
+      }
+    } else if (merge_cmd->parsed()) {
+      MergeBopDatasets(merge_shards, merge_out);
+      std::cout << "merged " << merge_shards.size() << " shards into " << merge_out << "\n";
     } else if (robust_cmd->parsed()) {
       for (const std::string& f : robust_faults) robust.faults.push_back(ParseSweptParameter(f, "--fault"));
       const RobustnessReport report = RunRobustness(robust, std::cout);

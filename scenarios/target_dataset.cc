@@ -201,6 +201,7 @@ TargetTruth TargetScene::Truth(const detector::graph::SceneGraph* graph, const s
 }
 
 sim::World& TargetScene::world() { return impl_->world; }
+const sim::World& TargetScene::world() const { return impl_->world; }
 
 std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, std::ostream& log) {
   SEEKSIM_THROW_UNLESS(o.targets >= 0 && o.backgrounds >= 0 && o.targets + o.backgrounds > 0,

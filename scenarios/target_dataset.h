@@ -78,6 +78,7 @@ class TargetScene {
   // Ground truth of the last placement (scoring and labels only); with a graph, its target surfaces.
   TargetTruth Truth(const detector::graph::SceneGraph* graph, const sim::RgbdFrame& frame, int step) const;
   sim::World& world();
+  const sim::World& world() const;
 
  private:
   struct Impl;

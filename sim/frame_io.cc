@@ -95,8 +95,15 @@ cv::Mat LabelPreview(const cv::Mat& geom_labels) {
   return colour;
 }
 
-void WriteImageAtomically(const cv::Mat& image, const std::string& path) {
-  const std::string tmp = path + ".tmp.png";
+std::string TemporaryPath(const std::string& path, const std::string& tmp_dir, const std::string& suffix) {
+  if (tmp_dir.empty()) return path + suffix;
+  // Parent directory name too, so that rgb/000001.png and depth/000001.png do not collide.
+  const fs::path p(path);
+  return (fs::path(tmp_dir) / (p.parent_path().filename().string() + "_" + p.filename().string() + suffix)).string();
+}
+
+void WriteImageAtomically(const cv::Mat& image, const std::string& path, const std::string& tmp_dir) {
+  const std::string tmp = TemporaryPath(path, tmp_dir, ".tmp.png");
   bool ok = false;
   try {
     ok = cv::imwrite(tmp, image);
@@ -107,8 +114,8 @@ void WriteImageAtomically(const cv::Mat& image, const std::string& path) {
   fs::rename(tmp, path);
 }
 
-void WriteTextAtomically(const std::string& text, const std::string& path) {
-  const std::string tmp = path + ".tmp";
+void WriteTextAtomically(const std::string& text, const std::string& path, const std::string& tmp_dir) {
+  const std::string tmp = TemporaryPath(path, tmp_dir, ".tmp");
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text;

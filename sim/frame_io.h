@@ -46,8 +46,12 @@ WrittenFrame WriteFrame(const RgbdFrame& frame, const std::string& directory,
 cv::Mat DepthPreview(const cv::Mat& depth);
 cv::Mat LabelPreview(const cv::Mat& geom_labels);
 
-// Atomic writes used by every output of the project.
-void WriteImageAtomically(const cv::Mat& image, const std::string& path);
-void WriteTextAtomically(const std::string& text, const std::string& path);
+// Atomic writes used by every output of the project: the file is written under a temporary name
+// (beside it, or in `tmp_dir` on the same file system, which long runs keep out of their outputs)
+// and renamed into place.
+void WriteImageAtomically(const cv::Mat& image, const std::string& path, const std::string& tmp_dir = "");
+void WriteTextAtomically(const std::string& text, const std::string& path, const std::string& tmp_dir = "");
+// The temporary name those writes use for `path`.
+std::string TemporaryPath(const std::string& path, const std::string& tmp_dir, const std::string& suffix);
 
 }  // namespace seeksim::sim

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "sim/check.h"
+#include "sim/frame_io.h"
 
 namespace seeksim::sim {
 namespace {
@@ -59,8 +60,8 @@ PointCloud::Ptr CloudInBase(const RgbdFrame& frame) {
 
 void CloudInBase(const RgbdFrame& frame, PointCloud& cloud) { FillCloud(frame, frame.X_BC, cloud); }
 
-void SavePcd(const PointCloud& cloud, const std::string& path) {
-  const std::string tmp = path + ".tmp";
+void SavePcd(const PointCloud& cloud, const std::string& path, const std::string& tmp_dir) {
+  const std::string tmp = TemporaryPath(path, tmp_dir, ".tmp");
   SEEKSIM_THROW_UNLESS(pcl::io::savePCDFileBinary(tmp, cloud) == 0,
                        "cannot write point cloud '" << path << "'");
   std::filesystem::rename(tmp, path);

@@ -22,7 +22,7 @@ PointCloud::Ptr CloudInBase(const RgbdFrame& frame);
 void CloudInBase(const RgbdFrame& frame, PointCloud& cloud);
 
 // Writes a binary PCD atomically (temporary name, then rename). Throws naming the path.
-void SavePcd(const PointCloud& cloud, const std::string& path);
+void SavePcd(const PointCloud& cloud, const std::string& path, const std::string& tmp_dir = "");
 PointCloud::Ptr LoadPcd(const std::string& path);
 
 }  // namespace seeksim::sim
