@@ -47,3 +47,7 @@ seeksim_test(detector_graph_pointing_tracker_test detector/graph/pointing_tracke
 seeksim_test(scenarios_interaction_world_test scenarios/interaction_world_test.cc)
 seeksim_test(fuzz_regression_test fuzz/fuzz_regression_test.cc fuzz/fuzz_targets.cc)
 target_compile_definitions(fuzz_regression_test PRIVATE SEEKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+seeksim_test(sim_fault_injection_test sim/fault_injection_test.cc)
+seeksim_test(scenarios_scenario_file_test scenarios/scenario_file_test.cc)
+seeksim_test(scenarios_dataset_generation_test scenarios/dataset_generation_test.cc)
+add_dependencies(scenarios_dataset_generation_test seeksim)
