@@ -311,5 +311,67 @@ TEST(CliTest, BenchInteractPrintsTheRateBesideTheRenderRate) {
   EXPECT_EQ(j["frames"], 16);
 }
 
+TEST(CliTest, RobustnessSweepsAFaultOverDrawerDetectionAndPlotsIt) {
+  const std::string dir = ::testing::TempDir() + "/cli_robustness";
+  fs::remove_all(dir);
+  const CliRun r = Seeksim("robustness --scenario drawer_detection --fault depth_dropout=0,1 --fault detector_exception=0:1:0.5 "
+                           "--trials 3 --out " + dir + " --json " + dir + "/robustness.json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("depth_dropout"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/robustness.png"));
+  const auto j = nlohmann::json::parse(std::ifstream(dir + "/robustness.json"));
+  EXPECT_EQ(j["kind"], "detection");
+  ASSERT_EQ(j["faults"].size(), 2u);
+  const auto& dropout = j["faults"][0]["levels"];
+  ASSERT_EQ(dropout.size(), 2u);
+  // All depth gone: no surface, no drawer, and no crash.
+  EXPECT_EQ(dropout[1]["success_rate"], 0.0);
+  const auto& thrown = j["faults"][1]["levels"];
+  ASSERT_EQ(thrown.size(), 3u);
+  EXPECT_EQ(thrown[0]["lost_views"], 0);
+  // The detector throws on every view: every trial ends in an error after its 3 views, recorded.
+  EXPECT_EQ(thrown[2]["trial_errors"], 3);
+  EXPECT_EQ(thrown[2]["lost_views"], 9);
+  EXPECT_EQ(thrown[2]["success_rate"], 0.0);
+  for (const char* key : {"level", "success_rate", "snapshots_mean", "error_mm_median", "trial_errors", "lost_views"}) {
+    EXPECT_TRUE(thrown[0].contains(key)) << key;
+  }
+}
+
+TEST(CliTest, RobustnessAndGenerateRejectBadArguments) {
+  CliRun r = Seeksim("robustness --scenario drawer_detection --fault smoke=1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("unknown fault 'smoke'"));
+  r = Seeksim("robustness --scenario drawer_detection --fault luminosity=1,0.01");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("fault 'luminosity' = 0.01"));
+  r = Seeksim("robustness --scenario drawer_detection --fault depth_dropout=0:x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("'x' is not a number"));
+  r = Seeksim("robustness --scenario pointing_heat_mug --fault depth_dropout=0");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("not kind 'interaction'"));
+  r = Seeksim("generate --scenario st12_green_box --frames 2 --out " + ::testing::TempDir() + "/cli_gen --shard 3/2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("--shard '3/2' must be I/N"));
+  r = Seeksim("generate --scenario pointing_heat_mug --frames 2 --out " + ::testing::TempDir() + "/cli_gen2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("not kind 'interaction'"));
+  r = Seeksim("merge --out " + ::testing::TempDir() + "/cli_merge /no/such/shard");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("is not a complete dataset"));
+}
+
+TEST(CliTest, RunDispatchesADetectionScenario) {
+  const std::string json = ::testing::TempDir() + "/cli_run_detection.json";
+  const CliRun r = Seeksim("run drawer_detection --trials 2 --width 320 --height 240 --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("drawer_detection: 2 trials"));
+  const auto j = nlohmann::json::parse(std::ifstream(json));
+  EXPECT_EQ(j["trials"], 2);
+  EXPECT_EQ(j["scenario"], "drawer_detection");
+  EXPECT_TRUE(j.contains("success_rate"));
+}
+
 }  // namespace
 }  // namespace seeksim::scenarios
