@@ -31,6 +31,7 @@ seeksim_library(seeksim_scenarios
     worker_processes.cc
     progress_bar.cc
     dataset_generation.cc
+    tuning.cc
     interaction_scenario.cc
     interaction_world.cc
     interaction_view.cc

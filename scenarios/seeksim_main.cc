@@ -28,6 +28,7 @@
 #include "scenarios/scenario_file.h"
 #include "scenarios/search_benchmark.h"
 #include "scenarios/table3.h"
+#include "scenarios/tuning.h"
 #include "scenarios/worker_processes.h"
 #include "scenarios/render_benchmark.h"
 #include "scenarios/render_command.h"
@@ -214,6 +215,21 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--out", merge_out, "merged dataset directory (empty or new)")->required();
   merge_cmd->add_option("shards", merge_shards, "the N shard directories")->required();
 
+  TuneOptions tune;
+  std::vector<std::string> tune_params;
+  std::string tune_out = "out/tune", tune_json, tune_shard = "0/1";
+  CLI::App* tune_cmd = app.add_subcommand("tune", "grid over search parameters: CSV, Pareto front, recommended setting");
+  tune_cmd->add_option("--scenario", tune.scenario, "green_box scenario (name or YAML file)")->required();
+  tune_cmd->add_option("--param", tune_params, "NAME=VALUES (a,b,c | lo:hi[:step]): MAXDEPTH, MaxProbValue, MinProbValue, ...")
+      ->required();
+  tune_cmd->add_option("--trials", tune.trials, "trials per point (default: the scenario's)")->check(CLI::Range(1, 100000));
+  tune_cmd->add_option("--model", tune.model_dir, "trained detector (default: the scenario's)");
+  tune_cmd->add_option("--workers", tune.workers, "worker processes, each a share of the points")->check(CLI::Range(1, 64));
+  tune_cmd->add_option("--out", tune_out, "directory for tune.csv");
+  tune_cmd->add_option("--json", tune_json, "write the points, the front and the recommendation as JSON");
+  tune_cmd->add_option("--shard", tune_shard, "I/N: run the points p with p % N == I (workers, Slurm array tasks)");
+  tune_cmd->add_option("--shard-out", tune.shard_out, "write this shard's points here (JSON)");
+
   GreenBoxTrainingOptions train;
   std::string train_out = "out/green_box_model", train_json;
   CLI::App* train_cmd = app.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
@@ -376,6 +392,20 @@ int main(int argc, char** argv) {
     } else if (merge_cmd->parsed()) {
       MergeBopDatasets(merge_shards, merge_out);
       std::cout << "merged " << merge_shards.size() << " shards into " << merge_out << "\n";
+    } else if (tune_cmd->parsed()) {
+      for (const std::string& p : tune_params) tune.params.push_back(ParseSweptParameter(p, "--param"));
+      std::tie(tune.shard_index, tune.shard_count) = ParseShard(tune_shard);
+      const TuneReport report = RunTune(tune, std::cout);
+      if (tune.shard_out.empty()) {
+        std::cout << "\n" << FormatTune(report);
+        std::filesystem::create_directories(tune_out);
+        seeksim::sim::WriteTextAtomically(TuneCsv(report), tune_out + "/tune.csv");
+        std::cout << "wrote " << tune_out << "/tune.csv\n";
+        if (!tune_json.empty()) {
+          WriteJson(TuneJson(report), tune_json);
+          std::cout << "wrote " << tune_json << "\n";
+        }
+      }
     } else if (robust_cmd->parsed()) {
       for (const std::string& f : robust_faults) robust.faults.push_back(ParseSweptParameter(f, "--fault"));
       const RobustnessReport report = RunRobustness(robust, std::cout);

@@ -1,0 +1,263 @@
+#include "scenarios/tuning.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenarios/build_info.h"
+#include "scenarios/green_box_scenario.h"
+#include "scenarios/green_box_trials.h"
+#include "scenarios/worker_processes.h"
+#include "sim/check.h"
+#include "sim/frame_io.h"
+
+namespace seeksim::scenarios {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Canonical(const std::string& name) {
+  if (name == "MAXDEPTH" || name == "max_depth") return "max_depth";
+  if (name == "MaxProbValue" || name == "max_prob") return "max_prob";
+  if (name == "MinProbValue" || name == "min_prob") return "min_prob";
+  if (name == "max_snapshots" || name == "initial_splits" || name == "margin") return name;
+  SEEKSIM_THROW("--param " << name << ": not a tunable parameter (MAXDEPTH, MaxProbValue, MinProbValue, max_snapshots, "
+                              "initial_splits, margin)");
+}
+
+void Apply(GreenBoxTrialOptions& o, const std::string& name, double v) {
+  const std::string n = Canonical(name);
+  auto integer = [&](double x) {
+    SEEKSIM_THROW_UNLESS(x == std::floor(x), "--param " << name << " = " << x << " must be an integer");
+    return static_cast<int>(x);
+  };
+  if (n == "max_depth") o.search.max_depth = integer(v);
+  if (n == "max_prob") o.search.max_prob = v;
+  if (n == "min_prob") o.search.min_prob = v;
+  if (n == "max_snapshots") o.search.max_snapshots = integer(v);
+  if (n == "initial_splits") o.search.initial_splits = integer(v);
+  if (n == "margin") o.search.margin = v;
+}
+
+std::string Describe(const std::vector<std::string>& names, const std::vector<double>& values) {
+  std::ostringstream os;
+  for (size_t k = 0; k < names.size(); ++k) os << (k ? " " : "") << names[k] << "=" << values[k];
+  return os.str();
+}
+
+nlohmann::json PointJson(const TunePoint& p) {
+  return {{"values", p.values}, {"success_rate", p.success_rate}, {"snapshots_mean", p.snapshots_mean},
+          {"error_mm_median", p.error_mm_median}, {"trial_errors", p.trial_errors}, {"wall_s", p.wall_s}};
+}
+
+TunePoint PointFromJson(const nlohmann::json& j) {
+  TunePoint p;
+  p.values = j.at("values").get<std::vector<double>>();
+  p.success_rate = j.at("success_rate");
+  p.snapshots_mean = j.at("snapshots_mean");
+  p.error_mm_median = j.at("error_mm_median");
+  p.trial_errors = j.at("trial_errors");
+  p.wall_s = j.at("wall_s");
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> GridPoints(const std::vector<SweptParameter>& params) {
+  std::vector<std::vector<double>> grid = {{}};
+  for (const SweptParameter& p : params) {
+    SEEKSIM_THROW_UNLESS(!p.values.empty(), "--param " << p.name << ": no values");
+    std::vector<std::vector<double>> next;
+    for (const auto& g : grid) {
+      for (double v : p.values) {
+        next.push_back(g);
+        next.back().push_back(v);
+      }
+    }
+    grid = std::move(next);
+  }
+  return grid;
+}
+
+int ParetoAndRecommend(std::vector<TunePoint>& points) {
+  auto dominates = [](const TunePoint& a, const TunePoint& b) {
+    const bool no_worse = a.success_rate >= b.success_rate && a.snapshots_mean <= b.snapshots_mean &&
+                          a.error_mm_median <= b.error_mm_median;
+    const bool better = a.success_rate > b.success_rate || a.snapshots_mean < b.snapshots_mean ||
+                        a.error_mm_median < b.error_mm_median;
+    return no_worse && better;
+  };
+  int best = -1;
+  for (size_t i = 0; i < points.size(); ++i) {
+    points[i].pareto = true;
+    for (size_t j = 0; j < points.size() && points[i].pareto; ++j) points[i].pareto = !dominates(points[j], points[i]);
+    if (!points[i].pareto) continue;
+    if (best < 0) {
+      best = static_cast<int>(i);
+      continue;
+    }
+    const TunePoint& b = points[best];
+    const TunePoint& p = points[i];
+    if (p.success_rate != b.success_rate ? p.success_rate > b.success_rate
+        : p.snapshots_mean != b.snapshots_mean ? p.snapshots_mean < b.snapshots_mean
+                                               : p.error_mm_median < b.error_mm_median) {
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
+  SEEKSIM_THROW_UNLESS(!o.params.empty(), "tune: give at least one --param NAME=VALUES");
+  SEEKSIM_THROW_UNLESS(o.workers >= 1 && o.workers <= 64, "--workers = " << o.workers << " must be in [1, 64]");
+  const auto t0 = std::chrono::steady_clock::now();
+  GreenBoxTrialOptions base = LoadGreenBoxScenario(o.scenario);
+  if (o.trials > 0) base.trials = o.trials;
+  if (!o.model_dir.empty()) base.model_dir = o.model_dir;
+  base.out_dir.clear();
+  TuneReport report;
+  report.scenario = base.scenario;
+  report.seed = base.seed;
+  report.trials = base.trials;
+  report.workers = o.workers;
+  for (const SweptParameter& p : o.params) {
+    Canonical(p.name);
+    report.names.push_back(p.name);
+  }
+  // The valid points, in grid order.
+  std::vector<std::vector<double>> valid;
+  for (const std::vector<double>& values : GridPoints(o.params)) {
+    GreenBoxTrialOptions t = base;
+    for (size_t k = 0; k < values.size(); ++k) Apply(t, o.params[k].name, values[k]);
+    try {
+      t.search.Validate();
+      valid.push_back(values);
+    } catch (const Error& e) {
+      report.skipped.push_back(Describe(report.names, values) + ": " + e.what());
+    }
+  }
+  SEEKSIM_THROW_UNLESS(!valid.empty(), "tune: no valid point in the grid (" << report.skipped.front() << ")");
+
+  if (o.workers > 1) {
+    const std::string dir = fs::temp_directory_path() / ("seeksim_tune_" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    std::vector<std::vector<std::string>> args;
+    for (int w = 0; w < o.workers; ++w) {
+      std::vector<std::string> a = {"tune", "--scenario", o.scenario, "--trials", std::to_string(base.trials),
+                                    "--model", base.model_dir, "--shard", std::to_string(w) + "/" + std::to_string(o.workers),
+                                    "--shard-out", dir + "/" + std::to_string(w) + ".json"};
+      for (const SweptParameter& p : o.params) {
+        std::ostringstream values;
+        for (size_t k = 0; k < p.values.size(); ++k) values << (k ? "," : "") << std::setprecision(17) << p.values[k];
+        a.push_back("--param");
+        a.push_back(p.name + "=" + values.str());
+      }
+      args.push_back(a);
+    }
+    try {
+      RunWorkers(args);
+    } catch (...) {
+      fs::remove_all(dir);
+      throw;
+    }
+    report.points.resize(valid.size());
+    for (int w = 0; w < o.workers; ++w) {
+      std::ifstream in(dir + "/" + std::to_string(w) + ".json");
+      const nlohmann::json j = nlohmann::json::parse(in);
+      const std::vector<int> indices = j.at("indices");
+      for (size_t k = 0; k < indices.size(); ++k) report.points.at(indices[k]) = PointFromJson(j.at("points")[k]);
+    }
+    fs::remove_all(dir);
+  } else {
+    nlohmann::json shard_points = nlohmann::json::array(), shard_indices = nlohmann::json::array();
+    for (size_t i = 0; i < valid.size(); ++i) {
+      if (static_cast<int>(i % o.shard_count) != o.shard_index) continue;
+      GreenBoxTrialOptions t = base;
+      for (size_t k = 0; k < valid[i].size(); ++k) Apply(t, o.params[k].name, valid[i][k]);
+      const auto p0 = std::chrono::steady_clock::now();
+      std::ostringstream quiet;
+      const GreenBoxSummary s = RunGreenBoxTrials(t, quiet);
+      TunePoint p;
+      p.values = valid[i];
+      p.success_rate = s.success_rate;
+      for (const GreenBoxTrial& trial : s.runs) p.snapshots_mean += static_cast<double>(trial.result.snapshots) / s.trials;
+      p.error_mm_median = s.error_mm_median;
+      p.trial_errors = s.trial_errors;
+      p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+      progress << "  " << Describe(report.names, p.values) << ": success " << p.success_rate << ", snapshots "
+               << p.snapshots_mean << ", error " << p.error_mm_median << " mm (" << p.wall_s << " s)\n"
+               << std::flush;
+      shard_points.push_back(PointJson(p));
+      shard_indices.push_back(i);
+      report.points.push_back(p);
+    }
+    if (!o.shard_out.empty()) {
+      sim::WriteTextAtomically(nlohmann::json{{"indices", shard_indices}, {"points", shard_points}}.dump() + "\n", o.shard_out);
+    }
+  }
+  report.recommended = ParetoAndRecommend(report.points);
+  for (const TunePoint& p : report.points) report.points_wall_s += p.wall_s;
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+std::string TuneCsv(const TuneReport& r) {
+  std::ostringstream os;
+  os << std::setprecision(10);
+  for (const std::string& n : r.names) os << n << ",";
+  os << "success_rate,snapshots_mean,error_mm_median,trial_errors,pareto\n";
+  for (const TunePoint& p : r.points) {
+    for (double v : p.values) os << v << ",";
+    os << p.success_rate << "," << p.snapshots_mean << "," << p.error_mm_median << "," << p.trial_errors << ","
+       << (p.pareto ? 1 : 0) << "\n";
+  }
+  return os.str();
+}
+
+std::string FormatTune(const TuneReport& r) {
+  std::ostringstream os;
+  os << r.scenario << ": " << r.points.size() << " points x " << r.trials << " trials (seed " << r.seed << "), "
+     << r.workers << " worker(s)\n";
+  for (const std::string& s : r.skipped) os << "  left out: " << s << "\n";
+  os << "  Pareto front (snapshots, error, success):\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "    %-48s %9s %10s %9s\n", "setting", "success", "snapshots", "error mm");
+  os << line;
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const TunePoint& p = r.points[i];
+    if (!p.pareto) continue;
+    std::snprintf(line, sizeof line, "    %-48s %9.3f %10.2f %9.2f%s\n", Describe(r.names, p.values).c_str(), p.success_rate,
+                  p.snapshots_mean, p.error_mm_median, static_cast<int>(i) == r.recommended ? "   <- recommended" : "");
+    os << line;
+  }
+  if (r.recommended >= 0) os << "  recommended: " << Describe(r.names, r.points[r.recommended].values) << "\n";
+  std::snprintf(line, sizeof line, "  wall %.1f s; the points took %.1f s; speed-up over one worker %.2f\n", r.wall_s,
+                r.points_wall_s, r.wall_s > 0 ? r.points_wall_s / r.wall_s : 0.0);
+  os << line;
+  return os.str();
+}
+
+nlohmann::json TuneJson(const TuneReport& r) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const TunePoint& p : r.points) {
+    nlohmann::json j = PointJson(p);
+    j["pareto"] = p.pareto;
+    points.push_back(j);
+  }
+  nlohmann::json recommended;
+  if (r.recommended >= 0) {
+    for (size_t k = 0; k < r.names.size(); ++k) recommended[r.names[k]] = r.points[r.recommended].values[k];
+  }
+  return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"scenario", r.scenario}, {"seed", r.seed},
+          {"trials", r.trials}, {"workers", r.workers}, {"parameters", r.names}, {"points", points},
+          {"skipped", r.skipped}, {"recommended", recommended}, {"wall_s", r.wall_s}, {"points_wall_s", r.points_wall_s},
+          {"speedup", r.wall_s > 0 ? r.points_wall_s / r.wall_s : 0.0}};
+}
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,99 @@
+// seeksim tune: the grid, the Pareto front and the recommendation on a scripted
+// objective with a known optimum; the real sweep gives the same CSV with one
+// worker and with two.
+
+#include "scenarios/tuning.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/check.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+TEST(TuningTest, GridIsTheCartesianProductLastParameterFastest) {
+  const auto grid = GridPoints({ParseSweptParameter("MAXDEPTH=2:4", "--param"), ParseSweptParameter("MaxProbValue=0.8,0.9", "--param")});
+  ASSERT_EQ(grid.size(), 6u);
+  EXPECT_EQ(grid[0], (std::vector<double>{2, 0.8}));
+  EXPECT_EQ(grid[1], (std::vector<double>{2, 0.9}));
+  EXPECT_EQ(grid[5], (std::vector<double>{4, 0.9}));
+  EXPECT_EQ(ParseSweptParameter("m=0:0.3:0.1", "--param").values.size(), 4u);
+  EXPECT_THROW(ParseSweptParameter("m=3:1", "--param"), Error);
+  EXPECT_THROW(ParseSweptParameter("m", "--param"), Error);
+  EXPECT_THROW(ParseSweptParameter("m=1,,2", "--param"), Error);
+}
+
+TEST(TuningTest, FindsTheKnownOptimumOfAScriptedObjective) {
+  // Success peaks at MAXDEPTH 4 and MaxProb 0.9; snapshots grow with depth; error falls with MaxProb.
+  std::vector<TunePoint> points;
+  for (const auto& v : GridPoints({ParseSweptParameter("MAXDEPTH=2:6", "--param"),
+                                   ParseSweptParameter("MaxProbValue=0.7,0.8,0.9,0.95", "--param")})) {
+    TunePoint p;
+    p.values = v;
+    p.success_rate = 1.0 - 0.1 * std::abs(v[0] - 4) - 0.5 * std::abs(v[1] - 0.9);
+    p.snapshots_mean = 3 * v[0];
+    p.error_mm_median = 10 * (1 - v[1]);
+    points.push_back(p);
+  }
+  const int best = ParetoAndRecommend(points);
+  ASSERT_GE(best, 0);
+  EXPECT_EQ(points[best].values, (std::vector<double>{4, 0.9}));
+  EXPECT_TRUE(points[best].pareto);
+  // MAXDEPTH 6 at MaxProb 0.9 is dominated by MAXDEPTH 4 (worse success, more snapshots, same error).
+  for (const TunePoint& p : points) {
+    if (p.values == std::vector<double>{6, 0.9}) {
+      EXPECT_FALSE(p.pareto);
+    }
+    if (p.values == std::vector<double>{2, 0.95}) {
+      EXPECT_TRUE(p.pareto);  // fewest snapshots, least error
+    }
+  }
+}
+
+std::string Seeksim(const std::string& args) {
+  const std::string command = std::string(SEEKSIM_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  std::string out;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
+  EXPECT_EQ(pclose(pipe), 0) << out;
+  return out;
+}
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+TEST(TuningTest, OneAndTwoWorkersGiveTheSameCsv) {
+  const std::string dir = ::testing::TempDir() + "/tuning_test";
+  std::filesystem::remove_all(dir);
+  const std::string model = dir + "/model";
+  Seeksim("train-cpt --placements 1 --width 320 --height 240 --out " + model);
+  const std::string sweep = "tune --scenario st12_green_box --model " + model +
+                            " --param MAXDEPTH=2:3 --param MinProbValue=0.1,0.95 --trials 2";
+  const std::string one = Seeksim(sweep + " --out " + dir + "/one");
+  const std::string two = Seeksim(sweep + " --workers 2 --out " + dir + "/two --json " + dir + "/two.json");
+  EXPECT_THAT(one, ::testing::HasSubstr("recommended:"));
+  // MinProbValue 0.95 >= MaxProbValue 0.9: left out and listed.
+  EXPECT_THAT(one, ::testing::HasSubstr("left out: MAXDEPTH=2 MinProbValue=0.95"));
+  const std::string csv = Read(dir + "/one/tune.csv");
+  EXPECT_EQ(csv, Read(dir + "/two/tune.csv"));
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header + 2 points
+  const nlohmann::json j = nlohmann::json::parse(Read(dir + "/two.json"));
+  EXPECT_EQ(j["workers"], 2);
+  EXPECT_TRUE(j["recommended"].contains("MAXDEPTH"));
+  EXPECT_GT(j["speedup"].get<double>(), 0.0);
+}
+
+}  // namespace
+}  // namespace seeksim::scenarios
