@@ -32,6 +32,7 @@ seeksim_library(seeksim_scenarios
     progress_bar.cc
     dataset_generation.cc
     tuning.cc
+    generate_benchmark.cc
     interaction_scenario.cc
     interaction_world.cc
     interaction_view.cc

@@ -17,6 +17,7 @@
 #include "scenarios/detect_command.h"
 #include "scenarios/detection_scenario.h"
 #include "scenarios/detection_trials.h"
+#include "scenarios/generate_benchmark.h"
 #include "scenarios/green_box_scenario.h"
 #include "scenarios/green_box_training.h"
 #include "scenarios/interact_benchmark.h"
@@ -110,6 +111,20 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"handle_drawer", "pointing_hand"}));
   bench_detect->add_option("--method", bench_detect_options.method, "plane segmentation: pcl | opencv")
       ->check(CLI::IsMember({"pcl", "opencv"}));
+
+  GenerateBenchmarkOptions bench_gen;
+  std::string bench_gen_json;
+  CLI::App* bench_generate = bench_cmd->add_subcommand("generate", "dataset fps with 1 and 2 workers beside the bare render rate");
+  bench_generate->add_option("--frames", bench_gen.frames)->check(CLI::Range(4, 100000));
+  bench_generate->add_option("--width", bench_gen.width)->check(CLI::Range(16, 1280));
+  bench_generate->add_option("--height", bench_gen.height)->check(CLI::Range(16, 960));
+  bench_generate->add_option("--json", bench_gen_json, "write the figures as JSON (headline ratio: 1 worker / bare)");
+  SweepPointBenchmarkOptions bench_sweep;
+  std::string bench_sweep_json;
+  CLI::App* bench_sweep_cmd = bench_cmd->add_subcommand("sweep-point", "one 100-trial green-box sweep point against 1 minute");
+  bench_sweep_cmd->add_option("--trials", bench_sweep.trials)->check(CLI::Range(1, 100000));
+  bench_sweep_cmd->add_option("--model", bench_sweep.model_dir, "trained detector (default: the scenario's)");
+  bench_sweep_cmd->add_option("--json", bench_sweep_json, "write the figures as JSON");
 
   GreenBoxTrialOptions bench_trials;
   std::string bench_search_json;
@@ -375,6 +390,14 @@ int main(int argc, char** argv) {
         PlotRoc(csv, png);
         std::cout << "ROC over MaxProbValue: " << csv << ", " << png << "\n";
       }
+    } else if (bench_generate->parsed()) {
+      const GenerateBenchmarkResult r = RunGenerateBenchmark(bench_gen);
+      std::cout << FormatGenerateBenchmark(r);
+      if (!bench_gen_json.empty()) WriteJson(GenerateBenchmarkJson(r), bench_gen_json);
+    } else if (bench_sweep_cmd->parsed()) {
+      const SweepPointBenchmarkResult r = RunSweepPointBenchmark(bench_sweep);
+      std::cout << FormatSweepPointBenchmark(r);
+      if (!bench_sweep_json.empty()) WriteJson(SweepPointBenchmarkJson(r), bench_sweep_json);
     } else if (gen_cmd->parsed()) {
       std::tie(gen.shard_index, gen.shard_count) = ParseShard(gen_shard);
       gen.terminal = isatty(STDERR_FILENO);
