@@ -260,6 +260,8 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
   sim::WriteTextAtomically(ReadText((fs::path(shards[0]) / "objects.json").string()), (fs::path(out) / "objects.json").string(), tmp);
   sim::WriteTextAtomically(merged_request.dump(2) + "\n", (fs::path(out) / "dataset.json").string(), tmp);
   fs::remove_all(tmp);
+  std::error_code ec;
+  fs::remove(BopWriter::ProgressDir(out), ec);  // when empty (a local run's workers are still in it)
 }
 
 }  // namespace seeksim::scenarios

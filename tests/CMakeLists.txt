@@ -53,3 +53,8 @@ seeksim_test(scenarios_dataset_generation_test scenarios/dataset_generation_test
 add_dependencies(scenarios_dataset_generation_test seeksim)
 seeksim_test(scenarios_tuning_test scenarios/tuning_test.cc)
 add_dependencies(scenarios_tuning_test seeksim)
+# Scale-out: a one-node Slurm cluster on localhost runs a 4-task generate array and its merge
+# (skipped, exit 77, when not root or Slurm/munge are missing; ./run.sh installs them).
+add_test(NAME slurm_array_test
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_array_test.sh $<TARGET_FILE:seeksim> ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_array_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
