@@ -33,6 +33,8 @@ seeksim_library(seeksim_scenarios
     dataset_generation.cc
     tuning.cc
     generate_benchmark.cc
+    bop_reader.cc
+    dataset_training.cc
     interaction_scenario.cc
     interaction_world.cc
     interaction_view.cc

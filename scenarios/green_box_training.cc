@@ -35,6 +35,31 @@ cv::Mat BoxMask(const sim::World& world, const sim::RgbdFrame& frame, int box_bo
 
 }  // namespace
 
+fusion::BayesNet CountCpt(const fusion::FusionModel& model, const std::vector<sim::RgbdFrame>& frames,
+                          const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Vector3d>& truths,
+                          double border, std::vector<ScoreSample>* samples) {
+  SEEKSIM_THROW_UNLESS(frames.size() == poses.size() && frames.size() == truths.size(), "CountCpt: sizes differ");
+  const fusion::FusionDetector detector(model);
+  fusion::BayesNet cpt(model.cpt.prior(), model.cpt.laplace());
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const auto prepared = detector.Prepare(frames[i], poses[i]);
+    const double tan_half_fov = std::tan(frames[i].intrinsics.vertical_fov() / 2);
+    planner::Region region;
+    region.centre = poses[i].translation().head<2>();
+    region.half = poses[i].translation().z() * tan_half_fov - border;
+    std::vector<planner::Region> units = planner::Split(region, 0.15);
+    units.push_back(region);
+    for (const planner::Region& unit : units) {
+      const detector::fusion::ImageRegion roi = planner::RegionRoi(unit, 0.0, frames[i].intrinsics, poses[i]);
+      const bool present = truths[i].allFinite() && unit.Contains(truths[i].head<2>());
+      const fusion::SensorScores s = detector.Score(prepared, roi);
+      cpt.Count(detector.Discretize(s), present);
+      if (samples) samples->push_back({s, present});
+    }
+  }
+  return cpt;
+}
+
 GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& o, std::ostream& progress) {
   SEEKSIM_THROW_UNLESS(o.placements >= 1, "--placements = " << o.placements << " must be >= 1");
   SEEKSIM_THROW_UNLESS(!o.luminosities.empty(), "at least one luminosity is needed");
@@ -142,26 +167,7 @@ GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& o, std::ostr
   model.colour = fusion::LearnHsvBounds(box_rgb, box_masks);
   (void)half_height;
 
-  // Count: the framed region and its four sub-regions of each image.
-  fusion::FusionDetector detector(model);
-  fusion::BayesNet cpt(model.cpt.prior(), model.cpt.laplace());
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const auto prepared = detector.Prepare(frames[i], poses[i]);
-    const double height = poses[i].translation().z();
-    planner::Region region;
-    region.centre = poses[i].translation().head<2>();
-    region.half = height * tan_half_fov - view.border;
-    std::vector<planner::Region> units = planner::Split(region, 0.15);
-    units.push_back(region);
-    for (const planner::Region& unit : units) {
-      const detector::fusion::ImageRegion roi = planner::RegionRoi(unit, 0.0, frames[i].intrinsics, poses[i]);
-      const bool present = truths[i].allFinite() && unit.Contains(truths[i].head<2>());
-      const fusion::SensorScores s = detector.Score(prepared, roi);
-      cpt.Count(detector.Discretize(s), present);
-      result.samples.push_back({s, present});
-    }
-  }
-  model.cpt = cpt;
+  model.cpt = CountCpt(model, frames, poses, truths, view.border, &result.samples);
   result.images = static_cast<int>(frames.size());
   return result;
 }

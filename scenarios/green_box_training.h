@@ -41,6 +41,14 @@ struct GreenBoxTrainingResult {
 
 GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& options, std::ostream& progress);
 
+// Step 4 on its own: the CPT counts of labelled images (camera poses in the base frame, box centres or
+// NaN when absent), each scoring its framed region (camera height x tan(fovy/2) - border) and its four
+// sub-regions with `model`'s sensors. Appends the scores to `samples` when given.
+detector::fusion::BayesNet CountCpt(const detector::fusion::FusionModel& model, const std::vector<sim::RgbdFrame>& frames,
+                                    const std::vector<Eigen::Isometry3d>& poses,
+                                    const std::vector<Eigen::Vector3d>& truths, double border,
+                                    std::vector<ScoreSample>* samples);
+
 // Score quantiles (10/50/90%) per sensor for present and absent samples: what
 // the discretization thresholds cut.
 std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples);

@@ -11,6 +11,8 @@
 
 #include "scenarios/build_info.h"
 #include "scenarios/bop_dataset.h"
+#include "scenarios/bop_reader.h"
+#include "scenarios/dataset_training.h"
 #include "scenarios/dataset_generation.h"
 #include "scenarios/demo.h"
 #include "scenarios/detect_benchmark.h"
@@ -255,6 +257,9 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--height", train.height)->check(CLI::Range(1, 100000));
   train_cmd->add_option("--out", train_out, "model directory (model.json, template_*.png)");
   train_cmd->add_option("--json", train_json, "write the CPT counts as JSON");
+  std::string train_dataset, train_base = "out/green_box_model";
+  train_cmd->add_option("--dataset", train_dataset, "count the CPTs over a green_box dataset (seeksim generate) instead");
+  train_cmd->add_option("--base-model", train_base, "with --dataset: the model whose colour, background and templates are kept");
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -330,15 +335,30 @@ int main(int argc, char** argv) {
     } else if (demo_cmd->parsed()) {
       RunDemo(demo, std::cout);
     } else if (train_cmd->parsed()) {
-      const GreenBoxTrainingResult r = TrainGreenBox(train, std::cout);
+      const GreenBoxTrainingResult r = train_dataset.empty() ? TrainGreenBox(train, std::cout)
+                                                             : TrainCptFromDataset(train_dataset, train_base, std::cout);
       r.model.Save(train_out);
+      nlohmann::json provenance = {{"git_revision", kGitRevision}, {"version", kVersion}};
+      if (train_dataset.empty()) {
+        provenance["seed"] = train.seed;
+        provenance["source"] = "rendered (seed 001 section 6 views)";
+      } else {
+        const seeksim::scenarios::BopReader dataset(train_dataset);
+        provenance["seed"] = dataset.request().at("seed");
+        provenance["source"] = "dataset";
+        provenance["dataset"] = train_dataset;
+        provenance["dataset_scenario"] = dataset.request().at("scenario");
+        provenance["dataset_git_revision"] = dataset.request().at("git_revision");
+        provenance["base_model"] = train_base;
+      }
+      seeksim::sim::WriteTextAtomically(provenance.dump(2) + "\n", train_out + "/provenance.json");
       std::cout << "\ntrained on " << r.images << " images (" << r.samples.size() << " region samples), seed "
-                << train.seed << "\n\n"
+                << provenance["seed"] << "\n\n"
                 << FormatCptTables(r.model.cpt) << FormatScoreQuantiles(r.samples) << "model: " << train_out
                 << "/model.json\n";
       if (!train_json.empty()) {
         nlohmann::json j = r.model.cpt.ToJson();
-        j["seed"] = train.seed;
+        j.update(provenance);
         j["images"] = r.images;
         j["samples"] = r.samples.size();
         j["git_revision"] = kGitRevision;

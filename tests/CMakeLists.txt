@@ -58,3 +58,4 @@ add_dependencies(scenarios_tuning_test seeksim)
 add_test(NAME slurm_array_test
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_array_test.sh $<TARGET_FILE:seeksim> ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_array_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+seeksim_test(scenarios_dataset_training_test scenarios/dataset_training_test.cc)

@@ -1,0 +1,45 @@
+#pragma once
+// Reading back a dataset that `seeksim generate` wrote (bop_dataset.h): its
+// request (scenario, seed, ...), objects, and each frame as an RgbdFrame (RGB,
+// metric depth, K, X_BC) with its ground-truth objects, for training and
+// evaluating on stored data instead of frames rendered on the fly.
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/rgbd_frame.h"
+
+namespace seeksim::scenarios {
+
+struct BopObjectInstance {
+  std::string name;                 // objects.json name of its obj_id
+  Eigen::Isometry3d X_BM;           // its box frame in the base frame
+  cv::Mat mask;                     // 255 where it is visible
+  int visible_pixels = 0;
+};
+
+struct BopFrame {
+  int index = 0;
+  sim::RgbdFrame frame;             // rgb, depth (NaN = no return), intrinsics, X_BC; no labels
+  std::vector<BopObjectInstance> objects;  // the visible ones
+};
+
+class BopReader {
+ public:
+  // Throws naming the directory and file when it is not a complete dataset.
+  explicit BopReader(const std::string& dir);
+  const nlohmann::json& request() const { return request_; }  // dataset.json
+  int frames() const { return frames_; }
+  // Frame `index`, with the masks of its objects when `masks`.
+  BopFrame Frame(int index, bool masks = false) const;
+
+ private:
+  std::string dir_;
+  nlohmann::json request_, objects_, camera_, gt_;
+  int frames_ = 0;
+};
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,95 @@
+// Training and reading from a stored dataset: the reader gives back the frames
+// the generator wrote, and the CPT counts over a green_box dataset are labelled
+// by its ground truth.
+
+#include "scenarios/dataset_training.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "scenarios/bop_reader.h"
+#include "scenarios/dataset_generation.h"
+#include "scenarios/derived_seed.h"
+#include "scenarios/frame_source.h"
+#include "scenarios/scenario_file.h"
+#include "sim/check.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+std::string Generate(const std::string& scenario, int frames, const std::string& name) {
+  GenerateOptions o;
+  o.scenario = scenario;
+  o.frames = frames;
+  o.out = ::testing::TempDir() + "/dataset_training_" + name;
+  o.width = 320;
+  o.height = 240;
+  o.quiet = true;
+  std::filesystem::remove_all(o.out);
+  std::ostringstream log;
+  GenerateDataset(o, log);
+  return o.out;
+}
+
+TEST(DatasetTrainingTest, TheReaderGivesBackWhatTheGeneratorRendered) {
+  const std::string dir = Generate("st12_green_box", 3, "reader");
+  const BopReader reader(dir);
+  EXPECT_EQ(reader.frames(), 3);
+  std::unique_ptr<FrameSource> source = MakeFrameSource(OpenScenario("st12_green_box"), 320, 240);
+  const SourceFrame rendered = source->Render(2, DerivedSeed(1, 2));
+  const BopFrame stored = reader.Frame(2, true);
+  EXPECT_EQ(cv::norm(stored.frame.rgb, rendered.frame.rgb, cv::NORM_INF), 0.0);
+  double worst = 0;
+  for (int r = 0; r < 240; ++r) {
+    for (int c = 0; c < 320; ++c) {
+      const float a = stored.frame.depth.at<float>(r, c), b = rendered.frame.depth.at<float>(r, c);
+      if (std::isfinite(b) && b < 65) worst = std::max(worst, double(std::abs(a - b)));
+    }
+  }
+  EXPECT_LE(worst, 0.0005 + 1e-6);  // millimetre PNG
+  EXPECT_LT((stored.frame.X_BC.matrix() - rendered.frame.X_BC.matrix()).norm(), 1e-9);
+  EXPECT_NEAR(stored.frame.intrinsics.fx, rendered.frame.intrinsics.fx, 1e-9);
+  int visible = 0;
+  for (const auto& v : rendered.objects) visible += v.visible_pixels > 0;
+  ASSERT_EQ(static_cast<int>(stored.objects.size()), visible);
+  for (const BopObjectInstance& o : stored.objects) EXPECT_GT(o.visible_pixels, 0) << o.name;
+  EXPECT_THROW(reader.Frame(3), Error);
+  EXPECT_THROW(BopReader(dir + "/000000"), Error);
+}
+
+TEST(DatasetTrainingTest, CptCountsOverADatasetAreLabelledByItsGroundTruth) {
+  GreenBoxTrainingOptions train;
+  train.placements = 1;
+  train.width = 320;
+  train.height = 240;
+  std::ostringstream log;
+  const std::string base = ::testing::TempDir() + "/dataset_training_base_model";
+  TrainGreenBox(train, log).model.Save(base);
+  const std::string dir = Generate("st12_green_box", 24, "cpt");
+  const GreenBoxTrainingResult r = TrainCptFromDataset(dir, base, log);
+  EXPECT_EQ(r.images, 24);
+  ASSERT_EQ(r.samples.size(), 24u * 5);  // the framed region and its four sub-regions
+  int present = 0;
+  for (const ScoreSample& s : r.samples) present += s.present;
+  EXPECT_GT(present, 4) << log.str();   // half the views look near the box
+  EXPECT_LT(present, 24 * 5 / 2);
+  for (int sensor = 0; sensor < 3; ++sensor) {
+    double t = 0, f = 0;
+    for (int level = 0; level < 4; ++level) t += r.model.cpt.counts()[sensor][1][level], f += r.model.cpt.counts()[sensor][0][level];
+    EXPECT_EQ(t, present);
+    EXPECT_EQ(f, 24 * 5 - present);
+  }
+  // Present regions score green: most of them reach the colour test's upper levels.
+  double colour_high = 0;
+  for (int level = 2; level < 4; ++level) colour_high += r.model.cpt.counts()[0][1][level];
+  EXPECT_GT(colour_high, 0.6 * present);
+  // A detection dataset has no green box to count.
+  const std::string drawers = Generate("drawer_detection", 1, "drawers");
+  EXPECT_THROW(TrainCptFromDataset(drawers, base, log), Error);
+}
+
+}  // namespace
+}  // namespace seeksim::scenarios
