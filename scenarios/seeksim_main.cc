@@ -247,6 +247,16 @@ int main(int argc, char** argv) {
   tune_cmd->add_option("--shard", tune_shard, "I/N: run the points p with p % N == I (workers, Slurm array tasks)");
   tune_cmd->add_option("--shard-out", tune.shard_out, "write this shard's points here (JSON)");
 
+  std::string order_train, order_test, order_target = "handle_drawer", order_policy = "greedy", order_out, order_json;
+  CLI::App* order_cmd = app.add_subcommand("learn-order", "learn a constraint-checking order on a dataset's scene graphs");
+  order_cmd->add_option("--dataset", order_train, "training dataset (seeksim generate of a detection scenario)")->required();
+  order_cmd->add_option("--test", order_test, "a second dataset to replay the order on");
+  order_cmd->add_option("--target", order_target, "handle_drawer | pointing_hand | template YAML");
+  order_cmd->add_option("--policy", order_policy, "greedy (Algorithm 2) | sampling | optimal | random")
+      ->check(CLI::IsMember({"greedy", "sampling", "optimal", "random"}));
+  order_cmd->add_option("--out", order_out, "order JSON (with its provenance)")->required();
+  order_cmd->add_option("--json", order_json, "write the figures as JSON");
+
   GreenBoxTrainingOptions train;
   std::string train_out = "out/green_box_model", train_json;
   CLI::App* train_cmd = app.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
@@ -435,6 +445,28 @@ int main(int argc, char** argv) {
     } else if (merge_cmd->parsed()) {
       MergeBopDatasets(merge_shards, merge_out);
       std::cout << "merged " << merge_shards.size() << " shards into " << merge_out << "\n";
+    } else if (order_cmd->parsed()) {
+      const OrderFromDataset r = LearnOrderFromDataset(order_train, order_test, order_target, order_policy, order_out, std::cout);
+      std::cout << r.target << ", " << r.policy << " order learned on " << r.train_frames << " frames:";
+      for (const std::string& c : r.order) std::cout << " " << c;
+      char line[256];
+      std::snprintf(line, sizeof line, "\n  %-40s %10.4f ms/frame\n", "modelled cost on the training frames", r.train_ms_per_frame);
+      std::cout << line;
+      if (r.test_frames > 0) {
+        std::snprintf(line, sizeof line, "  %-40s %10.4f ms/frame\n  %-40s %10.4f ms/frame  (ratio %.3f)\n",
+                      "on the test frames", r.test_ms_per_frame, "file order on the test frames",
+                      r.test_file_order_ms_per_frame,
+                      r.test_file_order_ms_per_frame > 0 ? r.test_ms_per_frame / r.test_file_order_ms_per_frame : 0.0);
+        std::cout << line;
+      }
+      std::cout << "wrote " << order_out << "\n";
+      if (!order_json.empty()) {
+        WriteJson({{"schema_version", 1}, {"git_revision", kGitRevision}, {"target", r.target}, {"policy", r.policy},
+                   {"order", r.order}, {"train_frames", r.train_frames}, {"test_frames", r.test_frames},
+                   {"train_ms_per_frame", r.train_ms_per_frame}, {"test_ms_per_frame", r.test_ms_per_frame},
+                   {"test_file_order_ms_per_frame", r.test_file_order_ms_per_frame}},
+                  order_json);
+      }
     } else if (tune_cmd->parsed()) {
       for (const std::string& p : tune_params) tune.params.push_back(ParseSweptParameter(p, "--param"));
       std::tie(tune.shard_index, tune.shard_count) = ParseShard(tune_shard);

@@ -231,7 +231,7 @@ std::unique_ptr<CheckOrderPolicy> MakeCheckOrderPolicy(const std::string& name, 
   SEEKSIM_THROW("check-order policy '" << name << "' is not known (random, sampling, greedy, optimal)");
 }
 
-void SaveOrder(const LearnedOrder& o, const TargetTemplates& t, const std::string& path) {
+void SaveOrder(const LearnedOrder& o, const TargetTemplates& t, const std::string& path, const nlohmann::json& provenance) {
   nlohmann::json j;
   j["schema_version"] = 1;
   j["target"] = t.target;
@@ -240,6 +240,7 @@ void SaveOrder(const LearnedOrder& o, const TargetTemplates& t, const std::strin
   j["runs"] = o.runs;
   j["training_seconds"] = o.training_seconds;
   for (int f : o.order) j["order"].push_back(t.constraints[f].name);
+  if (!provenance.is_null()) j["provenance"] = provenance;
   sim::WriteTextAtomically(j.dump(2) + "\n", path);
 }
 

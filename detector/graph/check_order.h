@@ -13,6 +13,7 @@
 // checks F gets after the prefix (conditional on the earlier checks passing).
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,7 +66,10 @@ class CheckOrderPolicy {
 std::unique_ptr<CheckOrderPolicy> MakeCheckOrderPolicy(const std::string& name, int samples = 300);
 
 // Orders on disk: {"schema_version", "target", "policy", "seed", "runs", "order": [constraint names]}.
-void SaveOrder(const LearnedOrder& order, const TargetTemplates& target, const std::string& path);
+// `provenance` (what the order was learned from: dataset, seed, revision), when given, is stored under
+// "provenance" and ignored by LoadOrder.
+void SaveOrder(const LearnedOrder& order, const TargetTemplates& target, const std::string& path,
+               const nlohmann::json& provenance = nullptr);
 LearnedOrder LoadOrder(const std::string& path, const TargetTemplates& target);
 // The same from the file's text; `source` names it in errors.
 LearnedOrder ParseOrder(const std::string& json_text, const std::string& source, const TargetTemplates& target);

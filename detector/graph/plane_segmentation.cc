@@ -87,6 +87,17 @@ PlaneSegments SegmentPlanes(const sim::RgbdFrame& raw, const SegmentationOptions
   const sim::RgbdFrame frame = SmoothDepth(raw, o);
   if (o.method == SegmentationMethod::kOpenCv) return SegmentWithOpenCv(frame, o);
   const sim::PointCloud::Ptr cloud = sim::CloudInCamera(frame);
+  // PCL's region-boundary tracer (OrganizedConnectedComponentSegmentation::findLabeledRegionBoundary,
+  // PCL 1.13) can walk forever around a region that touches the image border: a one-pixel frame of
+  // no returns keeps every region off the border. Found on a drawer view of `seeksim generate`.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const int cw = static_cast<int>(cloud->width), ch = static_cast<int>(cloud->height);
+  for (int v = 0; v < ch; ++v) {
+    for (int u = 0; u < cw; ++u) {
+      if (v == 0 || u == 0 || v == ch - 1 || u == cw - 1) cloud->at(u, v).x = cloud->at(u, v).y = cloud->at(u, v).z = nan;
+    }
+  }
+  cloud->is_dense = false;
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
   pcl::IntegralImageNormalEstimation<pcl::PointXYZRGB, pcl::Normal> ne;
   ne.setNormalEstimationMethod(ne.COVARIANCE_MATRIX);

@@ -8,8 +8,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "detector/graph/check_order.h"
+#include "detector/graph/template_graph.h"
 #include "scenarios/bop_reader.h"
 #include "scenarios/dataset_generation.h"
 #include "scenarios/derived_seed.h"
@@ -89,6 +93,38 @@ TEST(DatasetTrainingTest, CptCountsOverADatasetAreLabelledByItsGroundTruth) {
   // A detection dataset has no green box to count.
   const std::string drawers = Generate("drawer_detection", 1, "drawers");
   EXPECT_THROW(TrainCptFromDataset(drawers, base, log), Error);
+}
+
+TEST(DatasetTrainingTest, AnOrderLearnedOnOneDatasetIsReplayedOnAnother) {
+  const std::string train = Generate("drawer_detection", 6, "order_train");
+  GenerateOptions o;
+  o.scenario = "drawer_detection";
+  o.frames = 6;
+  o.seed = 2;
+  o.width = 320;
+  o.height = 240;
+  o.quiet = true;
+  o.out = ::testing::TempDir() + "/dataset_training_order_test";
+  std::filesystem::remove_all(o.out);
+  std::ostringstream log;
+  GenerateDataset(o, log);
+  const std::string path = ::testing::TempDir() + "/dataset_training_order.json";
+  const OrderFromDataset r = LearnOrderFromDataset(train, o.out, "handle_drawer", "greedy", path, log);
+  const detector::graph::TargetTemplates target =
+      detector::graph::TargetTemplates::Load(detector::graph::ShippedTemplatePath("handle_drawer"));
+  EXPECT_EQ(r.order.size(), target.constraints.size());
+  EXPECT_EQ(r.train_frames, 6);
+  EXPECT_EQ(r.test_frames, 6);
+  EXPECT_GT(r.test_ms_per_frame, 0);
+  EXPECT_GT(r.test_file_order_ms_per_frame, 0);
+  // The file loads as an order for the detector and carries where it came from.
+  EXPECT_EQ(detector::graph::LoadOrder(path, target).order.size(), target.constraints.size());
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["provenance"]["dataset"], train);
+  EXPECT_EQ(j["provenance"]["dataset_seed"], 1);
+  EXPECT_EQ(j["provenance"]["test_dataset"], o.out);
+  EXPECT_TRUE(j["provenance"].contains("git_revision"));
 }
 
 }  // namespace
