@@ -64,7 +64,8 @@ GenerateOptions Small(const std::string& out) {
 }
 
 std::string Fresh(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/dataset_test_" + name;
+  // Per process: ctest runs the tests of this suite in parallel processes, each with its own reference.
+  const std::string dir = ::testing::TempDir() + "/dataset_test_" + std::to_string(getpid()) + "_" + name;
   fs::remove_all(dir);
   return dir;
 }
@@ -237,9 +238,47 @@ void ExpectNothingPartial(const fs::path& dir) {
   }
 }
 
+int Records(const std::string& dir) {
+  int n = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(fs::path(dir) / ".progress" / "frames", ec), end; !ec && it != end; it.increment(ec)) ++n;
+  return n;
+}
+
+// Runs seeksim generate into `dir` and kills it with SIGKILL once `more` frames beyond the first
+// `before` are recorded, plus `extra_ms` (so kills land at any point of writing a frame); returns
+// whether it finished first.
+bool RunAndKillAfterFrames(const std::vector<std::string>& args, const std::string& dir, int before, int more, int extra_ms) {
+  std::vector<std::string> a = args;
+  a.insert(a.begin(), SEEKSIM_CLI);
+  std::vector<char*> argv;
+  for (std::string& s : a) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, SEEKSIM_CLI, &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < give_up) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (Records(dir) >= before + more) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(extra_ms));
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 TEST_F(DatasetGenerationTest, SurvivesTwentyFiveKillsAndCompletesToTheSameBytes) {
-  // 48 frames: start-up takes about 0.75 s here and the frames about 1 s more, so the kills land
-  // while frames are being written.
+  // Each kill is placed by progress, not by the clock (CI machines are loaded and slow): after a
+  // seeded number of new frames (0 = during start-up) and a seeded extra 0-20 ms, within a frame.
   constexpr int kKillFrames = 48;
   GenerateOptions whole = Small(Fresh("kill_reference"));
   whole.frames = kKillFrames;
@@ -249,30 +288,34 @@ TEST_F(DatasetGenerationTest, SurvivesTwentyFiveKillsAndCompletesToTheSameBytes)
   const std::vector<std::string> args = {"generate", "--scenario", "st12_green_box", "--frames", std::to_string(kKillFrames),
                                          "--width", "160", "--height", "120", "--out", dir, "--quiet"};
   std::mt19937_64 rng(2026);
-  std::uniform_int_distribution<int> delay_ms(500, 1800);
-  int kills = 0, kills_while_writing = 0;
-  bool finished = false;
-  for (int round = 0; round < 60 && kills < 25; ++round) {
-    finished = RunAndKill(args, std::chrono::milliseconds(delay_ms(rng)));
-    if (finished) {
-      // It completed before the kill: start again from scratch to get more kills in.
+  int kills = 0, kills_while_writing = 0, completions = 0;
+  for (int round = 0; round < 80 && kills < 25; ++round) {
+    const int before = fs::exists(fs::path(dir) / "dataset.json") ? kKillFrames : Records(dir);
+    if (before >= kKillFrames - 2) {
+      // Nearly or wholly done: let it finish, then start again from scratch for more kills.
+      EXPECT_TRUE(RunAndKillAfterFrames(args, dir, before, kKillFrames, 0));
+      ++completions;
+      fs::remove_all(dir);
+      continue;
+    }
+    const int more = std::uniform_int_distribution<int>(0, std::min(12, kKillFrames - 2 - before))(rng);
+    const int extra_ms = std::uniform_int_distribution<int>(0, 20)(rng);
+    if (RunAndKillAfterFrames(args, dir, before, more, extra_ms)) {
+      ++completions;
       fs::remove_all(dir);
       continue;
     }
     ++kills;
     ExpectNothingPartial(dir);
     if (HasFailure()) return;
-    // A kill while frames were being written: some frames recorded, the dataset not finished.
-    int records = 0;
-    std::error_code ec;
-    for (fs::directory_iterator it(fs::path(dir) / ".progress" / "frames", ec), end; !ec && it != end; it.increment(ec)) ++records;
-    if (records > 0 && !fs::exists(fs::path(dir) / "dataset.json")) ++kills_while_writing;
+    if (Records(dir) > 0 && !fs::exists(fs::path(dir) / "dataset.json")) ++kills_while_writing;
   }
-  std::printf("kills: %d, of which %d while frames were being written\n", kills, kills_while_writing);
+  std::printf("kills: %d, of which %d after frames were written; %d completed runs between\n", kills,
+              kills_while_writing, completions);
   EXPECT_GE(kills, 20);
   EXPECT_GE(kills_while_writing, 10);
   // The rerun completes what the kills left.
-  EXPECT_TRUE(RunAndKill(args, std::chrono::milliseconds(60000)));
+  EXPECT_TRUE(RunAndKillAfterFrames(args, dir, 0, 10 * kKillFrames, 0));
   EXPECT_EQ(Tree(dir), Tree(whole.out));
 }
 

@@ -6,6 +6,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -28,7 +29,7 @@ std::string Generate(const std::string& scenario, int frames, const std::string&
   GenerateOptions o;
   o.scenario = scenario;
   o.frames = frames;
-  o.out = ::testing::TempDir() + "/dataset_training_" + name;
+  o.out = ::testing::TempDir() + "/dataset_training_" + std::to_string(getpid()) + "_" + name;
   o.width = 320;
   o.height = 240;
   o.quiet = true;
