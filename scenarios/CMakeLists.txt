@@ -35,6 +35,7 @@ seeksim_library(seeksim_scenarios
     generate_benchmark.cc
     bop_reader.cc
     dataset_training.cc
+    report.cc
     interaction_scenario.cc
     interaction_world.cc
     interaction_view.cc

@@ -162,6 +162,51 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
   return j;
 }
 
+GreenBoxTrial TrialFromJson(const nlohmann::json& j, const std::string& source) {
+  try {
+    GreenBoxTrial t;
+    t.index = j.at("index");
+    t.present = j.at("present");
+    if (t.present) t.truth = Eigen::Vector3d(j.at("truth").at("x"), j.at("truth").at("y"), j.at("truth").at("yaw"));
+    t.luminosity = j.value("luminosity", 1.0);
+    t.error = j.value("error", "");
+    const std::string status = j.at("status");
+    for (planner::SearchStatus s : {planner::SearchStatus::kFound, planner::SearchStatus::kBestFound,
+                                    planner::SearchStatus::kAbsent, planner::SearchStatus::kBudgetExhausted}) {
+      if (status == planner::SearchStatusName(s)) t.result.status = s;
+    }
+    t.result.probability = j.at("probability");
+    t.result.snapshots = j.at("snapshots");
+    t.result.travel_m = j.at("travel_m");
+    t.success = j.at("success");
+    t.error_mm = j.value("error_mm", 0.0);
+    t.wall_s = j.value("wall_s", 0.0);
+    if (j.contains("estimate")) {
+      detector::fusion::BoxEstimate e;
+      e.centre_B = Eigen::Vector3d(j["estimate"].at("x"), j["estimate"].at("y"), j["estimate"].at("z"));
+      e.yaw = j["estimate"].at("yaw");
+      t.result.location = e;
+    }
+    for (const nlohmann::json& s : j.at("steps")) {
+      planner::SearchStep step;
+      step.region.centre = Eigen::Vector2d(s.at("x"), s.at("y"));
+      step.region.half = s.at("half");
+      step.region.depth = s.at("depth");
+      step.probability = s.at("probability");
+      const std::string outcome = s.at("outcome");
+      for (planner::RegionOutcome o : {planner::RegionOutcome::kFound, planner::RegionOutcome::kRejected,
+                                       planner::RegionOutcome::kLikely, planner::RegionOutcome::kUnknown,
+                                       planner::RegionOutcome::kUnreachable}) {
+        if (outcome == planner::RegionOutcomeName(o)) step.outcome = o;
+      }
+      t.result.steps.push_back(step);
+    }
+    return t;
+  } catch (const nlohmann::json::exception& e) {
+    SEEKSIM_THROW(source << ": not a trial of seeksim run: " << e.what());
+  }
+}
+
 nlohmann::json SummaryJson(const GreenBoxSummary& s, const GreenBoxTrialOptions& o) {
   return {{"schema_version", 1},
           {"git_revision", kGitRevision},

@@ -65,5 +65,8 @@ GreenBoxSummary RunGreenBoxTrials(const GreenBoxTrialOptions& options, std::ostr
 std::string FormatSummary(const GreenBoxSummary& summary, const GreenBoxTrialOptions& options);
 nlohmann::json SummaryJson(const GreenBoxSummary& summary, const GreenBoxTrialOptions& options);
 nlohmann::json TrialJson(const GreenBoxTrial& trial);
+// Back from TrialJson (what a report needs: presence, truth, luminosity, status, snapshots, success,
+// error, the regions looked at and the estimate's centre). Throws naming `source` on a missing field.
+GreenBoxTrial TrialFromJson(const nlohmann::json& json, const std::string& source);
 
 }  // namespace seeksim::scenarios

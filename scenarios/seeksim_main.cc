@@ -26,6 +26,7 @@
 #include "scenarios/interaction_scenario.h"
 #include "scenarios/interaction_session.h"
 #include "scenarios/green_box_trials.h"
+#include "scenarios/report.h"
 #include "scenarios/robustness.h"
 #include "scenarios/roc.h"
 #include "scenarios/scenario_file.h"
@@ -257,6 +258,12 @@ int main(int argc, char** argv) {
   order_cmd->add_option("--out", order_out, "order JSON (with its provenance)")->required();
   order_cmd->add_option("--json", order_json, "write the figures as JSON");
 
+  ReportOptions report_options;
+  CLI::App* report_cmd = app.add_subcommand("report", "an HTML page with gnuplot plots of a run directory's outputs");
+  report_cmd->add_option("run_dir", report_options.run_dir, "directory with trial_NNNN.json, tune.csv, table3.json, robustness.json")
+      ->required();
+  report_cmd->add_option("--paths", report_options.path_trials, "trials whose search path is drawn")->check(CLI::Range(0, 1000));
+
   GreenBoxTrainingOptions train;
   std::string train_out = "out/green_box_model", train_json;
   CLI::App* train_cmd = app.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
@@ -467,6 +474,9 @@ int main(int argc, char** argv) {
                    {"test_file_order_ms_per_frame", r.test_file_order_ms_per_frame}},
                   order_json);
       }
+    } else if (report_cmd->parsed()) {
+      const ReportResult r = WriteReport(report_options, std::cout);
+      std::cout << "wrote " << r.html << " (" << r.sections.size() << " sections, " << r.images.size() << " images)\n";
     } else if (tune_cmd->parsed()) {
       for (const std::string& p : tune_params) tune.params.push_back(ParseSweptParameter(p, "--param"));
       std::tie(tune.shard_index, tune.shard_count) = ParseShard(tune_shard);

@@ -59,3 +59,4 @@ add_test(NAME slurm_array_test
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_array_test.sh $<TARGET_FILE:seeksim> ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_array_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 seeksim_test(scenarios_dataset_training_test scenarios/dataset_training_test.cc)
+seeksim_test(scenarios_report_test scenarios/report_test.cc)

@@ -38,6 +38,8 @@
     <light name="fill" directional="false" castshadow="false" pos="1.6 -1.4 2.4" dir="-0.5 0.45 -0.75" cutoff="60" exponent="2"
            diffuse="0.3 0.3 0.3" specular="0.1 0.1 0.1"/>
     <camera name="overview" pos="1.3 -1.1 1.2" xyaxes="0.6606 0.7507 -0.0000 -0.3808 0.3351 0.8618" fovy="45"/>
+    <!-- straight down over the workspace (image right = +x, image up = +y): seeksim report draws search paths on it -->
+    <camera name="top" pos="0 0 2.4" xyaxes="1 0 0 0 1 0" fovy="32"/>
   </worldbody>
 
   <!-- home: qpos lists every joint of the scene in model order (see models/README.md); ctrl = actuated joints -->
