@@ -68,11 +68,14 @@ RobustnessReport RunRobustness(const RobustnessOptions& o, std::ostream& progres
   for (const SweptParameter& f : o.faults) {
     RobustnessCurve curve;
     curve.fault = f.name;
-    bool holding = true;
+    bool holding = true, holding_relative = true;
     for (double level : f.values) {
       const RobustnessLevel r = box ? GreenBoxLevel(*box, f.name, level) : DetectionLevel(*detection, f.name, level);
       holding = holding && r.success_rate >= 0.9;
       if (holding) curve.last_level_at_90 = level;
+      const double first = curve.levels.empty() ? r.success_rate : curve.levels.front().success_rate;
+      holding_relative = holding_relative && r.success_rate >= 0.9 * first;
+      if (holding_relative) curve.last_level_at_90_of_first = level;
       progress << "  " << f.name << " = " << level << ": success " << r.success_rate << ", snapshots "
                << r.snapshots_mean << ", errors " << r.trial_errors << ", lost views " << r.lost_views << "\n"
                << std::flush;
@@ -102,6 +105,9 @@ std::string FormatRobustness(const RobustnessReport& r) {
     } else {
       os << "(none: below 90% at the first level)\n";
     }
+    if (c.last_level_at_90_of_first) {
+      os << "  " << c.fault << ": success stays >= 90% of the first level's up to level " << *c.last_level_at_90_of_first << "\n";
+    }
   }
   return os.str();
 }
@@ -116,7 +122,9 @@ nlohmann::json RobustnessJson(const RobustnessReport& r) {
                         {"trial_errors", l.trial_errors}, {"lost_views", l.lost_views}});
     }
     faults.push_back({{"fault", c.fault}, {"levels", levels},
-                      {"last_level_at_90", c.last_level_at_90 ? nlohmann::json(*c.last_level_at_90) : nlohmann::json()}});
+                      {"last_level_at_90", c.last_level_at_90 ? nlohmann::json(*c.last_level_at_90) : nlohmann::json()},
+                      {"last_level_at_90_of_first",
+                       c.last_level_at_90_of_first ? nlohmann::json(*c.last_level_at_90_of_first) : nlohmann::json()}});
   }
   return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"scenario", r.scenario}, {"kind", r.kind},
           {"seed", r.seed}, {"trials", r.trials}, {"faults", faults}};

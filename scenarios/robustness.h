@@ -38,6 +38,9 @@ struct RobustnessCurve {
   std::string fault;
   std::vector<RobustnessLevel> levels;
   std::optional<double> last_level_at_90;  // none: below 90% already at the first level
+  // The same against 90% of the first (mildest) level's success rate, for experiments whose
+  // fault-free success is itself below 90% (single-view drawer detection).
+  std::optional<double> last_level_at_90_of_first;
 };
 
 struct RobustnessReport {

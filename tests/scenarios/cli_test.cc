@@ -373,5 +373,23 @@ TEST(CliTest, RunDispatchesADetectionScenario) {
   EXPECT_TRUE(j.contains("success_rate"));
 }
 
+TEST(CliTest, AMissingRenderingBackEndIsOneClearMessageAndWritesNothing) {
+  // Files that are not libraries, found first on the library path, stand for a missing OSMesa / EGL.
+  const std::string fake = ::testing::TempDir() + "/cli_no_gl";
+  fs::create_directories(fake);
+  for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so", "libEGL.so.1", "libEGL.so"}) {
+    std::ofstream(fake + "/" + name) << "not a library";
+  }
+  const std::string out = ::testing::TempDir() + "/cli_no_gl_out";
+  fs::remove_all(out);
+  CliRun r = Seeksim("render --scene st12_green_box --out " + out, "LD_LIBRARY_PATH=" + fake);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("seeksim: error: cannot open OSMesa (Debian package libosmesa6)"));
+  r = Seeksim("render --scene st12_green_box --out " + out, "LD_LIBRARY_PATH=" + fake + " SEEKSIM_GL=egl");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("seeksim: error: cannot open EGL (Debian package libegl1)"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace seeksim::scenarios
