@@ -41,11 +41,7 @@ DetectionScenario Parse(const YAML::Node& root, const std::string& w) {
 }  // namespace
 
 DetectionScenario DetectionScenarioFromYaml(const YAML::Node& root, const std::string& file) {
-  try {
-    return Parse(root, file);
-  } catch (const YAML::Exception& e) {
-    SEEKSIM_THROW(file << ": malformed scenario (line " << e.mark.line + 1 << "): " << e.msg);
-  }
+  return ParseScenario(root, file, Parse);
 }
 
 DetectionScenario LoadDetectionScenario(const std::string& name_or_path) {

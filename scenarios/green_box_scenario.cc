@@ -92,11 +92,7 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
 }  // namespace
 
 GreenBoxTrialOptions GreenBoxScenarioFromYaml(const YAML::Node& root, const std::string& file) {
-  try {
-    return Parse(root, file);
-  } catch (const YAML::Exception& e) {
-    SEEKSIM_THROW(file << ": malformed scenario (line " << e.mark.line + 1 << "): " << e.msg);
-  }
+  return ParseScenario(root, file, Parse);
 }
 
 GreenBoxTrialOptions LoadGreenBoxScenario(const std::string& name_or_path) {

@@ -16,12 +16,7 @@ InteractionScenario InteractionScenario::Load(const std::string& name_or_path) {
 }
 
 InteractionScenario InteractionScenario::FromYaml(const YAML::Node& root, const std::string& file) {
-  // The field readers name what they reject; yaml-cpp's own exceptions (odd node kinds) are named here.
-  try {
-    return Parse(root, file);
-  } catch (const YAML::Exception& e) {
-    SEEKSIM_THROW(file << ": malformed scenario (line " << e.mark.line + 1 << "): " << e.msg);
-  }
+  return ParseScenario(root, file, &InteractionScenario::Parse);
 }
 
 InteractionScenario InteractionScenario::Parse(const YAML::Node& root, const std::string& file) {

@@ -65,4 +65,8 @@ ScenarioFile OpenScenario(const std::string& name_or_path, const std::string& ki
   return s;
 }
 
+void ThrowMalformedScenario(const std::string& file, const YAML::Exception& e) {
+  SEEKSIM_THROW(file << ": malformed scenario (line " << e.mark.line + 1 << "): " << e.msg);
+}
+
 }  // namespace seeksim::scenarios

@@ -29,4 +29,17 @@ ScenarioFile OpenScenario(const std::string& name_or_path);
 // As OpenScenario, and throws unless the kind is `kind`.
 ScenarioFile OpenScenario(const std::string& name_or_path, const std::string& kind);
 
+[[noreturn]] void ThrowMalformedScenario(const std::string& file, const YAML::Exception& e);
+
+// Runs a kind's parser; yaml-cpp's own exceptions (odd node kinds the field readers did not catch)
+// become one error naming the file and the line.
+template <typename Parser>
+auto ParseScenario(const YAML::Node& root, const std::string& file, Parser parse) -> decltype(parse(root, file)) {
+  try {
+    return parse(root, file);
+  } catch (const YAML::Exception& e) {
+    ThrowMalformedScenario(file, e);
+  }
+}
+
 }  // namespace seeksim::scenarios
