@@ -7,6 +7,8 @@
 #include "detector/fusion/bayes_net.h"
 #include "detector/graph/check_order.h"
 #include "detector/graph/template_graph.h"
+#include "scenarios/detection_scenario.h"
+#include "scenarios/green_box_scenario.h"
 #include "scenarios/hand_trajectory.h"
 #include "scenarios/interaction_scenario.h"
 #include "scenarios/scene_catalog.h"
@@ -37,7 +39,12 @@ std::optional<YAML::Node> ParseYaml(const std::string& bytes) {
 }  // namespace
 
 void ScenarioYaml(const std::string& bytes) {
-  if (const auto root = ParseYaml(bytes)) Rejecting([&] { scenarios::InteractionScenario::FromYaml(*root, "fuzz.yaml"); });
+  // Every kind's loader sees every input: each must load it or reject it with seeksim::Error.
+  if (const auto root = ParseYaml(bytes)) {
+    Rejecting([&] { scenarios::InteractionScenario::FromYaml(*root, "fuzz.yaml"); });
+    Rejecting([&] { scenarios::GreenBoxScenarioFromYaml(*root, "fuzz.yaml"); });
+    Rejecting([&] { scenarios::DetectionScenarioFromYaml(*root, "fuzz.yaml"); });
+  }
 }
 
 void TemplateYaml(const std::string& bytes) {
