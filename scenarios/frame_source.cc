@@ -33,26 +33,10 @@ class GreenBoxSource final : public FrameSource {
   SourceFrame Render(int index, std::uint64_t seed) override {
     Rng rng(seed);
     const double half = o_.search.workspace.side / 2;
-    scene_.world->Reset("home");
-    scene_.SetClutter(o_.clutter);
-    scene_.RemoveDistractor();
     const bool present = Uniform(rng, 0, 1) >= o_.absent_rate;
-    Eigen::Vector3d box(0, 0, 0);
-    if (!present) {
-      scene_.RemoveBox();
-    } else {
-      box = o_.positions.empty() ? scene_.RandomPlacement(rng, half) : o_.positions[index % o_.positions.size()];
-      scene_.PlaceBox(box.x(), box.y(), box.z());
-    }
-    if (o_.distractor) {
-      const Eigen::Vector3d d = scene_.RandomPlacement(rng, half);
-      scene_.PlaceDistractor(d.x(), d.y());
-    }
-    const double luminosity =
-        (!o_.luminosities.empty()                   ? o_.luminosities[static_cast<size_t>(index) % o_.luminosities.size()]
-         : o_.luminosity_max > o_.luminosity_min ? Uniform(rng, o_.luminosity_min, o_.luminosity_max)
-                                                 : o_.luminosity_min) *
-        o_.view.light_scale * o_.view.faults.luminosity;
+    const GreenBoxLayout layout = SetUpGreenBoxTrial(scene_, o_, index, present, rng);
+    const Eigen::Vector3d& box = layout.box;
+    const double luminosity = layout.luminosity * o_.view.light_scale * o_.view.faults.luminosity;
     sim::IkOptions ik;
     ik.free_roll = true;
     ik.initial_guesses = {scene_.arm->joint_positions()};

@@ -15,7 +15,7 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
   GreenBoxTrialOptions o;
   o.scenario = std::filesystem::path(w).stem().string();
   yaml::CheckKeys(root, {"kind", "seed", "trials", "absent_rate", "policy", "model", "success_error_mm", "camera", "box",
-                         "lighting", "clutter", "distractor", "search", "arm", "faults"},
+                         "lighting", "clutter", "distractor", "occluder", "search", "arm", "faults"},
                   w);
   const std::string kind = yaml::String(root, "kind", w);
   SEEKSIM_THROW_UNLESS(kind == "green_box", w << ": field 'kind' = '" << kind << "' must be 'green_box'");
@@ -35,7 +35,8 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
   }
   if (const YAML::Node b = root["box"]) {
     const std::string at = w + ": box";
-    yaml::CheckKeys(b, {"positions"}, at);
+    yaml::CheckKeys(b, {"positions", "colour_jitter"}, at);
+    o.colour_jitter = yaml::NumberOr(b, "colour_jitter", 0, 0, 0.5, at);
     if (const YAML::Node p = b["positions"]) {
       SEEKSIM_THROW_UNLESS(p.IsSequence() && p.size() > 0, at << ": field 'positions' must be a non-empty list of [x, y, yaw_deg]");
       for (size_t i = 0; i < p.size(); ++i) {
@@ -64,6 +65,11 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
     const std::string at = w + ": distractor";
     yaml::CheckKeys(d, {"present"}, at);
     o.distractor = yaml::BooleanOr(d, "present", false, at);
+  }
+  if (const YAML::Node d = root["occluder"]) {
+    const std::string at = w + ": occluder";
+    yaml::CheckKeys(d, {"present"}, at);
+    o.occluder = yaml::BooleanOr(d, "present", false, at);
   }
   if (const YAML::Node s = root["search"]) {
     const std::string at = w + ": search";

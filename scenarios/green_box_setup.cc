@@ -19,6 +19,9 @@ GreenBoxScene GreenBoxScene::Load() {
   SEEKSIM_THROW_UNLESS(joint >= 0 && s.world->model().jnt_type[joint] == mjJNT_FREE, "green_box has no free joint");
   s.box_qpos = s.world->model().jnt_qposadr[joint];
   s.distractor_body = s.world->body_id("green_distractor");
+  s.occluder_body = s.world->body_id("occluder");
+  s.box_material = mj_name2id(&s.world->model(), mjOBJ_MATERIAL, "green_box_mat");
+  SEEKSIM_THROW_UNLESS(s.box_material >= 0, "st12_green_box: no material 'green_box_mat'");
   const mjModel& m = s.world->model();
   for (int b = 1; b < m.nbody; ++b) {
     if (m.body_parentid[b] == 0 && s.world->name_of(mjOBJ_BODY, b).rfind("clutter_", 0) == 0) {
@@ -56,6 +59,26 @@ void GreenBoxScene::PlaceDistractor(double x, double y) {
 }
 
 void GreenBoxScene::RemoveDistractor() { PlaceDistractor(6.0, 6.0); }
+
+void GreenBoxScene::PlaceOccluder(double x, double y, double yaw) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceOccluder: non-finite placement");
+  mjModel& m = world->mutable_model();
+  m.body_pos[3 * occluder_body] = x;
+  m.body_pos[3 * occluder_body + 1] = y;
+  m.body_quat[4 * occluder_body] = std::cos(yaw / 2);
+  m.body_quat[4 * occluder_body + 1] = 0;
+  m.body_quat[4 * occluder_body + 2] = 0;
+  m.body_quat[4 * occluder_body + 3] = std::sin(yaw / 2);
+  world->Forward();
+}
+
+void GreenBoxScene::RemoveOccluder() { PlaceOccluder(-6.0, 6.0, 0.0); }
+
+void GreenBoxScene::SetBoxColour(const Eigen::Vector3d& scale) {
+  SEEKSIM_THROW_UNLESS(scale.allFinite() && (scale.array() >= 0).all(), "SetBoxColour: invalid scale");
+  float* rgba = world->mutable_model().mat_rgba + 4 * box_material;
+  for (int k = 0; k < 3; ++k) rgba[k] = static_cast<float>(std::min(1.0, scale[k]));
+}
 
 void GreenBoxScene::SetClutter(bool present) {
   mjModel& m = world->mutable_model();

@@ -21,6 +21,8 @@ struct GreenBoxScene {
   int box_body = -1;
   int box_qpos = -1;
   int distractor_body = -1;
+  int occluder_body = -1;
+  int box_material = -1;
   std::vector<int> clutter_bodies;       // clutter_*
   std::vector<Eigen::Vector3d> clutter_home;
 
@@ -33,6 +35,11 @@ struct GreenBoxScene {
   // The green distractor on the floor at (x, y), or back at (6, 6).
   void PlaceDistractor(double x, double y);
   void RemoveDistractor();
+  // The bench over (x, y) turned by yaw, or back at (-6, 6).
+  void PlaceOccluder(double x, double y, double yaw);
+  void RemoveOccluder();
+  // Scales the box's colour (its material multiplies its texture) per channel; (1, 1, 1) = as modelled.
+  void SetBoxColour(const Eigen::Vector3d& scale);
   // The clutter where the scene has it, or all of it far outside the workspace.
   void SetClutter(bool present);
   // Ground truth: the box centre and yaw.

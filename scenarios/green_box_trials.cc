@@ -15,6 +15,70 @@
 #include "sim/frame_io.h"
 
 namespace seeksim::scenarios {
+void ApplyGreenBoxLayout(GreenBoxScene& scene, const GreenBoxLayout& l) {
+  scene.world->Reset("home");
+  scene.SetClutter(l.clutter);
+  if (l.present) {
+    scene.PlaceBox(l.box.x(), l.box.y(), l.box.z());
+  } else {
+    scene.RemoveBox();
+  }
+  if (l.distractor) {
+    scene.PlaceDistractor(l.distractor->x(), l.distractor->y());
+  } else {
+    scene.RemoveDistractor();
+  }
+  if (l.occluder) {
+    scene.PlaceOccluder(l.occluder->x(), l.occluder->y(), l.occluder->z());
+  } else {
+    scene.RemoveOccluder();
+  }
+  scene.SetBoxColour(l.colour);
+}
+
+GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptions& o, int i, bool present,
+                                  std::mt19937_64& rng) {
+  const double half = o.search.workspace.side / 2;
+  GreenBoxLayout l;
+  l.present = present;
+  l.clutter = o.clutter;
+  // The draws are made in this order, each against the scene as laid out so far.
+  ApplyGreenBoxLayout(scene, l);
+  if (present) {
+    l.box = o.positions.empty() ? scene.RandomPlacement(rng, half) : o.positions[i % o.positions.size()];
+    scene.PlaceBox(l.box.x(), l.box.y(), l.box.z());
+  }
+  if (o.distractor) {
+    const Eigen::Vector3d d = scene.RandomPlacement(rng, half);
+    l.distractor = d.head<2>();
+    scene.PlaceDistractor(d.x(), d.y());
+  }
+  if (!o.luminosities.empty()) {
+    const size_t p = std::max<size_t>(1, o.positions.size());
+    l.luminosity = o.luminosities[(i / p) % o.luminosities.size()];
+  } else if (o.luminosity_max > o.luminosity_min) {
+    l.luminosity = std::uniform_real_distribution<double>(o.luminosity_min, o.luminosity_max)(rng);
+  } else {
+    l.luminosity = o.luminosity_min;
+  }
+  if (o.occluder) {
+    // The bench's board (30 x 20 cm) 12-17 cm off the box's centre: it hides part of the box from above.
+    std::uniform_real_distribution<double> angle(-M_PI, M_PI), offset(0.12, 0.17);
+    const double a = angle(rng), r = offset(rng);
+    const Eigen::Vector3d at = present ? Eigen::Vector3d(l.box.x() + r * std::cos(a), l.box.y() + r * std::sin(a), 0)
+                                       : scene.RandomPlacement(rng, half);
+    l.occluder = Eigen::Vector3d(at.x(), at.y(), angle(rng));
+    scene.PlaceOccluder(l.occluder->x(), l.occluder->y(), l.occluder->z());
+  }
+  if (o.colour_jitter > 0) {
+    std::uniform_real_distribution<double> c(1 - o.colour_jitter, 1);
+    const double r = c(rng), g = c(rng), b = c(rng);
+    l.colour = Eigen::Vector3d(r, g, b);
+    scene.SetBoxColour(l.colour);
+  }
+  return l;
+}
+
 GreenBoxSummary RunGreenBoxTrials(const GreenBoxTrialOptions& o, std::ostream& progress) {
   SEEKSIM_THROW_UNLESS(o.trials >= 1, "--trials = " << o.trials << " must be >= 1");
   SEEKSIM_THROW_UNLESS(o.absent_rate >= 0 && o.absent_rate <= 1, "--absent-rate = " << o.absent_rate << " must be in [0, 1]");
@@ -36,30 +100,9 @@ GreenBoxSummary RunGreenBoxTrials(const GreenBoxTrialOptions& o, std::ostream& p
     std::mt19937_64 trial_rng(trial_seed);
     trial.present = unit(rng) >= o.absent_rate;
     try {
-      scene.world->Reset("home");
-      scene.SetClutter(o.clutter);
-      scene.RemoveDistractor();
-      if (!trial.present) {
-        scene.RemoveBox();
-      } else if (o.positions.empty()) {
-        trial.truth = scene.RandomPlacement(trial_rng, o.search.workspace.side / 2);
-        scene.PlaceBox(trial.truth.x(), trial.truth.y(), trial.truth.z());
-      } else {
-        trial.truth = o.positions[i % o.positions.size()];
-        scene.PlaceBox(trial.truth.x(), trial.truth.y(), trial.truth.z());
-      }
-      if (o.distractor) {
-        const Eigen::Vector3d d = scene.RandomPlacement(trial_rng, o.search.workspace.side / 2);
-        scene.PlaceDistractor(d.x(), d.y());
-      }
-      if (!o.luminosities.empty()) {
-        const size_t p = std::max<size_t>(1, o.positions.size());
-        trial.luminosity = o.luminosities[(i / p) % o.luminosities.size()];
-      } else if (o.luminosity_max > o.luminosity_min) {
-        trial.luminosity = std::uniform_real_distribution<double>(o.luminosity_min, o.luminosity_max)(trial_rng);
-      } else {
-        trial.luminosity = o.luminosity_min;
-      }
+      trial.layout = SetUpGreenBoxTrial(scene, o, i, trial.present, trial_rng);
+      trial.truth = trial.layout.box;
+      trial.luminosity = trial.layout.luminosity;
       planner::ViewOptions view = o.view;
       view.seed = trial_seed;
       view.light_scale *= trial.luminosity;
@@ -133,6 +176,10 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
   j["present"] = t.present;
   if (t.present) j["truth"] = {{"x", t.truth.x()}, {"y", t.truth.y()}, {"yaw", t.truth.z()}};
   j["luminosity"] = t.luminosity;
+  nlohmann::json layout = {{"clutter", t.layout.clutter}, {"box_colour", sim::VectorJson(t.layout.colour)}};
+  if (t.layout.distractor) layout["distractor"] = {t.layout.distractor->x(), t.layout.distractor->y()};
+  if (t.layout.occluder) layout["occluder"] = sim::VectorJson(*t.layout.occluder);
+  j["layout"] = layout;
   if (!t.error.empty()) j["error"] = t.error;
   j["status"] = t.error.empty() ? planner::SearchStatusName(t.result.status) : "error";
   j["message"] = t.result.message;
@@ -169,6 +216,15 @@ GreenBoxTrial TrialFromJson(const nlohmann::json& j, const std::string& source) 
     t.present = j.at("present");
     if (t.present) t.truth = Eigen::Vector3d(j.at("truth").at("x"), j.at("truth").at("y"), j.at("truth").at("yaw"));
     t.luminosity = j.value("luminosity", 1.0);
+    t.layout.present = t.present;
+    t.layout.box = t.truth;
+    if (j.contains("layout")) {
+      const nlohmann::json& l = j["layout"];
+      t.layout.clutter = l.value("clutter", true);
+      if (l.contains("box_colour")) t.layout.colour = Eigen::Vector3d(l["box_colour"][0], l["box_colour"][1], l["box_colour"][2]);
+      if (l.contains("distractor")) t.layout.distractor = Eigen::Vector2d(l["distractor"][0], l["distractor"][1]);
+      if (l.contains("occluder")) t.layout.occluder = Eigen::Vector3d(l["occluder"][0], l["occluder"][1], l["occluder"][2]);
+    }
     t.error = j.value("error", "");
     const std::string status = j.at("status");
     for (planner::SearchStatus s : {planner::SearchStatus::kFound, planner::SearchStatus::kBestFound,

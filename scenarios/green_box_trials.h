@@ -8,7 +8,9 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -34,8 +36,20 @@ struct GreenBoxTrialOptions {
   double luminosity_min = 1.0, luminosity_max = 1.0;
   bool clutter = true;              // the scene's non-green clutter stays in the workspace
   bool distractor = false;          // a second, plain green object at a random clear spot
+  bool occluder = false;            // a low bench over part of the box (or at a random spot without it)
+  double colour_jitter = 0;         // each colour channel of the box scaled by U(1 - j, 1) per trial
   planner::SearchOptions search;
   planner::ViewOptions view;        // view.faults: the injected faults
+};
+
+// What a trial laid out in the scene (also written into its JSON, so a report can draw it again).
+struct GreenBoxLayout {
+  bool present = false, clutter = true;
+  Eigen::Vector3d box = Eigen::Vector3d::Zero();                // x, y, yaw
+  std::optional<Eigen::Vector2d> distractor;
+  std::optional<Eigen::Vector3d> occluder;                      // x, y, yaw
+  Eigen::Vector3d colour = Eigen::Vector3d::Ones();             // the box's colour scale
+  double luminosity = 1;                                        // the index's light scale (before the view's and the faults')
 };
 
 struct GreenBoxTrial {
@@ -44,6 +58,7 @@ struct GreenBoxTrial {
   Eigen::Vector3d truth = Eigen::Vector3d::Zero();  // x, y, yaw
   planner::SearchResult result;
   double luminosity = 1;
+  GreenBoxLayout layout;
   double error_mm = 0;              // present and declared found only
   bool success = false;
   std::string error;                // the trial failed with this error (simulation, IK, ...); not success
@@ -60,6 +75,14 @@ struct GreenBoxSummary {
   double wall_s_per_trial = 0, travel_m_per_trial = 0;
   std::vector<GreenBoxTrial> runs;
 };
+
+struct GreenBoxScene;
+// Lays out trial (or dataset frame) `index` in the scene: clutter, box (random, fixed or absent),
+// distractor, occluder and box colour, drawing from `rng`.
+GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptions& options, int index, bool present,
+                                  std::mt19937_64& rng);
+// Puts a recorded layout back into the scene.
+void ApplyGreenBoxLayout(GreenBoxScene& scene, const GreenBoxLayout& layout);
 
 GreenBoxSummary RunGreenBoxTrials(const GreenBoxTrialOptions& options, std::ostream& progress);
 std::string FormatSummary(const GreenBoxSummary& summary, const GreenBoxTrialOptions& options);

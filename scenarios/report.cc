@@ -103,12 +103,7 @@ void WriteColumn(const std::string& path, const std::vector<double>& values) {
 
 // The search path of one trial over a rendered top view of the workspace with the box where it was.
 void DrawSearchPath(const GreenBoxTrial& t, GreenBoxScene& scene, const std::string& png) {
-  scene.world->Reset("home");
-  if (t.present) {
-    scene.PlaceBox(t.truth.x(), t.truth.y(), t.truth.z());
-  } else {
-    scene.RemoveBox();
-  }
+  ApplyGreenBoxLayout(scene, t.layout);
   sim::RenderOptions r;
   r.width = 800;
   r.height = 600;
@@ -131,7 +126,7 @@ void DrawSearchPath(const GreenBoxTrial& t, GreenBoxScene& scene, const std::str
     if (a && b) cv::rectangle(image, *a, *b, colour, 2);
     if (centre) {
       if (previous) cv::arrowedLine(image, *previous, *centre, cv::Scalar(255, 255, 255), 1, cv::LINE_AA, 0, 0.05);
-      Label(image, std::to_string(k), *centre + cv::Point(-6, 6), colour, 0.6);
+      Label(image, std::to_string(k), *centre + cv::Point(-6, 6), cv::Scalar(255, 255, 255), 0.6);
       previous = centre;
     }
   }

@@ -22,6 +22,7 @@
   <include file="../objects/green_box.xml"/>
   <include file="../objects/clutter.xml"/>
   <include file="../objects/green_distractor.xml"/>
+  <include file="../objects/occluder.xml"/>
 
   <worldbody>
     <geom name="floor" type="plane" pos="0 0 0" size="4 4 0.1" material="scene_mat_floor" contype="1" conaffinity="1"/>

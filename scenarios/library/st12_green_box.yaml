@@ -12,12 +12,15 @@ camera:
   width: 640
   height: 480
   sensor_noise: none         # none | xtion (the paper's camera was a plain colour camera)
-box: {}                      # positions: [[x, y, yaw_deg], ...]; absent = uniformly random, clear of clutter
+box:                         # positions: [[x, y, yaw_deg], ...]; absent = uniformly random, clear of clutter
+  colour_jitter: 0           # each colour channel of the box scaled by U(1 - j, 1) per trial (j <= 0.5)
 lighting:
   luminosity: [1.0, 1.0]     # each trial's light scale, uniform in [min, max]; or luminosities: [0.6, 1.0, 1.4]
 clutter: true                # the scene's red, blue, yellow, card and white clutter stays in the workspace
 distractor:
   present: false             # a second, plain green object at a random clear spot
+occluder:
+  present: false             # a low bench (30 x 20 cm board, 12 cm up) over part of the box
 search:
   max_depth: 3               # MAXDEPTH
   max_prob: 0.9              # MaxProbValue: FOUND at or above
