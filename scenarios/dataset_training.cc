@@ -12,31 +12,33 @@
 
 namespace seeksim::scenarios {
 
-GreenBoxTrainingResult TrainCptFromDataset(const std::string& dataset, const std::string& base_model, std::ostream& progress) {
+GreenBoxLabelledFrames LoadGreenBoxFrames(const std::string& dataset) {
   const BopReader reader(dataset);
   SEEKSIM_THROW_UNLESS(reader.request().value("scenario_kind", "") == "green_box",
-                       dataset << ": train-cpt needs a green_box dataset, not '" << reader.request().value("scenario_kind", "")
-                               << "'");
-  GreenBoxTrainingResult result;
-  result.model = detector::fusion::FusionModel::Load(base_model);
-  std::vector<sim::RgbdFrame> frames;
-  std::vector<Eigen::Isometry3d> poses;
-  std::vector<Eigen::Vector3d> truths;
-  int with_box = 0;
+                       dataset << ": CPTs are counted over a green_box dataset, not '"
+                               << reader.request().value("scenario_kind", "") << "'");
+  GreenBoxLabelledFrames out;
   for (int i = 0; i < reader.frames(); ++i) {
     BopFrame f = reader.Frame(i);
     Eigen::Vector3d box = Eigen::Vector3d::Constant(NAN);
     for (const BopObjectInstance& o : f.objects) {
       if (o.name == "green_box") box = o.X_BM.translation();  // labels only
     }
-    with_box += box.allFinite();
-    poses.push_back(f.frame.X_BC);
-    truths.push_back(box);
-    frames.push_back(std::move(f.frame));
+    out.with_box += box.allFinite();
+    out.poses.push_back(f.frame.X_BC);
+    out.truths.push_back(box);
+    out.frames.push_back(std::move(f.frame));
   }
-  progress << dataset << ": " << frames.size() << " frames, the box visible in " << with_box << "\n";
-  result.model.cpt = CountCpt(result.model, frames, poses, truths, planner::ViewOptions{}.border, &result.samples);
-  result.images = static_cast<int>(frames.size());
+  return out;
+}
+
+GreenBoxTrainingResult TrainCptFromDataset(const std::string& dataset, const std::string& base_model, std::ostream& progress) {
+  const GreenBoxLabelledFrames data = LoadGreenBoxFrames(dataset);
+  GreenBoxTrainingResult result;
+  result.model = detector::fusion::FusionModel::Load(base_model);
+  progress << dataset << ": " << data.frames.size() << " frames, the box visible in " << data.with_box << "\n";
+  result.model.cpt = CountCpt(result.model, data.frames, data.poses, data.truths, planner::ViewOptions{}.border, &result.samples);
+  result.images = static_cast<int>(data.frames.size());
   return result;
 }
 

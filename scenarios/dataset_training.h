@@ -17,6 +17,16 @@
 
 namespace seeksim::scenarios {
 
+// A green_box dataset's frames as CountCpt takes them: images, camera poses, box centres (NaN when
+// the box is not in view).
+struct GreenBoxLabelledFrames {
+  std::vector<sim::RgbdFrame> frames;
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<Eigen::Vector3d> truths;
+  int with_box = 0;
+};
+GreenBoxLabelledFrames LoadGreenBoxFrames(const std::string& dataset);
+
 GreenBoxTrainingResult TrainCptFromDataset(const std::string& dataset, const std::string& base_model, std::ostream& progress);
 
 struct OrderFromDataset {

@@ -242,6 +242,7 @@ int main(int argc, char** argv) {
       ->required();
   tune_cmd->add_option("--trials", tune.trials, "trials per point (default: the scenario's)")->check(CLI::Range(1, 100000));
   tune_cmd->add_option("--model", tune.model_dir, "trained detector (default: the scenario's)");
+  tune_cmd->add_option("--dataset", tune.dataset, "green_box dataset for the CPTs of detector cut-offs (colour_found, ...)");
   tune_cmd->add_option("--workers", tune.workers, "worker processes, each a share of the points")->check(CLI::Range(1, 64));
   tune_cmd->add_option("--out", tune_out, "directory for tune.csv");
   tune_cmd->add_option("--json", tune_json, "write the points, the front and the recommendation as JSON");

@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "scenarios/build_info.h"
+#include "scenarios/dataset_training.h"
 #include "scenarios/green_box_scenario.h"
 #include "scenarios/green_box_trials.h"
 #include "scenarios/worker_processes.h"
@@ -22,17 +24,38 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The detector's discretization cut-offs: SENSOR_LEVEL, e.g. colour_found.
+const char* const kSensors[] = {"colour", "shape", "texture"};
+const char* const kLevels[] = {"unlikely", "likely", "found"};
+
+bool IsDetectorParameter(const std::string& name) {
+  for (const char* s : kSensors) {
+    for (const char* l : kLevels) {
+      if (name == std::string(s) + "_" + l) return true;
+    }
+  }
+  return false;
+}
+
 std::string Canonical(const std::string& name) {
   if (name == "MAXDEPTH" || name == "max_depth") return "max_depth";
   if (name == "MaxProbValue" || name == "max_prob") return "max_prob";
   if (name == "MinProbValue" || name == "min_prob") return "min_prob";
-  if (name == "max_snapshots" || name == "initial_splits" || name == "margin") return name;
+  if (name == "max_snapshots" || name == "initial_splits" || name == "margin" || IsDetectorParameter(name)) return name;
   SEEKSIM_THROW("--param " << name << ": not a tunable parameter (MAXDEPTH, MaxProbValue, MinProbValue, max_snapshots, "
-                              "initial_splits, margin)");
+                              "initial_splits, margin, or a cut-off SENSOR_LEVEL: colour|shape|texture _ "
+                              "unlikely|likely|found)");
+}
+
+void ApplyCutOff(detector::fusion::FusionOptions& f, const std::string& name, double v) {
+  const std::string sensor = name.substr(0, name.find('_')), level = name.substr(name.find('_') + 1);
+  detector::fusion::LevelThresholds& t = sensor == "colour" ? f.colour : sensor == "shape" ? f.shape : f.texture;
+  (level == "unlikely" ? t.unlikely : level == "likely" ? t.likely : t.found) = v;
 }
 
 void Apply(GreenBoxTrialOptions& o, const std::string& name, double v) {
   const std::string n = Canonical(name);
+  if (IsDetectorParameter(n)) return;  // the detector's model: see RunPoint
   auto integer = [&](double x) {
     SEEKSIM_THROW_UNLESS(x == std::floor(x), "--param " << name << " = " << x << " must be an integer");
     return static_cast<int>(x);
@@ -43,6 +66,13 @@ void Apply(GreenBoxTrialOptions& o, const std::string& name, double v) {
   if (n == "max_snapshots") o.search.max_snapshots = integer(v);
   if (n == "initial_splits") o.search.initial_splits = integer(v);
   if (n == "margin") o.search.margin = v;
+}
+
+bool AnyDetectorParameter(const std::vector<SweptParameter>& params) {
+  for (const SweptParameter& p : params) {
+    if (IsDetectorParameter(p.name)) return true;
+  }
+  return false;
 }
 
 std::string Describe(const std::vector<std::string>& names, const std::vector<double>& values) {
@@ -137,12 +167,21 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
     for (size_t k = 0; k < values.size(); ++k) Apply(t, o.params[k].name, values[k]);
     try {
       t.search.Validate();
+      detector::fusion::FusionOptions cut_offs;
+      for (size_t k = 0; k < values.size(); ++k) {
+        if (IsDetectorParameter(o.params[k].name)) ApplyCutOff(cut_offs, o.params[k].name, values[k]);
+      }
+      cut_offs.Validate();
       valid.push_back(values);
     } catch (const Error& e) {
       report.skipped.push_back(Describe(report.names, values) + ": " + e.what());
     }
   }
   SEEKSIM_THROW_UNLESS(!valid.empty(), "tune: no valid point in the grid (" << report.skipped.front() << ")");
+  const bool detector_points = AnyDetectorParameter(o.params);
+  SEEKSIM_THROW_UNLESS(!detector_points || !o.dataset.empty(),
+                       "tune: the detector's cut-offs change its CPTs, which are counted again for every point: give "
+                       "--dataset (a green_box dataset of seeksim generate)");
 
   if (o.workers > 1) {
     const std::string dir = fs::temp_directory_path() / ("seeksim_tune_" + std::to_string(getpid()));
@@ -152,6 +191,10 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
       std::vector<std::string> a = {"tune", "--scenario", o.scenario, "--trials", std::to_string(base.trials),
                                     "--model", base.model_dir, "--shard", std::to_string(w) + "/" + std::to_string(o.workers),
                                     "--shard-out", dir + "/" + std::to_string(w) + ".json"};
+      if (!o.dataset.empty()) {
+        a.push_back("--dataset");
+        a.push_back(o.dataset);
+      }
       for (const SweptParameter& p : o.params) {
         std::ostringstream values;
         for (size_t k = 0; k < p.values.size(); ++k) values << (k ? "," : "") << std::setprecision(17) << p.values[k];
@@ -176,13 +219,33 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
     fs::remove_all(dir);
   } else {
     nlohmann::json shard_points = nlohmann::json::array(), shard_indices = nlohmann::json::array();
+    // With detector cut-offs in the grid: the training frames, read once, and a model per point.
+    GreenBoxLabelledFrames training;
+    std::optional<detector::fusion::FusionModel> base_model;
+    const std::string point_models = fs::temp_directory_path() / ("seeksim_tune_models_" + std::to_string(getpid()));
+    if (detector_points) {
+      training = LoadGreenBoxFrames(o.dataset);
+      base_model = detector::fusion::FusionModel::Load(base.model_dir);
+      progress << "  " << o.dataset << ": " << training.frames.size() << " training frames for the CPTs\n";
+    }
     for (size_t i = 0; i < valid.size(); ++i) {
       if (static_cast<int>(i % o.shard_count) != o.shard_index) continue;
       GreenBoxTrialOptions t = base;
       for (size_t k = 0; k < valid[i].size(); ++k) Apply(t, o.params[k].name, valid[i][k]);
       const auto p0 = std::chrono::steady_clock::now();
+      if (detector_points) {
+        // The cut-offs decide which level each score falls in, so the CPTs are counted again with them.
+        detector::fusion::FusionModel model = *base_model;
+        for (size_t k = 0; k < valid[i].size(); ++k) {
+          if (IsDetectorParameter(o.params[k].name)) ApplyCutOff(model.options, o.params[k].name, valid[i][k]);
+        }
+        model.cpt = CountCpt(model, training.frames, training.poses, training.truths, t.view.border, nullptr);
+        t.model_dir = point_models + "/" + std::to_string(i);
+        model.Save(t.model_dir);
+      }
       std::ostringstream quiet;
       const GreenBoxSummary s = RunGreenBoxTrials(t, quiet);
+      if (detector_points) fs::remove_all(t.model_dir);
       TunePoint p;
       p.values = valid[i];
       p.success_rate = s.success_rate;
@@ -197,6 +260,7 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
       shard_indices.push_back(i);
       report.points.push_back(p);
     }
+    if (detector_points) fs::remove_all(point_models);
     if (!o.shard_out.empty()) {
       sim::WriteTextAtomically(nlohmann::json{{"indices", shard_indices}, {"points", shard_points}}.dump() + "\n", o.shard_out);
     }

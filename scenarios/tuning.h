@@ -6,7 +6,10 @@
 // snapshots, then the smallest error.
 //
 // Parameters (seed 001's names or ours): MAXDEPTH | max_depth, MaxProbValue |
-// max_prob, MinProbValue | min_prob, max_snapshots, initial_splits, margin.
+// max_prob, MinProbValue | min_prob, max_snapshots, initial_splits, margin; and
+// the detector's discretization cut-offs SENSOR_LEVEL (colour|shape|texture _
+// unlikely|likely|found), for which every point counts the CPTs again over a
+// stored green_box dataset (--dataset) with its cut-offs before its trials.
 // Points with MinProbValue >= MaxProbValue are left out and listed.
 // --workers W runs W worker processes, each a share of the points (as Slurm
 // array tasks would), and reports the speed-up as the sum of the points' times
@@ -54,6 +57,7 @@ struct TuneOptions {
   std::vector<SweptParameter> params;
   int trials = 0;            // 0 = the scenario's
   std::string model_dir;     // empty = the scenario's
+  std::string dataset;       // with detector cut-offs in the grid: the green_box dataset their CPTs are counted on
   int workers = 1;
   int shard_index = 0, shard_count = 1;  // a worker's share: points p with p % count == index
   std::string shard_out;     // a worker writes its points here (JSON)

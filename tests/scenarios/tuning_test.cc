@@ -93,6 +93,24 @@ TEST(TuningTest, OneAndTwoWorkersGiveTheSameCsv) {
   EXPECT_EQ(j["workers"], 2);
   EXPECT_TRUE(j["recommended"].contains("MAXDEPTH"));
   EXPECT_GT(j["speedup"].get<double>(), 0.0);
+
+  // The detector's cut-offs: each point counts the CPTs again over a stored dataset.
+  const std::string missing = std::string(SEEKSIM_CLI) + " tune --scenario st12_green_box --model " + model +
+                              " --param colour_found=0.6,0.8 --trials 1 --out " + dir + "/nodata 2>&1";
+  FILE* pipe = popen(missing.c_str(), "r");
+  std::array<char, 4096> buffer;
+  std::string error;
+  for (size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) error.append(buffer.data(), n);
+  EXPECT_NE(pclose(pipe), 0);
+  EXPECT_THAT(error, ::testing::HasSubstr("give --dataset"));
+  Seeksim("generate --scenario st12_green_box --frames 8 --width 320 --height 240 --quiet --out " + dir + "/ds");
+  const std::string cut = Seeksim("tune --scenario st12_green_box --model " + model + " --dataset " + dir +
+                                  "/ds --param colour_found=0.3,0.8 --trials 1 --out " + dir + "/cut");
+  // 0.3 lies below the colour test's "likely" cut-off (0.4): not a valid discretization, left out.
+  EXPECT_THAT(cut, ::testing::HasSubstr("left out: colour_found=0.3"));
+  EXPECT_THAT(cut, ::testing::HasSubstr("8 training frames for the CPTs"));
+  const std::string csv2 = Read(dir + "/cut/tune.csv");
+  EXPECT_EQ(std::count(csv2.begin(), csv2.end(), '\n'), 2) << csv2;  // header + the 0.8 point
 }
 
 }  // namespace
