@@ -23,7 +23,8 @@ struct DetectionScenario {
   double absent_rate = 0.0;               // fraction of trials without the target
   int width = 640, height = 480;
   std::string noise = "xtion";            // none | xtion
-  std::string order_file;                 // check order JSON; empty = the greedy order learned on the fly
+  std::string order_file;                 // check order JSON; empty = the template's file order
+  std::string template_file;              // the target's template graph YAML; empty = the shipped one
   int views = 3;                          // views per trial (retries after a lost frame or failed detection)
   sim::FaultOptions faults;
 };

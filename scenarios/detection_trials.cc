@@ -19,7 +19,7 @@ namespace seeksim::scenarios {
 
 DetectionSummary RunDetectionTrials(const DetectionScenario& s, std::ostream& progress) {
   s.faults.Validate(s.name + ": faults");
-  const detector::graph::TargetDetector detector = detector::graph::TargetDetector::Load(s.target, s.order_file);
+  const detector::graph::TargetDetector detector = detector::graph::TargetDetector::Load(s.template_file.empty() ? s.target : s.template_file, s.order_file);
   const sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::FromName(s.noise);
   detector::graph::SegmentationOptions segmentation;
   TargetScene scene(s.target);

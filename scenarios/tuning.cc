@@ -12,7 +12,11 @@
 #include <sstream>
 
 #include "scenarios/build_info.h"
+#include "detector/graph/template_graph.h"
 #include "scenarios/dataset_training.h"
+#include "scenarios/detection_scenario.h"
+#include "scenarios/detection_trials.h"
+#include "scenarios/scenario_file.h"
 #include "scenarios/green_box_scenario.h"
 #include "scenarios/green_box_trials.h"
 #include "scenarios/worker_processes.h"
@@ -68,6 +72,73 @@ void Apply(GreenBoxTrialOptions& o, const std::string& name, double v) {
   if (n == "margin") o.search.margin = v;
 }
 
+// Sets NODE.TYPE.FIELD[i] of a template graph (an edge's NODE is "a-b"); throws naming the parameter
+// when the node, the constraint or the field is not in the template.
+void SetTemplateParameter(YAML::Node& root, const std::string& name, double value) {
+  const size_t a = name.find('.'), b = name.find('.', a + 1);
+  SEEKSIM_THROW_UNLESS(a != std::string::npos && b != std::string::npos,
+                       "--param " << name << ": a constraint threshold is NODE.TYPE.FIELD or NODE.TYPE.FIELD[i]");
+  const std::string node = name.substr(0, a), type = name.substr(a + 1, b - a - 1);
+  std::string field = name.substr(b + 1);
+  int index = -1;
+  if (const size_t br = field.find('['); br != std::string::npos) {
+    index = std::atoi(field.c_str() + br + 1);
+    field = field.substr(0, br);
+  }
+  YAML::Node constraints;
+  if (node.find('-') == std::string::npos) {
+    SEEKSIM_THROW_UNLESS(root["nodes"] && root["nodes"][node], "--param " << name << ": the template has no node '" << node << "'");
+    constraints = root["nodes"][node]["constraints"];
+  } else {
+    const std::string first = node.substr(0, node.find('-')), second = node.substr(node.find('-') + 1);
+    for (YAML::Node edge : root["edges"]) {
+      if (edge["nodes"][0].as<std::string>() == first && edge["nodes"][1].as<std::string>() == second) constraints = edge["constraints"];
+    }
+    SEEKSIM_THROW_UNLESS(constraints, "--param " << name << ": the template has no edge " << first << "-" << second);
+  }
+  for (YAML::Node c : constraints) {
+    if (c["type"].as<std::string>() != type) continue;
+    SEEKSIM_THROW_UNLESS(c[field], "--param " << name << ": constraint " << type << " of " << node << " has no field '" << field << "'");
+    if (index < 0) {
+      SEEKSIM_THROW_UNLESS(c[field].IsScalar(), "--param " << name << ": field '" << field << "' is a list; name an element [i]");
+      c[field] = value;
+    } else {
+      SEEKSIM_THROW_UNLESS(c[field].IsSequence() && index < static_cast<int>(c[field].size()),
+                           "--param " << name << ": field '" << field << "' has no element " << index);
+      c[field][index] = value;
+    }
+    return;
+  }
+  SEEKSIM_THROW("--param " << name << ": node " << node << " has no " << type << " constraint");
+}
+
+// The template with the point's thresholds, as YAML text (parsed by TargetTemplates to validate it).
+std::string TemplateFor(const std::string& target, const std::vector<SweptParameter>& params, const std::vector<double>& values) {
+  YAML::Node root = YAML::LoadFile(detector::graph::ShippedTemplatePath(target));
+  for (size_t k = 0; k < params.size(); ++k) SetTemplateParameter(root, params[k].name, values[k]);
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+TunePoint DetectionPoint(const DetectionScenario& base, const std::vector<SweptParameter>& params,
+                         const std::vector<double>& values, const std::string& dir) {
+  DetectionScenario d = base;
+  fs::create_directories(dir);
+  d.template_file = dir + "/" + base.target + ".yaml";
+  sim::WriteTextAtomically(TemplateFor(base.target, params, values), d.template_file);
+  std::ostringstream quiet;
+  const DetectionSummary s = RunDetectionTrials(d, quiet);
+  fs::remove_all(dir);
+  TunePoint p;
+  p.values = values;
+  p.success_rate = s.success_rate;
+  p.snapshots_mean = s.views_mean;
+  p.error_mm_median = s.error_mm_median;
+  p.trial_errors = s.trial_errors;
+  return p;
+}
+
 bool AnyDetectorParameter(const std::vector<SweptParameter>& params) {
   for (const SweptParameter& p : params) {
     if (IsDetectorParameter(p.name)) return true;
@@ -116,11 +187,11 @@ std::vector<std::vector<double>> GridPoints(const std::vector<SweptParameter>& p
 }
 
 int ParetoAndRecommend(std::vector<TunePoint>& points) {
-  auto dominates = [](const TunePoint& a, const TunePoint& b) {
-    const bool no_worse = a.success_rate >= b.success_rate && a.snapshots_mean <= b.snapshots_mean &&
-                          a.error_mm_median <= b.error_mm_median;
-    const bool better = a.success_rate > b.success_rate || a.snapshots_mean < b.snapshots_mean ||
-                        a.error_mm_median < b.error_mm_median;
+  // A point that found nothing has no error to speak of (its median reads 0): it counts as the worst.
+  auto error = [](const TunePoint& p) { return p.success_rate > 0 ? p.error_mm_median : INFINITY; };
+  auto dominates = [&](const TunePoint& a, const TunePoint& b) {
+    const bool no_worse = a.success_rate >= b.success_rate && a.snapshots_mean <= b.snapshots_mean && error(a) <= error(b);
+    const bool better = a.success_rate > b.success_rate || a.snapshots_mean < b.snapshots_mean || error(a) < error(b);
     return no_worse && better;
   };
   int best = -1;
@@ -136,7 +207,7 @@ int ParetoAndRecommend(std::vector<TunePoint>& points) {
     const TunePoint& p = points[i];
     if (p.success_rate != b.success_rate ? p.success_rate > b.success_rate
         : p.snapshots_mean != b.snapshots_mean ? p.snapshots_mean < b.snapshots_mean
-                                               : p.error_mm_median < b.error_mm_median) {
+                                               : error(p) < error(b)) {
       best = static_cast<int>(i);
     }
   }
@@ -147,22 +218,46 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
   SEEKSIM_THROW_UNLESS(!o.params.empty(), "tune: give at least one --param NAME=VALUES");
   SEEKSIM_THROW_UNLESS(o.workers >= 1 && o.workers <= 64, "--workers = " << o.workers << " must be in [1, 64]");
   const auto t0 = std::chrono::steady_clock::now();
-  GreenBoxTrialOptions base = LoadGreenBoxScenario(o.scenario);
-  if (o.trials > 0) base.trials = o.trials;
-  if (!o.model_dir.empty()) base.model_dir = o.model_dir;
-  base.out_dir.clear();
+  const ScenarioFile file = OpenScenario(o.scenario);
+  SEEKSIM_THROW_UNLESS(file.kind == "green_box" || file.kind == "detection",
+                       file.file << ": tune sweeps green_box and detection scenarios, not kind '" << file.kind << "'");
+  std::optional<DetectionScenario> detection;
+  GreenBoxTrialOptions base;
   TuneReport report;
-  report.scenario = base.scenario;
-  report.seed = base.seed;
-  report.trials = base.trials;
+  if (file.kind == "detection") {
+    detection = LoadDetectionScenario(file.file);
+    if (o.trials > 0) detection->trials = o.trials;
+    report.scenario = detection->name;
+    report.seed = detection->seed;
+    report.trials = base.trials = detection->trials;
+  } else {
+    base = LoadGreenBoxScenario(file.file);
+    if (o.trials > 0) base.trials = o.trials;
+    if (!o.model_dir.empty()) base.model_dir = o.model_dir;
+    base.out_dir.clear();
+    report.scenario = base.scenario;
+    report.seed = base.seed;
+    report.trials = base.trials;
+  }
   report.workers = o.workers;
   for (const SweptParameter& p : o.params) {
-    Canonical(p.name);
+    if (!detection) Canonical(p.name);
     report.names.push_back(p.name);
   }
   // The valid points, in grid order.
   std::vector<std::vector<double>> valid;
   for (const std::vector<double>& values : GridPoints(o.params)) {
+    if (detection) {
+      // A name the template does not have is an error; thresholds it rejects leave the point out.
+      const std::string yaml = TemplateFor(detection->target, o.params, values);
+      try {
+        detector::graph::TargetTemplates::Parse(yaml, Describe(report.names, values));
+        valid.push_back(values);
+      } catch (const Error& e) {
+        report.skipped.push_back(Describe(report.names, values) + ": " + e.what());
+      }
+      continue;
+    }
     GreenBoxTrialOptions t = base;
     for (size_t k = 0; k < values.size(); ++k) Apply(t, o.params[k].name, values[k]);
     try {
@@ -178,7 +273,7 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
     }
   }
   SEEKSIM_THROW_UNLESS(!valid.empty(), "tune: no valid point in the grid (" << report.skipped.front() << ")");
-  const bool detector_points = AnyDetectorParameter(o.params);
+  const bool detector_points = !detection && AnyDetectorParameter(o.params);
   SEEKSIM_THROW_UNLESS(!detector_points || !o.dataset.empty(),
                        "tune: the detector's cut-offs change its CPTs, which are counted again for every point: give "
                        "--dataset (a green_box dataset of seeksim generate)");
@@ -230,6 +325,18 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
     }
     for (size_t i = 0; i < valid.size(); ++i) {
       if (static_cast<int>(i % o.shard_count) != o.shard_index) continue;
+      if (detection) {
+        const auto p0 = std::chrono::steady_clock::now();
+        TunePoint p = DetectionPoint(*detection, o.params, valid[i], point_models + "/" + std::to_string(i));
+        p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+        progress << "  " << Describe(report.names, p.values) << ": success " << p.success_rate << ", views "
+                 << p.snapshots_mean << ", error " << p.error_mm_median << " mm (" << p.wall_s << " s)\n"
+                 << std::flush;
+        shard_points.push_back(PointJson(p));
+        shard_indices.push_back(i);
+        report.points.push_back(p);
+        continue;
+      }
       GreenBoxTrialOptions t = base;
       for (size_t k = 0; k < valid[i].size(); ++k) Apply(t, o.params[k].name, valid[i][k]);
       const auto p0 = std::chrono::steady_clock::now();
@@ -260,7 +367,7 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
       shard_indices.push_back(i);
       report.points.push_back(p);
     }
-    if (detector_points) fs::remove_all(point_models);
+    if (detector_points || detection) fs::remove_all(point_models);
     if (!o.shard_out.empty()) {
       sim::WriteTextAtomically(nlohmann::json{{"indices", shard_indices}, {"points", shard_points}}.dump() + "\n", o.shard_out);
     }

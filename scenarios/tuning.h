@@ -11,6 +11,11 @@
 // unlikely|likely|found), for which every point counts the CPTs again over a
 // stored green_box dataset (--dataset) with its cut-offs before its trials.
 // Points with MinProbValue >= MaxProbValue are left out and listed.
+//
+// On a detection scenario the parameters are the target template's constraint
+// thresholds, NODE.TYPE.FIELD or NODE.TYPE.FIELD[i] (an edge's NODE is
+// "top-front"), e.g. top.orientation.max_angle_deg or front.size.width[0]; every
+// point runs the detection trials with its template, and "snapshots" are views.
 // --workers W runs W worker processes, each a share of the points (as Slurm
 // array tasks would), and reports the speed-up as the sum of the points' times
 // over the wall time.

@@ -29,6 +29,41 @@ TEST(TuningTest, GridIsTheCartesianProductLastParameterFastest) {
   EXPECT_THROW(ParseSweptParameter("m=1,,2", "--param"), Error);
 }
 
+TEST(TuningTest, APointThatFoundNothingIsNotOnTheFront) {
+  std::vector<TunePoint> points(2);
+  points[0].values = {1};
+  points[0].success_rate = 0.8, points[0].snapshots_mean = 1, points[0].error_mm_median = 7.6;
+  points[1].values = {2};
+  points[1].success_rate = 0, points[1].snapshots_mean = 1, points[1].error_mm_median = 0;  // nothing found
+  EXPECT_EQ(ParetoAndRecommend(points), 0);
+  EXPECT_TRUE(points[0].pareto);
+  EXPECT_FALSE(points[1].pareto);
+}
+
+TEST(TuningTest, SweepsAConstraintThresholdOfTheDrawerTemplate) {
+  std::ostringstream log;
+  TuneOptions o;
+  o.scenario = "drawer_detection";
+  o.trials = 2;
+  o.params = {ParseSweptParameter("front.size.width[0]=0.08,0.5", "--param"),
+              ParseSweptParameter("top.orientation.max_angle_deg=15", "--param")};
+  const TuneReport r = RunTune(o, log);
+  ASSERT_EQ(r.points.size(), 2u);
+  // A front at least 0.5 m tall is no drawer front: nothing is found with it.
+  EXPECT_EQ(r.points[1].success_rate, 0.0) << log.str();
+  EXPECT_GE(r.points[0].success_rate, r.points[1].success_rate);
+  EXPECT_EQ(r.points[0].snapshots_mean, 1.0);  // views per trial
+  o.params = {ParseSweptParameter("back.size.width[0]=0.1", "--param")};
+  try {
+    RunTune(o, log);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("the template has no node 'back'"));
+  }
+  o.params = {ParseSweptParameter("front.size.width=0.1", "--param")};
+  EXPECT_THROW(RunTune(o, log), Error);  // a list field needs an element
+}
+
 TEST(TuningTest, FindsTheKnownOptimumOfAScriptedObjective) {
   // Success peaks at MAXDEPTH 4 and MaxProb 0.9; snapshots grow with depth; error falls with MaxProb.
   std::vector<TunePoint> points;
