@@ -32,7 +32,18 @@ namespace {
 const char* const kSensors[] = {"colour", "shape", "texture"};
 const char* const kLevels[] = {"unlikely", "likely", "found"};
 
+// The colour test's HSV bounds: hsv_lower_h ... hsv_upper_v (OpenCV units: H 0-180, S and V 0-255).
+int HsvChannel(const std::string& name) {
+  for (int c = 0; c < 3; ++c) {
+    for (const char* side : {"lower", "upper"}) {
+      if (name == std::string("hsv_") + side + "_" + "hsv"[c]) return c;
+    }
+  }
+  return -1;
+}
+
 bool IsDetectorParameter(const std::string& name) {
+  if (HsvChannel(name) >= 0) return true;
   for (const char* s : kSensors) {
     for (const char* l : kLevels) {
       if (name == std::string(s) + "_" + l) return true;
@@ -47,11 +58,16 @@ std::string Canonical(const std::string& name) {
   if (name == "MinProbValue" || name == "min_prob") return "min_prob";
   if (name == "max_snapshots" || name == "initial_splits" || name == "margin" || IsDetectorParameter(name)) return name;
   SEEKSIM_THROW("--param " << name << ": not a tunable parameter (MAXDEPTH, MaxProbValue, MinProbValue, max_snapshots, "
-                              "initial_splits, margin, or a cut-off SENSOR_LEVEL: colour|shape|texture _ "
-                              "unlikely|likely|found)");
+                              "initial_splits, margin, a cut-off SENSOR_LEVEL: colour|shape|texture _ "
+                              "unlikely|likely|found, or a colour bound hsv_lower_h ... hsv_upper_v)");
 }
 
-void ApplyCutOff(detector::fusion::FusionOptions& f, const std::string& name, double v) {
+void ApplyDetectorParameter(detector::fusion::FusionModel& m, const std::string& name, double v) {
+  if (const int c = HsvChannel(name); c >= 0) {
+    (name.find("lower") != std::string::npos ? m.colour.lower : m.colour.upper)[c] = v;
+    return;
+  }
+  detector::fusion::FusionOptions& f = m.options;
   const std::string sensor = name.substr(0, name.find('_')), level = name.substr(name.find('_') + 1);
   detector::fusion::LevelThresholds& t = sensor == "colour" ? f.colour : sensor == "shape" ? f.shape : f.texture;
   (level == "unlikely" ? t.unlikely : level == "likely" ? t.likely : t.found) = v;
@@ -262,11 +278,17 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
     for (size_t k = 0; k < values.size(); ++k) Apply(t, o.params[k].name, values[k]);
     try {
       t.search.Validate();
-      detector::fusion::FusionOptions cut_offs;
+      detector::fusion::FusionModel detector_values;
       for (size_t k = 0; k < values.size(); ++k) {
-        if (IsDetectorParameter(o.params[k].name)) ApplyCutOff(cut_offs, o.params[k].name, values[k]);
+        if (IsDetectorParameter(o.params[k].name)) ApplyDetectorParameter(detector_values, o.params[k].name, values[k]);
       }
-      cut_offs.Validate();
+      detector_values.options.Validate();
+      const cv::Scalar& lo = detector_values.colour.lower;
+      const cv::Scalar& hi = detector_values.colour.upper;
+      for (int c = 0; c < 3; ++c) {
+        SEEKSIM_THROW_UNLESS(lo[c] >= 0 && lo[c] <= hi[c] && hi[c] <= (c == 0 ? 180 : 255),
+                             "the HSV bounds of channel " << "hsv"[c] << " [" << lo[c] << ", " << hi[c] << "] are not a range");
+      }
       valid.push_back(values);
     } catch (const Error& e) {
       report.skipped.push_back(Describe(report.names, values) + ": " + e.what());
@@ -344,7 +366,7 @@ TuneReport RunTune(const TuneOptions& o, std::ostream& progress) {
         // The cut-offs decide which level each score falls in, so the CPTs are counted again with them.
         detector::fusion::FusionModel model = *base_model;
         for (size_t k = 0; k < valid[i].size(); ++k) {
-          if (IsDetectorParameter(o.params[k].name)) ApplyCutOff(model.options, o.params[k].name, valid[i][k]);
+          if (IsDetectorParameter(o.params[k].name)) ApplyDetectorParameter(model, o.params[k].name, valid[i][k]);
         }
         model.cpt = CountCpt(model, training.frames, training.poses, training.truths, t.view.border, nullptr);
         t.model_dir = point_models + "/" + std::to_string(i);
