@@ -237,7 +237,7 @@ void ExpectNothingPartial(const fs::path& dir) {
       ASSERT_FALSE(image.empty()) << "partial image " << p;
       EXPECT_EQ(image.cols, 160) << p;
     } else if (it->path().extension() == ".json") {
-      EXPECT_NO_THROW(nlohmann::json::parse(Read(it->path()))) << "partial JSON " << p;
+      EXPECT_NO_THROW((void)nlohmann::json::parse(Read(it->path()))) << "partial JSON " << p;
     } else {
       ADD_FAILURE() << "unexpected file " << p;
     }
