@@ -237,7 +237,14 @@ void ExpectNothingPartial(const fs::path& dir) {
       ASSERT_FALSE(image.empty()) << "partial image " << p;
       EXPECT_EQ(image.cols, 160) << p;
     } else if (it->path().extension() == ".json") {
-      EXPECT_NO_THROW((void)nlohmann::json::parse(Read(it->path()))) << "partial JSON " << p;
+      bool parses = true;
+      try {
+        const nlohmann::json parsed = nlohmann::json::parse(Read(it->path()));
+        parses = !parsed.is_discarded();
+      } catch (const nlohmann::json::exception&) {
+        parses = false;
+      }
+      EXPECT_TRUE(parses) << "partial JSON " << p;
     } else {
       ADD_FAILURE() << "unexpected file " << p;
     }
