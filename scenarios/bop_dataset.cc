@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -17,27 +16,8 @@ using ojson = nlohmann::ordered_json;
 
 namespace {
 
-std::string Padded(int value) {
-  char s[16];
-  std::snprintf(s, sizeof s, "%06d", value);
-  return s;
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  SEEKSIM_THROW_UNLESS(in.good(), "cannot read '" << path << "'");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-ojson ReadJson(const std::string& path) {
-  try {
-    return ojson::parse(ReadText(path));
-  } catch (const nlohmann::json::exception& e) {
-    SEEKSIM_THROW(path << ": not valid JSON: " << e.what());
-  }
-}
+using sim::ReadJsonFile;
+using sim::ReadTextFile;
 
 ojson Rows(const Eigen::Matrix3d& R) {
   ojson a = ojson::array();
@@ -81,15 +61,21 @@ const char* const kImageFolders[] = {"rgb", "depth", "mask_visib", "cloud"};
 
 }  // namespace
 
+std::string BopFrameName(int index) {
+  char s[16];
+  std::snprintf(s, sizeof s, "%06d", index);
+  return s;
+}
+
 std::string BopWriter::SceneDir(const std::string& dir) { return (fs::path(dir) / "000000").string(); }
 std::string BopWriter::ProgressDir(const std::string& dir) { return (fs::path(dir) / ".progress").string(); }
 std::string BopWriter::RecordPath(const std::string& dir, int index) {
-  return (fs::path(ProgressDir(dir)) / "frames" / (Padded(index) + ".json")).string();
+  return (fs::path(ProgressDir(dir)) / "frames" / (BopFrameName(index) + ".json")).string();
 }
 
 std::string FileHash(const std::string& path) {
   std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : ReadText(path)) h = (h ^ c) * 0x100000001b3ull;
+  for (unsigned char c : ReadTextFile(path)) h = (h ^ c) * 0x100000001b3ull;
   char s[20];
   std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(h));
   return s;
@@ -99,7 +85,7 @@ BopWriter::BopWriter(const std::string& dir, const ojson& request, bool pcd)
     : dir_(dir), scene_(SceneDir(dir)), tmp_((fs::path(ProgressDir(dir)) / "tmp").string()), request_(request), pcd_(pcd) {
   const fs::path done_file = fs::path(dir) / "dataset.json";
   if (fs::is_regular_file(done_file)) {
-    const ojson existing = ReadJson(done_file.string());
+    const ojson existing = ReadJsonFile(done_file.string());
     SEEKSIM_THROW_UNLESS(existing == request_, "'" << dir << "' holds another dataset (" << done_file.string()
                                                    << " differs from this request); choose another --out");
     complete_ = true;
@@ -109,7 +95,7 @@ BopWriter::BopWriter(const std::string& dir, const ojson& request, bool pcd)
   SEEKSIM_THROW_UNLESS(!fs::exists(dir) || fs::is_directory(dir), "--out '" << dir << "' is not a directory");
   const fs::path request_file = fs::path(ProgressDir(dir)) / "request.json";
   if (fs::is_regular_file(request_file)) {
-    SEEKSIM_THROW_UNLESS(ReadJson(request_file.string()) == request_,
+    SEEKSIM_THROW_UNLESS(ReadJsonFile(request_file.string()) == request_,
                          "'" << dir << "' holds an interrupted run of another request (" << request_file.string()
                              << "); choose another --out or remove it");
   } else if (fs::exists(dir) && !fs::is_empty(dir)) {
@@ -131,7 +117,7 @@ void BopWriter::WriteFrame(int index, std::uint64_t seed, const SourceFrame& s) 
   const sim::RgbdFrame& f = s.frame;
   SEEKSIM_THROW_UNLESS(!f.rgb.empty() && !f.depth.empty() && !f.body_labels.empty(),
                        "dataset frame " << index << " is empty or has no labels");
-  const std::string name = Padded(index);
+  const std::string name = BopFrameName(index);
   const fs::path scene(scene_);
   cv::Mat bgr;
   cv::cvtColor(f.rgb, bgr, cv::COLOR_RGB2BGR);
@@ -163,7 +149,7 @@ void BopWriter::WriteFrame(int index, std::uint64_t seed, const SourceFrame& s) 
     }
     info.push_back({{"bbox_obj", Box(ProjectedBox(v.object, f))}, {"bbox_visib", Box(v.bbox)},
                     {"px_count_visib", v.visible_pixels}, {"px_count_valid", valid}});
-    sim::WriteImageAtomically(v.mask, (scene / "mask_visib" / (name + "_" + Padded(k) + ".png")).string(), tmp_);
+    sim::WriteImageAtomically(v.mask, (scene / "mask_visib" / (name + "_" + BopFrameName(k) + ".png")).string(), tmp_);
     ++k;
   }
   const ojson record = {{"camera", camera}, {"gt", gt}, {"gt_info", info}};
@@ -174,7 +160,7 @@ void BopWriter::WriteFrame(int index, std::uint64_t seed, const SourceFrame& s) 
 void BopWriter::Finish(const std::vector<int>& indices, const std::vector<sim::ObjectTruth>& truth) {
   ojson camera = ojson::object(), gt = ojson::object(), info = ojson::object();
   for (int i : indices) {
-    const ojson record = ReadJson(RecordPath(dir_, i));
+    const ojson record = ReadJsonFile(RecordPath(dir_, i));
     const std::string key = std::to_string(i);
     camera[key] = record.at("camera");
     gt[key] = record.at("gt");
@@ -203,7 +189,7 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
   ojson merged_request;
   for (int s = 0; s < n; ++s) {
     CheckComplete(shards[s]);
-    ojson r = ReadJson((fs::path(shards[s]) / "dataset.json").string());
+    ojson r = ReadJsonFile((fs::path(shards[s]) / "dataset.json").string());
     SEEKSIM_THROW_UNLESS(r.contains("shard") && r["shard"].is_string(),
                          shards[s] << "/dataset.json: not a shard (no 'shard' field); merge takes the outputs of --shard I/N");
     const std::string shard = r["shard"];
@@ -216,8 +202,8 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
     if (s == 0) merged_request = r;
     SEEKSIM_THROW_UNLESS(r == merged_request, shards[s] << ": a shard of another dataset (its dataset.json differs from "
                                                         << shards[0] << "'s beyond the shard)");
-    SEEKSIM_THROW_UNLESS(ReadText((fs::path(shards[s]) / "objects.json").string()) ==
-                             ReadText((fs::path(shards[0]) / "objects.json").string()),
+    SEEKSIM_THROW_UNLESS(ReadTextFile((fs::path(shards[s]) / "objects.json").string()) ==
+                             ReadTextFile((fs::path(shards[0]) / "objects.json").string()),
                          shards[s] << ": objects.json differs from " << shards[0] << "'s");
   }
   // The output may hold what an interrupted merge (or a local run's workers, in .progress) left, nothing else.
@@ -243,8 +229,8 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
         fs::rename(part, scene / folder / e.path().filename());
       }
     }
-    const ojson c = ReadJson((from / "scene_camera.json").string()), g = ReadJson((from / "scene_gt.json").string()),
-                i = ReadJson((from / "scene_gt_info.json").string());
+    const ojson c = ReadJsonFile((from / "scene_camera.json").string()), g = ReadJsonFile((from / "scene_gt.json").string()),
+                i = ReadJsonFile((from / "scene_gt_info.json").string());
     for (const auto& [key, value] : c.items()) camera[std::stoi(key)] = value;
     for (const auto& [key, value] : g.items()) gt[std::stoi(key)] = value;
     for (const auto& [key, value] : i.items()) info[std::stoi(key)] = value;
@@ -257,7 +243,7 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
   sim::WriteTextAtomically(Object(camera).dump(2) + "\n", (scene / "scene_camera.json").string(), tmp);
   sim::WriteTextAtomically(Object(gt).dump(2) + "\n", (scene / "scene_gt.json").string(), tmp);
   sim::WriteTextAtomically(Object(info).dump(2) + "\n", (scene / "scene_gt_info.json").string(), tmp);
-  sim::WriteTextAtomically(ReadText((fs::path(shards[0]) / "objects.json").string()), (fs::path(out) / "objects.json").string(), tmp);
+  sim::WriteTextAtomically(ReadTextFile((fs::path(shards[0]) / "objects.json").string()), (fs::path(out) / "objects.json").string(), tmp);
   sim::WriteTextAtomically(merged_request.dump(2) + "\n", (fs::path(out) / "dataset.json").string(), tmp);
   fs::remove_all(tmp);
   std::error_code ec;

@@ -60,6 +60,9 @@ class BopWriter {
 // `out`: the result is byte for byte the dataset one process would have written.
 void MergeBopDatasets(const std::vector<std::string>& shards, const std::string& out);
 
+// NNNNNN: a frame's (or a mask's) file name stem.
+std::string BopFrameName(int index);
+
 // FNV-1a 64 of a file's bytes, as 16 hex digits (dataset.json names the scenario it came from).
 std::string FileHash(const std::string& path);
 

@@ -2,26 +2,19 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "scenarios/bop_dataset.h"
 #include "sim/check.h"
+#include "sim/frame_io.h"
 
 namespace seeksim::scenarios {
 namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  SEEKSIM_THROW_UNLESS(in.good(), "dataset: cannot read '" << path.string() << "'");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    SEEKSIM_THROW(path.string() << ": not valid JSON: " << e.what());
-  }
-}
+nlohmann::json ReadJson(const fs::path& path) { return sim::ReadJsonFile(path.string()); }
 
 Eigen::Isometry3d Pose(const nlohmann::json& R, const nlohmann::json& t_mm, const std::string& what) {
   SEEKSIM_THROW_UNLESS(R.is_array() && R.size() == 9 && t_mm.is_array() && t_mm.size() == 3,
@@ -32,12 +25,6 @@ Eigen::Isometry3d Pose(const nlohmann::json& R, const nlohmann::json& t_mm, cons
     X.translation()[r] = t_mm[r].get<double>() / 1000;
   }
   return X;
-}
-
-std::string Padded(int v) {
-  char s[16];
-  std::snprintf(s, sizeof s, "%06d", v);
-  return s;
 }
 
 }  // namespace
@@ -59,7 +46,7 @@ BopReader::BopReader(const std::string& dir) : dir_(dir) {
 
 BopFrame BopReader::Frame(int index, bool masks) const {
   SEEKSIM_THROW_UNLESS(index >= 0 && index < frames_, dir_ << ": no frame " << index);
-  const std::string key = std::to_string(index), name = Padded(index);
+  const std::string key = std::to_string(index), name = BopFrameName(index);
   const fs::path scene = fs::path(dir_) / "000000";
   BopFrame out;
   out.index = index;
@@ -93,7 +80,7 @@ BopFrame BopReader::Frame(int index, bool masks) const {
     o.name = objects_[id].at("name");
     o.X_BM = out.frame.X_BC * Pose(gt[k].at("cam_R_m2c"), gt[k].at("cam_t_m2c"), dir_ + ": frame " + key);
     if (masks) {
-      o.mask = cv::imread((scene / "mask_visib" / (name + "_" + Padded(static_cast<int>(k)) + ".png")).string(),
+      o.mask = cv::imread((scene / "mask_visib" / (name + "_" + BopFrameName(static_cast<int>(k)) + ".png")).string(),
                           cv::IMREAD_GRAYSCALE);
       SEEKSIM_THROW_UNLESS(!o.mask.empty(), dir_ << ": frame " << key << ": mask " << k << " missing");
       o.visible_pixels = cv::countNonZero(o.mask);

@@ -72,17 +72,18 @@ GenerateReport GenerateWithWorkers(const GenerateOptions& o, const ScenarioFile&
     args.push_back(a);
     shard_frames.push_back((o.frames - w + o.workers - 1) / o.workers);
   }
-  int before = 0;
-  for (int w = 0; w < o.workers; ++w) before += CountRecords(dirs[w]) < 0 ? shard_frames[w] : CountRecords(dirs[w]);
-  ProgressBar bar(progress, "frames", o.frames, before, o.terminal);
-  auto poll = [&] {
-    int done = 0;
+  // Frames the workers' directories hold (a complete one holds its whole shard).
+  auto done = [&] {
+    int n = 0;
     for (int w = 0; w < o.workers; ++w) {
-      const int n = CountRecords(dirs[w]);
-      done += n < 0 ? shard_frames[w] : n;
+      const int records = CountRecords(dirs[w]);
+      n += records < 0 ? shard_frames[w] : records;
     }
-    bar.Update(done);
+    return n;
   };
+  const int before = done();
+  ProgressBar bar(progress, "frames", o.frames, before, o.terminal);
+  auto poll = [&] { bar.Update(done()); };
   RunWorkers(args, poll);
   poll();
   bar.Finish();

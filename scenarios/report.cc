@@ -22,14 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json ReadJson(const fs::path& p) {
-  std::ifstream in(p);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    SEEKSIM_THROW(p.string() << ": not valid JSON: " << e.what());
-  }
-}
+nlohmann::json ReadJson(const fs::path& p) { return sim::ReadJsonFile(p.string()); }
 
 std::string Escape(const std::string& s) {
   std::string out;
@@ -140,7 +133,7 @@ void DrawSearchPath(const GreenBoxTrial& t, GreenBoxScene& scene, const std::str
   sim::WriteImageAtomically(image, png);
 }
 
-void TrialsSection(Page& page, const fs::path& dir, const std::vector<fs::path>& files, int path_trials) {
+void TrialsSection(Page& page, const std::vector<fs::path>& files, int path_trials) {
   std::vector<GreenBoxTrial> trials;
   for (const fs::path& f : files) trials.push_back(TrialFromJson(ReadJson(f), f.string()));
   std::vector<double> snapshots, errors;
@@ -196,7 +189,6 @@ void TrialsSection(Page& page, const fs::path& dir, const std::vector<fs::path>&
                        ": regions in the order looked at (green FOUND, yellow LIKELY, red REJECTED, grey UNKNOWN), "
                        "magenta cross = estimate");
   }
-  (void)dir;
 }
 
 void TuneSection(Page& page, const fs::path& csv) {
@@ -286,7 +278,7 @@ ReportResult WriteReport(const ReportOptions& o, std::ostream& progress) {
   std::sort(trials.begin(), trials.end());
   if (!trials.empty()) {
     progress << "report: " << trials.size() << " trials\n";
-    TrialsSection(page, dir, trials, o.path_trials);
+    TrialsSection(page, trials, o.path_trials);
   }
   if (fs::is_regular_file(dir / "tune.csv")) {
     progress << "report: tune.csv\n";

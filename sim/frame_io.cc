@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -93,6 +94,22 @@ cv::Mat LabelPreview(const cv::Mat& geom_labels) {
     }
   }
   return colour;
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  SEEKSIM_THROW_UNLESS(in.good(), "cannot read '" << path << "'");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+nlohmann::ordered_json ReadJsonFile(const std::string& path) {
+  try {
+    return nlohmann::ordered_json::parse(ReadTextFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    SEEKSIM_THROW(path << ": not valid JSON: " << e.what());
+  }
 }
 
 std::string TemporaryPath(const std::string& path, const std::string& tmp_dir, const std::string& suffix) {

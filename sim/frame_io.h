@@ -51,6 +51,11 @@ cv::Mat LabelPreview(const cv::Mat& geom_labels);
 // and renamed into place.
 void WriteImageAtomically(const cv::Mat& image, const std::string& path, const std::string& tmp_dir = "");
 void WriteTextAtomically(const std::string& text, const std::string& path, const std::string& tmp_dir = "");
+// A whole file's bytes, and a JSON file with its keys in file order; both throw naming the file
+// (and the parser's message).
+std::string ReadTextFile(const std::string& path);
+nlohmann::ordered_json ReadJsonFile(const std::string& path);
+
 // The temporary name those writes use for `path`.
 std::string TemporaryPath(const std::string& path, const std::string& tmp_dir, const std::string& suffix);
 
