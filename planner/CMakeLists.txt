@@ -1,10 +1,9 @@
 # planner: region search (seed 001 Algorithms 1-2) with its baselines and the
-# closed-loop analyzer; the pointing interaction (seed 000 section VII): world model, ray, state machine.
+# analyzer interface; the pointing interaction (seed 000 section VII): world model, ray, state machine.
 seeksim_library(seeksim_planner
   SOURCES
     region.cc
     region_search.cc
-    arm_region_analyzer.cc
     pointing_ray.cc
     world_model.cc
     interaction_state_machine.cc

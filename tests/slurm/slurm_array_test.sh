@@ -80,7 +80,7 @@ echo "cluster up: $(sinfo -h -o '%P %D %T %c')"
 frames=16
 args=(--width 160 --height 120)
 cd "$work"
-"$src/scenarios/slurm/submit_generate.sh" --wait "$seeksim" st12_green_box $frames "$work/merged" 4 "${args[@]}"
+"$src/scenarios/datasets/slurm/submit_generate.sh" --wait "$seeksim" st12_green_box $frames "$work/merged" 4 "${args[@]}"
 test -f "$work/merged/dataset.json" || { echo "merge produced no dataset"; cat "$work"/seeksim-*.log; exit 1; }
 "$seeksim" generate --scenario st12_green_box --frames $frames --out "$work/single" "${args[@]}" --quiet > /dev/null
 if diff -r "$work/single" "$work/merged" > "$work/diff.txt"; then

@@ -1,17 +1,12 @@
 #include "detector/graph/plane_segmentation.h"
 
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 
 #include "detector/fusion/fusion_detector.h"
 #include "detector/graph/scene_graph.h"
-#include "scenarios/derived_seed.h"
-#include "scenarios/frame_source.h"
 #include "sim/check.h"
 #include "sim/renderer.h"
 #include "tests/support/mujoco_test.h"
@@ -59,33 +54,6 @@ TEST_P(PlaneSegmentationTest, FindsTheFloorAndABoxTop) {
 INSTANTIATE_TEST_SUITE_P(Methods, PlaneSegmentationTest,
                          ::testing::Values(SegmentationMethod::kPcl, SegmentationMethod::kOpenCv),
                          [](const auto& info) { return info.param == SegmentationMethod::kPcl ? "Pcl" : "OpenCv"; });
-
-// A drawer view (seeksim generate, drawer_detection frame 9: rendered here, so a change of the scene
-// or the renderer may stop it from reproducing) on which PCL's region-boundary tracer walked forever
-// before the cloud got its one-pixel border of no returns. Run in a child process so
-// that a regression fails in a minute instead of hanging the suite.
-TEST(PlaneSegmentationRegressionTest, ARegionAtTheImageBorderDoesNotHang) {
-  std::unique_ptr<scenarios::FrameSource> source = scenarios::MakeFrameSource(scenarios::OpenScenario("drawer_detection"));
-  const sim::RgbdFrame frame = source->Render(9, scenarios::DerivedSeed(1, 9)).frame;
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const SceneGraph graph = SceneGraph::Build(frame);
-    _exit(graph.nodes().empty() ? 2 : 0);
-  }
-  int status = 0;
-  bool ended = false;
-  for (int i = 0; i < 600 && !ended; ++i) {
-    ended = waitpid(child, &status, WNOHANG) == child;
-    if (!ended) usleep(100000);
-  }
-  if (!ended) {
-    kill(child, SIGKILL);
-    waitpid(child, &status, 0);
-    FAIL() << "the scene graph (plane segmentation on the 2x grid) did not finish in 60 s";
-  }
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
-}
 
 }  // namespace
 }  // namespace seeksim::detector::graph

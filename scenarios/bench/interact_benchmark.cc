@@ -1,0 +1,54 @@
+#include "scenarios/bench/interact_benchmark.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "scenarios/experiments/build_info.h"
+
+namespace seeksim::scenarios {
+
+InteractBenchmarkResult RunInteractBenchmark(const InteractBenchmarkOptions& o) {
+  InteractionRunOptions run;
+  run.width = o.width;
+  run.height = o.height;
+  std::ostringstream quiet;
+  InteractBenchmarkResult r;
+  r.session = RunInteraction(InteractionScenario::Load(o.scenario), run, quiet);
+  r.ratio = r.session.fps / std::max(r.session.render_fps, 1e-9);
+  r.goal_met = r.session.fps >= o.goal_fps;
+  return r;
+}
+
+std::string FormatInteractBenchmark(const InteractBenchmarkResult& r, const InteractBenchmarkOptions& o) {
+  const InteractionResult& s = r.session;
+  std::ostringstream os;
+  char line[200];
+  os << "interaction " << s.scenario << ", " << s.frames.size() << " frames at " << s.width << "x" << s.height
+     << " (medians per frame, wall clock)\n";
+  std::snprintf(line, sizeof line, "%-36s %9s %9s\n", "stage", "ms", "fps");
+  os << line;
+  std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f\n", "bare render (baseline)", s.render_ms, s.render_fps);
+  os << line;
+  std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f\n", "detection (pointing-hand tracker)", s.detect_ms, 1000 / std::max(s.detect_ms, 1e-9));
+  os << line;
+  std::snprintf(line, sizeof line, "%-36s %9.3f\n", "interaction (state machine)", s.interact_ms);
+  os << line;
+  std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f\n", "detection + interaction", s.detect_ms + s.interact_ms, s.fps);
+  os << line;
+  std::snprintf(line, sizeof line, "detection + interaction / bare render rate: %.2f\n", r.ratio);
+  os << line;
+  std::snprintf(line, sizeof line, "goal >= %.0f fps: %s (hand found in %d of %zu frames; command %s)\n", o.goal_fps,
+                r.goal_met ? "met" : "NOT met", s.detected_frames, s.frames.size(), s.command ? s.command->c_str() : "none");
+  os << line;
+  return os.str();
+}
+
+nlohmann::json InteractBenchmarkJson(const InteractBenchmarkResult& r, const InteractBenchmarkOptions& o) {
+  const InteractionResult& s = r.session;
+  return {{"schema_version", 1}, {"scenario", s.scenario}, {"seed", s.seed}, {"git_revision", kGitRevision},
+          {"width", s.width}, {"height", s.height}, {"frames", s.frames.size()}, {"fps", s.fps},
+          {"render_fps", s.render_fps}, {"detect_ms", s.detect_ms}, {"interact_ms", s.interact_ms},
+          {"render_ms", s.render_ms}, {"ratio", r.ratio}, {"goal_fps", o.goal_fps}, {"goal_met", r.goal_met}};
+}
+
+}  // namespace seeksim::scenarios

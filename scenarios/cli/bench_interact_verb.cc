@@ -1,0 +1,26 @@
+// `seeksim bench interact`: detection plus interaction rate beside the bare render rate
+// (bench/interact_benchmark.h).
+
+#include <iostream>
+
+#include "scenarios/bench/interact_benchmark.h"
+#include "scenarios/cli/verb.h"
+
+namespace seeksim::scenarios::cli {
+
+Verb AddBenchInteractVerb(CLI::App& parent) {
+  auto o = std::make_shared<InteractBenchmarkOptions>();
+  auto json = std::make_shared<std::string>();
+  CLI::App* c = parent.add_subcommand("interact", "detection plus interaction rate beside the bare render rate");
+  c->add_option("--scenario", o->scenario, "shipped scenario name or YAML file");
+  c->add_option("--width", o->width)->check(CLI::Range(16, 4096));
+  c->add_option("--height", o->height)->check(CLI::Range(16, 4096));
+  AddJsonOption(*c, *json, "write fps, render_fps, ratio, goal_met as JSON");
+  return {c, [o, json] {
+            const InteractBenchmarkResult r = RunInteractBenchmark(*o);
+            PrintAndWrite(FormatInteractBenchmark(r, *o), InteractBenchmarkJson(r, *o), *json, std::cout);
+            return 0;
+          }};
+}
+
+}  // namespace seeksim::scenarios::cli

@@ -1,0 +1,106 @@
+#include "scenarios/cli/demo.h"
+
+#include <filesystem>
+
+#include "detector/graph/target_detector.h"
+#include "scenarios/cli/detect_command.h"
+#include "scenarios/setup/target_dataset.h"
+#include "scenarios/trials/target_scoring.h"
+#include "sim/frame_io.h"
+#include "scenarios/training/green_box_training.h"
+#include "scenarios/interaction/interaction_session.h"
+#include "scenarios/trials/green_box_trials.h"
+#include "scenarios/cli/render_command.h"
+#include "scenarios/trials/roc.h"
+#include "scenarios/report/trial_plots.h"
+#include "scenarios/experiments/scene_catalog.h"
+#include "sim/world.h"
+
+namespace seeksim::scenarios {
+
+int RunDemo(const DemoOptions& options, std::ostream& log) {
+  const std::string& out = options.out;
+  const std::uint64_t seed = options.seed;
+  int written = 0;
+  for (const SceneInfo& scene : ShippedScenes()) {
+    const sim::World world = sim::World::FromFile(scene.path);
+    for (const std::string& camera : world.camera_names()) {
+      RenderRequest request;
+      request.scene = scene.name;
+      request.camera = camera;
+      request.seed = seed;
+      request.previews = true;
+      request.out = (std::filesystem::path(out) / scene.name / camera).string();
+      const RenderReport report = RenderToDirectory(request);
+      log << scene.name << " / " << camera << " (" << report.noise << "): " << request.out
+          << "/rgb.png\n";
+      ++written;
+    }
+  }
+  log << "rendered " << written << " frames under " << out << "/\n\n";
+
+  // The closed loop: train once, then search.
+  const std::string model_dir = (std::filesystem::path(out) / "green_box_model").string();
+  if (!std::filesystem::exists(model_dir + "/model.json")) {
+    log << "training the green-box detector in simulation (seeksim train-cpt) ...\n";
+    GreenBoxTrainingOptions train;
+    train.seed = seed;
+    TrainGreenBox(train, log).model.Save(model_dir);
+  }
+  GreenBoxTrialOptions trials;
+  trials.trials = options.trials;
+  trials.seed = seed;
+  trials.absent_rate = 1.0 / 3.0;
+  trials.model_dir = model_dir;
+  trials.out_dir = (std::filesystem::path(out) / "green_box_run").string();
+  log << "closed-loop green-box search, " << trials.trials << " trials:\n";
+  const GreenBoxSummary summary = RunGreenBoxTrials(trials, log);
+  log << "\nscorecard\n" << FormatSummary(summary, trials) << "  per-trial JSON: " << trials.out_dir << "/\n";
+  if (summary.present > 0 && summary.present < summary.trials) {
+    WriteRocCsv(ComputeRoc(summary.runs), trials.out_dir + "/roc.csv");
+    PlotRoc(trials.out_dir + "/roc.csv", trials.out_dir + "/roc.png");
+    log << "  ROC: " << trials.out_dir << "/roc.png\n";
+  }
+
+  // Seed 000: the handle drawer and the pointing hand from the Baxter's wrist camera, seeded frames
+  // with and without the target; overlays (surfaces, matches, detections) as PNGs.
+  for (const std::string target : {"handle_drawer", "pointing_hand"}) {
+    const detector::graph::TargetDetector detector = detector::graph::TargetDetector::Load(target);
+    const std::filesystem::path dir = std::filesystem::path(out) / (target + "_detection");
+    std::filesystem::create_directories(dir);
+    TargetDatasetOptions data;
+    data.target = target;
+    data.seed = seed;
+    data.targets = 4;
+    data.backgrounds = 2;
+    log << "\n" << target << " detection (seed 000), " << data.targets << " target and " << data.backgrounds
+        << " background frames:\n";
+    int correct = 0;
+    TargetScore score;
+    data.on_frame = [&](int i, const sim::RgbdFrame& frame, const LabelledGraph& item) {
+      const detector::graph::GraphDetections found = detector.Detect(item.graph);
+      const int before = score.tp;
+      ScoreFrame(found, item.truth, score);  // scoring only
+      const bool ok = item.truth.present ? score.tp > before && found.count() == 1 : found.count() == 0;
+      correct += ok;
+      const std::string png = (dir / ("frame_" + std::to_string(i) + ".png")).string();
+      sim::WriteImageAtomically(DrawDetections(frame, item.graph, data.segmentation.downsample, found), png);
+      log << "  frame " << i << ": " << (item.truth.present ? "target" : "background") << ", " << found.count()
+          << " detected";
+      if (score.tp > before) log << ", error " << score.position_mm.back() << " mm";
+      log << (ok ? "" : "  MISS") << "  " << png << "\n";
+    };
+    GenerateTargetFrames(data, log);
+    log << "  " << target << " detection correct in " << correct << " of " << data.targets + data.backgrounds << " frames\n";
+  }
+
+  // Seed 000 section VII: the scripted heat-the-mug session, with the feedback view as PNGs and an MP4.
+  InteractionRunOptions interaction;
+  interaction.out = (std::filesystem::path(out) / "interaction").string();
+  log << "\npointing interaction (seed 000 VII), scenario pointing_heat_mug:\n";
+  const InteractionResult session = RunInteraction(InteractionScenario::Load("pointing_heat_mug"), interaction, log);
+  log << FormatInteraction(session) << "  feedback view: " << interaction.out << "/feedback.mp4, frames/\n";
+  return written;
+}
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,73 @@
+// `seeksim train-cpt`: the green-box detector and its CPTs, trained on rendered views
+// (training/green_box_training.h) or counted over a stored dataset (training/dataset_training.h).
+
+#include <iostream>
+
+#include "scenarios/cli/verb.h"
+#include "scenarios/datasets/bop_reader.h"
+#include "scenarios/experiments/build_info.h"
+#include "scenarios/training/dataset_training.h"
+#include "scenarios/training/green_box_training.h"
+#include "sim/frame_io.h"
+
+namespace seeksim::scenarios::cli {
+namespace {
+
+struct TrainArgs {
+  GreenBoxTrainingOptions train;
+  std::string out = "out/green_box_model", json, dataset, base = "out/green_box_model";
+};
+
+// Where the model's counts came from: the seed and source, and for a dataset its scenario and revision.
+nlohmann::json Provenance(const TrainArgs& a) {
+  nlohmann::json provenance = {{"git_revision", kGitRevision}, {"version", kVersion}};
+  if (a.dataset.empty()) {
+    provenance["seed"] = a.train.seed;
+    provenance["source"] = "rendered (seed 001 section 6 views)";
+    return provenance;
+  }
+  const BopReader dataset(a.dataset);
+  provenance["seed"] = dataset.request().at("seed");
+  provenance["source"] = "dataset";
+  provenance["dataset"] = a.dataset;
+  provenance["dataset_scenario"] = dataset.request().at("scenario");
+  provenance["dataset_git_revision"] = dataset.request().at("git_revision");
+  provenance["base_model"] = a.base;
+  return provenance;
+}
+
+int Train(const TrainArgs& a) {
+  const GreenBoxTrainingResult r =
+      a.dataset.empty() ? TrainGreenBox(a.train, std::cout) : TrainCptFromDataset(a.dataset, a.base, std::cout);
+  r.model.Save(a.out);
+  const nlohmann::json provenance = Provenance(a);
+  sim::WriteTextAtomically(provenance.dump(2) + "\n", a.out + "/provenance.json");
+  std::cout << "\ntrained on " << r.images << " images (" << r.samples.size() << " region samples), seed "
+            << provenance["seed"] << "\n\n";
+  nlohmann::json json = r.model.cpt.ToJson();
+  json.update(provenance);
+  json["images"] = r.images;
+  json["samples"] = r.samples.size();
+  PrintAndWrite(FormatCptTables(r.model.cpt) + FormatScoreQuantiles(r.samples) + "model: " + a.out + "/model.json\n", json,
+                a.json, std::cout);
+  return 0;
+}
+
+}  // namespace
+
+Verb AddTrainCptVerb(CLI::App& parent) {
+  auto a = std::make_shared<TrainArgs>();
+  GreenBoxTrainingOptions& t = a->train;
+  CLI::App* c = parent.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
+  c->add_option("--seed", t.seed, "seed of the box placements");
+  c->add_option("--placements", t.placements, "box placements per view and luminosity")->check(CLI::Range(1, 1000));
+  c->add_option("--width", t.width)->check(CLI::Range(1, 100000));
+  c->add_option("--height", t.height)->check(CLI::Range(1, 100000));
+  c->add_option("--out", a->out, "model directory (model.json, template_*.png)");
+  AddJsonOption(*c, a->json, "write the CPT counts as JSON");
+  c->add_option("--dataset", a->dataset, "count the CPTs over a green_box dataset (seeksim generate) instead");
+  c->add_option("--base-model", a->base, "with --dataset: the model whose colour, background and templates are kept");
+  return {c, [a] { return Train(*a); }};
+}
+
+}  // namespace seeksim::scenarios::cli

@@ -1,0 +1,41 @@
+#pragma once
+// A verb of the seeksim CLI. Each verb lives in one file (NAME_verb.cc) as one
+// function that adds its subcommand and options to a parent command and
+// returns what to run once the command line is parsed; verbs.cc is the one
+// place that lists them. A verb that measures prints a table and, with
+// --json FILE, writes the same figures as JSON through PrintAndWrite.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace seeksim::scenarios::cli {
+
+struct Verb {
+  CLI::App* command = nullptr;  // the subcommand the verb added
+  std::function<int()> run;     // runs it once parsed; returns the exit status; throws seeksim::Error on bad input
+};
+
+using AddVerb = Verb (*)(CLI::App& parent);
+
+struct VerbEntry {
+  const char* parent;  // "" = `seeksim VERB`; "bench" = `seeksim bench VERB`
+  AddVerb add;
+};
+
+// Every verb, in the order `--help` lists them.
+const std::vector<VerbEntry>& Verbs();
+
+// --json FILE on `command`; `what` says which figures it writes.
+CLI::Option* AddJsonOption(CLI::App& command, std::string& path, const std::string& what = "write the figures as JSON");
+// The one way a verb reports: `table` on `out`, then, when `json_path` is not empty, `json` written
+// atomically there (its directory created) and a line saying so.
+void PrintAndWrite(const std::string& table, const nlohmann::json& json, const std::string& json_path, std::ostream& out);
+// Writes `json` atomically at `path`, creating its directory.
+void WriteJsonFile(const nlohmann::json& json, const std::string& path);
+
+}  // namespace seeksim::scenarios::cli

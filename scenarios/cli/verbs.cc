@@ -1,0 +1,40 @@
+// The one place that lists seeksim's verbs: add a verb by writing NAME_verb.cc and naming it here.
+
+#include "scenarios/cli/verb.h"
+
+namespace seeksim::scenarios::cli {
+
+Verb AddRenderVerb(CLI::App& parent);
+Verb AddDetectVerb(CLI::App& parent);
+Verb AddTable3Verb(CLI::App& parent);
+Verb AddInteractVerb(CLI::App& parent);
+Verb AddDemoVerb(CLI::App& parent);
+Verb AddScenesVerb(CLI::App& parent);
+Verb AddRunVerb(CLI::App& parent);
+Verb AddRobustnessVerb(CLI::App& parent);
+Verb AddGenerateVerb(CLI::App& parent);
+Verb AddMergeVerb(CLI::App& parent);
+Verb AddTuneVerb(CLI::App& parent);
+Verb AddLearnOrderVerb(CLI::App& parent);
+Verb AddReportVerb(CLI::App& parent);
+Verb AddTrainCptVerb(CLI::App& parent);
+Verb AddBenchRenderVerb(CLI::App& parent);
+Verb AddBenchDetectVerb(CLI::App& parent);
+Verb AddBenchGenerateVerb(CLI::App& parent);
+Verb AddBenchSweepPointVerb(CLI::App& parent);
+Verb AddBenchSearchVerb(CLI::App& parent);
+Verb AddBenchInteractVerb(CLI::App& parent);
+
+const std::vector<VerbEntry>& Verbs() {
+  static const std::vector<VerbEntry> verbs = {
+      {"", AddRenderVerb},       {"", AddDetectVerb},       {"", AddTable3Verb},      {"", AddInteractVerb},
+      {"", AddDemoVerb},         {"", AddScenesVerb},       {"", AddRunVerb},         {"", AddRobustnessVerb},
+      {"", AddGenerateVerb},     {"", AddMergeVerb},        {"", AddTuneVerb},        {"", AddLearnOrderVerb},
+      {"", AddReportVerb},       {"", AddTrainCptVerb},     {"bench", AddBenchRenderVerb},
+      {"bench", AddBenchDetectVerb}, {"bench", AddBenchGenerateVerb}, {"bench", AddBenchSweepPointVerb},
+      {"bench", AddBenchSearchVerb}, {"bench", AddBenchInteractVerb},
+  };
+  return verbs;
+}
+
+}  // namespace seeksim::scenarios::cli

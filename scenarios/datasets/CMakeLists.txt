@@ -1,0 +1,11 @@
+# scenarios/datasets: BOP datasets: the frame sources, the writer and reader, generation, worker processes, progress.
+# Uses only the rooms below it (see scenarios/README.md).
+seeksim_library(seeksim_datasets
+  SOURCES
+    bop_dataset.cc
+    bop_reader.cc
+    dataset_generation.cc
+    frame_source.cc
+    progress_bar.cc
+    worker_processes.cc
+  DEPS seeksim_setup)

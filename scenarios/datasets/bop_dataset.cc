@@ -1,0 +1,253 @@
+#include "scenarios/datasets/bop_dataset.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "sim/check.h"
+#include "sim/frame_io.h"
+#include "sim/point_cloud.h"
+
+namespace seeksim::scenarios {
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+using sim::ReadJsonFile;
+using sim::ReadTextFile;
+
+ojson Rows(const Eigen::Matrix3d& R) {
+  ojson a = ojson::array();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) a.push_back(R(r, c));
+  }
+  return a;
+}
+
+ojson Millimetres(const Eigen::Vector3d& t) { return {1000 * t.x(), 1000 * t.y(), 1000 * t.z()}; }
+
+ojson Box(const cv::Rect& r) { return {r.x, r.y, r.width, r.height}; }
+
+// The object's box frame in the base frame: the model frame of scene_gt.
+Eigen::Isometry3d ModelPose(const sim::ObjectTruth& o) {
+  Eigen::Isometry3d X = o.X_BO;
+  X.translate(o.box_center_O);
+  return X;
+}
+
+cv::Rect ProjectedBox(const sim::ObjectTruth& o, const sim::RgbdFrame& f) {
+  const Eigen::Isometry3d X_CB = f.X_BC.inverse();
+  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  for (const Eigen::Vector3d& corner : o.BoxCornersInBase()) {
+    const Eigen::Vector3d p = X_CB * corner;
+    if (p.z() <= 1e-6) continue;
+    const double u = f.intrinsics.fx * p.x() / p.z() + f.intrinsics.cx, v = f.intrinsics.fy * p.y() / p.z() + f.intrinsics.cy;
+    x0 = std::min(x0, u), y0 = std::min(y0, v), x1 = std::max(x1, u), y1 = std::max(y1, v);
+  }
+  if (x1 < x0) return {};
+  return cv::Rect(static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0)),
+                  static_cast<int>(std::ceil(x1 - x0)), static_cast<int>(std::ceil(y1 - y0)));
+}
+
+void CheckComplete(const std::string& dir) {
+  SEEKSIM_THROW_UNLESS(fs::is_regular_file(fs::path(dir) / "dataset.json"),
+                       "'" << dir << "' is not a complete dataset (no dataset.json; rerun its generate to finish it)");
+}
+
+const char* const kImageFolders[] = {"rgb", "depth", "mask_visib", "cloud"};
+
+}  // namespace
+
+std::string BopFrameName(int index) {
+  char s[16];
+  std::snprintf(s, sizeof s, "%06d", index);
+  return s;
+}
+
+std::string BopWriter::SceneDir(const std::string& dir) { return (fs::path(dir) / "000000").string(); }
+std::string BopWriter::ProgressDir(const std::string& dir) { return (fs::path(dir) / ".progress").string(); }
+std::string BopWriter::RecordPath(const std::string& dir, int index) {
+  return (fs::path(ProgressDir(dir)) / "frames" / (BopFrameName(index) + ".json")).string();
+}
+
+std::string FileHash(const std::string& path) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : ReadTextFile(path)) h = (h ^ c) * 0x100000001b3ull;
+  char s[20];
+  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(h));
+  return s;
+}
+
+BopWriter::BopWriter(const std::string& dir, const ojson& request, bool pcd)
+    : dir_(dir), scene_(SceneDir(dir)), tmp_((fs::path(ProgressDir(dir)) / "tmp").string()), request_(request), pcd_(pcd) {
+  const fs::path done_file = fs::path(dir) / "dataset.json";
+  if (fs::is_regular_file(done_file)) {
+    const ojson existing = ReadJsonFile(done_file.string());
+    SEEKSIM_THROW_UNLESS(existing == request_, "'" << dir << "' holds another dataset (" << done_file.string()
+                                                   << " differs from this request); choose another --out");
+    complete_ = true;
+    return;
+  }
+  std::error_code ec;
+  SEEKSIM_THROW_UNLESS(!fs::exists(dir) || fs::is_directory(dir), "--out '" << dir << "' is not a directory");
+  const fs::path request_file = fs::path(ProgressDir(dir)) / "request.json";
+  if (fs::is_regular_file(request_file)) {
+    SEEKSIM_THROW_UNLESS(ReadJsonFile(request_file.string()) == request_,
+                         "'" << dir << "' holds an interrupted run of another request (" << request_file.string()
+                             << "); choose another --out or remove it");
+  } else if (fs::exists(dir) && !fs::is_empty(dir)) {
+    SEEKSIM_THROW("--out '" << dir << "' is not empty and holds no dataset of this request; choose another");
+  }
+  fs::create_directories(fs::path(ProgressDir(dir)) / "frames");
+  fs::remove_all(tmp_, ec);  // what an interrupted run was writing
+  fs::create_directories(tmp_);
+  for (const char* folder : kImageFolders) {
+    if (std::string(folder) != "cloud" || pcd_) fs::create_directories(fs::path(scene_) / folder);
+  }
+  if (!fs::is_regular_file(request_file)) sim::WriteTextAtomically(request_.dump(2) + "\n", request_file.string(), tmp_);
+  for (const auto& e : fs::directory_iterator(fs::path(ProgressDir(dir)) / "frames")) {
+    if (e.path().extension() == ".json") done_.insert(std::stoi(e.path().stem().string()));
+  }
+}
+
+void BopWriter::WriteFrame(int index, std::uint64_t seed, const SourceFrame& s) {
+  const sim::RgbdFrame& f = s.frame;
+  SEEKSIM_THROW_UNLESS(!f.rgb.empty() && !f.depth.empty() && !f.body_labels.empty(),
+                       "dataset frame " << index << " is empty or has no labels");
+  const std::string name = BopFrameName(index);
+  const fs::path scene(scene_);
+  cv::Mat bgr;
+  cv::cvtColor(f.rgb, bgr, cv::COLOR_RGB2BGR);
+  sim::WriteImageAtomically(bgr, (scene / "rgb" / (name + ".png")).string(), tmp_);
+  sim::WriteImageAtomically(sim::DepthToMillimetres(f.depth), (scene / "depth" / (name + ".png")).string(), tmp_);
+  if (pcd_) sim::SavePcd(*sim::CloudInBase(f), (scene / "cloud" / (name + ".pcd")).string(), tmp_);
+
+  const Eigen::Isometry3d X_CB = f.X_BC.inverse();
+  ojson camera;
+  const Eigen::Matrix3d K = f.intrinsics.K();
+  camera["cam_K"] = Rows(K);
+  camera["depth_scale"] = 1.0;
+  camera["cam_R_w2c"] = Rows(X_CB.linear());
+  camera["cam_t_w2c"] = Millimetres(X_CB.translation());
+  camera["seed"] = seed;
+  camera["info"] = s.info;
+  ojson gt = ojson::array(), info = ojson::array();
+  int k = 0;
+  for (size_t obj = 0; obj < s.objects.size(); ++obj) {
+    const sim::VisibleTruth& v = s.objects[obj];
+    if (v.visible_pixels == 0) continue;
+    const Eigen::Isometry3d X_CM = X_CB * ModelPose(v.object);
+    gt.push_back({{"obj_id", static_cast<int>(obj) + 1}, {"cam_R_m2c", Rows(X_CM.linear())}, {"cam_t_m2c", Millimetres(X_CM.translation())}});
+    int valid = 0;
+    for (int r = 0; r < v.mask.rows; ++r) {
+      const unsigned char* m = v.mask.ptr<unsigned char>(r);
+      const float* z = f.depth.ptr<float>(r);
+      for (int c = 0; c < v.mask.cols; ++c) valid += m[c] && std::isfinite(z[c]);
+    }
+    info.push_back({{"bbox_obj", Box(ProjectedBox(v.object, f))}, {"bbox_visib", Box(v.bbox)},
+                    {"px_count_visib", v.visible_pixels}, {"px_count_valid", valid}});
+    sim::WriteImageAtomically(v.mask, (scene / "mask_visib" / (name + "_" + BopFrameName(k) + ".png")).string(), tmp_);
+    ++k;
+  }
+  const ojson record = {{"camera", camera}, {"gt", gt}, {"gt_info", info}};
+  sim::WriteTextAtomically(record.dump() + "\n", RecordPath(dir_, index), tmp_);
+  done_.insert(index);
+}
+
+void BopWriter::Finish(const std::vector<int>& indices, const std::vector<sim::ObjectTruth>& truth) {
+  ojson camera = ojson::object(), gt = ojson::object(), info = ojson::object();
+  for (int i : indices) {
+    const ojson record = ReadJsonFile(RecordPath(dir_, i));
+    const std::string key = std::to_string(i);
+    camera[key] = record.at("camera");
+    gt[key] = record.at("gt");
+    info[key] = record.at("gt_info");
+  }
+  ojson objects = ojson::object();
+  for (size_t k = 0; k < truth.size(); ++k) {
+    objects[std::to_string(k + 1)] = {{"name", truth[k].name}, {"size_mm", Millimetres(2 * truth[k].box_half_extents)}};
+  }
+  const fs::path scene(scene_);
+  sim::WriteTextAtomically(camera.dump(2) + "\n", (scene / "scene_camera.json").string(), tmp_);
+  sim::WriteTextAtomically(gt.dump(2) + "\n", (scene / "scene_gt.json").string(), tmp_);
+  sim::WriteTextAtomically(info.dump(2) + "\n", (scene / "scene_gt_info.json").string(), tmp_);
+  sim::WriteTextAtomically(objects.dump(2) + "\n", (fs::path(dir_) / "objects.json").string(), tmp_);
+  // Last: the mark of a complete dataset.
+  sim::WriteTextAtomically(request_.dump(2) + "\n", (fs::path(dir_) / "dataset.json").string(), tmp_);
+  fs::remove_all(ProgressDir(dir_));
+  complete_ = true;
+}
+
+void MergeBopDatasets(const std::vector<std::string>& shards, const std::string& out) {
+  SEEKSIM_THROW_UNLESS(!shards.empty(), "merge: no shard datasets given");
+  const int n = static_cast<int>(shards.size());
+  std::vector<ojson> requests(n);
+  std::vector<bool> seen(n, false);
+  ojson merged_request;
+  for (int s = 0; s < n; ++s) {
+    CheckComplete(shards[s]);
+    ojson r = ReadJsonFile((fs::path(shards[s]) / "dataset.json").string());
+    SEEKSIM_THROW_UNLESS(r.contains("shard") && r["shard"].is_string(),
+                         shards[s] << "/dataset.json: not a shard (no 'shard' field); merge takes the outputs of --shard I/N");
+    const std::string shard = r["shard"];
+    int index = -1, count = -1;
+    SEEKSIM_THROW_UNLESS(std::sscanf(shard.c_str(), "%d/%d", &index, &count) == 2 && count == n && index >= 0 && index < n,
+                         shards[s] << "/dataset.json: shard '" << shard << "' is not one of " << n << " shards given");
+    SEEKSIM_THROW_UNLESS(!seen[index], "merge: shard " << shard << " is given twice");
+    seen[index] = true;
+    r.erase("shard");
+    if (s == 0) merged_request = r;
+    SEEKSIM_THROW_UNLESS(r == merged_request, shards[s] << ": a shard of another dataset (its dataset.json differs from "
+                                                        << shards[0] << "'s beyond the shard)");
+    SEEKSIM_THROW_UNLESS(ReadTextFile((fs::path(shards[s]) / "objects.json").string()) ==
+                             ReadTextFile((fs::path(shards[0]) / "objects.json").string()),
+                         shards[s] << ": objects.json differs from " << shards[0] << "'s");
+  }
+  // The output may hold what an interrupted merge (or a local run's workers, in .progress) left, nothing else.
+  if (fs::exists(out)) {
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string name = e.path().filename().string();
+      SEEKSIM_THROW_UNLESS(name == ".progress" || name == "000000" || name == "objects.json",
+                           "merge: --out '" << out << "' holds '" << name << "'; merge into an empty directory");
+    }
+  }
+  const std::string tmp = (fs::path(BopWriter::ProgressDir(out)) / "tmp").string();
+  fs::create_directories(tmp);
+  const fs::path scene(BopWriter::SceneDir(out));
+  std::map<int, ojson> camera, gt, info;
+  for (const std::string& shard : shards) {
+    const fs::path from(BopWriter::SceneDir(shard));
+    for (const char* folder : kImageFolders) {
+      if (!fs::is_directory(from / folder)) continue;
+      fs::create_directories(scene / folder);
+      for (const auto& e : fs::directory_iterator(from / folder)) {
+        const std::string part = sim::TemporaryPath((scene / folder / e.path().filename()).string(), tmp, ".tmp");
+        fs::copy_file(e.path(), part, fs::copy_options::overwrite_existing);
+        fs::rename(part, scene / folder / e.path().filename());
+      }
+    }
+    const ojson c = ReadJsonFile((from / "scene_camera.json").string()), g = ReadJsonFile((from / "scene_gt.json").string()),
+                i = ReadJsonFile((from / "scene_gt_info.json").string());
+    for (const auto& [key, value] : c.items()) camera[std::stoi(key)] = value;
+    for (const auto& [key, value] : g.items()) gt[std::stoi(key)] = value;
+    for (const auto& [key, value] : i.items()) info[std::stoi(key)] = value;
+  }
+  auto Object = [](const std::map<int, ojson>& m) {
+    ojson o = ojson::object();
+    for (const auto& [k, v] : m) o[std::to_string(k)] = v;
+    return o;
+  };
+  sim::WriteTextAtomically(Object(camera).dump(2) + "\n", (scene / "scene_camera.json").string(), tmp);
+  sim::WriteTextAtomically(Object(gt).dump(2) + "\n", (scene / "scene_gt.json").string(), tmp);
+  sim::WriteTextAtomically(Object(info).dump(2) + "\n", (scene / "scene_gt_info.json").string(), tmp);
+  sim::WriteTextAtomically(ReadTextFile((fs::path(shards[0]) / "objects.json").string()), (fs::path(out) / "objects.json").string(), tmp);
+  sim::WriteTextAtomically(merged_request.dump(2) + "\n", (fs::path(out) / "dataset.json").string(), tmp);
+  fs::remove_all(tmp);
+  std::error_code ec;
+  fs::remove(BopWriter::ProgressDir(out), ec);  // when empty (a local run's workers are still in it)
+}
+
+}  // namespace seeksim::scenarios

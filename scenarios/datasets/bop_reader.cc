@@ -1,0 +1,93 @@
+#include "scenarios/datasets/bop_reader.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "scenarios/datasets/bop_dataset.h"
+#include "sim/check.h"
+#include "sim/frame_io.h"
+
+namespace seeksim::scenarios {
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json ReadJson(const fs::path& path) { return sim::ReadJsonFile(path.string()); }
+
+Eigen::Isometry3d Pose(const nlohmann::json& R, const nlohmann::json& t_mm, const std::string& what) {
+  SEEKSIM_THROW_UNLESS(R.is_array() && R.size() == 9 && t_mm.is_array() && t_mm.size() == 3,
+                       what << ": a rotation needs 9 numbers and a translation 3");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = R[3 * r + c].get<double>();
+    X.translation()[r] = t_mm[r].get<double>() / 1000;
+  }
+  return X;
+}
+
+}  // namespace
+
+BopReader::BopReader(const std::string& dir) : dir_(dir) {
+  SEEKSIM_THROW_UNLESS(fs::is_regular_file(fs::path(dir) / "dataset.json"),
+                       "'" << dir << "' is not a complete dataset (no dataset.json)");
+  request_ = ReadJson(fs::path(dir) / "dataset.json");
+  objects_ = ReadJson(fs::path(dir) / "objects.json");
+  camera_ = ReadJson(fs::path(dir) / "000000" / "scene_camera.json");
+  gt_ = ReadJson(fs::path(dir) / "000000" / "scene_gt.json");
+  SEEKSIM_THROW_UNLESS(request_.contains("frames") && request_["frames"].is_number_integer(),
+                       dir << "/dataset.json: field 'frames' is missing");
+  frames_ = request_["frames"];
+  SEEKSIM_THROW_UNLESS(!request_.contains("shard"), dir << " is one shard of a dataset; merge the shards first");
+  SEEKSIM_THROW_UNLESS(static_cast<int>(camera_.size()) == frames_ && static_cast<int>(gt_.size()) == frames_,
+                       dir << ": scene_camera.json / scene_gt.json do not hold " << frames_ << " frames");
+}
+
+BopFrame BopReader::Frame(int index, bool masks) const {
+  SEEKSIM_THROW_UNLESS(index >= 0 && index < frames_, dir_ << ": no frame " << index);
+  const std::string key = std::to_string(index), name = BopFrameName(index);
+  const fs::path scene = fs::path(dir_) / "000000";
+  BopFrame out;
+  out.index = index;
+  const nlohmann::json& cam = camera_.at(key);
+  const cv::Mat bgr = cv::imread((scene / "rgb" / (name + ".png")).string(), cv::IMREAD_COLOR);
+  const cv::Mat depth_mm = cv::imread((scene / "depth" / (name + ".png")).string(), cv::IMREAD_UNCHANGED);
+  SEEKSIM_THROW_UNLESS(!bgr.empty() && depth_mm.type() == CV_16UC1 && depth_mm.size() == bgr.size(),
+                       dir_ << ": frame " << index << ": rgb/depth missing or unreadable");
+  cv::cvtColor(bgr, out.frame.rgb, cv::COLOR_BGR2RGB);
+  const double scale = cam.at("depth_scale").get<double>() / 1000;
+  out.frame.depth.create(depth_mm.size(), CV_32FC1);
+  for (int r = 0; r < depth_mm.rows; ++r) {
+    const unsigned short* d = depth_mm.ptr<unsigned short>(r);
+    float* z = out.frame.depth.ptr<float>(r);
+    for (int c = 0; c < depth_mm.cols; ++c) z[c] = d[c] == 0 ? NAN : static_cast<float>(d[c] * scale);
+  }
+  const nlohmann::json& K = cam.at("cam_K");
+  out.frame.intrinsics.width = bgr.cols;
+  out.frame.intrinsics.height = bgr.rows;
+  out.frame.intrinsics.fx = K[0];
+  out.frame.intrinsics.fy = K[4];
+  out.frame.intrinsics.cx = K[2];
+  out.frame.intrinsics.cy = K[5];
+  const Eigen::Isometry3d X_CB = Pose(cam.at("cam_R_w2c"), cam.at("cam_t_w2c"), dir_ + ": frame " + key);
+  out.frame.X_BC = X_CB.inverse();
+  const nlohmann::json& gt = gt_.at(key);
+  for (size_t k = 0; k < gt.size(); ++k) {
+    BopObjectInstance o;
+    const std::string id = std::to_string(gt[k].at("obj_id").get<int>());
+    SEEKSIM_THROW_UNLESS(objects_.contains(id), dir_ << ": frame " << key << ": obj_id " << id << " is not in objects.json");
+    o.name = objects_[id].at("name");
+    o.X_BM = out.frame.X_BC * Pose(gt[k].at("cam_R_m2c"), gt[k].at("cam_t_m2c"), dir_ + ": frame " + key);
+    if (masks) {
+      o.mask = cv::imread((scene / "mask_visib" / (name + "_" + BopFrameName(static_cast<int>(k)) + ".png")).string(),
+                          cv::IMREAD_GRAYSCALE);
+      SEEKSIM_THROW_UNLESS(!o.mask.empty(), dir_ << ": frame " << key << ": mask " << k << " missing");
+      o.visible_pixels = cv::countNonZero(o.mask);
+    }
+    out.objects.push_back(std::move(o));
+  }
+  return out;
+}
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,50 @@
+#pragma once
+// Where a dataset's frames come from: a scenario's scene, randomized per frame
+// from that frame's own seed (so any frame can be rendered alone, by any shard),
+// rendered with labels, passed through the sensor model and the injected frame
+// faults, with the ground truth of every object.
+//   green_box: the ST12's hand camera looks down from 0.35-0.9 m at a random
+//              point of the workspace (near the box when it is there); box,
+//              luminosity, clutter and distractor as the trials draw them.
+//   detection: the Baxter's wrist camera and the target as target_dataset.h
+//              randomizes them (drawer cabinet, pointing hand).
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenarios/experiments/scenario_file.h"
+#include "sim/ground_truth.h"
+#include "sim/rgbd_frame.h"
+
+namespace seeksim::scenarios {
+
+struct SourceFrame {
+  sim::RgbdFrame frame;                    // after the sensor model and frame faults, with labels
+  std::vector<sim::VisibleTruth> objects;  // every object of the world, with its visible mask
+  nlohmann::ordered_json info;             // what was drawn for the frame (luminosity, presence, ...)
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  // Frame `index`, drawn from `seed` alone. Throws when no reachable view is found.
+  virtual SourceFrame Render(int index, std::uint64_t seed) = 0;
+  virtual const sim::World& world() const = 0;
+  // The objects as the scene was loaded (an articulated robot's box depends on its joints): the
+  // dataset's objects.json. VisibleTruth lists of every frame come in the same order.
+  const std::vector<sim::ObjectTruth>& objects() const { return objects_; }
+  virtual int width() const = 0;
+  virtual int height() const = 0;
+
+ protected:
+  std::vector<sim::ObjectTruth> objects_;  // set by the constructor of each source
+};
+
+// A source for a green_box or detection scenario; width/height > 0 override the scenario's.
+std::unique_ptr<FrameSource> MakeFrameSource(const ScenarioFile& scenario, int width = 0, int height = 0);
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,78 @@
+#include "scenarios/datasets/worker_processes.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <thread>
+
+#include "sim/check.h"
+
+extern char** environ;
+
+namespace seeksim::scenarios {
+
+void RunWorkers(const std::vector<std::vector<std::string>>& arguments, const std::function<void()>& poll) {
+  SEEKSIM_THROW_UNLESS(!arguments.empty(), "RunWorkers: no workers");
+  char exe[4096];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  SEEKSIM_THROW_UNLESS(n > 0, "cannot find this program's path (/proc/self/exe): " << std::strerror(errno));
+  exe[n] = '\0';
+  std::vector<pid_t> pids;
+  std::string failure;
+  for (size_t w = 0; w < arguments.size(); ++w) {
+    std::vector<std::string> args = arguments[w];
+    args.insert(args.begin(), exe);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const int rc = posix_spawn(&pid, exe, &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) {
+      failure = "cannot start worker " + std::to_string(w) + ": " + std::strerror(rc);
+      break;
+    }
+    pids.push_back(pid);
+  }
+  std::vector<bool> running(pids.size(), true);
+  size_t left = pids.size();
+  while (left > 0) {
+    for (size_t w = 0; w < pids.size(); ++w) {
+      if (!running[w]) continue;
+      int status = 0;
+      const pid_t r = waitpid(pids[w], &status, WNOHANG);
+      if (r == 0) continue;
+      running[w] = false;
+      --left;
+      const bool ok = r == pids[w] && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      if (!ok && failure.empty()) {
+        failure = "worker " + std::to_string(w) + " (pid " + std::to_string(pids[w]) + ") " +
+                  (WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                       : "exited with status " + std::to_string(WEXITSTATUS(status)));
+      }
+    }
+    if (poll) poll();
+    if (left > 0) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  SEEKSIM_THROW_UNLESS(failure.empty(), failure << " (its error is above)");
+}
+
+std::pair<int, int> ParseShard(const std::string& text, const std::string& flag) {
+  int index = -1, count = -1;
+  char extra = 0;
+  SEEKSIM_THROW_UNLESS(std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &extra) == 2 && count >= 1 && index >= 0 &&
+                           index < count && count <= 100000,
+                       flag << " '" << text << "' must be I/N with 0 <= I < N");
+  return {index, count};
+}
+
+}  // namespace seeksim::scenarios

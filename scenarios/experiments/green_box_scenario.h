@@ -1,0 +1,47 @@
+#pragma once
+// A green-box search experiment (seed 001) as a scenario file (`kind: green_box`):
+// the trials, the randomization of the box, luminosity, clutter and a green
+// distractor, the camera, the search's parameters and injected faults.
+// scenarios/library/st12_green_box.yaml is the commented example; every field
+// is validated with the file, the field and the value named.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/region_search.h"
+#include "scenarios/experiments/view_options.h"
+
+namespace seeksim::scenarios {
+
+struct GreenBoxTrialOptions {
+  std::string scenario = "st12_green_box";  // the name it came from (written into the outputs)
+  int trials = 10;
+  std::uint64_t seed = 1;
+  double absent_rate = 0.0;
+  std::string policy = "best-first";
+  std::string model_dir = "out/green_box_model";
+  std::string out_dir;              // per-trial JSON; empty = none
+  double success_error_mm = 10.0;
+  // Box placements (x, y, yaw): empty = uniformly random; otherwise trial i uses
+  // positions[i % P] under luminosities[(i / P) % L] (seed 001's 6 positions x 3 luminosities).
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<double> luminosities;
+  // Without fixed luminosities: each trial's luminosity is drawn uniformly from this range.
+  double luminosity_min = 1.0, luminosity_max = 1.0;
+  bool clutter = true;              // the scene's non-green clutter stays in the workspace
+  bool distractor = false;          // a second, plain green object at a random clear spot
+  bool occluder = false;            // a low bench over part of the box (or at a random spot without it)
+  double colour_jitter = 0;         // each colour channel of the box scaled by U(1 - j, 1) per trial
+  planner::SearchOptions search;
+  ViewOptions view;        // view.faults: the injected faults
+};
+
+// A shipped scenario's name or a YAML file of kind green_box.
+GreenBoxTrialOptions LoadGreenBoxScenario(const std::string& name_or_path);
+GreenBoxTrialOptions GreenBoxScenarioFromYaml(const YAML::Node& root, const std::string& file);
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,32 @@
+#include "scenarios/experiments/scenario_fields.h"
+
+#include "sim/check.h"
+#include "sim/yaml_fields.h"
+
+namespace seeksim::scenarios {
+
+sim::FaultOptions ReadFaults(const YAML::Node& root, const std::string& where) {
+  sim::FaultOptions faults;
+  const YAML::Node f = root["faults"];
+  if (!f) return faults;
+  const std::string at = where + ": faults";
+  SEEKSIM_THROW_UNLESS(f.IsMap(), at << ": must be a map of fault name to level");
+  yaml::CheckKeys(f, {"depth_dropout", "depth_noise_scale", "colour_noise", "luminosity", "arm_position_mm",
+                      "arm_angle_deg", "dropped_frame", "detector_exception"},
+                  at);
+  for (const auto& kv : f) {
+    SEEKSIM_THROW_UNLESS(kv.first.IsScalar(), at << ": a fault name must be a plain name");
+    const std::string name = kv.first.Scalar();
+    faults.Set(name, yaml::Number(f, name, at), at);
+  }
+  return faults;
+}
+
+std::string ReadSensorNoise(const YAML::Node& root, const std::string& fallback, const std::string& where) {
+  const std::string noise = yaml::StringOr(root, "sensor_noise", fallback, where);
+  SEEKSIM_THROW_UNLESS(noise == "none" || noise == "xtion",
+                       where << ": field 'sensor_noise' = '" << noise << "' must be none or xtion");
+  return noise;
+}
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,32 @@
+#pragma once
+// How the ST12's hand camera takes a view of a region in the green-box
+// experiments: image size, the heights it may look down from, the sensor
+// model, IK and motion options, refinement views and injected faults.
+// Lengths in metres.
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/arm.h"
+#include "sim/fault_injection.h"
+#include "sim/sensor_noise.h"
+
+namespace seeksim::scenarios {
+
+struct ViewOptions {
+  int width = 640;
+  int height = 480;
+  double min_height = 0.2;        // m above the floor
+  double max_height = 0.9;        // m above the floor
+  double border = 0.06;           // m added around a region (half the box length)
+  double light_scale = 1.0;
+  sim::SensorNoiseOptions noise;  // default: perfect sensor
+  sim::IkOptions ik;
+  sim::MotionOptions motion;
+  // Refinement after FOUND: views straight above the estimate from these heights.
+  std::vector<double> refine_heights = {0.35, 0.25};
+  sim::FaultOptions faults;       // injected faults (luminosity and arm error add to the above)
+  std::uint64_t seed = 1;         // sensor noise, fault and pose-error draws
+};
+
+}  // namespace seeksim::scenarios

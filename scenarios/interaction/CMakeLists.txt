@@ -1,0 +1,9 @@
+# scenarios/interaction: the pointing interaction session (seed 000 VII): world, view, session.
+# Uses only the rooms below it (see scenarios/README.md).
+seeksim_library(seeksim_interaction
+  SOURCES
+    interaction_session.cc
+    interaction_view.cc
+    interaction_world.cc
+  DEPS seeksim_report
+  PRIVATE_DEPS opencv_videoio)

@@ -1,0 +1,73 @@
+#pragma once
+// A scripted pointing session in closed loop (seed 000 section VII): the wrist
+// camera moves to the scenario's view; then, frame by frame in simulated time,
+// the human's hand follows its keyframes, the camera's RGB-D frame (sensor
+// model applied) goes through pointing-hand detection, the ray from the
+// detected fingertip drives the interaction state machine, and the feedback
+// view is drawn. The same state machine fed with the script's ground-truth ray
+// gives the time the script implies (expected_time_s), for scoring only.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "planner/interaction_state_machine.h"
+#include "scenarios/experiments/interaction_scenario.h"
+
+namespace seeksim::scenarios {
+
+struct InteractionRunOptions {
+  std::string out;           // directory for frames/, feedback.mp4, session.json; empty = write nothing
+  bool write_frames = true;  // the feedback view as a PNG sequence (with out)
+  bool write_video = true;   // ... and as an MP4 (with out)
+  int width = 0, height = 0; // override the scenario's resolution; 0 = the scenario's
+};
+
+struct InteractionFrame {
+  double time_s = 0;
+  bool detected = false;
+  bool tracking = false;                // segmented in the region of interest around the last hand
+  int state = 1;
+  std::string pointed;                  // the object the ray points at, "" for none
+  double fingertip_error_m = NAN;       // detection vs ground truth (scoring only)
+  double direction_error_deg = NAN;
+};
+
+struct InteractionResult {
+  std::string scenario, file;
+  std::string world_model;              // where the world model came from: ground_truth | detection
+  std::uint64_t seed = 0;
+  int width = 0, height = 0;
+  std::optional<std::string> command;   // emitted by the session
+  std::optional<double> command_time_s;
+  std::optional<std::string> expected_command;  // what the script implies (ground-truth ray)
+  std::optional<double> expected_time_s;
+  std::string scenario_expects;         // the scenario's expect.command ("" = none)
+  std::vector<int> states;              // visited, in order
+  std::vector<planner::InteractionTransition> transitions;
+  std::vector<InteractionFrame> frames;
+  planner::WorldModel world;            // as the interaction left it
+  // The world model the session started with, each object's distance from its true centre (scoring;
+  // the table: the height error of its plane; NaN for objects the truth does not name).
+  std::vector<std::pair<planner::WorldObject, double>> world_model_errors;
+  // Wall-clock rates of the closed loop (this machine):
+  double render_ms = 0;     // median bare render (RGB-D, no labels)
+  double detect_ms = 0;     // median scene graph + pointing-hand detection (graph::PointingTracker)
+  double interact_ms = 0;   // median state-machine update
+  double fps = 0;           // detection plus interaction, frames per second (1000 / (detect + interact))
+  double render_fps = 0;    // bare render rate
+  double loop_fps = 0;      // the whole simulated loop with physics, rendering, drawing and writing
+  int detected_frames = 0;
+  double median_fingertip_error_m = NAN, median_direction_error_deg = NAN;
+  // Whether the session did what the scenario expects (the command, within 0.2 s of expected_time_s).
+  bool passed = false;
+};
+
+InteractionResult RunInteraction(const InteractionScenario& scenario, const InteractionRunOptions& options, std::ostream& log);
+
+std::string FormatInteraction(const InteractionResult& result);
+nlohmann::json InteractionJson(const InteractionResult& result);
+
+}  // namespace seeksim::scenarios

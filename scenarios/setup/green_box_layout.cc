@@ -1,0 +1,72 @@
+#include "scenarios/setup/green_box_layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace seeksim::scenarios {
+
+void ApplyGreenBoxLayout(GreenBoxScene& scene, const GreenBoxLayout& l) {
+  scene.world->Reset("home");
+  scene.SetClutter(l.clutter);
+  if (l.present) {
+    scene.PlaceBox(l.box.x(), l.box.y(), l.box.z());
+  } else {
+    scene.RemoveBox();
+  }
+  if (l.distractor) {
+    scene.PlaceDistractor(l.distractor->x(), l.distractor->y());
+  } else {
+    scene.RemoveDistractor();
+  }
+  if (l.occluder) {
+    scene.PlaceOccluder(l.occluder->x(), l.occluder->y(), l.occluder->z());
+  } else {
+    scene.RemoveOccluder();
+  }
+  scene.SetBoxColour(l.colour);
+}
+
+GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptions& o, int i, bool present,
+                                  std::mt19937_64& rng) {
+  const double half = o.search.workspace.side / 2;
+  GreenBoxLayout l;
+  l.present = present;
+  l.clutter = o.clutter;
+  // The draws are made in this order, each against the scene as laid out so far.
+  ApplyGreenBoxLayout(scene, l);
+  if (present) {
+    l.box = o.positions.empty() ? scene.RandomPlacement(rng, half) : o.positions[i % o.positions.size()];
+    scene.PlaceBox(l.box.x(), l.box.y(), l.box.z());
+  }
+  if (o.distractor) {
+    const Eigen::Vector3d d = scene.RandomPlacement(rng, half);
+    l.distractor = d.head<2>();
+    scene.PlaceDistractor(d.x(), d.y());
+  }
+  if (!o.luminosities.empty()) {
+    const size_t p = std::max<size_t>(1, o.positions.size());
+    l.luminosity = o.luminosities[(i / p) % o.luminosities.size()];
+  } else if (o.luminosity_max > o.luminosity_min) {
+    l.luminosity = std::uniform_real_distribution<double>(o.luminosity_min, o.luminosity_max)(rng);
+  } else {
+    l.luminosity = o.luminosity_min;
+  }
+  if (o.occluder) {
+    // The bench's board (30 x 20 cm) 12-17 cm off the box's centre: it hides part of the box from above.
+    std::uniform_real_distribution<double> angle(-M_PI, M_PI), offset(0.12, 0.17);
+    const double a = angle(rng), r = offset(rng);
+    const Eigen::Vector3d at = present ? Eigen::Vector3d(l.box.x() + r * std::cos(a), l.box.y() + r * std::sin(a), 0)
+                                       : scene.RandomPlacement(rng, half);
+    l.occluder = Eigen::Vector3d(at.x(), at.y(), angle(rng));
+    scene.PlaceOccluder(l.occluder->x(), l.occluder->y(), l.occluder->z());
+  }
+  if (o.colour_jitter > 0) {
+    std::uniform_real_distribution<double> c(1 - o.colour_jitter, 1);
+    const double r = c(rng), g = c(rng), b = c(rng);
+    l.colour = Eigen::Vector3d(r, g, b);
+    scene.SetBoxColour(l.colour);
+  }
+  return l;
+}
+
+}  // namespace seeksim::scenarios

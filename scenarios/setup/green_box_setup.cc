@@ -1,0 +1,117 @@
+#include "scenarios/setup/green_box_setup.h"
+
+#include <cmath>
+
+#include "scenarios/experiments/scene_catalog.h"
+#include "sim/check.h"
+#include "sim/ground_truth.h"
+
+namespace seeksim::scenarios {
+
+GreenBoxScene GreenBoxScene::Load() {
+  const SceneInfo info = ResolveScene("st12_green_box");
+  GreenBoxScene s;
+  s.world = std::make_unique<sim::World>(LoadScene(info));
+  s.arm = std::make_unique<sim::Arm>(*s.world, info.arm_joints, info.robot_camera);
+  s.renderer = std::make_unique<sim::Renderer>(*s.world);
+  s.box_body = s.world->body_id("green_box");
+  const int joint = s.world->model().body_jntadr[s.box_body];
+  SEEKSIM_THROW_UNLESS(joint >= 0 && s.world->model().jnt_type[joint] == mjJNT_FREE, "green_box has no free joint");
+  s.box_qpos = s.world->model().jnt_qposadr[joint];
+  s.distractor_body = s.world->body_id("green_distractor");
+  s.occluder_body = s.world->body_id("occluder");
+  s.box_material = mj_name2id(&s.world->model(), mjOBJ_MATERIAL, "green_box_mat");
+  SEEKSIM_THROW_UNLESS(s.box_material >= 0, "st12_green_box: no material 'green_box_mat'");
+  const mjModel& m = s.world->model();
+  for (int b = 1; b < m.nbody; ++b) {
+    if (m.body_parentid[b] == 0 && s.world->name_of(mjOBJ_BODY, b).rfind("clutter_", 0) == 0) {
+      s.clutter_bodies.push_back(b);
+      s.clutter_home.emplace_back(m.body_pos[3 * b], m.body_pos[3 * b + 1], m.body_pos[3 * b + 2]);
+    }
+  }
+  return s;
+}
+
+void GreenBoxScene::PlaceBox(double x, double y, double yaw) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceBox: non-finite placement");
+  mjData& d = world->data();
+  const double half_height = world->model().geom_size[3 * world->model().body_geomadr[box_body] + 2];
+  d.qpos[box_qpos + 0] = x;
+  d.qpos[box_qpos + 1] = y;
+  d.qpos[box_qpos + 2] = half_height;
+  d.qpos[box_qpos + 3] = std::cos(yaw / 2);
+  d.qpos[box_qpos + 4] = 0;
+  d.qpos[box_qpos + 5] = 0;
+  d.qpos[box_qpos + 6] = std::sin(yaw / 2);
+  const int dof = world->model().jnt_dofadr[world->model().body_jntadr[box_body]];
+  for (int i = 0; i < 6; ++i) d.qvel[dof + i] = 0;
+  world->Forward();
+}
+
+void GreenBoxScene::RemoveBox() { PlaceBox(8.0, 8.0, 0.0); }
+
+void GreenBoxScene::PlaceDistractor(double x, double y) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y), "PlaceDistractor: non-finite placement");
+  mjModel& m = world->mutable_model();
+  m.body_pos[3 * distractor_body] = x;
+  m.body_pos[3 * distractor_body + 1] = y;
+  world->Forward();
+}
+
+void GreenBoxScene::RemoveDistractor() { PlaceDistractor(6.0, 6.0); }
+
+void GreenBoxScene::PlaceOccluder(double x, double y, double yaw) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceOccluder: non-finite placement");
+  mjModel& m = world->mutable_model();
+  m.body_pos[3 * occluder_body] = x;
+  m.body_pos[3 * occluder_body + 1] = y;
+  m.body_quat[4 * occluder_body] = std::cos(yaw / 2);
+  m.body_quat[4 * occluder_body + 1] = 0;
+  m.body_quat[4 * occluder_body + 2] = 0;
+  m.body_quat[4 * occluder_body + 3] = std::sin(yaw / 2);
+  world->Forward();
+}
+
+void GreenBoxScene::RemoveOccluder() { PlaceOccluder(-6.0, 6.0, 0.0); }
+
+void GreenBoxScene::SetBoxColour(const Eigen::Vector3d& scale) {
+  SEEKSIM_THROW_UNLESS(scale.allFinite() && (scale.array() >= 0).all(), "SetBoxColour: invalid scale");
+  float* rgba = world->mutable_model().mat_rgba + 4 * box_material;
+  for (int k = 0; k < 3; ++k) rgba[k] = static_cast<float>(std::min(1.0, scale[k]));
+}
+
+void GreenBoxScene::SetClutter(bool present) {
+  mjModel& m = world->mutable_model();
+  for (size_t i = 0; i < clutter_bodies.size(); ++i) {
+    const Eigen::Vector3d p = present ? clutter_home[i] : Eigen::Vector3d(-6.0 - 0.5 * i, 6.0, 0.0);
+    for (int k = 0; k < 3; ++k) m.body_pos[3 * clutter_bodies[i] + k] = p[k];
+  }
+  world->Forward();
+}
+
+Eigen::Vector3d GreenBoxScene::BoxCentre() const { return world->body_pose(box_body).translation(); }
+
+double GreenBoxScene::BoxYaw() const {
+  const Eigen::Matrix3d R = world->body_pose(box_body).linear();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+Eigen::Vector3d GreenBoxScene::RandomPlacement(std::mt19937_64& rng, double half_side) const {
+  std::uniform_real_distribution<double> xy(-half_side + 0.07, half_side - 0.07), yaw(-M_PI, M_PI);
+  const std::vector<sim::ObjectTruth> objects = sim::ObjectsInWorld(*world);
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    const Eigen::Vector2d p(xy(rng), xy(rng));
+    const double a = yaw(rng);
+    bool clear = p.norm() > 0.22;  // the ST12 base column and its footprint
+    for (const sim::ObjectTruth& o : objects) {
+      if (!clear || o.body == box_body || o.name == "st12") continue;
+      const Eigen::Vector3d c = o.X_BO * o.box_center_O;
+      const double reach = std::hypot(o.box_half_extents.x(), o.box_half_extents.y()) + 0.08;
+      if (c.z() < 0.5 && (c.head<2>() - p).norm() < reach) clear = false;
+    }
+    if (clear) return Eigen::Vector3d(p.x(), p.y(), a);
+  }
+  SEEKSIM_THROW("RandomPlacement: no clear spot found in 1000 draws");
+}
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,236 @@
+#include "scenarios/setup/target_dataset.h"
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "scenarios/setup/hand_rig.h"
+#include "scenarios/experiments/scene_catalog.h"
+#include "sim/arm.h"
+#include "sim/check.h"
+#include "sim/renderer.h"
+#include "sim/sensor_noise.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+using Rng = std::mt19937_64;
+
+double Uniform(Rng& rng, double a, double b) { return a + (b - a) * std::uniform_real_distribution<double>(0, 1)(rng); }
+
+// Moves one target in the world for a frame and reads its ground truth.
+class TargetPlacer {
+ public:
+  virtual ~TargetPlacer() = default;
+  // Places the target (or takes it out of view) and returns the point the camera looks at.
+  virtual Eigen::Vector3d Place(bool present, Rng& rng) = 0;
+  // Where the wrist camera looks from, given the arm's home eye and the look-at point.
+  virtual Eigen::Vector3d Eye(const Eigen::Vector3d& home_eye, const Eigen::Vector3d&, Rng& rng) const {
+    // The home eye moved by up to 10 cm.
+    return home_eye + Eigen::Vector3d(Uniform(rng, -0.1, 0.1), Uniform(rng, -0.1, 0.1), Uniform(rng, -0.08, 0.08));
+  }
+  virtual void ReadTruth(TargetTruth& truth) const = 0;
+  virtual bool IsTargetBody(int body) const = 0;
+  virtual void Restore() = 0;
+};
+
+// The drawer cabinet: moved, turned about z and scaled; its geometry is restored after every frame.
+class DrawerPlacer final : public TargetPlacer {
+ public:
+  explicit DrawerPlacer(sim::World& world)
+      : world_(world), m_(world.mutable_model()), cabinet_(world.body_id("drawer_cabinet")),
+        top_site_(world.site_id("drawer_top_center")), geom_size_(m_.geom_size, m_.geom_size + 3 * m_.ngeom),
+        geom_pos_(m_.geom_pos, m_.geom_pos + 3 * m_.ngeom), site_pos_(m_.site_pos, m_.site_pos + 3 * m_.nsite),
+        body_pos_(m_.body_pos, m_.body_pos + 3 * m_.nbody), body_quat_(m_.body_quat, m_.body_quat + 4 * m_.nbody) {}
+
+  void Restore() override {
+    std::copy(geom_size_.begin(), geom_size_.end(), m_.geom_size);
+    std::copy(geom_pos_.begin(), geom_pos_.end(), m_.geom_pos);
+    std::copy(site_pos_.begin(), site_pos_.end(), m_.site_pos);
+    std::copy(body_pos_.begin(), body_pos_.end(), m_.body_pos);
+    std::copy(body_quat_.begin(), body_quat_.end(), m_.body_quat);
+  }
+
+  Eigen::Vector3d Place(bool present, Rng& rng) override {
+    if (!present) {
+      m_.body_pos[3 * cabinet_ + 1] = 6.0;  // out of the workspace
+      world_.Forward();
+      return Eigen::Vector3d(Uniform(rng, 0.8, 1.4), Uniform(rng, -0.5, 0.5), Uniform(rng, -0.93, -0.5));
+    }
+    const double scale = Uniform(rng, 0.85, 1.15), yaw = Uniform(rng, -0.35, 0.35);
+    m_.body_pos[3 * cabinet_ + 0] = body_pos_[3 * cabinet_ + 0] + Uniform(rng, -0.1, 0.15);
+    m_.body_pos[3 * cabinet_ + 1] = body_pos_[3 * cabinet_ + 1] + Uniform(rng, -0.15, 0.15);
+    m_.body_quat[4 * cabinet_ + 0] = std::cos(yaw / 2);
+    m_.body_quat[4 * cabinet_ + 3] = std::sin(yaw / 2);
+    for (int g = 0; g < m_.ngeom; ++g) {
+      if (m_.geom_bodyid[g] != cabinet_) continue;
+      for (int k = 0; k < 3; ++k) m_.geom_size[3 * g + k] *= scale, m_.geom_pos[3 * g + k] *= scale;
+    }
+    for (int s = 0; s < m_.nsite; ++s) {
+      if (m_.site_bodyid[s] == cabinet_) {
+        for (int k = 0; k < 3; ++k) m_.site_pos[3 * s + k] *= scale;
+      }
+    }
+    world_.Forward();
+    return world_.site_pose(top_site_).translation() + Eigen::Vector3d(-0.15, 0, -0.15) * scale;
+  }
+
+  void ReadTruth(TargetTruth& t) const override {
+    t.drawer.top_centre_B = world_.site_pose(top_site_).translation();
+    t.drawer.front_normal_B = -world_.body_pose(cabinet_).linear().col(0);
+    for (int k = 0; k < 3; ++k) {
+      const int g = mj_name2id(&m_, mjOBJ_GEOM, ("drawer_handle_" + std::to_string(k)).c_str());
+      if (g >= 0) t.drawer.handles_B.emplace_back(world_.data().geom_xpos[3 * g], world_.data().geom_xpos[3 * g + 1],
+                                                  world_.data().geom_xpos[3 * g + 2]);
+    }
+  }
+
+  bool IsTargetBody(int body) const override { return body == cabinet_; }
+
+ private:
+  sim::World& world_;
+  mjModel& m_;
+  const int cabinet_, top_site_;
+  const std::vector<mjtNum> geom_size_, geom_pos_, site_pos_, body_pos_, body_quat_;
+};
+
+// The pointing forearm above the kitchen table: position, heading, tilt and roll, and the wrist and
+// index-finger joints.
+class HandPlacer final : public TargetPlacer {
+ public:
+  explicit HandPlacer(sim::World& world) : rig_(world) {}
+
+  void Restore() override {}
+
+  // From the robot's side of the table, 0.9-1.1 m up and back from the hand (beyond the Xtion's 0.8 m
+  // minimum range), as a person's gesture is watched: a sleeve seen edge-on from table height shows
+  // no surface.
+  Eigen::Vector3d Eye(const Eigen::Vector3d&, const Eigen::Vector3d& look, Rng& rng) const override {
+    return look + Eigen::Vector3d(Uniform(rng, -0.65, -0.5), Uniform(rng, -0.1, 0.15), Uniform(rng, 0.65, 0.8));
+  }
+
+  Eigen::Vector3d Place(bool present, Rng& rng) override {
+    if (!present) {
+      rig_.Hide();
+      return Eigen::Vector3d(Uniform(rng, 0.7, 1.1), Uniform(rng, -0.4, 0.45), -0.18);
+    }
+    HandPose pose;
+    pose.wrist_B = Eigen::Vector3d(Uniform(rng, 0.72, 1.0), Uniform(rng, 0.12, 0.42), Uniform(rng, -0.08, 0.1));
+    pose.heading = -M_PI / 2 + Uniform(rng, -0.6, 0.6);
+    pose.tilt = Uniform(rng, 0.05, 0.3);
+    pose.roll = Uniform(rng, -0.15, 0.15);
+    pose.wrist = Uniform(rng, 0.1, 0.4);
+    pose.finger = Uniform(rng, -0.06, 0.06);  // pointing: the index finger (nearly) straight
+    rig_.Apply(pose);
+    return pose.wrist_B + Eigen::Vector3d(0, 0.05, -0.03);
+  }
+
+  void ReadTruth(TargetTruth& t) const override { t.pointing = rig_.Truth(); }
+  bool IsTargetBody(int body) const override { return rig_.IsHandBody(body); }
+
+ private:
+  HandRig rig_;
+};
+
+std::unique_ptr<TargetPlacer> MakePlacer(const std::string& target, sim::World& world) {
+  if (target == "handle_drawer") return std::make_unique<DrawerPlacer>(world);
+  if (target == "pointing_hand") return std::make_unique<HandPlacer>(world);
+  SEEKSIM_THROW("target dataset: target '" << target << "' is not handle_drawer or pointing_hand");
+}
+
+// Surfaces most of whose pixels show the target's bodies (body labels at the graph's pixels).
+std::vector<int> TargetNodes(const detector::graph::SceneGraph& g, const cv::Mat& body_labels, int step,
+                             const TargetPlacer& placer) {
+  std::vector<int> out;
+  for (const detector::graph::SurfaceNode& n : g.nodes()) {
+    size_t on = 0;
+    for (const cv::Point& p : n.pixels) on += placer.IsTargetBody(body_labels.at<int>(p.y * step, p.x * step));
+    if (!n.pixels.empty() && 2 * on > n.pixels.size()) out.push_back(n.id);
+  }
+  return out;
+}
+
+}  // namespace
+
+struct TargetScene::Impl {
+  SceneInfo info;
+  sim::World world;
+  sim::Arm arm;
+  Eigen::VectorXd home;
+  Eigen::Vector3d home_eye;
+  sim::Renderer renderer;
+  std::unique_ptr<TargetPlacer> placer;
+  bool present = false;
+  explicit Impl(const std::string& target)
+      : info(SceneOfTarget(target)), world(LoadScene(info)), arm(world, info.arm_joints, info.robot_camera),
+        home(arm.joint_positions()), home_eye(arm.camera_pose().translation()), renderer(world),
+        placer(MakePlacer(target, world)) {}
+};
+
+TargetScene::TargetScene(const std::string& target) : impl_(std::make_unique<Impl>(target)) {}
+TargetScene::~TargetScene() { impl_->placer->Restore(); }
+
+Eigen::Vector3d TargetScene::Place(bool present, Rng& rng) {
+  impl_->placer->Restore();
+  impl_->world.Reset(impl_->info.keyframe);
+  impl_->present = present;
+  return impl_->placer->Place(present, rng);
+}
+
+std::optional<sim::RgbdFrame> TargetScene::View(const Eigen::Vector3d& look, Rng& rng, int width, int height,
+                                                double light_scale) {
+  const Eigen::Vector3d eye = impl_->placer->Eye(impl_->home_eye, look, rng);
+  sim::IkOptions ik;
+  ik.initial_guesses = {impl_->home};
+  const sim::IkResult solution = impl_->arm.SolveIk(sim::LookAtPose(eye, look), ik);
+  if (!solution.solved()) return std::nullopt;
+  impl_->arm.SetJointPositions(solution.q);
+  sim::RenderOptions render;
+  render.width = width;
+  render.height = height;
+  render.light_scale = light_scale;
+  return impl_->renderer.Render(impl_->world, impl_->world.camera_id(impl_->info.robot_camera), render);
+}
+
+TargetTruth TargetScene::Truth(const detector::graph::SceneGraph* graph, const sim::RgbdFrame& frame, int step) const {
+  TargetTruth truth;
+  truth.present = impl_->present;
+  if (truth.present) impl_->placer->ReadTruth(truth);
+  if (graph) truth.target_nodes = TargetNodes(*graph, frame.body_labels, step, *impl_->placer);
+  return truth;
+}
+
+sim::World& TargetScene::world() { return impl_->world; }
+const sim::World& TargetScene::world() const { return impl_->world; }
+
+std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, std::ostream& log) {
+  SEEKSIM_THROW_UNLESS(o.targets >= 0 && o.backgrounds >= 0 && o.targets + o.backgrounds > 0,
+                       o.target << " dataset: --train/--test/--backgrounds must give at least one frame");
+  TargetScene scene(o.target);
+  Rng rng(o.seed);
+  std::vector<LabelledGraph> frames;
+  const int total = o.targets + o.backgrounds;
+  int redraws = 0;
+  for (int i = 0; i < total; ++i) {
+    const bool present = i < o.targets;
+    const Eigen::Vector3d look = scene.Place(present, rng);
+    std::optional<sim::RgbdFrame> frame = scene.View(look, rng, o.width, o.height);
+    if (!frame) {
+      // Redraw this frame's randomization (the seed sequence stays deterministic).
+      SEEKSIM_THROW_UNLESS(++redraws < 20 * total, o.target << " dataset: the wrist camera cannot reach the sampled views");
+      --i;
+      continue;
+    }
+    Rng noise_rng(rng());
+    sim::ApplySensorNoise(o.noise, noise_rng, *frame);
+    LabelledGraph item{detector::graph::SceneGraph::Build(*frame, o.segmentation), {}, 0};
+    item.segmentation_ms = item.graph.segmentation_ms;
+    item.truth = scene.Truth(&item.graph, *frame, o.segmentation.downsample);
+    if (o.on_frame) o.on_frame(i, *frame, item);
+    frames.push_back(std::move(item));
+    if ((i + 1) % 10 == 0 || i + 1 == total) log << "  " << o.target << " frames: " << i + 1 << "/" << total << "\n" << std::flush;
+  }
+  return frames;
+}
+
+}  // namespace seeksim::scenarios

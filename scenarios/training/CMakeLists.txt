@@ -1,0 +1,7 @@
+# scenarios/training: training the green-box detector: rendered views or a stored dataset.
+# Uses only the rooms below it (see scenarios/README.md).
+seeksim_library(seeksim_training
+  SOURCES
+    dataset_training.cc
+    green_box_training.cc
+  DEPS seeksim_datasets)

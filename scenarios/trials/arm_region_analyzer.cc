@@ -1,0 +1,160 @@
+#include "scenarios/trials/arm_region_analyzer.h"
+
+#include <cmath>
+
+#include "sim/check.h"
+
+namespace seeksim::scenarios {
+
+using planner::LookDownPose;
+
+ArmRegionAnalyzer::ArmRegionAnalyzer(sim::World& world, sim::Arm& arm, sim::Renderer& renderer,
+                                     const detector::fusion::FusionDetector& detector, double floor_z,
+                                     ViewOptions options)
+    : world_(&world), arm_(&arm), renderer_(&renderer), detector_(&detector), floor_z_(floor_z),
+      options_(std::move(options)), rng_(options_.seed) {
+  // The pose the arm starts in is a good starting guess for every view.
+  options_.ik.initial_guesses.push_back(arm.joint_positions());
+  options_.noise.Validate();
+  options_.faults.Validate("view faults");
+  // Luminosity and the arm's pose error compound what the options already set.
+  options_.light_scale *= options_.faults.luminosity;
+  options_.motion.pose_error_position =
+      std::hypot(options_.motion.pose_error_position, options_.faults.arm_position_mm / 1000);
+  options_.motion.pose_error_angle = std::hypot(options_.motion.pose_error_angle, options_.faults.arm_angle_deg * M_PI / 180);
+  SEEKSIM_THROW_UNLESS(options_.min_height > 0 && options_.min_height <= options_.max_height,
+                       "view heights [" << options_.min_height << ", " << options_.max_height << "] are invalid");
+}
+
+Eigen::Isometry3d ArmRegionAnalyzer::ViewPose(const Eigen::Vector2d& centre, double height) const {
+  // Optical z straight down; the roll is left to IK (free roll).
+  return LookDownPose(centre, height, floor_z_);
+}
+
+double ArmRegionAnalyzer::ViewHeight(const Region& region) const {
+  const sim::CameraIntrinsics K = sim::CameraIntrinsics::FromFovy(
+      world_->model().cam_fovy[world_->camera_id(arm_->camera())] * M_PI / 180, options_.width, options_.height);
+  const double h = (region.half + options_.border) / std::tan(K.vertical_fov() / 2);
+  return std::clamp(h, options_.min_height, options_.max_height);
+}
+
+ArmRegionAnalyzer::Shot ArmRegionAnalyzer::Capture(const Eigen::Vector2d& centre, double height) {
+  Shot shot;
+  const Eigen::Vector3d before = arm_->camera_pose().translation();
+  sim::IkOptions ik = options_.ik;
+  ik.free_roll = true;
+  sim::IkResult solution;
+  // Lower the view in 5 cm steps until the arm can reach it.
+  for (double h = height; h >= options_.min_height - 1e-9; h -= 0.05) {
+    solution = arm_->SolveIk(ViewPose(centre, h), ik);
+    if (solution.solved()) break;
+  }
+  if (!solution.solved()) {
+    shot.message = "view above (" + std::to_string(centre.x()) + ", " + std::to_string(centre.y()) + ") " +
+                   solution.message;
+    return shot;
+  }
+  sim::MotionOptions motion = options_.motion;
+  motion.seed = rng_();
+  const sim::MotionResult moved = arm_->MoveTo(solution.q, motion);
+  shot.time_s = moved.duration;
+  shot.travel_m = (moved.X_BC_achieved.translation() - before).norm();
+  if (!moved.settled()) {
+    shot.message = "arm did not settle within " + std::to_string(motion.timeout) + " s";
+    return shot;
+  }
+  sim::RenderOptions render;
+  render.width = options_.width;
+  render.height = options_.height;
+  render.labels = false;  // the detector never reads labels
+  render.light_scale = options_.light_scale;
+  shot.frame = renderer_->Render(*world_, world_->camera_id(arm_->camera()), render);
+  if (options_.noise.enabled()) sim::ApplySensorNoise(options_.noise, rng_, shot.frame);
+  sim::ApplyFrameFaults(options_.faults, rng_, shot.frame);
+  ++snapshots_;
+  if (sim::DrawDroppedFrame(options_.faults, rng_)) {
+    shot.lost = true;
+    shot.message = "frame lost (injected fault)";
+    return shot;
+  }
+  shot.X_BC_reported = moved.X_BC_reported;
+  shot.ok = true;
+  return shot;
+}
+
+detector::fusion::FusionDetector::Prepared ArmRegionAnalyzer::Prepare(const Shot& shot) {
+  sim::MaybeThrowDetectorFault(options_.faults, rng_);
+  return detector_->Prepare(shot.frame, shot.X_BC_reported);
+}
+
+RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vector<Region>& children) {
+  RegionAnalysis a;
+  Shot shot = Capture(region.centre, ViewHeight(region));
+  a.time_s = shot.time_s;
+  a.travel_m = shot.travel_m;
+  if (!shot.ok) {
+    a.lost = shot.lost;
+    a.message = shot.message;
+    return a;
+  }
+  try {
+    const auto prepared = Prepare(shot);
+    const sim::CameraIntrinsics& K = shot.frame.intrinsics;
+    const double prior = detector_->model().cpt.prior();
+    const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, K, shot.X_BC_reported);
+    a.probability = detector_->Posterior(detector_->Score(prepared, roi), prior);
+    for (const Region& child : children) {
+      const detector::fusion::ImageRegion child_roi = RegionRoi(child, floor_z_, K, shot.X_BC_reported);
+      a.child_probabilities.push_back(detector_->Posterior(detector_->Score(prepared, child_roi), prior));
+    }
+    a.location = detector_->Localize(prepared, roi);
+  } catch (const std::exception& e) {
+    // A detector failure is a failed view, recorded with its reason, not the end of the search.
+    RegionAnalysis failed;
+    failed.time_s = a.time_s;
+    failed.travel_m = a.travel_m;
+    failed.lost = true;
+    failed.message = std::string("detector failed: ") + e.what();
+    return failed;
+  }
+  a.captured = true;
+  return a;
+}
+
+std::optional<detector::fusion::BoxEstimate> ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstimate& estimate,
+                                                                        int* snapshots) {
+  *snapshots = 0;
+  // Approach: views straight above the current estimate; the estimates are
+  // averaged with weight 1/d^2 (d = camera height), the closest dominating.
+  detector::fusion::BoxEstimate current = estimate;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double yaw_x = 0, yaw_y = 0, weights = 0;
+  for (double height : options_.refine_heights) {
+    Shot shot = Capture(current.centre_B.head<2>(), height);
+    if (shot.lost) ++*snapshots;
+    if (!shot.ok) continue;
+    ++*snapshots;
+    std::optional<detector::fusion::BoxEstimate> seen;
+    try {
+      seen = detector_->Localize(Prepare(shot), detector::fusion::ImageRegion::Whole(shot.frame.rgb.size()));
+    } catch (const std::exception&) {
+      continue;  // a failed refinement view leaves the estimate as it was
+    }
+    if (!seen) continue;
+    const double w = 1.0 / (height * height);
+    sum += w * seen->centre_B;
+    // Yaw has a period of pi for a box: average on the doubled angle.
+    yaw_x += w * std::cos(2 * seen->yaw);
+    yaw_y += w * std::sin(2 * seen->yaw);
+    weights += w;
+    current = *seen;
+  }
+  if (weights == 0) return estimate;
+  detector::fusion::BoxEstimate refined = current;
+  refined.centre_B = sum / weights;
+  refined.yaw = 0.5 * std::atan2(yaw_y, yaw_x);
+  refined.corners_B = detector::fusion::BoxCorners(refined.centre_B, refined.yaw, detector_->model().box);
+  return refined;
+}
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,65 @@
+#pragma once
+// The closed-loop RegionAnalyzer: for each region, a camera pose above its
+// centre looking straight down from the height at which the region (plus
+// half a box) fills the vertical field of view; the arm's IK (free roll)
+// and physics take the camera there; the frame is rendered with the sensor
+// model and scored by the fusion detector with the pose the arm reports.
+
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "detector/fusion/fusion_detector.h"
+#include "planner/region_analyzer.h"
+#include "scenarios/experiments/view_options.h"
+#include "sim/arm.h"
+#include "sim/renderer.h"
+
+namespace seeksim::scenarios {
+
+using planner::Region;
+using planner::RegionAnalysis;
+using planner::RegionAnalyzer;
+
+
+class ArmRegionAnalyzer final : public RegionAnalyzer {
+ public:
+  ArmRegionAnalyzer(sim::World& world, sim::Arm& arm, sim::Renderer& renderer,
+                    const detector::fusion::FusionDetector& detector, double floor_z, ViewOptions options);
+  std::string name() const override { return "arm+fusion"; }
+
+  // The camera pose (optical frame) that frames `region`, before IK.
+  Eigen::Isometry3d ViewPose(const Eigen::Vector2d& centre, double height_above_floor) const;
+  double ViewHeight(const Region& region) const;
+  int snapshots() const { return snapshots_; }
+
+ protected:
+  RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) override;
+  std::optional<detector::fusion::BoxEstimate> DoRefine(const detector::fusion::BoxEstimate& estimate,
+                                                        int* snapshots) override;
+
+ private:
+  struct Shot {
+    bool ok = false;
+    bool lost = false;  // the camera got there but the frame was lost
+    std::string message;
+    sim::RgbdFrame frame;
+    Eigen::Isometry3d X_BC_reported;
+    double time_s = 0, travel_m = 0;
+  };
+  // Moves the camera to look down at `centre` from `height` (lower if unreachable) and renders.
+  Shot Capture(const Eigen::Vector2d& centre, double height);
+  // The detector's work on a shot, with the injected detector fault drawn first.
+  detector::fusion::FusionDetector::Prepared Prepare(const Shot& shot);
+
+  sim::World* world_;
+  sim::Arm* arm_;
+  sim::Renderer* renderer_;
+  const detector::fusion::FusionDetector* detector_;
+  double floor_z_;
+  ViewOptions options_;
+  std::mt19937_64 rng_;
+  int snapshots_ = 0;
+};
+
+}  // namespace seeksim::scenarios

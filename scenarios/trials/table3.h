@@ -1,0 +1,48 @@
+#pragma once
+// `seeksim table3`: seed 000's Table III for the handle drawer and the
+// pointing hand. For each target, orders are learned on training frames
+// (recorded, timed outcomes); on test frames the real detector checks
+// constraints in each order and its checking time (Algorithm 1 lines 2-15)
+// is measured. Random is the mean over random orders: measured for
+// `random_measured` of them and modelled (measured costs c(F) x replayed
+// check counts) for all `random_orders`. Detection quality (greedy order) is
+// scored against ground truth.
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "detector/graph/check_order.h"
+#include "scenarios/setup/target_dataset.h"
+
+namespace seeksim::scenarios {
+
+struct Table3Options {
+  std::uint64_t seed = 1;
+  std::vector<std::string> targets = {"handle_drawer", "pointing_hand"};
+  int train_targets = 50, test_targets = 50, backgrounds = 100;  // backgrounds split half/half
+  int random_orders = 300;
+  int random_measured = 20;
+  int sampling_orders = 300;
+  std::string orders_out;  // directory for the learned orders (JSON); empty = none
+};
+
+struct Table3Row {
+  std::string target;      // template name
+  std::string label;       // Table III's row: handle_box, pointing_hand
+  double random_ms = 0, random_modelled_ms = 0, sampling_ms = 0, greedy_ms = 0, optimal_ms = 0;
+  int greedy_runs = 0, sampling_runs = 0, optimal_runs = 0;
+  double precision = 0, recall = 0;
+  // Medians over true detections: drawer top centre / fingertip (mm), front normal / pointing direction (deg),
+  // handle (mm, drawers only).
+  double position_error_mm_median = 0, angle_error_deg_median = 0, handle_error_mm_median = 0;
+  double segment_ms = 0;   // mean per test frame
+  int test_frames = 0;
+};
+
+Table3Row RunTable3(const std::string& target, const Table3Options& options, std::ostream& log);
+std::string FormatTable3(const std::vector<Table3Row>& rows);
+nlohmann::json Table3Json(const std::vector<Table3Row>& rows, const Table3Options& options);
+
+}  // namespace seeksim::scenarios

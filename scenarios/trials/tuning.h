@@ -1,0 +1,77 @@
+#pragma once
+// `seeksim tune`: a grid over search parameters of a green_box scenario, each
+// point run as closed-loop trials on the same seeded trials, then the Pareto
+// front of (snapshots per trial, localization error, success rate) and a
+// recommended setting: the front's highest success rate, then the fewest
+// snapshots, then the smallest error.
+//
+// Parameters (seed 001's names or ours): MAXDEPTH | max_depth, MaxProbValue |
+// max_prob, MinProbValue | min_prob, max_snapshots, initial_splits, margin; and
+// the detector's discretization cut-offs SENSOR_LEVEL (colour|shape|texture _
+// unlikely|likely|found), for which every point counts the CPTs again over a
+// stored green_box dataset (--dataset) with its cut-offs before its trials.
+// Points with MinProbValue >= MaxProbValue are left out and listed.
+//
+// On a detection scenario the parameters are the target template's constraint
+// thresholds, NODE.TYPE.FIELD or NODE.TYPE.FIELD[i] (an edge's NODE is
+// "top-front"), e.g. top.orientation.max_angle_deg or front.size.width[0]; every
+// point runs the detection trials with its template, and "snapshots" are views.
+// --workers W runs W worker processes, each a share of the points (as Slurm
+// array tasks would), and reports the speed-up as the sum of the points' times
+// over the wall time.
+
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "scenarios/experiments/sweep_levels.h"
+
+namespace seeksim::scenarios {
+
+struct TunePoint {
+  std::vector<double> values;    // one per parameter, in the order given
+  double success_rate = 0;
+  double snapshots_mean = 0;
+  double error_mm_median = 0;
+  int trial_errors = 0;
+  double wall_s = 0;             // not in the CSV: timing is not a result
+  bool pareto = false;
+};
+
+struct TuneReport {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  int trials = 0, workers = 1;
+  std::vector<std::string> names;
+  std::vector<TunePoint> points;
+  std::vector<std::string> skipped;  // invalid combinations
+  int recommended = -1;              // index into points
+  double wall_s = 0, points_wall_s = 0;
+};
+
+// The grid in the order given (the last parameter varies fastest).
+std::vector<std::vector<double>> GridPoints(const std::vector<SweptParameter>& params);
+// Marks the Pareto front and returns the recommended point (-1 when there are none).
+int ParetoAndRecommend(std::vector<TunePoint>& points);
+
+struct TuneOptions {
+  std::string scenario;
+  std::vector<SweptParameter> params;
+  int trials = 0;            // 0 = the scenario's
+  std::string model_dir;     // empty = the scenario's
+  std::string dataset;       // with detector cut-offs in the grid: the green_box dataset their CPTs are counted on
+  int workers = 1;
+  int shard_index = 0, shard_count = 1;  // a worker's share: points p with p % count == index
+  std::string shard_out;     // a worker writes its points here (JSON)
+};
+
+TuneReport RunTune(const TuneOptions& options, std::ostream& progress);
+std::string FormatTune(const TuneReport& report);
+// The CSV: the parameters, success_rate, snapshots_mean, error_mm_median, trial_errors, pareto.
+std::string TuneCsv(const TuneReport& report);
+nlohmann::json TuneJson(const TuneReport& report);
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,325 @@
+// seeksim generate / merge: the BOP layout, shards that merge byte for byte into
+// the single-process dataset, local workers, resume, and SIGKILL at random
+// points (a rerun completes to the same bytes; nothing outside .progress is
+// ever partial).
+
+#include "scenarios/datasets/dataset_generation.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "scenarios/datasets/bop_dataset.h"
+#include "sim/check.h"
+
+extern char** environ;
+
+namespace seeksim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+constexpr int kFrames = 12;
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+// Relative path -> bytes of every file under `dir`.
+std::map<std::string, std::string> Tree(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = Read(e.path());
+  }
+  return files;
+}
+
+GenerateOptions Small(const std::string& out) {
+  GenerateOptions o;
+  o.scenario = "st12_green_box";
+  o.frames = kFrames;
+  o.out = out;
+  o.width = 160;
+  o.height = 120;
+  o.quiet = true;
+  return o;
+}
+
+std::string Fresh(const std::string& name) {
+  // Per process: ctest runs the tests of this suite in parallel processes, each with its own reference.
+  const std::string dir = ::testing::TempDir() + "/dataset_test_" + std::to_string(getpid()) + "_" + name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+class DatasetGenerationTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    reference_dir_ = Fresh("reference");
+    std::ostringstream log;
+    GenerateDataset(Small(reference_dir_), log);
+    reference_ = Tree(reference_dir_);
+  }
+  static std::string reference_dir_;
+  static std::map<std::string, std::string> reference_;
+};
+std::string DatasetGenerationTest::reference_dir_;
+std::map<std::string, std::string> DatasetGenerationTest::reference_;
+
+TEST_F(DatasetGenerationTest, WritesTheBopLayoutWithConsistentLabels) {
+  const fs::path d(reference_dir_);
+  for (const char* f : {"dataset.json", "objects.json", "000000/scene_camera.json", "000000/scene_gt.json",
+                        "000000/scene_gt_info.json", "000000/rgb/000000.png", "000000/depth/000011.png"}) {
+    EXPECT_TRUE(fs::is_regular_file(d / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(d / ".progress"));
+  const auto camera = nlohmann::json::parse(Read(d / "000000/scene_camera.json"));
+  const auto gt = nlohmann::json::parse(Read(d / "000000/scene_gt.json"));
+  const auto info = nlohmann::json::parse(Read(d / "000000/scene_gt_info.json"));
+  const auto objects = nlohmann::json::parse(Read(d / "objects.json"));
+  ASSERT_EQ(camera.size(), static_cast<size_t>(kFrames));
+  ASSERT_EQ(gt.size(), static_cast<size_t>(kFrames));
+  int box_frames = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    const std::string key = std::to_string(i);
+    EXPECT_EQ(camera[key]["cam_K"].size(), 9u);
+    EXPECT_EQ(camera[key]["depth_scale"], 1.0);
+    ASSERT_EQ(gt[key].size(), info[key].size());
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d", i);
+    const cv::Mat depth = cv::imread((d / "000000/depth" / (std::string(name) + ".png")).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(depth.type(), CV_16UC1);
+    EXPECT_EQ(depth.cols, 160);
+    for (size_t k = 0; k < gt[key].size(); ++k) {
+      char mask_name[48];
+      std::snprintf(mask_name, sizeof mask_name, "%06d_%06zu.png", i, k);
+      const cv::Mat mask = cv::imread((d / "000000/mask_visib" / mask_name).string(), cv::IMREAD_GRAYSCALE);
+      ASSERT_FALSE(mask.empty()) << mask_name;
+      EXPECT_EQ(cv::countNonZero(mask), info[key][k]["px_count_visib"].get<int>()) << mask_name;
+      const std::string object = objects[std::to_string(gt[key][k]["obj_id"].get<int>())]["name"];
+      if (object == "green_box") {
+        ++box_frames;
+        // The box's centre lies in front of the camera, within the view's 0.35-0.9 m height (+ the arm's reach).
+        const double z = gt[key][k]["cam_t_m2c"][2];
+        EXPECT_GT(z, 250);
+        EXPECT_LT(z, 1000);
+      }
+    }
+  }
+  EXPECT_GE(box_frames, 3);  // half the views look near the box
+  const auto dataset = nlohmann::json::parse(Read(d / "dataset.json"));
+  EXPECT_EQ(dataset["seed"], 1);
+  EXPECT_EQ(dataset["scenario"], "st12_green_box");
+  EXPECT_FALSE(dataset.contains("shard"));
+}
+
+TEST_F(DatasetGenerationTest, ThreeShardsMergeIntoTheSameBytes) {
+  std::vector<std::string> shards;
+  for (int s = 0; s < 3; ++s) {
+    GenerateOptions o = Small(Fresh("shard" + std::to_string(s)));
+    o.shard_index = s;
+    o.shard_count = 3;
+    std::ostringstream log;
+    EXPECT_EQ(GenerateDataset(o, log).frames, 4);
+    shards.push_back(o.out);
+  }
+  const std::string merged = Fresh("merged");
+  MergeBopDatasets({shards[2], shards[0], shards[1]}, merged);
+  EXPECT_EQ(Tree(merged), reference_);
+  // A shard missing or given twice is refused, naming it.
+  try {
+    MergeBopDatasets({shards[0], shards[0], shards[1]}, Fresh("bad_merge"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("given twice"));
+  }
+  EXPECT_THROW(MergeBopDatasets({shards[0], shards[1]}, Fresh("bad_merge2")), Error);
+  EXPECT_THROW(MergeBopDatasets({reference_dir_}, Fresh("bad_merge3")), Error);
+}
+
+bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay);
+
+TEST_F(DatasetGenerationTest, TwoWorkersWriteTheSameBytesAsOne) {
+  // Workers are processes of the seeksim program itself, so this goes through the CLI.
+  const std::string dir = Fresh("workers");
+  EXPECT_TRUE(RunAndKill({"generate", "--scenario", "st12_green_box", "--frames", std::to_string(kFrames), "--width",
+                          "160", "--height", "120", "--out", dir, "--workers", "2"},
+                         std::chrono::milliseconds(120000)));
+  EXPECT_EQ(Tree(dir), reference_);
+}
+
+TEST_F(DatasetGenerationTest, ResumesAfterAnInterruptionAndRefusesAnotherRequest) {
+  const std::string dir = Fresh("resume");
+  fs::create_directories(dir);
+  fs::copy(reference_dir_, dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  // Already complete: nothing is rendered.
+  std::ostringstream log;
+  GenerateReport r = GenerateDataset(Small(dir), log);
+  EXPECT_TRUE(r.already_complete);
+  EXPECT_EQ(r.rendered, 0);
+  // Another request into the same directory is refused.
+  GenerateOptions other = Small(dir);
+  other.seed = 99;
+  try {
+    GenerateDataset(other, log);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("holds another dataset"));
+  }
+  // A directory with other files is refused too.
+  const std::string busy = Fresh("busy");
+  fs::create_directories(busy);
+  std::ofstream(busy + "/notes.txt") << "mine";
+  EXPECT_THROW(GenerateDataset(Small(busy), log), Error);
+}
+
+// Runs seeksim generate and kills it with SIGKILL after `delay`; returns whether it had finished.
+// Starts seeksim with `args`, its output discarded.
+pid_t Spawn(const std::vector<std::string>& args) {
+  std::vector<std::string> a = args;
+  a.insert(a.begin(), SEEKSIM_CLI);
+  std::vector<char*> argv;
+  for (std::string& s : a) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, SEEKSIM_CLI, &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay) {
+  const pid_t pid = Spawn(args);
+  const auto until = std::chrono::steady_clock::now() + delay;
+  int status = 0;
+  while (std::chrono::steady_clock::now() < until) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// Every file outside .progress is whole: PNGs decode at the dataset's size, JSON parses.
+void ExpectNothingPartial(const fs::path& dir) {
+  if (!fs::exists(dir)) return;
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    if (it->path().filename() == ".progress") {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (!it->is_regular_file()) continue;
+    const std::string p = it->path().string();
+    if (it->path().extension() == ".png") {
+      const cv::Mat image = cv::imread(p, cv::IMREAD_UNCHANGED);
+      ASSERT_FALSE(image.empty()) << "partial image " << p;
+      EXPECT_EQ(image.cols, 160) << p;
+    } else if (it->path().extension() == ".json") {
+      bool parses = true;
+      try {
+        const nlohmann::json parsed = nlohmann::json::parse(Read(it->path()));
+        parses = !parsed.is_discarded();
+      } catch (const nlohmann::json::exception&) {
+        parses = false;
+      }
+      EXPECT_TRUE(parses) << "partial JSON " << p;
+    } else {
+      ADD_FAILURE() << "unexpected file " << p;
+    }
+  }
+}
+
+int Records(const std::string& dir) {
+  int n = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(fs::path(dir) / ".progress" / "frames", ec), end; !ec && it != end; it.increment(ec)) ++n;
+  return n;
+}
+
+// Runs seeksim generate into `dir` and kills it with SIGKILL once `more` frames beyond the first
+// `before` are recorded, plus `extra_ms` (so kills land at any point of writing a frame); returns
+// whether it finished first.
+bool RunAndKillAfterFrames(const std::vector<std::string>& args, const std::string& dir, int before, int more, int extra_ms) {
+  const pid_t pid = Spawn(args);
+  int status = 0;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < give_up) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (Records(dir) >= before + more) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(extra_ms));
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+TEST_F(DatasetGenerationTest, SurvivesTwentyFiveKillsAndCompletesToTheSameBytes) {
+  // Each kill is placed by progress, not by the clock (CI machines are loaded and slow): after a
+  // seeded number of new frames (0 = during start-up) and a seeded extra 0-20 ms, within a frame.
+  constexpr int kKillFrames = 48;
+  GenerateOptions whole = Small(Fresh("kill_reference"));
+  whole.frames = kKillFrames;
+  std::ostringstream log;
+  GenerateDataset(whole, log);
+  const std::string dir = Fresh("killed");
+  const std::vector<std::string> args = {"generate", "--scenario", "st12_green_box", "--frames", std::to_string(kKillFrames),
+                                         "--width", "160", "--height", "120", "--out", dir, "--quiet"};
+  std::mt19937_64 rng(2026);
+  int kills = 0, kills_while_writing = 0, completions = 0;
+  for (int round = 0; round < 80 && kills < 25; ++round) {
+    const int before = fs::exists(fs::path(dir) / "dataset.json") ? kKillFrames : Records(dir);
+    if (before >= kKillFrames - 2) {
+      // Nearly or wholly done: let it finish, then start again from scratch for more kills.
+      EXPECT_TRUE(RunAndKillAfterFrames(args, dir, before, kKillFrames, 0));
+      ++completions;
+      fs::remove_all(dir);
+      continue;
+    }
+    const int more = std::uniform_int_distribution<int>(0, std::min(12, kKillFrames - 2 - before))(rng);
+    const int extra_ms = std::uniform_int_distribution<int>(0, 20)(rng);
+    if (RunAndKillAfterFrames(args, dir, before, more, extra_ms)) {
+      ++completions;
+      fs::remove_all(dir);
+      continue;
+    }
+    ++kills;
+    ExpectNothingPartial(dir);
+    if (HasFailure()) return;
+    if (Records(dir) > 0 && !fs::exists(fs::path(dir) / "dataset.json")) ++kills_while_writing;
+  }
+  std::printf("kills: %d, of which %d after frames were written; %d completed runs between\n", kills,
+              kills_while_writing, completions);
+  EXPECT_GE(kills, 20);
+  EXPECT_GE(kills_while_writing, 10);
+  // The rerun completes what the kills left.
+  EXPECT_TRUE(RunAndKillAfterFrames(args, dir, 0, 10 * kKillFrames, 0));
+  EXPECT_EQ(Tree(dir), Tree(whole.out));
+}
+
+}  // namespace
+}  // namespace seeksim::scenarios

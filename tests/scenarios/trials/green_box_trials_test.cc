@@ -1,0 +1,119 @@
+// Closed loop: train the detector in simulation, then the ST12 searches for
+// the box with the real renderer, detector and planner.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "scenarios/setup/green_box_setup.h"
+#include "scenarios/training/green_box_training.h"
+#include "scenarios/trials/green_box_trials.h"
+#include "tests/support/mujoco_test.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+class GreenBoxClosedLoopTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_dir_ = ::testing::TempDir() + "/green_box_test_model";
+    GreenBoxTrainingOptions train;
+    train.placements = 2;
+    std::ostringstream log;
+    TrainGreenBox(train, log).model.Save(model_dir_);
+  }
+  static std::string model_dir_;
+};
+std::string GreenBoxClosedLoopTest::model_dir_;
+
+TEST_F(GreenBoxClosedLoopTest, PresentBoxIsFoundWithinOneCentimetre) {
+  GreenBoxTrialOptions o;
+  o.trials = 3;
+  o.seed = 21;
+  o.model_dir = model_dir_;
+  std::ostringstream log;
+  const GreenBoxSummary s = RunGreenBoxTrials(o, log);
+  for (const GreenBoxTrial& t : s.runs) {
+    ASSERT_TRUE(t.present);
+    EXPECT_EQ(t.result.status, planner::SearchStatus::kFound) << log.str();
+    EXPECT_LT(t.error_mm, 10.0) << log.str();
+  }
+}
+
+TEST_F(GreenBoxClosedLoopTest, AbsentBoxIsNotFound) {
+  GreenBoxTrialOptions o;
+  o.trials = 2;
+  o.absent_rate = 1.0;
+  o.seed = 22;
+  o.model_dir = model_dir_;
+  std::ostringstream log;
+  const GreenBoxSummary s = RunGreenBoxTrials(o, log);
+  EXPECT_EQ(s.false_found, 0) << log.str();
+  EXPECT_EQ(s.success_rate, 1.0) << log.str();
+}
+
+TEST_F(GreenBoxClosedLoopTest, AFailingDetectorIsRecordedNotFatal) {
+  GreenBoxTrialOptions o;
+  o.trials = 2;
+  o.seed = 23;
+  o.model_dir = model_dir_;
+  o.view.width = 320;
+  o.view.height = 240;
+  o.view.faults.Set("detector_exception", 1.0);
+  std::ostringstream log;
+  const GreenBoxSummary s = RunGreenBoxTrials(o, log);
+  EXPECT_EQ(s.trial_errors, 0) << log.str();
+  EXPECT_EQ(s.success_rate, 0.0) << log.str();
+  EXPECT_GT(s.lost_views, 0);
+  for (const GreenBoxTrial& t : s.runs) {
+    EXPECT_FALSE(t.result.declared_present());
+    ASSERT_FALSE(t.result.steps.empty());
+    EXPECT_NE(t.result.steps.front().message.find("detector failed: injected detector exception"), std::string::npos)
+        << t.result.steps.front().message;
+    // Each region was looked at twice (one retry), and both looks count as snapshots.
+    EXPECT_EQ(t.result.snapshots, 2 * static_cast<int>(t.result.steps.size()));
+  }
+}
+
+TEST_F(GreenBoxClosedLoopTest, LostFramesAreRetriedAndTheBoxIsStillFound) {
+  GreenBoxTrialOptions o;
+  o.trials = 3;
+  o.seed = 21;
+  o.model_dir = model_dir_;
+  o.view.faults.Set("dropped_frame", 0.3);
+  std::ostringstream log;
+  const GreenBoxSummary s = RunGreenBoxTrials(o, log);
+  EXPECT_GT(s.lost_views, 0) << log.str();
+  EXPECT_GE(s.success_rate, 2.0 / 3) << log.str();
+}
+
+TEST_F(GreenBoxClosedLoopTest, FixedPositionsCycleUnderEachLuminosityAndTheDistractorIsPlaced) {
+  GreenBoxTrialOptions o;
+  o.seed = 24;
+  o.model_dir = model_dir_;
+  o.view.width = 320;
+  o.view.height = 240;
+  o.positions = {Eigen::Vector3d(0.35, 0.30, 0), Eigen::Vector3d(-0.30, -0.38, 1.0)};
+  o.luminosities = {0.6, 1.4};
+  o.trials = 4;
+  o.distractor = true;
+  std::ostringstream log;
+  const GreenBoxSummary s = RunGreenBoxTrials(o, log);
+  ASSERT_EQ(s.runs.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(s.runs[i].truth, o.positions[i % 2]);
+    EXPECT_EQ(s.runs[i].luminosity, o.luminosities[i / 2]);
+    EXPECT_TRUE(s.runs[i].error.empty()) << s.runs[i].error;
+  }
+  GreenBoxScene scene = GreenBoxScene::Load();
+  std::mt19937_64 rng(1);
+  const Eigen::Vector3d d = scene.RandomPlacement(rng);
+  scene.PlaceDistractor(d.x(), d.y());
+  EXPECT_LT((scene.world->body_pose(scene.distractor_body).translation().head<2>() - d.head<2>()).norm(), 1e-9);
+  scene.SetClutter(false);
+  for (int b : scene.clutter_bodies) EXPECT_GT(scene.world->body_pose(b).translation().head<2>().norm(), 5.0);
+}
+
+}  // namespace
+}  // namespace seeksim::scenarios
