@@ -41,12 +41,12 @@ std::string FormatSearchBenchmark(const SearchBenchmarkResult& r) {
     std::snprintf(line, sizeof line, "%-34s %12.3f %12.3f %10s\n", name, a, l, goal);
     os << line;
   };
-  row("success rate", b.success_rate, r.lawnmower.success_rate, ">= 0.98");
-  row("snapshots present, median", b.snapshots_present_median, r.lawnmower.snapshots_present_median, "<= 10");
-  row("snapshots present, worst", b.snapshots_present_max, r.lawnmower.snapshots_present_max, "<= 15");
-  row("snapshots absent, worst", b.snapshots_absent_max, r.lawnmower.snapshots_absent_max, "<= 6");
-  row("localization error mm, median", b.error_mm_median, r.lawnmower.error_mm_median, "<= 5");
-  row("wall s per trial", b.wall_s_per_trial, r.lawnmower.wall_s_per_trial, "");
+  row("success rate", b.score.success_rate, r.lawnmower.score.success_rate, ">= 0.98");
+  row("snapshots present, median", b.score.snapshots_present_median, r.lawnmower.score.snapshots_present_median, "<= 10");
+  row("snapshots present, worst", b.score.snapshots_present_max, r.lawnmower.score.snapshots_present_max, "<= 15");
+  row("snapshots absent, worst", b.score.snapshots_absent_max, r.lawnmower.score.snapshots_absent_max, "<= 6");
+  row("localization error mm, median", b.score.error_mm_median, r.lawnmower.score.error_mm_median, "<= 5");
+  row("wall s per trial", b.score.wall_s_per_trial, r.lawnmower.score.wall_s_per_trial, "");
   std::snprintf(line, sizeof line, "snapshots when present, best-first / lawnmower: %.3f (goal <= 0.5)\n", r.snapshot_ratio);
   os << line;
   return os.str();

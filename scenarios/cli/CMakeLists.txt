@@ -12,6 +12,7 @@ seeksim_library(seeksim_cli
     demo_verb.cc
     detect_command.cc
     detect_verb.cc
+    experiment_kinds.cc
     generate_verb.cc
     interact_verb.cc
     learn_order_verb.cc

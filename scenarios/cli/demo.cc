@@ -9,7 +9,7 @@
 #include "sim/frame_io.h"
 #include "scenarios/training/green_box_training.h"
 #include "scenarios/interaction/interaction_session.h"
-#include "scenarios/trials/green_box_trials.h"
+#include "scenarios/trials/green_box_experiment.h"
 #include "scenarios/cli/render_command.h"
 #include "scenarios/trials/roc.h"
 #include "scenarios/report/trial_plots.h"
@@ -54,11 +54,11 @@ int RunDemo(const DemoOptions& options, std::ostream& log) {
   trials.model_dir = model_dir;
   trials.out_dir = (std::filesystem::path(out) / "green_box_run").string();
   log << "closed-loop green-box search, " << trials.trials << " trials:\n";
-  const GreenBoxSummary summary = RunGreenBoxTrials(trials, log);
-  log << "\nscorecard\n" << FormatSummary(summary, trials) << "  per-trial JSON: " << trials.out_dir << "/\n";
-  if (summary.present > 0 && summary.present < summary.trials) {
-    WriteRocCsv(ComputeRoc(summary.runs), trials.out_dir + "/roc.csv");
-    PlotRoc(trials.out_dir + "/roc.csv", trials.out_dir + "/roc.png");
+  GreenBoxExperiment experiment(trials);
+  const Experiment::Report run = experiment.RunReport(log);
+  log << "\nscorecard\n" << run.table << "  per-trial JSON: " << trials.out_dir << "/\n";
+  if (run.roc_csv) {
+    PlotRoc(*run.roc_csv, trials.out_dir + "/roc.png");
     log << "  ROC: " << trials.out_dir << "/roc.png\n";
   }
 

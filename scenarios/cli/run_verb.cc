@@ -1,75 +1,56 @@
-// `seeksim run SCENARIO`: closed-loop trials of a green_box or detection
-// scenario. The scenario file gives every field; options given on the command
-// line override it, and an option the scenario's kind has no use for is an error.
+// `seeksim run SCENARIO`: the closed-loop trials of a scenario of any kind
+// (experiment_kinds.h). The scenario file gives every field; options given on
+// the command line override it, and an option the scenario's kind has no use
+// for is an error that names it.
 
 #include <cmath>
 #include <iostream>
 
+#include "planner/region_search.h"
+#include "scenarios/cli/experiment_kinds.h"
 #include "scenarios/cli/verb.h"
-#include "scenarios/experiments/detection_scenario.h"
-#include "scenarios/experiments/green_box_scenario.h"
-#include "scenarios/experiments/scenario_file.h"
 #include "scenarios/report/trial_plots.h"
-#include "scenarios/trials/detection_trials.h"
-#include "scenarios/trials/green_box_trials.h"
-#include "scenarios/trials/roc.h"
-#include "sim/check.h"
-#include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios::cli {
 namespace {
 
+// The options given on the command line, and only those, as overrides.
 struct RunArgs {
-  std::string scenario, json, noise = "none";
-  GreenBoxTrialOptions trials;
-  double pose_error_mm = 0, pose_error_deg = 0;
+  std::string scenario, json, noise, policy, model, out;
+  std::uint64_t seed = 0;
+  int trials = 0, max_depth = 0, max_snapshots = 0, width = 0, height = 0;
+  double absent_rate = 0, max_prob = 0, min_prob = 0, pose_error_mm = 0, pose_error_deg = 0;
 };
 
-bool Given(const CLI::App& c, const char* flag) { return c.count(flag) > 0; }
-
-int RunDetection(const CLI::App& c, const RunArgs& a) {
-  for (const char* flag : {"--policy", "--model", "--out", "--max-depth", "--max-prob", "--min-prob", "--max-snapshots",
-                           "--pose-error-mm", "--pose-error-deg"}) {
-    SEEKSIM_THROW_UNLESS(!Given(c, flag), flag << " does not apply to " << a.scenario
-                                               << " (kind detection: --trials, --seed, --absent-rate, --width, --height, --noise)");
-  }
-  DetectionScenario d = LoadDetectionScenario(a.scenario);
-  if (Given(c, "--trials")) d.trials = a.trials.trials;
-  if (Given(c, "--seed")) d.seed = a.trials.seed;
-  if (Given(c, "--absent-rate")) d.absent_rate = a.trials.absent_rate;
-  if (Given(c, "--width")) d.width = a.trials.view.width;
-  if (Given(c, "--height")) d.height = a.trials.view.height;
-  if (Given(c, "--noise")) d.noise = a.noise;
-  const DetectionSummary summary = RunDetectionTrials(d, std::cout);
-  PrintAndWrite("\n" + FormatDetectionSummary(summary, d), DetectionSummaryJson(summary, d), a.json, std::cout);
-  return 0;
+ExperimentOverrides Overrides(const CLI::App& c, const RunArgs& a) {
+  ExperimentOverrides v;
+  auto given = [&](const char* flag) { return c.count(flag) > 0; };
+  if (given("--trials")) v.trials = a.trials;
+  if (given("--seed")) v.seed = a.seed;
+  if (given("--absent-rate")) v.absent_rate = a.absent_rate;
+  if (given("--policy")) v.policy = a.policy;
+  if (given("--model")) v.model_dir = a.model;
+  if (given("--out")) v.out_dir = a.out;
+  if (given("--max-depth")) v.max_depth = a.max_depth;
+  if (given("--max-prob")) v.max_prob = a.max_prob;
+  if (given("--min-prob")) v.min_prob = a.min_prob;
+  if (given("--max-snapshots")) v.max_snapshots = a.max_snapshots;
+  if (given("--width")) v.width = a.width;
+  if (given("--height")) v.height = a.height;
+  if (given("--noise")) v.noise = a.noise;
+  if (given("--pose-error-mm")) v.pose_error_mm = a.pose_error_mm;
+  if (given("--pose-error-deg")) v.pose_error_deg = a.pose_error_deg;
+  return v;
 }
 
-int RunGreenBox(const CLI::App& c, const RunArgs& a) {
-  GreenBoxTrialOptions o = LoadGreenBoxScenario(a.scenario);
-  const GreenBoxTrialOptions& given = a.trials;
-  if (Given(c, "--trials")) o.trials = given.trials;
-  if (Given(c, "--seed")) o.seed = given.seed;
-  if (Given(c, "--absent-rate")) o.absent_rate = given.absent_rate;
-  if (Given(c, "--policy")) o.policy = given.policy;
-  if (Given(c, "--model")) o.model_dir = given.model_dir;
-  if (Given(c, "--out")) o.out_dir = given.out_dir;
-  if (Given(c, "--max-depth")) o.search.max_depth = given.search.max_depth;
-  if (Given(c, "--max-prob")) o.search.max_prob = given.search.max_prob;
-  if (Given(c, "--min-prob")) o.search.min_prob = given.search.min_prob;
-  if (Given(c, "--max-snapshots")) o.search.max_snapshots = given.search.max_snapshots;
-  if (Given(c, "--width")) o.view.width = given.view.width;
-  if (Given(c, "--height")) o.view.height = given.view.height;
-  if (Given(c, "--noise")) o.view.noise = sim::SensorNoiseOptions::FromName(a.noise);
-  if (Given(c, "--pose-error-mm")) o.view.motion.pose_error_position = a.pose_error_mm / 1000;
-  if (Given(c, "--pose-error-deg")) o.view.motion.pose_error_angle = a.pose_error_deg * M_PI / 180;
-  const GreenBoxSummary summary = RunGreenBoxTrials(o, std::cout);
-  PrintAndWrite("\n" + FormatSummary(summary, o), SummaryJson(summary, o), a.json, std::cout);
-  if (!o.out_dir.empty() && summary.present > 0 && summary.present < summary.trials) {
-    const std::string csv = o.out_dir + "/roc.csv", png = o.out_dir + "/roc.png";
-    WriteRocCsv(ComputeRoc(summary.runs), csv);
-    PlotRoc(csv, png);
-    std::cout << "ROC over MaxProbValue: " << csv << ", " << png << "\n";
+int Run(const CLI::App& c, const RunArgs& a) {
+  const std::unique_ptr<Experiment> experiment = MakeExperiment(a.scenario, Overrides(c, a));
+  const Experiment::Report r = experiment->RunReport(std::cout);
+  PrintAndWrite("\n" + r.table, r.json, a.json, std::cout);
+  if (r.roc_csv) {
+    const std::string png = r.roc_csv->substr(0, r.roc_csv->size() - 4) + ".png";
+    PlotRoc(*r.roc_csv, png);
+    std::cout << "ROC over MaxProbValue: " << *r.roc_csv << ", " << png << "\n";
   }
   return 0;
 }
@@ -78,30 +59,28 @@ int RunGreenBox(const CLI::App& c, const RunArgs& a) {
 
 Verb AddRunVerb(CLI::App& parent) {
   auto a = std::make_shared<RunArgs>();
-  GreenBoxTrialOptions& t = a->trials;
-  CLI::App* c = parent.add_subcommand("run", "closed-loop trials of a green_box or detection scenario");
+  CLI::App* c = parent.add_subcommand("run", "closed-loop trials of a scenario (green_box, detection, interaction)");
   c->add_option("scenario", a->scenario, "shipped scenario name (st12_green_box, drawer_detection, ...) or YAML file")
       ->required();
-  c->add_option("--trials", t.trials)->check(CLI::Range(1, 100000));
-  c->add_option("--seed", t.seed);
-  c->add_option("--absent-rate", t.absent_rate, "fraction of trials without the target")->check(CLI::Range(0.0, 1.0));
-  c->add_option("--policy", t.policy, "best-first | lawnmower | random (green_box)")
-      ->check(CLI::IsMember({"best-first", "lawnmower", "random"}));
-  c->add_option("--model", t.model_dir, "trained detector (seeksim train-cpt --out; green_box)");
-  c->add_option("--out", t.out_dir, "directory for per-trial JSON (green_box)");
-  c->add_option("--max-depth", t.search.max_depth, "MAXDEPTH (green_box)")->check(CLI::Range(1, 6));
-  c->add_option("--max-prob", t.search.max_prob, "MaxProbValue (green_box)");
-  c->add_option("--min-prob", t.search.min_prob, "MinProbValue (green_box)");
-  c->add_option("--max-snapshots", t.search.max_snapshots, "snapshot budget (green_box)")->check(CLI::Range(1, 100000));
-  c->add_option("--width", t.view.width)->check(CLI::Range(1, 100000));
-  c->add_option("--height", t.view.height)->check(CLI::Range(1, 100000));
+  c->add_option("--trials", a->trials)->check(CLI::Range(1, 100000));
+  c->add_option("--seed", a->seed);
+  c->add_option("--absent-rate", a->absent_rate, "fraction of trials without the target")->check(CLI::Range(0.0, 1.0));
+  c->add_option("--policy", a->policy, "search policy (green_box)")->check(CLI::IsMember(planner::SearchPolicyNames()));
+  c->add_option("--model", a->model, "trained detector (seeksim train-cpt --out; green_box)");
+  c->add_option("--out", a->out, "directory for per-trial JSON and the ROC (green_box)");
+  c->add_option("--max-depth", a->max_depth, "MAXDEPTH (green_box)")->check(CLI::Range(1, 6));
+  c->add_option("--max-prob", a->max_prob, "MaxProbValue (green_box)");
+  c->add_option("--min-prob", a->min_prob, "MinProbValue (green_box)");
+  c->add_option("--max-snapshots", a->max_snapshots, "snapshot budget (green_box)")->check(CLI::Range(1, 100000));
+  c->add_option("--width", a->width)->check(CLI::Range(1, 100000));
+  c->add_option("--height", a->height)->check(CLI::Range(1, 100000));
   AddJsonOption(*c, a->json, "write the summary as JSON");
   c->add_option("--pose-error-mm", a->pose_error_mm, "injected arm pose error, per-axis sigma (mm; green_box)")
       ->check(CLI::Range(0.0, 1000.0));
   c->add_option("--pose-error-deg", a->pose_error_deg, "injected arm pose error, per-axis sigma (deg; green_box)")
       ->check(CLI::Range(0.0, 90.0));
   c->add_option("--noise", a->noise, "sensor model of the robot camera")->check(CLI::IsMember({"none", "xtion"}));
-  return {c, [c, a] { return OpenScenario(a->scenario).kind == "detection" ? RunDetection(*c, *a) : RunGreenBox(*c, *a); }};
+  return {c, [c, a] { return Run(*c, *a); }};
 }
 
 }  // namespace seeksim::scenarios::cli

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "scenarios/cli/experiment_kinds.h"
 #include "scenarios/cli/verb.h"
 #include "scenarios/datasets/worker_processes.h"
 #include "scenarios/trials/tuning.h"
@@ -16,14 +17,15 @@ Verb AddTuneVerb(CLI::App& parent) {
     TuneOptions tune;
     std::vector<std::string> params;
     std::string out = "out/tune", json, shard = "0/1";
+    int trials = 0;
   };
   auto a = std::make_shared<Args>();
   TuneOptions& t = a->tune;
   CLI::App* c = parent.add_subcommand("tune", "grid over search parameters: CSV, Pareto front, recommended setting");
-  c->add_option("--scenario", t.scenario, "green_box scenario (name or YAML file)")->required();
+  c->add_option("--scenario", t.scenario, "green_box or detection scenario (name or YAML file)")->required();
   c->add_option("--param", a->params, "NAME=VALUES (a,b,c | lo:hi[:step]): MAXDEPTH, MaxProbValue, MinProbValue, ...")
       ->required();
-  c->add_option("--trials", t.trials, "trials per point (default: the scenario's)")->check(CLI::Range(1, 100000));
+  c->add_option("--trials", a->trials, "trials per point (default: the scenario's)")->check(CLI::Range(1, 100000));
   c->add_option("--model", t.model_dir, "trained detector (default: the scenario's)");
   c->add_option("--dataset", t.dataset, "green_box dataset for the CPTs of detector cut-offs (colour_found, ...)");
   c->add_option("--workers", t.workers, "worker processes, each a share of the points")->check(CLI::Range(1, 64));
@@ -31,11 +33,16 @@ Verb AddTuneVerb(CLI::App& parent) {
   AddJsonOption(*c, a->json, "write the points, the front and the recommendation as JSON");
   c->add_option("--shard", a->shard, "I/N: run the points p with p % N == I (workers, Slurm array tasks)");
   c->add_option("--shard-out", t.shard_out, "write this shard's points here (JSON)");
-  return {c, [a] {
+  return {c, [c, a] {
             TuneOptions& tune = a->tune;
             for (const std::string& p : a->params) tune.params.push_back(ParseSweptParameter(p, "--param"));
             std::tie(tune.shard_index, tune.shard_count) = ParseShard(a->shard);
-            const TuneReport report = RunTune(tune, std::cout);
+            ExperimentOverrides overrides;
+            if (c->count("--trials")) overrides.trials = a->trials;
+            if (!tune.model_dir.empty()) overrides.model_dir = tune.model_dir;
+            if (!tune.dataset.empty()) overrides.cpt_dataset = tune.dataset;
+            const std::unique_ptr<Experiment> experiment = MakeExperiment(tune.scenario, overrides);
+            const TuneReport report = RunTune(*experiment, tune, std::cout);
             if (!tune.shard_out.empty()) return 0;  // a worker's share: its points went to --shard-out
             std::cout << "\n" << FormatTune(report);
             std::filesystem::create_directories(a->out);

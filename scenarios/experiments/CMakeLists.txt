@@ -3,11 +3,13 @@
 seeksim_library(seeksim_experiments
   SOURCES
     detection_scenario.cc
+    experiment.cc
     green_box_scenario.cc
     interaction_scenario.cc
     scenario_fields.cc
     scenario_file.cc
     scene_catalog.cc
+    scorecard.cc
     sweep_levels.cc
   DEPS seeksim_planner)
 target_compile_definitions(seeksim_experiments PUBLIC

@@ -1,6 +1,7 @@
 #include "scenarios/experiments/scorecard.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 #include "scenarios/experiments/statistics.h"
@@ -87,6 +88,24 @@ Scorecard ScorecardFromJson(const nlohmann::json& j, const std::string& source) 
   } catch (const nlohmann::json::exception& e) {
     SEEKSIM_THROW(source << ": not a scorecard (" << e.what() << ")");
   }
+}
+
+std::string FormatScorecard(const Scorecard& s) {
+  std::ostringstream os;
+  os << s.scenario << " (" << s.kind << "): " << s.trials << " trials (" << s.present << " with the target), seed " << s.seed
+     << "\n";
+  char line[160];
+  const std::pair<const char*, double> rows[] = {
+      {"success rate", s.success_rate},          {"false positives", s.false_positives},
+      {"missed targets", s.missed},              {"trials ended by an error", s.trial_errors},
+      {"views lost (frame, detector)", s.lost_views}, {"snapshots per trial, mean", s.snapshots_mean},
+      {"snapshots per trial, worst", s.snapshots_max}, {"position error mm, median", s.error_mm_median},
+      {"position error mm, p95", s.error_mm_p95}, {"wall s per trial", s.wall_s_per_trial}};
+  for (const auto& [name, value] : rows) {
+    std::snprintf(line, sizeof line, "  %-30s %10.3f\n", name, value);
+    os << line;
+  }
+  return os.str();
 }
 
 std::string ProgressLine(const TrialOutcome& t, int trials) {

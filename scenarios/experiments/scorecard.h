@@ -47,6 +47,8 @@ Scorecard ScoreTrials(const std::string& scenario, const std::string& kind, std:
 nlohmann::json ScorecardJson(const Scorecard& score);
 // Back from ScorecardJson; throws naming `source` on a missing field.
 Scorecard ScorecardFromJson(const nlohmann::json& json, const std::string& source);
+// The scorecard as a table, one figure a row.
+std::string FormatScorecard(const Scorecard& score);
 // The progress line of a trial: "trial i/n: DESCRIPTION[  FAIL] (wall s)".
 std::string ProgressLine(const TrialOutcome& outcome, int trials);
 

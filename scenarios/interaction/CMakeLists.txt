@@ -2,6 +2,7 @@
 # Uses only the rooms below it (see scenarios/README.md).
 seeksim_library(seeksim_interaction
   SOURCES
+    interaction_experiment.cc
     interaction_session.cc
     interaction_view.cc
     interaction_world.cc

@@ -1,5 +1,7 @@
 #include "scenarios/interaction/interaction_session.h"
 
+#include "scenarios/experiments/derived_seed.h"
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -110,7 +112,7 @@ InteractionResult RunInteraction(const InteractionScenario& s, const Interaction
   r.world_model = s.world_model;
   if (s.world_model == "detection") {
     // The robot perceives the kitchen before the person comes; its own draws, from the scenario's seed.
-    std::mt19937_64 perception_rng(s.seed ^ 0x9e3779b97f4a7c15ull);
+    std::mt19937_64 perception_rng(DerivedSeed(s.seed, 1));
     world_model = WorldModelFromDetection(world, arm, rig, renderer, s, truth_world, perception_rng, log);
   }
   for (const planner::WorldObject& o : world_model.objects) {

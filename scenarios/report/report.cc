@@ -11,7 +11,7 @@
 
 #include "scenarios/report/gnuplot.h"
 #include "scenarios/setup/green_box_setup.h"
-#include "scenarios/trials/green_box_trials.h"
+#include "scenarios/trials/green_box_trial_json.h"
 #include "scenarios/report/overlay_drawing.h"
 #include "scenarios/trials/roc.h"
 #include "scenarios/experiments/statistics.h"

@@ -22,7 +22,7 @@ void PlotRobustness(const RobustnessReport& r, const std::string& png) {
   std::ostringstream d;
   for (const RobustnessCurve& c : r.curves) {
     d << "# " << c.fault << "\n";
-    for (const RobustnessLevel& l : c.levels) d << l.level << " " << l.success_rate << " " << l.snapshots_mean << "\n";
+    for (const RobustnessLevel& l : c.levels) d << l.level << " " << l.score.success_rate << " " << l.score.snapshots_mean << "\n";
     d << "\n\n";
   }
   sim::WriteTextAtomically(d.str(), data);

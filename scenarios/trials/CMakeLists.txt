@@ -3,11 +3,16 @@
 seeksim_library(seeksim_trials
   SOURCES
     arm_region_analyzer.cc
+    detection_experiment.cc
     detection_trials.cc
+    green_box_experiment.cc
+    green_box_parameters.cc
+    green_box_trial_json.cc
     green_box_trials.cc
     robustness.cc
     roc.cc
     table3.cc
     target_scoring.cc
+    template_parameters.cc
     tuning.cc
   DEPS seeksim_training)

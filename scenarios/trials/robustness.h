@@ -13,25 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/experiments/experiment.h"
 #include "scenarios/experiments/sweep_levels.h"
 
 namespace seeksim::scenarios {
 
-struct RobustnessOptions {
-  std::string scenario;
-  std::vector<SweptParameter> faults;  // name = a fault of sim::FaultOptions
-  int trials = 0;                      // 0 = the scenario's
-  std::string model_dir;               // green box: the trained detector; empty = the scenario's
-};
-
 struct RobustnessLevel {
   double level = 0;
-  int trials = 0;
-  double success_rate = 0;
-  double snapshots_mean = 0;
-  double error_mm_median = 0;
-  int trial_errors = 0;
-  int lost_views = 0;
+  Scorecard score;
 };
 
 struct RobustnessCurve {
@@ -50,7 +39,9 @@ struct RobustnessReport {
   std::vector<RobustnessCurve> curves;
 };
 
-RobustnessReport RunRobustness(const RobustnessOptions& options, std::ostream& progress);
+// `experiment` run at each level of each fault, one fault at a time (the others as its scenario sets
+// them), on the same seeded trials. Throws when the experiment's kind injects no faults.
+RobustnessReport RunRobustness(Experiment& experiment, const std::vector<SweptParameter>& faults, std::ostream& progress);
 std::string FormatRobustness(const RobustnessReport& report);
 nlohmann::json RobustnessJson(const RobustnessReport& report);
 

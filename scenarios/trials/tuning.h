@@ -27,16 +27,14 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/experiments/experiment.h"
 #include "scenarios/experiments/sweep_levels.h"
 
 namespace seeksim::scenarios {
 
 struct TunePoint {
   std::vector<double> values;    // one per parameter, in the order given
-  double success_rate = 0;
-  double snapshots_mean = 0;
-  double error_mm_median = 0;
-  int trial_errors = 0;
+  Scorecard score;
   double wall_s = 0;             // not in the CSV: timing is not a result
   bool pareto = false;
 };
@@ -58,17 +56,17 @@ std::vector<std::vector<double>> GridPoints(const std::vector<SweptParameter>& p
 int ParetoAndRecommend(std::vector<TunePoint>& points);
 
 struct TuneOptions {
-  std::string scenario;
   std::vector<SweptParameter> params;
-  int trials = 0;            // 0 = the scenario's
-  std::string model_dir;     // empty = the scenario's
-  std::string dataset;       // with detector cut-offs in the grid: the green_box dataset their CPTs are counted on
   int workers = 1;
   int shard_index = 0, shard_count = 1;  // a worker's share: points p with p % count == index
   std::string shard_out;     // a worker writes its points here (JSON)
+  // What the worker processes (`seeksim tune --shard`) are given to make the same experiment.
+  std::string scenario, model_dir, dataset;
 };
 
-TuneReport RunTune(const TuneOptions& options, std::ostream& progress);
+// Every valid point of the grid over `base` (Experiment::At), each run on the same seeded trials;
+// the front and the recommendation.
+TuneReport RunTune(Experiment& base, const TuneOptions& options, std::ostream& progress);
 std::string FormatTune(const TuneReport& report);
 // The CSV: the parameters, success_rate, snapshots_mean, error_mm_median, trial_errors, pareto.
 std::string TuneCsv(const TuneReport& report);

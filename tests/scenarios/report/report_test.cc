@@ -11,7 +11,7 @@
 #include <regex>
 #include <sstream>
 
-#include "scenarios/trials/green_box_trials.h"
+#include "scenarios/trials/green_box_trial_json.h"
 #include "sim/check.h"
 
 namespace seeksim::scenarios {

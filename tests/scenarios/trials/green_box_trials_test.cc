@@ -49,8 +49,8 @@ TEST_F(GreenBoxClosedLoopTest, AbsentBoxIsNotFound) {
   o.model_dir = model_dir_;
   std::ostringstream log;
   const GreenBoxSummary s = RunGreenBoxTrials(o, log);
-  EXPECT_EQ(s.false_found, 0) << log.str();
-  EXPECT_EQ(s.success_rate, 1.0) << log.str();
+  EXPECT_EQ(s.score.false_positives, 0) << log.str();
+  EXPECT_EQ(s.score.success_rate, 1.0) << log.str();
 }
 
 TEST_F(GreenBoxClosedLoopTest, AFailingDetectorIsRecordedNotFatal) {
@@ -63,9 +63,9 @@ TEST_F(GreenBoxClosedLoopTest, AFailingDetectorIsRecordedNotFatal) {
   o.view.faults.Set("detector_exception", 1.0);
   std::ostringstream log;
   const GreenBoxSummary s = RunGreenBoxTrials(o, log);
-  EXPECT_EQ(s.trial_errors, 0) << log.str();
-  EXPECT_EQ(s.success_rate, 0.0) << log.str();
-  EXPECT_GT(s.lost_views, 0);
+  EXPECT_EQ(s.score.trial_errors, 0) << log.str();
+  EXPECT_EQ(s.score.success_rate, 0.0) << log.str();
+  EXPECT_GT(s.score.lost_views, 0);
   for (const GreenBoxTrial& t : s.runs) {
     EXPECT_FALSE(t.result.declared_present());
     ASSERT_FALSE(t.result.steps.empty());
@@ -84,8 +84,8 @@ TEST_F(GreenBoxClosedLoopTest, LostFramesAreRetriedAndTheBoxIsStillFound) {
   o.view.faults.Set("dropped_frame", 0.3);
   std::ostringstream log;
   const GreenBoxSummary s = RunGreenBoxTrials(o, log);
-  EXPECT_GT(s.lost_views, 0) << log.str();
-  EXPECT_GE(s.success_rate, 2.0 / 3) << log.str();
+  EXPECT_GT(s.score.lost_views, 0) << log.str();
+  EXPECT_GE(s.score.success_rate, 2.0 / 3) << log.str();
 }
 
 TEST_F(GreenBoxClosedLoopTest, FixedPositionsCycleUnderEachLuminosityAndTheDistractorIsPlaced) {

@@ -4,6 +4,9 @@
 
 #include "scenarios/trials/tuning.h"
 
+#include "scenarios/experiments/detection_scenario.h"
+#include "scenarios/trials/detection_experiment.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -32,9 +35,9 @@ TEST(TuningTest, GridIsTheCartesianProductLastParameterFastest) {
 TEST(TuningTest, APointThatFoundNothingIsNotOnTheFront) {
   std::vector<TunePoint> points(2);
   points[0].values = {1};
-  points[0].success_rate = 0.8, points[0].snapshots_mean = 1, points[0].error_mm_median = 7.6;
+  points[0].score.success_rate = 0.8, points[0].score.snapshots_mean = 1, points[0].score.error_mm_median = 7.6;
   points[1].values = {2};
-  points[1].success_rate = 0, points[1].snapshots_mean = 1, points[1].error_mm_median = 0;  // nothing found
+  points[1].score.success_rate = 0, points[1].score.snapshots_mean = 1, points[1].score.error_mm_median = 0;  // nothing found
   EXPECT_EQ(ParetoAndRecommend(points), 0);
   EXPECT_TRUE(points[0].pareto);
   EXPECT_FALSE(points[1].pareto);
@@ -42,26 +45,27 @@ TEST(TuningTest, APointThatFoundNothingIsNotOnTheFront) {
 
 TEST(TuningTest, SweepsAConstraintThresholdOfTheDrawerTemplate) {
   std::ostringstream log;
+  DetectionScenario scenario = LoadDetectionScenario("drawer_detection");
+  scenario.trials = 2;
+  DetectionExperiment drawer(scenario);
   TuneOptions o;
-  o.scenario = "drawer_detection";
-  o.trials = 2;
   o.params = {ParseSweptParameter("front.size.width[0]=0.08,0.5", "--param"),
               ParseSweptParameter("top.orientation.max_angle_deg=15", "--param")};
-  const TuneReport r = RunTune(o, log);
+  const TuneReport r = RunTune(drawer, o, log);
   ASSERT_EQ(r.points.size(), 2u);
   // A front at least 0.5 m tall is no drawer front: nothing is found with it.
-  EXPECT_EQ(r.points[1].success_rate, 0.0) << log.str();
-  EXPECT_GE(r.points[0].success_rate, r.points[1].success_rate);
-  EXPECT_EQ(r.points[0].snapshots_mean, 1.0);  // views per trial
+  EXPECT_EQ(r.points[1].score.success_rate, 0.0) << log.str();
+  EXPECT_GE(r.points[0].score.success_rate, r.points[1].score.success_rate);
+  EXPECT_EQ(r.points[0].score.snapshots_mean, 1.0);  // views per trial
   o.params = {ParseSweptParameter("back.size.width[0]=0.1", "--param")};
   try {
-    RunTune(o, log);
+    RunTune(drawer, o, log);
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("the template has no node 'back'"));
   }
   o.params = {ParseSweptParameter("front.size.width=0.1", "--param")};
-  EXPECT_THROW(RunTune(o, log), Error);  // a list field needs an element
+  EXPECT_THROW(RunTune(drawer, o, log), Error);  // a list field needs an element
 }
 
 TEST(TuningTest, FindsTheKnownOptimumOfAScriptedObjective) {
@@ -71,9 +75,9 @@ TEST(TuningTest, FindsTheKnownOptimumOfAScriptedObjective) {
                                    ParseSweptParameter("MaxProbValue=0.7,0.8,0.9,0.95", "--param")})) {
     TunePoint p;
     p.values = v;
-    p.success_rate = 1.0 - 0.1 * std::abs(v[0] - 4) - 0.5 * std::abs(v[1] - 0.9);
-    p.snapshots_mean = 3 * v[0];
-    p.error_mm_median = 10 * (1 - v[1]);
+    p.score.success_rate = 1.0 - 0.1 * std::abs(v[0] - 4) - 0.5 * std::abs(v[1] - 0.9);
+    p.score.snapshots_mean = 3 * v[0];
+    p.score.error_mm_median = 10 * (1 - v[1]);
     points.push_back(p);
   }
   const int best = ParetoAndRecommend(points);

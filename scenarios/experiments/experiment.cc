@@ -1,0 +1,69 @@
+#include "scenarios/experiments/experiment.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "scenarios/experiments/derived_seed.h"
+#include "sim/check.h"
+
+namespace seeksim::scenarios {
+
+std::vector<std::string> ExperimentOverrides::SetBeyond(const std::vector<std::string>& accepted) const {
+  const std::vector<std::pair<const char*, bool>> flags = {
+      {"--trials", trials.has_value()},           {"--seed", seed.has_value()},
+      {"--absent-rate", absent_rate.has_value()}, {"--width", width.has_value()},
+      {"--height", height.has_value()},           {"--noise", noise.has_value()},
+      {"--policy", policy.has_value()},           {"--model", model_dir.has_value()},
+      {"--out", out_dir.has_value()},             {"--max-depth", max_depth.has_value()},
+      {"--max-snapshots", max_snapshots.has_value()}, {"--max-prob", max_prob.has_value()},
+      {"--min-prob", min_prob.has_value()},       {"--pose-error-mm", pose_error_mm.has_value()},
+      {"--pose-error-deg", pose_error_deg.has_value()},
+      {"--dataset", cpt_dataset.has_value()}};
+  std::vector<std::string> beyond;
+  for (const auto& [flag, set] : flags) {
+    if (set && std::find(accepted.begin(), accepted.end(), flag) == accepted.end()) beyond.push_back(flag);
+  }
+  return beyond;
+}
+
+void RejectOverrides(const ExperimentOverrides& overrides, const std::vector<std::string>& accepted, const std::string& name,
+                     const std::string& kind) {
+  const std::vector<std::string> beyond = overrides.SetBeyond(accepted);
+  if (beyond.empty()) return;
+  std::string list;
+  for (const std::string& f : accepted) list += (list.empty() ? "" : ", ") + f;
+  SEEKSIM_THROW(beyond.front() << " does not apply to " << name << " (kind " << kind << ": "
+                               << (list.empty() ? "no options" : list) << ")");
+}
+
+TrialOutcome Experiment::RunTrial(int index) {
+  SEEKSIM_THROW_UNLESS(index >= 0 && index < trials(), name() << ": trial " << index << " is not in [0, " << trials() << ")");
+  const auto t0 = std::chrono::steady_clock::now();
+  TrialOutcome outcome = DoRunTrial(index, DerivedSeed(seed(), index));
+  outcome.index = index;
+  outcome.seed = DerivedSeed(seed(), index);
+  outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return outcome;
+}
+
+Scorecard Experiment::Run(std::ostream& progress) {
+  SEEKSIM_THROW_UNLESS(trials() >= 1, name() << ": --trials = " << trials() << " must be >= 1");
+  std::vector<TrialOutcome> outcomes;
+  for (int i = 0; i < trials(); ++i) {
+    outcomes.push_back(RunTrial(i));
+    progress << ProgressLine(outcomes.back(), trials()) << std::flush;
+  }
+  return ScoreTrials(name(), kind(), seed(), outcomes);
+}
+
+void Experiment::PrepareGrid(const std::vector<std::string>&, std::ostream&) {}
+
+Experiment::Report Experiment::RunReport(std::ostream& progress) {
+  Report r;
+  r.score = Run(progress);
+  r.json = ScorecardJson(r.score);
+  r.table = FormatScorecard(r.score);
+  return r;
+}
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,152 @@
+#include "scenarios/trials/detection_experiment.h"
+
+#include <chrono>
+#include <random>
+#include <sstream>
+
+#include "detector/graph/template_graph.h"
+#include "scenarios/experiments/derived_seed.h"
+#include "scenarios/trials/target_scoring.h"
+#include "scenarios/trials/template_parameters.h"
+#include "sim/check.h"
+#include "sim/frame_io.h"
+#include "sim/sensor_noise.h"
+
+namespace seeksim::scenarios {
+
+DetectionExperiment::DetectionExperiment(DetectionScenario scenario) : scenario_(std::move(scenario)) {
+  SEEKSIM_THROW_UNLESS(scenario_.trials >= 1, "--trials = " << scenario_.trials << " must be >= 1");
+  scenario_.faults.Validate(scenario_.name + ": faults");
+  sim::SensorNoiseOptions::FromName(scenario_.noise);
+}
+
+std::unique_ptr<DetectionExperiment> DetectionExperiment::Load(const std::string& name_or_path, const ExperimentOverrides& v) {
+  DetectionScenario d = LoadDetectionScenario(name_or_path);
+  RejectOverrides(v, {"--trials", "--seed", "--absent-rate", "--width", "--height", "--noise"}, d.name, "detection");
+  if (v.trials) d.trials = *v.trials;
+  if (v.seed) d.seed = *v.seed;
+  if (v.absent_rate) d.absent_rate = *v.absent_rate;
+  if (v.width) d.width = *v.width;
+  if (v.height) d.height = *v.height;
+  if (v.noise) d.noise = *v.noise;
+  return std::make_unique<DetectionExperiment>(std::move(d));
+}
+
+std::string DetectionExperiment::TemplateYaml() const {
+  const std::string& file = scenario_.template_file;
+  YAML::Node root = YAML::Load(sim::ReadTextFile(file.empty() ? detector::graph::ShippedTemplatePath(scenario_.target) : file));
+  for (const ParameterValue& p : template_point_) SetTemplateParameter(root, p.name, p.value);
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+void DetectionExperiment::CheckParameter(const std::string& name) const {
+  DetectionExperiment probe(scenario_);
+  probe.template_point_ = {{name, 0.0}};
+  probe.TemplateYaml();  // throws naming the parameter when the template has no such threshold
+}
+
+std::unique_ptr<Experiment> DetectionExperiment::At(const std::vector<ParameterValue>& point) const {
+  auto copy = std::make_unique<DetectionExperiment>(scenario_);
+  copy->template_point_ = template_point_;
+  copy->template_point_.insert(copy->template_point_.end(), point.begin(), point.end());
+  std::ostringstream where;
+  for (const ParameterValue& p : point) where << (where.tellp() > 0 ? " " : "") << p.name << "=" << p.value;
+  detector::graph::TargetTemplates::Parse(copy->TemplateYaml(), where.str());  // thresholds it rejects: not a valid point
+  return copy;
+}
+
+void DetectionExperiment::Prepare() {
+  if (scene_) return;
+  const std::string templates = scenario_.template_file.empty() ? scenario_.target : scenario_.template_file;
+  if (template_point_.empty()) {
+    detector_ = std::make_unique<detector::graph::TargetDetector>(detector::graph::TargetDetector::Load(templates, scenario_.order_file));
+  } else {
+    detector::graph::TargetTemplates target = detector::graph::TargetTemplates::Parse(TemplateYaml(), templates + " (tuned)");
+    std::vector<int> order = scenario_.order_file.empty() ? detector::graph::FileOrder(target)
+                                                          : detector::graph::LoadOrder(scenario_.order_file, target).order;
+    detector_ = std::make_unique<detector::graph::TargetDetector>(std::move(target), std::move(order));
+  }
+  scene_ = std::make_unique<TargetScene>(scenario_.target);
+}
+
+bool DetectionExperiment::TakeView(DetectionTrial& t, const Eigen::Vector3d& look, std::mt19937_64& rng) {
+  const DetectionScenario& s = scenario_;
+  std::optional<sim::RgbdFrame> frame = scene_->View(look, rng, s.width, s.height, s.faults.luminosity);
+  if (!frame) return false;  // the arm cannot reach this view: the caller draws another
+  ++t.views;
+  sim::ApplySensorNoise(sim::SensorNoiseOptions::FromName(s.noise), rng, *frame);
+  sim::ApplyFrameFaults(s.faults, rng, *frame);
+  if (sim::DrawDroppedFrame(s.faults, rng)) {
+    ++t.lost_views;
+    t.messages.push_back("frame lost (injected fault)");
+    return false;
+  }
+  const detector::graph::SegmentationOptions segmentation;
+  detector::graph::GraphDetections found;
+  TargetTruth truth;
+  try {
+    sim::MaybeThrowDetectorFault(s.faults, rng);
+    const detector::graph::SceneGraph graph = detector::graph::SceneGraph::Build(*frame, segmentation);
+    found = detector_->Detect(graph);
+    truth = scene_->Truth(nullptr, *frame, segmentation.downsample);  // scoring only
+  } catch (const std::exception& e) {
+    ++t.lost_views;
+    t.messages.push_back(std::string("detector failed: ") + e.what());
+    return false;
+  }
+  TargetScore score;
+  ScoreFrame(found, truth, score);
+  t.detections = static_cast<int>(found.drawers.size() + found.pointing.size());
+  t.success = t.present ? score.tp == 1 : t.detections == 0;
+  if (score.tp == 1) t.error_mm = score.position_mm.front();
+  t.false_positives = score.fp;
+  t.missed = score.fn;
+  return true;
+}
+
+DetectionTrial DetectionExperiment::RunDetectionTrial(int index) {
+  SEEKSIM_THROW_UNLESS(index >= 0 && index < scenario_.trials, name() << ": trial " << index << " is not in [0, " << scenario_.trials << ")");
+  Prepare();
+  const auto t0 = std::chrono::steady_clock::now();
+  DetectionTrial t;
+  t.index = index;
+  t.seed = DerivedSeed(scenario_.seed, index);
+  std::mt19937_64 rng(t.seed);
+  t.present = std::uniform_real_distribution<double>(0, 1)(rng) >= scenario_.absent_rate;
+  try {
+    const Eigen::Vector3d look = scene_->Place(t.present, rng);
+    bool done = false;
+    for (int attempt = 0; !done && attempt < 20 * scenario_.views && t.views < scenario_.views; ++attempt) {
+      done = TakeView(t, look, rng);
+    }
+    if (!done) t.error = t.views == 0 ? "no view of the target was reachable" : "every view was lost (" + t.messages.back() + ")";
+  } catch (const std::exception& e) {
+    t.error = e.what();  // the simulation or a view failed: an outcome of this trial
+  }
+  t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return t;
+}
+
+DetectionSummary DetectionExperiment::RunSummary(std::ostream& progress) {
+  const DetectionScenario& s = scenario_;
+  DetectionSummary summary;
+  std::vector<TrialOutcome> outcomes;
+  for (int i = 0; i < s.trials; ++i) {
+    summary.runs.push_back(RunDetectionTrial(i));
+    outcomes.push_back(DetectionOutcome(summary.runs.back()));
+    progress << ProgressLine(outcomes.back(), s.trials);
+  }
+  summary.score = ScoreTrials(s.name, "detection", s.seed, outcomes);
+  return summary;
+}
+
+Experiment::Report DetectionExperiment::RunReport(std::ostream& progress) {
+  const DetectionSummary summary = RunSummary(progress);
+  return {summary.score, FormatDetectionSummary(summary, scenario_), DetectionSummaryJson(summary, scenario_), std::nullopt};
+}
+
+TrialOutcome DetectionExperiment::DoRunTrial(int index, std::uint64_t) { return DetectionOutcome(RunDetectionTrial(index)); }
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,171 @@
+#include "scenarios/trials/green_box_experiment.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "scenarios/experiments/derived_seed.h"
+#include "scenarios/experiments/scenario_file.h"
+#include "scenarios/setup/green_box_layout.h"
+#include "scenarios/training/dataset_training.h"
+#include "scenarios/trials/arm_region_analyzer.h"
+#include "scenarios/trials/green_box_parameters.h"
+#include "scenarios/trials/green_box_trial_json.h"
+#include "scenarios/trials/roc.h"
+#include "sim/frame_io.h"
+#include "sim/check.h"
+#include "sim/sensor_noise.h"
+
+namespace seeksim::scenarios {
+
+GreenBoxExperiment::GreenBoxExperiment(GreenBoxTrialOptions options) : options_(std::move(options)) {
+  SEEKSIM_THROW_UNLESS(options_.trials >= 1, "--trials = " << options_.trials << " must be >= 1");
+  SEEKSIM_THROW_UNLESS(options_.absent_rate >= 0 && options_.absent_rate <= 1,
+                       "--absent-rate = " << options_.absent_rate << " must be in [0, 1]");
+  options_.search.Validate();
+}
+
+std::unique_ptr<GreenBoxExperiment> GreenBoxExperiment::Load(const std::string& name_or_path, const ExperimentOverrides& v) {
+  GreenBoxTrialOptions o = LoadGreenBoxScenario(name_or_path);
+  if (v.trials) o.trials = *v.trials;
+  if (v.seed) o.seed = *v.seed;
+  if (v.absent_rate) o.absent_rate = *v.absent_rate;
+  if (v.policy) o.policy = *v.policy;
+  if (v.model_dir) o.model_dir = *v.model_dir;
+  if (v.out_dir) o.out_dir = *v.out_dir;
+  if (v.max_depth) o.search.max_depth = *v.max_depth;
+  if (v.max_prob) o.search.max_prob = *v.max_prob;
+  if (v.min_prob) o.search.min_prob = *v.min_prob;
+  if (v.max_snapshots) o.search.max_snapshots = *v.max_snapshots;
+  if (v.width) o.view.width = *v.width;
+  if (v.height) o.view.height = *v.height;
+  if (v.noise) o.view.noise = sim::SensorNoiseOptions::FromName(*v.noise);
+  if (v.pose_error_mm) o.view.motion.pose_error_position = *v.pose_error_mm / 1000;
+  if (v.pose_error_deg) o.view.motion.pose_error_angle = *v.pose_error_deg * M_PI / 180;
+  auto experiment = std::make_unique<GreenBoxExperiment>(std::move(o));
+  if (v.cpt_dataset) experiment->set_cpt_dataset(*v.cpt_dataset);
+  return experiment;
+}
+
+void GreenBoxExperiment::CheckParameter(const std::string& name) const {
+  CanonicalGreenBoxParameter(name);
+  SEEKSIM_THROW_UNLESS(!IsDetectorParameter(name) || !cpt_dataset_.empty(),
+                       "tune: the detector's cut-offs change its CPTs, which are counted again for every point: give "
+                       "--dataset (a green_box dataset of seeksim generate)");
+}
+
+void GreenBoxExperiment::PrepareGrid(const std::vector<std::string>& names, std::ostream& progress) {
+  for (const std::string& name : names) CheckParameter(name);
+  if (cpt_frames_ || std::none_of(names.begin(), names.end(), [](const std::string& n) { return IsDetectorParameter(n); })) return;
+  cpt_frames_ = std::make_shared<const GreenBoxLabelledFrames>(LoadGreenBoxFrames(cpt_dataset_));
+  progress << "  " << cpt_dataset_ << ": " << cpt_frames_->frames.size() << " training frames for the CPTs\n";
+}
+
+std::unique_ptr<Experiment> GreenBoxExperiment::At(const std::vector<ParameterValue>& point) const {
+  GreenBoxTrialOptions o = options_;
+  o.out_dir.clear();
+  detector::fusion::FusionModel check;  // the cut-offs and bounds validated on the defaults' other values
+  std::vector<ParameterValue> detector_point;
+  for (const ParameterValue& p : point) {
+    ApplySearchParameter(o, p.name, p.value);
+    if (!IsDetectorParameter(p.name)) continue;
+    ApplyDetectorParameter(check, p.name, p.value);
+    detector_point.push_back(p);
+  }
+  ValidateDetectorParameters(check);
+  SEEKSIM_THROW_UNLESS(detector_point.empty() || cpt_frames_, "GreenBoxExperiment::At: detector parameters without PrepareGrid");
+  auto copy = std::make_unique<GreenBoxExperiment>(std::move(o));
+  copy->detector_point_ = std::move(detector_point);
+  copy->cpt_dataset_ = cpt_dataset_;
+  copy->cpt_frames_ = cpt_frames_;
+  return copy;
+}
+
+void GreenBoxExperiment::Prepare() {
+  if (scene_) return;
+  detector::fusion::FusionModel model = detector::fusion::FusionModel::Load(options_.model_dir);
+  if (!detector_point_.empty()) {
+    // The cut-offs decide which level each score falls in, so the CPTs are counted again with them.
+    for (const ParameterValue& p : detector_point_) ApplyDetectorParameter(model, p.name, p.value);
+    model.cpt = CountCpt(model, cpt_frames_->frames, cpt_frames_->poses, cpt_frames_->truths, options_.view.border, nullptr);
+  }
+  detector_ = std::make_unique<detector::fusion::FusionDetector>(std::move(model));
+  policy_ = planner::MakeSearchPolicy(options_.policy);
+  scene_ = std::make_unique<GreenBoxScene>(GreenBoxScene::Load());
+}
+
+GreenBoxTrial GreenBoxExperiment::RunGreenBoxTrial(int index) {
+  SEEKSIM_THROW_UNLESS(index >= 0 && index < options_.trials, name() << ": trial " << index << " is not in [0, " << options_.trials << ")");
+  Prepare();
+  const auto t0 = std::chrono::steady_clock::now();
+  const GreenBoxTrialOptions& o = options_;
+  const std::uint64_t seed = DerivedSeed(o.seed, index);
+  std::mt19937_64 rng(seed);
+  GreenBoxTrial trial;
+  trial.index = index;
+  trial.seed = seed;
+  trial.present = std::uniform_real_distribution<double>(0, 1)(rng) >= o.absent_rate;
+  try {
+    trial.layout = SetUpGreenBoxTrial(*scene_, o, index, trial.present, rng);
+    trial.truth = trial.layout.box;
+    trial.luminosity = trial.layout.luminosity;
+    ViewOptions view = o.view;
+    view.seed = seed;
+    view.light_scale *= trial.luminosity;
+    planner::SearchOptions search = o.search;
+    search.seed = seed;
+    ArmRegionAnalyzer analyzer(*scene_->world, *scene_->arm, *scene_->renderer, *detector_, o.search.workspace.floor_z, view);
+    trial.result = policy_->Run(analyzer, search);
+  } catch (const std::exception& e) {
+    // A trial that fails (the simulation went unstable, a view could not be made) is an outcome
+    // of the experiment, recorded with its reason; the other trials go on.
+    trial.error = e.what();
+    trial.result = planner::SearchResult{};
+    trial.result.message = trial.error;
+  }
+  ScoreGreenBoxTrial(trial, scene_->BoxCentre(), o.success_error_mm);
+  trial.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return trial;
+}
+
+GreenBoxSummary GreenBoxExperiment::RunSummary(std::ostream& progress) {
+  const GreenBoxTrialOptions& o = options_;
+  if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
+  GreenBoxSummary summary;
+  std::vector<TrialOutcome> outcomes;
+  double travel = 0;
+  for (int i = 0; i < o.trials; ++i) {
+    GreenBoxTrial trial = RunGreenBoxTrial(i);
+    outcomes.push_back(GreenBoxOutcome(trial));
+    travel += trial.result.travel_m;
+    if (!o.out_dir.empty()) {
+      char name[64];
+      std::snprintf(name, sizeof name, "trial_%04d.json", i);
+      nlohmann::json j = TrialJson(trial);
+      j["seed"] = trial.seed;
+      sim::WriteTextAtomically(j.dump(2) + "\n", (std::filesystem::path(o.out_dir) / name).string());
+    }
+    progress << ProgressLine(outcomes.back(), o.trials);
+    summary.runs.push_back(std::move(trial));
+  }
+  summary.score = ScoreTrials(o.scenario, "green_box", o.seed, outcomes);
+  summary.travel_m_per_trial = travel / o.trials;
+  return summary;
+}
+
+Experiment::Report GreenBoxExperiment::RunReport(std::ostream& progress) {
+  const GreenBoxSummary summary = RunSummary(progress);
+  Report r{summary.score, FormatSummary(summary, options_), SummaryJson(summary, options_), std::nullopt};
+  if (!options_.out_dir.empty() && summary.score.present > 0 && summary.score.present < summary.score.trials) {
+    r.roc_csv = options_.out_dir + "/roc.csv";
+    WriteRocCsv(ComputeRoc(summary.runs), *r.roc_csv);
+  }
+  return r;
+}
+
+TrialOutcome GreenBoxExperiment::DoRunTrial(int index, std::uint64_t) { return GreenBoxOutcome(RunGreenBoxTrial(index)); }
+
+}  // namespace seeksim::scenarios

@@ -1,0 +1,74 @@
+#pragma once
+// Seed 001's green-box search as an Experiment (kind green_box). Trial i draws
+// from DerivedSeed(seed, i) alone: whether the box is there (absent_rate), the
+// layout (setup/green_box_layout.h), the sensor noise, the pose error and the
+// search's own draws. The search runs with the ST12, the ArmRegionAnalyzer and
+// the fusion detector; scoring against ground truth happens after it ends.
+// Success: a present box declared found within success_error_mm of its true
+// centre, or an absent box not declared found.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "detector/fusion/fusion_detector.h"
+#include "planner/region_search.h"
+#include "scenarios/experiments/experiment.h"
+#include "scenarios/experiments/green_box_scenario.h"
+#include "scenarios/setup/green_box_setup.h"
+#include "scenarios/trials/green_box_trials.h"
+
+namespace seeksim::scenarios {
+
+struct GreenBoxLabelledFrames;
+
+class GreenBoxExperiment final : public Experiment {
+ public:
+  // Validates the options; the detector (options.model_dir) and the scene load on the first trial.
+  explicit GreenBoxExperiment(GreenBoxTrialOptions options);
+  // A shipped scenario's name or a YAML file of kind green_box, with the command line's overrides.
+  static std::unique_ptr<GreenBoxExperiment> Load(const std::string& name_or_path, const ExperimentOverrides& overrides = {});
+
+  std::string kind() const override { return "green_box"; }
+  std::string name() const override { return options_.scenario; }
+  std::uint64_t seed() const override { return options_.seed; }
+  int trials() const override { return options_.trials; }
+  void set_trials(int trials) override { options_.trials = trials; }
+  sim::FaultOptions* faults() override { return &options_.view.faults; }
+  void CheckParameter(const std::string& name) const override;
+  // With detector parameters among `names`: reads the frames of set_cpt_dataset's dataset.
+  void PrepareGrid(const std::vector<std::string>& names, std::ostream& progress) override;
+  // Search parameters apply at once; detector parameters (cut-offs, HSV bounds) make the copy count
+  // its CPTs again over the dataset of set_cpt_dataset on its first trial.
+  std::unique_ptr<Experiment> At(const std::vector<ParameterValue>& point) const override;
+
+  // The dataset whose frames the CPTs of a point with detector parameters are counted on; read once
+  // by PrepareGrid and shared by every point.
+  void set_cpt_dataset(const std::string& dataset) { cpt_dataset_ = dataset; }
+  const GreenBoxTrialOptions& options() const { return options_; }
+
+  // Trial `index` in full (the search's steps, the layout); RunTrial's outcome is GreenBoxOutcome of it.
+  GreenBoxTrial RunGreenBoxTrial(int index);
+  // Every trial in full, one progress line each, per-trial JSON into options().out_dir, and their summary.
+  GreenBoxSummary RunSummary(std::ostream& progress);
+  // RunSummary as `seeksim run` shows it, with OUT/roc.csv when the run had trials with and without the box.
+  Report RunReport(std::ostream& progress) override;
+
+ protected:
+  TrialOutcome DoRunTrial(int index, std::uint64_t seed) override;
+
+ private:
+  // The detector, the policy and the scene, made on first use.
+  void Prepare();
+
+  GreenBoxTrialOptions options_;
+  std::vector<ParameterValue> detector_point_;                // applied to the model on Prepare
+  std::string cpt_dataset_;
+  std::shared_ptr<const GreenBoxLabelledFrames> cpt_frames_;  // cpt_dataset_'s frames, once read
+  std::unique_ptr<detector::fusion::FusionDetector> detector_;
+  std::unique_ptr<planner::SearchPolicy> policy_;
+  std::unique_ptr<GreenBoxScene> scene_;
+};
+
+}  // namespace seeksim::scenarios
