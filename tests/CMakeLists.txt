@@ -65,3 +65,5 @@ seeksim_test(scenarios_report_report_test seeksim_report scenarios/report/report
 seeksim_test(scenarios_datasets_frame_source_test seeksim_datasets scenarios/datasets/frame_source_test.cc)
 # The rooms stack one way: no include runs against the order sim < detector < planner < scenarios/...
 add_test(NAME layering_test COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
+seeksim_test(scenarios_experiments_scorecard_test seeksim_experiments scenarios/experiments/scorecard_test.cc)
+seeksim_test(scenarios_trials_experiment_test seeksim_trials scenarios/trials/experiment_test.cc)

@@ -373,6 +373,17 @@ TEST(CliTest, RunDispatchesADetectionScenario) {
   EXPECT_TRUE(j.contains("success_rate"));
 }
 
+TEST(CliTest, RunRefusesAFlagTheScenarioKindHasNoUseFor) {
+  for (const char* flag : {"--policy lawnmower", "--max-depth 3", "--model out/none", "--pose-error-mm 2"}) {
+    const CliRun r = Seeksim(std::string("run drawer_detection --trials 1 ") + flag);
+    EXPECT_EQ(r.status, 1) << flag;
+    EXPECT_THAT(r.output, HasSubstr("does not apply to drawer_detection (kind detection:")) << r.output;
+  }
+  const CliRun r = Seeksim("run pointing_heat_mug --absent-rate 0.5");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("--absent-rate does not apply to pointing_heat_mug (kind interaction:")) << r.output;
+}
+
 TEST(CliTest, AMissingRenderingBackEndIsOneClearMessageAndWritesNothing) {
   // Files that are not libraries, found first on the library path, stand for a missing OSMesa / EGL.
   const std::string fake = ::testing::TempDir() + "/cli_no_gl";

@@ -1,0 +1,118 @@
+// Every Experiment of trials/ against the interface's promises: trial i drawn
+// from DerivedSeed(seed, i) alone (run alone, it equals the same trial of a
+// whole run, whatever ran before it), the scorecard of Run is the scorecard of
+// its outcomes, and the kind's copies at a grid point change only that point.
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <sstream>
+
+#include "scenarios/experiments/derived_seed.h"
+#include "scenarios/training/green_box_training.h"
+#include "scenarios/trials/detection_experiment.h"
+#include "scenarios/trials/green_box_experiment.h"
+#include "sim/check.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+// What must be equal between two runs of a trial (not its wall time).
+void ExpectSameOutcome(const TrialOutcome& a, const TrialOutcome& b) {
+  EXPECT_EQ(a.index, b.index);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.present, b.present);
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.snapshots, b.snapshots);
+  EXPECT_EQ(a.false_positives, b.false_positives);
+  EXPECT_EQ(a.missed, b.missed);
+  EXPECT_EQ(a.error_mm.has_value(), b.error_mm.has_value());
+  if (a.error_mm && b.error_mm) {
+    EXPECT_DOUBLE_EQ(*a.error_mm, *b.error_mm);
+  }
+  EXPECT_EQ(a.description, b.description);
+}
+
+void ExpectTrialsStandAlone(const std::function<std::unique_ptr<Experiment>()>& make) {
+  std::unique_ptr<Experiment> whole = make();
+  std::vector<TrialOutcome> in_order;
+  for (int i = 0; i < whole->trials(); ++i) in_order.push_back(whole->RunTrial(i));
+  // A fresh experiment runs the last trial first, then the first: each as in the whole run.
+  std::unique_ptr<Experiment> alone = make();
+  const int last = alone->trials() - 1;
+  ExpectSameOutcome(alone->RunTrial(last), in_order[last]);
+  ExpectSameOutcome(alone->RunTrial(0), in_order[0]);
+  EXPECT_EQ(in_order[last].seed, DerivedSeed(alone->seed(), last));
+  EXPECT_THROW(alone->RunTrial(alone->trials()), Error);
+  EXPECT_THROW(alone->RunTrial(-1), Error);
+  std::ostringstream log;
+  const Scorecard s = alone->Run(log);
+  EXPECT_EQ(s.trials, alone->trials());
+  EXPECT_EQ(s.kind, alone->kind());
+  EXPECT_DOUBLE_EQ(s.success_rate, ScoreTrials(s.scenario, s.kind, s.seed, in_order).success_rate);
+}
+
+TEST(DetectionExperimentTest, EachTrialStandsAlone) {
+  DetectionScenario d = LoadDetectionScenario("drawer_detection");
+  d.trials = 3;
+  d.absent_rate = 0.4;
+  d.width = 320;
+  d.height = 240;
+  ExpectTrialsStandAlone([&] { return std::make_unique<DetectionExperiment>(d); });
+}
+
+TEST(DetectionExperimentTest, AGridPointChangesTheTemplateAndABadNameIsAnError) {
+  DetectionScenario d = LoadDetectionScenario("drawer_detection");
+  d.trials = 2;
+  d.width = 320;
+  d.height = 240;
+  const DetectionExperiment drawer(d);
+  EXPECT_THROW(drawer.CheckParameter("back.size.width[0]"), Error);
+  EXPECT_NO_THROW(drawer.CheckParameter("front.size.width[0]"));
+  // A front at least 0.5 m wide is no drawer's: the drawer is never found with it.
+  std::unique_ptr<Experiment> wide = drawer.At({{"front.size.width[0]", 0.5}});
+  std::ostringstream log;
+  EXPECT_EQ(wide->Run(log).success_rate, 0.0) << log.str();
+  EXPECT_EQ(wide->trials(), 2);
+}
+
+class GreenBoxExperimentTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_dir_ = ::testing::TempDir() + "/green_box_experiment_test_model";
+    GreenBoxTrainingOptions train;  // a small model: these tests check the interface, not the search's quality
+    train.placements = 1;
+    train.width = 320;
+    train.height = 240;
+    std::ostringstream log;
+    TrainGreenBox(train, log).model.Save(model_dir_);
+  }
+  static std::string model_dir_;
+};
+std::string GreenBoxExperimentTest::model_dir_;
+
+TEST_F(GreenBoxExperimentTest, EachTrialStandsAloneAndAGridPointSetsACopy) {
+  GreenBoxTrialOptions o;
+  o.trials = 3;
+  o.seed = 5;
+  o.absent_rate = 0.4;
+  o.model_dir = model_dir_;
+  o.view.width = 320;
+  o.view.height = 240;
+  ExpectTrialsStandAlone([&] { return std::make_unique<GreenBoxExperiment>(o); });
+  // A grid point sets the search on a copy; invalid points are errors.
+  const GreenBoxExperiment box(o);
+  std::unique_ptr<Experiment> deep = box.At({{"MAXDEPTH", 4}, {"MaxProbValue", 0.95}});
+  const auto& options = dynamic_cast<const GreenBoxExperiment&>(*deep).options();
+  EXPECT_EQ(options.search.max_depth, 4);
+  EXPECT_DOUBLE_EQ(options.search.max_prob, 0.95);
+  EXPECT_EQ(box.options().search.max_depth, o.search.max_depth);  // the base is unchanged
+  EXPECT_THROW(box.At({{"MinProbValue", 0.99}}), Error);            // MinProb >= MaxProb
+  EXPECT_THROW(box.At({{"MAXDEPTH", 2.5}}), Error);                 // not an integer
+  EXPECT_THROW(box.CheckParameter("depth"), Error);
+  EXPECT_THROW(box.CheckParameter("colour_found"), Error);          // cut-offs need --dataset
+}
+
+}  // namespace
+}  // namespace seeksim::scenarios
