@@ -62,7 +62,7 @@ void FaultOptions::Validate(const std::string& where) const {
   for (const Field& f : kFields) copy.Set(f.name, this->*f.member, where);
 }
 
-void ApplyFrameFaults(const FaultOptions& o, std::mt19937_64& rng, RgbdFrame& frame) {
+void ApplyFrameFaults(const FaultOptions& o, std::mt19937_64& rng, SensorFrame& frame) {
   o.Validate();
   if (!o.frame_faults()) return;
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() && !frame.rgb.empty(), "fault injection: the frame is empty");

@@ -45,7 +45,7 @@ struct FaultOptions {
 };
 
 // Applies the frame faults in place (depth dropout, extra depth noise, colour noise).
-void ApplyFrameFaults(const FaultOptions& faults, std::mt19937_64& rng, RgbdFrame& frame);
+void ApplyFrameFaults(const FaultOptions& faults, std::mt19937_64& rng, SensorFrame& frame);
 
 // One draw each: whether this frame is lost, whether the detector throws on it.
 bool DrawDroppedFrame(const FaultOptions& faults, std::mt19937_64& rng);

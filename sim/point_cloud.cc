@@ -12,7 +12,7 @@
 namespace seeksim::sim {
 namespace {
 
-void FillCloud(const RgbdFrame& frame, const Eigen::Isometry3d& X, PointCloud& cloud) {
+void FillCloud(const SensorFrame& frame, const Eigen::Isometry3d& X, PointCloud& cloud) {
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() && frame.depth.size == frame.rgb.size,
                        "frame of camera '" << frame.camera << "' has an empty or mismatched depth image");
   const CameraIntrinsics& k = frame.intrinsics;
@@ -46,19 +46,19 @@ void FillCloud(const RgbdFrame& frame, const Eigen::Isometry3d& X, PointCloud& c
 
 }  // namespace
 
-PointCloud::Ptr CloudInCamera(const RgbdFrame& frame) {
+PointCloud::Ptr CloudInCamera(const SensorFrame& frame) {
   auto cloud = std::make_shared<PointCloud>();
   FillCloud(frame, Eigen::Isometry3d::Identity(), *cloud);
   return cloud;
 }
 
-PointCloud::Ptr CloudInBase(const RgbdFrame& frame) {
+PointCloud::Ptr CloudInBase(const SensorFrame& frame) {
   auto cloud = std::make_shared<PointCloud>();
   FillCloud(frame, frame.X_BC, *cloud);
   return cloud;
 }
 
-void CloudInBase(const RgbdFrame& frame, PointCloud& cloud) { FillCloud(frame, frame.X_BC, cloud); }
+void CloudInBase(const SensorFrame& frame, PointCloud& cloud) { FillCloud(frame, frame.X_BC, cloud); }
 
 void SavePcd(const PointCloud& cloud, const std::string& path, const std::string& tmp_dir) {
   const std::string tmp = TemporaryPath(path, tmp_dir, ".tmp");

@@ -1,6 +1,6 @@
 #pragma once
 // Organized point clouds (width x height, NaN where depth is invalid) from an
-// RgbdFrame, in the camera optical frame or the robot base frame, and PCD I/O.
+// SensorFrame, in the camera optical frame or the robot base frame, and PCD I/O.
 // This header and point_cloud.cc are the only sim/ files that include PCL.
 
 #include <pcl/point_cloud.h>
@@ -15,11 +15,11 @@ namespace seeksim::sim {
 using PointCloud = pcl::PointCloud<pcl::PointXYZRGB>;
 
 // Points p_C in the optical frame C (x right, y down, z forward), metres.
-PointCloud::Ptr CloudInCamera(const RgbdFrame& frame);
+PointCloud::Ptr CloudInCamera(const SensorFrame& frame);
 // Points p_B = X_BC * p_C in the base frame B (x forward, y left, z up).
-PointCloud::Ptr CloudInBase(const RgbdFrame& frame);
+PointCloud::Ptr CloudInBase(const SensorFrame& frame);
 // The same into an existing cloud, reusing its storage when the size matches.
-void CloudInBase(const RgbdFrame& frame, PointCloud& cloud);
+void CloudInBase(const SensorFrame& frame, PointCloud& cloud);
 
 // Writes a binary PCD atomically (temporary name, then rename). Throws naming the path.
 void SavePcd(const PointCloud& cloud, const std::string& path, const std::string& tmp_dir = "");

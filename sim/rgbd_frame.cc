@@ -4,14 +4,12 @@
 
 namespace seeksim::sim {
 
-RgbdFrame CropFrame(const RgbdFrame& frame, const cv::Rect& roi) {
+SensorFrame CropFrame(const SensorFrame& frame, const cv::Rect& roi) {
   const cv::Rect r = roi & cv::Rect(0, 0, frame.width(), frame.height());
   SEEKSIM_THROW_UNLESS(!r.empty(), "crop: region " << roi << " lies outside the " << frame.width() << "x" << frame.height() << " frame");
-  RgbdFrame c = frame;
+  SensorFrame c = frame;
   c.rgb = frame.rgb(r);
   c.depth = frame.depth(r);
-  if (!frame.geom_labels.empty()) c.geom_labels = frame.geom_labels(r);
-  if (!frame.body_labels.empty()) c.body_labels = frame.body_labels(r);
   c.intrinsics.width = r.width;
   c.intrinsics.height = r.height;
   c.intrinsics.cx -= r.x;

@@ -97,7 +97,7 @@ void SensorNoiseOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(finite_nonneg(color_sigma), "noise.color_sigma = " << color_sigma << " must be >= 0");
 }
 
-void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, RgbdFrame& frame) {
+void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorFrame& frame) {
   o.Validate();
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() && frame.depth.type() == CV_32FC1,
                        "frame of camera '" << frame.camera << "' has no float depth image");

@@ -50,6 +50,6 @@ struct SensorNoiseOptions {
 
 // Applies the model in place. Throws if the options are invalid or the frame
 // has no depth image.
-void ApplySensorNoise(const SensorNoiseOptions& options, std::mt19937_64& rng, RgbdFrame& frame);
+void ApplySensorNoise(const SensorNoiseOptions& options, std::mt19937_64& rng, SensorFrame& frame);
 
 }  // namespace seeksim::sim

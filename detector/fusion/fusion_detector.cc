@@ -133,7 +133,7 @@ FusionDetector::FusionDetector(FusionModel model)
   model_.options.Validate();
 }
 
-FusionDetector::Prepared FusionDetector::Prepare(const sim::RgbdFrame& frame, const Eigen::Isometry3d& X_BC) const {
+FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC) const {
   SEEKSIM_THROW_UNLESS(!frame.rgb.empty() && frame.rgb.type() == CV_8UC3, "FusionDetector: empty image from camera '"
                                                                               << frame.camera << "'");
   SEEKSIM_THROW_UNLESS(X_BC.matrix().allFinite(), "FusionDetector: camera pose has non-finite entries");
@@ -191,7 +191,7 @@ std::optional<BoxEstimate> FusionDetector::Localize(const Prepared& p, const Ima
   }
   if (best < 0 || best_area < model_.options.min_blob_fraction * p.expected_area) return std::nullopt;
 
-  const sim::RgbdFrame& frame = *p.frame;
+  const sim::SensorFrame& frame = *p.frame;
   const sim::CameraIntrinsics& K = frame.intrinsics;
   std::vector<cv::Point> pixels;
   std::vector<Eigen::Vector3d> points_B;

@@ -81,7 +81,7 @@ class FusionDetector {
   explicit FusionDetector(FusionModel model);
 
   struct Prepared {
-    const sim::RgbdFrame* frame = nullptr;
+    const sim::SensorFrame* frame = nullptr;
     Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
     double distance = 0;         // camera to box top along the view, m
     double expected_area = 0;    // box top face in pixels at that distance
@@ -90,7 +90,7 @@ class FusionDetector {
     TextureSensor::Prepared texture;
   };
   // Once per snapshot. X_BC is the camera pose the arm reports; the frame must outlive the result.
-  Prepared Prepare(const sim::RgbdFrame& frame, const Eigen::Isometry3d& X_BC) const;
+  Prepared Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC) const;
   SensorScores Score(const Prepared& prepared, const ImageRegion& region) const;
   Observation Discretize(const SensorScores& scores) const;
   double Posterior(const SensorScores& scores, double prior) const;

@@ -38,7 +38,7 @@ SegmentationOptions SegmentationOptions::OnDownsampledGrid() const {
 namespace {
 
 // The frame with its depth bilaterally filtered (holes stay holes and are not smoothed into).
-sim::RgbdFrame SmoothDepth(const sim::RgbdFrame& frame, const SegmentationOptions& o) {
+sim::SensorFrame SmoothDepth(const sim::SensorFrame& frame, const SegmentationOptions& o) {
   if (o.bilateral_diameter < 2) return frame;
   cv::Mat valid = frame.depth == frame.depth;  // false at NaN
   cv::Mat filled = frame.depth.clone();
@@ -47,12 +47,12 @@ sim::RgbdFrame SmoothDepth(const sim::RgbdFrame& frame, const SegmentationOption
   // Holes are 0 m: far from any surface's depth, so they get no weight.
   cv::bilateralFilter(filled, smooth, o.bilateral_diameter, o.bilateral_sigma_depth, o.bilateral_diameter / 2.0);
   smooth.setTo(std::numeric_limits<float>::quiet_NaN(), ~valid);
-  sim::RgbdFrame out = frame;
+  sim::SensorFrame out = frame;
   out.depth = smooth;
   return out;
 }
 
-PlaneSegments SegmentWithOpenCv(const sim::RgbdFrame& frame, const SegmentationOptions& o) {
+PlaneSegments SegmentWithOpenCv(const sim::SensorFrame& frame, const SegmentationOptions& o) {
   const sim::CameraIntrinsics& k = frame.intrinsics;
   const cv::Mat K = (cv::Mat_<float>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   cv::Mat points;
@@ -81,10 +81,10 @@ PlaneSegments SegmentWithOpenCv(const sim::RgbdFrame& frame, const SegmentationO
 
 }  // namespace
 
-PlaneSegments SegmentPlanes(const sim::RgbdFrame& raw, const SegmentationOptions& o) {
+PlaneSegments SegmentPlanes(const sim::SensorFrame& raw, const SegmentationOptions& o) {
   o.Validate();
   SEEKSIM_THROW_UNLESS(!raw.depth.empty(), "SegmentPlanes: frame of camera '" << raw.camera << "' has no depth");
-  const sim::RgbdFrame frame = SmoothDepth(raw, o);
+  const sim::SensorFrame frame = SmoothDepth(raw, o);
   if (o.method == SegmentationMethod::kOpenCv) return SegmentWithOpenCv(frame, o);
   const sim::PointCloud::Ptr cloud = sim::CloudInCamera(frame);
   // PCL's region-boundary tracer (OrganizedConnectedComponentSegmentation::findLabeledRegionBoundary,

@@ -48,6 +48,6 @@ struct PlaneSegments {
 };
 
 // Throws on an empty frame or invalid options.
-PlaneSegments SegmentPlanes(const sim::RgbdFrame& frame, const SegmentationOptions& options = {});
+PlaneSegments SegmentPlanes(const sim::SensorFrame& frame, const SegmentationOptions& options = {});
 
 }  // namespace seeksim::detector::graph

@@ -24,7 +24,7 @@ void PointingTracker::Reset() {
   lost_ = 0;
 }
 
-TrackedPointing PointingTracker::Update(const sim::RgbdFrame& frame) {
+TrackedPointing PointingTracker::Update(const sim::SensorFrame& frame) {
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() && !frame.rgb.empty(), "pointing tracker: the frame of camera '" << frame.camera << "' is empty");
   TrackedPointing out;
   out.tracking = roi_.has_value();

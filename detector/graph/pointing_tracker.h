@@ -43,7 +43,7 @@ class PointingTracker {
   // `detector` must detect the pointing_hand target.
   explicit PointingTracker(TargetDetector detector, PointingTrackerOptions options = {});
 
-  TrackedPointing Update(const sim::RgbdFrame& frame);
+  TrackedPointing Update(const sim::SensorFrame& frame);
   // Forgets the region: the next frame is searched whole.
   void Reset();
 

@@ -51,10 +51,10 @@ void PrincipalExtents(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3
   if (centre) *centre = centroid + m1 * axis1 + m2 * axis2;
 }
 
-sim::RgbdFrame Subsample(const sim::RgbdFrame& frame, int step) {
+sim::SensorFrame Subsample(const sim::SensorFrame& frame, int step) {
   SEEKSIM_THROW_UNLESS(step >= 1, "Subsample: step " << step << " must be >= 1");
   if (step == 1) return frame;
-  sim::RgbdFrame small = frame;
+  sim::SensorFrame small = frame;
   const int w = (frame.depth.cols + step - 1) / step, h = (frame.depth.rows + step - 1) / step;
   small.depth.create(h, w, CV_32FC1);
   small.rgb.create(h, w, CV_8UC3);
@@ -64,8 +64,6 @@ sim::RgbdFrame Subsample(const sim::RgbdFrame& frame, int step) {
       small.rgb.at<cv::Vec3b>(v, u) = frame.rgb.at<cv::Vec3b>(v * step, u * step);
     }
   }
-  small.geom_labels.release();
-  small.body_labels.release();
   // Pixel (u', v') is pixel (step u', step v'): x = (step u' - cx) / fx = (u' - cx/step) / (fx/step).
   small.intrinsics.width = w;
   small.intrinsics.height = h;
@@ -76,10 +74,10 @@ sim::RgbdFrame Subsample(const sim::RgbdFrame& frame, int step) {
   return small;
 }
 
-SceneGraph SceneGraph::Build(const sim::RgbdFrame& full, const SegmentationOptions& options) {
+SceneGraph SceneGraph::Build(const sim::SensorFrame& full, const SegmentationOptions& options) {
   options.Validate();
   const auto t0 = std::chrono::steady_clock::now();
-  const sim::RgbdFrame frame = Subsample(full, options.downsample);
+  const sim::SensorFrame frame = Subsample(full, options.downsample);
   const PlaneSegments segments = SegmentPlanes(frame, options.OnDownsampledGrid());
   const double seg_ms = MsSince(t0);
   const auto t1 = std::chrono::steady_clock::now();
@@ -89,7 +87,7 @@ SceneGraph SceneGraph::Build(const sim::RgbdFrame& full, const SegmentationOptio
   return g;
 }
 
-SceneGraph SceneGraph::FromLabels(const sim::RgbdFrame& frame, const cv::Mat& labels, int count) {
+SceneGraph SceneGraph::FromLabels(const sim::SensorFrame& frame, const cv::Mat& labels, int count) {
   SEEKSIM_THROW_UNLESS(labels.type() == CV_32SC1 && labels.size() == frame.depth.size(),
                        "SceneGraph: labels must be int32 of the frame's size");
   SceneGraph g;

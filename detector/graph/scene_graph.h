@@ -39,9 +39,9 @@ class SceneGraph {
   // PCA in the base frame (X_BC of the frame) and all edges. Pixel
   // coordinates of the graph (pixels, contours, labels) are those of the
   // downsampled image.
-  static SceneGraph Build(const sim::RgbdFrame& frame, const SegmentationOptions& options = {});
+  static SceneGraph Build(const sim::SensorFrame& frame, const SegmentationOptions& options = {});
   // From given segment labels (tests, other segmenters).
-  static SceneGraph FromLabels(const sim::RgbdFrame& frame, const cv::Mat& labels, int count);
+  static SceneGraph FromLabels(const sim::SensorFrame& frame, const cv::Mat& labels, int count);
   // From nodes and edges built by hand (tests); edges default to not adjacent.
   static SceneGraph FromParts(std::vector<SurfaceNode> nodes, const std::vector<SurfaceEdge>& edges,
                               cv::Mat points_B = cv::Mat());
@@ -63,7 +63,7 @@ class SceneGraph {
 };
 
 // Every `step`-th pixel of a frame in each direction, with intrinsics to match.
-sim::RgbdFrame Subsample(const sim::RgbdFrame& frame, int step);
+sim::SensorFrame Subsample(const sim::SensorFrame& frame, int step);
 
 // Principal extents: PCA of points; axes, full extents (1st to 99th
 // percentile along each) and the centre of that extent box (in the plane

@@ -14,7 +14,7 @@ TEST(RgbdFrameTest, ACropBackProjectsEveryPixelToTheSamePoint) {
   f.depth = cv::Mat(48, 64, CV_32FC1);
   for (int v = 0; v < 48; ++v)
     for (int u = 0; u < 64; ++u) f.depth.at<float>(v, u) = 1.0f + 0.01f * u + 0.001f * v;
-  const RgbdFrame c = CropFrame(f, cv::Rect(10, 5, 30, 20));
+  const SensorFrame c = CropFrame(f, cv::Rect(10, 5, 30, 20));  // the labels stay behind
   ASSERT_EQ(c.width(), 30);
   ASSERT_EQ(c.height(), 20);
   EXPECT_EQ(c.intrinsics.width, 30);
