@@ -25,6 +25,7 @@ seeksim_library(seeksim_detector
     graph/pointing_detection.cc
     graph/pointing_tracker.cc
     graph/tabletop_objects.cc
+    graph/kitchen_perception.cc
     graph/target_detector.cc
     graph/template_graph.cc
     graph/matcher.cc

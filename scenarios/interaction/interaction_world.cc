@@ -4,8 +4,8 @@
 #include <map>
 #include <set>
 
+#include "detector/graph/kitchen_perception.h"
 #include "detector/graph/scene_graph.h"
-#include "detector/graph/tabletop_objects.h"
 #include "detector/graph/target_detector.h"
 #include "sim/check.h"
 #include "sim/ground_truth.h"
@@ -88,81 +88,53 @@ planner::WorldModel WorldModelFromDetection(sim::World& world, sim::Arm& arm, Ha
   const graph::TargetDetector microwave_detector = graph::TargetDetector::Load("microwave");
   const bool wants_microwave = std::count(s.static_objects.begin(), s.static_objects.end(), "microwave") > 0;
 
-  std::optional<planner::WorldObject> table, microwave;
-  Eigen::Vector3d plane_point = Eigen::Vector3d::Zero(), plane_normal = Eigen::Vector3d::UnitZ();
+  std::optional<graph::PerceivedTable> table;
+  std::optional<graph::PerceivedBox> microwave;
   std::vector<graph::TabletopObject> clusters;
   for (size_t v = 0; v < views.size(); ++v) {
     const sim::RgbdFrame frame = LookAndRender(world, arm, renderer, s, views[v].eye_B, views[v].look_at_B, rng);
     const graph::SceneGraph g = graph::SceneGraph::Build(frame);
-    const std::optional<int> t = graph::FindTable(g);
+    const std::optional<graph::PerceivedTable> seen = graph::PerceiveTable(g);
     const bool last = v + 1 == views.size();
-    if (t && (last || !table)) {
+    if (seen && (last || !table)) {
       // The table as seen from the session's view (the plane the drag moves on), else from the first view that saw one.
-      const graph::SurfaceNode& n = g.nodes()[*t];
-      const Eigen::Vector3d half = 0.5 * (n.axis1_B.cwiseAbs() * n.extent1 + n.axis2_B.cwiseAbs() * n.extent2);
-      plane_point = n.centre_B;
-      plane_normal = n.normal_B.z() >= 0 ? n.normal_B : Eigen::Vector3d(-n.normal_B);
-      // The table as a thin slab whose top is the plane.
-      table = planner::WorldObject{s.table, n.centre_B - Eigen::Vector3d(0, 0, 0.02), 2 * half + Eigen::Vector3d(0, 0, 0.04),
-                                   false, "detection"};
-      if (last) clusters = graph::FindTabletopObjects(g, *t);
+      table = seen;
+      if (last) clusters = graph::FindTabletopObjects(g, seen->node);
     }
-    if (wants_microwave && !microwave) {
-      // The largest surface that plays the microwave template's front.
-      const graph::GraphDetections d = microwave_detector.Detect(g);
-      std::optional<int> best;
-      for (int id : d.matched_nodes) {
-        if (!best || g.nodes()[id].pixels.size() > g.nodes()[*best].pixels.size()) best = id;
-      }
-      if (best) {
-        const graph::SurfaceNode& n = g.nodes()[*best];
-        const bool first_is_vertical = std::abs(n.axis1_B.z()) > std::abs(n.axis2_B.z());
-        const double height = first_is_vertical ? n.extent1 : n.extent2, width = first_is_vertical ? n.extent2 : n.extent1;
-        const Eigen::Vector3d outward = n.normal_B;  // towards the camera
-        const Eigen::Vector3d centre = n.centre_B - 0.5 * s.microwave_depth * outward;
-        const bool faces_x = std::abs(outward.x()) > std::abs(outward.y());
-        microwave = planner::WorldObject{"microwave", centre,
-                                         faces_x ? Eigen::Vector3d(s.microwave_depth, width, height)
-                                                 : Eigen::Vector3d(width, s.microwave_depth, height),
-                                         false, "detection"};
-      }
-    }
+    if (wants_microwave && !microwave) microwave = graph::PerceiveFrontedBox(g, microwave_detector, s.microwave_depth);
   }
   SEEKSIM_THROW_UNLESS(table, s.file << ": world_model: detection: no table (a large surface facing up) in any view");
 
   planner::WorldModel w;
   for (const std::string& name : s.static_objects) {
     if (name == s.table) {
-      w.objects.push_back(*table);
+      w.objects.push_back({s.table, table->slab.centre_B, table->slab.size, false, "detection"});
     } else if (name == "microwave" && microwave) {
-      w.objects.push_back(*microwave);
+      w.objects.push_back({"microwave", microwave->centre_B, microwave->size, false, "detection"});
     } else {
-      planner::WorldObject stored = truth.objects[truth.IndexOf(name)];
       if (name == "microwave") log << "  the microwave was not detected; it comes from the stored map\n";
-      w.objects.push_back(stored);
+      w.objects.push_back(truth.objects[truth.IndexOf(name)]);
     }
   }
   // Recognition: each cluster takes the name of the known object closest to it in size, each name once.
+  std::vector<Eigen::Vector3d> known_sizes;
+  for (const std::string& name : s.tabletop_objects) known_sizes.push_back(truth.objects[truth.IndexOf(name)].size);
+  const std::vector<std::optional<size_t>> recognized = graph::RecognizeBySize(clusters, known_sizes);
   std::set<size_t> used;
-  for (const std::string& name : s.tabletop_objects) {
-    const Eigen::Vector3d nominal = truth.objects[truth.IndexOf(name)].size;
-    std::optional<size_t> best;
-    for (size_t c = 0; c < clusters.size(); ++c) {
-      if (used.count(c)) continue;
-      if (!best || (clusters[c].size - nominal).norm() < (clusters[*best].size - nominal).norm()) best = c;
+  for (size_t k = 0; k < s.tabletop_objects.size(); ++k) {
+    if (!recognized[k]) {
+      log << "  tabletop object '" << s.tabletop_objects[k] << "' was not found\n";
+      continue;
     }
-    if (best && (clusters[*best].size - nominal).norm() < 0.08) {
-      used.insert(*best);
-      w.objects.push_back({name, clusters[*best].centre_B, clusters[*best].size, true, "detection"});
-    } else {
-      log << "  tabletop object '" << name << "' was not found\n";
-    }
+    used.insert(*recognized[k]);
+    const graph::TabletopObject& c = clusters[*recognized[k]];
+    w.objects.push_back({s.tabletop_objects[k], c.centre_B, c.size, true, "detection"});
   }
   for (size_t c = 0; c < clusters.size(); ++c) {
     if (!used.count(c)) w.objects.push_back({"object_" + std::to_string(c), clusters[c].centre_B, clusters[c].size, true, "detection"});
   }
-  w.table_point_B = plane_point;
-  w.table_normal_B = plane_normal;
+  w.table_point_B = table->plane_point_B;
+  w.table_normal_B = table->plane_normal_B;
   AddAreas(s, w);
   w.Validate();
   return w;
