@@ -18,9 +18,10 @@
 
 namespace seeksim::scenarios {
 
-int RunDemo(const DemoOptions& options, std::ostream& log) {
-  const std::string& out = options.out;
-  const std::uint64_t seed = options.seed;
+namespace {
+
+// Every shipped scene from each of its cameras, with its sensor model and previews; the frame count.
+int RenderEveryScene(const std::string& out, std::uint64_t seed, std::ostream& log) {
   int written = 0;
   for (const SceneInfo& scene : ShippedScenes()) {
     const sim::World world = sim::World::FromFile(scene.path);
@@ -32,27 +33,29 @@ int RunDemo(const DemoOptions& options, std::ostream& log) {
       request.previews = true;
       request.out = (std::filesystem::path(out) / scene.name / camera).string();
       const RenderReport report = RenderToDirectory(request);
-      log << scene.name << " / " << camera << " (" << report.noise << "): " << request.out
-          << "/rgb.png\n";
+      log << scene.name << " / " << camera << " (" << report.noise << "): " << request.out << "/rgb.png\n";
       ++written;
     }
   }
   log << "rendered " << written << " frames under " << out << "/\n\n";
+  return written;
+}
 
-  // The closed loop: train once, then search.
-  const std::string model_dir = (std::filesystem::path(out) / "green_box_model").string();
+// The closed loop of seed 001: train once (a model already there is reused), then search.
+void SearchForTheGreenBox(const DemoOptions& options, std::ostream& log) {
+  const std::string model_dir = (std::filesystem::path(options.out) / "green_box_model").string();
   if (!std::filesystem::exists(model_dir + "/model.json")) {
     log << "training the green-box detector in simulation (seeksim train-cpt) ...\n";
     GreenBoxTrainingOptions train;
-    train.seed = seed;
+    train.seed = options.seed;
     TrainGreenBox(train, log).model.Save(model_dir);
   }
   GreenBoxTrialOptions trials;
   trials.trials = options.trials;
-  trials.seed = seed;
+  trials.seed = options.seed;
   trials.absent_rate = 1.0 / 3.0;
   trials.model_dir = model_dir;
-  trials.out_dir = (std::filesystem::path(out) / "green_box_run").string();
+  trials.out_dir = (std::filesystem::path(options.out) / "green_box_run").string();
   log << "closed-loop green-box search, " << trials.trials << " trials:\n";
   GreenBoxExperiment experiment(trials);
   const Experiment::Report run = experiment.RunReport(log);
@@ -61,42 +64,48 @@ int RunDemo(const DemoOptions& options, std::ostream& log) {
     PlotRoc(*run.roc_csv, trials.out_dir + "/roc.png");
     log << "  ROC: " << trials.out_dir << "/roc.png\n";
   }
+}
 
-  // Seed 000: the handle drawer and the pointing hand from the Baxter's wrist camera, seeded frames
-  // with and without the target; overlays (surfaces, matches, detections) as PNGs.
-  for (const std::string target : {"handle_drawer", "pointing_hand"}) {
-    const detector::graph::TargetDetector detector = detector::graph::TargetDetector::Load(target);
-    const std::filesystem::path dir = std::filesystem::path(out) / (target + "_detection");
-    std::filesystem::create_directories(dir);
-    TargetDatasetOptions data;
-    data.target = target;
-    data.seed = seed;
-    data.targets = 4;
-    data.backgrounds = 2;
-    log << "\n" << target << " detection (seed 000), " << data.targets << " target and " << data.backgrounds
-        << " background frames:\n";
-    int correct = 0;
-    TargetScore score;
-    data.on_frame = [&](int i, const sim::RgbdFrame& frame, const LabelledGraph& item) {
-      const detector::graph::GraphDetections found = detector.Detect(item.graph);
-      const int before = score.tp;
-      ScoreFrame(found, item.truth, score);  // scoring only
-      const bool ok = item.truth.present ? score.tp > before && found.count() == 1 : found.count() == 0;
-      correct += ok;
-      const std::string png = (dir / ("frame_" + std::to_string(i) + ".png")).string();
-      sim::WriteImageAtomically(DrawDetections(frame, item.graph, data.segmentation.downsample, found), png);
-      log << "  frame " << i << ": " << (item.truth.present ? "target" : "background") << ", " << found.count()
-          << " detected";
-      if (score.tp > before) log << ", error " << score.position_mm.back() << " mm";
-      log << (ok ? "" : "  MISS") << "  " << png << "\n";
-    };
-    GenerateTargetFrames(data, log);
-    log << "  " << target << " detection correct in " << correct << " of " << data.targets + data.backgrounds << " frames\n";
-  }
+// Seed 000: `target` from the Baxter's wrist camera on seeded frames with and without it, scored against
+// ground truth; overlays (surfaces, matches, detections) as PNGs.
+void DetectOnSeededFrames(const std::string& target, const DemoOptions& options, std::ostream& log) {
+  const detector::graph::TargetDetector detector = detector::graph::TargetDetector::Load(target);
+  const std::filesystem::path dir = std::filesystem::path(options.out) / (target + "_detection");
+  std::filesystem::create_directories(dir);
+  TargetDatasetOptions data;
+  data.target = target;
+  data.seed = options.seed;
+  data.targets = 4;
+  data.backgrounds = 2;
+  log << "\n" << target << " detection (seed 000), " << data.targets << " target and " << data.backgrounds
+      << " background frames:\n";
+  int correct = 0;
+  TargetScore score;
+  data.on_frame = [&](int i, const sim::RgbdFrame& frame, const LabelledGraph& item) {
+    const detector::graph::GraphDetections found = detector.Detect(item.graph);
+    const int before = score.tp;
+    ScoreFrame(found, item.truth, score);  // scoring only
+    const bool ok = item.truth.present ? score.tp > before && found.count() == 1 : found.count() == 0;
+    correct += ok;
+    const std::string png = (dir / ("frame_" + std::to_string(i) + ".png")).string();
+    sim::WriteImageAtomically(DrawDetections(frame, item.graph, data.segmentation.downsample, found), png);
+    log << "  frame " << i << ": " << (item.truth.present ? "target" : "background") << ", " << found.count() << " detected";
+    if (score.tp > before) log << ", error " << score.position_mm.back() << " mm";
+    log << (ok ? "" : "  MISS") << "  " << png << "\n";
+  };
+  GenerateTargetFrames(data, log);
+  log << "  " << target << " detection correct in " << correct << " of " << data.targets + data.backgrounds << " frames\n";
+}
 
+}  // namespace
+
+int RunDemo(const DemoOptions& options, std::ostream& log) {
+  const int written = RenderEveryScene(options.out, options.seed, log);
+  SearchForTheGreenBox(options, log);
+  for (const std::string target : {"handle_drawer", "pointing_hand"}) DetectOnSeededFrames(target, options, log);
   // Seed 000 section VII: the scripted heat-the-mug session, with the feedback view as PNGs and an MP4.
   InteractionRunOptions interaction;
-  interaction.out = (std::filesystem::path(out) / "interaction").string();
+  interaction.out = (std::filesystem::path(options.out) / "interaction").string();
   log << "\npointing interaction (seed 000 VII), scenario pointing_heat_mug:\n";
   const InteractionResult session = RunInteraction(InteractionScenario::Load("pointing_heat_mug"), interaction, log);
   log << FormatInteraction(session) << "  feedback view: " << interaction.out << "/feedback.mp4, frames/\n";

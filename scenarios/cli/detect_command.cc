@@ -75,66 +75,65 @@ nlohmann::json DetectionsJson(const graph::GraphDetections& d) {
   return {{"target", d.target}, {"detections", list}, {"check_ms", 1000 * d.match.stats.total_seconds}};
 }
 
-DetectReport RunDetect(const DetectRequest& r) {
-  const SceneInfo scene = ResolveScene(r.scene);
-  SEEKSIM_THROW_UNLESS(!scene.robot_camera.empty(), "detect: scene '" << r.scene << "' has no robot camera");
-  const std::string target = r.target.empty() ? scene.graph_target : r.target;
-  SEEKSIM_THROW_UNLESS(!target.empty(), "detect: scene '" << r.scene << "' has no graph target; give --target");
-  const graph::TargetDetector detector = graph::TargetDetector::Load(target, r.order_file);
+namespace {
+
+// The robot camera's frame of the scene, through the sensor model `noise` seeded with `seed`.
+sim::RgbdFrame RobotCameraFrame(const SceneInfo& scene, const DetectRequest& r, const std::string& noise) {
   sim::World world = LoadScene(scene);
   sim::Renderer renderer(world);
   sim::RenderOptions render;
   render.width = r.width;
   render.height = r.height;
   sim::RgbdFrame frame = renderer.Render(world, world.camera_id(scene.robot_camera), render);
-  const std::string noise = r.noise.empty() ? scene.default_noise : r.noise;
-  SEEKSIM_THROW_UNLESS(noise == "none" || noise == "xtion", "detect: --noise '" << noise << "' must be none or xtion");
   if (noise == "xtion") {
     std::mt19937_64 rng(r.seed);
     sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
   }
-  const graph::SegmentationOptions segmentation;
-  const graph::SceneGraph g = graph::SceneGraph::Build(frame, segmentation);
-  DetectReport report;
-  report.detections = detector.Detect(g);
-  const graph::TargetTemplates& t = detector.target();
+  return frame;
+}
 
+// The template nodes surface `n` can still play, or per node its first failing node constraint
+// ("NODE: edges" where it passed them all and lost its role to an edge).
+std::string Roles(const graph::SceneGraph& g, const graph::SurfaceNode& n, const graph::TargetTemplates& t,
+                  const graph::GraphDetections& d) {
+  std::string roles;
+  for (size_t v = 0; v < t.node_ids.size(); ++v) {
+    if (d.match.candidates[n.id] & (1u << v)) roles += (roles.empty() ? "" : ",") + t.node_ids[v];
+  }
+  if (!roles.empty()) return roles;
+  std::string failed;
+  for (size_t v = 0; v < t.node_ids.size(); ++v) {
+    std::string first;
+    for (const graph::TemplateConstraint& c : t.constraints) {
+      if (!c.is_edge() && c.node == static_cast<int>(v) && !c.constraint->Check(g, n.id)) {
+        first = c.name;
+        break;
+      }
+    }
+    failed += (failed.empty() ? "" : ", ") + (first.empty() ? t.node_ids[v] + ": edges" : first);
+  }
+  return "- (" + failed + ")";
+}
+
+// The printed table: every surface with its roles, then the detections.
+std::string DetectTable(const std::string& target, const graph::SceneGraph& g, const graph::TargetTemplates& t,
+                        const graph::GraphDetections& d) {
   std::ostringstream os;
   char line[256];
   std::snprintf(line, sizeof line, "%s: %d surfaces, segmentation %.1f ms, graph %.1f ms, checking %.2f ms\n", target.c_str(),
-                g.size(), g.segmentation_ms, g.build_ms, 1000 * report.detections.match.stats.total_seconds);
+                g.size(), g.segmentation_ms, g.build_ms, 1000 * d.match.stats.total_seconds);
   os << line;
   std::snprintf(line, sizeof line, "%4s %7s %7s %7s  %-22s %s\n", "node", "pixels", "len(m)", "wid(m)", "centre (base, m)",
                 "can be / first failed check");
   os << line;
   for (const graph::SurfaceNode& n : g.nodes()) {
-    std::string roles;
-    for (size_t v = 0; v < t.node_ids.size(); ++v) {
-      if (report.detections.match.candidates[n.id] & (1u << v)) roles += (roles.empty() ? "" : ",") + t.node_ids[v];
-    }
-    if (roles.empty()) {
-      // Per template node, its first failing node constraint; a node that fails none lost its role to an edge.
-      std::string failed;
-      for (size_t v = 0; v < t.node_ids.size(); ++v) {
-        std::string first;
-        for (const graph::TemplateConstraint& c : t.constraints) {
-          if (!c.is_edge() && c.node == static_cast<int>(v) && !c.constraint->Check(g, n.id)) {
-            first = c.name;
-            break;
-          }
-        }
-        failed += (failed.empty() ? "" : ", ") + (first.empty() ? t.node_ids[v] + ": edges" : first);
-      }
-      roles = "- (" + failed + ")";
-    }
     std::snprintf(line, sizeof line, "%4d %7zu %7.3f %7.3f  (%6.3f %6.3f %6.3f) %.120s\n", n.id, n.pixels.size(), n.extent1,
-                  n.extent2, n.centre_B.x(), n.centre_B.y(), n.centre_B.z(), roles.c_str());
+                  n.extent2, n.centre_B.x(), n.centre_B.y(), n.centre_B.z(), Roles(g, n, t, d).c_str());
     os << line;
   }
-  for (const graph::DrawerDetection& x : report.detections.drawers) {
+  for (const graph::DrawerDetection& x : d.drawers) {
     const Eigen::Vector3d o = x.X_BD.translation();
-    std::snprintf(line, sizeof line, "drawer: top %d front %d, top centre (%.3f %.3f %.3f)", x.top, x.front, o.x(), o.y(),
-                  o.z());
+    std::snprintf(line, sizeof line, "drawer: top %d front %d, top centre (%.3f %.3f %.3f)", x.top, x.front, o.x(), o.y(), o.z());
     os << line;
     if (x.handle_B) {
       std::snprintf(line, sizeof line, ", handle (%.3f %.3f %.3f)", x.handle_B->x(), x.handle_B->y(), x.handle_B->z());
@@ -142,14 +141,32 @@ DetectReport RunDetect(const DetectRequest& r) {
     }
     os << "\n";
   }
-  for (const graph::PointingDetection& x : report.detections.pointing) {
+  for (const graph::PointingDetection& x : d.pointing) {
     std::snprintf(line, sizeof line, "pointing hand: arm %d hand %d, fingertip (%.3f %.3f %.3f), direction (%.3f %.3f %.3f)\n",
                   x.arm, x.hand, x.fingertip_B.x(), x.fingertip_B.y(), x.fingertip_B.z(), x.direction_B.x(),
                   x.direction_B.y(), x.direction_B.z());
     os << line;
   }
-  if (report.detections.count() == 0) os << "no " << target << " detected\n";
-  report.table = os.str();
+  if (d.count() == 0) os << "no " << target << " detected\n";
+  return os.str();
+}
+
+}  // namespace
+
+DetectReport RunDetect(const DetectRequest& r) {
+  const SceneInfo scene = ResolveScene(r.scene);
+  SEEKSIM_THROW_UNLESS(!scene.robot_camera.empty(), "detect: scene '" << r.scene << "' has no robot camera");
+  const std::string target = r.target.empty() ? scene.graph_target : r.target;
+  SEEKSIM_THROW_UNLESS(!target.empty(), "detect: scene '" << r.scene << "' has no graph target; give --target");
+  const graph::TargetDetector detector = graph::TargetDetector::Load(target, r.order_file);
+  const std::string noise = r.noise.empty() ? scene.default_noise : r.noise;
+  SEEKSIM_THROW_UNLESS(noise == "none" || noise == "xtion", "detect: --noise '" << noise << "' must be none or xtion");
+  const sim::RgbdFrame frame = RobotCameraFrame(scene, r, noise);
+  const graph::SegmentationOptions segmentation;
+  const graph::SceneGraph g = graph::SceneGraph::Build(frame, segmentation);
+  DetectReport report;
+  report.detections = detector.Detect(g);
+  report.table = DetectTable(target, g, detector.target(), report.detections);
   report.json = DetectionsJson(report.detections);
   report.json["schema_version"] = 1;
   report.json["git_revision"] = kGitRevision;

@@ -1,5 +1,6 @@
 #include "scenarios/experiments/green_box_scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -10,6 +11,48 @@
 
 namespace seeksim::scenarios {
 namespace {
+
+void ParseBox(const YAML::Node& b, const std::string& w, GreenBoxTrialOptions& o) {
+  const std::string at = w + ": box";
+  yaml::CheckKeys(b, {"positions", "colour_jitter"}, at);
+  o.colour_jitter = yaml::NumberOr(b, "colour_jitter", 0, 0, 0.5, at);
+  if (const YAML::Node p = b["positions"]) {
+    SEEKSIM_THROW_UNLESS(p.IsSequence() && p.size() > 0, at << ": field 'positions' must be a non-empty list of [x, y, yaw_deg]");
+    for (size_t i = 0; i < p.size(); ++i) {
+      const Eigen::Vector3d v = yaml::Vector3(p[i], at + ".positions[" + std::to_string(i) + "]");
+      SEEKSIM_THROW_UNLESS(std::abs(v.x()) <= 0.57 && std::abs(v.y()) <= 0.57,
+                           at << ".positions[" << i << "] = [" << v.x() << ", " << v.y()
+                              << "] lies outside the 1.14 m workspace");
+      o.positions.emplace_back(v.x(), v.y(), v.z() * M_PI / 180);
+    }
+  }
+}
+
+void ParseLighting(const YAML::Node& l, const std::string& w, GreenBoxTrialOptions& o) {
+  const std::string at = w + ": lighting";
+  yaml::CheckKeys(l, {"luminosity", "luminosities"}, at);
+  SEEKSIM_THROW_UNLESS(!(l["luminosity"] && l["luminosities"]), at << ": give 'luminosity' (a range) or 'luminosities' (a list), not both");
+  if (l["luminosity"]) {
+    std::tie(o.luminosity_min, o.luminosity_max) = yaml::Range(l, "luminosity", at);
+    SEEKSIM_THROW_UNLESS(o.luminosity_min >= 0.05 && o.luminosity_max <= 4,
+                         at << ": field 'luminosity' = [" << o.luminosity_min << ", " << o.luminosity_max << "] must lie in [0.05, 4]");
+  }
+  o.luminosities = yaml::Numbers(l, "luminosities", 0.05, 4, at);
+  SEEKSIM_THROW_UNLESS(!l["luminosities"] || !o.luminosities.empty(), at << ": field 'luminosities' must not be empty");
+}
+
+void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions& o) {
+  const std::string at = w + ": search";
+  yaml::CheckKeys(s, {"max_depth", "max_prob", "min_prob", "max_snapshots", "view_retries", "initial_splits"}, at);
+  o.search.max_depth = yaml::IntegerOr(s, "max_depth", o.search.max_depth, 1, 6, at);
+  o.search.max_prob = yaml::NumberOr(s, "max_prob", o.search.max_prob, 0, 1, at);
+  o.search.min_prob = yaml::NumberOr(s, "min_prob", o.search.min_prob, 0, 1, at);
+  SEEKSIM_THROW_UNLESS(o.search.min_prob < o.search.max_prob,
+                       at << ": min_prob = " << o.search.min_prob << " must be below max_prob = " << o.search.max_prob);
+  o.search.max_snapshots = yaml::IntegerOr(s, "max_snapshots", o.search.max_snapshots, 1, 100000, at);
+  o.search.view_retries = yaml::IntegerOr(s, "view_retries", o.search.view_retries, 0, 10, at);
+  o.search.initial_splits = yaml::IntegerOr(s, "initial_splits", o.search.initial_splits, 1, 8, at);
+}
 
 GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
   GreenBoxTrialOptions o;
@@ -22,8 +65,12 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
   o.seed = static_cast<std::uint64_t>(yaml::IntegerOr(root, "seed", 1, 0, 2147483647, w));
   o.absent_rate = yaml::NumberOr(root, "absent_rate", o.absent_rate, 0, 1, w);
   o.policy = yaml::StringOr(root, "policy", o.policy, w);
-  SEEKSIM_THROW_UNLESS(o.policy == "best-first" || o.policy == "lawnmower" || o.policy == "random",
-                       w << ": field 'policy' = '" << o.policy << "' must be best-first, lawnmower or random");
+  const std::vector<std::string> policies = planner::SearchPolicyNames();
+  if (std::find(policies.begin(), policies.end(), o.policy) == policies.end()) {
+    std::string names;
+    for (size_t i = 0; i < policies.size(); ++i) names += (i == 0 ? "" : i + 1 == policies.size() ? " or " : ", ") + policies[i];
+    SEEKSIM_THROW(w << ": field 'policy' = '" << o.policy << "' must be " << names);
+  }
   o.model_dir = yaml::StringOr(root, "model", o.model_dir, w);
   o.success_error_mm = yaml::NumberOr(root, "success_error_mm", o.success_error_mm, 0.1, 1000, w);
   if (const YAML::Node c = root["camera"]) {
@@ -33,33 +80,8 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
     o.view.height = yaml::IntegerOr(c, "height", o.view.height, 16, 960, at);
     o.view.noise = sim::SensorNoiseOptions::FromName(ReadSensorNoise(c, "none", at));
   }
-  if (const YAML::Node b = root["box"]) {
-    const std::string at = w + ": box";
-    yaml::CheckKeys(b, {"positions", "colour_jitter"}, at);
-    o.colour_jitter = yaml::NumberOr(b, "colour_jitter", 0, 0, 0.5, at);
-    if (const YAML::Node p = b["positions"]) {
-      SEEKSIM_THROW_UNLESS(p.IsSequence() && p.size() > 0, at << ": field 'positions' must be a non-empty list of [x, y, yaw_deg]");
-      for (size_t i = 0; i < p.size(); ++i) {
-        const Eigen::Vector3d v = yaml::Vector3(p[i], at + ".positions[" + std::to_string(i) + "]");
-        SEEKSIM_THROW_UNLESS(std::abs(v.x()) <= 0.57 && std::abs(v.y()) <= 0.57,
-                             at << ".positions[" << i << "] = [" << v.x() << ", " << v.y()
-                                << "] lies outside the 1.14 m workspace");
-        o.positions.emplace_back(v.x(), v.y(), v.z() * M_PI / 180);
-      }
-    }
-  }
-  if (const YAML::Node l = root["lighting"]) {
-    const std::string at = w + ": lighting";
-    yaml::CheckKeys(l, {"luminosity", "luminosities"}, at);
-    SEEKSIM_THROW_UNLESS(!(l["luminosity"] && l["luminosities"]), at << ": give 'luminosity' (a range) or 'luminosities' (a list), not both");
-    if (l["luminosity"]) {
-      std::tie(o.luminosity_min, o.luminosity_max) = yaml::Range(l, "luminosity", at);
-      SEEKSIM_THROW_UNLESS(o.luminosity_min >= 0.05 && o.luminosity_max <= 4,
-                           at << ": field 'luminosity' = [" << o.luminosity_min << ", " << o.luminosity_max << "] must lie in [0.05, 4]");
-    }
-    o.luminosities = yaml::Numbers(l, "luminosities", 0.05, 4, at);
-    SEEKSIM_THROW_UNLESS(!l["luminosities"] || !o.luminosities.empty(), at << ": field 'luminosities' must not be empty");
-  }
+  if (const YAML::Node b = root["box"]) ParseBox(b, w, o);
+  if (const YAML::Node l = root["lighting"]) ParseLighting(l, w, o);
   o.clutter = yaml::BooleanOr(root, "clutter", o.clutter, w);
   if (const YAML::Node d = root["distractor"]) {
     const std::string at = w + ": distractor";
@@ -71,18 +93,7 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
     yaml::CheckKeys(d, {"present"}, at);
     o.occluder = yaml::BooleanOr(d, "present", false, at);
   }
-  if (const YAML::Node s = root["search"]) {
-    const std::string at = w + ": search";
-    yaml::CheckKeys(s, {"max_depth", "max_prob", "min_prob", "max_snapshots", "view_retries", "initial_splits"}, at);
-    o.search.max_depth = yaml::IntegerOr(s, "max_depth", o.search.max_depth, 1, 6, at);
-    o.search.max_prob = yaml::NumberOr(s, "max_prob", o.search.max_prob, 0, 1, at);
-    o.search.min_prob = yaml::NumberOr(s, "min_prob", o.search.min_prob, 0, 1, at);
-    SEEKSIM_THROW_UNLESS(o.search.min_prob < o.search.max_prob,
-                         at << ": min_prob = " << o.search.min_prob << " must be below max_prob = " << o.search.max_prob);
-    o.search.max_snapshots = yaml::IntegerOr(s, "max_snapshots", o.search.max_snapshots, 1, 100000, at);
-    o.search.view_retries = yaml::IntegerOr(s, "view_retries", o.search.view_retries, 0, 10, at);
-    o.search.initial_splits = yaml::IntegerOr(s, "initial_splits", o.search.initial_splits, 1, 8, at);
-  }
+  if (const YAML::Node s = root["search"]) ParseSearch(s, w, o);
   if (const YAML::Node a = root["arm"]) {
     const std::string at = w + ": arm";
     yaml::CheckKeys(a, {"pose_error_mm", "pose_error_deg"}, at);

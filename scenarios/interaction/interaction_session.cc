@@ -81,115 +81,135 @@ class VideoOut {
   cv::VideoWriter writer_;
 };
 
-}  // namespace
-
-InteractionResult RunInteraction(const InteractionScenario& s, const InteractionRunOptions& o, std::ostream& log) {
-  const SceneInfo scene = ResolveScene(s.scene);
-  SEEKSIM_THROW_UNLESS(!scene.robot_camera.empty() && !scene.arm_joints.empty(),
-                       s.file << ": field 'scene' = '" << s.scene << "' has no robot arm camera");
-  sim::World world = LoadScene(scene);
-  sim::Arm arm(world, scene.arm_joints, scene.robot_camera);
-  HandRig rig(world);
-  sim::Renderer renderer(world);
-  graph::PointingTracker tracker(graph::TargetDetector::Load("pointing_hand"));
-
-  InteractionResult r;
-  r.scenario = s.name;
-  r.file = s.file;
-  r.seed = s.seed;
-  r.width = o.width > 0 ? o.width : s.width;
-  r.height = o.height > 0 ? o.height : s.height;
-  r.scenario_expects = s.expected_command;
-
-  // The robot looks where the scenario says (physics moves the arm there).
-  if (s.camera_eye_B) LookFrom(arm, *s.camera_eye_B, *s.camera_look_at_B, s.file + ": camera");
-
-  const planner::WorldModel truth_world = WorldModelFromTruth(world, s);
-  const HandTrajectory trajectory = HandTrajectory::FromYaml(
-      s.keyframes, s.file + ": hand.keyframes", rig,
-      [&](const std::string& name) { return truth_world.objects[truth_world.IndexOf(name)].centre_B; });
-  planner::WorldModel world_model = truth_world;
-  r.world_model = s.world_model;
-  if (s.world_model == "detection") {
-    // The robot perceives the kitchen before the person comes; its own draws, from the scenario's seed.
-    std::mt19937_64 perception_rng(DerivedSeed(s.seed, 1));
-    world_model = WorldModelFromDetection(world, arm, rig, renderer, s, truth_world, perception_rng, log);
+// One closed-loop session: set-up and the world model, the scripted command, then frame after frame
+// (physics, the jittered hand, render, sensor, tracker, state machine, feedback), then the result.
+class Session {
+ public:
+  Session(const InteractionScenario& s, const InteractionRunOptions& o, std::ostream& log)
+      : s_(s), o_(o), log_(log), scene_(ResolveScene(s.scene)), world_(Load(s, scene_)),
+        arm_(world_, scene_.arm_joints, scene_.robot_camera), rig_(world_), renderer_(world_),
+        tracker_(graph::TargetDetector::Load("pointing_hand")), rng_(s.seed) {
+    r_.scenario = s.name;
+    r_.file = s.file;
+    r_.seed = s.seed;
+    r_.width = o.width > 0 ? o.width : s.width;
+    r_.height = o.height > 0 ? o.height : s.height;
+    r_.scenario_expects = s.expected_command;
+    r_.world_model = s.world_model;
+    frames_ = static_cast<int>(std::floor(s.duration_s * s.frame_rate_hz + 1e-9)) + 1;
   }
-  for (const planner::WorldObject& o : world_model.objects) {
-    double error = NAN;
-    for (const planner::WorldObject& t : truth_world.objects) {
-      if (t.name == o.name) error = (t.centre_B - o.centre_B).norm();
+
+  InteractionResult Run() {
+    // The robot looks where the scenario says (physics moves the arm there).
+    if (s_.camera_eye_B) LookFrom(arm_, *s_.camera_eye_B, *s_.camera_look_at_B, s_.file + ": camera");
+    const planner::WorldModel truth_world = WorldModelFromTruth(world_, s_);
+    const HandTrajectory trajectory = HandTrajectory::FromYaml(
+        s_.keyframes, s_.file + ": hand.keyframes", rig_,
+        [&](const std::string& name) { return truth_world.objects[truth_world.IndexOf(name)].centre_B; });
+    const planner::WorldModel world_model = PerceivedWorld(truth_world);
+    ScriptedCommand(truth_world, trajectory);
+    log_ << s_.name << ": " << frames_ << " frames at " << s_.frame_rate_hz << " Hz, " << r_.width << "x" << r_.height
+         << ", noise " << s_.noise << ", seed " << s_.seed << ", world model " << r_.world_model << "\n";
+    if (r_.expected_command) log_ << "  the script implies " << *r_.expected_command << " at " << *r_.expected_time_s << " s\n";
+    if (!o_.out.empty()) {
+      std::filesystem::create_directories(o_.out + "/frames");
+      if (o_.write_video) video_ = std::make_unique<VideoOut>(o_.out + "/feedback.mp4", s_.frame_rate_hz, cv::Size(r_.width, r_.height));
     }
-    // The table's box is its legs too: what matters is the height of the plane the drag moves on.
-    if (o.name == s.table) error = std::abs((world_model.table_point_B - truth_world.table_point_B).dot(truth_world.table_normal_B));
-    r.world_model_errors.emplace_back(o, error);
+    planner::InteractionStateMachine fsm(world_model, s_.interaction);
+    const Clock::time_point loop_start = Clock::now();
+    const double t0 = world_.time();
+    for (int k = 0; k < frames_; ++k) Frame(k, t0, trajectory, fsm);
+    const double loop_ms = MsSince(loop_start);
+    if (video_) video_->Finish();
+    Finish(fsm, loop_ms);
+    if (!o_.out.empty()) sim::WriteTextAtomically(InteractionJson(r_).dump(2) + "\n", o_.out + "/session.json");
+    return r_;
   }
-  sim::RenderOptions render;
-  render.width = r.width;
-  render.height = r.height;
-  render.labels = false;
-  const int camera = world.camera_id(scene.robot_camera);
-  const int frames = static_cast<int>(std::floor(s.duration_s * s.frame_rate_hz + 1e-9)) + 1;
-  const auto frame_time = [&](int k) { return k / s.frame_rate_hz; };
+
+ private:
+  static sim::World Load(const InteractionScenario& s, const SceneInfo& scene) {
+    SEEKSIM_THROW_UNLESS(!scene.robot_camera.empty() && !scene.arm_joints.empty(),
+                         s.file << ": field 'scene' = '" << s.scene << "' has no robot arm camera");
+    return LoadScene(scene);
+  }
+
+  double FrameTime(int k) const { return k / s_.frame_rate_hz; }
+
+  // The world model the session starts with, and each object's error against the truth.
+  planner::WorldModel PerceivedWorld(const planner::WorldModel& truth_world) {
+    planner::WorldModel world_model = truth_world;
+    if (s_.world_model == "detection") {
+      // The robot perceives the kitchen before the person comes; its own draws, from the scenario's seed.
+      std::mt19937_64 perception_rng(DerivedSeed(s_.seed, 1));
+      world_model = WorldModelFromDetection(world_, arm_, rig_, renderer_, s_, truth_world, perception_rng, log_);
+    }
+    for (const planner::WorldObject& o : world_model.objects) {
+      double error = NAN;
+      for (const planner::WorldObject& t : truth_world.objects) {
+        if (t.name == o.name) error = (t.centre_B - o.centre_B).norm();
+      }
+      // The table's box is its legs too: what matters is the height of the plane the drag moves on.
+      if (o.name == s_.table) error = std::abs((world_model.table_point_B - truth_world.table_point_B).dot(truth_world.table_normal_B));
+      r_.world_model_errors.emplace_back(o, error);
+    }
+    return world_model;
+  }
 
   // What the script implies: the same machine on the scripted (unjittered) ground-truth ray.
-  planner::InteractionStateMachine oracle(truth_world, s.interaction);
-  for (int k = 0; k < frames; ++k) {
-    rig.Apply(trajectory.At(frame_time(k)));
-    oracle.Update(frame_time(k), TruthRay(rig));
-  }
-  r.expected_command = oracle.command();
-  r.expected_time_s = oracle.command_time_s();
-
-  log << s.name << ": " << frames << " frames at " << s.frame_rate_hz << " Hz, " << r.width << "x" << r.height << ", noise "
-      << s.noise << ", seed " << s.seed << ", world model " << r.world_model << "\n";
-  if (r.expected_command) log << "  the script implies " << *r.expected_command << " at " << *r.expected_time_s << " s\n";
-
-  std::unique_ptr<VideoOut> video;
-  if (!o.out.empty()) {
-    std::filesystem::create_directories(o.out + "/frames");
-    if (o.write_video) video = std::make_unique<VideoOut>(o.out + "/feedback.mp4", s.frame_rate_hz, cv::Size(r.width, r.height));
+  void ScriptedCommand(const planner::WorldModel& truth_world, const HandTrajectory& trajectory) {
+    planner::InteractionStateMachine oracle(truth_world, s_.interaction);
+    for (int k = 0; k < frames_; ++k) {
+      rig_.Apply(trajectory.At(FrameTime(k)));
+      oracle.Update(FrameTime(k), TruthRay(rig_));
+    }
+    r_.expected_command = oracle.command();
+    r_.expected_time_s = oracle.command_time_s();
   }
 
-  planner::InteractionStateMachine fsm(world_model, s.interaction);
-  std::mt19937_64 rng(s.seed);
-  std::normal_distribution<double> unit(0.0, 1.0);
-  const sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::FromName(s.noise);
-  const double t0 = world.time();
-  std::vector<double> render_ms, detect_ms, interact_ms, tip_errors, angle_errors;
-  size_t logged = 0;
-  const Clock::time_point loop_start = Clock::now();
-  for (int k = 0; k < frames; ++k) {
-    const double t = frame_time(k);
-    // Physics (the robot holding its view) up to the frame's time, then the scripted hand.
-    const int steps = static_cast<int>(std::lround((t0 + t - world.time()) / world.timestep()));
-    if (steps > 0) world.Step(steps);
+  // Physics (the robot holding its view) up to frame k's time, then the scripted hand with its jitter.
+  void MoveTheWorld(int k, double t0, const HandTrajectory& trajectory) {
+    const double t = FrameTime(k);
+    const int steps = static_cast<int>(std::lround((t0 + t - world_.time()) / world_.timestep()));
+    if (steps > 0) world_.Step(steps);
     HandPose pose = trajectory.At(t);
-    const double jitter_angle = s.jitter_angle_deg * M_PI / 180;
-    for (int a = 0; a < 3; ++a) pose.wrist_B[a] += s.jitter_position_m * unit(rng);
-    pose.heading += jitter_angle * unit(rng);
-    pose.tilt += jitter_angle * unit(rng);
-    pose.roll += jitter_angle * unit(rng);
-    rig.Apply(pose);
-    const PointingTruth truth = rig.Truth();
+    const double jitter_angle = s_.jitter_angle_deg * M_PI / 180;
+    for (int a = 0; a < 3; ++a) pose.wrist_B[a] += s_.jitter_position_m * unit_(rng_);
+    pose.heading += jitter_angle * unit_(rng_);
+    pose.tilt += jitter_angle * unit_(rng_);
+    pose.roll += jitter_angle * unit_(rng_);
+    rig_.Apply(pose);
+  }
 
+  void Frame(int k, double t0, const HandTrajectory& trajectory, planner::InteractionStateMachine& fsm) {
+    const double t = FrameTime(k);
+    MoveTheWorld(k, t0, trajectory);
+    const PointingTruth truth = rig_.Truth();
+    sim::RenderOptions render;
+    render.width = r_.width;
+    render.height = r_.height;
+    render.labels = false;
     Clock::time_point start = Clock::now();
-    sim::RgbdFrame frame = renderer.Render(world, camera, render);
-    render_ms.push_back(MsSince(start));
-    std::mt19937_64 noise_rng(rng());
-    sim::ApplySensorNoise(noise, noise_rng, frame);
+    sim::RgbdFrame frame = renderer_.Render(world_, world_.camera_id(scene_.robot_camera), render);
+    render_ms_.push_back(MsSince(start));
+    std::mt19937_64 noise_rng(rng_());
+    sim::ApplySensorNoise(sim::SensorNoiseOptions::FromName(s_.noise), noise_rng, frame);
 
     start = Clock::now();
-    const graph::TrackedPointing tracked = tracker.Update(frame);
+    const graph::TrackedPointing tracked = tracker_.Update(frame);
     std::optional<planner::PointingRay> ray;
     if (tracked.detection) ray = planner::PointingRay::Make(tracked.detection->fingertip_B, tracked.detection->direction_B);
-    detect_ms.push_back(MsSince(start));
-
+    detect_ms_.push_back(MsSince(start));
     start = Clock::now();
     fsm.Update(t, ray);
-    interact_ms.push_back(MsSince(start));
-    LogTransitions(fsm, logged, log);
+    interact_ms_.push_back(MsSince(start));
+    LogTransitions(fsm, logged_, log_);
+    Record(t, tracked, ray, truth, fsm);
+    if (!o_.out.empty() && (o_.write_frames || video_)) WriteFeedback(k, DrawFeedback(frame, fsm, ray, t));
+  }
 
+  // Scoring only: the frame's detection against the hand's truth.
+  void Record(double t, const graph::TrackedPointing& tracked, const std::optional<planner::PointingRay>& ray,
+              const PointingTruth& truth, const planner::InteractionStateMachine& fsm) {
     InteractionFrame f;
     f.time_s = t;
     f.detected = ray.has_value();
@@ -199,48 +219,68 @@ InteractionResult RunInteraction(const InteractionScenario& s, const Interaction
     if (ray) {
       f.fingertip_error_m = (ray->origin_B - truth.fingertip_B).norm();
       f.direction_error_deg = std::acos(std::clamp(ray->direction_B.dot(truth.direction_B), -1.0, 1.0)) * 180 / M_PI;
-      tip_errors.push_back(f.fingertip_error_m);
-      angle_errors.push_back(f.direction_error_deg);
-      ++r.detected_frames;
+      tip_errors_.push_back(f.fingertip_error_m);
+      angle_errors_.push_back(f.direction_error_deg);
+      ++r_.detected_frames;
     }
-    r.frames.push_back(f);
+    r_.frames.push_back(f);
+  }
 
-    if (!o.out.empty() && (o.write_frames || video)) {
-      const cv::Mat view = DrawFeedback(frame, fsm, ray, t);
-      if (o.write_frames) {
-        char name[64];
-        std::snprintf(name, sizeof name, "/frames/frame_%04d.png", k);
-        sim::WriteImageAtomically(view, o.out + name);
-      }
-      if (video) video->Write(view);
+  void WriteFeedback(int k, const cv::Mat& view) {
+    if (o_.write_frames) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/frames/frame_%04d.png", k);
+      sim::WriteImageAtomically(view, o_.out + name);
+    }
+    if (video_) video_->Write(view);
+  }
+
+  void Finish(const planner::InteractionStateMachine& fsm, double loop_ms) {
+    r_.command = fsm.command();
+    r_.command_time_s = fsm.command_time_s();
+    r_.states = fsm.visited_states();
+    r_.transitions = fsm.transitions();
+    r_.world = fsm.world();
+    r_.render_ms = Median(render_ms_);
+    r_.detect_ms = Median(detect_ms_);
+    r_.interact_ms = Median(interact_ms_);
+    r_.fps = 1000.0 / std::max(r_.detect_ms + r_.interact_ms, 1e-6);
+    r_.render_fps = 1000.0 / std::max(r_.render_ms, 1e-6);
+    r_.loop_fps = 1000.0 * frames_ / std::max(loop_ms, 1e-6);
+    if (!tip_errors_.empty()) {
+      r_.median_fingertip_error_m = Median(tip_errors_);
+      r_.median_direction_error_deg = Median(angle_errors_);
+    }
+    if (s_.expected_command.empty()) {
+      r_.passed = !r_.command;
+    } else {
+      r_.passed = r_.command && *r_.command == s_.expected_command && r_.expected_time_s && r_.command_time_s &&
+                  std::abs(*r_.command_time_s - *r_.expected_time_s) <= 0.2;
     }
   }
-  const double loop_ms = MsSince(loop_start);
-  if (video) video->Finish();
 
-  r.command = fsm.command();
-  r.command_time_s = fsm.command_time_s();
-  r.states = fsm.visited_states();
-  r.transitions = fsm.transitions();
-  r.world = fsm.world();
-  r.render_ms = Median(render_ms);
-  r.detect_ms = Median(detect_ms);
-  r.interact_ms = Median(interact_ms);
-  r.fps = 1000.0 / std::max(r.detect_ms + r.interact_ms, 1e-6);
-  r.render_fps = 1000.0 / std::max(r.render_ms, 1e-6);
-  r.loop_fps = 1000.0 * frames / std::max(loop_ms, 1e-6);
-  if (!tip_errors.empty()) {
-    r.median_fingertip_error_m = Median(tip_errors);
-    r.median_direction_error_deg = Median(angle_errors);
-  }
-  if (s.expected_command.empty()) {
-    r.passed = !r.command;
-  } else {
-    r.passed = r.command && *r.command == s.expected_command && r.expected_time_s && r.command_time_s &&
-               std::abs(*r.command_time_s - *r.expected_time_s) <= 0.2;
-  }
-  if (!o.out.empty()) sim::WriteTextAtomically(InteractionJson(r).dump(2) + "\n", o.out + "/session.json");
-  return r;
+  const InteractionScenario& s_;
+  const InteractionRunOptions& o_;
+  std::ostream& log_;
+  const SceneInfo scene_;
+  sim::World world_;
+  sim::Arm arm_;
+  HandRig rig_;
+  sim::Renderer renderer_;
+  graph::PointingTracker tracker_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> unit_{0.0, 1.0};
+  int frames_ = 0;
+  InteractionResult r_;
+  std::unique_ptr<VideoOut> video_;
+  std::vector<double> render_ms_, detect_ms_, interact_ms_, tip_errors_, angle_errors_;
+  size_t logged_ = 0;
+};
+
+}  // namespace
+
+InteractionResult RunInteraction(const InteractionScenario& s, const InteractionRunOptions& o, std::ostream& log) {
+  return Session(s, o, log).Run();
 }
 
 std::string FormatInteraction(const InteractionResult& r) {

@@ -60,116 +60,145 @@ fusion::BayesNet CountCpt(const fusion::FusionModel& model, const std::vector<si
   return cpt;
 }
 
+namespace {
+
+// Seed 001 section 6's training, step by step, in the ST12 scene.
+class Trainer {
+ public:
+  Trainer(const GreenBoxTrainingOptions& o, std::ostream& progress)
+      : o_(o), progress_(progress), scene_(GreenBoxScene::Load()), rng_(o.seed), home_(scene_.arm->joint_positions()),
+        camera_(scene_.world->camera_id(scene_.arm->camera())) {
+    labelled_.width = o.width;
+    labelled_.height = o.height;
+    model().seed = o.seed;
+    model().options = o.fusion;
+  }
+
+  GreenBoxTrainingResult Run() {
+    Background();
+    Templates();
+    LabelledImages();
+    model().colour = fusion::LearnHsvBounds(box_rgb_, box_masks_);
+    ViewOptions view;
+    view.width = o_.width;
+    view.height = o_.height;
+    result_.model.cpt = CountCpt(model(), frames_, poses_, truths_, view.border, &result_.samples);
+    result_.images = static_cast<int>(frames_.size());
+    return std::move(result_);
+  }
+
+ private:
+  fusion::FusionModel& model() { return result_.model; }
+
+  // The hand camera straight down at `centre` from `height` (free roll).
+  void MoveTo(const Eigen::Vector2d& centre, double height) {
+    sim::IkOptions ik;
+    ik.free_roll = true;
+    ik.initial_guesses = {home_};
+    const sim::IkResult solution = scene_.arm->SolveIk(planner::LookDownPose(centre, height, 0.0), ik);
+    SEEKSIM_THROW_UNLESS(solution.solved(), "training view " << centre.transpose() << " at " << height << " m: " << solution.message);
+    scene_.arm->MoveTo(solution.q);
+  }
+
+  sim::RgbdFrame Render() { return scene_.renderer->Render(*scene_.world, camera_, labelled_); }
+
+  // 1. Background: the empty workspace from every view and luminosity.
+  void Background() {
+    scene_.RemoveBox();
+    std::vector<cv::Mat> empty;
+    for (const TrainingView& v : kViews) {
+      MoveTo(v.centre, v.height);
+      for (double lum : o_.luminosities) {
+        labelled_.light_scale = lum;
+        empty.push_back(Render().rgb);
+      }
+    }
+    model().background = fusion::BackgroundModel::Train(empty);
+    progress_ << "background: GMM of " << empty.size() << " empty-workspace images\n";
+  }
+
+  // 2. Templates and focal calibration: camera 0.5 m above the box top.
+  void Templates() {
+    fusion::FusionModel& m = model();
+    m.template_distance = 0.5;
+    const Eigen::Vector2d spot(0.30, 0.0);
+    MoveTo(spot, m.template_distance + m.box.height);
+    labelled_.light_scale = 1.0;
+    for (int k = 0; k < 5; ++k) {
+      scene_.PlaceBox(spot.x(), spot.y(), k * M_PI / 5);
+      const sim::RgbdFrame frame = Render();
+      const cv::Mat mask = BoxMask(*scene_.world, frame, scene_.box_body);
+      const cv::Rect box = cv::boundingRect(mask);
+      SEEKSIM_THROW_UNLESS(box.area() > 0, "template view " << k << " does not show the box");
+      m.templates_rgb.push_back(frame.rgb(box).clone());
+      box_rgb_.push_back(frame.rgb);
+      box_masks_.push_back(mask);
+      if (k == 0) {
+        // Algorithm 3: F = pixels * distance / width, from the box's long side at a known distance.
+        std::vector<cv::Point> pts;
+        cv::findNonZero(mask, pts);
+        const cv::RotatedRect r = cv::minAreaRect(pts);
+        m.focal_px = std::max(r.size.width, r.size.height) * m.template_distance / m.box.length;
+      }
+    }
+    progress_ << "templates: 5 views from " << m.template_distance << " m; calibrated focal length " << m.focal_px << " px\n";
+  }
+
+  // 3 and 4: labelled images from the 6 views x luminosities, box present and absent.
+  void LabelledImages() {
+    // tan of half the hand camera's vertical field of view: a view from h sees h * this on each side.
+    const double tan_half_fov = std::tan(0.5 * scene_.world->model().cam_fovy[camera_] * M_PI / 180);
+    for (const TrainingView& v : kViews) {
+      MoveTo(v.centre, v.height);
+      const Eigen::Isometry3d X_BC = scene_.arm->camera_pose();
+      // Placements inside what this view sees (the framed square).
+      const double half = v.height * tan_half_fov * 0.9;
+      std::uniform_real_distribution<double> dx(-half, half), yaw(-M_PI, M_PI);
+      for (double lum : o_.luminosities) {
+        labelled_.light_scale = lum;
+        for (int i = 0; i < 2 * o_.placements; ++i) {
+          const bool present = i < o_.placements;
+          if (present) {
+            scene_.PlaceBox(v.centre.x() + dx(rng_), v.centre.y() + dx(rng_), yaw(rng_));
+          } else {
+            scene_.RemoveBox();
+          }
+          sim::RgbdFrame frame = Render();
+          if (present) {
+            box_rgb_.push_back(frame.rgb);
+            box_masks_.push_back(BoxMask(*scene_.world, frame, scene_.box_body));
+          }
+          truths_.push_back(present ? scene_.BoxCentre() : Eigen::Vector3d::Constant(NAN));
+          poses_.push_back(X_BC);
+          frames_.push_back(std::move(frame));
+        }
+      }
+      progress_ << "view (" << v.centre.x() << ", " << v.centre.y() << ") at " << v.height << " m: " << frames_.size()
+                << " images so far\n";
+    }
+  }
+
+  const GreenBoxTrainingOptions& o_;
+  std::ostream& progress_;
+  GreenBoxScene scene_;
+  std::mt19937_64 rng_;
+  const Eigen::VectorXd home_;
+  const int camera_;
+  sim::RenderOptions labelled_;
+  GreenBoxTrainingResult result_;
+  std::vector<cv::Mat> box_rgb_, box_masks_;      // the box's pixels (labels: training only)
+  std::vector<sim::RgbdFrame> frames_;
+  std::vector<Eigen::Isometry3d> poses_;
+  std::vector<Eigen::Vector3d> truths_;           // box centre, or NaN when absent
+};
+
+}  // namespace
+
 GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& o, std::ostream& progress) {
   SEEKSIM_THROW_UNLESS(o.placements >= 1, "--placements = " << o.placements << " must be >= 1");
   SEEKSIM_THROW_UNLESS(!o.luminosities.empty(), "at least one luminosity is needed");
   o.fusion.Validate();
-  GreenBoxScene scene = GreenBoxScene::Load();
-  std::mt19937_64 rng(o.seed);
-  ViewOptions view;
-  view.width = o.width;
-  view.height = o.height;
-  sim::RenderOptions labelled;
-  labelled.width = o.width;
-  labelled.height = o.height;
-
-  const Eigen::VectorXd home = scene.arm->joint_positions();
-  auto move_to = [&](const Eigen::Vector2d& centre, double height) {
-    sim::IkOptions ik;
-    ik.free_roll = true;
-    ik.initial_guesses = {home};
-    const sim::IkResult solution = scene.arm->SolveIk(planner::LookDownPose(centre, height, 0.0), ik);
-    SEEKSIM_THROW_UNLESS(solution.solved(), "training view " << centre.transpose() << " at " << height << " m: "
-                                                             << solution.message);
-    scene.arm->MoveTo(solution.q);
-  };
-  const int camera = scene.world->camera_id(scene.arm->camera());
-  // tan of half the hand camera's vertical field of view: a view from h sees h * this on each side.
-  const double tan_half_fov = std::tan(0.5 * scene.world->model().cam_fovy[camera] * M_PI / 180);
-
-  GreenBoxTrainingResult result;
-  fusion::FusionModel& model = result.model;
-  model.seed = o.seed;
-  model.options = o.fusion;
-  const double half_height = model.box.height / 2;
-
-  // 1. Background: the empty workspace from every view and luminosity.
-  scene.RemoveBox();
-  std::vector<cv::Mat> empty;
-  for (const TrainingView& v : kViews) {
-    move_to(v.centre, v.height);
-    for (double lum : o.luminosities) {
-      labelled.light_scale = lum;
-      empty.push_back(scene.renderer->Render(*scene.world, camera, labelled).rgb);
-    }
-  }
-  model.background = fusion::BackgroundModel::Train(empty);
-  progress << "background: GMM of " << empty.size() << " empty-workspace images\n";
-
-  // 2. Templates and focal calibration: camera 0.5 m above the box top.
-  model.template_distance = 0.5;
-  const Eigen::Vector2d spot(0.30, 0.0);
-  move_to(spot, model.template_distance + model.box.height);
-  labelled.light_scale = 1.0;
-  std::vector<cv::Mat> box_rgb, box_masks;
-  for (int k = 0; k < 5; ++k) {
-    scene.PlaceBox(spot.x(), spot.y(), k * M_PI / 5);
-    const sim::RgbdFrame frame = scene.renderer->Render(*scene.world, camera, labelled);
-    const cv::Mat mask = BoxMask(*scene.world, frame, scene.box_body);
-    const cv::Rect box = cv::boundingRect(mask);
-    SEEKSIM_THROW_UNLESS(box.area() > 0, "template view " << k << " does not show the box");
-    model.templates_rgb.push_back(frame.rgb(box).clone());
-    box_rgb.push_back(frame.rgb);
-    box_masks.push_back(mask);
-    if (k == 0) {
-      // Algorithm 3: F = pixels * distance / width, from the box's long side at a known distance.
-      std::vector<cv::Point> pts;
-      cv::findNonZero(mask, pts);
-      const cv::RotatedRect r = cv::minAreaRect(pts);
-      model.focal_px = std::max(r.size.width, r.size.height) * model.template_distance / model.box.length;
-    }
-  }
-  progress << "templates: 5 views from " << model.template_distance << " m; calibrated focal length "
-           << model.focal_px << " px\n";
-
-  // 3 and 4: labelled images from the 6 views x luminosities, box present and absent.
-  std::vector<sim::RgbdFrame> frames;
-  std::vector<Eigen::Isometry3d> poses;
-  std::vector<Eigen::Vector3d> truths;  // box centre, or NaN when absent
-  for (const TrainingView& v : kViews) {
-    move_to(v.centre, v.height);
-    const Eigen::Isometry3d X_BC = scene.arm->camera_pose();
-    // Placements inside what this view sees (the framed square).
-    const double half = v.height * tan_half_fov * 0.9;
-    std::uniform_real_distribution<double> dx(-half, half), yaw(-M_PI, M_PI);
-    for (double lum : o.luminosities) {
-      labelled.light_scale = lum;
-      for (int i = 0; i < 2 * o.placements; ++i) {
-        const bool present = i < o.placements;
-        if (present) {
-          scene.PlaceBox(v.centre.x() + dx(rng), v.centre.y() + dx(rng), yaw(rng));
-        } else {
-          scene.RemoveBox();
-        }
-        sim::RgbdFrame frame = scene.renderer->Render(*scene.world, camera, labelled);
-        if (present) {
-          box_rgb.push_back(frame.rgb);
-          box_masks.push_back(BoxMask(*scene.world, frame, scene.box_body));
-        }
-        truths.push_back(present ? scene.BoxCentre() : Eigen::Vector3d::Constant(NAN));
-        poses.push_back(X_BC);
-        frames.push_back(std::move(frame));
-      }
-    }
-    progress << "view (" << v.centre.x() << ", " << v.centre.y() << ") at " << v.height << " m: "
-             << frames.size() << " images so far\n";
-  }
-  model.colour = fusion::LearnHsvBounds(box_rgb, box_masks);
-  (void)half_height;
-
-  model.cpt = CountCpt(model, frames, poses, truths, view.border, &result.samples);
-  result.images = static_cast<int>(frames.size());
-  return result;
+  return Trainer(o, progress).Run();
 }
 
 std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples) {
