@@ -4,6 +4,7 @@
 
 #include "scenarios/bench/detect_benchmark.h"
 #include "scenarios/cli/verb.h"
+#include "scenarios/setup/target_dataset.h"
 
 namespace seeksim::scenarios::cli {
 
@@ -16,7 +17,7 @@ Verb AddBenchDetectVerb(CLI::App& parent) {
   c->add_option("--height", o->height)->check(CLI::Range(1, 100000));
   AddJsonOption(*c, *json, "write detect_ms and segment_ms as JSON");
   c->add_option("--order", o->order_file, "check order JSON (seeksim table3 --orders-out)");
-  c->add_option("--target", o->target, "handle_drawer | pointing_hand")->check(CLI::IsMember({"handle_drawer", "pointing_hand"}));
+  c->add_option("--target", o->target, "handle_drawer | pointing_hand")->check(CLI::IsMember(TargetSceneNames()));
   c->add_option("--method", o->method, "plane segmentation: pcl | opencv")->check(CLI::IsMember({"pcl", "opencv"}));
   return {c, [o, json] {
             const DetectBenchmarkResult r = RunDetectBenchmark(*o);

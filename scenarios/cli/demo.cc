@@ -102,7 +102,7 @@ void DetectOnSeededFrames(const std::string& target, const DemoOptions& options,
 int RunDemo(const DemoOptions& options, std::ostream& log) {
   const int written = RenderEveryScene(options.out, options.seed, log);
   SearchForTheGreenBox(options, log);
-  for (const std::string target : {"handle_drawer", "pointing_hand"}) DetectOnSeededFrames(target, options, log);
+  for (const std::string& target : TargetSceneNames()) DetectOnSeededFrames(target, options, log);
   // Seed 000 section VII: the scripted heat-the-mug session, with the feedback view as PNGs and an MP4.
   InteractionRunOptions interaction;
   interaction.out = (std::filesystem::path(options.out) / "interaction").string();

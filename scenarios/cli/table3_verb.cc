@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "scenarios/cli/verb.h"
+#include "scenarios/setup/target_dataset.h"
 #include "scenarios/trials/table3.h"
 
 namespace seeksim::scenarios::cli {
@@ -12,7 +13,7 @@ Verb AddTable3Verb(CLI::App& parent) {
   auto json = std::make_shared<std::string>();
   CLI::App* c = parent.add_subcommand("table3", "seed 000 Table III: checking orders for the handle drawer and the pointing hand");
   c->add_option("--target", options->targets, "targets (default: handle_drawer pointing_hand)")
-      ->check(CLI::IsMember({"handle_drawer", "pointing_hand"}));
+      ->check(CLI::IsMember(TargetSceneNames()));
   c->add_option("--seed", options->seed);
   c->add_option("--train", options->train_targets, "training frames with the target")->check(CLI::Range(1, 10000));
   c->add_option("--test", options->test_targets, "test frames with the target")->check(CLI::Range(1, 10000));

@@ -233,4 +233,6 @@ std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, s
   return frames;
 }
 
+std::vector<std::string> TargetSceneNames() { return {"handle_drawer", "pointing_hand"}; }
+
 }  // namespace seeksim::scenarios

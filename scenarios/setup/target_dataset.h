@@ -65,7 +65,7 @@ struct TargetDatasetOptions {
 // per seed (datasets, detection trials) or a sequence (Table III).
 class TargetScene {
  public:
-  explicit TargetScene(const std::string& target);  // handle_drawer | pointing_hand
+  explicit TargetScene(const std::string& target);  // one of TargetSceneNames()
   ~TargetScene();                                    // leaves the model as loaded
   TargetScene(const TargetScene&) = delete;
   TargetScene& operator=(const TargetScene&) = delete;
@@ -87,5 +87,8 @@ class TargetScene {
 
 // Renders, applies the sensor model and builds scene graphs. Progress to `log`.
 std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& options, std::ostream& log);
+
+// The targets a TargetScene can place (the CLI's choices for table3 and bench detect).
+std::vector<std::string> TargetSceneNames();
 
 }  // namespace seeksim::scenarios
