@@ -39,9 +39,10 @@ void RejectOverrides(const ExperimentOverrides& overrides, const std::vector<std
 TrialOutcome Experiment::RunTrial(int index) {
   SEEKSIM_THROW_UNLESS(index >= 0 && index < trials(), name() << ": trial " << index << " is not in [0, " << trials() << ")");
   const auto t0 = std::chrono::steady_clock::now();
-  TrialOutcome outcome = DoRunTrial(index, DerivedSeed(seed(), index));
+  const std::uint64_t trial_seed = DerivedSeed(seed(), index);
+  TrialOutcome outcome = DoRunTrial(index, trial_seed);
   outcome.index = index;
-  outcome.seed = DerivedSeed(seed(), index);
+  outcome.seed = trial_seed;
   outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return outcome;
 }

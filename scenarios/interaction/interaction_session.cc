@@ -88,7 +88,8 @@ class Session {
   Session(const InteractionScenario& s, const InteractionRunOptions& o, std::ostream& log)
       : s_(s), o_(o), log_(log), scene_(ResolveScene(s.scene)), world_(Load(s, scene_)),
         arm_(world_, scene_.arm_joints, scene_.robot_camera), rig_(world_), renderer_(world_),
-        tracker_(graph::TargetDetector::Load("pointing_hand")), rng_(s.seed) {
+        tracker_(graph::TargetDetector::Load("pointing_hand")), rng_(s.seed),
+        camera_(world_.camera_id(scene_.robot_camera)), noise_(sim::SensorNoiseOptions::FromName(s.noise)) {
     r_.scenario = s.name;
     r_.file = s.file;
     r_.seed = s.seed;
@@ -97,6 +98,9 @@ class Session {
     r_.scenario_expects = s.expected_command;
     r_.world_model = s.world_model;
     frames_ = static_cast<int>(std::floor(s.duration_s * s.frame_rate_hz + 1e-9)) + 1;
+    render_.width = r_.width;
+    render_.height = r_.height;
+    render_.labels = false;
   }
 
   InteractionResult Run() {
@@ -184,15 +188,11 @@ class Session {
     const double t = FrameTime(k);
     MoveTheWorld(k, t0, trajectory);
     const PointingTruth truth = rig_.Truth();
-    sim::RenderOptions render;
-    render.width = r_.width;
-    render.height = r_.height;
-    render.labels = false;
     Clock::time_point start = Clock::now();
-    sim::RgbdFrame frame = renderer_.Render(world_, world_.camera_id(scene_.robot_camera), render);
+    sim::RgbdFrame frame = renderer_.Render(world_, camera_, render_);
     render_ms_.push_back(MsSince(start));
     std::mt19937_64 noise_rng(rng_());
-    sim::ApplySensorNoise(sim::SensorNoiseOptions::FromName(s_.noise), noise_rng, frame);
+    sim::ApplySensorNoise(noise_, noise_rng, frame);
 
     start = Clock::now();
     const graph::TrackedPointing tracked = tracker_.Update(frame);
@@ -270,6 +270,9 @@ class Session {
   graph::PointingTracker tracker_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_{0.0, 1.0};
+  const int camera_;                    // the robot camera's id
+  const sim::SensorNoiseOptions noise_;
+  sim::RenderOptions render_;           // the session's size, no labels
   int frames_ = 0;
   InteractionResult r_;
   std::unique_ptr<VideoOut> video_;

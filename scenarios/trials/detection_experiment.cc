@@ -17,7 +17,7 @@ namespace seeksim::scenarios {
 DetectionExperiment::DetectionExperiment(DetectionScenario scenario) : scenario_(std::move(scenario)) {
   SEEKSIM_THROW_UNLESS(scenario_.trials >= 1, "--trials = " << scenario_.trials << " must be >= 1");
   scenario_.faults.Validate(scenario_.name + ": faults");
-  sim::SensorNoiseOptions::FromName(scenario_.noise);
+  noise_ = sim::SensorNoiseOptions::FromName(scenario_.noise);
 }
 
 std::unique_ptr<DetectionExperiment> DetectionExperiment::Load(const std::string& name_or_path, const ExperimentOverrides& v) {
@@ -76,7 +76,7 @@ bool DetectionExperiment::TakeView(DetectionTrial& t, const Eigen::Vector3d& loo
   std::optional<sim::RgbdFrame> frame = scene_->View(look, rng, s.width, s.height, s.faults.luminosity);
   if (!frame) return false;  // the arm cannot reach this view: the caller draws another
   ++t.views;
-  sim::ApplySensorNoise(sim::SensorNoiseOptions::FromName(s.noise), rng, *frame);
+  sim::ApplySensorNoise(noise_, rng, *frame);
   sim::ApplyFrameFaults(s.faults, rng, *frame);
   if (sim::DrawDroppedFrame(s.faults, rng)) {
     ++t.lost_views;

@@ -18,6 +18,7 @@
 #include "scenarios/experiments/experiment.h"
 #include "scenarios/setup/target_dataset.h"
 #include "scenarios/trials/detection_trials.h"
+#include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios {
 
@@ -56,6 +57,7 @@ class DetectionExperiment final : public Experiment {
   bool TakeView(DetectionTrial& trial, const Eigen::Vector3d& look, std::mt19937_64& rng);
 
   DetectionScenario scenario_;
+  sim::SensorNoiseOptions noise_;  // scenario_.noise
   std::vector<ParameterValue> template_point_;
   std::unique_ptr<detector::graph::TargetDetector> detector_;
   std::unique_ptr<TargetScene> scene_;

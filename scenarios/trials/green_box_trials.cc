@@ -8,8 +8,12 @@
 
 namespace seeksim::scenarios {
 
+bool DeclaredFound(const GreenBoxTrial& t) {
+  return t.error.empty() && t.result.declared_present() && t.result.location.has_value();
+}
+
 void ScoreGreenBoxTrial(GreenBoxTrial& t, const Eigen::Vector3d& box_B, double success_error_mm) {
-  const bool declared = t.error.empty() && t.result.declared_present() && t.result.location.has_value();
+  const bool declared = DeclaredFound(t);
   if (t.error.empty() && t.present && declared) {
     t.error_mm = 1000 * (t.result.location->centre_B.head<2>() - box_B.head<2>()).norm();
     t.success = t.error_mm <= success_error_mm;
@@ -19,7 +23,7 @@ void ScoreGreenBoxTrial(GreenBoxTrial& t, const Eigen::Vector3d& box_B, double s
 }
 
 TrialOutcome GreenBoxOutcome(const GreenBoxTrial& t) {
-  const bool declared = t.error.empty() && t.result.declared_present() && t.result.location.has_value();
+  const bool declared = DeclaredFound(t);
   TrialOutcome o;
   o.index = t.index;
   o.seed = t.seed;

@@ -36,6 +36,8 @@ struct GreenBoxSummary {
   std::vector<GreenBoxTrial> runs;
 };
 
+// The search ended without an error, declaring the box present at a location.
+bool DeclaredFound(const GreenBoxTrial& trial);
 // Scoring only: the error against the box's true centre `box_B` and the verdict.
 void ScoreGreenBoxTrial(GreenBoxTrial& trial, const Eigen::Vector3d& box_B, double success_error_mm);
 // The trial in the terms every experiment shares.
