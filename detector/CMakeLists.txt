@@ -1,5 +1,5 @@
 # detector: graph-constraint detection (seed 000) and sensor fusion (seed 001).
-find_package(OpenCV 4 REQUIRED COMPONENTS features2d ml rgbd)
+find_package(OpenCV 4 REQUIRED COMPONENTS calib3d features2d ml rgbd)
 find_package(PCL 1.12 REQUIRED COMPONENTS common features segmentation)
 seeksim_library(seeksim_detector
   SOURCES
@@ -8,6 +8,7 @@ seeksim_library(seeksim_detector
     fusion/bayes_net.cc
     fusion/colour_sensor.cc
     fusion/background_model.cc
+    fusion/box_pose_fit.cc
     fusion/shape_sensor.cc
     fusion/texture_sensor.cc
     fusion/fusion_detector.cc
@@ -31,6 +32,6 @@ seeksim_library(seeksim_detector
     graph/matcher.cc
     graph/drawer_detection.cc
     graph/check_order.cc
-  DEPS seeksim_sim opencv_features2d yaml-cpp
+  DEPS seeksim_sim opencv_features2d opencv_calib3d yaml-cpp
   PRIVATE_DEPS opencv_ml opencv_imgcodecs opencv_rgbd ${PCL_FEATURES_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
 target_compile_definitions(seeksim_detector PUBLIC SEEKSIM_TEMPLATES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/graph/templates")

@@ -6,18 +6,20 @@
 
 namespace seeksim::planner {
 
-std::vector<Region> InitialSplit(const Workspace& w, int n, double prior) {
-  SEEKSIM_THROW_UNLESS(n >= 1 && w.side > 0 && std::isfinite(w.side), "InitialSplit: n = " << n << ", side = " << w.side);
+std::vector<Region> InitialSplit(const Workspace& w, int rows, int cols, double prior) {
+  SEEKSIM_THROW_UNLESS(rows >= 1 && cols >= 1 && w.side > 0 && std::isfinite(w.side),
+                       "InitialSplit: " << rows << " x " << cols << ", side = " << w.side);
   SEEKSIM_THROW_UNLESS(prior > 0 && prior <= 1, "InitialSplit: prior " << prior << " must be in (0, 1]");
   std::vector<Region> regions;
-  const double cell = w.side / n;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
+  const Eigen::Vector2d cell(w.side / cols, w.side / rows);
+  // Row by row along +x (a row is one band of y), each row along +y.
+  for (int i = 0; i < cols; ++i) {
+    for (int j = 0; j < rows; ++j) {
       Region r;
-      r.centre = w.centre + Eigen::Vector2d(-w.side / 2 + cell * (i + 0.5), -w.side / 2 + cell * (j + 0.5));
+      r.centre = w.centre + Eigen::Vector2d(-w.side / 2 + cell.x() * (i + 0.5), -w.side / 2 + cell.y() * (j + 0.5));
       r.half = cell / 2;
       r.depth = 1;
-      r.probability = prior / (n * n);
+      r.probability = prior / (rows * cols);
       regions.push_back(r);
     }
   }
@@ -27,10 +29,10 @@ std::vector<Region> InitialSplit(const Workspace& w, int n, double prior) {
 std::vector<Region> Split(const Region& parent, double margin) {
   SEEKSIM_THROW_UNLESS(margin >= 0 && margin < 1, "Split: margin " << margin << " must be in [0, 1)");
   std::vector<Region> children;
-  const double q = parent.half / 2;
+  const Eigen::Vector2d q = parent.half / 2;
   for (const Eigen::Vector2d& d : {Eigen::Vector2d(-1, -1), Eigen::Vector2d(-1, 1), Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1)}) {
     Region c;
-    c.centre = parent.centre + q * d;
+    c.centre = parent.centre + q.cwiseProduct(d);
     c.half = q * (1 + margin);
     c.depth = parent.depth + 1;
     c.parent = parent.id;
@@ -53,7 +55,7 @@ detector::fusion::ImageRegion RegionRoi(const Region& region, double floor_z, co
   // Corners in order around the square.
   const double sx[] = {-1, 1, 1, -1}, sy[] = {-1, -1, 1, 1};
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d p_B(region.centre.x() + sx[i] * region.half, region.centre.y() + sy[i] * region.half, floor_z);
+    const Eigen::Vector3d p_B(region.centre.x() + sx[i] * region.half.x(), region.centre.y() + sy[i] * region.half.y(), floor_z);
     const auto uv = K.Project(X_CB * p_B);
     if (!uv) return {};
     polygon.emplace_back(static_cast<int>(std::lround(uv->x())), static_cast<int>(std::lround(uv->y())));

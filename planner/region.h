@@ -1,7 +1,7 @@
 #pragma once
-// Square regions of the floor workspace (seed 001 section 5.1): the initial
-// split, the split of a region into 4 with overlapping margins, and a
-// region's footprint in an image.
+// Rectangular regions of the floor workspace (seed 001 section 5.1): the
+// initial rows x cols split, the split of a region into 4 with overlapping
+// margins, and a region's footprint in an image.
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -14,13 +14,14 @@ namespace seeksim::planner {
 
 struct Region {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // base frame x, y (m)
-  double half = 0;           // half the side (m), margins included
+  Eigen::Vector2d half = Eigen::Vector2d::Zero();  // half extents along base x and y (m), margins included
   int depth = 1;             // 1 = from the initial split
   double probability = 0;    // queue priority: prior share or posterior from the parent's image
   int id = -1;
   int parent = -1;
+  double max_half() const { return half.maxCoeff(); }
   bool Contains(const Eigen::Vector2d& p) const {
-    return std::abs(p.x() - centre.x()) <= half && std::abs(p.y() - centre.y()) <= half;
+    return std::abs(p.x() - centre.x()) <= half.x() && std::abs(p.y() - centre.y()) <= half.y();
   }
 };
 
@@ -30,8 +31,9 @@ struct Workspace {
   double floor_z = 0;   // m
 };
 
-// InitialSplit: n x n squares tiling the workspace, each with prior / n^2.
-std::vector<Region> InitialSplit(const Workspace& workspace, int n, double prior);
+// The initial split: `rows` along base y by `cols` along base x, tiling the
+// workspace, each region with prior / (rows * cols) (Algorithm 1, line 2).
+std::vector<Region> InitialSplit(const Workspace& workspace, int rows, int cols, double prior);
 // The 4 quadrants of `parent`, each grown by `margin` (a fraction of its half side)
 // so that neighbours overlap; depth + 1, probability 0 (the caller tags them).
 std::vector<Region> Split(const Region& parent, double margin);

@@ -1,7 +1,9 @@
 #pragma once
 // What the search asks of the world: look at a region (move the camera so it
 // frames it, take a snapshot) and say how probable the object is there and
-// in each of the given sub-regions, seen in that same image. The closed loop
+// in each of the given sub-regions, seen in that same image. The analyzer
+// gives evidence (the likelihoods of what it saw), not posteriors: the search
+// owns the priors (Eq. 5's p(O) per region). The closed loop
 // implements it with the arm, renderer and fusion detector; tests with a
 // scripted double.
 
@@ -19,8 +21,8 @@ struct RegionAnalysis {
   bool lost = false;           // not captured although the camera got there: the frame was lost or
                                // the detector failed on it (worth another look)
   std::string message;         // why not captured
-  double probability = 0;      // posterior for the region itself
-  std::vector<double> child_probabilities;  // one per requested child
+  detector::fusion::Evidence evidence;                     // for the region itself
+  std::vector<detector::fusion::Evidence> child_evidence;  // one per requested child, from the same image
   std::optional<detector::fusion::BoxEstimate> location;
   double time_s = 0;           // simulated time spent (motion + capture)
   double travel_m = 0;         // camera path length

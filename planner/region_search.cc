@@ -10,7 +10,8 @@
 namespace seeksim::planner {
 
 void SearchOptions::Validate() const {
-  SEEKSIM_THROW_UNLESS(initial_splits >= 1 && initial_splits <= 8, "initial_splits = " << initial_splits << " must be in [1, 8]");
+  SEEKSIM_THROW_UNLESS(initial_rows >= 1 && initial_rows <= 8 && initial_cols >= 1 && initial_cols <= 8,
+                       "initial_split = [" << initial_rows << ", " << initial_cols << "] must have rows and cols in [1, 8]");
   SEEKSIM_THROW_UNLESS(max_depth >= 1 && max_depth <= 6, "MAXDEPTH = " << max_depth << " must be in [1, 6]");
   SEEKSIM_THROW_UNLESS(std::isfinite(min_prob) && std::isfinite(max_prob) && 0 <= min_prob && min_prob < max_prob &&
                            max_prob <= 1,
@@ -43,6 +44,24 @@ const char* RegionOutcomeName(RegionOutcome o) {
     case RegionOutcome::kUnreachable: return "UNREACHABLE";
   }
   return "?";
+}
+
+const char* RegionPriorName(SearchOptions::RegionPrior rule) {
+  return rule == SearchOptions::RegionPrior::kPaper ? "paper" : "fixed";
+}
+
+const char* RejectName(SearchOptions::Reject scope) { return scope == SearchOptions::Reject::kRegion ? "region" : "search"; }
+
+SearchOptions::RegionPrior ParseRegionPrior(const std::string& name, const std::string& field) {
+  if (name == "paper") return SearchOptions::RegionPrior::kPaper;
+  if (name == "fixed") return SearchOptions::RegionPrior::kFixed;
+  SEEKSIM_THROW(field << " = '" << name << "' must be paper or fixed");
+}
+
+SearchOptions::Reject ParseReject(const std::string& name, const std::string& field) {
+  if (name == "region") return SearchOptions::Reject::kRegion;
+  if (name == "search") return SearchOptions::Reject::kSearch;
+  SEEKSIM_THROW(field << " = '" << name << "' must be region or search");
 }
 
 SearchResult SearchPolicy::Run(RegionAnalyzer& analyzer, const SearchOptions& options) {
@@ -119,8 +138,9 @@ class BestFirstSearch final : public SearchPolicy {
     };
     std::priority_queue<Region, std::vector<Region>, decltype(lower)> queue(lower);
     int order = 0;
-    for (Region r : InitialSplit(o.workspace, o.initial_splits, o.prior)) {
-      r.id = -(++order);  // provisional ids keep the initial order among equal priors
+    const bool paper = o.region_prior == SearchOptions::RegionPrior::kPaper;
+    for (Region r : InitialSplit(o.workspace, o.initial_rows, o.initial_cols, o.prior)) {
+      r.id = -1000 + (++order);  // provisional ids keep the initial order among equal priors (FIFO)
       queue.push(r);
     }
     double best_p = -1;
@@ -136,7 +156,7 @@ class BestFirstSearch final : public SearchPolicy {
         ledger.Record(region, RegionOutcome::kUnreachable, 0, a.message);
         continue;
       }
-      const double p = a.probability;
+      const double p = a.evidence.Posterior(paper ? region.probability : o.prior);
       if (deepest) {
         if (o.found_at_max_depth && p >= o.max_prob && a.location) {
           ledger.Record(region, RegionOutcome::kFound, p);
@@ -152,11 +172,12 @@ class BestFirstSearch final : public SearchPolicy {
       }
       if (p < o.min_prob) {
         ledger.Record(region, RegionOutcome::kRejected, p);
+        if (o.reject == SearchOptions::Reject::kSearch) return ledger.Finish(SearchStatus::kAbsent, p, std::nullopt);
         continue;
       }
       ledger.Record(region, RegionOutcome::kLikely, p);
       for (size_t i = 0; i < children.size(); ++i) {
-        children[i].probability = a.child_probabilities.at(i);
+        children[i].probability = a.child_evidence.at(i).Posterior(paper ? p : o.prior);
         children[i].parent = region.id;
         children[i].id = 1000000 + ledger.next_id() * 4 + static_cast<int>(i);
         queue.push(children[i]);
@@ -182,12 +203,13 @@ class ExhaustiveSearch : public SearchPolicy {
         ledger.Record(region, RegionOutcome::kUnreachable, 0, a.message);
         continue;
       }
-      if (a.probability >= o.max_prob && a.location) {
-        ledger.Record(region, RegionOutcome::kFound, a.probability);
-        return ledger.Finish(SearchStatus::kFound, a.probability, a.location);
+      const double p = a.evidence.Posterior(o.prior);
+      if (p >= o.max_prob && a.location) {
+        ledger.Record(region, RegionOutcome::kFound, p);
+        return ledger.Finish(SearchStatus::kFound, p, a.location);
       }
-      ledger.Record(region, a.probability < o.min_prob ? RegionOutcome::kRejected : RegionOutcome::kUnknown, a.probability);
-      if (a.probability > best_p && a.location) best_p = a.probability, best_location = a.location;
+      ledger.Record(region, p < o.min_prob ? RegionOutcome::kRejected : RegionOutcome::kUnknown, p);
+      if (p > best_p && a.location) best_p = p, best_location = a.location;
     }
     if (best_location && best_p >= o.min_prob) return ledger.Finish(SearchStatus::kBestFound, best_p, best_location);
     return ledger.Finish(SearchStatus::kAbsent, std::max(best_p, 0.0), std::nullopt);
@@ -219,18 +241,17 @@ class RandomSearch final : public ExhaustiveSearch {
 
 std::vector<Region> FinestRegions(const SearchOptions& o) {
   // The finest level of the quadtree without margins, rows in alternating direction.
-  const int n = o.initial_splits << (o.max_depth - 1);
-  Workspace w = o.workspace;
-  std::vector<Region> grid = InitialSplit(w, n, 1.0);
-  const double margin_half = grid.front().half * (1 + o.margin);
+  const int rows = o.initial_rows << (o.max_depth - 1), cols = o.initial_cols << (o.max_depth - 1);
+  std::vector<Region> grid = InitialSplit(o.workspace, rows, cols, 1.0);
+  const Eigen::Vector2d margin_half = grid.front().half * (1 + o.margin);
   std::vector<Region> ordered;
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < n; ++k) {
-      const int j = (i % 2 == 0) ? k : n - 1 - k;
-      Region r = grid[i * n + j];
+  for (int i = 0; i < cols; ++i) {
+    for (int k = 0; k < rows; ++k) {
+      const int j = (i % 2 == 0) ? k : rows - 1 - k;
+      Region r = grid[i * rows + j];
       r.half = margin_half;
       r.depth = o.max_depth;
-      r.probability = o.prior / (n * n);
+      r.probability = o.prior / (rows * cols);
       ordered.push_back(r);
     }
   }

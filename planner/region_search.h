@@ -2,17 +2,24 @@
 // Seed 001's search for a known object over workspace regions, and the
 // baselines, behind one interface.
 //
-// Best-first (Algorithms 1 and 2): the initial split enters a priority queue
-// with prior / #splits; the head region is looked at; its posterior p gives
+// Best-first (Algorithms 1 and 2): the initial rows x cols split enters a
+// priority queue with prior / #splits; the head region is looked at; the
+// analyzer's evidence and the region's prior give its posterior p (Eq. 5):
 //   FOUND   p >= max_prob      -> stop, refine the location while approaching
-//   REJECT  p <  min_prob      -> the region is dropped
+//   REJECT  p <  min_prob      -> the region is dropped (reject: region), or
+//                                 the search ends "absent" (reject: search,
+//                                 Algorithm 1 read literally)
 //   LIKELY  otherwise          -> split into 4 with margins, each child tagged
 //                                 with the posterior of its part of the image
 //   at MAXDEPTH: UNKNOWN, and the best such p is kept (bestFound); with
 //   found_at_max_depth (default) a p >= max_prob there also stops the search.
 // Queue empty: the best found at MAXDEPTH if any, else absent.
+// The region prior (region_prior): `paper` uses prior / #splits for the
+// initial regions and, for a child's part of its parent's image, the parent's
+// posterior; `fixed` uses `prior` for every region and part.
 // Lawnmower: every region of the finest level in boustrophedon order.
-// Random: the finest regions in a seeded random order.
+// Random: the finest regions in a seeded random order. Both score each region
+// with the workspace prior `prior`.
 // Every policy stops on a snapshot budget or simulated time, and says which.
 
 #include <cstdint>
@@ -28,13 +35,16 @@ namespace seeksim::planner {
 
 struct SearchOptions {
   Workspace workspace;
-  int initial_splits = 2;        // n: the initial split is n x n
+  int initial_rows = 2;          // the initial split: rows along base y ...
+  int initial_cols = 3;          // ... by columns along base x (2 x 3: the paper's 6 first images)
   int max_depth = 3;             // MAXDEPTH
   double max_prob = 0.9;         // MaxProbValue
   double min_prob = 0.1;         // MinProbValue
   double prior = 0.5;            // prior probability that the object is in the workspace
   double margin = 0.15;          // overlap of split regions, fraction of their half side
   bool found_at_max_depth = true;
+  enum class RegionPrior { kPaper, kFixed } region_prior = RegionPrior::kPaper;
+  enum class Reject { kRegion, kSearch } reject = Reject::kRegion;
   int max_snapshots = 80;        // budget
   int view_retries = 1;          // another look at a region whose frame was lost or whose detection failed
   double max_time_s = 600;       // budget, simulated seconds
@@ -82,6 +92,13 @@ class SearchPolicy {
 
 std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name);  // best-first | lawnmower | random
 std::vector<std::string> SearchPolicyNames();
+
+// The YAML and CLI spellings: paper | fixed, region | search.
+const char* RegionPriorName(SearchOptions::RegionPrior rule);
+const char* RejectName(SearchOptions::Reject scope);
+// Throw naming `field` and the value on anything else.
+SearchOptions::RegionPrior ParseRegionPrior(const std::string& name, const std::string& field);
+SearchOptions::Reject ParseReject(const std::string& name, const std::string& field);
 
 // The finest-level regions (depth = max_depth) in boustrophedon order.
 std::vector<Region> FinestRegions(const SearchOptions& options);

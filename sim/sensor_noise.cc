@@ -59,10 +59,17 @@ SensorNoiseOptions SensorNoiseOptions::Xtion() {
   return o;
 }
 
+SensorNoiseOptions SensorNoiseOptions::StMc33() {
+  SensorNoiseOptions o;
+  o.color_sigma = 3.0;
+  return o;
+}
+
 SensorNoiseOptions SensorNoiseOptions::FromName(const std::string& name) {
   if (name == "none") return Perfect();
   if (name == "xtion") return Xtion();
-  SEEKSIM_THROW("noise model '" << name << "' is not known (use none or xtion)");
+  if (name == "st_mc33") return StMc33();
+  SEEKSIM_THROW("noise model '" << name << "' is not known (use none, xtion or st_mc33)");
 }
 
 bool SensorNoiseOptions::enabled() const {

@@ -38,7 +38,10 @@ struct SensorNoiseOptions {
   // ASUS Xtion PRO-like defaults (0.8-3.5 m, 7.5 cm baseline, 1/8 px disparity,
   // ~1.5 mm noise at 1 m growing with z^2).
   static SensorNoiseOptions Xtion();
-  // By preset name: "none" or "xtion". Throws on others.
+  // Sentech ST-MC33-like colour board camera (seed 001's hand camera): colour noise only
+  // (sigma 3 in 8-bit units); a colour camera gives no depth (see models/README.md).
+  static SensorNoiseOptions StMc33();
+  // By preset name: "none", "xtion" or "st_mc33". Throws on others.
   static SensorNoiseOptions FromName(const std::string& name);
 
   bool enabled() const;

@@ -30,18 +30,24 @@ double BayesNet::Likelihood(Sensor sensor, Level level, bool present) const {
 
 double BayesNet::Posterior(const Observation& observation) const { return Posterior(observation, prior_); }
 
-double BayesNet::Posterior(const Observation& observation, double prior_present) const {
-  SEEKSIM_THROW_UNLESS(std::isfinite(prior_present) && prior_present >= 0 && prior_present <= 1,
-                       "prior " << prior_present << " must be in [0, 1]");
+double Evidence::Posterior(double prior) const {
+  SEEKSIM_THROW_UNLESS(std::isfinite(prior) && prior >= 0 && prior <= 1, "prior " << prior << " must be in [0, 1]");
   // Equation 5's numerator for each value of O; equation 6 is their sum.
-  double joint[2] = {1 - prior_present, prior_present};
-  for (int o = 0; o < 2; ++o) {
-    for (int s = 0; s < kNumSensors; ++s) {
-      joint[o] *= Likelihood(static_cast<Sensor>(s), observation.levels[s], o == 1);
-    }
+  const double present = prior * given_present, absent = (1 - prior) * given_absent;
+  return present + absent > 0 ? present / (present + absent) : prior;
+}
+
+Evidence BayesNet::Likelihoods(const Observation& observation) const {
+  Evidence e;
+  for (int s = 0; s < kNumSensors; ++s) {
+    e.given_present *= Likelihood(static_cast<Sensor>(s), observation.levels[s], true);
+    e.given_absent *= Likelihood(static_cast<Sensor>(s), observation.levels[s], false);
   }
-  const double evidence = joint[0] + joint[1];
-  return evidence > 0 ? joint[1] / evidence : 0.0;
+  return e;
+}
+
+double BayesNet::Posterior(const Observation& observation, double prior_present) const {
+  return Likelihoods(observation).Posterior(prior_present);
 }
 
 nlohmann::json BayesNet::ToJson() const {

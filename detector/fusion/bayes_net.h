@@ -24,6 +24,14 @@ struct Observation {
   std::array<Level, kNumSensors> levels{};
 };
 
+// What one observation says about presence before any prior: p(observation | O)
+// for O = present and absent. Default: no information.
+struct Evidence {
+  double given_present = 1, given_absent = 1;
+  // Equation 5 with prior p(O = present); the prior itself when both likelihoods are 0.
+  double Posterior(double prior) const;
+};
+
 class BayesNet {
  public:
   // counts[s][o][l]: training images of presence o (0 = absent, 1 = present)
@@ -37,6 +45,8 @@ class BayesNet {
   const Counts& counts() const { return counts_; }
   // p(level | O = present) for one sensor, row-normalized with smoothing.
   double Likelihood(Sensor sensor, Level level, bool present) const;
+  // The likelihoods of an observation, the product over the three sensors.
+  Evidence Likelihoods(const Observation& observation) const;
   // Equation 5 with the network's prior p(O = present).
   double Posterior(const Observation& observation) const;
   // Equation 5 with another prior (the search passes each region's prior).

@@ -22,13 +22,6 @@ void FusionOptions::Validate() const {
                        "min_blob_fraction = " << min_blob_fraction << " must be in (0, 1)");
 }
 
-std::array<Eigen::Vector3d, 8> BoxCorners(const Eigen::Vector3d& centre, double yaw, const BoxDimensions& box) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = centre;
-  return sim::BoxCorners(X, Eigen::Vector3d::Zero(), Eigen::Vector3d(box.length / 2, box.width / 2, box.height / 2));
-}
-
 std::vector<cv::Mat> GreyTemplates(const std::vector<cv::Mat>& rgb) {
   std::vector<cv::Mat> grey;
   for (const cv::Mat& t : rgb) {
@@ -58,7 +51,7 @@ LevelThresholds ThresholdsFrom(const nlohmann::json& j, const std::string& field
 void FusionModel::Save(const std::string& directory) const {
   fs::create_directories(directory);
   nlohmann::json j;
-  j["schema_version"] = 1;
+  j["schema_version"] = 2;  // 2: the templates are rectified top faces
   j["seed"] = seed;
   j["box"] = {{"length", box.length}, {"width", box.width}, {"height", box.height}};
   j["colour"] = colour.ToJson();
@@ -129,7 +122,7 @@ FusionModel FusionModel::Load(const std::string& directory) {
 FusionDetector::FusionDetector(FusionModel model)
     : model_(std::move(model)),
       shape_(GreyTemplates(model_.templates_rgb)),
-      texture_(model_.templates_rgb, model_.template_distance) {
+      texture_(GreyTemplates(model_.templates_rgb)) {
   model_.options.Validate();
 }
 
@@ -147,11 +140,64 @@ FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, 
   const double f = frame.intrinsics.fx;
   p.expected_area = (f * model_.box.length / p.distance) * (f * model_.box.width / p.distance);
   cv::bitwise_and(ColourMask(frame.rgb, model_.colour), model_.background.Foreground(frame.rgb), p.object_mask);
+
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(p.object_mask, labels, stats, centroids, 8, CV_32S);
+  std::vector<int> blobs;
+  for (int i = 1; i < n; ++i) {
+    if (stats.at<int>(i, cv::CC_STAT_AREA) >= model_.options.min_blob_fraction * p.expected_area) blobs.push_back(i);
+  }
+  if (blobs.empty()) return p;
   cv::Mat grey;
   cv::cvtColor(frame.rgb, grey, cv::COLOR_RGB2GRAY);
-  p.shape = shape_.Prepare(grey, p.expected_area);
-  p.texture = texture_.Prepare(frame.rgb, p.distance);
+  const ShapeSensor::Prepared keypoints = shape_.Prepare(grey);
+  for (int i : blobs) {
+    const cv::Rect bounds(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                          stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    p.candidates.push_back(Examine(frame, grey, keypoints, X_BC, labels, i, bounds));
+  }
   return p;
+}
+
+Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& grey, const ShapeSensor::Prepared& keypoints,
+                                  const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label,
+                                  const cv::Rect& bounds) const {
+  Candidate c;
+  c.bounds = bounds;
+  cv::compare(labels(bounds), label, c.mask, cv::CMP_EQ);
+  c.area = cv::countNonZero(c.mask);
+  const cv::Moments m = cv::moments(c.mask, true);
+  c.centre = cv::Point2f(static_cast<float>(bounds.x + m.m10 / m.m00), static_cast<float>(bounds.y + m.m01 / m.m00));
+  c.view.X_BC = X_BC;
+  c.view.K = frame.intrinsics;
+  for (const cv::Point2d& q : BlobOutline(c.mask)) c.view.outline.push_back(q + cv::Point2d(bounds.tl()));
+  if (c.view.outline.size() < 8) return c;
+  const double focal = model_.focal_px > 0 ? model_.focal_px : frame.intrinsics.fx;
+  c.fit = FitBoxPose({c.view}, model_.box, TriangleSimilarityPose(c.view, model_.box, focal));
+  c.silhouette = ProjectSilhouette(c.fit.pose, model_.box, X_BC, frame.intrinsics);
+  std::array<cv::Point2d, 4> face;
+  const Eigen::Isometry3d X_CB = X_BC.inverse();
+  const auto top = TopFaceCorners(c.fit.pose, model_.box);
+  std::vector<cv::Point2f> quad;
+  for (int k = 0; k < 4; ++k) {
+    const auto uv = frame.intrinsics.Project(X_CB * top[k]);
+    if (!uv) return c;
+    face[k] = cv::Point2d(uv->x(), uv->y());
+    quad.emplace_back(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
+  }
+  c.shape = shape_.Score(keypoints, c.mask, bounds, c.silhouette, cv::contourArea(quad), frame.rgb.size());
+  c.texture = texture_.Score(grey, face);
+  return c;
+}
+
+const Candidate* FusionDetector::Best(const Prepared& p, const ImageRegion& region) const {
+  const Candidate* best = nullptr;
+  double best_score = -1;
+  for (const Candidate& c : p.candidates) {
+    const double score = c.shape.score() + c.texture;
+    if (region.Contains(c.centre) && score > best_score) best = &c, best_score = score;
+  }
+  return best;
 }
 
 SensorScores FusionDetector::Score(const Prepared& p, const ImageRegion& region) const {
@@ -161,8 +207,10 @@ SensorScores FusionDetector::Score(const Prepared& p, const ImageRegion& region)
   cv::bitwise_and(p.object_mask(region.bounds), region.MaskInBounds(), inside);
   // Colour: the fraction of the box's expected area that matches (seed 001).
   s.colour = std::min(1.0, cv::countNonZero(inside) / p.expected_area);
-  s.shape = shape_.Score(p.shape, region);
-  s.texture = texture_.Score(p.texture, region);
+  if (const Candidate* c = Best(p, region)) {
+    s.shape = c->shape.score();
+    s.texture = c->texture;
+  }
   return s;
 }
 
@@ -174,70 +222,72 @@ Observation FusionDetector::Discretize(const SensorScores& s) const {
   return o;
 }
 
+Evidence FusionDetector::Likelihoods(const SensorScores& s) const { return model_.cpt.Likelihoods(Discretize(s)); }
+
 double FusionDetector::Posterior(const SensorScores& s, double prior) const {
   return model_.cpt.Posterior(Discretize(s), prior);
 }
 
+std::optional<BoxEstimate> FusionDetector::FromDepth(const Prepared& p, const Candidate& c) const {
+  const sim::SensorFrame& frame = *p.frame;
+  if (frame.depth.empty()) return std::nullopt;
+  std::vector<Eigen::Vector3d> points_B;
+  for (int r = 0; r < c.mask.rows; ++r) {
+    for (int k = 0; k < c.mask.cols; ++k) {
+      if (!c.mask.at<unsigned char>(r, k)) continue;
+      const int u = c.bounds.x + k, v = c.bounds.y + r;
+      const float z = frame.depth.at<float>(v, u);
+      if (std::isfinite(z)) points_B.push_back(p.X_BC * frame.intrinsics.Backproject(u, v, z));
+    }
+  }
+  if (points_B.size() * 2 <= static_cast<size_t>(c.area)) return std::nullopt;
+  // The box top is the highest surface of the blob; fit its footprint in the base XY plane.
+  std::vector<double> z;
+  for (const auto& q : points_B) z.push_back(q.z());
+  std::nth_element(z.begin(), z.begin() + z.size() * 9 / 10, z.end());
+  const double top_z = z[z.size() * 9 / 10];
+  std::vector<cv::Point2f> top_xy;
+  for (const auto& q : points_B) {
+    if (q.z() > top_z - 0.01) top_xy.emplace_back(static_cast<float>(q.x() * 1000), static_cast<float>(q.y() * 1000));
+  }
+  if (top_xy.size() < 10) return std::nullopt;
+  const cv::RotatedRect rect = cv::minAreaRect(top_xy);
+  BoxEstimate e;
+  e.centre_B = Eigen::Vector3d(rect.center.x / 1000.0, rect.center.y / 1000.0, top_z - model_.box.height / 2);
+  e.yaw = std::remainder(rect.angle * M_PI / 180 + (rect.size.width >= rect.size.height ? 0.0 : M_PI / 2), M_PI);
+  e.from_depth = true;
+  return e;
+}
+
 std::optional<BoxEstimate> FusionDetector::Localize(const Prepared& p, const ImageRegion& region) const {
   if (region.empty()) return std::nullopt;
-  // The largest object blob whose centre is in the region.
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(p.object_mask, labels, stats, centroids, 8, CV_32S);
-  int best = -1, best_area = 0;
-  for (int i = 1; i < n; ++i) {
-    const cv::Point2f c(static_cast<float>(centroids.at<double>(i, 0)), static_cast<float>(centroids.at<double>(i, 1)));
-    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    if (region.Contains(c) && area > best_area) best = i, best_area = area;
+  const Candidate* c = Best(p, region);
+  if (!c || c->fit.points == 0) return std::nullopt;
+  const double focal = model_.focal_px > 0 ? model_.focal_px : p.frame->intrinsics.fx;
+  BoxEstimate e = FromDepth(p, *c).value_or(BoxEstimate{});
+  if (!e.from_depth) {
+    e.centre_B = c->fit.pose.centre_B;
+    e.yaw = c->fit.pose.yaw;
   }
-  if (best < 0 || best_area < model_.options.min_blob_fraction * p.expected_area) return std::nullopt;
+  e.pixels = c->area;
+  e.fit_rms_px = c->fit.rms_px;
+  e.triangle_distance = (TriangleSimilarityPose(c->view, model_.box, focal).centre_B - p.X_BC.translation()).norm() -
+                        model_.box.height / 2;
+  e.views = {c->view};
+  e.corners_B = BoxCorners(BoxPose{e.centre_B, e.yaw}, model_.box);
+  return e;
+}
 
-  const sim::SensorFrame& frame = *p.frame;
-  const sim::CameraIntrinsics& K = frame.intrinsics;
-  std::vector<cv::Point> pixels;
-  std::vector<Eigen::Vector3d> points_B;
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* l = labels.ptr<int>(r);
-    for (int c = 0; c < labels.cols; ++c) {
-      if (l[c] != best) continue;
-      pixels.emplace_back(c, r);
-      const float z = frame.depth.empty() ? NAN : frame.depth.at<float>(r, c);
-      if (std::isfinite(z)) points_B.push_back(p.X_BC * K.Backproject(c, r, z));
-    }
-  }
-  BoxEstimate e;
-  e.pixels = best_area;
-  // Algorithm 3: distance = width * F / pixels, with the long side of the blob.
-  const cv::RotatedRect image_rect = cv::minAreaRect(pixels);
-  const double long_px = std::max(image_rect.size.width, image_rect.size.height);
-  const double focal = model_.focal_px > 0 ? model_.focal_px : K.fx;
-  e.triangle_distance = model_.box.length * focal / std::max(long_px, 1.0);
-
-  std::vector<cv::Point2f> top_xy;
-  double top_z = -INFINITY;
-  if (points_B.size() * 2 > pixels.size()) {
-    // Depth: the box top is the highest surface of the blob; fit its footprint in the base XY plane.
-    std::vector<double> z;
-    for (const auto& q : points_B) z.push_back(q.z());
-    std::nth_element(z.begin(), z.begin() + z.size() * 9 / 10, z.end());
-    top_z = z[z.size() * 9 / 10];
-    for (const auto& q : points_B) {
-      if (q.z() > top_z - 0.01) top_xy.emplace_back(static_cast<float>(q.x() * 1000), static_cast<float>(q.y() * 1000));
-    }
-  }
-  if (top_xy.size() >= 10) {
-    const cv::RotatedRect rect = cv::minAreaRect(top_xy);
-    e.centre_B = Eigen::Vector3d(rect.center.x / 1000.0, rect.center.y / 1000.0, top_z - model_.box.height / 2);
-    e.yaw = rect.angle * M_PI / 180 + (rect.size.width >= rect.size.height ? 0.0 : M_PI / 2);
-    e.from_depth = true;
-  } else {
-    // No depth: back-project the blob centre at the triangle-similarity distance.
-    const Eigen::Vector3d ray = K.Backproject(image_rect.center.x, image_rect.center.y, 1.0);
-    e.centre_B = p.X_BC * (ray * (e.triangle_distance + model_.box.height / 2));
-    const double angle = image_rect.angle * M_PI / 180 + (image_rect.size.width >= image_rect.size.height ? 0.0 : M_PI / 2);
-    const Eigen::Vector3d axis_B = p.X_BC.linear() * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
-    e.yaw = std::atan2(axis_B.y(), axis_B.x());
-  }
-  e.corners_B = BoxCorners(e.centre_B, e.yaw, model_.box);
+BoxEstimate FusionDetector::Refit(const BoxEstimate& estimate, const std::vector<BoxObservation>& more) const {
+  BoxEstimate e = estimate;
+  e.views.insert(e.views.end(), more.begin(), more.end());
+  if (e.views.empty()) return e;
+  const BoxFit fit = FitBoxPose(e.views, model_.box, BoxPose{estimate.centre_B, estimate.yaw});
+  e.centre_B = fit.pose.centre_B;
+  e.yaw = fit.pose.yaw;
+  e.fit_rms_px = fit.rms_px;
+  e.from_depth = false;
+  e.corners_B = BoxCorners(fit.pose, model_.box);
   return e;
 }
 

@@ -1,8 +1,16 @@
 #pragma once
 // The green-box detector of seed 001: colour, shape and texture scores on a
 // region of a snapshot, discretized and fused by the naive Bayes network
-// (equation 5), and the box's 3D localization (Algorithm 3 triangle
-// similarity, or depth and intrinsics when depth is valid).
+// (equation 5), and the box's 3D pose.
+//
+// A snapshot is prepared once: the colour-and-foreground mask, its blobs of
+// about the box's size (the candidates), and for each candidate the box
+// pose fitted to its outline (box_pose_fit.h: triangle similarity, then
+// least squares), its shape score (outline against the fitted silhouette,
+// RANSAC-verified keypoints) and its texture score (the rectified top face
+// against the templates). A region then scores the colour that fills it and
+// the best candidate centred in it. With depth (an RGB-D camera), the pose
+// comes from the blob's top surface instead.
 //
 // Reads only the frame's images, K and the camera pose the arm reports.
 
@@ -14,6 +22,7 @@
 
 #include "detector/fusion/background_model.h"
 #include "detector/fusion/bayes_net.h"
+#include "detector/fusion/box_pose_fit.h"
 #include "detector/fusion/colour_sensor.h"
 #include "detector/fusion/image_region.h"
 #include "detector/fusion/levels.h"
@@ -22,11 +31,6 @@
 #include "sim/rgbd_frame.h"
 
 namespace seeksim::detector::fusion {
-
-// The known object: full sizes in metres.
-struct BoxDimensions {
-  double length = 0.12, width = 0.08, height = 0.05;
-};
 
 struct FusionOptions {
   // Defaults from the score quantiles `seeksim train-cpt` prints (seed 1).
@@ -43,7 +47,7 @@ struct FusionOptions {
 struct FusionModel {
   HsvBounds colour;
   BackgroundModel background;
-  std::vector<cv::Mat> templates_rgb;   // five views from template_distance, RGB
+  std::vector<cv::Mat> templates_rgb;   // five rectified top faces, RGB, the canonical face size
   double template_distance = 0.5;       // m
   double focal_px = 0;                  // Algorithm 3's calibrated focal length
   BayesNet cpt;
@@ -71,9 +75,24 @@ struct BoxEstimate {
   Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();
   double yaw = 0;                          // rad, of the long side about z
   std::array<Eigen::Vector3d, 8> corners_B = ZeroCorners();
-  double triangle_distance = 0;            // m, Algorithm 3 (width * F / pixels)
+  double triangle_distance = 0;            // m, Algorithm 3 (length * F / pixels)
   bool from_depth = false;
   int pixels = 0;
+  double fit_rms_px = 0;                   // the silhouette fit's residual
+  std::vector<BoxObservation> views;       // what the estimate was fitted to (refinement adds to them)
+};
+
+// One blob of the snapshot that could be the box, with what the sensors made of it.
+struct Candidate {
+  cv::Rect bounds;
+  cv::Mat mask;                  // 8-bit, within bounds
+  cv::Point2f centre;            // image pixels
+  int area = 0;
+  BoxObservation view;
+  BoxFit fit;
+  std::vector<cv::Point2d> silhouette;
+  ShapeSensor::Parts shape;
+  double texture = 0;
 };
 
 class FusionDetector {
@@ -86,26 +105,31 @@ class FusionDetector {
     double distance = 0;         // camera to box top along the view, m
     double expected_area = 0;    // box top face in pixels at that distance
     cv::Mat object_mask;         // colour AND foreground
-    ShapeSensor::Prepared shape;
-    TextureSensor::Prepared texture;
+    std::vector<Candidate> candidates;
   };
   // Once per snapshot. X_BC is the camera pose the arm reports; the frame must outlive the result.
   Prepared Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC) const;
   SensorScores Score(const Prepared& prepared, const ImageRegion& region) const;
   Observation Discretize(const SensorScores& scores) const;
+  // What the scores say about presence (Eq. 5 without its prior) and the posterior with a prior.
+  Evidence Likelihoods(const SensorScores& scores) const;
   double Posterior(const SensorScores& scores, double prior) const;
   std::optional<BoxEstimate> Localize(const Prepared& prepared, const ImageRegion& region) const;
+  // The pose fitted to every view of `estimate` and `more` together (the approach's refinement).
+  BoxEstimate Refit(const BoxEstimate& estimate, const std::vector<BoxObservation>& more) const;
 
   const FusionModel& model() const { return model_; }
 
  private:
+  Candidate Examine(const sim::SensorFrame& frame, const cv::Mat& grey, const ShapeSensor::Prepared& keypoints,
+                    const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label, const cv::Rect& bounds) const;
+  const Candidate* Best(const Prepared& prepared, const ImageRegion& region) const;
+  std::optional<BoxEstimate> FromDepth(const Prepared& prepared, const Candidate& candidate) const;
+
   FusionModel model_;
   ShapeSensor shape_;
   TextureSensor texture_;
 };
-
-// The 8 corners of a box of `box` dimensions at `centre` with yaw about z.
-std::array<Eigen::Vector3d, 8> BoxCorners(const Eigen::Vector3d& centre, double yaw, const BoxDimensions& box);
 
 // Grey copies of RGB templates.
 std::vector<cv::Mat> GreyTemplates(const std::vector<cv::Mat>& rgb);

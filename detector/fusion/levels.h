@@ -3,6 +3,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace seeksim::detector::fusion {
 
@@ -21,5 +22,15 @@ struct LevelThresholds {
 };
 
 Level Discretize(double score, const LevelThresholds& thresholds);
+
+// Cut-offs learned from the scores of present and absent training samples.
+// Each lies halfway between a quantile of the absent scores and one of the
+// present scores, so that Rejected holds most absent samples and Found most
+// present ones:
+//   unlikely: absent 90% and present 1%;   likely: absent 97% and present 3%;
+//   found:    absent 99% and present 10%;
+// then each is kept at least 0.001 above the one before (a score of 0 is
+// always Rejected). Throws when either class has no sample.
+LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<double> absent);
 
 }  // namespace seeksim::detector::fusion

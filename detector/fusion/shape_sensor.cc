@@ -1,68 +1,104 @@
 #include "detector/fusion/shape_sensor.h"
 
+#include <algorithm>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
 
 namespace seeksim::detector::fusion {
 
-ShapeSensor::ShapeSensor(const std::vector<cv::Mat>& template_grey, const ShapeOptions& options)
-    : options_(options), orb_(cv::ORB::create(options.orb_features)) {
-  SEEKSIM_THROW_UNLESS(!template_grey.empty(), "ShapeSensor: no templates");
-  for (const cv::Mat& t : template_grey) {
-    SEEKSIM_THROW_UNLESS(!t.empty() && t.type() == CV_8UC1, "ShapeSensor: a template is empty or not grey");
-    std::vector<cv::KeyPoint> kp;
-    cv::Mat d;
-    orb_->detectAndCompute(t, cv::noArray(), kp, d);
-    if (!d.empty()) template_descriptors_.push_back(d);
-  }
-  SEEKSIM_THROW_UNLESS(!template_descriptors_.empty(), "ShapeSensor: the templates give no ORB keypoints");
+double SilhouetteIou(const cv::Mat& blob, const cv::Rect& bounds, const std::vector<cv::Point2d>& polygon, cv::Size image) {
+  if (polygon.size() < 3 || bounds.area() <= 0) return 0;
+  std::vector<cv::Point> poly;
+  for (const cv::Point2d& p : polygon) poly.emplace_back(cvRound(p.x), cvRound(p.y));
+  const cv::Rect area = (bounds | cv::boundingRect(poly)) & cv::Rect(cv::Point(0, 0), image);
+  if ((bounds & area) != bounds) return 0;
+  cv::Mat a = cv::Mat::zeros(area.size(), CV_8UC1), b = cv::Mat::zeros(area.size(), CV_8UC1);
+  blob.copyTo(a(bounds - area.tl()));
+  for (cv::Point& p : poly) p -= area.tl();
+  cv::fillConvexPoly(b, poly, cv::Scalar(255));
+  cv::Mat both, either;
+  cv::bitwise_and(a, b, both);
+  cv::bitwise_or(a, b, either);
+  const int u = cv::countNonZero(either);
+  return u > 0 ? static_cast<double>(cv::countNonZero(both)) / u : 0.0;
 }
 
-ShapeSensor::Prepared ShapeSensor::Prepare(const cv::Mat& grey, double expected_area_px) const {
-  Prepared p;
-  cv::Mat blurred, edges;
-  cv::GaussianBlur(grey, blurred, {5, 5}, 0);
-  cv::Canny(blurred, edges, 40, 120);
-  cv::dilate(edges, edges, cv::Mat());  // close one-pixel gaps in the outline
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(edges, contours, cv::RETR_LIST, cv::CHAIN_APPROX_SIMPLE);
-  for (const auto& contour : contours) {
-    std::vector<cv::Point> hull, polygon;
-    cv::convexHull(contour, hull);
-    cv::approxPolyDP(hull, polygon, options_.approx_epsilon * cv::arcLength(hull, true), true);
-    const double area = cv::contourArea(polygon);
-    if (polygon.size() < 4 || polygon.size() > 6) continue;
-    if (area < options_.min_area_ratio * expected_area_px || area > options_.max_area_ratio * expected_area_px) continue;
-    p.candidates.push_back(polygon);
+ShapeSensor::ShapeSensor(const std::vector<cv::Mat>& faces_grey, const ShapeOptions& options)
+    : options_(options),
+      orb_(cv::ORB::create(options.orb_features, 1.2f, 8, options.patch_px, 0, 2, cv::ORB::HARRIS_SCORE, options.patch_px)) {
+  SEEKSIM_THROW_UNLESS(!faces_grey.empty(), "ShapeSensor: no templates");
+  for (const cv::Mat& f : faces_grey) {
+    SEEKSIM_THROW_UNLESS(!f.empty() && f.type() == CV_8UC1, "ShapeSensor: a template is empty or not grey");
+    std::vector<cv::KeyPoint> kp;
+    Template t;
+    t.face = f.size();
+    orb_->detectAndCompute(f, cv::noArray(), kp, t.descriptors);
+    for (const cv::KeyPoint& k : kp) t.points.push_back(k.pt);
+    if (t.points.size() >= 4) templates_.push_back(std::move(t));
   }
-  if (!p.candidates.empty()) orb_->detectAndCompute(grey, cv::noArray(), p.keypoints, p.descriptors);
+  SEEKSIM_THROW_UNLESS(!templates_.empty(), "ShapeSensor: the templates give no ORB keypoints");
+}
+
+ShapeSensor::Prepared ShapeSensor::Prepare(const cv::Mat& grey) const {
+  SEEKSIM_THROW_UNLESS(!grey.empty() && grey.type() == CV_8UC1, "ShapeSensor: the image is empty or not grey");
+  Prepared p;
+  orb_->detectAndCompute(grey, cv::noArray(), p.keypoints, p.descriptors);
   return p;
 }
 
-double ShapeSensor::Score(const Prepared& p, const ImageRegion& region) const {
-  double best = 0;
-  cv::BFMatcher matcher(cv::NORM_HAMMING, /*crossCheck=*/true);
-  for (const auto& polygon : p.candidates) {
-    const cv::Rect box = cv::boundingRect(polygon);
-    const cv::Point centre(box.x + box.width / 2, box.y + box.height / 2);
-    if (!region.Contains(centre)) continue;
-    // Keypoints on the candidate, with a margin of a quarter of its size.
-    const cv::Rect grown(box.x - box.width / 4, box.y - box.height / 4, box.width * 3 / 2, box.height * 3 / 2);
-    cv::Mat descriptors;
-    for (size_t i = 0; i < p.keypoints.size(); ++i) {
-      if (grown.contains(p.keypoints[i].pt)) descriptors.push_back(p.descriptors.row(static_cast<int>(i)));
-    }
-    if (descriptors.rows < 4) continue;
-    for (const cv::Mat& t : template_descriptors_) {
-      std::vector<cv::DMatch> matches;
-      matcher.match(descriptors, t, matches);
-      int good = 0;
-      for (const cv::DMatch& m : matches) good += m.distance <= options_.max_hamming;
-      best = std::max(best, static_cast<double>(good) / std::min(descriptors.rows, t.rows));
-    }
+bool ShapeSensor::Plausible(const cv::Mat& H, const Template& t, double face_area_px) const {
+  const float w = static_cast<float>(t.face.width), h = static_cast<float>(t.face.height);
+  std::vector<cv::Point2f> corners = {{0, 0}, {w, 0}, {w, h}, {0, h}}, mapped;
+  cv::perspectiveTransform(corners, mapped, H);
+  if (!cv::isContourConvex(mapped)) return false;
+  const double area = cv::contourArea(mapped);
+  if (area < 0.5 * face_area_px || area > 2.0 * face_area_px) return false;
+  const auto side = [&](int a, int b) { return cv::norm(mapped[a] - mapped[b]); };
+  const double aspect = (side(0, 1) + side(2, 3)) / std::max(1e-9, side(1, 2) + side(3, 0));
+  const double expected = static_cast<double>(t.face.width) / t.face.height;
+  return aspect > expected / 1.4 && aspect < expected * 1.4;
+}
+
+int ShapeSensor::Inliers(const Prepared& p, const cv::Rect& area, double face_area_px) const {
+  cv::Mat descriptors;
+  std::vector<cv::Point2f> points;
+  for (size_t i = 0; i < p.keypoints.size(); ++i) {
+    if (!area.contains(p.keypoints[i].pt)) continue;
+    descriptors.push_back(p.descriptors.row(static_cast<int>(i)));
+    points.push_back(p.keypoints[i].pt);
   }
-  return std::min(1.0, best);
+  if (descriptors.rows < 4) return 0;
+  const cv::BFMatcher matcher(cv::NORM_HAMMING);
+  int best = 0;
+  for (const Template& t : templates_) {
+    std::vector<std::vector<cv::DMatch>> knn;
+    matcher.knnMatch(descriptors, t.descriptors, knn, 2);
+    std::vector<cv::Point2f> from, to;
+    for (const auto& m : knn) {
+      if (m.size() == 2 && m[0].distance < options_.ratio * m[1].distance) {
+        from.push_back(t.points[m[0].trainIdx]);
+        to.push_back(points[m[0].queryIdx]);
+      }
+    }
+    if (from.size() < 5) continue;
+    cv::Mat inliers;
+    const cv::Mat H = cv::findHomography(from, to, cv::RANSAC, options_.ransac_px, inliers, 500, 0.995);
+    if (!H.empty() && Plausible(H, t, face_area_px)) best = std::max(best, cv::countNonZero(inliers));
+  }
+  return best;
+}
+
+ShapeSensor::Parts ShapeSensor::Score(const Prepared& p, const cv::Mat& blob, const cv::Rect& bounds,
+                                      const std::vector<cv::Point2d>& silhouette, double face_area_px,
+                                      cv::Size image) const {
+  Parts parts;
+  const double iou = SilhouetteIou(blob, bounds, silhouette, image);
+  parts.outline = std::clamp((iou - options_.iou_floor) / (options_.iou_full - options_.iou_floor), 0.0, 1.0);
+  const cv::Rect grown(bounds.x - bounds.width / 8, bounds.y - bounds.height / 8, bounds.width * 5 / 4, bounds.height * 5 / 4);
+  parts.keypoints = std::min(1.0, static_cast<double>(Inliers(p, grown, face_area_px)) / options_.saturating_inliers);
+  return parts;
 }
 
 }  // namespace seeksim::detector::fusion

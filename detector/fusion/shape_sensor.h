@@ -1,46 +1,75 @@
 #pragma once
-// Seed 001's shape sensor (section 4.1.2 and Algorithm 3, lines 8-14): grey,
-// Gaussian blur, Canny, contours with polygon approximation; candidate
-// outlines are convex polygons of 4-6 corners whose area is near the box's
-// expected area. ORB keypoints (SURF is not in Debian's OpenCV) inside a
-// candidate are matched by Hamming distance with cross-check against the
-// box templates; the score is the fraction matched.
+// Seed 001's shape sensor (section 4.1.2, Algorithm 3 lines 8-14), made to
+// tell this box from others of its colour and size. Two parts, the score
+// outline x (0.3 + 0.7 keypoints): an outline alone, as a far box or a box
+// printed otherwise gives, stays below 0.3.
+//  - outline: the blob against the silhouette of the box fitted to it
+//    (box_pose_fit.h). Intersection over union, mapped from [iou_floor,
+//    iou_full] onto [0, 1]: a round tin or a pack of bottles does not fill a
+//    box's silhouette the way the box does.
+//  - keypoints: ORB keypoints (SURF is not in Debian's OpenCV) in the blob,
+//    matched by Hamming distance with Lowe's ratio test to those of the
+//    template faces, verified geometrically: the inliers of a RANSAC
+//    homography (cv::findHomography), saturating at `saturating_inliers`.
+//    The homography must also map the template face onto a plausible face:
+//    a convex quadrilateral of the box's aspect and of about the area the
+//    fitted silhouette's top face has. A box printed otherwise, or speckle
+//    around a plain tin, gives matches but no such homography.
 
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <vector>
 
-#include "detector/fusion/image_region.h"
-
 namespace seeksim::detector::fusion {
 
 struct ShapeOptions {
-  int max_hamming = 64;          // a cross-checked match must be at least this close
-  double min_area_ratio = 0.3;   // candidate area / expected box area, lower bound
-  double max_area_ratio = 3.0;   // upper bound
-  double approx_epsilon = 0.04;  // approxPolyDP epsilon as a fraction of the perimeter
   int orb_features = 1500;
+  int patch_px = 15;              // ORB patch and edge threshold (template faces are small)
+  double ratio = 0.85;            // Lowe's ratio test
+  double ransac_px = 4.0;         // homography reprojection threshold
+  int saturating_inliers = 12;    // this many inliers score 1
+  double iou_floor = 0.7;         // outline: IoU at or below scores 0
+  double iou_full = 0.95;         // at or above scores 1
 };
 
 class ShapeSensor {
  public:
-  // Templates: grey views of the box (each a crop around it).
-  explicit ShapeSensor(const std::vector<cv::Mat>& template_grey, const ShapeOptions& options = {});
+  // Templates: grey rectified top faces of the box.
+  explicit ShapeSensor(const std::vector<cv::Mat>& faces_grey, const ShapeOptions& options = {});
 
   struct Prepared {
-    std::vector<std::vector<cv::Point>> candidates;  // convex outlines of box size
     std::vector<cv::KeyPoint> keypoints;
     cv::Mat descriptors;
   };
-  // Work done once per image; expected_area_px is the box's expected image area.
-  Prepared Prepare(const cv::Mat& grey, double expected_area_px) const;
-  // Score in [0, 1] for the candidates whose centre lies in `roi`.
-  double Score(const Prepared& prepared, const ImageRegion& region) const;
+  // ORB over the whole image, once per snapshot.
+  Prepared Prepare(const cv::Mat& grey) const;
+
+  struct Parts {
+    double outline = 0, keypoints = 0;
+    double score() const { return outline * (0.3 + 0.7 * keypoints); }
+  };
+  // `blob`: the blob's 8-bit mask within `bounds` of the image; `silhouette`: the fitted box's (image
+  // pixels); `face_area_px`: the area of the fitted box's top face in the image.
+  Parts Score(const Prepared& prepared, const cv::Mat& blob, const cv::Rect& bounds,
+              const std::vector<cv::Point2d>& silhouette, double face_area_px, cv::Size image) const;
+  // The RANSAC inliers of the best template against the keypoints inside `area` whose homography
+  // maps the face onto a plausible face of about `face_area_px`; 0 when none does.
+  int Inliers(const Prepared& prepared, const cv::Rect& area, double face_area_px) const;
 
  private:
   ShapeOptions options_;
   cv::Ptr<cv::ORB> orb_;
-  std::vector<cv::Mat> template_descriptors_;
+  struct Template {
+    std::vector<cv::Point2f> points;
+    cv::Mat descriptors;
+    cv::Size face;
+  };
+  bool Plausible(const cv::Mat& H, const Template& t, double face_area_px) const;
+  std::vector<Template> templates_;
 };
+
+// Intersection over union of a blob (mask within `bounds`) and a convex polygon, both clipped to an
+// image of `image` size (a box half out of view is judged on the half in view).
+double SilhouetteIou(const cv::Mat& blob, const cv::Rect& bounds, const std::vector<cv::Point2d>& polygon, cv::Size image);
 
 }  // namespace seeksim::detector::fusion

@@ -1,5 +1,6 @@
 #include "detector/fusion/texture_sensor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -7,54 +8,52 @@
 
 namespace seeksim::detector::fusion {
 
-TextureSensor::TextureSensor(const std::vector<cv::Mat>& templates_rgb, double reference_distance)
-    : templates_(templates_rgb), reference_distance_(reference_distance) {
-  SEEKSIM_THROW_UNLESS(!templates_.empty(), "TextureSensor: no templates");
-  SEEKSIM_THROW_UNLESS(std::isfinite(reference_distance) && reference_distance > 0,
-                       "TextureSensor: template distance " << reference_distance << " must be positive");
+cv::Mat RectifyFace(const cv::Mat& image, const std::array<cv::Point2d, 4>& c, cv::Size face) {
+  const std::vector<cv::Point2f> from = {c[0], c[1], c[2], c[3]};
+  const float w = static_cast<float>(face.width - 1), h = static_cast<float>(face.height - 1);
+  const std::vector<cv::Point2f> to = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  cv::Mat rectified;
+  cv::warpPerspective(image, rectified, cv::getPerspectiveTransform(from, to), face, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  return rectified;
 }
 
-TextureSensor::Prepared TextureSensor::Prepare(const cv::Mat& rgb, double distance) const {
-  SEEKSIM_THROW_UNLESS(std::isfinite(distance) && distance > 0, "TextureSensor: distance " << distance << " must be positive");
-  Prepared p;
-  cv::Mat half;
-  cv::pyrDown(rgb, half);
-  const double scale = 0.5 * reference_distance_ / distance;
-  for (const cv::Mat& t : templates_) {
-    cv::Mat scaled;
-    const cv::Size size(std::max(4, static_cast<int>(std::lround(t.cols * scale))),
-                        std::max(4, static_cast<int>(std::lround(t.rows * scale))));
-    if (size.width >= half.cols || size.height >= half.rows) continue;
-    cv::resize(t, scaled, size, 0, 0, cv::INTER_AREA);
-    cv::Mat response;
-    cv::matchTemplate(half, scaled, response, cv::TM_SQDIFF_NORMED);
-    p.responses.push_back(response);
-    p.sizes.push_back(size);
+TextureSensor::TextureSensor(const std::vector<cv::Mat>& faces_grey, const TextureOptions& options) : options_(options) {
+  SEEKSIM_THROW_UNLESS(!faces_grey.empty(), "TextureSensor: no templates");
+  face_ = faces_grey.front().size();
+  SEEKSIM_THROW_UNLESS(face_.width > 4 * options_.slack_px && face_.height > 4 * options_.slack_px,
+                       "TextureSensor: template face " << face_.width << " x " << face_.height << " is too small");
+  for (const cv::Mat& f : faces_grey) {
+    SEEKSIM_THROW_UNLESS(f.type() == CV_8UC1 && f.size() == face_, "TextureSensor: the templates must be grey faces of one size");
+    cv::Mat turned;
+    cv::flip(f, turned, -1);
+    faces_.push_back(f);
+    faces_.push_back(turned);
   }
-  return p;
 }
 
-double TextureSensor::Score(const Prepared& p, const ImageRegion& region) const {
-  double best = 1.0;
-  for (size_t i = 0; i < p.responses.size(); ++i) {
-    // Template origins (half resolution) that put the template's centre inside the region.
-    const cv::Size& s = p.sizes[i];
-    const cv::Rect& b = region.bounds;
-    const cv::Rect origins = cv::Rect(b.x / 2 - s.width / 2, b.y / 2 - s.height / 2, b.width / 2, b.height / 2) &
-                             cv::Rect(0, 0, p.responses[i].cols, p.responses[i].rows);
-    if (origins.area() <= 0) continue;
-    cv::Mat mask = cv::Mat::zeros(origins.size(), CV_8UC1);
-    std::vector<cv::Point> polygon;
-    for (const cv::Point& q : region.polygon) {
-      polygon.emplace_back(q.x / 2 - s.width / 2 - origins.x, q.y / 2 - s.height / 2 - origins.y);
+double TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px) const {
+  SEEKSIM_THROW_UNLESS(!grey.empty() && grey.type() == CV_8UC1, "TextureSensor: the image is empty or not grey");
+  const cv::Mat observed = RectifyFace(grey, corners_px, face_);
+  // The camera saw the face's long side over this many pixels: blur the templates to match.
+  const cv::Point2d side = corners_px[1] - corners_px[0];
+  const double seen = std::min(1.0, std::hypot(side.x, side.y) / face_.width);
+  const int s = options_.slack_px;
+  const cv::Rect inner(s, s, face_.width - 2 * s, face_.height - 2 * s);
+  double best = 0;
+  for (const cv::Mat& f : faces_) {
+    cv::Mat t = f;
+    if (seen < 0.95) {
+      cv::Mat small;
+      cv::resize(f, small, cv::Size(), std::max(seen, 0.05), std::max(seen, 0.05), cv::INTER_AREA);
+      cv::resize(small, t, face_, 0, 0, cv::INTER_LINEAR);
     }
-    cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
-    if (cv::countNonZero(mask) == 0) continue;
-    double lo = 1, hi = 1;
-    cv::minMaxLoc(p.responses[i](origins), &lo, &hi, nullptr, nullptr, mask);
-    best = std::min(best, lo);
+    cv::Mat response;
+    cv::matchTemplate(observed, t(inner), response, cv::TM_CCOEFF_NORMED);
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(response, &lo, &hi);
+    if (std::isfinite(hi)) best = std::max(best, hi);
   }
-  return std::clamp(1.0 - best, 0.0, 1.0);
+  return std::clamp(best, 0.0, 1.0);
 }
 
 }  // namespace seeksim::detector::fusion

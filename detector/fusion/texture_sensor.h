@@ -1,32 +1,38 @@
 #pragma once
-// Seed 001's texture sensor (section 4.1.3): matchTemplate with squared
-// differences (normalized) against five template views of the box, each
-// resized to the scale the camera's distance implies; best = minimum of
-// minMaxLoc over the region, score = 1 - best. Runs at half resolution.
+// Seed 001's texture sensor (section 4.1.3), made to tell this box from
+// others of its colour and size: the blob's top face, located by the fitted
+// box pose, is rectified by a homography to the template's face (a straight
+// view of it, 1 px per mm) and compared with matchTemplate, normalized
+// correlation with a few pixels of slack, against the five template views
+// (either half turn, since the fit cannot tell). Each template is first
+// blurred to the resolution the camera saw the face at. Score: the best
+// correlation, clamped to [0, 1]; a plain-coloured face scores near 0.
 
+#include <array>
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "detector/fusion/image_region.h"
-
 namespace seeksim::detector::fusion {
+
+struct TextureOptions {
+  int slack_px = 6;  // shift tolerated between the rectified face and a template (face pixels)
+};
+
+// The image's quadrilateral `corners_px` (top face, in order around it) warped onto a `face`-sized image.
+cv::Mat RectifyFace(const cv::Mat& image, const std::array<cv::Point2d, 4>& corners_px, cv::Size face);
 
 class TextureSensor {
  public:
-  // Templates: RGB views of the box seen from `reference_distance` metres.
-  TextureSensor(const std::vector<cv::Mat>& templates_rgb, double reference_distance);
-
-  struct Prepared {
-    std::vector<cv::Mat> responses;  // TM_SQDIFF_NORMED map per template (half resolution)
-    std::vector<cv::Size> sizes;     // template size per map (half resolution)
-  };
-  Prepared Prepare(const cv::Mat& rgb, double distance) const;
-  // Score in [0, 1]: 1 - the least squared difference of a template placed inside roi.
-  double Score(const Prepared& prepared, const ImageRegion& region) const;
+  // Templates: grey rectified top faces, all one size (the canonical face).
+  explicit TextureSensor(const std::vector<cv::Mat>& faces_grey, const TextureOptions& options = {});
+  // `corners_px`: the top face's corners in `grey`, from the fitted pose.
+  double Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px) const;
+  cv::Size face_size() const { return face_; }
 
  private:
-  std::vector<cv::Mat> templates_;
-  double reference_distance_;
+  TextureOptions options_;
+  std::vector<cv::Mat> faces_;  // each template and its half turn
+  cv::Size face_;
 };
 
 }  // namespace seeksim::detector::fusion

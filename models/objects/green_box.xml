@@ -1,11 +1,12 @@
 <mujoco model="green_box">
   <!-- Seed 001 target: a green box of known dimensions, 0.12 x 0.08 x 0.05 m (full sizes), free to be placed
-       anywhere on the floor. Its texture is a two-tone green checker per face with sparse light-yellow speckles,
-       which gives ORB/AKAZE keypoints while the box still thresholds as green in HSV. -->
+       anywhere on the floor. It is printed like a product carton (models/textures/green_box_face.png, every
+       face): a wordmark, a ring logo, small type and bars in dark green on green, which give the shape
+       sensor keypoints and the texture sensor a pattern while the box still thresholds as green in HSV.
+       The path is relative to models/scenes/, the folder of the scenes that include this file. -->
   <compiler angle="radian" eulerseq="XYZ" autolimits="true"/>
   <asset>
-    <texture name="green_box_tex" type="cube" builtin="checker" mark="random" random="0.015"
-             rgb1="0.10 0.62 0.16" rgb2="0.05 0.42 0.09" markrgb="0.85 0.95 0.35" width="128" height="128"/>
+    <texture name="green_box_tex" type="cube" file="../textures/green_box_face.png"/>
     <material name="green_box_mat" texture="green_box_tex" specular="0.2" shininess="0.2"/>
   </asset>
   <worldbody>

@@ -21,7 +21,7 @@
   <include file="../st12/st12.xml"/>
   <include file="../objects/green_box.xml"/>
   <include file="../objects/clutter.xml"/>
-  <include file="../objects/green_distractor.xml"/>
+  <include file="../objects/lookalikes.xml"/>
   <include file="../objects/occluder.xml"/>
 
   <worldbody>

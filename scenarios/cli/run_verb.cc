@@ -16,7 +16,8 @@ namespace {
 
 // The options given on the command line, and only those, as overrides.
 struct RunArgs {
-  std::string scenario, json, noise, policy, model, out;
+  std::string scenario, json, noise, policy, model, out, sensor, initial_split, reject, region_prior;
+  bool found_at_max_depth = true;
   std::uint64_t seed = 0;
   int trials = 0, max_depth = 0, max_snapshots = 0, width = 0, height = 0;
   double absent_rate = 0, max_prob = 0, min_prob = 0, pose_error_mm = 0, pose_error_deg = 0;
@@ -40,6 +41,11 @@ ExperimentOverrides Overrides(const CLI::App& c, const RunArgs& a) {
   if (given("--noise")) v.noise = a.noise;
   if (given("--pose-error-mm")) v.pose_error_mm = a.pose_error_mm;
   if (given("--pose-error-deg")) v.pose_error_deg = a.pose_error_deg;
+  if (given("--sensor")) v.sensor = a.sensor;
+  if (given("--initial-split")) v.initial_split = a.initial_split;
+  if (given("--found-at-max-depth")) v.found_at_max_depth = a.found_at_max_depth;
+  if (given("--reject")) v.reject = a.reject;
+  if (given("--region-prior")) v.region_prior = a.region_prior;
   return v;
 }
 
@@ -79,7 +85,12 @@ Verb AddRunVerb(CLI::App& parent) {
       ->check(CLI::Range(0.0, 1000.0));
   c->add_option("--pose-error-deg", a->pose_error_deg, "injected arm pose error, per-axis sigma (deg; green_box)")
       ->check(CLI::Range(0.0, 90.0));
-  c->add_option("--noise", a->noise, "sensor model of the robot camera")->check(CLI::IsMember({"none", "xtion"}));
+  c->add_option("--noise", a->noise, "sensor model of the robot camera")->check(CLI::IsMember({"none", "xtion", "st_mc33"}));
+  c->add_option("--sensor", a->sensor, "what reaches the detector (green_box): colour | rgbd");
+  c->add_option("--initial-split", a->initial_split, "the search's initial split ROWSxCOLS (green_box; paper: 2x3)");
+  c->add_option("--found-at-max-depth", a->found_at_max_depth, "a region at MAXDEPTH may end the search FOUND (green_box)");
+  c->add_option("--reject", a->reject, "a REJECT drops the region or ends the search (green_box): region | search");
+  c->add_option("--region-prior", a->region_prior, "Eq. 5's prior per region (green_box): paper | fixed");
   return {c, [c, a] { return Run(*c, *a); }};
 }
 

@@ -1,6 +1,7 @@
 // `seeksim train-cpt`: the green-box detector and its CPTs, trained on rendered views
 // (training/green_box_training.h) or counted over a stored dataset (training/dataset_training.h).
 
+#include <cstdio>
 #include <iostream>
 
 #include "scenarios/cli/verb.h"
@@ -42,14 +43,27 @@ int Train(const TrainArgs& a) {
   r.model.Save(a.out);
   const nlohmann::json provenance = Provenance(a);
   sim::WriteTextAtomically(provenance.dump(2) + "\n", a.out + "/provenance.json");
-  std::cout << "\ntrained on " << r.images << " images (" << r.samples.size() << " region samples), seed "
-            << provenance["seed"] << "\n\n";
+  std::cout << "\ntrained on " << r.images << " images (" << r.samples.size() << " region samples";
+  if (r.present_seen > 0) std::cout << ", balanced from " << r.present_seen << " present and " << r.absent_seen << " absent";
+  std::cout << "), seed " << provenance["seed"] << "\n\n";
   nlohmann::json json = r.model.cpt.ToJson();
   json.update(provenance);
   json["images"] = r.images;
   json["samples"] = r.samples.size();
-  PrintAndWrite(FormatCptTables(r.model.cpt) + FormatScoreQuantiles(r.samples) + "model: " + a.out + "/model.json\n", json,
-                a.json, std::cout);
+  json["present_seen"] = r.present_seen;
+  json["absent_seen"] = r.absent_seen;
+  const detector::fusion::FusionOptions& f = r.model.options;
+  std::string cutoffs = "cut-offs (unlikely / likely / found)\n";
+  for (const auto& [name, t] : {std::pair<const char*, const detector::fusion::LevelThresholds*>{"colour", &f.colour},
+                                {"shape", &f.shape}, {"texture", &f.texture}}) {
+    json["cutoffs"][name] = {{"unlikely", t->unlikely}, {"likely", t->likely}, {"found", t->found}};
+    char line[128];
+    std::snprintf(line, sizeof line, "  %-8s %.3f / %.3f / %.3f\n", name, t->unlikely, t->likely, t->found);
+    cutoffs += line;
+  }
+  PrintAndWrite(FormatCptTables(r.model.cpt) + FormatScoreQuantiles(r.samples) + cutoffs + "model: " + a.out +
+                    "/model.json\n",
+                json, a.json, std::cout);
   return 0;
 }
 
@@ -60,7 +74,12 @@ Verb AddTrainCptVerb(CLI::App& parent) {
   GreenBoxTrainingOptions& t = a->train;
   CLI::App* c = parent.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
   c->add_option("--seed", t.seed, "seed of the box placements");
-  c->add_option("--placements", t.placements, "box placements per view and luminosity")->check(CLI::Range(1, 1000));
+  c->add_option("--samples-per-class", t.samples_per_class, "region samples of each class (present, absent) the CPTs count")
+      ->check(CLI::Range(10, 1000000));
+  c->add_option("--laplace", t.laplace, "CPT smoothing added to every count (0: the paper's plain counts)")
+      ->check(CLI::Range(0.0, 1000.0));
+  c->add_option("--lookalike-rate", t.lookalike_rate, "fraction of training images with look-alikes in view")
+      ->check(CLI::Range(0.0, 1.0));
   c->add_option("--width", t.width)->check(CLI::Range(1, 100000));
   c->add_option("--height", t.height)->check(CLI::Range(1, 100000));
   c->add_option("--out", a->out, "model directory (model.json, template_*.png)");

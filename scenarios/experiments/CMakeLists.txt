@@ -11,6 +11,7 @@ seeksim_library(seeksim_experiments
     scene_catalog.cc
     scorecard.cc
     sweep_levels.cc
+    view_options.cc
   DEPS seeksim_planner)
 target_compile_definitions(seeksim_experiments PUBLIC
   SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}"

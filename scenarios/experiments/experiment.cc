@@ -17,7 +17,9 @@ std::vector<std::string> ExperimentOverrides::SetBeyond(const std::vector<std::s
       {"--out", out_dir.has_value()},             {"--max-depth", max_depth.has_value()},
       {"--max-snapshots", max_snapshots.has_value()}, {"--max-prob", max_prob.has_value()},
       {"--min-prob", min_prob.has_value()},       {"--pose-error-mm", pose_error_mm.has_value()},
-      {"--pose-error-deg", pose_error_deg.has_value()},
+      {"--pose-error-deg", pose_error_deg.has_value()}, {"--sensor", sensor.has_value()},
+      {"--initial-split", initial_split.has_value()}, {"--found-at-max-depth", found_at_max_depth.has_value()},
+      {"--reject", reject.has_value()},           {"--region-prior", region_prior.has_value()},
       {"--dataset", cpt_dataset.has_value()}};
   std::vector<std::string> beyond;
   for (const auto& [flag, set] : flags) {

@@ -38,6 +38,11 @@ struct ExperimentOverrides {
   std::optional<int> max_depth, max_snapshots;
   std::optional<double> max_prob, min_prob;
   std::optional<double> pose_error_mm, pose_error_deg;
+  std::optional<std::string> sensor;           // colour | rgbd
+  std::optional<std::string> initial_split;    // ROWSxCOLS
+  std::optional<bool> found_at_max_depth;
+  std::optional<std::string> reject;           // region | search
+  std::optional<std::string> region_prior;     // paper | fixed
   std::optional<std::string> cpt_dataset;      // --dataset: the dataset a tuning point's CPTs are counted on
   // The flags that are set and not in `accepted`, as "--flag" names.
   std::vector<std::string> SetBeyond(const std::vector<std::string>& accepted) const;

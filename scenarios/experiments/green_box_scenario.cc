@@ -41,9 +41,36 @@ void ParseLighting(const YAML::Node& l, const std::string& w, GreenBoxTrialOptio
   SEEKSIM_THROW_UNLESS(!l["luminosities"] || !o.luminosities.empty(), at << ": field 'luminosities' must not be empty");
 }
 
+void ParseLookalikes(const YAML::Node& d, const std::string& w, GreenBoxTrialOptions& o) {
+  const std::string at = w + ": lookalikes";
+  yaml::CheckKeys(d, {"count", "kinds"}, at);
+  if (d["count"]) {
+    const auto [lo, hi] = yaml::Range(d, "count", at);
+    SEEKSIM_THROW_UNLESS(lo == std::floor(lo) && hi == std::floor(hi) && lo >= 0 && hi <= 3,
+                         at << ": field 'count' = [" << lo << ", " << hi << "] must be whole numbers in [0, 3]");
+    o.lookalikes_min = static_cast<int>(lo);
+    o.lookalikes_max = static_cast<int>(hi);
+  }
+  if (d["kinds"]) {
+    o.lookalike_kinds = yaml::Strings(d, "kinds", at);
+    SEEKSIM_THROW_UNLESS(!o.lookalike_kinds.empty(), at << ": field 'kinds' must not be empty");
+    for (size_t i = 0; i < o.lookalike_kinds.size(); ++i) {
+      const std::string& k = o.lookalike_kinds[i];
+      SEEKSIM_THROW_UNLESS(k == "tin" || k == "printed_box" || k == "bottle_pack",
+                           at << ": field 'kinds' has '" << k << "': use tin, printed_box or bottle_pack");
+      SEEKSIM_THROW_UNLESS(std::find(o.lookalike_kinds.begin(), o.lookalike_kinds.begin() + i, k) == o.lookalike_kinds.begin() + i,
+                           at << ": field 'kinds' names '" << k << "' twice (the scene has one of each)");
+    }
+  }
+  SEEKSIM_THROW_UNLESS(o.lookalikes_max <= static_cast<int>(o.lookalike_kinds.size()),
+                       at << ": field 'count' asks for up to " << o.lookalikes_max << " but 'kinds' names "
+                          << o.lookalike_kinds.size() << " (the scene has one of each)");
+}
+
 void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions& o) {
   const std::string at = w + ": search";
-  yaml::CheckKeys(s, {"max_depth", "max_prob", "min_prob", "max_snapshots", "view_retries", "initial_splits"}, at);
+  yaml::CheckKeys(s, {"max_depth", "max_prob", "min_prob", "max_snapshots", "view_retries", "initial_split",
+                      "found_at_max_depth", "reject", "region_prior"}, at);
   o.search.max_depth = yaml::IntegerOr(s, "max_depth", o.search.max_depth, 1, 6, at);
   o.search.max_prob = yaml::NumberOr(s, "max_prob", o.search.max_prob, 0, 1, at);
   o.search.min_prob = yaml::NumberOr(s, "min_prob", o.search.min_prob, 0, 1, at);
@@ -51,14 +78,34 @@ void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions
                        at << ": min_prob = " << o.search.min_prob << " must be below max_prob = " << o.search.max_prob);
   o.search.max_snapshots = yaml::IntegerOr(s, "max_snapshots", o.search.max_snapshots, 1, 100000, at);
   o.search.view_retries = yaml::IntegerOr(s, "view_retries", o.search.view_retries, 0, 10, at);
-  o.search.initial_splits = yaml::IntegerOr(s, "initial_splits", o.search.initial_splits, 1, 8, at);
+  if (const YAML::Node split = s["initial_split"]) {
+    SEEKSIM_THROW_UNLESS(split.IsSequence() && split.size() == 2,
+                         at << ": field 'initial_split' must be [rows, cols] (2 x 3: the paper's 6 first images)");
+    int* targets[] = {&o.search.initial_rows, &o.search.initial_cols};
+    for (int k = 0; k < 2; ++k) {
+      const std::string field = at + ": field 'initial_split[" + std::to_string(k) + "]'";
+      int value = 0;
+      try {
+        value = split[k].as<int>();
+      } catch (const YAML::Exception&) {
+        SEEKSIM_THROW(field << " = '" << split[k].Scalar() << "' must be an integer");
+      }
+      SEEKSIM_THROW_UNLESS(value >= 1 && value <= 8, field << " = " << value << " must be in [1, 8]");
+      *targets[k] = value;
+    }
+  }
+  o.search.found_at_max_depth = yaml::BooleanOr(s, "found_at_max_depth", o.search.found_at_max_depth, at);
+  if (s["reject"]) o.search.reject = planner::ParseReject(yaml::String(s, "reject", at), at + ": field 'reject'");
+  if (s["region_prior"]) {
+    o.search.region_prior = planner::ParseRegionPrior(yaml::String(s, "region_prior", at), at + ": field 'region_prior'");
+  }
 }
 
 GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
   GreenBoxTrialOptions o;
   o.scenario = std::filesystem::path(w).stem().string();
   yaml::CheckKeys(root, {"kind", "seed", "trials", "absent_rate", "policy", "model", "success_error_mm", "camera", "box",
-                         "lighting", "clutter", "distractor", "occluder", "search", "arm", "faults"},
+                         "lighting", "clutter", "lookalikes", "occluder", "search", "arm", "faults"},
                   w);
   const std::string kind = yaml::String(root, "kind", w);
   SEEKSIM_THROW_UNLESS(kind == "green_box", w << ": field 'kind' = '" << kind << "' must be 'green_box'");
@@ -72,22 +119,21 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
     SEEKSIM_THROW(w << ": field 'policy' = '" << o.policy << "' must be " << names);
   }
   o.model_dir = yaml::StringOr(root, "model", o.model_dir, w);
+  o.view.noise = sim::SensorNoiseOptions::StMc33();  // the colour camera's, unless the camera section says otherwise
   o.success_error_mm = yaml::NumberOr(root, "success_error_mm", o.success_error_mm, 0.1, 1000, w);
   if (const YAML::Node c = root["camera"]) {
     const std::string at = w + ": camera";
-    yaml::CheckKeys(c, {"width", "height", "sensor_noise"}, at);
+    yaml::CheckKeys(c, {"sensor", "width", "height", "sensor_noise"}, at);
+    if (c["sensor"]) o.view.sensor = ParseCameraSensor(yaml::String(c, "sensor", at), at + ": field 'sensor'");
     o.view.width = yaml::IntegerOr(c, "width", o.view.width, 16, 1280, at);
     o.view.height = yaml::IntegerOr(c, "height", o.view.height, 16, 960, at);
-    o.view.noise = sim::SensorNoiseOptions::FromName(ReadSensorNoise(c, "none", at));
+    const char* fallback = o.view.sensor == CameraSensor::kColour ? "st_mc33" : "none";
+    o.view.noise = sim::SensorNoiseOptions::FromName(ReadSensorNoise(c, fallback, at));
   }
   if (const YAML::Node b = root["box"]) ParseBox(b, w, o);
   if (const YAML::Node l = root["lighting"]) ParseLighting(l, w, o);
   o.clutter = yaml::BooleanOr(root, "clutter", o.clutter, w);
-  if (const YAML::Node d = root["distractor"]) {
-    const std::string at = w + ": distractor";
-    yaml::CheckKeys(d, {"present"}, at);
-    o.distractor = yaml::BooleanOr(d, "present", false, at);
-  }
+  if (const YAML::Node d = root["lookalikes"]) ParseLookalikes(d, w, o);
   if (const YAML::Node d = root["occluder"]) {
     const std::string at = w + ": occluder";
     yaml::CheckKeys(d, {"present"}, at);

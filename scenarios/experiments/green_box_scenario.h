@@ -1,7 +1,7 @@
 #pragma once
 // A green-box search experiment (seed 001) as a scenario file (`kind: green_box`):
 // the trials, the randomization of the box, luminosity, clutter and a green
-// distractor, the camera, the search's parameters and injected faults.
+// look-alikes, the camera, the search's parameters and injected faults.
 // scenarios/library/st12_green_box.yaml is the commented example; every field
 // is validated with the file, the field and the value named.
 
@@ -23,7 +23,7 @@ struct GreenBoxTrialOptions {
   std::uint64_t seed = 1;
   double absent_rate = 0.0;
   std::string policy = "best-first";
-  std::string model_dir = "out/green_box_model";
+  std::string model_dir;            // a trained detector; empty: the one trained for this build (training/model_cache.h)
   std::string out_dir;              // per-trial JSON; empty = none
   double success_error_mm = 10.0;
   // Box placements (x, y, yaw): empty = uniformly random; otherwise trial i uses
@@ -33,7 +33,10 @@ struct GreenBoxTrialOptions {
   // Without fixed luminosities: each trial's luminosity is drawn uniformly from this range.
   double luminosity_min = 1.0, luminosity_max = 1.0;
   bool clutter = true;              // the scene's non-green clutter stays in the workspace
-  bool distractor = false;          // a second, plain green object at a random clear spot
+  // Look-alikes (objects of the box's colour and size): each trial draws how many from
+  // [lookalikes_min, lookalikes_max], then which of lookalike_kinds, each at a random clear spot.
+  int lookalikes_min = 0, lookalikes_max = 0;
+  std::vector<std::string> lookalike_kinds = {"tin", "printed_box", "bottle_pack"};
   bool occluder = false;            // a low bench over part of the box (or at a random spot without it)
   double colour_jitter = 0;         // each colour channel of the box scaled by U(1 - j, 1) per trial
   planner::SearchOptions search;

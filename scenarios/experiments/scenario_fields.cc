@@ -24,8 +24,8 @@ sim::FaultOptions ReadFaults(const YAML::Node& root, const std::string& where) {
 
 std::string ReadSensorNoise(const YAML::Node& root, const std::string& fallback, const std::string& where) {
   const std::string noise = yaml::StringOr(root, "sensor_noise", fallback, where);
-  SEEKSIM_THROW_UNLESS(noise == "none" || noise == "xtion",
-                       where << ": field 'sensor_noise' = '" << noise << "' must be none or xtion");
+  SEEKSIM_THROW_UNLESS(noise == "none" || noise == "xtion" || noise == "st_mc33",
+                       where << ": field 'sensor_noise' = '" << noise << "' must be none, xtion or st_mc33");
   return noise;
 }
 

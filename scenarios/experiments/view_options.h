@@ -1,10 +1,12 @@
 #pragma once
 // How the ST12's hand camera takes a view of a region in the green-box
-// experiments: image size, the heights it may look down from, the sensor
-// model, IK and motion options, refinement views and injected faults.
+// experiments: colour only or RGB-D, image size, the heights it may look down
+// from, the sensor model, IK and motion options, refinement views and
+// injected faults.
 // Lengths in metres.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "sim/arm.h"
@@ -13,7 +15,13 @@
 
 namespace seeksim::scenarios {
 
+// What reaches the detector: colour only (seed 001's ST-MC33) or colour and depth.
+enum class CameraSensor { kColour, kRgbd };
+const char* CameraSensorName(CameraSensor sensor);                             // colour | rgbd
+CameraSensor ParseCameraSensor(const std::string& name, const std::string& field);  // throws naming field and value
+
 struct ViewOptions {
+  CameraSensor sensor = CameraSensor::kColour;
   int width = 640;
   int height = 480;
   double min_height = 0.2;        // m above the floor

@@ -1,6 +1,7 @@
-# Harder: a second, plain green object (a round tin) lies in the workspace beside the clutter.
+# Harder: a second, plain green object (the look-alike tin) lies in the workspace beside the clutter.
 kind: green_box
 seed: 9
 trials: 10
-distractor:
-  present: true
+lookalikes:
+  count: [1, 1]
+  kinds: [tin]

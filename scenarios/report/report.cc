@@ -114,8 +114,8 @@ void DrawSearchPath(const GreenBoxTrial& t, GreenBoxScene& scene, const std::str
                               : s.outcome == planner::RegionOutcome::kLikely   ? cv::Scalar(0, 200, 255)
                                                                                : cv::Scalar(200, 200, 200);
     const Eigen::Vector3d c(s.region.centre.x(), s.region.centre.y(), 0.001);
-    const double h = s.region.half;
-    const auto a = ProjectToImage(frame, c + Eigen::Vector3d(-h, -h, 0)), b = ProjectToImage(frame, c + Eigen::Vector3d(h, h, 0));
+    const Eigen::Vector3d h(s.region.half.x(), s.region.half.y(), 0);
+    const auto a = ProjectToImage(frame, c - h), b = ProjectToImage(frame, c + h);
     const auto centre = ProjectToImage(frame, c);
     if (a && b) cv::rectangle(image, *a, *b, colour, 2);
     if (centre) {

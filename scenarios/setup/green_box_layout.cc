@@ -13,11 +13,8 @@ void ApplyGreenBoxLayout(GreenBoxScene& scene, const GreenBoxLayout& l) {
   } else {
     scene.RemoveBox();
   }
-  if (l.distractor) {
-    scene.PlaceDistractor(l.distractor->x(), l.distractor->y());
-  } else {
-    scene.RemoveDistractor();
-  }
+  scene.RemoveLookalikes();
+  for (const PlacedLookalike& a : l.lookalikes) scene.PlaceLookalike(a.kind, a.at.x(), a.at.y(), a.at.z());
   if (l.occluder) {
     scene.PlaceOccluder(l.occluder->x(), l.occluder->y(), l.occluder->z());
   } else {
@@ -38,10 +35,16 @@ GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptio
     l.box = o.positions.empty() ? scene.RandomPlacement(rng, half) : o.positions[i % o.positions.size()];
     scene.PlaceBox(l.box.x(), l.box.y(), l.box.z());
   }
-  if (o.distractor) {
-    const Eigen::Vector3d d = scene.RandomPlacement(rng, half);
-    l.distractor = d.head<2>();
-    scene.PlaceDistractor(d.x(), d.y());
+  if (o.lookalikes_max > 0) {
+    // How many, then which kinds (each at most once: the scene has one of each), then where.
+    const int n = std::uniform_int_distribution<int>(o.lookalikes_min, o.lookalikes_max)(rng);
+    std::vector<std::string> kinds = o.lookalike_kinds;
+    std::shuffle(kinds.begin(), kinds.end(), rng);
+    for (int k = 0; k < std::min<int>(n, static_cast<int>(kinds.size())); ++k) {
+      const Eigen::Vector3d at = scene.RandomPlacement(rng, half, scene.lookalike_bodies.at(kinds[k]));
+      l.lookalikes.push_back({kinds[k], at});
+      scene.PlaceLookalike(kinds[k], at.x(), at.y(), at.z());
+    }
   }
   if (!o.luminosities.empty()) {
     const size_t p = std::max<size_t>(1, o.positions.size());
@@ -56,7 +59,7 @@ GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptio
     std::uniform_real_distribution<double> angle(-M_PI, M_PI), offset(0.12, 0.17);
     const double a = angle(rng), r = offset(rng);
     const Eigen::Vector3d at = present ? Eigen::Vector3d(l.box.x() + r * std::cos(a), l.box.y() + r * std::sin(a), 0)
-                                       : scene.RandomPlacement(rng, half);
+                                       : scene.RandomPlacement(rng, half, scene.occluder_body);
     l.occluder = Eigen::Vector3d(at.x(), at.y(), angle(rng));
     scene.PlaceOccluder(l.occluder->x(), l.occluder->y(), l.occluder->z());
   }

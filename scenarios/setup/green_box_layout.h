@@ -1,29 +1,36 @@
 #pragma once
 // What a green-box trial (or dataset frame) lays out in the ST12 scene, drawn
 // from the scenario's randomization: the clutter, the box (random, fixed or
-// absent), a green distractor, an occluding bench and the box's colour.
+// absent), look-alikes, an occluding bench and the box's colour.
 
 #include <Eigen/Core>
 #include <optional>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "scenarios/experiments/green_box_scenario.h"
 #include "scenarios/setup/green_box_setup.h"
 
 namespace seeksim::scenarios {
 
+struct PlacedLookalike {
+  std::string kind;
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();                 // x, y, yaw
+};
+
 // What a trial laid out in the scene (also written into its JSON, so a report can draw it again).
 struct GreenBoxLayout {
   bool present = false, clutter = true;
   Eigen::Vector3d box = Eigen::Vector3d::Zero();                // x, y, yaw
-  std::optional<Eigen::Vector2d> distractor;
+  std::vector<PlacedLookalike> lookalikes;
   std::optional<Eigen::Vector3d> occluder;                      // x, y, yaw
   Eigen::Vector3d colour = Eigen::Vector3d::Ones();             // the box's colour scale
   double luminosity = 1;                                        // the index's light scale (before the view's and the faults')
 };
 
 // Lays out trial (or dataset frame) `index` in the scene: clutter, box (random, fixed or absent),
-// distractor, occluder and box colour, drawing from `rng`.
+// look-alikes, occluder and box colour, drawing from `rng`.
 GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptions& options, int index, bool present,
                                   std::mt19937_64& rng);
 // Puts a recorded layout back into the scene.

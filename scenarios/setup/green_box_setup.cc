@@ -18,7 +18,7 @@ GreenBoxScene GreenBoxScene::Load() {
   const int joint = s.world->model().body_jntadr[s.box_body];
   SEEKSIM_THROW_UNLESS(joint >= 0 && s.world->model().jnt_type[joint] == mjJNT_FREE, "green_box has no free joint");
   s.box_qpos = s.world->model().jnt_qposadr[joint];
-  s.distractor_body = s.world->body_id("green_distractor");
+  for (const std::string& kind : LookalikeKinds()) s.lookalike_bodies[kind] = s.world->body_id("lookalike_" + kind);
   s.occluder_body = s.world->body_id("occluder");
   s.box_material = mj_name2id(&s.world->model(), mjOBJ_MATERIAL, "green_box_mat");
   SEEKSIM_THROW_UNLESS(s.box_material >= 0, "st12_green_box: no material 'green_box_mat'");
@@ -50,25 +50,40 @@ void GreenBoxScene::PlaceBox(double x, double y, double yaw) {
 
 void GreenBoxScene::RemoveBox() { PlaceBox(8.0, 8.0, 0.0); }
 
-void GreenBoxScene::PlaceDistractor(double x, double y) {
-  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y), "PlaceDistractor: non-finite placement");
-  mjModel& m = world->mutable_model();
-  m.body_pos[3 * distractor_body] = x;
-  m.body_pos[3 * distractor_body + 1] = y;
+const std::vector<std::string>& LookalikeKinds() {
+  static const std::vector<std::string> kinds = {"tin", "printed_box", "bottle_pack"};
+  return kinds;
+}
+
+namespace {
+void PlaceStatic(sim::World& world, int body, double x, double y, double yaw) {
+  mjModel& m = world.mutable_model();
+  m.body_pos[3 * body] = x;
+  m.body_pos[3 * body + 1] = y;
+  m.body_quat[4 * body] = std::cos(yaw / 2);
+  m.body_quat[4 * body + 1] = 0;
+  m.body_quat[4 * body + 2] = 0;
+  m.body_quat[4 * body + 3] = std::sin(yaw / 2);
+}
+}  // namespace
+
+void GreenBoxScene::PlaceLookalike(const std::string& kind, double x, double y, double yaw) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceLookalike: non-finite placement");
+  const auto body = lookalike_bodies.find(kind);
+  SEEKSIM_THROW_UNLESS(body != lookalike_bodies.end(), "look-alike '" << kind << "' is not one of tin, printed_box, bottle_pack");
+  PlaceStatic(*world, body->second, x, y, yaw);
   world->Forward();
 }
 
-void GreenBoxScene::RemoveDistractor() { PlaceDistractor(6.0, 6.0); }
+void GreenBoxScene::RemoveLookalikes() {
+  double y = 6.0;
+  for (const auto& [kind, body] : lookalike_bodies) PlaceStatic(*world, body, 6.0, y += 0.5, 0.0);
+  world->Forward();
+}
 
 void GreenBoxScene::PlaceOccluder(double x, double y, double yaw) {
   SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceOccluder: non-finite placement");
-  mjModel& m = world->mutable_model();
-  m.body_pos[3 * occluder_body] = x;
-  m.body_pos[3 * occluder_body + 1] = y;
-  m.body_quat[4 * occluder_body] = std::cos(yaw / 2);
-  m.body_quat[4 * occluder_body + 1] = 0;
-  m.body_quat[4 * occluder_body + 2] = 0;
-  m.body_quat[4 * occluder_body + 3] = std::sin(yaw / 2);
+  PlaceStatic(*world, occluder_body, x, y, yaw);
   world->Forward();
 }
 
@@ -96,20 +111,23 @@ double GreenBoxScene::BoxYaw() const {
   return std::atan2(R(1, 0), R(0, 0));
 }
 
-Eigen::Vector3d GreenBoxScene::RandomPlacement(std::mt19937_64& rng, double half_side) const {
+bool GreenBoxScene::Clear(const Eigen::Vector2d& p, double margin, int moving) const {
+  if (p.norm() <= 0.22) return false;  // the ST12 base column and its footprint
+  for (const sim::ObjectTruth& o : sim::ObjectsInWorld(*world)) {
+    if (o.body == moving || o.name == "st12") continue;
+    const Eigen::Vector3d c = o.X_BO * o.box_center_O;
+    const double reach = std::hypot(o.box_half_extents.x(), o.box_half_extents.y()) + margin;
+    if (c.z() < 0.5 && (c.head<2>() - p).norm() < reach) return false;
+  }
+  return true;
+}
+
+Eigen::Vector3d GreenBoxScene::RandomPlacement(std::mt19937_64& rng, double half_side, int moving) const {
   std::uniform_real_distribution<double> xy(-half_side + 0.07, half_side - 0.07), yaw(-M_PI, M_PI);
-  const std::vector<sim::ObjectTruth> objects = sim::ObjectsInWorld(*world);
   for (int attempt = 0; attempt < 1000; ++attempt) {
     const Eigen::Vector2d p(xy(rng), xy(rng));
     const double a = yaw(rng);
-    bool clear = p.norm() > 0.22;  // the ST12 base column and its footprint
-    for (const sim::ObjectTruth& o : objects) {
-      if (!clear || o.body == box_body || o.name == "st12") continue;
-      const Eigen::Vector3d c = o.X_BO * o.box_center_O;
-      const double reach = std::hypot(o.box_half_extents.x(), o.box_half_extents.y()) + 0.08;
-      if (c.z() < 0.5 && (c.head<2>() - p).norm() < reach) clear = false;
-    }
-    if (clear) return Eigen::Vector3d(p.x(), p.y(), a);
+    if (Clear(p, 0.08, moving < 0 ? box_body : moving)) return Eigen::Vector3d(p.x(), p.y(), a);
   }
   SEEKSIM_THROW("RandomPlacement: no clear spot found in 1000 draws");
 }

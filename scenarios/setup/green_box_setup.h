@@ -4,8 +4,10 @@
 // labels and scoring only).
 
 #include <Eigen/Geometry>
+#include <map>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sim/arm.h"
@@ -14,13 +16,16 @@
 
 namespace seeksim::scenarios {
 
+// The look-alikes of models/objects/lookalikes.xml by kind: tin, printed_box, bottle_pack.
+const std::vector<std::string>& LookalikeKinds();
+
 struct GreenBoxScene {
   std::unique_ptr<sim::World> world;
   std::unique_ptr<sim::Arm> arm;
   std::unique_ptr<sim::Renderer> renderer;
   int box_body = -1;
   int box_qpos = -1;
-  int distractor_body = -1;
+  std::map<std::string, int> lookalike_bodies;  // by kind
   int occluder_body = -1;
   int box_material = -1;
   std::vector<int> clutter_bodies;       // clutter_*
@@ -32,9 +37,10 @@ struct GreenBoxScene {
   void PlaceBox(double x, double y, double yaw);
   // Moves the box far outside the workspace (the "absent" case).
   void RemoveBox();
-  // The green distractor on the floor at (x, y), or back at (6, 6).
-  void PlaceDistractor(double x, double y);
-  void RemoveDistractor();
+  // A look-alike on the floor at (x, y) turned by yaw; every look-alike back outside the workspace.
+  // Throws naming the kind when it is not one of LookalikeKinds().
+  void PlaceLookalike(const std::string& kind, double x, double y, double yaw);
+  void RemoveLookalikes();
   // The bench over (x, y) turned by yaw, or back at (-6, 6).
   void PlaceOccluder(double x, double y, double yaw);
   void RemoveOccluder();
@@ -45,9 +51,13 @@ struct GreenBoxScene {
   // Ground truth: the box centre and yaw.
   Eigen::Vector3d BoxCentre() const;
   double BoxYaw() const;
+  // Whether a box-sized object at p stays clear of the arm's base and of every other object on the
+  // floor but `moving` (by their ground-truth footprints), `margin` metres from them.
+  bool Clear(const Eigen::Vector2d& p, double margin, int moving) const;
   // A uniformly random placement in the workspace that keeps the box clear
   // of the arm's base and of the clutter (by their ground-truth footprints).
-  Eigen::Vector3d RandomPlacement(std::mt19937_64& rng, double half_side = 0.57) const;
+  // `moving`: the body to be placed there (default: the box).
+  Eigen::Vector3d RandomPlacement(std::mt19937_64& rng, double half_side = 0.57, int moving = -1) const;
 };
 
 }  // namespace seeksim::scenarios

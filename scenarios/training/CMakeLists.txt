@@ -4,4 +4,5 @@ seeksim_library(seeksim_training
   SOURCES
     dataset_training.cc
     green_box_training.cc
+    model_cache.cc
   DEPS seeksim_datasets)

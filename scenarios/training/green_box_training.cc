@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "detector/fusion/texture_sensor.h"
 #include "scenarios/experiments/view_options.h"
 #include "planner/region.h"
 #include "scenarios/setup/green_box_setup.h"
@@ -35,29 +36,65 @@ cv::Mat BoxMask(const sim::World& world, const sim::RgbdFrame& frame, int box_bo
 
 }  // namespace
 
+std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, const sim::SensorFrame& frame,
+                                    const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border) {
+  const auto prepared = detector.Prepare(frame, X_BC);
+  const double tan_half_fov = std::tan(frame.intrinsics.vertical_fov() / 2);
+  planner::Region region;
+  region.centre = X_BC.translation().head<2>();
+  region.half = Eigen::Vector2d::Constant(X_BC.translation().z() * tan_half_fov - border);
+  std::vector<planner::Region> units = planner::Split(region, 0.15);
+  units.push_back(region);
+  std::vector<ScoreSample> samples;
+  for (const planner::Region& unit : units) {
+    const detector::fusion::ImageRegion roi = planner::RegionRoi(unit, 0.0, frame.intrinsics, X_BC);
+    samples.push_back({detector.Score(prepared, roi), truth.allFinite() && unit.Contains(truth.head<2>())});
+  }
+  return samples;
+}
+
+fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& samples, fusion::FusionOptions base) {
+  std::vector<double> present[fusion::kNumSensors], absent[fusion::kNumSensors];
+  for (const ScoreSample& x : samples) {
+    const double v[] = {x.scores.colour, x.scores.shape, x.scores.texture};
+    for (int s = 0; s < fusion::kNumSensors; ++s) (x.present ? present : absent)[s].push_back(v[s]);
+  }
+  base.colour = fusion::LearnLevelThresholds(present[0], absent[0]);
+  base.shape = fusion::LearnLevelThresholds(present[1], absent[1]);
+  base.texture = fusion::LearnLevelThresholds(present[2], absent[2]);
+  return base;
+}
+
+fusion::BayesNet CountSamples(const fusion::FusionModel& model, const std::vector<ScoreSample>& samples, double laplace) {
+  const fusion::FusionDetector detector(model);
+  fusion::BayesNet cpt(model.cpt.prior(), laplace);
+  for (const ScoreSample& x : samples) cpt.Count(detector.Discretize(x.scores), x.present);
+  return cpt;
+}
+
 fusion::BayesNet CountCpt(const fusion::FusionModel& model, const std::vector<sim::RgbdFrame>& frames,
                           const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Vector3d>& truths,
                           double border, std::vector<ScoreSample>* samples) {
   SEEKSIM_THROW_UNLESS(frames.size() == poses.size() && frames.size() == truths.size(), "CountCpt: sizes differ");
   const fusion::FusionDetector detector(model);
-  fusion::BayesNet cpt(model.cpt.prior(), model.cpt.laplace());
+  std::vector<ScoreSample> all;
   for (size_t i = 0; i < frames.size(); ++i) {
-    const auto prepared = detector.Prepare(frames[i], poses[i]);
-    const double tan_half_fov = std::tan(frames[i].intrinsics.vertical_fov() / 2);
-    planner::Region region;
-    region.centre = poses[i].translation().head<2>();
-    region.half = poses[i].translation().z() * tan_half_fov - border;
-    std::vector<planner::Region> units = planner::Split(region, 0.15);
-    units.push_back(region);
-    for (const planner::Region& unit : units) {
-      const detector::fusion::ImageRegion roi = planner::RegionRoi(unit, 0.0, frames[i].intrinsics, poses[i]);
-      const bool present = truths[i].allFinite() && unit.Contains(truths[i].head<2>());
-      const fusion::SensorScores s = detector.Score(prepared, roi);
-      cpt.Count(detector.Discretize(s), present);
-      if (samples) samples->push_back({s, present});
-    }
+    for (const ScoreSample& x : ScoreUnits(detector, frames[i], poses[i], truths[i], border)) all.push_back(x);
   }
-  return cpt;
+  if (samples) samples->insert(samples->end(), all.begin(), all.end());
+  return CountSamples(model, all, model.cpt.laplace());
+}
+
+void GreenBoxTrainingOptions::Validate() const {
+  SEEKSIM_THROW_UNLESS(samples_per_class >= 10 && samples_per_class <= 1000000,
+                       "--samples-per-class = " << samples_per_class << " must be in [10, 1000000]");
+  SEEKSIM_THROW_UNLESS(!luminosities.empty(), "at least one luminosity is needed");
+  for (double l : luminosities) SEEKSIM_THROW_UNLESS(l > 0 && l <= 4, "luminosity " << l << " must be in (0, 4]");
+  SEEKSIM_THROW_UNLESS(std::isfinite(laplace) && laplace >= 0, "--laplace = " << laplace << " must be >= 0");
+  SEEKSIM_THROW_UNLESS(lookalike_rate >= 0 && lookalike_rate <= 1, "lookalike_rate = " << lookalike_rate << " must be in [0, 1]");
+  SEEKSIM_THROW_UNLESS(present_rate > 0 && present_rate < 1, "present_rate = " << present_rate << " must be in (0, 1)");
+  noise.Validate();
+  fusion.Validate();
 }
 
 namespace {
@@ -67,23 +104,24 @@ class Trainer {
  public:
   Trainer(const GreenBoxTrainingOptions& o, std::ostream& progress)
       : o_(o), progress_(progress), scene_(GreenBoxScene::Load()), rng_(o.seed), home_(scene_.arm->joint_positions()),
-        camera_(scene_.world->camera_id(scene_.arm->camera())) {
+        camera_(scene_.world->camera_id(scene_.arm->camera())),
+        tan_half_fov_(std::tan(0.5 * scene_.world->model().cam_fovy[camera_] * M_PI / 180)) {
     labelled_.width = o.width;
     labelled_.height = o.height;
     model().seed = o.seed;
     model().options = o.fusion;
+    model().cpt = fusion::BayesNet(0.5, o.laplace);
   }
 
   GreenBoxTrainingResult Run() {
     Background();
     Templates();
-    LabelledImages();
+    ColourImages();
     model().colour = fusion::LearnHsvBounds(box_rgb_, box_masks_);
-    ViewOptions view;
-    view.width = o_.width;
-    view.height = o_.height;
-    result_.model.cpt = CountCpt(model(), frames_, poses_, truths_, view.border, &result_.samples);
-    result_.images = static_cast<int>(frames_.size());
+    Samples();
+    Balance();
+    model().options = LearnCutoffs(result_.samples, model().options);
+    model().cpt = CountSamples(model(), result_.samples, o_.laplace);
     return std::move(result_);
   }
 
@@ -100,7 +138,12 @@ class Trainer {
     scene_.arm->MoveTo(solution.q);
   }
 
-  sim::RgbdFrame Render() { return scene_.renderer->Render(*scene_.world, camera_, labelled_); }
+  // A frame as the hand camera gives it: rendered with labels (training only), with the camera's noise.
+  sim::RgbdFrame Render() {
+    sim::RgbdFrame frame = scene_.renderer->Render(*scene_.world, camera_, labelled_);
+    if (o_.noise.enabled()) sim::ApplySensorNoise(o_.noise, rng_, frame);
+    return frame;
+  }
 
   // 1. Background: the empty workspace from every view and luminosity.
   void Background() {
@@ -117,64 +160,140 @@ class Trainer {
     progress_ << "background: GMM of " << empty.size() << " empty-workspace images\n";
   }
 
-  // 2. Templates and focal calibration: camera 0.5 m above the box top.
+  // 2. Templates and focal calibration: camera 0.5 m above the box top. Five views of the box at
+  // other yaws and offsets in the image, each top face rectified (ground truth places it) to the
+  // canonical face of 1.25 px per mm.
   void Templates() {
     fusion::FusionModel& m = model();
     m.template_distance = 0.5;
     const Eigen::Vector2d spot(0.30, 0.0);
     MoveTo(spot, m.template_distance + m.box.height);
+    const Eigen::Isometry3d X_BC = scene_.arm->camera_pose();
     labelled_.light_scale = 1.0;
+    const cv::Size face(static_cast<int>(std::lround(m.box.length * 1250)), static_cast<int>(std::lround(m.box.width * 1250)));
+    const Eigen::Vector2d offsets[] = {{0, 0}, {0.06, 0.04}, {-0.06, 0.04}, {0.06, -0.04}, {-0.06, -0.04}};
     for (int k = 0; k < 5; ++k) {
-      scene_.PlaceBox(spot.x(), spot.y(), k * M_PI / 5);
+      const Eigen::Vector2d at = spot + offsets[k];
+      scene_.PlaceBox(at.x(), at.y(), k * M_PI / 5);
       const sim::RgbdFrame frame = Render();
       const cv::Mat mask = BoxMask(*scene_.world, frame, scene_.box_body);
-      const cv::Rect box = cv::boundingRect(mask);
-      SEEKSIM_THROW_UNLESS(box.area() > 0, "template view " << k << " does not show the box");
-      m.templates_rgb.push_back(frame.rgb(box).clone());
+      SEEKSIM_THROW_UNLESS(cv::countNonZero(mask) > 0, "template view " << k << " does not show the box");
+      const fusion::BoxPose truth{scene_.BoxCentre(), scene_.BoxYaw()};
+      std::array<cv::Point2d, 4> corners;
+      const auto top = fusion::TopFaceCorners(truth, m.box);
+      for (int c = 0; c < 4; ++c) {
+        const auto uv = frame.intrinsics.Project(X_BC.inverse() * top[c]);
+        SEEKSIM_THROW_UNLESS(uv.has_value(), "template view " << k << ": the box is behind the camera");
+        corners[c] = cv::Point2d(uv->x(), uv->y());
+      }
+      m.templates_rgb.push_back(fusion::RectifyFace(frame.rgb, corners, face));
       box_rgb_.push_back(frame.rgb);
       box_masks_.push_back(mask);
       if (k == 0) {
-        // Algorithm 3: F = pixels * distance / width, from the box's long side at a known distance.
+        // Algorithm 3: F = pixels * distance / length, from the box's long side at a known distance.
         std::vector<cv::Point> pts;
         cv::findNonZero(mask, pts);
         const cv::RotatedRect r = cv::minAreaRect(pts);
         m.focal_px = std::max(r.size.width, r.size.height) * m.template_distance / m.box.length;
       }
     }
-    progress_ << "templates: 5 views from " << m.template_distance << " m; calibrated focal length " << m.focal_px << " px\n";
+    progress_ << "templates: 5 rectified top faces (" << face.width << " x " << face.height << " px) from "
+              << m.template_distance << " m; calibrated focal length " << m.focal_px << " px\n";
   }
 
-  // 3 and 4: labelled images from the 6 views x luminosities, box present and absent.
-  void LabelledImages() {
-    // tan of half the hand camera's vertical field of view: a view from h sees h * this on each side.
-    const double tan_half_fov = std::tan(0.5 * scene_.world->model().cam_fovy[camera_] * M_PI / 180);
+  // A random spot clear of the clutter within `half` of the view's centre (the region the view frames:
+  // v.height * tan(fovy / 2) - border), or nullopt after 50 draws. Objects placed since the last
+  // RemoveBox / RemoveLookalikes count as clutter.
+  std::optional<Eigen::Vector2d> SpotInView(const TrainingView& v, double half, int moving) {
+    std::uniform_real_distribution<double> d(-half, half);
+    for (int attempt = 0; attempt < 50; ++attempt) {
+      const Eigen::Vector2d p = v.centre + Eigen::Vector2d(d(rng_), d(rng_));
+      if (scene_.Clear(p, 0.03, moving)) return p;
+    }
+    return std::nullopt;
+  }
+  double FramedHalf(const TrainingView& v) const { return v.height * tan_half_fov_ - ViewOptions{}.border; }
+
+  // 3. The box's colours: one image with the box in view per view and luminosity.
+  void ColourImages() {
+    std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
     for (const TrainingView& v : kViews) {
       MoveTo(v.centre, v.height);
-      const Eigen::Isometry3d X_BC = scene_.arm->camera_pose();
-      // Placements inside what this view sees (the framed square).
-      const double half = v.height * tan_half_fov * 0.9;
-      std::uniform_real_distribution<double> dx(-half, half), yaw(-M_PI, M_PI);
       for (double lum : o_.luminosities) {
         labelled_.light_scale = lum;
-        for (int i = 0; i < 2 * o_.placements; ++i) {
-          const bool present = i < o_.placements;
-          if (present) {
-            scene_.PlaceBox(v.centre.x() + dx(rng_), v.centre.y() + dx(rng_), yaw(rng_));
-          } else {
-            scene_.RemoveBox();
-          }
-          sim::RgbdFrame frame = Render();
-          if (present) {
-            box_rgb_.push_back(frame.rgb);
-            box_masks_.push_back(BoxMask(*scene_.world, frame, scene_.box_body));
-          }
-          truths_.push_back(present ? scene_.BoxCentre() : Eigen::Vector3d::Constant(NAN));
-          poses_.push_back(X_BC);
-          frames_.push_back(std::move(frame));
-        }
+        scene_.RemoveBox();
+        const Eigen::Vector2d p = SpotInView(v, FramedHalf(v), scene_.box_body).value_or(v.centre);
+        scene_.PlaceBox(p.x(), p.y(), yaw(rng_));
+        const sim::RgbdFrame frame = Render();
+        box_rgb_.push_back(frame.rgb);
+        box_masks_.push_back(BoxMask(*scene_.world, frame, scene_.box_body));
       }
-      progress_ << "view (" << v.centre.x() << ", " << v.centre.y() << ") at " << v.height << " m: " << frames_.size()
-                << " images so far\n";
+    }
+  }
+
+  // One labelled image: the box in view or away, and look-alikes in view of some.
+  Eigen::Vector3d LayOut(const TrainingView& v) {
+    std::uniform_real_distribution<double> unit(0, 1), yaw(-M_PI, M_PI);
+    scene_.RemoveBox();
+    scene_.RemoveLookalikes();
+    Eigen::Vector3d truth = Eigen::Vector3d::Constant(NAN);
+    if (unit(rng_) < o_.present_rate) {
+      if (const auto p = SpotInView(v, FramedHalf(v), scene_.box_body)) {
+        scene_.PlaceBox(p->x(), p->y(), yaw(rng_));
+        truth = scene_.BoxCentre();
+      }
+    }
+    if (unit(rng_) < o_.lookalike_rate) {
+      std::vector<std::string> kinds = LookalikeKinds();
+      std::shuffle(kinds.begin(), kinds.end(), rng_);
+      const int n = std::uniform_int_distribution<int>(1, static_cast<int>(kinds.size()))(rng_);
+      for (int k = 0; k < n; ++k) {
+        const int body = scene_.lookalike_bodies.at(kinds[k]);
+        if (const auto p = SpotInView(v, v.height * tan_half_fov_, body)) scene_.PlaceLookalike(kinds[k], p->x(), p->y(), yaw(rng_));
+      }
+    }
+    return truth;
+  }
+
+  // 4. Region samples until each class has samples_per_class (or 40x that many images were taken).
+  void Samples() {
+    const fusion::FusionDetector detector(model());
+    const double border = ViewOptions{}.border;
+    const int n = o_.samples_per_class, lums = static_cast<int>(o_.luminosities.size());
+    std::vector<ScoreSample> present, absent;
+    int last_percent = -1;
+    for (int i = 0; (static_cast<int>(present.size()) < n || static_cast<int>(absent.size()) < n) && i < 40 * n; ++i) {
+      const TrainingView& v = kViews[(i / lums) % 6];
+      if (i % lums == 0) MoveTo(v.centre, v.height);
+      labelled_.light_scale = o_.luminosities[i % lums];
+      const Eigen::Vector3d truth = LayOut(v);
+      const sim::RgbdFrame frame = Render();
+      for (const ScoreSample& x : ScoreUnits(detector, frame, scene_.arm->camera_pose(), truth, border)) {
+        (x.present ? present : absent).push_back(x);
+      }
+      ++result_.images;
+      const int percent = static_cast<int>(100 * std::min(present.size(), absent.size()) / n);
+      if (percent / 10 != last_percent / 10) {
+        last_percent = percent;
+        progress_ << "region samples: " << present.size() << " present, " << absent.size() << " absent after "
+                  << result_.images << " images (" << std::min(percent, 100) << "%)\n";
+      }
+    }
+    SEEKSIM_THROW_UNLESS(static_cast<int>(present.size()) >= n && static_cast<int>(absent.size()) >= n,
+                         "training: " << present.size() << " present and " << absent.size() << " absent samples after "
+                                      << result_.images << " images; fewer than " << n << " per class");
+    result_.present_seen = static_cast<int>(present.size());
+    result_.absent_seen = static_cast<int>(absent.size());
+    present_ = std::move(present);
+    absent_ = std::move(absent);
+  }
+
+  // Both classes cut to samples_per_class, by a seeded shuffle.
+  void Balance() {
+    for (std::vector<ScoreSample>* c : {&present_, &absent_}) {
+      std::shuffle(c->begin(), c->end(), rng_);
+      c->resize(o_.samples_per_class);
+      result_.samples.insert(result_.samples.end(), c->begin(), c->end());
     }
   }
 
@@ -184,20 +303,17 @@ class Trainer {
   std::mt19937_64 rng_;
   const Eigen::VectorXd home_;
   const int camera_;
+  const double tan_half_fov_;  // a view from h sees h * this on each side
   sim::RenderOptions labelled_;
   GreenBoxTrainingResult result_;
   std::vector<cv::Mat> box_rgb_, box_masks_;      // the box's pixels (labels: training only)
-  std::vector<sim::RgbdFrame> frames_;
-  std::vector<Eigen::Isometry3d> poses_;
-  std::vector<Eigen::Vector3d> truths_;           // box centre, or NaN when absent
+  std::vector<ScoreSample> present_, absent_;
 };
 
 }  // namespace
 
 GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& o, std::ostream& progress) {
-  SEEKSIM_THROW_UNLESS(o.placements >= 1, "--placements = " << o.placements << " must be >= 1");
-  SEEKSIM_THROW_UNLESS(!o.luminosities.empty(), "at least one luminosity is needed");
-  o.fusion.Validate();
+  o.Validate();
   return Trainer(o, progress).Run();
 }
 
@@ -228,21 +344,38 @@ std::string FormatCptTables(const fusion::BayesNet& cpt) {
   const char* titles[] = {"Table 1: CPT counts for Color matching", "Table 2: CPT counts for Shape matching",
                           "Table 3: CPT counts for Texture matching"};
   const char prefix[] = {'C', 'S', 'T'};
+  // Seed 001's Tables 1-3, rows T then F (3000 training images a row).
+  const double paper[3][2][4] = {{{12, 21, 74, 2893}, {2886, 78, 23, 13}},
+                                 {{11, 18, 54, 2917}, {2904, 71, 19, 6}},
+                                 {{7, 13, 42, 2938}, {2929, 55, 12, 4}}};
   char line[256];
   for (int s = 0; s < fusion::kNumSensors; ++s) {
-    os << titles[s] << "\n";
-    std::snprintf(line, sizeof line, "%-8s", "Object");
+    os << titles[s] << " (counts; the row normalized; the paper's row normalized)\n";
+    std::snprintf(line, sizeof line, "%-7s", "Object");
     os << line;
     for (int l = 0; l < fusion::kNumLevels; ++l) {
-      std::snprintf(line, sizeof line, " %c_%-10s", prefix[s], fusion::kLevelNames[l]);
+      std::snprintf(line, sizeof line, " %c_%-9s", prefix[s], fusion::kLevelNames[l]);
       os << line;
     }
-    os << "\n";
+    os << " | normalized              | paper\n";
     for (int o = 1; o >= 0; --o) {
-      std::snprintf(line, sizeof line, "%-8s", o ? "T" : "F");
+      const auto& row = cpt.counts()[s][o];
+      double total = 0, paper_total = 0;
+      for (int l = 0; l < fusion::kNumLevels; ++l) total += row[l], paper_total += paper[s][1 - o][l];
+      std::snprintf(line, sizeof line, "%-7s", o ? "T" : "F");
       os << line;
       for (int l = 0; l < fusion::kNumLevels; ++l) {
-        std::snprintf(line, sizeof line, " %12.0f", cpt.counts()[s][o][l]);
+        std::snprintf(line, sizeof line, " %11.0f", row[l]);
+        os << line;
+      }
+      os << " |";
+      for (int l = 0; l < fusion::kNumLevels; ++l) {
+        std::snprintf(line, sizeof line, " %5.3f", total > 0 ? row[l] / total : 0.0);
+        os << line;
+      }
+      os << " |";
+      for (int l = 0; l < fusion::kNumLevels; ++l) {
+        std::snprintf(line, sizeof line, " %5.3f", paper[s][1 - o][l] / paper_total);
         os << line;
       }
       os << "\n";

@@ -1,14 +1,22 @@
 #pragma once
 // `seeksim train-cpt`: trains the green-box fusion detector in simulation as
 // seed 001 section 6 did: images of the workspace from 6 arm positions under
-// 3 luminosities, with the box present (random placements in view) and
-// absent. Ground truth labels the training images only.
+// 3 luminosities, with the box present (random placements in view) or
+// absent, and look-alikes (models/objects/lookalikes.xml) in view of some.
+// Every image gets the camera's colour noise. Ground truth labels the
+// training images only.
 //   1. background GMM on the empty workspace;
-//   2. five template views (box yaw 0..144 deg, camera 0.5 m above it) and
-//      Algorithm 3's focal calibration from the first;
-//   3. HSV bounds from the box's pixels;
-//   4. CPT counts: each image scores its framed region and its 4 sub-regions
-//      (the units the search scores), labelled by whether the box centre is inside.
+//   2. five template views (camera 0.5 m above the box), their top faces
+//      rectified, and Algorithm 3's focal calibration from the first;
+//   3. HSV bounds from the box's pixels in the templates and one image per
+//      view and luminosity;
+//   4. region samples: each image scores its framed region and its 4
+//      sub-regions (the units the search scores), labelled by whether the box
+//      centre is inside; a unit holding only a look-alike is a negative.
+//      Images are taken until each class has `samples_per_class`, then both
+//      classes are cut to that many (seeded): the CPTs are balanced;
+//   5. the discretization cut-offs, learned from those samples' quantiles
+//      (LearnLevelThresholds), and the CPT counts under them.
 
 #include <cstdint>
 #include <ostream>
@@ -16,16 +24,22 @@
 #include <vector>
 
 #include "detector/fusion/fusion_detector.h"
+#include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios {
 
 struct GreenBoxTrainingOptions {
   std::uint64_t seed = 1;
-  int placements = 6;                              // box placements per view and luminosity (and as many absent)
+  int samples_per_class = 3000;                    // region samples of each class the CPTs count
   std::vector<double> luminosities = {0.6, 1.0, 1.4};
   int width = 640;
   int height = 480;
-  detector::fusion::FusionOptions fusion;          // discretization thresholds
+  double laplace = 1.0;                            // CPT smoothing; 0: the paper's plain counts
+  double lookalike_rate = 0.5;                     // fraction of images with 1-3 look-alikes in view
+  double present_rate = 0.8;                       // fraction of images with the box in view
+  sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::StMc33();  // on every training image
+  detector::fusion::FusionOptions fusion;          // all but the cut-offs, which training learns
+  void Validate() const;
 };
 
 struct ScoreSample {
@@ -35,11 +49,24 @@ struct ScoreSample {
 
 struct GreenBoxTrainingResult {
   detector::fusion::FusionModel model;
-  std::vector<ScoreSample> samples;
+  std::vector<ScoreSample> samples;                // the balanced samples the CPTs count
   int images = 0;
+  int present_seen = 0, absent_seen = 0;           // region samples before balancing
 };
 
 GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& options, std::ostream& progress);
+
+// The units one labelled image scores: its framed region (camera height x tan(fovy/2) - border) and
+// its four sub-regions, each labelled by whether `truth` (NaN: absent) is inside.
+std::vector<ScoreSample> ScoreUnits(const detector::fusion::FusionDetector& detector, const sim::SensorFrame& frame,
+                                    const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border);
+
+// Step 5 on its own: every sensor's cut-offs learned from the samples' quantiles.
+detector::fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& samples, detector::fusion::FusionOptions base);
+
+// The CPT counts of `samples` discretized by `model`'s cut-offs.
+detector::fusion::BayesNet CountSamples(const detector::fusion::FusionModel& model, const std::vector<ScoreSample>& samples,
+                                        double laplace);
 
 // Step 4 on its own: the CPT counts of labelled images (camera poses in the base frame, box centres or
 // NaN when absent), each scoring its framed region (camera height x tan(fovy/2) - border) and its four
@@ -53,7 +80,8 @@ detector::fusion::BayesNet CountCpt(const detector::fusion::FusionModel& model, 
 // the discretization thresholds cut.
 std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples);
 
-// Seed 001 Tables 1-3: counts per level for O = T and O = F, per sensor.
+// Seed 001 Tables 1-3: counts per level for O = T and O = F, per sensor, each row also normalized,
+// beside the paper's normalized rows.
 std::string FormatCptTables(const detector::fusion::BayesNet& cpt);
 
 }  // namespace seeksim::scenarios

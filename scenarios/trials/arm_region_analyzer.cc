@@ -34,7 +34,8 @@ Eigen::Isometry3d ArmRegionAnalyzer::ViewPose(const Eigen::Vector2d& centre, dou
 double ArmRegionAnalyzer::ViewHeight(const Region& region) const {
   const sim::CameraIntrinsics K = sim::CameraIntrinsics::FromFovy(
       world_->model().cam_fovy[world_->camera_id(arm_->camera())] * M_PI / 180, options_.width, options_.height);
-  const double h = (region.half + options_.border) / std::tan(K.vertical_fov() / 2);
+  // The image's shorter (vertical) field of view must hold the region's longer side: IK picks the roll.
+  const double h = (region.max_half() + options_.border) / std::tan(K.vertical_fov() / 2);
   return std::clamp(h, options_.min_height, options_.max_height);
 }
 
@@ -71,6 +72,7 @@ ArmRegionAnalyzer::Shot ArmRegionAnalyzer::Capture(const Eigen::Vector2d& centre
   shot.frame = renderer_->Render(*world_, world_->camera_id(arm_->camera()), render);
   if (options_.noise.enabled()) sim::ApplySensorNoise(options_.noise, rng_, shot.frame);
   sim::ApplyFrameFaults(options_.faults, rng_, shot.frame);
+  if (options_.sensor == CameraSensor::kColour) shot.frame.depth = cv::Mat();  // a colour camera measures no depth
   ++snapshots_;
   if (sim::DrawDroppedFrame(options_.faults, rng_)) {
     shot.lost = true;
@@ -100,12 +102,11 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
   try {
     const auto prepared = Prepare(shot);
     const sim::CameraIntrinsics& K = shot.frame.intrinsics;
-    const double prior = detector_->model().cpt.prior();
     const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, K, shot.X_BC_reported);
-    a.probability = detector_->Posterior(detector_->Score(prepared, roi), prior);
+    a.evidence = detector_->Likelihoods(detector_->Score(prepared, roi));
     for (const Region& child : children) {
       const detector::fusion::ImageRegion child_roi = RegionRoi(child, floor_z_, K, shot.X_BC_reported);
-      a.child_probabilities.push_back(detector_->Posterior(detector_->Score(prepared, child_roi), prior));
+      a.child_evidence.push_back(detector_->Likelihoods(detector_->Score(prepared, child_roi)));
     }
     a.location = detector_->Localize(prepared, roi);
   } catch (const std::exception& e) {
@@ -124,11 +125,10 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
 std::optional<detector::fusion::BoxEstimate> ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstimate& estimate,
                                                                         int* snapshots) {
   *snapshots = 0;
-  // Approach: views straight above the current estimate; the estimates are
-  // averaged with weight 1/d^2 (d = camera height), the closest dominating.
+  // Approach: views straight above the current estimate, closer each time; the pose is then fitted to
+  // the FOUND view and every approach view together (least squares over all of them).
   detector::fusion::BoxEstimate current = estimate;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double yaw_x = 0, yaw_y = 0, weights = 0;
+  std::vector<detector::fusion::BoxObservation> approach;
   for (double height : options_.refine_heights) {
     Shot shot = Capture(current.centre_B.head<2>(), height);
     if (shot.lost) ++*snapshots;
@@ -136,25 +136,19 @@ std::optional<detector::fusion::BoxEstimate> ArmRegionAnalyzer::DoRefine(const d
     ++*snapshots;
     std::optional<detector::fusion::BoxEstimate> seen;
     try {
-      seen = detector_->Localize(Prepare(shot), detector::fusion::ImageRegion::Whole(shot.frame.rgb.size()));
+      // The candidate near the estimate, not any green blob in the view.
+      Region near;
+      near.centre = current.centre_B.head<2>();
+      near.half = Eigen::Vector2d::Constant(detector_->model().box.length);
+      seen = detector_->Localize(Prepare(shot), RegionRoi(near, floor_z_, shot.frame.intrinsics, shot.X_BC_reported));
     } catch (const std::exception&) {
       continue;  // a failed refinement view leaves the estimate as it was
     }
     if (!seen) continue;
-    const double w = 1.0 / (height * height);
-    sum += w * seen->centre_B;
-    // Yaw has a period of pi for a box: average on the doubled angle.
-    yaw_x += w * std::cos(2 * seen->yaw);
-    yaw_y += w * std::sin(2 * seen->yaw);
-    weights += w;
-    current = *seen;
+    approach.insert(approach.end(), seen->views.begin(), seen->views.end());
+    current = detector_->Refit(estimate, approach);
   }
-  if (weights == 0) return estimate;
-  detector::fusion::BoxEstimate refined = current;
-  refined.centre_B = sum / weights;
-  refined.yaw = 0.5 * std::atan2(yaw_y, yaw_x);
-  refined.corners_B = detector::fusion::BoxCorners(refined.centre_B, refined.yaw, detector_->model().box);
-  return refined;
+  return current;
 }
 
 }  // namespace seeksim::scenarios

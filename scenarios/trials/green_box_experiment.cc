@@ -5,9 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <random>
 
 #include "scenarios/experiments/derived_seed.h"
+#include "scenarios/training/model_cache.h"
+#include "scenarios/experiments/statistics.h"
 #include "scenarios/experiments/scenario_file.h"
 #include "scenarios/setup/green_box_layout.h"
 #include "scenarios/training/dataset_training.h"
@@ -45,6 +48,18 @@ std::unique_ptr<GreenBoxExperiment> GreenBoxExperiment::Load(const std::string& 
   if (v.noise) o.view.noise = sim::SensorNoiseOptions::FromName(*v.noise);
   if (v.pose_error_mm) o.view.motion.pose_error_position = *v.pose_error_mm / 1000;
   if (v.pose_error_deg) o.view.motion.pose_error_angle = *v.pose_error_deg * M_PI / 180;
+  if (v.sensor) o.view.sensor = ParseCameraSensor(*v.sensor, "--sensor");
+  if (v.initial_split) {
+    int rows = 0, cols = 0;
+    char x = 0, rest = 0;
+    SEEKSIM_THROW_UNLESS(std::sscanf(v.initial_split->c_str(), "%d%c%d%c", &rows, &x, &cols, &rest) == 3 && x == 'x',
+                         "--initial-split = '" << *v.initial_split << "' must be ROWSxCOLS, such as 2x3");
+    o.search.initial_rows = rows;
+    o.search.initial_cols = cols;
+  }
+  if (v.found_at_max_depth) o.search.found_at_max_depth = *v.found_at_max_depth;
+  if (v.reject) o.search.reject = planner::ParseReject(*v.reject, "--reject");
+  if (v.region_prior) o.search.region_prior = planner::ParseRegionPrior(*v.region_prior, "--region-prior");
   auto experiment = std::make_unique<GreenBoxExperiment>(std::move(o));
   if (v.cpt_dataset) experiment->set_cpt_dataset(*v.cpt_dataset);
   return experiment;
@@ -86,7 +101,16 @@ std::unique_ptr<Experiment> GreenBoxExperiment::At(const std::vector<ParameterVa
 
 void GreenBoxExperiment::Prepare() {
   if (scene_) return;
-  detector::fusion::FusionModel model = detector::fusion::FusionModel::Load(options_.model_dir);
+  std::string model_dir = options_.model_dir;
+  if (model_dir.empty()) {
+    // The detector trained for this camera by this build, trained now on first use.
+    GreenBoxTrainingOptions train;
+    train.width = options_.view.width;
+    train.height = options_.view.height;
+    train.noise = options_.view.noise;
+    model_dir = CachedGreenBoxModel(train, DefaultCacheRoot(), std::cerr);
+  }
+  detector::fusion::FusionModel model = detector::fusion::FusionModel::Load(model_dir);
   if (!detector_point_.empty()) {
     // The cut-offs decide which level each score falls in, so the CPTs are counted again with them.
     for (const ParameterValue& p : detector_point_) ApplyDetectorParameter(model, p.name, p.value);
@@ -126,7 +150,7 @@ GreenBoxTrial GreenBoxExperiment::RunGreenBoxTrial(int index) {
     trial.result = planner::SearchResult{};
     trial.result.message = trial.error;
   }
-  ScoreGreenBoxTrial(trial, scene_->BoxCentre(), o.success_error_mm);
+  ScoreGreenBoxTrial(trial, scene_->BoxCentre(), scene_->BoxYaw(), o.success_error_mm);
   trial.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return trial;
 }
@@ -153,6 +177,12 @@ GreenBoxSummary GreenBoxExperiment::RunSummary(std::ostream& progress) {
   }
   summary.score = ScoreTrials(o.scenario, "green_box", o.seed, outcomes);
   summary.travel_m_per_trial = travel / o.trials;
+  std::vector<double> yaw;
+  for (const GreenBoxTrial& t : summary.runs) {
+    if (t.present && DeclaredFound(t)) yaw.push_back(t.yaw_error_deg);
+  }
+  summary.yaw_error_deg_median = Median(yaw);
+  summary.yaw_error_deg_p95 = Quantile(yaw, 0.95);
   return summary;
 }
 

@@ -36,9 +36,9 @@ std::string CanonicalGreenBoxParameter(const std::string& name) {
   if (name == "MAXDEPTH" || name == "max_depth") return "max_depth";
   if (name == "MaxProbValue" || name == "max_prob") return "max_prob";
   if (name == "MinProbValue" || name == "min_prob") return "min_prob";
-  if (name == "max_snapshots" || name == "initial_splits" || name == "margin" || IsDetectorParameter(name)) return name;
+  if (name == "max_snapshots" || name == "initial_rows" || name == "initial_cols" || name == "margin" || IsDetectorParameter(name)) return name;
   SEEKSIM_THROW("--param " << name << ": not a tunable parameter (MAXDEPTH, MaxProbValue, MinProbValue, max_snapshots, "
-                              "initial_splits, margin, a cut-off SENSOR_LEVEL: colour|shape|texture _ "
+                              "initial_rows, initial_cols, margin, a cut-off SENSOR_LEVEL: colour|shape|texture _ "
                               "unlikely|likely|found, or a colour bound hsv_lower_h ... hsv_upper_v)");
 }
 
@@ -53,7 +53,8 @@ void ApplySearchParameter(GreenBoxTrialOptions& o, const std::string& name, doub
   if (n == "max_prob") o.search.max_prob = v;
   if (n == "min_prob") o.search.min_prob = v;
   if (n == "max_snapshots") o.search.max_snapshots = integer(v);
-  if (n == "initial_splits") o.search.initial_splits = integer(v);
+  if (n == "initial_rows") o.search.initial_rows = integer(v);
+  if (n == "initial_cols") o.search.initial_cols = integer(v);
   if (n == "margin") o.search.margin = v;
 }
 

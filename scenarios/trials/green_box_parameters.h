@@ -1,7 +1,7 @@
 #pragma once
 // The parameters a tuning grid may set on a green-box experiment, by seed 001's
 // names or ours: MAXDEPTH | max_depth, MaxProbValue | max_prob, MinProbValue |
-// min_prob, max_snapshots, initial_splits, margin (the search); and the
+// min_prob, max_snapshots, initial_rows, initial_cols, margin (the search); and the
 // detector's discretization cut-offs SENSOR_LEVEL (colour|shape|texture _
 // unlikely|likely|found) and the colour test's HSV bounds hsv_lower_h ...
 // hsv_upper_v (OpenCV units: H 0-180, S and V 0-255), which change the

@@ -12,7 +12,10 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
   if (t.present) j["truth"] = {{"x", t.truth.x()}, {"y", t.truth.y()}, {"yaw", t.truth.z()}};
   j["luminosity"] = t.luminosity;
   nlohmann::json layout = {{"clutter", t.layout.clutter}, {"box_colour", sim::VectorJson(t.layout.colour)}};
-  if (t.layout.distractor) layout["distractor"] = {t.layout.distractor->x(), t.layout.distractor->y()};
+  layout["lookalikes"] = nlohmann::json::array();
+  for (const PlacedLookalike& a : t.layout.lookalikes) {
+    layout["lookalikes"].push_back({{"kind", a.kind}, {"x", a.at.x()}, {"y", a.at.y()}, {"yaw", a.at.z()}});
+  }
   if (t.layout.occluder) layout["occluder"] = sim::VectorJson(*t.layout.occluder);
   j["layout"] = layout;
   if (!t.error.empty()) j["error"] = t.error;
@@ -37,7 +40,7 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
   }
   j["steps"] = nlohmann::json::array();
   for (const planner::SearchStep& s : t.result.steps) {
-    j["steps"].push_back({{"x", s.region.centre.x()}, {"y", s.region.centre.y()}, {"half", s.region.half},
+    j["steps"].push_back({{"x", s.region.centre.x()}, {"y", s.region.centre.y()}, {"half", {s.region.half.x(), s.region.half.y()}},
                           {"depth", s.region.depth}, {"outcome", planner::RegionOutcomeName(s.outcome)},
                           {"probability", s.probability}, {"message", s.message}});
   }
@@ -57,7 +60,11 @@ GreenBoxTrial TrialFromJson(const nlohmann::json& j, const std::string& source) 
       const nlohmann::json& l = j["layout"];
       t.layout.clutter = l.value("clutter", true);
       if (l.contains("box_colour")) t.layout.colour = Eigen::Vector3d(l["box_colour"][0], l["box_colour"][1], l["box_colour"][2]);
-      if (l.contains("distractor")) t.layout.distractor = Eigen::Vector2d(l["distractor"][0], l["distractor"][1]);
+      if (l.contains("lookalikes")) {
+        for (const nlohmann::json& a : l["lookalikes"]) {
+          t.layout.lookalikes.push_back({a.at("kind"), Eigen::Vector3d(a.at("x"), a.at("y"), a.at("yaw"))});
+        }
+      }
       if (l.contains("occluder")) t.layout.occluder = Eigen::Vector3d(l["occluder"][0], l["occluder"][1], l["occluder"][2]);
     }
     t.error = j.value("error", "");
@@ -81,7 +88,9 @@ GreenBoxTrial TrialFromJson(const nlohmann::json& j, const std::string& source) 
     for (const nlohmann::json& s : j.at("steps")) {
       planner::SearchStep step;
       step.region.centre = Eigen::Vector2d(s.at("x"), s.at("y"));
-      step.region.half = s.at("half");
+      // Square regions were written as one number before the rows x cols split.
+      const nlohmann::json& half = s.at("half");
+      step.region.half = half.is_array() ? Eigen::Vector2d(half.at(0), half.at(1)) : Eigen::Vector2d::Constant(half.get<double>());
       step.region.depth = s.at("depth");
       step.probability = s.at("probability");
       const std::string outcome = s.at("outcome");

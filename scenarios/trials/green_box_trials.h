@@ -24,7 +24,8 @@ struct GreenBoxTrial {
   planner::SearchResult result;
   double luminosity = 1;
   GreenBoxLayout layout;
-  double error_mm = 0;              // present and declared found only
+  double error_mm = 0;              // present and declared found only: the centre's 3D error
+  double yaw_error_deg = 0;         // and its yaw error (modulo a half turn)
   bool success = false;
   std::string error;                // the trial failed with this error (simulation, IK, ...); not success
   double wall_s = 0;
@@ -33,13 +34,15 @@ struct GreenBoxTrial {
 struct GreenBoxSummary {
   Scorecard score;                  // false_positives: false FOUND; missed: false absent
   double travel_m_per_trial = 0;
+  double yaw_error_deg_median = 0, yaw_error_deg_p95 = 0;   // over the present trials declared found
   std::vector<GreenBoxTrial> runs;
 };
 
 // The search ended without an error, declaring the box present at a location.
 bool DeclaredFound(const GreenBoxTrial& trial);
-// Scoring only: the error against the box's true centre `box_B` and the verdict.
-void ScoreGreenBoxTrial(GreenBoxTrial& trial, const Eigen::Vector3d& box_B, double success_error_mm);
+// Scoring only: the 3D and yaw errors against the box's true centre `box_B` and yaw, and the verdict
+// (success: within success_error_mm in 3D).
+void ScoreGreenBoxTrial(GreenBoxTrial& trial, const Eigen::Vector3d& box_B, double box_yaw, double success_error_mm);
 // The trial in the terms every experiment shares.
 TrialOutcome GreenBoxOutcome(const GreenBoxTrial& trial);
 

@@ -6,7 +6,7 @@
 // snapshots, then the smallest error.
 //
 // Parameters (seed 001's names or ours): MAXDEPTH | max_depth, MaxProbValue |
-// max_prob, MinProbValue | min_prob, max_snapshots, initial_splits, margin; and
+// max_prob, MinProbValue | min_prob, max_snapshots, initial_rows, initial_cols, margin; and
 // the detector's discretization cut-offs SENSOR_LEVEL (colour|shape|texture _
 // unlikely|likely|found), for which every point counts the CPTs again over a
 // stored green_box dataset (--dataset) with its cut-offs before its trials.

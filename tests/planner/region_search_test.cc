@@ -10,12 +10,14 @@ namespace seeksim::planner {
 namespace {
 
 // A scripted analyzer: the object is at `target` (or nowhere); a region that
-// contains it scores `hit` (rising with depth), any other `miss`.
+// contains it gives evidence of likelihood ratio 4 (20 at depth 3 and deeper),
+// any other 0.05.
 class ScriptedAnalyzer final : public RegionAnalyzer {
  public:
   explicit ScriptedAnalyzer(std::optional<Eigen::Vector2d> target) : target_(target) {}
   std::string name() const override { return "scripted"; }
   std::vector<Region> looked;
+  static double Ratio(bool hit, int depth) { return !hit ? 0.05 : depth >= 3 ? 20.0 : 4.0; }
 
  protected:
   RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) override {
@@ -23,8 +25,8 @@ class ScriptedAnalyzer final : public RegionAnalyzer {
     RegionAnalysis a;
     a.captured = true;
     a.time_s = 1.0;
-    a.probability = Score(region);
-    for (const Region& c : children) a.child_probabilities.push_back(Score(c));
+    a.evidence = Score(region);
+    for (const Region& c : children) a.child_evidence.push_back(Score(c));
     if (target_ && region.Contains(*target_)) {
       detector::fusion::BoxEstimate e;
       e.centre_B = Eigen::Vector3d(target_->x(), target_->y(), 0.025);
@@ -34,9 +36,8 @@ class ScriptedAnalyzer final : public RegionAnalyzer {
   }
 
  private:
-  double Score(const Region& r) const {
-    if (!target_ || !r.Contains(*target_)) return 0.05;
-    return r.depth >= 3 ? 0.95 : 0.6;
+  detector::fusion::Evidence Score(const Region& r) const {
+    return {Ratio(target_ && r.Contains(*target_), r.depth), 1.0};
   }
   std::optional<Eigen::Vector2d> target_;
 };
@@ -53,23 +54,102 @@ TEST(RegionSearchTest, BestFirstDescendsTowardsTheObjectAndRespectsMaxDepth) {
   int max_depth = 0;
   for (const Region& region : analyzer.looked) max_depth = std::max(max_depth, region.depth);
   EXPECT_EQ(max_depth, 3);
-  // Order: initial regions (prior 0.125 each) until the one holding the target, then its child, then grandchild.
+  // Order: the 2 x 3 initial regions (prior 0.5 / 6 each) until the one holding the target, then its
+  // child, then grandchild.
   const Region& last = analyzer.looked.back();
   EXPECT_EQ(last.depth, 3);
   EXPECT_TRUE(last.Contains(target));
   EXPECT_EQ(analyzer.looked[analyzer.looked.size() - 2].depth, 2);
-  EXPECT_LE(r.snapshots, 4 + 2);
-  // The child's side is half its parent's, grown by the margin.
-  EXPECT_NEAR(analyzer.looked[analyzer.looked.size() - 2].half, 0.285 / 2 * (1 + o.margin), 1e-12);
-  EXPECT_NEAR(last.half, 0.285 / 2 * (1 + o.margin) / 2 * (1 + o.margin), 1e-12);
+  EXPECT_LE(r.snapshots, 6 + 2);
+  // An initial region is a third of the workspace along x and half along y; a child's sides are
+  // half its parent's, grown by the margin.
+  const Eigen::Vector2d initial(1.14 / 6, 1.14 / 4);
+  EXPECT_NEAR((analyzer.looked.front().half - initial).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((analyzer.looked[analyzer.looked.size() - 2].half - initial / 2 * (1 + o.margin)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((last.half - initial / 4 * (1 + o.margin) * (1 + o.margin)).norm(), 0.0, 1e-12);
   EXPECT_NEAR(r.time_s, r.snapshots * 1.0, 1e-9);
+}
+
+// Eq. 5 with a prior p and likelihood ratio L.
+double Posterior(double prior, double ratio) { return ratio * prior / (ratio * prior + 1 - prior); }
+
+TEST(RegionSearchTest, ThePapersRegionPriorChainsEachChildFromItsParentsPosterior) {
+  const Eigen::Vector2d target(0.4, -0.3);
+  SearchOptions o;
+  ASSERT_EQ(o.region_prior, SearchOptions::RegionPrior::kPaper);
+  ScriptedAnalyzer analyzer(target);
+  const SearchResult r = MakeSearchPolicy("best-first")->Run(analyzer, o);
+  ASSERT_EQ(r.status, SearchStatus::kFound);
+  const size_t n = r.steps.size();
+  ASSERT_GE(n, 3u);
+  // The initial region holding the target starts at 0.5 / 6; its child was tagged with the posterior of
+  // its part of the parent's image under the parent's posterior, and so on down.
+  const double p1 = Posterior(0.5 / 6, 4), tag2 = Posterior(p1, 4), p2 = Posterior(tag2, 4), tag3 = Posterior(p2, 20);
+  EXPECT_NEAR(r.steps[n - 3].probability, p1, 1e-12);
+  EXPECT_NEAR(r.steps[n - 2].probability, p2, 1e-12);
+  EXPECT_NEAR(r.steps[n - 1].probability, Posterior(tag3, 20), 1e-12);
+  // A region without the target is rejected from its own prior share.
+  EXPECT_NEAR(r.steps.front().probability, n > 3 ? Posterior(0.5 / 6, 0.05) : p1, 1e-12);
+
+  SearchOptions fixed = o;
+  fixed.region_prior = SearchOptions::RegionPrior::kFixed;
+  ScriptedAnalyzer again(target);
+  const SearchResult f = MakeSearchPolicy("best-first")->Run(again, fixed);
+  ASSERT_EQ(f.status, SearchStatus::kFound);
+  const size_t m = f.steps.size();
+  EXPECT_NEAR(f.steps[m - 3].probability, Posterior(0.5, 4), 1e-12);
+  EXPECT_NEAR(f.steps[m - 2].probability, Posterior(0.5, 4), 1e-12);
+  EXPECT_NEAR(f.steps[m - 1].probability, Posterior(0.5, 20), 1e-12);
+}
+
+TEST(RegionSearchTest, WithoutFoundAtMaxDepthTheSearchEndsOnTheBestFound) {
+  const Eigen::Vector2d target(0.4, -0.3);
+  SearchOptions o;
+  o.found_at_max_depth = false;
+  ScriptedAnalyzer analyzer(target);
+  const SearchResult r = MakeSearchPolicy("best-first")->Run(analyzer, o);
+  EXPECT_EQ(r.status, SearchStatus::kBestFound);
+  EXPECT_TRUE(r.declared_present());
+  for (const SearchStep& s : r.steps) EXPECT_NE(s.outcome, RegionOutcome::kFound);
+  EXPECT_NEAR((r.location->centre_B.head<2>() - target).norm(), 0.0, 1e-12);
+  // It went on looking after the deepest region held the target.
+  ScriptedAnalyzer stopping(target);
+  EXPECT_GT(r.snapshots, MakeSearchPolicy("best-first")->Run(stopping, SearchOptions()).snapshots);
+}
+
+TEST(RegionSearchTest, RejectScopeSearchEndsOnTheFirstRejection) {
+  const Eigen::Vector2d target(0.4, 0.3);  // in the last initial region, not the first
+  SearchOptions o;
+  o.reject = SearchOptions::Reject::kSearch;
+  ScriptedAnalyzer analyzer(target);
+  const SearchResult r = MakeSearchPolicy("best-first")->Run(analyzer, o);
+  EXPECT_EQ(r.status, SearchStatus::kAbsent);
+  EXPECT_EQ(r.snapshots, 1);
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_EQ(r.steps[0].outcome, RegionOutcome::kRejected);
+  ScriptedAnalyzer dropping(target);
+  EXPECT_EQ(MakeSearchPolicy("best-first")->Run(dropping, SearchOptions()).status, SearchStatus::kFound);
+}
+
+TEST(RegionSearchTest, TheInitialSplitSetsTheFirstLooks) {
+  for (const auto& [rows, cols] : {std::pair{1, 1}, std::pair{2, 3}, std::pair{3, 2}, std::pair{4, 4}}) {
+    SearchOptions o;
+    o.initial_rows = rows;
+    o.initial_cols = cols;
+    ScriptedAnalyzer analyzer(std::nullopt);
+    const SearchResult r = MakeSearchPolicy("best-first")->Run(analyzer, o);
+    EXPECT_EQ(r.status, SearchStatus::kAbsent);
+    EXPECT_EQ(r.snapshots, rows * cols) << rows << " x " << cols;
+    EXPECT_NEAR(analyzer.looked.front().half.x(), 1.14 / cols / 2, 1e-12);
+    EXPECT_NEAR(analyzer.looked.front().half.y(), 1.14 / rows / 2, 1e-12);
+  }
 }
 
 TEST(RegionSearchTest, AbsentObjectRejectsEveryInitialRegion) {
   ScriptedAnalyzer analyzer(std::nullopt);
   const SearchResult r = MakeSearchPolicy("best-first")->Run(analyzer, SearchOptions());
   EXPECT_EQ(r.status, SearchStatus::kAbsent);
-  EXPECT_EQ(r.snapshots, 4);
+  EXPECT_EQ(r.snapshots, 6);  // the paper's 6 images when the object is not there
   for (const SearchStep& s : r.steps) EXPECT_EQ(s.outcome, RegionOutcome::kRejected);
 }
 
@@ -91,10 +171,11 @@ TEST(RegionSearchTest, BudgetsStopTheSearchAndSaySo) {
 
 TEST(RegionSearchTest, LawnmowerCoversTheFinestGridInBoustrophedonOrder) {
   SearchOptions o;
+  o.max_snapshots = 200;
   const std::vector<Region> grid = FinestRegions(o);
-  ASSERT_EQ(grid.size(), 64u);
+  ASSERT_EQ(grid.size(), 96u);  // (2 x 4) x (3 x 4)
   EXPECT_GT(grid[1].centre.y(), grid[0].centre.y());
-  EXPECT_LT(grid[9].centre.y(), grid[8].centre.y());  // second row runs back
+  EXPECT_LT(grid[9].centre.y(), grid[8].centre.y());  // second row of 8 runs back
   ScriptedAnalyzer analyzer(Eigen::Vector2d(0.5, 0.5));
   const SearchResult r = MakeSearchPolicy("lawnmower")->Run(analyzer, o);
   EXPECT_EQ(r.status, SearchStatus::kFound);
@@ -111,10 +192,12 @@ TEST_P(SearchPolicyConformance, FindsTheObjectAnywhereAndReportsAbsence) {
   for (const Eigen::Vector2d& target : {Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(-0.52, 0.1),
                                         Eigen::Vector2d(0.05, -0.4), Eigen::Vector2d(-0.3, -0.3)}) {
     ScriptedAnalyzer analyzer(target);
-    const SearchResult r = policy->Run(analyzer, SearchOptions());
+    SearchOptions o;
+    o.max_snapshots = 200;
+    const SearchResult r = policy->Run(analyzer, o);
     ASSERT_EQ(r.status, SearchStatus::kFound) << target.transpose();
     EXPECT_NEAR((r.location->centre_B.head<2>() - target).norm(), 0.0, 1e-12);
-    EXPECT_LE(r.snapshots, 64);
+    EXPECT_LE(r.snapshots, 96);
   }
   ScriptedAnalyzer nothing(std::nullopt);
   const SearchResult r = policy->Run(nothing, SearchOptions());
@@ -135,6 +218,13 @@ TEST(RegionSearchTest, BadOptionsAndPolicyNamesAreErrors) {
   o.min_prob = 0.95;
   EXPECT_THROW(MakeSearchPolicy("best-first")->Run(analyzer, o), Error);
   EXPECT_THROW(MakeSearchPolicy("spiral"), Error);
+  SearchOptions split;
+  split.initial_cols = 0;
+  EXPECT_THROW(MakeSearchPolicy("best-first")->Run(analyzer, split), Error);
+  EXPECT_THROW(ParseRegionPrior("flat", "search: field 'region_prior'"), Error);
+  EXPECT_THROW(ParseReject("all", "search: field 'reject'"), Error);
+  EXPECT_EQ(ParseRegionPrior("fixed", "x"), SearchOptions::RegionPrior::kFixed);
+  EXPECT_EQ(ParseReject("search", "x"), SearchOptions::Reject::kSearch);
 }
 
 }  // namespace

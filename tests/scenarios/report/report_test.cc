@@ -29,7 +29,7 @@ GreenBoxTrial Trial(int index, bool present) {
   for (int k = 0; k < 3; ++k) {
     planner::SearchStep s;
     s.region.centre = Eigen::Vector2d(0.285 * (k % 2 ? 1 : -1), 0.285 * (k > 1 ? 1 : -1));
-    s.region.half = 0.285;
+    s.region.half = Eigen::Vector2d::Constant(0.285);
     s.outcome = k == 2 && present ? planner::RegionOutcome::kFound : planner::RegionOutcome::kRejected;
     s.probability = k == 2 && present ? 0.95 : 0.02 * index;
     t.result.steps.push_back(s);

@@ -67,7 +67,7 @@ TEST(DatasetTrainingTest, TheReaderGivesBackWhatTheGeneratorRendered) {
 
 TEST(DatasetTrainingTest, CptCountsOverADatasetAreLabelledByItsGroundTruth) {
   GreenBoxTrainingOptions train;
-  train.placements = 1;
+  train.samples_per_class = 60;
   train.width = 320;
   train.height = 240;
   std::ostringstream log;

@@ -82,7 +82,7 @@ class GreenBoxExperimentTest : public ::testing::Test {
   static void SetUpTestSuite() {
     model_dir_ = ::testing::TempDir() + "/green_box_experiment_test_model";
     GreenBoxTrainingOptions train;  // a small model: these tests check the interface, not the search's quality
-    train.placements = 1;
+    train.samples_per_class = 60;
     train.width = 320;
     train.height = 240;
     std::ostringstream log;

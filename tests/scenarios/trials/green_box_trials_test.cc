@@ -9,6 +9,7 @@
 #include "scenarios/setup/green_box_setup.h"
 #include "scenarios/training/green_box_training.h"
 #include "scenarios/trials/green_box_trials.h"
+#include "sim/check.h"
 #include "tests/support/mujoco_test.h"
 
 namespace seeksim::scenarios {
@@ -19,7 +20,7 @@ class GreenBoxClosedLoopTest : public ::testing::Test {
   static void SetUpTestSuite() {
     model_dir_ = ::testing::TempDir() + "/green_box_test_model";
     GreenBoxTrainingOptions train;
-    train.placements = 2;
+    train.samples_per_class = 150;
     std::ostringstream log;
     TrainGreenBox(train, log).model.Save(model_dir_);
   }
@@ -88,7 +89,7 @@ TEST_F(GreenBoxClosedLoopTest, LostFramesAreRetriedAndTheBoxIsStillFound) {
   EXPECT_GE(s.score.success_rate, 2.0 / 3) << log.str();
 }
 
-TEST_F(GreenBoxClosedLoopTest, FixedPositionsCycleUnderEachLuminosityAndTheDistractorIsPlaced) {
+TEST_F(GreenBoxClosedLoopTest, FixedPositionsCycleUnderEachLuminosityAndTheLookalikesArePlaced) {
   GreenBoxTrialOptions o;
   o.seed = 24;
   o.model_dir = model_dir_;
@@ -97,7 +98,7 @@ TEST_F(GreenBoxClosedLoopTest, FixedPositionsCycleUnderEachLuminosityAndTheDistr
   o.positions = {Eigen::Vector3d(0.35, 0.30, 0), Eigen::Vector3d(-0.30, -0.38, 1.0)};
   o.luminosities = {0.6, 1.4};
   o.trials = 4;
-  o.distractor = true;
+  o.lookalikes_min = o.lookalikes_max = 2;
   std::ostringstream log;
   const GreenBoxSummary s = RunGreenBoxTrials(o, log);
   ASSERT_EQ(s.runs.size(), 4u);
@@ -105,12 +106,18 @@ TEST_F(GreenBoxClosedLoopTest, FixedPositionsCycleUnderEachLuminosityAndTheDistr
     EXPECT_EQ(s.runs[i].truth, o.positions[i % 2]);
     EXPECT_EQ(s.runs[i].luminosity, o.luminosities[i / 2]);
     EXPECT_TRUE(s.runs[i].error.empty()) << s.runs[i].error;
+    ASSERT_EQ(s.runs[i].layout.lookalikes.size(), 2u);
+    EXPECT_NE(s.runs[i].layout.lookalikes[0].kind, s.runs[i].layout.lookalikes[1].kind);
   }
   GreenBoxScene scene = GreenBoxScene::Load();
   std::mt19937_64 rng(1);
-  const Eigen::Vector3d d = scene.RandomPlacement(rng);
-  scene.PlaceDistractor(d.x(), d.y());
-  EXPECT_LT((scene.world->body_pose(scene.distractor_body).translation().head<2>() - d.head<2>()).norm(), 1e-9);
+  for (const std::string& kind : LookalikeKinds()) {
+    const int body = scene.lookalike_bodies.at(kind);
+    const Eigen::Vector3d d = scene.RandomPlacement(rng, 0.57, body);
+    scene.PlaceLookalike(kind, d.x(), d.y(), d.z());
+    EXPECT_LT((scene.world->body_pose(body).translation().head<2>() - d.head<2>()).norm(), 1e-9) << kind;
+  }
+  EXPECT_THROW(scene.PlaceLookalike("vase", 0.3, 0.3, 0), Error);
   scene.SetClutter(false);
   for (int b : scene.clutter_bodies) EXPECT_GT(scene.world->body_pose(b).translation().head<2>().norm(), 5.0);
 }

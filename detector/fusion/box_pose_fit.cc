@@ -1,0 +1,212 @@
+#include "detector/fusion/box_pose_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <unsupported/Eigen/NonLinearOptimization>
+#include <unsupported/Eigen/NumericalDiff>
+
+#include "sim/check.h"
+
+namespace seeksim::detector::fusion {
+
+namespace {
+
+Eigen::Isometry3d BoxFrame(const BoxPose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = pose.centre_B;
+  return X;
+}
+
+BoxPose PoseOf(const Eigen::VectorXd& x) { return {Eigen::Vector3d(x[0], x[1], x[2]), x[3]}; }
+
+// Residuals of the outline points of every view against the silhouette at x = (x, y, z, yaw).
+struct SilhouetteResiduals {
+  using Scalar = double;
+  enum { InputsAtCompileTime = Eigen::Dynamic, ValuesAtCompileTime = Eigen::Dynamic };
+  using InputType = Eigen::VectorXd;
+  using ValueType = Eigen::VectorXd;
+  using JacobianType = Eigen::MatrixXd;
+
+  const std::vector<BoxObservation>* views;
+  const std::vector<std::vector<cv::Point2d>>* points;  // per view, the points in use
+  BoxDimensions box;
+  int count = 0;
+
+  int inputs() const { return 4; }
+  int values() const { return count; }
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
+    const BoxPose pose = PoseOf(x);
+    int k = 0;
+    for (size_t v = 0; v < views->size(); ++v) {
+      const std::vector<cv::Point2d> hull = ProjectSilhouette(pose, box, (*views)[v].X_BC, (*views)[v].K);
+      for (const cv::Point2d& p : (*points)[v]) f[k++] = hull.empty() ? 1e3 : SignedDistance(hull, p);
+    }
+    return 0;
+  }
+};
+
+// Evenly spaced outline points away from the image border.
+std::vector<cv::Point2d> UsablePoints(const BoxObservation& view, const BoxFitOptions& o) {
+  std::vector<cv::Point2d> inside;
+  for (const cv::Point2d& p : view.outline) {
+    if (p.x >= o.border_px && p.y >= o.border_px && p.x <= view.K.width - 1 - o.border_px &&
+        p.y <= view.K.height - 1 - o.border_px) {
+      inside.push_back(p);
+    }
+  }
+  if (static_cast<int>(inside.size()) <= o.outline_samples) return inside;
+  std::vector<cv::Point2d> sampled;
+  for (int i = 0; i < o.outline_samples; ++i) sampled.push_back(inside[i * inside.size() / o.outline_samples]);
+  return sampled;
+}
+
+struct Pass {
+  Eigen::VectorXd x;
+  bool converged = false;
+};
+
+Pass Minimize(const std::vector<BoxObservation>& views, const std::vector<std::vector<cv::Point2d>>& points,
+              const BoxDimensions& box, Eigen::VectorXd x, int max_iterations) {
+  SilhouetteResiduals f{&views, &points, box, 0};
+  for (const auto& p : points) f.count += static_cast<int>(p.size());
+  Eigen::NumericalDiff<SilhouetteResiduals, Eigen::Central> diff(f, 1e-6);
+  Eigen::LevenbergMarquardt<decltype(diff)> lm(diff);
+  lm.parameters.maxfev = max_iterations * 10;
+  const int status = lm.minimize(x);
+  return {x, status >= 1 && status <= 4};
+}
+
+}  // namespace
+
+std::array<Eigen::Vector3d, 8> BoxCorners(const BoxPose& pose, const BoxDimensions& box) {
+  const Eigen::Isometry3d X = BoxFrame(pose);
+  std::array<Eigen::Vector3d, 8> corners;
+  for (int i = 0; i < 8; ++i) {
+    corners[i] = X * Eigen::Vector3d((i & 1 ? 0.5 : -0.5) * box.length, (i & 2 ? 0.5 : -0.5) * box.width,
+                                     (i & 4 ? 0.5 : -0.5) * box.height);
+  }
+  return corners;
+}
+
+std::array<Eigen::Vector3d, 4> TopFaceCorners(const BoxPose& pose, const BoxDimensions& box) {
+  const Eigen::Isometry3d X = BoxFrame(pose);
+  const double a = box.length / 2, b = box.width / 2, c = box.height / 2;
+  return {X * Eigen::Vector3d(-a, -b, c), X * Eigen::Vector3d(a, -b, c), X * Eigen::Vector3d(a, b, c),
+          X * Eigen::Vector3d(-a, b, c)};
+}
+
+std::vector<cv::Point2d> ProjectSilhouette(const BoxPose& pose, const BoxDimensions& box, const Eigen::Isometry3d& X_BC,
+                                           const sim::CameraIntrinsics& K) {
+  const Eigen::Isometry3d X_CB = X_BC.inverse();
+  std::vector<cv::Point2d> projected;
+  std::vector<cv::Point2f> for_hull;
+  for (const Eigen::Vector3d& corner : BoxCorners(pose, box)) {
+    const auto uv = K.Project(X_CB * corner);
+    if (!uv) return {};
+    projected.emplace_back(uv->x(), uv->y());
+    for_hull.emplace_back(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
+  }
+  std::vector<int> order;
+  cv::convexHull(for_hull, order, false, false);
+  std::vector<cv::Point2d> hull;
+  for (int i : order) hull.push_back(projected[i]);
+  return hull;
+}
+
+double SignedDistance(const std::vector<cv::Point2d>& poly, const cv::Point2d& p) {
+  double nearest = INFINITY;
+  int positive = 0, negative = 0;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const cv::Point2d a = poly[i], b = poly[(i + 1) % poly.size()];
+    const cv::Point2d ab = b - a, ap = p - a;
+    const double length2 = ab.dot(ab);
+    const double t = length2 > 0 ? std::clamp(ap.dot(ab) / length2, 0.0, 1.0) : 0.0;
+    const cv::Point2d d = ap - t * ab;
+    nearest = std::min(nearest, std::sqrt(d.dot(d)));
+    const double cross = ab.x * ap.y - ab.y * ap.x;
+    positive += cross > 0;
+    negative += cross < 0;
+  }
+  const bool inside = positive == 0 || negative == 0;
+  return inside ? nearest : -nearest;
+}
+
+BoxPose TriangleSimilarityPose(const BoxObservation& view, const BoxDimensions& box, double focal_px) {
+  SEEKSIM_THROW_UNLESS(view.outline.size() >= 3, "TriangleSimilarityPose: the blob's outline has "
+                                                     << view.outline.size() << " points");
+  std::vector<cv::Point2f> outline;
+  for (const cv::Point2d& p : view.outline) outline.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  const cv::RotatedRect rect = cv::minAreaRect(outline);
+  const double long_px = std::max(1.0f, std::max(rect.size.width, rect.size.height));
+  // Algorithm 3: distance = width * F / pixels (here the long side) to the top face; the centre is half a box further.
+  const double distance = box.length * focal_px / long_px;
+  BoxPose pose;
+  const Eigen::Vector3d ray = view.K.Backproject(rect.center.x, rect.center.y, 1.0);
+  pose.centre_B = view.X_BC * (ray * (distance + box.height / 2));
+  const double angle = rect.angle * M_PI / 180 + (rect.size.width >= rect.size.height ? 0.0 : M_PI / 2);
+  const Eigen::Vector3d axis_B = view.X_BC.linear() * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
+  pose.yaw = std::atan2(axis_B.y(), axis_B.x());
+  return pose;
+}
+
+BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions& box, const BoxPose& initial,
+                  const BoxFitOptions& o) {
+  SEEKSIM_THROW_UNLESS(!views.empty(), "FitBoxPose: no view");
+  std::vector<std::vector<cv::Point2d>> points;
+  int total = 0;
+  for (const BoxObservation& v : views) {
+    points.push_back(UsablePoints(v, o));
+    total += static_cast<int>(points.back().size());
+  }
+  SEEKSIM_THROW_UNLESS(total >= 6, "FitBoxPose: " << total << " usable outline points (at least 6 needed)");
+  Eigen::VectorXd x(4);
+  x << initial.centre_B.x(), initial.centre_B.y(), initial.centre_B.z(), initial.yaw;
+  Pass pass = Minimize(views, points, box, x, o.max_iterations);
+
+  // Second pass without the outliers of the first.
+  SilhouetteResiduals f{&views, &points, box, total};
+  Eigen::VectorXd r(total);
+  f(pass.x, r);
+  std::vector<double> magnitudes(r.data(), r.data() + total);
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + total / 2, magnitudes.end(),
+                   [](double a, double b) { return std::abs(a) < std::abs(b); });
+  const double cut = std::max(o.trim_px, 3 * std::abs(magnitudes[total / 2]));
+  std::vector<std::vector<cv::Point2d>> kept(points.size());
+  int k = 0, kept_total = 0;
+  for (size_t v = 0; v < points.size(); ++v) {
+    for (const cv::Point2d& p : points[v]) {
+      if (std::abs(r[k++]) <= cut) kept[v].push_back(p), ++kept_total;
+    }
+  }
+  if (kept_total >= 6 && kept_total < total) pass = Minimize(views, kept, box, pass.x, o.max_iterations);
+  else kept = points, kept_total = total;
+
+  BoxFit fit;
+  fit.pose = PoseOf(pass.x);
+  fit.pose.yaw = std::remainder(fit.pose.yaw, M_PI);  // a box looks the same turned half a turn
+  fit.converged = pass.converged;
+  fit.points = kept_total;
+  fit.views = static_cast<int>(views.size());
+  SilhouetteResiduals g{&views, &kept, box, kept_total};
+  Eigen::VectorXd rk(kept_total);
+  g(pass.x, rk);
+  fit.rms_px = std::sqrt(rk.squaredNorm() / kept_total);
+  return fit;
+}
+
+std::vector<cv::Point2d> BlobOutline(const cv::Mat& mask) {
+  SEEKSIM_THROW_UNLESS(!mask.empty() && mask.type() == CV_8UC1, "BlobOutline: the mask is empty or not 8-bit");
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) return {};
+  const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+  std::vector<cv::Point2d> outline;
+  for (const cv::Point& p : *largest) outline.emplace_back(p.x, p.y);
+  return outline;
+}
+
+}  // namespace seeksim::detector::fusion

@@ -1,0 +1,76 @@
+#pragma once
+// The known box's pose from colour images alone (seed 001, Algorithm 3 and
+// section 7's refinement on the approach path). A view contributes the
+// outline of the box's blob and the camera pose the arm reports. The box is
+// taken to lie flat (roll = pitch = 0), so its pose is (x, y, z, yaw).
+//   1. Triangle similarity: distance = length * F / pixels, with the blob's
+//      long side and the calibrated focal length F, back-projected through
+//      the blob's centre, gives the first guess; the blob's axis its yaw.
+//   2. Least squares over every view (Eigen's Levenberg-Marquardt): each
+//      outline point's signed distance to the box's projected silhouette.
+//      A second pass drops outline points far off the fit (an occluder's
+//      edge, the image border), so a partly hidden box still fits.
+// The same fit serves one snapshot and the whole approach: more views at
+// other positions pin down the distance that one view gets only from size.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "sim/camera_model.h"
+
+namespace seeksim::detector::fusion {
+
+// The known object: full sizes in metres.
+struct BoxDimensions {
+  double length = 0.12, width = 0.08, height = 0.05;
+};
+
+struct BoxPose {
+  Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();
+  double yaw = 0;  // rad, of the long side about base z
+};
+
+// One view of the box: its blob's outline (image pixels) and the camera.
+struct BoxObservation {
+  std::vector<cv::Point2d> outline;
+  Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
+  sim::CameraIntrinsics K;
+};
+
+struct BoxFit {
+  BoxPose pose;
+  double rms_px = 0;       // outline points kept, RMS distance to the silhouette
+  int points = 0;          // outline points kept
+  int views = 0;
+  bool converged = false;
+};
+
+struct BoxFitOptions {
+  int outline_samples = 48;        // per view, evenly along the outline
+  double border_px = 2;            // outline points this close to the image border are not the box's edge
+  double trim_px = 3;              // second pass: drop points farther than max(trim_px, 3 x median)
+  int max_iterations = 60;
+};
+
+// The 8 corners of the box at `pose`.
+std::array<Eigen::Vector3d, 8> BoxCorners(const BoxPose& pose, const BoxDimensions& box);
+// The 4 corners of its top face, in order around it.
+std::array<Eigen::Vector3d, 4> TopFaceCorners(const BoxPose& pose, const BoxDimensions& box);
+// The convex silhouette of the box seen at X_BC (image pixels); empty when a corner is behind the camera.
+std::vector<cv::Point2d> ProjectSilhouette(const BoxPose& pose, const BoxDimensions& box, const Eigen::Isometry3d& X_BC,
+                                           const sim::CameraIntrinsics& K);
+// Signed distance of p to a convex polygon's boundary: positive inside.
+double SignedDistance(const std::vector<cv::Point2d>& convex, const cv::Point2d& p);
+
+// Step 1: Algorithm 3's distance along the blob centre's ray, and the blob's axis as yaw.
+BoxPose TriangleSimilarityPose(const BoxObservation& view, const BoxDimensions& box, double focal_px);
+// Step 2 from `initial`. Throws seeksim::Error on no view or an outline of fewer than 6 points.
+BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions& box, const BoxPose& initial,
+                  const BoxFitOptions& options = {});
+
+// The outline of an 8-bit blob mask (the largest outer contour), sampled for the fit.
+std::vector<cv::Point2d> BlobOutline(const cv::Mat& mask);
+
+}  // namespace seeksim::detector::fusion

@@ -1,0 +1,124 @@
+#include "scenarios/training/model_cache.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "scenarios/experiments/scene_catalog.h"
+#include "sim/check.h"
+
+namespace seeksim::scenarios {
+namespace fs = std::filesystem;
+
+namespace {
+
+// FNV-1a, 64 bits: a stable hash of bytes (std::hash is not stable across builds).
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void Add(const std::string& bytes) {
+    for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+    Add8(bytes.size());
+  }
+  void Add8(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xff)) * 1099511628211ull;
+  }
+};
+
+std::string Bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string OptionsText(const GreenBoxTrainingOptions& o) {
+  nlohmann::json j = {{"seed", o.seed},
+                      {"samples_per_class", o.samples_per_class},
+                      {"luminosities", o.luminosities},
+                      {"width", o.width},
+                      {"height", o.height},
+                      {"laplace", o.laplace},
+                      {"lookalike_rate", o.lookalike_rate},
+                      {"present_rate", o.present_rate},
+                      {"color_sigma", o.noise.color_sigma},
+                      {"noise_enabled", o.noise.enabled()},
+                      {"floor_z", o.fusion.floor_z},
+                      {"min_blob_fraction", o.fusion.min_blob_fraction}};
+  return j.dump();
+}
+
+// Holds an exclusive lock on `path` for its lifetime.
+class FileLock {
+ public:
+  explicit FileLock(const std::string& path) : fd_(::open(path.c_str(), O_CREAT | O_RDWR, 0644)) {
+    SEEKSIM_THROW_UNLESS(fd_ >= 0, "cannot open the model cache's lock file '" << path << "'");
+    SEEKSIM_THROW_UNLESS(::flock(fd_, LOCK_EX) == 0, "cannot lock '" << path << "'");
+  }
+  ~FileLock() {
+    ::flock(fd_, LOCK_UN);
+    ::close(fd_);
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+}  // namespace
+
+std::string DefaultCacheRoot() {
+  if (const char* c = std::getenv("SEEKSIM_CACHE"); c && *c) return c;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return (fs::path(x) / "seeksim").string();
+  if (const char* h = std::getenv("HOME"); h && *h) return (fs::path(h) / ".cache" / "seeksim").string();
+  return (fs::temp_directory_path() / "seeksim-cache").string();
+}
+
+std::string GreenBoxModelKey(const GreenBoxTrainingOptions& o) {
+  Fnv fnv;
+  fnv.Add(OptionsText(o));
+  fnv.Add(Bytes("/proc/self/exe"));
+  // The scene and every model file it may include, in a fixed order.
+  const fs::path models = fs::path(ResolveScene("st12_green_box").path).parent_path().parent_path();
+  std::vector<fs::path> files;
+  for (const char* dir : {"scenes", "st12", "objects", "textures"}) {
+    if (!fs::is_directory(models / dir)) continue;
+    for (const auto& e : fs::directory_iterator(models / dir)) {
+      if (e.is_regular_file()) files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    fnv.Add(f.filename().string());
+    fnv.Add(Bytes(f));
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv.h));
+  return hex;
+}
+
+std::string CachedGreenBoxModel(const GreenBoxTrainingOptions& o, const std::string& root, std::ostream& progress) {
+  const std::string key = GreenBoxModelKey(o);
+  const fs::path entry = fs::path(root) / ("green_box_model-" + key);
+  if (fs::exists(entry / "model.json")) return entry.string();
+  std::error_code ec;
+  fs::create_directories(root, ec);
+  SEEKSIM_THROW_UNLESS(fs::is_directory(root), "cannot create the model cache '" << root << "' (set SEEKSIM_CACHE)");
+  const FileLock lock((fs::path(root) / ("green_box_model-" + key + ".lock")).string());
+  if (fs::exists(entry / "model.json")) return entry.string();  // another process trained it while we waited
+  progress << "no trained green-box detector for this build in " << root << ": training one now (seeksim train-cpt, "
+           << o.samples_per_class << " samples a class; once per build)\n";
+  const fs::path tmp = fs::path(root) / ("green_box_model-" + key + ".tmp-" + std::to_string(::getpid()));
+  fs::remove_all(tmp, ec);
+  TrainGreenBox(o, progress).model.Save(tmp.string());
+  fs::rename(tmp, entry);
+  progress << "trained detector cached in " << entry.string() << "\n";
+  return entry.string();
+}
+
+}  // namespace seeksim::scenarios
