@@ -31,9 +31,18 @@ TextureSensor::TextureSensor(const std::vector<cv::Mat>& faces_grey, const Textu
   }
 }
 
+namespace {
+cv::Mat HighPass(const cv::Mat& grey, double sigma) {
+  cv::Mat f, low;
+  grey.convertTo(f, CV_32F);
+  cv::GaussianBlur(f, low, cv::Size(), sigma);
+  return f - low;
+}
+}  // namespace
+
 double TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px) const {
   SEEKSIM_THROW_UNLESS(!grey.empty() && grey.type() == CV_8UC1, "TextureSensor: the image is empty or not grey");
-  const cv::Mat observed = RectifyFace(grey, corners_px, face_);
+  const cv::Mat observed = HighPass(RectifyFace(grey, corners_px, face_), options_.highpass_sigma_px);
   // The camera saw the face's long side over this many pixels: blur the templates to match.
   const cv::Point2d side = corners_px[1] - corners_px[0];
   const double seen = std::min(1.0, std::hypot(side.x, side.y) / face_.width);
@@ -41,14 +50,16 @@ double TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4
   const cv::Rect inner(s, s, face_.width - 2 * s, face_.height - 2 * s);
   double best = 0;
   for (const cv::Mat& f : faces_) {
-    cv::Mat t = f;
+    cv::Mat t = f;  // the template itself, or a blurred copy (never written into: it is shared)
     if (seen < 0.95) {
-      cv::Mat small;
+      cv::Mat small, blurred;
       cv::resize(f, small, cv::Size(), std::max(seen, 0.05), std::max(seen, 0.05), cv::INTER_AREA);
-      cv::resize(small, t, face_, 0, 0, cv::INTER_LINEAR);
+      cv::resize(small, blurred, face_, 0, 0, cv::INTER_LINEAR);
+      t = blurred;
     }
     cv::Mat response;
-    cv::matchTemplate(observed, t(inner), response, cv::TM_CCOEFF_NORMED);
+    const cv::Mat high = HighPass(t, options_.highpass_sigma_px);
+    cv::matchTemplate(observed, high(inner), response, cv::TM_CCOEFF_NORMED);
     double lo = 0, hi = 0;
     cv::minMaxLoc(response, &lo, &hi);
     if (std::isfinite(hi)) best = std::max(best, hi);

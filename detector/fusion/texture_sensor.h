@@ -5,7 +5,9 @@
 // view of it, 1 px per mm) and compared with matchTemplate, normalized
 // correlation with a few pixels of slack, against the five template views
 // (either half turn, since the fit cannot tell). Each template is first
-// blurred to the resolution the camera saw the face at. Score: the best
+// blurred to the resolution the camera saw the face at. Both are compared
+// high-passed (minus a Gaussian blur of `highpass_sigma_px`): shading across
+// a plain tin's top or a lit box's face is not print. Score: the best
 // correlation, clamped to [0, 1]; a plain-coloured face scores near 0.
 
 #include <array>
@@ -15,7 +17,8 @@
 namespace seeksim::detector::fusion {
 
 struct TextureOptions {
-  int slack_px = 6;  // shift tolerated between the rectified face and a template (face pixels)
+  int slack_px = 6;             // shift tolerated between the rectified face and a template (face pixels)
+  double highpass_sigma_px = 4;  // face pixels
 };
 
 // The image's quadrilateral `corners_px` (top face, in order around it) warped onto a `face`-sized image.

@@ -208,7 +208,7 @@ class Trainer {
     std::uniform_real_distribution<double> d(-half, half);
     for (int attempt = 0; attempt < 50; ++attempt) {
       const Eigen::Vector2d p = v.centre + Eigen::Vector2d(d(rng_), d(rng_));
-      if (scene_.Clear(p, 0.03, moving)) return p;
+      if (scene_.Clear(p, 0.09, moving)) return p;  // the moving object's own half diagonal and a gap
     }
     return std::nullopt;
   }
