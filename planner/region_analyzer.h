@@ -28,26 +28,27 @@ struct RegionAnalysis {
   double travel_m = 0;         // camera path length
 };
 
+// What approaching a FOUND estimate gave: the refined estimate, the evidence of the approach views
+// about the object at the estimate (the search's second look), and the snapshots taken.
+struct Refinement {
+  std::optional<detector::fusion::BoxEstimate> estimate;
+  detector::fusion::Evidence evidence;
+  int snapshots = 0;
+};
+
 class RegionAnalyzer {
  public:
   virtual ~RegionAnalyzer() = default;
   RegionAnalysis Analyze(const Region& region, const std::vector<Region>& children) {
     return DoAnalyze(region, children);
   }
-  // After a FOUND: approach the estimate and refine it; returns the refined
-  // estimate and the snapshots it took.
-  std::optional<detector::fusion::BoxEstimate> Refine(const detector::fusion::BoxEstimate& estimate, int* snapshots) {
-    return DoRefine(estimate, snapshots);
-  }
+  // After a FOUND: approach the estimate, refine it and say what the closer views saw there.
+  Refinement Refine(const detector::fusion::BoxEstimate& estimate) { return DoRefine(estimate); }
   virtual std::string name() const = 0;
 
  protected:
   virtual RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) = 0;
-  virtual std::optional<detector::fusion::BoxEstimate> DoRefine(const detector::fusion::BoxEstimate& estimate,
-                                                                int* snapshots) {
-    *snapshots = 0;
-    return estimate;
-  }
+  virtual Refinement DoRefine(const detector::fusion::BoxEstimate& estimate) { return {estimate, {}, 0}; }
 };
 
 }  // namespace seeksim::planner

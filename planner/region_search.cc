@@ -104,15 +104,25 @@ class Ledger {
   void Record(const Region& r, RegionOutcome outcome, double p, std::string message = "") {
     result_.steps.push_back({r, outcome, p, std::move(message)});
   }
+  // A FOUND at posterior p: approach and refine. Returns the refined estimate and its posterior when
+  // the approach views keep it at or above max_prob, else records the region as rejected on approach.
+  std::optional<std::pair<detector::fusion::BoxEstimate, double>> Confirm(const Region& region, double p,
+                                                                          const detector::fusion::BoxEstimate& location) {
+    const Refinement r = analyzer_.Refine(location);
+    result_.refine_snapshots += r.snapshots;
+    result_.snapshots += r.snapshots;
+    const double confirmed = r.evidence.Posterior(p);
+    if (confirmed >= o_.max_prob && r.estimate) {
+      Record(region, RegionOutcome::kFound, confirmed);
+      return std::make_pair(*r.estimate, confirmed);
+    }
+    ++result_.rejected_on_approach;
+    Record(region, RegionOutcome::kRejected, confirmed, "rejected on approach (FOUND at " + std::to_string(p) + ")");
+    return std::nullopt;
+  }
   SearchResult Finish(SearchStatus status, double p, std::optional<detector::fusion::BoxEstimate> location) {
     result_.status = status;
     result_.probability = p;
-    if (status == SearchStatus::kFound && location) {
-      int extra = 0;
-      location = analyzer_.Refine(*location, &extra);
-      result_.refine_snapshots = extra;
-      result_.snapshots += extra;
-    }
     result_.location = location;
     if (result_.message.empty()) result_.message = SearchStatusName(status);
     return result_;
@@ -159,16 +169,16 @@ class BestFirstSearch final : public SearchPolicy {
       const double p = a.evidence.Posterior(paper ? region.probability : o.prior);
       if (deepest) {
         if (o.found_at_max_depth && p >= o.max_prob && a.location) {
-          ledger.Record(region, RegionOutcome::kFound, p);
-          return ledger.Finish(SearchStatus::kFound, p, a.location);
+          if (const auto c = ledger.Confirm(region, p, *a.location)) return ledger.Finish(SearchStatus::kFound, c->second, c->first);
+          continue;
         }
         ledger.Record(region, RegionOutcome::kUnknown, p);
         if (p > best_p && a.location) best_p = p, best_location = a.location;
         continue;
       }
       if (p >= o.max_prob && a.location) {
-        ledger.Record(region, RegionOutcome::kFound, p);
-        return ledger.Finish(SearchStatus::kFound, p, a.location);
+        if (const auto c = ledger.Confirm(region, p, *a.location)) return ledger.Finish(SearchStatus::kFound, c->second, c->first);
+        continue;
       }
       if (p < o.min_prob) {
         ledger.Record(region, RegionOutcome::kRejected, p);
@@ -205,8 +215,8 @@ class ExhaustiveSearch : public SearchPolicy {
       }
       const double p = a.evidence.Posterior(o.prior);
       if (p >= o.max_prob && a.location) {
-        ledger.Record(region, RegionOutcome::kFound, p);
-        return ledger.Finish(SearchStatus::kFound, p, a.location);
+        if (const auto c = ledger.Confirm(region, p, *a.location)) return ledger.Finish(SearchStatus::kFound, c->second, c->first);
+        continue;
       }
       ledger.Record(region, p < o.min_prob ? RegionOutcome::kRejected : RegionOutcome::kUnknown, p);
       if (p > best_p && a.location) best_p = p, best_location = a.location;

@@ -5,7 +5,11 @@
 // Best-first (Algorithms 1 and 2): the initial rows x cols split enters a
 // priority queue with prior / #splits; the head region is looked at; the
 // analyzer's evidence and the region's prior give its posterior p (Eq. 5):
-//   FOUND   p >= max_prob      -> stop, refine the location while approaching
+//   FOUND   p >= max_prob      -> approach the estimate (refining it): the
+//                                 approach views' evidence updates p; if it
+//                                 stays >= max_prob the search stops FOUND,
+//                                 else the region is rejected on approach
+//                                 and the search goes on (the second look)
 //   REJECT  p <  min_prob      -> the region is dropped (reject: region), or
 //                                 the search ends "absent" (reject: search,
 //                                 Algorithm 1 read literally)
@@ -73,6 +77,7 @@ struct SearchResult {
   std::vector<SearchStep> steps;   // regions looked at, in order
   int snapshots = 0;               // including the refinement
   int refine_snapshots = 0;
+  int rejected_on_approach = 0;    // FOUND hypotheses the approach views did not confirm
   int lost_views = 0;              // looks whose frame was lost or whose detection failed
   double time_s = 0;               // simulated
   double travel_m = 0;

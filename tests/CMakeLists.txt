@@ -30,6 +30,8 @@ seeksim_test(scenarios_experiments_scene_catalog_test seeksim_experiments scenar
 seeksim_test(scenarios_cli_test seeksim_cli scenarios/cli/cli_test.cc)
 add_dependencies(scenarios_cli_test seeksim)
 seeksim_test(detector_fusion_bayes_net_test seeksim_detector detector/fusion/bayes_net_test.cc)
+seeksim_test(detector_fusion_box_pose_fit_test seeksim_planner detector/fusion/box_pose_fit_test.cc)
+seeksim_test(detector_fusion_sensors_test seeksim_detector detector/fusion/sensors_test.cc)
 seeksim_test(planner_region_search_test seeksim_planner planner/region_search_test.cc)
 seeksim_test(planner_pointing_ray_test seeksim_planner planner/pointing_ray_test.cc)
 seeksim_test(planner_world_model_test seeksim_planner planner/world_model_test.cc)
@@ -61,6 +63,7 @@ add_test(NAME slurm_array_test
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_array_test.sh $<TARGET_FILE:seeksim> ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_array_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 seeksim_test(scenarios_training_dataset_training_test seeksim_training scenarios/training/dataset_training_test.cc)
+seeksim_test(scenarios_training_green_box_training_test seeksim_training scenarios/training/green_box_training_test.cc)
 seeksim_test(scenarios_report_report_test seeksim_report scenarios/report/report_test.cc)
 seeksim_test(scenarios_datasets_frame_source_test seeksim_datasets scenarios/datasets/frame_source_test.cc)
 # The rooms stack one way: no include runs against the order sim < detector < planner < scenarios/...

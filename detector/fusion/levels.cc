@@ -35,6 +35,7 @@ LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<do
   const double cut[3][2] = {{0.90, 0.01}, {0.97, 0.03}, {0.99, 0.10}};
   double t[3];
   for (int k = 0; k < 3; ++k) t[k] = 0.5 * (Quantile(absent, cut[k][0]) + Quantile(present, cut[k][1]));
+  t[2] = std::max(t[2], Quantile(absent, 0.995) + 0.001);
   t[0] = std::clamp(t[0], 0.001, 0.998);
   t[1] = std::clamp(t[1], t[0] + 0.001, 0.999);
   t[2] = std::clamp(t[2], t[1] + 0.001, 1.0);

@@ -28,7 +28,9 @@ Level Discretize(double score, const LevelThresholds& thresholds);
 // present scores, so that Rejected holds most absent samples and Found most
 // present ones:
 //   unlikely: absent 90% and present 1%;   likely: absent 97% and present 3%;
-//   found:    absent 99% and present 10%;
+//   found:    absent 99% and present 10%, and at least 0.001 above the
+//             absent 99.5%: at most one absent sample in 200 is Found, even
+//             when look-alikes share a score with far views of the target;
 // then each is kept at least 0.001 above the one before (a score of 0 is
 // always Rejected). Throws when either class has no sample.
 LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<double> absent);

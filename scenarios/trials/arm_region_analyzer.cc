@@ -122,33 +122,36 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
   return a;
 }
 
-std::optional<detector::fusion::BoxEstimate> ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstimate& estimate,
-                                                                        int* snapshots) {
-  *snapshots = 0;
-  // Approach: views straight above the current estimate, closer each time; the pose is then fitted to
+planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstimate& estimate) {
+  planner::Refinement r;
+  r.estimate = estimate;
+  // Approach: views straight above the current estimate, closer each time. Each view's fused
+  // evidence about the object at the estimate multiplies in (the second look); the pose is fitted to
   // the FOUND view and every approach view together (least squares over all of them).
-  detector::fusion::BoxEstimate current = estimate;
   std::vector<detector::fusion::BoxObservation> approach;
   for (double height : options_.refine_heights) {
-    Shot shot = Capture(current.centre_B.head<2>(), height);
-    if (shot.lost) ++*snapshots;
+    Shot shot = Capture(r.estimate->centre_B.head<2>(), height);
+    if (shot.lost) ++r.snapshots;
     if (!shot.ok) continue;
-    ++*snapshots;
-    std::optional<detector::fusion::BoxEstimate> seen;
+    ++r.snapshots;
     try {
-      // The candidate near the estimate, not any green blob in the view.
-      Region near;
-      near.centre = current.centre_B.head<2>();
+      Region near;  // the estimate's surroundings, not any green blob in the view
+      near.centre = r.estimate->centre_B.head<2>();
       near.half = Eigen::Vector2d::Constant(detector_->model().box.length);
-      seen = detector_->Localize(Prepare(shot), RegionRoi(near, floor_z_, shot.frame.intrinsics, shot.X_BC_reported));
+      const auto prepared = Prepare(shot);
+      const detector::fusion::ImageRegion roi = RegionRoi(near, floor_z_, shot.frame.intrinsics, shot.X_BC_reported);
+      const detector::fusion::Evidence e = detector_->Likelihoods(detector_->Score(prepared, roi));
+      r.evidence.given_present *= e.given_present;
+      r.evidence.given_absent *= e.given_absent;
+      if (const auto seen = detector_->Localize(prepared, roi)) {
+        approach.insert(approach.end(), seen->views.begin(), seen->views.end());
+        r.estimate = detector_->Refit(estimate, approach);
+      }
     } catch (const std::exception&) {
-      continue;  // a failed refinement view leaves the estimate as it was
+      continue;  // a failed refinement view leaves the estimate and the evidence as they were
     }
-    if (!seen) continue;
-    approach.insert(approach.end(), seen->views.begin(), seen->views.end());
-    current = detector_->Refit(estimate, approach);
   }
-  return current;
+  return r;
 }
 
 }  // namespace seeksim::scenarios

@@ -35,8 +35,7 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
 
  protected:
   RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) override;
-  std::optional<detector::fusion::BoxEstimate> DoRefine(const detector::fusion::BoxEstimate& estimate,
-                                                        int* snapshots) override;
+  planner::Refinement DoRefine(const detector::fusion::BoxEstimate& estimate) override;
 
  private:
   struct Shot {

@@ -25,6 +25,7 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
   j["snapshots"] = t.result.snapshots;
   j["lost_views"] = t.result.lost_views;
   j["refine_snapshots"] = t.result.refine_snapshots;
+  j["rejected_on_approach"] = t.result.rejected_on_approach;
   j["sim_time_s"] = t.result.time_s;
   j["travel_m"] = t.result.travel_m;
   j["success"] = t.success;

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "scenarios/experiments/derived_seed.h"
-#include "scenarios/training/green_box_training.h"
+#include "scenarios/training/model_cache.h"
 #include "scenarios/trials/detection_experiment.h"
 #include "scenarios/trials/green_box_experiment.h"
 #include "sim/check.h"
@@ -80,13 +80,12 @@ TEST(DetectionExperimentTest, AGridPointChangesTheTemplateAndABadNameIsAnError) 
 class GreenBoxExperimentTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    model_dir_ = ::testing::TempDir() + "/green_box_experiment_test_model";
     GreenBoxTrainingOptions train;  // a small model: these tests check the interface, not the search's quality
     train.samples_per_class = 60;
     train.width = 320;
     train.height = 240;
     std::ostringstream log;
-    TrainGreenBox(train, log).model.Save(model_dir_);
+    model_dir_ = CachedGreenBoxModel(train, ::testing::TempDir() + "/seeksim_model_cache", log);
   }
   static std::string model_dir_;
 };

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "scenarios/setup/green_box_setup.h"
-#include "scenarios/training/green_box_training.h"
+#include "scenarios/training/model_cache.h"
 #include "scenarios/trials/green_box_trials.h"
 #include "sim/check.h"
 #include "tests/support/mujoco_test.h"
@@ -18,11 +18,11 @@ namespace {
 class GreenBoxClosedLoopTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    model_dir_ = ::testing::TempDir() + "/green_box_test_model";
+    // One training for every test of this binary, whichever process gets there first (model_cache.h).
     GreenBoxTrainingOptions train;
-    train.samples_per_class = 150;
+    train.samples_per_class = 400;
     std::ostringstream log;
-    TrainGreenBox(train, log).model.Save(model_dir_);
+    model_dir_ = CachedGreenBoxModel(train, ::testing::TempDir() + "/seeksim_model_cache", log);
   }
   static std::string model_dir_;
 };
@@ -54,6 +54,22 @@ TEST_F(GreenBoxClosedLoopTest, AbsentBoxIsNotFound) {
   EXPECT_EQ(s.score.success_rate, 1.0) << log.str();
 }
 
+TEST_F(GreenBoxClosedLoopTest, ALookalikeAloneInTheWorkspaceEndsAbsent) {
+  // The round tin and the bottle pack pass the colour test; shape and texture must reject them.
+  GreenBoxTrialOptions o;
+  o.trials = 2;
+  o.absent_rate = 1.0;
+  o.seed = 31;
+  o.model_dir = model_dir_;
+  o.lookalikes_min = o.lookalikes_max = 1;
+  o.lookalike_kinds = {"tin", "bottle_pack"};
+  std::ostringstream log;
+  const GreenBoxSummary s = RunGreenBoxTrials(o, log);
+  for (const GreenBoxTrial& t : s.runs) ASSERT_EQ(t.layout.lookalikes.size(), 1u);
+  EXPECT_EQ(s.score.false_positives, 0) << log.str();
+  EXPECT_EQ(s.score.success_rate, 1.0) << log.str();
+}
+
 TEST_F(GreenBoxClosedLoopTest, AFailingDetectorIsRecordedNotFatal) {
   GreenBoxTrialOptions o;
   o.trials = 2;
@@ -80,7 +96,7 @@ TEST_F(GreenBoxClosedLoopTest, AFailingDetectorIsRecordedNotFatal) {
 TEST_F(GreenBoxClosedLoopTest, LostFramesAreRetriedAndTheBoxIsStillFound) {
   GreenBoxTrialOptions o;
   o.trials = 3;
-  o.seed = 21;
+  o.seed = 23;  // seed 21's 16 looks happen to draw no drop at 0.3
   o.model_dir = model_dir_;
   o.view.faults.Set("dropped_frame", 0.3);
   std::ostringstream log;

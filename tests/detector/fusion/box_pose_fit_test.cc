@@ -1,0 +1,103 @@
+// The monocular box pose: triangle similarity, the silhouette least squares over one and several
+// views, robustness to a hidden part of the outline.
+
+#include "detector/fusion/box_pose_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "planner/region.h"
+#include "sim/check.h"
+
+namespace seeksim::detector::fusion {
+namespace {
+
+const BoxDimensions kBox;
+
+sim::CameraIntrinsics Camera() { return sim::CameraIntrinsics::FromFovy(45 * M_PI / 180, 640, 480); }
+
+// The box's silhouette at `pose` seen from X_BC, drawn as a mask, and its outline.
+BoxObservation View(const BoxPose& pose, const Eigen::Isometry3d& X_BC, const cv::Rect& hidden = {}) {
+  BoxObservation v;
+  v.K = Camera();
+  v.X_BC = X_BC;
+  std::vector<cv::Point> polygon;
+  for (const cv::Point2d& p : ProjectSilhouette(pose, kBox, X_BC, v.K)) polygon.emplace_back(cvRound(p.x), cvRound(p.y));
+  cv::Mat mask = cv::Mat::zeros(480, 640, CV_8UC1);
+  cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
+  if (hidden.area() > 0) mask(hidden & cv::Rect(0, 0, 640, 480)).setTo(0);
+  v.outline = BlobOutline(mask);
+  return v;
+}
+
+double YawError(double a, double b) { return std::abs(std::remainder(a - b, M_PI)); }
+
+TEST(BoxPoseFitTest, SignedDistanceIsPositiveInsideAndZeroOnTheBoundary) {
+  const std::vector<cv::Point2d> square = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  EXPECT_NEAR(SignedDistance(square, {5, 5}), 5.0, 1e-12);
+  EXPECT_NEAR(SignedDistance(square, {10, 5}), 0.0, 1e-12);
+  EXPECT_NEAR(SignedDistance(square, {13, 5}), -3.0, 1e-12);
+  EXPECT_NEAR(SignedDistance(square, {13, 14}), -5.0, 1e-12);
+}
+
+TEST(BoxPoseFitTest, TriangleSimilarityGivesTheDistanceFromTheApparentLength) {
+  const BoxPose truth{Eigen::Vector3d(0.30, 0.05, 0.025), 0.0};
+  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, 0.05}, 0.55, 0.0);
+  const BoxPose guess = TriangleSimilarityPose(View(truth, X_BC), kBox, Camera().fx);
+  // Within a few percent of the distance: the blob's long side includes a sliver of side face.
+  EXPECT_LT((guess.centre_B - truth.centre_B).norm(), 0.03);
+  EXPECT_LT(YawError(guess.yaw, truth.yaw), 3 * M_PI / 180);
+}
+
+TEST(BoxPoseFitTest, OneViewFitsThePoseInThreeDimensionsWithinAMillimetre) {
+  for (const BoxPose& truth : {BoxPose{Eigen::Vector3d(0.32, -0.12, 0.025), 0.5}, BoxPose{Eigen::Vector3d(0.25, 0.10, 0.025), -1.2}}) {
+    const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, -0.05}, 0.45, 0.0);
+    const BoxObservation view = View(truth, X_BC);
+    BoxPose start = TriangleSimilarityPose(view, kBox, Camera().fx);
+    const BoxFit fit = FitBoxPose({view}, kBox, start);
+    EXPECT_TRUE(fit.converged);
+    EXPECT_LT((fit.pose.centre_B - truth.centre_B).norm(), 0.001) << fit.pose.centre_B.transpose();
+    EXPECT_LT(YawError(fit.pose.yaw, truth.yaw), 0.5 * M_PI / 180);
+    EXPECT_LT(fit.rms_px, 1.0);
+  }
+}
+
+TEST(BoxPoseFitTest, AllViewsTogetherPinTheDistanceThatOneFarViewLeavesLoose) {
+  const BoxPose truth{Eigen::Vector3d(0.28, 0.20, 0.025), 0.3};
+  std::vector<BoxObservation> views;
+  for (const auto& [x, y, h] : {std::tuple{0.10, 0.25, 0.85}, std::tuple{0.28, 0.20, 0.35}, std::tuple{0.30, 0.18, 0.25}}) {
+    views.push_back(View(truth, planner::LookDownPose({x, y}, h, 0.0)));
+  }
+  const BoxPose start{truth.centre_B + Eigen::Vector3d(0.02, -0.015, 0.03), truth.yaw + 0.1};
+  const BoxFit far = FitBoxPose({views.front()}, kBox, start);
+  const BoxFit all = FitBoxPose(views, kBox, start);
+  EXPECT_EQ(all.views, 3);
+  EXPECT_LT((all.pose.centre_B - truth.centre_B).norm(), 0.001);
+  EXPECT_LE((all.pose.centre_B - truth.centre_B).norm(), (far.pose.centre_B - truth.centre_B).norm() + 1e-4);
+}
+
+TEST(BoxPoseFitTest, AHiddenCornerIsTrimmedAway) {
+  const BoxPose truth{Eigen::Vector3d(0.30, 0.0, 0.025), 0.2};
+  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, 0.0}, 0.40, 0.0);
+  const BoxObservation whole = View(truth, X_BC);
+  std::vector<cv::Point2f> pts;
+  for (const cv::Point2d& p : whole.outline) pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  const cv::Rect box = cv::boundingRect(pts);
+  const BoxObservation part = View(truth, X_BC, cv::Rect(box.x, box.y, box.width / 3, box.height / 3));
+  const BoxFit fit = FitBoxPose({part}, kBox, TriangleSimilarityPose(whole, kBox, Camera().fx));
+  EXPECT_LT((fit.pose.centre_B - truth.centre_B).norm(), 0.003);
+  EXPECT_LT(fit.points, 48);  // the occluded edge's points were dropped
+}
+
+TEST(BoxPoseFitTest, NoViewOrTooFewPointsAreErrors) {
+  EXPECT_THROW(FitBoxPose({}, kBox, BoxPose{}), Error);
+  BoxObservation v;
+  v.K = Camera();
+  v.outline = {{1, 1}, {2, 2}};
+  EXPECT_THROW(FitBoxPose({v}, kBox, BoxPose{}), Error);
+  EXPECT_THROW(TriangleSimilarityPose(v, kBox, 500), Error);
+}
+
+}  // namespace
+}  // namespace seeksim::detector::fusion

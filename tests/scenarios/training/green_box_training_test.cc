@@ -1,0 +1,82 @@
+// Seed 001's training: balanced region samples, look-alikes among the negatives, cut-offs learned
+// from the training's own scores, the paper's tables beside ours, and the model cache.
+
+#include "scenarios/training/green_box_training.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "scenarios/training/model_cache.h"
+#include "sim/check.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+GreenBoxTrainingOptions Small() {
+  GreenBoxTrainingOptions o;
+  o.samples_per_class = 60;
+  o.width = 320;
+  o.height = 240;
+  return o;
+}
+
+TEST(GreenBoxTrainingTest, SamplesAreBalancedAndTheCutOffsComeFromThem) {
+  std::ostringstream log;
+  const GreenBoxTrainingResult r = TrainGreenBox(Small(), log);
+  int present = 0;
+  for (const ScoreSample& s : r.samples) present += s.present;
+  EXPECT_EQ(present, 60);
+  EXPECT_EQ(static_cast<int>(r.samples.size()), 120);
+  EXPECT_GE(r.present_seen, 60);
+  EXPECT_GE(r.absent_seen, 60);
+  // Every CPT row counts its class's 60 samples; the cut-offs are the ones its samples give.
+  for (int s = 0; s < detector::fusion::kNumSensors; ++s) {
+    for (int o = 0; o < 2; ++o) {
+      double total = 0;
+      for (double c : r.model.cpt.counts()[s][o]) total += c;
+      EXPECT_DOUBLE_EQ(total, 60.0);
+    }
+  }
+  const detector::fusion::FusionOptions learned = LearnCutoffs(r.samples, detector::fusion::FusionOptions{});
+  EXPECT_DOUBLE_EQ(r.model.options.texture.found, learned.texture.found);
+  EXPECT_DOUBLE_EQ(r.model.options.shape.likely, learned.shape.likely);
+  EXPECT_NE(r.model.options.texture.found, detector::fusion::FusionOptions{}.texture.found);
+  EXPECT_NE(log.str().find("region samples:"), std::string::npos);
+  // The tables print the paper's rows beside ours.
+  EXPECT_NE(FormatCptTables(r.model.cpt).find("0.964"), std::string::npos);  // paper Table 1, T, C_Found
+}
+
+TEST(GreenBoxTrainingTest, LaplaceZeroKeepsThePlainCountsAndBadOptionsAreErrors) {
+  GreenBoxTrainingOptions o = Small();
+  o.laplace = 0;
+  std::ostringstream log;
+  EXPECT_DOUBLE_EQ(TrainGreenBox(o, log).model.cpt.laplace(), 0.0);
+  for (auto bad : {+[](GreenBoxTrainingOptions& x) { x.samples_per_class = 5; },
+                   +[](GreenBoxTrainingOptions& x) { x.laplace = -1; },
+                   +[](GreenBoxTrainingOptions& x) { x.luminosities = {}; },
+                   +[](GreenBoxTrainingOptions& x) { x.lookalike_rate = 2; }}) {
+    GreenBoxTrainingOptions b = Small();
+    bad(b);
+    EXPECT_THROW(TrainGreenBox(b, log), Error);
+  }
+}
+
+TEST(GreenBoxTrainingTest, TheCacheTrainsOnceAndKeysOnTheOptions) {
+  const std::string root = ::testing::TempDir() + "/training_test_cache";
+  std::filesystem::remove_all(root);
+  std::ostringstream first, second;
+  const std::string dir = CachedGreenBoxModel(Small(), root, first);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/model.json"));
+  EXPECT_NE(first.str().find("training one now"), std::string::npos);
+  EXPECT_EQ(CachedGreenBoxModel(Small(), root, second), dir);
+  EXPECT_EQ(second.str(), "");  // loaded, not trained
+  GreenBoxTrainingOptions other = Small();
+  other.seed = 2;
+  EXPECT_NE(GreenBoxModelKey(other), GreenBoxModelKey(Small()));
+  EXPECT_EQ(GreenBoxModelKey(Small()), GreenBoxModelKey(Small()));
+}
+
+}  // namespace
+}  // namespace seeksim::scenarios
