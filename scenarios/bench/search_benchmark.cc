@@ -1,5 +1,6 @@
 #include "scenarios/bench/search_benchmark.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -45,7 +46,11 @@ std::string FormatSearchBenchmark(const SearchBenchmarkResult& r) {
   row("snapshots present, median", b.score.snapshots_present_median, r.lawnmower.score.snapshots_present_median, "<= 10");
   row("snapshots present, worst", b.score.snapshots_present_max, r.lawnmower.score.snapshots_present_max, "<= 15");
   row("snapshots absent, worst", b.score.snapshots_absent_max, r.lawnmower.score.snapshots_absent_max, "<= 6");
-  row("localization error mm, median", b.score.error_mm_median, r.lawnmower.score.error_mm_median, "<= 5");
+  row("false FOUND, fraction of trials", b.score.false_positives / std::max(1.0, 1.0 * b.score.trials),
+      r.lawnmower.score.false_positives / std::max(1.0, 1.0 * r.lawnmower.score.trials), "");
+  row("3D error mm, median", b.score.error_mm_median, r.lawnmower.score.error_mm_median, "<= 5");
+  row("3D error mm, p95", b.score.error_mm_p95, r.lawnmower.score.error_mm_p95, "<= 10");
+  row("yaw error deg, median", b.yaw_error_deg_median, r.lawnmower.yaw_error_deg_median, "");
   row("wall s per trial", b.score.wall_s_per_trial, r.lawnmower.score.wall_s_per_trial, "");
   std::snprintf(line, sizeof line, "snapshots when present, best-first / lawnmower: %.3f (goal <= 0.5)\n", r.snapshot_ratio);
   os << line;
@@ -57,7 +62,19 @@ nlohmann::json SearchBenchmarkJson(const SearchBenchmarkResult& r, const GreenBo
   lawn.policy = "lawnmower";
   GreenBoxTrialOptions best = o;
   best.policy = "best-first";
-  return {{"best_first", SummaryJson(r.best_first, best)},
+  const GreenBoxSummary& b = r.best_first;
+  return {{"scenario", o.scenario},
+          {"trials", b.score.trials},
+          {"success_rate", b.score.success_rate},
+          {"false_found_rate", b.score.false_positives / std::max(1.0, 1.0 * b.score.trials)},
+          {"snapshots_present_median", b.score.snapshots_present_median},
+          {"snapshots_present_max", b.score.snapshots_present_max},
+          {"snapshots_absent_max", b.score.snapshots_absent_max},
+          {"error3d_mm_median", b.score.error_mm_median},
+          {"error3d_mm_p95", b.score.error_mm_p95},
+          {"yaw_error_deg_median", b.yaw_error_deg_median},
+          {"lawnmower_snapshots_present_median", r.lawnmower.score.snapshots_present_median},
+          {"best_first", SummaryJson(r.best_first, best)},
           {"lawnmower", SummaryJson(r.lawnmower, lawn)},
           {"ratio", r.snapshot_ratio},
           {"seed", o.seed}};

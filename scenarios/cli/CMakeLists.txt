@@ -20,6 +20,7 @@ seeksim_library(seeksim_cli
     render_command.cc
     render_verb.cc
     report_verb.cc
+    roc_verb.cc
     robustness_verb.cc
     run_verb.cc
     scenes_verb.cc

@@ -7,26 +7,41 @@
 #include "scenarios/bench/search_benchmark.h"
 #include "scenarios/cli/verb.h"
 #include "scenarios/experiments/build_info.h"
+#include "scenarios/experiments/green_box_scenario.h"
 
 namespace seeksim::scenarios::cli {
 
+namespace {
+struct SearchArgs {
+  std::string scenario = "st12_green_box", model, json;
+  int trials = 0;
+  std::uint64_t seed = 0;
+  double absent_rate = 0;
+};
+}  // namespace
+
 Verb AddBenchSearchVerb(CLI::App& parent) {
-  auto o = std::make_shared<GreenBoxTrialOptions>();
-  auto json = std::make_shared<std::string>();
+  auto a = std::make_shared<SearchArgs>();
   CLI::App* c = parent.add_subcommand("search", "green-box search goals against the lawnmower baseline");
-  c->add_option("--trials", o->trials)->check(CLI::Range(1, 100000));
-  c->add_option("--seed", o->seed);
-  c->add_option("--absent-rate", o->absent_rate)->check(CLI::Range(0.0, 1.0));
-  c->add_option("--model", o->model_dir, "trained detector");
-  AddJsonOption(*c, *json, "write the figures as JSON (headline: ratio)");
-  return {c, [o, json] {
+  c->add_option("--scenario", a->scenario, "a green_box scenario (shipped name or YAML file)");
+  c->add_option("--trials", a->trials)->check(CLI::Range(1, 100000));
+  c->add_option("--seed", a->seed);
+  c->add_option("--absent-rate", a->absent_rate)->check(CLI::Range(0.0, 1.0));
+  c->add_option("--model", a->model, "trained detector (default: the scenario's, or the cached one)");
+  AddJsonOption(*c, a->json, "write the figures as JSON (headline: ratio)");
+  return {c, [c, a] {
+            GreenBoxTrialOptions o = LoadGreenBoxScenario(a->scenario);
+            if (c->count("--trials")) o.trials = a->trials;
+            if (c->count("--seed")) o.seed = a->seed;
+            if (c->count("--absent-rate")) o.absent_rate = a->absent_rate;
+            if (c->count("--model")) o.model_dir = a->model;
             std::ostringstream quiet;
-            const SearchBenchmarkResult r = RunSearchBenchmark(*o, quiet);
-            std::cout << "green-box search, " << o->trials << " seeded trials (seed " << o->seed << ", absent rate "
-                      << o->absent_rate << "), both policies on the same trials\n";
-            nlohmann::json j = SearchBenchmarkJson(r, *o);
+            const SearchBenchmarkResult r = RunSearchBenchmark(o, quiet);
+            std::cout << "green-box search on " << o.scenario << ", " << o.trials << " seeded trials (seed " << o.seed
+                      << ", absent rate " << o.absent_rate << "), both policies on the same trials\n";
+            nlohmann::json j = SearchBenchmarkJson(r, o);
             j["git_revision"] = kGitRevision;
-            PrintAndWrite(FormatSearchBenchmark(r), j, *json, std::cout);
+            PrintAndWrite(FormatSearchBenchmark(r), j, a->json, std::cout);
             return 0;
           }};
 }

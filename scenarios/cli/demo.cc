@@ -11,7 +11,6 @@
 #include "scenarios/interaction/interaction_session.h"
 #include "scenarios/trials/green_box_experiment.h"
 #include "scenarios/cli/render_command.h"
-#include "scenarios/trials/roc.h"
 #include "scenarios/report/trial_plots.h"
 #include "scenarios/experiments/scene_catalog.h"
 #include "sim/world.h"
@@ -60,10 +59,6 @@ void SearchForTheGreenBox(const DemoOptions& options, std::ostream& log) {
   GreenBoxExperiment experiment(trials);
   const Experiment::Report run = experiment.RunReport(log);
   log << "\nscorecard\n" << run.table << "  per-trial JSON: " << trials.out_dir << "/\n";
-  if (run.roc_csv) {
-    PlotRoc(*run.roc_csv, trials.out_dir + "/roc.png");
-    log << "  ROC: " << trials.out_dir << "/roc.png\n";
-  }
 }
 
 // Seed 000: `target` from the Baxter's wrist camera on seeded frames with and without it, scored against

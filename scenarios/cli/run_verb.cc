@@ -53,11 +53,6 @@ int Run(const CLI::App& c, const RunArgs& a) {
   const std::unique_ptr<Experiment> experiment = MakeExperiment(a.scenario, Overrides(c, a));
   const Experiment::Report r = experiment->RunReport(std::cout);
   PrintAndWrite("\n" + r.table, r.json, a.json, std::cout);
-  if (r.roc_csv) {
-    const std::string png = r.roc_csv->substr(0, r.roc_csv->size() - 4) + ".png";
-    PlotRoc(*r.roc_csv, png);
-    std::cout << "ROC over MaxProbValue: " << *r.roc_csv << ", " << png << "\n";
-  }
   return 0;
 }
 

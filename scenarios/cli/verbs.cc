@@ -18,6 +18,7 @@ Verb AddTuneVerb(CLI::App& parent);
 Verb AddLearnOrderVerb(CLI::App& parent);
 Verb AddReportVerb(CLI::App& parent);
 Verb AddTrainCptVerb(CLI::App& parent);
+Verb AddRocVerb(CLI::App& parent);
 Verb AddBenchRenderVerb(CLI::App& parent);
 Verb AddBenchDetectVerb(CLI::App& parent);
 Verb AddBenchGenerateVerb(CLI::App& parent);
@@ -30,7 +31,7 @@ const std::vector<VerbEntry>& Verbs() {
       {"", AddRenderVerb},       {"", AddDetectVerb},       {"", AddTable3Verb},      {"", AddInteractVerb},
       {"", AddDemoVerb},         {"", AddScenesVerb},       {"", AddRunVerb},         {"", AddRobustnessVerb},
       {"", AddGenerateVerb},     {"", AddMergeVerb},        {"", AddTuneVerb},        {"", AddLearnOrderVerb},
-      {"", AddReportVerb},       {"", AddTrainCptVerb},     {"bench", AddBenchRenderVerb},
+      {"", AddReportVerb},       {"", AddTrainCptVerb},     {"", AddRocVerb},          {"bench", AddBenchRenderVerb},
       {"bench", AddBenchDetectVerb}, {"bench", AddBenchGenerateVerb}, {"bench", AddBenchSweepPointVerb},
       {"bench", AddBenchSearchVerb}, {"bench", AddBenchInteractVerb},
   };

@@ -87,7 +87,6 @@ class Experiment {
     Scorecard score;
     std::string table;
     nlohmann::json json;
-    std::optional<std::string> roc_csv;  // an ROC over the run's trials, to be plotted
   };
   // Every trial in order, as Run, reported in the kind's terms; the default is the bare scorecard.
   virtual Report RunReport(std::ostream& progress);

@@ -13,7 +13,6 @@
 #include "scenarios/setup/green_box_setup.h"
 #include "scenarios/trials/green_box_trial_json.h"
 #include "scenarios/report/overlay_drawing.h"
-#include "scenarios/trials/roc.h"
 #include "scenarios/experiments/statistics.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
@@ -173,12 +172,6 @@ void TrialsSection(Page& page, const std::vector<fs::path>& files, int path_tria
                png);
     fs::remove(cdf_data);
     page.Show(png, "cumulative distribution of the localization error of found boxes");
-  }
-  if (present > 0 && present < static_cast<int>(trials.size())) {
-    const std::string csv = page.Image("roc.csv"), png = page.Image("roc.png");
-    WriteRocCsv(ComputeRoc(trials), csv);
-    PlotRoc(csv, png);
-    page.Show(png, "ROC over MaxProbValue (seed 001 Figure 10)");
   }
   GreenBoxScene scene = GreenBoxScene::Load();
   for (int i = 0; i < std::min<int>(path_trials, trials.size()); ++i) {

@@ -144,7 +144,7 @@ DetectionSummary DetectionExperiment::RunSummary(std::ostream& progress) {
 
 Experiment::Report DetectionExperiment::RunReport(std::ostream& progress) {
   const DetectionSummary summary = RunSummary(progress);
-  return {summary.score, FormatDetectionSummary(summary, scenario_), DetectionSummaryJson(summary, scenario_), std::nullopt};
+  return {summary.score, FormatDetectionSummary(summary, scenario_), DetectionSummaryJson(summary, scenario_)};
 }
 
 TrialOutcome DetectionExperiment::DoRunTrial(int index, std::uint64_t) { return DetectionOutcome(RunDetectionTrial(index)); }

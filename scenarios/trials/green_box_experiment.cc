@@ -188,12 +188,7 @@ GreenBoxSummary GreenBoxExperiment::RunSummary(std::ostream& progress) {
 
 Experiment::Report GreenBoxExperiment::RunReport(std::ostream& progress) {
   const GreenBoxSummary summary = RunSummary(progress);
-  Report r{summary.score, FormatSummary(summary, options_), SummaryJson(summary, options_), std::nullopt};
-  if (!options_.out_dir.empty() && summary.score.present > 0 && summary.score.present < summary.score.trials) {
-    r.roc_csv = options_.out_dir + "/roc.csv";
-    WriteRocCsv(ComputeRoc(summary.runs), *r.roc_csv);
-  }
-  return r;
+  return {summary.score, FormatSummary(summary, options_), SummaryJson(summary, options_)};
 }
 
 TrialOutcome GreenBoxExperiment::DoRunTrial(int index, std::uint64_t) { return GreenBoxOutcome(RunGreenBoxTrial(index)); }

@@ -1,46 +1,52 @@
 #include "scenarios/trials/roc.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
+#include <cmath>
 #include <sstream>
 
+#include "scenarios/trials/green_box_trials.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
 
 namespace seeksim::scenarios {
 
-std::vector<RocPoint> ComputeRoc(const std::vector<GreenBoxTrial>& trials) {
-  std::vector<double> present, absent;
-  for (const GreenBoxTrial& t : trials) {
-    double best = 0;
-    for (const planner::SearchStep& s : t.result.steps) best = std::max(best, s.probability);
-    (t.present ? present : absent).push_back(best);
-  }
-  SEEKSIM_THROW_UNLESS(!present.empty() && !absent.empty(),
-                       "ROC needs trials with and without the box (use --absent-rate between 0 and 1); got "
-                           << present.size() << " present and " << absent.size() << " absent");
+std::vector<RocPoint> RerunRoc(const GreenBoxTrialOptions& options, const std::vector<double>& thresholds,
+                               std::ostream& progress) {
+  SEEKSIM_THROW_UNLESS(!thresholds.empty(), "roc: no MaxProbValue given");
   std::vector<RocPoint> roc;
-  for (int i = 0; i <= 100; ++i) {
-    const double t = i / 100.0;
-    RocPoint p;
-    p.threshold = t;
-    p.false_positive_rate = std::count_if(absent.begin(), absent.end(), [&](double b) { return b >= t; }) /
-                            static_cast<double>(absent.size());
-    p.false_negative_rate = std::count_if(present.begin(), present.end(), [&](double b) { return b < t; }) /
-                            static_cast<double>(present.size());
-    roc.push_back(p);
+  for (double t : thresholds) {
+    SEEKSIM_THROW_UNLESS(std::isfinite(t) && t > 0 && t <= 1, "roc: MaxProbValue = " << t << " must be in (0, 1]");
+    GreenBoxTrialOptions o = options;
+    o.out_dir.clear();
+    o.search.max_prob = t;
+    o.search.min_prob = std::min(o.search.min_prob, t / 2);
+    progress << "MaxProbValue " << t << ":\n";
+    const GreenBoxSummary s = RunGreenBoxTrials(o, progress);
+    int present = 0, absent = 0, misses = 0, false_found = 0;
+    for (const GreenBoxTrial& trial : s.runs) {
+      if (trial.present) {
+        ++present;
+        misses += !trial.success;
+      } else {
+        ++absent;
+        false_found += DeclaredFound(trial);
+      }
+    }
+    SEEKSIM_THROW_UNLESS(present > 0 && absent > 0, "roc needs trials with and without the box (an absent rate between 0 "
+                                                    "and 1); got " << present << " present and " << absent << " absent");
+    roc.push_back({t, static_cast<double>(false_found) / absent, static_cast<double>(misses) / present,
+                   s.score.snapshots_mean});
   }
   return roc;
 }
 
 void WriteRocCsv(const std::vector<RocPoint>& roc, const std::string& path) {
   std::ostringstream os;
-  os << "max_prob_value,false_positive_rate,false_negative_rate\n";
-  for (const RocPoint& p : roc) os << p.threshold << "," << p.false_positive_rate << "," << p.false_negative_rate << "\n";
+  os << "max_prob_value,false_positive_rate,false_negative_rate,snapshots_mean\n";
+  for (const RocPoint& p : roc) {
+    os << p.threshold << "," << p.false_positive_rate << "," << p.false_negative_rate << "," << p.snapshots_mean << "\n";
+  }
   sim::WriteTextAtomically(os.str(), path);
 }
-
 
 }  // namespace seeksim::scenarios

@@ -200,7 +200,9 @@ TEST_P(SearchPolicyConformance, FindsTheObjectAnywhereAndReportsAbsence) {
     EXPECT_LE(r.snapshots, 96);
   }
   ScriptedAnalyzer nothing(std::nullopt);
-  const SearchResult r = policy->Run(nothing, SearchOptions());
+  SearchOptions all;
+  all.max_snapshots = 200;  // the exhaustive policies look at all 96 finest regions
+  const SearchResult r = policy->Run(nothing, all);
   EXPECT_EQ(r.status, SearchStatus::kAbsent);
   EXPECT_FALSE(r.declared_present());
 }

@@ -75,8 +75,8 @@ TEST(ReportTest, LinksOnlyImagesItWroteAndRoundTripsTrials) {
   for (auto it = std::sregex_iterator(page.begin(), page.end(), src); it != std::sregex_iterator(); ++it, ++links) {
     EXPECT_TRUE(fs::is_regular_file(dir / (*it)[1].str())) << (*it)[1].str();
   }
-  // Histogram, error CDF, ROC, two search paths, the Pareto plot.
-  EXPECT_EQ(links, 6);
+  // Histogram, error CDF, two search paths, the Pareto plot (the ROC is seeksim roc's: it reruns trials).
+  EXPECT_EQ(links, 5);
   EXPECT_TRUE(fs::is_regular_file(dir / "report" / "search_path_0001.png"));
   // Nothing to report is an error naming what was looked for.
   const fs::path empty = dir / "empty";

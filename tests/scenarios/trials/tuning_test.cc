@@ -117,7 +117,7 @@ TEST(TuningTest, OneAndTwoWorkersGiveTheSameCsv) {
   const std::string dir = ::testing::TempDir() + "/tuning_test";
   std::filesystem::remove_all(dir);
   const std::string model = dir + "/model";
-  Seeksim("train-cpt --placements 1 --width 320 --height 240 --out " + model);
+  Seeksim("train-cpt --samples-per-class 60 --width 320 --height 240 --out " + model);
   const std::string sweep = "tune --scenario st12_green_box --model " + model +
                             " --param MAXDEPTH=2:3 --param MinProbValue=0.1,0.95 --trials 2";
   const std::string one = Seeksim(sweep + " --out " + dir + "/one");
