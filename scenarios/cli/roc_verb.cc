@@ -39,7 +39,7 @@ int Run(const CLI::App& c, const RocArgs& a) {
   nlohmann::json j = {{"scenario", o.scenario}, {"seed", o.seed}, {"trials", o.trials}, {"git_revision", kGitRevision},
                       {"points", nlohmann::json::array()}};
   for (const RocPoint& p : roc) {
-    std::snprintf(line, sizeof line, "  %-14.3f %20.3f %20.3f %16.2f\n", p.threshold, p.false_positive_rate,
+    std::snprintf(line, sizeof line, "  %-14.6g %20.3f %20.3f %16.2f\n", p.threshold, p.false_positive_rate,
                   p.false_negative_rate, p.snapshots_mean);
     table += line;
     j["points"].push_back({{"max_prob_value", p.threshold}, {"false_positive_rate", p.false_positive_rate},

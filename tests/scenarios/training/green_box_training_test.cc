@@ -46,13 +46,14 @@ TEST(GreenBoxTrainingTest, SamplesAreBalancedAndTheCutOffsComeFromThem) {
   EXPECT_NE(log.str().find("region samples:"), std::string::npos);
   // The tables print the paper's rows beside ours.
   EXPECT_NE(FormatCptTables(r.model.cpt).find("0.964"), std::string::npos);  // paper Table 1, T, C_Found
+  // --laplace 0: the same counts, unsmoothed (a level no sample reached has likelihood 0).
+  const detector::fusion::BayesNet plain = CountSamples(r.model, r.samples, 0.0);
+  EXPECT_DOUBLE_EQ(plain.laplace(), 0.0);
+  EXPECT_EQ(plain.counts(), r.model.cpt.counts());
 }
 
-TEST(GreenBoxTrainingTest, LaplaceZeroKeepsThePlainCountsAndBadOptionsAreErrors) {
-  GreenBoxTrainingOptions o = Small();
-  o.laplace = 0;
+TEST(GreenBoxTrainingTest, BadOptionsAreErrorsBeforeAnyRendering) {
   std::ostringstream log;
-  EXPECT_DOUBLE_EQ(TrainGreenBox(o, log).model.cpt.laplace(), 0.0);
   for (auto bad : {+[](GreenBoxTrainingOptions& x) { x.samples_per_class = 5; },
                    +[](GreenBoxTrainingOptions& x) { x.laplace = -1; },
                    +[](GreenBoxTrainingOptions& x) { x.luminosities = {}; },
@@ -67,10 +68,12 @@ TEST(GreenBoxTrainingTest, TheCacheTrainsOnceAndKeysOnTheOptions) {
   const std::string root = ::testing::TempDir() + "/training_test_cache";
   std::filesystem::remove_all(root);
   std::ostringstream first, second;
-  const std::string dir = CachedGreenBoxModel(Small(), root, first);
+  GreenBoxTrainingOptions tiny = Small();  // the cache's behaviour, not the model's quality
+  tiny.samples_per_class = 20;
+  const std::string dir = CachedGreenBoxModel(tiny, root, first);
   EXPECT_TRUE(std::filesystem::exists(dir + "/model.json"));
   EXPECT_NE(first.str().find("training one now"), std::string::npos);
-  EXPECT_EQ(CachedGreenBoxModel(Small(), root, second), dir);
+  EXPECT_EQ(CachedGreenBoxModel(tiny, root, second), dir);
   EXPECT_EQ(second.str(), "");  // loaded, not trained
   GreenBoxTrainingOptions other = Small();
   other.seed = 2;
