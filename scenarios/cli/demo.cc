@@ -47,9 +47,11 @@ void SearchForTheGreenBox(const DemoOptions& options, std::ostream& log) {
     log << "training the green-box detector in simulation (seeksim train-cpt) ...\n";
     GreenBoxTrainingOptions train;
     train.seed = options.seed;
+    train.samples_per_class = 1000;  // about 2 minutes on 2 cores; `seeksim run` trains the full 3000 once per build
     TrainGreenBox(train, log).model.Save(model_dir);
   }
-  GreenBoxTrialOptions trials;
+  // The shipped scenario in the paper's conditions (colour camera, three luminosities, arm pose error).
+  GreenBoxTrialOptions trials = LoadGreenBoxScenario("st12_green_box");
   trials.trials = options.trials;
   trials.seed = options.seed;
   trials.absent_rate = 1.0 / 3.0;
