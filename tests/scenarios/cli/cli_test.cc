@@ -192,6 +192,24 @@ TEST(CliTest, RunRejectsUnknownScenarioAndPolicy) {
   EXPECT_THAT(r.output, HasSubstr("spiral"));
 }
 
+TEST(CliTest, TheSearchSemanticsFlagsAndRocRejectBadValues) {
+  CliRun r = Seeksim("run st12_green_box --trials 1 --initial-split 2by3");
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.output, HasSubstr("--initial-split = '2by3' must be ROWSxCOLS"));
+  r = Seeksim("run st12_green_box --trials 1 --reject everything");
+  EXPECT_THAT(r.output, HasSubstr("--reject = 'everything' must be region or search"));
+  r = Seeksim("run st12_green_box --trials 1 --sensor lidar");
+  EXPECT_THAT(r.output, HasSubstr("--sensor = 'lidar' must be colour or rgbd"));
+  r = Seeksim("run drawer_detection --trials 1 --region-prior fixed");
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.output, HasSubstr("--region-prior does not apply to drawer_detection"));
+  r = Seeksim("roc --max-prob 0.9,1.5 --trials 2 --model /no/model --out " + ::testing::TempDir() + "/cli_roc");
+  EXPECT_NE(r.status, 0);
+  r = Seeksim("bench search --scenario drawer_detection --trials 1");
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.output, HasSubstr("green_box"));
+}
+
 TEST(CliTest, Table3WritesTheIssuesKeys) {
   const std::string json = ::testing::TempDir() + "/cli_table3.json";
   fs::remove(json);
