@@ -1,6 +1,7 @@
 // Writes the printed faces of the green box and of the printed look-alike (models/textures/*.png).
-// The PNGs are committed; run this only to change them:
-//   cmake --build build --target make_textures && ./build/models/textures/make_textures models/textures
+// The PNGs are committed; run this only to change them (it is not part of the build):
+//   g++ -O2 models/textures/make_textures.cc -o /tmp/make_textures $(pkg-config --cflags --libs opencv4)
+//   /tmp/make_textures models/textures
 // Both are drawn in one green family so that the colour sensor cannot tell them apart: the box's
 // print (a wordmark, a logo, a band of small type and bars) is what its shape and texture sensors
 // learn; the look-alike carries other words and stripes.
