@@ -65,6 +65,11 @@ SensorNoiseOptions SensorNoiseOptions::StMc33() {
   return o;
 }
 
+const std::vector<std::string>& SensorNoiseOptions::PresetNames() {
+  static const std::vector<std::string> names = {"none", "xtion", "st_mc33"};
+  return names;
+}
+
 SensorNoiseOptions SensorNoiseOptions::FromName(const std::string& name) {
   if (name == "none") return Perfect();
   if (name == "xtion") return Xtion();

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "sim/rgbd_frame.h"
 
@@ -41,7 +42,9 @@ struct SensorNoiseOptions {
   // Sentech ST-MC33-like colour board camera (seed 001's hand camera): colour noise only
   // (sigma 3 in 8-bit units); a colour camera gives no depth (see models/README.md).
   static SensorNoiseOptions StMc33();
-  // By preset name: "none", "xtion" or "st_mc33". Throws on others.
+  // The preset names, in order: none, xtion, st_mc33.
+  static const std::vector<std::string>& PresetNames();
+  // By preset name (one of PresetNames()). Throws on others.
   static SensorNoiseOptions FromName(const std::string& name);
 
   bool enabled() const;

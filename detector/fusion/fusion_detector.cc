@@ -173,7 +173,8 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
   for (const cv::Point2d& q : BlobOutline(c.mask)) c.view.outline.push_back(q + cv::Point2d(bounds.tl()));
   if (c.view.outline.size() < 8) return c;
   const double focal = model_.focal_px > 0 ? model_.focal_px : frame.intrinsics.fx;
-  c.fit = FitBoxPose({c.view}, model_.box, TriangleSimilarityPose(c.view, model_.box, focal));
+  c.guess = TriangleSimilarityPose(c.view, model_.box, focal);
+  c.fit = FitBoxPose({c.view}, model_.box, c.guess);
   c.silhouette = ProjectSilhouette(c.fit.pose, model_.box, X_BC, frame.intrinsics);
   std::array<cv::Point2d, 4> face;
   const Eigen::Isometry3d X_CB = X_BC.inverse();
@@ -263,7 +264,6 @@ std::optional<BoxEstimate> FusionDetector::Localize(const Prepared& p, const Ima
   if (region.empty()) return std::nullopt;
   const Candidate* c = Best(p, region);
   if (!c || c->fit.points == 0) return std::nullopt;
-  const double focal = model_.focal_px > 0 ? model_.focal_px : p.frame->intrinsics.fx;
   BoxEstimate e = FromDepth(p, *c).value_or(BoxEstimate{});
   if (!e.from_depth) {
     e.centre_B = c->fit.pose.centre_B;
@@ -271,8 +271,7 @@ std::optional<BoxEstimate> FusionDetector::Localize(const Prepared& p, const Ima
   }
   e.pixels = c->area;
   e.fit_rms_px = c->fit.rms_px;
-  e.triangle_distance = (TriangleSimilarityPose(c->view, model_.box, focal).centre_B - p.X_BC.translation()).norm() -
-                        model_.box.height / 2;
+  e.triangle_distance = (c->guess.centre_B - p.X_BC.translation()).norm() - model_.box.height / 2;
   e.views = {c->view};
   e.corners_B = BoxCorners(BoxPose{e.centre_B, e.yaw}, model_.box);
   return e;

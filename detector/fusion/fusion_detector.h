@@ -89,6 +89,7 @@ struct Candidate {
   cv::Point2f centre;            // image pixels
   int area = 0;
   BoxObservation view;
+  BoxPose guess;                 // Algorithm 3's triangle-similarity pose, the fit's start
   BoxFit fit;
   std::vector<cv::Point2d> silhouette;
   ShapeSensor::Parts shape;

@@ -11,7 +11,6 @@
 #include "scenarios/interaction/interaction_session.h"
 #include "scenarios/trials/green_box_experiment.h"
 #include "scenarios/cli/render_command.h"
-#include "scenarios/report/trial_plots.h"
 #include "scenarios/experiments/scene_catalog.h"
 #include "sim/world.h"
 

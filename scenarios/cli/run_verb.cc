@@ -9,7 +9,7 @@
 #include "planner/region_search.h"
 #include "scenarios/cli/experiment_kinds.h"
 #include "scenarios/cli/verb.h"
-#include "scenarios/report/trial_plots.h"
+#include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios::cli {
 namespace {
@@ -80,7 +80,7 @@ Verb AddRunVerb(CLI::App& parent) {
       ->check(CLI::Range(0.0, 1000.0));
   c->add_option("--pose-error-deg", a->pose_error_deg, "injected arm pose error, per-axis sigma (deg; green_box)")
       ->check(CLI::Range(0.0, 90.0));
-  c->add_option("--noise", a->noise, "sensor model of the robot camera")->check(CLI::IsMember({"none", "xtion", "st_mc33"}));
+  c->add_option("--noise", a->noise, "sensor model of the robot camera")->check(CLI::IsMember(sim::SensorNoiseOptions::PresetNames()));
   c->add_option("--sensor", a->sensor, "what reaches the detector (green_box): colour | rgbd");
   c->add_option("--initial-split", a->initial_split, "the search's initial split ROWSxCOLS (green_box; paper: 2x3)");
   c->add_option("--found-at-max-depth", a->found_at_max_depth, "a region at MAXDEPTH may end the search FOUND (green_box)");

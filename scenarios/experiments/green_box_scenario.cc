@@ -10,6 +10,19 @@
 #include "sim/yaml_fields.h"
 
 namespace seeksim::scenarios {
+
+const std::vector<std::string>& LookalikeKinds() {
+  static const std::vector<std::string> kinds = {"tin", "printed_box", "bottle_pack"};
+  return kinds;
+}
+
+std::string LookalikeKindList() {
+  const std::vector<std::string>& k = LookalikeKinds();
+  std::string list;
+  for (size_t i = 0; i < k.size(); ++i) list += (i == 0 ? "" : i + 1 == k.size() ? " or " : ", ") + k[i];
+  return list;
+}
+
 namespace {
 
 void ParseBox(const YAML::Node& b, const std::string& w, GreenBoxTrialOptions& o) {
@@ -56,8 +69,8 @@ void ParseLookalikes(const YAML::Node& d, const std::string& w, GreenBoxTrialOpt
     SEEKSIM_THROW_UNLESS(!o.lookalike_kinds.empty(), at << ": field 'kinds' must not be empty");
     for (size_t i = 0; i < o.lookalike_kinds.size(); ++i) {
       const std::string& k = o.lookalike_kinds[i];
-      SEEKSIM_THROW_UNLESS(k == "tin" || k == "printed_box" || k == "bottle_pack",
-                           at << ": field 'kinds' has '" << k << "': use tin, printed_box or bottle_pack");
+      SEEKSIM_THROW_UNLESS(std::find(LookalikeKinds().begin(), LookalikeKinds().end(), k) != LookalikeKinds().end(),
+                           at << ": field 'kinds' has '" << k << "': use " << LookalikeKindList());
       SEEKSIM_THROW_UNLESS(std::find(o.lookalike_kinds.begin(), o.lookalike_kinds.begin() + i, k) == o.lookalike_kinds.begin() + i,
                            at << ": field 'kinds' names '" << k << "' twice (the scene has one of each)");
     }

@@ -17,6 +17,11 @@
 
 namespace seeksim::scenarios {
 
+// The look-alikes of models/objects/lookalikes.xml by kind (tin, printed_box, bottle_pack), and the
+// same as "tin, printed_box or bottle_pack" for messages.
+const std::vector<std::string>& LookalikeKinds();
+std::string LookalikeKindList();
+
 struct GreenBoxTrialOptions {
   std::string scenario = "st12_green_box";  // the name it came from (written into the outputs)
   int trials = 10;
@@ -36,7 +41,7 @@ struct GreenBoxTrialOptions {
   // Look-alikes (objects of the box's colour and size): each trial draws how many from
   // [lookalikes_min, lookalikes_max], then which of lookalike_kinds, each at a random clear spot.
   int lookalikes_min = 0, lookalikes_max = 0;
-  std::vector<std::string> lookalike_kinds = {"tin", "printed_box", "bottle_pack"};
+  std::vector<std::string> lookalike_kinds = LookalikeKinds();
   bool occluder = false;            // a low bench over part of the box (or at a random spot without it)
   double colour_jitter = 0;         // each colour channel of the box scaled by U(1 - j, 1) per trial
   planner::SearchOptions search;

@@ -1,6 +1,9 @@
 #include "scenarios/experiments/scenario_fields.h"
 
+#include <algorithm>
+
 #include "sim/check.h"
+#include "sim/sensor_noise.h"
 #include "sim/yaml_fields.h"
 
 namespace seeksim::scenarios {
@@ -24,7 +27,8 @@ sim::FaultOptions ReadFaults(const YAML::Node& root, const std::string& where) {
 
 std::string ReadSensorNoise(const YAML::Node& root, const std::string& fallback, const std::string& where) {
   const std::string noise = yaml::StringOr(root, "sensor_noise", fallback, where);
-  SEEKSIM_THROW_UNLESS(noise == "none" || noise == "xtion" || noise == "st_mc33",
+  const std::vector<std::string>& presets = sim::SensorNoiseOptions::PresetNames();
+  SEEKSIM_THROW_UNLESS(std::find(presets.begin(), presets.end(), noise) != presets.end(),
                        where << ": field 'sensor_noise' = '" << noise << "' must be none, xtion or st_mc33");
   return noise;
 }

@@ -50,11 +50,6 @@ void GreenBoxScene::PlaceBox(double x, double y, double yaw) {
 
 void GreenBoxScene::RemoveBox() { PlaceBox(8.0, 8.0, 0.0); }
 
-const std::vector<std::string>& LookalikeKinds() {
-  static const std::vector<std::string> kinds = {"tin", "printed_box", "bottle_pack"};
-  return kinds;
-}
-
 namespace {
 void PlaceStatic(sim::World& world, int body, double x, double y, double yaw) {
   mjModel& m = world.mutable_model();
@@ -70,7 +65,7 @@ void PlaceStatic(sim::World& world, int body, double x, double y, double yaw) {
 void GreenBoxScene::PlaceLookalike(const std::string& kind, double x, double y, double yaw) {
   SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceLookalike: non-finite placement");
   const auto body = lookalike_bodies.find(kind);
-  SEEKSIM_THROW_UNLESS(body != lookalike_bodies.end(), "look-alike '" << kind << "' is not one of tin, printed_box, bottle_pack");
+  SEEKSIM_THROW_UNLESS(body != lookalike_bodies.end(), "look-alike '" << kind << "' is not one of " << LookalikeKindList());
   PlaceStatic(*world, body->second, x, y, yaw);
   world->Forward();
 }

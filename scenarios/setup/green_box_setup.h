@@ -10,14 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/experiments/green_box_scenario.h"
 #include "sim/arm.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 
 namespace seeksim::scenarios {
-
-// The look-alikes of models/objects/lookalikes.xml by kind: tin, printed_box, bottle_pack.
-const std::vector<std::string>& LookalikeKinds();
 
 struct GreenBoxScene {
   std::unique_ptr<sim::World> world;
