@@ -12,7 +12,9 @@ seeksim_library(seeksim_sim
     ground_truth.cc
     point_cloud.cc
     frame_io.cc
+    files.cc
     yaml_fields.cc
+    json_fields.cc
     fault_injection.cc
   DEPS mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE_DEPS ${CMAKE_DL_LIBS} opencv_imgcodecs TBB::tbb

@@ -96,52 +96,6 @@ cv::Mat LabelPreview(const cv::Mat& geom_labels) {
   return colour;
 }
 
-std::string ReadTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  SEEKSIM_THROW_UNLESS(in.good(), "cannot read '" << path << "'");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-nlohmann::ordered_json ReadJsonFile(const std::string& path) {
-  try {
-    return nlohmann::ordered_json::parse(ReadTextFile(path));
-  } catch (const nlohmann::json::exception& e) {
-    SEEKSIM_THROW(path << ": not valid JSON: " << e.what());
-  }
-}
-
-std::string TemporaryPath(const std::string& path, const std::string& tmp_dir, const std::string& suffix) {
-  if (tmp_dir.empty()) return path + suffix;
-  // Parent directory name too, so that rgb/000001.png and depth/000001.png do not collide.
-  const fs::path p(path);
-  return (fs::path(tmp_dir) / (p.parent_path().filename().string() + "_" + p.filename().string() + suffix)).string();
-}
-
-void WriteImageAtomically(const cv::Mat& image, const std::string& path, const std::string& tmp_dir) {
-  const std::string tmp = TemporaryPath(path, tmp_dir, ".tmp.png");
-  bool ok = false;
-  try {
-    ok = cv::imwrite(tmp, image);
-  } catch (const cv::Exception& e) {
-    ok = false;
-  }
-  SEEKSIM_THROW_UNLESS(ok, "cannot write image '" << path << "'");
-  fs::rename(tmp, path);
-}
-
-void WriteTextAtomically(const std::string& text, const std::string& path, const std::string& tmp_dir) {
-  const std::string tmp = TemporaryPath(path, tmp_dir, ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    SEEKSIM_THROW_UNLESS(out.good(), "cannot write file '" << path << "'");
-  }
-  fs::rename(tmp, path);
-}
-
 WrittenFrame WriteFrame(const RgbdFrame& frame, const std::string& directory,
                         const nlohmann::json& metadata, bool with_cloud) {
   SEEKSIM_THROW_UNLESS(!frame.rgb.empty() && !frame.depth.empty(),

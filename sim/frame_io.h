@@ -6,12 +6,12 @@
 //   labels.png  16-bit model geom id + 1, 0 = background
 //   cloud.pcd   binary PCD, organized, base frame (x forward, y left, z up)
 //   camera.json K, X_BC, size, simulated time, plus caller metadata (seed, scene, ...)
-// Every file is written under a temporary name and renamed, so a reader never
-// sees a half-written file.
+// Every file is written through sim/files.h, so a reader never sees a half-written file.
 
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "sim/files.h"
 #include "sim/rgbd_frame.h"
 
 namespace seeksim::sim {
@@ -45,18 +45,5 @@ WrittenFrame WriteFrame(const RgbdFrame& frame, const std::string& directory,
 // colour per geom (background black). Both BGR, for cv::imwrite.
 cv::Mat DepthPreview(const cv::Mat& depth);
 cv::Mat LabelPreview(const cv::Mat& geom_labels);
-
-// Atomic writes used by every output of the project: the file is written under a temporary name
-// (beside it, or in `tmp_dir` on the same file system, which long runs keep out of their outputs)
-// and renamed into place.
-void WriteImageAtomically(const cv::Mat& image, const std::string& path, const std::string& tmp_dir = "");
-void WriteTextAtomically(const std::string& text, const std::string& path, const std::string& tmp_dir = "");
-// A whole file's bytes, and a JSON file with its keys in file order; both throw naming the file
-// (and the parser's message).
-std::string ReadTextFile(const std::string& path);
-nlohmann::ordered_json ReadJsonFile(const std::string& path);
-
-// The temporary name those writes use for `path`.
-std::string TemporaryPath(const std::string& path, const std::string& tmp_dir, const std::string& suffix);
 
 }  // namespace seeksim::sim

@@ -62,15 +62,21 @@ void CloudInBase(const SensorFrame& frame, PointCloud& cloud) { FillCloud(frame,
 
 void SavePcd(const PointCloud& cloud, const std::string& path, const std::string& tmp_dir) {
   const std::string tmp = TemporaryPath(path, tmp_dir, ".tmp");
-  SEEKSIM_THROW_UNLESS(pcl::io::savePCDFileBinary(tmp, cloud) == 0,
-                       "cannot write point cloud '" << path << "'");
-  std::filesystem::rename(tmp, path);
+  bool written = false;
+  std::string cause;
+  try {
+    written = pcl::io::savePCDFileBinary(tmp, cloud) == 0;
+  } catch (const pcl::PCLException& e) {
+    cause = e.detailedMessage();
+  }
+  if (!written && cause.empty()) cause = WriteFailureCause(std::filesystem::path(tmp).parent_path().string());
+  CommitTemporaryFile(tmp, path, written, cause);
 }
 
 PointCloud::Ptr LoadPcd(const std::string& path) {
   auto cloud = std::make_shared<PointCloud>();
-  SEEKSIM_THROW_UNLESS(std::filesystem::is_regular_file(path) &&
-                           pcl::io::loadPCDFile(path, *cloud) == 0,
+  CheckInputFile(path, "point cloud");
+  SEEKSIM_THROW_UNLESS(pcl::io::loadPCDFile(path, *cloud) == 0,
                        "cannot read point cloud '" << path << "'");
   return cloud;
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sim/check.h"
+#include "sim/files.h"
 
 namespace seeksim::yaml {
 namespace {
@@ -15,6 +16,14 @@ std::string Shown(const YAML::Node& n) {
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
   return "nothing";
+}
+
+// Numbers in messages as written: 2147483647, not 2.14748e+09.
+std::string Exact(double v) {
+  std::ostringstream os;
+  os.precision(15);
+  os << v;
+  return os.str();
 }
 
 double AsNumber(const YAML::Node& n, const std::string& what) {
@@ -34,9 +43,9 @@ const YAML::Node Required(const YAML::Node& map, const std::string& key, const s
 }  // namespace
 
 YAML::Node LoadFile(const std::string& path) {
-  SEEKSIM_THROW_UNLESS(std::filesystem::is_regular_file(path), path << ": no such file");
+  const std::string text = sim::ReadTextFile(path, "YAML file");
   try {
-    return YAML::LoadFile(path);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     SEEKSIM_THROW(path << ": not valid YAML (line " << e.mark.line + 1 << ", column " << e.mark.column + 1 << "): " << e.msg);
   }
@@ -63,7 +72,7 @@ double Number(const YAML::Node& map, const std::string& key, const std::string& 
 
 double NumberIn(const YAML::Node& map, const std::string& key, double lo, double hi, const std::string& where) {
   const double v = Number(map, key, where);
-  SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, where << ": field '" << key << "' = " << v << " is outside [" << lo << ", " << hi << "]");
+  SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, where << ": field '" << key << "' = " << Exact(v) << " is outside [" << Exact(lo) << ", " << Exact(hi) << "]");
   return v;
 }
 
@@ -74,8 +83,9 @@ double NumberOr(const YAML::Node& map, const std::string& key, double fallback, 
 }
 
 int IntegerIn(const YAML::Node& map, const std::string& key, int lo, int hi, const std::string& where) {
-  const double v = NumberIn(map, key, lo, hi, where);
-  SEEKSIM_THROW_UNLESS(v == std::floor(v), where << ": field '" << key << "' = " << v << " is not a whole number");
+  const double v = Number(map, key, where);
+  SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, where << ": field '" << key << "' = " << Exact(v) << " is outside [" << lo << ", " << hi << "]");
+  SEEKSIM_THROW_UNLESS(v == std::floor(v), where << ": field '" << key << "' = " << Exact(v) << " is not a whole number");
   return static_cast<int>(v);
 }
 
@@ -136,7 +146,7 @@ std::vector<double> Numbers(const YAML::Node& map, const std::string& key, doubl
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string at = where + ": field '" + key + "'[" + std::to_string(i) + "]";
     const double v = AsNumber(n[i], at);
-    SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, at << " = " << v << " is outside [" << lo << ", " << hi << "]");
+    SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, at << " = " << Exact(v) << " is outside [" << Exact(lo) << ", " << Exact(hi) << "]");
     out.push_back(v);
   }
   return out;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "sim/check.h"
+#include "sim/json_fields.h"
 
 namespace seeksim::detector::fusion {
 namespace {
@@ -116,28 +117,36 @@ nlohmann::json BackgroundModel::ToJson() const {
 }
 
 BackgroundModel BackgroundModel::FromJson(const nlohmann::json& j, const std::string& source) {
-  SEEKSIM_THROW_UNLESS(j.contains("components") && j["components"].is_array() && !j["components"].empty(),
-                       source << ": field 'background.components' is missing or empty");
-  SEEKSIM_THROW_UNLESS(j.contains("threshold_sigma") && j["threshold_sigma"].is_number() &&
-                           j["threshold_sigma"].get<double>() > 0,
-                       source << ": field 'background.threshold_sigma' is missing or not positive");
+  const std::string where = source + ": background";
+  json::CheckKeys(j, {"threshold_sigma", "open_px", "close_px", "components"}, where);
   BackgroundModel m;
-  m.threshold_ = j["threshold_sigma"].get<double>();
-  m.open_px_ = j.value("open_px", 3);
-  m.close_px_ = j.value("close_px", 5);
-  for (const nlohmann::json& c : j["components"]) {
-    SEEKSIM_THROW_UNLESS(c.contains("weight") && c.contains("mean_hsv") && c.contains("covariance") &&
-                             c["mean_hsv"].size() == 3 && c["covariance"].size() == 9,
-                         source << ": a background component lacks weight, mean_hsv[3] or covariance[9]");
+  m.threshold_ = json::NumberAbove(j, "threshold_sigma", 0, 1e3, where);
+  m.open_px_ = j.contains("open_px") ? static_cast<int>(json::IntegerIn(j, "open_px", 0, 255, where)) : 3;
+  m.close_px_ = j.contains("close_px") ? static_cast<int>(json::IntegerIn(j, "close_px", 0, 255, where)) : 5;
+  const nlohmann::json& components = json::Array(j, "components", -1, where);
+  SEEKSIM_THROW_UNLESS(!components.empty(), where << ": field 'components' is empty");
+  double total_weight = 0;
+  for (size_t k = 0; k < components.size(); ++k) {
+    const std::string at = where + ".components[" + std::to_string(k) + "]";
+    const nlohmann::json& c = components[k];
+    json::CheckKeys(c, {"weight", "mean_hsv", "covariance"}, at);
+    const double weight = json::NumberAbove(c, "weight", 0, 1, at);
+    total_weight += weight;
+    const nlohmann::json& mean = json::Array(c, "mean_hsv", 3, at);
+    const nlohmann::json& covariance = json::Array(c, "covariance", 9, at);
     cv::Matx33d cov;
-    for (int i = 0; i < 9; ++i) cov.val[i] = c["covariance"][i].get<double>();
-    const double det = cv::determinant(cov);
-    SEEKSIM_THROW_UNLESS(std::isfinite(det) && det > 0, source << ": background covariance is not positive definite");
-    m.weights_.push_back(c["weight"].get<double>());
-    m.means_.emplace_back(c["mean_hsv"][0].get<double>(), c["mean_hsv"][1].get<double>(), c["mean_hsv"][2].get<double>());
+    for (int i = 0; i < 9; ++i) cov.val[i] = json::NumberIn(covariance[i], -1e9, 1e9, at + ": field 'covariance[" + std::to_string(i) + "]'");
+    SEEKSIM_THROW_UNLESS(cv::norm(cov - cov.t()) <= 1e-6 * std::max(1.0, cv::norm(cov)), at << ": field 'covariance' is not symmetric");
+    cv::Matx31d eigenvalues;
+    cv::eigen(cov, eigenvalues);
+    SEEKSIM_THROW_UNLESS(eigenvalues(2) > 0, at << ": field 'covariance' is not positive definite (smallest eigenvalue " << eigenvalues(2) << ")");
+    m.weights_.push_back(weight);
+    m.means_.emplace_back(json::NumberIn(mean[0], 0, 180, at + ": field 'mean_hsv[0]'"), json::NumberIn(mean[1], 0, 255, at + ": field 'mean_hsv[1]'"),
+                          json::NumberIn(mean[2], 0, 255, at + ": field 'mean_hsv[2]'"));
     m.inverse_covariances_.push_back(cov.inv());
-    m.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * det));
+    m.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * cv::determinant(cov)));
   }
+  SEEKSIM_THROW_UNLESS(std::abs(total_weight - 1) <= 1e-3, where << ": the components' weights sum to " << total_weight << ", not 1");
   m.BuildTable();
   return m;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/check.h"
+#include "sim/json_fields.h"
 
 namespace seeksim::detector::fusion {
 
@@ -72,27 +73,39 @@ nlohmann::json BayesNet::ToJson() const {
 }
 
 BayesNet BayesNet::FromJson(const nlohmann::json& j, const std::string& source) {
-  auto number = [&](const nlohmann::json& node, const std::string& field) {
-    SEEKSIM_THROW_UNLESS(node.contains(field) && node[field].is_number(),
-                         source << ": field '" << field << "' is missing or not a number");
-    return node[field].get<double>();
-  };
-  SEEKSIM_THROW_UNLESS(j.is_object(), source << ": CPT document is not a JSON object");
-  BayesNet net(number(j, "prior_present"), number(j, "laplace"));
-  SEEKSIM_THROW_UNLESS(j.contains("sensors") && j["sensors"].is_object(), source << ": field 'sensors' is missing");
+  const std::string where = source + ": cpt";
+  json::CheckKeys(j, {"prior_present", "laplace", "levels", "sensors"}, where);
+  const double prior = json::NumberIn(j, "prior_present", 0, 1, where);
+  SEEKSIM_THROW_UNLESS(prior > 0 && prior < 1, where << ": field 'prior_present' = " << prior << " must be in (0, 1)");
+  BayesNet net(prior, json::NumberIn(j, "laplace", 0, 1e6, where));
+  const nlohmann::json& sensors = json::Object(j, "sensors", where);
+  json::CheckKeys(sensors, {kSensorNames[0], kSensorNames[1], kSensorNames[2]}, where + ".sensors");
   for (int s = 0; s < kNumSensors; ++s) {
     const std::string name = kSensorNames[s];
-    SEEKSIM_THROW_UNLESS(j["sensors"].contains(name), source << ": field 'sensors." << name << "' is missing");
-    const nlohmann::json& sensor = j["sensors"][name];
+    const std::string at = where + ".sensors." + name;
+    const nlohmann::json& sensor = json::Object(sensors, name, where + ".sensors");
+    json::CheckKeys(sensor, {"counts_present", "counts_absent", "p_given_present", "p_given_absent"}, at);
     for (const auto& [field, o] : {std::pair<std::string, int>{"counts_present", 1}, {"counts_absent", 0}}) {
-      SEEKSIM_THROW_UNLESS(sensor.contains(field) && sensor[field].is_array() && sensor[field].size() == kNumLevels,
-                           source << ": field 'sensors." << name << "." << field << "' must be 4 counts");
+      const nlohmann::json& counts = json::Array(sensor, field, kNumLevels, at);
       for (int l = 0; l < kNumLevels; ++l) {
-        const nlohmann::json& c = sensor[field][l];
-        SEEKSIM_THROW_UNLESS(c.is_number() && std::isfinite(c.get<double>()) && c.get<double>() >= 0,
-                             source << ": field 'sensors." << name << "." << field << "[" << l << "]' = " << c
-                                    << " must be a count >= 0");
-        net.counts_[s][o][l] = c.get<double>();
+        net.counts_[s][o][l] = json::NumberIn(counts[l], 0, 1e12, at + ": field '" + field + "[" + std::to_string(l) + "]'");
+      }
+    }
+    // The likelihoods are written beside the counts for people to read; they must be what the counts give.
+    for (const auto& [field, present] : {std::pair<std::string, bool>{"p_given_present", true}, {"p_given_absent", false}}) {
+      double total = 0;
+      for (double c : net.counts_[s][present ? 1 : 0]) total += c + net.laplace_;
+      SEEKSIM_THROW_UNLESS(total > 0, at << ": every count of '" << (present ? "counts_present" : "counts_absent")
+                                         << "' is 0 and laplace is 0, so P(" << name << " | O=" << (present ? "T" : "F")
+                                         << ") is undefined: train with both classes or set laplace > 0");
+      if (!sensor.contains(field)) continue;
+      const nlohmann::json& p = json::Array(sensor, field, kNumLevels, at);
+      for (int l = 0; l < kNumLevels; ++l) {
+        const std::string what = at + ": field '" + field + "[" + std::to_string(l) + "]'";
+        const double v = json::NumberIn(p[l], 0, 1, what);
+        const double derived = net.Likelihood(static_cast<Sensor>(s), static_cast<Level>(l), present);
+        SEEKSIM_THROW_UNLESS(std::abs(v - derived) <= 1e-6, what << " = " << v << " is not what the counts give (" << derived
+                                                                  << "); the counts are the model: edit them instead");
       }
     }
   }

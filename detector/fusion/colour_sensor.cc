@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
+#include "sim/json_fields.h"
 
 namespace seeksim::detector::fusion {
 
@@ -12,18 +13,20 @@ nlohmann::json HsvBounds::ToJson() const {
 }
 
 HsvBounds HsvBounds::FromJson(const nlohmann::json& j, const std::string& source) {
+  const std::string where = source + ": colour";
+  json::CheckKeys(j, {"lower_hsv", "upper_hsv"}, where);
   HsvBounds b;
+  // OpenCV's 8-bit HSV: hue in [0, 180], saturation and value in [0, 255].
+  const double top[3] = {180, 255, 255};
   for (const auto& [field, target] : {std::pair<const char*, cv::Scalar*>{"lower_hsv", &b.lower}, {"upper_hsv", &b.upper}}) {
-    SEEKSIM_THROW_UNLESS(j.contains(field) && j[field].is_array() && j[field].size() == 3,
-                         source << ": field 'colour." << field << "' must be three numbers");
+    const nlohmann::json& v = json::Array(j, field, 3, where);
     for (int c = 0; c < 3; ++c) {
-      SEEKSIM_THROW_UNLESS(j[field][c].is_number(), source << ": field 'colour." << field << "[" << c << "]' is not a number");
-      (*target)[c] = j[field][c].get<double>();
+      (*target)[c] = json::NumberIn(v[c], 0, top[c], where + ": field '" + field + "[" + std::to_string(c) + "]'");
     }
   }
   for (int c = 0; c < 3; ++c) {
-    SEEKSIM_THROW_UNLESS(b.lower[c] <= b.upper[c], source << ": colour.lower_hsv[" << c << "] = " << b.lower[c]
-                                                          << " exceeds upper_hsv " << b.upper[c]);
+    SEEKSIM_THROW_UNLESS(b.lower[c] <= b.upper[c], where << ": field 'lower_hsv[" << c << "]' = " << b.lower[c]
+                                                         << " exceeds upper_hsv[" << c << "] = " << b.upper[c]);
   }
   return b;
 }

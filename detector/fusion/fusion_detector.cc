@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
-#include "sim/frame_io.h"
+#include "sim/files.h"
+#include "sim/json_fields.h"
 #include "sim/ground_truth.h"
 
 namespace seeksim::detector::fusion {
@@ -36,14 +36,15 @@ namespace {
 nlohmann::json ThresholdsJson(const LevelThresholds& t) {
   return {{"unlikely", t.unlikely}, {"likely", t.likely}, {"found", t.found}};
 }
-LevelThresholds ThresholdsFrom(const nlohmann::json& j, const std::string& field, const std::string& source) {
-  SEEKSIM_THROW_UNLESS(j.contains(field), source << ": field 'thresholds." << field << "' is missing");
-  LevelThresholds t;
-  for (const auto& [name, value] : {std::pair<const char*, double*>{"unlikely", &t.unlikely}, {"likely", &t.likely}, {"found", &t.found}}) {
-    SEEKSIM_THROW_UNLESS(j[field].contains(name) && j[field][name].is_number(),
-                         source << ": field 'thresholds." << field << "." << name << "' is missing or not a number");
-    *value = j[field][name].get<double>();
-  }
+LevelThresholds ThresholdsFrom(const nlohmann::json& thresholds, const std::string& sensor, const std::string& source) {
+  const std::string where = source + ": thresholds." + sensor;
+  const nlohmann::json& j = json::Object(thresholds, sensor, source + ": thresholds");
+  json::CheckKeys(j, {"unlikely", "likely", "found"}, where);
+  LevelThresholds t{json::NumberIn(j, "unlikely", 0, 1, where), json::NumberIn(j, "likely", 0, 1, where),
+                    json::NumberIn(j, "found", 0, 1, where)};
+  SEEKSIM_THROW_UNLESS(t.unlikely <= t.likely && t.likely <= t.found,
+                       where << " = {unlikely " << t.unlikely << ", likely " << t.likely << ", found " << t.found
+                             << "} must be ordered unlikely <= likely <= found");
   return t;
 }
 }  // namespace
@@ -76,42 +77,41 @@ void FusionModel::Save(const std::string& directory) const {
 
 FusionModel FusionModel::Load(const std::string& directory) {
   const std::string path = (fs::path(directory) / "model.json").string();
-  std::ifstream in(path);
-  SEEKSIM_THROW_UNLESS(in.good(), "cannot read detector model '" << path << "' (run seeksim train-cpt first)");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    SEEKSIM_THROW("detector model '" << path << "' is not valid JSON: " << e.what());
-  }
-  auto number = [&](const char* field) {
-    SEEKSIM_THROW_UNLESS(j.contains(field) && j[field].is_number(), path << ": field '" << field << "' is missing or not a number");
-    return j[field].get<double>();
-  };
+  SEEKSIM_THROW_UNLESS(fs::exists(path), "no detector model '" << path << "' (run seeksim train-cpt first)");
+  const nlohmann::json j = json::ReadFile(path, "detector model");
+  json::CheckKeys(j, {"schema_version", "seed", "box", "colour", "background", "template_distance_m", "focal_px", "cpt",
+                      "thresholds", "floor_z", "templates"}, path);
+  const std::int64_t schema = json::IntegerIn(j, "schema_version", 0, 1000, path);
+  SEEKSIM_THROW_UNLESS(schema == 2, path << ": field 'schema_version' = " << schema
+                                         << " is not 2 (a model of another seeksim version: train it again)");
   FusionModel m;
-  m.seed = static_cast<std::uint64_t>(number("seed"));
-  SEEKSIM_THROW_UNLESS(j.contains("box") && j["box"].contains("length"), path << ": field 'box' is missing");
-  m.box = {j["box"]["length"].get<double>(), j["box"]["width"].get<double>(), j["box"]["height"].get<double>()};
-  SEEKSIM_THROW_UNLESS(j.contains("colour"), path << ": field 'colour' is missing");
-  m.colour = HsvBounds::FromJson(j["colour"], path);
-  SEEKSIM_THROW_UNLESS(j.contains("background"), path << ": field 'background' is missing");
-  m.background = BackgroundModel::FromJson(j["background"], path);
-  m.template_distance = number("template_distance_m");
-  m.focal_px = number("focal_px");
-  SEEKSIM_THROW_UNLESS(j.contains("cpt"), path << ": field 'cpt' is missing");
-  m.cpt = BayesNet::FromJson(j["cpt"], path);
-  SEEKSIM_THROW_UNLESS(j.contains("thresholds"), path << ": field 'thresholds' is missing");
-  m.options.colour = ThresholdsFrom(j["thresholds"], "colour", path);
-  m.options.shape = ThresholdsFrom(j["thresholds"], "shape", path);
-  m.options.texture = ThresholdsFrom(j["thresholds"], "texture", path);
-  m.options.floor_z = number("floor_z");
+  m.seed = json::Seed(j, "seed", path);
+  const nlohmann::json& box = json::Object(j, "box", path);
+  json::CheckKeys(box, {"length", "width", "height"}, path + ": box");
+  m.box = {json::NumberAbove(box, "length", 0, 10, path + ": box"), json::NumberAbove(box, "width", 0, 10, path + ": box"),
+           json::NumberAbove(box, "height", 0, 10, path + ": box")};
+  m.colour = HsvBounds::FromJson(json::Object(j, "colour", path), path);
+  m.background = BackgroundModel::FromJson(json::Object(j, "background", path), path);
+  m.template_distance = json::NumberAbove(j, "template_distance_m", 0, 100, path);
+  m.focal_px = json::NumberAbove(j, "focal_px", 0, 1e6, path);
+  m.cpt = BayesNet::FromJson(json::Object(j, "cpt", path), path);
+  const nlohmann::json& thresholds = json::Object(j, "thresholds", path);
+  json::CheckKeys(thresholds, {"colour", "shape", "texture"}, path + ": thresholds");
+  m.options.colour = ThresholdsFrom(thresholds, "colour", path);
+  m.options.shape = ThresholdsFrom(thresholds, "shape", path);
+  m.options.texture = ThresholdsFrom(thresholds, "texture", path);
+  m.options.floor_z = json::NumberIn(j, "floor_z", -100, 100, path);
   m.options.Validate();
-  SEEKSIM_THROW_UNLESS(j.contains("templates") && j["templates"].is_array() && !j["templates"].empty(),
-                       path << ": field 'templates' is missing or empty");
-  for (const nlohmann::json& name : j["templates"]) {
-    const std::string file = (fs::path(directory) / name.get<std::string>()).string();
+  const nlohmann::json& templates = json::Array(j, "templates", -1, path);
+  SEEKSIM_THROW_UNLESS(!templates.empty(), path << ": field 'templates' is empty");
+  for (size_t i = 0; i < templates.size(); ++i) {
+    const std::string what = path + ": field 'templates[" + std::to_string(i) + "]'";
+    SEEKSIM_THROW_UNLESS(templates[i].is_string() && fs::path(templates[i].get<std::string>()).filename() == templates[i].get<std::string>(),
+                         what << " = " << json::Shown(templates[i]) << " must be an image file name in the model directory");
+    const std::string file = (fs::path(directory) / templates[i].get<std::string>()).string();
+    sim::CheckInputFile(file, "template image");
     cv::Mat bgr = cv::imread(file, cv::IMREAD_COLOR);
-    SEEKSIM_THROW_UNLESS(!bgr.empty(), "cannot read template image '" << file << "'");
+    SEEKSIM_THROW_UNLESS(!bgr.empty() && bgr.cols >= 8 && bgr.rows >= 8, what << ": cannot read '" << file << "' as an image");
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
     m.templates_rgb.push_back(rgb);

@@ -11,7 +11,8 @@
 #include <random>
 
 #include "sim/check.h"
-#include "sim/frame_io.h"
+#include "sim/files.h"
+#include "sim/json_fields.h"
 
 namespace seeksim::detector::graph {
 
@@ -245,34 +246,20 @@ void SaveOrder(const LearnedOrder& o, const TargetTemplates& t, const std::strin
 }
 
 LearnedOrder LoadOrder(const std::string& path, const TargetTemplates& t) {
-  std::ifstream in(path);
-  SEEKSIM_THROW_UNLESS(in.good(), "cannot read order file '" << path << "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseOrder(text.str(), path, t);
+  return ParseOrder(sim::ReadTextFile(path, "order file"), path, t);
 }
 
 LearnedOrder ParseOrder(const std::string& json_text, const std::string& path, const TargetTemplates& t) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::exception& e) {
-    SEEKSIM_THROW("order file '" << path << "' is not valid JSON: " << e.what());
-  }
-  SEEKSIM_THROW_UNLESS(j.is_object(), path << ": the document must be a JSON object");
-  for (const char* key : {"target", "policy"}) {
-    SEEKSIM_THROW_UNLESS(!j.contains(key) || j[key].is_string(), path << ": field '" << key << "' must be a string");
-  }
-  for (const char* key : {"seed", "runs"}) {
-    SEEKSIM_THROW_UNLESS(!j.contains(key) || j[key].is_number_unsigned(), path << ": field '" << key << "' must be a whole number >= 0");
-  }
-  SEEKSIM_THROW_UNLESS(j.value("target", "") == t.target,
-                       path << ": field 'target' = " << j.value("target", "?") << " is not '" << t.target << "'");
+  const nlohmann::json j = json::Parse(json_text, path);
+  json::CheckKeys(j, {"schema_version", "target", "policy", "seed", "runs", "training_seconds", "order", "provenance"}, path);
+  SEEKSIM_THROW_UNLESS(!j.contains("policy") || j["policy"].is_string(), path << ": field 'policy' must be a string");
+  const std::string target = json::String(j, "target", path);
+  SEEKSIM_THROW_UNLESS(target == t.target, path << ": field 'target' = '" << target << "' is not '" << t.target << "'");
   SEEKSIM_THROW_UNLESS(j.contains("order") && j["order"].is_array(), path << ": field 'order' is missing");
   LearnedOrder o;
   o.policy = j.value("policy", "");
-  o.seed = j.value("seed", 0ull);
-  o.runs = j.value("runs", 0);
+  o.seed = j.contains("seed") ? json::Seed(j, "seed", path) : 0;
+  o.runs = j.contains("runs") ? static_cast<int>(json::IntegerIn(j, "runs", 0, 1 << 30, path)) : 0;
   for (const nlohmann::json& name : j["order"]) {
     int index = -1;
     for (size_t f = 0; f < t.constraints.size(); ++f) {

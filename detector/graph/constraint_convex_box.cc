@@ -16,7 +16,9 @@ namespace {
 class ConvexBoxConstraint final : public Constraint {
  public:
   ConvexBoxConstraint(const YAML::Node& e, const std::string& w)
-      : min_shared_(Number(e, "min_shared_boundary", w)), tolerance_(Number(e, "tolerance", w)) {}
+      : min_shared_(Length(e, "min_shared_boundary", false, w)), tolerance_(Length(e, "tolerance", false, w)) {
+    CheckKeys(e, {"type", "min_shared_boundary", "tolerance"}, w);
+  }
   std::string type() const override { return "convex_box"; }
   Kind kind() const override { return Kind::kEdge; }
 

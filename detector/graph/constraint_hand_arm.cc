@@ -18,10 +18,8 @@ namespace {
 class HandArmConstraint final : public Constraint {
  public:
   HandArmConstraint(const YAML::Node& e, const std::string& w)
-      : gap_(Range(e, "gap", w)), max_offset_(Number(e, "max_offset", w)), max_angle_deg_(Number(e, "max_angle_deg", w)) {
-    SEEKSIM_THROW_UNLESS(max_offset_ > 0, w << ": field 'max_offset' = " << max_offset_ << " must be > 0");
-    SEEKSIM_THROW_UNLESS(max_angle_deg_ > 0 && max_angle_deg_ <= 90,
-                         w << ": field 'max_angle_deg' = " << max_angle_deg_ << " must be in (0, 90]");
+      : gap_(LengthRange(e, "gap", w)), max_offset_(Length(e, "max_offset", true, w)), max_angle_deg_(AngleDeg(e, "max_angle_deg", w)) {
+    CheckKeys(e, {"type", "gap", "max_offset", "max_angle_deg"}, w);
   }
   std::string type() const override { return "hand_arm_relationship"; }
   Kind kind() const override { return Kind::kEdge; }

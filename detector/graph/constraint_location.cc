@@ -14,6 +14,7 @@ namespace {
 class LocationConstraint final : public Constraint {
  public:
   LocationConstraint(const YAML::Node& e, const std::string& w) : min_(Vector(e, "min", w)), max_(Vector(e, "max", w)) {
+    CheckKeys(e, {"type", "min", "max"}, w);
     SEEKSIM_THROW_UNLESS((min_.array() <= max_.array()).all(), w << ": field 'min' must be <= 'max'");
   }
   std::string type() const override { return "location"; }

@@ -13,9 +13,9 @@ namespace {
 // Orientation: the normal along a direction ("up") or in the horizontal plane ("horizontal").
 class OrientationConstraint final : public Constraint {
  public:
-  OrientationConstraint(const YAML::Node& e, const std::string& w) : max_angle_(Number(e, "max_angle_deg", w) * M_PI / 180) {
-    SEEKSIM_THROW_UNLESS(e["direction"], w << ": field 'direction' is missing");
-    const std::string d = e["direction"].as<std::string>();
+  OrientationConstraint(const YAML::Node& e, const std::string& w) : max_angle_(AngleDeg(e, "max_angle_deg", w) * M_PI / 180) {
+    CheckKeys(e, {"type", "direction", "max_angle_deg"}, w);
+    const std::string d = yaml::String(e, "direction", w);
     SEEKSIM_THROW_UNLESS(d == "up" || d == "horizontal", w << ": field 'direction' = '" << d << "' must be up or horizontal");
     horizontal_ = d == "horizontal";
   }

@@ -13,7 +13,9 @@ namespace {
 // Pairwise_vertical: adjacent and perpendicular.
 class PairwiseVerticalConstraint final : public Constraint {
  public:
-  PairwiseVerticalConstraint(const YAML::Node& e, const std::string& w) : tolerance_(Number(e, "max_angle_deg", w) * M_PI / 180) {}
+  PairwiseVerticalConstraint(const YAML::Node& e, const std::string& w) : tolerance_(AngleDeg(e, "max_angle_deg", w) * M_PI / 180) {
+    CheckKeys(e, {"type", "max_angle_deg"}, w);
+  }
   std::string type() const override { return "pairwise_vertical"; }
   Kind kind() const override { return Kind::kEdge; }
 

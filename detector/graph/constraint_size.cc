@@ -13,7 +13,9 @@ namespace {
 // Size: the first two principal extents within ranges (seed 000 VI.C).
 class SizeConstraint final : public Constraint {
  public:
-  SizeConstraint(const YAML::Node& e, const std::string& w) : length_(Range(e, "length", w)), width_(Range(e, "width", w)) {}
+  SizeConstraint(const YAML::Node& e, const std::string& w) : length_(LengthRange(e, "length", w)), width_(LengthRange(e, "width", w)) {
+    CheckKeys(e, {"type", "length", "width"}, w);
+  }
   std::string type() const override { return "size"; }
   Kind kind() const override { return Kind::kNode; }
 

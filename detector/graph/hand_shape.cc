@@ -10,6 +10,7 @@ namespace seeksim::detector::graph {
 
 HandShapeConstraint::HandShapeConstraint(const YAML::Node& e, const std::string& w)
     : max_distance_(internal::Number(e, "max_distance", w)), max_solidity_(internal::Number(e, "max_solidity", w)) {
+  internal::CheckKeys(e, {"type", "max_distance", "max_solidity", "outline"}, w);
   SEEKSIM_THROW_UNLESS(max_distance_ > 0, w << ": field 'max_distance' = " << max_distance_ << " must be > 0");
   SEEKSIM_THROW_UNLESS(max_solidity_ > 0 && max_solidity_ <= 1,
                        w << ": field 'max_solidity' = " << max_solidity_ << " must be in (0, 1]");

@@ -9,11 +9,13 @@
 namespace seeksim::detector::graph {
 
 HasHandleConstraint::HasHandleConstraint(const YAML::Node& e, const std::string& w)
-    : offset_(internal::Range(e, "offset", w)),
-      length_(internal::Range(e, "length", w)),
-      min_points_(static_cast<int>(internal::Number(e, "min_points", w))),
-      max_width_(internal::Number(e, "max_width", w)),
-      margin_(internal::Number(e, "margin", w)) {}
+    : offset_(internal::LengthRange(e, "offset", w)),
+      length_(internal::LengthRange(e, "length", w)),
+      min_points_(yaml::IntegerIn(e, "min_points", 1, 1000000, w)),
+      max_width_(internal::Length(e, "max_width", true, w)),
+      margin_(internal::Length(e, "margin", false, w)) {
+  internal::CheckKeys(e, {"type", "offset", "length", "min_points", "max_width", "margin"}, w);
+}
 
 std::optional<Eigen::Vector3d> HasHandleConstraint::FindHandle(const SceneGraph& g, const SurfaceNode& n) const {
   // Pixels around the surface's image box whose points stand off its plane.

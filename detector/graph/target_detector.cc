@@ -8,8 +8,7 @@
 namespace seeksim::detector::graph {
 
 TargetDetector TargetDetector::Load(const std::string& templates, const std::string& order_file) {
-  const bool is_path = templates.find('/') != std::string::npos || templates.ends_with(".yaml");
-  TargetTemplates target = TargetTemplates::Load(is_path ? templates : ShippedTemplatePath(templates));
+  TargetTemplates target = TargetTemplates::Load(TemplatePath(templates));
   std::vector<int> order = order_file.empty() ? FileOrder(target) : LoadOrder(order_file, target).order;
   return TargetDetector(std::move(target), std::move(order));
 }

@@ -54,5 +54,10 @@ class TargetTemplates {
 
 // Path of a shipped template file: detector/graph/templates/NAME.yaml.
 std::string ShippedTemplatePath(const std::string& name);
+// The shipped targets' names, sorted.
+std::vector<std::string> ShippedTargets();
+// A `--target` argument: a path (it holds '/' or ends in .yaml) is returned as given; a name must be
+// a shipped target, otherwise the error lists them.
+std::string TemplatePath(const std::string& name_or_path);
 
 }  // namespace seeksim::detector::graph

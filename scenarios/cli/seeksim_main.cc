@@ -1,6 +1,6 @@
 // The seeksim command line: every verb of verbs.cc under one CLI11 app. Bad input
 // (seeksim::Error and every other exception a verb throws) is one line on stderr
-// and exit status 1; usage errors are reported by CLI11 with its own non-zero status.
+// and exit status 1; usage errors are reported by CLI11, also with status 1.
 
 #include <CLI/CLI.hpp>
 
@@ -22,8 +22,20 @@ int main(int argc, char** argv) {
   std::vector<cli::Verb> verbs;
   for (const cli::VerbEntry& entry : cli::Verbs()) verbs.push_back(entry.add(std::string(entry.parent) == "bench" ? *bench : app));
 
-  CLI11_PARSE(app, argc, argv);
+  // An unknown verb is named (CLI11 would only say that a subcommand is required).
+  bool known = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* verb : app.get_subcommands([](CLI::App*) { return true; })) known = known || verb->check_name(argv[1]);
+  if (!known) {
+    std::cerr << "seeksim: error: unknown verb '" << argv[1] << "' (seeksim --help lists them)\n";
+    return 1;
+  }
   try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  try {
+    cli::CheckParsedNumbers(app);
     for (const cli::Verb& verb : verbs) {
       if (verb.command->parsed()) return verb.run();
     }

@@ -1,13 +1,44 @@
 #include "scenarios/cli/verb.h"
 
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 
-#include "sim/frame_io.h"
+#include "sim/check.h"
+#include "sim/files.h"
 
 namespace seeksim::scenarios::cli {
 
 CLI::Option* AddJsonOption(CLI::App& command, std::string& path, const std::string& what) {
   return command.add_option("--json", path, what);
+}
+
+namespace {
+
+void CheckNumber(const CLI::Option& option, const std::string& value) {
+  const std::string type = option.get_type_name();
+  const std::string name = option.get_name();
+  if (type.starts_with("FLOAT")) {
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    SEEKSIM_THROW_UNLESS(std::isfinite(v), name << " = " << value << " is not a finite number");
+  } else if (type.starts_with("UINT")) {
+    std::uint64_t v = 0;
+    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), v);
+    SEEKSIM_THROW_UNLESS(error == std::errc() && end == value.data() + value.size(),
+                         name << " = " << value << " must be a whole number in [0, 18446744073709551615]");
+  }
+}
+
+}  // namespace
+
+void CheckParsedNumbers(const CLI::App& app) {
+  for (const CLI::Option* option : app.get_options()) {
+    for (const std::string& value : option->results()) CheckNumber(*option, value);
+  }
+  for (const CLI::App* sub : app.get_subcommands()) CheckParsedNumbers(*sub);
 }
 
 void WriteJsonFile(const nlohmann::json& json, const std::string& path) {

@@ -35,6 +35,10 @@ CLI::Option* AddJsonOption(CLI::App& command, std::string& path, const std::stri
 // The one way a verb reports: `table` on `out`, then, when `json_path` is not empty, `json` written
 // atomically there (its directory created) and a line saying so.
 void PrintAndWrite(const std::string& table, const nlohmann::json& json, const std::string& json_path, std::ostream& out);
+// Every number given on the command line of the parsed verb, checked after CLI11 has parsed it:
+// a FLOAT must be finite (NaN passes CLI::Range), an unsigned number (a seed) a whole number in
+// [0, 2^64 - 1] (CLI11 would wrap -1 and saturate 2^64). Throws seeksim::Error naming the option.
+void CheckParsedNumbers(const CLI::App& app);
 // Writes `json` atomically at `path`, creating its directory.
 void WriteJsonFile(const nlohmann::json& json, const std::string& path);
 

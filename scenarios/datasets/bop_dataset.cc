@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "sim/json_fields.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
 #include "sim/point_cloud.h"
@@ -16,7 +17,7 @@ using ojson = nlohmann::ordered_json;
 
 namespace {
 
-using sim::ReadJsonFile;
+using json::ReadOrderedFile;
 using sim::ReadTextFile;
 
 ojson Rows(const Eigen::Matrix3d& R) {
@@ -85,7 +86,7 @@ BopWriter::BopWriter(const std::string& dir, const ojson& request, bool pcd)
     : dir_(dir), scene_(SceneDir(dir)), tmp_((fs::path(ProgressDir(dir)) / "tmp").string()), request_(request), pcd_(pcd) {
   const fs::path done_file = fs::path(dir) / "dataset.json";
   if (fs::is_regular_file(done_file)) {
-    const ojson existing = ReadJsonFile(done_file.string());
+    const ojson existing = ReadOrderedFile(done_file.string());
     SEEKSIM_THROW_UNLESS(existing == request_, "'" << dir << "' holds another dataset (" << done_file.string()
                                                    << " differs from this request); choose another --out");
     complete_ = true;
@@ -95,7 +96,7 @@ BopWriter::BopWriter(const std::string& dir, const ojson& request, bool pcd)
   SEEKSIM_THROW_UNLESS(!fs::exists(dir) || fs::is_directory(dir), "--out '" << dir << "' is not a directory");
   const fs::path request_file = fs::path(ProgressDir(dir)) / "request.json";
   if (fs::is_regular_file(request_file)) {
-    SEEKSIM_THROW_UNLESS(ReadJsonFile(request_file.string()) == request_,
+    SEEKSIM_THROW_UNLESS(ReadOrderedFile(request_file.string()) == request_,
                          "'" << dir << "' holds an interrupted run of another request (" << request_file.string()
                              << "); choose another --out or remove it");
   } else if (fs::exists(dir) && !fs::is_empty(dir)) {
@@ -160,7 +161,7 @@ void BopWriter::WriteFrame(int index, std::uint64_t seed, const SourceFrame& s) 
 void BopWriter::Finish(const std::vector<int>& indices, const std::vector<sim::ObjectTruth>& truth) {
   ojson camera = ojson::object(), gt = ojson::object(), info = ojson::object();
   for (int i : indices) {
-    const ojson record = ReadJsonFile(RecordPath(dir_, i));
+    const ojson record = ReadOrderedFile(RecordPath(dir_, i));
     const std::string key = std::to_string(i);
     camera[key] = record.at("camera");
     gt[key] = record.at("gt");
@@ -189,7 +190,7 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
   ojson merged_request;
   for (int s = 0; s < n; ++s) {
     CheckComplete(shards[s]);
-    ojson r = ReadJsonFile((fs::path(shards[s]) / "dataset.json").string());
+    ojson r = ReadOrderedFile((fs::path(shards[s]) / "dataset.json").string());
     SEEKSIM_THROW_UNLESS(r.contains("shard") && r["shard"].is_string(),
                          shards[s] << "/dataset.json: not a shard (no 'shard' field); merge takes the outputs of --shard I/N");
     const std::string shard = r["shard"];
@@ -229,8 +230,8 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
         fs::rename(part, scene / folder / e.path().filename());
       }
     }
-    const ojson c = ReadJsonFile((from / "scene_camera.json").string()), g = ReadJsonFile((from / "scene_gt.json").string()),
-                i = ReadJsonFile((from / "scene_gt_info.json").string());
+    const ojson c = ReadOrderedFile((from / "scene_camera.json").string()), g = ReadOrderedFile((from / "scene_gt.json").string()),
+                i = ReadOrderedFile((from / "scene_gt_info.json").string());
     for (const auto& [key, value] : c.items()) camera[std::stoi(key)] = value;
     for (const auto& [key, value] : g.items()) gt[std::stoi(key)] = value;
     for (const auto& [key, value] : i.items()) info[std::stoi(key)] = value;

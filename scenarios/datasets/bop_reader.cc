@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "scenarios/datasets/bop_dataset.h"
+#include "sim/json_fields.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
 
@@ -14,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json ReadJson(const fs::path& path) { return sim::ReadJsonFile(path.string()); }
+nlohmann::json ReadJson(const fs::path& path) { return json::ReadOrderedFile(path.string()); }
 
 Eigen::Isometry3d Pose(const nlohmann::json& R, const nlohmann::json& t_mm, const std::string& what) {
   SEEKSIM_THROW_UNLESS(R.is_array() && R.size() == 9 && t_mm.is_array() && t_mm.size() == 3,

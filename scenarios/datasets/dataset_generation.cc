@@ -29,6 +29,8 @@ ojson Request(const GenerateOptions& o, const ScenarioFile& f, std::uint64_t see
   r["git_revision"] = kGitRevision;
   r["scenario"] = f.name;
   r["scenario_kind"] = f.kind;
+  // A detection dataset says whose detector it trains, so that learn-order can refuse another target's.
+  if (f.kind == "detection" && f.root["target"] && f.root["target"].IsScalar()) r["target"] = f.root["target"].Scalar();
   r["scenario_fnv1a"] = FileHash(f.file);
   r["seed"] = seed;
   r["frames"] = o.frames;

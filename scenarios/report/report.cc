@@ -14,6 +14,7 @@
 #include "scenarios/trials/green_box_trial_json.h"
 #include "scenarios/report/overlay_drawing.h"
 #include "scenarios/experiments/statistics.h"
+#include "sim/json_fields.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
 
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json ReadJson(const fs::path& p) { return sim::ReadJsonFile(p.string()); }
+nlohmann::json ReadJson(const fs::path& p) { return json::ReadOrderedFile(p.string()); }
 
 std::string Escape(const std::string& s) {
   std::string out;

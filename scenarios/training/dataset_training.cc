@@ -62,14 +62,26 @@ std::vector<const detector::graph::SceneGraph*> Pointers(const std::vector<detec
   return p;
 }
 
+// An order is learned for one target over frames of a detection scenario of that target.
+void CheckDetectionDataset(const BopReader& reader, const std::string& dir, const std::string& target) {
+  const std::string kind = reader.request().value("scenario_kind", "");
+  SEEKSIM_THROW_UNLESS(kind == "detection", dir << ": a check order is learned over a detection dataset, not a '" << kind
+                                                << "' one (scenario '" << reader.request().value("scenario", "") << "')");
+  const std::string for_target = reader.request().value("target", target);
+  SEEKSIM_THROW_UNLESS(for_target == target, dir << ": the dataset was generated for target '" << for_target << "', not '"
+                                                 << target << "'");
+}
+
 }  // namespace
 
 OrderFromDataset LearnOrderFromDataset(const std::string& train, const std::string& test, const std::string& target_name,
                                        const std::string& policy, const std::string& out, std::ostream& progress) {
   namespace graph = detector::graph;
   const graph::TargetTemplates target = graph::TargetTemplates::Load(
-      std::filesystem::is_regular_file(target_name) ? target_name : graph::ShippedTemplatePath(target_name));
+      graph::TemplatePath(target_name));
   const BopReader train_reader(train);
+  CheckDetectionDataset(train_reader, train, target.target);
+  if (!test.empty()) CheckDetectionDataset(BopReader(test), test, target.target);
   const std::vector<graph::SceneGraph> train_graphs = Graphs(train, progress);
   const graph::OrderTrainingSet train_set = graph::OrderTrainingSet::Record(target, Pointers(train_graphs));
   const std::uint64_t seed = train_reader.request().value("seed", 1);

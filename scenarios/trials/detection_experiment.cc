@@ -34,7 +34,7 @@ std::unique_ptr<DetectionExperiment> DetectionExperiment::Load(const std::string
 
 std::string DetectionExperiment::TemplateYaml() const {
   const std::string& file = scenario_.template_file;
-  YAML::Node root = YAML::Load(sim::ReadTextFile(file.empty() ? detector::graph::ShippedTemplatePath(scenario_.target) : file));
+  YAML::Node root = YAML::Load(sim::ReadTextFile(detector::graph::TemplatePath(file.empty() ? scenario_.target : file)));
   for (const ParameterValue& p : template_point_) SetTemplateParameter(root, p.name, p.value);
   YAML::Emitter out;
   out << root;

@@ -37,7 +37,7 @@ double MeasureMs(const graph::TargetTemplates& t, const std::vector<LabelledGrap
 Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std::ostream& log) {
   SEEKSIM_THROW_UNLESS(o.random_orders >= 1 && o.random_measured >= 1 && o.sampling_orders >= 1,
                        "table3: order counts must be >= 1");
-  graph::TargetTemplates target = graph::TargetTemplates::Load(graph::ShippedTemplatePath(target_name));
+  graph::TargetTemplates target = graph::TargetTemplates::Load(graph::TemplatePath(target_name));
   TargetDatasetOptions data;
   data.target = target_name;
   log << target_name << ": generating training frames (seed " << o.seed << ")\n";

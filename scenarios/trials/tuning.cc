@@ -11,6 +11,7 @@
 
 #include "scenarios/datasets/worker_processes.h"
 #include "scenarios/experiments/build_info.h"
+#include "sim/json_fields.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
 
@@ -89,7 +90,7 @@ std::vector<TunePoint> RunInWorkers(const TuneOptions& o, int trials, size_t poi
     RunWorkers(args);
     for (int w = 0; w < o.workers; ++w) {
       const std::string file = dir + "/" + std::to_string(w) + ".json";
-      const nlohmann::json j = sim::ReadJsonFile(file);
+      const nlohmann::json j = json::ReadOrderedFile(file);
       const std::vector<int> indices = j.at("indices");
       for (size_t k = 0; k < indices.size(); ++k) result.at(indices[k]) = ShardPointFromJson(j.at("points")[k], file);
     }
