@@ -34,6 +34,8 @@ struct Refinement {
   std::optional<detector::fusion::BoxEstimate> estimate;
   detector::fusion::Evidence evidence;
   int snapshots = 0;
+  double time_s = 0;    // simulated time spent on the approach
+  double travel_m = 0;  // camera path length of the approach
 };
 
 class RegionAnalyzer {
@@ -42,13 +44,16 @@ class RegionAnalyzer {
   RegionAnalysis Analyze(const Region& region, const std::vector<Region>& children) {
     return DoAnalyze(region, children);
   }
-  // After a FOUND: approach the estimate, refine it and say what the closer views saw there.
-  Refinement Refine(const detector::fusion::BoxEstimate& estimate) { return DoRefine(estimate); }
+  // After a FOUND: approach the estimate, refine it and say what the closer views saw there, in at most
+  // `max_snapshots` snapshots (the search's budget left).
+  Refinement Refine(const detector::fusion::BoxEstimate& estimate, int max_snapshots) {
+    return max_snapshots > 0 ? DoRefine(estimate, max_snapshots) : Refinement{estimate, {}, 0};
+  }
   virtual std::string name() const = 0;
 
  protected:
   virtual RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) = 0;
-  virtual Refinement DoRefine(const detector::fusion::BoxEstimate& estimate) { return {estimate, {}, 0}; }
+  virtual Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, int /*max_snapshots*/) { return {estimate, {}, 0}; }
 };
 
 }  // namespace seeksim::planner

@@ -1,5 +1,7 @@
 #include "planner/region_search.h"
 
+#include <chrono>
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -22,6 +24,7 @@ void SearchOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(view_retries >= 0 && view_retries <= 10, "view_retries = " << view_retries << " must be in [0, 10]");
   SEEKSIM_THROW_UNLESS(max_snapshots >= 1, "max_snapshots = " << max_snapshots << " must be >= 1");
   SEEKSIM_THROW_UNLESS(max_time_s > 0, "max_time_s = " << max_time_s << " must be > 0");
+  SEEKSIM_THROW_UNLESS(std::isfinite(max_wall_s) && max_wall_s >= 0, "max_wall_s = " << max_wall_s << " must be >= 0");
   SEEKSIM_THROW_UNLESS(workspace.side > 0, "workspace side = " << workspace.side << " must be > 0");
 }
 
@@ -71,11 +74,18 @@ SearchResult SearchPolicy::Run(RegionAnalyzer& analyzer, const SearchOptions& op
 
 namespace {
 
-// Shared bookkeeping: budgets, steps, refinement.
+// Shared bookkeeping: budgets (checked before every look: retries and approach views included),
+// steps, refinement.
 class Ledger {
  public:
-  Ledger(RegionAnalyzer& analyzer, const SearchOptions& o) : analyzer_(analyzer), o_(o) {}
+  Ledger(RegionAnalyzer& analyzer, const SearchOptions& o)
+      : analyzer_(analyzer), o_(o), start_(std::chrono::steady_clock::now()) {}
   bool OverBudget() {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (o_.max_wall_s > 0 && wall >= o_.max_wall_s) {
+      result_.message = "wall-clock budget of " + std::to_string(o_.max_wall_s) + " s used";
+      return true;
+    }
     if (result_.snapshots >= o_.max_snapshots) {
       result_.message = "snapshot budget of " + std::to_string(o_.max_snapshots) + " used";
       return true;
@@ -90,6 +100,7 @@ class Ledger {
     region.id = next_id_++;
     RegionAnalysis a;
     for (int attempt = 0; attempt <= o_.view_retries; ++attempt) {
+      if (attempt > 0 && OverBudget()) break;  // no budget for another look: the search ends at its next step
       a = analyzer_.Analyze(region, children);
       result_.time_s += a.time_s;
       result_.travel_m += a.travel_m;
@@ -108,9 +119,15 @@ class Ledger {
   // the approach views keep it at or above max_prob, else records the region as rejected on approach.
   std::optional<std::pair<detector::fusion::BoxEstimate, double>> Confirm(const Region& region, double p,
                                                                           const detector::fusion::BoxEstimate& location) {
-    const Refinement r = analyzer_.Refine(location);
+    if (OverBudget()) {
+      Record(region, RegionOutcome::kUnknown, p, "FOUND with no budget left to approach");
+      return std::nullopt;
+    }
+    const Refinement r = analyzer_.Refine(location, o_.max_snapshots - result_.snapshots);
     result_.refine_snapshots += r.snapshots;
     result_.snapshots += r.snapshots;
+    result_.time_s += r.time_s;
+    result_.travel_m += r.travel_m;
     const double confirmed = r.evidence.Posterior(p);
     if (confirmed >= o_.max_prob && r.estimate) {
       Record(region, RegionOutcome::kFound, confirmed);
@@ -134,6 +151,7 @@ class Ledger {
   const SearchOptions& o_;
   SearchResult result_;
   int next_id_ = 0;
+  std::chrono::steady_clock::time_point start_;
 };
 
 class BestFirstSearch final : public SearchPolicy {

@@ -52,6 +52,8 @@ struct SearchOptions {
   int max_snapshots = 80;        // budget
   int view_retries = 1;          // another look at a region whose frame was lost or whose detection failed
   double max_time_s = 600;       // budget, simulated seconds
+  double max_wall_s = 0;         // budget, wall-clock seconds of the whole search (0: none; results then
+                                 // depend on the machine, so it is off unless asked for)
   std::uint64_t seed = 1;        // for the random policy
   void Validate() const;
 };

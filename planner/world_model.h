@@ -33,6 +33,8 @@ struct WorldModel {
   std::vector<FunctionalArea> areas;
   Eigen::Vector3d table_point_B = Eigen::Vector3d::Zero();   // a point on the tabletop plane
   Eigen::Vector3d table_normal_B = Eigen::Vector3d::UnitZ();  // unit, up
+  // Objects the model was asked to hold that perception did not find (they are not in `objects`).
+  std::vector<std::string> missing;
 
   // Throws seeksim::Error on non-finite values, a zero normal, empty footprints or repeated names.
   void Validate() const;

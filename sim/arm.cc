@@ -178,6 +178,10 @@ IkResult Arm::SolveIk(const Eigen::Isometry3d& X_BC_target, const IkOptions& o) 
         best.angle_error = e_r.norm();
       }
       if (e_p.norm() < o.position_tolerance && e_r.norm() < o.angle_tolerance) {
+        // Solved with this joint vector, the one that meets the tolerances (the best by score may not).
+        best.q = q;
+        best.position_error = e_p.norm();
+        best.angle_error = e_r.norm();
         best.status = IkResult::Status::kSolved;
         best.message = "solved";
         return best;

@@ -96,7 +96,7 @@ bool DrawDroppedFrame(const FaultOptions& o, std::mt19937_64& rng) {
 }
 
 void MaybeThrowDetectorFault(const FaultOptions& o, std::mt19937_64& rng) {
-  if (o.detector_exception > 0 && Unit(rng) < o.detector_exception) throw Error("injected detector exception");
+  if (o.detector_exception > 0 && Unit(rng) < o.detector_exception) throw InjectedFault("injected detector exception");
 }
 
 }  // namespace seeksim::sim

@@ -16,12 +16,20 @@
 //   detector_exception  probability the detector throws on a frame            [0, 1]
 
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "sim/rgbd_frame.h"
 
 namespace seeksim::sim {
+
+// What an injected fault throws. Only this is counted as a lost view; any other exception in a
+// detector or planner is a bug or a bad input, and ends its trial as an error.
+class InjectedFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct FaultOptions {
   double depth_dropout = 0;
@@ -49,7 +57,7 @@ void ApplyFrameFaults(const FaultOptions& faults, std::mt19937_64& rng, SensorFr
 
 // One draw each: whether this frame is lost, whether the detector throws on it.
 bool DrawDroppedFrame(const FaultOptions& faults, std::mt19937_64& rng);
-// Throws seeksim::Error("injected detector exception") with the fault's probability.
+// Throws InjectedFault("injected detector exception") with the fault's probability.
 void MaybeThrowDetectorFault(const FaultOptions& faults, std::mt19937_64& rng);
 
 }  // namespace seeksim::sim

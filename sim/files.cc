@@ -137,7 +137,8 @@ void CommitTemporaryFile(const std::string& tmp, const std::string& path, bool w
 }
 
 FileLock::FileLock(const std::string& path, Mode mode, const std::string& what)
-    : fd_(::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644)) {
+    : fd_(fs::is_directory(path) ? ::open(path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)
+                                 : ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644)) {
   SEEKSIM_THROW_UNLESS(fd_ >= 0, "cannot open the lock file '" << path << "' of " << what << ": " << std::strerror(errno));
   const int flags = mode == Mode::kWait ? LOCK_EX : LOCK_EX | LOCK_NB;
   int r = 0;

@@ -37,7 +37,7 @@ void CommitTemporaryFile(const std::string& tmp, const std::string& path, bool w
 // full, otherwise the current errno's text.
 std::string WriteFailureCause(const std::string& directory);
 
-// An exclusive advisory lock on a file (created if needed), held for the object's lifetime.
+// An exclusive advisory lock on a file (created if needed) or a directory, held for the object's lifetime.
 // Blocking waits for the holder; otherwise a lock held by another process throws, naming `what`.
 class FileLock {
  public:

@@ -4,8 +4,11 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
+#include <string>
 
 #include "sim/check.h"
+#include "sim/files.h"
 
 namespace seeksim::sim {
 namespace {
@@ -17,8 +20,60 @@ struct VfsDeleter {
   }
 };
 
-// Loads through mj_loadXML and turns MuJoCo's error buffer into an exception.
+// MuJoCo's warnings are errors here. Its default handler prints them to stdout and appends them to
+// ./MUJOCO_LOG.TXT; this one keeps the last one of the thread for the next check to throw.
+thread_local std::string pending_warning;
+void RecordWarning(const char* message) { pending_warning = message; }
+void InstallWarningHandler() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = RecordWarning; });
+}
+
+void ThrowPendingWarning(const std::string& where) {
+  if (pending_warning.empty()) return;
+  std::string message;
+  message.swap(pending_warning);
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  SEEKSIM_THROW("MuJoCo warning in " << where << ": " << message);
+}
+
+// Every position, orientation and size of the model is finite (MuJoCo loads NaN without a word).
+void CheckFinite(const mjModel& m, const std::string& label) {
+  struct Field {
+    mjtObj type;
+    const char* kind;
+    const char* what;
+    const mjtNum* values;
+    int count, width;
+  };
+  const Field fields[] = {
+      {mjOBJ_BODY, "body", "pos", m.body_pos, m.nbody, 3},     {mjOBJ_BODY, "body", "quat", m.body_quat, m.nbody, 4},
+      {mjOBJ_BODY, "body", "mass", m.body_mass, m.nbody, 1},   {mjOBJ_GEOM, "geom", "pos", m.geom_pos, m.ngeom, 3},
+      {mjOBJ_GEOM, "geom", "quat", m.geom_quat, m.ngeom, 4},   {mjOBJ_GEOM, "geom", "size", m.geom_size, m.ngeom, 3},
+      {mjOBJ_CAMERA, "camera", "pos", m.cam_pos, m.ncam, 3},   {mjOBJ_CAMERA, "camera", "quat", m.cam_quat, m.ncam, 4},
+      {mjOBJ_CAMERA, "camera", "fovy", m.cam_fovy, m.ncam, 1}, {mjOBJ_SITE, "site", "pos", m.site_pos, m.nsite, 3},
+      {mjOBJ_SITE, "site", "quat", m.site_quat, m.nsite, 4},   {mjOBJ_LIGHT, "light", "pos", m.light_pos, m.nlight, 3},
+      {mjOBJ_JOINT, "joint", "pos", m.jnt_pos, m.njnt, 3},     {mjOBJ_JOINT, "joint", "range", m.jnt_range, m.njnt, 2},
+  };
+  for (const Field& f : fields) {
+    for (int i = 0; i < f.count; ++i) {
+      for (int k = 0; k < f.width; ++k) {
+        if (std::isfinite(f.values[f.width * i + k])) continue;
+        const char* name = mj_id2name(&m, f.type, i);
+        SEEKSIM_THROW("cannot load MJCF '" << label << "': " << f.kind << " '" << (name ? name : std::to_string(i).c_str())
+                                           << "' has a non-finite " << f.what);
+      }
+    }
+  }
+  for (int i = 0; i < m.nq; ++i) {
+    SEEKSIM_THROW_UNLESS(std::isfinite(m.qpos0[i]), "cannot load MJCF '" << label << "': qpos0[" << i << "] is not finite");
+  }
+}
+
+// Loads through mj_loadXML and turns MuJoCo's error buffer and warnings into exceptions.
 MjModelPtr LoadXml(const char* filename, const mjVFS* vfs, const std::string& label) {
+  InstallWarningHandler();
+  pending_warning.clear();
   std::array<char, 1024> error{};
   MjModelPtr model(mj_loadXML(filename, vfs, error.data(), static_cast<int>(error.size())));
   // MuJoCo's message may span lines; errors here are one line.
@@ -26,6 +81,10 @@ MjModelPtr LoadXml(const char* filename, const mjVFS* vfs, const std::string& la
   std::replace(message.begin(), message.end(), '\n', ' ');
   while (!message.empty() && message.back() == ' ') message.pop_back();
   SEEKSIM_THROW_UNLESS(model != nullptr, "cannot load MJCF '" << label << "': " << message);
+  ThrowPendingWarning("loading MJCF '" + label + "'");
+  // mj_loadXML also reports warnings in the error buffer of a model it returns.
+  SEEKSIM_THROW_UNLESS(message.empty(), "MuJoCo warning loading MJCF '" << label << "': " << message);
+  CheckFinite(*model, label);
   return model;
 }
 
@@ -45,8 +104,7 @@ Eigen::Isometry3d PoseFromMujoco(const mjtNum* pos, const mjtNum* mat) {
 }
 
 World World::FromFile(const std::string& path) {
-  SEEKSIM_THROW_UNLESS(std::filesystem::is_regular_file(path),
-                       "cannot load MJCF '" << path << "': no such file");
+  CheckInputFile(path, "MJCF");
   return World(LoadXml(path.c_str(), nullptr, path), path);
 }
 
@@ -136,6 +194,7 @@ void World::Forward() {
 }
 
 void World::CheckState(const char* where) const {
+  ThrowPendingWarning(std::string(where) + " of '" + source_ + "'");
   for (int i = 0; i < mjNWARNING; ++i) {
     SEEKSIM_THROW_UNLESS(data_->warning[i].number == 0,
                          "MuJoCo warning in " << where << " of '" << source_ << "': "

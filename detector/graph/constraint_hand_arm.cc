@@ -18,7 +18,7 @@ namespace {
 class HandArmConstraint final : public Constraint {
  public:
   HandArmConstraint(const YAML::Node& e, const std::string& w)
-      : gap_(LengthRange(e, "gap", w)), max_offset_(Length(e, "max_offset", true, w)), max_angle_deg_(AngleDeg(e, "max_angle_deg", w)) {
+      : gap_(Range(e, "gap", w)), max_offset_(Length(e, "max_offset", true, w)), max_angle_deg_(AngleDeg(e, "max_angle_deg", w)) {
     CheckKeys(e, {"type", "gap", "max_offset", "max_angle_deg"}, w);
   }
   std::string type() const override { return "hand_arm_relationship"; }

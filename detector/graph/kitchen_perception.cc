@@ -1,5 +1,6 @@
 #include "detector/graph/kitchen_perception.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -34,17 +35,25 @@ std::optional<PerceivedBox> PerceiveFrontedBox(const SceneGraph& g, const Target
                       faces_x ? Eigen::Vector3d(depth, width, height) : Eigen::Vector3d(width, depth, height)};
 }
 
+namespace {
+// A size whatever the object's turn about the vertical: (longer horizontal, shorter horizontal, height).
+Eigen::Vector3d TurnFree(const Eigen::Vector3d& size) {
+  return {std::max(size.x(), size.y()), std::min(size.x(), size.y()), size.z()};
+}
+}  // namespace
+
 std::vector<std::optional<size_t>> RecognizeBySize(const std::vector<TabletopObject>& clusters,
                                                    const std::vector<Eigen::Vector3d>& known_sizes, double tolerance) {
+  auto distance = [](const TabletopObject& c, const Eigen::Vector3d& nominal) { return (TurnFree(c.size) - TurnFree(nominal)).norm(); };
   std::vector<std::optional<size_t>> match;
   std::set<size_t> used;
   for (const Eigen::Vector3d& nominal : known_sizes) {
     std::optional<size_t> best;
     for (size_t c = 0; c < clusters.size(); ++c) {
       if (used.count(c)) continue;
-      if (!best || (clusters[c].size - nominal).norm() < (clusters[*best].size - nominal).norm()) best = c;
+      if (!best || distance(clusters[c], nominal) < distance(clusters[*best], nominal)) best = c;
     }
-    if (best && (clusters[*best].size - nominal).norm() < tolerance) {
+    if (best && distance(clusters[*best], nominal) < tolerance) {
       used.insert(*best);
       match.push_back(best);
     } else {

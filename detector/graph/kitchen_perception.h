@@ -40,8 +40,9 @@ std::optional<PerceivedTable> PerceiveTable(const SceneGraph& graph, const Table
 // deep behind it; empty when nothing matches.
 std::optional<PerceivedBox> PerceiveFrontedBox(const SceneGraph& graph, const TargetDetector& front, double depth);
 
-// For each known size (in order), the index of the cluster closest to it in size among those not yet
-// taken, when that is within `tolerance` (m, the norm of the size difference); empty otherwise.
+// For each known size (in order; an upright model's x, y, z), the index of the cluster closest to it in
+// size among those not yet taken, when that is within `tolerance` (m, the norm of the size difference,
+// whatever the turn about the vertical: the horizontal extents are compared sorted); empty otherwise.
 std::vector<std::optional<size_t>> RecognizeBySize(const std::vector<TabletopObject>& clusters,
                                                    const std::vector<Eigen::Vector3d>& known_sizes, double tolerance = 0.08);
 

@@ -53,6 +53,31 @@ cv::Rect ProjectedBox(const sim::ObjectTruth& o, const sim::RgbdFrame& f) {
                   static_cast<int>(std::ceil(x1 - x0)), static_cast<int>(std::ceil(y1 - y0)));
 }
 
+// A shard I/N of a dataset of `frames` frames holds exactly frames I, I+N, ... and each one's files.
+void CheckShardFrames(const std::string& shard, int index, int count, int frames, bool pcd) {
+  const fs::path scene(BopWriter::SceneDir(shard));
+  const std::string camera_file = (scene / "scene_camera.json").string(), gt_file = (scene / "scene_gt.json").string();
+  const ojson camera = ReadOrderedFile(camera_file), gt = ReadOrderedFile(gt_file);
+  int expected = 0;
+  for (int i = index; i < frames; i += count) {
+    ++expected;
+    const std::string key = std::to_string(i), name = BopFrameName(i);
+    SEEKSIM_THROW_UNLESS(camera.contains(key) && gt.contains(key) && gt[key].is_array(),
+                         "merge: " << camera_file << " or " << gt_file << " lacks frame " << i << " of shard " << index << "/" << count);
+    std::vector<fs::path> files = {scene / "rgb" / (name + ".png"), scene / "depth" / (name + ".png")};
+    if (pcd) files.push_back(scene / "cloud" / (name + ".pcd"));
+    for (size_t k = 0; k < gt[key].size(); ++k) files.push_back(scene / "mask_visib" / (name + "_" + BopFrameName(static_cast<int>(k)) + ".png"));
+    for (const fs::path& file : files) {
+      std::error_code ec;
+      SEEKSIM_THROW_UNLESS(fs::is_regular_file(file, ec) && fs::file_size(file, ec) > 0,
+                           "merge: shard '" << shard << "' lacks " << file.string() << " (frame " << i << "); generate that shard again");
+    }
+  }
+  SEEKSIM_THROW_UNLESS(static_cast<int>(camera.size()) == expected && static_cast<int>(gt.size()) == expected,
+                       "merge: shard '" << shard << "' holds " << camera.size() << " frames where shard " << index << "/"
+                                        << count << " of " << frames << " frames has " << expected);
+}
+
 void CheckComplete(const std::string& dir) {
   SEEKSIM_THROW_UNLESS(fs::is_regular_file(fs::path(dir) / "dataset.json"),
                        "'" << dir << "' is not a complete dataset (no dataset.json; rerun its generate to finish it)");
@@ -187,6 +212,7 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
   const int n = static_cast<int>(shards.size());
   std::vector<ojson> requests(n);
   std::vector<bool> seen(n, false);
+  std::vector<int> shard_of(n, -1);
   ojson merged_request;
   for (int s = 0; s < n; ++s) {
     CheckComplete(shards[s]);
@@ -199,6 +225,7 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
                          shards[s] << "/dataset.json: shard '" << shard << "' is not one of " << n << " shards given");
     SEEKSIM_THROW_UNLESS(!seen[index], "merge: shard " << shard << " is given twice");
     seen[index] = true;
+    shard_of[s] = index;
     r.erase("shard");
     if (s == 0) merged_request = r;
     SEEKSIM_THROW_UNLESS(r == merged_request, shards[s] << ": a shard of another dataset (its dataset.json differs from "
@@ -219,6 +246,8 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
   fs::create_directories(tmp);
   const fs::path scene(BopWriter::SceneDir(out));
   std::map<int, ojson> camera, gt, info;
+  const int frames = static_cast<int>(json::IntegerIn(merged_request, "frames", 1, 10000000, shards[0] + "/dataset.json"));
+  for (int s = 0; s < n; ++s) CheckShardFrames(shards[s], shard_of[s], n, frames, merged_request.value("pcd", false));
   for (const std::string& shard : shards) {
     const fs::path from(BopWriter::SceneDir(shard));
     for (const char* folder : kImageFolders) {

@@ -13,6 +13,7 @@
 #include "scenarios/experiments/scenario_file.h"
 #include "scenarios/datasets/worker_processes.h"
 #include "sim/check.h"
+#include "sim/files.h"
 #include "sim/frame_io.h"
 #include "sim/yaml_fields.h"
 
@@ -84,7 +85,8 @@ GenerateReport GenerateWithWorkers(const GenerateOptions& o, const ScenarioFile&
     return n;
   };
   const int before = done();
-  ProgressBar bar(progress, "frames", o.frames, before, o.terminal);
+  std::ostringstream quiet;
+  ProgressBar bar(o.quiet ? quiet : progress, "frames", o.frames, before, o.terminal);
   auto poll = [&] { bar.Update(done()); };
   RunWorkers(args, poll);
   poll();
@@ -109,6 +111,12 @@ GenerateReport GenerateDataset(const GenerateOptions& o, std::ostream& progress)
   const std::uint64_t seed =
       o.seed != 0 ? o.seed : static_cast<std::uint64_t>(yaml::IntegerOr(f.root, "seed", 1, 0, 2147483647, f.file));
   std::unique_ptr<FrameSource> source = MakeFrameSource(f, o.width, o.height);
+  // One run at a time writes into a directory: a second one is told, not left to collide on renames.
+  std::error_code ec;
+  SEEKSIM_THROW_UNLESS(!fs::exists(o.out) || fs::is_directory(o.out), "--out '" << o.out << "' is not a directory");
+  fs::create_directories(o.out, ec);
+  SEEKSIM_THROW_UNLESS(fs::is_directory(o.out), "cannot create --out '" << o.out << "': " << ec.message());
+  const sim::FileLock lock(o.out, sim::FileLock::Mode::kFailIfHeld, "--out '" + o.out + "'");
   if (o.workers > 1) return GenerateWithWorkers(o, f, seed, source->width(), source->height(), progress);
 
   GenerateReport report;

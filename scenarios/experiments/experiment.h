@@ -67,8 +67,9 @@ class Experiment {
   // The faults every trial injects, which robustness sets one at a time; null when the kind injects none.
   virtual sim::FaultOptions* faults() = 0;
 
-  // Throws naming `name` and this kind's tunable parameters unless a tuning grid may set it.
-  virtual void CheckParameter(const std::string& name) const = 0;
+  // Throws naming `name` and this kind's tunable parameters unless a tuning grid may set it; returns
+  // the parameter's one name (MAXDEPTH and max_depth are one parameter).
+  virtual std::string CheckParameter(const std::string& name) const = 0;
   // Reads once what the points of a grid over `names` share (a dataset to count CPTs on), before any
   // At; the default needs nothing.
   virtual void PrepareGrid(const std::vector<std::string>& names, std::ostream& progress);

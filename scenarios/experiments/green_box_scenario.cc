@@ -82,14 +82,16 @@ void ParseLookalikes(const YAML::Node& d, const std::string& w, GreenBoxTrialOpt
 
 void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions& o) {
   const std::string at = w + ": search";
-  yaml::CheckKeys(s, {"max_depth", "max_prob", "min_prob", "max_snapshots", "view_retries", "initial_split",
-                      "found_at_max_depth", "reject", "region_prior"}, at);
+  yaml::CheckKeys(s, {"max_depth", "max_prob", "min_prob", "max_snapshots", "max_time_s", "max_wall_s", "view_retries",
+                      "initial_split", "found_at_max_depth", "reject", "region_prior"}, at);
   o.search.max_depth = yaml::IntegerOr(s, "max_depth", o.search.max_depth, 1, 6, at);
   o.search.max_prob = yaml::NumberOr(s, "max_prob", o.search.max_prob, 0, 1, at);
   o.search.min_prob = yaml::NumberOr(s, "min_prob", o.search.min_prob, 0, 1, at);
   SEEKSIM_THROW_UNLESS(o.search.min_prob < o.search.max_prob,
                        at << ": min_prob = " << o.search.min_prob << " must be below max_prob = " << o.search.max_prob);
   o.search.max_snapshots = yaml::IntegerOr(s, "max_snapshots", o.search.max_snapshots, 1, 100000, at);
+  o.search.max_time_s = yaml::NumberOr(s, "max_time_s", o.search.max_time_s, 1, 1e6, at);
+  o.search.max_wall_s = yaml::NumberOr(s, "max_wall_s", o.search.max_wall_s, 0, 1e6, at);
   o.search.view_retries = yaml::IntegerOr(s, "view_retries", o.search.view_retries, 0, 10, at);
   if (const YAML::Node split = s["initial_split"]) {
     SEEKSIM_THROW_UNLESS(split.IsSequence() && split.size() == 2,

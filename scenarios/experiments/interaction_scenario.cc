@@ -21,8 +21,9 @@ namespace {
 void ParsePerception(const YAML::Node& root, const std::string& w, InteractionScenario& s) {
   if (const YAML::Node p = root["perception"]) {
     const std::string at = w + ": perception";
-    yaml::CheckKeys(p, {"views", "microwave_depth"}, at);
+    yaml::CheckKeys(p, {"views", "microwave_depth", "map"}, at);
     s.microwave_depth = yaml::NumberOr(p, "microwave_depth", s.microwave_depth, 0.05, 2, at);
+    s.map_objects = yaml::Strings(p, "map", at);
     if (const YAML::Node views = p["views"]) {
       SEEKSIM_THROW_UNLESS(views.IsSequence(), at << ": field 'views' must be a list");
       for (size_t i = 0; i < views.size(); ++i) {
@@ -50,6 +51,10 @@ void ParseObjectsAndAreas(const YAML::Node& root, const std::string& w, Interact
   }
   const std::set<std::string> statics(s.static_objects.begin(), s.static_objects.end());
   SEEKSIM_THROW_UNLESS(statics.count(s.table), w << ": field 'table' = '" << s.table << "' is not one of objects.static");
+  for (const std::string& m : s.map_objects) {
+    SEEKSIM_THROW_UNLESS(statics.count(m) && m != s.table,
+                         w << ": perception.map: '" << m << "' is not one of objects.static other than the table");
+  }
 
   if (const YAML::Node areas = root["areas"]) {
     SEEKSIM_THROW_UNLESS(areas.IsSequence(), w << ": field 'areas' must be a list");

@@ -42,6 +42,9 @@ struct InteractionScenario {
   };
   std::vector<View> perception_views;
   double microwave_depth = 0.34;
+  // Static objects the robot knows from a stored map rather than perceives (world_model: detection);
+  // each must be a static object. They enter the world model with source "map".
+  std::vector<std::string> map_objects;
   std::string table = "table";               // the static object whose top is the drag plane
   std::vector<std::string> static_objects, tabletop_objects;
   std::vector<AreaSpec> areas;

@@ -23,7 +23,7 @@ std::unique_ptr<InteractionExperiment> InteractionExperiment::Load(const std::st
   return std::make_unique<InteractionExperiment>(std::move(s), v.trials.value_or(1));
 }
 
-void InteractionExperiment::CheckParameter(const std::string& name) const {
+std::string InteractionExperiment::CheckParameter(const std::string& name) const {
   SEEKSIM_THROW("--param " << name << ": " << scenario_.name << " is a scripted session (kind interaction), with no tunable parameters");
 }
 

@@ -28,7 +28,7 @@ class InteractionExperiment final : public Experiment {
   void set_trials(int trials) override { trials_ = trials; }
   sim::FaultOptions* faults() override { return nullptr; }  // a session injects no faults
   // A session has no tunable parameters: throws.
-  void CheckParameter(const std::string& name) const override;
+  std::string CheckParameter(const std::string& name) const override;
   std::unique_ptr<Experiment> At(const std::vector<ParameterValue>& point) const override;
 
  protected:

@@ -2,6 +2,7 @@
 
 #include "scenarios/experiments/derived_seed.h"
 
+#include <iomanip>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -156,6 +157,7 @@ class Session {
       if (o.name == s_.table) error = std::abs((world_model.table_point_B - truth_world.table_point_B).dot(truth_world.table_normal_B));
       r_.world_model_errors.emplace_back(o, error);
     }
+    r_.missing_objects = world_model.missing;
     return world_model;
   }
 
@@ -309,6 +311,7 @@ std::string FormatInteraction(const InteractionResult& r) {
                     o.centre_B.x(), o.centre_B.y(), o.centre_B.z(), o.size.x(), o.size.y(), o.size.z(), 1000 * error);
       os << line;
     }
+    for (const std::string& name : r.missing_objects) os << std::left << std::setw(13) << name << std::right << "missing\n";
   }
   std::string states;
   for (int v : r.states) states += (states.empty() ? "" : ", ") + std::to_string(v);
@@ -371,6 +374,7 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
           {"width", r.width},
           {"height", r.height},
           {"world_model", r.world_model},
+          {"missing_objects", r.missing_objects},
           {"command", optional_text(r.command)},
           {"command_time_s", optional_number(r.command_time_s)},
           {"expected_command", optional_text(r.expected_command)},

@@ -52,6 +52,9 @@ struct InteractionResult {
   // The world model the session started with, each object's distance from its true centre (scoring;
   // the table: the height error of its plane; NaN for objects the truth does not name).
   std::vector<std::pair<planner::WorldObject, double>> world_model_errors;
+  // Objects the perceived world model lacks (not detected and not in perception.map); a session that
+  // needs one cannot pass.
+  std::vector<std::string> missing_objects;
   // Wall-clock rates of the closed loop (this machine):
   double render_ms = 0;     // median bare render (RGB-D, no labels)
   double detect_ms = 0;     // median scene graph + pointing-hand detection (graph::PointingTracker)

@@ -16,8 +16,12 @@ namespace graph = detector::graph;
 
 namespace {
 
-void AddAreas(const InteractionScenario& s, planner::WorldModel& w) {
+void AddAreas(const InteractionScenario& s, planner::WorldModel& w, std::ostream* log) {
   for (const AreaSpec& a : s.areas) {
+    if (std::count(w.missing.begin(), w.missing.end(), a.object)) {
+      if (log) *log << "  area '" << a.verb << "' is left out: its object '" << a.object << "' is missing\n";
+      continue;
+    }
     const int i = [&] {
       try {
         return w.IndexOf(a.object);
@@ -27,6 +31,14 @@ void AddAreas(const InteractionScenario& s, planner::WorldModel& w) {
     }();
     w.areas.push_back(planner::AreaOfObject(w.objects[i], a.verb, a.margin));
   }
+}
+
+// A known object's size as its model gives it (the body's box in its own frame), whatever its pose:
+// what a robot's object catalogue holds.
+Eigen::Vector3d ModelSize(const std::map<std::string, sim::ObjectTruth>& bodies, const std::string& name, const std::string& where) {
+  const auto it = bodies.find(name);
+  SEEKSIM_THROW_UNLESS(it != bodies.end(), where << ": no body '" << name << "' in the scene");
+  return 2 * it->second.box_half_extents;
 }
 
 // Moves the wrist camera to look from eye at look_at and renders the frame with the scenario's sensor.
@@ -73,7 +85,7 @@ planner::WorldModel WorldModelFromTruth(const sim::World& world, const Interacti
   const planner::WorldObject& table = w.objects[w.IndexOf(s.table)];
   w.table_point_B = table.centre_B + Eigen::Vector3d(0, 0, 0.5 * table.size.z());
   w.table_normal_B = Eigen::Vector3d::UnitZ();
-  AddAreas(s, w);
+  AddAreas(s, w, nullptr);
   w.Validate();
   return w;
 }
@@ -111,19 +123,28 @@ planner::WorldModel WorldModelFromDetection(sim::World& world, sim::Arm& arm, Ha
       w.objects.push_back({s.table, table->slab.centre_B, table->slab.size, false, "detection"});
     } else if (name == "microwave" && microwave) {
       w.objects.push_back({"microwave", microwave->centre_B, microwave->size, false, "detection"});
+    } else if (std::count(s.map_objects.begin(), s.map_objects.end(), name)) {
+      planner::WorldObject o = truth.objects[truth.IndexOf(name)];
+      o.source = "map";  // declared in the scenario as known from a stored map, not perceived
+      w.objects.push_back(o);
     } else {
-      if (name == "microwave") log << "  the microwave was not detected; it comes from the stored map\n";
-      w.objects.push_back(truth.objects[truth.IndexOf(name)]);
+      log << "  static object '" << name << "' was not " << (name == "microwave" ? "detected" : "perceived (no detector for it)")
+          << " and is not in perception.map: it is missing\n";
+      w.missing.push_back(name);
     }
   }
-  // Recognition: each cluster takes the name of the known object closest to it in size, each name once.
+  // Recognition: each cluster takes the name of the known object closest to it in size, each name once;
+  // the sizes compared are the objects' models', not their ground-truth boxes in this scene.
+  std::map<std::string, sim::ObjectTruth> bodies;
+  for (const sim::ObjectTruth& o : sim::ObjectsInWorld(world)) bodies[o.name] = o;
   std::vector<Eigen::Vector3d> known_sizes;
-  for (const std::string& name : s.tabletop_objects) known_sizes.push_back(truth.objects[truth.IndexOf(name)].size);
+  for (const std::string& name : s.tabletop_objects) known_sizes.push_back(ModelSize(bodies, name, s.file + ": objects.tabletop"));
   const std::vector<std::optional<size_t>> recognized = graph::RecognizeBySize(clusters, known_sizes);
   std::set<size_t> used;
   for (size_t k = 0; k < s.tabletop_objects.size(); ++k) {
     if (!recognized[k]) {
-      log << "  tabletop object '" << s.tabletop_objects[k] << "' was not found\n";
+      log << "  tabletop object '" << s.tabletop_objects[k] << "' was not found: it is missing\n";
+      w.missing.push_back(s.tabletop_objects[k]);
       continue;
     }
     used.insert(*recognized[k]);
@@ -135,7 +156,7 @@ planner::WorldModel WorldModelFromDetection(sim::World& world, sim::Arm& arm, Ha
   }
   w.table_point_B = table->plane_point_B;
   w.table_normal_B = table->plane_normal_B;
-  AddAreas(s, w);
+  AddAreas(s, w, &log);
   w.Validate();
   return w;
 }

@@ -16,6 +16,7 @@ frame_rate_hz: 15              # camera frames per simulated second
 duration_s: 9
 world_model: detection         # ground_truth | detection
 perception:
+  map: [shelf, fridge]         # static objects known from a stored map (no detector for them)
   views:                       # looked at first; then the camera view above
     - {eye: [0.55, 0.0, 0.45], look_at: [1.55, -0.55, -0.05]}   # the shelf with the microwave
   microwave_depth: 0.34        # m, behind the detected front (a front does not show its depth)

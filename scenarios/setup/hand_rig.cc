@@ -7,8 +7,18 @@
 
 namespace seeksim::scenarios {
 
+namespace {
+// The rig's forearm body; a scene without it cannot host an interaction.
+int HandArmBody(const sim::World& world) {
+  SEEKSIM_THROW_UNLESS(mj_name2id(&world.model(), mjOBJ_BODY, "hand_arm") >= 0,
+                       "scene '" << world.source() << "' has no pointing hand (no body 'hand_arm'): an interaction needs a "
+                                    "scene with the hand rig, such as baxter_pointing");
+  return world.body_id("hand_arm");
+}
+}  // namespace
+
 HandRig::HandRig(sim::World& world)
-    : world_(world), m_(world.model()), arm_body_(world.body_id("hand_arm")), mocap_(m_.body_mocapid[arm_body_]),
+    : world_(world), m_(world.model()), arm_body_(HandArmBody(world)), mocap_(m_.body_mocapid[arm_body_]),
       tip_site_(world.site_id("hand_fingertip")), wrist_joint_(world.joint_id("hand_wrist")),
       finger_joint_(world.joint_id("hand_finger")), wrist_servo_(world.actuator_id("hand_wrist")),
       finger_servo_(world.actuator_id("hand_finger")) {

@@ -1,7 +1,5 @@
 #include "scenarios/training/model_cache.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +11,7 @@
 
 #include "scenarios/experiments/scene_catalog.h"
 #include "sim/check.h"
+#include "sim/files.h"
 
 namespace seeksim::scenarios {
 namespace fs = std::filesystem;
@@ -51,24 +50,6 @@ std::string OptionsText(const GreenBoxTrainingOptions& o) {
                       {"min_blob_fraction", o.fusion.min_blob_fraction}};
   return j.dump();
 }
-
-// Holds an exclusive lock on `path` for its lifetime.
-class FileLock {
- public:
-  explicit FileLock(const std::string& path) : fd_(::open(path.c_str(), O_CREAT | O_RDWR, 0644)) {
-    SEEKSIM_THROW_UNLESS(fd_ >= 0, "cannot open the model cache's lock file '" << path << "'");
-    SEEKSIM_THROW_UNLESS(::flock(fd_, LOCK_EX) == 0, "cannot lock '" << path << "'");
-  }
-  ~FileLock() {
-    ::flock(fd_, LOCK_UN);
-    ::close(fd_);
-  }
-  FileLock(const FileLock&) = delete;
-  FileLock& operator=(const FileLock&) = delete;
-
- private:
-  int fd_;
-};
 
 }  // namespace
 
@@ -109,7 +90,7 @@ std::string CachedGreenBoxModel(const GreenBoxTrainingOptions& o, const std::str
   std::error_code ec;
   fs::create_directories(root, ec);
   SEEKSIM_THROW_UNLESS(fs::is_directory(root), "cannot create the model cache '" << root << "' (set SEEKSIM_CACHE)");
-  const FileLock lock((fs::path(root) / ("green_box_model-" + key + ".lock")).string());
+  const sim::FileLock lock((fs::path(root) / ("green_box_model-" + key + ".lock")).string(), sim::FileLock::Mode::kWait, "the model cache");
   if (fs::exists(entry / "model.json")) return entry.string();  // another process trained it while we waited
   progress << "no trained green-box detector for this build in " << root << ": training one now (seeksim train-cpt, "
            << o.samples_per_class << " samples a class; once per build)\n";

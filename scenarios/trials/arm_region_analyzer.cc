@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/check.h"
+#include "sim/fault_injection.h"
 
 namespace seeksim::scenarios {
 
@@ -109,8 +110,9 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
       a.child_evidence.push_back(detector_->Likelihoods(detector_->Score(prepared, child_roi)));
     }
     a.location = detector_->Localize(prepared, roi);
-  } catch (const std::exception& e) {
-    // A detector failure is a failed view, recorded with its reason, not the end of the search.
+  } catch (const sim::InjectedFault& e) {
+    // An injected detector fault is a failed view, recorded with its reason, not the end of the
+    // search; any other exception is a bug or a bad input and ends the trial as an error.
     RegionAnalysis failed;
     failed.time_s = a.time_s;
     failed.travel_m = a.travel_m;
@@ -122,7 +124,7 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
   return a;
 }
 
-planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstimate& estimate) {
+planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstimate& estimate, int max_snapshots) {
   planner::Refinement r;
   r.estimate = estimate;
   // Approach: views straight above the current estimate, closer each time. Each view's fused
@@ -130,10 +132,13 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
   // the FOUND view and every approach view together (least squares over all of them).
   std::vector<detector::fusion::BoxObservation> approach;
   for (double height : options_.refine_heights) {
+    if (r.snapshots >= max_snapshots) break;
     Shot shot = Capture(r.estimate->centre_B.head<2>(), height);
-    if (shot.lost) ++r.snapshots;
+    r.time_s += shot.time_s;
+    r.travel_m += shot.travel_m;
+    if (!shot.ok && !shot.lost) continue;
+    ++r.snapshots;  // a lost frame was taken all the same
     if (!shot.ok) continue;
-    ++r.snapshots;
     try {
       Region near;  // the estimate's surroundings, not any green blob in the view
       near.centre = r.estimate->centre_B.head<2>();
@@ -147,7 +152,7 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
         approach.insert(approach.end(), seen->views.begin(), seen->views.end());
         r.estimate = detector_->Refit(estimate, approach);
       }
-    } catch (const std::exception&) {
+    } catch (const sim::InjectedFault&) {
       continue;  // a failed refinement view leaves the estimate and the evidence as they were
     }
   }

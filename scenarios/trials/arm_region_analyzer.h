@@ -35,7 +35,7 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
 
  protected:
   RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) override;
-  planner::Refinement DoRefine(const detector::fusion::BoxEstimate& estimate) override;
+  planner::Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, int max_snapshots) override;
 
  private:
   struct Shot {

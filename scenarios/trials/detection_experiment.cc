@@ -9,7 +9,8 @@
 #include "scenarios/trials/target_scoring.h"
 #include "scenarios/trials/template_parameters.h"
 #include "sim/check.h"
-#include "sim/frame_io.h"
+#include "sim/fault_injection.h"
+#include "sim/files.h"
 #include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios {
@@ -41,10 +42,11 @@ std::string DetectionExperiment::TemplateYaml() const {
   return std::string(out.c_str()) + "\n";
 }
 
-void DetectionExperiment::CheckParameter(const std::string& name) const {
+std::string DetectionExperiment::CheckParameter(const std::string& name) const {
   DetectionExperiment probe(scenario_);
   probe.template_point_ = {{name, 0.0}};
   probe.TemplateYaml();  // throws naming the parameter when the template has no such threshold
+  return name;
 }
 
 std::unique_ptr<Experiment> DetectionExperiment::At(const std::vector<ParameterValue>& point) const {
@@ -91,7 +93,7 @@ bool DetectionExperiment::TakeView(DetectionTrial& t, const Eigen::Vector3d& loo
     const detector::graph::SceneGraph graph = detector::graph::SceneGraph::Build(*frame, segmentation);
     found = detector_->Detect(graph);
     truth = scene_->Truth(nullptr, *frame, segmentation.downsample);  // scoring only
-  } catch (const std::exception& e) {
+  } catch (const sim::InjectedFault& e) {
     ++t.lost_views;
     t.messages.push_back(std::string("detector failed: ") + e.what());
     return false;

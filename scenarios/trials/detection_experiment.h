@@ -36,7 +36,7 @@ class DetectionExperiment final : public Experiment {
   void set_trials(int trials) override { scenario_.trials = trials; }
   sim::FaultOptions* faults() override { return &scenario_.faults; }
   // The template's constraint thresholds, NODE.TYPE.FIELD or NODE.TYPE.FIELD[i] (trials/template_parameters.h).
-  void CheckParameter(const std::string& name) const override;
+  std::string CheckParameter(const std::string& name) const override;
   std::unique_ptr<Experiment> At(const std::vector<ParameterValue>& point) const override;
 
   const DetectionScenario& scenario() const { return scenario_; }

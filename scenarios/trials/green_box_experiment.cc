@@ -65,11 +65,12 @@ std::unique_ptr<GreenBoxExperiment> GreenBoxExperiment::Load(const std::string& 
   return experiment;
 }
 
-void GreenBoxExperiment::CheckParameter(const std::string& name) const {
-  CanonicalGreenBoxParameter(name);
+std::string GreenBoxExperiment::CheckParameter(const std::string& name) const {
+  const std::string canonical = CanonicalGreenBoxParameter(name);
   SEEKSIM_THROW_UNLESS(!IsDetectorParameter(name) || !cpt_dataset_.empty(),
                        "tune: the detector's cut-offs change its CPTs, which are counted again for every point: give "
                        "--dataset (a green_box dataset of seeksim generate)");
+  return canonical;
 }
 
 void GreenBoxExperiment::PrepareGrid(const std::vector<std::string>& names, std::ostream& progress) {

@@ -36,7 +36,7 @@ class GreenBoxExperiment final : public Experiment {
   int trials() const override { return options_.trials; }
   void set_trials(int trials) override { options_.trials = trials; }
   sim::FaultOptions* faults() override { return &options_.view.faults; }
-  void CheckParameter(const std::string& name) const override;
+  std::string CheckParameter(const std::string& name) const override;
   // With detector parameters among `names`: reads the frames of set_cpt_dataset's dataset.
   void PrepareGrid(const std::vector<std::string>& names, std::ostream& progress) override;
   // Search parameters apply at once; detector parameters (cut-offs, HSV bounds) make the copy count

@@ -157,8 +157,14 @@ TuneReport RunTune(Experiment& base, const TuneOptions& o, std::ostream& progres
   report.seed = base.seed();
   report.trials = base.trials();
   report.workers = o.workers;
+  std::vector<std::string> canonical;
   for (const SweptParameter& p : o.params) {
-    base.CheckParameter(p.name);
+    const std::string one = base.CheckParameter(p.name);
+    for (size_t k = 0; k < canonical.size(); ++k) {
+      SEEKSIM_THROW_UNLESS(canonical[k] != one, "tune: --param " << p.name << " and --param " << report.names[k]
+                                                                 << " are the same parameter; give it once");
+    }
+    canonical.push_back(one);
     report.names.push_back(p.name);
   }
   base.PrepareGrid(report.names, progress);
