@@ -17,8 +17,15 @@ set(SEEKSIM_WARNINGS -Wall -Wextra -Werror)
 # targets of tests/fuzz (./run.sh fuzz).
 option(SEEKSIM_SANITIZE "build with ASan and UBSan (and, with clang, the fuzz targets)" OFF)
 if(SEEKSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Line tables are all a sanitizer's stack trace needs (file:line); full debug info of Eigen, PCL
+  # and OpenCV templates would make this build take far longer to compile and link.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-gline-tables-only)
+  else()
+    add_compile_options(-g1)
+  endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     add_compile_options(-fsanitize=fuzzer-no-link)
     set(SEEKSIM_FUZZ ON)

@@ -78,7 +78,11 @@ void FusionModel::Save(const std::string& directory) const {
 FusionModel FusionModel::Load(const std::string& directory) {
   const std::string path = (fs::path(directory) / "model.json").string();
   SEEKSIM_THROW_UNLESS(fs::exists(path), "no detector model '" << path << "' (run seeksim train-cpt first)");
-  const nlohmann::json j = json::ReadFile(path, "detector model");
+  return Parse(sim::ReadTextFile(path, "detector model"), directory, path);
+}
+
+FusionModel FusionModel::Parse(const std::string& text, const std::string& directory, const std::string& path) {
+  const nlohmann::json j = json::Parse(text, path);
   json::CheckKeys(j, {"schema_version", "seed", "box", "colour", "background", "template_distance_m", "focal_px", "cpt",
                       "thresholds", "floor_z", "templates"}, path);
   const std::int64_t schema = json::IntegerIn(j, "schema_version", 0, 1000, path);

@@ -59,6 +59,9 @@ struct FusionModel {
   void Save(const std::string& directory) const;
   // Throws naming the file and field on anything missing or malformed.
   static FusionModel Load(const std::string& directory);
+  // model.json's text as Load reads it (`path` names it in errors); the template images are read from
+  // `directory`. Every field is checked: kind, range, finiteness, unknown and repeated keys.
+  static FusionModel Parse(const std::string& text, const std::string& directory, const std::string& path);
 };
 
 struct SensorScores {

@@ -12,7 +12,10 @@
 namespace seeksim::scenarios::cli {
 
 CLI::Option* AddJsonOption(CLI::App& command, std::string& path, const std::string& what) {
-  return command.add_option("--json", path, what);
+  // Refused before any work is done: a directory cannot become the JSON file.
+  return command.add_option("--json", path, what)->check([](const std::string& p) {
+    return std::filesystem::is_directory(p) ? "--json " + p + " is a directory; give a file name" : std::string();
+  });
 }
 
 namespace {

@@ -99,6 +99,9 @@ void GreenBoxTrainingOptions::Validate() const {
 
 namespace {
 
+constexpr double kTemplateDistance = 0.5;  // m, camera to box top in the template views
+constexpr double kMinTemplateFacePx = 48;  // the box's long side there, in pixels, below which ORB finds too little
+
 // Seed 001 section 6's training, step by step, in the ST12 scene.
 class Trainer {
  public:
@@ -108,6 +111,14 @@ class Trainer {
         tan_half_fov_(std::tan(0.5 * scene_.world->model().cam_fovy[camera_] * M_PI / 180)) {
     labelled_.width = o.width;
     labelled_.height = o.height;
+    // The templates are the box's top face 0.5 m away; too few pixels there and ORB finds no keypoints
+    // (say so now, not after the background images).
+    const double face_px = model().box.length * 0.5 * o.height / tan_half_fov_ / kTemplateDistance;
+    SEEKSIM_THROW_UNLESS(face_px >= kMinTemplateFacePx,
+                         "train-cpt: at " << o.width << " x " << o.height << " the box's top face spans " << std::lround(face_px)
+                                          << " px in the template views (" << kTemplateDistance << " m away); the shape and texture "
+                                          << "templates need at least " << kMinTemplateFacePx << " px: use --height >= "
+                                          << std::lround(std::ceil(o.height * kMinTemplateFacePx / face_px)));
     model().seed = o.seed;
     model().options = o.fusion;
     model().cpt = fusion::BayesNet(0.5, o.laplace);
@@ -165,7 +176,7 @@ class Trainer {
   // canonical face of 1.25 px per mm.
   void Templates() {
     fusion::FusionModel& m = model();
-    m.template_distance = 0.5;
+    m.template_distance = kTemplateDistance;
     const Eigen::Vector2d spot(0.30, 0.0);
     MoveTo(spot, m.template_distance + m.box.height);
     const Eigen::Isometry3d X_BC = scene_.arm->camera_pose();

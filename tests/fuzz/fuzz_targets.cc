@@ -4,7 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+
 #include "detector/fusion/bayes_net.h"
+#include "detector/fusion/fusion_detector.h"
 #include "detector/graph/check_order.h"
 #include "detector/graph/template_graph.h"
 #include "scenarios/experiments/detection_scenario.h"
@@ -67,6 +74,19 @@ void CptJson(const std::string& bytes) {
   Rejecting([&] { detector::fusion::BayesNet::FromJson(j, "fuzz.json"); });
 }
 
+void ModelJson(const std::string& bytes) {
+  // A directory holding the template images a trained model names (template_0.png ... template_4.png).
+  static const std::string directory = [] {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("seeksim_fuzz_model_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    cv::Mat face(100, 150, CV_8UC3);
+    cv::randu(face, 0, 255);
+    for (int k = 0; k < 5; ++k) cv::imwrite((dir / ("template_" + std::to_string(k) + ".png")).string(), face);
+    return dir.string();
+  }();
+  Rejecting([&] { detector::fusion::FusionModel::Parse(bytes, directory, "fuzz.json"); });
+}
+
 void TrajectoryYaml(const std::string& bytes) {
   static sim::World world = scenarios::LoadScene(scenarios::ResolveScene("baxter_pointing"));
   static scenarios::HandRig rig(world);
@@ -93,7 +113,7 @@ const std::vector<Target>& Targets() {
   static const std::vector<Target> targets = {
       {"scenario_yaml_fuzz", ScenarioYaml}, {"template_yaml_fuzz", TemplateYaml},
       {"order_json_fuzz", OrderJson},       {"cpt_json_fuzz", CptJson},
-      {"trajectory_yaml_fuzz", TrajectoryYaml}, {"mjcf_fuzz", Mjcf}};
+      {"trajectory_yaml_fuzz", TrajectoryYaml}, {"mjcf_fuzz", Mjcf}, {"model_json_fuzz", ModelJson}};
   return targets;
 }
 

@@ -21,6 +21,7 @@ void OrderJson(const std::string& bytes);       // learned check orders (pointin
 void CptJson(const std::string& bytes);         // the green-box detector's CPTs
 void TrajectoryYaml(const std::string& bytes);  // a scenario's hand.keyframes, posed in baxter_pointing
 void Mjcf(const std::string& bytes);            // MJCF through sim::World, stepped
+void ModelJson(const std::string& bytes);       // the green-box detector model (model.json)
 
 const std::vector<Target>& Targets();
 

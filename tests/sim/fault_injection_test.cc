@@ -82,7 +82,7 @@ TEST(FaultInjectionTest, DroppedFramesAndDetectorExceptionsComeAtTheirRates) {
     dropped += DrawDroppedFrame(f, rng);
     try {
       MaybeThrowDetectorFault(f, rng);
-    } catch (const Error& e) {
+    } catch (const InjectedFault& e) {  // its own kind: not a seeksim::Error, which means misuse
       ++thrown;
       EXPECT_STREQ(e.what(), "injected detector exception");
     }

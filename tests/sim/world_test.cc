@@ -59,7 +59,23 @@ TEST_F(WorldTest, StepAdvancesSimulatedTimeAndPhysicsActs) {
 
 TEST_F(WorldTest, MissingFileNamesThePath) {
   EXPECT_THAT(ErrorOf([] { World::FromFile("/no/such/scene.xml"); }),
-              HasSubstr("cannot load MJCF '/no/such/scene.xml': no such file"));
+              HasSubstr("MJCF '/no/such/scene.xml': no such file"));
+}
+
+TEST_F(WorldTest, NonFiniteNumbersAreErrorsAndNothingIsWrittenToTheWorkingDirectory) {
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  std::filesystem::remove(cwd / "MUJOCO_LOG.TXT");
+  const std::string camera = ErrorOf([] {
+    World::FromString("<mujoco><worldbody><camera name='c' pos='nan 0 1'/></worldbody></mujoco>", "nan_camera.xml");
+  });
+  EXPECT_THAT(camera, HasSubstr("cannot load MJCF 'nan_camera.xml': camera 'c' has a non-finite pos"));
+  const std::string body = ErrorOf([] {
+    World::FromString("<mujoco><worldbody><body name='b' pos='0 nan 0'><geom size='0.1'/></body></worldbody></mujoco>",
+                      "nan_body.xml");
+  });
+  EXPECT_THAT(body, HasSubstr("body 'b' has a non-finite pos"));
+  EXPECT_FALSE(std::filesystem::exists(cwd / "MUJOCO_LOG.TXT"));
+  EXPECT_THAT(ErrorOf([] { World::FromFile("/dev/zero"); }), HasSubstr("MJCF '/dev/zero' is not a regular file"));
 }
 
 TEST_F(WorldTest, MalformedXmlNamesTheFileAndMujocosMessage) {

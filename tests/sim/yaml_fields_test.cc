@@ -41,7 +41,7 @@ TEST(YamlFieldsTest, ReadersCheckTypeRangeAndPresence) {
 }
 
 TEST(YamlFieldsTest, FilesThatAreMissingOrMalformedAreNamedWithTheLine) {
-  EXPECT_NE(ErrorOf([] { LoadFile("/nonexistent/x.yaml"); }).find("/nonexistent/x.yaml: no such file"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { LoadFile("/nonexistent/x.yaml"); }).find("'/nonexistent/x.yaml': no such file"), std::string::npos);
   const std::string path = ::testing::TempDir() + "/bad_fields.yaml";
   std::ofstream(path) << "a: 1\nb: [1, 2\n";
   const std::string e = ErrorOf([&] { LoadFile(path); });

@@ -53,9 +53,36 @@ TEST(BayesNetTest, JsonRoundTripAndErrorsNameTheField) {
     BayesNet::FromJson(bad, "cpt.json");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cpt.json: field 'sensors.shape.counts_absent[2]' = -3"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("cpt.json: cpt.sensors.shape: field 'counts_absent[2]' = -3"), std::string::npos)
         << e.what();
   }
+  // The likelihoods written for people must be what the counts give; a prior outside (0, 1) and an
+  // all-zero row without smoothing are refused, naming the field.
+  auto error_of = [](const nlohmann::json& j) {
+    try {
+      BayesNet::FromJson(j, "m.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  nlohmann::json edited = net.ToJson();
+  edited["sensors"]["colour"]["p_given_present"][0] = 1.5;
+  EXPECT_NE(error_of(edited).find("m.json: cpt.sensors.colour: field 'p_given_present[0]' = 1.5 is outside [0, 1]"), std::string::npos)
+      << error_of(edited);
+  edited = net.ToJson();
+  edited["sensors"]["colour"]["p_given_present"][0] = 0.5;
+  EXPECT_NE(error_of(edited).find("is not what the counts give"), std::string::npos) << error_of(edited);
+  edited = net.ToJson();
+  edited["prior_present"] = 2;
+  EXPECT_NE(error_of(edited).find("m.json: cpt: field 'prior_present' = 2 is outside [0, 1]"), std::string::npos) << error_of(edited);
+  BayesNet empty(0.5, 0.0);
+  empty.Count(Obs(Level::kFound, Level::kFound, Level::kFound), true);
+  EXPECT_NE(error_of(empty.ToJson()).find("every count of 'counts_absent' is 0 and laplace is 0"), std::string::npos)
+      << error_of(empty.ToJson());
+  edited = net.ToJson();
+  edited["sensors"]["colour"]["extra"] = 1;
+  EXPECT_NE(error_of(edited).find("unknown field 'extra'"), std::string::npos) << error_of(edited);
   EXPECT_THROW(BayesNet(1.5), Error);
 }
 

@@ -106,11 +106,45 @@ TEST(TemplateGraphTest, ErrorsNameTheFileAndField) {
   EXPECT_THAT(error("target: [unclosed"), HasSubstr("bad.yaml: not valid YAML"));
   EXPECT_THAT(error("target: x\nnodes: {a: {constraints: [{type: convex_box, min_shared_boundary: 1, tolerance: 1}]}}\ntemplates: [{nodes: [a]}]\n"),
               HasSubstr("is an edge constraint"));
+  // The bad templates of issue 18: each is refused, naming the field and the value.
+  const std::string two = "target: x\nnodes:\n  a: {constraints: []}\n  b: {constraints: []}\n";
+  EXPECT_THAT(error(two + "templates: [{nodes: [a, b], edges: [[a, a]]}]\n"),
+              HasSubstr("bad.yaml: templates[0]: field 'edges[0]' = [a, a] joins a node to itself"));
+  EXPECT_THAT(error(two + "templates: [{nodes: [a], edges: [[a, b]]}]\n"),
+              HasSubstr("joins node 'b', which is not in this template's nodes"));
+  EXPECT_THAT(error(two + "templates: [{nodes: [a, b, a]}]\n"), HasSubstr("bad.yaml: templates[0]: field 'nodes[2]' lists node 'a' twice"));
+  EXPECT_THAT(error(two + "templates: [{nodes: [a, b], edges: [[a, ghost]]}]\n"),
+              HasSubstr("names unknown node 'ghost' (nodes: a, b)"));
+  EXPECT_THAT(error("target: x\ntarget: y\nnodes: {a: {constraints: []}}\ntemplates: [{nodes: [a]}]\n"),
+              HasSubstr("bad.yaml: field 'target' appears twice"));
+  EXPECT_THAT(error(two + "templates: [{nodes: [a]}]\ncomment: 1\n"), HasSubstr("bad.yaml: unknown field 'comment'"));
+  EXPECT_THAT(error("target: x\nnodes: {a: {constraints: [{type: orientation, direction: up, max_angle_deg: -5}]}}\n"
+                    "templates: [{nodes: [a]}]\n"),
+              HasSubstr("bad.yaml: nodes.a.constraints[0]: field 'max_angle_deg' = -5 must be in (0, 90]"));
+  EXPECT_THAT(error("target: x\nnodes: {a: {constraints: [{type: size, length: [0.1, 0.2], width: [0.1, 0.2], lenght: 3}]}}\n"
+                    "templates: [{nodes: [a]}]\n"),
+              HasSubstr("unknown field 'lenght'"));
+  EXPECT_THAT(error("target: x\nnodes: {a: {constraints: [{type: size, length: [-0.1, 0.2], width: [0.1, 0.2]}]}}\n"
+                    "templates: [{nodes: [a]}]\n"),
+              HasSubstr("field 'length' = [-0.1, 0.2] must not be negative"));
+  try {
+    TargetTemplates::Load("/dev/zero");  // a device is never read (it would be read forever)
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("template file '/dev/zero' is not a regular file"));
+  }
+  EXPECT_EQ(TemplatePath("/no/such.yaml"), "/no/such.yaml");  // a path is kept as given
+  try {
+    TemplatePath("drawer");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("unknown target 'drawer' (shipped: handle_drawer, microwave, pointing_hand"));
+  }
   try {
     TargetTemplates::Load("/no/such/template.yaml");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("cannot read template file '/no/such/template.yaml'"));
+    EXPECT_THAT(e.what(), HasSubstr("template file '/no/such/template.yaml': no such file"));
   }
 }
 

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sys/wait.h>
 
+#include "tests/support/cli_run.h"
 #include "tests/support/mujoco_test.h"
 
 namespace seeksim::scenarios {
@@ -22,29 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CliRun Seeksim(const std::string& args, const std::string& env = "") {
-  CliRun run;
-  const std::string command = env + (env.empty() ? "" : " ") + SEEKSIM_CLI + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return run;
-}
-
-std::string TempFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::CliRun;
+using testing::Seeksim;
+using testing::TempFile;
 
 const std::string kBareScene =
     testing::SceneXml(R"(<camera name="down" pos="0 0 1" fovy="45"/>
@@ -169,20 +150,20 @@ TEST(CliTest, UnknownGlBackendIsOneClearLine) {
 TEST(CliTest, RunWithoutATrainedModelSaysWhatToDo) {
   const CliRun r = Seeksim("run st12_green_box --trials 1 --model /no/such/model");
   EXPECT_EQ(r.status, 1);
-  EXPECT_THAT(r.output, HasSubstr("cannot read detector model '/no/such/model/model.json' (run seeksim train-cpt first)"));
+  EXPECT_THAT(r.output, HasSubstr("no detector model '/no/such/model/model.json' (run seeksim train-cpt first)"));
 }
 
 TEST(CliTest, MalformedModelNamesTheFileAndField) {
   const std::string dir = ::testing::TempDir() + "/cli_bad_model";
   fs::create_directories(dir);
-  TempFile("cli_bad_model/model.json", R"({"seed": 1, "box": {"length": 0.12, "width": 0.08, "height": 0.05}})");
+  TempFile("cli_bad_model/model.json", R"({"schema_version": 2, "seed": 1, "box": {"length": 0.12, "width": 0.08, "height": 0.05}})");
   const CliRun r = Seeksim("run st12_green_box --trials 1 --model " + dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.output, HasSubstr(dir + "/model.json: field 'colour' is missing"));
   TempFile("cli_bad_model/model.json", "{not json");
   const CliRun r2 = Seeksim("run st12_green_box --trials 1 --model " + dir);
   EXPECT_EQ(r2.status, 1);
-  EXPECT_THAT(r2.output, HasSubstr("is not valid JSON"));
+  EXPECT_THAT(r2.output, HasSubstr("model.json: not valid JSON"));
 }
 
 TEST(CliTest, RunRejectsUnknownScenarioAndPolicy) {

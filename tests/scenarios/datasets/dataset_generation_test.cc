@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +26,8 @@
 
 #include "scenarios/datasets/bop_dataset.h"
 #include "sim/check.h"
+#include "sim/files.h"
+#include "tests/support/cli_run.h"
 
 extern char** environ;
 
@@ -153,6 +156,88 @@ TEST_F(DatasetGenerationTest, ThreeShardsMergeIntoTheSameBytes) {
   }
   EXPECT_THROW(MergeBopDatasets({shards[0], shards[1]}, Fresh("bad_merge2")), Error);
   EXPECT_THROW(MergeBopDatasets({reference_dir_}, Fresh("bad_merge3")), Error);
+}
+
+TEST_F(DatasetGenerationTest, MergeRefusesShardsThatLackFrames) {
+  std::vector<std::string> shards;
+  for (int s = 0; s < 2; ++s) {
+    GenerateOptions o = Small(Fresh("lacking" + std::to_string(s)));
+    o.frames = 4;
+    o.shard_index = s;
+    o.shard_count = 2;
+    std::ostringstream log;
+    GenerateDataset(o, log);
+    shards.push_back(o.out);
+  }
+  auto error_of = [&] {
+    try {
+      MergeBopDatasets(shards, Fresh("lacking_merged"));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const fs::path image = fs::path(shards[0]) / "000000/rgb/000000.png";
+  const std::string bytes = Read(image);
+  fs::remove(image);
+  EXPECT_THAT(error_of(), HasSubstr("merge: shard '" + shards[0] + "' lacks " + image.string() + " (frame 0)"));
+  std::ofstream(image, std::ios::binary) << bytes;
+  // Shards that claim more frames than they hold (the request says 6, each holds 2).
+  for (const std::string& shard : shards) {
+    const fs::path request = fs::path(shard) / "dataset.json";
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(Read(request));
+    j["frames"] = 6;
+    std::ofstream(request) << j.dump(2) << "\n";
+  }
+  EXPECT_THAT(error_of(), HasSubstr("lacks frame 4 of shard 0/2"));
+}
+
+TEST_F(DatasetGenerationTest, ASecondRunIntoTheSameDirectoryIsRefused) {
+  const std::string dir = Fresh("locked");
+  fs::create_directories(dir);
+  const sim::FileLock held(dir, sim::FileLock::Mode::kFailIfHeld, "the test");  // as a running generate holds it
+  const testing::CliRun r = testing::Seeksim("generate --scenario st12_green_box --frames 2 --width 160 --height 120 --out " + dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.output, HasSubstr("--out '" + dir + "' is in use by another run"));
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST_F(DatasetGenerationTest, QuietWorkersPrintNothing) {
+  const std::string dir = Fresh("quiet_workers");
+  const testing::CliRun r = testing::Seeksim("generate --scenario st12_green_box --frames 4 --width 160 --height 120 --workers 2 --quiet --out " + dir);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("frames")));
+}
+
+TEST_F(DatasetGenerationTest, AFullDiskStopsCleanlyAndResumesToTheSameBytes) {
+  // A file system too small for the dataset; needs root to mount (CI and ./run.sh have it), skipped otherwise.
+  const std::string dir = Fresh("full_disk");
+  fs::create_directories(dir);
+  if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=160k") != 0) GTEST_SKIP() << "cannot mount a small tmpfs (not root)";
+  const std::string out = dir + "/ds";
+  std::ostringstream log;
+  std::string error;
+  try {
+    GenerateDataset(Small(out), log);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  // Nothing outside .progress/ is partial: every file there is whole (a PNG that decodes, JSON that parses).
+  std::vector<std::string> partial;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    const std::string rel = fs::relative(e.path(), out).string();
+    if (!e.is_regular_file() || rel.starts_with(".progress")) continue;
+    if (e.path().extension() == ".png" && cv::imread(e.path().string(), cv::IMREAD_UNCHANGED).empty()) partial.push_back(rel);
+    if (e.file_size() == 0) partial.push_back(rel);
+  }
+  // Space is freed: the same run completes to the bytes of the uninterrupted one.
+  ::mount("tmpfs", dir.c_str(), "tmpfs", MS_REMOUNT, "size=64m");
+  GenerateDataset(Small(out), log);
+  const auto resumed = Tree(out);
+  ::umount(dir.c_str());
+  EXPECT_THAT(error, HasSubstr("No space left on device"));
+  EXPECT_TRUE(partial.empty()) << partial.front();
+  EXPECT_EQ(resumed, reference_);
 }
 
 bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay);

@@ -128,5 +128,25 @@ TEST(DatasetTrainingTest, AnOrderLearnedOnOneDatasetIsReplayedOnAnother) {
   EXPECT_TRUE(j["provenance"].contains("git_revision"));
 }
 
+TEST(DatasetTrainingTest, LearnOrderRefusesAnotherKindOrTarget) {
+  std::ostringstream log;
+  const std::string boxes = Generate("st12_green_box", 1, "order_of_boxes");
+  const std::string path = ::testing::TempDir() + "/dataset_training_refused_order.json";
+  try {
+    LearnOrderFromDataset(boxes, "", "handle_drawer", "greedy", path, log);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(boxes + ": a check order is learned over a detection dataset, not a 'green_box' one"));
+  }
+  const std::string drawers = Generate("drawer_detection", 1, "order_of_drawers");
+  try {
+    LearnOrderFromDataset(drawers, "", "pointing_hand", "greedy", path, log);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("the dataset was generated for target 'handle_drawer', not 'pointing_hand'"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 }  // namespace
 }  // namespace seeksim::scenarios

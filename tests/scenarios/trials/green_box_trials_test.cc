@@ -16,15 +16,25 @@
 namespace seeksim::scenarios {
 namespace {
 
+// The closed-loop tests' detector: one training for every test of this binary, whichever process gets
+// there first (model_cache.h). ctest runs GreenBoxTestModel.IsTrainedOnce first, as a fixture, so that
+// no test waits on the cache's lock while a core could run another test.
+std::string TestModel() {
+  GreenBoxTrainingOptions train;
+  train.samples_per_class = 600;
+  std::ostringstream log;
+  return CachedGreenBoxModel(train, ::testing::TempDir() + "/seeksim_model_cache", log);
+}
+
+TEST(GreenBoxTestModel, IsTrainedOnce) {
+  const std::string dir = TestModel();
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/model.json"));
+  EXPECT_EQ(TestModel(), dir);  // the second call finds it
+}
+
 class GreenBoxClosedLoopTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    // One training for every test of this binary, whichever process gets there first (model_cache.h).
-    GreenBoxTrainingOptions train;
-    train.samples_per_class = 600;
-    std::ostringstream log;
-    model_dir_ = CachedGreenBoxModel(train, ::testing::TempDir() + "/seeksim_model_cache", log);
-  }
+  static void SetUpTestSuite() { model_dir_ = TestModel(); }
   static std::string model_dir_;
 };
 std::string GreenBoxClosedLoopTest::model_dir_;

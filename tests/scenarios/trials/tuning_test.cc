@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "sim/check.h"
+#include "tests/support/cli_run.h"
 
 namespace seeksim::scenarios {
 namespace {
@@ -95,15 +96,11 @@ TEST(TuningTest, FindsTheKnownOptimumOfAScriptedObjective) {
   }
 }
 
+// The binary's output; it must succeed.
 std::string Seeksim(const std::string& args) {
-  const std::string command = std::string(SEEKSIM_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  std::string out;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
-  EXPECT_EQ(pclose(pipe), 0) << out;
-  return out;
+  const testing::CliRun r = testing::Seeksim(args);
+  EXPECT_EQ(r.status, 0) << r.output;
+  return r.output;
 }
 
 std::string Read(const std::string& path) {

@@ -1,0 +1,92 @@
+// The bad inputs of README's table, one test each, through the seeksim binary: each exits 1 with one
+// line naming the file, field and value (or the cause), quickly, leaving nothing half-written.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "tests/support/cli_run.h"
+#include "tests/support/mujoco_test.h"
+
+namespace seeksim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::Seeksim;
+using testing::TempFile;
+
+struct BadInput {
+  const char* name;      // the test's name
+  const char* args;      // the command line; $T is a scratch directory
+  const char* expected;  // a part of the one-line error
+};
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  return s;
+}
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string t = ::testing::TempDir() + "/bad_input";
+    fs::create_directories(t + "/dir");
+    TempFile("bad_input/nan_camera.xml", "<mujoco><worldbody><camera name='down' pos='0 nan 1'/>"
+                                         "<geom type='plane' size='1 1 0.1'/></worldbody></mujoco>");
+    TempFile("bad_input/seed_too_big.yaml", "kind: detection\ntarget: handle_drawer\nseed: 3000000000\n");
+    TempFile("bad_input/interaction_without_hand.yaml",
+             "kind: interaction\nscene: st12_green_box\nobjects: {static: [floor], tabletop: [green_box]}\ntable: floor\n"
+             "hand: {keyframes: [{t: 0, wrist: [1, 0, 0.5], point_at: [0.5, 0, 0]}]}\n");
+    TempFile("bad_input/self_edge.yaml",
+             "target: x\nnodes:\n  a: {constraints: [{type: size, length: [0.1, 1], width: [0.1, 1]}]}\n"
+             "templates: [{nodes: [a], edges: [[a, a]]}]\n");
+  }
+};
+
+TEST_P(BadInputTest, ExitsOneWithOneLineNamingTheCause) {
+  const std::string t = ::testing::TempDir() + "/bad_input";
+  const testing::CliRun r = Seeksim(Replace(GetParam().args, "$T", t));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(Replace(GetParam().expected, "$T", t)));
+  // One line: the error, nothing else (no MuJoCo warning on stdout, no progress).
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists("MUJOCO_LOG.TXT"));
+}
+
+const BadInput kBadInputs[] = {
+    {"TemplateFromADevice", "detect --scene baxter_drawer --target /dev/zero --out $T/o",
+     "template file '/dev/zero' is not a regular file"},
+    {"OrderFromADevice", "detect --scene baxter_drawer --order /dev/zero --out $T/o", "order file '/dev/zero' is not a regular file"},
+    {"OrderIsADirectory", "detect --scene baxter_drawer --order $T/dir --out $T/o", "order file '$T/dir' is a directory"},
+    {"TemplatePathMissing", "detect --scene baxter_drawer --target /no/such.yaml --out $T/o",
+     "template file '/no/such.yaml': no such file"},
+    {"TemplateNameUnknown", "detect --scene baxter_drawer --target drawer --out $T/o", "unknown target 'drawer' (shipped: "},
+    {"TemplateSelfEdge", "detect --scene baxter_drawer --target $T/self_edge.yaml --out $T/o",
+     "templates[0]: field 'edges[0]' = [a, a] joins a node to itself"},
+    {"NegativeSeed", "render --scene baxter_drawer --seed -1 --out $T/o", "--seed = -1 must be a whole number in [0, 18446744073709551615]"},
+    {"SeedAboveTwoToThe64", "render --scene baxter_drawer --seed 18446744073709551616 --out $T/o",
+     "--seed = 18446744073709551616 must be a whole number"},
+    {"GenerateNegativeSeed", "generate --scenario drawer_detection --frames 2 --seed -5 --out $T/g", "--seed = -5 must be"},
+    {"NanPoseError", "run st12_green_box --pose-error-deg nan", "--pose-error-deg = nan is not a finite number"},
+    {"UnknownVerb", "frobnicate", "unknown verb 'frobnicate'"},
+    {"NanInMjcfCamera", "render --scene $T/nan_camera.xml --camera down --out $T/o", "camera 'down' has a non-finite pos"},
+    {"MjcfFromADevice", "render --scene /dev/zero --out $T/o", "'/dev/zero' is not a regular file"},
+    {"ScenarioSeedBoundExact", "run $T/seed_too_big.yaml --trials 1", "field 'seed' = 3000000000 is outside [0, 2147483647]"},
+    {"InteractionSceneWithoutHand", "interact --scenario $T/interaction_without_hand.yaml --out $T/i",
+     "has no pointing hand (no body 'hand_arm')"},
+    {"JsonOptionIsADirectory", "detect --scene baxter_drawer --json $T/dir --out $T/o", "--json $T/dir is a directory"},
+    {"TuneOneParameterTwice", "tune --scenario drawer_detection --trials 1 --param front.size.width[0]=0.1,0.2 --param front.size.width[0]=0.15",
+     "are the same parameter; give it once"},
+    {"TuneOnlyNegativeThresholds", "tune --scenario drawer_detection --trials 1 --param front.size.width[0]=-0.2,-0.1",
+     "no valid point in the grid"},
+    {"TrainCptTooSmall", "train-cpt --width 160 --height 120 --out $T/m", "the box's top face spans"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, ::testing::ValuesIn(kBadInputs),
+                         [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace seeksim::scenarios

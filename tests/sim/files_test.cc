@@ -1,0 +1,93 @@
+#include "sim/files.h"
+
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "sim/check.h"
+
+namespace seeksim::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// Nothing but the named files in `dir`: no temporary left behind.
+std::vector<std::string> Names(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(FilesTest, OnlyRegularFilesUnderTheLimitAreRead) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "files_read";
+  fs::create_directories(dir);
+  std::ofstream(dir / "small.txt") << "twelve bytes";
+  EXPECT_EQ(ReadTextFile((dir / "small.txt").string()), "twelve bytes");
+  EXPECT_THAT(ErrorOf([&] { ReadTextFile("/dev/zero", "order file"); }), HasSubstr("order file '/dev/zero' is not a regular file"));
+  EXPECT_THAT(ErrorOf([&] { ReadTextFile(dir.string(), "template file"); }), HasSubstr("is a directory, not a file"));
+  EXPECT_THAT(ErrorOf([&] { ReadTextFile((dir / "none").string()); }), HasSubstr("none': no such file"));
+  EXPECT_THAT(ErrorOf([&] { ReadTextFile((dir / "small.txt").string(), "file", 5); }),
+              HasSubstr("is 12 bytes, over the limit of 5"));
+}
+
+TEST(FilesTest, AFailedWriteLeavesNeitherTheFileNorItsTemporary) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "files_write";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "sub");
+  WriteTextAtomically("hello\n", (dir / "a.txt").string());
+  EXPECT_EQ(ReadTextFile((dir / "a.txt").string()), "hello\n");
+  // Onto a directory: named, and nothing written.
+  EXPECT_THAT(ErrorOf([&] { WriteTextAtomically("x", (dir / "sub").string()); }), HasSubstr("it is a directory"));
+  // Into a directory that does not exist: the cause is named.
+  EXPECT_THAT(ErrorOf([&] { WriteTextAtomically("x", (dir / "none" / "b.txt").string()); }), HasSubstr("No such file or directory"));
+  EXPECT_THAT(ErrorOf([&] { WriteImageAtomically(cv::Mat(), (dir / "c.png").string()); }), HasSubstr("the image is empty"));
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"a.txt", "sub"}));
+}
+
+TEST(FilesTest, AFullDiskIsNamedAndLeavesNoTemporaryFile) {
+  // A 64 KiB file system of our own; needs root (as CI and ./run.sh have), skipped otherwise.
+  const fs::path dir = fs::path(::testing::TempDir()) / ("files_full_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "cannot mount a small tmpfs (not root)";
+  const std::string big(200 * 1024, 'x');
+  const std::string e = ErrorOf([&] { WriteTextAtomically(big, (dir / "big.txt").string()); });
+  const cv::Mat noise(300, 300, CV_8UC3);
+  cv::randu(noise, 0, 255);
+  const std::string image_error = ErrorOf([&] { WriteImageAtomically(noise, (dir / "noise.png").string()); });
+  const std::vector<std::string> left = Names(dir);
+  ::umount(dir.c_str());
+  EXPECT_THAT(e, HasSubstr("cannot write '" + (dir / "big.txt").string() + "': No space left on device"));
+  EXPECT_THAT(image_error, HasSubstr("No space left on device"));
+  EXPECT_TRUE(left.empty()) << left.front();
+}
+
+TEST(FilesTest, ASecondHolderOfADirectoryLockIsToldWhoHoldsIt) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "files_lock";
+  fs::create_directories(dir);
+  {
+    const FileLock first(dir.string(), FileLock::Mode::kFailIfHeld, "--out 'x'");
+    // flock locks belong to the open file: a second open, as another process makes, is refused.
+    EXPECT_THAT(ErrorOf([&] { FileLock second(dir.string(), FileLock::Mode::kFailIfHeld, "--out 'x'"); }),
+                HasSubstr("--out 'x' is in use by another run"));
+  }
+  EXPECT_NO_THROW(FileLock again(dir.string(), FileLock::Mode::kFailIfHeld, "--out 'x'"));
+}
+
+}  // namespace
+}  // namespace seeksim::sim

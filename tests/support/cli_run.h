@@ -1,0 +1,42 @@
+#pragma once
+// Running the seeksim binary from a test: its exit status and its output (stdout and stderr together).
+// SEEKSIM_CLI is the binary's path, defined for every test target (tests/CMakeLists.txt).
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace seeksim::testing {
+
+struct CliRun {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+// `env` (e.g. "SEEKSIM_GL=egl") is put before the command.
+inline CliRun Seeksim(const std::string& args, const std::string& env = "") {
+  CliRun run;
+  const std::string command = env + (env.empty() ? "" : " ") + SEEKSIM_CLI + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return run;
+}
+
+// Writes `text` to TempDir()/name and returns the path.
+inline std::string TempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace seeksim::testing
