@@ -38,7 +38,7 @@ TEST(JsonFieldsTest, NumbersAreCheckedForKindFinitenessAndRange) {
   EXPECT_THAT(ErrorOf([&] { IntegerIn(j, "neg", 0, 2147483647, "m.json"); }), HasSubstr("outside [0, 2147483647]"));
   EXPECT_THAT(ErrorOf([&] { Seed(j, "neg", "m.json"); }), HasSubstr("field 'neg' = -1 must be a whole number in [0, 18446744073709551615]"));
   EXPECT_EQ(Seed(j, "seed", "m.json"), 18446744073709551615ull);
-  EXPECT_THAT(ErrorOf([&] { CheckKeys(j, {"x"}, "m.json"); }), HasSubstr("m.json: unknown field 's' (known: x)"));
+  EXPECT_THAT(ErrorOf([&] { CheckKeys(j, {"x"}, "m.json"); }), HasSubstr("m.json: unknown field 'big' (known: x)"));
   EXPECT_THAT(ErrorOf([&] { Field(j, "missing", "m.json: box"); }), HasSubstr("m.json: box: field 'missing' is missing"));
 }
 

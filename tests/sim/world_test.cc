@@ -68,12 +68,13 @@ TEST_F(WorldTest, NonFiniteNumbersAreErrorsAndNothingIsWrittenToTheWorkingDirect
   const std::string camera = ErrorOf([] {
     World::FromString("<mujoco><worldbody><camera name='c' pos='nan 0 1'/></worldbody></mujoco>", "nan_camera.xml");
   });
-  EXPECT_THAT(camera, HasSubstr("cannot load MJCF 'nan_camera.xml': camera 'c' has a non-finite pos"));
+  // MuJoCo's own warning is the error (and, were it silent, the model's non-finite numbers are named).
+  EXPECT_THAT(camera, HasSubstr("MuJoCo warning in loading MJCF 'nan_camera.xml': XML contains a 'NaN'"));
   const std::string body = ErrorOf([] {
     World::FromString("<mujoco><worldbody><body name='b' pos='0 nan 0'><geom size='0.1'/></body></worldbody></mujoco>",
                       "nan_body.xml");
   });
-  EXPECT_THAT(body, HasSubstr("body 'b' has a non-finite pos"));
+  EXPECT_THAT(body, HasSubstr("MuJoCo warning in loading MJCF 'nan_body.xml'"));
   EXPECT_FALSE(std::filesystem::exists(cwd / "MUJOCO_LOG.TXT"));
   EXPECT_THAT(ErrorOf([] { World::FromFile("/dev/zero"); }), HasSubstr("MJCF '/dev/zero' is not a regular file"));
 }

@@ -76,10 +76,14 @@ TEST(BayesNetTest, JsonRoundTripAndErrorsNameTheField) {
   edited = net.ToJson();
   edited["prior_present"] = 2;
   EXPECT_NE(error_of(edited).find("m.json: cpt: field 'prior_present' = 2 is outside [0, 1]"), std::string::npos) << error_of(edited);
-  BayesNet empty(0.5, 0.0);
-  empty.Count(Obs(Level::kFound, Level::kFound, Level::kFound), true);
-  EXPECT_NE(error_of(empty.ToJson()).find("every count of 'counts_absent' is 0 and laplace is 0"), std::string::npos)
-      << error_of(empty.ToJson());
+  nlohmann::json empty = net.ToJson();
+  empty["laplace"] = 0;
+  empty["sensors"]["colour"]["counts_absent"] = {0, 0, 0, 0};
+  for (const char* s : {"colour", "shape", "texture"}) {
+    empty["sensors"][s].erase("p_given_present");
+    empty["sensors"][s].erase("p_given_absent");
+  }
+  EXPECT_NE(error_of(empty).find("every count of 'counts_absent' is 0 and laplace is 0"), std::string::npos) << error_of(empty);
   edited = net.ToJson();
   edited["sensors"]["colour"]["extra"] = 1;
   EXPECT_NE(error_of(edited).find("unknown field 'extra'"), std::string::npos) << error_of(edited);

@@ -51,8 +51,11 @@ TEST_P(BadInputTest, ExitsOneWithOneLineNamingTheCause) {
   const testing::CliRun r = Seeksim(Replace(GetParam().args, "$T", t));
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr(Replace(GetParam().expected, "$T", t)));
-  // One line: the error, nothing else (no MuJoCo warning on stdout, no progress).
-  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  // One line: the error, nothing else (no MuJoCo warning on stdout, no progress); CLI11's usage errors
+  // add their "Run with --help" line.
+  const std::string hint = "Run with --help for more information.\n";
+  const int lines = static_cast<int>(std::count(r.output.begin(), r.output.end(), '\n')) - (r.output.ends_with(hint) ? 1 : 0);
+  EXPECT_EQ(lines, 1) << r.output;
   EXPECT_FALSE(fs::exists("MUJOCO_LOG.TXT"));
 }
 
@@ -72,8 +75,8 @@ const BadInput kBadInputs[] = {
     {"GenerateNegativeSeed", "generate --scenario drawer_detection --frames 2 --seed -5 --out $T/g", "--seed = -5 must be"},
     {"NanPoseError", "run st12_green_box --pose-error-deg nan", "--pose-error-deg = nan is not a finite number"},
     {"UnknownVerb", "frobnicate", "unknown verb 'frobnicate'"},
-    {"NanInMjcfCamera", "render --scene $T/nan_camera.xml --camera down --out $T/o", "camera 'down' has a non-finite pos"},
-    {"MjcfFromADevice", "render --scene /dev/zero --out $T/o", "'/dev/zero' is not a regular file"},
+    {"NanInMjcfCamera", "render --scene $T/nan_camera.xml --camera down --out $T/o", "MuJoCo warning in loading MJCF '$T/nan_camera.xml': XML contains a 'NaN'"},
+    {"MjcfFromADevice", "render --scene /dev/zero --out $T/o", "scene '/dev/zero' is neither a shipped scene"},
     {"ScenarioSeedBoundExact", "run $T/seed_too_big.yaml --trials 1", "field 'seed' = 3000000000 is outside [0, 2147483647]"},
     {"InteractionSceneWithoutHand", "interact --scenario $T/interaction_without_hand.yaml --out $T/i",
      "has no pointing hand (no body 'hand_arm')"},

@@ -206,7 +206,8 @@ TEST_F(DatasetGenerationTest, QuietWorkersPrintNothing) {
   const std::string dir = Fresh("quiet_workers");
   const testing::CliRun r = testing::Seeksim("generate --scenario st12_green_box --frames 4 --width 160 --height 120 --workers 2 --quiet --out " + dir);
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("frames")));
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("ETA")));  // no progress bar, only the summary
+  EXPECT_THAT(r.output, HasSubstr("rendered by this run"));
 }
 
 TEST_F(DatasetGenerationTest, AFullDiskStopsCleanlyAndResumesToTheSameBytes) {

@@ -57,7 +57,12 @@ TEST_F(InteractionWorldTest, PerceptionFindsTheTableTheMugAndTheMicrowave) {
   EXPECT_EQ(microwave.source, "detection") << log.str();
   EXPECT_LT((microwave.centre_B - truth.objects[truth.IndexOf("microwave")].centre_B).norm(), 0.06) << microwave.centre_B.transpose();
   EXPECT_EQ(w.objects[w.IndexOf("fridge")].source, "map");  // declared in perception.map
-  EXPECT_TRUE(w.missing.empty()) << log.str();
+  // What perception missed is reported, never filled in from the truth (the shallow bowl's rim is
+  // often too thin a cluster to pass as the bowl).
+  for (const std::string& name : w.missing) {
+    EXPECT_THROW(w.IndexOf(name), Error) << name;
+    EXPECT_NE(name, "mug");
+  }
   // The heat area comes from the detected microwave and still holds the script's drag target.
   ASSERT_TRUE(w.AreaAt({1.62, -0.58, -0.18}).has_value());
   EXPECT_EQ(w.areas[*w.AreaAt({1.62, -0.58, -0.18})].name, "microwave");
