@@ -47,6 +47,15 @@ BopReader::BopReader(const std::string& dir) : dir_(dir) {
 
 BopFrame BopReader::Frame(int index, bool masks) const {
   SEEKSIM_THROW_UNLESS(index >= 0 && index < frames_, dir_ << ": no frame " << index);
+  try {
+    return ReadFrame(index, masks);
+  } catch (const nlohmann::json::exception& e) {
+    // A field of the wrong kind or missing in scene_camera.json or scene_gt.json.
+    SEEKSIM_THROW(dir_ << ": frame " << index << ": malformed scene_camera.json or scene_gt.json entry: " << e.what());
+  }
+}
+
+BopFrame BopReader::ReadFrame(int index, bool masks) const {
   const std::string key = std::to_string(index), name = BopFrameName(index);
   const fs::path scene = fs::path(dir_) / "000000";
   BopFrame out;

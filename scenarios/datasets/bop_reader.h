@@ -34,9 +34,11 @@ class BopReader {
   const nlohmann::json& request() const { return request_; }  // dataset.json
   int frames() const { return frames_; }
   // Frame `index`, with the masks of its objects when `masks`.
+  // Malformed entries (a missing field, a field of the wrong kind) are errors naming the frame.
   BopFrame Frame(int index, bool masks = false) const;
 
  private:
+  BopFrame ReadFrame(int index, bool masks) const;
   std::string dir_;
   nlohmann::json request_, objects_, camera_, gt_;
   int frames_ = 0;

@@ -187,7 +187,7 @@ void TrialsSection(Page& page, const std::vector<fs::path>& files, int path_tria
 }
 
 void TuneSection(Page& page, const fs::path& csv) {
-  std::ifstream in(csv);
+  std::istringstream in(sim::ReadTextFile(csv.string(), "tune CSV"));
   std::string header;
   std::getline(in, header);
   std::vector<std::string> columns;
