@@ -4,7 +4,8 @@
 #                       (every scene rendered, then the closed-loop green-box search)
 #   ./run.sh test       same set-up, then the whole test suite with ctest
 #   ./run.sh test --sanitize
-#                       the whole test suite built with clang, AddressSanitizer and UBSan (build-sanitize/)
+#                       the test suite built with clang, AddressSanitizer and UBSan (build-sanitize/),
+#                       but for the five long pointing sessions ($SANITIZE_SKIP below)
 #   ./run.sh fuzz [S]   the sanitized build's libFuzzer targets, S seconds each (default 60)
 #   ./run.sh bench ...  same set-up, then `seeksim bench ...`
 set -euo pipefail
