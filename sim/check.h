@@ -18,6 +18,15 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A number as an error message shows it: as written, with up to 15 significant digits
+// (2147483647, not 2.14748e+09; 0.3, not 0.29999999999999999).
+inline std::string ExactNumber(double v) {
+  std::ostringstream os;
+  os.precision(15);
+  os << v;
+  return os.str();
+}
+
 namespace internal {
 [[noreturn]] inline void ThrowFailedCheck(const char* condition, const char* function,
                                           const std::string& message) {

@@ -45,12 +45,7 @@ std::string Kind(const nlohmann::json& v) {
   return "an object";
 }
 
-std::string Exact(double v) {
-  std::ostringstream os;
-  os.precision(15);
-  os << v;
-  return os.str();
-}
+std::string Exact(double v) { return ExactNumber(v); }
 
 }  // namespace
 

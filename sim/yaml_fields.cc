@@ -18,13 +18,7 @@ std::string Shown(const YAML::Node& n) {
   return "nothing";
 }
 
-// Numbers in messages as written: 2147483647, not 2.14748e+09.
-std::string Exact(double v) {
-  std::ostringstream os;
-  os.precision(15);
-  os << v;
-  return os.str();
-}
+std::string Exact(double v) { return ExactNumber(v); }
 
 double AsNumber(const YAML::Node& n, const std::string& what) {
   double v = 0;

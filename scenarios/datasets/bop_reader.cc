@@ -1,5 +1,7 @@
 #include "scenarios/datasets/bop_reader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -20,6 +22,11 @@ nlohmann::json ReadJson(const fs::path& path) { return json::ReadOrderedFile(pat
 Eigen::Isometry3d Pose(const nlohmann::json& R, const nlohmann::json& t_mm, const std::string& what) {
   SEEKSIM_THROW_UNLESS(R.is_array() && R.size() == 9 && t_mm.is_array() && t_mm.size() == 3,
                        what << ": a rotation needs 9 numbers and a translation 3");
+  for (const nlohmann::json* list : {&R, &t_mm}) {
+    for (const nlohmann::json& v : *list) {
+      SEEKSIM_THROW_UNLESS(v.is_number() && std::isfinite(v.get<double>()), what << ": a pose entry " << v.dump() << " is not a finite number");
+    }
+  }
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) X.linear()(r, c) = R[3 * r + c].get<double>();
@@ -37,8 +44,13 @@ BopReader::BopReader(const std::string& dir) : dir_(dir) {
   objects_ = ReadJson(fs::path(dir) / "objects.json");
   camera_ = ReadJson(fs::path(dir) / "000000" / "scene_camera.json");
   gt_ = ReadJson(fs::path(dir) / "000000" / "scene_gt.json");
-  SEEKSIM_THROW_UNLESS(request_.contains("frames") && request_["frames"].is_number_integer(),
-                       dir << "/dataset.json: field 'frames' is missing");
+  for (const auto& [file, j] : {std::pair<const char*, const nlohmann::json*>{"dataset.json", &request_}, {"objects.json", &objects_},
+                                {"000000/scene_camera.json", &camera_}, {"000000/scene_gt.json", &gt_}}) {
+    SEEKSIM_THROW_UNLESS(j->is_object(), dir << "/" << file << ": must be a JSON object");
+  }
+  SEEKSIM_THROW_UNLESS(request_.contains("frames") && request_["frames"].is_number_integer() &&
+                           request_["frames"].get<std::int64_t>() >= 0 && request_["frames"].get<std::int64_t>() <= 10000000,
+                       dir << "/dataset.json: field 'frames' must be a whole number in [0, 10000000]");
   frames_ = request_["frames"];
   SEEKSIM_THROW_UNLESS(!request_.contains("shard"), dir << " is one shard of a dataset; merge the shards first");
   SEEKSIM_THROW_UNLESS(static_cast<int>(camera_.size()) == frames_ && static_cast<int>(gt_.size()) == frames_,
@@ -67,6 +79,7 @@ BopFrame BopReader::ReadFrame(int index, bool masks) const {
                        dir_ << ": frame " << index << ": rgb/depth missing or unreadable");
   cv::cvtColor(bgr, out.frame.rgb, cv::COLOR_BGR2RGB);
   const double scale = cam.at("depth_scale").get<double>() / 1000;
+  SEEKSIM_THROW_UNLESS(std::isfinite(scale) && scale > 0, dir_ << ": frame " << key << ": depth_scale must be a number > 0");
   out.frame.depth.create(depth_mm.size(), CV_32FC1);
   for (int r = 0; r < depth_mm.rows; ++r) {
     const unsigned short* d = depth_mm.ptr<unsigned short>(r);
@@ -74,6 +87,10 @@ BopFrame BopReader::ReadFrame(int index, bool masks) const {
     for (int c = 0; c < depth_mm.cols; ++c) z[c] = d[c] == 0 ? NAN : static_cast<float>(d[c] * scale);
   }
   const nlohmann::json& K = cam.at("cam_K");
+  SEEKSIM_THROW_UNLESS(K.is_array() && K.size() == 9 && std::all_of(K.begin(), K.end(), [](const nlohmann::json& v) {
+                         return v.is_number() && std::isfinite(v.get<double>());
+                       }) && K[0].get<double>() > 0 && K[4].get<double>() > 0,
+                       dir_ << ": frame " << key << ": cam_K must be 9 finite numbers with fx, fy > 0");
   out.frame.intrinsics.width = bgr.cols;
   out.frame.intrinsics.height = bgr.rows;
   out.frame.intrinsics.fx = K[0];
@@ -83,9 +100,12 @@ BopFrame BopReader::ReadFrame(int index, bool masks) const {
   const Eigen::Isometry3d X_CB = Pose(cam.at("cam_R_w2c"), cam.at("cam_t_w2c"), dir_ + ": frame " + key);
   out.frame.X_BC = X_CB.inverse();
   const nlohmann::json& gt = gt_.at(key);
+  SEEKSIM_THROW_UNLESS(gt.is_array(), dir_ << ": frame " << key << ": scene_gt.json's entry must be a list of instances");
   for (size_t k = 0; k < gt.size(); ++k) {
     BopObjectInstance o;
-    const std::string id = std::to_string(gt[k].at("obj_id").get<int>());
+    const nlohmann::json& obj_id = gt[k].at("obj_id");
+    SEEKSIM_THROW_UNLESS(obj_id.is_number_integer(), dir_ << ": frame " << key << ": obj_id " << obj_id.dump() << " is not a whole number");
+    const std::string id = obj_id.dump();
     SEEKSIM_THROW_UNLESS(objects_.contains(id), dir_ << ": frame " << key << ": obj_id " << id << " is not in objects.json");
     o.name = objects_[id].at("name");
     o.X_BM = out.frame.X_BC * Pose(gt[k].at("cam_R_m2c"), gt[k].at("cam_t_m2c"), dir_ + ": frame " + key);

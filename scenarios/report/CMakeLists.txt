@@ -6,4 +6,5 @@ seeksim_library(seeksim_report
     overlay_drawing.cc
     report.cc
     trial_plots.cc
+    tune_csv.cc
   DEPS seeksim_trials)

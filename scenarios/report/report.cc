@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "scenarios/report/gnuplot.h"
+#include "scenarios/report/tune_csv.h"
 #include "scenarios/setup/green_box_setup.h"
 #include "scenarios/trials/green_box_trial_json.h"
 #include "scenarios/report/overlay_drawing.h"
@@ -187,28 +188,22 @@ void TrialsSection(Page& page, const std::vector<fs::path>& files, int path_tria
 }
 
 void TuneSection(Page& page, const fs::path& csv) {
-  std::istringstream in(sim::ReadTextFile(csv.string(), "tune CSV"));
-  std::string header;
-  std::getline(in, header);
-  std::vector<std::string> columns;
-  std::stringstream hs(header);
-  for (std::string c; std::getline(hs, c, ',');) columns.push_back(c);
-  auto column = [&](const std::string& name) {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    SEEKSIM_THROW_UNLESS(it != columns.end(), csv.string() << ": no column '" << name << "'");
-    return static_cast<int>(it - columns.begin()) + 1;
-  };
-  const int snapshots = column("snapshots_mean"), error = column("error_mm_median"), success = column("success_rate"),
-            pareto = column("pareto");
+  const TuneCsv t = ParseTuneCsv(sim::ReadTextFile(csv.string(), "tune CSV"), csv.string());
+  const int snapshots = t.Column("snapshots_mean"), error = t.Column("error_mm_median"), success = t.Column("success_rate"),
+            pareto = t.Column("pareto");
   std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-    if (static_cast<int>(cells.size()) == static_cast<int>(columns.size()) && cells[pareto - 1] == "1") rows.push_back(cells);
+  bool any_finite = false;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    if (t.rows[r][pareto - 1] == "1") rows.push_back(t.rows[r]);
+    any_finite = any_finite || t.Finite(r, {snapshots, error, success});
   }
+  const std::vector<std::string>& columns = t.columns;
   page.Section("Tuning: the Pareto front");
   page.Table(columns, rows);
+  if (!any_finite) {
+    page.Para("No sweep point has a finite snapshot count, error and success rate (no box was found), so there is no plot.");
+    return;
+  }
   const std::string png = page.Image("pareto.png");
   std::ostringstream gp;
   gp << "set datafile separator ','\nset title 'Sweep points: snapshots against error (colour: success rate)'\n"

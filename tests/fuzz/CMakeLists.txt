@@ -3,7 +3,8 @@
 # Seed corpora: corpus/<target>/, from the shipped files; inputs that once crashed: regressions/<target>/.
 set(SEEKSIM_FUZZ_TARGETS
   scenario_yaml_fuzz:ScenarioYaml template_yaml_fuzz:TemplateYaml order_json_fuzz:OrderJson
-  cpt_json_fuzz:CptJson trajectory_yaml_fuzz:TrajectoryYaml mjcf_fuzz:Mjcf model_json_fuzz:ModelJson)
+  cpt_json_fuzz:CptJson trajectory_yaml_fuzz:TrajectoryYaml mjcf_fuzz:Mjcf model_json_fuzz:ModelJson
+  dataset_json_fuzz:DatasetJson tune_csv_fuzz:TuneCsv)
 foreach(pair ${SEEKSIM_FUZZ_TARGETS})
   string(REPLACE ":" ";" parts ${pair})
   list(GET parts 0 name)
@@ -11,7 +12,7 @@ foreach(pair ${SEEKSIM_FUZZ_TARGETS})
   add_executable(${name} fuzz_main.cc fuzz_targets.cc)
   target_compile_definitions(${name} PRIVATE SEEKSIM_FUZZ_TARGET=${function})
   target_compile_options(${name} PRIVATE ${SEEKSIM_WARNINGS})
-  target_link_libraries(${name} PRIVATE seeksim_setup opencv_imgcodecs)
+  target_link_libraries(${name} PRIVATE seeksim_report opencv_imgcodecs)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
 endforeach()

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -14,6 +15,8 @@
 #include "detector/fusion/fusion_detector.h"
 #include "detector/graph/check_order.h"
 #include "detector/graph/template_graph.h"
+#include "scenarios/datasets/bop_reader.h"
+#include "scenarios/report/tune_csv.h"
 #include "scenarios/experiments/detection_scenario.h"
 #include "scenarios/experiments/green_box_scenario.h"
 #include "scenarios/setup/hand_trajectory.h"
@@ -87,6 +90,46 @@ void ModelJson(const std::string& bytes) {
   Rejecting([&] { detector::fusion::FusionModel::Parse(bytes, directory, "fuzz.json"); });
 }
 
+void DatasetJson(const std::string& bytes) {
+  // A one-frame dataset whose JSON files the input replaces in turn: its first byte picks which
+  // (dataset.json, objects.json, scene_camera.json, scene_gt.json), the rest is the file.
+  namespace fs = std::filesystem;
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("seeksim_fuzz_dataset_" + std::to_string(getpid()));
+    fs::create_directories(d / "000000/rgb");
+    fs::create_directories(d / "000000/depth");
+    fs::create_directories(d / "000000/mask_visib");
+    cv::imwrite((d / "000000/rgb/000000.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30)));
+    cv::imwrite((d / "000000/depth/000000.png").string(), cv::Mat(8, 8, CV_16UC1, cv::Scalar(800)));
+    cv::imwrite((d / "000000/mask_visib/000000_000000.png").string(), cv::Mat(8, 8, CV_8UC1, cv::Scalar(255)));
+    return d;
+  }();
+  static const char* const kFiles[] = {"dataset.json", "objects.json", "000000/scene_camera.json", "000000/scene_gt.json"};
+  static const char* const kValid[] = {
+      R"({"schema_version": 1, "scenario_kind": "detection", "frames": 1, "seed": 1})",
+      R"({"1": {"name": "box", "size_mm": [100, 100, 100]}})",
+      R"({"0": {"cam_K": [500, 0, 4, 0, 500, 4, 0, 0, 1], "depth_scale": 1.0, "cam_R_w2c": [1, 0, 0, 0, 1, 0, 0, 0, 1],
+               "cam_t_w2c": [0, 0, 0]}})",
+      R"({"0": [{"obj_id": 1, "cam_R_m2c": [1, 0, 0, 0, 1, 0, 0, 0, 1], "cam_t_m2c": [0, 0, 800]}]})"};
+  if (bytes.empty()) return;
+  const int replaced = static_cast<unsigned char>(bytes[0]) % 4;
+  for (int k = 0; k < 4; ++k) {
+    std::ofstream(dir / kFiles[k], std::ios::binary | std::ios::trunc) << (k == replaced ? bytes.substr(1) : kValid[k]);
+  }
+  Rejecting([&] {
+    const scenarios::BopReader reader(dir.string());
+    for (int i = 0; i < reader.frames() && i < 2; ++i) reader.Frame(i, true);
+  });
+}
+
+void TuneCsv(const std::string& bytes) {
+  Rejecting([&] {
+    const scenarios::TuneCsv t = scenarios::ParseTuneCsv(bytes, "fuzz.csv");
+    const std::vector<int> plotted = {t.Column("snapshots_mean"), t.Column("error_mm_median"), t.Column("success_rate")};
+    for (size_t r = 0; r < t.rows.size(); ++r) t.Finite(r, plotted);
+  });
+}
+
 void TrajectoryYaml(const std::string& bytes) {
   static sim::World world = scenarios::LoadScene(scenarios::ResolveScene("baxter_pointing"));
   static scenarios::HandRig rig(world);
@@ -113,7 +156,8 @@ const std::vector<Target>& Targets() {
   static const std::vector<Target> targets = {
       {"scenario_yaml_fuzz", ScenarioYaml}, {"template_yaml_fuzz", TemplateYaml},
       {"order_json_fuzz", OrderJson},       {"cpt_json_fuzz", CptJson},
-      {"trajectory_yaml_fuzz", TrajectoryYaml}, {"mjcf_fuzz", Mjcf}, {"model_json_fuzz", ModelJson}};
+      {"trajectory_yaml_fuzz", TrajectoryYaml}, {"mjcf_fuzz", Mjcf}, {"model_json_fuzz", ModelJson},
+      {"dataset_json_fuzz", DatasetJson}, {"tune_csv_fuzz", TuneCsv}};
   return targets;
 }
 

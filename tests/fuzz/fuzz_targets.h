@@ -22,6 +22,8 @@ void CptJson(const std::string& bytes);         // the green-box detector's CPTs
 void TrajectoryYaml(const std::string& bytes);  // a scenario's hand.keyframes, posed in baxter_pointing
 void Mjcf(const std::string& bytes);            // MJCF through sim::World, stepped
 void ModelJson(const std::string& bytes);       // the green-box detector model (model.json)
+void DatasetJson(const std::string& bytes);     // a dataset's JSON files, read by BopReader with a frame
+void TuneCsv(const std::string& bytes);         // tune.csv as the report reads it
 
 const std::vector<Target>& Targets();
 

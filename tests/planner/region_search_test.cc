@@ -169,6 +169,43 @@ TEST(RegionSearchTest, BudgetsStopTheSearchAndSaySo) {
   EXPECT_NE(rt.message.find("simulated-time budget"), std::string::npos);
 }
 
+// Every frame lost: the retries count against the budget, which is checked before each of them.
+class LosingAnalyzer final : public RegionAnalyzer {
+ public:
+  std::string name() const override { return "losing"; }
+  int looks = 0;
+
+ protected:
+  RegionAnalysis DoAnalyze(const Region&, const std::vector<Region>&) override {
+    ++looks;
+    RegionAnalysis a;
+    a.lost = true;
+    a.message = "frame lost (injected fault)";
+    a.time_s = 1.0;
+    return a;
+  }
+};
+
+TEST(RegionSearchTest, RetriesNeverRunPastTheBudget) {
+  for (const char* policy : {"best-first", "lawnmower"}) {
+    LosingAnalyzer analyzer;
+    SearchOptions o;
+    o.max_snapshots = 3;
+    o.view_retries = 4;
+    const SearchResult r = MakeSearchPolicy(policy)->Run(analyzer, o);
+    EXPECT_EQ(r.status, SearchStatus::kBudgetExhausted) << policy;
+    EXPECT_EQ(analyzer.looks, 3) << policy;
+    EXPECT_EQ(r.snapshots, 3) << policy;
+  }
+  SearchOptions wall;
+  wall.max_wall_s = 1e-9;  // spent before the first look
+  LosingAnalyzer analyzer;
+  const SearchResult r = MakeSearchPolicy("best-first")->Run(analyzer, wall);
+  EXPECT_EQ(r.status, SearchStatus::kBudgetExhausted);
+  EXPECT_NE(r.message.find("wall-clock budget"), std::string::npos);
+  EXPECT_EQ(analyzer.looks, 0);
+}
+
 TEST(RegionSearchTest, LawnmowerCoversTheFinestGridInBoustrophedonOrder) {
   SearchOptions o;
   o.max_snapshots = 200;

@@ -47,6 +47,10 @@ TEST_P(ArmTest, ReachesReachableCameraPosesAfterPhysicsSettles) {
     const Eigen::Isometry3d target = arm.CameraPoseAt(q);
     const IkResult ik = arm.SolveIk(target);
     ASSERT_TRUE(ik.solved()) << "trial " << trial << ": " << ik.message;
+    // The joint vector returned is the one that met the tolerances, and its errors are its own.
+    const Eigen::Isometry3d at_q = arm.CameraPoseAt(ik.q);
+    EXPECT_LT((at_q.translation() - target.translation()).norm(), IkOptions().position_tolerance) << trial;
+    EXPECT_NEAR((at_q.translation() - target.translation()).norm(), ik.position_error, 1e-9) << trial;
     const Eigen::VectorXd before = arm.joint_positions();
     const MotionResult motion = arm.MoveTo(ik.q);
     ASSERT_TRUE(motion.settled()) << "trial " << trial << " after " << motion.duration << " s";

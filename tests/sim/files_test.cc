@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sim/check.h"
+#include "tests/support/error_of.h"
 
 namespace seeksim::sim {
 namespace {
@@ -17,14 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::ErrorOf;
 
 // Nothing but the named files in `dir`: no temporary left behind.
 std::vector<std::string> Names(const fs::path& dir) {

@@ -4,20 +4,14 @@
 #include <gtest/gtest.h>
 
 #include "sim/check.h"
+#include "tests/support/error_of.h"
 
 namespace seeksim::json {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::ErrorOf;
 
 TEST(JsonFieldsTest, AKeyGivenTwiceInOneObjectIsRefused) {
   EXPECT_THAT(ErrorOf([] { Parse(R"({"a": 1, "b": {"c": 1, "c": 2}})", "m.json"); }),

@@ -8,6 +8,7 @@
 
 #include "sim/check.h"
 #include "tests/support/mujoco_test.h"
+#include "tests/support/error_of.h"
 
 namespace seeksim::sim {
 namespace {
@@ -17,16 +18,7 @@ using testing::SceneXml;
 
 class WorldTest : public testing::MujocoTest {};
 
-// Message of the seeksim::Error thrown by f, or "" when nothing was thrown.
-template <typename F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 TEST_F(WorldTest, LoadsFromStringAndLooksUpNames) {
   World world = World::FromString(SceneXml(R"(

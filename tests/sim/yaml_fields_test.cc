@@ -5,18 +5,12 @@
 #include <fstream>
 
 #include "sim/check.h"
+#include "tests/support/error_of.h"
 
 namespace seeksim::yaml {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 TEST(YamlFieldsTest, ReadersCheckTypeRangeAndPresence) {
   const YAML::Node m = YAML::Load("{a: 2.5, n: 3, s: mug, v: [1, 2, 3], r: [0.1, 0.2], l: [x, y]}");
