@@ -5,7 +5,7 @@
 #   ./run.sh test       same set-up, then the whole test suite with ctest
 #   ./run.sh test --sanitize
 #                       the test suite built with clang, AddressSanitizer and UBSan (build-sanitize/),
-#                       but for the five long pointing sessions ($SANITIZE_SKIP below)
+#                       but for the tests in $SANITIZE_SKIP below (long sessions, process orchestration)
 #   ./run.sh fuzz [S]   the sanitized build's libFuzzer targets, S seconds each (default 60)
 #   ./run.sh bench ...  same set-up, then `seeksim bench ...`
 set -euo pipefail
@@ -48,7 +48,12 @@ build_sanitized() {
   cmake --build build-sanitize -j"$(nproc)"
 }
 
+# Left to the ordinary suite under the sanitizers: the five long scripted pointing sessions, and the
+# tests of process orchestration (two tune workers, 25 kills of generate, the Slurm array, the model
+# cache's keys), whose code runs under the sanitizers in the other session, dataset and tune tests.
 SANITIZE_SKIP='InteractionSessionTest\.(HeatTheMug|SeededHandJitter|AnObjectDragged|PointingAtEmptySpace|PointingAway)'
+SANITIZE_SKIP+='|TuningTest\.OneAndTwoWorkersGiveTheSameCsv|DatasetGenerationTest\.SurvivesTwentyFiveKills'
+SANITIZE_SKIP+='|^slurm_array_test$|GreenBoxTrainingTest\.TheCacheTrainsOnceAndKeysOnTheOptions'
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
@@ -79,9 +84,7 @@ case "${1:-demo}" in
   test)
     if [ "${2:-}" = "--sanitize" ]; then
       build_sanitized
-      # Under the sanitizers the long scripted pointing sessions take 75-125 s each (4x); their
-      # code runs here in WritesTheFeedbackFramesVideoAndSessionCompletely and the CLI's interact
-      # tests, their outcomes in the ordinary suite.
+      # Under the sanitizers the skipped tests take 50-125 s each (4x); see SANITIZE_SKIP.
       cd build-sanitize && ctest --output-on-failure -j"$(nproc)" -E "$SANITIZE_SKIP"
     else
       build
