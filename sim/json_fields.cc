@@ -45,12 +45,10 @@ std::string Kind(const nlohmann::json& v) {
   return "an object";
 }
 
-std::string Exact(double v) { return ExactNumber(v); }
-
 }  // namespace
 
 std::string Shown(const nlohmann::json& value) {
-  if (value.is_number_float()) return Exact(value.get<double>());
+  if (value.is_number_float()) return ExactNumber(value.get<double>());
   if (value.is_number() || value.is_string() || value.is_boolean() || value.is_null()) return value.dump();
   return Kind(value);
 }
@@ -100,7 +98,7 @@ double NumberIn(const nlohmann::json& value, double lo, double hi, const std::st
   SEEKSIM_THROW_UNLESS(value.is_number(), what << " = " << Shown(value) << " is not a number");
   const double v = value.get<double>();
   SEEKSIM_THROW_UNLESS(std::isfinite(v), what << " = " << Shown(value) << " is not finite");
-  SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, what << " = " << Shown(value) << " is outside [" << Exact(lo) << ", " << Exact(hi) << "]");
+  SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, what << " = " << Shown(value) << " is outside [" << ExactNumber(lo) << ", " << ExactNumber(hi) << "]");
   return v;
 }
 
@@ -110,7 +108,7 @@ double NumberIn(const nlohmann::json& object, const std::string& key, double lo,
 
 double NumberAbove(const nlohmann::json& object, const std::string& key, double lo, double hi, const std::string& where) {
   const double v = NumberIn(object, key, lo, hi, where);
-  SEEKSIM_THROW_UNLESS(v > lo, where << ": field '" << key << "' = " << Exact(v) << " must be > " << Exact(lo));
+  SEEKSIM_THROW_UNLESS(v > lo, where << ": field '" << key << "' = " << ExactNumber(v) << " must be > " << ExactNumber(lo));
   return v;
 }
 

@@ -69,7 +69,6 @@ void SavePcd(const PointCloud& cloud, const std::string& path, const std::string
   } catch (const pcl::PCLException& e) {
     cause = e.detailedMessage();
   }
-  if (!written && cause.empty()) cause = WriteFailureCause(std::filesystem::path(tmp).parent_path().string());
   CommitTemporaryFile(tmp, path, written, cause);
 }
 

@@ -18,8 +18,6 @@ std::string Shown(const YAML::Node& n) {
   return "nothing";
 }
 
-std::string Exact(double v) { return ExactNumber(v); }
-
 double AsNumber(const YAML::Node& n, const std::string& what) {
   double v = 0;
   SEEKSIM_THROW_UNLESS(n.IsScalar() && YAML::convert<double>::decode(n, v), what << " = " << Shown(n) << " is not a number");
@@ -66,7 +64,7 @@ double Number(const YAML::Node& map, const std::string& key, const std::string& 
 
 double NumberIn(const YAML::Node& map, const std::string& key, double lo, double hi, const std::string& where) {
   const double v = Number(map, key, where);
-  SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, where << ": field '" << key << "' = " << Exact(v) << " is outside [" << Exact(lo) << ", " << Exact(hi) << "]");
+  SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, where << ": field '" << key << "' = " << ExactNumber(v) << " is outside [" << ExactNumber(lo) << ", " << ExactNumber(hi) << "]");
   return v;
 }
 
@@ -78,8 +76,8 @@ double NumberOr(const YAML::Node& map, const std::string& key, double fallback, 
 
 int IntegerIn(const YAML::Node& map, const std::string& key, int lo, int hi, const std::string& where) {
   const double v = Number(map, key, where);
-  SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, where << ": field '" << key << "' = " << Exact(v) << " is outside [" << lo << ", " << hi << "]");
-  SEEKSIM_THROW_UNLESS(v == std::floor(v), where << ": field '" << key << "' = " << Exact(v) << " is not a whole number");
+  SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, where << ": field '" << key << "' = " << ExactNumber(v) << " is outside [" << lo << ", " << hi << "]");
+  SEEKSIM_THROW_UNLESS(v == std::floor(v), where << ": field '" << key << "' = " << ExactNumber(v) << " is not a whole number");
   return static_cast<int>(v);
 }
 
@@ -140,7 +138,7 @@ std::vector<double> Numbers(const YAML::Node& map, const std::string& key, doubl
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string at = where + ": field '" + key + "'[" + std::to_string(i) + "]";
     const double v = AsNumber(n[i], at);
-    SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, at << " = " << Exact(v) << " is outside [" << Exact(lo) << ", " << Exact(hi) << "]");
+    SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, at << " = " << ExactNumber(v) << " is outside [" << ExactNumber(lo) << ", " << ExactNumber(hi) << "]");
     out.push_back(v);
   }
   return out;

@@ -33,6 +33,13 @@ void AddAreas(const InteractionScenario& s, planner::WorldModel& w, std::ostream
   }
 }
 
+// The world's objects by body name.
+std::map<std::string, sim::ObjectTruth> BodiesByName(const sim::World& world) {
+  std::map<std::string, sim::ObjectTruth> bodies;
+  for (const sim::ObjectTruth& o : sim::ObjectsInWorld(world)) bodies[o.name] = o;
+  return bodies;
+}
+
 // A known object's size as its model gives it (the body's box in its own frame), whatever its pose:
 // what a robot's object catalogue holds.
 Eigen::Vector3d ModelSize(const std::map<std::string, sim::ObjectTruth>& bodies, const std::string& name, const std::string& where) {
@@ -69,8 +76,7 @@ void LookFrom(sim::Arm& arm, const Eigen::Vector3d& eye, const Eigen::Vector3d& 
 }
 
 planner::WorldModel WorldModelFromTruth(const sim::World& world, const InteractionScenario& s) {
-  std::map<std::string, sim::ObjectTruth> bodies;
-  for (const sim::ObjectTruth& o : sim::ObjectsInWorld(world)) bodies[o.name] = o;
+  const std::map<std::string, sim::ObjectTruth> bodies = BodiesByName(world);
   planner::WorldModel w;
   for (const auto& [names, movable] : {std::pair{&s.static_objects, false}, std::pair{&s.tabletop_objects, true}}) {
     for (const std::string& name : *names) {
@@ -135,8 +141,7 @@ planner::WorldModel WorldModelFromDetection(sim::World& world, sim::Arm& arm, Ha
   }
   // Recognition: each cluster takes the name of the known object closest to it in size, each name once;
   // the sizes compared are the objects' models', not their ground-truth boxes in this scene.
-  std::map<std::string, sim::ObjectTruth> bodies;
-  for (const sim::ObjectTruth& o : sim::ObjectsInWorld(world)) bodies[o.name] = o;
+  const std::map<std::string, sim::ObjectTruth> bodies = BodiesByName(world);
   std::vector<Eigen::Vector3d> known_sizes;
   for (const std::string& name : s.tabletop_objects) known_sizes.push_back(ModelSize(bodies, name, s.file + ": objects.tabletop"));
   const std::vector<std::optional<size_t>> recognized = graph::RecognizeBySize(clusters, known_sizes);

@@ -1,6 +1,7 @@
 #include "scenarios/training/dataset_training.h"
 
 #include <filesystem>
+#include <optional>
 
 #include "detector/graph/check_order.h"
 #include "detector/graph/scene_graph.h"
@@ -44,8 +45,7 @@ GreenBoxTrainingResult TrainCptFromDataset(const std::string& dataset, const std
 
 namespace {
 
-std::vector<detector::graph::SceneGraph> Graphs(const std::string& dir, std::ostream& progress) {
-  const BopReader reader(dir);
+std::vector<detector::graph::SceneGraph> Graphs(const BopReader& reader, const std::string& dir, std::ostream& progress) {
   std::vector<detector::graph::SceneGraph> graphs;
   size_t most = 0;
   for (int i = 0; i < reader.frames(); ++i) {
@@ -81,8 +81,12 @@ OrderFromDataset LearnOrderFromDataset(const std::string& train, const std::stri
       graph::TemplatePath(target_name));
   const BopReader train_reader(train);
   CheckDetectionDataset(train_reader, train, target.target);
-  if (!test.empty()) CheckDetectionDataset(BopReader(test), test, target.target);
-  const std::vector<graph::SceneGraph> train_graphs = Graphs(train, progress);
+  std::optional<BopReader> test_reader;
+  if (!test.empty()) {
+    test_reader.emplace(test);
+    CheckDetectionDataset(*test_reader, test, target.target);
+  }
+  const std::vector<graph::SceneGraph> train_graphs = Graphs(train_reader, train, progress);
   const graph::OrderTrainingSet train_set = graph::OrderTrainingSet::Record(target, Pointers(train_graphs));
   const std::uint64_t seed = train_reader.request().value("seed", 1);
   const graph::LearnedOrder learned = graph::MakeCheckOrderPolicy(policy)->Learn(target, train_set, seed);
@@ -92,8 +96,8 @@ OrderFromDataset LearnOrderFromDataset(const std::string& train, const std::stri
   for (int f : learned.order) r.order.push_back(target.constraints[f].name);
   r.train_frames = static_cast<int>(train_graphs.size());
   r.train_ms_per_frame = 1000 * learned.training_seconds / std::max(1, r.train_frames);
-  if (!test.empty()) {
-    const std::vector<graph::SceneGraph> test_graphs = Graphs(test, progress);
+  if (test_reader) {
+    const std::vector<graph::SceneGraph> test_graphs = Graphs(*test_reader, test, progress);
     const graph::OrderTrainingSet test_set = graph::OrderTrainingSet::Record(target, Pointers(test_graphs));
     std::vector<int> file_order(target.constraints.size());
     for (size_t f = 0; f < file_order.size(); ++f) file_order[f] = static_cast<int>(f);
