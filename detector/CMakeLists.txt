@@ -20,12 +20,14 @@ seeksim_library(seeksim_detector
     graph/constraint_location.cc
     graph/constraint_pairwise_vertical.cc
     graph/constraint_convex_box.cc
+    graph/constraint_rectangle.cc
     graph/has_handle.cc
     graph/hand_shape.cc
     graph/constraint_hand_arm.cc
     graph/pointing_detection.cc
     graph/pointing_tracker.cc
     graph/tabletop_objects.cc
+    graph/up_direction.cc
     graph/kitchen_perception.cc
     graph/target_detector.cc
     graph/template_graph.cc

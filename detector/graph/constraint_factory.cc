@@ -16,12 +16,13 @@ std::unique_ptr<Constraint> MakeConstraint(const YAML::Node& entry, const std::s
   if (type == "orientation") return internal::MakeOrientation(entry, where);
   if (type == "location") return internal::MakeLocation(entry, where);
   if (type == "has_handle") return std::make_unique<HasHandleConstraint>(entry, where);
+  if (type == "rectangle") return internal::MakeRectangle(entry, where);
   if (type == "pairwise_vertical") return internal::MakePairwiseVertical(entry, where);
   if (type == "convex_box") return internal::MakeConvexBox(entry, where);
   if (type == "hand_shape") return std::make_unique<HandShapeConstraint>(entry, where);
   if (type == "hand_arm_relationship") return internal::MakeHandArmRelationship(entry, where);
   SEEKSIM_THROW(where << ": field 'type' = '" << type
-                      << "' is not a constraint (size, orientation, location, has_handle, hand_shape, pairwise_vertical, convex_box, hand_arm_relationship)");
+                      << "' is not a constraint (size, orientation, location, rectangle, has_handle, hand_shape, pairwise_vertical, convex_box, hand_arm_relationship)");
 }
 
 }  // namespace seeksim::detector::graph

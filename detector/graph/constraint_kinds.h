@@ -13,6 +13,7 @@ std::unique_ptr<Constraint> MakeSize(const YAML::Node& entry, const std::string&
 std::unique_ptr<Constraint> MakeOrientation(const YAML::Node& entry, const std::string& where);
 std::unique_ptr<Constraint> MakeLocation(const YAML::Node& entry, const std::string& where);
 std::unique_ptr<Constraint> MakePairwiseVertical(const YAML::Node& entry, const std::string& where);
+std::unique_ptr<Constraint> MakeRectangle(const YAML::Node& entry, const std::string& where);
 std::unique_ptr<Constraint> MakeConvexBox(const YAML::Node& entry, const std::string& where);
 std::unique_ptr<Constraint> MakeHandArmRelationship(const YAML::Node& entry, const std::string& where);
 

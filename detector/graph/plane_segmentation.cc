@@ -1,6 +1,8 @@
 #include "detector/graph/plane_segmentation.h"
 
 #include <pcl/features/integral_image_normal.h>
+#include <pcl/segmentation/euclidean_cluster_comparator.h>
+#include <pcl/segmentation/organized_connected_component_segmentation.h>
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 
 #include <algorithm>
@@ -26,6 +28,14 @@ void SegmentationOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(bilateral_sigma_depth > 0,
                        "segmentation.bilateral_sigma_depth = " << bilateral_sigma_depth << " must be > 0");
   SEEKSIM_THROW_UNLESS(downsample >= 1 && downsample <= 8, "segmentation.downsample = " << downsample << " must be in [1, 8]");
+  SEEKSIM_THROW_UNLESS(merge_angle_deg >= 0 && merge_angle_deg < 45,
+                       "segmentation.merge_angle_deg = " << merge_angle_deg << " must be in [0, 45)");
+  SEEKSIM_THROW_UNLESS(merge_min_contact >= 1, "segmentation.merge_min_contact = " << merge_min_contact << " must be >= 1");
+}
+
+void ClusterOptions::Validate() const {
+  SEEKSIM_THROW_UNLESS(distance > 0 && std::isfinite(distance), "clusters.distance = " << distance << " must be > 0");
+  SEEKSIM_THROW_UNLESS(min_points >= 1, "clusters.min_points = " << min_points << " must be >= 1");
 }
 
 SegmentationOptions SegmentationOptions::OnDownsampledGrid() const {
@@ -79,7 +89,100 @@ PlaneSegments SegmentWithOpenCv(const sim::SensorFrame& frame, const Segmentatio
   return out;
 }
 
+int Find(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// Merges adjacent coplanar planes (SegmentationOptions::merge_angle_deg) of `labels` in place; `planes`
+// holds each label's unit normal n and offset d (n.p + d = 0) in the camera frame. Returns the new count.
+int MergeCoplanar(cv::Mat& labels, const std::vector<Eigen::Vector4d>& planes, const pcl::PointCloud<pcl::PointXYZRGB>& cloud,
+                  const SegmentationOptions& o) {
+  const int n = static_cast<int>(planes.size());
+  if (o.merge_angle_deg <= 0 || n < 2) return n;
+  // Contact: 4-neighbour pixel pairs with one label each side; centroids of each plane's points.
+  std::vector<int> contact(static_cast<size_t>(n) * n, 0);
+  std::vector<Eigen::Vector3d> centroid(n, Eigen::Vector3d::Zero());
+  std::vector<int> count(n, 0);
+  for (int v = 0; v < labels.rows; ++v) {
+    for (int u = 0; u < labels.cols; ++u) {
+      const int a = labels.at<int>(v, u);
+      if (a < 0) continue;
+      const pcl::PointXYZRGB& p = cloud.at(u, v);
+      centroid[a] += Eigen::Vector3d(p.x, p.y, p.z);
+      ++count[a];
+      for (const auto& [du, dv] : {std::pair{1, 0}, std::pair{0, 1}}) {
+        if (u + du >= labels.cols || v + dv >= labels.rows) continue;
+        const int b = labels.at<int>(v + dv, u + du);
+        if (b >= 0 && b != a) ++contact[std::min(a, b) * n + std::max(a, b)];
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) centroid[i] /= std::max(1, count[i]);
+  const double cos_limit = std::cos(o.merge_angle_deg * M_PI / 180);
+  auto near_plane = [&](int of, int plane) {
+    const double z = centroid[of].z();
+    return std::abs(planes[plane].head<3>().dot(centroid[of]) + planes[plane][3]) <= o.distance_threshold * std::max(1.0, z * z);
+  };
+  std::vector<int> parent(n);
+  for (int i = 0; i < n; ++i) parent[i] = i;
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      if (contact[a * n + b] < o.merge_min_contact) continue;
+      if (std::abs(planes[a].head<3>().dot(planes[b].head<3>())) < cos_limit) continue;
+      if (near_plane(a, b) && near_plane(b, a)) parent[Find(parent, b)] = Find(parent, a);
+    }
+  }
+  std::vector<int> relabel(n, -1);
+  int next = 0;
+  for (int i = 0; i < n; ++i) {
+    const int root = Find(parent, i);
+    if (relabel[root] < 0) relabel[root] = next++;
+    relabel[i] = relabel[root];
+  }
+  for (int v = 0; v < labels.rows; ++v) {
+    for (int u = 0; u < labels.cols; ++u) {
+      int& l = labels.at<int>(v, u);
+      if (l >= 0) l = relabel[l];
+    }
+  }
+  return next;
+}
+
 }  // namespace
+
+PlaneSegments ClusterRemainder(const sim::SensorFrame& frame, const PlaneSegments& planes, const ClusterOptions& o) {
+  o.Validate();
+  SEEKSIM_THROW_UNLESS(planes.labels.size() == frame.depth.size(), "ClusterRemainder: the planes' labels and the frame differ in size");
+  const sim::PointCloud::Ptr cloud = sim::CloudInCamera(frame);
+  // Plane points carry label 1, every other point label 0. PCL's comparator joins only points whose
+  // labels are in its "exclude" set (despite the name), so the set is {0}.
+  pcl::PointCloud<pcl::Label>::Ptr labels(new pcl::PointCloud<pcl::Label>(cloud->width, cloud->height));
+  const int w = frame.depth.cols;
+  for (int v = 0; v < frame.depth.rows; ++v) {
+    for (int u = 0; u < w; ++u) (*labels)[v * w + u].label = planes.labels.at<int>(v, u) >= 0 ? 1 : 0;
+  }
+  pcl::EuclideanClusterComparator<pcl::PointXYZRGB, pcl::Label>::Ptr comparator(
+      new pcl::EuclideanClusterComparator<pcl::PointXYZRGB, pcl::Label>);
+  comparator->setInputCloud(cloud);
+  comparator->setLabels(labels);
+  comparator->setExcludeLabels(std::make_shared<const std::set<std::uint32_t>>(std::set<std::uint32_t>{0}));
+  comparator->setDistanceThreshold(static_cast<float>(o.distance), true);
+  pcl::OrganizedConnectedComponentSegmentation<pcl::PointXYZRGB, pcl::Label> segmentation(comparator);
+  segmentation.setInputCloud(cloud);
+  pcl::PointCloud<pcl::Label> clusters;
+  std::vector<pcl::PointIndices> indices;
+  segmentation.segment(clusters, indices);
+  PlaneSegments out{planes.labels.clone(), planes.count};
+  for (const pcl::PointIndices& piece : indices) {
+    if (static_cast<int>(piece.indices.size()) < o.min_points) continue;
+    const int first = piece.indices.front();
+    if (planes.labels.at<int>(first / w, first % w) >= 0 || !std::isfinite((*cloud)[first].z)) continue;
+    for (int index : piece.indices) out.labels.at<int>(index / w, index % w) = out.count;
+    ++out.count;
+  }
+  return out;
+}
 
 PlaneSegments SegmentPlanes(const sim::SensorFrame& raw, const SegmentationOptions& o) {
   o.Validate();
@@ -128,6 +231,14 @@ PlaneSegments SegmentPlanes(const sim::SensorFrame& raw, const SegmentationOptio
     for (int index : inliers[i].indices) out.labels.at<int>(index / w, index % w) = static_cast<int>(i);
   }
   out.count = static_cast<int>(inliers.size());
+  if (o.merge_angle_deg > 0) {
+    std::vector<Eigen::Vector4d> planes;
+    for (const pcl::ModelCoefficients& m : coefficients) {
+      Eigen::Vector4d c(m.values[0], m.values[1], m.values[2], m.values[3]);
+      planes.push_back(c / c.head<3>().norm());
+    }
+    out.count = MergeCoplanar(out.labels, planes, *cloud, o);
+  }
   return out;
 }
 

@@ -33,6 +33,13 @@ struct SegmentationOptions {
   double max_curvature = 0.001;        // kPcl: points with a larger surface curvature start no plane
   double max_depth_change = 0.02;      // normal estimation: relative depth change at edges
   double normal_smoothing = 20.0;      // pixels, scaled with depth
+  // Adjacent planes are merged when their normals are within merge_angle_deg and each one's centroid
+  // lies within the (depth-scaled) distance threshold of the other's plane, and they touch along at
+  // least merge_min_contact pixels of the segmented grid with no gap between them: a table top or a
+  // cabinet side that PCL's region growing broke at a band of noisy normals. 0 = no merging. Fronts
+  // with a gap between them (drawers in a cabinet) never touch, so they stay apart.
+  double merge_angle_deg = 0;
+  int merge_min_contact = 8;
   // The scene graph is built on every `downsample`-th pixel in each direction
   // (surfaces are decimetres across; a 640x480 frame gives 320x240 points).
   int downsample = 2;
@@ -49,5 +56,16 @@ struct PlaneSegments {
 
 // Throws on an empty frame or invalid options.
 PlaneSegments SegmentPlanes(const sim::SensorFrame& frame, const SegmentationOptions& options = {});
+
+// The valid points no plane holds, grouped into smooth connected pieces (PCL's
+// OrganizedConnectedComponentSegmentation with a depth-dependent EuclideanClusterComparator):
+// objects, people and clutter that are not planar. Labels are numbered after the planes' (a cluster
+// label is planes.count + i); pieces of fewer than min_points pixels stay -1.
+struct ClusterOptions {
+  double distance = 0.01;  // m between neighbouring pixels' points at 1 m depth, growing with z^2
+  int min_points = 50;     // pixels of the segmented grid
+  void Validate() const;
+};
+PlaneSegments ClusterRemainder(const sim::SensorFrame& frame, const PlaneSegments& planes, const ClusterOptions& options = {});
 
 }  // namespace seeksim::detector::graph

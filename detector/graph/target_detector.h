@@ -19,9 +19,12 @@ struct GraphDetections {
   std::string target;
   std::vector<DrawerDetection> drawers;
   std::vector<PointingDetection> pointing;
+  // Any other target (a microwave, a box): one object per group of template matches that share a
+  // scene node, as its scene nodes (ascending).
+  std::vector<std::vector<int>> objects;
   std::vector<int> matched_nodes;   // scene nodes in some detection, ascending
   MatchResult match;                // Algorithm 1's U(s) and check statistics
-  size_t count() const { return drawers.size() + pointing.size(); }
+  size_t count() const { return drawers.size() + pointing.size() + objects.size(); }
 };
 
 class TargetDetector {
@@ -32,6 +35,9 @@ class TargetDetector {
   TargetDetector(TargetTemplates target, std::vector<int> order);
 
   GraphDetections Detect(const SceneGraph& graph) const;
+  // Removes every constraint of kind `type` (e.g. "location" on a frame without a robot's base frame)
+  // and keeps the order of the rest; returns the removed constraints' names.
+  std::vector<std::string> DropConstraints(const std::string& type);
   const TargetTemplates& target() const { return target_; }
   const std::vector<int>& order() const { return order_; }
 

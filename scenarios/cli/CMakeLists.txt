@@ -13,6 +13,8 @@ seeksim_library(seeksim_cli
     detect_command.cc
     detect_verb.cc
     experiment_kinds.cc
+    frame_command.cc
+    frame_options.cc
     generate_verb.cc
     interact_verb.cc
     learn_order_verb.cc
@@ -24,6 +26,7 @@ seeksim_library(seeksim_cli
     robustness_verb.cc
     run_verb.cc
     scenes_verb.cc
+    segment_verb.cc
     table3_verb.cc
     train_cpt_verb.cc
     tune_verb.cc

@@ -16,12 +16,7 @@
 namespace seeksim::scenarios {
 namespace graph = detector::graph;
 
-namespace {
-
-
-}  // namespace
-
-cv::Mat DrawDetections(const sim::RgbdFrame& frame, const graph::SceneGraph& g, int downsample,
+cv::Mat DrawDetections(const sim::SensorFrame& frame, const graph::SceneGraph& g, int downsample,
                        const graph::GraphDetections& d) {
   cv::Mat image;
   cv::cvtColor(frame.rgb, image, cv::COLOR_RGB2BGR);
@@ -72,6 +67,7 @@ nlohmann::json DetectionsJson(const graph::GraphDetections& d) {
     list.push_back({{"arm_node", x.arm}, {"hand_node", x.hand}, {"fingertip_B", sim::VectorJson(x.fingertip_B)},
                     {"direction_B", sim::VectorJson(x.direction_B)}});
   }
+  for (const std::vector<int>& o : d.objects) list.push_back({{"nodes", o}});
   return {{"target", d.target}, {"detections", list}, {"check_ms", 1000 * d.match.stats.total_seconds}};
 }
 
@@ -115,7 +111,8 @@ std::string Roles(const graph::SceneGraph& g, const graph::SurfaceNode& n, const
   return "- (" + failed + ")";
 }
 
-// The printed table: every surface with its roles, then the detections.
+}  // namespace
+
 std::string DetectTable(const std::string& target, const graph::SceneGraph& g, const graph::TargetTemplates& t,
                         const graph::GraphDetections& d) {
   std::ostringstream os;
@@ -147,11 +144,14 @@ std::string DetectTable(const std::string& target, const graph::SceneGraph& g, c
                   x.direction_B.y(), x.direction_B.z());
     os << line;
   }
+  for (const std::vector<int>& o : d.objects) {
+    os << target << ": surfaces";
+    for (int s : o) os << " " << s;
+    os << "\n";
+  }
   if (d.count() == 0) os << "no " << target << " detected\n";
   return os.str();
 }
-
-}  // namespace
 
 DetectReport RunDetect(const DetectRequest& r) {
   const SceneInfo scene = ResolveScene(r.scene);

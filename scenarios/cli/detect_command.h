@@ -37,8 +37,13 @@ DetectReport RunDetect(const DetectRequest& request);
 // The frame with the graph's surfaces tinted, matched ones outlined and the
 // detections drawn, at the frame's resolution (the graph was built on every
 // `downsample`-th pixel).
-cv::Mat DrawDetections(const sim::RgbdFrame& frame, const detector::graph::SceneGraph& graph, int downsample,
+cv::Mat DrawDetections(const sim::SensorFrame& frame, const detector::graph::SceneGraph& graph, int downsample,
                        const detector::graph::GraphDetections& detections);
+
+// The printed table: every surface of `graph` with the template nodes it can still play or its
+// first failed check, then the detections.
+std::string DetectTable(const std::string& target, const detector::graph::SceneGraph& graph,
+                        const detector::graph::TargetTemplates& templates, const detector::graph::GraphDetections& d);
 
 nlohmann::json DetectionsJson(const detector::graph::GraphDetections& d);
 

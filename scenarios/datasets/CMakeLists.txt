@@ -5,6 +5,7 @@ seeksim_library(seeksim_datasets
     bop_dataset.cc
     bop_reader.cc
     dataset_generation.cc
+    frame_file.cc
     frame_source.cc
     progress_bar.cc
     worker_processes.cc

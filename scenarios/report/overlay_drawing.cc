@@ -7,19 +7,19 @@
 
 namespace seeksim::scenarios {
 
-std::optional<cv::Point> ProjectToImage(const sim::RgbdFrame& frame, const Eigen::Vector3d& p_B) {
+std::optional<cv::Point> ProjectToImage(const sim::SensorFrame& frame, const Eigen::Vector3d& p_B) {
   const auto uv = frame.intrinsics.Project(frame.X_BC.inverse() * p_B);
   if (!uv) return std::nullopt;
   return cv::Point(static_cast<int>(std::lround(uv->x())), static_cast<int>(std::lround(uv->y())));
 }
 
-void Line3d(cv::Mat& image, const sim::RgbdFrame& frame, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+void Line3d(cv::Mat& image, const sim::SensorFrame& frame, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
             const cv::Scalar& colour, int thickness) {
   const auto pa = ProjectToImage(frame, a), pb = ProjectToImage(frame, b);
   if (pa && pb) cv::line(image, *pa, *pb, colour, thickness, cv::LINE_AA);
 }
 
-void Box3d(cv::Mat& image, const sim::RgbdFrame& frame, const Eigen::Vector3d& centre, const Eigen::Vector3d& size,
+void Box3d(cv::Mat& image, const sim::SensorFrame& frame, const Eigen::Vector3d& centre, const Eigen::Vector3d& size,
            const cv::Scalar& colour, int thickness) {
   const auto c = sim::BoxCorners(Eigen::Isometry3d::Identity(), centre, 0.5 * size);
   // Corners differing in one bit share an edge.

@@ -11,6 +11,7 @@ seeksim_library(seeksim_trials
     green_box_trials.cc
     robustness.cc
     roc.cc
+    segmentation_scoring.cc
     table3.cc
     target_scoring.cc
     template_parameters.cc

@@ -1,0 +1,517 @@
+#include "scenarios/datasets/frame_file.h"
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <regex>
+#include <sstream>
+
+#include "sim/check.h"
+#include "sim/files.h"
+#include "sim/json_fields.h"
+#include "sim/yaml_fields.h"
+
+namespace seeksim::scenarios {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Intrinsics and what else an intrinsics source gives.
+struct Intrinsics {
+  std::array<double, 4> K{};           // fx, fy, cx, cy
+  std::optional<double> units_per_m;   // depth scale, when the source states one
+  std::optional<Eigen::Isometry3d> X_BC;
+  std::string source;
+};
+
+std::string Text(double v) { return ExactNumber(v); }
+
+void CheckK(const std::array<double, 4>& K, const std::string& where) {
+  for (double v : K) SEEKSIM_THROW_UNLESS(std::isfinite(v), where << ": intrinsics must be finite, got " << Text(v));
+  SEEKSIM_THROW_UNLESS(K[0] > 0 && K[1] > 0, where << ": focal lengths must be > 0, got fx " << Text(K[0]) << ", fy " << Text(K[1]));
+}
+
+// PCL's intrinsics.xml (<rgb><focal_length_x>..</rgb><depth>..<z_multiplication_factor>..</depth>).
+Intrinsics ReadPclIntrinsicsXml(const std::string& path) {
+  const std::string text = sim::ReadTextFile(path, "intrinsics file");
+  auto section = [&](const std::string& name) -> std::string {
+    std::smatch m;
+    const std::regex re("<" + name + ">([\\s\\S]*?)</" + name + ">");
+    return std::regex_search(text, m, re) ? m[1].str() : "";
+  };
+  auto number = [&](const std::string& block, const std::string& tag) -> std::optional<double> {
+    std::smatch m;
+    const std::regex re("<" + tag + ">\\s*([-+0-9.eE]+)\\s*</" + tag + ">");
+    if (!std::regex_search(block, m, re)) return std::nullopt;
+    return std::stod(m[1].str());
+  };
+  std::string rgb = section("rgb");
+  if (rgb.empty()) rgb = section("depth");
+  SEEKSIM_THROW_UNLESS(!rgb.empty(), path << ": no <rgb> or <depth> section of intrinsics");
+  Intrinsics in;
+  const char* tags[4] = {"focal_length_x", "focal_length_y", "principal_point_x", "principal_point_y"};
+  for (int i = 0; i < 4; ++i) {
+    const std::optional<double> v = number(rgb, tags[i]);
+    SEEKSIM_THROW_UNLESS(v.has_value(), path << ": field '" << tags[i] << "' is missing or not a number");
+    in.K[i] = *v;
+  }
+  if (const std::optional<double> f = number(section("depth"), "z_multiplication_factor")) {
+    SEEKSIM_THROW_UNLESS(std::isfinite(*f) && *f > 0, path << ": field 'z_multiplication_factor' must be > 0, got " << Text(*f));
+    in.units_per_m = 1.0 / *f;
+  }
+  in.source = path;
+  CheckK(in.K, path);
+  return in;
+}
+
+Eigen::Isometry3d RowsPose(const nlohmann::json& rows, const std::string& where) {
+  SEEKSIM_THROW_UNLESS(rows.is_array() && rows.size() == 4, where << ": field 'X_BC' must be 4 rows of 4 numbers");
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r) {
+    SEEKSIM_THROW_UNLESS(rows[r].is_array() && rows[r].size() == 4, where << ": field 'X_BC' must be 4 rows of 4 numbers");
+    for (int c = 0; c < 4; ++c) m(r, c) = json::NumberIn(rows[r][c], -1e6, 1e6, where + ": X_BC entry");
+  }
+  Eigen::Isometry3d X;
+  X.matrix() = m;
+  SEEKSIM_THROW_UNLESS((X.linear().transpose() * X.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-4,
+                       where << ": field 'X_BC' is not a rigid transform");
+  return X;
+}
+
+// A JSON or YAML intrinsics file: a seeksim camera.json (K rows, X_BC), or a map with fx, fy, cx, cy and
+// optionally depth_scale in millimetres per depth unit (BOP's camera.json).
+Intrinsics ReadIntrinsicsMap(const std::string& path) {
+  Intrinsics in;
+  in.source = path;
+  const std::string ext = fs::path(path).extension().string();
+  if (ext == ".yaml" || ext == ".yml") {
+    const YAML::Node map = yaml::LoadFile(path);
+    yaml::CheckKeys(map, {"fx", "fy", "cx", "cy", "depth_scale", "width", "height"}, path);
+    const char* keys[4] = {"fx", "fy", "cx", "cy"};
+    for (int i = 0; i < 4; ++i) in.K[i] = yaml::NumberIn(map, keys[i], -1e6, 1e6, path);
+    if (map["depth_scale"]) in.units_per_m = 1000.0 / yaml::NumberIn(map, "depth_scale", 1e-9, 1e9, path);
+  } else {
+    const nlohmann::json j = json::ReadFile(path, "intrinsics file");
+    SEEKSIM_THROW_UNLESS(j.is_object(), path << ": must be a JSON object");
+    if (j.contains("K")) {  // seeksim camera.json
+      const nlohmann::json& K = j["K"];
+      SEEKSIM_THROW_UNLESS(K.is_array() && K.size() == 3 && K[0].is_array() && K[0].size() == 3 && K[1].is_array() &&
+                               K[1].size() == 3,
+                           path << ": field 'K' must be 3 rows of 3 numbers");
+      in.K = {json::NumberIn(K[0][0], -1e6, 1e6, path + ": K"), json::NumberIn(K[1][1], -1e6, 1e6, path + ": K"),
+              json::NumberIn(K[0][2], -1e6, 1e6, path + ": K"), json::NumberIn(K[1][2], -1e6, 1e6, path + ": K")};
+      if (j.contains("X_BC")) in.X_BC = RowsPose(j["X_BC"], path);
+      in.units_per_m = 1000.0;  // seeksim depth PNGs are millimetres
+    } else {
+      const char* keys[4] = {"fx", "fy", "cx", "cy"};
+      for (int i = 0; i < 4; ++i) in.K[i] = json::NumberIn(j, keys[i], -1e6, 1e6, path);
+      if (j.contains("depth_scale")) in.units_per_m = 1000.0 / json::NumberAbove(j, "depth_scale", 0, 1e9, path);
+    }
+  }
+  CheckK(in.K, path);
+  return in;
+}
+
+Intrinsics ReadIntrinsicsFile(const std::string& path) {
+  sim::CheckInputFile(path, "intrinsics file");
+  return fs::path(path).extension() == ".xml" ? ReadPclIntrinsicsXml(path) : ReadIntrinsicsMap(path);
+}
+
+// The intrinsics for a PNG frame at `frame_path`: --K, --intrinsics, or a file beside it.
+Intrinsics FindIntrinsics(const FrameFileOptions& o, const fs::path& frame_path) {
+  if (o.K) {
+    Intrinsics in;
+    in.K = *o.K;
+    in.source = "--K";
+    CheckK(in.K, "--K");
+    return in;
+  }
+  if (!o.intrinsics.empty()) return ReadIntrinsicsFile(o.intrinsics);
+  for (const fs::path& dir : {frame_path.parent_path(), frame_path.parent_path().parent_path()}) {
+    for (const char* name : {"intrinsics.xml", "camera.json"}) {
+      const fs::path p = (dir.empty() ? fs::path(".") : dir) / name;
+      if (fs::is_regular_file(p)) return ReadIntrinsicsFile(p.string());
+    }
+  }
+  SEEKSIM_THROW(frame_path.string() << ": no intrinsics (no intrinsics.xml or camera.json beside it); give --K fx,fy,cx,cy "
+                                       "or --intrinsics FILE");
+}
+
+// Depth in metres from a 16-bit depth PNG.
+cv::Mat DepthFromPng(const std::string& path, double units_per_m) {
+  sim::CheckInputFile(path, "depth image");
+  const cv::Mat raw = cv::imread(path, cv::IMREAD_UNCHANGED);
+  SEEKSIM_THROW_UNLESS(!raw.empty(), path << ": not a readable image");
+  SEEKSIM_THROW_UNLESS(raw.type() == CV_16UC1, path << ": a depth image must be 16-bit single-channel, this one has "
+                                                    << raw.channels() << " channel(s) of " << 8 * raw.elemSize1() << " bits");
+  cv::Mat depth(raw.size(), CV_32FC1);
+  for (int r = 0; r < raw.rows; ++r) {
+    const unsigned short* d = raw.ptr<unsigned short>(r);
+    float* z = depth.ptr<float>(r);
+    for (int c = 0; c < raw.cols; ++c) z[c] = d[c] == 0 ? NAN : static_cast<float>(d[c] / units_per_m);
+  }
+  return depth;
+}
+
+cv::Mat ColourFromPng(const std::string& path) {
+  sim::CheckInputFile(path, "colour image");
+  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+  SEEKSIM_THROW_UNLESS(!bgr.empty(), path << ": not a readable image");
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
+sim::CameraIntrinsics MakeIntrinsics(const std::array<double, 4>& K, cv::Size size) {
+  sim::CameraIntrinsics in;
+  in.width = size.width;
+  in.height = size.height;
+  in.fx = K[0];
+  in.fy = K[1];
+  in.cx = K[2];
+  in.cy = K[3];
+  return in;
+}
+
+std::string KText(const std::array<double, 4>& K) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "fx " << K[0] << " fy " << K[1] << " cx " << K[2] << " cy " << K[3];
+  return os.str();
+}
+
+// The depth PNG beside a colour PNG: X_rgb.png -> X_depth.png / X_depth_mm.png; rgb/T.png of a TUM
+// sequence -> the depth file associations.txt pairs with it.
+std::string DepthBeside(const fs::path& colour) {
+  const std::string stem = colour.stem().string();
+  const std::string suffix = "_rgb";
+  if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    const std::string base = stem.substr(0, stem.size() - suffix.size());
+    for (const char* tail : {"_depth.png", "_depth_mm.png"}) {
+      const fs::path p = colour.parent_path() / (base + tail);
+      if (fs::is_regular_file(p)) return p.string();
+    }
+  }
+  const fs::path associations = colour.parent_path().parent_path() / "associations.txt";
+  if (fs::is_regular_file(associations)) {
+    std::istringstream in(sim::ReadTextFile(associations.string(), "associations file"));
+    const std::string rgb_name = colour.parent_path().filename().string() + "/" + colour.filename().string();
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string t1, rgb, t2, depth;
+      if ((fields >> t1 >> rgb >> t2 >> depth) && rgb == rgb_name) return (colour.parent_path().parent_path() / depth).string();
+    }
+  }
+  return "";
+}
+
+CapturedFrame ReadPngFrame(const FrameFileOptions& o) {
+  sim::CheckInputFile(o.path, "frame image");
+  const cv::Mat probe = cv::imread(o.path, cv::IMREAD_UNCHANGED);
+  SEEKSIM_THROW_UNLESS(!probe.empty(), o.path << ": not a readable image");
+  CapturedFrame out;
+  std::string depth_path, colour_path;
+  if (probe.type() == CV_16UC1) {  // depth only
+    SEEKSIM_THROW_UNLESS(o.depth.empty(), o.path << ": is a 16-bit depth image; give the colour image as --frame beside --depth");
+    depth_path = o.path;
+    out.has_colour = false;
+  } else {
+    SEEKSIM_THROW_UNLESS(probe.depth() == CV_8U && (probe.channels() == 3 || probe.channels() == 4 || probe.channels() == 1),
+                         o.path << ": a colour image must be 8-bit grey, RGB or RGBA");
+    colour_path = o.path;
+    depth_path = o.depth.empty() ? DepthBeside(o.path) : o.depth;
+    SEEKSIM_THROW_UNLESS(!depth_path.empty(), o.path << ": no depth image found beside it (X_rgb.png beside X_depth.png or "
+                                                        "X_depth_mm.png, or a TUM associations.txt); give --depth FILE");
+  }
+  const Intrinsics in = FindIntrinsics(o, depth_path);
+  const double units = o.depth_scale > 0 ? o.depth_scale : in.units_per_m.value_or(1000.0);
+  out.frame.depth = DepthFromPng(depth_path, units);
+  if (out.has_colour) {
+    out.frame.rgb = ColourFromPng(colour_path);
+    SEEKSIM_THROW_UNLESS(out.frame.rgb.size() == out.frame.depth.size(),
+                         colour_path << " is " << out.frame.rgb.cols << "x" << out.frame.rgb.rows << " but " << depth_path << " is "
+                                     << out.frame.depth.cols << "x" << out.frame.depth.rows << "; they must be the same size");
+  } else {
+    out.frame.rgb = cv::Mat(out.frame.depth.size(), CV_8UC3, cv::Scalar(128, 128, 128));
+  }
+  out.frame.intrinsics = MakeIntrinsics(in.K, out.frame.depth.size());
+  if (in.X_BC) {
+    out.frame.X_BC = *in.X_BC;
+    out.has_pose = true;
+  }
+  std::ostringstream d;
+  d << (out.has_colour ? "colour " + colour_path + " + depth " : "depth-only ") << depth_path << " (" << units
+    << " units/m), " << KText(in.K) << " from " << in.source;
+  out.description = d.str();
+  return out;
+}
+
+// A field's value of point i as a double (x, y, z) or its raw 32 bits (colour, label).
+struct PcdField {
+  int offset = -1;
+  std::uint8_t datatype = 0;
+  bool present() const { return offset >= 0; }
+};
+
+PcdField FindField(const pcl::PCLPointCloud2& cloud, const std::string& name) {
+  for (const pcl::PCLPointField& f : cloud.fields) {
+    if (f.name == name) return {static_cast<int>(f.offset), f.datatype};
+  }
+  return {};
+}
+
+// Least squares u = f * a + c over the valid points; returns {f, c, rms px}.
+std::array<double, 3> FitAxis(const std::vector<std::array<double, 2>>& samples) {
+  double n = 0, sa = 0, su = 0, saa = 0, sau = 0;
+  for (const auto& [a, u] : samples) {
+    n += 1;
+    sa += a;
+    su += u;
+    saa += a * a;
+    sau += a * u;
+  }
+  const double det = n * saa - sa * sa;
+  if (n < 10 || std::abs(det) < 1e-12) return {0, 0, INFINITY};
+  const double f = (n * sau - sa * su) / det, c = (su - f * sa) / n;
+  double e = 0;
+  for (const auto& [a, u] : samples) e += (f * a + c - u) * (f * a + c - u);
+  return {f, c, std::sqrt(e / n)};
+}
+
+CapturedFrame ReadPcdFrame(const FrameFileOptions& o) {
+  sim::CheckInputFile(o.path, "point cloud");
+  pcl::PCLPointCloud2 cloud;
+  pcl::console::VERBOSITY_LEVEL level = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  const int rc = pcl::io::loadPCDFile(o.path, cloud);
+  pcl::console::setVerbosityLevel(level);
+  SEEKSIM_THROW_UNLESS(rc >= 0, o.path << ": not a readable PCD file");
+  SEEKSIM_THROW_UNLESS(cloud.height > 1 && cloud.width > 1,
+                       o.path << ": the cloud is not organized (" << cloud.width << " x " << cloud.height
+                              << " points); a frame needs one point per pixel");
+  const PcdField x = FindField(cloud, "x"), y = FindField(cloud, "y"), z = FindField(cloud, "z");
+  SEEKSIM_THROW_UNLESS(x.present() && y.present() && z.present(), o.path << ": the cloud has no x, y and z fields");
+  for (const PcdField& f : {x, y, z}) {
+    SEEKSIM_THROW_UNLESS(f.datatype == pcl::PCLPointField::FLOAT32, o.path << ": x, y and z must be 32-bit floats");
+  }
+  PcdField colour = FindField(cloud, "rgba");
+  if (!colour.present()) colour = FindField(cloud, "rgb");
+  const PcdField label = FindField(cloud, "label");
+  const int W = static_cast<int>(cloud.width), H = static_cast<int>(cloud.height);
+  SEEKSIM_THROW_UNLESS(cloud.data.size() >= static_cast<size_t>(W) * H * cloud.point_step, o.path << ": the cloud's data is truncated");
+  CapturedFrame out;
+  out.has_colour = colour.present();
+  out.frame.depth = cv::Mat(H, W, CV_32FC1);
+  out.frame.rgb = cv::Mat(H, W, CV_8UC3, cv::Scalar(128, 128, 128));
+  if (label.present()) out.labels = cv::Mat(H, W, CV_32SC1);
+  std::vector<std::array<double, 2>> us, vs;
+  for (int r = 0; r < H; ++r) {
+    for (int c = 0; c < W; ++c) {
+      const std::uint8_t* p = cloud.data.data() + (static_cast<size_t>(r) * W + c) * cloud.point_step;
+      float px, py, pz;
+      std::memcpy(&px, p + x.offset, 4);
+      std::memcpy(&py, p + y.offset, 4);
+      std::memcpy(&pz, p + z.offset, 4);
+      const bool valid = std::isfinite(px) && std::isfinite(py) && std::isfinite(pz) && pz > 0;
+      out.frame.depth.at<float>(r, c) = valid ? pz : NAN;
+      if (valid && (r % 4 == 0) && (c % 4 == 0)) {
+        us.push_back({px / pz, static_cast<double>(c)});
+        vs.push_back({py / pz, static_cast<double>(r)});
+      }
+      if (colour.present()) {
+        std::uint32_t bits;
+        std::memcpy(&bits, p + colour.offset, 4);
+        out.frame.rgb.at<cv::Vec3b>(r, c) = cv::Vec3b((bits >> 16) & 0xff, (bits >> 8) & 0xff, bits & 0xff);
+      }
+      if (label.present()) {
+        std::uint32_t l;
+        std::memcpy(&l, p + label.offset, 4);
+        out.labels.at<int>(r, c) = static_cast<int>(l);
+      }
+    }
+  }
+  SEEKSIM_THROW_UNLESS(!us.empty(), o.path << ": the cloud has no valid point (every z is NaN or <= 0)");
+  std::array<double, 4> K;
+  std::string source;
+  if (o.K || !o.intrinsics.empty()) {
+    const Intrinsics in = FindIntrinsics(o, o.path);
+    K = in.K;
+    source = in.source;
+  } else {
+    const std::array<double, 3> fu = FitAxis(us), fv = FitAxis(vs);
+    const double rms = std::max(fu[2], fv[2]);
+    SEEKSIM_THROW_UNLESS(rms < 0.5 && fu[0] > 0 && fv[0] > 0,
+                         o.path << ": the points are not a pinhole projection of their pixels in the optical frame (fit rms "
+                                << Text(rms) << " px); a cloud in another frame (a seeksim cloud.pcd is in the robot's base "
+                                                "frame) needs --K fx,fy,cx,cy, or read the frame folder instead");
+    K = {fu[0], fv[0], fu[1], fv[1]};
+    std::ostringstream s;
+    s.precision(3);
+    s << "a fit to the points (rms " << rms << " px)";
+    source = s.str();
+  }
+  out.frame.intrinsics = MakeIntrinsics(K, cv::Size(W, H));
+  std::ostringstream d;
+  d << "organized PCD " << o.path << " (" << W << "x" << H << (colour.present() ? ", colour" : ", no colour")
+    << (label.present() ? ", labels" : "") << "), " << KText(K) << " from " << source;
+  out.description = d.str();
+  return out;
+}
+
+Eigen::Isometry3d BopPose(const nlohmann::json& cam, const std::string& where) {
+  const nlohmann::json& R = json::Array(cam, "cam_R_w2c", 9, where);
+  const nlohmann::json& t = json::Array(cam, "cam_t_w2c", 3, where);
+  Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) X_CW.linear()(r, c) = json::NumberIn(R[3 * r + c], -1e6, 1e6, where + ": cam_R_w2c");
+    X_CW.translation()[r] = json::NumberIn(t[r], -1e9, 1e9, where + ": cam_t_w2c") / 1000;
+  }
+  SEEKSIM_THROW_UNLESS((X_CW.linear().transpose() * X_CW.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-4,
+                       where << ": cam_R_w2c is not a rotation");
+  return X_CW.inverse();
+}
+
+// The first existing image of a BOP scene's folder `sub` for image `id` (.png, .jpg, .tif).
+std::string BopImage(const fs::path& scene, const char* sub, int id) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d", id);
+  for (const char* ext : {".png", ".jpg", ".tif"}) {
+    const fs::path p = scene / sub / (std::string(name) + ext);
+    if (fs::is_regular_file(p)) return p.string();
+  }
+  return "";
+}
+
+CapturedFrame ReadBopScene(const FrameFileOptions& o, fs::path scene) {
+  if (fs::is_regular_file(scene / "dataset.json") && fs::is_directory(scene / "000000")) scene /= "000000";  // seeksim dataset
+  const std::string camera_file = (scene / "scene_camera.json").string();
+  const nlohmann::json cameras = json::ReadFile(camera_file, "BOP scene camera file");
+  SEEKSIM_THROW_UNLESS(cameras.is_object() && !cameras.empty(), camera_file << ": must be a JSON object of image ids");
+  int id = o.image;
+  if (id < 0) {
+    id = INT32_MAX;
+    for (const auto& [key, value] : cameras.items()) {
+      try {
+        id = std::min(id, std::stoi(key));
+      } catch (const std::exception&) {
+        SEEKSIM_THROW(camera_file << ": key '" << key << "' is not an image id");
+      }
+    }
+  }
+  const std::string key = std::to_string(id), where = camera_file + ": image " + key;
+  SEEKSIM_THROW_UNLESS(cameras.contains(key), camera_file << ": no image " << key);
+  const nlohmann::json& cam = cameras[key];
+  SEEKSIM_THROW_UNLESS(cam.is_object(), where << ": must be a JSON object");
+  const nlohmann::json& Kj = json::Array(cam, "cam_K", 9, where);
+  const std::array<double, 4> K = {json::NumberIn(Kj[0], -1e6, 1e6, where + ": cam_K"), json::NumberIn(Kj[4], -1e6, 1e6, where + ": cam_K"),
+                                   json::NumberIn(Kj[2], -1e6, 1e6, where + ": cam_K"), json::NumberIn(Kj[5], -1e6, 1e6, where + ": cam_K")};
+  CheckK(K, where);
+  const double mm_per_unit = json::NumberOr(cam, "depth_scale", 1.0, 1e-9, 1e9, where);
+  const std::string depth = BopImage(scene, "depth", id);
+  SEEKSIM_THROW_UNLESS(!depth.empty(), scene.string() << ": no depth image for image " << key << " in depth/");
+  std::string colour = BopImage(scene, "rgb", id);
+  if (colour.empty()) colour = BopImage(scene, "gray", id);
+  CapturedFrame out;
+  out.frame.depth = DepthFromPng(depth, o.depth_scale > 0 ? o.depth_scale : 1000.0 / mm_per_unit);
+  out.has_colour = !colour.empty();
+  if (out.has_colour) {
+    out.frame.rgb = ColourFromPng(colour);
+    SEEKSIM_THROW_UNLESS(out.frame.rgb.size() == out.frame.depth.size(), colour << " and " << depth << " differ in size");
+  } else {
+    out.frame.rgb = cv::Mat(out.frame.depth.size(), CV_8UC3, cv::Scalar(128, 128, 128));
+  }
+  out.frame.intrinsics = MakeIntrinsics(K, out.frame.depth.size());
+  if (cam.contains("cam_R_w2c")) {
+    out.frame.X_BC = BopPose(cam, where);
+    out.has_pose = true;
+  }
+  out.description = "BOP scene " + scene.string() + ", image " + key + " (" + (colour.empty() ? "depth only" : colour) + "), " +
+                    KText(K) + " from scene_camera.json" + (out.has_pose ? ", camera pose from cam_R_w2c" : "");
+  return out;
+}
+
+// A seeksim frame folder: rgb.png, depth.png, camera.json (K, X_BC).
+CapturedFrame ReadSeeksimFrame(const FrameFileOptions& o, const fs::path& dir) {
+  FrameFileOptions png = o;
+  png.path = (dir / "rgb.png").string();
+  png.depth = (dir / "depth.png").string();
+  if (!png.K && png.intrinsics.empty()) png.intrinsics = (dir / "camera.json").string();
+  CapturedFrame out = ReadPngFrame(png);
+  out.description = "seeksim frame " + dir.string() + ": " + out.description;
+  return out;
+}
+
+}  // namespace
+
+void FrameFileOptions::Validate() const {
+  SEEKSIM_THROW_UNLESS(!path.empty(), "--frame: no frame file given");
+  SEEKSIM_THROW_UNLESS(std::isfinite(depth_scale) && depth_scale >= 0,
+                       "--depth-scale must be > 0 depth units per metre, got " << ExactNumber(depth_scale));
+  if (K) CheckK(*K, "--K");
+}
+
+Eigen::Isometry3d ReadCameraPose(const std::string& path) {
+  const nlohmann::json j = json::ReadFile(path, "camera pose file");
+  SEEKSIM_THROW_UNLESS(j.is_object() && j.contains("X_BC"), path << ": a camera pose file must be a JSON object with field 'X_BC'");
+  return RowsPose(j["X_BC"], path);
+}
+
+std::array<double, 4> ParseIntrinsicsList(const std::string& text) {
+  std::array<double, 4> K{};
+  std::istringstream in(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    SEEKSIM_THROW_UNLESS(used > 0 && used == item.size() && n < 4, "--K '" << text << "': give four numbers fx,fy,cx,cy");
+    K[n++] = v;
+  }
+  SEEKSIM_THROW_UNLESS(n == 4, "--K '" << text << "': give four numbers fx,fy,cx,cy");
+  CheckK(K, "--K '" + text + "'");
+  return K;
+}
+
+CapturedFrame ReadFrameFile(const FrameFileOptions& o) {
+  o.Validate();
+  const fs::path path(o.path);
+  SEEKSIM_THROW_UNLESS(fs::exists(path), o.path << ": no such file or folder");
+  CapturedFrame out;
+  if (fs::is_directory(path)) {
+    if (fs::is_regular_file(path / "camera.json") && fs::is_regular_file(path / "rgb.png")) {
+      out = ReadSeeksimFrame(o, path);
+    } else if (fs::is_regular_file(path / "scene_camera.json") || fs::is_regular_file(path / "dataset.json")) {
+      out = ReadBopScene(o, path);
+    } else {
+      SEEKSIM_THROW(o.path << ": a folder must be a BOP scene (scene_camera.json) or a seeksim frame (camera.json, rgb.png)");
+    }
+  } else {
+    const std::string ext = path.extension().string();
+    if (ext == ".pcd") {
+      out = ReadPcdFrame(o);
+    } else if (ext == ".png") {
+      out = ReadPngFrame(o);
+    } else {
+      SEEKSIM_THROW(o.path << ": unknown frame file type '" << ext << "' (use .pcd, .png or a folder)");
+    }
+  }
+  const cv::Mat& z = out.frame.depth;
+  SEEKSIM_THROW_UNLESS(!z.empty() && z.cols > 1 && z.rows > 1, o.path << ": the frame is empty");
+  SEEKSIM_THROW_UNLESS(cv::countNonZero(z == z) > 0, o.path << ": the frame has no valid depth");
+  return out;
+}
+
+}  // namespace seeksim::scenarios
