@@ -1,11 +1,13 @@
 #include "sim/sensor_noise.h"
 
 #include <cmath>
+#include <sstream>
 #include <limits>
 
 #include <opencv2/core.hpp>
 
 #include "sim/check.h"
+#include "sim/yaml_fields.h"
 
 namespace seeksim::sim {
 namespace {
@@ -70,11 +72,75 @@ const std::vector<std::string>& SensorNoiseOptions::PresetNames() {
   return names;
 }
 
+namespace {
+
+// The fields of a preset file, by name.
+std::vector<std::pair<const char*, double SensorNoiseOptions::*>> NoiseFields() {
+  return {{"min_range", &SensorNoiseOptions::min_range},
+          {"max_range", &SensorNoiseOptions::max_range},
+          {"depth_sigma_const", &SensorNoiseOptions::depth_sigma_const},
+          {"depth_sigma_quadratic", &SensorNoiseOptions::depth_sigma_quadratic},
+          {"baseline", &SensorNoiseOptions::baseline},
+          {"subpixel", &SensorNoiseOptions::subpixel},
+          {"edge_jump", &SensorNoiseOptions::edge_jump},
+          {"edge_dropout", &SensorNoiseOptions::edge_dropout},
+          {"grazing_start_deg", &SensorNoiseOptions::grazing_start_deg},
+          {"grazing_end_deg", &SensorNoiseOptions::grazing_end_deg},
+          {"random_dropout", &SensorNoiseOptions::random_dropout},
+          {"color_sigma", &SensorNoiseOptions::color_sigma}};
+}
+
+bool IsPresetFile(const std::string& name) {
+  auto ends = [&](const std::string& tail) {
+    return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  return ends(".yaml") || ends(".yml");
+}
+
+}  // namespace
+
+SensorNoiseOptions SensorNoiseOptions::Load(const std::string& path, const SensorNoiseOptions& base) {
+  const YAML::Node root = yaml::LoadFile(path);
+  SEEKSIM_THROW_UNLESS(root.IsMap(), path << ": a sensor preset must be a map of field to value");
+  SensorNoiseOptions o = base;
+  for (const auto& kv : root) {
+    SEEKSIM_THROW_UNLESS(kv.first.IsScalar(), path << ": a field name must be a plain name");
+    const std::string key = kv.first.Scalar();
+    bool known = false;
+    for (const auto& [name, field] : NoiseFields()) {
+      if (key != name) continue;
+      o.*field = yaml::Number(root, key, path);
+      known = true;
+    }
+    if (!known) {
+      std::string names;
+      for (const auto& [name, field] : NoiseFields()) names += std::string(names.empty() ? "" : ", ") + name;
+      SEEKSIM_THROW(path << ": unknown field '" << key << "' (known: " << names << ")");
+    }
+  }
+  try {
+    o.Validate();
+  } catch (const Error& e) {
+    SEEKSIM_THROW(path << ": " << e.what());
+  }
+  return o;
+}
+
+std::string SensorNoiseOptions::ToYaml(const std::string& comment) const {
+  std::ostringstream os;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) os << "# " << line << "\n";
+  os.precision(17);  // loads back to the same doubles
+  for (const auto& [name, field] : NoiseFields()) os << name << ": " << this->*field << "\n";
+  return os.str();
+}
+
 SensorNoiseOptions SensorNoiseOptions::FromName(const std::string& name) {
+  if (IsPresetFile(name)) return Load(name);
   if (name == "none") return Perfect();
   if (name == "xtion") return Xtion();
   if (name == "st_mc33") return StMc33();
-  SEEKSIM_THROW("noise model '" << name << "' is not known (use none, xtion or st_mc33)");
+  SEEKSIM_THROW("noise model '" << name << "' is not known (use none, xtion, st_mc33 or a preset .yaml file)");
 }
 
 bool SensorNoiseOptions::enabled() const {

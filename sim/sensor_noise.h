@@ -44,14 +44,22 @@ struct SensorNoiseOptions {
   static SensorNoiseOptions StMc33();
   // The preset names, in order: none, xtion, st_mc33.
   static const std::vector<std::string>& PresetNames();
-  // By preset name (one of PresetNames()). Throws on others.
+  // By preset name (one of PresetNames()) or a preset file (a name ending in .yaml or .yml, e.g. one
+  // that `seeksim fit-noise --out` wrote). Throws on others.
   static SensorNoiseOptions FromName(const std::string& name);
+  // A preset file: a YAML map of the fields below by name; fields it leaves out keep `base`'s values.
+  // Throws naming the file and field of anything unknown or out of range.
+  static SensorNoiseOptions Load(const std::string& path, const SensorNoiseOptions& base = Xtion());
+  // Every field as YAML, in the order Load reads them, after `comment` lines ("# ...").
+  std::string ToYaml(const std::string& comment = "") const;
 
   bool enabled() const;
   // Throws seeksim::Error naming the field and value of any invalid parameter.
   void Validate() const;
   // The axial standard deviation at depth z (before quantization).
   double DepthSigma(double z) const { return depth_sigma_const + depth_sigma_quadratic * z * z; }
+  // The depth step of the disparity quantization at depth z for focal length fx (0 when off).
+  double QuantizationStep(double z, double fx) const { return baseline > 0 ? z * z / (fx * baseline * subpixel) : 0; }
 };
 
 // Applies the model in place. Throws if the options are invalid or the frame

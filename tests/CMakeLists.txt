@@ -12,6 +12,7 @@ function(seeksim_test name library)
   target_link_libraries(${name} PRIVATE seeksim_test_support ${library})
   target_compile_definitions(${name} PRIVATE
     SEEKSIM_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
+    SEEKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SEEKSIM_CLI="$<TARGET_FILE:seeksim>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 endfunction()
@@ -56,6 +57,13 @@ seeksim_test(detector_graph_constraints_test seeksim_detector detector/graph/con
 seeksim_test(detector_graph_matcher_test seeksim_detector detector/graph/matcher_test.cc)
 seeksim_test(detector_graph_check_order_test seeksim_detector detector/graph/check_order_test.cc)
 seeksim_test(detector_graph_plane_segmentation_test seeksim_detector detector/graph/plane_segmentation_test.cc)
+seeksim_test(detector_graph_up_direction_test seeksim_detector detector/graph/up_direction_test.cc)
+seeksim_test(scenarios_datasets_frame_file_test seeksim_datasets scenarios/datasets/frame_file_test.cc)
+target_link_libraries(scenarios_datasets_frame_file_test PRIVATE opencv_imgcodecs)
+seeksim_test(scenarios_trials_segmentation_scoring_test seeksim_trials scenarios/trials/segmentation_scoring_test.cc)
+seeksim_test(scenarios_trials_noise_fit_test seeksim_trials scenarios/trials/noise_fit_test.cc)
+seeksim_test(scenarios_cli_real_frames_test seeksim_cli scenarios/cli/real_frames_test.cc)
+add_dependencies(scenarios_cli_real_frames_test seeksim)
 seeksim_test(detector_graph_pointing_detection_test seeksim_detector detector/graph/pointing_detection_test.cc)
 seeksim_test(scenarios_interaction_session_test seeksim_interaction scenarios/interaction/interaction_session_test.cc)
 seeksim_test(scenarios_experiments_interaction_scenario_test seeksim_experiments scenarios/experiments/interaction_scenario_test.cc)

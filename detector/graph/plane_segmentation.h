@@ -40,6 +40,12 @@ struct SegmentationOptions {
   // with a gap between them (drawers in a cabinet) never touch, so they stay apart.
   double merge_angle_deg = 0;
   int merge_min_contact = 8;
+  // PCL's region growing follows normals that the smoothing bends round a concave crease (a floor
+  // meeting a wall or a cabinet's front), chains the two surfaces into one region and then refuses
+  // it as too curved: both are lost. With this on, every smooth piece the planes left (as
+  // ClusterRemainder finds it) is split by RANSAC (PCL's SACSegmentation, the distance threshold
+  // scaled with depth) into planes of at least min_inliers pixels, each one image-connected piece.
+  bool split_remainder = false;
   // The scene graph is built on every `downsample`-th pixel in each direction
   // (surfaces are decimetres across; a 640x480 frame gives 320x240 points).
   int downsample = 2;

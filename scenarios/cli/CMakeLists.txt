@@ -13,6 +13,7 @@ seeksim_library(seeksim_cli
     detect_command.cc
     detect_verb.cc
     experiment_kinds.cc
+    fit_noise_verb.cc
     frame_command.cc
     frame_options.cc
     generate_verb.cc

@@ -128,6 +128,7 @@ graph::SegmentationOptions CapturedFrameSegmentation() {
   graph::SegmentationOptions o;
   o.max_curvature = 0.03;
   o.merge_angle_deg = 5;
+  o.split_remainder = true;
   return o;
 }
 

@@ -20,7 +20,8 @@ namespace seeksim::scenarios {
 
 // The segmentation captured frames default to: the simulated frames' options, but regions as curved as
 // 0.03 (real depth beyond 1.5 m and the SR305 at any range are too noisy for 0.001: whole walls and
-// floors are refused) and adjacent coplanar planes merged (5 deg).
+// floors are refused), adjacent coplanar planes merged (5 deg), and the smooth pieces left split into
+// planes by RANSAC (a floor and the front standing on it).
 detector::graph::SegmentationOptions CapturedFrameSegmentation();
 
 struct FrameRequest {

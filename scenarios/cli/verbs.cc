@@ -7,6 +7,7 @@ namespace seeksim::scenarios::cli {
 Verb AddRenderVerb(CLI::App& parent);
 Verb AddDetectVerb(CLI::App& parent);
 Verb AddSegmentVerb(CLI::App& parent);
+Verb AddFitNoiseVerb(CLI::App& parent);
 Verb AddTable3Verb(CLI::App& parent);
 Verb AddInteractVerb(CLI::App& parent);
 Verb AddDemoVerb(CLI::App& parent);
@@ -29,7 +30,7 @@ Verb AddBenchInteractVerb(CLI::App& parent);
 
 const std::vector<VerbEntry>& Verbs() {
   static const std::vector<VerbEntry> verbs = {
-      {"", AddRenderVerb},       {"", AddDetectVerb},       {"", AddSegmentVerb},       {"", AddTable3Verb},      {"", AddInteractVerb},
+      {"", AddRenderVerb},       {"", AddDetectVerb},       {"", AddSegmentVerb},      {"", AddFitNoiseVerb},       {"", AddTable3Verb},      {"", AddInteractVerb},
       {"", AddDemoVerb},         {"", AddScenesVerb},       {"", AddRunVerb},         {"", AddRobustnessVerb},
       {"", AddGenerateVerb},     {"", AddMergeVerb},        {"", AddTuneVerb},        {"", AddLearnOrderVerb},
       {"", AddReportVerb},       {"", AddTrainCptVerb},     {"", AddRocVerb},          {"bench", AddBenchRenderVerb},

@@ -26,7 +26,7 @@ DetectionScenario Parse(const YAML::Node& root, const std::string& w) {
   s.absent_rate = yaml::NumberOr(root, "absent_rate", s.absent_rate, 0, 1, w);
   s.width = yaml::IntegerOr(root, "width", s.width, 16, 1280, w);
   s.height = yaml::IntegerOr(root, "height", s.height, 16, 960, w);
-  s.noise = ReadSensorNoise(root, s.noise, w);
+  s.noise = ReadSensorNoise(root, s.noise, w, std::filesystem::path(w).parent_path().string());
   s.order_file = yaml::StringOr(root, "order", "", w);
   if (!s.order_file.empty() && std::filesystem::path(s.order_file).is_relative()) {
     // An order file is found beside the scenario file first.

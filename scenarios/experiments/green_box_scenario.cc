@@ -143,7 +143,7 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
     o.view.width = yaml::IntegerOr(c, "width", o.view.width, 16, 1280, at);
     o.view.height = yaml::IntegerOr(c, "height", o.view.height, 16, 960, at);
     const char* fallback = o.view.sensor == CameraSensor::kColour ? "st_mc33" : "none";
-    o.view.noise = sim::SensorNoiseOptions::FromName(ReadSensorNoise(c, fallback, at));
+    o.view.noise = sim::SensorNoiseOptions::FromName(ReadSensorNoise(c, fallback, at, std::filesystem::path(w).parent_path().string()));
   }
   if (const YAML::Node b = root["box"]) ParseBox(b, w, o);
   if (const YAML::Node l = root["lighting"]) ParseLighting(l, w, o);

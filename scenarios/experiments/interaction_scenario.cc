@@ -122,7 +122,7 @@ InteractionScenario InteractionScenario::Parse(const YAML::Node& root, const std
     s.camera_look_at_B = yaml::Vector3(c, "look_at", at);
     SEEKSIM_THROW_UNLESS((*s.camera_eye_B - *s.camera_look_at_B).norm() > 0.1, at << ": eye and look_at must be over 0.1 m apart");
   }
-  s.noise = ReadSensorNoise(root, s.noise, w);
+  s.noise = ReadSensorNoise(root, s.noise, w, std::filesystem::path(file).parent_path().string());
   s.width = yaml::IntegerOr(root, "width", s.width, 16, 4096, w);
   s.height = yaml::IntegerOr(root, "height", s.height, 16, 4096, w);
   s.frame_rate_hz = yaml::NumberOr(root, "frame_rate_hz", s.frame_rate_hz, 1, 120, w);

@@ -1,6 +1,7 @@
 #include "scenarios/experiments/scenario_fields.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "sim/check.h"
 #include "sim/sensor_noise.h"
@@ -25,12 +26,21 @@ sim::FaultOptions ReadFaults(const YAML::Node& root, const std::string& where) {
   return faults;
 }
 
-std::string ReadSensorNoise(const YAML::Node& root, const std::string& fallback, const std::string& where) {
+std::string ReadSensorNoise(const YAML::Node& root, const std::string& fallback, const std::string& where,
+                            const std::string& directory) {
   const std::string noise = yaml::StringOr(root, "sensor_noise", fallback, where);
   const std::vector<std::string>& presets = sim::SensorNoiseOptions::PresetNames();
-  SEEKSIM_THROW_UNLESS(std::find(presets.begin(), presets.end(), noise) != presets.end(),
-                       where << ": field 'sensor_noise' = '" << noise << "' must be none, xtion or st_mc33");
-  return noise;
+  if (std::find(presets.begin(), presets.end(), noise) != presets.end()) return noise;
+  const std::filesystem::path file(noise);
+  SEEKSIM_THROW_UNLESS(file.extension() == ".yaml" || file.extension() == ".yml",
+                       where << ": field 'sensor_noise' = '" << noise << "' must be none, xtion, st_mc33 or a preset .yaml file");
+  const std::string path = file.is_absolute() || directory.empty() ? noise : (std::filesystem::path(directory) / file).string();
+  try {
+    sim::SensorNoiseOptions::Load(path);  // refused here, naming the scenario, rather than mid-run
+  } catch (const Error& e) {
+    SEEKSIM_THROW(where << ": field 'sensor_noise': " << e.what());
+  }
+  return path;
 }
 
 }  // namespace seeksim::scenarios

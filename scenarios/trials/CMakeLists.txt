@@ -10,6 +10,7 @@ seeksim_library(seeksim_trials
     green_box_trial_json.cc
     green_box_trials.cc
     robustness.cc
+    noise_fit.cc
     roc.cc
     segmentation_scoring.cc
     table3.cc

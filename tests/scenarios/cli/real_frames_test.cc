@@ -1,0 +1,107 @@
+// The detectors on real frames (../shared/real/, skipped where absent), through the CLI a user runs:
+// seeksim segment / detect --frame / fit-noise with their --json figures.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "sim/json_fields.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/real_frames.h"
+
+namespace seeksim::testing {
+namespace {
+
+// A real frame with the options it needs (intrinsics and depth units of the PNG frames).
+struct RealFrame {
+  const char* name;
+  const char* args;
+};
+
+const RealFrame kFrames[] = {
+    {"office", "pcl_office1/office1.pcd"},
+    {"boxes0", "mosd_boxes_table/test0.pcd"},
+    {"boxes16", "mosd_boxes_table/test16.pcd"},
+    {"kinect_pcd", "pcl_kinect_grabber/frame_20121214T142255.814212.pcd"},
+    {"kinect_png", "pcl_kinect_grabber/frame_20121214T142256.332395_rgb.png"},
+    {"mug_stereo", "pcl_table_mug_stereo/table_scene_mug_stereo_textured.pcd"},
+    {"tum_desk", "tum_fr1_xyz/rgb/1305031102.175304.png --K 525,525,319.5,239.5 --depth-scale 5000"},
+    {"tum_top", "tum_fr1_xyz/rgb/1305031128.747363.png --K 525,525,319.5,239.5 --depth-scale 5000"},
+    {"sr305_open_hand", "sr305_hands_depth/20210326-230536_30.png --K 476.007,476.007,313.683,242.755 --depth-scale 8000"},
+    {"sr305_hand", "sr305_hands_depth/20210326-231615_0.png --K 476.007,476.007,313.683,242.755 --depth-scale 8000"},
+};
+
+nlohmann::json RunJson(const std::string& verb, const std::string& args, const std::string& tag) {
+  const std::string json = ::testing::TempDir() + "/real_" + tag + ".json";
+  const CliRun run = Seeksim(verb + " " + args + " --json " + json);
+  EXPECT_EQ(run.status, 0) << run.output;
+  return run.status == 0 ? json::ReadFile(json) : nlohmann::json::object();
+}
+
+TEST(RealFrames, SegmentationCoversEveryFrameAndFindsTheLabelledTable) {
+  SEEKSIM_REAL_FRAMES_OR_SKIP(real);
+  for (const RealFrame& f : kFrames) {
+    const nlohmann::json j = RunJson("segment", "--frame " + real + "/" + f.args, f.name);
+    EXPECT_GE(j.value("coverage", 0.0), 0.8) << f.name;
+    if (std::string(f.name).rfind("boxes", 0) == 0) {
+      EXPECT_GE(j.value("table_iou", 0.0), 0.95) << f.name;
+      EXPECT_GE(j.value("object_iou_median", 0.0), 0.7) << f.name;
+    }
+  }
+}
+
+TEST(RealFrames, TheBoxTemplateFindsTheLabelledBoxes) {
+  SEEKSIM_REAL_FRAMES_OR_SKIP(real);
+  int found = 0, objects = 0, detections = 0, true_detections = 0;
+  for (const char* frame : {"test0", "test16"}) {
+    const nlohmann::json j = RunJson("detect", "--target box --frame " + real + "/mosd_boxes_table/" + frame + ".pcd", frame);
+    const int n = j.value("labelled_objects", 0), d = static_cast<int>(j.value("detections", nlohmann::json::array()).size());
+    objects += n;
+    found += static_cast<int>(std::lround(j.value("recall", 0.0) * n));
+    detections += d;
+    true_detections += static_cast<int>(std::lround(j.value("precision", 0.0) * d));
+  }
+  ASSERT_EQ(objects, 5);
+  EXPECT_GE(static_cast<double>(found) / objects, 0.8);
+  EXPECT_GE(static_cast<double>(true_detections) / std::max(1, detections), 0.9);
+}
+
+TEST(RealFrames, NoPointingHandWhereNoOneIsPointing) {
+  SEEKSIM_REAL_FRAMES_OR_SKIP(real);
+  for (const RealFrame& f : kFrames) {
+    const nlohmann::json j = RunJson("detect", "--target pointing_hand --frame " + real + "/" + f.args, std::string(f.name) + "_hand");
+    EXPECT_EQ(j.value("detections", nlohmann::json::array()).size(), 0u) << f.name;
+    // Without a robot's base frame the location constraints are left out, and the JSON says so.
+    EXPECT_EQ(j.value("constraints_left_out", nlohmann::json::array()).size(), 2u) << f.name;
+  }
+}
+
+TEST(RealFrames, UpIsTheFloorOrTheTable) {
+  SEEKSIM_REAL_FRAMES_OR_SKIP(real);
+  // The office camera is held at a person's height over the floor, the Kinect looks down at a carpet
+  // from about 0.7 m, and the labelled table is 0.59 m below its camera.
+  for (const auto& [frame, height] : {std::pair{"pcl_office1/office1.pcd", 1.34},
+                                      std::pair{"pcl_kinect_grabber/frame_20121214T142255.814212.pcd", 0.69},
+                                      std::pair{"mosd_boxes_table/test0.pcd", 0.59}}) {
+    const nlohmann::json j = RunJson("segment", std::string("--frame ") + real + "/" + frame, "up");
+    EXPECT_EQ(j["up"].value("source", ""), "plane") << frame;
+    EXPECT_NEAR(j["up"].value("camera_height_m", 0.0), height, 0.05) << frame;
+  }
+}
+
+TEST(RealFrames, FittedNoiseReproducesTheMeasuredResiduals) {
+  SEEKSIM_REAL_FRAMES_OR_SKIP(real);
+  const std::string tum = real + "/tum_fr1_xyz/rgb/";
+  const nlohmann::json j = RunJson("fit-noise", "--frame " + tum + "1305031102.175304.png --frame " + tum +
+                                                    "1305031108.843264.png --frame " + tum +
+                                                    "1305031128.747363.png --K 525,525,319.5,239.5 --depth-scale 5000",
+                                   "noise");
+  EXPECT_GE(j.value("bins", nlohmann::json::array()).size(), 5u);
+  EXPECT_LT(j.value("max_relative_error", 1.0), 0.2);
+  EXPECT_GT(j.value("sigma_quadratic", 0.0), 0.0005);  // a Kinect: about 1 mm at 1 m, growing with z^2
+  EXPECT_LT(j.value("sigma_quadratic", 1.0), 0.003);
+}
+
+}  // namespace
+}  // namespace seeksim::testing
