@@ -134,7 +134,11 @@ Intrinsics FindIntrinsics(const FrameFileOptions& o, const fs::path& frame_path)
     return in;
   }
   if (!o.intrinsics.empty()) return ReadIntrinsicsFile(o.intrinsics);
-  for (const fs::path& dir : {frame_path.parent_path(), frame_path.parent_path().parent_path()}) {
+  // Beside the frame, or beside its folder where that is a sequence's rgb/ or depth/.
+  std::vector<fs::path> dirs = {frame_path.parent_path()};
+  const std::string folder = frame_path.parent_path().filename().string();
+  if (folder == "rgb" || folder == "depth") dirs.push_back(frame_path.parent_path().parent_path());
+  for (const fs::path& dir : dirs) {
     for (const char* name : {"intrinsics.xml", "camera.json"}) {
       const fs::path p = (dir.empty() ? fs::path(".") : dir) / name;
       if (fs::is_regular_file(p)) return ReadIntrinsicsFile(p.string());

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "sim/check.h"
 #include "sim/renderer.h"
+#include "tests/support/error_of.h"
 #include "tests/support/mujoco_test.h"
 
 namespace seeksim::sim {
@@ -161,6 +163,27 @@ TEST_F(SensorNoiseTest, InvalidParametersNameTheField) {
   EXPECT_THROW(o.Validate(), Error);
   EXPECT_THROW(SensorNoiseOptions::FromName("kinect"), Error);
   EXPECT_NO_THROW(SensorNoiseOptions::Xtion().Validate());
+}
+
+TEST(SensorNoisePresets, PresetFilesLoadAndRefuseUnknownFields) {
+  const std::string dir = ::testing::TempDir();
+  SensorNoiseOptions fitted = SensorNoiseOptions::Xtion();
+  fitted.depth_sigma_quadratic = 0.00107;
+  fitted.edge_dropout = 0.093;
+  std::ofstream(dir + "/fitted.yaml") << fitted.ToYaml("fitted by a test\non two lines");
+  const SensorNoiseOptions back = SensorNoiseOptions::FromName(dir + "/fitted.yaml");
+  EXPECT_EQ(back.depth_sigma_quadratic, 0.00107);
+  EXPECT_EQ(back.edge_dropout, 0.093);
+  EXPECT_EQ(back.baseline, SensorNoiseOptions::Xtion().baseline);
+  // Fields left out keep the Xtion-like values; unknown and out-of-range ones are refused by name.
+  std::ofstream(dir + "/short.yaml") << "depth_sigma_const: 0.002\n";
+  EXPECT_EQ(SensorNoiseOptions::FromName(dir + "/short.yaml").max_range, SensorNoiseOptions::Xtion().max_range);
+  std::ofstream(dir + "/typo.yaml") << "sigma: 0.002\n";
+  EXPECT_NE(testing::ErrorOf([&] { SensorNoiseOptions::FromName(dir + "/typo.yaml"); }).find("typo.yaml: unknown field 'sigma'"),
+            std::string::npos);
+  std::ofstream(dir + "/bad.yaml") << "edge_dropout: 1.5\n";
+  EXPECT_NE(testing::ErrorOf([&] { SensorNoiseOptions::FromName(dir + "/bad.yaml"); }).find("edge_dropout"), std::string::npos);
+  EXPECT_THROW(SensorNoiseOptions::FromName(dir + "/none.yaml"), Error);
 }
 
 }  // namespace

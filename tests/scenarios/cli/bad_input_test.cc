@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <filesystem>
 #include <string>
 
@@ -40,6 +42,11 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     TempFile("bad_input/interaction_without_hand.yaml",
              "kind: interaction\nscene: st12_green_box\nobjects: {static: [floor], tabletop: [green_box]}\ntable: floor\n"
              "hand: {keyframes: [{t: 0, wrist: [1, 0, 0.5], point_at: [0.5, 0, 0]}]}\n");
+    // A 40x30 frame pair, a plane 1.5 m away: too small for any large plane.
+    cv::imwrite(t + "/frame_rgb.png", cv::Mat(30, 40, CV_8UC3, cv::Scalar(90, 90, 90)));
+    cv::imwrite(t + "/frame_depth.png", cv::Mat(30, 40, CV_16UC1, cv::Scalar(1500)));
+    TempFile("bad_input/typo_noise.yaml", "sigma: 0.002\n");
+    TempFile("bad_input/noisy.yaml", "kind: detection\ntarget: handle_drawer\nsensor_noise: typo_noise.yaml\n");
     TempFile("bad_input/self_edge.yaml",
              "target: x\nnodes:\n  a: {constraints: [{type: size, length: [0.1, 1], width: [0.1, 1]}]}\n"
              "templates: [{nodes: [a], edges: [[a, a]]}]\n");
@@ -86,6 +93,14 @@ const BadInput kBadInputs[] = {
     {"TuneOnlyNegativeThresholds", "tune --scenario drawer_detection --trials 1 --param front.size.width[0]=-0.2,-0.1",
      "no valid point in the grid"},
     {"TrainCptTooSmall", "train-cpt --width 160 --height 120 --out $T/m", "the box's top face spans"},
+    {"FrameMissing", "segment --frame $T/none.pcd", "$T/none.pcd: no such file or folder"},
+    {"FrameWithoutIntrinsics", "detect --target box --frame $T/frame_rgb.png", "no intrinsics"},
+    {"FrameKNotFourNumbers", "segment --frame $T/frame_rgb.png --K 525,525", "--K '525,525': give four numbers fx,fy,cx,cy"},
+    {"FrameOfAnUnknownKind", "segment --frame $T/self_edge.yaml", "unknown frame file type '.yaml'"},
+    {"FrameWithASimulatedOption", "detect --target box --frame $T/frame_rgb.png --scene baxter_drawer", "--scene is for a simulated scene"},
+    {"SimulatedWithAFrameOption", "detect --scene baxter_drawer --depth-scale 5000", "--depth-scale needs a captured --frame"},
+    {"FitNoiseWithoutPlanes", "fit-noise --frame $T/frame_rgb.png --K 50,50,19.5,14.5", "no depth bin holds"},
+    {"ScenarioNoisePresetUnknownField", "run $T/noisy.yaml --trials 1", "noisy.yaml: field 'sensor_noise': $T/typo_noise.yaml: unknown field 'sigma'"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, ::testing::ValuesIn(kBadInputs),
