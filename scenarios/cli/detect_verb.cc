@@ -20,6 +20,7 @@ Verb AddDetectVerb(CLI::App& parent) {
   AddFrameOptions(*c, *frame, *K, false);
   c->add_option("--scene", request->scene, "shipped scene name or MJCF file");
   c->add_option("--target", request->target, "template name or YAML file (default: the scene's target)");
+  c->add_option("--template", request->target, "a template YAML file (the same as --target FILE)")->excludes("--target");
   c->add_option("--order", request->order_file, "check order JSON (seeksim table3 --orders-out)");
   c->add_option("--seed", request->seed, "seed of the sensor noise");
   c->add_option("--noise", request->noise, "sensor model (default: the scene's)")->check(CLI::IsMember({"none", "xtion"}));
