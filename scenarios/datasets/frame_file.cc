@@ -309,6 +309,10 @@ CapturedFrame ReadPcdFrame(const FrameFileOptions& o) {
   PcdField colour = FindField(cloud, "rgba");
   if (!colour.present()) colour = FindField(cloud, "rgb");
   const PcdField label = FindField(cloud, "label");
+  for (const PcdField& f : {x, y, z, colour, label}) {
+    SEEKSIM_THROW_UNLESS(!f.present() || f.offset + 4 <= static_cast<int>(cloud.point_step),
+                         o.path << ": a field lies past the point's " << cloud.point_step << " bytes");
+  }
   const int W = static_cast<int>(cloud.width), H = static_cast<int>(cloud.height);
   SEEKSIM_THROW_UNLESS(cloud.data.size() >= static_cast<size_t>(W) * H * cloud.point_step, o.path << ": the cloud's data is truncated");
   CapturedFrame out;
