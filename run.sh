@@ -51,9 +51,18 @@ build_sanitized() {
 # Left to the ordinary suite under the sanitizers: the five long scripted pointing sessions, and the
 # tests of process orchestration (two tune workers, 25 kills of generate, the Slurm array, the model
 # cache's keys), whose code runs under the sanitizers in the other session, dataset and tune tests.
+# Also the tests that spend minutes rendering training or trial frames there, whose code runs under
+# the sanitizers in shorter tests: the green-box test model (250 s; the model cache keys on the
+# executable, so the sanitized build trains its own) with the closed loops that need it, the CPT
+# counts over a dataset (117 s), a green-box experiment's trials (109 s), the CLI's interaction
+# session (87 s) and its benchmark (23 s), and two loops over every real frame (24-27 s). Training stays sanitized in GreenBoxTrainingTest.SamplesAre*,
+# the search in the region-search and fusion-detector tests, the session in InteractionSessionTest.Writes*.
 SANITIZE_SKIP='InteractionSessionTest\.(HeatTheMug|SeededHandJitter|AnObjectDragged|PointingAtEmptySpace|PointingAway)'
 SANITIZE_SKIP+='|TuningTest\.OneAndTwoWorkersGiveTheSameCsv|DatasetGenerationTest\.SurvivesTwentyFiveKills'
 SANITIZE_SKIP+='|^slurm_array_test$|GreenBoxTrainingTest\.TheCacheTrainsOnceAndKeysOnTheOptions'
+SANITIZE_SKIP+='|^GreenBoxTestModel\.|^GreenBoxClosedLoopTest\.|DatasetTrainingTest\.CptCountsOverADataset'
+SANITIZE_SKIP+='|GreenBoxExperimentTest\.EachTrialStandsAlone|CliTest\.InteractPrintsTheTransitions|CliTest\.BenchInteractPrints'
+SANITIZE_SKIP+='|RealFrames\.(SegmentationCovers|NoPointingHand)'  # 24-27 s: every real frame through the CLI; the other RealFrames tests read each kind
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
@@ -84,7 +93,7 @@ case "${1:-demo}" in
   test)
     if [ "${2:-}" = "--sanitize" ]; then
       build_sanitized
-      # Under the sanitizers the skipped tests take 50-125 s each (4x); see SANITIZE_SKIP.
+      # Under the sanitizers the skipped tests take 23-250 s each (4x); see SANITIZE_SKIP.
       cd build-sanitize && ctest --output-on-failure -j"$(nproc)" -E "$SANITIZE_SKIP"
     else
       build
