@@ -50,7 +50,11 @@ Intrinsics ReadPclIntrinsicsXml(const std::string& path) {
     std::smatch m;
     const std::regex re("<" + tag + ">\\s*([-+0-9.eE]+)\\s*</" + tag + ">");
     if (!std::regex_search(block, m, re)) return std::nullopt;
-    return std::stod(m[1].str());
+    try {
+      return std::stod(m[1].str());
+    } catch (const std::exception&) {  // "+", "e", or beyond a double's range
+      return std::nullopt;
+    }
   };
   std::string rgb = section("rgb");
   if (rgb.empty()) rgb = section("depth");

@@ -16,6 +16,7 @@
 #include "detector/graph/check_order.h"
 #include "detector/graph/template_graph.h"
 #include "scenarios/datasets/bop_reader.h"
+#include "scenarios/datasets/frame_file.h"
 #include "scenarios/report/tune_csv.h"
 #include "scenarios/experiments/detection_scenario.h"
 #include "scenarios/experiments/green_box_scenario.h"
@@ -122,6 +123,27 @@ void DatasetJson(const std::string& bytes) {
   });
 }
 
+void FrameIntrinsics(const std::string& bytes) {
+  // A tiny colour + depth PNG pair read with an intrinsics file the input gives: its first byte picks
+  // the kind (PCL's intrinsics.xml, JSON, YAML), the rest is the file.
+  namespace fs = std::filesystem;
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("seeksim_fuzz_frame_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    cv::imwrite((d / "f_rgb.png").string(), cv::Mat(8, 6, CV_8UC3, cv::Scalar(10, 20, 30)));
+    cv::imwrite((d / "f_depth.png").string(), cv::Mat(8, 6, CV_16UC1, cv::Scalar(800)));
+    return d;
+  }();
+  static const char* const kNames[] = {"intrinsics.xml", "intrinsics.json", "intrinsics.yaml"};
+  if (bytes.empty()) return;
+  const fs::path file = dir / kNames[static_cast<unsigned char>(bytes[0]) % 3];
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes.substr(1);
+  scenarios::FrameFileOptions o;
+  o.path = (dir / "f_rgb.png").string();
+  o.intrinsics = file.string();
+  Rejecting([&] { scenarios::ReadFrameFile(o); });
+}
+
 void TuneCsv(const std::string& bytes) {
   Rejecting([&] {
     const scenarios::TuneCsv t = scenarios::ParseTuneCsv(bytes, "fuzz.csv");
@@ -157,7 +179,7 @@ const std::vector<Target>& Targets() {
       {"scenario_yaml_fuzz", ScenarioYaml}, {"template_yaml_fuzz", TemplateYaml},
       {"order_json_fuzz", OrderJson},       {"cpt_json_fuzz", CptJson},
       {"trajectory_yaml_fuzz", TrajectoryYaml}, {"mjcf_fuzz", Mjcf}, {"model_json_fuzz", ModelJson},
-      {"dataset_json_fuzz", DatasetJson}, {"tune_csv_fuzz", TuneCsv}};
+      {"dataset_json_fuzz", DatasetJson}, {"tune_csv_fuzz", TuneCsv}, {"frame_intrinsics_fuzz", FrameIntrinsics}};
   return targets;
 }
 

@@ -24,6 +24,7 @@ void Mjcf(const std::string& bytes);            // MJCF through sim::World, step
 void ModelJson(const std::string& bytes);       // the green-box detector model (model.json)
 void DatasetJson(const std::string& bytes);     // a dataset's JSON files, read by BopReader with a frame
 void TuneCsv(const std::string& bytes);         // tune.csv as the report reads it
+void FrameIntrinsics(const std::string& bytes); // a captured frame's intrinsics file (XML, JSON, YAML)
 
 const std::vector<Target>& Targets();
 
