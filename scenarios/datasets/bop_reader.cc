@@ -19,7 +19,9 @@ namespace {
 
 nlohmann::json ReadJson(const fs::path& path) { return json::ReadOrderedFile(path.string()); }
 
-Eigen::Isometry3d Pose(const nlohmann::json& R, const nlohmann::json& t_mm, const std::string& what) {
+}  // namespace
+
+Eigen::Isometry3d ParseBopPose(const nlohmann::json& R, const nlohmann::json& t_mm, const std::string& what) {
   SEEKSIM_THROW_UNLESS(R.is_array() && R.size() == 9 && t_mm.is_array() && t_mm.size() == 3,
                        what << ": a rotation needs 9 numbers and a translation 3");
   for (const nlohmann::json* list : {&R, &t_mm}) {
@@ -32,10 +34,10 @@ Eigen::Isometry3d Pose(const nlohmann::json& R, const nlohmann::json& t_mm, cons
     for (int c = 0; c < 3; ++c) X.linear()(r, c) = R[3 * r + c].get<double>();
     X.translation()[r] = t_mm[r].get<double>() / 1000;
   }
+  SEEKSIM_THROW_UNLESS((X.linear().transpose() * X.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-4,
+                       what << ": the rotation is not a rotation");
   return X;
 }
-
-}  // namespace
 
 BopReader::BopReader(const std::string& dir) : dir_(dir) {
   SEEKSIM_THROW_UNLESS(fs::is_regular_file(fs::path(dir) / "dataset.json"),
@@ -97,7 +99,7 @@ BopFrame BopReader::ReadFrame(int index, bool masks) const {
   out.frame.intrinsics.fy = K[4];
   out.frame.intrinsics.cx = K[2];
   out.frame.intrinsics.cy = K[5];
-  const Eigen::Isometry3d X_CB = Pose(cam.at("cam_R_w2c"), cam.at("cam_t_w2c"), dir_ + ": frame " + key);
+  const Eigen::Isometry3d X_CB = ParseBopPose(cam.at("cam_R_w2c"), cam.at("cam_t_w2c"), dir_ + ": frame " + key);
   out.frame.X_BC = X_CB.inverse();
   const nlohmann::json& gt = gt_.at(key);
   SEEKSIM_THROW_UNLESS(gt.is_array(), dir_ << ": frame " << key << ": scene_gt.json's entry must be a list of instances");
@@ -108,7 +110,7 @@ BopFrame BopReader::ReadFrame(int index, bool masks) const {
     const std::string id = obj_id.dump();
     SEEKSIM_THROW_UNLESS(objects_.contains(id), dir_ << ": frame " << key << ": obj_id " << id << " is not in objects.json");
     o.name = objects_[id].at("name");
-    o.X_BM = out.frame.X_BC * Pose(gt[k].at("cam_R_m2c"), gt[k].at("cam_t_m2c"), dir_ + ": frame " + key);
+    o.X_BM = out.frame.X_BC * ParseBopPose(gt[k].at("cam_R_m2c"), gt[k].at("cam_t_m2c"), dir_ + ": frame " + key);
     if (masks) {
       o.mask = cv::imread((scene / "mask_visib" / (name + "_" + BopFrameName(static_cast<int>(k)) + ".png")).string(),
                           cv::IMREAD_GRAYSCALE);

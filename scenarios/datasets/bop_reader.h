@@ -14,6 +14,10 @@
 
 namespace seeksim::scenarios {
 
+// A BOP pose: a row-major rotation (9 numbers) and a translation in millimetres (3), as metres.
+// Throws naming `where` unless both are finite numbers of those sizes and the rotation is one.
+Eigen::Isometry3d ParseBopPose(const nlohmann::json& R, const nlohmann::json& t_mm, const std::string& where);
+
 struct BopObjectInstance {
   std::string name;                 // objects.json name of its obj_id
   Eigen::Isometry3d X_BM;           // its box frame in the base frame

@@ -1,5 +1,7 @@
 #include "scenarios/datasets/frame_file.h"
 
+#include "scenarios/datasets/bop_reader.h"
+
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
@@ -378,19 +380,6 @@ CapturedFrame ReadPcdFrame(const FrameFileOptions& o) {
   return out;
 }
 
-Eigen::Isometry3d BopPose(const nlohmann::json& cam, const std::string& where) {
-  const nlohmann::json& R = json::Array(cam, "cam_R_w2c", 9, where);
-  const nlohmann::json& t = json::Array(cam, "cam_t_w2c", 3, where);
-  Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) X_CW.linear()(r, c) = json::NumberIn(R[3 * r + c], -1e6, 1e6, where + ": cam_R_w2c");
-    X_CW.translation()[r] = json::NumberIn(t[r], -1e9, 1e9, where + ": cam_t_w2c") / 1000;
-  }
-  SEEKSIM_THROW_UNLESS((X_CW.linear().transpose() * X_CW.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-4,
-                       where << ": cam_R_w2c is not a rotation");
-  return X_CW.inverse();
-}
-
 // The first existing image of a BOP scene's folder `sub` for image `id` (.png, .jpg, .tif).
 std::string BopImage(const fs::path& scene, const char* sub, int id) {
   char name[32];
@@ -442,7 +431,7 @@ CapturedFrame ReadBopScene(const FrameFileOptions& o, fs::path scene) {
   }
   out.frame.intrinsics = MakeIntrinsics(K, out.frame.depth.size());
   if (cam.contains("cam_R_w2c")) {
-    out.frame.X_BC = BopPose(cam, where);
+    out.frame.X_BC = ParseBopPose(cam.at("cam_R_w2c"), json::Field(cam, "cam_t_w2c", where), where).inverse();
     out.has_pose = true;
   }
   out.description = "BOP scene " + scene.string() + ", image " + key + " (" + (colour.empty() ? "depth only" : colour) + "), " +
