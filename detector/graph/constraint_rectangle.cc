@@ -71,11 +71,8 @@ class RectangleConstraint final : public Constraint {
         if (!inside.at<unsigned char>(r, c)) continue;
         ++total;
         const int u = c + bounds.x, v = r + bounds.y;
-        if (g.labels().at<int>(v, u) == n.id) {
-          ++filled;
-          continue;
-        }
-        if (Occludes(g, n, u, v)) ++filled;  // something in front hides this part of the face
+        // The face's own pixel, or something in front of it hiding this part of the face.
+        if (g.labels().at<int>(v, u) == n.id || Occludes(g, n, u, v)) ++filled;
       }
     }
     return total > 0 ? static_cast<double>(filled) / total : 0;

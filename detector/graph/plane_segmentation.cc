@@ -153,7 +153,66 @@ int MergeCoplanar(cv::Mat& labels, const std::vector<Eigen::Vector4d>& planes, c
 
 // RANSAC planes in the pieces the planes left (SegmentationOptions::split_remainder), added to `out`.
 void SplitRemainder(const sim::SensorFrame& frame, const pcl::PointCloud<pcl::PointXYZRGB>::Ptr& cloud, const SegmentationOptions& o,
-                    PlaneSegments& out);
+                    PlaneSegments& out) {
+  const int w = static_cast<int>(cloud->width), h = static_cast<int>(cloud->height);
+  ClusterOptions pieces;
+  pieces.min_points = 2 * o.min_inliers;
+  const PlaneSegments rest = ClusterRemainder(frame, out, pieces);
+  // A piece with no plane in it is an answer here, not an error for PCL to print.
+  const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  pcl::SACSegmentation<pcl::PointXYZRGB> sac;
+  sac.setModelType(pcl::SACMODEL_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setMaxIterations(200);
+  sac.setInputCloud(cloud);
+  // Each piece's pixels and mean depth, in one pass over the image.
+  const int first = out.count, pieces_found = rest.count - out.count;
+  std::vector<pcl::IndicesPtr> indices(pieces_found);
+  std::vector<double> z_sum(pieces_found, 0.0);
+  for (pcl::IndicesPtr& piece : indices) piece.reset(new pcl::Indices);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const int piece = rest.labels.at<int>(v, u) - first;
+      if (piece < 0) continue;
+      indices[piece]->push_back(v * w + u);
+      z_sum[piece] += cloud->at(u, v).z;
+    }
+  }
+  for (int piece = 0; piece < pieces_found; ++piece) {
+    pcl::IndicesPtr left = indices[piece];
+    const double z = z_sum[piece] / std::max<size_t>(1, left->size());
+    sac.setDistanceThreshold(o.distance_threshold * std::max(1.0, z * z) / 2);
+    for (int round = 0; round < 6 && static_cast<int>(left->size()) >= o.min_inliers; ++round) {
+      sac.setIndices(left);
+      pcl::PointIndices inliers;
+      pcl::ModelCoefficients model;
+      sac.segment(inliers, model);
+      if (static_cast<int>(inliers.indices.size()) < o.min_inliers) break;
+      // The largest image-connected part of the inliers is the plane; the rest stays for later rounds.
+      cv::Mat mask(h, w, CV_8UC1, cv::Scalar(0));
+      for (int i : inliers.indices) mask.at<unsigned char>(i / w, i % w) = 255;
+      cv::Mat parts, stats, centroids;
+      const int n = cv::connectedComponentsWithStats(mask, parts, stats, centroids, 4, CV_32S);
+      int best = 0;
+      for (int c = 1; c < n; ++c) {
+        if (best == 0 || stats.at<int>(c, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = c;
+      }
+      if (best == 0 || stats.at<int>(best, cv::CC_STAT_AREA) < o.min_inliers) break;
+      pcl::IndicesPtr next(new pcl::Indices);
+      for (int i : *left) {
+        if (parts.at<int>(i / w, i % w) == best) {
+          out.labels.at<int>(i / w, i % w) = out.count;
+        } else {
+          next->push_back(i);
+        }
+      }
+      ++out.count;
+      left = next;
+    }
+  }
+  pcl::console::setVerbosityLevel(verbosity);
+}
 
 }  // namespace
 
@@ -248,66 +307,5 @@ PlaneSegments SegmentPlanes(const sim::SensorFrame& raw, const SegmentationOptio
   if (o.split_remainder) SplitRemainder(frame, cloud, o, out);
   return out;
 }
-
-namespace {
-
-void SplitRemainder(const sim::SensorFrame& frame, const pcl::PointCloud<pcl::PointXYZRGB>::Ptr& cloud, const SegmentationOptions& o,
-                    PlaneSegments& out) {
-  const int w = static_cast<int>(cloud->width), h = static_cast<int>(cloud->height);
-  ClusterOptions pieces;
-  pieces.min_points = 2 * o.min_inliers;
-  const PlaneSegments rest = ClusterRemainder(frame, out, pieces);
-  // A piece with no plane in it is an answer here, not an error for PCL to print.
-  const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  pcl::SACSegmentation<pcl::PointXYZRGB> sac;
-  sac.setModelType(pcl::SACMODEL_PLANE);
-  sac.setMethodType(pcl::SAC_RANSAC);
-  sac.setMaxIterations(200);
-  sac.setInputCloud(cloud);
-  for (int piece = out.count; piece < rest.count; ++piece) {
-    pcl::IndicesPtr left(new pcl::Indices);
-    double z_sum = 0;
-    for (int v = 0; v < h; ++v) {
-      for (int u = 0; u < w; ++u) {
-        if (rest.labels.at<int>(v, u) != piece) continue;
-        left->push_back(v * w + u);
-        z_sum += cloud->at(u, v).z;
-      }
-    }
-    const double z = z_sum / std::max<size_t>(1, left->size());
-    sac.setDistanceThreshold(o.distance_threshold * std::max(1.0, z * z) / 2);
-    for (int round = 0; round < 6 && static_cast<int>(left->size()) >= o.min_inliers; ++round) {
-      sac.setIndices(left);
-      pcl::PointIndices inliers;
-      pcl::ModelCoefficients model;
-      sac.segment(inliers, model);
-      if (static_cast<int>(inliers.indices.size()) < o.min_inliers) break;
-      // The largest image-connected part of the inliers is the plane; the rest stays for later rounds.
-      cv::Mat mask(h, w, CV_8UC1, cv::Scalar(0));
-      for (int i : inliers.indices) mask.at<unsigned char>(i / w, i % w) = 255;
-      cv::Mat parts, stats, centroids;
-      const int n = cv::connectedComponentsWithStats(mask, parts, stats, centroids, 4, CV_32S);
-      int best = 0;
-      for (int c = 1; c < n; ++c) {
-        if (best == 0 || stats.at<int>(c, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = c;
-      }
-      if (best == 0 || stats.at<int>(best, cv::CC_STAT_AREA) < o.min_inliers) break;
-      pcl::IndicesPtr next(new pcl::Indices);
-      for (int i : *left) {
-        if (parts.at<int>(i / w, i % w) == best) {
-          out.labels.at<int>(i / w, i % w) = out.count;
-        } else {
-          next->push_back(i);
-        }
-      }
-      ++out.count;
-      left = next;
-    }
-  }
-  pcl::console::setVerbosityLevel(verbosity);
-}
-
-}  // namespace
 
 }  // namespace seeksim::detector::graph

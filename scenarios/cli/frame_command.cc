@@ -1,5 +1,6 @@
 #include "scenarios/cli/frame_command.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -41,14 +42,23 @@ cv::Mat FullResolutionSegments(const cv::Mat& small, cv::Size size, int downsamp
   return full;
 }
 
+// The frame segmented once, on the graph's grid; the scene graph is then built from those segments in
+// the chosen base frame (and, to estimate up, first in the camera's own frame: the segmentation does
+// not depend on the pose).
 PreparedFrame Prepare(const FrameRequest& r) {
   PreparedFrame p;
   p.captured = ReadFrameFile(r.file);
   p.frame = p.captured.frame;
+  r.segmentation.Validate();
+  const int ds = r.segmentation.downsample;
+  sim::SensorFrame small = graph::Subsample(p.frame, ds);
+  const auto t0 = std::chrono::steady_clock::now();
+  const graph::PlaneSegments planes = graph::SegmentPlanes(small, r.segmentation.OnDownsampledGrid());
+  const double segmentation_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (r.up == "auto" || (r.up.empty() && !p.captured.has_pose)) {
-    sim::SensorFrame in_camera = p.frame;
+    sim::SensorFrame in_camera = small;
     in_camera.X_BC = Eigen::Isometry3d::Identity();
-    const graph::UpEstimate up = graph::EstimateUp(graph::SceneGraph::Build(in_camera, r.segmentation));
+    const graph::UpEstimate up = graph::EstimateUp(graph::SceneGraph::FromLabels(in_camera, planes.labels, planes.count));
     p.frame.X_BC = up.X_BC;
     p.up_line = up.Describe();
     const Eigen::Vector3d up_C = up.up_C;
@@ -68,11 +78,13 @@ PreparedFrame Prepare(const FrameRequest& r) {
     p.up_json = {{"source", r.up}};
   }
   p.up_json["X_BC"] = sim::MatrixRowsJson(p.frame.X_BC.matrix());
-  p.graph = graph::SceneGraph::Build(p.frame, r.segmentation);
-  const int ds = r.segmentation.downsample;
+  small.X_BC = p.frame.X_BC;
+  const auto t1 = std::chrono::steady_clock::now();
+  p.graph = graph::SceneGraph::FromLabels(small, planes.labels, planes.count);
+  p.graph.segmentation_ms = segmentation_ms;
+  p.graph.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   p.segments = FullResolutionSegments(p.graph.labels(), p.frame.depth.size(), ds);
-  const graph::PlaneSegments planes{p.graph.labels(), p.graph.size()};
-  const graph::PlaneSegments all = graph::ClusterRemainder(graph::Subsample(p.frame, ds), planes, r.clusters);
+  const graph::PlaneSegments all = graph::ClusterRemainder(small, planes, r.clusters);
   p.clusters = all.count - planes.count;
   p.with_clusters = FullResolutionSegments(all.labels, p.frame.depth.size(), ds);
   return p;
