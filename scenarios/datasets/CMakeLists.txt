@@ -4,6 +4,7 @@ seeksim_library(seeksim_datasets
   SOURCES
     bop_dataset.cc
     bop_reader.cc
+    camera_files.cc
     dataset_generation.cc
     frame_file.cc
     frame_source.cc

@@ -23,6 +23,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "scenarios/datasets/camera_files.h"
 #include "sim/rgbd_frame.h"
 
 namespace seeksim::scenarios {
@@ -48,10 +49,5 @@ struct CapturedFrame {
 // Reads one frame. Throws seeksim::Error naming the file and the problem.
 CapturedFrame ReadFrameFile(const FrameFileOptions& options);
 
-// A camera pose file: a JSON object whose X_BC is 4 rows of 4 numbers (a seeksim camera.json is one).
-Eigen::Isometry3d ReadCameraPose(const std::string& path);
-
-// "fx,fy,cx,cy" as four positive-focal numbers; throws naming the text otherwise.
-std::array<double, 4> ParseIntrinsicsList(const std::string& text);
 
 }  // namespace seeksim::scenarios

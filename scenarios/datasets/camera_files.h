@@ -1,0 +1,34 @@
+#pragma once
+// Camera files beside captured frames (frame_file.h): intrinsics and camera poses.
+//   - intrinsics: PCL's intrinsics.xml (<rgb> focal lengths and principal point, <depth>
+//     z_multiplication_factor), a seeksim camera.json (K, X_BC), BOP's camera.json or any JSON/YAML
+//     map with fx, fy, cx, cy and optionally depth_scale in millimetres per depth unit, or the
+//     command line's "fx,fy,cx,cy";
+//   - a camera pose: a JSON object whose X_BC is 4 rows of 4 numbers (a seeksim camera.json is one).
+// Every refusal names the file and the field.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <optional>
+#include <string>
+
+namespace seeksim::scenarios {
+
+// What an intrinsics file gives.
+struct IntrinsicsFile {
+  std::array<double, 4> K{};           // fx, fy, cx, cy (pixels)
+  std::optional<double> units_per_m;   // depth scale, when the source states one
+  std::optional<Eigen::Isometry3d> X_BC;
+  std::string source;                  // the file, or "--K"
+};
+
+// Throws naming `where` unless the four numbers are finite and the focal lengths positive.
+void CheckIntrinsics(const std::array<double, 4>& K, const std::string& where);
+// An intrinsics file of any kind above, by its extension (.xml is PCL's).
+IntrinsicsFile ReadIntrinsicsFile(const std::string& path);
+// A camera pose file.
+Eigen::Isometry3d ReadCameraPose(const std::string& path);
+// "fx,fy,cx,cy" as four numbers with positive focal lengths; throws naming the text otherwise.
+std::array<double, 4> ParseIntrinsicsList(const std::string& text);
+
+}  // namespace seeksim::scenarios
