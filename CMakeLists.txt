@@ -12,6 +12,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Warnings are errors in project code only (dependencies come in as SYSTEM includes).
 set(SEEKSIM_WARNINGS -Wall -Wextra -Werror)
 
+# SEEKSIM_UNITY_BUILD (run.sh turns it on): each library compiles its sources in batches of 8, so
+# that the headers (Eigen, OpenCV, PCL, CLI11, nlohmann/json) are parsed and their inline code
+# generated once a batch rather than once a file: the cold build that CI does takes about half as
+# long. Names in anonymous namespaces must then differ between the files of one library.
+option(SEEKSIM_UNITY_BUILD "compile each library in batches of source files" OFF)
+if(SEEKSIM_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # A class of a batched file that holds a member of an anonymous-namespace type is no ODR hazard.
+  list(APPEND SEEKSIM_WARNINGS -Wno-subobject-linkage)
+endif()
+
 # SEEKSIM_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on everything built here
 # (./run.sh test --sanitize). With clang it also instruments for coverage and builds the libFuzzer
 # targets of tests/fuzz (./run.sh fuzz).
@@ -57,6 +67,9 @@ endif()
 function(seeksim_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
+  if(SEEKSIM_UNITY_BUILD)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${SEEKSIM_WARNINGS})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})

@@ -10,6 +10,8 @@ seeksim_library(seeksim_sim
     sensor_noise.cc
     arm.cc
     ground_truth.cc
+    rigid_links.cc
+    link_mesh.cc
     point_cloud.cc
     frame_io.cc
     files.cc

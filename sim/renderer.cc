@@ -98,6 +98,67 @@ void Renderer::RenderRaw(World& world, int camera_id, int width, int height, uns
   mjr_readPixels(rgb, depth_buffer, mjrRect{0, 0, width, height}, &impl_->context);
 }
 
+cv::Mat Renderer::RenderSilhouette(World& world, int camera_id, int width, int height, const cv::Rect& window,
+                                   const std::vector<int>& geoms) {
+  Impl& r = *impl_;
+  r.Check(world, camera_id, width, height);
+  SEEKSIM_THROW_UNLESS(!window.empty() && static_cast<double>(window.area()) <= 16.0 * width * height,
+                       "silhouette window " << window.width << "x" << window.height << " must be non-empty and at most 16x the image");
+  const mjModel& m = *r.model;
+  std::vector<char> keep(m.ngeom, 0);
+  for (int g : geoms) {
+    SEEKSIM_THROW_UNLESS(g >= 0 && g < m.ngeom, "geom id " << g << " is not in [0, " << m.ngeom << ")");
+    keep[g] = 1;
+  }
+  r.gl->MakeCurrent();
+  r.camera.type = mjCAMERA_FIXED;
+  r.camera.fixedcamid = camera_id;
+  mjv_updateScene(&m, &world.data(), &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
+  int kept = 0;
+  for (int i = 0; i < r.scene.ngeom; ++i) {
+    const mjvGeom& g = r.scene.geoms[i];
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && keep[g.objid]) r.scene.geoms[kept++] = g;
+  }
+  r.scene.ngeom = kept;
+  const mjtByte saved[] = {r.scene.flags[mjRND_SHADOW], r.scene.flags[mjRND_REFLECTION], r.scene.flags[mjRND_SKYBOX]};
+  r.scene.flags[mjRND_SHADOW] = r.scene.flags[mjRND_REFLECTION] = r.scene.flags[mjRND_SKYBOX] = 0;
+  r.scene.flags[mjRND_SEGMENT] = 1;
+  r.scene.flags[mjRND_IDCOLOR] = 1;
+  // The image plane at the near distance: pixel column u spans [u - W/2, u + 1 - W/2] / f (the
+  // principal point at (W - 1) / 2, camera_model.h), row v spans [H/2 - v - 1, H/2 - v] / f upwards.
+  const double f = CameraIntrinsics::FromFovy(m.cam_fovy[camera_id] * M_PI / 180.0, width, height).fy;
+  const double near = r.scene.camera[0].frustum_near;
+  cv::Mat mask(window.size(), CV_8UC1, cv::Scalar(0));
+  const int tile_w = r.context.offWidth, tile_h = r.context.offHeight;
+  for (int y0 = window.y; y0 < window.br().y; y0 += tile_h) {
+    for (int x0 = window.x; x0 < window.br().x; x0 += tile_w) {
+      const int tw = std::min(tile_w, window.br().x - x0), th = std::min(tile_h, window.br().y - y0);
+      const double left = near * (x0 - 0.5 * width) / f, right = near * (x0 + tw - 0.5 * width) / f;
+      const double top = near * (0.5 * height - y0) / f, bottom = near * (0.5 * height - y0 - th) / f;
+      for (mjvGLCamera& c : r.scene.camera) {
+        c.frustum_center = static_cast<float>(0.5 * (left + right));
+        c.frustum_top = static_cast<float>(top);
+        c.frustum_bottom = static_cast<float>(bottom);
+      }
+      const mjrRect viewport{0, 0, tw, th};
+      r.ids.resize(3 * static_cast<size_t>(tw) * th);
+      mjr_render(viewport, &r.scene, &r.context);
+      mjr_readPixels(r.ids.data(), nullptr, viewport, &r.context);
+      for (int row = 0; row < th; ++row) {
+        const unsigned char* px = &r.ids[3 * static_cast<size_t>(th - 1 - row) * tw];
+        unsigned char* out = mask.ptr<unsigned char>(y0 - window.y + row) + (x0 - window.x);
+        for (int col = 0; col < tw; ++col, px += 3) out[col] = (px[0] | px[1] | px[2]) ? 255 : 0;
+      }
+    }
+  }
+  r.scene.flags[mjRND_SEGMENT] = 0;
+  r.scene.flags[mjRND_IDCOLOR] = 0;
+  r.scene.flags[mjRND_SHADOW] = saved[0];
+  r.scene.flags[mjRND_REFLECTION] = saved[1];
+  r.scene.flags[mjRND_SKYBOX] = saved[2];
+  return mask;
+}
+
 RgbdFrame Renderer::Render(World& world, int camera_id, const RenderOptions& options) {
   RgbdFrame frame;
   Render(world, camera_id, options, frame);

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/rgbd_frame.h"
 #include "sim/world.h"
@@ -48,6 +49,14 @@ class Renderer {
   using OverlapFn = std::function<void(const RgbdFrame&)>;
   void Render(World& world, int camera_id, const RenderOptions& options, RgbdFrame& frame,
               const OverlapFn& overlap = nullptr);
+
+  // The silhouette of the model geoms `geoms` alone (nothing else is drawn) as camera `camera_id`
+  // sees them in an image of width x height, over `window`: a rectangle of that image's pixel grid
+  // that may reach beyond the image (a truncated object's whole silhouette). CV_8UC1 of the
+  // window's size, 255 where one of the geoms is drawn; a window larger than the offscreen buffer
+  // is drawn in tiles. Throws on an empty window or one above 16x the image's area.
+  cv::Mat RenderSilhouette(World& world, int camera_id, int width, int height, const cv::Rect& window,
+                           const std::vector<int>& geoms);
 
   // The bare MuJoCo cost, for benchmarks: mjv_updateScene, mjr_render and
   // mjr_readPixels of RGB and raw depth, with no conversion or flip.

@@ -14,19 +14,19 @@
   </asset>
   <worldbody>
     <!-- cardboard box left of the cabinet -->
-    <body name="clutter_0" pos="1.05 0.62 -0.93" euler="0 0 0.3" childclass="clutterb">
+    <body name="drawer_room_clutter_0" pos="1.05 0.62 -0.93" euler="0 0 0.3" childclass="clutterb">
       <geom name="clutter_0_geom" type="box" pos="0 0 0.15" size="0.17 0.13 0.15" material="clutterb_mat_card"/>
     </body>
     <!-- waste bin right of the cabinet -->
-    <body name="clutter_1" pos="0.95 -0.52 -0.93" childclass="clutterb">
+    <body name="drawer_room_clutter_1" pos="0.95 -0.52 -0.93" childclass="clutterb">
       <geom name="clutter_1_geom" type="cylinder" pos="0 0 0.18" size="0.12 0.18" material="clutterb_mat_blue"/>
     </body>
     <!-- small red crate on the floor in front -->
-    <body name="clutter_2" pos="0.72 0.36 -0.93" euler="0 0 -0.5" childclass="clutterb">
+    <body name="drawer_room_clutter_2" pos="0.72 0.36 -0.93" euler="0 0 -0.5" childclass="clutterb">
       <geom name="clutter_2_geom" type="box" pos="0 0 0.06" size="0.09 0.07 0.06" material="clutterb_mat_red"/>
     </body>
     <!-- metal stool behind-right -->
-    <body name="clutter_3" pos="1.55 -0.50 -0.93" childclass="clutterb">
+    <body name="drawer_room_clutter_3" pos="1.55 -0.50 -0.93" childclass="clutterb">
       <geom name="clutter_3_seat" type="cylinder" pos="0 0 0.45" size="0.16 0.02" material="clutterb_mat_grey"/>
       <geom name="clutter_3_leg" type="cylinder" pos="0 0 0.22" size="0.025 0.22" material="clutterb_mat_grey"/>
       <geom name="clutter_3_foot" type="cylinder" pos="0 0 0.01" size="0.18 0.01" material="clutterb_mat_grey"/>

@@ -20,6 +20,7 @@ seeksim_library(seeksim_cli
     interact_verb.cc
     learn_order_verb.cc
     merge_verb.cc
+    check_bop_verb.cc
     render_command.cc
     render_verb.cc
     report_verb.cc

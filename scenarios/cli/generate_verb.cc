@@ -39,6 +39,7 @@ Verb AddGenerateVerb(CLI::App& parent) {
   c->add_option("--width", g.width, "override the scenario's image width")->check(CLI::Range(16, 1280));
   c->add_option("--height", g.height, "override the scenario's image height")->check(CLI::Range(16, 960));
   c->add_flag("--pcd", g.pcd, "also write each frame's cloud (cloud/NNNNNN.pcd)");
+  c->add_option("--split", g.split, "the BOP split folder the scene is written in (train, train_pbr, val, test, ...)")->capture_default_str();
   AddJsonOption(*c, a->json, "write frames, rendered, wall_s, fps as JSON");
   c->add_flag("--quiet", g.quiet, "no progress line");
   return {c, [a] {

@@ -16,6 +16,7 @@ Verb AddRunVerb(CLI::App& parent);
 Verb AddRobustnessVerb(CLI::App& parent);
 Verb AddGenerateVerb(CLI::App& parent);
 Verb AddMergeVerb(CLI::App& parent);
+Verb AddCheckBopVerb(CLI::App& parent);
 Verb AddTuneVerb(CLI::App& parent);
 Verb AddLearnOrderVerb(CLI::App& parent);
 Verb AddReportVerb(CLI::App& parent);
@@ -32,7 +33,7 @@ const std::vector<VerbEntry>& Verbs() {
   static const std::vector<VerbEntry> verbs = {
       {"", AddRenderVerb},       {"", AddDetectVerb},       {"", AddSegmentVerb},      {"", AddFitNoiseVerb},       {"", AddTable3Verb},      {"", AddInteractVerb},
       {"", AddDemoVerb},         {"", AddScenesVerb},       {"", AddRunVerb},         {"", AddRobustnessVerb},
-      {"", AddGenerateVerb},     {"", AddMergeVerb},        {"", AddTuneVerb},        {"", AddLearnOrderVerb},
+      {"", AddGenerateVerb},     {"", AddMergeVerb},        {"", AddCheckBopVerb}, {"", AddTuneVerb},        {"", AddLearnOrderVerb},
       {"", AddReportVerb},       {"", AddTrainCptVerb},     {"", AddRocVerb},          {"bench", AddBenchRenderVerb},
       {"bench", AddBenchDetectVerb}, {"bench", AddBenchGenerateVerb}, {"bench", AddBenchSweepPointVerb},
       {"bench", AddBenchSearchVerb}, {"bench", AddBenchInteractVerb},

@@ -2,12 +2,16 @@
 # Uses only the rooms below it (see scenarios/README.md).
 seeksim_library(seeksim_datasets
   SOURCES
+    bop_annotation.cc
+    bop_check.cc
     bop_dataset.cc
+    bop_models.cc
     bop_reader.cc
     camera_files.cc
     dataset_generation.cc
     frame_file.cc
     frame_source.cc
+    object_catalogue.cc
     progress_bar.cc
     worker_processes.cc
   DEPS seeksim_setup)

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "scenarios/datasets/bop_models.h"
 #include "sim/json_fields.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
@@ -30,32 +31,11 @@ ojson Rows(const Eigen::Matrix3d& R) {
 
 ojson Millimetres(const Eigen::Vector3d& t) { return {1000 * t.x(), 1000 * t.y(), 1000 * t.z()}; }
 
-ojson Box(const cv::Rect& r) { return {r.x, r.y, r.width, r.height}; }
-
-// The object's box frame in the base frame: the model frame of scene_gt.
-Eigen::Isometry3d ModelPose(const sim::ObjectTruth& o) {
-  Eigen::Isometry3d X = o.X_BO;
-  X.translate(o.box_center_O);
-  return X;
-}
-
-cv::Rect ProjectedBox(const sim::ObjectTruth& o, const sim::RgbdFrame& f) {
-  const Eigen::Isometry3d X_CB = f.X_BC.inverse();
-  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
-  for (const Eigen::Vector3d& corner : o.BoxCornersInBase()) {
-    const Eigen::Vector3d p = X_CB * corner;
-    if (p.z() <= 1e-6) continue;
-    const double u = f.intrinsics.fx * p.x() / p.z() + f.intrinsics.cx, v = f.intrinsics.fy * p.y() / p.z() + f.intrinsics.cy;
-    x0 = std::min(x0, u), y0 = std::min(y0, v), x1 = std::max(x1, u), y1 = std::max(y1, v);
-  }
-  if (x1 < x0) return {};
-  return cv::Rect(static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0)),
-                  static_cast<int>(std::ceil(x1 - x0)), static_cast<int>(std::ceil(y1 - y0)));
-}
+ojson Box(const BopBox& b) { return {b[0], b[1], b[2], b[3]}; }
 
 // A shard I/N of a dataset of `frames` frames holds exactly frames I, I+N, ... and each one's files.
 void CheckShardFrames(const std::string& shard, int index, int count, int frames, bool pcd) {
-  const fs::path scene(BopWriter::SceneDir(shard));
+  const fs::path scene(BopWriter::SceneDir(shard, ReadOrderedFile((fs::path(shard) / "dataset.json").string())));
   const std::string camera_file = (scene / "scene_camera.json").string(), gt_file = (scene / "scene_gt.json").string();
   const ojson camera = ReadOrderedFile(camera_file), gt = ReadOrderedFile(gt_file);
   int expected = 0;
@@ -66,7 +46,9 @@ void CheckShardFrames(const std::string& shard, int index, int count, int frames
                          "merge: " << camera_file << " or " << gt_file << " lacks frame " << i << " of shard " << index << "/" << count);
     std::vector<fs::path> files = {scene / "rgb" / (name + ".png"), scene / "depth" / (name + ".png")};
     if (pcd) files.push_back(scene / "cloud" / (name + ".pcd"));
-    for (size_t k = 0; k < gt[key].size(); ++k) files.push_back(scene / "mask_visib" / (name + "_" + BopFrameName(static_cast<int>(k)) + ".png"));
+    for (size_t k = 0; k < gt[key].size(); ++k) {
+      for (const char* folder : {"mask", "mask_visib"}) files.push_back(scene / folder / (name + "_" + BopFrameName(static_cast<int>(k)) + ".png"));
+    }
     for (const fs::path& file : files) {
       std::error_code ec;
       SEEKSIM_THROW_UNLESS(fs::is_regular_file(file, ec) && fs::file_size(file, ec) > 0,
@@ -83,7 +65,15 @@ void CheckComplete(const std::string& dir) {
                        "'" << dir << "' is not a complete dataset (no dataset.json; rerun its generate to finish it)");
 }
 
-const char* const kImageFolders[] = {"rgb", "depth", "mask_visib", "cloud"};
+const char* const kImageFolders[] = {"rgb", "depth", "mask", "mask_visib", "cloud"};
+// Files of the dataset's root that every shard writes alike.
+const char* const kRootFiles[] = {"camera.json", "objects.json", "models"};
+
+void CopyAtomically(const fs::path& from, const fs::path& to, const std::string& tmp) {
+  const std::string part = sim::TemporaryPath(to.string(), tmp, ".tmp");
+  fs::copy_file(from, part, fs::copy_options::overwrite_existing);
+  fs::rename(part, to);
+}
 
 }  // namespace
 
@@ -93,7 +83,33 @@ std::string BopFrameName(int index) {
   return s;
 }
 
-std::string BopWriter::SceneDir(const std::string& dir) { return (fs::path(dir) / "000000").string(); }
+std::string SplitOf(const ojson& request, const std::string& where) {
+  SEEKSIM_THROW_UNLESS(request.contains("split") && request["split"].is_string(), where << ": no 'split' (a dataset of an older seeksim; generate it again)");
+  const std::string split = request["split"];
+  SEEKSIM_THROW_UNLESS(!split.empty() && split.size() <= 32 && split.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos,
+                       where << ": split '" << split << "' must be 1-32 lower-case letters, digits or '_' (train, val, test, ...)");
+  return split;
+}
+
+std::string BopWriter::SceneDir(const std::string& dir, const ojson& request) {
+  return (fs::path(dir) / SplitOf(request, dir) / "000000").string();
+}
+
+ojson TestTargets(const ojson& gt, const ojson& info) {
+  ojson targets = ojson::array();
+  std::map<int, ojson> by_image;
+  for (const auto& [key, instances] : gt.items()) {
+    std::map<int, int> count;
+    for (size_t k = 0; k < instances.size(); ++k) {
+      if (info.at(key).at(k).at("visib_fract").get<double>() >= 0.1) ++count[instances[k].at("obj_id").get<int>()];
+    }
+    for (const auto& [obj, n] : count) by_image[std::stoi(key)].push_back({{"im_id", std::stoi(key)}, {"inst_count", n}, {"obj_id", obj}, {"scene_id", 0}});
+  }
+  for (const auto& [image, list] : by_image) {
+    for (const ojson& t : list) targets.push_back(t);
+  }
+  return targets;
+}
 std::string BopWriter::ProgressDir(const std::string& dir) { return (fs::path(dir) / ".progress").string(); }
 std::string BopWriter::RecordPath(const std::string& dir, int index) {
   return (fs::path(ProgressDir(dir)) / "frames" / (BopFrameName(index) + ".json")).string();
@@ -108,7 +124,7 @@ std::string FileHash(const std::string& path) {
 }
 
 BopWriter::BopWriter(const std::string& dir, const ojson& request, bool pcd)
-    : dir_(dir), scene_(SceneDir(dir)), tmp_((fs::path(ProgressDir(dir)) / "tmp").string()), request_(request), pcd_(pcd) {
+    : dir_(dir), scene_(SceneDir(dir, request)), tmp_((fs::path(ProgressDir(dir)) / "tmp").string()), request_(request), pcd_(pcd) {
   const fs::path done_file = fs::path(dir) / "dataset.json";
   if (fs::is_regular_file(done_file)) {
     const ojson existing = ReadOrderedFile(done_file.string());
@@ -141,14 +157,14 @@ BopWriter::BopWriter(const std::string& dir, const ojson& request, bool pcd)
 
 void BopWriter::WriteFrame(int index, std::uint64_t seed, const SourceFrame& s) {
   const sim::RgbdFrame& f = s.frame;
-  SEEKSIM_THROW_UNLESS(!f.rgb.empty() && !f.depth.empty() && !f.body_labels.empty(),
+  SEEKSIM_THROW_UNLESS(!f.rgb.empty() && s.depth_mm.size() == f.rgb.size() && !f.body_labels.empty(),
                        "dataset frame " << index << " is empty or has no labels");
   const std::string name = BopFrameName(index);
   const fs::path scene(scene_);
   cv::Mat bgr;
   cv::cvtColor(f.rgb, bgr, cv::COLOR_RGB2BGR);
   sim::WriteImageAtomically(bgr, (scene / "rgb" / (name + ".png")).string(), tmp_);
-  sim::WriteImageAtomically(sim::DepthToMillimetres(f.depth), (scene / "depth" / (name + ".png")).string(), tmp_);
+  sim::WriteImageAtomically(s.depth_mm, (scene / "depth" / (name + ".png")).string(), tmp_);
   if (pcd_) sim::SavePcd(*sim::CloudInBase(f), (scene / "cloud" / (name + ".pcd")).string(), tmp_);
 
   const Eigen::Isometry3d X_CB = f.X_BC.inverse();
@@ -161,29 +177,21 @@ void BopWriter::WriteFrame(int index, std::uint64_t seed, const SourceFrame& s) 
   camera["seed"] = seed;
   camera["info"] = s.info;
   ojson gt = ojson::array(), info = ojson::array();
-  int k = 0;
-  for (size_t obj = 0; obj < s.objects.size(); ++obj) {
-    const sim::VisibleTruth& v = s.objects[obj];
-    if (v.visible_pixels == 0) continue;
-    const Eigen::Isometry3d X_CM = X_CB * ModelPose(v.object);
-    gt.push_back({{"obj_id", static_cast<int>(obj) + 1}, {"cam_R_m2c", Rows(X_CM.linear())}, {"cam_t_m2c", Millimetres(X_CM.translation())}});
-    int valid = 0;
-    for (int r = 0; r < v.mask.rows; ++r) {
-      const unsigned char* m = v.mask.ptr<unsigned char>(r);
-      const float* z = f.depth.ptr<float>(r);
-      for (int c = 0; c < v.mask.cols; ++c) valid += m[c] && std::isfinite(z[c]);
-    }
-    info.push_back({{"bbox_obj", Box(ProjectedBox(v.object, f))}, {"bbox_visib", Box(v.bbox)},
-                    {"px_count_visib", v.visible_pixels}, {"px_count_valid", valid}});
-    sim::WriteImageAtomically(v.mask, (scene / "mask_visib" / (name + "_" + BopFrameName(k) + ".png")).string(), tmp_);
-    ++k;
+  for (size_t k = 0; k < s.instances.size(); ++k) {
+    const BopInstance& in = s.instances[k];
+    gt.push_back({{"obj_id", in.obj_id}, {"cam_R_m2c", Rows(in.X_CM.linear())}, {"cam_t_m2c", Millimetres(in.X_CM.translation())}});
+    info.push_back({{"bbox_obj", Box(in.bbox_obj)}, {"bbox_visib", Box(in.bbox_visib)}, {"px_count_all", in.px_count_all},
+                    {"px_count_valid", in.px_count_valid}, {"px_count_visib", in.px_count_visib}, {"visib_fract", in.visib_fract}});
+    const std::string mask = name + "_" + BopFrameName(static_cast<int>(k)) + ".png";
+    sim::WriteImageAtomically(in.mask, (scene / "mask" / mask).string(), tmp_);
+    sim::WriteImageAtomically(in.mask_visib, (scene / "mask_visib" / mask).string(), tmp_);
   }
   const ojson record = {{"camera", camera}, {"gt", gt}, {"gt_info", info}};
   sim::WriteTextAtomically(record.dump() + "\n", RecordPath(dir_, index), tmp_);
   done_.insert(index);
 }
 
-void BopWriter::Finish(const std::vector<int>& indices, const std::vector<sim::ObjectTruth>& truth) {
+void BopWriter::Finish(const std::vector<int>& indices, const std::vector<BopModel>& models) {
   ojson camera = ojson::object(), gt = ojson::object(), info = ojson::object();
   for (int i : indices) {
     const ojson record = ReadOrderedFile(RecordPath(dir_, i));
@@ -192,17 +200,27 @@ void BopWriter::Finish(const std::vector<int>& indices, const std::vector<sim::O
     gt[key] = record.at("gt");
     info[key] = record.at("gt_info");
   }
-  ojson objects = ojson::object();
-  for (size_t k = 0; k < truth.size(); ++k) {
-    objects[std::to_string(k + 1)] = {{"name", truth[k].name}, {"size_mm", Millimetres(2 * truth[k].box_half_extents)}};
-  }
-  const fs::path scene(scene_);
+  const fs::path scene(scene_), root(dir_);
   sim::WriteTextAtomically(camera.dump(2) + "\n", (scene / "scene_camera.json").string(), tmp_);
   sim::WriteTextAtomically(gt.dump(2) + "\n", (scene / "scene_gt.json").string(), tmp_);
   sim::WriteTextAtomically(info.dump(2) + "\n", (scene / "scene_gt_info.json").string(), tmp_);
-  sim::WriteTextAtomically(objects.dump(2) + "\n", (fs::path(dir_) / "objects.json").string(), tmp_);
+  // The camera is the scenario's, the same in every frame: its K from the first frame's record.
+  SEEKSIM_THROW_UNLESS(!indices.empty(), "dataset " << dir_ << ": no frames to finish");
+  const ojson& K = camera[std::to_string(indices.front())]["cam_K"];
+  const ojson camera_file = {{"cx", K[2]}, {"cy", K[5]}, {"depth_scale", 1.0}, {"fx", K[0]}, {"fy", K[4]},
+                             {"height", request_.at("height")}, {"width", request_.at("width")}};
+  sim::WriteTextAtomically(camera_file.dump(2) + "\n", (root / "camera.json").string(), tmp_);
+  WriteBopModels(models, (root / "models").string(), tmp_);
+  ojson objects = ojson::object();
+  for (const BopModel& m : models) {
+    objects[std::to_string(m.entry.id)] = {{"name", m.entry.name()}, {"body", m.entry.body}, {"scale", m.entry.scale}};
+  }
+  sim::WriteTextAtomically(objects.dump(2) + "\n", (root / "objects.json").string(), tmp_);
+  if (SplitOf(request_, dir_) == "test" && !request_.contains("shard")) {
+    sim::WriteTextAtomically(TestTargets(gt, info).dump(2) + "\n", (root / "test_targets_bop19.json").string(), tmp_);
+  }
   // Last: the mark of a complete dataset.
-  sim::WriteTextAtomically(request_.dump(2) + "\n", (fs::path(dir_) / "dataset.json").string(), tmp_);
+  sim::WriteTextAtomically(request_.dump(2) + "\n", (root / "dataset.json").string(), tmp_);
   fs::remove_all(ProgressDir(dir_));
   complete_ = true;
 }
@@ -230,34 +248,32 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
     if (s == 0) merged_request = r;
     SEEKSIM_THROW_UNLESS(r == merged_request, shards[s] << ": a shard of another dataset (its dataset.json differs from "
                                                         << shards[0] << "'s beyond the shard)");
-    SEEKSIM_THROW_UNLESS(ReadTextFile((fs::path(shards[s]) / "objects.json").string()) ==
-                             ReadTextFile((fs::path(shards[0]) / "objects.json").string()),
-                         shards[s] << ": objects.json differs from " << shards[0] << "'s");
+    for (const char* file : {"camera.json", "objects.json", "models/models_info.json"}) {
+      SEEKSIM_THROW_UNLESS(ReadTextFile((fs::path(shards[s]) / file).string()) == ReadTextFile((fs::path(shards[0]) / file).string()),
+                           shards[s] << ": " << file << " differs from " << shards[0] << "'s");
+    }
   }
   // The output may hold what an interrupted merge (or a local run's workers, in .progress) left, nothing else.
   if (fs::exists(out)) {
     for (const auto& e : fs::directory_iterator(out)) {
       const std::string name = e.path().filename().string();
-      SEEKSIM_THROW_UNLESS(name == ".progress" || name == "000000" || name == "objects.json",
+      SEEKSIM_THROW_UNLESS(name == ".progress" || name == SplitOf(merged_request, shards[0]) || name == "objects.json" ||
+                               name == "camera.json" || name == "models" || name == "test_targets_bop19.json",
                            "merge: --out '" << out << "' holds '" << name << "'; merge into an empty directory");
     }
   }
   const std::string tmp = (fs::path(BopWriter::ProgressDir(out)) / "tmp").string();
   fs::create_directories(tmp);
-  const fs::path scene(BopWriter::SceneDir(out));
+  const fs::path scene(BopWriter::SceneDir(out, merged_request));
   std::map<int, ojson> camera, gt, info;
   const int frames = static_cast<int>(json::IntegerIn(merged_request, "frames", 1, 10000000, shards[0] + "/dataset.json"));
   for (int s = 0; s < n; ++s) CheckShardFrames(shards[s], shard_of[s], n, frames, merged_request.value("pcd", false));
   for (const std::string& shard : shards) {
-    const fs::path from(BopWriter::SceneDir(shard));
+    const fs::path from(BopWriter::SceneDir(shard, merged_request));
     for (const char* folder : kImageFolders) {
       if (!fs::is_directory(from / folder)) continue;
       fs::create_directories(scene / folder);
-      for (const auto& e : fs::directory_iterator(from / folder)) {
-        const std::string part = sim::TemporaryPath((scene / folder / e.path().filename()).string(), tmp, ".tmp");
-        fs::copy_file(e.path(), part, fs::copy_options::overwrite_existing);
-        fs::rename(part, scene / folder / e.path().filename());
-      }
+      for (const auto& e : fs::directory_iterator(from / folder)) CopyAtomically(e.path(), scene / folder / e.path().filename(), tmp);
     }
     const ojson c = ReadOrderedFile((from / "scene_camera.json").string()), g = ReadOrderedFile((from / "scene_gt.json").string()),
                 i = ReadOrderedFile((from / "scene_gt_info.json").string());
@@ -273,7 +289,19 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
   sim::WriteTextAtomically(Object(camera).dump(2) + "\n", (scene / "scene_camera.json").string(), tmp);
   sim::WriteTextAtomically(Object(gt).dump(2) + "\n", (scene / "scene_gt.json").string(), tmp);
   sim::WriteTextAtomically(Object(info).dump(2) + "\n", (scene / "scene_gt_info.json").string(), tmp);
-  sim::WriteTextAtomically(ReadTextFile((fs::path(shards[0]) / "objects.json").string()), (fs::path(out) / "objects.json").string(), tmp);
+  const ojson merged_gt = Object(gt), merged_info = Object(info);
+  for (const char* file : kRootFiles) {
+    const fs::path from = fs::path(shards[0]) / file, to = fs::path(out) / file;
+    if (fs::is_directory(from)) {
+      fs::create_directories(to);
+      for (const auto& e : fs::directory_iterator(from)) CopyAtomically(e.path(), to / e.path().filename(), tmp);
+    } else {
+      CopyAtomically(from, to, tmp);
+    }
+  }
+  if (SplitOf(merged_request, out) == "test") {
+    sim::WriteTextAtomically(TestTargets(merged_gt, merged_info).dump(2) + "\n", (fs::path(out) / "test_targets_bop19.json").string(), tmp);
+  }
   sim::WriteTextAtomically(merged_request.dump(2) + "\n", (fs::path(out) / "dataset.json").string(), tmp);
   fs::remove_all(tmp);
   std::error_code ec;

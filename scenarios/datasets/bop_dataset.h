@@ -1,19 +1,25 @@
 #pragma once
 // A labelled dataset on disk in the BOP layout that 6D pose benchmarks read
-// (https://github.com/thodan/bop_toolkit, docs/bop_datasets_format.md), one scene:
+// (https://github.com/thodan/bop_toolkit, docs/bop_datasets_format.md), one scene of one split:
 //
-//   DIR/dataset.json                 what made it: scenario, its FNV-1a hash, seed, frames, size,
+//   DIR/dataset.json                 what made it: scenario, its FNV-1a hash, seed, frames, size, split,
 //                                    git revision (written last: a dataset without it is incomplete)
-//   DIR/objects.json                 obj_id -> body name and box size (mm); obj_ids follow the model's body order
-//   DIR/000000/scene_camera.json     per frame: cam_K, depth_scale, cam_R_w2c, cam_t_w2c (w = robot base, mm),
+//   DIR/camera.json                  cx, cy, fx, fy, width, height, depth_scale
+//   DIR/objects.json                 obj_id -> catalogue name, body and scale (object_catalogue.h)
+//   DIR/models/obj_XXXXXX.ply        every catalogue object the scene can show (bop_models.h), and
+//   DIR/models/models_info.json      their diameter, extent and symmetries
+//   DIR/SPLIT/000000/scene_camera.json  per frame: cam_K, depth_scale, cam_R_w2c, cam_t_w2c (w = robot base, mm),
 //                                    the frame's seed and what was drawn for it
-//   DIR/000000/scene_gt.json         per frame, per visible object: obj_id, cam_R_m2c, cam_t_m2c (mm); the model
-//                                    frame is the object's box frame (objects.json gives its size)
-//   DIR/000000/scene_gt_info.json    bbox_obj (projected box), bbox_visib, px_count_visib, px_count_valid
-//   DIR/000000/rgb/NNNNNN.png        8-bit RGB
-//   DIR/000000/depth/NNNNNN.png      16-bit, depth_scale 1.0 (millimetres), 0 = no return
-//   DIR/000000/mask_visib/NNNNNN_GGGGGG.png   255 where object GGGGGG of scene_gt[NNNNNN] is visible
-//   DIR/000000/cloud/NNNNNN.pcd      with --pcd: the organized cloud in the base frame
+//   DIR/SPLIT/000000/scene_gt.json   per frame, per object in view: obj_id, cam_R_m2c, cam_t_m2c (mm); the
+//                                    model frame is the object's link frame (its PLY's frame)
+//   DIR/SPLIT/000000/scene_gt_info.json  bbox_obj, bbox_visib, px_count_all, px_count_valid,
+//                                    px_count_visib, visib_fract, by BOP's definitions (bop_annotation.h)
+//   DIR/SPLIT/000000/rgb/NNNNNN.png  8-bit RGB
+//   DIR/SPLIT/000000/depth/NNNNNN.png   16-bit, depth_scale 1.0 (millimetres), 0 = no return
+//   DIR/SPLIT/000000/mask/NNNNNN_GGGGGG.png        255 over the full silhouette of scene_gt[NNNNNN][GGGGGG]
+//   DIR/SPLIT/000000/mask_visib/NNNNNN_GGGGGG.png  255 where it is visible
+//   DIR/SPLIT/000000/cloud/NNNNNN.pcd   with --pcd: the organized cloud in the base frame
+//   DIR/test_targets_bop19.json      for split "test": the instances at least 10% visible
 //
 // While incomplete, DIR/.progress/ holds the request, one record per finished
 // frame and the temporary files, so nothing outside it is ever half written and
@@ -41,16 +47,18 @@ class BopWriter {
   const std::set<int>& done() const { return done_; }
   // Writes a frame's images, then its record.
   void WriteFrame(int index, std::uint64_t seed, const SourceFrame& frame);
-  // Assembles the scene JSON files from the records of `indices`, writes objects.json and
-  // dataset.json, and removes .progress.
-  void Finish(const std::vector<int>& indices, const std::vector<sim::ObjectTruth>& objects);
+  // Assembles the scene JSON files from the records of `indices`, writes camera.json, models/,
+  // objects.json, the test targets and dataset.json, and removes .progress.
+  void Finish(const std::vector<int>& indices, const std::vector<BopModel>& models);
 
-  static std::string SceneDir(const std::string& dir);
+  // DIR/SPLIT/000000 of the dataset whose request names SPLIT.
+  static std::string SceneDir(const std::string& dir, const nlohmann::ordered_json& request);
   static std::string ProgressDir(const std::string& dir);
   static std::string RecordPath(const std::string& dir, int index);
 
  private:
   std::string dir_, scene_, tmp_;
+  int width_ = 0, height_ = 0;
   nlohmann::ordered_json request_;
   bool pcd_ = false, complete_ = false;
   std::set<int> done_;
@@ -59,6 +67,12 @@ class BopWriter {
 // Merges complete shard datasets (each written with --shard I/N, N the number of shards given) into
 // `out`: the result is byte for byte the dataset one process would have written.
 void MergeBopDatasets(const std::vector<std::string>& shards, const std::string& out);
+
+// test_targets_bop19.json of one scene: per image and object, the instances at least 10% visible.
+nlohmann::ordered_json TestTargets(const nlohmann::ordered_json& scene_gt, const nlohmann::ordered_json& scene_gt_info);
+
+// The split a request names: lower-case letters, digits and '_' (train, train_pbr, val, test, ...).
+std::string SplitOf(const nlohmann::ordered_json& request, const std::string& where);
 
 // NNNNNN: a frame's (or a mask's) file name stem.
 std::string BopFrameName(int index);

@@ -44,11 +44,13 @@ BopReader::BopReader(const std::string& dir) : dir_(dir) {
                        "'" << dir << "' is not a complete dataset (no dataset.json)");
   request_ = ReadJson(fs::path(dir) / "dataset.json");
   objects_ = ReadJson(fs::path(dir) / "objects.json");
-  camera_ = ReadJson(fs::path(dir) / "000000" / "scene_camera.json");
-  gt_ = ReadJson(fs::path(dir) / "000000" / "scene_gt.json");
-  for (const auto& [file, j] : {std::pair<const char*, const nlohmann::json*>{"dataset.json", &request_}, {"objects.json", &objects_},
-                                {"000000/scene_camera.json", &camera_}, {"000000/scene_gt.json", &gt_}}) {
-    SEEKSIM_THROW_UNLESS(j->is_object(), dir << "/" << file << ": must be a JSON object");
+  SEEKSIM_THROW_UNLESS(request_.is_object(), dir << "/dataset.json: must be a JSON object");
+  scene_ = BopWriter::SceneDir(dir, request_);
+  camera_ = ReadJson(fs::path(scene_) / "scene_camera.json");
+  gt_ = ReadJson(fs::path(scene_) / "scene_gt.json");
+  for (const auto& [file, j] : {std::pair<std::string, const nlohmann::json*>{dir + "/objects.json", &objects_},
+                                {scene_ + "/scene_camera.json", &camera_}, {scene_ + "/scene_gt.json", &gt_}}) {
+    SEEKSIM_THROW_UNLESS(j->is_object(), file << ": must be a JSON object");
   }
   SEEKSIM_THROW_UNLESS(request_.contains("frames") && request_["frames"].is_number_integer() &&
                            request_["frames"].get<std::int64_t>() >= 0 && request_["frames"].get<std::int64_t>() <= 10000000,
@@ -71,7 +73,7 @@ BopFrame BopReader::Frame(int index, bool masks) const {
 
 BopFrame BopReader::ReadFrame(int index, bool masks) const {
   const std::string key = std::to_string(index), name = BopFrameName(index);
-  const fs::path scene = fs::path(dir_) / "000000";
+  const fs::path scene(scene_);
   BopFrame out;
   out.index = index;
   const nlohmann::json& cam = camera_.at(key);

@@ -20,7 +20,7 @@ Eigen::Isometry3d ParseBopPose(const nlohmann::json& R, const nlohmann::json& t_
 
 struct BopObjectInstance {
   std::string name;                 // objects.json name of its obj_id
-  Eigen::Isometry3d X_BM;           // its box frame in the base frame
+  Eigen::Isometry3d X_BM;           // its model (link) frame in the base frame
   cv::Mat mask;                     // 255 where it is visible
   int visible_pixels = 0;
 };
@@ -28,7 +28,7 @@ struct BopObjectInstance {
 struct BopFrame {
   int index = 0;
   sim::RgbdFrame frame;             // rgb, depth (NaN = no return), intrinsics, X_BC; no labels
-  std::vector<BopObjectInstance> objects;  // the visible ones
+  std::vector<BopObjectInstance> objects;  // the ones in view (some may be wholly hidden)
 };
 
 class BopReader {
@@ -43,7 +43,7 @@ class BopReader {
 
  private:
   BopFrame ReadFrame(int index, bool masks) const;
-  std::string dir_;
+  std::string dir_, scene_;
   nlohmann::json request_, objects_, camera_, gt_;
   int frames_ = 0;
 };

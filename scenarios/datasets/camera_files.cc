@@ -15,8 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string Text(double v) { return ExactNumber(v); }
-
 // PCL's intrinsics.xml (<rgb><focal_length_x>..</rgb><depth>..<z_multiplication_factor>..</depth>).
 IntrinsicsFile ReadPclIntrinsicsXml(const std::string& path) {
   const std::string text = sim::ReadTextFile(path, "intrinsics file");
@@ -46,7 +44,7 @@ IntrinsicsFile ReadPclIntrinsicsXml(const std::string& path) {
     in.K[i] = *v;
   }
   if (const std::optional<double> f = number(section("depth"), "z_multiplication_factor")) {
-    SEEKSIM_THROW_UNLESS(std::isfinite(*f) && *f > 0, path << ": field 'z_multiplication_factor' must be > 0, got " << Text(*f));
+    SEEKSIM_THROW_UNLESS(std::isfinite(*f) && *f > 0, path << ": field 'z_multiplication_factor' must be > 0, got " << ExactNumber(*f));
     in.units_per_m = 1.0 / *f;
   }
   in.source = path;
@@ -105,8 +103,8 @@ IntrinsicsFile ReadIntrinsicsMap(const std::string& path) {
 }  // namespace
 
 void CheckIntrinsics(const std::array<double, 4>& K, const std::string& where) {
-  for (double v : K) SEEKSIM_THROW_UNLESS(std::isfinite(v), where << ": intrinsics must be finite, got " << Text(v));
-  SEEKSIM_THROW_UNLESS(K[0] > 0 && K[1] > 0, where << ": focal lengths must be > 0, got fx " << Text(K[0]) << ", fy " << Text(K[1]));
+  for (double v : K) SEEKSIM_THROW_UNLESS(std::isfinite(v), where << ": intrinsics must be finite, got " << ExactNumber(v));
+  SEEKSIM_THROW_UNLESS(K[0] > 0 && K[1] > 0, where << ": focal lengths must be > 0, got fx " << ExactNumber(K[0]) << ", fy " << ExactNumber(K[1]));
 }
 
 IntrinsicsFile ReadIntrinsicsFile(const std::string& path) {

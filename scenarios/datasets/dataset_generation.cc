@@ -39,6 +39,7 @@ ojson Request(const GenerateOptions& o, const ScenarioFile& f, std::uint64_t see
   r["height"] = height;
   r["depth_scale"] = 1.0;
   r["pcd"] = o.pcd;
+  r["split"] = o.split;
   if (o.shard_count > 1) r["shard"] = std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
   return r;
 }
@@ -70,7 +71,7 @@ GenerateReport GenerateWithWorkers(const GenerateOptions& o, const ScenarioFile&
     std::vector<std::string> a = {"generate", "--scenario", f.file, "--frames", std::to_string(o.frames),
                                   "--seed", std::to_string(seed), "--width", std::to_string(width),
                                   "--height", std::to_string(height), "--out", dirs.back(),
-                                  "--shard", std::to_string(w) + "/" + std::to_string(o.workers), "--quiet"};
+                                  "--shard", std::to_string(w) + "/" + std::to_string(o.workers), "--split", o.split, "--quiet"};
     if (o.pcd) a.push_back("--pcd");
     args.push_back(a);
     shard_frames.push_back((o.frames - w + o.workers - 1) / o.workers);
@@ -107,6 +108,7 @@ GenerateReport GenerateDataset(const GenerateOptions& o, std::ostream& progress)
   SEEKSIM_THROW_UNLESS(!o.out.empty(), "generate: --out is required");
   SEEKSIM_THROW_UNLESS(o.workers >= 1 && o.workers <= 64, "--workers = " << o.workers << " must be in [1, 64]");
   SEEKSIM_THROW_UNLESS(o.workers == 1 || o.shard_count == 1, "give --workers or --shard, not both");
+  SplitOf({{"split", o.split}}, "--split");
   const ScenarioFile f = OpenScenario(o.scenario);
   const std::uint64_t seed =
       o.seed != 0 ? o.seed : static_cast<std::uint64_t>(yaml::IntegerOr(f.root, "seed", 1, 0, 2147483647, f.file));
@@ -142,7 +144,7 @@ GenerateReport GenerateDataset(const GenerateOptions& o, std::ostream& progress)
     bar.Update(++done);
   }
   bar.Finish();
-  writer.Finish(mine, source->objects());
+  writer.Finish(mine, source->models());
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.fps = report.wall_s > 0 ? report.rendered / report.wall_s : 0;
   return report;

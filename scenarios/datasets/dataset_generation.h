@@ -20,6 +20,7 @@ struct GenerateOptions {
   int shard_index = 0, shard_count = 1;
   int workers = 1;               // local worker processes (each a shard), merged at the end
   bool pcd = false;
+  std::string split = "train";   // the BOP split folder: train, train_pbr, val, test, ...
   int width = 0, height = 0;     // 0 = the scenario's
   bool terminal = false;         // redraw the progress line
   bool quiet = false;            // no progress line (workers: the parent shows theirs)

@@ -1,5 +1,6 @@
 #include "scenarios/datasets/frame_file.h"
 
+#include "scenarios/datasets/bop_dataset.h"
 #include "scenarios/datasets/bop_reader.h"
 
 #include <pcl/PCLPointCloud2.h>
@@ -23,8 +24,6 @@ namespace seeksim::scenarios {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string Text(double v) { return ExactNumber(v); }
 
 // The intrinsics for a PNG frame at `frame_path`: --K, --intrinsics, or a file beside it.
 IntrinsicsFile FindIntrinsics(const FrameFileOptions& o, const fs::path& frame_path) {
@@ -260,7 +259,7 @@ CapturedFrame ReadPcdFrame(const FrameFileOptions& o) {
     const double rms = std::max(fu[2], fv[2]);
     SEEKSIM_THROW_UNLESS(rms < 0.5 && fu[0] > 0 && fv[0] > 0,
                          o.path << ": the points are not a pinhole projection of their pixels in the optical frame (fit rms "
-                                << Text(rms) << " px); a cloud in another frame (a seeksim cloud.pcd is in the robot's base "
+                                << ExactNumber(rms) << " px); a cloud in another frame (a seeksim cloud.pcd is in the robot's base "
                                                 "frame) needs --K fx,fy,cx,cy, or read the frame folder instead");
     K = {fu[0], fv[0], fu[1], fv[1]};
     std::ostringstream s;
@@ -288,7 +287,9 @@ std::string BopImage(const fs::path& scene, const char* sub, int id) {
 }
 
 CapturedFrame ReadBopScene(const FrameFileOptions& o, fs::path scene) {
-  if (fs::is_regular_file(scene / "dataset.json") && fs::is_directory(scene / "000000")) scene /= "000000";  // seeksim dataset
+  if (fs::is_regular_file(scene / "dataset.json")) {  // a seeksim dataset: its one scene
+    scene = BopWriter::SceneDir(scene.string(), json::ReadOrderedFile((scene / "dataset.json").string()));
+  }
   const std::string camera_file = (scene / "scene_camera.json").string();
   const nlohmann::json cameras = json::ReadFile(camera_file, "BOP scene camera file");
   SEEKSIM_THROW_UNLESS(cameras.is_object() && !cameras.empty(), camera_file << ": must be a JSON object of image ids");

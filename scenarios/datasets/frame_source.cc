@@ -10,6 +10,7 @@
 #include "scenarios/setup/target_dataset.h"
 #include "sim/check.h"
 #include "sim/fault_injection.h"
+#include "sim/frame_io.h"
 #include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios {
@@ -28,7 +29,7 @@ class GreenBoxSource final : public FrameSource {
     if (height > 0) o_.view.height = height;
     o_.view.faults.Validate(o_.scenario + ": faults");
     scene_.world->Reset("home");
-    objects_ = sim::ObjectsInWorld(*scene_.world);
+    annotator_ = std::make_unique<BopAnnotator>(*scene_.world, ObjectCatalogue::Default(), o_.scenario);
   }
 
   SourceFrame Render(int index, std::uint64_t seed) override {
@@ -59,7 +60,8 @@ class GreenBoxSource final : public FrameSource {
       out.frame = scene_.renderer->Render(*scene_.world, scene_.world->camera_id(scene_.arm->camera()), render);
       if (o_.view.noise.enabled()) sim::ApplySensorNoise(o_.view.noise, rng, out.frame);
       sim::ApplyFrameFaults(o_.view.faults, rng, out.frame);
-      out.objects = sim::VisibleObjects(*scene_.world, out.frame);
+      out.depth_mm = sim::DepthToMillimetres(out.frame.depth);
+      out.instances = annotator_->Annotate(*scene_.world, *scene_.renderer, out.frame, out.depth_mm);
       out.info["box_present"] = present;
       out.info["luminosity"] = luminosity;
       out.info["view_centre"] = {centre.x(), centre.y()};
@@ -85,7 +87,7 @@ class DetectionSource final : public FrameSource {
     if (width > 0) s_.width = width;
     if (height > 0) s_.height = height;
     s_.faults.Validate(s_.name + ": faults");
-    objects_ = sim::ObjectsInWorld(scene_.world());
+    annotator_ = std::make_unique<BopAnnotator>(scene_.world(), ObjectCatalogue::Default(), s_.name);
   }
 
   SourceFrame Render(int index, std::uint64_t seed) override {
@@ -99,7 +101,8 @@ class DetectionSource final : public FrameSource {
       out.frame = std::move(*frame);
       sim::ApplySensorNoise(noise_, rng, out.frame);
       sim::ApplyFrameFaults(s_.faults, rng, out.frame);
-      out.objects = sim::VisibleObjects(scene_.world(), out.frame);
+      out.depth_mm = sim::DepthToMillimetres(out.frame.depth);
+      out.instances = annotator_->Annotate(scene_.world(), scene_.renderer(), out.frame, out.depth_mm);
       out.info["target"] = s_.target;
       out.info["target_present"] = present;
       out.info["luminosity"] = s_.faults.luminosity;

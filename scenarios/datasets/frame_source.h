@@ -2,7 +2,7 @@
 // Where a dataset's frames come from: a scenario's scene, randomized per frame
 // from that frame's own seed (so any frame can be rendered alone, by any shard),
 // rendered with labels, passed through the sensor model and the injected frame
-// faults, with the ground truth of every object.
+// faults, with the BOP annotation of every catalogued object (bop_annotation.h).
 //   green_box: the ST12's hand camera looks down from 0.35-0.9 m at a random
 //              point of the workspace (near the box when it is there); box,
 //              luminosity, clutter and distractor as the trials draw them.
@@ -17,15 +17,16 @@
 #include <vector>
 
 #include "scenarios/experiments/scenario_file.h"
-#include "sim/ground_truth.h"
+#include "scenarios/datasets/bop_annotation.h"
 #include "sim/rgbd_frame.h"
 
 namespace seeksim::scenarios {
 
 struct SourceFrame {
-  sim::RgbdFrame frame;                    // after the sensor model and frame faults, with labels
-  std::vector<sim::VisibleTruth> objects;  // every object of the world, with its visible mask
-  nlohmann::ordered_json info;             // what was drawn for the frame (luminosity, presence, ...)
+  sim::RgbdFrame frame;                 // after the sensor model and frame faults, with labels
+  cv::Mat depth_mm;                     // CV_16UC1: the depth as a dataset stores it (0 = no return)
+  std::vector<BopInstance> instances;   // the catalogued objects in the frame (bop_annotation.h)
+  nlohmann::ordered_json info;          // what was drawn for the frame (luminosity, presence, ...)
 };
 
 class FrameSource {
@@ -34,14 +35,13 @@ class FrameSource {
   // Frame `index`, drawn from `seed` alone. Throws when no reachable view is found.
   virtual SourceFrame Render(int index, std::uint64_t seed) = 0;
   virtual const sim::World& world() const = 0;
-  // The objects as the scene was loaded (an articulated robot's box depends on its joints): the
-  // dataset's objects.json. VisibleTruth lists of every frame come in the same order.
-  const std::vector<sim::ObjectTruth>& objects() const { return objects_; }
+  // The catalogue objects the scene can show, with their models (the dataset's models/).
+  const std::vector<BopModel>& models() const { return annotator_->models(); }
   virtual int width() const = 0;
   virtual int height() const = 0;
 
  protected:
-  std::vector<sim::ObjectTruth> objects_;  // set by the constructor of each source
+  std::unique_ptr<BopAnnotator> annotator_;  // made by the constructor of each source from its world as loaded
 };
 
 // A source for a green_box or detection scenario; width/height > 0 override the scenario's.

@@ -10,7 +10,7 @@
 namespace seeksim::scenarios {
 namespace {
 
-DetectionScenario Parse(const YAML::Node& root, const std::string& w) {
+DetectionScenario ParseDetection(const YAML::Node& root, const std::string& w) {
   DetectionScenario s;
   s.name = std::filesystem::path(w).stem().string();
   yaml::CheckKeys(root, {"kind", "target", "seed", "trials", "absent_rate", "width", "height", "sensor_noise", "order",
@@ -41,7 +41,7 @@ DetectionScenario Parse(const YAML::Node& root, const std::string& w) {
 }  // namespace
 
 DetectionScenario DetectionScenarioFromYaml(const YAML::Node& root, const std::string& file) {
-  return ParseScenario(root, file, Parse);
+  return ParseScenario(root, file, ParseDetection);
 }
 
 DetectionScenario LoadDetectionScenario(const std::string& name_or_path) {

@@ -116,7 +116,7 @@ void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions
   }
 }
 
-GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
+GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w) {
   GreenBoxTrialOptions o;
   o.scenario = std::filesystem::path(w).stem().string();
   yaml::CheckKeys(root, {"kind", "seed", "trials", "absent_rate", "policy", "model", "success_error_mm", "camera", "box",
@@ -170,7 +170,7 @@ GreenBoxTrialOptions Parse(const YAML::Node& root, const std::string& w) {
 }  // namespace
 
 GreenBoxTrialOptions GreenBoxScenarioFromYaml(const YAML::Node& root, const std::string& file) {
-  return ParseScenario(root, file, Parse);
+  return ParseScenario(root, file, ParseGreenBox);
 }
 
 GreenBoxTrialOptions LoadGreenBoxScenario(const std::string& name_or_path) {

@@ -34,7 +34,8 @@ class TargetPlacer {
   virtual void Restore() = 0;
 };
 
-// The drawer cabinet: moved, turned about z and scaled; its geometry is restored after every frame.
+// The drawer cabinet: moved, turned about z and scaled to one of DrawerCabinetScales() (each a
+// catalogued object of its own); its geometry is restored after every frame.
 class DrawerPlacer final : public TargetPlacer {
  public:
   explicit DrawerPlacer(sim::World& world)
@@ -57,7 +58,9 @@ class DrawerPlacer final : public TargetPlacer {
       world_.Forward();
       return Eigen::Vector3d(Uniform(rng, 0.8, 1.4), Uniform(rng, -0.5, 0.5), Uniform(rng, -0.93, -0.5));
     }
-    const double scale = Uniform(rng, 0.85, 1.15), yaw = Uniform(rng, -0.35, 0.35);
+    const std::vector<double>& scales = DrawerCabinetScales();
+    const double scale = scales[std::uniform_int_distribution<size_t>(0, scales.size() - 1)(rng)];
+    const double yaw = Uniform(rng, -0.35, 0.35);
     m_.body_pos[3 * cabinet_ + 0] = body_pos_[3 * cabinet_ + 0] + Uniform(rng, -0.1, 0.15);
     m_.body_pos[3 * cabinet_ + 1] = body_pos_[3 * cabinet_ + 1] + Uniform(rng, -0.15, 0.15);
     m_.body_quat[4 * cabinet_ + 0] = std::cos(yaw / 2);
@@ -201,6 +204,7 @@ TargetTruth TargetScene::Truth(const detector::graph::SceneGraph* graph, const s
 }
 
 sim::World& TargetScene::world() { return impl_->world; }
+sim::Renderer& TargetScene::renderer() { return impl_->renderer; }
 const sim::World& TargetScene::world() const { return impl_->world; }
 
 std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, std::ostream& log) {
@@ -231,6 +235,11 @@ std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, s
     if ((i + 1) % 10 == 0 || i + 1 == total) log << "  " << o.target << " frames: " << i + 1 << "/" << total << "\n" << std::flush;
   }
   return frames;
+}
+
+const std::vector<double>& DrawerCabinetScales() {
+  static const std::vector<double> scales = {0.85, 0.90, 0.95, 1.00, 1.05, 1.10, 1.15};
+  return scales;
 }
 
 std::vector<std::string> TargetSceneNames() { return {"handle_drawer", "pointing_hand"}; }

@@ -21,6 +21,7 @@
 
 #include "detector/graph/scene_graph.h"
 #include "scenarios/setup/hand_rig.h"
+#include "sim/renderer.h"
 #include "sim/rgbd_frame.h"
 #include "sim/sensor_noise.h"
 #include "sim/world.h"
@@ -78,6 +79,7 @@ class TargetScene {
   // Ground truth of the last placement (scoring and labels only); with a graph, its target surfaces.
   TargetTruth Truth(const detector::graph::SceneGraph* graph, const sim::RgbdFrame& frame, int step) const;
   sim::World& world();
+  sim::Renderer& renderer();
   const sim::World& world() const;
 
  private:
@@ -90,5 +92,7 @@ std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& opti
 
 // The targets a TargetScene can place (the CLI's choices for table3 and bench detect).
 std::vector<std::string> TargetSceneNames();
+// The uniform scales the drawer cabinet is drawn at (models/catalogue.yaml has one object for each).
+const std::vector<double>& DrawerCabinetScales();
 
 }  // namespace seeksim::scenarios

@@ -97,18 +97,18 @@ void DatasetJson(const std::string& bytes) {
   namespace fs = std::filesystem;
   static const fs::path dir = [] {
     const fs::path d = fs::temp_directory_path() / ("seeksim_fuzz_dataset_" + std::to_string(getpid()));
-    fs::create_directories(d / "000000/rgb");
-    fs::create_directories(d / "000000/depth");
-    fs::create_directories(d / "000000/mask_visib");
-    cv::imwrite((d / "000000/rgb/000000.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30)));
-    cv::imwrite((d / "000000/depth/000000.png").string(), cv::Mat(8, 8, CV_16UC1, cv::Scalar(800)));
-    cv::imwrite((d / "000000/mask_visib/000000_000000.png").string(), cv::Mat(8, 8, CV_8UC1, cv::Scalar(255)));
+    fs::create_directories(d / "train/000000/rgb");
+    fs::create_directories(d / "train/000000/depth");
+    fs::create_directories(d / "train/000000/mask_visib");
+    cv::imwrite((d / "train/000000/rgb/000000.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30)));
+    cv::imwrite((d / "train/000000/depth/000000.png").string(), cv::Mat(8, 8, CV_16UC1, cv::Scalar(800)));
+    cv::imwrite((d / "train/000000/mask_visib/000000_000000.png").string(), cv::Mat(8, 8, CV_8UC1, cv::Scalar(255)));
     return d;
   }();
-  static const char* const kFiles[] = {"dataset.json", "objects.json", "000000/scene_camera.json", "000000/scene_gt.json"};
+  static const char* const kFiles[] = {"dataset.json", "objects.json", "train/000000/scene_camera.json", "train/000000/scene_gt.json"};
   static const char* const kValid[] = {
-      R"({"schema_version": 1, "scenario_kind": "detection", "frames": 1, "seed": 1})",
-      R"({"1": {"name": "box", "size_mm": [100, 100, 100]}})",
+      R"({"schema_version": 1, "scenario_kind": "detection", "frames": 1, "seed": 1, "split": "train"})",
+      R"({"1": {"name": "green_box", "body": "green_box", "scale": 1.0}})",
       R"({"0": {"cam_K": [500, 0, 4, 0, 500, 4, 0, 0, 1], "depth_scale": 1.0, "cam_R_w2c": [1, 0, 0, 0, 1, 0, 0, 0, 1],
                "cam_t_w2c": [0, 0, 0]}})",
       R"({"0": [{"obj_id": 1, "cam_R_m2c": [1, 0, 0, 0, 1, 0, 0, 0, 1], "cam_t_m2c": [0, 0, 800]}]})"};

@@ -19,11 +19,13 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <sstream>
 #include <thread>
 
+#include "scenarios/datasets/bop_check.h"
 #include "scenarios/datasets/bop_dataset.h"
 #include "sim/check.h"
 #include "sim/files.h"
@@ -89,14 +91,15 @@ std::map<std::string, std::string> DatasetGenerationTest::reference_;
 
 TEST_F(DatasetGenerationTest, WritesTheBopLayoutWithConsistentLabels) {
   const fs::path d(reference_dir_);
-  for (const char* f : {"dataset.json", "objects.json", "000000/scene_camera.json", "000000/scene_gt.json",
-                        "000000/scene_gt_info.json", "000000/rgb/000000.png", "000000/depth/000011.png"}) {
+  for (const char* f : {"dataset.json", "objects.json", "camera.json", "models/models_info.json", "models/obj_000001.ply",
+                        "train/000000/scene_camera.json", "train/000000/scene_gt.json", "train/000000/scene_gt_info.json",
+                        "train/000000/rgb/000000.png", "train/000000/depth/000011.png", "train/000000/mask/000000_000000.png"}) {
     EXPECT_TRUE(fs::is_regular_file(d / f)) << f;
   }
   EXPECT_FALSE(fs::exists(d / ".progress"));
-  const auto camera = nlohmann::json::parse(Read(d / "000000/scene_camera.json"));
-  const auto gt = nlohmann::json::parse(Read(d / "000000/scene_gt.json"));
-  const auto info = nlohmann::json::parse(Read(d / "000000/scene_gt_info.json"));
+  const auto camera = nlohmann::json::parse(Read(d / "train/000000/scene_camera.json"));
+  const auto gt = nlohmann::json::parse(Read(d / "train/000000/scene_gt.json"));
+  const auto info = nlohmann::json::parse(Read(d / "train/000000/scene_gt_info.json"));
   const auto objects = nlohmann::json::parse(Read(d / "objects.json"));
   ASSERT_EQ(camera.size(), static_cast<size_t>(kFrames));
   ASSERT_EQ(gt.size(), static_cast<size_t>(kFrames));
@@ -108,13 +111,13 @@ TEST_F(DatasetGenerationTest, WritesTheBopLayoutWithConsistentLabels) {
     ASSERT_EQ(gt[key].size(), info[key].size());
     char name[32];
     std::snprintf(name, sizeof name, "%06d", i);
-    const cv::Mat depth = cv::imread((d / "000000/depth" / (std::string(name) + ".png")).string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat depth = cv::imread((d / "train/000000/depth" / (std::string(name) + ".png")).string(), cv::IMREAD_UNCHANGED);
     ASSERT_EQ(depth.type(), CV_16UC1);
     EXPECT_EQ(depth.cols, 160);
     for (size_t k = 0; k < gt[key].size(); ++k) {
       char mask_name[48];
       std::snprintf(mask_name, sizeof mask_name, "%06d_%06zu.png", i, k);
-      const cv::Mat mask = cv::imread((d / "000000/mask_visib" / mask_name).string(), cv::IMREAD_GRAYSCALE);
+      const cv::Mat mask = cv::imread((d / "train/000000/mask_visib" / mask_name).string(), cv::IMREAD_GRAYSCALE);
       ASSERT_FALSE(mask.empty()) << mask_name;
       EXPECT_EQ(cv::countNonZero(mask), info[key][k]["px_count_visib"].get<int>()) << mask_name;
       const std::string object = objects[std::to_string(gt[key][k]["obj_id"].get<int>())]["name"];
@@ -128,10 +131,75 @@ TEST_F(DatasetGenerationTest, WritesTheBopLayoutWithConsistentLabels) {
     }
   }
   EXPECT_GE(box_frames, 3);  // half the views look near the box
+  EXPECT_FALSE(fs::exists(d / "test_targets_bop19.json"));  // a train split
+  // The catalogue's ids: 1 is the green box in every dataset; the ST12 is not annotated.
+  EXPECT_EQ(objects["1"]["name"], "green_box");
+  for (const auto& [id, o] : objects.items()) EXPECT_NE(o["body"], "st12") << id;
   const auto dataset = nlohmann::json::parse(Read(d / "dataset.json"));
   EXPECT_EQ(dataset["seed"], 1);
   EXPECT_EQ(dataset["scenario"], "st12_green_box");
   EXPECT_FALSE(dataset.contains("shard"));
+}
+
+// Every BOP rule of bop_check.h holds on a generated dataset of each kind of scene: the masks, counts
+// and boxes, and the models posed by scene_gt against the masks and the depth.
+TEST_F(DatasetGenerationTest, EveryKindOfSceneGivesADatasetWithNoBopViolation) {
+  {
+    BopCheckOptions check;
+    check.dir = reference_dir_;
+    const BopCheckReport r = CheckBopDataset(check);
+    EXPECT_EQ(r.violations(), 0) << r.Table();
+    EXPECT_EQ(r.frames, kFrames);
+    for (const BopRule& rule : r.rules) {
+      if (rule.name != "test_targets") {
+        EXPECT_GT(rule.checked, 0) << rule.name;
+      }
+    }
+  }
+  for (const char* scenario : {"drawer_detection", "pointing_hand_detection", "green_box_occluded"}) {
+    GenerateOptions o = Small(Fresh(std::string("kind_") + scenario));
+    o.scenario = scenario;
+    o.frames = 3;
+    o.split = "test";
+    std::ostringstream log;
+    GenerateDataset(o, log);
+    BopCheckOptions check;
+    check.dir = o.out;
+    const BopCheckReport r = CheckBopDataset(check);
+    EXPECT_EQ(r.violations(), 0) << scenario << "\n" << r.Table();
+    EXPECT_TRUE(fs::is_regular_file(fs::path(o.out) / "test_targets_bop19.json")) << scenario;
+    EXPECT_TRUE(fs::is_directory(fs::path(o.out) / "test/000000/mask")) << scenario;
+  }
+}
+
+// check-bop finds what it checks: a mask, a count and a pose broken in turn are each one violation of their rule.
+TEST_F(DatasetGenerationTest, CheckBopFindsABrokenMaskCountAndPose) {
+  const std::string dir = Fresh("broken");
+  fs::copy(reference_dir_, dir, fs::copy_options::recursive);
+  const fs::path scene = fs::path(dir) / "train/000000";
+  auto violations_of = [&](const std::string& rule) {
+    BopCheckOptions check;
+    check.dir = dir;
+    for (const BopRule& r : CheckBopDataset(check).rules) {
+      if (r.name == rule) return r.violations;
+    }
+    return -1LL;
+  };
+  ASSERT_EQ(violations_of("counts"), 0);
+  nlohmann::ordered_json info = nlohmann::ordered_json::parse(Read(scene / "scene_gt_info.json"));
+  info["0"][0]["px_count_valid"] = info["0"][0]["px_count_valid"].get<int>() + 1;
+  std::ofstream(scene / "scene_gt_info.json") << info.dump(2);
+  EXPECT_EQ(violations_of("counts"), 1);
+  cv::Mat mask = cv::imread((scene / "mask_visib/000000_000000.png").string(), cv::IMREAD_UNCHANGED);
+  mask.setTo(255);
+  cv::imwrite((scene / "mask_visib/000000_000000.png").string(), mask);
+  EXPECT_GE(violations_of("masks"), 1);
+  nlohmann::ordered_json gt = nlohmann::ordered_json::parse(Read(scene / "scene_gt.json"));
+  for (auto& [key, instances] : gt.items()) {
+    for (auto& g : instances) g["cam_t_m2c"][0] = g["cam_t_m2c"][0].get<double>() + 80;  // 8 cm to the side
+  }
+  std::ofstream(scene / "scene_gt.json") << gt.dump(2);
+  EXPECT_GE(violations_of("model_mask"), 1);
 }
 
 TEST_F(DatasetGenerationTest, ThreeShardsMergeIntoTheSameBytes) {
@@ -177,7 +245,7 @@ TEST_F(DatasetGenerationTest, MergeRefusesShardsThatLackFrames) {
     }
     return std::string("no error");
   };
-  const fs::path image = fs::path(shards[0]) / "000000/rgb/000000.png";
+  const fs::path image = fs::path(shards[0]) / "train/000000/rgb/000000.png";
   const std::string bytes = Read(image);
   fs::remove(image);
   EXPECT_THAT(error_of(), HasSubstr("merge: shard '" + shards[0] + "' lacks " + image.string() + " (frame 0)"));

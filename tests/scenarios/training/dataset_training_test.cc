@@ -57,10 +57,12 @@ TEST(DatasetTrainingTest, TheReaderGivesBackWhatTheGeneratorRendered) {
   EXPECT_LE(worst, 0.0005 + 1e-6);  // millimetre PNG
   EXPECT_LT((stored.frame.X_BC.matrix() - rendered.frame.X_BC.matrix()).norm(), 1e-9);
   EXPECT_NEAR(stored.frame.intrinsics.fx, rendered.frame.intrinsics.fx, 1e-9);
-  int visible = 0;
-  for (const auto& v : rendered.objects) visible += v.visible_pixels > 0;
-  ASSERT_EQ(static_cast<int>(stored.objects.size()), visible);
-  for (const BopObjectInstance& o : stored.objects) EXPECT_GT(o.visible_pixels, 0) << o.name;
+  ASSERT_EQ(stored.objects.size(), rendered.instances.size());
+  ASSERT_FALSE(stored.objects.empty());
+  for (size_t k = 0; k < stored.objects.size(); ++k) {
+    EXPECT_EQ(stored.objects[k].visible_pixels, rendered.instances[k].px_count_visib) << stored.objects[k].name;
+    EXPECT_LT((stored.objects[k].X_BM.matrix() - (rendered.frame.X_BC * rendered.instances[k].X_CM).matrix()).norm(), 1e-6);
+  }
   EXPECT_THROW(reader.Frame(3), Error);
   EXPECT_THROW(BopReader(dir + "/000000"), Error);
 }

@@ -1,0 +1,307 @@
+#include "scenarios/datasets/bop_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "scenarios/datasets/bop_annotation.h"
+#include "scenarios/datasets/bop_dataset.h"
+#include "scenarios/datasets/bop_models.h"
+#include "scenarios/datasets/bop_reader.h"
+#include "scenarios/datasets/object_catalogue.h"
+#include "sim/check.h"
+#include "sim/json_fields.h"
+
+namespace seeksim::scenarios {
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+const char* const kRules[] = {"layout", "ids", "camera", "masks", "counts", "visib_fract", "boxes", "model_mask", "model_depth", "test_targets"};
+
+class Rules {
+ public:
+  Rules() {
+    for (const char* r : kRules) rules_.push_back({r, 0, 0, ""});
+  }
+  // Counts one check of `rule`; when it fails, keeps the first description.
+  bool Check(const std::string& rule, bool ok, const std::function<std::string()>& what) {
+    BopRule& r = *std::find_if(rules_.begin(), rules_.end(), [&](const BopRule& x) { return x.name == rule; });
+    ++r.checked;
+    if (!ok) {
+      ++r.violations;
+      if (r.first.empty()) r.first = what();
+    }
+    return ok;
+  }
+  std::vector<BopRule> rules_;
+};
+
+// A JSON file, or a layout violation (and null).
+ojson ReadJson(Rules& rules, const fs::path& path) {
+  try {
+    ojson j = json::ReadOrderedFile(path.string());
+    rules.Check("layout", true, nullptr);
+    return j;
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    rules.Check("layout", false, [&] { return what; });
+    return nullptr;
+  }
+}
+
+BopBox BoxOf(const ojson& j) {
+  BopBox b{-2, -2, -2, -2};
+  if (j.is_array() && j.size() == 4) {
+    for (int k = 0; k < 4; ++k) b[k] = j[k].is_number_integer() ? j[k].get<int>() : -2;
+  }
+  return b;
+}
+
+std::string BoxText(const BopBox& b) {
+  std::ostringstream os;
+  os << "[" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << "]";
+  return os.str();
+}
+
+bool Inside(const BopBox& b, int width, int height) {
+  return b[0] >= 0 && b[1] >= 0 && b[0] + b[2] < width && b[1] + b[3] < height;
+}
+
+bool Contains(const BopBox& outer, const BopBox& inner) {
+  return inner[0] >= outer[0] && inner[1] >= outer[1] && inner[0] + inner[2] <= outer[0] + outer[2] &&
+         inner[1] + inner[3] <= outer[1] + outer[3];
+}
+
+struct Camera {
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+};
+
+// The model's surface sampled about once a pixel, posed by X_CM (mm), projected: the fraction of its
+// points in the image that fall on the (dilated) mask, and its nearest depth per pixel (0 = none).
+double ProjectModel(const PlyModel& model, const Eigen::Isometry3d& X_CM_mm, const Camera& K, const cv::Mat& mask, cv::Mat& zbuf) {
+  const int W = mask.cols, H = mask.rows;
+  cv::Mat near_mask;
+  cv::dilate(mask, near_mask, cv::Mat::ones(3, 3, CV_8UC1));
+  zbuf = cv::Mat::zeros(H, W, CV_32FC1);
+  long long inside = 0, on_mask = 0;
+  auto project = [&](const Eigen::Vector3d& p) -> Eigen::Vector2d {
+    return {K.fx * p.x() / p.z() + K.cx, K.fy * p.y() / p.z() + K.cy};
+  };
+  for (const Eigen::Vector3i& f : model.faces) {
+    const Eigen::Vector3d a = X_CM_mm * model.vertices_mm[f[0]], b = X_CM_mm * model.vertices_mm[f[1]], c = X_CM_mm * model.vertices_mm[f[2]];
+    if (a.z() < 50 || b.z() < 50 || c.z() < 50) continue;  // within 5 cm of the camera: not sampled
+    const Eigen::Vector2d pa = project(a), pb = project(b), pc = project(c);
+    const double edge = std::max({(pa - pb).norm(), (pb - pc).norm(), (pc - pa).norm()});
+    const double steps = std::clamp(std::ceil(edge) + 1, 1.0, 600.0);
+    for (double i = 0; i <= steps; ++i) {
+      for (double j = 0; i + j <= steps; ++j) {
+        const double u = i / steps, v = j / steps;
+        const Eigen::Vector3d p = a + u * (b - a) + v * (c - a);
+        const Eigen::Vector2d px = project(p);
+        const int col = static_cast<int>(std::lround(px.x())), row = static_cast<int>(std::lround(px.y()));
+        if (col < 0 || row < 0 || col >= W || row >= H) continue;
+        // A point on the border row or column may belong to a silhouette that only the canvas beyond holds.
+        if (col > 0 && row > 0 && col < W - 1 && row < H - 1) {
+          ++inside;
+          on_mask += near_mask.at<unsigned char>(row, col) != 0;
+        }
+        float& z = zbuf.at<float>(row, col);
+        if (z == 0 || p.z() < z) z = static_cast<float>(p.z());
+      }
+    }
+  }
+  return inside == 0 ? 1.0 : static_cast<double>(on_mask) / inside;
+}
+
+}  // namespace
+
+long long BopCheckReport::violations() const {
+  long long n = 0;
+  for (const BopRule& r : rules) n += r.violations;
+  return n;
+}
+
+std::string BopCheckReport::Table() const {
+  std::ostringstream os;
+  os << "frames " << frames << ", instances " << instances << ", objects " << objects << "\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%-14s %10s %10s  %s\n", "rule", "checked", "violations", "first violation");
+  os << line;
+  for (const BopRule& r : rules) {
+    std::snprintf(line, sizeof line, "%-14s %10lld %10lld  ", r.name.c_str(), r.checked, r.violations);
+    os << line << r.first << "\n";
+  }
+  os << (violations() == 0 ? "no violation\n" : std::to_string(violations()) + " violations\n");
+  return os.str();
+}
+
+nlohmann::json BopCheckReport::Json() const {
+  nlohmann::json j = {{"frames", frames}, {"instances", instances}, {"objects", objects}, {"violations", violations()}};
+  j["rules"] = nlohmann::json::object();
+  for (const BopRule& r : rules) j["rules"][r.name] = {{"checked", r.checked}, {"violations", r.violations}, {"first", r.first}};
+  return j;
+}
+
+BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
+  const fs::path root(o.dir);
+  SEEKSIM_THROW_UNLESS(fs::is_regular_file(root / "dataset.json"), "'" << o.dir << "' is not a complete seeksim dataset (no dataset.json)");
+  Rules rules;
+  BopCheckReport report;
+  auto finish = [&] {
+    report.rules = rules.rules_;
+    return report;
+  };
+  const ojson request = ReadJson(rules, root / "dataset.json");
+  std::string scene_dir;
+  try {
+    scene_dir = BopWriter::SceneDir(o.dir, request);
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    rules.Check("layout", false, [&] { return what; });
+    return finish();
+  }
+  const fs::path scene(scene_dir);
+  const ojson camera_file = ReadJson(rules, root / "camera.json"), objects = ReadJson(rules, root / "objects.json");
+  const ojson models_info = ReadJson(rules, root / "models" / "models_info.json");
+  const ojson cameras = ReadJson(rules, scene / "scene_camera.json"), gts = ReadJson(rules, scene / "scene_gt.json");
+  const ojson infos = ReadJson(rules, scene / "scene_gt_info.json");
+  if (!camera_file.is_object() || !objects.is_object() || !models_info.is_object() || !cameras.is_object() || !gts.is_object() ||
+      !infos.is_object()) {
+    return finish();
+  }
+  // Objects: the catalogue's, each with its model.
+  const ObjectCatalogue& catalogue = ObjectCatalogue::Default();
+  std::map<int, PlyModel> models;
+  for (const auto& [key, o] : objects.items()) {
+    const int id = std::stoi(key);
+    const CatalogueEntry* e = nullptr;
+    for (const CatalogueEntry& c : catalogue.objects) {
+      if (c.id == id) e = &c;
+    }
+    rules.Check("ids", e && o.value("name", "") == e->name() && o.value("body", "") == e->body &&
+                           std::abs(o.value("scale", 0.0) - e->scale) < 1e-9 && models_info.contains(key),
+                [&] { return "objects.json: obj_id " + key + " " + o.dump() + " is not the catalogue's " + (e ? e->name() : "(none)") + " or lacks models_info"; });
+    try {
+      models[id] = ReadPlyModel((root / "models" / ModelFileName(id)).string());
+      rules.Check("layout", true, nullptr);
+    } catch (const std::exception& ex) {
+      const std::string what = ex.what();
+      rules.Check("layout", false, [&] { return what; });
+    }
+  }
+  report.objects = static_cast<int>(objects.size());
+  const int frames = request.value("frames", -1), width = camera_file.value("width", 0), height = camera_file.value("height", 0);
+  rules.Check("layout", static_cast<int>(cameras.size()) == frames && static_cast<int>(gts.size()) == frames && static_cast<int>(infos.size()) == frames,
+              [&] { return "the scene files hold " + std::to_string(cameras.size()) + "/" + std::to_string(gts.size()) + "/" +
+                           std::to_string(infos.size()) + " frames, dataset.json " + std::to_string(frames); });
+  const Camera K{camera_file.value("fx", 0.0), camera_file.value("fy", 0.0), camera_file.value("cx", 0.0), camera_file.value("cy", 0.0)};
+  for (const auto& [key, cam] : cameras.items()) {
+    ++report.frames;
+    const std::string name = BopFrameName(std::stoi(key)), where = "frame " + key;
+    const cv::Mat rgb = cv::imread((scene / "rgb" / (name + ".png")).string(), cv::IMREAD_COLOR);
+    const cv::Mat depth = cv::imread((scene / "depth" / (name + ".png")).string(), cv::IMREAD_UNCHANGED);
+    if (!rules.Check("layout", !rgb.empty() && depth.type() == CV_16UC1 && depth.size() == rgb.size(),
+                     [&] { return where + ": rgb/depth missing, unreadable, of other sizes or depth not 16-bit"; })) {
+      continue;
+    }
+    const ojson& k = cam.at("cam_K");
+    rules.Check("camera", rgb.cols == width && rgb.rows == height && k.size() == 9 && std::abs(k[0].get<double>() - K.fx) < 1e-9 &&
+                              std::abs(k[4].get<double>() - K.fy) < 1e-9 && std::abs(k[2].get<double>() - K.cx) < 1e-9 &&
+                              std::abs(k[5].get<double>() - K.cy) < 1e-9,
+                [&] { return where + ": cam_K " + k.dump() + " or size " + std::to_string(rgb.cols) + "x" + std::to_string(rgb.rows) + " differs from camera.json"; });
+    const double depth_scale = cam.value("depth_scale", 1.0);
+    if (!gts.contains(key) || !infos.contains(key) || gts[key].size() != infos[key].size()) {
+      rules.Check("layout", false, [&] { return where + ": scene_gt and scene_gt_info differ in their instances"; });
+      continue;
+    }
+    for (size_t g = 0; g < gts[key].size(); ++g) {
+      ++report.instances;
+      const ojson& gt = gts[key][g];
+      const ojson& info = infos[key][g];
+      const std::string inst = where + " instance " + std::to_string(g);
+      const int id = gt.value("obj_id", -1);
+      rules.Check("ids", objects.contains(std::to_string(id)), [&] { return inst + ": obj_id " + std::to_string(id) + " is not in objects.json"; });
+      const std::string mask_name = name + "_" + BopFrameName(static_cast<int>(g)) + ".png";
+      const cv::Mat mask = cv::imread((scene / "mask" / mask_name).string(), cv::IMREAD_UNCHANGED);
+      const cv::Mat visib = cv::imread((scene / "mask_visib" / mask_name).string(), cv::IMREAD_UNCHANGED);
+      if (!rules.Check("layout", !mask.empty() && !visib.empty(), [&] { return inst + ": mask/ or mask_visib/" + mask_name + " missing"; })) continue;
+      const bool binary = mask.type() == CV_8UC1 && visib.type() == CV_8UC1 && mask.size() == rgb.size() && visib.size() == rgb.size() &&
+                          cv::countNonZero((mask != 0) & (mask != 255)) == 0 && cv::countNonZero((visib != 0) & (visib != 255)) == 0;
+      if (!rules.Check("masks", binary, [&] { return inst + ": a mask is not 8-bit 0/255 of the image's size"; })) continue;
+      const int outside = cv::countNonZero(visib & ~mask);
+      rules.Check("masks", outside == 0, [&] { return inst + ": " + std::to_string(outside) + " visible pixels outside the silhouette"; });
+      const int all = info.value("px_count_all", -1), valid = info.value("px_count_valid", -1), n_visib = info.value("px_count_visib", -1);
+      const int in_mask = cv::countNonZero(mask), in_visib = cv::countNonZero(visib), with_depth = cv::countNonZero(mask & (depth > 0));
+      const BopBox bbox_obj = BoxOf(info.value("bbox_obj", ojson())), bbox_visib = BoxOf(info.value("bbox_visib", ojson()));
+      rules.Check("counts", n_visib == in_visib, [&] { return inst + ": px_count_visib " + std::to_string(n_visib) + ", mask_visib " + std::to_string(in_visib); });
+      rules.Check("counts", valid == with_depth, [&] { return inst + ": px_count_valid " + std::to_string(valid) + ", mask with depth " + std::to_string(with_depth); });
+      const bool whole = in_visib > 0 && Inside(bbox_obj, width, height);
+      rules.Check("counts", whole ? all == in_mask : all >= in_mask,
+                  [&] { return inst + ": px_count_all " + std::to_string(all) + ", mask " + std::to_string(in_mask); });
+      const double fract = info.value("visib_fract", -1.0);
+      rules.Check("visib_fract", all > 0 && std::abs(fract - static_cast<double>(n_visib) / all) < 1e-9,
+                  [&] { return inst + ": visib_fract " + std::to_string(fract) + " is not " + std::to_string(n_visib) + " / " + std::to_string(all); });
+      rules.Check("boxes", bbox_visib == MaskBox(visib), [&] { return inst + ": bbox_visib " + BoxText(bbox_visib) + ", mask_visib's " + BoxText(MaskBox(visib)); });
+      if (in_visib == 0) {
+        rules.Check("boxes", bbox_obj == BopBox{-1, -1, -1, -1}, [&] { return inst + ": nothing visible but bbox_obj " + BoxText(bbox_obj); });
+      } else {
+        const BopBox of_mask = MaskBox(mask);
+        rules.Check("boxes", whole ? bbox_obj == of_mask : Contains(bbox_obj, of_mask),
+                    [&] { return inst + ": bbox_obj " + BoxText(bbox_obj) + ", mask's " + BoxText(of_mask); });
+      }
+      // The model posed by scene_gt against the mask and the depth.
+      if (!models.count(id)) continue;
+      Eigen::Isometry3d X_CM_mm;
+      try {
+        X_CM_mm = ParseBopPose(gt.at("cam_R_m2c"), gt.at("cam_t_m2c"), inst);
+        X_CM_mm.translation() *= 1000;
+      } catch (const std::exception& e) {
+        const std::string what = e.what();
+        rules.Check("layout", false, [&] { return what; });
+        continue;
+      }
+      cv::Mat zbuf;
+      const double on_mask = ProjectModel(models[id], X_CM_mm, K, mask, zbuf);
+      rules.Check("model_mask", on_mask >= o.min_agreement, [&] {
+        return inst + " (obj " + std::to_string(id) + "): " + std::to_string(100 * on_mask) + "% of the model's points on its mask";
+      });
+      long long compared = 0, agree = 0;
+      double worst = 0;
+      for (int r = 0; r < depth.rows; ++r) {
+        const unsigned short* d = depth.ptr<unsigned short>(r);
+        const unsigned char* v = visib.ptr<unsigned char>(r);
+        const float* z = zbuf.ptr<float>(r);
+        for (int c = 0; c < depth.cols; ++c) {
+          if (!v[c] || !d[c] || z[c] == 0) continue;
+          const double measured = d[c] * depth_scale, error = std::abs(measured - z[c]);
+          ++compared;
+          agree += error <= o.depth_tolerance_mm + o.depth_tolerance_rel * measured;
+          worst = std::max(worst, error);
+        }
+      }
+      if (compared > 0) {
+        const double share = static_cast<double>(agree) / compared;
+        rules.Check("model_depth", share >= o.min_agreement, [&] {
+          return inst + " (obj " + std::to_string(id) + "): " + std::to_string(100 * share) + "% of " + std::to_string(compared) +
+                 " visible pixels within tolerance of the model (worst " + std::to_string(worst) + " mm)";
+        });
+      }
+    }
+  }
+  if (request.value("split", "") == "test") {
+    const ojson targets = ReadJson(rules, root / "test_targets_bop19.json");
+    if (!targets.is_null()) {
+      rules.Check("test_targets", targets == TestTargets(gts, infos), [&] { return std::string("test_targets_bop19.json is not the instances >= 10% visible"); });
+    }
+  }
+  return finish();
+}
+
+}  // namespace seeksim::scenarios
