@@ -99,7 +99,7 @@ void Renderer::RenderRaw(World& world, int camera_id, int width, int height, uns
 }
 
 cv::Mat Renderer::RenderSilhouette(World& world, int camera_id, int width, int height, const cv::Rect& window,
-                                   const std::vector<int>& geoms) {
+                                   const std::vector<int>& geoms, cv::Mat* depth) {
   Impl& r = *impl_;
   r.Check(world, camera_id, width, height);
   SEEKSIM_THROW_UNLESS(!window.empty() && static_cast<double>(window.area()) <= 16.0 * width * height,
@@ -129,6 +129,9 @@ cv::Mat Renderer::RenderSilhouette(World& world, int camera_id, int width, int h
   const double f = CameraIntrinsics::FromFovy(m.cam_fovy[camera_id] * M_PI / 180.0, width, height).fy;
   const double near = r.scene.camera[0].frustum_near;
   cv::Mat mask(window.size(), CV_8UC1, cv::Scalar(0));
+  if (depth) *depth = cv::Mat::zeros(window.size(), CV_32FC1);
+  const float z_near = static_cast<float>(m.stat.extent * m.vis.map.znear), z_far = static_cast<float>(m.stat.extent * m.vis.map.zfar);
+  const float k = 1.0f - z_near / z_far;
   const int tile_w = r.context.offWidth, tile_h = r.context.offHeight;
   for (int y0 = window.y; y0 < window.br().y; y0 += tile_h) {
     for (int x0 = window.x; x0 < window.br().x; x0 += tile_w) {
@@ -142,12 +145,20 @@ cv::Mat Renderer::RenderSilhouette(World& world, int camera_id, int width, int h
       }
       const mjrRect viewport{0, 0, tw, th};
       r.ids.resize(3 * static_cast<size_t>(tw) * th);
+      if (depth) r.depth.resize(static_cast<size_t>(tw) * th);
       mjr_render(viewport, &r.scene, &r.context);
-      mjr_readPixels(r.ids.data(), nullptr, viewport, &r.context);
+      mjr_readPixels(r.ids.data(), depth ? r.depth.data() : nullptr, viewport, &r.context);
       for (int row = 0; row < th; ++row) {
-        const unsigned char* px = &r.ids[3 * static_cast<size_t>(th - 1 - row) * tw];
+        const size_t src = static_cast<size_t>(th - 1 - row) * tw;
+        const unsigned char* px = &r.ids[3 * src];
         unsigned char* out = mask.ptr<unsigned char>(y0 - window.y + row) + (x0 - window.x);
         for (int col = 0; col < tw; ++col, px += 3) out[col] = (px[0] | px[1] | px[2]) ? 255 : 0;
+        if (!depth) continue;
+        float* z = depth->ptr<float>(y0 - window.y + row) + (x0 - window.x);
+        for (int col = 0; col < tw; ++col) {
+          const float d = r.depth[src + col];
+          z[col] = (out[col] && d < 1.0f) ? z_near / (1.0f - d * k) : 0.0f;
+        }
       }
     }
   }

@@ -54,9 +54,10 @@ class Renderer {
   // sees them in an image of width x height, over `window`: a rectangle of that image's pixel grid
   // that may reach beyond the image (a truncated object's whole silhouette). CV_8UC1 of the
   // window's size, 255 where one of the geoms is drawn; a window larger than the offscreen buffer
-  // is drawn in tiles. Throws on an empty window or one above 16x the image's area.
+  // is drawn in tiles. With `depth`, also their depth along the optical axis (CV_32FC1, metres,
+  // 0 where none). Throws on an empty window or one above 16x the image's area.
   cv::Mat RenderSilhouette(World& world, int camera_id, int width, int height, const cv::Rect& window,
-                           const std::vector<int>& geoms);
+                           const std::vector<int>& geoms, cv::Mat* depth = nullptr);
 
   // The bare MuJoCo cost, for benchmarks: mjv_updateScene, mjr_render and
   // mjr_readPixels of RGB and raw depth, with no conversion or flip.

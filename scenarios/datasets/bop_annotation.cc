@@ -104,14 +104,12 @@ double BopAnnotator::ScaleOf(const sim::World& world, const Link& l) const {
 std::vector<BopInstance> BopAnnotator::Annotate(sim::World& world, sim::Renderer& renderer, const sim::RgbdFrame& f,
                                                 const cv::Mat& depth_mm) const {
   const int W = f.rgb.cols, H = f.rgb.rows;
-  SEEKSIM_THROW_UNLESS(W > 0 && H > 0 && !f.body_labels.empty() && depth_mm.size() == f.rgb.size() && depth_mm.type() == CV_16UC1,
-                       where_ << ": a frame to annotate needs colour, labels and a 16-bit depth of one size");
+  SEEKSIM_THROW_UNLESS(W > 0 && H > 0 && depth_mm.size() == f.rgb.size() && depth_mm.type() == CV_16UC1,
+                       where_ << ": a frame to annotate needs colour and a 16-bit depth of one size");
   const int camera = world.camera_id(f.camera);
-  const mjModel& m = world.model();
   const Eigen::Isometry3d X_CB = f.X_BC.inverse();
   const cv::Rect canvas(-W, -H, 3 * W, 3 * H), image(0, 0, W, H);
   std::vector<BopInstance> out;
-  std::vector<char> in_link(m.nbody, 0);
   for (const Link& l : links_) {
     const double s = ScaleOf(world, l);
     const CatalogueEntry* e = catalogue_.Find(l.link.name, s);
@@ -138,7 +136,8 @@ std::vector<BopInstance> BopAnnotator::Annotate(sim::World& world, sim::Renderer
       window = cv::Rect(x0, y0, x1 - x0, y1 - y0) & canvas;
     }
     if (window.empty()) continue;
-    const cv::Mat silhouette = renderer.RenderSilhouette(world, camera, W, H, window, l.link.geoms);
+    cv::Mat model_depth;
+    const cv::Mat silhouette = renderer.RenderSilhouette(world, camera, W, H, window, l.link.geoms, &model_depth);
     BopInstance in;
     in.px_count_all = cv::countNonZero(silhouette);
     if (in.px_count_all == 0) continue;
@@ -147,19 +146,22 @@ std::vector<BopInstance> BopAnnotator::Annotate(sim::World& world, sim::Renderer
     in.mask = cv::Mat::zeros(H, W, CV_8UC1);
     const cv::Rect inside = window & image;
     if (!inside.empty()) silhouette(inside - window.tl()).copyTo(in.mask(inside));
-    for (int b : l.link.bodies) in_link[b] = 1;
+    // BOP's visibility (bop19): a silhouette pixel is visible unless the depth image holds a surface
+    // more than kVisibilityDelta in front of the object's own, along the pixel's ray.
     in.mask_visib = cv::Mat::zeros(H, W, CV_8UC1);
-    for (int r = 0; r < H; ++r) {
-      const int* body = f.body_labels.ptr<int>(r);
+    for (int r = inside.y; r < inside.br().y; ++r) {
       const unsigned short* z = depth_mm.ptr<unsigned short>(r);
       const unsigned char* sil = in.mask.ptr<unsigned char>(r);
+      const float* model = model_depth.ptr<float>(r - window.y) - window.x;
       unsigned char* visib = in.mask_visib.ptr<unsigned char>(r);
-      for (int c = 0; c < W; ++c) {
-        if (body[c] >= 0 && in_link[body[c]]) visib[c] = 255;
-        in.px_count_valid += sil[c] && z[c] > 0;
+      const double dv = (r - f.intrinsics.cy) / f.intrinsics.fy;
+      for (int c = inside.x; c < inside.br().x; ++c) {
+        if (!sil[c]) continue;
+        in.px_count_valid += z[c] > 0;
+        const double du = (c - f.intrinsics.cx) / f.intrinsics.fx, ray = std::sqrt(1 + du * du + dv * dv);
+        if (z[c] == 0 || (1000.0 * model[c] - z[c]) * ray <= kVisibilityDelta_mm) visib[c] = 255;
       }
     }
-    for (int b : l.link.bodies) in_link[b] = 0;
     in.px_count_visib = cv::countNonZero(in.mask_visib);
     in.visib_fract = static_cast<double>(in.px_count_visib) / in.px_count_all;
     if (in.px_count_visib > 0) {

@@ -5,7 +5,10 @@
 //   centred on it (so a truncated object's whole silhouette counts);
 //   px_count_all   its pixels on that canvas;
 //   px_count_valid its pixels inside the image with a depth measurement;
-//   px_count_visib the pixels where the object is what the camera sees (the label pass);
+//   px_count_visib its pixels inside the image that BOP's visibility test (bop19 mode) keeps: the
+//                  depth image has no value there, or its surface lies no more than 15 mm in front
+//                  of the object's own along the pixel's ray (so a surface touching it does not hide
+//                  it, and a sensor's missing depth does not either); mask_visib is these pixels;
 //   visib_fract    px_count_visib / px_count_all;
 //   bbox_obj, bbox_visib  [x, y, w, h] of the full silhouette (canvas coordinates relative to the
 //                  image, so it may start left of or above it) and of the visible pixels, with
@@ -28,6 +31,9 @@
 #include "sim/world.h"
 
 namespace seeksim::scenarios {
+
+// BOP's visibility tolerance (delta of calc_gt_info.py), mm.
+constexpr double kVisibilityDelta_mm = 15;
 
 // A BOP box: x, y, w, h.
 using BopBox = std::array<int, 4>;
@@ -61,7 +67,7 @@ class BopAnnotator {
   BopAnnotator(const sim::World& world, const ObjectCatalogue& catalogue, const std::string& where);
   // Every catalogue object this world can show (each scale of a link), by obj_id.
   const std::vector<BopModel>& models() const { return models_; }
-  // The instances in `frame` (rendered from `world` in its current state, with labels). Throws when
+  // The instances in `frame` (rendered from `world` in its current state). Throws when
   // a link's geometry is at a scale the catalogue lacks, or changed other than by a uniform scale.
   // `depth_mm` is the depth as written (0 = no measurement): px_count_valid counts against it.
   std::vector<BopInstance> Annotate(sim::World& world, sim::Renderer& renderer, const sim::RgbdFrame& frame,

@@ -169,5 +169,39 @@ TEST_F(RendererTest, RefusesAWorldOfAnotherModel) {
   EXPECT_THROW(renderer.Render(b, "down"), Error);
 }
 
+// A silhouette is the geoms drawn alone on any window of the image plane: over the image it is the
+// label pass's mask where nothing hides them, a window shifted by (dx, dy) shows the same pixels
+// shifted, and a window beyond the image (here 3x it, drawn in tiles larger than no buffer) holds
+// what the image truncates.
+TEST_F(RendererTest, SilhouetteWindowsAgreeWithTheLabelPassAndEachOther) {
+  World world = World::FromString(SceneXml(R"(
+    <camera name="down" pos="0 0 1" fovy="60"/>
+    <geom name="box" type="box" pos="0.0 0.0 0.15" size="0.05 0.05 0.15" rgba="0 0 1 1"/>
+    <geom name="edge" type="box" pos="0.72 0.1 0.02" size="0.1 0.04 0.02" rgba="1 0 0 1"/>)"));
+  Renderer renderer(world);
+  RenderOptions options;
+  options.width = 640;
+  options.height = 480;
+  const RgbdFrame frame = renderer.Render(world, "down", options);
+  const int camera = world.camera_id("down"), box = world.geom_id("box"), edge = world.geom_id("edge");
+  const cv::Mat whole = renderer.RenderSilhouette(world, camera, 640, 480, cv::Rect(0, 0, 640, 480), {box});
+  const cv::Mat labels = (frame.geom_labels == box);
+  EXPECT_GT(cv::countNonZero(whole), 2000);
+  EXPECT_EQ(cv::countNonZero(whole != labels), 0);
+  // A window around the box, shifted off the origin.
+  const cv::Rect window(280, 190, 90, 110);
+  const cv::Mat part = renderer.RenderSilhouette(world, camera, 640, 480, window, {box});
+  EXPECT_EQ(cv::countNonZero(part != whole(window)), 0);
+  // The red box sticks out of the image's right side: the 3x canvas (1920x1440 > the 1280x960 buffer)
+  // holds it all, and agrees with the image where they overlap.
+  const cv::Mat canvas = renderer.RenderSilhouette(world, camera, 640, 480, cv::Rect(-640, -480, 1920, 1440), {edge});
+  const cv::Mat inside = renderer.RenderSilhouette(world, camera, 640, 480, cv::Rect(0, 0, 640, 480), {edge});
+  EXPECT_EQ(cv::countNonZero(canvas(cv::Rect(640, 480, 640, 480)) != inside), 0);
+  EXPECT_GT(cv::countNonZero(canvas), cv::countNonZero(inside) + 500);
+  EXPECT_GT(cv::countNonZero(inside), 500);
+  EXPECT_THROW(renderer.RenderSilhouette(world, camera, 640, 480, cv::Rect(0, 0, 0, 10), {box}), Error);
+  EXPECT_THROW(renderer.RenderSilhouette(world, camera, 640, 480, cv::Rect(0, 0, 10, 10), {world.model().ngeom}), Error);
+}
+
 }  // namespace
 }  // namespace seeksim::sim
