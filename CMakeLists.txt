@@ -14,8 +14,9 @@ set(SEEKSIM_WARNINGS -Wall -Wextra -Werror)
 
 # SEEKSIM_UNITY_BUILD (run.sh turns it on): each library compiles its sources in batches of 8, so
 # that the headers (Eigen, OpenCV, PCL, CLI11, nlohmann/json) are parsed and their inline code
-# generated once a batch rather than once a file: the cold build that CI does takes about half as
-# long. Names in anonymous namespaces must then differ between the files of one library.
+# generated once a batch rather than once a file: with Ninja, the cold build CI does took 9 min 16 s
+# instead of 13 min 48 s on 2 cores (docs/testing.md). Names in anonymous namespaces must then differ
+# between the files of one library.
 option(SEEKSIM_UNITY_BUILD "compile each library in batches of source files" OFF)
 if(SEEKSIM_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # A class of a batched file that holds a member of an anonymous-namespace type is no ODR hazard.

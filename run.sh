@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-PACKAGES=(build-essential cmake pkg-config ccache
+PACKAGES=(build-essential cmake ninja-build pkg-config ccache
   libmujoco-dev libosmesa6-dev libegl-dev libgl-dev libegl1 libgl1-mesa-dri
   libeigen3-dev libopencv-dev libpcl-dev libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev gnuplot-nox
@@ -31,10 +31,21 @@ install_missing() {
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+# Ninja compiles a library's sources while the libraries it links are still being built (make
+# waits for each target), and each library is compiled in batches (SEEKSIM_UNITY_BUILD): a cold
+# build takes 9 min instead of 14 on 2 cores (docs/testing.md). A build folder that an older run.sh
+# made with make is configured afresh.
+fresh_if_not_ninja() {
+  if [ -f "$1/CMakeCache.txt" ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' "$1/CMakeCache.txt"; then
+    rm -rf "$1/CMakeCache.txt" "$1/CMakeFiles"
+  fi
+}
+
 build() {
   local launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
+  fresh_if_not_ninja build
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSEEKSIM_UNITY_BUILD=ON "${launcher[@]}" >/dev/null
   cmake --build build -j"$(nproc)"
 }
 
@@ -42,9 +53,10 @@ build() {
 build_sanitized() {
   local launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" \
+  fresh_if_not_ninja build-sanitize
+  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    -DSEEKSIM_SANITIZE=ON "${launcher[@]}" >/dev/null
+    -DSEEKSIM_SANITIZE=ON -DSEEKSIM_UNITY_BUILD=ON "${launcher[@]}" >/dev/null
   cmake --build build-sanitize -j"$(nproc)"
 }
 

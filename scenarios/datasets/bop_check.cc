@@ -179,7 +179,9 @@ BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
   // Objects: the catalogue's, each with its model.
   const ObjectCatalogue& catalogue = ObjectCatalogue::Default();
   std::map<int, PlyModel> models;
-  for (const auto& [key, o] : objects.items()) {
+  for (const auto& item : objects.items()) {
+    const std::string key = item.key();
+    const ojson o = item.value();
     const int id = std::stoi(key);
     const CatalogueEntry* e = nullptr;
     for (const CatalogueEntry& c : catalogue.objects) {
