@@ -33,7 +33,7 @@ install_missing() {
 
 # Ninja compiles a library's sources while the libraries it links are still being built (make
 # waits for each target), and each library is compiled in batches (SEEKSIM_UNITY_BUILD): a cold
-# build takes 9 min instead of 14 on 2 cores (docs/testing.md). A build folder that an older run.sh
+# build takes 8.5 min instead of 14 on 2 cores (docs/testing.md). A build folder that an older run.sh
 # made with make is configured afresh.
 fresh_if_not_ninja() {
   if [ -f "$1/CMakeCache.txt" ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' "$1/CMakeCache.txt"; then

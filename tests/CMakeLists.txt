@@ -6,15 +6,24 @@ target_compile_options(seeksim_test_support PRIVATE ${SEEKSIM_WARNINGS})
 
 # seeksim_test(NAME LIBRARY SOURCES...): a test links only the library of the folder it tests (and so
 # the ones below it), so a test that reaches above its folder fails to link.
+# COST N (optional, before the sources): ctest starts the executable's tests first, so that a test
+# that takes minutes under the sanitizers does not run alone at the end of a clean run (ctest has no
+# timings from an earlier run there). Test code itself is compiled at -O1: it calls the libraries
+# (built as the build type says) and compiles faster.
 function(seeksim_test name library)
-  add_executable(${name} ${ARGN})
-  target_compile_options(${name} PRIVATE ${SEEKSIM_WARNINGS})
+  cmake_parse_arguments(ARG "" "COST" "" ${ARGN})
+  set(cost 0)
+  if(ARG_COST)
+    set(cost ${ARG_COST})
+  endif()
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_compile_options(${name} PRIVATE ${SEEKSIM_WARNINGS} -O1)
   target_link_libraries(${name} PRIVATE seeksim_test_support ${library})
   target_compile_definitions(${name} PRIVATE
     SEEKSIM_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
     SEEKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SEEKSIM_CLI="$<TARGET_FILE:seeksim>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600 COST ${cost})
 endfunction()
 include(GoogleTest)
 
@@ -93,7 +102,7 @@ add_test(NAME slurm_array_test
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_array_test.sh $<TARGET_FILE:seeksim> ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_array_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 seeksim_test(scenarios_training_dataset_training_test seeksim_training scenarios/training/dataset_training_test.cc)
-seeksim_test(scenarios_training_green_box_training_test seeksim_training scenarios/training/green_box_training_test.cc)
+seeksim_test(scenarios_training_green_box_training_test seeksim_training COST 500 scenarios/training/green_box_training_test.cc)
 seeksim_test(scenarios_report_report_test seeksim_report scenarios/report/report_test.cc)
 seeksim_test(scenarios_datasets_frame_source_test seeksim_datasets scenarios/datasets/frame_source_test.cc)
 # The rooms stack one way: no include runs against the order sim < detector < planner < scenarios/...
