@@ -75,6 +75,9 @@ SANITIZE_SKIP+='|^slurm_array_test$|GreenBoxTrainingTest\.TheCacheTrainsOnceAndK
 SANITIZE_SKIP+='|^GreenBoxTestModel\.|^GreenBoxClosedLoopTest\.|DatasetTrainingTest\.CptCountsOverADataset'
 SANITIZE_SKIP+='|GreenBoxExperimentTest\.EachTrialStandsAlone|CliTest\.InteractPrintsTheTransitions|CliTest\.BenchInteractPrints'
 SANITIZE_SKIP+='|RealFrames\.(SegmentationCovers|NoPointingHand)'  # 24-27 s: every real frame through the CLI; the other RealFrames tests read each kind
+# Two more process-orchestration tests (a dataset by two local workers, 15 s; their quiet mode, 13 s),
+# whose writer and merge run sanitized in the shard, resume and full-disk tests.
+SANITIZE_SKIP+='|DatasetGenerationTest\.(TwoWorkersWriteTheSameBytesAsOne|QuietWorkersPrintNothing)'
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
