@@ -58,11 +58,44 @@ struct Renderer::Impl {
                                        << "' (raise <visual><global offwidth offheight>)");
   }
 
-  void DrawScene(World& world, int camera_id, int width, int height, double light_scale) {
+  void UpdateScene(World& world, int camera_id) {
     gl->MakeCurrent();
     camera.type = mjCAMERA_FIXED;
     camera.fixedcamid = camera_id;
     mjv_updateScene(model, &world.data(), &option, nullptr, &camera, mjCAT_ALL, &scene);
+  }
+
+  // Flat colours that encode the scene geom index + 1, while alive. Shadows, reflections and the
+  // skybox change no label: their passes are skipped, and restored after.
+  struct LabelPass {
+    mjvScene& s;
+    const mjtByte saved[3];
+    explicit LabelPass(mjvScene& scene)
+        : s(scene), saved{scene.flags[mjRND_SHADOW], scene.flags[mjRND_REFLECTION], scene.flags[mjRND_SKYBOX]} {
+      s.flags[mjRND_SHADOW] = s.flags[mjRND_REFLECTION] = s.flags[mjRND_SKYBOX] = 0;
+      s.flags[mjRND_SEGMENT] = s.flags[mjRND_IDCOLOR] = 1;
+    }
+    ~LabelPass() {
+      s.flags[mjRND_SEGMENT] = s.flags[mjRND_IDCOLOR] = 0;
+      s.flags[mjRND_SHADOW] = saved[0];
+      s.flags[mjRND_REFLECTION] = saved[1];
+      s.flags[mjRND_SKYBOX] = saved[2];
+    }
+  };
+
+  // Depth-buffer values in [0, 1] as metres along the optical axis; `none` for d = 1 (the cleared far plane).
+  struct MetricDepth {
+    float near, k;
+    float operator()(float d, float none) const { return d >= 1.0f ? none : near / (1.0f - d * k); }
+  };
+  MetricDepth metric_depth() const {
+    const float near = static_cast<float>(model->stat.extent * model->vis.map.znear);
+    const float far = static_cast<float>(model->stat.extent * model->vis.map.zfar);
+    return {near, 1.0f - near / far};
+  }
+
+  void DrawScene(World& world, int camera_id, int width, int height, double light_scale) {
+    UpdateScene(world, camera_id);
     if (light_scale != 1.0) {
       for (int i = 0; i < scene.nlight; ++i) {
         for (int c = 0; c < 3; ++c) {
@@ -110,28 +143,21 @@ cv::Mat Renderer::RenderSilhouette(World& world, int camera_id, int width, int h
     SEEKSIM_THROW_UNLESS(g >= 0 && g < m.ngeom, "geom id " << g << " is not in [0, " << m.ngeom << ")");
     keep[g] = 1;
   }
-  r.gl->MakeCurrent();
-  r.camera.type = mjCAMERA_FIXED;
-  r.camera.fixedcamid = camera_id;
-  mjv_updateScene(&m, &world.data(), &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scene);
+  r.UpdateScene(world, camera_id);
   int kept = 0;
   for (int i = 0; i < r.scene.ngeom; ++i) {
     const mjvGeom& g = r.scene.geoms[i];
     if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && keep[g.objid]) r.scene.geoms[kept++] = g;
   }
   r.scene.ngeom = kept;
-  const mjtByte saved[] = {r.scene.flags[mjRND_SHADOW], r.scene.flags[mjRND_REFLECTION], r.scene.flags[mjRND_SKYBOX]};
-  r.scene.flags[mjRND_SHADOW] = r.scene.flags[mjRND_REFLECTION] = r.scene.flags[mjRND_SKYBOX] = 0;
-  r.scene.flags[mjRND_SEGMENT] = 1;
-  r.scene.flags[mjRND_IDCOLOR] = 1;
+  const Impl::LabelPass labels(r.scene);
   // The image plane at the near distance: pixel column u spans [u - W/2, u + 1 - W/2] / f (the
   // principal point at (W - 1) / 2, camera_model.h), row v spans [H/2 - v - 1, H/2 - v] / f upwards.
   const double f = CameraIntrinsics::FromFovy(m.cam_fovy[camera_id] * M_PI / 180.0, width, height).fy;
   const double near = r.scene.camera[0].frustum_near;
   cv::Mat mask(window.size(), CV_8UC1, cv::Scalar(0));
   if (depth) *depth = cv::Mat::zeros(window.size(), CV_32FC1);
-  const float z_near = static_cast<float>(m.stat.extent * m.vis.map.znear), z_far = static_cast<float>(m.stat.extent * m.vis.map.zfar);
-  const float k = 1.0f - z_near / z_far;
+  const Impl::MetricDepth metres = r.metric_depth();
   const int tile_w = r.context.offWidth, tile_h = r.context.offHeight;
   for (int y0 = window.y; y0 < window.br().y; y0 += tile_h) {
     for (int x0 = window.x; x0 < window.br().x; x0 += tile_w) {
@@ -155,18 +181,10 @@ cv::Mat Renderer::RenderSilhouette(World& world, int camera_id, int width, int h
         for (int col = 0; col < tw; ++col, px += 3) out[col] = (px[0] | px[1] | px[2]) ? 255 : 0;
         if (!depth) continue;
         float* z = depth->ptr<float>(y0 - window.y + row) + (x0 - window.x);
-        for (int col = 0; col < tw; ++col) {
-          const float d = r.depth[src + col];
-          z[col] = (out[col] && d < 1.0f) ? z_near / (1.0f - d * k) : 0.0f;
-        }
+        for (int col = 0; col < tw; ++col) z[col] = out[col] ? metres(r.depth[src + col], 0.0f) : 0.0f;
       }
     }
   }
-  r.scene.flags[mjRND_SEGMENT] = 0;
-  r.scene.flags[mjRND_IDCOLOR] = 0;
-  r.scene.flags[mjRND_SHADOW] = saved[0];
-  r.scene.flags[mjRND_REFLECTION] = saved[1];
-  r.scene.flags[mjRND_SKYBOX] = saved[2];
   return mask;
 }
 
@@ -201,9 +219,7 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
   // MuJoCo reads back bottom row first: flip once here, row 0 = top from now on.
   frame.rgb.create(h, w, CV_8UC3);
   frame.depth.create(h, w, CV_32FC1);
-  const float near = static_cast<float>(m.stat.extent * m.vis.map.znear);
-  const float far = static_cast<float>(m.stat.extent * m.vis.map.zfar);
-  const float k = 1.0f - near / far;
+  const Impl::MetricDepth metres = r.metric_depth();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   // Flip, metric depth and the caller's overlap work run on a worker while GL
   // draws the segmentation pass.
@@ -213,8 +229,7 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
       std::copy_n(&r.rgb[3 * static_cast<size_t>(src) * w], 3 * w, frame.rgb.ptr<unsigned char>(row));
       const float* d = &r.depth[static_cast<size_t>(src) * w];
       float* z = frame.depth.ptr<float>(row);
-      // Depth buffer d in [0, 1] to metres along the optical axis; d = 1 is the cleared far plane.
-      for (int col = 0; col < w; ++col) z[col] = d[col] >= 1.0f ? nan : near / (1.0f - d[col] * k);
+      for (int col = 0; col < w; ++col) z[col] = metres(d[col], nan);
     });
     if (overlap) overlap(frame);
   };
@@ -226,21 +241,13 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
   }
   std::future<void> converted = std::async(std::launch::async, convert);
 
-  // Segmentation pass: flat colours that encode the scene geom index + 1.
+  // Segmentation pass.
   r.ids.resize(3 * n);
-  // Shadows, reflections and skybox change no label: skip their passes.
-  const mjtByte saved[] = {r.scene.flags[mjRND_SHADOW], r.scene.flags[mjRND_REFLECTION],
-                           r.scene.flags[mjRND_SKYBOX]};
-  r.scene.flags[mjRND_SHADOW] = r.scene.flags[mjRND_REFLECTION] = r.scene.flags[mjRND_SKYBOX] = 0;
-  r.scene.flags[mjRND_SEGMENT] = 1;
-  r.scene.flags[mjRND_IDCOLOR] = 1;
-  mjr_render(viewport, &r.scene, &r.context);
-  mjr_readPixels(r.ids.data(), nullptr, viewport, &r.context);
-  r.scene.flags[mjRND_SEGMENT] = 0;
-  r.scene.flags[mjRND_IDCOLOR] = 0;
-  r.scene.flags[mjRND_SHADOW] = saved[0];
-  r.scene.flags[mjRND_REFLECTION] = saved[1];
-  r.scene.flags[mjRND_SKYBOX] = saved[2];
+  {
+    const Impl::LabelPass labels(r.scene);
+    mjr_render(viewport, &r.scene, &r.context);
+    mjr_readPixels(r.ids.data(), nullptr, viewport, &r.context);
+  }
 
   // Scene geom index -> model geom id (-1 for decor that is not a model geom).
   std::vector<int> geom_of_segment(r.scene.ngeom, -1);

@@ -126,8 +126,8 @@ std::vector<BopInstance> BopAnnotator::Annotate(sim::World& world, sim::Renderer
         bounded = false;
         break;
       }
-      const double u = f.intrinsics.fx * p.x() / p.z() + f.intrinsics.cx, v = f.intrinsics.fy * p.y() / p.z() + f.intrinsics.cy;
-      u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
+      const Eigen::Vector2d uv = *f.intrinsics.Project(p);
+      u0 = std::min(u0, uv.x()), v0 = std::min(v0, uv.y()), u1 = std::max(u1, uv.x()), v1 = std::max(v1, uv.y());
     }
     if (bounded) {
       if (u1 < canvas.x || v1 < canvas.y || u0 > canvas.br().x || v0 > canvas.br().y) continue;

@@ -14,6 +14,7 @@
 #include "scenarios/datasets/bop_models.h"
 #include "scenarios/datasets/bop_reader.h"
 #include "scenarios/datasets/object_catalogue.h"
+#include "sim/camera_model.h"
 #include "sim/check.h"
 #include "sim/json_fields.h"
 
@@ -79,32 +80,26 @@ bool Contains(const BopBox& outer, const BopBox& inner) {
          inner[1] + inner[3] <= outer[1] + outer[3];
 }
 
-struct Camera {
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-};
-
 // The model's surface sampled about once a pixel, posed by X_CM (mm), projected: the fraction of its
 // points in the image that fall on the (dilated) mask, and its nearest depth per pixel (0 = none).
-double ProjectModel(const PlyModel& model, const Eigen::Isometry3d& X_CM_mm, const Camera& K, const cv::Mat& mask, cv::Mat& zbuf) {
+double ProjectModel(const PlyModel& model, const Eigen::Isometry3d& X_CM_mm, const sim::CameraIntrinsics& K, const cv::Mat& mask,
+                    cv::Mat& zbuf) {
   const int W = mask.cols, H = mask.rows;
   cv::Mat near_mask;
   cv::dilate(mask, near_mask, cv::Mat::ones(3, 3, CV_8UC1));
   zbuf = cv::Mat::zeros(H, W, CV_32FC1);
   long long inside = 0, on_mask = 0;
-  auto project = [&](const Eigen::Vector3d& p) -> Eigen::Vector2d {
-    return {K.fx * p.x() / p.z() + K.cx, K.fy * p.y() / p.z() + K.cy};
-  };
   for (const Eigen::Vector3i& f : model.faces) {
     const Eigen::Vector3d a = X_CM_mm * model.vertices_mm[f[0]], b = X_CM_mm * model.vertices_mm[f[1]], c = X_CM_mm * model.vertices_mm[f[2]];
     if (a.z() < 50 || b.z() < 50 || c.z() < 50) continue;  // within 5 cm of the camera: not sampled
-    const Eigen::Vector2d pa = project(a), pb = project(b), pc = project(c);
+    const Eigen::Vector2d pa = *K.Project(a), pb = *K.Project(b), pc = *K.Project(c);
     const double edge = std::max({(pa - pb).norm(), (pb - pc).norm(), (pc - pa).norm()});
     const double steps = std::clamp(std::ceil(edge) + 1, 1.0, 600.0);
     for (double i = 0; i <= steps; ++i) {
       for (double j = 0; i + j <= steps; ++j) {
         const double u = i / steps, v = j / steps;
         const Eigen::Vector3d p = a + u * (b - a) + v * (c - a);
-        const Eigen::Vector2d px = project(p);
+        const Eigen::Vector2d px = *K.Project(p);
         const int col = static_cast<int>(std::lround(px.x())), row = static_cast<int>(std::lround(px.y()));
         if (col < 0 || row < 0 || col >= W || row >= H) continue;
         // A point on the border row or column may belong to a silhouette that only the canvas beyond holds.
@@ -203,7 +198,8 @@ BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
   rules.Check("layout", static_cast<int>(cameras.size()) == frames && static_cast<int>(gts.size()) == frames && static_cast<int>(infos.size()) == frames,
               [&] { return "the scene files hold " + std::to_string(cameras.size()) + "/" + std::to_string(gts.size()) + "/" +
                            std::to_string(infos.size()) + " frames, dataset.json " + std::to_string(frames); });
-  const Camera K{camera_file.value("fx", 0.0), camera_file.value("fy", 0.0), camera_file.value("cx", 0.0), camera_file.value("cy", 0.0)};
+  sim::CameraIntrinsics K;
+  K.fx = camera_file.value("fx", 0.0), K.fy = camera_file.value("fy", 0.0), K.cx = camera_file.value("cx", 0.0), K.cy = camera_file.value("cy", 0.0);
   for (const auto& [key, cam] : cameras.items()) {
     ++report.frames;
     const std::string name = BopFrameName(std::stoi(key)), where = "frame " + key;
@@ -230,7 +226,7 @@ BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
       const std::string inst = where + " instance " + std::to_string(g);
       const int id = gt.value("obj_id", -1);
       rules.Check("ids", objects.contains(std::to_string(id)), [&] { return inst + ": obj_id " + std::to_string(id) + " is not in objects.json"; });
-      const std::string mask_name = name + "_" + BopFrameName(static_cast<int>(g)) + ".png";
+      const std::string mask_name = BopMaskName(std::stoi(key), static_cast<int>(g));
       const cv::Mat mask = cv::imread((scene / "mask" / mask_name).string(), cv::IMREAD_UNCHANGED);
       const cv::Mat visib = cv::imread((scene / "mask_visib" / mask_name).string(), cv::IMREAD_UNCHANGED);
       if (!rules.Check("layout", !mask.empty() && !visib.empty(), [&] { return inst + ": mask/ or mask_visib/" + mask_name + " missing"; })) continue;

@@ -34,8 +34,7 @@ ojson Millimetres(const Eigen::Vector3d& t) { return {1000 * t.x(), 1000 * t.y()
 ojson Box(const BopBox& b) { return {b[0], b[1], b[2], b[3]}; }
 
 // A shard I/N of a dataset of `frames` frames holds exactly frames I, I+N, ... and each one's files.
-void CheckShardFrames(const std::string& shard, int index, int count, int frames, bool pcd) {
-  const fs::path scene(BopWriter::SceneDir(shard, ReadOrderedFile((fs::path(shard) / "dataset.json").string())));
+void CheckShardFrames(const std::string& shard, const fs::path& scene, int index, int count, int frames, bool pcd) {
   const std::string camera_file = (scene / "scene_camera.json").string(), gt_file = (scene / "scene_gt.json").string();
   const ojson camera = ReadOrderedFile(camera_file), gt = ReadOrderedFile(gt_file);
   int expected = 0;
@@ -47,7 +46,7 @@ void CheckShardFrames(const std::string& shard, int index, int count, int frames
     std::vector<fs::path> files = {scene / "rgb" / (name + ".png"), scene / "depth" / (name + ".png")};
     if (pcd) files.push_back(scene / "cloud" / (name + ".pcd"));
     for (size_t k = 0; k < gt[key].size(); ++k) {
-      for (const char* folder : {"mask", "mask_visib"}) files.push_back(scene / folder / (name + "_" + BopFrameName(static_cast<int>(k)) + ".png"));
+      for (const char* folder : {"mask", "mask_visib"}) files.push_back(scene / folder / BopMaskName(i, static_cast<int>(k)));
     }
     for (const fs::path& file : files) {
       std::error_code ec;
@@ -76,6 +75,8 @@ void CopyAtomically(const fs::path& from, const fs::path& to, const std::string&
 }
 
 }  // namespace
+
+std::string BopMaskName(int frame, int instance) { return BopFrameName(frame) + "_" + BopFrameName(instance) + ".png"; }
 
 std::string BopFrameName(int index) {
   char s[16];
@@ -182,7 +183,7 @@ void BopWriter::WriteFrame(int index, std::uint64_t seed, const SourceFrame& s) 
     gt.push_back({{"obj_id", in.obj_id}, {"cam_R_m2c", Rows(in.X_CM.linear())}, {"cam_t_m2c", Millimetres(in.X_CM.translation())}});
     info.push_back({{"bbox_obj", Box(in.bbox_obj)}, {"bbox_visib", Box(in.bbox_visib)}, {"px_count_all", in.px_count_all},
                     {"px_count_valid", in.px_count_valid}, {"px_count_visib", in.px_count_visib}, {"visib_fract", in.visib_fract}});
-    const std::string mask = name + "_" + BopFrameName(static_cast<int>(k)) + ".png";
+    const std::string mask = BopMaskName(index, static_cast<int>(k));
     sim::WriteImageAtomically(in.mask, (scene / "mask" / mask).string(), tmp_);
     sim::WriteImageAtomically(in.mask_visib, (scene / "mask_visib" / mask).string(), tmp_);
   }
@@ -267,7 +268,9 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
   const fs::path scene(BopWriter::SceneDir(out, merged_request));
   std::map<int, ojson> camera, gt, info;
   const int frames = static_cast<int>(json::IntegerIn(merged_request, "frames", 1, 10000000, shards[0] + "/dataset.json"));
-  for (int s = 0; s < n; ++s) CheckShardFrames(shards[s], shard_of[s], n, frames, merged_request.value("pcd", false));
+  for (int s = 0; s < n; ++s) {
+    CheckShardFrames(shards[s], BopWriter::SceneDir(shards[s], merged_request), shard_of[s], n, frames, merged_request.value("pcd", false));
+  }
   for (const std::string& shard : shards) {
     const fs::path from(BopWriter::SceneDir(shard, merged_request));
     for (const char* folder : kImageFolders) {

@@ -58,7 +58,6 @@ class BopWriter {
 
  private:
   std::string dir_, scene_, tmp_;
-  int width_ = 0, height_ = 0;
   nlohmann::ordered_json request_;
   bool pcd_ = false, complete_ = false;
   std::set<int> done_;
@@ -76,6 +75,8 @@ std::string SplitOf(const nlohmann::ordered_json& request, const std::string& wh
 
 // NNNNNN: a frame's (or a mask's) file name stem.
 std::string BopFrameName(int index);
+// NNNNNN_GGGGGG.png: the mask (and mask_visib) of instance GGGGGG of frame NNNNNN.
+std::string BopMaskName(int frame, int instance);
 
 // FNV-1a 64 of a file's bytes, as 16 hex digits (dataset.json names the scenario it came from).
 std::string FileHash(const std::string& path);

@@ -114,7 +114,7 @@ BopFrame BopReader::ReadFrame(int index, bool masks) const {
     o.name = objects_[id].at("name");
     o.X_BM = out.frame.X_BC * ParseBopPose(gt[k].at("cam_R_m2c"), gt[k].at("cam_t_m2c"), dir_ + ": frame " + key);
     if (masks) {
-      o.mask = cv::imread((scene / "mask_visib" / (name + "_" + BopFrameName(static_cast<int>(k)) + ".png")).string(),
+      o.mask = cv::imread((scene / "mask_visib" / BopMaskName(index, static_cast<int>(k))).string(),
                           cv::IMREAD_GRAYSCALE);
       SEEKSIM_THROW_UNLESS(!o.mask.empty(), dir_ << ": frame " << key << ": mask " << k << " missing");
       o.visible_pixels = cv::countNonZero(o.mask);
