@@ -48,19 +48,33 @@ Eigen::Isometry3d LookDownPose(const Eigen::Vector2d& centre, double height, dou
   return X;
 }
 
-detector::fusion::ImageRegion RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K,
-                                        const Eigen::Isometry3d& X_BC) {
-  const Eigen::Isometry3d X_CB = X_BC.inverse();
+namespace {
+// The floor rectangle centred at `centre` with half sides `half`, projected (empty if a corner is behind the camera).
+std::vector<cv::Point> FloorRectangle(const Eigen::Vector2d& centre, const Eigen::Vector2d& half, double floor_z,
+                                      const sim::CameraIntrinsics& K, const Eigen::Isometry3d& X_CB) {
   std::vector<cv::Point> polygon;
-  // Corners in order around the square.
+  // Corners in order around the rectangle.
   const double sx[] = {-1, 1, 1, -1}, sy[] = {-1, -1, 1, 1};
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d p_B(region.centre.x() + sx[i] * region.half.x(), region.centre.y() + sy[i] * region.half.y(), floor_z);
+    const Eigen::Vector3d p_B(centre.x() + sx[i] * half.x(), centre.y() + sy[i] * half.y(), floor_z);
     const auto uv = K.Project(X_CB * p_B);
     if (!uv) return {};
     polygon.emplace_back(static_cast<int>(std::lround(uv->x())), static_cast<int>(std::lround(uv->y())));
   }
-  return detector::fusion::ImageRegion::FromPolygon(std::move(polygon), cv::Size(K.width, K.height));
+  return polygon;
+}
+}  // namespace
+
+detector::fusion::ImageRegion RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K,
+                                        const Eigen::Isometry3d& X_BC, double catch_margin) {
+  const Eigen::Isometry3d X_CB = X_BC.inverse();
+  std::vector<cv::Point> polygon = FloorRectangle(region.centre, region.half, floor_z, K, X_CB);
+  if (polygon.empty()) return {};
+  detector::fusion::ImageRegion roi = detector::fusion::ImageRegion::FromPolygon(std::move(polygon), cv::Size(K.width, K.height));
+  if (catch_margin > 0) {
+    roi.catchment = FloorRectangle(region.centre, region.half + Eigen::Vector2d::Constant(catch_margin), floor_z, K, X_CB);
+  }
+  return roi;
 }
 
 }  // namespace seeksim::planner

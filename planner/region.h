@@ -42,9 +42,10 @@ std::vector<Region> Split(const Region& parent, double margin);
 // floor_z, looking straight down (image right = world -y, image down = world -x).
 Eigen::Isometry3d LookDownPose(const Eigen::Vector2d& centre, double height, double floor_z);
 
-// The region's floor square as seen in an image taken at X_BC with intrinsics
-// K: its projected corners (empty if a corner is behind the camera).
+// The region's floor rectangle as seen in an image taken at X_BC with
+// intrinsics K: its projected corners (empty if a corner is behind the
+// camera), and as catchment the rectangle grown by `catch_margin` metres.
 detector::fusion::ImageRegion RegionRoi(const Region& region, double floor_z, const sim::CameraIntrinsics& K,
-                   const Eigen::Isometry3d& X_BC);
+                                        const Eigen::Isometry3d& X_BC, double catch_margin = 0);
 
 }  // namespace seeksim::planner

@@ -22,6 +22,7 @@ struct RegionAnalysis {
                                // the detector failed on it (worth another look)
   std::string message;         // why not captured
   detector::fusion::Evidence evidence;                     // for the region itself
+  std::optional<detector::fusion::SensorScores> scores;    // what the evidence was made of (for the record)
   std::vector<detector::fusion::Evidence> child_evidence;  // one per requested child, from the same image
   std::optional<detector::fusion::BoxEstimate> location;
   double time_s = 0;           // simulated time spent (motion + capture)

@@ -110,10 +110,11 @@ class Ledger {
       if (!a.lost) break;
       if (attempt > 0) a.message += " (look " + std::to_string(attempt + 1) + ")";
     }
+    last_scores_ = a.scores;
     return a;
   }
   void Record(const Region& r, RegionOutcome outcome, double p, std::string message = "") {
-    result_.steps.push_back({r, outcome, p, std::move(message)});
+    result_.steps.push_back({r, outcome, p, std::move(message), last_scores_});
   }
   // A FOUND at posterior p: approach and refine. Returns the refined estimate and its posterior when
   // the approach views keep it at or above max_prob, else records the region as rejected on approach.
@@ -151,6 +152,7 @@ class Ledger {
   const SearchOptions& o_;
   SearchResult result_;
   int next_id_ = 0;
+  std::optional<detector::fusion::SensorScores> last_scores_;  // of the latest look, for its record
   std::chrono::steady_clock::time_point start_;
 };
 

@@ -69,6 +69,7 @@ struct SearchStep {
   RegionOutcome outcome = RegionOutcome::kUnknown;
   double probability = 0;
   std::string message;
+  std::optional<detector::fusion::SensorScores> scores;  // the sensors' scores of the look, when it was taken
 };
 
 struct SearchResult {

@@ -172,6 +172,7 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
   c.area = cv::countNonZero(c.mask);
   const cv::Moments m = cv::moments(c.mask, true);
   c.centre = cv::Point2f(static_cast<float>(bounds.x + m.m10 / m.m00), static_cast<float>(bounds.y + m.m01 / m.m00));
+  c.floor_point = c.centre;
   c.view.X_BC = X_BC;
   c.view.K = frame.intrinsics;
   for (const cv::Point2d& q : BlobOutline(c.mask)) c.view.outline.push_back(q + cv::Point2d(bounds.tl()));
@@ -182,6 +183,10 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
   c.silhouette = ProjectSilhouette(c.fit.pose, model_.box, X_BC, frame.intrinsics);
   std::array<cv::Point2d, 4> face;
   const Eigen::Isometry3d X_CB = X_BC.inverse();
+  const Eigen::Vector3d standing(c.fit.pose.centre_B.x(), c.fit.pose.centre_B.y(), model_.options.floor_z);
+  if (const auto uv = frame.intrinsics.Project(X_CB * standing)) {
+    c.floor_point = cv::Point2f(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
+  }
   const auto top = TopFaceCorners(c.fit.pose, model_.box);
   std::vector<cv::Point2f> quad;
   for (int k = 0; k < 4; ++k) {
@@ -200,7 +205,7 @@ const Candidate* FusionDetector::Best(const Prepared& p, const ImageRegion& regi
   double best_score = -1;
   for (const Candidate& c : p.candidates) {
     const double score = c.shape.score() + c.texture;
-    if (region.Contains(c.centre) && score > best_score) best = &c, best_score = score;
+    if (region.Catches(c.floor_point) && score > best_score) best = &c, best_score = score;
   }
   return best;
 }
@@ -210,9 +215,11 @@ SensorScores FusionDetector::Score(const Prepared& p, const ImageRegion& region)
   if (region.empty()) return s;
   cv::Mat inside;
   cv::bitwise_and(p.object_mask(region.bounds), region.MaskInBounds(), inside);
-  // Colour: the fraction of the box's expected area that matches (seed 001).
+  // Colour: the fraction of the box's expected area that matches (seed 001), counting the whole blob of
+  // a candidate that stands in the region.
   s.colour = std::min(1.0, cv::countNonZero(inside) / p.expected_area);
   if (const Candidate* c = Best(p, region)) {
+    s.colour = std::max(s.colour, std::min(1.0, c->area / p.expected_area));
     s.shape = c->shape.score();
     s.texture = c->texture;
   }

@@ -9,7 +9,8 @@
 // least squares), its shape score (outline against the fitted silhouette,
 // RANSAC-verified keypoints) and its texture score (the rectified top face
 // against the templates). A region then scores the colour that fills it and
-// the best candidate centred in it. With depth (an RGB-D camera), the pose
+// the best candidate standing in it (by its fitted floor point, so that a box
+// on a region's edge belongs to one region, not neither). With depth (an RGB-D camera), the pose
 // comes from the blob's top surface instead.
 //
 // Reads only the frame's images, K and the camera pose the arm reports.
@@ -90,6 +91,9 @@ struct Candidate {
   cv::Rect bounds;
   cv::Mat mask;                  // 8-bit, within bounds
   cv::Point2f centre;            // image pixels
+  cv::Point2f floor_point;       // where the fitted box stands, projected into the image (the centre
+                                 // without a fit): which region a box belongs to, free of the
+                                 // parallax of its top
   int area = 0;
   BoxObservation view;
   BoxPose guess;                 // Algorithm 3's triangle-similarity pose, the fit's start

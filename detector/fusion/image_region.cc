@@ -20,6 +20,11 @@ bool ImageRegion::Contains(cv::Point2f p) const {
          cv::pointPolygonTest(polygon, p, false) >= 0;
 }
 
+bool ImageRegion::Catches(cv::Point2f p) const {
+  if (catchment.empty()) return Contains(p);
+  return !empty() && cv::pointPolygonTest(catchment, p, false) >= 0;
+}
+
 cv::Mat ImageRegion::MaskInBounds() const {
   cv::Mat mask = cv::Mat::zeros(bounds.size(), CV_8UC1);
   if (empty()) return mask;

@@ -27,14 +27,54 @@ double Quantile(std::vector<double>& v, double q) {
   std::nth_element(v.begin(), v.begin() + k, v.end());
   return v[k];
 }
+
+// For each cut-off of `grid`, the fraction of `scores` below it, each score inside (0, 1) spread by
+// a Gaussian of `sigma`.
+std::vector<double> FractionBelow(const std::vector<double>& scores, const std::vector<double>& grid, double sigma) {
+  std::vector<double> below(grid.size(), 0.0);
+  for (double x : scores) {
+    for (size_t g = 0; g < grid.size(); ++g) {
+      if (x <= 0) below[g] += 1;
+      else if (x < 1) below[g] += 0.5 * std::erfc((x - grid[g]) / (sigma * std::sqrt(2.0)));
+    }
+  }
+  for (double& b : below) b /= static_cast<double>(scores.size());
+  return below;
+}
+
+// Mutual information of level and class for the levels [0, a), [a, b), [b, c), [c, 1] given the
+// fraction of each class below each cut-off (the classes weigh half each).
+double Information(const std::vector<double>& present, const std::vector<double>& absent, size_t a, size_t b, size_t c) {
+  const double p[] = {present[a], present[b] - present[a], present[c] - present[b], 1 - present[c]};
+  const double q[] = {absent[a], absent[b] - absent[a], absent[c] - absent[b], 1 - absent[c]};
+  double info = 0;
+  for (int k = 0; k < 4; ++k) {
+    const double level = 0.5 * (p[k] + q[k]);
+    if (p[k] > 1e-12) info += 0.5 * p[k] * std::log(p[k] / level);
+    if (q[k] > 1e-12) info += 0.5 * q[k] * std::log(q[k] / level);
+  }
+  return info;
+}
 }  // namespace
 
-LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<double> absent) {
+LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<double> absent, double smoothing) {
   SEEKSIM_THROW_UNLESS(!present.empty() && !absent.empty(), "LearnLevelThresholds: " << present.size() << " present and "
                                                                 << absent.size() << " absent samples (both are needed)");
-  const double cut[3][2] = {{0.90, 0.01}, {0.97, 0.03}, {0.99, 0.10}};
-  double t[3];
-  for (int k = 0; k < 3; ++k) t[k] = 0.5 * (Quantile(absent, cut[k][0]) + Quantile(present, cut[k][1]));
+  SEEKSIM_THROW_UNLESS(smoothing > 0 && smoothing < 1, "LearnLevelThresholds: smoothing = " << smoothing << " must be in (0, 1)");
+  std::vector<double> grid = {0.001};
+  for (int k = 1; k <= 200; ++k) grid.push_back(k * 0.005);
+  const std::vector<double> p = FractionBelow(present, grid, smoothing), q = FractionBelow(absent, grid, smoothing);
+  double best = -1;
+  size_t cut[3] = {0, 1, 2};
+  for (size_t a = 0; a < grid.size(); ++a) {
+    for (size_t b = a + 1; b < grid.size(); ++b) {
+      for (size_t c = b + 1; c < grid.size(); ++c) {
+        const double info = Information(p, q, a, b, c);
+        if (info > best + 1e-12) best = info, cut[0] = a, cut[1] = b, cut[2] = c;
+      }
+    }
+  }
+  double t[3] = {grid[cut[0]], grid[cut[1]], grid[cut[2]]};
   t[2] = std::max(t[2], Quantile(absent, 0.995) + 0.001);
   t[0] = std::clamp(t[0], 0.001, 0.998);
   t[1] = std::clamp(t[1], t[0] + 0.001, 0.999);

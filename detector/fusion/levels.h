@@ -23,16 +23,18 @@ struct LevelThresholds {
 
 Level Discretize(double score, const LevelThresholds& thresholds);
 
-// Cut-offs learned from the scores of present and absent training samples.
-// Each lies halfway between a quantile of the absent scores and one of the
-// present scores, so that Rejected holds most absent samples and Found most
-// present ones:
-//   unlikely: absent 90% and present 1%;   likely: absent 97% and present 3%;
-//   found:    absent 99% and present 10%, and at least 0.001 above the
-//             absent 99.5%: at most one absent sample in 200 is Found, even
-//             when look-alikes share a score with far views of the target;
-// then each is kept at least 0.001 above the one before (a score of 0 is
-// always Rejected). Throws when either class has no sample.
-LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<double> absent);
+// Cut-offs learned from the scores of present and absent training samples
+// (supervised discretization): the three cut-offs, on a grid of 0.005 over
+// (0, 1], whose four levels keep the most information about the class (the
+// mutual information between level and class, each class weighing the same).
+// Scores strictly inside (0, 1) count smoothed by a Gaussian of `smoothing`,
+// so that a cut falls in the valley between two clusters of scores (the box's
+// print and a look-alike's) rather than against the last sample of one; 0
+// and 1 are exact. Then Found is kept at least 0.001 above the absent 99.5%
+// (at most one absent sample in 200 is Found, even when a look-alike shares a
+// score with far views of the target), and each cut-off at least 0.001 above
+// the one before (a score of 0 is always Rejected). Throws when either class
+// has no sample.
+LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<double> absent, double smoothing = 0.01);
 
 }  // namespace seeksim::detector::fusion

@@ -43,8 +43,12 @@ int Train(const TrainArgs& a) {
   r.model.Save(a.out);
   const nlohmann::json provenance = Provenance(a);
   sim::WriteTextAtomically(provenance.dump(2) + "\n", a.out + "/provenance.json");
+  sim::WriteTextAtomically(SamplesCsv(r.samples), a.out + "/samples.csv");
   std::cout << "\ntrained on " << r.images << " images (" << r.samples.size() << " region samples";
-  if (r.present_seen > 0) std::cout << ", balanced from " << r.present_seen << " present and " << r.absent_seen << " absent";
+  if (r.present_seen > 0) {
+    std::cout << ", balanced from " << r.present_seen << " present and " << r.absent_seen << " absent, " << r.lookalike_seen
+              << " of them with a look-alike";
+  }
   std::cout << "), seed " << provenance["seed"] << "\n\n";
   nlohmann::json json = r.model.cpt.ToJson();
   json.update(provenance);
@@ -52,6 +56,7 @@ int Train(const TrainArgs& a) {
   json["samples"] = r.samples.size();
   json["present_seen"] = r.present_seen;
   json["absent_seen"] = r.absent_seen;
+  json["lookalike_seen"] = r.lookalike_seen;
   const detector::fusion::FusionOptions& f = r.model.options;
   std::string cutoffs = "cut-offs (unlikely / likely / found)\n";
   for (const auto& [name, t] : {std::pair<const char*, const detector::fusion::LevelThresholds*>{"colour", &f.colour},
@@ -80,6 +85,8 @@ Verb AddTrainCptVerb(CLI::App& parent) {
       ->check(CLI::Range(0.0, 1000.0));
   c->add_option("--lookalike-rate", t.lookalike_rate, "fraction of training images with look-alikes in view")
       ->check(CLI::Range(0.0, 1.0));
+  c->add_option("--lookalike-share", t.lookalike_share, "fraction of the absent samples that hold a look-alike")
+      ->check(CLI::Range(0.0, 0.99));
   c->add_option("--width", t.width)->check(CLI::Range(1, 100000));
   c->add_option("--height", t.height)->check(CLI::Range(1, 100000));
   c->add_option("--out", a->out, "model directory (model.json, template_*.png)");

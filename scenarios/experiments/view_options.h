@@ -27,6 +27,8 @@ struct ViewOptions {
   double min_height = 0.2;        // m above the floor
   double max_height = 0.9;        // m above the floor
   double border = 0.06;           // m added around a region (half the box length)
+  double catch_margin = 0.03;     // m: an object fitted this far outside a region still belongs to it
+                                  // (about a far monocular fit's error), so one on an edge is not lost
   double light_scale = 1.0;
   sim::SensorNoiseOptions noise;  // default: perfect sensor
   sim::IkOptions ik;

@@ -37,7 +37,8 @@ cv::Mat BoxMask(const sim::World& world, const sim::RgbdFrame& frame, int box_bo
 }  // namespace
 
 std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, const sim::SensorFrame& frame,
-                                    const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border) {
+                                    const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border,
+                                    const std::vector<Eigen::Vector2d>& lookalikes) {
   const auto prepared = detector.Prepare(frame, X_BC);
   const double tan_half_fov = std::tan(frame.intrinsics.vertical_fov() / 2);
   planner::Region region;
@@ -47,10 +48,29 @@ std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, cons
   units.push_back(region);
   std::vector<ScoreSample> samples;
   for (const planner::Region& unit : units) {
-    const detector::fusion::ImageRegion roi = planner::RegionRoi(unit, 0.0, frame.intrinsics, X_BC);
-    samples.push_back({detector.Score(prepared, roi), truth.allFinite() && unit.Contains(truth.head<2>())});
+    const detector::fusion::ImageRegion roi = planner::RegionRoi(unit, 0.0, frame.intrinsics, X_BC, ViewOptions{}.catch_margin);
+    ScoreSample x;
+    x.scores = detector.Score(prepared, roi);
+    planner::Region catchment = unit;  // where the detector lets an object belong to the unit
+    catchment.half += Eigen::Vector2d::Constant(ViewOptions{}.catch_margin);
+    x.present = truth.allFinite() && catchment.Contains(truth.head<2>());
+    x.lookalike = std::any_of(lookalikes.begin(), lookalikes.end(), [&](const Eigen::Vector2d& p) { return catchment.Contains(p); });
+    x.view_height = X_BC.translation().z();
+    samples.push_back(x);
   }
   return samples;
+}
+
+std::string SamplesCsv(const std::vector<ScoreSample>& samples) {
+  std::ostringstream os;
+  os << "colour,shape,texture,present,lookalike,view_height_m\n";
+  char line[160];
+  for (const ScoreSample& x : samples) {
+    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%d,%d,%.4f\n", x.scores.colour, x.scores.shape, x.scores.texture,
+                  x.present ? 1 : 0, x.lookalike ? 1 : 0, x.view_height);
+    os << line;
+  }
+  return os.str();
 }
 
 fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& samples, fusion::FusionOptions base) {
@@ -92,6 +112,9 @@ void GreenBoxTrainingOptions::Validate() const {
   for (double l : luminosities) SEEKSIM_THROW_UNLESS(l > 0 && l <= 4, "luminosity " << l << " must be in (0, 4]");
   SEEKSIM_THROW_UNLESS(std::isfinite(laplace) && laplace >= 0, "--laplace = " << laplace << " must be >= 0");
   SEEKSIM_THROW_UNLESS(lookalike_rate >= 0 && lookalike_rate <= 1, "lookalike_rate = " << lookalike_rate << " must be in [0, 1]");
+  SEEKSIM_THROW_UNLESS(lookalike_share >= 0 && lookalike_share < 1, "lookalike_share = " << lookalike_share << " must be in [0, 1)");
+  SEEKSIM_THROW_UNLESS(lookalike_share == 0 || lookalike_rate > 0,
+                       "lookalike_share = " << lookalike_share << " needs look-alikes in view (lookalike_rate = 0)");
   SEEKSIM_THROW_UNLESS(present_rate > 0 && present_rate < 1, "present_rate = " << present_rate << " must be in (0, 1)");
   noise.Validate();
   fusion.Validate();
@@ -130,7 +153,6 @@ class Trainer {
     ColourImages();
     model().colour = fusion::LearnHsvBounds(box_rgb_, box_masks_);
     Samples();
-    Balance();
     model().options = LearnCutoffs(result_.samples, model().options);
     model().cpt = CountSamples(model(), result_.samples, o_.laplace);
     return std::move(result_);
@@ -247,6 +269,7 @@ class Trainer {
     std::uniform_real_distribution<double> unit(0, 1), yaw(-M_PI, M_PI);
     scene_.RemoveBox();
     scene_.RemoveLookalikes();
+    lookalikes_.clear();
     Eigen::Vector3d truth = Eigen::Vector3d::Constant(NAN);
     if (unit(rng_) < o_.present_rate) {
       if (const auto p = SpotInView(v, FramedHalf(v), scene_.box_body)) {
@@ -260,52 +283,63 @@ class Trainer {
       const int n = std::uniform_int_distribution<int>(1, static_cast<int>(kinds.size()))(rng_);
       for (int k = 0; k < n; ++k) {
         const int body = scene_.lookalike_bodies.at(kinds[k]);
-        if (const auto p = SpotInView(v, v.height * tan_half_fov_, body)) scene_.PlaceLookalike(kinds[k], p->x(), p->y(), yaw(rng_));
+        if (const auto p = SpotInView(v, v.height * tan_half_fov_, body)) {
+          scene_.PlaceLookalike(kinds[k], p->x(), p->y(), yaw(rng_));
+          lookalikes_.push_back(*p);
+        }
       }
     }
     return truth;
   }
 
-  // 4. Region samples until each class has samples_per_class (or 40x that many images were taken).
+  // 4. Region samples until each class has samples_per_class, lookalike_share of the absent ones with a
+  // look-alike (or 40x that many images were taken).
   void Samples() {
     const fusion::FusionDetector detector(model());
     const double border = ViewOptions{}.border;
     const int n = o_.samples_per_class, lums = static_cast<int>(o_.luminosities.size());
-    std::vector<ScoreSample> present, absent;
+    const int with_lookalike = static_cast<int>(std::lround(o_.lookalike_share * n));
+    std::vector<ScoreSample> present, lookalike, other;
+    auto enough = [&] {
+      return static_cast<int>(present.size()) >= n && static_cast<int>(lookalike.size()) >= with_lookalike &&
+             static_cast<int>(other.size()) >= n - with_lookalike;
+    };
     int last_percent = -1;
-    for (int i = 0; (static_cast<int>(present.size()) < n || static_cast<int>(absent.size()) < n) && i < 40 * n; ++i) {
+    for (int i = 0; !enough() && i < 40 * n; ++i) {
       const TrainingView& v = kViews[(i / lums) % 6];
       if (i % lums == 0) MoveTo(v.centre, v.height);
       labelled_.light_scale = o_.luminosities[i % lums];
       const Eigen::Vector3d truth = LayOut(v);
       const sim::RgbdFrame frame = Render();
-      for (const ScoreSample& x : ScoreUnits(detector, frame, scene_.arm->camera_pose(), truth, border)) {
-        (x.present ? present : absent).push_back(x);
+      for (const ScoreSample& x : ScoreUnits(detector, frame, scene_.arm->camera_pose(), truth, border, lookalikes_)) {
+        (x.present ? present : x.lookalike ? lookalike : other).push_back(x);
       }
       ++result_.images;
-      const int percent = static_cast<int>(100 * std::min(present.size(), absent.size()) / n);
+      const double filled = std::min({1.0, present.size() / double(n), other.size() / double(n - with_lookalike),
+                                      with_lookalike ? lookalike.size() / double(with_lookalike) : 1.0});
+      const int percent = static_cast<int>(100 * filled);
       if (percent / 10 != last_percent / 10) {
         last_percent = percent;
-        progress_ << "region samples: " << present.size() << " present, " << absent.size() << " absent after "
-                  << result_.images << " images (" << std::min(percent, 100) << "%)\n";
+        progress_ << "region samples: " << present.size() << " present, " << lookalike.size() << " absent with a look-alike, "
+                  << other.size() << " other absent after " << result_.images << " images (" << percent << "%)\n";
       }
     }
-    SEEKSIM_THROW_UNLESS(static_cast<int>(present.size()) >= n && static_cast<int>(absent.size()) >= n,
-                         "training: " << present.size() << " present and " << absent.size() << " absent samples after "
-                                      << result_.images << " images; fewer than " << n << " per class");
+    SEEKSIM_THROW_UNLESS(enough(), "training: " << present.size() << " present, " << lookalike.size() << " look-alike and "
+                                                << other.size() << " other absent samples after " << result_.images
+                                                << " images; " << n << " present and " << n << " absent (" << with_lookalike
+                                                << " with a look-alike) are needed");
     result_.present_seen = static_cast<int>(present.size());
-    result_.absent_seen = static_cast<int>(absent.size());
-    present_ = std::move(present);
-    absent_ = std::move(absent);
+    result_.absent_seen = static_cast<int>(lookalike.size() + other.size());
+    result_.lookalike_seen = static_cast<int>(lookalike.size());
+    Take(present, n);
+    Take(lookalike, with_lookalike);
+    Take(other, n - with_lookalike);
   }
 
-  // Both classes cut to samples_per_class, by a seeded shuffle.
-  void Balance() {
-    for (std::vector<ScoreSample>* c : {&present_, &absent_}) {
-      std::shuffle(c->begin(), c->end(), rng_);
-      c->resize(o_.samples_per_class);
-      result_.samples.insert(result_.samples.end(), c->begin(), c->end());
-    }
+  // `count` of `samples`, chosen by a seeded shuffle, into the balanced set.
+  void Take(std::vector<ScoreSample>& samples, int count) {
+    std::shuffle(samples.begin(), samples.end(), rng_);
+    result_.samples.insert(result_.samples.end(), samples.begin(), samples.begin() + count);
   }
 
   const GreenBoxTrainingOptions& o_;
@@ -318,7 +352,7 @@ class Trainer {
   sim::RenderOptions labelled_;
   GreenBoxTrainingResult result_;
   std::vector<cv::Mat> box_rgb_, box_masks_;      // the box's pixels (labels: training only)
-  std::vector<ScoreSample> present_, absent_;
+  std::vector<Eigen::Vector2d> lookalikes_;        // the look-alikes of the image being laid out
 };
 
 }  // namespace

@@ -14,7 +14,10 @@
 //      sub-regions (the units the search scores), labelled by whether the box
 //      centre is inside; a unit holding only a look-alike is a negative.
 //      Images are taken until each class has `samples_per_class`, then both
-//      classes are cut to that many (seeded): the CPTs are balanced;
+//      classes are cut to that many (seeded): the CPTs are balanced. The
+//      absent class holds `lookalike_share` units with a look-alike (about
+//      what 1-3 look-alikes in the workspace give the search's regions), the
+//      rest empty or clutter;
 //   5. the discretization cut-offs, learned from those samples' quantiles
 //      (LearnLevelThresholds), and the CPT counts under them.
 
@@ -35,7 +38,8 @@ struct GreenBoxTrainingOptions {
   int width = 640;
   int height = 480;
   double laplace = 1.0;                            // CPT smoothing; 0: the paper's plain counts
-  double lookalike_rate = 0.5;                     // fraction of images with 1-3 look-alikes in view
+  double lookalike_rate = 0.7;                     // fraction of images with 1-3 look-alikes in view
+  double lookalike_share = 1.0 / 3;                // fraction of the absent samples that hold a look-alike
   double present_rate = 0.8;                       // fraction of images with the box in view
   sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::StMc33();  // on every training image
   detector::fusion::FusionOptions fusion;          // all but the cut-offs, which training learns
@@ -45,6 +49,8 @@ struct GreenBoxTrainingOptions {
 struct ScoreSample {
   detector::fusion::SensorScores scores;
   bool present = false;
+  bool lookalike = false;      // a look-alike's centre is in the unit (an absent unit may hold one too)
+  double view_height = 0;      // m, the camera above the floor
 };
 
 struct GreenBoxTrainingResult {
@@ -52,14 +58,22 @@ struct GreenBoxTrainingResult {
   std::vector<ScoreSample> samples;                // the balanced samples the CPTs count
   int images = 0;
   int present_seen = 0, absent_seen = 0;           // region samples before balancing
+  int lookalike_seen = 0;                          // absent ones holding a look-alike, before balancing
 };
 
 GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& options, std::ostream& progress);
 
 // The units one labelled image scores: its framed region (camera height x tan(fovy/2) - border) and
-// its four sub-regions, each labelled by whether `truth` (NaN: absent) is inside.
+// its four sub-regions, each labelled by whether `truth` (NaN: absent) is in its catchment (the unit
+// grown by ViewOptions::catch_margin, as the detector lets an object belong to it), and whether one of
+// `lookalikes` (their centres) is.
 std::vector<ScoreSample> ScoreUnits(const detector::fusion::FusionDetector& detector, const sim::SensorFrame& frame,
-                                    const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border);
+                                    const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border,
+                                    const std::vector<Eigen::Vector2d>& lookalikes = {});
+
+// The samples as CSV (colour, shape, texture, present, lookalike, view_height_m), one a line: what the
+// cut-offs and CPTs were learned from, for a user to study or learn them otherwise.
+std::string SamplesCsv(const std::vector<ScoreSample>& samples);
 
 // Step 5 on its own: every sensor's cut-offs learned from the samples' quantiles.
 detector::fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& samples, detector::fusion::FusionOptions base);

@@ -32,24 +32,48 @@ Eigen::Isometry3d ArmRegionAnalyzer::ViewPose(const Eigen::Vector2d& centre, dou
   return LookDownPose(centre, height, floor_z_);
 }
 
+sim::CameraIntrinsics ArmRegionAnalyzer::Intrinsics() const {
+  return sim::CameraIntrinsics::FromFovy(world_->model().cam_fovy[world_->camera_id(arm_->camera())] * M_PI / 180,
+                                         options_.width, options_.height);
+}
+
 double ArmRegionAnalyzer::ViewHeight(const Region& region) const {
-  const sim::CameraIntrinsics K = sim::CameraIntrinsics::FromFovy(
-      world_->model().cam_fovy[world_->camera_id(arm_->camera())] * M_PI / 180, options_.width, options_.height);
-  // The image's shorter (vertical) field of view must hold the region's longer side: IK picks the roll.
-  const double h = (region.max_half() + options_.border) / std::tan(K.vertical_fov() / 2);
+  const double h = (region.max_half() + options_.border) / std::tan(Intrinsics().vertical_fov() / 2);
   return std::clamp(h, options_.min_height, options_.max_height);
 }
 
-ArmRegionAnalyzer::Shot ArmRegionAnalyzer::Capture(const Eigen::Vector2d& centre, double height) {
-  Shot shot;
-  const Eigen::Vector3d before = arm_->camera_pose().translation();
+double ArmRegionAnalyzer::FramingHeight(const Region& region, const Eigen::Isometry3d& X_BC) const {
+  const sim::CameraIntrinsics K = Intrinsics();
+  const Eigen::Vector2d half = region.half + Eigen::Vector2d::Constant(options_.border);
+  // The region's half extents along the image's u and v axes (the camera's x and y, in the floor plane).
+  auto extent = [&](const Eigen::Vector3d& axis) { return half.x() * std::abs(axis.x()) + half.y() * std::abs(axis.y()); };
+  const double along_u = extent(X_BC.linear().col(0)), along_v = extent(X_BC.linear().col(1));
+  const double h = std::max(along_u * K.fx / (0.5 * K.width), along_v * K.fy / (0.5 * K.height));
+  return std::clamp(h, options_.min_height, options_.max_height);
+}
+
+sim::IkResult ArmRegionAnalyzer::Reach(const Eigen::Vector2d& centre, double height) const {
   sim::IkOptions ik = options_.ik;
   ik.free_roll = true;
   sim::IkResult solution;
-  // Lower the view in 5 cm steps until the arm can reach it.
   for (double h = height; h >= options_.min_height - 1e-9; h -= 0.05) {
     solution = arm_->SolveIk(ViewPose(centre, h), ik);
     if (solution.solved()) break;
+  }
+  return solution;
+}
+
+ArmRegionAnalyzer::Shot ArmRegionAnalyzer::Capture(const Eigen::Vector2d& centre, double height, const Region* framed) {
+  Shot shot;
+  const Eigen::Vector3d before = arm_->camera_pose().translation();
+  sim::IkResult solution = Reach(centre, height);
+  if (solution.solved() && framed) {
+    // The roll the IK chose decides how much of the image the region spans: frame it at that roll.
+    const double h = FramingHeight(*framed, arm_->CameraPoseAt(solution.q));
+    if (std::abs(h - height) > 0.01) {
+      const sim::IkResult framing = Reach(centre, h);
+      if (framing.solved()) solution = framing;
+    }
   }
   if (!solution.solved()) {
     shot.message = "view above (" + std::to_string(centre.x()) + ", " + std::to_string(centre.y()) + ") " +
@@ -92,7 +116,7 @@ detector::fusion::FusionDetector::Prepared ArmRegionAnalyzer::Prepare(const Shot
 
 RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vector<Region>& children) {
   RegionAnalysis a;
-  Shot shot = Capture(region.centre, ViewHeight(region));
+  Shot shot = Capture(region.centre, ViewHeight(region), &region);
   a.time_s = shot.time_s;
   a.travel_m = shot.travel_m;
   if (!shot.ok) {
@@ -103,10 +127,11 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
   try {
     const auto prepared = Prepare(shot);
     const sim::CameraIntrinsics& K = shot.frame.intrinsics;
-    const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, K, shot.X_BC_reported);
-    a.evidence = detector_->Likelihoods(detector_->Score(prepared, roi));
+    const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, K, shot.X_BC_reported, options_.catch_margin);
+    a.scores = detector_->Score(prepared, roi);
+    a.evidence = detector_->Likelihoods(*a.scores);
     for (const Region& child : children) {
-      const detector::fusion::ImageRegion child_roi = RegionRoi(child, floor_z_, K, shot.X_BC_reported);
+      const detector::fusion::ImageRegion child_roi = RegionRoi(child, floor_z_, K, shot.X_BC_reported, options_.catch_margin);
       a.child_evidence.push_back(detector_->Likelihoods(detector_->Score(prepared, child_roi)));
     }
     a.location = detector_->Localize(prepared, roi);

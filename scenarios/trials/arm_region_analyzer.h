@@ -1,8 +1,9 @@
 #pragma once
 // The closed-loop RegionAnalyzer: for each region, a camera pose above its
 // centre looking straight down from the height at which the region (plus
-// half a box) fills the vertical field of view; the arm's IK (free roll)
-// and physics take the camera there; the frame is rendered with the sensor
+// half a box) fills the image as the arm's IK (free roll) turns it: the
+// region's extents along the image's axes against the two fields of view;
+// the arm's IK and physics take the camera there; the frame is rendered with the sensor
 // model and scored by the fusion detector with the pose the arm reports.
 
 #include <cstdint>
@@ -30,7 +31,10 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
 
   // The camera pose (optical frame) that frames `region`, before IK.
   Eigen::Isometry3d ViewPose(const Eigen::Vector2d& centre, double height_above_floor) const;
+  // The first guess, before the roll is known: the vertical field of view holds the region's longer side.
   double ViewHeight(const Region& region) const;
+  // The height at which `region` plus the border fits the image of a camera turned as X_BC is.
+  double FramingHeight(const Region& region, const Eigen::Isometry3d& X_BC) const;
   int snapshots() const { return snapshots_; }
 
  protected:
@@ -46,8 +50,12 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
     Eigen::Isometry3d X_BC_reported;
     double time_s = 0, travel_m = 0;
   };
-  // Moves the camera to look down at `centre` from `height` (lower if unreachable) and renders.
-  Shot Capture(const Eigen::Vector2d& centre, double height);
+  // Moves the camera to look down at `centre` from `height` (lower if unreachable) and renders; with
+  // `framed`, from the height that frames it as the IK turns the camera.
+  Shot Capture(const Eigen::Vector2d& centre, double height, const Region* framed = nullptr);
+  // IK for a view down at `centre` from `height`, lowered in 5 cm steps until reachable.
+  sim::IkResult Reach(const Eigen::Vector2d& centre, double height) const;
+  sim::CameraIntrinsics Intrinsics() const;
   // The detector's work on a shot, with the injected detector fault drawn first.
   detector::fusion::FusionDetector::Prepared Prepare(const Shot& shot);
 

@@ -44,6 +44,9 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
     j["steps"].push_back({{"x", s.region.centre.x()}, {"y", s.region.centre.y()}, {"half", {s.region.half.x(), s.region.half.y()}},
                           {"depth", s.region.depth}, {"outcome", planner::RegionOutcomeName(s.outcome)},
                           {"probability", s.probability}, {"message", s.message}});
+    if (s.scores) {
+      j["steps"].back()["scores"] = {{"colour", s.scores->colour}, {"shape", s.scores->shape}, {"texture", s.scores->texture}};
+    }
   }
   return j;
 }
