@@ -32,10 +32,12 @@ struct SilhouetteResiduals {
   const std::vector<BoxObservation>* views;
   const std::vector<std::vector<cv::Point2d>>* points;  // per view, the points in use
   BoxDimensions box;
-  int count = 0;
+  int count = 0;               // outline points
+  double standing_z = NAN;     // the centre's height on the floor, when the prior is on
+  double prior_weight = 0;     // px per metre of the prior's residual
 
   int inputs() const { return 4; }
-  int values() const { return count; }
+  int values() const { return count + (std::isfinite(standing_z) ? 1 : 0); }
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
     const BoxPose pose = PoseOf(x);
     int k = 0;
@@ -43,6 +45,7 @@ struct SilhouetteResiduals {
       const std::vector<cv::Point2d> hull = ProjectSilhouette(pose, box, (*views)[v].X_BC, (*views)[v].K);
       for (const cv::Point2d& p : (*points)[v]) f[k++] = hull.empty() ? 1e3 : SignedDistance(hull, p);
     }
+    if (std::isfinite(standing_z)) f[k] = prior_weight * (x[2] - standing_z);
     return 0;
   }
 };
@@ -67,10 +70,23 @@ struct Pass {
   bool converged = false;
 };
 
-Pass Minimize(const std::vector<BoxObservation>& views, const std::vector<std::vector<cv::Point2d>>& points,
-              const BoxDimensions& box, Eigen::VectorXd x, int max_iterations) {
+// The residuals of `points` with the floor prior of `o`, if any.
+SilhouetteResiduals Residuals(const std::vector<BoxObservation>& views, const std::vector<std::vector<cv::Point2d>>& points,
+                              const BoxDimensions& box, const BoxFitOptions& o) {
   SilhouetteResiduals f{&views, &points, box, 0};
   for (const auto& p : points) f.count += static_cast<int>(p.size());
+  if (std::isfinite(o.floor_z)) {
+    f.standing_z = o.floor_z + box.height / 2;
+    // One residual as heavy as all the points: sqrt(count) px for each sigma off.
+    f.prior_weight = std::sqrt(static_cast<double>(std::max(1, f.count))) / o.floor_sigma_m;
+  }
+  return f;
+}
+
+Pass Minimize(const std::vector<BoxObservation>& views, const std::vector<std::vector<cv::Point2d>>& points,
+              const BoxDimensions& box, Eigen::VectorXd x, const BoxFitOptions& o) {
+  SilhouetteResiduals f = Residuals(views, points, box, o);
+  const int max_iterations = o.max_iterations;
   Eigen::NumericalDiff<SilhouetteResiduals, Eigen::Central> diff(f, 1e-6);
   Eigen::LevenbergMarquardt<decltype(diff)> lm(diff);
   lm.parameters.maxfev = max_iterations * 10;
@@ -161,13 +177,22 @@ BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions&
     total += static_cast<int>(points.back().size());
   }
   SEEKSIM_THROW_UNLESS(total >= 6, "FitBoxPose: " << total << " usable outline points (at least 6 needed)");
+  SEEKSIM_THROW_UNLESS(std::isnan(o.floor_z) || (std::isfinite(o.floor_z) && o.floor_sigma_m > 0),
+                       "FitBoxPose: floor_z = " << o.floor_z << ", floor_sigma_m = " << o.floor_sigma_m << " (finite, and a sigma > 0)");
+  Eigen::Vector3d start = initial.centre_B;
+  if (std::isfinite(o.floor_z)) {
+    // Slide the start along the first view's ray through it to the height where the box stands.
+    const Eigen::Vector3d eye = views.front().X_BC.translation(), ray = start - eye;
+    const double standing = o.floor_z + box.height / 2;
+    if (std::abs(ray.z()) > 1e-6 && (standing - eye.z()) / ray.z() > 0) start = eye + ray * ((standing - eye.z()) / ray.z());
+  }
   Eigen::VectorXd x(4);
-  x << initial.centre_B.x(), initial.centre_B.y(), initial.centre_B.z(), initial.yaw;
-  Pass pass = Minimize(views, points, box, x, o.max_iterations);
+  x << start.x(), start.y(), start.z(), initial.yaw;
+  Pass pass = Minimize(views, points, box, x, o);
 
   // Second pass without the outliers of the first.
-  SilhouetteResiduals f{&views, &points, box, total};
-  Eigen::VectorXd r(total);
+  SilhouetteResiduals f = Residuals(views, points, box, o);
+  Eigen::VectorXd r(f.values());
   f(pass.x, r);
   std::vector<double> magnitudes(r.data(), r.data() + total);
   std::nth_element(magnitudes.begin(), magnitudes.begin() + total / 2, magnitudes.end(),
@@ -180,7 +205,7 @@ BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions&
       if (std::abs(r[k++]) <= cut) kept[v].push_back(p), ++kept_total;
     }
   }
-  if (kept_total >= 6 && kept_total < total) pass = Minimize(views, kept, box, pass.x, o.max_iterations);
+  if (kept_total >= 6 && kept_total < total) pass = Minimize(views, kept, box, pass.x, o);
   else kept = points, kept_total = total;
 
   BoxFit fit;
@@ -189,7 +214,7 @@ BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions&
   fit.converged = pass.converged;
   fit.points = kept_total;
   fit.views = static_cast<int>(views.size());
-  SilhouetteResiduals g{&views, &kept, box, kept_total};
+  SilhouetteResiduals g{&views, &kept, box, kept_total};  // the outline alone, without the prior
   Eigen::VectorXd rk(kept_total);
   g(pass.x, rk);
   fit.rms_px = std::sqrt(rk.squaredNorm() / kept_total);

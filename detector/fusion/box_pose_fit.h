@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -52,6 +53,12 @@ struct BoxFitOptions {
   double border_px = 2;            // outline points this close to the image border are not the box's edge
   double trim_px = 3;              // second pass: drop points farther than max(trim_px, 3 x median)
   int max_iterations = 60;
+  // The box stands on a known floor (its centre half a height above floor_z, base frame): a prior on
+  // the centre's height with this sigma, weighted as much as all the outline points together, so
+  // that a partly hidden blob, whose size says little about its distance, is fitted where the box
+  // can be. NaN: no prior (the height from the views alone).
+  double floor_z = NAN;
+  double floor_sigma_m = 0.005;
 };
 
 // The 8 corners of the box at `pose`.
@@ -65,6 +72,7 @@ std::vector<cv::Point2d> ProjectSilhouette(const BoxPose& pose, const BoxDimensi
 double SignedDistance(const std::vector<cv::Point2d>& convex, const cv::Point2d& p);
 
 // Step 1: Algorithm 3's distance along the blob centre's ray, and the blob's axis as yaw.
+// (The fit below starts from it, slid along the same ray to the floor's height when it knows the floor.)
 BoxPose TriangleSimilarityPose(const BoxObservation& view, const BoxDimensions& box, double focal_px);
 // Step 2 from `initial`. Throws seeksim::Error on no view or an outline of fewer than 6 points.
 BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions& box, const BoxPose& initial,

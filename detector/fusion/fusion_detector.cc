@@ -20,6 +20,8 @@ void FusionOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(std::isfinite(floor_z), "floor_z = " << floor_z << " must be finite");
   SEEKSIM_THROW_UNLESS(min_blob_fraction > 0 && min_blob_fraction < 1,
                        "min_blob_fraction = " << min_blob_fraction << " must be in (0, 1)");
+  SEEKSIM_THROW_UNLESS(std::isfinite(floor_sigma_m) && floor_sigma_m >= 0,
+                       "floor_sigma_m = " << floor_sigma_m << " must be >= 0");
 }
 
 std::vector<cv::Mat> GreyTemplates(const std::vector<cv::Mat>& rgb) {
@@ -179,7 +181,7 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
   if (c.view.outline.size() < 8) return c;
   const double focal = model_.focal_px > 0 ? model_.focal_px : frame.intrinsics.fx;
   c.guess = TriangleSimilarityPose(c.view, model_.box, focal);
-  c.fit = FitBoxPose({c.view}, model_.box, c.guess);
+  c.fit = FitBoxPose({c.view}, model_.box, c.guess, FitOptions());
   c.silhouette = ProjectSilhouette(c.fit.pose, model_.box, X_BC, frame.intrinsics);
   std::array<cv::Point2d, 4> face;
   const Eigen::Isometry3d X_CB = X_BC.inverse();
@@ -198,6 +200,15 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
   c.shape = shape_.Score(keypoints, c.mask, bounds, c.silhouette, cv::contourArea(quad), frame.rgb.size());
   c.texture = texture_.Score(grey, face);
   return c;
+}
+
+BoxFitOptions FusionDetector::FitOptions() const {
+  BoxFitOptions o;
+  if (model_.options.floor_sigma_m > 0) {
+    o.floor_z = model_.options.floor_z;
+    o.floor_sigma_m = model_.options.floor_sigma_m;
+  }
+  return o;
 }
 
 const Candidate* FusionDetector::Best(const Prepared& p, const ImageRegion& region) const {
@@ -292,7 +303,7 @@ BoxEstimate FusionDetector::Refit(const BoxEstimate& estimate, const std::vector
   BoxEstimate e = estimate;
   e.views.insert(e.views.end(), more.begin(), more.end());
   if (e.views.empty()) return e;
-  const BoxFit fit = FitBoxPose(e.views, model_.box, BoxPose{estimate.centre_B, estimate.yaw});
+  const BoxFit fit = FitBoxPose(e.views, model_.box, BoxPose{estimate.centre_B, estimate.yaw}, FitOptions());
   e.centre_B = fit.pose.centre_B;
   e.yaw = fit.pose.yaw;
   e.fit_rms_px = fit.rms_px;

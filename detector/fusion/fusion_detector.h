@@ -40,6 +40,7 @@ struct FusionOptions {
   LevelThresholds texture{0.65, 0.75, 0.85};
   double floor_z = 0.0;                 // m, workspace plane in the base frame (a fact of the set-up)
   double min_blob_fraction = 0.15;      // smallest box blob, fraction of the expected area
+  double floor_sigma_m = 0.005;         // the pose fit's prior that the box stands on the floor (0: none)
   void Validate() const;
 };
 
@@ -133,6 +134,7 @@ class FusionDetector {
                     const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label, const cv::Rect& bounds) const;
   const Candidate* Best(const Prepared& prepared, const ImageRegion& region) const;
   std::optional<BoxEstimate> FromDepth(const Prepared& prepared, const Candidate& candidate) const;
+  BoxFitOptions FitOptions() const;
 
   FusionModel model_;
   ShapeSensor shape_;
