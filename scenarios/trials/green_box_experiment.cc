@@ -78,12 +78,15 @@ void GreenBoxExperiment::PrepareGrid(const std::vector<std::string>& names, std:
   if (cpt_frames_ || std::none_of(names.begin(), names.end(), [](const std::string& n) { return IsDetectorParameter(n); })) return;
   cpt_frames_ = std::make_shared<const GreenBoxLabelledFrames>(LoadGreenBoxFrames(cpt_dataset_));
   progress << "  " << cpt_dataset_ << ": " << cpt_frames_->frames.size() << " training frames for the CPTs\n";
+  base_model_ = std::make_shared<const detector::fusion::FusionModel>(LoadModel());
 }
 
 std::unique_ptr<Experiment> GreenBoxExperiment::At(const std::vector<ParameterValue>& point) const {
   GreenBoxTrialOptions o = options_;
   o.out_dir.clear();
-  detector::fusion::FusionModel check;  // the cut-offs and bounds validated on the defaults' other values
+  // The cut-offs and bounds validated with the other values of the model the points change.
+  detector::fusion::FusionModel check;
+  if (base_model_) check = *base_model_;
   std::vector<ParameterValue> detector_point;
   for (const ParameterValue& p : point) {
     ApplySearchParameter(o, p.name, p.value);
@@ -97,11 +100,11 @@ std::unique_ptr<Experiment> GreenBoxExperiment::At(const std::vector<ParameterVa
   copy->detector_point_ = std::move(detector_point);
   copy->cpt_dataset_ = cpt_dataset_;
   copy->cpt_frames_ = cpt_frames_;
+  copy->base_model_ = base_model_;
   return copy;
 }
 
-void GreenBoxExperiment::Prepare() {
-  if (scene_) return;
+detector::fusion::FusionModel GreenBoxExperiment::LoadModel() const {
   std::string model_dir = options_.model_dir;
   if (model_dir.empty()) {
     // The detector trained for this camera by this build, trained now on first use.
@@ -111,7 +114,12 @@ void GreenBoxExperiment::Prepare() {
     train.noise = options_.view.noise;
     model_dir = CachedGreenBoxModel(train, DefaultCacheRoot(), std::cerr);
   }
-  detector::fusion::FusionModel model = detector::fusion::FusionModel::Load(model_dir);
+  return detector::fusion::FusionModel::Load(model_dir);
+}
+
+void GreenBoxExperiment::Prepare() {
+  if (scene_) return;
+  detector::fusion::FusionModel model = base_model_ ? *base_model_ : LoadModel();
   if (!detector_point_.empty()) {
     // The cut-offs decide which level each score falls in, so the CPTs are counted again with them.
     for (const ParameterValue& p : detector_point_) ApplyDetectorParameter(model, p.name, p.value);

@@ -66,6 +66,10 @@ class GreenBoxExperiment final : public Experiment {
   std::vector<ParameterValue> detector_point_;                // applied to the model on Prepare
   std::string cpt_dataset_;
   std::shared_ptr<const GreenBoxLabelledFrames> cpt_frames_;  // cpt_dataset_'s frames, once read
+  // The detector the trials start from, read once by PrepareGrid when a point changes it (its other
+  // cut-offs decide which points are valid).
+  std::shared_ptr<const detector::fusion::FusionModel> base_model_;
+  detector::fusion::FusionModel LoadModel() const;
   std::unique_ptr<detector::fusion::FusionDetector> detector_;
   std::unique_ptr<planner::SearchPolicy> policy_;
   std::unique_ptr<GreenBoxScene> scene_;

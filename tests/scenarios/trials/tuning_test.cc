@@ -140,13 +140,18 @@ TEST(TuningTest, OneAndTwoWorkersGiveTheSameCsv) {
   EXPECT_NE(pclose(pipe), 0);
   EXPECT_THAT(error, ::testing::HasSubstr("give --dataset"));
   Seeksim("generate --scenario st12_green_box --frames 8 --width 320 --height 240 --quiet --out " + dir + "/ds");
+  // One value below the colour test's learned "likely" cut-off (not a valid discretization, left out)
+  // and 1, valid whatever training learned.
+  const double likely = nlohmann::json::parse(Read(model + "/model.json"))["thresholds"]["colour"]["likely"];
+  std::ostringstream below;
+  below << likely / 2;
   const std::string cut = Seeksim("tune --scenario st12_green_box --model " + model + " --dataset " + dir +
-                                  "/ds --param colour_found=0.3,0.8 --param hsv_lower_s=40 --trials 1 --out " + dir + "/cut");
-  // 0.3 lies below the colour test's "likely" cut-off (0.4): not a valid discretization, left out.
-  EXPECT_THAT(cut, ::testing::HasSubstr("left out: colour_found=0.3 hsv_lower_s=40"));
+                                  "/ds --param colour_found=" + below.str() + ",1 --param hsv_lower_s=40 --trials 1 --out " +
+                                  dir + "/cut");
+  EXPECT_THAT(cut, ::testing::HasSubstr("left out: colour_found=" + below.str() + " hsv_lower_s=40"));
   EXPECT_THAT(cut, ::testing::HasSubstr("8 training frames for the CPTs"));
   const std::string csv2 = Read(dir + "/cut/tune.csv");
-  EXPECT_EQ(std::count(csv2.begin(), csv2.end(), '\n'), 2) << csv2;  // header + the 0.8 point
+  EXPECT_EQ(std::count(csv2.begin(), csv2.end(), '\n'), 2) << csv2;  // header + the point at 1
   EXPECT_EQ(csv2.rfind("colour_found,hsv_lower_s,success_rate", 0), 0u) << csv2;
 }
 
