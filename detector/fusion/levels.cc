@@ -74,6 +74,20 @@ LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<do
       }
     }
   }
+  // Each cut-off to the middle of the stretch of grid over which, the others held, the information
+  // stays within 0.1% of the best: the middle of the valley between two clusters, not its edge.
+  for (int k = 0; k < 3; ++k) {
+    size_t at[3] = {cut[0], cut[1], cut[2]};
+    const size_t lowest = k == 0 ? 0 : cut[k - 1] + 1, highest = k == 2 ? grid.size() - 1 : cut[k + 1] - 1;
+    size_t from = cut[k], to = cut[k];
+    auto close = [&](size_t g) {
+      at[k] = g;
+      return Information(p, q, at[0], at[1], at[2]) >= best - 1e-3 * std::abs(best);
+    };
+    while (from > lowest && close(from - 1)) --from;
+    while (to < highest && close(to + 1)) ++to;
+    cut[k] = (from + to) / 2;
+  }
   double t[3] = {grid[cut[0]], grid[cut[1]], grid[cut[2]]};
   t[2] = std::max(t[2], Quantile(absent, 0.995) + 0.001);
   t[0] = std::clamp(t[0], 0.001, 0.998);

@@ -29,7 +29,9 @@ Level Discretize(double score, const LevelThresholds& thresholds);
 // mutual information between level and class, each class weighing the same).
 // Scores strictly inside (0, 1) count smoothed by a Gaussian of `smoothing`,
 // so that a cut falls in the valley between two clusters of scores (the box's
-// print and a look-alike's) rather than against the last sample of one; 0
+// print and a look-alike's); then each cut-off moves to the middle of the
+// stretch over which the information stays within 0.1% of the best, so that
+// it lies mid-valley rather than against the last sample of one cluster; 0
 // and 1 are exact. Then Found is kept at least 0.001 above the absent 99.5%
 // (at most one absent sample in 200 is Found, even when a look-alike shares a
 // score with far views of the target), and each cut-off at least 0.001 above

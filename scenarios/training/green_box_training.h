@@ -15,9 +15,11 @@
 //      centre is inside; a unit holding only a look-alike is a negative.
 //      Images are taken until each class has `samples_per_class`, then both
 //      classes are cut to that many (seeded): the CPTs are balanced. The
-//      absent class holds `lookalike_share` units with a look-alike (about
-//      what 1-3 look-alikes in the workspace give the search's regions), the
-//      rest empty or clutter;
+//      absent class holds `lookalike_share` units with a look-alike, the rest
+//      empty or clutter: enough look-alikes for the absent row to describe
+//      them (with a third, a box printed otherwise still passed for the box
+//      in 2 of 40 trials), while empty regions stay rejected because the
+//      present row has almost nothing where they score;
 //   5. the discretization cut-offs, learned from those samples' quantiles
 //      (LearnLevelThresholds), and the CPT counts under them.
 
@@ -39,7 +41,7 @@ struct GreenBoxTrainingOptions {
   int height = 480;
   double laplace = 1.0;                            // CPT smoothing; 0: the paper's plain counts
   double lookalike_rate = 0.7;                     // fraction of images with 1-3 look-alikes in view
-  double lookalike_share = 1.0 / 3;                // fraction of the absent samples that hold a look-alike
+  double lookalike_share = 0.6;                    // fraction of the absent samples that hold a look-alike
   double present_rate = 0.8;                       // fraction of images with the box in view
   sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::StMc33();  // on every training image
   detector::fusion::FusionOptions fusion;          // all but the cut-offs, which training learns

@@ -42,6 +42,29 @@ class ScriptedAnalyzer final : public RegionAnalyzer {
   std::optional<Eigen::Vector2d> target_;
 };
 
+TEST(RegionRoiTest, AnObjectOnTheEdgeBelongsToBothNeighboursWithinTheCatchment) {
+  const sim::CameraIntrinsics K = sim::CameraIntrinsics::FromFovy(45 * M_PI / 180, 640, 480);
+  const Eigen::Isometry3d X_BC = LookDownPose({0.0, 0.0}, 0.8, 0.0);
+  Region left, right;
+  left.centre = {-0.1, 0.0};
+  right.centre = {0.1, 0.0};
+  left.half = right.half = Eigen::Vector2d(0.1, 0.1);
+  const auto at = [&](double x, double y) {
+    const auto uv = K.Project(X_BC.inverse() * Eigen::Vector3d(x, y, 0));
+    return cv::Point2f(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
+  };
+  const auto strict_left = RegionRoi(left, 0.0, K, X_BC), strict_right = RegionRoi(right, 0.0, K, X_BC);
+  const auto wide_left = RegionRoi(left, 0.0, K, X_BC, 0.03), wide_right = RegionRoi(right, 0.0, K, X_BC, 0.03);
+  // 1 cm right of the shared edge: only the right region holds it; within 3 cm both catch it.
+  EXPECT_FALSE(strict_left.Catches(at(0.01, 0.0)));
+  EXPECT_TRUE(strict_right.Catches(at(0.01, 0.0)));
+  EXPECT_TRUE(wide_left.Catches(at(0.01, 0.0)));
+  EXPECT_TRUE(wide_right.Catches(at(0.01, 0.0)));
+  EXPECT_FALSE(wide_left.Catches(at(0.05, 0.0)));
+  // The catchment leaves the footprint (what colour is counted over) as it was.
+  EXPECT_EQ(wide_left.polygon, strict_left.polygon);
+}
+
 TEST(RegionSearchTest, DefaultOptionsAreValid) { EXPECT_NO_THROW(SearchOptions().Validate()); }
 
 TEST(RegionSearchTest, BestFirstDescendsTowardsTheObjectAndRespectsMaxDepth) {

@@ -90,6 +90,30 @@ TEST(BoxPoseFitTest, AHiddenCornerIsTrimmedAway) {
   EXPECT_LT(fit.points, 48);  // the occluded edge's points were dropped
 }
 
+TEST(BoxPoseFitTest, TheFloorPriorFitsAHalfHiddenFarBoxWhereItCanStand) {
+  // Seen from 0.85 m with half its blob hidden (under a bench), the outline alone leaves the distance
+  // loose; knowing the box stands on the floor pins it.
+  const BoxPose truth{Eigen::Vector3d(0.22, 0.08, 0.025), 0.7};
+  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, 0.0}, 0.85, 0.0);
+  const BoxObservation whole = View(truth, X_BC);
+  std::vector<cv::Point2f> pts;
+  for (const cv::Point2d& p : whole.outline) pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  const cv::Rect box = cv::boundingRect(pts);
+  const BoxObservation half = View(truth, X_BC, cv::Rect(box.x, box.y, box.width / 2, box.height + 1));
+  const BoxPose start = TriangleSimilarityPose(half, kBox, Camera().fx);
+  BoxFitOptions on_floor;
+  on_floor.floor_z = 0.0;
+  const BoxFit fit = FitBoxPose({half}, kBox, start, on_floor);
+  EXPECT_NEAR(fit.pose.centre_B.z(), truth.centre_B.z(), 0.002);
+  EXPECT_LT((fit.pose.centre_B - truth.centre_B).norm(), 0.006) << fit.pose.centre_B.transpose();
+  EXPECT_LT((fit.pose.centre_B - truth.centre_B).norm(),
+            (FitBoxPose({half}, kBox, start).pose.centre_B - truth.centre_B).norm());
+  BoxFitOptions bad;
+  bad.floor_z = 0.0;
+  bad.floor_sigma_m = 0;
+  EXPECT_THROW(FitBoxPose({half}, kBox, start, bad), Error);
+}
+
 TEST(BoxPoseFitTest, NoViewOrTooFewPointsAreErrors) {
   EXPECT_THROW(FitBoxPose({}, kBox, BoxPose{}), Error);
   BoxObservation v;

@@ -116,6 +116,27 @@ TEST(LevelsTest, CutOffsAreLearnedFromTheSamplesQuantiles) {
   EXPECT_THROW(LearnLevelThresholds(present, {}), Error);
 }
 
+TEST(LevelsTest, FoundFallsInTheValleyBetweenALookalikeClusterAndTheTarget) {
+  // Present: the target's print (0.85-1.0), a few far views (0.25-0.35). Absent: empty regions (0) and
+  // look-alikes scoring up to 0.33. Found must lie between the look-alikes and the print, not against
+  // the last look-alike; Rejected keeps the zeros.
+  std::vector<double> present, absent;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> print(0.85, 1.0), far(0.25, 0.35), lookalike(0.05, 0.33);
+  for (int i = 0; i < 1000; ++i) {
+    present.push_back(i % 20 ? print(rng) : far(rng));
+    absent.push_back(i % 3 ? 0.0 : lookalike(rng));
+  }
+  const LevelThresholds t = LearnLevelThresholds(present, absent);
+  EXPECT_GT(t.found, 0.40);
+  EXPECT_LT(t.found, 0.80);
+  EXPECT_GT(t.unlikely, 0.0);
+  EXPECT_EQ(Discretize(0.0, t), Level::kRejected);
+  EXPECT_EQ(Discretize(0.9, t), Level::kFound);
+  EXPECT_NE(Discretize(0.3, t), Level::kFound);
+  EXPECT_THROW(LearnLevelThresholds(present, absent, 0.0), Error);
+}
+
 TEST(EvidenceTest, PosteriorIsEquationFiveWithTheGivenPrior) {
   const Evidence e{0.8, 0.1};
   EXPECT_NEAR(e.Posterior(0.5), 0.8 / 0.9, 1e-12);

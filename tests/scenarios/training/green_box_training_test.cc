@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <sstream>
 
@@ -31,6 +33,15 @@ TEST(GreenBoxTrainingTest, SamplesAreBalancedAndTheCutOffsComeFromThem) {
   EXPECT_EQ(static_cast<int>(r.samples.size()), 120);
   EXPECT_GE(r.present_seen, 60);
   EXPECT_GE(r.absent_seen, 60);
+  // 60% of the absent samples hold a look-alike (Small() keeps the default share).
+  int lookalike_absent = 0;
+  for (const ScoreSample& s : r.samples) lookalike_absent += !s.present && s.lookalike;
+  EXPECT_EQ(lookalike_absent, 36);
+  EXPECT_GE(r.lookalike_seen, 36);
+  // samples.csv: a header and one line a sample, the same scores.
+  const std::string csv = SamplesCsv(r.samples);
+  EXPECT_EQ(csv.rfind("colour,shape,texture,present,lookalike,view_height_m\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 121);
   // Every CPT row counts its class's 60 samples; the cut-offs are the ones its samples give.
   for (int s = 0; s < detector::fusion::kNumSensors; ++s) {
     for (int o = 0; o < 2; ++o) {
@@ -57,7 +68,9 @@ TEST(GreenBoxTrainingTest, BadOptionsAreErrorsBeforeAnyRendering) {
   for (auto bad : {+[](GreenBoxTrainingOptions& x) { x.samples_per_class = 5; },
                    +[](GreenBoxTrainingOptions& x) { x.laplace = -1; },
                    +[](GreenBoxTrainingOptions& x) { x.luminosities = {}; },
-                   +[](GreenBoxTrainingOptions& x) { x.lookalike_rate = 2; }}) {
+                   +[](GreenBoxTrainingOptions& x) { x.lookalike_rate = 2; },
+                   +[](GreenBoxTrainingOptions& x) { x.lookalike_share = 1; },
+                   +[](GreenBoxTrainingOptions& x) { x.lookalike_rate = 0; }}) {
     GreenBoxTrainingOptions b = Small();
     bad(b);
     EXPECT_THROW(TrainGreenBox(b, log), Error);
