@@ -31,6 +31,13 @@ BoxObservation View(const BoxPose& pose, const Eigen::Isometry3d& X_BC, const cv
   return v;
 }
 
+// The bounding box of a view's outline (image pixels).
+cv::Rect OutlineBounds(const BoxObservation& view) {
+  std::vector<cv::Point2f> pts;
+  for (const cv::Point2d& p : view.outline) pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  return cv::boundingRect(pts);
+}
+
 double YawError(double a, double b) { return std::abs(std::remainder(a - b, M_PI)); }
 
 TEST(BoxPoseFitTest, SignedDistanceIsPositiveInsideAndZeroOnTheBoundary) {
@@ -81,9 +88,7 @@ TEST(BoxPoseFitTest, AHiddenCornerIsTrimmedAway) {
   const BoxPose truth{Eigen::Vector3d(0.30, 0.0, 0.025), 0.2};
   const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, 0.0}, 0.40, 0.0);
   const BoxObservation whole = View(truth, X_BC);
-  std::vector<cv::Point2f> pts;
-  for (const cv::Point2d& p : whole.outline) pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
-  const cv::Rect box = cv::boundingRect(pts);
+  const cv::Rect box = OutlineBounds(whole);
   const BoxObservation part = View(truth, X_BC, cv::Rect(box.x, box.y, box.width / 3, box.height / 3));
   const BoxFit fit = FitBoxPose({part}, kBox, TriangleSimilarityPose(whole, kBox, Camera().fx));
   EXPECT_LT((fit.pose.centre_B - truth.centre_B).norm(), 0.003);
@@ -95,10 +100,7 @@ TEST(BoxPoseFitTest, TheFloorPriorFitsAHalfHiddenFarBoxWhereItCanStand) {
   // loose; knowing the box stands on the floor pins it.
   const BoxPose truth{Eigen::Vector3d(0.22, 0.08, 0.025), 0.7};
   const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, 0.0}, 0.85, 0.0);
-  const BoxObservation whole = View(truth, X_BC);
-  std::vector<cv::Point2f> pts;
-  for (const cv::Point2d& p : whole.outline) pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
-  const cv::Rect box = cv::boundingRect(pts);
+  const cv::Rect box = OutlineBounds(View(truth, X_BC));
   const BoxObservation half = View(truth, X_BC, cv::Rect(box.x, box.y, box.width / 2, box.height + 1));
   const BoxPose start = TriangleSimilarityPose(half, kBox, Camera().fx);
   BoxFitOptions on_floor;
