@@ -79,11 +79,7 @@ SANITIZE_SKIP+='|RealFrames\.(SegmentationCovers|NoPointingHand)'  # 24-27 s: ev
 # whose writer and merge run sanitized in the shard, resume and full-disk tests.
 SANITIZE_SKIP+='|DatasetGenerationTest\.(TwoWorkersWriteTheSameBytesAsOne|QuietWorkersPrintNothing)'
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp"
-# use_tls=0: clang 14's LeakSanitizer misreads glibc 2.36's dynamic TLS vector (a "DTLS" range at a
-# bogus address) and its tracer crashes at exit in some binaries (ShapeSensorTest alone, since the
-# detector library grew); thread-local blocks are then not scanned, and what glib keeps only there
-# is suppressed in lsan.supp.
-export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0:use_tls=0"
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 # Each fuzz target for $1 seconds on a scratch corpus seeded from tests/fuzz/corpus/; a crash leaves
