@@ -78,6 +78,11 @@ SANITIZE_SKIP+='|RealFrames\.(SegmentationCovers|NoPointingHand)'  # 24-27 s: ev
 # Two more process-orchestration tests (a dataset by two local workers, 15 s; their quiet mode, 13 s),
 # whose writer and merge run sanitized in the shard, resume and full-disk tests.
 SANITIZE_SKIP+='|DatasetGenerationTest\.(TwoWorkersWriteTheSameBytesAsOne|QuietWorkersPrintNothing)'
+# Not a leak and not our code: run alone, this test's process makes clang 14's LeakSanitizer tracer
+# crash at exit on a bogus dynamic-TLS range of glibc 2.36 (the test itself passes; scanning without
+# TLS instead reports libraries' thread-local blocks as leaks). The shape sensor stays sanitized in the
+# other ShapeSensorTest and the fusion-detector tests.
+SANITIZE_SKIP+='|ShapeSensorTest\.KeypointsVerifyThePrintThroughAPlausibleHomography'
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
