@@ -43,11 +43,13 @@ std::string OptionsText(const GreenBoxTrainingOptions& o) {
                       {"height", o.height},
                       {"laplace", o.laplace},
                       {"lookalike_rate", o.lookalike_rate},
+                      {"lookalike_share", o.lookalike_share},
                       {"present_rate", o.present_rate},
                       {"color_sigma", o.noise.color_sigma},
                       {"noise_enabled", o.noise.enabled()},
                       {"floor_z", o.fusion.floor_z},
-                      {"min_blob_fraction", o.fusion.min_blob_fraction}};
+                      {"min_blob_fraction", o.fusion.min_blob_fraction},
+                      {"floor_sigma_m", o.fusion.floor_sigma_m}};
   return j.dump();
 }
 

@@ -92,6 +92,12 @@ TEST(GreenBoxTrainingTest, TheCacheTrainsOnceAndKeysOnTheOptions) {
   other.seed = 2;
   EXPECT_NE(GreenBoxModelKey(other), GreenBoxModelKey(Small()));
   EXPECT_EQ(GreenBoxModelKey(Small()), GreenBoxModelKey(Small()));
+  // Every training option is in the key: the look-alike share and the fit's floor prior too.
+  GreenBoxTrainingOptions share = Small(), prior = Small();
+  share.lookalike_share = 0.3;
+  prior.fusion.floor_sigma_m = 0.01;
+  EXPECT_NE(GreenBoxModelKey(share), GreenBoxModelKey(Small()));
+  EXPECT_NE(GreenBoxModelKey(prior), GreenBoxModelKey(Small()));
 }
 
 }  // namespace
