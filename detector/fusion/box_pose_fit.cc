@@ -70,13 +70,16 @@ struct Pass {
   bool converged = false;
 };
 
+// The height of the centre of a box standing on the floor of `o`.
+double StandingZ(const BoxDimensions& box, const BoxFitOptions& o) { return o.floor_z + box.height / 2; }
+
 // The residuals of `points` with the floor prior of `o`, if any.
 SilhouetteResiduals Residuals(const std::vector<BoxObservation>& views, const std::vector<std::vector<cv::Point2d>>& points,
                               const BoxDimensions& box, const BoxFitOptions& o) {
   SilhouetteResiduals f{&views, &points, box, 0};
   for (const auto& p : points) f.count += static_cast<int>(p.size());
   if (std::isfinite(o.floor_z)) {
-    f.standing_z = o.floor_z + box.height / 2;
+    f.standing_z = StandingZ(box, o);
     // One residual as heavy as all the points: sqrt(count) px for each sigma off.
     f.prior_weight = std::sqrt(static_cast<double>(std::max(1, f.count))) / o.floor_sigma_m;
   }
@@ -183,7 +186,7 @@ BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions&
   if (std::isfinite(o.floor_z)) {
     // Slide the start along the first view's ray through it to the height where the box stands.
     const Eigen::Vector3d eye = views.front().X_BC.translation(), ray = start - eye;
-    const double standing = o.floor_z + box.height / 2;
+    const double standing = StandingZ(box, o);
     if (std::abs(ray.z()) > 1e-6 && (standing - eye.z()) / ray.z() > 0) start = eye + ray * ((standing - eye.z()) / ray.z());
   }
   Eigen::VectorXd x(4);

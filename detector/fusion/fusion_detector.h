@@ -40,7 +40,7 @@ struct FusionOptions {
   LevelThresholds texture{0.65, 0.75, 0.85};
   double floor_z = 0.0;                 // m, workspace plane in the base frame (a fact of the set-up)
   double min_blob_fraction = 0.15;      // smallest box blob, fraction of the expected area
-  double floor_sigma_m = 0.005;         // the pose fit's prior that the box stands on the floor (0: none)
+  double floor_sigma_m = BoxFitOptions{}.floor_sigma_m;  // the fit's floor prior (0: none)
   void Validate() const;
 };
 

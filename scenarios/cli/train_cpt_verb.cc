@@ -9,6 +9,7 @@
 #include "scenarios/experiments/build_info.h"
 #include "scenarios/training/dataset_training.h"
 #include "scenarios/training/green_box_training.h"
+#include "scenarios/training/training_tables.h"
 #include "sim/frame_io.h"
 
 namespace seeksim::scenarios::cli {

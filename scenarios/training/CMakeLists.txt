@@ -5,4 +5,5 @@ seeksim_library(seeksim_training
     dataset_training.cc
     green_box_training.cc
     model_cache.cc
+    training_tables.cc
   DEPS seeksim_datasets)

@@ -73,10 +73,6 @@ std::vector<ScoreSample> ScoreUnits(const detector::fusion::FusionDetector& dete
                                     const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border,
                                     const std::vector<Eigen::Vector2d>& lookalikes = {});
 
-// The samples as CSV (colour, shape, texture, present, lookalike, view_height_m), one a line: what the
-// cut-offs and CPTs were learned from, for a user to study or learn them otherwise.
-std::string SamplesCsv(const std::vector<ScoreSample>& samples);
-
 // Step 5 on its own: every sensor's cut-offs learned from the samples' quantiles.
 detector::fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& samples, detector::fusion::FusionOptions base);
 
@@ -91,13 +87,5 @@ detector::fusion::BayesNet CountCpt(const detector::fusion::FusionModel& model, 
                                     const std::vector<Eigen::Isometry3d>& poses,
                                     const std::vector<Eigen::Vector3d>& truths, double border,
                                     std::vector<ScoreSample>* samples);
-
-// Score quantiles (10/50/90%) per sensor for present and absent samples: what
-// the discretization thresholds cut.
-std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples);
-
-// Seed 001 Tables 1-3: counts per level for O = T and O = F, per sensor, each row also normalized,
-// beside the paper's normalized rows.
-std::string FormatCptTables(const detector::fusion::BayesNet& cpt);
 
 }  // namespace seeksim::scenarios

@@ -2,6 +2,7 @@
 // from the training's own scores, the paper's tables beside ours, and the model cache.
 
 #include "scenarios/training/green_box_training.h"
+#include "scenarios/training/training_tables.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,90 @@
+#include "scenarios/training/training_tables.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace seeksim::scenarios {
+namespace fusion = detector::fusion;
+
+std::string SamplesCsv(const std::vector<ScoreSample>& samples) {
+  std::ostringstream os;
+  os << "colour,shape,texture,present,lookalike,view_height_m\n";
+  char line[160];
+  for (const ScoreSample& x : samples) {
+    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%d,%d,%.4f\n", x.scores.colour, x.scores.shape, x.scores.texture,
+                  x.present ? 1 : 0, x.lookalike ? 1 : 0, x.view_height);
+    os << line;
+  }
+  return os.str();
+}
+
+std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples) {
+  std::ostringstream os;
+  char line[256];
+  os << "score quantiles (10% / 50% / 90%)\n";
+  for (int s = 0; s < fusion::kNumSensors; ++s) {
+    for (int present = 1; present >= 0; --present) {
+      std::vector<double> v;
+      for (const ScoreSample& x : samples) {
+        if (x.present != (present == 1)) continue;
+        v.push_back(s == 0 ? x.scores.colour : s == 1 ? x.scores.shape : x.scores.texture);
+      }
+      if (v.empty()) continue;
+      std::sort(v.begin(), v.end());
+      auto q = [&](double f) { return v[std::min(v.size() - 1, static_cast<size_t>(f * v.size()))]; };
+      std::snprintf(line, sizeof line, "  %-8s O=%c  %.3f / %.3f / %.3f  (n=%zu)\n", fusion::kSensorNames[s],
+                    present ? 'T' : 'F', q(0.1), q(0.5), q(0.9), v.size());
+      os << line;
+    }
+  }
+  return os.str();
+}
+
+std::string FormatCptTables(const fusion::BayesNet& cpt) {
+  std::ostringstream os;
+  const char* titles[] = {"Table 1: CPT counts for Color matching", "Table 2: CPT counts for Shape matching",
+                          "Table 3: CPT counts for Texture matching"};
+  const char prefix[] = {'C', 'S', 'T'};
+  // Seed 001's Tables 1-3, rows T then F (3000 training images a row).
+  const double paper[3][2][4] = {{{12, 21, 74, 2893}, {2886, 78, 23, 13}},
+                                 {{11, 18, 54, 2917}, {2904, 71, 19, 6}},
+                                 {{7, 13, 42, 2938}, {2929, 55, 12, 4}}};
+  char line[256];
+  for (int s = 0; s < fusion::kNumSensors; ++s) {
+    os << titles[s] << " (counts; the row normalized; the paper's row normalized)\n";
+    std::snprintf(line, sizeof line, "%-7s", "Object");
+    os << line;
+    for (int l = 0; l < fusion::kNumLevels; ++l) {
+      std::snprintf(line, sizeof line, " %c_%-9s", prefix[s], fusion::kLevelNames[l]);
+      os << line;
+    }
+    os << " | normalized              | paper\n";
+    for (int o = 1; o >= 0; --o) {
+      const auto& row = cpt.counts()[s][o];
+      double total = 0, paper_total = 0;
+      for (int l = 0; l < fusion::kNumLevels; ++l) total += row[l], paper_total += paper[s][1 - o][l];
+      std::snprintf(line, sizeof line, "%-7s", o ? "T" : "F");
+      os << line;
+      for (int l = 0; l < fusion::kNumLevels; ++l) {
+        std::snprintf(line, sizeof line, " %11.0f", row[l]);
+        os << line;
+      }
+      os << " |";
+      for (int l = 0; l < fusion::kNumLevels; ++l) {
+        std::snprintf(line, sizeof line, " %5.3f", total > 0 ? row[l] / total : 0.0);
+        os << line;
+      }
+      os << " |";
+      for (int l = 0; l < fusion::kNumLevels; ++l) {
+        std::snprintf(line, sizeof line, " %5.3f", paper[s][1 - o][l] / paper_total);
+        os << line;
+      }
+      os << "\n";
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace seeksim::scenarios
