@@ -13,6 +13,14 @@ namespace seeksim::detector::fusion {
 namespace {
 constexpr int kBins = 32;
 constexpr int kShift = 3;  // 256 / 32
+
+// An OpenCV HSV colour (h in [0, 180)) as a point of the HSV cone: (s cos h, s sin h, v). Hue is an
+// angle, and it means less the greyer the colour: the noise of a grey floor swings its hue
+// widely (and across 0 for a brownish one) but moves it little here.
+cv::Vec3d Cone(double h, double s, double v) {
+  const double a = h * M_PI / 90;
+  return {s * std::cos(a), s * std::sin(a), v};
+}
 }  // namespace
 
 BackgroundModel BackgroundModel::Train(const std::vector<cv::Mat>& rgb, const BackgroundOptions& o) {
@@ -27,7 +35,8 @@ BackgroundModel BackgroundModel::Train(const std::vector<cv::Mat>& rgb, const Ba
     std::uniform_int_distribution<int> row(0, image.rows - 1), col(0, image.cols - 1);
     for (int i = 0; i < o.samples_per_image; ++i) {
       const cv::Vec3b p = image.at<cv::Vec3b>(row(rng), col(rng));
-      const double s[3] = {double(p[0]), double(p[1]), double(p[2])};
+      const cv::Vec3d c = Cone(p[0], p[1], p[2]);
+      const double s[3] = {c[0], c[1], c[2]};
       samples.push_back(cv::Mat(1, 3, CV_64F, const_cast<double*>(s)).clone());
     }
   }
@@ -66,8 +75,7 @@ double BackgroundModel::Distance(const cv::Vec3d& x) const {
   double best = INFINITY;
   for (size_t k = 0; k < weights_.size(); ++k) {
     if (weights_[k] < 0.01) continue;
-    cv::Vec3d d = x - means_[k];
-    d[0] = std::min(std::abs(d[0]), 180 - std::abs(d[0]));  // hue is circular
+    const cv::Vec3d d = x - means_[k];
     best = std::min(best, std::sqrt((d.t() * inverse_covariances_[k] * d)(0)));
   }
   return best;
@@ -80,7 +88,7 @@ void BackgroundModel::BuildTable() {
     for (int g = 0; g < kBins; ++g)
       for (int b = 0; b < kBins; ++b)
         table_[(r * kBins + g) * kBins + b] = static_cast<float>(
-            Distance(cv::Vec3d((r << kShift) + half, (g << kShift) + half, (b << kShift) + half)));
+            Distance(Cone((r << kShift) + half, (g << kShift) + half, (b << kShift) + half)));
 }
 
 cv::Mat BackgroundModel::Foreground(const cv::Mat& rgb_image) const {
@@ -111,7 +119,7 @@ nlohmann::json BackgroundModel::ToJson() const {
     const cv::Matx33d cov = inverse_covariances_[k].inv();
     nlohmann::json c = nlohmann::json::array();
     for (int i = 0; i < 9; ++i) c.push_back(cov.val[i]);
-    j["components"].push_back({{"weight", weights_[k]}, {"mean_hsv", {means_[k][0], means_[k][1], means_[k][2]}}, {"covariance", c}});
+    j["components"].push_back({{"weight", weights_[k]}, {"mean_cone", {means_[k][0], means_[k][1], means_[k][2]}}, {"covariance", c}});
   }
   return j;
 }
@@ -129,10 +137,10 @@ BackgroundModel BackgroundModel::FromJson(const nlohmann::json& j, const std::st
   for (size_t k = 0; k < components.size(); ++k) {
     const std::string at = where + ".components[" + std::to_string(k) + "]";
     const nlohmann::json& c = components[k];
-    json::CheckKeys(c, {"weight", "mean_hsv", "covariance"}, at);
+    json::CheckKeys(c, {"weight", "mean_cone", "covariance"}, at);
     const double weight = json::NumberAbove(c, "weight", 0, 1, at);
     total_weight += weight;
-    const nlohmann::json& mean = json::Array(c, "mean_hsv", 3, at);
+    const nlohmann::json& mean = json::Array(c, "mean_cone", 3, at);
     const nlohmann::json& covariance = json::Array(c, "covariance", 9, at);
     cv::Matx33d cov;
     for (int i = 0; i < 9; ++i) cov.val[i] = json::NumberIn(covariance[i], -1e9, 1e9, at + ": field 'covariance[" + std::to_string(i) + "]'");
@@ -141,8 +149,9 @@ BackgroundModel BackgroundModel::FromJson(const nlohmann::json& j, const std::st
     cv::eigen(cov, eigenvalues);
     SEEKSIM_THROW_UNLESS(eigenvalues(2) > 0, at << ": field 'covariance' is not positive definite (smallest eigenvalue " << eigenvalues(2) << ")");
     m.weights_.push_back(weight);
-    m.means_.emplace_back(json::NumberIn(mean[0], 0, 180, at + ": field 'mean_hsv[0]'"), json::NumberIn(mean[1], 0, 255, at + ": field 'mean_hsv[1]'"),
-                          json::NumberIn(mean[2], 0, 255, at + ": field 'mean_hsv[2]'"));
+    m.means_.emplace_back(json::NumberIn(mean[0], -255, 255, at + ": field 'mean_cone[0]'"),
+                          json::NumberIn(mean[1], -255, 255, at + ": field 'mean_cone[1]'"),
+                          json::NumberIn(mean[2], 0, 255, at + ": field 'mean_cone[2]'"));
     m.inverse_covariances_.push_back(cov.inv());
     m.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * cv::determinant(cov)));
   }

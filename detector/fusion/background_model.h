@@ -1,6 +1,7 @@
 #pragma once
 // Seed 001's background model (section 4.1.4, equation 4): a Gaussian mixture
-// over the colours of the empty workspace (cv::ml::EM), in HSV: in RGB, dark
+// over the colours of the empty workspace (cv::ml::EM), in the HSV cone
+// (s cos h, s sin h, v; hue means little on a grey floor): in RGB, dark
 // saturated colours (the box's dark checker squares) fall inside the mixture
 // of dark grey shadows and the arm; saturation separates them. A pixel whose colour
 // is farther than a threshold (in sigmas) from every component is object; morphology

@@ -35,6 +35,7 @@ struct SilhouetteResiduals {
   int count = 0;               // outline points
   double standing_z = NAN;     // the centre's height on the floor, when the prior is on
   double prior_weight = 0;     // px per metre of the prior's residual
+  double inside_px = 0;        // > 0: a point d px inside the silhouette counts c atan(d / c) px, c = inside_px
 
   int inputs() const { return 4; }
   int values() const { return count + (std::isfinite(standing_z) ? 1 : 0); }
@@ -43,7 +44,10 @@ struct SilhouetteResiduals {
     int k = 0;
     for (size_t v = 0; v < views->size(); ++v) {
       const std::vector<cv::Point2d> hull = ProjectSilhouette(pose, box, (*views)[v].X_BC, (*views)[v].K);
-      for (const cv::Point2d& p : (*points)[v]) f[k++] = hull.empty() ? 1e3 : SignedDistance(hull, p);
+      for (const cv::Point2d& p : (*points)[v]) {
+        const double d = hull.empty() ? 1e3 : SignedDistance(hull, p);
+        f[k++] = inside_px > 0 && d > 0 ? inside_px * std::atan(d / inside_px) : d;
+      }
     }
     if (std::isfinite(standing_z)) f[k] = prior_weight * (x[2] - standing_z);
     return 0;
@@ -87,8 +91,9 @@ SilhouetteResiduals Residuals(const std::vector<BoxObservation>& views, const st
 }
 
 Pass Minimize(const std::vector<BoxObservation>& views, const std::vector<std::vector<cv::Point2d>>& points,
-              const BoxDimensions& box, Eigen::VectorXd x, const BoxFitOptions& o) {
+              const BoxDimensions& box, Eigen::VectorXd x, const BoxFitOptions& o, double inside_px = 0) {
   SilhouetteResiduals f = Residuals(views, points, box, o);
+  f.inside_px = inside_px;
   const int max_iterations = o.max_iterations;
   Eigen::NumericalDiff<SilhouetteResiduals, Eigen::Central> diff(f, 1e-6);
   Eigen::LevenbergMarquardt<decltype(diff)> lm(diff);
@@ -191,7 +196,8 @@ BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions&
   }
   Eigen::VectorXd x(4);
   x << start.x(), start.y(), start.z(), initial.yaw;
-  Pass pass = Minimize(views, points, box, x, o);
+  // First pass: points far inside the silhouette (an occluder's edge across the blob) pull ever less.
+  Pass pass = Minimize(views, points, box, x, o, o.inside_px);
 
   // Second pass without the outliers of the first.
   SilhouetteResiduals f = Residuals(views, points, box, o);

@@ -7,9 +7,10 @@
 //      long side and the calibrated focal length F, back-projected through
 //      the blob's centre, gives the first guess; the blob's axis its yaw.
 //   2. Least squares over every view (Eigen's Levenberg-Marquardt): each
-//      outline point's signed distance to the box's projected silhouette.
-//      A second pass drops outline points far off the fit (an occluder's
-//      edge, the image border), so a partly hidden box still fits.
+//      outline point's signed distance to the box's projected silhouette,
+//      robust to points inside it (an occluder's edge across the blob lies
+//      inside the box's silhouette, never outside). A second pass drops
+//      outline points far off the fit, so a partly hidden box still fits.
 // The same fit serves one snapshot and the whole approach: more views at
 // other positions pin down the distance that one view gets only from size.
 
@@ -51,6 +52,10 @@ struct BoxFit {
 struct BoxFitOptions {
   int outline_samples = 48;        // per view, evenly along the outline
   double border_px = 2;            // outline points this close to the image border are not the box's edge
+  // First pass: a point d px inside the silhouette counts inside_px * atan(d / inside_px), so an
+  // occluder's edge across the blob (always inside the box's silhouette, never outside) barely pulls;
+  // 0: plain signed distances.
+  double inside_px = 3;
   double trim_px = 3;              // second pass: drop points farther than max(trim_px, 3 x median)
   int max_iterations = 60;
   // The box stands on a known floor (its centre half a height above floor_z, base frame): a prior on

@@ -54,7 +54,7 @@ LevelThresholds ThresholdsFrom(const nlohmann::json& thresholds, const std::stri
 void FusionModel::Save(const std::string& directory) const {
   fs::create_directories(directory);
   nlohmann::json j;
-  j["schema_version"] = 2;  // 2: the templates are rectified top faces
+  j["schema_version"] = 3;  // 2: the templates are rectified top faces; 3: the background in the HSV cone
   j["seed"] = seed;
   j["box"] = {{"length", box.length}, {"width", box.width}, {"height", box.height}};
   j["colour"] = colour.ToJson();
@@ -88,8 +88,8 @@ FusionModel FusionModel::Parse(const std::string& text, const std::string& direc
   json::CheckKeys(j, {"schema_version", "seed", "box", "colour", "background", "template_distance_m", "focal_px", "cpt",
                       "thresholds", "floor_z", "templates"}, path);
   const std::int64_t schema = json::IntegerIn(j, "schema_version", 0, 1000, path);
-  SEEKSIM_THROW_UNLESS(schema == 2, path << ": field 'schema_version' = " << schema
-                                         << " is not 2 (a model of another seeksim version: train it again)");
+  SEEKSIM_THROW_UNLESS(schema == 3, path << ": field 'schema_version' = " << schema
+                                         << " is not 3 (a model of another seeksim version: train it again)");
   FusionModel m;
   m.seed = json::Seed(j, "seed", path);
   const nlohmann::json& box = json::Object(j, "box", path);
@@ -145,7 +145,9 @@ FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, 
   p.distance = std::max(0.05, height / std::max(axis_down, 0.2));
   const double f = frame.intrinsics.fx;
   p.expected_area = (f * model_.box.length / p.distance) * (f * model_.box.width / p.distance);
-  cv::bitwise_and(ColourMask(frame.rgb, model_.colour), model_.background.Foreground(frame.rgb), p.object_mask);
+  const cv::Mat foreground = model_.background.Foreground(frame.rgb);
+  cv::bitwise_and(ColourMask(frame.rgb, model_.colour), foreground, p.object_mask);
+  cv::bitwise_and(foreground, ~p.object_mask, p.hidden);
 
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(p.object_mask, labels, stats, centroids, 8, CV_32S);
@@ -160,14 +162,14 @@ FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, 
   for (int i : blobs) {
     const cv::Rect bounds(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
                           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    p.candidates.push_back(Examine(frame, grey, keypoints, X_BC, labels, i, bounds));
+    p.candidates.push_back(Examine(frame, grey, keypoints, X_BC, labels, i, bounds, p.hidden));
   }
   return p;
 }
 
 Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& grey, const ShapeSensor::Prepared& keypoints,
-                                  const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label,
-                                  const cv::Rect& bounds) const {
+                                  const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label, const cv::Rect& bounds,
+                                  const cv::Mat& hidden) const {
   Candidate c;
   c.bounds = bounds;
   cv::compare(labels(bounds), label, c.mask, cv::CMP_EQ);
@@ -197,8 +199,13 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
     face[k] = cv::Point2d(uv->x(), uv->y());
     quad.emplace_back(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
   }
-  c.shape = shape_.Score(keypoints, c.mask, bounds, c.silhouette, cv::contourArea(quad), frame.rgb.size());
-  c.texture = texture_.Score(grey, face);
+  c.shape = shape_.Score(keypoints, c.mask, bounds, c.view.outline, c.silhouette, cv::contourArea(quad), frame.rgb.size(), hidden);
+  // Where the box shows: its blob with the holes its print leaves filled.
+  cv::Mat visible = cv::Mat::zeros(frame.rgb.size(), CV_8UC1);
+  std::vector<cv::Point> outline;
+  for (const cv::Point2d& q : c.view.outline) outline.emplace_back(cvRound(q.x), cvRound(q.y));
+  cv::fillPoly(visible, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255));
+  c.texture = texture_.Score(grey, face, visible);
   return c;
 }
 

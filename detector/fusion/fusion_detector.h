@@ -114,6 +114,7 @@ class FusionDetector {
     double distance = 0;         // camera to box top along the view, m
     double expected_area = 0;    // box top face in pixels at that distance
     cv::Mat object_mask;         // colour AND foreground
+    cv::Mat hidden;              // foreground but not the box's colour: what may stand in front of it
     std::vector<Candidate> candidates;
   };
   // Once per snapshot. X_BC is the camera pose the arm reports; the frame must outlive the result.
@@ -131,7 +132,8 @@ class FusionDetector {
 
  private:
   Candidate Examine(const sim::SensorFrame& frame, const cv::Mat& grey, const ShapeSensor::Prepared& keypoints,
-                    const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label, const cv::Rect& bounds) const;
+                    const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label, const cv::Rect& bounds,
+                    const cv::Mat& hidden) const;
   const Candidate* Best(const Prepared& prepared, const ImageRegion& region) const;
   std::optional<BoxEstimate> FromDepth(const Prepared& prepared, const Candidate& candidate) const;
   BoxFitOptions FitOptions() const;

@@ -1,6 +1,7 @@
 #include "detector/fusion/shape_sensor.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -8,7 +9,10 @@
 
 namespace seeksim::detector::fusion {
 
-double SilhouetteIou(const cv::Mat& blob, const cv::Rect& bounds, const std::vector<cv::Point2d>& polygon, cv::Size image) {
+double SilhouetteIou(const cv::Mat& blob, const cv::Rect& bounds, const std::vector<cv::Point2d>& polygon, cv::Size image,
+                     const cv::Mat& hidden) {
+  SEEKSIM_THROW_UNLESS(hidden.empty() || (hidden.type() == CV_8UC1 && hidden.size() == image),
+                       "SilhouetteIou: the hidden mask must be 8-bit and " << image.width << " x " << image.height);
   if (polygon.size() < 3 || bounds.area() <= 0) return 0;
   std::vector<cv::Point> poly;
   for (const cv::Point2d& p : polygon) poly.emplace_back(cvRound(p.x), cvRound(p.y));
@@ -18,11 +22,47 @@ double SilhouetteIou(const cv::Mat& blob, const cv::Rect& bounds, const std::vec
   blob.copyTo(a(bounds - area.tl()));
   for (cv::Point& p : poly) p -= area.tl();
   cv::fillConvexPoly(b, poly, cv::Scalar(255));
+  if (!hidden.empty()) b.setTo(0, hidden(area) & ~a);
   cv::Mat both, either;
   cv::bitwise_and(a, b, both);
   cv::bitwise_or(a, b, either);
   const int u = cv::countNonZero(either);
   return u > 0 ? static_cast<double>(cv::countNonZero(both)) / u : 0.0;
+}
+
+double SilhouetteSupport(const std::vector<cv::Point2d>& outline, const std::vector<cv::Point2d>& polygon, cv::Size image,
+                         double tolerance_px, const cv::Mat& hidden) {
+  SEEKSIM_THROW_UNLESS(hidden.empty() || (hidden.type() == CV_8UC1 && hidden.size() == image),
+                       "SilhouetteSupport: the hidden mask must be 8-bit and " << image.width << " x " << image.height);
+  if (polygon.size() < 3 || outline.empty()) return 0;
+  // Distance to the nearest outline pixel over the polygon's bounds (grown by the tolerance).
+  std::vector<cv::Point> corners;
+  for (const cv::Point2d& p : polygon) corners.emplace_back(cvRound(p.x), cvRound(p.y));
+  const int pad = static_cast<int>(std::ceil(tolerance_px)) + 2;
+  const cv::Rect grown = cv::boundingRect(corners);
+  const cv::Rect area = cv::Rect(grown.x - pad, grown.y - pad, grown.width + 2 * pad, grown.height + 2 * pad) &
+                        cv::Rect(cv::Point(0, 0), image);
+  if (area.empty()) return 0;
+  cv::Mat not_edge(area.size(), CV_8UC1, cv::Scalar(255));
+  for (const cv::Point2d& p : outline) {
+    const cv::Point q(cvRound(p.x) - area.x, cvRound(p.y) - area.y);
+    if (q.inside(cv::Rect(cv::Point(0, 0), area.size()))) not_edge.at<unsigned char>(q) = 0;
+  }
+  cv::Mat distance;
+  cv::distanceTransform(not_edge, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  int seen = 0, supported = 0;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const cv::Point2d a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+    const int steps = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a))));
+    for (int k = 0; k < steps; ++k) {
+      const cv::Point2d p = a + (b - a) * (static_cast<double>(k) / steps);
+      const cv::Point q(cvRound(p.x), cvRound(p.y));
+      if (!q.inside(area) || (!hidden.empty() && hidden.at<unsigned char>(q))) continue;
+      ++seen;
+      supported += distance.at<float>(q - area.tl()) <= tolerance_px;
+    }
+  }
+  return seen >= 10 ? static_cast<double>(supported) / seen : 0.0;
 }
 
 ShapeSensor::ShapeSensor(const std::vector<cv::Mat>& faces_grey, const ShapeOptions& options)
@@ -91,11 +131,14 @@ int ShapeSensor::Inliers(const Prepared& p, const cv::Rect& area, double face_ar
 }
 
 ShapeSensor::Parts ShapeSensor::Score(const Prepared& p, const cv::Mat& blob, const cv::Rect& bounds,
-                                      const std::vector<cv::Point2d>& silhouette, double face_area_px,
-                                      cv::Size image) const {
+                                      const std::vector<cv::Point2d>& outline, const std::vector<cv::Point2d>& silhouette,
+                                      double face_area_px, cv::Size image, const cv::Mat& hidden) const {
   Parts parts;
-  const double iou = SilhouetteIou(blob, bounds, silhouette, image);
-  parts.outline = std::clamp((iou - options_.iou_floor) / (options_.iou_full - options_.iou_floor), 0.0, 1.0);
+  parts.iou = SilhouetteIou(blob, bounds, silhouette, image, hidden);
+  parts.support = SilhouetteSupport(outline, silhouette, image, options_.support_px, hidden);
+  const auto mapped = [](double x, double floor, double full) { return std::clamp((x - floor) / (full - floor), 0.0, 1.0); };
+  parts.outline = std::max(mapped(parts.iou, options_.iou_floor, options_.iou_full),
+                           mapped(parts.support, options_.support_floor, options_.support_full));
   const cv::Rect grown(bounds.x - bounds.width / 8, bounds.y - bounds.height / 8, bounds.width * 5 / 4, bounds.height * 5 / 4);
   parts.keypoints = std::min(1.0, static_cast<double>(Inliers(p, grown, face_area_px)) / options_.saturating_inliers);
   return parts;

@@ -4,9 +4,14 @@
 // outline x (0.3 + 0.7 keypoints): an outline alone, as a far box or a box
 // printed otherwise gives, stays below 0.3.
 //  - outline: the blob against the silhouette of the box fitted to it
-//    (box_pose_fit.h). Intersection over union, mapped from [iou_floor,
-//    iou_full] onto [0, 1]: a round tin or a pack of bottles does not fill a
-//    box's silhouette the way the box does.
+//    (box_pose_fit.h), the better of two measures, each mapped onto [0, 1]:
+//    intersection over union, from [iou_floor, iou_full] (a round tin or a
+//    pack of bottles does not fill a box's silhouette the way the box does),
+//    and support, from [support_floor, support_full]: the fraction of the
+//    silhouette's boundary that the blob's outline follows. Support holds
+//    where a bench hides part of the box, even one the colour of the floor
+//    that nothing marks as in front: the edges that show still run along the
+//    box's silhouette, a tin's touch it at four points.
 //  - keypoints: ORB keypoints (SURF is not in Debian's OpenCV) in the blob,
 //    matched by Hamming distance with Lowe's ratio test to those of the
 //    template faces, verified geometrically: the inliers of a RANSAC
@@ -30,6 +35,9 @@ struct ShapeOptions {
   int saturating_inliers = 12;    // this many inliers score 1
   double iou_floor = 0.7;         // outline: IoU at or below scores 0
   double iou_full = 0.95;         // at or above scores 1
+  double support_floor = 0.2;     // outline: support at or below scores 0
+  double support_full = 0.8;      // at or above scores 1 (half the box hidden along its long side: 0.5)
+  double support_px = 2.0;        // a boundary point within this of the blob's outline is supported
 };
 
 class ShapeSensor {
@@ -46,12 +54,16 @@ class ShapeSensor {
 
   struct Parts {
     double outline = 0, keypoints = 0;
+    double iou = 0, support = 0;  // the outline's two measures, unmapped
     double score() const { return outline * (0.3 + 0.7 * keypoints); }
   };
   // `blob`: the blob's 8-bit mask within `bounds` of the image; `silhouette`: the fitted box's (image
-  // pixels); `face_area_px`: the area of the fitted box's top face in the image.
-  Parts Score(const Prepared& prepared, const cv::Mat& blob, const cv::Rect& bounds,
-              const std::vector<cv::Point2d>& silhouette, double face_area_px, cv::Size image) const;
+  // pixels); `face_area_px`: the area of the fitted box's top face in the image; `hidden`: an 8-bit
+  // image-sized mask of what may stand in front of the box (SilhouetteIou), or empty.
+  // `outline`: the blob's outline (image pixels, every pixel along it).
+  Parts Score(const Prepared& prepared, const cv::Mat& blob, const cv::Rect& bounds, const std::vector<cv::Point2d>& outline,
+              const std::vector<cv::Point2d>& silhouette, double face_area_px, cv::Size image,
+              const cv::Mat& hidden = cv::Mat()) const;
   // The RANSAC inliers of the best template against the keypoints inside `area` whose homography
   // maps the face onto a plausible face of about `face_area_px`; 0 when none does.
   int Inliers(const Prepared& prepared, const cv::Rect& area, double face_area_px) const;
@@ -69,7 +81,15 @@ class ShapeSensor {
 };
 
 // Intersection over union of a blob (mask within `bounds`) and a convex polygon, both clipped to an
-// image of `image` size (a box half out of view is judged on the half in view).
-double SilhouetteIou(const cv::Mat& blob, const cv::Rect& bounds, const std::vector<cv::Point2d>& polygon, cv::Size image);
+// image of `image` size (a box half out of view is judged on the half in view). Pixels of the polygon
+// that `hidden` (8-bit, image-sized, or empty) marks and the blob does not cover are left out of the
+// union: something else stands there (an occluder), which may hide that part of the box.
+double SilhouetteIou(const cv::Mat& blob, const cv::Rect& bounds, const std::vector<cv::Point2d>& polygon, cv::Size image,
+                     const cv::Mat& hidden = cv::Mat());
+// The fraction of a polygon's boundary, where it lies in an image of `image` size and `hidden` (as
+// above) does not cover it, that lies within `tolerance_px` of the blob's `outline` (image pixels,
+// every pixel along it); 0 when less than 10 px of the boundary can be seen.
+double SilhouetteSupport(const std::vector<cv::Point2d>& outline, const std::vector<cv::Point2d>& polygon, cv::Size image,
+                         double tolerance_px, const cv::Mat& hidden = cv::Mat());
 
 }  // namespace seeksim::detector::fusion

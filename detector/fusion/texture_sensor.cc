@@ -38,16 +38,47 @@ cv::Mat HighPass(const cv::Mat& grey, double sigma) {
   cv::GaussianBlur(f, low, cv::Size(), sigma);
   return f - low;
 }
+
+// The same over the pixels `mask` keeps alone (normalized convolution: the blur of the kept pixels
+// over the blur of the mask), zero elsewhere, so an occluder's edge leaves no response.
+cv::Mat MaskedHighPass(const cv::Mat& grey, const cv::Mat& mask, double sigma) {
+  cv::Mat f, m, low, weight;
+  grey.convertTo(f, CV_32F);
+  mask.convertTo(m, CV_32F, 1.0 / 255);
+  cv::GaussianBlur(f.mul(m), low, cv::Size(), sigma);
+  cv::GaussianBlur(m, weight, cv::Size(), sigma);
+  cv::Mat high = f - low / cv::max(weight, 1e-3);
+  high.setTo(0, mask == 0);
+  return high;
+}
 }  // namespace
 
-double TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px) const {
+double TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px, const cv::Mat& visible) const {
   SEEKSIM_THROW_UNLESS(!grey.empty() && grey.type() == CV_8UC1, "TextureSensor: the image is empty or not grey");
-  const cv::Mat observed = HighPass(RectifyFace(grey, corners_px, face_), options_.highpass_sigma_px);
+  SEEKSIM_THROW_UNLESS(visible.empty() || (visible.type() == CV_8UC1 && visible.size() == grey.size()),
+                       "TextureSensor: the visible mask must be 8-bit and the image's size");
+  const int s = options_.slack_px;
+  const cv::Rect inner(s, s, face_.width - 2 * s, face_.height - 2 * s);
+  cv::Mat observed, shown;  // shown: the template pixels compared, whatever shift within the slack
+  if (visible.empty()) {
+    observed = HighPass(RectifyFace(grey, corners_px, face_), options_.highpass_sigma_px);
+  } else {
+    const std::vector<cv::Point2f> from = {corners_px[0], corners_px[1], corners_px[2], corners_px[3]};
+    const float w = static_cast<float>(face_.width - 1), h = static_cast<float>(face_.height - 1);
+    const std::vector<cv::Point2f> to = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    cv::Mat face_visible;
+    cv::warpPerspective(visible, face_visible, cv::getPerspectiveTransform(from, to), face_, cv::INTER_NEAREST,
+                        cv::BORDER_CONSTANT, cv::Scalar(0));
+    if (cv::countNonZero(face_visible) < options_.min_visible * face_.area()) return 0;
+    observed = MaskedHighPass(RectifyFace(grey, corners_px, face_), face_visible, options_.highpass_sigma_px);
+    cv::erode(face_visible, shown, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * s + 1, 2 * s + 1)));
+    shown = shown(inner).clone();
+    if (cv::countNonZero(shown) < options_.min_visible * inner.area()) return 0;
+    if (cv::countNonZero(shown) == inner.area()) shown = cv::Mat();  // all of it: the plain correlation
+  }
   // The camera saw the face's long side over this many pixels: blur the templates to match.
   const cv::Point2d side = corners_px[1] - corners_px[0];
   const double seen = std::min(1.0, std::hypot(side.x, side.y) / face_.width);
-  const int s = options_.slack_px;
-  const cv::Rect inner(s, s, face_.width - 2 * s, face_.height - 2 * s);
   double best = 0;
   for (const cv::Mat& f : faces_) {
     cv::Mat t = f;  // the template itself, or a blurred copy (never written into: it is shared)
@@ -59,7 +90,8 @@ double TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4
     }
     cv::Mat response;
     const cv::Mat high = HighPass(t, options_.highpass_sigma_px);
-    cv::matchTemplate(observed, high(inner), response, cv::TM_CCOEFF_NORMED);
+    if (shown.empty()) cv::matchTemplate(observed, high(inner), response, cv::TM_CCOEFF_NORMED);
+    else cv::matchTemplate(observed, high(inner), response, cv::TM_CCOEFF_NORMED, shown);
     double lo = 0, hi = 0;
     cv::minMaxLoc(response, &lo, &hi);
     if (std::isfinite(hi)) best = std::max(best, hi);

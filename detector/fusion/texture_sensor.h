@@ -19,6 +19,7 @@ namespace seeksim::detector::fusion {
 struct TextureOptions {
   int slack_px = 6;             // shift tolerated between the rectified face and a template (face pixels)
   double highpass_sigma_px = 4;  // face pixels
+  double min_visible = 0.3;      // fraction of the face that must show for a score
 };
 
 // The image's quadrilateral `corners_px` (top face, in order around it) warped onto a `face`-sized image.
@@ -28,8 +29,11 @@ class TextureSensor {
  public:
   // Templates: grey rectified top faces, all one size (the canonical face).
   explicit TextureSensor(const std::vector<cv::Mat>& faces_grey, const TextureOptions& options = {});
-  // `corners_px`: the top face's corners in `grey`, from the fitted pose.
-  double Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px) const;
+  // `corners_px`: the top face's corners in `grey`, from the fitted pose. `visible`: an 8-bit mask, the
+  // size of `grey`, of where the box shows (its blob, holes filled), or empty (all of the face): the
+  // correlation then runs over the visible part of the face alone, so a box partly hidden by an
+  // occluder is judged by the print that shows. Less than `min_visible` of the face visible: 0.
+  double Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px, const cv::Mat& visible = cv::Mat()) const;
   cv::Size face_size() const { return face_; }
 
  private:

@@ -88,6 +88,11 @@ Verb AddTrainCptVerb(CLI::App& parent) {
       ->check(CLI::Range(0.0, 1.0));
   c->add_option("--lookalike-share", t.lookalike_share, "fraction of the absent samples that hold a look-alike")
       ->check(CLI::Range(0.0, 0.99));
+  c->add_option("--occluder-rate", t.occluder_rate, "fraction of training images with the bench in view (over part of the box)")
+      ->check(CLI::Range(0.0, 1.0));
+  c->add_option("--min-visible", t.min_visible_fraction,
+                 "a unit holding the box is a present sample only where this fraction of the box shows")
+      ->check(CLI::Range(0.0, 1.0));
   c->add_option("--width", t.width)->check(CLI::Range(1, 100000));
   c->add_option("--height", t.height)->check(CLI::Range(1, 100000));
   c->add_option("--out", a->out, "model directory (model.json, template_*.png)");

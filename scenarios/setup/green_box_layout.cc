@@ -23,6 +23,12 @@ void ApplyGreenBoxLayout(GreenBoxScene& scene, const GreenBoxLayout& l) {
   scene.SetBoxColour(l.colour);
 }
 
+Eigen::Vector2d BenchOffset(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), offset(0.12, 0.17);
+  const double a = angle(rng), r = offset(rng);
+  return r * Eigen::Vector2d(std::cos(a), std::sin(a));
+}
+
 GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptions& o, int i, bool present,
                                   std::mt19937_64& rng) {
   const double half = o.search.workspace.side / 2;
@@ -55,12 +61,10 @@ GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptio
     l.luminosity = o.luminosity_min;
   }
   if (o.occluder) {
-    // The bench's board (30 x 20 cm) 12-17 cm off the box's centre: it hides part of the box from above.
-    std::uniform_real_distribution<double> angle(-M_PI, M_PI), offset(0.12, 0.17);
-    const double a = angle(rng), r = offset(rng);
-    const Eigen::Vector3d at = present ? Eigen::Vector3d(l.box.x() + r * std::cos(a), l.box.y() + r * std::sin(a), 0)
-                                       : scene.RandomPlacement(rng, half, scene.occluder_body);
-    l.occluder = Eigen::Vector3d(at.x(), at.y(), angle(rng));
+    const Eigen::Vector2d offset = BenchOffset(rng);
+    const Eigen::Vector2d at = present ? Eigen::Vector2d(l.box.head<2>() + offset)
+                                       : Eigen::Vector2d(scene.RandomPlacement(rng, half, scene.occluder_body).head<2>());
+    l.occluder = Eigen::Vector3d(at.x(), at.y(), std::uniform_real_distribution<double>(-M_PI, M_PI)(rng));
     scene.PlaceOccluder(l.occluder->x(), l.occluder->y(), l.occluder->z());
   }
   if (o.colour_jitter > 0) {

@@ -33,6 +33,9 @@ struct GreenBoxLayout {
 // look-alikes, occluder and box colour, drawing from `rng`.
 GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptions& options, int index, bool present,
                                   std::mt19937_64& rng);
+// Where the occluding bench stands for a box at the origin: its board (30 x 20 cm) 12-17 cm off the box's
+// centre in a random direction, so that it hides part of the box from above. Draws two numbers.
+Eigen::Vector2d BenchOffset(std::mt19937_64& rng);
 // Puts a recorded layout back into the scene.
 void ApplyGreenBoxLayout(GreenBoxScene& scene, const GreenBoxLayout& layout);
 

@@ -8,6 +8,7 @@
 #include "detector/fusion/texture_sensor.h"
 #include "scenarios/experiments/view_options.h"
 #include "planner/region.h"
+#include "scenarios/setup/green_box_layout.h"
 #include "scenarios/setup/green_box_setup.h"
 #include "sim/check.h"
 #include "sim/ground_truth.h"
@@ -36,7 +37,7 @@ cv::Mat BoxMask(const sim::World& world, const sim::RgbdFrame& frame, int box_bo
 
 std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, const sim::SensorFrame& frame,
                                     const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border,
-                                    const std::vector<Eigen::Vector2d>& lookalikes) {
+                                    const std::vector<Eigen::Vector2d>& lookalikes, bool truth_shows) {
   const auto prepared = detector.Prepare(frame, X_BC);
   const double tan_half_fov = std::tan(frame.intrinsics.vertical_fov() / 2);
   planner::Region region;
@@ -52,6 +53,7 @@ std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, cons
     planner::Region catchment = unit;  // where the detector lets an object belong to the unit
     catchment.half += Eigen::Vector2d::Constant(ViewOptions{}.catch_margin);
     x.present = truth.allFinite() && catchment.Contains(truth.head<2>());
+    if (x.present && !truth_shows) continue;  // neither class: the box is there but barely shows
     x.lookalike = std::any_of(lookalikes.begin(), lookalikes.end(), [&](const Eigen::Vector2d& p) { return catchment.Contains(p); });
     x.view_height = X_BC.translation().z();
     samples.push_back(x);
@@ -101,6 +103,9 @@ void GreenBoxTrainingOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(lookalike_share >= 0 && lookalike_share < 1, "lookalike_share = " << lookalike_share << " must be in [0, 1)");
   SEEKSIM_THROW_UNLESS(lookalike_share == 0 || lookalike_rate > 0,
                        "lookalike_share = " << lookalike_share << " needs look-alikes in view (lookalike_rate = 0)");
+  SEEKSIM_THROW_UNLESS(occluder_rate >= 0 && occluder_rate <= 1, "occluder_rate = " << occluder_rate << " must be in [0, 1]");
+  SEEKSIM_THROW_UNLESS(min_visible_fraction >= 0 && min_visible_fraction <= 1,
+                       "min_visible_fraction = " << min_visible_fraction << " must be in [0, 1]");
   SEEKSIM_THROW_UNLESS(present_rate > 0 && present_rate < 1, "present_rate = " << present_rate << " must be in (0, 1)");
   noise.Validate();
   fusion.Validate();
@@ -231,6 +236,18 @@ class Trainer {
     }
     return std::nullopt;
   }
+  // How much of the box's silhouette (in the image) the frame shows: the bench may hide part of it.
+  double VisibleFraction(const sim::RgbdFrame& frame) const {
+    const fusion::BoxPose truth{scene_.BoxCentre(), scene_.BoxYaw()};
+    std::vector<cv::Point> polygon;
+    for (const cv::Point2d& p : fusion::ProjectSilhouette(truth, result_.model.box, scene_.arm->camera_pose(), frame.intrinsics)) {
+      polygon.emplace_back(cvRound(p.x), cvRound(p.y));
+    }
+    cv::Mat silhouette = cv::Mat::zeros(frame.rgb.size(), CV_8UC1);
+    if (polygon.size() >= 3) cv::fillConvexPoly(silhouette, polygon, cv::Scalar(255));
+    const int whole = cv::countNonZero(silhouette);
+    return whole > 0 ? cv::countNonZero(BoxMask(*scene_.world, frame, scene_.box_body)) / static_cast<double>(whole) : 0.0;
+  }
   double FramedHalf(const TrainingView& v) const { return v.height * tan_half_fov_ - ViewOptions{}.border; }
 
   // 3. The box's colours: one image with the box in view per view and luminosity.
@@ -262,6 +279,13 @@ class Trainer {
         scene_.PlaceBox(p->x(), p->y(), yaw(rng_));
         truth = scene_.BoxCentre();
       }
+    }
+    // The bench: over part of the box (as green_box_occluded puts it), or standing in view without it.
+    scene_.RemoveOccluder();
+    if (unit(rng_) < o_.occluder_rate) {
+      const std::optional<Eigen::Vector2d> at = truth.allFinite() ? std::optional<Eigen::Vector2d>(truth.head<2>() + BenchOffset(rng_))
+                                                                  : SpotInView(v, FramedHalf(v), scene_.occluder_body);
+      if (at) scene_.PlaceOccluder(at->x(), at->y(), yaw(rng_));
     }
     if (unit(rng_) < o_.lookalike_rate) {
       std::vector<std::string> kinds = LookalikeKinds();
@@ -297,7 +321,8 @@ class Trainer {
       labelled_.light_scale = o_.luminosities[i % lums];
       const Eigen::Vector3d truth = LayOut(v);
       const sim::RgbdFrame frame = Render();
-      for (const ScoreSample& x : ScoreUnits(detector, frame, scene_.arm->camera_pose(), truth, border, lookalikes_)) {
+      const bool shows = !truth.allFinite() || VisibleFraction(frame) >= o_.min_visible_fraction;
+      for (const ScoreSample& x : ScoreUnits(detector, frame, scene_.arm->camera_pose(), truth, border, lookalikes_, shows)) {
         (x.present ? present : x.lookalike ? lookalike : other).push_back(x);
       }
       ++result_.images;

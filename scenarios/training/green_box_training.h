@@ -42,6 +42,16 @@ struct GreenBoxTrainingOptions {
   double laplace = 1.0;                            // CPT smoothing; 0: the paper's plain counts
   double lookalike_rate = 0.7;                     // fraction of images with 1-3 look-alikes in view
   double lookalike_share = 0.6;                    // fraction of the absent samples that hold a look-alike
+  // Fraction of images with the bench in view, over part of the box where the box is in view. 0: the
+  // sensors judge a partly hidden box by what shows (box_pose_fit, shape and texture sensors), and
+  // the CPTs stay those of boxes in full view. Counted as present, partly hidden boxes blur the
+  // CPTs: 0.15 and 0.3 raised green_box_occluded from 0.5 to 0.53-0.7 but let the box printed
+  // otherwise pass for the box (a false FOUND in 30 look-alike trials, two in 40 on another seed).
+  double occluder_rate = 0;
+  // A unit holding the box counts as present only where this much of the box's silhouette shows;
+  // one hiding more is left out of both classes (counted as present, a box all but hidden taught the
+  // CPTs that the box may show no print).
+  double min_visible_fraction = 0.5;
   double present_rate = 0.8;                       // fraction of images with the box in view
   sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::StMc33();  // on every training image
   detector::fusion::FusionOptions fusion;          // all but the cut-offs, which training learns
@@ -68,10 +78,11 @@ GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& options, std
 // The units one labelled image scores: its framed region (camera height x tan(fovy/2) - border) and
 // its four sub-regions, each labelled by whether `truth` (NaN: absent) is in its catchment (the unit
 // grown by ViewOptions::catch_margin, as the detector lets an object belong to it), and whether one of
-// `lookalikes` (their centres) is.
+// `lookalikes` (their centres) is. With `truth_shows` false (the box all but hidden), the units
+// holding the box are left out.
 std::vector<ScoreSample> ScoreUnits(const detector::fusion::FusionDetector& detector, const sim::SensorFrame& frame,
                                     const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border,
-                                    const std::vector<Eigen::Vector2d>& lookalikes = {});
+                                    const std::vector<Eigen::Vector2d>& lookalikes = {}, bool truth_shows = true);
 
 // Step 5 on its own: every sensor's cut-offs learned from the samples' quantiles.
 detector::fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& samples, detector::fusion::FusionOptions base);

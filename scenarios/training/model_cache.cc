@@ -44,6 +44,8 @@ std::string OptionsText(const GreenBoxTrainingOptions& o) {
                       {"laplace", o.laplace},
                       {"lookalike_rate", o.lookalike_rate},
                       {"lookalike_share", o.lookalike_share},
+                      {"occluder_rate", o.occluder_rate},
+                      {"min_visible_fraction", o.min_visible_fraction},
                       {"present_rate", o.present_rate},
                       {"color_sigma", o.noise.color_sigma},
                       {"noise_enabled", o.noise.enabled()},

@@ -116,6 +116,26 @@ TEST(BoxPoseFitTest, TheFloorPriorFitsAHalfHiddenFarBoxWhereItCanStand) {
   EXPECT_THROW(FitBoxPose({half}, kBox, start, bad), Error);
 }
 
+TEST(BoxPoseFitTest, AnOccludersEdgeAcrossTheBlobDoesNotPullTheFit) {
+  // A bench over 40% of the box, seen from 0.85 m: the blob's cut edge lies inside the box's
+  // silhouette. With plain signed distances the first pass shrinks and shifts the box towards the
+  // visible part (the trim then keeps the wrong points); counted robustly inside, the cut barely
+  // pulls and the fit finds the box the visible edges bound.
+  const BoxPose truth{Eigen::Vector3d(0.36, -0.02, 0.025), 0.65};
+  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.38, -0.10}, 0.85, 0.0);
+  const cv::Rect box = OutlineBounds(View(truth, X_BC));
+  const BoxObservation cut = View(truth, X_BC, cv::Rect(box.x, box.y, box.width * 2 / 5, box.height + 1));
+  const BoxPose start = TriangleSimilarityPose(cut, kBox, Camera().fx);
+  BoxFitOptions robust;
+  robust.floor_z = 0.0;
+  BoxFitOptions plain = robust;
+  plain.inside_px = 0;
+  const double robust_error = (FitBoxPose({cut}, kBox, start, robust).pose.centre_B - truth.centre_B).norm();
+  const double plain_error = (FitBoxPose({cut}, kBox, start, plain).pose.centre_B - truth.centre_B).norm();
+  EXPECT_LT(robust_error, 0.004);
+  EXPECT_LT(robust_error, plain_error);
+}
+
 TEST(BoxPoseFitTest, NoViewOrTooFewPointsAreErrors) {
   EXPECT_THROW(FitBoxPose({}, kBox, BoxPose{}), Error);
   BoxObservation v;

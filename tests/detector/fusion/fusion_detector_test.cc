@@ -18,7 +18,7 @@ using ::testing::HasSubstr;
 // A complete model.json of one template, as train-cpt writes it (schema 2).
 nlohmann::json ValidModel() {
   const nlohmann::json level = {{"unlikely", 0.1}, {"likely", 0.3}, {"found", 0.6}};
-  return {{"schema_version", 2},
+  return {{"schema_version", 3},
           {"seed", 1},
           {"box", {{"length", 0.12}, {"width", 0.08}, {"height", 0.05}}},
           {"colour", {{"lower_hsv", {40, 80, 40}}, {"upper_hsv", {80, 255, 255}}}},
@@ -26,7 +26,7 @@ nlohmann::json ValidModel() {
            {{"threshold_sigma", 3},
             {"open_px", 3},
             {"close_px", 5},
-            {"components", {{{"weight", 1.0}, {"mean_hsv", {20, 30, 100}}, {"covariance", {100, 0, 0, 0, 100, 0, 0, 0, 100}}}}}}},
+            {"components", {{{"weight", 1.0}, {"mean_cone", {20, 30, 100}}, {"covariance", {100, 0, 0, 0, 100, 0, 0, 0, 100}}}}}}},
           {"template_distance_m", 0.5},
           {"focal_px", 579.2},
           {"cpt", BayesNet(0.5, 1.0).ToJson()},
@@ -75,7 +75,7 @@ TEST_F(FusionModelTest, EachBadFieldIsNamed) {
       {[](nlohmann::json& j) { j["thresholds"]["shape"]["likely"] = 0.9; }, "thresholds.shape = {unlikely 0.1, likely 0.9, found 0.6} must be ordered"},
       {[](nlohmann::json& j) { j["seed"] = -1; }, "field 'seed' = -1 must be a whole number in [0, 18446744073709551615]"},
       {[](nlohmann::json& j) { j["seed"] = 1.5; }, "field 'seed' = 1.5 must be a whole number"},
-      {[](nlohmann::json& j) { j["schema_version"] = 1; }, "field 'schema_version' = 1 is not 2"},
+      {[](nlohmann::json& j) { j["schema_version"] = 1; }, "field 'schema_version' = 1 is not 3"},
       {[](nlohmann::json& j) { j["extra"] = 1; }, "model.json: unknown field 'extra'"},
       {[](nlohmann::json& j) { j["templates"][0] = "../x.png"; }, "must be an image file name in the model directory"},
       {[](nlohmann::json& j) { j["templates"][0] = "missing.png"; }, "template image '"},

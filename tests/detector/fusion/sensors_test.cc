@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "detector/fusion/background_model.h"
 #include "detector/fusion/bayes_net.h"
 #include "detector/fusion/levels.h"
 #include "detector/fusion/shape_sensor.h"
@@ -53,11 +54,77 @@ TEST(TextureSensorTest, TheBoxsPrintScoresHighAnotherPrintOrAPlainFaceLow) {
   EXPECT_DOUBLE_EQ(sensor.Score(Seen(box, kQuad), kQuad), again);
 }
 
+TEST(TextureSensorTest, APartlyHiddenFaceIsJudgedByThePrintThatShows) {
+  // A grey board over 45% of the face: over the whole face the correlation drops; over the visible
+  // part (the blob's mask) the box's print still scores high and another print still low.
+  const cv::Mat box = PrintedFace("SEEK", 1);
+  const TextureSensor sensor(std::vector<cv::Mat>{box});
+  const auto hide = [](cv::Mat image) {
+    cv::rectangle(image, {0, 0}, {290, 479}, cv::Scalar(130), cv::FILLED);
+    return image;
+  };
+  cv::Mat visible = cv::Mat::zeros(480, 640, CV_8UC1);
+  std::vector<cv::Point> quad;
+  for (const cv::Point2d& c : kQuad) quad.emplace_back(cvRound(c.x), cvRound(c.y));
+  cv::fillConvexPoly(visible, quad, cv::Scalar(255));
+  visible(cv::Rect(0, 0, 291, 480)).setTo(0);
+  const cv::Mat seen = hide(Seen(box, kQuad));
+  EXPECT_GT(sensor.Score(seen, kQuad, visible), 0.8);
+  EXPECT_LT(sensor.Score(seen, kQuad), sensor.Score(seen, kQuad, visible) - 0.1);
+  EXPECT_LT(sensor.Score(hide(Seen(PrintedFace("TEA!", 9), kQuad)), kQuad, visible), 0.5);
+  // Too little of the face showing is no evidence of print.
+  cv::Mat sliver = visible.clone();
+  sliver(cv::Rect(0, 0, 400, 480)).setTo(0);
+  EXPECT_EQ(sensor.Score(seen, kQuad, sliver), 0.0);
+  EXPECT_THROW(sensor.Score(seen, kQuad, cv::Mat(10, 10, CV_8UC1)), Error);
+}
+
 TEST(TextureSensorTest, BadTemplatesAndImagesAreErrors) {
   EXPECT_THROW(TextureSensor(std::vector<cv::Mat>{}), Error);
   EXPECT_THROW(TextureSensor(std::vector<cv::Mat>{cv::Mat(10, 10, CV_8UC1)}), Error);
   const TextureSensor sensor(std::vector<cv::Mat>{PrintedFace("SEEK", 1)});
   EXPECT_THROW(sensor.Score(cv::Mat(), kQuad), Error);
+}
+
+// A floor of a greyish red-brown (its hue near 0, where OpenCV's hue wraps to 179) with per-pixel
+// colour noise, and, when asked, a light grey board and a green box on it.
+cv::Mat Floor(std::mt19937& rng, bool objects, double light = 1.0) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(112, 100, 98) * light);
+  if (objects) {
+    cv::rectangle(image, {20, 20}, {120, 100}, cv::Scalar(185, 185, 190), cv::FILLED);
+    cv::rectangle(image, {200, 140}, {260, 180}, cv::Scalar(60, 170, 70), cv::FILLED);
+  }
+  cv::Mat noise(image.size(), CV_16SC3);
+  cv::randn(noise, 0, 4);
+  rng();  // cv::randn draws from OpenCV's generator, seeded below
+  cv::Mat out;
+  image.convertTo(out, CV_16SC3);
+  out += noise;
+  out.convertTo(out, CV_8UC3);
+  return out;
+}
+
+TEST(BackgroundModelTest, ANoisyGreyFloorIsBackgroundAndObjectsOnItAreNot) {
+  std::mt19937 rng(3);
+  cv::theRNG().state = 3;
+  std::vector<cv::Mat> empty;
+  for (double light : {0.6, 1.0, 1.4}) empty.push_back(Floor(rng, false, light));
+  const BackgroundModel model = BackgroundModel::Train(empty);
+  // A fresh noisy frame of the floor: the noise swings a greyish pixel's hue across the wrap, which
+  // the HSV cone does not mind.
+  for (double light : {0.6, 1.0, 1.4}) {
+    const cv::Mat floor = model.Foreground(Floor(rng, false, light));
+    EXPECT_LT(cv::countNonZero(floor), 0.005 * floor.total()) << "light " << light;
+  }
+  const cv::Mat scene = model.Foreground(Floor(rng, true));
+  EXPECT_GT(cv::countNonZero(scene(cv::Rect(25, 25, 90, 70))), 0.95 * 90 * 70);    // the board
+  EXPECT_GT(cv::countNonZero(scene(cv::Rect(205, 145, 50, 30))), 0.95 * 50 * 30);  // the box
+  EXPECT_LT(cv::countNonZero(scene(cv::Rect(130, 0, 60, 240))), 0.005 * 60 * 240);
+  // Its JSON gives the same model back.
+  const BackgroundModel again = BackgroundModel::FromJson(model.ToJson(), "test");
+  const cv::Mat frame = Floor(rng, true);
+  EXPECT_EQ(cv::countNonZero(again.Foreground(frame) != model.Foreground(frame)), 0);
+  EXPECT_THROW(BackgroundModel::Train({}), Error);
 }
 
 TEST(ShapeSensorTest, SilhouetteOverlapSeparatesABoxFromARoundTin) {
@@ -69,6 +136,49 @@ TEST(ShapeSensorTest, SilhouetteOverlapSeparatesABoxFromARoundTin) {
   EXPECT_GT(SilhouetteIou(rect, bounds, box, {640, 480}), 0.95);
   EXPECT_LT(SilhouetteIou(disc, bounds, box, {640, 480}), 0.75);
   EXPECT_DOUBLE_EQ(SilhouetteIou(rect, bounds, {}, {640, 480}), 0.0);
+  // A board in front of the box's left half: the blob is its right half. What the board covers is
+  // left out of the union; the same half blob with nothing seen in front is a poor match.
+  cv::Mat right = rect.clone();
+  right(cv::Rect(0, 0, 75, 100)).setTo(0);
+  cv::Mat hidden = cv::Mat::zeros(480, 640, CV_8UC1);
+  hidden(cv::Rect(60, 60, 115, 200)).setTo(255);
+  EXPECT_GT(SilhouetteIou(right, bounds, box, {640, 480}, hidden), 0.95);
+  EXPECT_LT(SilhouetteIou(right, bounds, box, {640, 480}), 0.6);
+  EXPECT_THROW(SilhouetteIou(right, bounds, box, {640, 480}, cv::Mat(10, 10, CV_8UC1)), Error);
+}
+
+// The outline of a mask within `bounds`, in image pixels.
+std::vector<cv::Point2d> OutlineOf(const cv::Mat& mask, const cv::Rect& bounds) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<cv::Point2d> outline;
+  for (const cv::Point& p : contours.at(0)) outline.emplace_back(p.x + bounds.x, p.y + bounds.y);
+  return outline;
+}
+
+TEST(ShapeSensorTest, SupportHoldsForAHalfHiddenBoxAndNotForATin) {
+  // Half the box hidden by something the colour camera cannot tell from the floor: nothing marks
+  // it, the IoU drops, but the three edges that show still run along the silhouette. A tin inside
+  // the same silhouette touches it only where it is tangent.
+  cv::Mat rect = cv::Mat::zeros(100, 150, CV_8UC1), disc = cv::Mat::zeros(100, 150, CV_8UC1);
+  cv::rectangle(rect, {15, 20}, {134, 79}, cv::Scalar(255), cv::FILLED);
+  cv::circle(disc, {75, 50}, 30, cv::Scalar(255), cv::FILLED);
+  const cv::Rect bounds(100, 100, 150, 100);
+  const std::vector<cv::Point2d> box = {{115, 120}, {234, 120}, {234, 179}, {115, 179}};
+  cv::Mat right = rect.clone();
+  right(cv::Rect(0, 0, 75, 100)).setTo(0);
+  EXPECT_GT(SilhouetteSupport(OutlineOf(rect, bounds), box, {640, 480}, 2.0), 0.95);
+  const double half = SilhouetteSupport(OutlineOf(right, bounds), box, {640, 480}, 2.0);
+  EXPECT_GT(half, 0.45);  // three sides of four show: 180 of its 360 px
+  EXPECT_LT(half, 0.6);
+  EXPECT_LT(SilhouetteIou(right, bounds, box, {640, 480}), 0.6);
+  EXPECT_LT(SilhouetteSupport(OutlineOf(disc, bounds), box, {640, 480}, 2.0), 0.15);
+  // The silhouette's boundary out of the image is not counted against it.
+  const std::vector<cv::Point2d> past_edge = {{-60, 120}, {59, 120}, {59, 179}, {-60, 179}};
+  cv::Mat cut = cv::Mat::zeros(100, 150, CV_8UC1);
+  cv::rectangle(cut, {0, 20}, {59, 79}, cv::Scalar(255), cv::FILLED);
+  EXPECT_GT(SilhouetteSupport(OutlineOf(cut, cv::Rect(0, 100, 150, 100)), past_edge, {640, 480}, 2.0), 0.9);
+  EXPECT_DOUBLE_EQ(SilhouetteSupport({}, box, {640, 480}, 2.0), 0.0);
 }
 
 TEST(ShapeSensorTest, KeypointsVerifyThePrintThroughAPlausibleHomography) {

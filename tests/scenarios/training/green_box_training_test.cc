@@ -71,7 +71,9 @@ TEST(GreenBoxTrainingTest, BadOptionsAreErrorsBeforeAnyRendering) {
                    +[](GreenBoxTrainingOptions& x) { x.luminosities = {}; },
                    +[](GreenBoxTrainingOptions& x) { x.lookalike_rate = 2; },
                    +[](GreenBoxTrainingOptions& x) { x.lookalike_share = 1; },
-                   +[](GreenBoxTrainingOptions& x) { x.lookalike_rate = 0; }}) {
+                   +[](GreenBoxTrainingOptions& x) { x.lookalike_rate = 0; },
+                   +[](GreenBoxTrainingOptions& x) { x.occluder_rate = 1.5; },
+                   +[](GreenBoxTrainingOptions& x) { x.min_visible_fraction = -0.1; }}) {
     GreenBoxTrainingOptions b = Small();
     bad(b);
     EXPECT_THROW(TrainGreenBox(b, log), Error);
@@ -93,12 +95,14 @@ TEST(GreenBoxTrainingTest, TheCacheTrainsOnceAndKeysOnTheOptions) {
   other.seed = 2;
   EXPECT_NE(GreenBoxModelKey(other), GreenBoxModelKey(Small()));
   EXPECT_EQ(GreenBoxModelKey(Small()), GreenBoxModelKey(Small()));
-  // Every training option is in the key: the look-alike share and the fit's floor prior too.
-  GreenBoxTrainingOptions share = Small(), prior = Small();
+  // Every training option is in the key: the look-alike share, the bench, the visible fraction and
+  // the fit's floor prior too.
+  GreenBoxTrainingOptions share = Small(), prior = Small(), bench = Small(), visible = Small();
   share.lookalike_share = 0.3;
   prior.fusion.floor_sigma_m = 0.01;
-  EXPECT_NE(GreenBoxModelKey(share), GreenBoxModelKey(Small()));
-  EXPECT_NE(GreenBoxModelKey(prior), GreenBoxModelKey(Small()));
+  bench.occluder_rate = 0.3;
+  visible.min_visible_fraction = 0.7;
+  for (const GreenBoxTrainingOptions& o : {share, prior, bench, visible}) EXPECT_NE(GreenBoxModelKey(o), GreenBoxModelKey(Small()));
 }
 
 }  // namespace
