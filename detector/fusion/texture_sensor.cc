@@ -8,12 +8,19 @@
 
 namespace seeksim::detector::fusion {
 
-cv::Mat RectifyFace(const cv::Mat& image, const std::array<cv::Point2d, 4>& c, cv::Size face) {
+namespace {
+// The homography from the image's quadrilateral `c` onto a `face`-sized image.
+cv::Mat FaceHomography(const std::array<cv::Point2d, 4>& c, cv::Size face) {
   const std::vector<cv::Point2f> from = {c[0], c[1], c[2], c[3]};
   const float w = static_cast<float>(face.width - 1), h = static_cast<float>(face.height - 1);
   const std::vector<cv::Point2f> to = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  return cv::getPerspectiveTransform(from, to);
+}
+}  // namespace
+
+cv::Mat RectifyFace(const cv::Mat& image, const std::array<cv::Point2d, 4>& c, cv::Size face) {
   cv::Mat rectified;
-  cv::warpPerspective(image, rectified, cv::getPerspectiveTransform(from, to), face, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::warpPerspective(image, rectified, FaceHomography(c, face), face, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   return rectified;
 }
 
@@ -63,11 +70,8 @@ double TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4
   if (visible.empty()) {
     observed = HighPass(RectifyFace(grey, corners_px, face_), options_.highpass_sigma_px);
   } else {
-    const std::vector<cv::Point2f> from = {corners_px[0], corners_px[1], corners_px[2], corners_px[3]};
-    const float w = static_cast<float>(face_.width - 1), h = static_cast<float>(face_.height - 1);
-    const std::vector<cv::Point2f> to = {{0, 0}, {w, 0}, {w, h}, {0, h}};
     cv::Mat face_visible;
-    cv::warpPerspective(visible, face_visible, cv::getPerspectiveTransform(from, to), face_, cv::INTER_NEAREST,
+    cv::warpPerspective(visible, face_visible, FaceHomography(corners_px, face_), face_, cv::INTER_NEAREST,
                         cv::BORDER_CONSTANT, cv::Scalar(0));
     if (cv::countNonZero(face_visible) < options_.min_visible * face_.area()) return 0;
     observed = MaskedHighPass(RectifyFace(grey, corners_px, face_), face_visible, options_.highpass_sigma_px);

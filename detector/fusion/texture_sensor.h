@@ -7,8 +7,11 @@
 // (either half turn, since the fit cannot tell). Each template is first
 // blurred to the resolution the camera saw the face at. Both are compared
 // high-passed (minus a Gaussian blur of `highpass_sigma_px`): shading across
-// a plain tin's top or a lit box's face is not print. Score: the best
-// correlation, clamped to [0, 1]; a plain-coloured face scores near 0.
+// a plain tin's top or a lit box's face is not print. Given the blob's mask,
+// the correlation runs over the part of the face it shows (the high pass by
+// normalized convolution over that part), so a box partly under a bench is
+// judged by its print that shows. Score: the best correlation, clamped to
+// [0, 1]; a plain-coloured face scores near 0.
 
 #include <array>
 #include <opencv2/core.hpp>
