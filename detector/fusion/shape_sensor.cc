@@ -9,10 +9,17 @@
 
 namespace seeksim::detector::fusion {
 
+namespace {
+// `hidden` is empty, or an 8-bit mask of the image's size.
+void CheckHidden(const cv::Mat& hidden, cv::Size image, const char* who) {
+  SEEKSIM_THROW_UNLESS(hidden.empty() || (hidden.type() == CV_8UC1 && hidden.size() == image),
+                       who << ": the hidden mask must be 8-bit and " << image.width << " x " << image.height);
+}
+}  // namespace
+
 double SilhouetteIou(const cv::Mat& blob, const cv::Rect& bounds, const std::vector<cv::Point2d>& polygon, cv::Size image,
                      const cv::Mat& hidden) {
-  SEEKSIM_THROW_UNLESS(hidden.empty() || (hidden.type() == CV_8UC1 && hidden.size() == image),
-                       "SilhouetteIou: the hidden mask must be 8-bit and " << image.width << " x " << image.height);
+  CheckHidden(hidden, image, "SilhouetteIou");
   if (polygon.size() < 3 || bounds.area() <= 0) return 0;
   std::vector<cv::Point> poly;
   for (const cv::Point2d& p : polygon) poly.emplace_back(cvRound(p.x), cvRound(p.y));
@@ -32,8 +39,7 @@ double SilhouetteIou(const cv::Mat& blob, const cv::Rect& bounds, const std::vec
 
 double SilhouetteSupport(const std::vector<cv::Point2d>& outline, const std::vector<cv::Point2d>& polygon, cv::Size image,
                          double tolerance_px, const cv::Mat& hidden) {
-  SEEKSIM_THROW_UNLESS(hidden.empty() || (hidden.type() == CV_8UC1 && hidden.size() == image),
-                       "SilhouetteSupport: the hidden mask must be 8-bit and " << image.width << " x " << image.height);
+  CheckHidden(hidden, image, "SilhouetteSupport");
   if (polygon.size() < 3 || outline.empty()) return 0;
   // Distance to the nearest outline pixel over the polygon's bounds (grown by the tolerance).
   std::vector<cv::Point> corners;
