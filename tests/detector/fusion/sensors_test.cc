@@ -7,6 +7,7 @@
 #include <random>
 
 #include "detector/fusion/background_model.h"
+#include "detector/fusion/box_pose_fit.h"
 #include "detector/fusion/bayes_net.h"
 #include "detector/fusion/levels.h"
 #include "detector/fusion/shape_sensor.h"
@@ -127,19 +128,35 @@ TEST(BackgroundModelTest, ANoisyGreyFloorIsBackgroundAndObjectsOnItAreNot) {
   EXPECT_THROW(BackgroundModel::Train({}), Error);
 }
 
-TEST(ShapeSensorTest, SilhouetteOverlapSeparatesABoxFromARoundTin) {
-  cv::Mat rect = cv::Mat::zeros(100, 150, CV_8UC1), disc = cv::Mat::zeros(100, 150, CV_8UC1);
+// Blobs within kBounds of a 640 x 480 image, against the box silhouette kBox: the box's own blob,
+// its right half (the left half hidden), and a tin's disc of `radius` px.
+const cv::Rect kBounds(100, 100, 150, 100);
+const std::vector<cv::Point2d> kBox = {{115, 120}, {234, 120}, {234, 179}, {115, 179}};
+cv::Mat BoxBlob() {
+  cv::Mat rect = cv::Mat::zeros(100, 150, CV_8UC1);
   cv::rectangle(rect, {15, 20}, {134, 79}, cv::Scalar(255), cv::FILLED);
-  cv::circle(disc, {75, 50}, 45, cv::Scalar(255), cv::FILLED);
-  const cv::Rect bounds(100, 100, 150, 100);
-  const std::vector<cv::Point2d> box = {{115, 120}, {234, 120}, {234, 179}, {115, 179}};
+  return rect;
+}
+cv::Mat RightHalf() {
+  cv::Mat right = BoxBlob();
+  right(cv::Rect(0, 0, 75, 100)).setTo(0);
+  return right;
+}
+cv::Mat Disc(int radius) {
+  cv::Mat disc = cv::Mat::zeros(100, 150, CV_8UC1);
+  cv::circle(disc, {75, 50}, radius, cv::Scalar(255), cv::FILLED);
+  return disc;
+}
+
+TEST(ShapeSensorTest, SilhouetteOverlapSeparatesABoxFromARoundTin) {
+  const cv::Mat rect = BoxBlob(), disc = Disc(45), right = RightHalf();
+  const cv::Rect& bounds = kBounds;
+  const std::vector<cv::Point2d>& box = kBox;
   EXPECT_GT(SilhouetteIou(rect, bounds, box, {640, 480}), 0.95);
   EXPECT_LT(SilhouetteIou(disc, bounds, box, {640, 480}), 0.75);
   EXPECT_DOUBLE_EQ(SilhouetteIou(rect, bounds, {}, {640, 480}), 0.0);
   // A board in front of the box's left half: the blob is its right half. What the board covers is
   // left out of the union; the same half blob with nothing seen in front is a poor match.
-  cv::Mat right = rect.clone();
-  right(cv::Rect(0, 0, 75, 100)).setTo(0);
   cv::Mat hidden = cv::Mat::zeros(480, 640, CV_8UC1);
   hidden(cv::Rect(60, 60, 115, 200)).setTo(255);
   EXPECT_GT(SilhouetteIou(right, bounds, box, {640, 480}, hidden), 0.95);
@@ -147,12 +164,10 @@ TEST(ShapeSensorTest, SilhouetteOverlapSeparatesABoxFromARoundTin) {
   EXPECT_THROW(SilhouetteIou(right, bounds, box, {640, 480}, cv::Mat(10, 10, CV_8UC1)), Error);
 }
 
-// The outline of a mask within `bounds`, in image pixels.
+// The outline of a mask within `bounds` (BlobOutline), in image pixels.
 std::vector<cv::Point2d> OutlineOf(const cv::Mat& mask, const cv::Rect& bounds) {
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  std::vector<cv::Point2d> outline;
-  for (const cv::Point& p : contours.at(0)) outline.emplace_back(p.x + bounds.x, p.y + bounds.y);
+  std::vector<cv::Point2d> outline = BlobOutline(mask);
+  for (cv::Point2d& p : outline) p += cv::Point2d(bounds.tl());
   return outline;
 }
 
@@ -160,13 +175,9 @@ TEST(ShapeSensorTest, SupportHoldsForAHalfHiddenBoxAndNotForATin) {
   // Half the box hidden by something the colour camera cannot tell from the floor: nothing marks
   // it, the IoU drops, but the three edges that show still run along the silhouette. A tin inside
   // the same silhouette touches it only where it is tangent.
-  cv::Mat rect = cv::Mat::zeros(100, 150, CV_8UC1), disc = cv::Mat::zeros(100, 150, CV_8UC1);
-  cv::rectangle(rect, {15, 20}, {134, 79}, cv::Scalar(255), cv::FILLED);
-  cv::circle(disc, {75, 50}, 30, cv::Scalar(255), cv::FILLED);
-  const cv::Rect bounds(100, 100, 150, 100);
-  const std::vector<cv::Point2d> box = {{115, 120}, {234, 120}, {234, 179}, {115, 179}};
-  cv::Mat right = rect.clone();
-  right(cv::Rect(0, 0, 75, 100)).setTo(0);
+  const cv::Mat rect = BoxBlob(), disc = Disc(30), right = RightHalf();
+  const cv::Rect& bounds = kBounds;
+  const std::vector<cv::Point2d>& box = kBox;
   EXPECT_GT(SilhouetteSupport(OutlineOf(rect, bounds), box, {640, 480}, 2.0), 0.95);
   const double half = SilhouetteSupport(OutlineOf(right, bounds), box, {640, 480}, 2.0);
   EXPECT_GT(half, 0.45);  // three sides of four show: 180 of its 360 px
