@@ -20,6 +20,8 @@ void SearchOptions::Validate() const {
                        "MinProbValue = " << min_prob << ", MaxProbValue = " << max_prob
                                          << " must satisfy 0 <= MinProbValue < MaxProbValue <= 1");
   SEEKSIM_THROW_UNLESS(prior > 0 && prior <= 1, "prior = " << prior << " must be in (0, 1]");
+  SEEKSIM_THROW_UNLESS(std::isfinite(best_found_min_prob) && best_found_min_prob >= 0 && best_found_min_prob <= 1,
+                       "best_found_min_prob = " << best_found_min_prob << " must be in [0, 1]");
   SEEKSIM_THROW_UNLESS(margin >= 0 && margin < 1, "margin = " << margin << " must be in [0, 1)");
   SEEKSIM_THROW_UNLESS(view_retries >= 0 && view_retries <= 10, "view_retries = " << view_retries << " must be in [0, 10]");
   SEEKSIM_THROW_UNLESS(max_snapshots >= 1, "max_snapshots = " << max_snapshots << " must be >= 1");
@@ -213,7 +215,7 @@ class BestFirstSearch final : public SearchPolicy {
         queue.push(children[i]);
       }
     }
-    if (best_location && best_p >= o.min_prob) return ledger.Finish(SearchStatus::kBestFound, best_p, best_location);
+    if (best_location && best_p >= o.best_found_min_prob) return ledger.Finish(SearchStatus::kBestFound, best_p, best_location);
     return ledger.Finish(SearchStatus::kAbsent, std::max(best_p, 0.0), std::nullopt);
   }
 };
@@ -241,7 +243,7 @@ class ExhaustiveSearch : public SearchPolicy {
       ledger.Record(region, p < o.min_prob ? RegionOutcome::kRejected : RegionOutcome::kUnknown, p);
       if (p > best_p && a.location) best_p = p, best_location = a.location;
     }
-    if (best_location && best_p >= o.min_prob) return ledger.Finish(SearchStatus::kBestFound, best_p, best_location);
+    if (best_location && best_p >= o.best_found_min_prob) return ledger.Finish(SearchStatus::kBestFound, best_p, best_location);
     return ledger.Finish(SearchStatus::kAbsent, std::max(best_p, 0.0), std::nullopt);
   }
 };

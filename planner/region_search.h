@@ -17,7 +17,10 @@
 //                                 with the posterior of its part of the image
 //   at MAXDEPTH: UNKNOWN, and the best such p is kept (bestFound); with
 //   found_at_max_depth (default) a p >= max_prob there also stops the search.
-// Queue empty: the best found at MAXDEPTH if any, else absent.
+// Queue empty: the best found at MAXDEPTH if its p >= best_found_min_prob,
+// else absent. Algorithm 1 returns bestFound whatever its p (0 here); the
+// default 0.5 declares the object only where it is likelier there than not,
+// since a best found far below MaxProbValue was most often a look-alike.
 // The region prior (region_prior): `paper` uses prior / #splits for the
 // initial regions and, for a child's part of its parent's image, the parent's
 // posterior; `fixed` uses `prior` for every region and part.
@@ -47,6 +50,7 @@ struct SearchOptions {
   double prior = 0.5;            // prior probability that the object is in the workspace
   double margin = 0.15;          // overlap of split regions, fraction of their half side
   bool found_at_max_depth = true;
+  double best_found_min_prob = 0.5;  // a best found at MAXDEPTH declares the object at or above this
   enum class RegionPrior { kPaper, kFixed } region_prior = RegionPrior::kPaper;
   enum class Reject { kRegion, kSearch } reject = Reject::kRegion;
   int max_snapshots = 80;        // budget

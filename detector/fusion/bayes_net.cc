@@ -14,15 +14,29 @@ BayesNet::BayesNet(double prior_present, double laplace) : prior_(prior_present)
 }
 
 void BayesNet::Count(const Observation& observation, bool present) {
+  Counts& counts = observation.partial ? partial_counts_ : counts_;
   for (int s = 0; s < kNumSensors; ++s) {
-    counts_[s][present ? 1 : 0][static_cast<int>(observation.levels[s])] += 1;
+    counts[s][present ? 1 : 0][static_cast<int>(observation.levels[s])] += 1;
   }
 }
 
-double BayesNet::Likelihood(Sensor sensor, Level level, bool present) const {
-  const auto& row = counts_[static_cast<int>(sensor)][present ? 1 : 0];
+namespace {
+double RowTotal(const std::array<double, kNumLevels>& row) {
   double total = 0;
-  for (double c : row) total += c + laplace_;
+  for (double c : row) total += c;
+  return total;
+}
+}  // namespace
+
+bool BayesNet::has_partial() const {
+  // Every sensor sees every sample, so the colour rows hold the class totals.
+  return RowTotal(partial_counts_[0][0]) > 0 && RowTotal(partial_counts_[0][1]) > 0;
+}
+
+double BayesNet::Likelihood(Sensor sensor, Level level, bool present, bool partial) const {
+  const Counts& counts = partial && has_partial() ? partial_counts_ : counts_;
+  const auto& row = counts[static_cast<int>(sensor)][present ? 1 : 0];
+  const double total = RowTotal(row) + kNumLevels * laplace_;
   SEEKSIM_THROW_UNLESS(total > 0, "CPT row of " << kSensorNames[static_cast<int>(sensor)] << " for O="
                                                 << (present ? "T" : "F")
                                                 << " is empty: train with both classes or use laplace > 0");
@@ -41,8 +55,8 @@ double Evidence::Posterior(double prior) const {
 Evidence BayesNet::Likelihoods(const Observation& observation) const {
   Evidence e;
   for (int s = 0; s < kNumSensors; ++s) {
-    e.given_present *= Likelihood(static_cast<Sensor>(s), observation.levels[s], true);
-    e.given_absent *= Likelihood(static_cast<Sensor>(s), observation.levels[s], false);
+    e.given_present *= Likelihood(static_cast<Sensor>(s), observation.levels[s], true, observation.partial);
+    e.given_absent *= Likelihood(static_cast<Sensor>(s), observation.levels[s], false, observation.partial);
   }
   return e;
 }
@@ -51,64 +65,106 @@ double BayesNet::Posterior(const Observation& observation, double prior_present)
   return Likelihoods(observation).Posterior(prior_present);
 }
 
+nlohmann::json BayesNet::SensorsJson(bool partial) const {
+  nlohmann::json sensors;
+  const Counts& counts = partial ? partial_counts_ : counts_;
+  for (int s = 0; s < kNumSensors; ++s) {
+    nlohmann::json sensor;
+    sensor["counts_present"] = counts[s][1];
+    sensor["counts_absent"] = counts[s][0];
+    if (!partial || has_partial()) {  // likelihoods of tables the network uses
+      std::array<double, kNumLevels> p_present{}, p_absent{};
+      for (int l = 0; l < kNumLevels; ++l) {
+        p_present[l] = Likelihood(static_cast<Sensor>(s), static_cast<Level>(l), true, partial);
+        p_absent[l] = Likelihood(static_cast<Sensor>(s), static_cast<Level>(l), false, partial);
+      }
+      sensor["p_given_present"] = p_present;
+      sensor["p_given_absent"] = p_absent;
+    }
+    sensors[kSensorNames[s]] = sensor;
+  }
+  return sensors;
+}
+
 nlohmann::json BayesNet::ToJson() const {
   nlohmann::json j;
   j["prior_present"] = prior_;
   j["laplace"] = laplace_;
   j["levels"] = kLevelNames;
-  for (int s = 0; s < kNumSensors; ++s) {
-    nlohmann::json sensor;
-    sensor["counts_present"] = counts_[s][1];
-    sensor["counts_absent"] = counts_[s][0];
-    std::array<double, kNumLevels> p_present{}, p_absent{};
-    for (int l = 0; l < kNumLevels; ++l) {
-      p_present[l] = Likelihood(static_cast<Sensor>(s), static_cast<Level>(l), true);
-      p_absent[l] = Likelihood(static_cast<Sensor>(s), static_cast<Level>(l), false);
-    }
-    sensor["p_given_present"] = p_present;
-    sensor["p_given_absent"] = p_absent;
-    j["sensors"][kSensorNames[s]] = sensor;
-  }
+  j["sensors"] = SensorsJson(false);
+  j["partial_view"] = {{"sensors", SensorsJson(true)}};
   return j;
 }
 
-BayesNet BayesNet::FromJson(const nlohmann::json& j, const std::string& source) {
-  const std::string where = source + ": cpt";
-  json::CheckKeys(j, {"prior_present", "laplace", "levels", "sensors"}, where);
-  const double prior = json::NumberIn(j, "prior_present", 0, 1, where);
-  SEEKSIM_THROW_UNLESS(prior > 0 && prior < 1, where << ": field 'prior_present' = " << prior << " must be in (0, 1)");
-  BayesNet net(prior, json::NumberIn(j, "laplace", 0, 1e6, where));
-  const nlohmann::json& sensors = json::Object(j, "sensors", where);
-  json::CheckKeys(sensors, {kSensorNames[0], kSensorNames[1], kSensorNames[2]}, where + ".sensors");
+void BayesNet::ReadSensors(const nlohmann::json& sensors, bool partial, const std::string& where) {
+  Counts& counts = partial ? partial_counts_ : counts_;
+  json::CheckKeys(sensors, {kSensorNames[0], kSensorNames[1], kSensorNames[2]}, where);
   for (int s = 0; s < kNumSensors; ++s) {
     const std::string name = kSensorNames[s];
-    const std::string at = where + ".sensors." + name;
-    const nlohmann::json& sensor = json::Object(sensors, name, where + ".sensors");
+    const std::string at = where + "." + name;
+    const nlohmann::json& sensor = json::Object(sensors, name, where);
     json::CheckKeys(sensor, {"counts_present", "counts_absent", "p_given_present", "p_given_absent"}, at);
     for (const auto& [field, o] : {std::pair<std::string, int>{"counts_present", 1}, {"counts_absent", 0}}) {
-      const nlohmann::json& counts = json::Array(sensor, field, kNumLevels, at);
+      const nlohmann::json& c = json::Array(sensor, field, kNumLevels, at);
       for (int l = 0; l < kNumLevels; ++l) {
-        net.counts_[s][o][l] = json::NumberIn(counts[l], 0, 1e12, at + ": field '" + field + "[" + std::to_string(l) + "]'");
+        counts[s][o][l] = json::NumberIn(c[l], 0, 1e12, at + ": field '" + field + "[" + std::to_string(l) + "]'");
       }
     }
+  }
+  // Every sensor counts every sample: the rows of one class must hold the same total.
+  for (int o = 0; o < 2; ++o) {
+    for (int s = 1; s < kNumSensors; ++s) {
+      SEEKSIM_THROW_UNLESS(RowTotal(counts[s][o]) == RowTotal(counts[0][o]),
+                           where << "." << kSensorNames[s] << ": field '" << (o ? "counts_present" : "counts_absent")
+                                 << "' sums to " << RowTotal(counts[s][o]) << ", not the " << RowTotal(counts[0][o])
+                                 << " samples the colour row counts");
+    }
+  }
+}
+
+void BayesNet::CheckLikelihoods(const nlohmann::json& sensors, bool partial, const std::string& where) const {
+  const Counts& counts = partial ? partial_counts_ : counts_;
+  for (int s = 0; s < kNumSensors; ++s) {
+    const std::string name = kSensorNames[s];
+    const std::string at = where + "." + name;
+    const nlohmann::json& sensor = sensors.at(name);
     // The likelihoods are written beside the counts for people to read; they must be what the counts give.
     for (const auto& [field, present] : {std::pair<std::string, bool>{"p_given_present", true}, {"p_given_absent", false}}) {
-      double total = 0;
-      for (double c : net.counts_[s][present ? 1 : 0]) total += c + net.laplace_;
-      SEEKSIM_THROW_UNLESS(total > 0, at << ": every count of '" << (present ? "counts_present" : "counts_absent")
-                                         << "' is 0 and laplace is 0, so P(" << name << " | O=" << (present ? "T" : "F")
-                                         << ") is undefined: train with both classes or set laplace > 0");
+      if (!partial || has_partial()) {
+        SEEKSIM_THROW_UNLESS(RowTotal(counts[s][present ? 1 : 0]) + kNumLevels * laplace_ > 0,
+                             at << ": every count of '" << (present ? "counts_present" : "counts_absent")
+                                << "' is 0 and laplace is 0, so P(" << name << " | O=" << (present ? "T" : "F")
+                                << ") is undefined: train with both classes or set laplace > 0");
+      }
       if (!sensor.contains(field)) continue;
+      SEEKSIM_THROW_UNLESS(!partial || has_partial(), at << ": field '" << field << "' is given, but the partial-view "
+                                                            "counts do not hold both classes, so the full-view tables are used");
       const nlohmann::json& p = json::Array(sensor, field, kNumLevels, at);
       for (int l = 0; l < kNumLevels; ++l) {
         const std::string what = at + ": field '" + field + "[" + std::to_string(l) + "]'";
         const double v = json::NumberIn(p[l], 0, 1, what);
-        const double derived = net.Likelihood(static_cast<Sensor>(s), static_cast<Level>(l), present);
+        const double derived = Likelihood(static_cast<Sensor>(s), static_cast<Level>(l), present, partial);
         SEEKSIM_THROW_UNLESS(std::abs(v - derived) <= 1e-6, what << " = " << v << " is not what the counts give (" << derived
                                                                   << "); the counts are the model: edit them instead");
       }
     }
   }
+}
+
+BayesNet BayesNet::FromJson(const nlohmann::json& j, const std::string& source) {
+  const std::string where = source + ": cpt";
+  json::CheckKeys(j, {"prior_present", "laplace", "levels", "sensors", "partial_view"}, where);
+  const double prior = json::NumberIn(j, "prior_present", 0, 1, where);
+  SEEKSIM_THROW_UNLESS(prior > 0 && prior < 1, where << ": field 'prior_present' = " << prior << " must be in (0, 1)");
+  BayesNet net(prior, json::NumberIn(j, "laplace", 0, 1e6, where));
+  const nlohmann::json& full = json::Object(j, "sensors", where);
+  const nlohmann::json& partial_view = json::Object(j, "partial_view", where);
+  json::CheckKeys(partial_view, {"sensors"}, where + ".partial_view");
+  const nlohmann::json& partial = json::Object(partial_view, "sensors", where + ".partial_view");
+  net.ReadSensors(full, false, where + ".sensors");
+  net.ReadSensors(partial, true, where + ".partial_view.sensors");
+  net.CheckLikelihoods(full, false, where + ".sensors");
+  net.CheckLikelihoods(partial, true, where + ".partial_view.sensors");
   return net;
 }
 

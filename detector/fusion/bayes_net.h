@@ -7,6 +7,16 @@
 // row (one value of O) is normalized over the four levels. Smoothing: every
 // count starts at `laplace` (default 1, add-one), so an unseen level never
 // gives probability 0; laplace = 0 reproduces the paper's plain counts.
+//
+// One observed variable more than the paper's: the view V, full or partial
+// (the candidate's blob fills less of its fitted silhouette than the
+// detector's cut: an occluder or the image border hides part of the box).
+// The sensors' CPTs are counted separately for each, p(X | O, V): a box half
+// hidden by a bench scores like a look-alike on colour area and outline, and
+// counting both kinds of view into one table would blunt it for full views
+// (naive Bayes then counts the same occlusion three times). The full-view
+// tables are the paper's Tables 1-3. A network trained on no partial view of
+// either class judges a partial view by the full-view tables.
 
 #include <array>
 #include <nlohmann/json.hpp>
@@ -22,6 +32,7 @@ inline constexpr std::array<const char*, kNumSensors> kSensorNames = {"colour", 
 
 struct Observation {
   std::array<Level, kNumSensors> levels{};
+  bool partial = false;  // the view V
 };
 
 // What one observation says about presence before any prior: p(observation | O)
@@ -42,9 +53,12 @@ class BayesNet {
 
   // Adds one labelled training image.
   void Count(const Observation& observation, bool present);
-  const Counts& counts() const { return counts_; }
-  // p(level | O = present) for one sensor, row-normalized with smoothing.
-  double Likelihood(Sensor sensor, Level level, bool present) const;
+  // The full-view and the partial-view counts.
+  const Counts& counts(bool partial = false) const { return partial ? partial_counts_ : counts_; }
+  // Whether partial views of both classes were counted (else they are judged as full ones).
+  bool has_partial() const;
+  // p(level | O = present, V) for one sensor, row-normalized with smoothing.
+  double Likelihood(Sensor sensor, Level level, bool present, bool partial = false) const;
   // The likelihoods of an observation, the product over the three sensors.
   Evidence Likelihoods(const Observation& observation) const;
   // Equation 5 with the network's prior p(O = present).
@@ -59,7 +73,12 @@ class BayesNet {
   static BayesNet FromJson(const nlohmann::json& json, const std::string& source);
 
  private:
+  nlohmann::json SensorsJson(bool partial) const;
+  void ReadSensors(const nlohmann::json& sensors, bool partial, const std::string& where);
+  void CheckLikelihoods(const nlohmann::json& sensors, bool partial, const std::string& where) const;
+
   Counts counts_{};
+  Counts partial_counts_{};
   double prior_;
   double laplace_;
 };

@@ -17,6 +17,8 @@ void FusionOptions::Validate() const {
   colour.Validate("thresholds.colour");
   shape.Validate("thresholds.shape");
   texture.Validate("thresholds.texture");
+  SEEKSIM_THROW_UNLESS(std::isfinite(partial_below) && partial_below >= 0 && partial_below <= 1,
+                       "thresholds.view.partial_below = " << partial_below << " must be in [0, 1]");
   SEEKSIM_THROW_UNLESS(std::isfinite(floor_z), "floor_z = " << floor_z << " must be finite");
   SEEKSIM_THROW_UNLESS(min_blob_fraction > 0 && min_blob_fraction < 1,
                        "min_blob_fraction = " << min_blob_fraction << " must be in (0, 1)");
@@ -51,10 +53,23 @@ LevelThresholds ThresholdsFrom(const nlohmann::json& thresholds, const std::stri
 }
 }  // namespace
 
+double VisibleFraction(const std::vector<cv::Point2d>& silhouette, const cv::Mat& shown) {
+  if (silhouette.size() < 3) return 0;
+  std::vector<cv::Point> polygon;
+  for (const cv::Point2d& q : silhouette) polygon.emplace_back(cvRound(q.x), cvRound(q.y));
+  cv::Mat inside = cv::Mat::zeros(shown.size(), CV_8UC1);
+  cv::fillPoly(inside, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255));
+  const int area = cv::countNonZero(inside);
+  if (area == 0) return 0;
+  cv::bitwise_and(inside, shown, inside);
+  return static_cast<double>(cv::countNonZero(inside)) / area;
+}
+
 void FusionModel::Save(const std::string& directory) const {
   fs::create_directories(directory);
   nlohmann::json j;
-  j["schema_version"] = 3;  // 2: the templates are rectified top faces; 3: the background in the HSV cone
+  // 2: the templates are rectified top faces; 3: the background in the HSV cone; 4: partial-view CPTs
+  j["schema_version"] = 4;
   j["seed"] = seed;
   j["box"] = {{"length", box.length}, {"width", box.width}, {"height", box.height}};
   j["colour"] = colour.ToJson();
@@ -64,7 +79,8 @@ void FusionModel::Save(const std::string& directory) const {
   j["cpt"] = cpt.ToJson();
   j["thresholds"] = {{"colour", ThresholdsJson(options.colour)},
                      {"shape", ThresholdsJson(options.shape)},
-                     {"texture", ThresholdsJson(options.texture)}};
+                     {"texture", ThresholdsJson(options.texture)},
+                     {"view", {{"partial_below", options.partial_below}}}};
   j["floor_z"] = options.floor_z;
   j["templates"] = nlohmann::json::array();
   for (size_t i = 0; i < templates_rgb.size(); ++i) {
@@ -88,8 +104,8 @@ FusionModel FusionModel::Parse(const std::string& text, const std::string& direc
   json::CheckKeys(j, {"schema_version", "seed", "box", "colour", "background", "template_distance_m", "focal_px", "cpt",
                       "thresholds", "floor_z", "templates"}, path);
   const std::int64_t schema = json::IntegerIn(j, "schema_version", 0, 1000, path);
-  SEEKSIM_THROW_UNLESS(schema == 3, path << ": field 'schema_version' = " << schema
-                                         << " is not 3 (a model of another seeksim version: train it again)");
+  SEEKSIM_THROW_UNLESS(schema == 4, path << ": field 'schema_version' = " << schema
+                                         << " is not 4 (a model of another seeksim version: train it again)");
   FusionModel m;
   m.seed = json::Seed(j, "seed", path);
   const nlohmann::json& box = json::Object(j, "box", path);
@@ -102,10 +118,13 @@ FusionModel FusionModel::Parse(const std::string& text, const std::string& direc
   m.focal_px = json::NumberAbove(j, "focal_px", 0, 1e6, path);
   m.cpt = BayesNet::FromJson(json::Object(j, "cpt", path), path);
   const nlohmann::json& thresholds = json::Object(j, "thresholds", path);
-  json::CheckKeys(thresholds, {"colour", "shape", "texture"}, path + ": thresholds");
+  json::CheckKeys(thresholds, {"colour", "shape", "texture", "view"}, path + ": thresholds");
   m.options.colour = ThresholdsFrom(thresholds, "colour", path);
   m.options.shape = ThresholdsFrom(thresholds, "shape", path);
   m.options.texture = ThresholdsFrom(thresholds, "texture", path);
+  const nlohmann::json& view = json::Object(thresholds, "view", path + ": thresholds");
+  json::CheckKeys(view, {"partial_below"}, path + ": thresholds.view");
+  m.options.partial_below = json::NumberIn(view, "partial_below", 0, 1, path + ": thresholds.view");
   m.options.floor_z = json::NumberIn(j, "floor_z", -100, 100, path);
   m.options.Validate();
   const nlohmann::json& templates = json::Array(j, "templates", -1, path);
@@ -206,6 +225,7 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
   for (const cv::Point2d& q : c.view.outline) outline.emplace_back(cvRound(q.x), cvRound(q.y));
   cv::fillPoly(visible, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255));
   c.texture = texture_.Score(grey, face, visible);
+  c.visible = VisibleFraction(c.silhouette, visible);
   return c;
 }
 
@@ -240,6 +260,7 @@ SensorScores FusionDetector::Score(const Prepared& p, const ImageRegion& region)
     s.colour = std::max(s.colour, std::min(1.0, c->area / p.expected_area));
     s.shape = c->shape.score();
     s.texture = c->texture;
+    s.visible = c->visible;
   }
   return s;
 }
@@ -249,6 +270,7 @@ Observation FusionDetector::Discretize(const SensorScores& s) const {
   o.levels[0] = fusion::Discretize(s.colour, model_.options.colour);
   o.levels[1] = fusion::Discretize(s.shape, model_.options.shape);
   o.levels[2] = fusion::Discretize(s.texture, model_.options.texture);
+  o.partial = s.visible < model_.options.partial_below;
   return o;
 }
 

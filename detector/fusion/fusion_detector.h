@@ -38,6 +38,10 @@ struct FusionOptions {
   LevelThresholds colour{0.15, 0.4, 0.7};
   LevelThresholds shape{0.1, 0.2, 0.35};
   LevelThresholds texture{0.65, 0.75, 0.85};
+  // A view is partial (the network's partial-view tables) where the blob fills less than this of its
+  // fitted silhouette. A box in full view fills 0.9-1 of it, a tin or a bottle pack 0.5-0.85
+  // (samples.csv of a default training, seed 1).
+  double partial_below = 0.85;
   double floor_z = 0.0;                 // m, workspace plane in the base frame (a fact of the set-up)
   double min_blob_fraction = 0.15;      // smallest box blob, fraction of the expected area
   double floor_sigma_m = BoxFitOptions{}.floor_sigma_m;  // the fit's floor prior (0: none)
@@ -68,6 +72,9 @@ struct FusionModel {
 
 struct SensorScores {
   double colour = 0, shape = 0, texture = 0;
+  // How much of the candidate's fitted silhouette its blob fills (1 without a candidate): below the
+  // network's partial-view cut the view is judged by the partial-view tables (bayes_net.h).
+  double visible = 1;
 };
 
 inline std::array<Eigen::Vector3d, 8> ZeroCorners() {
@@ -102,6 +109,7 @@ struct Candidate {
   std::vector<cv::Point2d> silhouette;
   ShapeSensor::Parts shape;
   double texture = 0;
+  double visible = 0;            // fraction of the fitted silhouette that the (filled) blob covers
 };
 
 class FusionDetector {
@@ -145,5 +153,9 @@ class FusionDetector {
 
 // Grey copies of RGB templates.
 std::vector<cv::Mat> GreyTemplates(const std::vector<cv::Mat>& rgb);
+
+// The fraction of the polygon's pixels (image coordinates) where the 8-bit mask `shown` is set; 0 for
+// a polygon of fewer than three points or no pixels.
+double VisibleFraction(const std::vector<cv::Point2d>& silhouette, const cv::Mat& shown);
 
 }  // namespace seeksim::detector::fusion

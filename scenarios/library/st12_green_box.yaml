@@ -34,6 +34,8 @@ search:
   region_prior: paper        # paper: prior / #splits, then the parent's posterior | fixed: 0.5 everywhere
   reject: region             # region: a REJECT drops the region | search: it ends the search "absent"
   found_at_max_depth: true   # a region at MAXDEPTH at or above MaxProbValue ends the search FOUND
+  best_found_min_prob: 0.5   # queue empty: the best region at MAXDEPTH declares the box at or above this
+                             # posterior, else "absent" (Algorithm 1 returns it whatever: 0)
   max_snapshots: 80          # budget
   view_retries: 1            # another look at a region whose frame was lost or whose detection failed
 arm:

@@ -62,8 +62,13 @@ std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, cons
 }
 
 fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& samples, fusion::FusionOptions base) {
+  // From the full views (the paper's tables), where both classes have some; else from every sample.
+  auto full = [&](const ScoreSample& x) { return x.scores.visible >= base.partial_below; };
+  const bool by_full = std::any_of(samples.begin(), samples.end(), [&](const ScoreSample& x) { return full(x) && x.present; }) &&
+                       std::any_of(samples.begin(), samples.end(), [&](const ScoreSample& x) { return full(x) && !x.present; });
   std::vector<double> present[fusion::kNumSensors], absent[fusion::kNumSensors];
   for (const ScoreSample& x : samples) {
+    if (by_full && !full(x)) continue;
     const double v[] = {x.scores.colour, x.scores.shape, x.scores.texture};
     for (int s = 0; s < fusion::kNumSensors; ++s) (x.present ? present : absent)[s].push_back(v[s]);
   }

@@ -42,12 +42,11 @@ struct GreenBoxTrainingOptions {
   double laplace = 1.0;                            // CPT smoothing; 0: the paper's plain counts
   double lookalike_rate = 0.7;                     // fraction of images with 1-3 look-alikes in view
   double lookalike_share = 0.6;                    // fraction of the absent samples that hold a look-alike
-  // Fraction of images with the bench in view, over part of the box where the box is in view. 0: the
-  // sensors judge a partly hidden box by what shows (box_pose_fit, shape and texture sensors), and
-  // the CPTs stay those of boxes in full view. Counted as present, partly hidden boxes blur the
-  // CPTs: 0.15 and 0.3 raised green_box_occluded from 0.5 to 0.53-0.7 but let the box printed
-  // otherwise pass for the box (a false FOUND in 30 look-alike trials, two in 40 on another seed).
-  double occluder_rate = 0;
+  // Fraction of images with the bench in view, over part of the box where the box is in view: they
+  // teach the partial-view CPTs (bayes_net.h) what a partly hidden box scores. 0: no partial view of
+  // the box is counted, so the partial-view tables hold look-alikes only and a partly hidden box is
+  // judged by the full-view tables.
+  double occluder_rate = 0.3;
   // A unit holding the box counts as present only where this much of the box's silhouette shows;
   // one hiding more is left out of both classes (counted as present, a box all but hidden taught the
   // CPTs that the box may show no print).

@@ -9,10 +9,11 @@ namespace fusion = detector::fusion;
 
 std::string SamplesCsv(const std::vector<ScoreSample>& samples) {
   std::ostringstream os;
-  os << "colour,shape,texture,present,lookalike,view_height_m\n";
+  os << "colour,shape,texture,visible,present,lookalike,view_height_m\n";
   char line[160];
   for (const ScoreSample& x : samples) {
-    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%d,%d,%.4f\n", x.scores.colour, x.scores.shape, x.scores.texture,
+    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.4f,%d,%d,%.4f\n", x.scores.colour, x.scores.shape, x.scores.texture,
+                  x.scores.visible,
                   x.present ? 1 : 0, x.lookalike ? 1 : 0, x.view_height);
     os << line;
   }

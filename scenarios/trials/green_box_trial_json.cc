@@ -45,7 +45,8 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
                           {"depth", s.region.depth}, {"outcome", planner::RegionOutcomeName(s.outcome)},
                           {"probability", s.probability}, {"message", s.message}});
     if (s.scores) {
-      j["steps"].back()["scores"] = {{"colour", s.scores->colour}, {"shape", s.scores->shape}, {"texture", s.scores->texture}};
+      j["steps"].back()["scores"] = {{"colour", s.scores->colour}, {"shape", s.scores->shape}, {"texture", s.scores->texture},
+                                         {"visible", s.scores->visible}};
     }
   }
   return j;

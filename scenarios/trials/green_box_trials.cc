@@ -83,6 +83,7 @@ nlohmann::json SummaryJson(const GreenBoxSummary& s, const GreenBoxTrialOptions&
           {"region_prior", planner::RegionPriorName(o.search.region_prior)},
           {"reject", planner::RejectName(o.search.reject)},
           {"found_at_max_depth", o.search.found_at_max_depth},
+          {"best_found_min_prob", o.search.best_found_min_prob},
           {"initial_split", {o.search.initial_rows, o.search.initial_cols}},
           {"wall_s_per_trial", s.score.wall_s_per_trial},
           {"travel_m_per_trial", s.travel_m_per_trial}};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "sim/check.h"
 
@@ -138,6 +139,26 @@ TEST(RegionSearchTest, WithoutFoundAtMaxDepthTheSearchEndsOnTheBestFound) {
   // It went on looking after the deepest region held the target.
   ScriptedAnalyzer stopping(target);
   EXPECT_GT(r.snapshots, MakeSearchPolicy("best-first")->Run(stopping, SearchOptions()).snapshots);
+}
+
+TEST(RegionSearchTest, ABestFoundBelowItsThresholdEndsAbsent) {
+  const Eigen::Vector2d target(0.4, -0.3);
+  SearchOptions o;
+  o.found_at_max_depth = false;
+  ScriptedAnalyzer first(target);
+  const SearchResult found = MakeSearchPolicy("best-first")->Run(first, o);
+  ASSERT_EQ(found.status, SearchStatus::kBestFound);
+  o.best_found_min_prob = found.probability;  // at the threshold: declared
+  ScriptedAnalyzer at(target);
+  EXPECT_EQ(MakeSearchPolicy("best-first")->Run(at, o).status, SearchStatus::kBestFound);
+  o.best_found_min_prob = std::nextafter(found.probability, 1.0);  // just above it: absent, after the same looks
+  ScriptedAnalyzer above(target);
+  const SearchResult absent = MakeSearchPolicy("best-first")->Run(above, o);
+  EXPECT_EQ(absent.status, SearchStatus::kAbsent);
+  EXPECT_FALSE(absent.location.has_value());
+  EXPECT_EQ(absent.snapshots, found.snapshots);
+  o.best_found_min_prob = 1.5;
+  EXPECT_THROW(o.Validate(), Error);
 }
 
 TEST(RegionSearchTest, RejectScopeSearchEndsOnTheFirstRejection) {

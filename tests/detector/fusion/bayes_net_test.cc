@@ -90,6 +90,36 @@ TEST(BayesNetTest, JsonRoundTripAndErrorsNameTheField) {
   EXPECT_THROW(BayesNet(1.5), Error);
 }
 
+TEST(BayesNetTest, PartialViewsHaveTheirOwnTables) {
+  BayesNet net(0.5, 1.0);
+  Observation partial_box = Obs(Level::kUnlikely, Level::kRejected, Level::kFound);
+  partial_box.partial = true;
+  // Without partial views of both classes, a partial view is judged by the full-view tables.
+  for (int k = 0; k < 20; ++k) net.Count(Obs(Level::kFound, Level::kFound, Level::kFound), true);
+  for (int k = 0; k < 20; ++k) net.Count(Obs(Level::kUnlikely, Level::kRejected, Level::kRejected), false);
+  EXPECT_FALSE(net.has_partial());
+  Observation as_full = partial_box;
+  as_full.partial = false;
+  EXPECT_DOUBLE_EQ(net.Posterior(partial_box), net.Posterior(as_full));
+  EXPECT_LT(net.Posterior(partial_box), 0.5);  // the full views say: an unlikely colour area and outline is absent
+  const double full_before = net.Posterior(as_full);
+  // Half-hidden boxes score low on colour area and outline but keep their print; a tin keeps neither.
+  for (int k = 0; k < 10; ++k) net.Count(partial_box, true);
+  Observation tin = Obs(Level::kUnlikely, Level::kRejected, Level::kRejected);
+  tin.partial = true;
+  for (int k = 0; k < 10; ++k) net.Count(tin, false);
+  EXPECT_TRUE(net.has_partial());
+  EXPECT_EQ(net.counts(true)[2][1][3], 10);
+  EXPECT_EQ(net.counts()[2][1][3], 20);  // the full-view tables are untouched
+  EXPECT_GT(net.Posterior(partial_box), 0.9);  // texture alone: (10 + 1) / (0 + 1) with add-one smoothing
+  EXPECT_LT(net.Posterior(tin), 0.1);
+  EXPECT_DOUBLE_EQ(net.Posterior(as_full), full_before);
+  // Both views' tables survive JSON.
+  const BayesNet back = BayesNet::FromJson(net.ToJson(), "cpt.json");
+  EXPECT_EQ(back.counts(true), net.counts(true));
+  EXPECT_DOUBLE_EQ(back.Posterior(partial_box), net.Posterior(partial_box));
+}
+
 TEST(LevelsTest, DiscretizeAtTheThresholds) {
   const LevelThresholds t{0.2, 0.5, 0.8};
   EXPECT_EQ(Discretize(0.1, t), Level::kRejected);

@@ -15,10 +15,10 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// A complete model.json of one template, as train-cpt writes it (schema 2).
+// A complete model.json of one template, as train-cpt writes it (schema 4).
 nlohmann::json ValidModel() {
   const nlohmann::json level = {{"unlikely", 0.1}, {"likely", 0.3}, {"found", 0.6}};
-  return {{"schema_version", 3},
+  return {{"schema_version", 4},
           {"seed", 1},
           {"box", {{"length", 0.12}, {"width", 0.08}, {"height", 0.05}}},
           {"colour", {{"lower_hsv", {40, 80, 40}}, {"upper_hsv", {80, 255, 255}}}},
@@ -30,7 +30,7 @@ nlohmann::json ValidModel() {
           {"template_distance_m", 0.5},
           {"focal_px", 579.2},
           {"cpt", BayesNet(0.5, 1.0).ToJson()},
-          {"thresholds", {{"colour", level}, {"shape", level}, {"texture", level}}},
+          {"thresholds", {{"colour", level}, {"shape", level}, {"texture", level}, {"view", {{"partial_below", 0.85}}}}},
           {"floor_z", 0.0},
           {"templates", {"template_0.png"}}};
 }
@@ -75,11 +75,17 @@ TEST_F(FusionModelTest, EachBadFieldIsNamed) {
       {[](nlohmann::json& j) { j["thresholds"]["shape"]["likely"] = 0.9; }, "thresholds.shape = {unlikely 0.1, likely 0.9, found 0.6} must be ordered"},
       {[](nlohmann::json& j) { j["seed"] = -1; }, "field 'seed' = -1 must be a whole number in [0, 18446744073709551615]"},
       {[](nlohmann::json& j) { j["seed"] = 1.5; }, "field 'seed' = 1.5 must be a whole number"},
-      {[](nlohmann::json& j) { j["schema_version"] = 1; }, "field 'schema_version' = 1 is not 3"},
+      {[](nlohmann::json& j) { j["schema_version"] = 1; }, "field 'schema_version' = 1 is not 4"},
       {[](nlohmann::json& j) { j["extra"] = 1; }, "model.json: unknown field 'extra'"},
       {[](nlohmann::json& j) { j["templates"][0] = "../x.png"; }, "must be an image file name in the model directory"},
       {[](nlohmann::json& j) { j["templates"][0] = "missing.png"; }, "template image '"},
       {[](nlohmann::json& j) { j["cpt"]["prior_present"] = 2; }, "model.json: cpt: field 'prior_present' = 2 is outside [0, 1]"},
+      {[](nlohmann::json& j) { j["thresholds"]["view"]["partial_below"] = 1.5; },
+       "model.json: thresholds.view: field 'partial_below' = 1.5 is outside [0, 1]"},
+      {[](nlohmann::json& j) { j["thresholds"].erase("view"); }, "model.json: thresholds: field 'view' is missing"},
+      {[](nlohmann::json& j) { j["cpt"].erase("partial_view"); }, "model.json: cpt: field 'partial_view' is missing"},
+      {[](nlohmann::json& j) { j["cpt"]["partial_view"]["sensors"]["shape"]["counts_absent"][2] = 3; },
+       "cpt.partial_view.sensors.shape: field 'counts_absent' sums to 3, not the 0 samples the colour row counts"},
   };
   for (const auto& [edit, expected] : cases) {
     nlohmann::json j = ValidModel();

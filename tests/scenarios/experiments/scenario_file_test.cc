@@ -92,6 +92,7 @@ TEST(ScenarioFileTest, BadGreenBoxFieldsAreNamedWithTheirValue) {
       {k + "search: {reject: all}\n", "field 'reject' = 'all' must be region or search"},
       {k + "search: {region_prior: flat}\n", "field 'region_prior' = 'flat' must be paper or fixed"},
       {k + "search: {found_at_max_depth: 3}\n", "field 'found_at_max_depth' must be true or false"},
+      {k + "search: {best_found_min_prob: 1.2}\n", "field 'best_found_min_prob' = 1.2"},
       {k + "camera: {sensor: depth}\n", "field 'sensor' = 'depth' must be colour or rgbd"},
       {k + "search: {max_depth: 9}\n", "field 'max_depth' = 9"},
       {k + "search: {min_prob: 0.95, max_prob: 0.9}\n", "must be below max_prob"},

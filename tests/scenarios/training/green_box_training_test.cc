@@ -41,7 +41,7 @@ TEST(GreenBoxTrainingTest, SamplesAreBalancedAndTheCutOffsComeFromThem) {
   EXPECT_GE(r.lookalike_seen, 36);
   // samples.csv: a header and one line a sample, the same scores.
   const std::string csv = SamplesCsv(r.samples);
-  EXPECT_EQ(csv.rfind("colour,shape,texture,present,lookalike,view_height_m\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("colour,shape,texture,visible,present,lookalike,view_height_m\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 121);
   // Every CPT row counts its class's 60 samples; the cut-offs are the ones its samples give.
   for (int s = 0; s < detector::fusion::kNumSensors; ++s) {
