@@ -194,10 +194,34 @@ BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions&
     const double standing = StandingZ(box, o);
     if (std::abs(ray.z()) > 1e-6 && (standing - eye.z()) / ray.z() > 0) start = eye + ray * ((standing - eye.z()) / ray.z());
   }
-  Eigen::VectorXd x(4);
-  x << start.x(), start.y(), start.z(), initial.yaw;
   // First pass: points far inside the silhouette (an occluder's edge across the blob) pull ever less.
-  Pass pass = Minimize(views, points, box, x, o, o.inside_px);
+  // From the start and from starts moved half the box's length or width along its axes, each also
+  // turned a quarter turn (a blob cut by an occluder shows one end of the box, which end and which way
+  // the box lies the start cannot tell): the lowest cost wins.
+  std::vector<Eigen::Vector4d> starts = {Eigen::Vector4d(start.x(), start.y(), start.z(), initial.yaw)};
+  if (o.multi_start) {
+    for (const double yaw : {initial.yaw, initial.yaw + M_PI / 2}) {
+      const Eigen::Vector3d along(std::cos(yaw), std::sin(yaw), 0), across(-along.y(), along.x(), 0);
+      const Eigen::Vector3d shifts[] = {Eigen::Vector3d::Zero(), box.length / 2 * along, -box.length / 2 * along,
+                                        box.width / 2 * across, -box.width / 2 * across};
+      for (const Eigen::Vector3d& shift : shifts) {
+        if (yaw == initial.yaw && shift.isZero()) continue;  // the start itself, already in
+        const Eigen::Vector3d s = start + shift;
+        starts.emplace_back(s.x(), s.y(), s.z(), yaw);
+      }
+    }
+  }
+  Pass pass;
+  double best_cost = INFINITY;
+  for (const Eigen::Vector4d& s : starts) {
+    Eigen::VectorXd x = s;
+    const Pass tried = Minimize(views, points, box, x, o, o.inside_px);
+    SilhouetteResiduals cost = Residuals(views, points, box, o);
+    cost.inside_px = o.inside_px;
+    Eigen::VectorXd r(cost.values());
+    cost(tried.x, r);
+    if (r.squaredNorm() < best_cost) best_cost = r.squaredNorm(), pass = tried;
+  }
 
   // Second pass without the outliers of the first.
   SilhouetteResiduals f = Residuals(views, points, box, o);

@@ -9,8 +9,11 @@
 //   2. Least squares over every view (Eigen's Levenberg-Marquardt): each
 //      outline point's signed distance to the box's projected silhouette,
 //      robust to points inside it (an occluder's edge across the blob lies
-//      inside the box's silhouette, never outside). A second pass drops
-//      outline points far off the fit, so a partly hidden box still fits.
+//      inside the box's silhouette, never outside), from several starts
+//      (which end of a cut blob the box continues from, and which way it
+//      lies, one view cannot tell; the lowest cost wins). A second pass
+//      drops outline points far off the fit, so a partly hidden box still
+//      fits.
 // The same fit serves one snapshot and the whole approach: more views at
 // other positions pin down the distance that one view gets only from size.
 
@@ -57,6 +60,8 @@ struct BoxFitOptions {
   // 0: plain signed distances.
   double inside_px = 3;
   double trim_px = 3;              // second pass: drop points farther than max(trim_px, 3 x median)
+  bool multi_start = true;         // the first pass also from the start moved +-L/2 and +-W/2 along the box's
+                                   // axes, and from all five turned a quarter turn: the lowest cost wins
   int max_iterations = 60;
   // The box stands on a known floor (its centre half a height above floor_z, base frame): a prior on
   // the centre's height with this sigma, weighted as much as all the outline points together, so

@@ -136,6 +136,34 @@ TEST(BoxPoseFitTest, AnOccludersEdgeAcrossTheBlobDoesNotPullTheFit) {
   EXPECT_LT(robust_error, plain_error);
 }
 
+TEST(BoxPoseFitTest, ABoxShowingOneEndIsFittedUnderItsOccluderFromSeveralStarts) {
+  // Two thirds of the box's image hidden: what shows is squarer than the box and centred off it, so
+  // the triangle-similarity start lies at the visible end and often the wrong way round. From one
+  // start the fit mostly settles there; from the start moved along the box's axes and turned a
+  // quarter turn, the lowest cost is mostly the true pose. Over yaws, so that the visible part's long
+  // side runs either way. Where the box lies along the image's axes the visible part is a rectangle
+  // that a box the other way round, cut on two sides, explains as well: one view cannot tell them
+  // apart (the approach's other views do), so not every yaw is asked of it.
+  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.38, -0.10}, 0.85, 0.0);
+  BoxFitOptions multi;
+  multi.floor_z = 0.0;
+  BoxFitOptions single = multi;
+  single.multi_start = false;
+  int multi_right = 0, single_right = 0;
+  const double yaws[] = {0.0, 0.4, 0.8, 1.2, 1.6, 2.0, 2.4, 2.8};
+  for (const double yaw : yaws) {
+    const BoxPose truth{Eigen::Vector3d(0.36, -0.02, 0.025), yaw};
+    const cv::Rect box = OutlineBounds(View(truth, X_BC));
+    const BoxObservation cut = View(truth, X_BC, cv::Rect(box.x, box.y, box.width * 2 / 3, box.height + 1));
+    const BoxPose start = TriangleSimilarityPose(cut, kBox, Camera().fx);
+    const BoxFit m = FitBoxPose({cut}, kBox, start, multi), s = FitBoxPose({cut}, kBox, start, single);
+    multi_right += (m.pose.centre_B - truth.centre_B).norm() < 0.005 && YawError(m.pose.yaw, yaw) < 3 * M_PI / 180;
+    single_right += (s.pose.centre_B - truth.centre_B).norm() < 0.005 && YawError(s.pose.yaw, yaw) < 3 * M_PI / 180;
+  }
+  EXPECT_GE(multi_right, 6);
+  EXPECT_LE(single_right, 3);
+}
+
 TEST(BoxPoseFitTest, NoViewOrTooFewPointsAreErrors) {
   EXPECT_THROW(FitBoxPose({}, kBox, BoxPose{}), Error);
   BoxObservation v;
