@@ -238,12 +238,36 @@ BoxFitOptions FusionDetector::FitOptions() const {
   return o;
 }
 
-const Candidate* FusionDetector::Best(const Prepared& p, const ImageRegion& region) const {
-  const Candidate* best = nullptr;
-  double best_score = -1;
+double FusionDetector::RegionColour(const Prepared& p, const ImageRegion& region) const {
+  cv::Mat inside;
+  cv::bitwise_and(p.object_mask(region.bounds), region.MaskInBounds(), inside);
+  return std::min(1.0, cv::countNonZero(inside) / p.expected_area);
+}
+
+SensorScores FusionDetector::CandidateScores(const Prepared& p, double region_colour, const Candidate& c) const {
+  SensorScores s;
+  s.colour = std::max(region_colour, std::min(1.0, c.area / p.expected_area));
+  s.shape = c.shape.score();
+  s.texture = c.texture;
+  s.visible = c.visible;
+  return s;
+}
+
+std::optional<std::pair<const Candidate*, SensorScores>> FusionDetector::Best(const Prepared& p, const ImageRegion& region) const {
+  // The candidate whose scores say most for the box (the highest likelihood ratio), so that a look-alike
+  // beside a partly hidden box does not speak for the region; among equals (a network not trained yet
+  // finds every candidate as likely) the best outline and print.
+  std::optional<std::pair<const Candidate*, SensorScores>> best;
+  double best_ratio = 0;
+  const double colour = RegionColour(p, region);
   for (const Candidate& c : p.candidates) {
-    const double score = c.shape.score() + c.texture;
-    if (region.Catches(c.floor_point) && score > best_score) best = &c, best_score = score;
+    if (!region.Catches(c.floor_point)) continue;
+    const SensorScores s = CandidateScores(p, colour, c);
+    const Evidence e = Likelihoods(s);
+    const double ratio = e.given_absent > 0 ? e.given_present / e.given_absent : INFINITY;
+    const bool better = !best || ratio > best_ratio ||
+                        (ratio == best_ratio && s.shape + s.texture > best->second.shape + best->second.texture);
+    if (better) best = std::make_pair(&c, s), best_ratio = ratio;
   }
   return best;
 }
@@ -251,17 +275,10 @@ const Candidate* FusionDetector::Best(const Prepared& p, const ImageRegion& regi
 SensorScores FusionDetector::Score(const Prepared& p, const ImageRegion& region) const {
   SensorScores s;
   if (region.empty()) return s;
-  cv::Mat inside;
-  cv::bitwise_and(p.object_mask(region.bounds), region.MaskInBounds(), inside);
   // Colour: the fraction of the box's expected area that matches (seed 001), counting the whole blob of
   // a candidate that stands in the region.
-  s.colour = std::min(1.0, cv::countNonZero(inside) / p.expected_area);
-  if (const Candidate* c = Best(p, region)) {
-    s.colour = std::max(s.colour, std::min(1.0, c->area / p.expected_area));
-    s.shape = c->shape.score();
-    s.texture = c->texture;
-    s.visible = c->visible;
-  }
+  s.colour = RegionColour(p, region);
+  if (const auto best = Best(p, region)) s = best->second;
   return s;
 }
 
@@ -313,8 +330,9 @@ std::optional<BoxEstimate> FusionDetector::FromDepth(const Prepared& p, const Ca
 
 std::optional<BoxEstimate> FusionDetector::Localize(const Prepared& p, const ImageRegion& region) const {
   if (region.empty()) return std::nullopt;
-  const Candidate* c = Best(p, region);
-  if (!c || c->fit.points == 0) return std::nullopt;
+  const auto best = Best(p, region);
+  if (!best || best->first->fit.points == 0) return std::nullopt;
+  const Candidate* c = best->first;
   BoxEstimate e = FromDepth(p, *c).value_or(BoxEstimate{});
   if (!e.from_depth) {
     e.centre_B = c->fit.pose.centre_B;
@@ -332,7 +350,10 @@ BoxEstimate FusionDetector::Refit(const BoxEstimate& estimate, const std::vector
   BoxEstimate e = estimate;
   e.views.insert(e.views.end(), more.begin(), more.end());
   if (e.views.empty()) return e;
-  const BoxFit fit = FitBoxPose(e.views, model_.box, BoxPose{estimate.centre_B, estimate.yaw}, FitOptions());
+  // From the estimate alone: it is already a fit, which the other views refine rather than question.
+  BoxFitOptions o = FitOptions();
+  o.multi_start = false;
+  const BoxFit fit = FitBoxPose(e.views, model_.box, BoxPose{estimate.centre_B, estimate.yaw}, o);
   e.centre_B = fit.pose.centre_B;
   e.yaw = fit.pose.yaw;
   e.fit_rms_px = fit.rms_px;

@@ -142,7 +142,10 @@ class FusionDetector {
   Candidate Examine(const sim::SensorFrame& frame, const cv::Mat& grey, const ShapeSensor::Prepared& keypoints,
                     const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label, const cv::Rect& bounds,
                     const cv::Mat& hidden) const;
-  const Candidate* Best(const Prepared& prepared, const ImageRegion& region) const;
+  double RegionColour(const Prepared& prepared, const ImageRegion& region) const;
+  SensorScores CandidateScores(const Prepared& prepared, double region_colour, const Candidate& candidate) const;
+  // The candidate standing in the region that the network finds likeliest the box, with its scores.
+  std::optional<std::pair<const Candidate*, SensorScores>> Best(const Prepared& prepared, const ImageRegion& region) const;
   std::optional<BoxEstimate> FromDepth(const Prepared& prepared, const Candidate& candidate) const;
   BoxFitOptions FitOptions() const;
 

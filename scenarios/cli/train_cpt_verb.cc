@@ -93,6 +93,9 @@ Verb AddTrainCptVerb(CLI::App& parent) {
   c->add_option("--min-visible", t.min_visible_fraction,
                  "a unit holding the box is a present sample only where this fraction of the box shows")
       ->check(CLI::Range(0.0, 1.0));
+  c->add_option("--partial-below", t.fusion.partial_below,
+                 "a view is partial (its own CPTs) where the blob fills less than this of its fitted silhouette")
+      ->check(CLI::Range(0.0, 1.0));
   c->add_option("--width", t.width)->check(CLI::Range(1, 100000));
   c->add_option("--height", t.height)->check(CLI::Range(1, 100000));
   c->add_option("--out", a->out, "model directory (model.json, template_*.png)");

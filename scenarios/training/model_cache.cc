@@ -51,7 +51,8 @@ std::string OptionsText(const GreenBoxTrainingOptions& o) {
                       {"noise_enabled", o.noise.enabled()},
                       {"floor_z", o.fusion.floor_z},
                       {"min_blob_fraction", o.fusion.min_blob_fraction},
-                      {"floor_sigma_m", o.fusion.floor_sigma_m}};
+                      {"floor_sigma_m", o.fusion.floor_sigma_m},
+                      {"partial_below", o.fusion.partial_below}};
   return j.dump();
 }
 

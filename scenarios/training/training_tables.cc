@@ -85,6 +85,19 @@ std::string FormatCptTables(const fusion::BayesNet& cpt) {
     }
     os << "\n";
   }
+  os << "Partial views (the blob fills less of its fitted silhouette than the cut; counts T / F per level"
+     << (cpt.has_partial() ? "" : "; not both classes, so judged by the tables above") << ")\n";
+  for (int s = 0; s < fusion::kNumSensors; ++s) {
+    std::snprintf(line, sizeof line, "  %-8s", fusion::kSensorNames[s]);
+    os << line;
+    for (int l = 0; l < fusion::kNumLevels; ++l) {
+      std::snprintf(line, sizeof line, " %c_%s %.0f / %.0f", prefix[s], fusion::kLevelNames[l], cpt.counts(true)[s][1][l],
+                    cpt.counts(true)[s][0][l]);
+      os << line;
+    }
+    os << "\n";
+  }
+  os << "\n";
   return os.str();
 }
 

@@ -85,13 +85,19 @@ TEST(DatasetTrainingTest, CptCountsOverADatasetAreLabelledByItsGroundTruth) {
   EXPECT_LT(present, 24 * 5 / 2);
   for (int sensor = 0; sensor < 3; ++sensor) {
     double t = 0, f = 0;
-    for (int level = 0; level < 4; ++level) t += r.model.cpt.counts()[sensor][1][level], f += r.model.cpt.counts()[sensor][0][level];
+    for (const bool partial : {false, true}) {  // each sample is counted in its view's tables
+      for (int level = 0; level < 4; ++level) {
+        t += r.model.cpt.counts(partial)[sensor][1][level], f += r.model.cpt.counts(partial)[sensor][0][level];
+      }
+    }
     EXPECT_EQ(t, present);
     EXPECT_EQ(f, 24 * 5 - present);
   }
   // Present regions score green: most of them reach the colour test's upper levels.
   double colour_high = 0;
-  for (int level = 2; level < 4; ++level) colour_high += r.model.cpt.counts()[0][1][level];
+  for (const bool partial : {false, true}) {
+    for (int level = 2; level < 4; ++level) colour_high += r.model.cpt.counts(partial)[0][1][level];
+  }
   EXPECT_GT(colour_high, 0.6 * present);
   // A detection dataset has no green box to count.
   const std::string drawers = Generate("drawer_detection", 1, "drawers");

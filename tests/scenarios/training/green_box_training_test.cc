@@ -43,12 +43,17 @@ TEST(GreenBoxTrainingTest, SamplesAreBalancedAndTheCutOffsComeFromThem) {
   const std::string csv = SamplesCsv(r.samples);
   EXPECT_EQ(csv.rfind("colour,shape,texture,visible,present,lookalike,view_height_m\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 121);
-  // Every CPT row counts its class's 60 samples; the cut-offs are the ones its samples give.
+  // Every CPT row, full and partial views together, counts its class's 60 samples, each in the view
+  // its visible fraction gives; the cut-offs are the ones its samples give.
+  int partial[2] = {0, 0};
+  for (const ScoreSample& s : r.samples) partial[s.present] += s.scores.visible < r.model.options.partial_below;
   for (int s = 0; s < detector::fusion::kNumSensors; ++s) {
     for (int o = 0; o < 2; ++o) {
-      double total = 0;
-      for (double c : r.model.cpt.counts()[s][o]) total += c;
-      EXPECT_DOUBLE_EQ(total, 60.0);
+      double full = 0, part = 0;
+      for (double c : r.model.cpt.counts()[s][o]) full += c;
+      for (double c : r.model.cpt.counts(true)[s][o]) part += c;
+      EXPECT_DOUBLE_EQ(full + part, 60.0);
+      EXPECT_DOUBLE_EQ(part, partial[o]);
     }
   }
   const detector::fusion::FusionOptions learned = LearnCutoffs(r.samples, detector::fusion::FusionOptions{});
@@ -62,6 +67,7 @@ TEST(GreenBoxTrainingTest, SamplesAreBalancedAndTheCutOffsComeFromThem) {
   const detector::fusion::BayesNet plain = CountSamples(r.model, r.samples, 0.0);
   EXPECT_DOUBLE_EQ(plain.laplace(), 0.0);
   EXPECT_EQ(plain.counts(), r.model.cpt.counts());
+  EXPECT_EQ(plain.counts(true), r.model.cpt.counts(true));
 }
 
 TEST(GreenBoxTrainingTest, BadOptionsAreErrorsBeforeAnyRendering) {
@@ -95,14 +101,15 @@ TEST(GreenBoxTrainingTest, TheCacheTrainsOnceAndKeysOnTheOptions) {
   other.seed = 2;
   EXPECT_NE(GreenBoxModelKey(other), GreenBoxModelKey(Small()));
   EXPECT_EQ(GreenBoxModelKey(Small()), GreenBoxModelKey(Small()));
-  // Every training option is in the key: the look-alike share, the bench, the visible fraction and
-  // the fit's floor prior too.
-  GreenBoxTrainingOptions share = Small(), prior = Small(), bench = Small(), visible = Small();
+  // Every training option is in the key: the look-alike share, the bench, the visible fraction, the
+  // fit's floor prior and the partial-view cut too.
+  GreenBoxTrainingOptions share = Small(), prior = Small(), bench = Small(), visible = Small(), partial = Small();
+  partial.fusion.partial_below = 0.7;
   share.lookalike_share = 0.3;
   prior.fusion.floor_sigma_m = 0.01;
-  bench.occluder_rate = 0.3;
+  bench.occluder_rate = 0.1;
   visible.min_visible_fraction = 0.7;
-  for (const GreenBoxTrainingOptions& o : {share, prior, bench, visible}) EXPECT_NE(GreenBoxModelKey(o), GreenBoxModelKey(Small()));
+  for (const GreenBoxTrainingOptions& o : {share, prior, bench, visible, partial}) EXPECT_NE(GreenBoxModelKey(o), GreenBoxModelKey(Small()));
 }
 
 }  // namespace
