@@ -156,7 +156,7 @@ TEST(CliTest, RunWithoutATrainedModelSaysWhatToDo) {
 TEST(CliTest, MalformedModelNamesTheFileAndField) {
   const std::string dir = ::testing::TempDir() + "/cli_bad_model";
   fs::create_directories(dir);
-  TempFile("cli_bad_model/model.json", R"({"schema_version": 3, "seed": 1, "box": {"length": 0.12, "width": 0.08, "height": 0.05}})");
+  TempFile("cli_bad_model/model.json", R"({"schema_version": 4, "seed": 1, "box": {"length": 0.12, "width": 0.08, "height": 0.05}})");
   const CliRun r = Seeksim("run st12_green_box --trials 1 --model " + dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.output, HasSubstr(dir + "/model.json: field 'colour' is missing"));
