@@ -45,16 +45,20 @@ class RegionAnalyzer {
   RegionAnalysis Analyze(const Region& region, const std::vector<Region>& children) {
     return DoAnalyze(region, children);
   }
-  // After a FOUND: approach the estimate, refine it and say what the closer views saw there, in at most
-  // `max_snapshots` snapshots (the search's budget left).
-  Refinement Refine(const detector::fusion::BoxEstimate& estimate, int max_snapshots) {
-    return max_snapshots > 0 ? DoRefine(estimate, max_snapshots) : Refinement{estimate, {}, 0};
+  // After a FOUND: approach the estimate through `approach` (regions about it, each framed in turn,
+  // closer each time), refine it and say what the closer views saw there, in at most `max_snapshots`
+  // snapshots (the search's budget left).
+  Refinement Refine(const detector::fusion::BoxEstimate& estimate, const std::vector<Region>& approach, int max_snapshots) {
+    return max_snapshots > 0 ? DoRefine(estimate, approach, max_snapshots) : Refinement{estimate, {}, 0};
   }
   virtual std::string name() const = 0;
 
  protected:
   virtual RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) = 0;
-  virtual Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, int /*max_snapshots*/) { return {estimate, {}, 0}; }
+  virtual Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, const std::vector<Region>& /*approach*/,
+                              int /*max_snapshots*/) {
+    return {estimate, {}, 0};
+  }
 };
 
 }  // namespace seeksim::planner

@@ -126,7 +126,8 @@ class Ledger {
       Record(region, RegionOutcome::kUnknown, p, "FOUND with no budget left to approach");
       return std::nullopt;
     }
-    const Refinement r = analyzer_.Refine(location, o_.max_snapshots - result_.snapshots);
+    const Refinement r = analyzer_.Refine(location, ApproachRegions(region, location.centre_B.head<2>(), o_),
+                                          o_.max_snapshots - result_.snapshots);
     result_.refine_snapshots += r.snapshots;
     result_.snapshots += r.snapshots;
     result_.time_s += r.time_s;
@@ -270,6 +271,19 @@ class RandomSearch final : public ExhaustiveSearch {
 };
 
 }  // namespace
+
+std::vector<Region> ApproachRegions(const Region& found, const Eigen::Vector2d& at, const SearchOptions& o) {
+  std::vector<Region> chain;
+  Region r = found;
+  do {
+    const Region parent = r;
+    r = Split(parent, o.margin).front();
+    r.centre = at;
+    r.parent = parent.id;
+    chain.push_back(r);
+  } while (r.depth < o.max_depth);
+  return chain;
+}
 
 std::vector<Region> FinestRegions(const SearchOptions& o) {
   // The finest level of the quadtree without margins, rows in alternating direction.

@@ -5,8 +5,13 @@
 // Best-first (Algorithms 1 and 2): the initial rows x cols split enters a
 // priority queue with prior / #splits; the head region is looked at; the
 // analyzer's evidence and the region's prior give its posterior p (Eq. 5):
-//   FOUND   p >= max_prob      -> approach the estimate (refining it): the
-//                                 approach views' evidence updates p; if it
+//   FOUND   p >= max_prob      -> approach the estimate (refining it), one view
+//                                 framing a region of each level below the
+//                                 FOUND one about the estimate, down to
+//                                 MAXDEPTH (at least one: MAXDEPTH is as close
+//                                 as the camera comes, the paper's reliable
+//                                 limit, so it trades snapshots for accuracy):
+//                                 the approach views' evidence updates p; if it
 //                                 stays >= max_prob the search stops FOUND,
 //                                 else the region is rejected on approach
 //                                 and the search goes on (the second look)
@@ -111,6 +116,10 @@ const char* RejectName(SearchOptions::Reject scope);
 // Throw naming `field` and the value on anything else.
 SearchOptions::RegionPrior ParseRegionPrior(const std::string& name, const std::string& field);
 SearchOptions::Reject ParseReject(const std::string& name, const std::string& field);
+
+// The regions an approach to `at` after a FOUND in `found` frames: one of each level below it, the
+// size of a child, centred on `at`, down to max_depth; one level below `found` when it is at max_depth.
+std::vector<Region> ApproachRegions(const Region& found, const Eigen::Vector2d& at, const SearchOptions& options);
 
 // The finest-level regions (depth = max_depth) in boustrophedon order.
 std::vector<Region> FinestRegions(const SearchOptions& options);

@@ -33,8 +33,6 @@ struct ViewOptions {
   sim::SensorNoiseOptions noise;  // default: perfect sensor
   sim::IkOptions ik;
   sim::MotionOptions motion;
-  // Refinement after FOUND: views straight above the estimate from these heights.
-  std::vector<double> refine_heights = {0.35, 0.25};
   sim::FaultOptions faults;       // injected faults (luminosity and arm error add to the above)
   std::uint64_t seed = 1;         // sensor noise, fault and pose-error draws
 };

@@ -149,16 +149,19 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
   return a;
 }
 
-planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstimate& estimate, int max_snapshots) {
+planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstimate& estimate,
+                                                const std::vector<Region>& approach, int max_snapshots) {
   planner::Refinement r;
   r.estimate = estimate;
-  // Approach: views straight above the current estimate, closer each time. Each view's fused
+  // Approach: views straight above the current estimate, each framing the next region of the approach
+  // (closer each time, down to MAXDEPTH's regions). Each view's fused
   // evidence about the object at the estimate multiplies in (the second look); the pose is fitted to
   // the FOUND view and every approach view together (least squares over all of them).
-  std::vector<detector::fusion::BoxObservation> approach;
-  for (double height : options_.refine_heights) {
+  std::vector<detector::fusion::BoxObservation> seen_on_approach;
+  for (Region framed : approach) {
     if (r.snapshots >= max_snapshots) break;
-    Shot shot = Capture(r.estimate->centre_B.head<2>(), height);
+    framed.centre = r.estimate->centre_B.head<2>();
+    Shot shot = Capture(framed.centre, ViewHeight(framed), &framed);
     r.time_s += shot.time_s;
     r.travel_m += shot.travel_m;
     if (!shot.ok && !shot.lost) continue;
@@ -174,8 +177,8 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
       r.evidence.given_present *= e.given_present;
       r.evidence.given_absent *= e.given_absent;
       if (const auto seen = detector_->Localize(prepared, roi)) {
-        approach.insert(approach.end(), seen->views.begin(), seen->views.end());
-        r.estimate = detector_->Refit(estimate, approach);
+        seen_on_approach.insert(seen_on_approach.end(), seen->views.begin(), seen->views.end());
+        r.estimate = detector_->Refit(estimate, seen_on_approach);
       }
     } catch (const sim::InjectedFault&) {
       continue;  // a failed refinement view leaves the estimate and the evidence as they were

@@ -39,7 +39,8 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
 
  protected:
   RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) override;
-  planner::Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, int max_snapshots) override;
+  planner::Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, const std::vector<Region>& approach,
+                               int max_snapshots) override;
 
  private:
   struct Shot {

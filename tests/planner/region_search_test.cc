@@ -18,6 +18,7 @@ class ScriptedAnalyzer final : public RegionAnalyzer {
   explicit ScriptedAnalyzer(std::optional<Eigen::Vector2d> target) : target_(target) {}
   std::string name() const override { return "scripted"; }
   std::vector<Region> looked;
+  std::vector<std::vector<Region>> approaches;  // what each Refine was asked to frame
   static double Ratio(bool hit, int depth) { return !hit ? 0.05 : depth >= 3 ? 20.0 : 4.0; }
 
  protected:
@@ -34,6 +35,10 @@ class ScriptedAnalyzer final : public RegionAnalyzer {
       a.location = e;
     }
     return a;
+  }
+  Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, const std::vector<Region>& approach, int) override {
+    approaches.push_back(approach);
+    return {estimate, {}, 0};
   }
 
  private:
@@ -92,6 +97,37 @@ TEST(RegionSearchTest, BestFirstDescendsTowardsTheObjectAndRespectsMaxDepth) {
   EXPECT_NEAR((analyzer.looked[analyzer.looked.size() - 2].half - initial / 2 * (1 + o.margin)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((last.half - initial / 4 * (1 + o.margin) * (1 + o.margin)).norm(), 0.0, 1e-12);
   EXPECT_NEAR(r.time_s, r.snapshots * 1.0, 1e-9);
+}
+
+TEST(RegionSearchTest, TheApproachFramesOneRegionOfEachLevelDownToMaxDepth) {
+  SearchOptions o;
+  Region found = InitialSplit(o.workspace, o.initial_rows, o.initial_cols, 0.1).front();
+  const Eigen::Vector2d at(-0.3, 0.2);
+  for (const int max_depth : {2, 3, 4}) {
+    o.max_depth = max_depth;
+    const std::vector<Region> chain = ApproachRegions(found, at, o);
+    ASSERT_EQ(static_cast<int>(chain.size()), max_depth - 1);
+    Eigen::Vector2d half = found.half;
+    for (size_t k = 0; k < chain.size(); ++k) {
+      half = half / 2 * (1 + o.margin);  // a child's size at each level
+      EXPECT_EQ(chain[k].depth, 2 + static_cast<int>(k));
+      EXPECT_NEAR((chain[k].half - half).norm(), 0.0, 1e-12);
+      EXPECT_NEAR((chain[k].centre - at).norm(), 0.0, 1e-12);
+    }
+  }
+  // A FOUND at MAXDEPTH still gets one closer look, a level below.
+  found.depth = o.max_depth;
+  const std::vector<Region> one = ApproachRegions(found, at, o);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one.front().depth, o.max_depth + 1);
+  // The search asks for it: the scripted target is FOUND at MAXDEPTH 3, so one approach region.
+  o = SearchOptions();
+  ScriptedAnalyzer analyzer(Eigen::Vector2d(0.4, -0.3));
+  ASSERT_EQ(MakeSearchPolicy("best-first")->Run(analyzer, o).status, SearchStatus::kFound);
+  ASSERT_EQ(analyzer.approaches.size(), 1u);
+  ASSERT_EQ(analyzer.approaches.front().size(), 1u);
+  EXPECT_EQ(analyzer.approaches.front().front().depth, 4);
+  EXPECT_NEAR((analyzer.approaches.front().front().centre - Eigen::Vector2d(0.4, -0.3)).norm(), 0.0, 1e-12);
 }
 
 // Eq. 5 with a prior p and likelihood ratio L.
