@@ -33,6 +33,13 @@ bool BayesNet::has_partial() const {
   return RowTotal(partial_counts_[0][0]) > 0 && RowTotal(partial_counts_[0][1]) > 0;
 }
 
+bool BayesNet::empty() const {
+  for (const Counts* counts : {&counts_, &partial_counts_}) {
+    if (RowTotal((*counts)[0][0]) > 0 || RowTotal((*counts)[0][1]) > 0) return false;
+  }
+  return true;
+}
+
 double BayesNet::Likelihood(Sensor sensor, Level level, bool present, bool partial) const {
   const Counts& counts = partial && has_partial() ? partial_counts_ : counts_;
   const auto& row = counts[static_cast<int>(sensor)][present ? 1 : 0];

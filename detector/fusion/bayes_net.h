@@ -57,6 +57,8 @@ class BayesNet {
   const Counts& counts(bool partial = false) const { return partial ? partial_counts_ : counts_; }
   // Whether partial views of both classes were counted (else they are judged as full ones).
   bool has_partial() const;
+  // Whether no sample was counted at all (a network not trained yet).
+  bool empty() const;
   // p(level | O = present, V) for one sensor, row-normalized with smoothing.
   double Likelihood(Sensor sensor, Level level, bool present, bool partial = false) const;
   // The likelihoods of an observation, the product over the three sensors.

@@ -255,16 +255,20 @@ SensorScores FusionDetector::CandidateScores(const Prepared& p, double region_co
 
 std::optional<std::pair<const Candidate*, SensorScores>> FusionDetector::Best(const Prepared& p, const ImageRegion& region) const {
   // The candidate whose scores say most for the box (the highest likelihood ratio), so that a look-alike
-  // beside a partly hidden box does not speak for the region; among equals (a network not trained yet
-  // finds every candidate as likely) the best outline and print.
+  // beside a partly hidden box does not speak for the region; among equals, and with a network not
+  // trained yet (training scores its samples before it counts them), the best outline and print.
   std::optional<std::pair<const Candidate*, SensorScores>> best;
   double best_ratio = 0;
   const double colour = RegionColour(p, region);
+  const bool untrained = model_.cpt.empty();
   for (const Candidate& c : p.candidates) {
     if (!region.Catches(c.floor_point)) continue;
     const SensorScores s = CandidateScores(p, colour, c);
-    const Evidence e = Likelihoods(s);
-    const double ratio = e.given_absent > 0 ? e.given_present / e.given_absent : INFINITY;
+    double ratio = 1;
+    if (!untrained) {
+      const Evidence e = Likelihoods(s);
+      ratio = e.given_absent > 0 ? e.given_present / e.given_absent : INFINITY;
+    }
     const bool better = !best || ratio > best_ratio ||
                         (ratio == best_ratio && s.shape + s.texture > best->second.shape + best->second.texture);
     if (better) best = std::make_pair(&c, s), best_ratio = ratio;

@@ -92,11 +92,13 @@ TEST(BayesNetTest, JsonRoundTripAndErrorsNameTheField) {
 
 TEST(BayesNetTest, PartialViewsHaveTheirOwnTables) {
   BayesNet net(0.5, 1.0);
+  EXPECT_TRUE(net.empty());
   Observation partial_box = Obs(Level::kUnlikely, Level::kRejected, Level::kFound);
   partial_box.partial = true;
   // Without partial views of both classes, a partial view is judged by the full-view tables.
   for (int k = 0; k < 20; ++k) net.Count(Obs(Level::kFound, Level::kFound, Level::kFound), true);
   for (int k = 0; k < 20; ++k) net.Count(Obs(Level::kUnlikely, Level::kRejected, Level::kRejected), false);
+  EXPECT_FALSE(net.empty());
   EXPECT_FALSE(net.has_partial());
   Observation as_full = partial_box;
   as_full.partial = false;

@@ -70,6 +70,19 @@ TEST(GreenBoxTrainingTest, SamplesAreBalancedAndTheCutOffsComeFromThem) {
   EXPECT_EQ(plain.counts(true), r.model.cpt.counts(true));
 }
 
+TEST(GreenBoxTrainingTest, ThePapersPlainCountsTrainToo) {
+  // --laplace 0: the samples are scored before any is counted, by a network that cannot say yet which
+  // candidate is likeliest; the counts are then plain.
+  GreenBoxTrainingOptions o = Small();
+  o.samples_per_class = 20;
+  o.laplace = 0;
+  std::ostringstream log;
+  const GreenBoxTrainingResult r = TrainGreenBox(o, log);
+  EXPECT_DOUBLE_EQ(r.model.cpt.laplace(), 0.0);
+  EXPECT_EQ(static_cast<int>(r.samples.size()), 40);
+  EXPECT_FALSE(r.model.cpt.empty());
+}
+
 TEST(GreenBoxTrainingTest, BadOptionsAreErrorsBeforeAnyRendering) {
   std::ostringstream log;
   for (auto bad : {+[](GreenBoxTrainingOptions& x) { x.samples_per_class = 5; },
