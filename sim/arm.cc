@@ -255,11 +255,13 @@ MotionResult Arm::MoveTo(const Eigen::VectorXd& q, const MotionOptions& o) {
     std::normal_distribution<double> normal(0.0, 1.0);
     const Eigen::Vector3d dp(normal(rng), normal(rng), normal(rng));
     const Eigen::Vector3d dr(normal(rng), normal(rng), normal(rng));
-    Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
-    error.translation() = o.pose_error_position * dp;
+    // About the camera: its position off by dp, its orientation turned by rv (base-frame axes).
+    // Turning about the base origin instead would add rv x (the camera's reach) to the position error.
+    result.X_BC_reported.translation() += o.pose_error_position * dp;
     const Eigen::Vector3d rv = o.pose_error_angle * dr;
-    if (rv.norm() > 0) error.linear() = Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix();
-    result.X_BC_reported = error * result.X_BC_achieved;
+    if (rv.norm() > 0) {
+      result.X_BC_reported.linear() = Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix() * result.X_BC_achieved.linear();
+    }
   }
   return result;
 }

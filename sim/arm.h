@@ -56,7 +56,9 @@ struct MotionOptions {
   double settle_velocity = 1e-3;   // rad/s
   // Injected pose error (seed 001: limited precision of arm movement): the
   // reported camera pose differs from the achieved one by a random rigid
-  // motion with these per-axis standard deviations. 0 = exact.
+  // motion about the camera: its position by these per-axis standard
+  // deviations, its orientation by a turn of this per-axis deviation.
+  // 0 = exact.
   double pose_error_position = 0;  // m
   double pose_error_angle = 0;     // rad
   std::uint64_t seed = 1;

@@ -113,6 +113,33 @@ TEST_P(ArmTest, InjectedPoseErrorChangesOnlyTheReportedPose) {
   EXPECT_TRUE(again.X_BC_reported.isApprox(m.X_BC_reported, 1e-6));
 }
 
+TEST_P(ArmTest, PoseErrorIsAboutTheCameraWithTheStatedSigmas) {
+  World world = World::FromFile(testing::ScenePath(GetParam().scene));
+  world.Reset("home");
+  Arm arm(world, GetParam().joints, GetParam().camera);
+  const Eigen::VectorXd q = arm.joint_positions();
+  // An angle error alone turns the camera where it stands: the position it reports is the true one.
+  MotionOptions turned;
+  turned.pose_error_angle = 0.01;
+  const MotionResult t = arm.MoveTo(q, turned);
+  EXPECT_LT((t.X_BC_reported.translation() - t.X_BC_achieved.translation()).norm(), 1e-9);
+  EXPECT_GT(Eigen::AngleAxisd(t.X_BC_reported.linear() * t.X_BC_achieved.linear().transpose()).angle(), 1e-4);
+  // A position error alone: the orientation is the true one, and over many moves each axis's error
+  // has the stated sigma.
+  MotionOptions shifted;
+  shifted.pose_error_position = 0.002;
+  Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
+  const int moves = 200;
+  for (int i = 0; i < moves; ++i) {
+    shifted.seed = 100 + i;
+    const MotionResult s = arm.MoveTo(q, shifted);
+    ASSERT_TRUE(s.X_BC_reported.linear().isApprox(s.X_BC_achieved.linear(), 1e-12));
+    sum_sq += (s.X_BC_reported.translation() - s.X_BC_achieved.translation()).cwiseAbs2();
+  }
+  const Eigen::Vector3d sigma = (sum_sq / moves).cwiseSqrt();
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(sigma[k], 0.002, 0.0004) << "axis " << k;
+}
+
 INSTANTIATE_TEST_SUITE_P(BothArms, ArmTest, ::testing::Values(kBaxterLeft, kSt12),
                          [](const auto& info) { return info.param.scene == "st12_green_box" ? "St12" : "BaxterLeft"; });
 
