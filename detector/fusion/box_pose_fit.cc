@@ -36,6 +36,7 @@ struct SilhouetteResiduals {
   double standing_z = NAN;     // the centre's height on the floor, when the prior is on
   double prior_weight = 0;     // px per metre of the prior's residual
   double inside_px = 0;        // > 0: a point d px inside the silhouette counts c atan(d / c) px, c = inside_px
+  std::vector<double> weights; // per view (ViewWeights); empty: 1
 
   int inputs() const { return 4; }
   int values() const { return count + (std::isfinite(standing_z) ? 1 : 0); }
@@ -44,9 +45,10 @@ struct SilhouetteResiduals {
     int k = 0;
     for (size_t v = 0; v < views->size(); ++v) {
       const std::vector<cv::Point2d> hull = ProjectSilhouette(pose, box, (*views)[v].X_BC, (*views)[v].K);
+      const double w = weights.empty() ? 1.0 : weights[v];
       for (const cv::Point2d& p : (*points)[v]) {
         const double d = hull.empty() ? 1e3 : SignedDistance(hull, p);
-        f[k++] = inside_px > 0 && d > 0 ? inside_px * std::atan(d / inside_px) : d;
+        f[k++] = w * (inside_px > 0 && d > 0 ? inside_px * std::atan(d / inside_px) : d);
       }
     }
     if (std::isfinite(standing_z)) f[k] = prior_weight * (x[2] - standing_z);
@@ -77,22 +79,46 @@ struct Pass {
 // The height of the centre of a box standing on the floor of `o`.
 double StandingZ(const BoxDimensions& box, const BoxFitOptions& o) { return o.floor_z + box.height / 2; }
 
-// The residuals of `points` with the floor prior of `o`, if any.
+// Each view's weight, relative to a view whose pose is exact: outline_sigma_px over the error one of
+// its n points stands for when the pose error s px (the view's X_BC_sigma at the distance of the box
+// at `centre`) moves them all alike, sqrt(outline_sigma_px^2 + n s^2).
+std::vector<double> ViewWeights(const std::vector<BoxObservation>& views, const std::vector<std::vector<cv::Point2d>>& points,
+                                const Eigen::Vector3d& centre, const BoxFitOptions& o) {
+  std::vector<double> weights;
+  for (size_t v = 0; v < views.size(); ++v) {
+    const BoxObservation& view = views[v];
+    const double distance = std::max(0.05, (view.X_BC.inverse() * centre).z());
+    const double focal = (view.K.fx + view.K.fy) / 2;
+    const double shift_px = focal * (view.X_BC_sigma.position_m / distance + view.X_BC_sigma.angle_rad);
+    const double n = static_cast<double>(points[v].size());
+    weights.push_back(o.outline_sigma_px / std::sqrt(o.outline_sigma_px * o.outline_sigma_px + n * shift_px * shift_px));
+  }
+  return weights;
+}
+
+// The residuals of `points`, weighted per view, with the floor prior of `o`, if any.
 SilhouetteResiduals Residuals(const std::vector<BoxObservation>& views, const std::vector<std::vector<cv::Point2d>>& points,
-                              const BoxDimensions& box, const BoxFitOptions& o) {
-  SilhouetteResiduals f{&views, &points, box, 0};
-  for (const auto& p : points) f.count += static_cast<int>(p.size());
+                              const BoxDimensions& box, const BoxFitOptions& o, std::vector<double> weights) {
+  SilhouetteResiduals f{&views, &points, box, 0, NAN, 0, 0, {}};
+  f.weights = std::move(weights);
+  double heft = 0;  // sum of the points' squared weights
+  for (size_t v = 0; v < points.size(); ++v) {
+    f.count += static_cast<int>(points[v].size());
+    const double w = f.weights.empty() ? 1.0 : f.weights[v];
+    heft += w * w * static_cast<double>(points[v].size());
+  }
   if (std::isfinite(o.floor_z)) {
     f.standing_z = StandingZ(box, o);
-    // One residual as heavy as all the points: sqrt(count) px for each sigma off.
-    f.prior_weight = std::sqrt(static_cast<double>(std::max(1, f.count))) / o.floor_sigma_m;
+    // One residual as heavy as all the points: sqrt(heft) px for each sigma off.
+    f.prior_weight = std::sqrt(std::max(heft, 1e-12)) / o.floor_sigma_m;
   }
   return f;
 }
 
 Pass Minimize(const std::vector<BoxObservation>& views, const std::vector<std::vector<cv::Point2d>>& points,
-              const BoxDimensions& box, Eigen::VectorXd x, const BoxFitOptions& o, double inside_px = 0) {
-  SilhouetteResiduals f = Residuals(views, points, box, o);
+              const BoxDimensions& box, Eigen::VectorXd x, const BoxFitOptions& o, const std::vector<double>& weights,
+              double inside_px = 0) {
+  SilhouetteResiduals f = Residuals(views, points, box, o, weights);
   f.inside_px = inside_px;
   const int max_iterations = o.max_iterations;
   Eigen::NumericalDiff<SilhouetteResiduals, Eigen::Central> diff(f, 1e-6);
@@ -211,34 +237,47 @@ BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions&
       }
     }
   }
+  SEEKSIM_THROW_UNLESS(o.outline_sigma_px > 0, "FitBoxPose: outline_sigma_px = " << o.outline_sigma_px << " must be > 0");
+  for (const BoxObservation& v : views) {
+    SEEKSIM_THROW_UNLESS(std::isfinite(v.X_BC_sigma.position_m) && v.X_BC_sigma.position_m >= 0 &&
+                             std::isfinite(v.X_BC_sigma.angle_rad) && v.X_BC_sigma.angle_rad >= 0,
+                         "FitBoxPose: a view's pose sigma (" << v.X_BC_sigma.position_m << " m, " << v.X_BC_sigma.angle_rad
+                                                             << " rad) must be finite and >= 0");
+  }
+  const std::vector<double> weights = ViewWeights(views, points, start, o);
   Pass pass;
   double best_cost = INFINITY;
   for (const Eigen::Vector4d& s : starts) {
     Eigen::VectorXd x = s;
-    const Pass tried = Minimize(views, points, box, x, o, o.inside_px);
-    SilhouetteResiduals cost = Residuals(views, points, box, o);
+    const Pass tried = Minimize(views, points, box, x, o, weights, o.inside_px);
+    SilhouetteResiduals cost = Residuals(views, points, box, o, weights);
     cost.inside_px = o.inside_px;
     Eigen::VectorXd r(cost.values());
     cost(tried.x, r);
     if (r.squaredNorm() < best_cost) best_cost = r.squaredNorm(), pass = tried;
   }
 
-  // Second pass without the outliers of the first.
-  SilhouetteResiduals f = Residuals(views, points, box, o);
+  // Second pass without the outliers of the first, judged within each view by its distances in
+  // pixels: a view whose reported pose disagrees with the others' is off as a whole, which is no
+  // outlier (across views, the closest would lose its points first).
+  SilhouetteResiduals f = Residuals(views, points, box, o, {});
   Eigen::VectorXd r(f.values());
   f(pass.x, r);
-  std::vector<double> magnitudes(r.data(), r.data() + total);
-  std::nth_element(magnitudes.begin(), magnitudes.begin() + total / 2, magnitudes.end(),
-                   [](double a, double b) { return std::abs(a) < std::abs(b); });
-  const double cut = std::max(o.trim_px, 3 * std::abs(magnitudes[total / 2]));
   std::vector<std::vector<cv::Point2d>> kept(points.size());
   int k = 0, kept_total = 0;
   for (size_t v = 0; v < points.size(); ++v) {
-    for (const cv::Point2d& p : points[v]) {
-      if (std::abs(r[k++]) <= cut) kept[v].push_back(p), ++kept_total;
+    const int n = static_cast<int>(points[v].size());
+    std::vector<double> magnitudes(n);
+    for (int i = 0; i < n; ++i) magnitudes[i] = std::abs(r[k + i]);
+    std::vector<double> sorted = magnitudes;
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+    const double cut = n > 0 ? std::max(o.trim_px, 3 * sorted[n / 2]) : 0;
+    for (int i = 0; i < n; ++i) {
+      if (magnitudes[i] <= cut) kept[v].push_back(points[v][i]), ++kept_total;
     }
+    k += n;
   }
-  if (kept_total >= 6 && kept_total < total) pass = Minimize(views, kept, box, pass.x, o);
+  if (kept_total >= 6 && kept_total < total) pass = Minimize(views, kept, box, pass.x, o, ViewWeights(views, kept, start, o));
   else kept = points, kept_total = total;
 
   BoxFit fit;
@@ -247,7 +286,7 @@ BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions&
   fit.converged = pass.converged;
   fit.points = kept_total;
   fit.views = static_cast<int>(views.size());
-  SilhouetteResiduals g{&views, &kept, box, kept_total};  // the outline alone, without the prior
+  SilhouetteResiduals g{&views, &kept, box, kept_total, NAN, 0, 0, {}};  // the outline alone, without the prior
   Eigen::VectorXd rk(kept_total);
   g(pass.x, rk);
   fit.rms_px = std::sqrt(rk.squaredNorm() / kept_total);

@@ -12,10 +12,16 @@
 //      inside the box's silhouette, never outside), from several starts
 //      (which end of a cut blob the box continues from, and which way it
 //      lies, one view cannot tell; the lowest cost wins). A second pass
-//      drops outline points far off the fit, so a partly hidden box still
-//      fits.
+//      drops outline points far off the fit for their view, so a partly
+//      hidden box still fits.
 // The same fit serves one snapshot and the whole approach: more views at
 // other positions pin down the distance that one view gets only from size.
+// Views are weighted by what each can tell: an outline point's own noise
+// (outline_sigma_px) and the error of the camera pose the arm reports, which
+// shifts every point of a view alike (BoxObservation::X_BC_sigma). With a
+// pose error of 2 mm, a close view's many pixels per millimetre would
+// otherwise outvote every farther view, and the approach would end as
+// accurate as its last view; weighted, the views' pose errors average out.
 
 #include <Eigen/Geometry>
 #include <array>
@@ -37,10 +43,18 @@ struct BoxPose {
   double yaw = 0;  // rad, of the long side about base z
 };
 
+// How far off the camera pose the arm reports can be (one sigma per axis): the arm's stated
+// accuracy, never a draw of its error.
+struct PoseUncertainty {
+  double position_m = 0;
+  double angle_rad = 0;
+};
+
 // One view of the box: its blob's outline (image pixels) and the camera.
 struct BoxObservation {
   std::vector<cv::Point2d> outline;
   Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
+  PoseUncertainty X_BC_sigma;  // of X_BC
   sim::CameraIntrinsics K;
 };
 
@@ -59,10 +73,14 @@ struct BoxFitOptions {
   // occluder's edge across the blob (always inside the box's silhouette, never outside) barely pulls;
   // 0: plain signed distances.
   double inside_px = 3;
-  double trim_px = 3;              // second pass: drop points farther than max(trim_px, 3 x median)
+  double trim_px = 3;              // second pass: drop points farther than max(trim_px, 3 x their view's median)
   bool multi_start = true;         // the first pass also from the start moved +-L/2 and +-W/2 along the box's
                                    // axes, and from all five turned a quarter turn: the lowest cost wins
   int max_iterations = 60;
+  // An outline point's own error (segmentation, pixel noise), px. A view of n points whose pose is
+  // off by s px alike (its X_BC_sigma at the box's distance) counts as if each point had error
+  // sqrt(outline_sigma_px^2 + n s^2): as one measurement of what the pose error leaves.
+  double outline_sigma_px = 1;
   // The box stands on a known floor (its centre half a height above floor_z, base frame): a prior on
   // the centre's height with this sigma, weighted as much as all the outline points together, so
   // that a partly hidden blob, whose size says little about its distance, is fitted where the box

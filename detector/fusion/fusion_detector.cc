@@ -151,7 +151,8 @@ FusionDetector::FusionDetector(FusionModel model)
   model_.options.Validate();
 }
 
-FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC) const {
+FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC,
+                                                 const PoseUncertainty& X_BC_sigma) const {
   SEEKSIM_THROW_UNLESS(!frame.rgb.empty() && frame.rgb.type() == CV_8UC3, "FusionDetector: empty image from camera '"
                                                                               << frame.camera << "'");
   SEEKSIM_THROW_UNLESS(X_BC.matrix().allFinite(), "FusionDetector: camera pose has non-finite entries");
@@ -182,6 +183,7 @@ FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, 
     const cv::Rect bounds(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
                           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
     p.candidates.push_back(Examine(frame, grey, keypoints, X_BC, labels, i, bounds, p.hidden));
+    p.candidates.back().view.X_BC_sigma = X_BC_sigma;
   }
   return p;
 }

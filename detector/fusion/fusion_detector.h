@@ -125,8 +125,9 @@ class FusionDetector {
     cv::Mat hidden;              // foreground but not the box's colour: what may stand in front of it
     std::vector<Candidate> candidates;
   };
-  // Once per snapshot. X_BC is the camera pose the arm reports; the frame must outlive the result.
-  Prepared Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC) const;
+  // Once per snapshot. X_BC is the camera pose the arm reports, X_BC_sigma the arm's stated accuracy
+  // (it weights the view in a fit over several); the frame must outlive the result.
+  Prepared Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC, const PoseUncertainty& X_BC_sigma = {}) const;
   SensorScores Score(const Prepared& prepared, const ImageRegion& region) const;
   Observation Discretize(const SensorScores& scores) const;
   // What the scores say about presence (Eq. 5 without its prior) and the posterior with a prior.

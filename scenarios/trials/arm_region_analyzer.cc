@@ -13,6 +13,7 @@ ArmRegionAnalyzer::ArmRegionAnalyzer(sim::World& world, sim::Arm& arm, sim::Rend
                                      const detector::fusion::FusionDetector& detector, double floor_z,
                                      ViewOptions options)
     : world_(&world), arm_(&arm), renderer_(&renderer), detector_(&detector), floor_z_(floor_z),
+      stated_accuracy_{options.motion.pose_error_position, options.motion.pose_error_angle},
       options_(std::move(options)), rng_(options_.seed) {
   // The pose the arm starts in is a good starting guess for every view.
   options_.ik.initial_guesses.push_back(arm.joint_positions());
@@ -111,7 +112,7 @@ ArmRegionAnalyzer::Shot ArmRegionAnalyzer::Capture(const Eigen::Vector2d& centre
 
 detector::fusion::FusionDetector::Prepared ArmRegionAnalyzer::Prepare(const Shot& shot) {
   sim::MaybeThrowDetectorFault(options_.faults, rng_);
-  return detector_->Prepare(shot.frame, shot.X_BC_reported);
+  return detector_->Prepare(shot.frame, shot.X_BC_reported, stated_accuracy_);
 }
 
 RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vector<Region>& children) {

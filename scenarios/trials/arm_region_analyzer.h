@@ -4,7 +4,8 @@
 // half a box) fills the image as the arm's IK (free roll) turns it: the
 // region's extents along the image's axes against the two fields of view;
 // the arm's IK and physics take the camera there; the frame is rendered with the sensor
-// model and scored by the fusion detector with the pose the arm reports.
+// model and scored by the fusion detector with the pose the arm reports and
+// the accuracy it states.
 
 #include <cstdint>
 #include <random>
@@ -65,6 +66,9 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
   sim::Renderer* renderer_;
   const detector::fusion::FusionDetector* detector_;
   double floor_z_;
+  // The arm's stated accuracy, which the detector weights views by: the motion's pose error before
+  // any injected fault (a fault is what the arm does not know of itself).
+  detector::fusion::PoseUncertainty stated_accuracy_;
   ViewOptions options_;
   std::mt19937_64 rng_;
   int snapshots_ = 0;

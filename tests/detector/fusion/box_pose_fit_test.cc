@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <random>
+#include <tuple>
 
 #include "planner/region.h"
 #include "sim/check.h"
@@ -162,6 +164,64 @@ TEST(BoxPoseFitTest, ABoxShowingOneEndIsFittedUnderItsOccluderFromSeveralStarts)
   }
   EXPECT_GE(multi_right, 6);
   EXPECT_LE(single_right, 3);
+}
+
+// The median of the fused error (m, in the floor plane) over `draws` approaches whose reported camera
+// poses are off by 2 mm / 0.2 deg about the camera, the first `n` views of a far off-centre look and
+// three closer ones straight above; with `stated`, the views carry that accuracy.
+double ApproachMedianError(int n, bool stated, int draws) {
+  const BoxPose truth{Eigen::Vector3d(0.30, -0.10, 0.025), 0.5};
+  const std::tuple<double, double, double> looks[] = {{0.42, -0.04, 0.75}, {0.30, -0.10, 0.50}, {0.30, -0.10, 0.30}, {0.30, -0.10, 0.22}};
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0, 1);
+  const double sigma_m = 0.002, sigma_rad = 0.2 * M_PI / 180;
+  std::vector<double> errors;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<BoxObservation> views;
+    for (int i = 0; i < n; ++i) {
+      const auto& [x, y, h] = looks[i];
+      const Eigen::Isometry3d X_true = planner::LookDownPose({x, y}, h, 0.0);
+      BoxObservation v = View(truth, X_true);
+      v.X_BC.translation() += sigma_m * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+      const Eigen::Vector3d turn = sigma_rad * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+      v.X_BC.linear() = Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix() * X_true.linear();
+      if (stated) v.X_BC_sigma = {sigma_m, sigma_rad};
+      views.push_back(v);
+    }
+    BoxFitOptions o;
+    o.floor_z = 0.0;
+    o.multi_start = false;
+    const BoxFit fit = FitBoxPose(views, kBox, TriangleSimilarityPose(views.front(), kBox, Camera().fx), o);
+    errors.push_back((fit.pose.centre_B - truth.centre_B).head<2>().norm());
+  }
+  std::nth_element(errors.begin(), errors.begin() + draws / 2, errors.end());
+  return errors[draws / 2];
+}
+
+TEST(BoxPoseFitTest, ViewsWeightedByTheArmsStatedAccuracyAverageItsPoseErrorOut) {
+  // Unweighted, the closest view's many pixels per millimetre outvote the others and the fit is about
+  // as good as that view; weighted, each view counts for what its pose error leaves it, and every
+  // closer view lowers the error.
+  const int draws = 40;
+  const double unweighted = ApproachMedianError(4, false, draws), weighted = ApproachMedianError(4, true, draws);
+  EXPECT_LT(weighted, 0.85 * unweighted) << weighted << " vs " << unweighted;
+  const double two = ApproachMedianError(2, true, draws), three = ApproachMedianError(3, true, draws);
+  EXPECT_LT(weighted, three);
+  EXPECT_LT(three, two);
+  // One view: the weight scales every point alike and the fit is the same.
+  const BoxPose truth{Eigen::Vector3d(0.30, -0.10, 0.025), 0.5};
+  BoxObservation view = View(truth, planner::LookDownPose({0.42, -0.04}, 0.75, 0.0));
+  BoxFitOptions o;
+  o.floor_z = 0.0;
+  const BoxPose start = TriangleSimilarityPose(view, kBox, Camera().fx);
+  const BoxFit plain = FitBoxPose({view}, kBox, start, o);
+  view.X_BC_sigma = {0.002, 0.0035};
+  EXPECT_LT((FitBoxPose({view}, kBox, start, o).pose.centre_B - plain.pose.centre_B).norm(), 1e-5);
+  view.X_BC_sigma.position_m = NAN;
+  EXPECT_THROW(FitBoxPose({view}, kBox, start, o), Error);
+  view.X_BC_sigma = {};
+  o.outline_sigma_px = 0;
+  EXPECT_THROW(FitBoxPose({view}, kBox, start, o), Error);
 }
 
 TEST(BoxPoseFitTest, NoViewOrTooFewPointsAreErrors) {
