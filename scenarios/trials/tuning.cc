@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <set>
 #include <sstream>
+#include <tuple>
 
 #include "scenarios/datasets/worker_processes.h"
 #include "scenarios/experiments/build_info.h"
@@ -148,6 +150,14 @@ int ParetoAndRecommend(std::vector<TunePoint>& points) {
   return best;
 }
 
+int DistinctFrontPoints(const std::vector<TunePoint>& points) {
+  std::set<std::tuple<double, double, double>> scores;
+  for (const TunePoint& p : points) {
+    if (p.pareto) scores.emplace(p.score.success_rate, p.score.snapshots_mean, p.score.error_mm_median);
+  }
+  return static_cast<int>(scores.size());
+}
+
 TuneReport RunTune(Experiment& base, const TuneOptions& o, std::ostream& progress) {
   SEEKSIM_THROW_UNLESS(!o.params.empty(), "tune: give at least one --param NAME=VALUES");
   SEEKSIM_THROW_UNLESS(o.workers >= 1 && o.workers <= 64, "--workers = " << o.workers << " must be in [1, 64]");
@@ -191,6 +201,7 @@ TuneReport RunTune(Experiment& base, const TuneOptions& o, std::ostream& progres
     }
   }
   report.recommended = ParetoAndRecommend(report.points);
+  report.front_distinct = DistinctFrontPoints(report.points);
   for (const TunePoint& p : report.points) report.points_wall_s += p.wall_s;
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
@@ -214,7 +225,7 @@ std::string FormatTune(const TuneReport& r) {
   os << r.scenario << ": " << r.points.size() << " points x " << r.trials << " trials (seed " << r.seed << "), "
      << r.workers << " worker(s)\n";
   for (const std::string& s : r.skipped) os << "  left out: " << s << "\n";
-  os << "  Pareto front (snapshots, error, success):\n";
+  os << "  Pareto front (snapshots, error, success): " << r.front_distinct << " distinct point(s)\n";
   char line[256];
   std::snprintf(line, sizeof line, "    %-48s %9s %10s %9s\n", "setting", "success", "snapshots", "error mm");
   os << line;
@@ -245,7 +256,7 @@ nlohmann::json TuneJson(const TuneReport& r) {
   }
   return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"scenario", r.scenario}, {"seed", r.seed},
           {"trials", r.trials}, {"workers", r.workers}, {"parameters", r.names}, {"points", points},
-          {"skipped", r.skipped}, {"recommended", recommended}, {"wall_s", r.wall_s}, {"points_wall_s", r.points_wall_s},
+          {"skipped", r.skipped}, {"recommended", recommended}, {"front_distinct", r.front_distinct}, {"wall_s", r.wall_s}, {"points_wall_s", r.points_wall_s},
           {"speedup", r.wall_s > 0 ? r.points_wall_s / r.wall_s : 0.0}};
 }
 

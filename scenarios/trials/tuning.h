@@ -47,6 +47,7 @@ struct TuneReport {
   std::vector<TunePoint> points;
   std::vector<std::string> skipped;  // invalid combinations
   int recommended = -1;              // index into points
+  int front_distinct = 0;            // DistinctFrontPoints
   double wall_s = 0, points_wall_s = 0;
 };
 
@@ -54,6 +55,9 @@ struct TuneReport {
 std::vector<std::vector<double>> GridPoints(const std::vector<SweptParameter>& params);
 // Marks the Pareto front and returns the recommended point (-1 when there are none).
 int ParetoAndRecommend(std::vector<TunePoint>& points);
+// How many different scores (success, snapshots, error) the front holds: settings that score alike
+// (a parameter that changed nothing) are one trade-off, not several.
+int DistinctFrontPoints(const std::vector<TunePoint>& points);
 
 struct TuneOptions {
   std::vector<SweptParameter> params;

@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -96,6 +97,31 @@ TEST(TuningTest, FindsTheKnownOptimumOfAScriptedObjective) {
   }
 }
 
+TEST(TuningTest, SettingsThatScoreAlikeAreOneDistinctPointOfTheFront) {
+  // MaxProbValue changes nothing here (three settings, one score each MAXDEPTH); deeper costs
+  // snapshots and buys accuracy, so the front holds three distinct points of nine settings.
+  std::vector<TunePoint> points;
+  for (const auto& v : GridPoints({ParseSweptParameter("MAXDEPTH=2:4", "--param"),
+                                   ParseSweptParameter("MaxProbValue=0.8,0.9,0.99", "--param")})) {
+    TunePoint p;
+    p.values = v;
+    p.score.success_rate = 1;
+    p.score.snapshots_mean = 5 + v[0];
+    p.score.error_mm_median = 4 - 0.5 * v[0];
+    points.push_back(p);
+  }
+  ParetoAndRecommend(points);
+  EXPECT_EQ(std::count_if(points.begin(), points.end(), [](const TunePoint& p) { return p.pareto; }), 9);
+  EXPECT_EQ(DistinctFrontPoints(points), 3);
+  points[8].score.error_mm_median = 5;  // MAXDEPTH 4 at 0.99 is now dominated
+  ParetoAndRecommend(points);
+  EXPECT_FALSE(points[8].pareto);
+  EXPECT_EQ(DistinctFrontPoints(points), 3);
+  for (TunePoint& p : points) p.score.error_mm_median = 1;  // depth buys nothing: one point
+  ParetoAndRecommend(points);
+  EXPECT_EQ(DistinctFrontPoints(points), 1);
+}
+
 // The binary's output; it must succeed.
 std::string Seeksim(const std::string& args) {
   const testing::CliRun r = testing::Seeksim(args);
@@ -129,6 +155,10 @@ TEST(TuningTest, OneAndTwoWorkersGiveTheSameCsv) {
   EXPECT_EQ(j["workers"], 2);
   EXPECT_TRUE(j["recommended"].contains("MAXDEPTH"));
   EXPECT_GT(j["speedup"].get<double>(), 0.0);
+  const int on_front = static_cast<int>(std::count_if(j["points"].begin(), j["points"].end(), [](const nlohmann::json& p) { return p["pareto"].get<bool>(); }));
+  EXPECT_GE(j["front_distinct"].get<int>(), 1);
+  EXPECT_LE(j["front_distinct"].get<int>(), on_front);
+  EXPECT_THAT(two, ::testing::HasSubstr(" distinct point(s)"));
 
   // The detector's cut-offs: each point counts the CPTs again over a stored dataset.
   const std::string missing = std::string(SEEKSIM_CLI) + " tune --scenario st12_green_box --model " + model +
