@@ -26,9 +26,10 @@ struct TrainingView {
 const TrainingView kViews[] = {{{0.285, 0.285}, 0.8}, {{-0.285, -0.285}, 0.8}, {{0.30, -0.15}, 0.5},
                                {{-0.20, 0.35}, 0.5},  {{0.35, 0.20}, 0.3},     {{-0.30, -0.30}, 0.3}};
 
-cv::Mat BoxMask(const sim::World& world, const sim::RgbdFrame& frame, int box_body) {
+// Where `body` (a child of the world) shows in a labelled frame.
+cv::Mat BodyMask(const sim::World& world, const sim::RgbdFrame& frame, int body) {
   for (const sim::VisibleTruth& v : sim::VisibleObjects(world, frame)) {
-    if (v.object.body == box_body) return v.mask;
+    if (v.object.body == body) return v.mask;
   }
   return cv::Mat::zeros(frame.rgb.size(), CV_8UC1);
 }
@@ -37,7 +38,8 @@ cv::Mat BoxMask(const sim::World& world, const sim::RgbdFrame& frame, int box_bo
 
 std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, const sim::SensorFrame& frame,
                                     const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border,
-                                    const std::vector<Eigen::Vector2d>& lookalikes, bool truth_shows) {
+                                    const std::vector<Eigen::Vector2d>& lookalikes, bool truth_shows,
+                                    const std::vector<Eigen::Vector2d>& hidden_lookalikes) {
   const auto prepared = detector.Prepare(frame, X_BC);
   const double tan_half_fov = std::tan(frame.intrinsics.vertical_fov() / 2);
   planner::Region region;
@@ -54,7 +56,9 @@ std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, cons
     catchment.half += Eigen::Vector2d::Constant(ViewOptions{}.catch_margin);
     x.present = truth.allFinite() && catchment.Contains(truth.head<2>());
     if (x.present && !truth_shows) continue;  // neither class: the box is there but barely shows
-    x.lookalike = std::any_of(lookalikes.begin(), lookalikes.end(), [&](const Eigen::Vector2d& p) { return catchment.Contains(p); });
+    auto holds = [&](const Eigen::Vector2d& p) { return catchment.Contains(p); };
+    if (std::any_of(hidden_lookalikes.begin(), hidden_lookalikes.end(), holds)) continue;  // neither, as for the box
+    x.lookalike = std::any_of(lookalikes.begin(), lookalikes.end(), holds);
     x.view_height = X_BC.translation().z();
     samples.push_back(x);
   }
@@ -205,7 +209,7 @@ class Trainer {
       const Eigen::Vector2d at = spot + offsets[k];
       scene_.PlaceBox(at.x(), at.y(), k * M_PI / 5);
       const sim::RgbdFrame frame = Render();
-      const cv::Mat mask = BoxMask(*scene_.world, frame, scene_.box_body);
+      const cv::Mat mask = BodyMask(*scene_.world, frame, scene_.box_body);
       SEEKSIM_THROW_UNLESS(cv::countNonZero(mask) > 0, "template view " << k << " does not show the box");
       const fusion::BoxPose truth{scene_.BoxCentre(), scene_.BoxYaw()};
       std::array<cv::Point2d, 4> corners;
@@ -251,7 +255,19 @@ class Trainer {
     cv::Mat silhouette = cv::Mat::zeros(frame.rgb.size(), CV_8UC1);
     if (polygon.size() >= 3) cv::fillConvexPoly(silhouette, polygon, cv::Scalar(255));
     const int whole = cv::countNonZero(silhouette);
-    return whole > 0 ? cv::countNonZero(BoxMask(*scene_.world, frame, scene_.box_body)) / static_cast<double>(whole) : 0.0;
+    return whole > 0 ? cv::countNonZero(BodyMask(*scene_.world, frame, scene_.box_body)) / static_cast<double>(whole) : 0.0;
+  }
+  // How much of `body`'s silhouette (drawn alone) the frame shows.
+  double ShownFraction(const sim::RgbdFrame& frame, int body) const {
+    const mjModel& m = scene_.world->model();
+    std::vector<int> geoms;
+    for (int g = 0; g < m.ngeom; ++g) {
+      if (m.body_rootid[m.geom_bodyid[g]] == body) geoms.push_back(g);
+    }
+    const cv::Mat whole = scene_.renderer->RenderSilhouette(*scene_.world, camera_, frame.rgb.cols, frame.rgb.rows,
+                                                            cv::Rect(0, 0, frame.rgb.cols, frame.rgb.rows), geoms);
+    const int n = cv::countNonZero(whole);
+    return n > 0 ? cv::countNonZero(BodyMask(*scene_.world, frame, body)) / static_cast<double>(n) : 0.0;
   }
   double FramedHalf(const TrainingView& v) const { return v.height * tan_half_fov_ - ViewOptions{}.border; }
 
@@ -267,7 +283,7 @@ class Trainer {
         scene_.PlaceBox(p.x(), p.y(), yaw(rng_));
         const sim::RgbdFrame frame = Render();
         box_rgb_.push_back(frame.rgb);
-        box_masks_.push_back(BoxMask(*scene_.world, frame, scene_.box_body));
+        box_masks_.push_back(BodyMask(*scene_.world, frame, scene_.box_body));
       }
     }
   }
@@ -278,19 +294,14 @@ class Trainer {
     scene_.RemoveBox();
     scene_.RemoveLookalikes();
     lookalikes_.clear();
+    lookalike_bodies_.clear();
+    benched_ = -1;
     Eigen::Vector3d truth = Eigen::Vector3d::Constant(NAN);
     if (unit(rng_) < o_.present_rate) {
       if (const auto p = SpotInView(v, FramedHalf(v), scene_.box_body)) {
         scene_.PlaceBox(p->x(), p->y(), yaw(rng_));
         truth = scene_.BoxCentre();
       }
-    }
-    // The bench: over part of the box (as green_box_occluded puts it), or standing in view without it.
-    scene_.RemoveOccluder();
-    if (unit(rng_) < o_.occluder_rate) {
-      const std::optional<Eigen::Vector2d> at = truth.allFinite() ? std::optional<Eigen::Vector2d>(truth.head<2>() + BenchOffset(rng_))
-                                                                  : SpotInView(v, FramedHalf(v), scene_.occluder_body);
-      if (at) scene_.PlaceOccluder(at->x(), at->y(), yaw(rng_));
     }
     if (unit(rng_) < o_.lookalike_rate) {
       std::vector<std::string> kinds = LookalikeKinds();
@@ -301,8 +312,20 @@ class Trainer {
         if (const auto p = SpotInView(v, v.height * tan_half_fov_, body)) {
           scene_.PlaceLookalike(kinds[k], p->x(), p->y(), yaw(rng_));
           lookalikes_.push_back(*p);
+          lookalike_bodies_.push_back(body);
         }
       }
+    }
+    // The bench: over part of the box (as green_box_occluded puts it); without the box, over part of a
+    // look-alike (a half-hidden look-alike is the partial view's hard negative, as a half-hidden box
+    // is its positive), or standing in view.
+    scene_.RemoveOccluder();
+    if (unit(rng_) < o_.occluder_rate) {
+      std::optional<Eigen::Vector2d> at;
+      if (truth.allFinite()) at = truth.head<2>() + BenchOffset(rng_);
+      else if (!lookalikes_.empty()) at = lookalikes_.front() + BenchOffset(rng_), benched_ = lookalike_bodies_.front();
+      else at = SpotInView(v, FramedHalf(v), scene_.occluder_body);
+      if (at) scene_.PlaceOccluder(at->x(), at->y(), yaw(rng_));
     }
     return truth;
   }
@@ -327,7 +350,9 @@ class Trainer {
       const Eigen::Vector3d truth = LayOut(v);
       const sim::RgbdFrame frame = Render();
       const bool shows = !truth.allFinite() || VisibleFraction(frame) >= o_.min_visible_fraction;
-      for (const ScoreSample& x : ScoreUnits(detector, frame, scene_.arm->camera_pose(), truth, border, lookalikes_, shows)) {
+      std::vector<Eigen::Vector2d> hidden;  // a look-alike the bench hides as much as a box left out
+      if (benched_ >= 0 && ShownFraction(frame, benched_) < o_.min_visible_fraction) hidden.push_back(lookalikes_.front());
+      for (const ScoreSample& x : ScoreUnits(detector, frame, scene_.arm->camera_pose(), truth, border, lookalikes_, shows, hidden)) {
         (x.present ? present : x.lookalike ? lookalike : other).push_back(x);
       }
       ++result_.images;
@@ -369,6 +394,8 @@ class Trainer {
   GreenBoxTrainingResult result_;
   std::vector<cv::Mat> box_rgb_, box_masks_;      // the box's pixels (labels: training only)
   std::vector<Eigen::Vector2d> lookalikes_;        // the look-alikes of the image being laid out
+  std::vector<int> lookalike_bodies_;              // and their bodies
+  int benched_ = -1;                               // the look-alike body the bench is over, if any
 };
 
 }  // namespace

@@ -42,14 +42,16 @@ struct GreenBoxTrainingOptions {
   double laplace = 1.0;                            // CPT smoothing; 0: the paper's plain counts
   double lookalike_rate = 0.7;                     // fraction of images with 1-3 look-alikes in view
   double lookalike_share = 0.6;                    // fraction of the absent samples that hold a look-alike
-  // Fraction of images with the bench in view, over part of the box where the box is in view: they
-  // teach the partial-view CPTs (bayes_net.h) what a partly hidden box scores. 0: no partial view of
-  // the box is counted, so the partial-view tables hold look-alikes only and a partly hidden box is
-  // judged by the full-view tables.
+  // Fraction of images with the bench in view, over part of the box where the box is in view, else
+  // over part of a look-alike where one is: they teach the partial-view CPTs (bayes_net.h) what a
+  // partly hidden box scores, and a partly hidden look-alike. 0: no partial view of the box is
+  // counted, so the partial-view tables hold look-alikes only and a partly hidden box is judged by
+  // the full-view tables.
   double occluder_rate = 0.3;
   // A unit holding the box counts as present only where this much of the box's silhouette shows;
   // one hiding more is left out of both classes (counted as present, a box all but hidden taught the
-  // CPTs that the box may show no print).
+  // CPTs that the box may show no print). So is a unit holding a look-alike the bench hides as much
+  // (counted as absent, it taught them that a box showing a third and no print is none).
   double min_visible_fraction = 0.5;
   double present_rate = 0.8;                       // fraction of images with the box in view
   sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::StMc33();  // on every training image
@@ -78,10 +80,12 @@ GreenBoxTrainingResult TrainGreenBox(const GreenBoxTrainingOptions& options, std
 // its four sub-regions, each labelled by whether `truth` (NaN: absent) is in its catchment (the unit
 // grown by ViewOptions::catch_margin, as the detector lets an object belong to it), and whether one of
 // `lookalikes` (their centres) is. With `truth_shows` false (the box all but hidden), the units
-// holding the box are left out.
+// holding the box are left out; so are those holding one of `hidden_lookalikes` (look-alikes the
+// bench hides as much).
 std::vector<ScoreSample> ScoreUnits(const detector::fusion::FusionDetector& detector, const sim::SensorFrame& frame,
                                     const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border,
-                                    const std::vector<Eigen::Vector2d>& lookalikes = {}, bool truth_shows = true);
+                                    const std::vector<Eigen::Vector2d>& lookalikes = {}, bool truth_shows = true,
+                                    const std::vector<Eigen::Vector2d>& hidden_lookalikes = {});
 
 // Step 5 on its own: every sensor's cut-offs learned from the samples' quantiles.
 detector::fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& samples, detector::fusion::FusionOptions base);
