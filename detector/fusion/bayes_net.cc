@@ -16,7 +16,7 @@ BayesNet::BayesNet(double prior_present, double laplace) : prior_(prior_present)
 void BayesNet::Count(const Observation& observation, bool present) {
   Counts& counts = observation.partial ? partial_counts_ : counts_;
   for (int s = 0; s < kNumSensors; ++s) {
-    counts[s][present ? 1 : 0][static_cast<int>(observation.levels[s])] += 1;
+    if (observation.read[s]) counts[s][present ? 1 : 0][static_cast<int>(observation.levels[s])] += 1;
   }
 }
 
@@ -28,8 +28,14 @@ double RowTotal(const std::array<double, kNumLevels>& row) {
 }
 }  // namespace
 
+bool BayesNet::Informs(Sensor sensor, bool partial) const {
+  const Counts& counts = partial && has_partial() ? partial_counts_ : counts_;
+  const auto& rows = counts[static_cast<int>(sensor)];
+  return RowTotal(rows[0]) + kNumLevels * laplace_ > 0 && RowTotal(rows[1]) + kNumLevels * laplace_ > 0;
+}
+
 bool BayesNet::has_partial() const {
-  // Every sensor sees every sample, so the colour rows hold the class totals.
+  // Colour reads every sample, so its rows hold the class totals.
   return RowTotal(partial_counts_[0][0]) > 0 && RowTotal(partial_counts_[0][1]) > 0;
 }
 
@@ -62,8 +68,10 @@ double Evidence::Posterior(double prior) const {
 Evidence BayesNet::Likelihoods(const Observation& observation) const {
   Evidence e;
   for (int s = 0; s < kNumSensors; ++s) {
-    e.given_present *= Likelihood(static_cast<Sensor>(s), observation.levels[s], true, observation.partial);
-    e.given_absent *= Likelihood(static_cast<Sensor>(s), observation.levels[s], false, observation.partial);
+    const Sensor sensor = static_cast<Sensor>(s);
+    if (!observation.read[s] || (s == static_cast<int>(Sensor::kTexture) && !Informs(sensor, observation.partial))) continue;
+    e.given_present *= Likelihood(sensor, observation.levels[s], true, observation.partial);
+    e.given_absent *= Likelihood(sensor, observation.levels[s], false, observation.partial);
   }
   return e;
 }
@@ -79,7 +87,8 @@ nlohmann::json BayesNet::SensorsJson(bool partial) const {
     nlohmann::json sensor;
     sensor["counts_present"] = counts[s][1];
     sensor["counts_absent"] = counts[s][0];
-    if (!partial || has_partial()) {  // likelihoods of tables the network uses
+    // Likelihoods of the tables the network uses.
+    if ((!partial || has_partial()) && (s != static_cast<int>(Sensor::kTexture) || Informs(static_cast<Sensor>(s), partial))) {
       std::array<double, kNumLevels> p_present{}, p_absent{};
       for (int l = 0; l < kNumLevels; ++l) {
         p_present[l] = Likelihood(static_cast<Sensor>(s), static_cast<Level>(l), true, partial);
@@ -118,13 +127,16 @@ void BayesNet::ReadSensors(const nlohmann::json& sensors, bool partial, const st
       }
     }
   }
-  // Every sensor counts every sample: the rows of one class must hold the same total.
+  // Colour and shape read every sample: their rows of one class hold the same total. Texture reads
+  // no more samples than they do.
   for (int o = 0; o < 2; ++o) {
     for (int s = 1; s < kNumSensors; ++s) {
-      SEEKSIM_THROW_UNLESS(RowTotal(counts[s][o]) == RowTotal(counts[0][o]),
-                           where << "." << kSensorNames[s] << ": field '" << (o ? "counts_present" : "counts_absent")
-                                 << "' sums to " << RowTotal(counts[s][o]) << ", not the " << RowTotal(counts[0][o])
-                                 << " samples the colour row counts");
+      const bool ok = s == static_cast<int>(Sensor::kTexture) ? RowTotal(counts[s][o]) <= RowTotal(counts[0][o])
+                                                              : RowTotal(counts[s][o]) == RowTotal(counts[0][o]);
+      SEEKSIM_THROW_UNLESS(ok, where << "." << kSensorNames[s] << ": field '" << (o ? "counts_present" : "counts_absent")
+                                     << "' sums to " << RowTotal(counts[s][o])
+                                     << (s == static_cast<int>(Sensor::kTexture) ? ", more than the " : ", not the ")
+                                     << RowTotal(counts[0][o]) << " samples the colour row counts");
     }
   }
 }
@@ -137,6 +149,12 @@ void BayesNet::CheckLikelihoods(const nlohmann::json& sensors, bool partial, con
     const nlohmann::json& sensor = sensors.at(name);
     // The likelihoods are written beside the counts for people to read; they must be what the counts give.
     for (const auto& [field, present] : {std::pair<std::string, bool>{"p_given_present", true}, {"p_given_absent", false}}) {
+      const bool texture = s == static_cast<int>(Sensor::kTexture);
+      if (texture && !Informs(Sensor::kTexture, partial)) {  // no reading of a class: it tells nothing
+        SEEKSIM_THROW_UNLESS(!sensor.contains(field), at << ": field '" << field << "' is given, but the texture sensor "
+                                                            "read no sample of one class, so it tells nothing");
+        continue;
+      }
       if (!partial || has_partial()) {
         SEEKSIM_THROW_UNLESS(RowTotal(counts[s][present ? 1 : 0]) + kNumLevels * laplace_ > 0,
                              at << ": every count of '" << (present ? "counts_present" : "counts_absent")

@@ -17,6 +17,11 @@
 // (naive Bayes then counts the same occlusion three times). The full-view
 // tables are the paper's Tables 1-3. A network trained on no partial view of
 // either class judges a partial view by the full-view tables.
+//
+// A sensor may have no reading (Observation::read): it is then a missing
+// child of O, summed out of equation 5, so it neither counts in training nor
+// weighs in judging. Its table's rows then hold fewer samples than colour's,
+// and a table with no reading of one class (without smoothing) tells nothing.
 
 #include <array>
 #include <nlohmann/json.hpp>
@@ -32,6 +37,10 @@ inline constexpr std::array<const char*, kNumSensors> kSensorNames = {"colour", 
 
 struct Observation {
   std::array<Level, kNumSensors> levels{};
+  // Whether each sensor read anything: the texture sensor has no reading where too little of the
+  // face shows to judge its print. An unread sensor is left out (marginalized: it says nothing
+  // either way), in training and in judging, rather than read as Rejected.
+  std::array<bool, kNumSensors> read{true, true, true};
   bool partial = false;  // the view V
 };
 
@@ -61,7 +70,10 @@ class BayesNet {
   bool empty() const;
   // p(level | O = present, V) for one sensor, row-normalized with smoothing.
   double Likelihood(Sensor sensor, Level level, bool present, bool partial = false) const;
-  // The likelihoods of an observation, the product over the three sensors.
+  // Whether the sensor's table for the view can tell the classes apart at all: both rows hold a
+  // reading, or smoothing fills them. (Colour's and shape's always do in a trained network.)
+  bool Informs(Sensor sensor, bool partial = false) const;
+  // The likelihoods of an observation, the product over the sensors that read it and inform.
   Evidence Likelihoods(const Observation& observation) const;
   // Equation 5 with the network's prior p(O = present).
   double Posterior(const Observation& observation) const;

@@ -226,7 +226,9 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
   std::vector<cv::Point> outline;
   for (const cv::Point2d& q : c.view.outline) outline.emplace_back(cvRound(q.x), cvRound(q.y));
   cv::fillPoly(visible, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255));
-  c.texture = texture_.Score(grey, face, visible);
+  const std::optional<double> texture = texture_.Score(grey, face, visible);
+  c.texture = texture.value_or(0);
+  c.texture_read = texture.has_value();
   c.visible = VisibleFraction(c.silhouette, visible);
   return c;
 }
@@ -251,6 +253,7 @@ SensorScores FusionDetector::CandidateScores(const Prepared& p, double region_co
   s.colour = std::max(region_colour, std::min(1.0, c.area / p.expected_area));
   s.shape = c.shape.score();
   s.texture = c.texture;
+  s.texture_read = c.texture_read;
   s.visible = c.visible;
   return s;
 }
@@ -293,6 +296,7 @@ Observation FusionDetector::Discretize(const SensorScores& s) const {
   o.levels[0] = fusion::Discretize(s.colour, model_.options.colour);
   o.levels[1] = fusion::Discretize(s.shape, model_.options.shape);
   o.levels[2] = fusion::Discretize(s.texture, model_.options.texture);
+  o.read[2] = s.texture_read;
   o.partial = s.visible < model_.options.partial_below;
   return o;
 }

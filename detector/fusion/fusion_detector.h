@@ -72,6 +72,9 @@ struct FusionModel {
 
 struct SensorScores {
   double colour = 0, shape = 0, texture = 0;
+  // Whether the texture sensor read the print: false where too little of the candidate's face shows
+  // to judge it (texture is then 0 and the network leaves the sensor out).
+  bool texture_read = true;
   // How much of the candidate's fitted silhouette its blob fills (1 without a candidate): below the
   // network's partial-view cut the view is judged by the partial-view tables (bayes_net.h).
   double visible = 1;
@@ -109,6 +112,7 @@ struct Candidate {
   std::vector<cv::Point2d> silhouette;
   ShapeSensor::Parts shape;
   double texture = 0;
+  bool texture_read = true;      // too little of the face showed to judge its print: false (texture 0)
   double visible = 0;            // fraction of the fitted silhouette that the (filled) blob covers
 };
 

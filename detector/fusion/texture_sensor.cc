@@ -60,7 +60,8 @@ cv::Mat MaskedHighPass(const cv::Mat& grey, const cv::Mat& mask, double sigma) {
 }
 }  // namespace
 
-double TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px, const cv::Mat& visible) const {
+std::optional<double> TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px,
+                                           const cv::Mat& visible) const {
   SEEKSIM_THROW_UNLESS(!grey.empty() && grey.type() == CV_8UC1, "TextureSensor: the image is empty or not grey");
   SEEKSIM_THROW_UNLESS(visible.empty() || (visible.type() == CV_8UC1 && visible.size() == grey.size()),
                        "TextureSensor: the visible mask must be 8-bit and the image's size");
@@ -73,11 +74,11 @@ double TextureSensor::Score(const cv::Mat& grey, const std::array<cv::Point2d, 4
     cv::Mat face_visible;
     cv::warpPerspective(visible, face_visible, FaceHomography(corners_px, face_), face_, cv::INTER_NEAREST,
                         cv::BORDER_CONSTANT, cv::Scalar(0));
-    if (cv::countNonZero(face_visible) < options_.min_visible * face_.area()) return 0;
+    if (cv::countNonZero(face_visible) < options_.min_visible * face_.area()) return std::nullopt;
     observed = MaskedHighPass(RectifyFace(grey, corners_px, face_), face_visible, options_.highpass_sigma_px);
     cv::erode(face_visible, shown, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * s + 1, 2 * s + 1)));
     shown = shown(inner).clone();
-    if (cv::countNonZero(shown) < options_.min_visible * inner.area()) return 0;
+    if (cv::countNonZero(shown) < options_.min_visible * inner.area()) return std::nullopt;
     if (cv::countNonZero(shown) == inner.area()) shown = cv::Mat();  // all of it: the plain correlation
   }
   // The camera saw the face's long side over this many pixels: blur the templates to match.

@@ -11,10 +11,12 @@
 // the correlation runs over the part of the face it shows (the high pass by
 // normalized convolution over that part), so a box partly under a bench is
 // judged by its print that shows. Score: the best correlation, clamped to
-// [0, 1]; a plain-coloured face scores near 0.
+// [0, 1]; a plain-coloured face scores near 0. Where too little of the face
+// shows there is no score: no print to judge is not a wrong print.
 
 #include <array>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 namespace seeksim::detector::fusion {
@@ -35,8 +37,8 @@ class TextureSensor {
   // `corners_px`: the top face's corners in `grey`, from the fitted pose. `visible`: an 8-bit mask, the
   // size of `grey`, of where the box shows (its blob, holes filled), or empty (all of the face): the
   // correlation then runs over the visible part of the face alone, so a box partly hidden by an
-  // occluder is judged by the print that shows. Less than `min_visible` of the face visible: 0.
-  double Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px, const cv::Mat& visible = cv::Mat()) const;
+  // occluder is judged by the print that shows. Less than `min_visible` of the face visible: none.
+  std::optional<double> Score(const cv::Mat& grey, const std::array<cv::Point2d, 4>& corners_px, const cv::Mat& visible = cv::Mat()) const;
   cv::Size face_size() const { return face_; }
 
  private:

@@ -74,7 +74,10 @@ fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& samples, fusi
   for (const ScoreSample& x : samples) {
     if (by_full && !full(x)) continue;
     const double v[] = {x.scores.colour, x.scores.shape, x.scores.texture};
-    for (int s = 0; s < fusion::kNumSensors; ++s) (x.present ? present : absent)[s].push_back(v[s]);
+    for (int s = 0; s < fusion::kNumSensors; ++s) {
+      if (s == 2 && !x.scores.texture_read) continue;  // no print judged: no texture score to learn from
+      (x.present ? present : absent)[s].push_back(v[s]);
+    }
   }
   base.colour = fusion::LearnLevelThresholds(present[0], absent[0]);
   base.shape = fusion::LearnLevelThresholds(present[1], absent[1]);

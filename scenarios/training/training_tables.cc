@@ -9,11 +9,11 @@ namespace fusion = detector::fusion;
 
 std::string SamplesCsv(const std::vector<ScoreSample>& samples) {
   std::ostringstream os;
-  os << "colour,shape,texture,visible,present,lookalike,view_height_m\n";
+  os << "colour,shape,texture,texture_read,visible,present,lookalike,view_height_m\n";
   char line[160];
   for (const ScoreSample& x : samples) {
-    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.4f,%d,%d,%.4f\n", x.scores.colour, x.scores.shape, x.scores.texture,
-                  x.scores.visible,
+    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%d,%.4f,%d,%d,%.4f\n", x.scores.colour, x.scores.shape, x.scores.texture,
+                  x.scores.texture_read ? 1 : 0, x.scores.visible,
                   x.present ? 1 : 0, x.lookalike ? 1 : 0, x.view_height);
     os << line;
   }
@@ -28,7 +28,7 @@ std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples) {
     for (int present = 1; present >= 0; --present) {
       std::vector<double> v;
       for (const ScoreSample& x : samples) {
-        if (x.present != (present == 1)) continue;
+        if (x.present != (present == 1) || (s == 2 && !x.scores.texture_read)) continue;
         v.push_back(s == 0 ? x.scores.colour : s == 1 ? x.scores.shape : x.scores.texture);
       }
       if (v.empty()) continue;

@@ -46,7 +46,7 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
                           {"probability", s.probability}, {"message", s.message}});
     if (s.scores) {
       j["steps"].back()["scores"] = {{"colour", s.scores->colour}, {"shape", s.scores->shape}, {"texture", s.scores->texture},
-                                         {"visible", s.scores->visible}};
+                                         {"visible", s.scores->visible}, {"texture_read", s.scores->texture_read}};
     }
   }
   return j;

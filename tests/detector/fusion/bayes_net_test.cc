@@ -122,6 +122,44 @@ TEST(BayesNetTest, PartialViewsHaveTheirOwnTables) {
   EXPECT_DOUBLE_EQ(back.Posterior(partial_box), net.Posterior(partial_box));
 }
 
+TEST(BayesNetTest, AnUnreadSensorIsLeftOutOfTrainingAndJudging) {
+  // Texture read nothing (too little of the face showed): the sample counts for colour and shape
+  // only, and judging such an observation multiplies colour and shape alone.
+  BayesNet net(0.5, 1.0);
+  Observation unread = Obs(Level::kFound, Level::kLikely, Level::kRejected);
+  unread.read[2] = false;
+  for (int k = 0; k < 4; ++k) net.Count(Obs(Level::kFound, Level::kLikely, Level::kFound), true);
+  net.Count(unread, true);
+  for (int k = 0; k < 5; ++k) net.Count(Obs(Level::kRejected, Level::kLikely, Level::kRejected), false);
+  EXPECT_EQ(net.counts()[0][1][3], 5);      // colour counted all five present samples
+  EXPECT_EQ(net.counts()[2][1][3], 4);      // texture the four it read
+  EXPECT_EQ(net.counts()[2][1][0], 0);      // and not the unread one as Rejected
+  const Evidence e = net.Likelihoods(unread);
+  const double colour_t = net.Likelihood(Sensor::kColour, Level::kFound, true), colour_f = net.Likelihood(Sensor::kColour, Level::kFound, false);
+  const double shape_t = net.Likelihood(Sensor::kShape, Level::kLikely, true), shape_f = net.Likelihood(Sensor::kShape, Level::kLikely, false);
+  EXPECT_NEAR(e.given_present, colour_t * shape_t, 1e-12);
+  EXPECT_NEAR(e.given_absent, colour_f * shape_f, 1e-12);
+  // Read as Rejected, the same scores would speak against the box.
+  EXPECT_LT(net.Likelihoods(Obs(Level::kFound, Level::kLikely, Level::kRejected)).Posterior(0.5), e.Posterior(0.5));
+  // The document keeps the shorter texture row; a texture row longer than colour's is an error.
+  const BayesNet back = BayesNet::FromJson(net.ToJson(), "net.json");
+  EXPECT_EQ(back.counts()[2][1][3], 4);
+  nlohmann::json bad = net.ToJson();
+  bad["sensors"]["texture"]["counts_present"] = {0, 0, 0, 9};
+  bad["sensors"]["texture"].erase("p_given_present");
+  bad["sensors"]["texture"].erase("p_given_absent");
+  EXPECT_THROW(BayesNet::FromJson(bad, "net.json"), Error);
+  // Without smoothing, a texture table that read no sample of a class tells nothing.
+  BayesNet plain(0.5, 0.0);
+  plain.Count(unread, true);
+  plain.Count(Obs(Level::kRejected, Level::kRejected, Level::kRejected), false);
+  EXPECT_FALSE(plain.Informs(Sensor::kTexture));
+  EXPECT_TRUE(plain.Informs(Sensor::kColour));
+  const Evidence p = plain.Likelihoods(Obs(Level::kFound, Level::kLikely, Level::kFound));
+  EXPECT_DOUBLE_EQ(p.given_present, 1.0 * 1.0);
+  EXPECT_NO_THROW(BayesNet::FromJson(plain.ToJson(), "net.json"));
+}
+
 TEST(LevelsTest, DiscretizeAtTheThresholds) {
   const LevelThresholds t{0.2, 0.5, 0.8};
   EXPECT_EQ(Discretize(0.1, t), Level::kRejected);

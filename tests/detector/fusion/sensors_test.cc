@@ -43,16 +43,16 @@ const std::array<cv::Point2d, 4> kQuad = {cv::Point2d(200, 150), cv::Point2d(420
 TEST(TextureSensorTest, TheBoxsPrintScoresHighAnotherPrintOrAPlainFaceLow) {
   const cv::Mat box = PrintedFace("SEEK", 1);
   const TextureSensor sensor(std::vector<cv::Mat>{box});
-  EXPECT_GT(sensor.Score(Seen(box, kQuad), kQuad), 0.8);
+  EXPECT_GT(sensor.Score(Seen(box, kQuad), kQuad).value(), 0.8);
   // Half a turn is the same box.
   const std::array<cv::Point2d, 4> turned = {kQuad[2], kQuad[3], kQuad[0], kQuad[1]};
-  EXPECT_GT(sensor.Score(Seen(box, kQuad), turned), 0.8);
-  EXPECT_LT(sensor.Score(Seen(PrintedFace("TEA!", 9), kQuad), kQuad), 0.5);
-  EXPECT_LT(sensor.Score(Seen(cv::Mat(100, 150, CV_8UC1, cv::Scalar(120)), kQuad), kQuad), 0.1);
+  EXPECT_GT(sensor.Score(Seen(box, kQuad), turned).value(), 0.8);
+  EXPECT_LT(sensor.Score(Seen(PrintedFace("TEA!", 9), kQuad), kQuad).value(), 0.5);
+  EXPECT_LT(sensor.Score(Seen(cv::Mat(100, 150, CV_8UC1, cv::Scalar(120)), kQuad), kQuad).value(), 0.1);
   // Scoring does not change the sensor (its templates are shared, never blurred in place).
-  const double again = sensor.Score(Seen(box, kQuad), kQuad);
-  for (int i = 0; i < 5; ++i) sensor.Score(Seen(box, {kQuad[0] * 0.5, kQuad[1] * 0.5, kQuad[2] * 0.5, kQuad[3] * 0.5}), kQuad);
-  EXPECT_DOUBLE_EQ(sensor.Score(Seen(box, kQuad), kQuad), again);
+  const double again = sensor.Score(Seen(box, kQuad), kQuad).value();
+  for (int i = 0; i < 5; ++i) sensor.Score(Seen(box, {kQuad[0] * 0.5, kQuad[1] * 0.5, kQuad[2] * 0.5, kQuad[3] * 0.5}), kQuad).value();
+  EXPECT_DOUBLE_EQ(sensor.Score(Seen(box, kQuad), kQuad).value(), again);
 }
 
 TEST(TextureSensorTest, APartlyHiddenFaceIsJudgedByThePrintThatShows) {
@@ -70,13 +70,13 @@ TEST(TextureSensorTest, APartlyHiddenFaceIsJudgedByThePrintThatShows) {
   cv::fillConvexPoly(visible, quad, cv::Scalar(255));
   visible(cv::Rect(0, 0, 291, 480)).setTo(0);
   const cv::Mat seen = hide(Seen(box, kQuad));
-  EXPECT_GT(sensor.Score(seen, kQuad, visible), 0.8);
-  EXPECT_LT(sensor.Score(seen, kQuad), sensor.Score(seen, kQuad, visible) - 0.1);
-  EXPECT_LT(sensor.Score(hide(Seen(PrintedFace("TEA!", 9), kQuad)), kQuad, visible), 0.5);
-  // Too little of the face showing is no evidence of print.
+  EXPECT_GT(sensor.Score(seen, kQuad, visible).value(), 0.8);
+  EXPECT_LT(sensor.Score(seen, kQuad).value(), sensor.Score(seen, kQuad, visible).value() - 0.1);
+  EXPECT_LT(sensor.Score(hide(Seen(PrintedFace("TEA!", 9), kQuad)), kQuad, visible).value(), 0.5);
+  // Too little of the face showing gives no reading: no print to judge is not a wrong print.
   cv::Mat sliver = visible.clone();
   sliver(cv::Rect(0, 0, 400, 480)).setTo(0);
-  EXPECT_EQ(sensor.Score(seen, kQuad, sliver), 0.0);
+  EXPECT_FALSE(sensor.Score(seen, kQuad, sliver).has_value());
   EXPECT_THROW(sensor.Score(seen, kQuad, cv::Mat(10, 10, CV_8UC1)), Error);
 }
 

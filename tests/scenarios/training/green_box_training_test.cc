@@ -41,19 +41,25 @@ TEST(GreenBoxTrainingTest, SamplesAreBalancedAndTheCutOffsComeFromThem) {
   EXPECT_GE(r.lookalike_seen, 36);
   // samples.csv: a header and one line a sample, the same scores.
   const std::string csv = SamplesCsv(r.samples);
-  EXPECT_EQ(csv.rfind("colour,shape,texture,visible,present,lookalike,view_height_m\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("colour,shape,texture,texture_read,visible,present,lookalike,view_height_m\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 121);
-  // Every CPT row, full and partial views together, counts its class's 60 samples, each in the view
-  // its visible fraction gives; the cut-offs are the ones its samples give.
-  int partial[2] = {0, 0};
-  for (const ScoreSample& s : r.samples) partial[s.present] += s.scores.visible < r.model.options.partial_below;
+  // Every CPT row, full and partial views together, counts its class's 60 samples that its sensor
+  // read (texture reads none where too little of the face shows), each in the view its visible
+  // fraction gives; the cut-offs are the ones its samples give.
+  int partial[2] = {0, 0}, unread[2][2] = {{0, 0}, {0, 0}};  // [o][partial]
+  for (const ScoreSample& s : r.samples) {
+    const bool is_partial = s.scores.visible < r.model.options.partial_below;
+    partial[s.present] += is_partial;
+    unread[s.present][is_partial] += !s.scores.texture_read;
+  }
   for (int s = 0; s < detector::fusion::kNumSensors; ++s) {
     for (int o = 0; o < 2; ++o) {
       double full = 0, part = 0;
       for (double c : r.model.cpt.counts()[s][o]) full += c;
       for (double c : r.model.cpt.counts(true)[s][o]) part += c;
-      EXPECT_DOUBLE_EQ(full + part, 60.0);
-      EXPECT_DOUBLE_EQ(part, partial[o]);
+      const bool texture = s == 2;
+      EXPECT_DOUBLE_EQ(full + part, 60.0 - (texture ? unread[o][0] + unread[o][1] : 0)) << "sensor " << s << " O=" << o;
+      EXPECT_DOUBLE_EQ(part, partial[o] - (texture ? unread[o][1] : 0)) << "sensor " << s << " O=" << o;
     }
   }
   const detector::fusion::FusionOptions learned = LearnCutoffs(r.samples, detector::fusion::FusionOptions{});
