@@ -118,13 +118,20 @@ class Ledger {
   void Record(const Region& r, RegionOutcome outcome, double p, std::string message = "") {
     result_.steps.push_back({r, outcome, p, std::move(message), last_scores_});
   }
-  // A FOUND at posterior p: approach and refine. Returns the refined estimate and its posterior when
-  // the approach views keep it at or above max_prob, else records the region as rejected on approach.
-  std::optional<std::pair<detector::fusion::BoxEstimate, double>> Confirm(const Region& region, double p,
-                                                                          const detector::fusion::BoxEstimate& location) {
+  // A FOUND at posterior p: approach and refine. The approach views' evidence gives the posterior
+  // again, judged as a look is: at or above max_prob FOUND (recorded), below min_prob rejected on
+  // approach (recorded), otherwise LIKELY again (the caller records it and splits, or at MAXDEPTH
+  // keeps it as a best found). Over budget: UNKNOWN (recorded).
+  struct Confirmation {
+    RegionOutcome outcome = RegionOutcome::kUnknown;
+    double p = 0;
+    std::optional<detector::fusion::BoxEstimate> estimate;
+    std::string message;
+  };
+  Confirmation Confirm(const Region& region, double p, const detector::fusion::BoxEstimate& location) {
     if (OverBudget()) {
       Record(region, RegionOutcome::kUnknown, p, "FOUND with no budget left to approach");
-      return std::nullopt;
+      return {RegionOutcome::kUnknown, p, std::nullopt, ""};
     }
     const Refinement r = analyzer_.Refine(location, ApproachRegions(region, location.centre_B.head<2>(), o_),
                                           o_.max_snapshots - result_.snapshots);
@@ -135,11 +142,15 @@ class Ledger {
     const double confirmed = r.evidence.Posterior(p);
     if (confirmed >= o_.max_prob && r.estimate) {
       Record(region, RegionOutcome::kFound, confirmed);
-      return std::make_pair(*r.estimate, confirmed);
+      return {RegionOutcome::kFound, confirmed, r.estimate, ""};
     }
     ++result_.rejected_on_approach;
-    Record(region, RegionOutcome::kRejected, confirmed, "rejected on approach (FOUND at " + std::to_string(p) + ")");
-    return std::nullopt;
+    const std::string message = "not confirmed on approach (FOUND at " + std::to_string(p) + ")";
+    if (confirmed < o_.min_prob || !r.estimate) {
+      Record(region, RegionOutcome::kRejected, confirmed, message);
+      return {RegionOutcome::kRejected, confirmed, std::nullopt, message};
+    }
+    return {RegionOutcome::kLikely, confirmed, r.estimate, message};
   }
   SearchResult Finish(SearchStatus status, double p, std::optional<detector::fusion::BoxEstimate> location) {
     result_.status = status;
@@ -189,18 +200,18 @@ class BestFirstSearch final : public SearchPolicy {
         ledger.Record(region, RegionOutcome::kUnreachable, 0, a.message);
         continue;
       }
-      const double p = a.evidence.Posterior(paper ? region.probability : o.prior);
-      if (deepest) {
-        if (o.found_at_max_depth && p >= o.max_prob && a.location) {
-          if (const auto c = ledger.Confirm(region, p, *a.location)) return ledger.Finish(SearchStatus::kFound, c->second, c->first);
-          continue;
-        }
-        ledger.Record(region, RegionOutcome::kUnknown, p);
-        if (p > best_p && a.location) best_p = p, best_location = a.location;
-        continue;
+      double p = a.evidence.Posterior(paper ? region.probability : o.prior);
+      std::optional<detector::fusion::BoxEstimate> location = a.location;
+      std::string message;
+      if ((!deepest || o.found_at_max_depth) && p >= o.max_prob && a.location) {
+        const auto c = ledger.Confirm(region, p, *a.location);
+        if (c.outcome == RegionOutcome::kFound) return ledger.Finish(SearchStatus::kFound, c.p, c.estimate);
+        if (c.outcome != RegionOutcome::kLikely) continue;
+        p = c.p, location = c.estimate, message = c.message;  // likely still: judged as a LIKELY look
       }
-      if (p >= o.max_prob && a.location) {
-        if (const auto c = ledger.Confirm(region, p, *a.location)) return ledger.Finish(SearchStatus::kFound, c->second, c->first);
+      if (deepest) {
+        ledger.Record(region, RegionOutcome::kUnknown, p, message);
+        if (p > best_p && location) best_p = p, best_location = location;
         continue;
       }
       if (p < o.min_prob) {
@@ -208,7 +219,7 @@ class BestFirstSearch final : public SearchPolicy {
         if (o.reject == SearchOptions::Reject::kSearch) return ledger.Finish(SearchStatus::kAbsent, p, std::nullopt);
         continue;
       }
-      ledger.Record(region, RegionOutcome::kLikely, p);
+      ledger.Record(region, RegionOutcome::kLikely, p, message);
       for (size_t i = 0; i < children.size(); ++i) {
         children[i].probability = a.child_evidence.at(i).Posterior(paper ? p : o.prior);
         children[i].parent = region.id;
@@ -236,13 +247,17 @@ class ExhaustiveSearch : public SearchPolicy {
         ledger.Record(region, RegionOutcome::kUnreachable, 0, a.message);
         continue;
       }
-      const double p = a.evidence.Posterior(o.prior);
+      double p = a.evidence.Posterior(o.prior);
+      std::optional<detector::fusion::BoxEstimate> location = a.location;
+      std::string message;
       if (p >= o.max_prob && a.location) {
-        if (const auto c = ledger.Confirm(region, p, *a.location)) return ledger.Finish(SearchStatus::kFound, c->second, c->first);
-        continue;
+        const auto c = ledger.Confirm(region, p, *a.location);
+        if (c.outcome == RegionOutcome::kFound) return ledger.Finish(SearchStatus::kFound, c.p, c.estimate);
+        if (c.outcome != RegionOutcome::kLikely) continue;
+        p = c.p, location = c.estimate, message = c.message;
       }
-      ledger.Record(region, p < o.min_prob ? RegionOutcome::kRejected : RegionOutcome::kUnknown, p);
-      if (p > best_p && a.location) best_p = p, best_location = a.location;
+      ledger.Record(region, p < o.min_prob ? RegionOutcome::kRejected : RegionOutcome::kUnknown, p, message);
+      if (p > best_p && location) best_p = p, best_location = location;
     }
     if (best_location && best_p >= o.best_found_min_prob) return ledger.Finish(SearchStatus::kBestFound, best_p, best_location);
     return ledger.Finish(SearchStatus::kAbsent, std::max(best_p, 0.0), std::nullopt);

@@ -11,10 +11,12 @@
 //                                 MAXDEPTH (at least one: MAXDEPTH is as close
 //                                 as the camera comes, the paper's reliable
 //                                 limit, so it trades snapshots for accuracy):
-//                                 the approach views' evidence updates p; if it
-//                                 stays >= max_prob the search stops FOUND,
-//                                 else the region is rejected on approach
-//                                 and the search goes on (the second look)
+//                                 the approach views' evidence updates p and
+//                                 it is judged again (the second look): still
+//                                 >= max_prob, the search stops FOUND; below
+//                                 min_prob, the region is rejected on
+//                                 approach; in between it is LIKELY (below
+//                                 MAXDEPTH split, at MAXDEPTH a best found)
 //   REJECT  p <  min_prob      -> the region is dropped (reject: region), or
 //                                 the search ends "absent" (reject: search,
 //                                 Algorithm 1 read literally)
@@ -89,7 +91,7 @@ struct SearchResult {
   std::vector<SearchStep> steps;   // regions looked at, in order
   int snapshots = 0;               // including the refinement
   int refine_snapshots = 0;
-  int rejected_on_approach = 0;    // FOUND hypotheses the approach views did not confirm
+  int rejected_on_approach = 0;    // FOUND hypotheses the approach views did not confirm (rejected or likely again)
   int lost_views = 0;              // looks whose frame was lost or whose detection failed
   double time_s = 0;               // simulated
   double travel_m = 0;

@@ -19,6 +19,7 @@ class ScriptedAnalyzer final : public RegionAnalyzer {
   std::string name() const override { return "scripted"; }
   std::vector<Region> looked;
   std::vector<std::vector<Region>> approaches;  // what each Refine was asked to frame
+  std::vector<detector::fusion::Evidence> approach_evidence;  // what each approach's views say (then nothing)
   static double Ratio(bool hit, int depth) { return !hit ? 0.05 : depth >= 3 ? 20.0 : 4.0; }
 
  protected:
@@ -38,7 +39,8 @@ class ScriptedAnalyzer final : public RegionAnalyzer {
   }
   Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, const std::vector<Region>& approach, int) override {
     approaches.push_back(approach);
-    return {estimate, {}, 0};
+    const size_t k = approaches.size() - 1;
+    return {estimate, k < approach_evidence.size() ? approach_evidence[k] : detector::fusion::Evidence{}, 0};
   }
 
  private:
@@ -175,6 +177,41 @@ TEST(RegionSearchTest, WithoutFoundAtMaxDepthTheSearchEndsOnTheBestFound) {
   // It went on looking after the deepest region held the target.
   ScriptedAnalyzer stopping(target);
   EXPECT_GT(r.snapshots, MakeSearchPolicy("best-first")->Run(stopping, SearchOptions()).snapshots);
+}
+
+TEST(RegionSearchTest, AFoundTheApproachDoubtsIsJudgedAgainAsALook) {
+  const Eigen::Vector2d target(0.4, -0.3);
+  SearchOptions o;
+  o.max_prob = 0.6;  // the scripted depth-1 ratio of 4 on the paper's prior 0.5 / 6 gives 0.27; its children more
+  // Doubt that leaves the posterior between MinProbValue and MaxProbValue: LIKELY again, split, and the
+  // child holding the target is FOUND and confirmed.
+  ScriptedAnalyzer doubted(target);
+  doubted.approach_evidence = {{0.2, 1.0}};
+  const SearchResult r = MakeSearchPolicy("best-first")->Run(doubted, o);
+  ASSERT_EQ(r.status, SearchStatus::kFound);
+  EXPECT_EQ(r.rejected_on_approach, 1);
+  ASSERT_EQ(doubted.approaches.size(), 2u);
+  const auto likely_again = std::find_if(r.steps.begin(), r.steps.end(), [](const SearchStep& s) {
+    return s.message.find("not confirmed on approach") != std::string::npos;
+  });
+  ASSERT_NE(likely_again, r.steps.end());
+  EXPECT_EQ(likely_again->outcome, RegionOutcome::kLikely);
+  EXPECT_GT(likely_again->probability, o.min_prob);
+  EXPECT_LT(likely_again->probability, o.max_prob);
+  EXPECT_GT(r.steps.back().region.depth, likely_again->region.depth);  // its child was FOUND
+  // Doubt that takes it below MinProbValue rejects it on approach: it is dropped, not split (an
+  // overlapping sibling holding the target may still be FOUND).
+  ScriptedAnalyzer refuted(target);
+  refuted.approach_evidence = {{1e-4, 1.0}};
+  const SearchResult gone = MakeSearchPolicy("best-first")->Run(refuted, o);
+  EXPECT_EQ(gone.rejected_on_approach, 1);
+  const auto rejected = std::find_if(gone.steps.begin(), gone.steps.end(), [](const SearchStep& s) {
+    return s.message.find("not confirmed on approach") != std::string::npos;
+  });
+  ASSERT_NE(rejected, gone.steps.end());
+  EXPECT_EQ(rejected->outcome, RegionOutcome::kRejected);
+  EXPECT_LT(rejected->probability, o.min_prob);
+  for (const SearchStep& s : gone.steps) EXPECT_NE(s.region.parent, rejected->region.id);  // no child of it was looked at
 }
 
 TEST(RegionSearchTest, ABestFoundBelowItsThresholdEndsAbsent) {
