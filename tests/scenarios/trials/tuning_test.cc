@@ -14,6 +14,7 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "sim/check.h"
@@ -70,18 +71,26 @@ TEST(TuningTest, SweepsAConstraintThresholdOfTheDrawerTemplate) {
   EXPECT_THROW(RunTune(drawer, o, log), Error);  // a list field needs an element
 }
 
-TEST(TuningTest, FindsTheKnownOptimumOfAScriptedObjective) {
-  // Success peaks at MAXDEPTH 4 and MaxProb 0.9; snapshots grow with depth; error falls with MaxProb.
+// The grid of MAXDEPTH x MaxProbValue, each point scored by `score(values)` = (success, snapshots, error).
+std::vector<TunePoint> ScriptedGrid(const std::string& depths, const std::string& max_probs,
+                                    const std::function<std::array<double, 3>(const std::vector<double>&)>& score) {
   std::vector<TunePoint> points;
-  for (const auto& v : GridPoints({ParseSweptParameter("MAXDEPTH=2:6", "--param"),
-                                   ParseSweptParameter("MaxProbValue=0.7,0.8,0.9,0.95", "--param")})) {
+  for (const auto& v : GridPoints({ParseSweptParameter("MAXDEPTH=" + depths, "--param"),
+                                   ParseSweptParameter("MaxProbValue=" + max_probs, "--param")})) {
     TunePoint p;
     p.values = v;
-    p.score.success_rate = 1.0 - 0.1 * std::abs(v[0] - 4) - 0.5 * std::abs(v[1] - 0.9);
-    p.score.snapshots_mean = 3 * v[0];
-    p.score.error_mm_median = 10 * (1 - v[1]);
+    const std::array<double, 3> s = score(v);
+    p.score.success_rate = s[0], p.score.snapshots_mean = s[1], p.score.error_mm_median = s[2];
     points.push_back(p);
   }
+  return points;
+}
+
+TEST(TuningTest, FindsTheKnownOptimumOfAScriptedObjective) {
+  // Success peaks at MAXDEPTH 4 and MaxProb 0.9; snapshots grow with depth; error falls with MaxProb.
+  std::vector<TunePoint> points = ScriptedGrid("2:6", "0.7,0.8,0.9,0.95", [](const std::vector<double>& v) {
+    return std::array<double, 3>{1.0 - 0.1 * std::abs(v[0] - 4) - 0.5 * std::abs(v[1] - 0.9), 3 * v[0], 10 * (1 - v[1])};
+  });
   const int best = ParetoAndRecommend(points);
   ASSERT_GE(best, 0);
   EXPECT_EQ(points[best].values, (std::vector<double>{4, 0.9}));
@@ -100,16 +109,9 @@ TEST(TuningTest, FindsTheKnownOptimumOfAScriptedObjective) {
 TEST(TuningTest, SettingsThatScoreAlikeAreOneDistinctPointOfTheFront) {
   // MaxProbValue changes nothing here (three settings, one score each MAXDEPTH); deeper costs
   // snapshots and buys accuracy, so the front holds three distinct points of nine settings.
-  std::vector<TunePoint> points;
-  for (const auto& v : GridPoints({ParseSweptParameter("MAXDEPTH=2:4", "--param"),
-                                   ParseSweptParameter("MaxProbValue=0.8,0.9,0.99", "--param")})) {
-    TunePoint p;
-    p.values = v;
-    p.score.success_rate = 1;
-    p.score.snapshots_mean = 5 + v[0];
-    p.score.error_mm_median = 4 - 0.5 * v[0];
-    points.push_back(p);
-  }
+  std::vector<TunePoint> points = ScriptedGrid("2:4", "0.8,0.9,0.99", [](const std::vector<double>& v) {
+    return std::array<double, 3>{1, 5 + v[0], 4 - 0.5 * v[0]};
+  });
   ParetoAndRecommend(points);
   EXPECT_EQ(std::count_if(points.begin(), points.end(), [](const TunePoint& p) { return p.pareto; }), 9);
   EXPECT_EQ(DistinctFrontPoints(points), 3);
