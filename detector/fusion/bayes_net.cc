@@ -21,6 +21,9 @@ void BayesNet::Count(const Observation& observation, bool present) {
 }
 
 namespace {
+// Colour and shape read every sample; texture may read none (too little of the face shows).
+bool ReadsEverySample(int sensor) { return sensor != static_cast<int>(Sensor::kTexture); }
+
 double RowTotal(const std::array<double, kNumLevels>& row) {
   double total = 0;
   for (double c : row) total += c;
@@ -28,9 +31,10 @@ double RowTotal(const std::array<double, kNumLevels>& row) {
 }
 }  // namespace
 
+const BayesNet::Counts& BayesNet::TablesFor(bool partial) const { return partial && has_partial() ? partial_counts_ : counts_; }
+
 bool BayesNet::Informs(Sensor sensor, bool partial) const {
-  const Counts& counts = partial && has_partial() ? partial_counts_ : counts_;
-  const auto& rows = counts[static_cast<int>(sensor)];
+  const auto& rows = TablesFor(partial)[static_cast<int>(sensor)];
   return RowTotal(rows[0]) + kNumLevels * laplace_ > 0 && RowTotal(rows[1]) + kNumLevels * laplace_ > 0;
 }
 
@@ -47,8 +51,7 @@ bool BayesNet::empty() const {
 }
 
 double BayesNet::Likelihood(Sensor sensor, Level level, bool present, bool partial) const {
-  const Counts& counts = partial && has_partial() ? partial_counts_ : counts_;
-  const auto& row = counts[static_cast<int>(sensor)][present ? 1 : 0];
+  const auto& row = TablesFor(partial)[static_cast<int>(sensor)][present ? 1 : 0];
   const double total = RowTotal(row) + kNumLevels * laplace_;
   SEEKSIM_THROW_UNLESS(total > 0, "CPT row of " << kSensorNames[static_cast<int>(sensor)] << " for O="
                                                 << (present ? "T" : "F")
@@ -69,7 +72,7 @@ Evidence BayesNet::Likelihoods(const Observation& observation) const {
   Evidence e;
   for (int s = 0; s < kNumSensors; ++s) {
     const Sensor sensor = static_cast<Sensor>(s);
-    if (!observation.read[s] || (s == static_cast<int>(Sensor::kTexture) && !Informs(sensor, observation.partial))) continue;
+    if (!observation.read[s] || (!ReadsEverySample(s) && !Informs(sensor, observation.partial))) continue;
     e.given_present *= Likelihood(sensor, observation.levels[s], true, observation.partial);
     e.given_absent *= Likelihood(sensor, observation.levels[s], false, observation.partial);
   }
@@ -82,13 +85,13 @@ double BayesNet::Posterior(const Observation& observation, double prior_present)
 
 nlohmann::json BayesNet::SensorsJson(bool partial) const {
   nlohmann::json sensors;
-  const Counts& counts = partial ? partial_counts_ : counts_;
+  const Counts& tables = counts(partial);
   for (int s = 0; s < kNumSensors; ++s) {
     nlohmann::json sensor;
-    sensor["counts_present"] = counts[s][1];
-    sensor["counts_absent"] = counts[s][0];
+    sensor["counts_present"] = tables[s][1];
+    sensor["counts_absent"] = tables[s][0];
     // Likelihoods of the tables the network uses.
-    if ((!partial || has_partial()) && (s != static_cast<int>(Sensor::kTexture) || Informs(static_cast<Sensor>(s), partial))) {
+    if ((!partial || has_partial()) && (ReadsEverySample(s) || Informs(static_cast<Sensor>(s), partial))) {
       std::array<double, kNumLevels> p_present{}, p_absent{};
       for (int l = 0; l < kNumLevels; ++l) {
         p_present[l] = Likelihood(static_cast<Sensor>(s), static_cast<Level>(l), true, partial);
@@ -131,32 +134,31 @@ void BayesNet::ReadSensors(const nlohmann::json& sensors, bool partial, const st
   // no more samples than they do.
   for (int o = 0; o < 2; ++o) {
     for (int s = 1; s < kNumSensors; ++s) {
-      const bool ok = s == static_cast<int>(Sensor::kTexture) ? RowTotal(counts[s][o]) <= RowTotal(counts[0][o])
-                                                              : RowTotal(counts[s][o]) == RowTotal(counts[0][o]);
+      const bool ok = ReadsEverySample(s) ? RowTotal(counts[s][o]) == RowTotal(counts[0][o])
+                                          : RowTotal(counts[s][o]) <= RowTotal(counts[0][o]);
       SEEKSIM_THROW_UNLESS(ok, where << "." << kSensorNames[s] << ": field '" << (o ? "counts_present" : "counts_absent")
                                      << "' sums to " << RowTotal(counts[s][o])
-                                     << (s == static_cast<int>(Sensor::kTexture) ? ", more than the " : ", not the ")
+                                     << (ReadsEverySample(s) ? ", not the " : ", more than the ")
                                      << RowTotal(counts[0][o]) << " samples the colour row counts");
     }
   }
 }
 
 void BayesNet::CheckLikelihoods(const nlohmann::json& sensors, bool partial, const std::string& where) const {
-  const Counts& counts = partial ? partial_counts_ : counts_;
+  const Counts& tables = counts(partial);
   for (int s = 0; s < kNumSensors; ++s) {
     const std::string name = kSensorNames[s];
     const std::string at = where + "." + name;
     const nlohmann::json& sensor = sensors.at(name);
     // The likelihoods are written beside the counts for people to read; they must be what the counts give.
     for (const auto& [field, present] : {std::pair<std::string, bool>{"p_given_present", true}, {"p_given_absent", false}}) {
-      const bool texture = s == static_cast<int>(Sensor::kTexture);
-      if (texture && !Informs(Sensor::kTexture, partial)) {  // no reading of a class: it tells nothing
+      if (!ReadsEverySample(s) && !Informs(static_cast<Sensor>(s), partial)) {  // no reading of a class: it tells nothing
         SEEKSIM_THROW_UNLESS(!sensor.contains(field), at << ": field '" << field << "' is given, but the texture sensor "
                                                             "read no sample of one class, so it tells nothing");
         continue;
       }
       if (!partial || has_partial()) {
-        SEEKSIM_THROW_UNLESS(RowTotal(counts[s][present ? 1 : 0]) + kNumLevels * laplace_ > 0,
+        SEEKSIM_THROW_UNLESS(RowTotal(tables[s][present ? 1 : 0]) + kNumLevels * laplace_ > 0,
                              at << ": every count of '" << (present ? "counts_present" : "counts_absent")
                                 << "' is 0 and laplace is 0, so P(" << name << " | O=" << (present ? "T" : "F")
                                 << ") is undefined: train with both classes or set laplace > 0");

@@ -87,6 +87,9 @@ class BayesNet {
   static BayesNet FromJson(const nlohmann::json& json, const std::string& source);
 
  private:
+  // The tables a view is judged by: its own, or the full-view ones when partial views of both classes
+  // were not counted.
+  const Counts& TablesFor(bool partial) const;
   nlohmann::json SensorsJson(bool partial) const;
   void ReadSensors(const nlohmann::json& sensors, bool partial, const std::string& where);
   void CheckLikelihoods(const nlohmann::json& sensors, bool partial, const std::string& where) const;

@@ -78,6 +78,11 @@ struct SensorScores {
   // How much of the candidate's fitted silhouette its blob fills (1 without a candidate): below the
   // network's partial-view cut the view is judged by the partial-view tables (bayes_net.h).
   double visible = 1;
+  // One sensor's score, in kSensorNames' order; none where the sensor read nothing.
+  std::optional<double> reading(int sensor) const {
+    if (sensor == static_cast<int>(Sensor::kTexture)) return texture_read ? std::optional<double>(texture) : std::nullopt;
+    return sensor == static_cast<int>(Sensor::kColour) ? colour : shape;
+  }
 };
 
 inline std::array<Eigen::Vector3d, 8> ZeroCorners() {

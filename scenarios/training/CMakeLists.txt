@@ -5,5 +5,6 @@ seeksim_library(seeksim_training
     dataset_training.cc
     green_box_training.cc
     model_cache.cc
+    region_samples.cc
     training_tables.cc
   DEPS seeksim_datasets)

@@ -28,8 +28,8 @@ std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples) {
     for (int present = 1; present >= 0; --present) {
       std::vector<double> v;
       for (const ScoreSample& x : samples) {
-        if (x.present != (present == 1) || (s == 2 && !x.scores.texture_read)) continue;
-        v.push_back(s == 0 ? x.scores.colour : s == 1 ? x.scores.shape : x.scores.texture);
+        const std::optional<double> reading = x.scores.reading(s);
+        if (x.present == (present == 1) && reading) v.push_back(*reading);
       }
       if (v.empty()) continue;
       std::sort(v.begin(), v.end());
