@@ -65,6 +65,7 @@ add_test(NAME GreenBoxTestModel.IsTrainedOnce
 set_tests_properties(GreenBoxTestModel.IsTrainedOnce PROPERTIES FIXTURES_SETUP green_box_test_model TIMEOUT 900 COST 1000)
 seeksim_test(detector_graph_constraints_test seeksim_detector detector/graph/constraints_test.cc)
 seeksim_test(detector_graph_matcher_test seeksim_detector detector/graph/matcher_test.cc)
+seeksim_test(detector_graph_scene_graph_test seeksim_detector detector/graph/scene_graph_test.cc)
 seeksim_test(detector_graph_check_order_test seeksim_detector detector/graph/check_order_test.cc)
 seeksim_test(detector_graph_plane_segmentation_test seeksim_detector detector/graph/plane_segmentation_test.cc)
 seeksim_test(detector_graph_up_direction_test seeksim_detector detector/graph/up_direction_test.cc)

@@ -16,13 +16,74 @@
 
 namespace seeksim::detector::graph {
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+float SecondsSince(Clock::time_point t0) { return std::chrono::duration<float>(Clock::now() - t0).count(); }
+
+// The features' times on a graph that has forgotten them, in dependency order, then every pair's adjacency.
+void RecordFeatures(const SceneGraph& g, RecordedFrame& frame) {
+  const int n = g.size();
+  g.ForgetFeatures();
+  frame.feature_seconds.assign(n, {});
+  for (int s = 0; s < n; ++s) {
+    for (int k = 0; k < feature::kCount; ++k) {
+      const auto t0 = Clock::now();
+      g.node(s, 1u << k);
+      frame.feature_seconds[s][k] = SecondsSince(t0);
+    }
+  }
+  frame.adjacency_seconds.assign(static_cast<size_t>(n) * n, 0.0f);
+  frame.may_touch.assign(static_cast<size_t>(n) * n, 0);
+  for (int s = 0; s < n; ++s) {
+    for (int t = s + 1; t < n; ++t) {
+      frame.may_touch[s * n + t] = g.MayTouch(s, t);
+      const auto t0 = Clock::now();
+      g.edge(s, t);
+      frame.adjacency_seconds[s * n + t] = SecondsSince(t0);
+    }
+  }
+}
+
+// What the scene graph would compute, and what it costs, as a replay's checks read features.
+class FeatureLedger {
+ public:
+  explicit FeatureLedger(const RecordedFrame& frame)
+      : frame_(frame), have_(frame.n, 0u), measured_(static_cast<size_t>(frame.n) * frame.n, 0) {}
+  // The time of the features of s in `wanted` not yet computed; they are computed now.
+  double Node(int s, unsigned wanted) {
+    const unsigned missing = feature::WithDependencies(wanted) & ~have_[s];
+    have_[s] |= missing;
+    if (frame_.feature_seconds.empty()) return 0;
+    double seconds = 0;
+    for (int k = 0; k < feature::kCount; ++k) {
+      if (missing & (1u << k)) seconds += frame_.feature_seconds[s][k];
+    }
+    return seconds;
+  }
+  double Adjacency(int s, int t) {
+    const int n = frame_.n, lo = std::min(s, t), hi = std::max(s, t);
+    if (measured_[lo * n + hi]) return 0;
+    measured_[lo * n + hi] = 1;
+    if (frame_.adjacency_seconds.empty()) return 0;
+    const unsigned needs = frame_.may_touch[lo * n + hi] ? feature::kPlane | feature::kBand : feature::kCentroid;
+    return Node(s, needs) + Node(t, needs) + frame_.adjacency_seconds[lo * n + hi];
+  }
+
+ private:
+  const RecordedFrame& frame_;
+  std::vector<unsigned> have_;
+  std::vector<signed char> measured_;
+};
+
+}  // namespace
+
 OrderTrainingSet OrderTrainingSet::Record(const TargetTemplates& target, const std::vector<const SceneGraph*>& graphs) {
-  using Clock = std::chrono::steady_clock;
   const int nf = static_cast<int>(target.constraints.size());
   auto timed = [](float& seconds, const std::function<bool()>& check) {
     const auto t0 = Clock::now();
     const bool ok = check();
-    seconds = std::chrono::duration<float>(Clock::now() - t0).count();
+    seconds = SecondsSince(t0);
     return ok;
   };
   OrderTrainingSet set;
@@ -31,6 +92,7 @@ OrderTrainingSet OrderTrainingSet::Record(const TargetTemplates& target, const s
   for (const SceneGraph* g : graphs) {
     RecordedFrame frame;
     const int n = frame.n = g->size();
+    RecordFeatures(*g, frame);  // leaves every feature computed: the checks below are timed alone
     frame.node.resize(nf);
     frame.edge.resize(nf);
     frame.node_seconds.resize(nf);
@@ -58,24 +120,21 @@ OrderTrainingSet OrderTrainingSet::Record(const TargetTemplates& target, const s
         checks[f] += static_cast<long>(n) * (n - 1);
       }
     }
+    g->ForgetFeatures();
     set.frames.push_back(std::move(frame));
   }
   set.cost.resize(nf);
   for (int f = 0; f < nf; ++f) set.cost[f] = checks[f] > 0 ? seconds[f] / checks[f] : 0.0;
-  // The matcher's overhead per check: Algorithm 1 over the recorded outcomes with the matcher's
-  // instrumentation (a timer around each check) and no geometry, in file order.
-  float ignored = 0;
+  // The matcher's overhead per check: Algorithm 1 over the recorded outcomes, with no geometry, in file order.
   long overhead_checks = 0;
   const auto t0 = Clock::now();
   std::vector<std::uint32_t> candidates;
   for (const RecordedFrame& frame : set.frames) {
     CheckStats stats;
     RunChecks(
-        target, frame.n, FileOrder(target),
-        [&](int f, int s) { return timed(ignored, [&] { return frame.node[f][s] != 0; }); },
-        [&](int f, int s, int t) { return timed(ignored, [&] { return frame.edge[f][s * frame.n + t] != 0; }); }, candidates,
-        stats);
-    for (long c : stats.checks) overhead_checks += c;
+        target, frame.n, FileOrder(target), [&](int f, int s) { return frame.node[f][s] != 0; },
+        [&](int f, int s, int t) { return frame.edge[f][s * frame.n + t] != 0; }, candidates, stats);
+    for (long c : stats.evaluations) overhead_checks += c;
   }
   set.overhead_seconds = overhead_checks > 0 ? std::chrono::duration<double>(Clock::now() - t0).count() / overhead_checks : 0;
   return set;
@@ -88,14 +147,17 @@ ReplayResult Replay(const TargetTemplates& target, const OrderTrainingSet& data,
   std::vector<double> seconds(target.constraints.size(), 0.0);
   for (const RecordedFrame& frame : data.frames) {
     CheckStats stats;
+    FeatureLedger ledger(frame);
     RunChecks(
         target, frame.n, order,
         [&](int f, int s) {
-          seconds[f] += frame.node_seconds[f][s];
+          seconds[f] += frame.node_seconds[f][s] + ledger.Node(s, target.constraints[f].constraint->node_features());
           return frame.node[f][s] != 0;
         },
         [&](int f, int s, int t) {
-          seconds[f] += frame.edge_seconds[f][s * frame.n + t];
+          const Constraint& c = *target.constraints[f].constraint;
+          seconds[f] += frame.edge_seconds[f][s * frame.n + t] + ledger.Node(s, c.node_features()) +
+                        ledger.Node(t, c.node_features()) + (c.reads_adjacency() ? ledger.Adjacency(s, t) : 0.0);
           return frame.edge[f][s * frame.n + t] != 0;
         },
         candidates, stats);
@@ -103,7 +165,7 @@ ReplayResult Replay(const TargetTemplates& target, const OrderTrainingSet& data,
   }
   r.stats.seconds = seconds;
   for (size_t f = 0; f < seconds.size(); ++f) {
-    r.modelled_seconds += seconds[f] + data.overhead_seconds * r.stats.checks[f];
+    r.modelled_seconds += seconds[f] + data.overhead_seconds * r.stats.evaluations[f];
   }
   return r;
 }
@@ -166,7 +228,9 @@ class SamplingOrder final : public CheckOrderPolicy {
 
 // Algorithm 2: repeatedly append argmax h(F) = (n_F / N) / c(F), with n_F and
 // N counted by replaying the order chosen so far followed by F, i.e. only
-// where the earlier constraints passed.
+// where the earlier constraints passed. N counts the candidates (s, v) F
+// tests and n_F those it removes (section VI.E), so an edge constraint's
+// check is the search for a partner, however many pairs that evaluates.
 class GreedyOrder final : public CheckOrderPolicy {
  public:
   std::string name() const override { return "greedy"; }
@@ -188,8 +252,9 @@ class GreedyOrder final : public CheckOrderPolicy {
         const ReplayResult r = Replay(t, data, order);
         ++o.runs;
         const double N = static_cast<double>(r.stats.checks[f]);
-        // c(F): the mean cost of F's checks after the prefix, with the matcher's overhead.
-        const double c = N == 0 ? 0 : r.stats.seconds[f] / N + data.overhead_seconds;
+        // c(F): the mean cost of F's checks after the prefix, with the matcher's overhead (per pair
+        // evaluated, for an edge constraint), and the features they are the first to read.
+        const double c = N == 0 ? 0 : (r.stats.seconds[f] + data.overhead_seconds * r.stats.evaluations[f]) / N;
         // Never needed after the prefix: free, so it goes first.
         const double h = N == 0 ? std::numeric_limits<double>::infinity() : (r.stats.rejections[f] / N) / std::max(c, 1e-12);
         if (h > best_h) best_h = h, best = f;

@@ -7,11 +7,17 @@
 // constraint is evaluated once on every scene node (and pair) of every
 // training frame, and each check is timed, so replays cost no geometry and
 // costs are measured, not guessed. A check's cost depends on its surface (a
-// table's contour is longer than a hand's), so an order's cost is the sum of
-// the recorded times of exactly the checks it performs, plus the matcher's
-// measured per-check overhead; c(F) for Algorithm 2 is the mean over the
-// checks F gets after the prefix (conditional on the earlier checks passing).
+// table's contour is longer than a hand's) and on what was checked before:
+// the scene graph computes a surface's features (plane, extents, contour, a
+// pair's adjacency) for the first check that reads them, and later checks
+// reuse them. So each feature's time on each surface is recorded apart from
+// the checks' own, and a replay charges a check its own time plus the
+// features it is the first to read, as the graph would. An order's cost is
+// the sum of those charges plus the matcher's measured per-check overhead;
+// c(F) for Algorithm 2 is the mean charge of the checks F gets after the
+// prefix (conditional on the earlier checks passing).
 
+#include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <memory>
@@ -26,14 +32,18 @@ struct RecordedFrame {
   int n = 0;                                    // scene nodes
   std::vector<std::vector<signed char>> node;   // [f][s]: outcome of node constraint f (empty for edge constraints)
   std::vector<std::vector<signed char>> edge;   // [f][s * n + t]: outcome of edge constraint f
-  std::vector<std::vector<float>> node_seconds; // [f][s]: time of that check
+  std::vector<std::vector<float>> node_seconds; // [f][s]: time of that check, its features computed
   std::vector<std::vector<float>> edge_seconds; // [f][s * n + t]
+  // The features' times (empty: free). [s][k]: feature 1 << k of surface s, its dependencies computed.
+  std::vector<std::array<float, feature::kCount>> feature_seconds;
+  std::vector<float> adjacency_seconds;         // [s * n + t], s < t: the pair's adjacency, planes and bands computed
+  std::vector<signed char> may_touch;           // [s * n + t], s < t: SceneGraph::MayTouch (else no bands are needed)
 };
 
 struct OrderTrainingSet {
   std::vector<RecordedFrame> frames;
   std::vector<double> cost;                     // c(F) over every recorded check, seconds (for reports)
-  double overhead_seconds = 0;                  // the matcher's own time per check (loop, dispatch, timer)
+  double overhead_seconds = 0;                  // the matcher's own time per evaluation (loop, dispatch)
   // Evaluates and times every constraint on every node / pair of each graph.
   static OrderTrainingSet Record(const TargetTemplates& target, const std::vector<const SceneGraph*>& graphs);
 };

@@ -22,9 +22,15 @@ class Constraint {
   // The kind's name as in the template file ("size", "has_handle", ...).
   virtual std::string type() const = 0;
   virtual Kind kind() const = 0;
-  bool Check(const SceneGraph& graph, int s) const { return DoCheckNode(graph, graph.nodes()[s]); }
+  // The features (feature:: flags) the check reads of each surface it tests, and for an edge
+  // constraint whether it reads the pair's adjacency: the graph computes exactly these first.
+  virtual unsigned node_features() const = 0;
+  virtual bool reads_adjacency() const { return false; }
+  bool Check(const SceneGraph& graph, int s) const { return DoCheckNode(graph, graph.node(s, node_features())); }
   bool Check(const SceneGraph& graph, int s, int t) const {
-    return DoCheckEdge(graph, graph.nodes()[s], graph.nodes()[t], graph.edge(s, t));
+    const SurfaceNode& a = graph.node(s, node_features());
+    const SurfaceNode& b = graph.node(t, node_features());
+    return DoCheckEdge(graph, a, b, reads_adjacency() ? graph.edge(s, t) : SurfaceEdge{s, t});
   }
 
  protected:

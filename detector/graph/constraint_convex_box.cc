@@ -21,6 +21,8 @@ class ConvexBoxConstraint final : public Constraint {
   }
   std::string type() const override { return "convex_box"; }
   Kind kind() const override { return Kind::kEdge; }
+  unsigned node_features() const override { return feature::kPlane; }
+  bool reads_adjacency() const override { return true; }
 
  protected:
   bool DoCheckEdge(const SceneGraph&, const SurfaceNode& a, const SurfaceNode& b, const SurfaceEdge& e) const override {

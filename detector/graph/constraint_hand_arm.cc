@@ -23,6 +23,7 @@ class HandArmConstraint final : public Constraint {
   }
   std::string type() const override { return "hand_arm_relationship"; }
   Kind kind() const override { return Kind::kEdge; }
+  unsigned node_features() const override { return feature::kExtents; }
 
  protected:
   bool DoCheckEdge(const SceneGraph&, const SurfaceNode& arm, const SurfaceNode& hand, const SurfaceEdge&) const override {

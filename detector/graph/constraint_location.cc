@@ -19,6 +19,7 @@ class LocationConstraint final : public Constraint {
   }
   std::string type() const override { return "location"; }
   Kind kind() const override { return Kind::kNode; }
+  unsigned node_features() const override { return feature::kCentroid; }
 
  protected:
   bool DoCheckNode(const SceneGraph&, const SurfaceNode& n) const override {

@@ -21,6 +21,7 @@ class OrientationConstraint final : public Constraint {
   }
   std::string type() const override { return "orientation"; }
   Kind kind() const override { return Kind::kNode; }
+  unsigned node_features() const override { return feature::kPlane; }
 
  protected:
   bool DoCheckNode(const SceneGraph&, const SurfaceNode& n) const override {

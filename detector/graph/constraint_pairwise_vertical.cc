@@ -18,6 +18,8 @@ class PairwiseVerticalConstraint final : public Constraint {
   }
   std::string type() const override { return "pairwise_vertical"; }
   Kind kind() const override { return Kind::kEdge; }
+  unsigned node_features() const override { return feature::kPlane; }
+  bool reads_adjacency() const override { return true; }
 
  protected:
   bool DoCheckEdge(const SceneGraph&, const SurfaceNode& a, const SurfaceNode& b, const SurfaceEdge& e) const override {

@@ -33,6 +33,7 @@ class RectangleConstraint final : public Constraint {
   }
   std::string type() const override { return "rectangle"; }
   Kind kind() const override { return Kind::kNode; }
+  unsigned node_features() const override { return feature::kPlane | feature::kContour; }
 
  protected:
   bool DoCheckNode(const SceneGraph& g, const SurfaceNode& n) const override {

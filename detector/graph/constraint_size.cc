@@ -18,6 +18,7 @@ class SizeConstraint final : public Constraint {
   }
   std::string type() const override { return "size"; }
   Kind kind() const override { return Kind::kNode; }
+  unsigned node_features() const override { return feature::kExtents; }
 
  protected:
   bool DoCheckNode(const SceneGraph&, const SurfaceNode& n) const override {

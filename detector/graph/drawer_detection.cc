@@ -24,10 +24,10 @@ std::vector<DrawerDetection> DescribeDrawers(const TargetTemplates& target, cons
       if (tg.nodes[k] == front_node) d.front = m.scene_nodes[k];
     }
     if (d.top < 0 || d.front < 0) continue;
-    const SurfaceNode& top = graph.nodes()[d.top];
-    const SurfaceNode& front = graph.nodes()[d.front];
+    const SurfaceNode& top = graph.node(d.top);
+    const SurfaceNode& front = graph.node(d.front);
     auto existing = by_top.find(d.top);
-    if (existing != by_top.end() && graph.nodes()[existing->second.front].centroid_B.z() >= front.centroid_B.z()) continue;
+    if (existing != by_top.end() && graph.node(existing->second.front).centroid_B.z() >= front.centroid_B.z()) continue;
     const Eigen::Vector3d z = top.normal_B.normalized();
     Eigen::Vector3d x = -(front.normal_B - front.normal_B.dot(z) * z);
     x.normalize();

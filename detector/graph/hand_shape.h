@@ -25,6 +25,7 @@ class HandShapeConstraint final : public Constraint {
   HandShapeConstraint(const YAML::Node& entry, const std::string& where);
   std::string type() const override { return "hand_shape"; }
   Kind kind() const override { return Kind::kNode; }
+  unsigned node_features() const override { return feature::kPlane | feature::kContour; }
   struct ShapeMeasure {
     double distance = INFINITY;  // Hu-moment distance to the reference (infinite without an outline)
     double solidity = 1;

@@ -16,6 +16,7 @@ class HasHandleConstraint final : public Constraint {
   HasHandleConstraint(const YAML::Node& entry, const std::string& where);
   std::string type() const override { return "has_handle"; }
   Kind kind() const override { return Kind::kNode; }
+  unsigned node_features() const override { return feature::kPlane; }
   // The centroid (base frame) of the largest handle-shaped component, if any.
   std::optional<Eigen::Vector3d> FindHandle(const SceneGraph& graph, const SurfaceNode& node) const;
 

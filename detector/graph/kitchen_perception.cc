@@ -9,7 +9,7 @@ namespace seeksim::detector::graph {
 std::optional<PerceivedTable> PerceiveTable(const SceneGraph& g, const TabletopOptions& options) {
   const std::optional<int> t = FindTable(g, options);
   if (!t) return std::nullopt;
-  const SurfaceNode& n = g.nodes()[*t];
+  const SurfaceNode& n = g.node(*t);
   const Eigen::Vector3d half = 0.5 * (n.axis1_B.cwiseAbs() * n.extent1 + n.axis2_B.cwiseAbs() * n.extent2);
   PerceivedTable table;
   table.node = *t;
@@ -23,10 +23,10 @@ std::optional<PerceivedBox> PerceiveFrontedBox(const SceneGraph& g, const Target
   const GraphDetections d = front.Detect(g);
   std::optional<int> best;
   for (int id : d.matched_nodes) {
-    if (!best || g.nodes()[id].pixels.size() > g.nodes()[*best].pixels.size()) best = id;
+    if (!best || g.node(id, 0).pixels.size() > g.node(*best, 0).pixels.size()) best = id;
   }
   if (!best) return std::nullopt;
-  const SurfaceNode& n = g.nodes()[*best];
+  const SurfaceNode& n = g.node(*best);
   const bool first_is_vertical = std::abs(n.axis1_B.z()) > std::abs(n.axis2_B.z());
   const double height = first_is_vertical ? n.extent1 : n.extent2, width = first_is_vertical ? n.extent2 : n.extent1;
   const Eigen::Vector3d outward = n.normal_B;  // towards the camera

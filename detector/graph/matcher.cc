@@ -12,6 +12,7 @@ namespace seeksim::detector::graph {
 void CheckStats::Resize(size_t n) {
   checks.assign(n, 0);
   rejections.assign(n, 0);
+  evaluations.assign(n, 0);
   seconds.assign(n, 0.0);
   total_seconds = 0;
 }
@@ -20,11 +21,13 @@ void CheckStats::Add(const CheckStats& o) {
   if (checks.size() < o.checks.size()) {
     checks.resize(o.checks.size(), 0);
     rejections.resize(o.checks.size(), 0);
+    evaluations.resize(o.checks.size(), 0);
     seconds.resize(o.checks.size(), 0.0);
   }
   for (size_t i = 0; i < o.checks.size(); ++i) {
     checks[i] += o.checks[i];
     rejections[i] += o.rejections[i];
+    evaluations[i] += o.evaluations[i];
     seconds[i] += o.seconds[i];
   }
   total_seconds += o.total_seconds;
@@ -48,7 +51,7 @@ void RunChecks(const TargetTemplates& target, int n, const std::vector<int>& ord
   stats.Resize(nf);
   const std::uint32_t all = target.node_ids.size() == 32 ? 0xffffffffu : ((1u << target.node_ids.size()) - 1);
   candidates.assign(n, all);
-  auto counted = [&](int f, bool ok) {
+  auto counted = [&](int f, bool ok) {  // one candidate tested
     ++stats.checks[f];
     if (!ok) ++stats.rejections[f];
     return ok;
@@ -59,14 +62,19 @@ void RunChecks(const TargetTemplates& target, int n, const std::vector<int>& ord
     if (!c.is_edge()) {
       const std::uint32_t bit = 1u << c.node;
       for (int s = 0; s < n; ++s) {
-        if ((candidates[s] & bit) && !counted(f, node_check(f, s))) candidates[s] &= ~bit;
+        if (!(candidates[s] & bit)) continue;
+        ++stats.evaluations[f];
+        if (!counted(f, node_check(f, s))) candidates[s] &= ~bit;
       }
       continue;
     }
     pair.assign(static_cast<size_t>(n) * n, -1);
     auto edge_result = [&](int s, int t) {
       signed char& cell = pair[s * n + t];
-      if (cell < 0) cell = counted(f, edge_check(f, s, t)) ? 1 : 0;
+      if (cell < 0) {
+        ++stats.evaluations[f];
+        cell = edge_check(f, s, t) ? 1 : 0;
+      }
       return cell == 1;
     };
     const std::uint32_t bit_a = 1u << c.edge_a, bit_b = 1u << c.edge_b;
@@ -80,7 +88,7 @@ void RunChecks(const TargetTemplates& target, int n, const std::vector<int>& ord
           if (t == s || !(candidates[t] & other)) continue;
           supported = role == 0 ? edge_result(s, t) : edge_result(t, s);
         }
-        if (!supported) candidates[s] &= ~mine;
+        if (!counted(f, supported)) candidates[s] &= ~mine;
       }
     }
   }
@@ -91,21 +99,12 @@ MatchResult MatchTemplates(const TargetTemplates& target, const SceneGraph& grap
   const int n = graph.size();
   const int nf = static_cast<int>(target.constraints.size());
   MatchResult r;
-  std::vector<double> seconds(nf, 0.0);
-  auto timed = [&](int f, const std::function<bool()>& check) {
-    const auto t0 = Clock::now();
-    const bool ok = check();
-    seconds[f] += std::chrono::duration<double>(Clock::now() - t0).count();
-    return ok;
-  };
+  // One clock around lines 2-15, the feature work the checks trigger included; no timer per check.
   const auto start = Clock::now();
   RunChecks(
-      target, n, order,
-      [&](int f, int s) { return timed(f, [&] { return target.constraints[f].constraint->Check(graph, s); }); },
-      [&](int f, int s, int t) { return timed(f, [&] { return target.constraints[f].constraint->Check(graph, s, t); }); },
-      r.candidates, r.stats);
+      target, n, order, [&](int f, int s) { return target.constraints[f].constraint->Check(graph, s); },
+      [&](int f, int s, int t) { return target.constraints[f].constraint->Check(graph, s, t); }, r.candidates, r.stats);
   r.stats.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  r.stats.seconds = seconds;
 
   // Line 16: subgraphs forming a template (distinct scene nodes, every edge constraint true).
   for (size_t g = 0; g < target.templates.size(); ++g) {

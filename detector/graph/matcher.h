@@ -7,7 +7,8 @@
 //   an edge constraint on (a, b) keeps a for s if some other node t with b in
 //   U(t) passes F(s, t) (and keeps b for t symmetrically); every pair result
 //   is computed once. Finally the subgraphs that form a template are returned.
-// Every check is instrumented: count, rejections, time.
+// Every check is counted (checks, rejections); the whole is timed by one clock,
+// with the scene-graph features the checks compute on demand.
 
 #include <cstdint>
 #include <functional>
@@ -18,11 +19,15 @@
 
 namespace seeksim::detector::graph {
 
+// Seed 000 section VI.E counts an order's checks as matches between scene and template nodes: a
+// node constraint's check tests one candidate (s, v); an edge constraint's check tests whether a
+// candidate (s, v) has a partner, which may evaluate several pairs.
 struct CheckStats {
-  std::vector<long> checks;       // per constraint (index into TargetTemplates::constraints)
-  std::vector<long> rejections;   // checks that returned false
-  std::vector<double> seconds;    // time spent in its checks
-  double total_seconds = 0;       // Algorithm 1 lines 2-15
+  std::vector<long> checks;       // per constraint (index into TargetTemplates::constraints): candidates tested
+  std::vector<long> rejections;   // candidates removed
+  std::vector<long> evaluations;  // calls of the constraint (node checks, pairs)
+  std::vector<double> seconds;    // time spent in its checks (replays of recorded checks only)
+  double total_seconds = 0;       // Algorithm 1 lines 2-15, features computed on demand included
   void Resize(size_t n);
   void Add(const CheckStats& other);
 };

@@ -6,8 +6,8 @@
 namespace seeksim::detector::graph {
 
 PointingDetection DescribePointingPair(const SceneGraph& graph, int arm_index, int hand_index) {
-  const SurfaceNode& arm = graph.nodes()[arm_index];
-  const SurfaceNode& hand = graph.nodes()[hand_index];
+  const SurfaceNode& arm = graph.node(arm_index);
+  const SurfaceNode& hand = graph.node(hand_index);
   PointingDetection d;
   d.arm = arm_index;
   d.hand = hand_index;

@@ -38,7 +38,7 @@ TrackedPointing PointingTracker::Update(const sim::SensorFrame& frame) {
     out.detection = d.pointing.front();
     // The next region: this detection's arm and hand, in full-resolution pixels, grown by the margin.
     const int step = segmentation.downsample;
-    const cv::Rect nodes = g.nodes()[out.detection->arm].bbox | g.nodes()[out.detection->hand].bbox;
+    const cv::Rect nodes = g.node(out.detection->arm, 0).bbox | g.node(out.detection->hand, 0).bbox;
     cv::Rect box(nodes.x * step + out.roi.x, nodes.y * step + out.roi.y, nodes.width * step, nodes.height * step);
     const Eigen::Isometry3d X_CB = frame.X_BC.inverse();
     for (const double back : {0.0, options_.arm_reach_m}) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
@@ -30,25 +31,48 @@ double Extent(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d&
   return t[hi] - a;
 }
 
-}  // namespace
-
-void PrincipalExtents(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& centroid, Eigen::Vector3d& axis1,
-                      Eigen::Vector3d& axis2, Eigen::Vector3d& normal, double& extent1, double& extent2,
-                      Eigen::Vector3d* centre) {
-  SEEKSIM_THROW_UNLESS(points.size() >= 3, "PrincipalExtents: " << points.size() << " points");
-  centroid.setZero();
+// The steps of PrincipalExtents, so a graph can stop after any of them.
+Eigen::Vector3d Centroid(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& p : points) centroid += p;
-  centroid /= static_cast<double>(points.size());
+  return centroid / static_cast<double>(points.size());
+}
+
+void Axes(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centroid, Eigen::Vector3d& axis1,
+          Eigen::Vector3d& axis2, Eigen::Vector3d& normal) {
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (const auto& p : points) cov += (p - centroid) * (p - centroid).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending eigenvalues
   normal = eig.eigenvectors().col(0);
   axis2 = eig.eigenvectors().col(1);
   axis1 = eig.eigenvectors().col(2);
+}
+
+void Extents(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centroid, const Eigen::Vector3d& axis1,
+             const Eigen::Vector3d& axis2, double& extent1, double& extent2, Eigen::Vector3d* centre) {
   double m1 = 0, m2 = 0;
   extent1 = Extent(points, centroid, axis1, &m1);
   extent2 = Extent(points, centroid, axis2, &m2);
   if (centre) *centre = centroid + m1 * axis1 + m2 * axis2;
+}
+
+}  // namespace
+
+namespace feature {
+unsigned WithDependencies(unsigned f) {
+  if (f & kExtents) f |= kPlane;
+  if (f & (kPlane | kBand)) f |= kCentroid;
+  return f;
+}
+}  // namespace feature
+
+void PrincipalExtents(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& centroid, Eigen::Vector3d& axis1,
+                      Eigen::Vector3d& axis2, Eigen::Vector3d& normal, double& extent1, double& extent2,
+                      Eigen::Vector3d* centre) {
+  SEEKSIM_THROW_UNLESS(points.size() >= 3, "PrincipalExtents: " << points.size() << " points");
+  centroid = Centroid(points);
+  Axes(points, centroid, axis1, axis2, normal);
+  Extents(points, centroid, axis1, axis2, extent1, extent2, centre);
 }
 
 sim::SensorFrame Subsample(const sim::SensorFrame& frame, int step) {
@@ -92,6 +116,8 @@ SceneGraph SceneGraph::FromLabels(const sim::SensorFrame& frame, const cv::Mat& 
                        "SceneGraph: labels must be int32 of the frame's size");
   SceneGraph g;
   g.labels_ = labels.clone();
+  g.X_BC_ = frame.X_BC;
+  g.fx_ = frame.intrinsics.fx;
   const int w = frame.depth.cols, h = frame.depth.rows;
   g.points_B_.create(h, w, CV_32FC3);
   const Eigen::Isometry3d& X = frame.X_BC;
@@ -119,14 +145,73 @@ SceneGraph SceneGraph::FromLabels(const sim::SensorFrame& frame, const cv::Mat& 
       g.nodes_[l].points_B.emplace_back(p[0], p[1], p[2]);
     }
   }
-  const Eigen::Vector3d camera = X.translation();
   for (SurfaceNode& n : g.nodes_) {
-    if (n.points_B.size() < 3) continue;
-    PrincipalExtents(n.points_B, n.centroid_B, n.axis1_B, n.axis2_B, n.normal_B, n.extent1, n.extent2, &n.centre_B);
-    if (n.normal_B.dot(camera - n.centroid_B) < 0) n.normal_B = -n.normal_B;
+    if (!n.pixels.empty()) n.bbox = cv::boundingRect(n.pixels);
+  }
+  g.edges_.resize(static_cast<size_t>(count) * count);
+  for (int a = 0; a < count; ++a) {
+    for (int b = 0; b < count; ++b) g.edges_[a * count + b] = SurfaceEdge{a, b, false, 0.0};
+  }
+  g.ForgetFeatures();
+  return g;
+}
+
+void SceneGraph::ForgetFeatures() const {
+  have_.assign(nodes_.size(), built_);
+  counts_ = FeatureCounts{};
+  if (built_ == feature::kAll) return;  // given whole (FromParts): nothing to recompute from
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Vector3d unknown(nan, nan, nan);
+  for (SurfaceNode& n : nodes_) {
+    // NaN until computed: a constraint that reads a feature it did not ask for fails every check.
+    n.centroid_B = n.centre_B = n.normal_B = n.axis1_B = n.axis2_B = unknown;
+    n.extent1 = n.extent2 = nan;
+    n.contour.clear();
+  }
+  band_.assign(nodes_.size(), cv::Mat());
+  if (!edges_built_) {
+    measured_.assign(edges_.size(), 0);
+    for (SurfaceEdge& e : edges_) e.adjacent = false, e.shared_boundary = 0;
+  }
+}
+
+void SceneGraph::Compute(int s, unsigned wanted) const {
+  const unsigned missing = feature::WithDependencies(wanted) & ~have_[s];
+  if (!missing) return;
+  SurfaceNode& n = nodes_[s];
+  have_[s] |= missing;
+  // A surface of fewer than 3 points has no plane: its features keep their defaults.
+  if (n.points_B.size() < 3) {
+    if (missing & (feature::kCentroid | feature::kPlane | feature::kExtents)) {
+      n.centroid_B = n.centre_B = Eigen::Vector3d::Zero();
+      n.normal_B = Eigen::Vector3d::UnitZ();
+      n.axis1_B = Eigen::Vector3d::UnitX();
+      n.axis2_B = Eigen::Vector3d::UnitY();
+      n.extent1 = n.extent2 = 0;
+    }
+    return;
+  }
+  auto count = [&](unsigned f) {
+    for (int k = 0; k < feature::kCount; ++k) {
+      if (f == (1u << k)) ++counts_.node[k];
+    }
+  };
+  if (missing & feature::kCentroid) {
+    n.centroid_B = Centroid(n.points_B);
+    count(feature::kCentroid);
+  }
+  if (missing & feature::kPlane) {
+    Axes(n.points_B, n.centroid_B, n.axis1_B, n.axis2_B, n.normal_B);
+    if (n.normal_B.dot(X_BC_.translation() - n.centroid_B) < 0) n.normal_B = -n.normal_B;
+    count(feature::kPlane);
+  }
+  if (missing & feature::kExtents) {
+    Extents(n.points_B, n.centroid_B, n.axis1_B, n.axis2_B, n.extent1, n.extent2, &n.centre_B);
+    count(feature::kExtents);
+  }
+  if (missing & feature::kContour) {
     // Contour on the surface's own box (offset back to image coordinates), every boundary pixel: lifting
     // a dense outline onto the plane stays faithful where some boundary pixels have no depth.
-    n.bbox = cv::boundingRect(n.pixels);
     cv::Mat mask = cv::Mat::zeros(n.bbox.size(), CV_8UC1);
     for (const cv::Point& p : n.pixels) mask.at<unsigned char>(p.y - n.bbox.y, p.x - n.bbox.x) = 255;
     std::vector<std::vector<cv::Point>> contours;
@@ -136,61 +221,81 @@ SceneGraph SceneGraph::FromLabels(const sim::SensorFrame& frame, const cv::Mat& 
       if (cv::contourArea(contours[c]) > cv::contourArea(contours[best])) best = c;
     }
     if (!contours.empty()) n.contour = contours[best];
+    count(feature::kContour);
   }
-  // Edges: every pair. Two surfaces are adjacent when each comes within
-  // `reach` (about 6 cm at the surface's depth, so a dropout band or a lip
-  // between them does not separate them) of the other in the image, and the
-  // touching pixels of each lie within 8 cm of the other's plane.
-  g.edges_.resize(static_cast<size_t>(count) * count);
-  for (int a = 0; a < count; ++a) {
-    for (int b = 0; b < count; ++b) g.edges_[a * count + b] = SurfaceEdge{a, b, false, 0.0};
-  }
-  std::vector<cv::Mat> near(count);
-  std::vector<int> reach(count, 1);
-  std::vector<cv::Rect> near_box(count);
-  for (int a = 0; a < count; ++a) {
-    const SurfaceNode& n = g.nodes_[a];
-    if (n.points_B.size() < 3) continue;
-    const double depth = (X.inverse() * n.centroid_B).z();
-    reach[a] = std::clamp(static_cast<int>(0.06 * frame.intrinsics.fx / std::max(depth, 0.1)), 2, 60);
-    // Dilate only around the surface's box.
-    const int r = reach[a];
-    near_box[a] = cv::Rect(n.bbox.x - r, n.bbox.y - r, n.bbox.width + 2 * r, n.bbox.height + 2 * r) & cv::Rect(0, 0, w, h);
-    // Pixels within r of the surface: a distance transform costs the same for any r.
-    cv::Mat outside(near_box[a].size(), CV_8UC1, cv::Scalar(255));
-    for (const cv::Point& p : n.pixels) outside.at<unsigned char>(p.y - near_box[a].y, p.x - near_box[a].x) = 0;
+  if (missing & feature::kBand) {
+    // Pixels within Reach of the surface, on its grown box: a distance transform costs the same for any reach.
+    const cv::Rect box = BandBox(s);
+    cv::Mat outside(box.size(), CV_8UC1, cv::Scalar(255));
+    for (const cv::Point& p : n.pixels) outside.at<unsigned char>(p.y - box.y, p.x - box.x) = 0;
     cv::Mat distance;
     cv::distanceTransform(outside, distance, cv::DIST_L2, 3);
-    near[a] = distance <= r;
+    band_[s] = distance <= Reach(s);
+    count(feature::kBand);
   }
-  // touching[a][b]: pixels of b within a's reach and within 8 cm of a's plane.
-  std::vector<int> touching(static_cast<size_t>(count) * count, 0);
-  for (int b = 0; b < count; ++b) {
-    for (size_t i = 0; i < g.nodes_[b].pixels.size(); ++i) {
-      const cv::Point& p = g.nodes_[b].pixels[i];
-      for (int a = 0; a < count; ++a) {
-        if (a == b || near[a].empty() || !near_box[a].contains(p)) continue;
-        if (!near[a].at<unsigned char>(p.y - near_box[a].y, p.x - near_box[a].x)) continue;
-        const SurfaceNode& na = g.nodes_[a];
-        if (std::abs((g.nodes_[b].points_B[i] - na.centroid_B).dot(na.normal_B)) > 0.08) continue;
-        ++touching[a * count + b];
-      }
+}
+
+const SurfaceNode& SceneGraph::node(int s, unsigned features) const {
+  SEEKSIM_THROW_UNLESS(s >= 0 && s < size(), "SceneGraph::node(" << s << ") out of range");
+  Compute(s, features);
+  return nodes_[s];
+}
+
+const std::vector<SurfaceNode>& SceneGraph::nodes() const {
+  for (int s = 0; s < size(); ++s) Compute(s, feature::kAll);
+  return nodes_;
+}
+
+// Two surfaces are adjacent when each comes within Reach (about 6 cm at the surface's depth, so a
+// dropout band or a lip between them does not separate them) of the other in the image, and the
+// touching pixels of each lie within 8 cm of the other's plane.
+int SceneGraph::Reach(int s) const {
+  const double depth = (X_BC_.inverse() * node(s, feature::kCentroid).centroid_B).z();
+  return std::clamp(static_cast<int>(0.06 * fx_ / std::max(depth, 0.1)), 2, 60);
+}
+
+cv::Rect SceneGraph::BandBox(int s) const {
+  const cv::Rect& b = nodes_[s].bbox;
+  const int r = Reach(s);
+  return cv::Rect(b.x - r, b.y - r, b.width + 2 * r, b.height + 2 * r) & cv::Rect(0, 0, labels_.cols, labels_.rows);
+}
+
+bool SceneGraph::MayTouch(int a, int b) const {
+  if (a == b || nodes_[a].points_B.size() < 3 || nodes_[b].points_B.size() < 3) return false;
+  return (BandBox(a) & nodes_[b].bbox).area() > 0 && (BandBox(b) & nodes_[a].bbox).area() > 0;
+}
+
+const SurfaceEdge& SceneGraph::edge(int a, int b) const {
+  SEEKSIM_THROW_UNLESS(a >= 0 && b >= 0 && a < size() && b < size(), "SceneGraph::edge(" << a << ", " << b << ") out of range");
+  const int n = size();
+  SurfaceEdge& e = edges_[a * n + b];
+  if (edges_built_ || measured_[a * n + b]) return e;
+  measured_[a * n + b] = measured_[b * n + a] = 1;
+  if (!MayTouch(a, b)) return e;
+  ++counts_.adjacency;
+  // touching(p, q): pixels of q within p's band and within 8 cm of p's plane.
+  auto touching = [&](int p, int q) {
+    const SurfaceNode& np = node(p, feature::kPlane | feature::kBand);
+    const SurfaceNode& nq = nodes_[q];
+    const cv::Rect box = BandBox(p);
+    int count = 0;
+    for (size_t i = 0; i < nq.pixels.size(); ++i) {
+      const cv::Point& px = nq.pixels[i];
+      if (!box.contains(px) || !band_[p].at<unsigned char>(px.y - box.y, px.x - box.x)) continue;
+      if (std::abs((nq.points_B[i] - np.centroid_B).dot(np.normal_B)) > 0.08) continue;
+      ++count;
     }
-  }
-  for (int a = 0; a < count; ++a) {
-    for (int b = a + 1; b < count; ++b) {
-      const int ab = touching[a * count + b], ba = touching[b * count + a];
-      if (ab == 0 || ba == 0) continue;
-      // The band of b near a is about reach[a] pixels wide: its length in pixels is ab / reach[a].
-      const double za = (X.inverse() * g.nodes_[a].centroid_B).z(), zb = (X.inverse() * g.nodes_[b].centroid_B).z();
-      const double length = 0.5 * (ab / static_cast<double>(reach[a]) * zb + ba / static_cast<double>(reach[b]) * za) /
-                            frame.intrinsics.fx;
-      const bool adjacent = std::min(ab, ba) >= 10;
-      g.edges_[a * count + b] = SurfaceEdge{a, b, adjacent, length};
-      g.edges_[b * count + a] = SurfaceEdge{b, a, adjacent, length};
-    }
-  }
-  return g;
+    return count;
+  };
+  const int ab = touching(a, b), ba = touching(b, a);
+  if (ab == 0 || ba == 0) return e;
+  // The band of b near a is about Reach(a) pixels wide: its length in pixels is ab / Reach(a).
+  const double za = (X_BC_.inverse() * nodes_[a].centroid_B).z(), zb = (X_BC_.inverse() * nodes_[b].centroid_B).z();
+  const double length = 0.5 * (ab / static_cast<double>(Reach(a)) * zb + ba / static_cast<double>(Reach(b)) * za) / fx_;
+  const bool adjacent = std::min(ab, ba) >= 10;
+  e = SurfaceEdge{a, b, adjacent, length};
+  edges_[b * n + a] = SurfaceEdge{b, a, adjacent, length};
+  return e;
 }
 
 SceneGraph SceneGraph::FromParts(std::vector<SurfaceNode> nodes, const std::vector<SurfaceEdge>& edges, cv::Mat points_B) {
@@ -208,12 +313,11 @@ SceneGraph SceneGraph::FromParts(std::vector<SurfaceNode> nodes, const std::vect
     g.edges_[e.b * n + e.a] = SurfaceEdge{e.b, e.a, e.adjacent, e.shared_boundary};
   }
   g.points_B_ = points_B.empty() ? cv::Mat(1, 1, CV_32FC3, cv::Scalar::all(NAN)) : points_B;
+  g.built_ = feature::kAll;
+  g.edges_built_ = true;
+  g.ForgetFeatures();
   return g;
 }
 
-const SurfaceEdge& SceneGraph::edge(int a, int b) const {
-  SEEKSIM_THROW_UNLESS(a >= 0 && b >= 0 && a < size() && b < size(), "SceneGraph::edge(" << a << ", " << b << ") out of range");
-  return edges_[a * size() + b];
-}
 
 }  // namespace seeksim::detector::graph

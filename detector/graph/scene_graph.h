@@ -2,10 +2,20 @@
 // The scene graph of seed 000 (section IV): nodes are planar surfaces of a
 // frame, in the robot base frame; the graph starts fully connected and each
 // edge carries what edge constraints need (adjacency, shared boundary).
+//
+// The graph is a lazy view over the segmentation. Building it gathers each
+// surface's pixels and points (and the frame's points); every other feature
+// (centroid, plane, extents, contour, the band around a surface, a pair's
+// adjacency) is computed the first time something asks for it and kept for
+// the frame, so a surface that fails a cheap constraint costs only that
+// constraint's work (seed 000 section V). The memo makes a graph unfit to
+// share between threads; ForgetFeatures() returns it to its built state (to
+// time checking orders from the same start).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
+#include <array>
 #include <vector>
 
 #include "detector/graph/plane_segmentation.h"
@@ -13,10 +23,27 @@
 
 namespace seeksim::detector::graph {
 
+// The features of a surface that are computed on demand, as bit flags; each
+// names the SurfaceNode fields it fills.
+namespace feature {
+constexpr unsigned kCentroid = 1u << 0;  // centroid_B
+constexpr unsigned kPlane = 1u << 1;     // normal_B, axis1_B, axis2_B (PCA); needs the centroid
+constexpr unsigned kExtents = 1u << 2;   // extent1, extent2, centre_B; needs the plane
+constexpr unsigned kContour = 1u << 3;   // contour
+constexpr unsigned kBand = 1u << 4;      // the pixels near the surface, for adjacency; needs the centroid
+constexpr unsigned kAll = (1u << 5) - 1;
+constexpr int kCount = 5;
+// `features` with every feature they need.
+unsigned WithDependencies(unsigned features);
+}  // namespace feature
+
 struct SurfaceNode {
   int id = -1;
+  // Computed when the graph is built.
   std::vector<cv::Point> pixels;            // inlier pixels
   std::vector<Eigen::Vector3d> points_B;    // their points in the base frame
+  cv::Rect bbox;                            // of the pixels
+  // Computed on demand (NaN or empty until then; see feature::).
   Eigen::Vector3d centroid_B = Eigen::Vector3d::Zero();  // mean of the points (denser where nearer)
   Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();    // middle of the extents: the surface's centre
   Eigen::Vector3d normal_B = Eigen::Vector3d::UnitZ();  // unit, towards the camera
@@ -24,7 +51,12 @@ struct SurfaceNode {
   Eigen::Vector3d axis2_B = Eigen::Vector3d::UnitY();   // second
   double extent1 = 0, extent2 = 0;          // m, full extents along axis1 / axis2 (extent1 >= extent2)
   std::vector<cv::Point> contour;           // outer image contour, every boundary pixel
-  cv::Rect bbox;
+};
+
+// How often each feature was computed since the graph was built or last forgot its features.
+struct FeatureCounts {
+  std::array<long, feature::kCount> node{};  // by bit index of feature::
+  long adjacency = 0;                        // pairs whose adjacency was measured
 };
 
 struct SurfaceEdge {
@@ -46,20 +78,41 @@ class SceneGraph {
   static SceneGraph FromParts(std::vector<SurfaceNode> nodes, const std::vector<SurfaceEdge>& edges,
                               cv::Mat points_B = cv::Mat());
 
-  const std::vector<SurfaceNode>& nodes() const { return nodes_; }
+  // Surface s with at least `features` computed (feature:: flags).
+  const SurfaceNode& node(int s, unsigned features = feature::kAll) const;
+  // Every surface with every feature.
+  const std::vector<SurfaceNode>& nodes() const;
+  // The pair's adjacency and shared boundary, measured on first use.
   const SurfaceEdge& edge(int a, int b) const;
+  // Whether a and b come near enough in the image to be measured at all (cheap; false: not adjacent).
+  bool MayTouch(int a, int b) const;
   int size() const { return static_cast<int>(nodes_.size()); }
+  // Back to the state after building: every on-demand feature forgotten, the counts zeroed.
+  void ForgetFeatures() const;
+  const FeatureCounts& feature_counts() const { return counts_; }
   // The frame's points in the base frame (organized, NaN invalid) for constraints that look around a surface.
   const cv::Mat& points_B() const { return points_B_; }
   const cv::Mat& labels() const { return labels_; }
   double segmentation_ms = 0;   // time of SegmentPlanes
-  double build_ms = 0;          // time of the rest
+  double build_ms = 0;          // time of the lazy graph's own work (points, pixel lists), no feature
 
  private:
-  std::vector<SurfaceNode> nodes_;
-  std::vector<SurfaceEdge> edges_;  // upper triangle, row-major
-  cv::Mat points_B_;                // CV_32FC3
+  void Compute(int s, unsigned features) const;
+  int Reach(int s) const;        // pixels: about 6 cm at the surface's depth
+  cv::Rect BandBox(int s) const;
+
+  mutable std::vector<SurfaceNode> nodes_;
+  mutable std::vector<unsigned> have_;         // feature:: flags computed, per node
+  mutable std::vector<SurfaceEdge> edges_;     // n x n, row-major
+  mutable std::vector<signed char> measured_;  // per edge: adjacency measured
+  mutable std::vector<cv::Mat> band_;          // per node: pixels within Reach of it (on BandBox)
+  mutable FeatureCounts counts_;
+  cv::Mat points_B_;                           // CV_32FC3
   cv::Mat labels_;
+  Eigen::Isometry3d X_BC_ = Eigen::Isometry3d::Identity();
+  double fx_ = 1;
+  unsigned built_ = 0;                         // features every node has from the start (FromParts: all)
+  bool edges_built_ = false;                   // FromParts: the edges were given
 };
 
 // Every `step`-th pixel of a frame in each direction, with intrinsics to match.

@@ -23,9 +23,10 @@ void TabletopOptions::Validate() const {
 std::optional<int> FindTable(const SceneGraph& g, const TabletopOptions& o) {
   o.Validate();
   std::optional<int> best;
-  for (const SurfaceNode& n : g.nodes()) {
+  for (int s = 0; s < g.size(); ++s) {
+    const SurfaceNode& n = g.node(s, feature::kPlane);
     if (n.normal_B.z() < std::cos(o.max_tilt_deg * M_PI / 180)) continue;
-    if (!best || n.pixels.size() > g.nodes()[*best].pixels.size()) best = n.id;
+    if (!best || n.pixels.size() > g.node(*best, 0).pixels.size()) best = n.id;
   }
   return best;
 }
@@ -33,7 +34,7 @@ std::optional<int> FindTable(const SceneGraph& g, const TabletopOptions& o) {
 std::vector<TabletopObject> FindTabletopObjects(const SceneGraph& g, int table, const TabletopOptions& o) {
   o.Validate();
   SEEKSIM_THROW_UNLESS(table >= 0 && table < g.size(), "tabletop: table node " << table << " is not in the graph of " << g.size());
-  const SurfaceNode& t = g.nodes()[table];
+  const SurfaceNode& t = g.node(table);
   const Eigen::Vector3d up = t.normal_B.z() >= 0 ? t.normal_B : Eigen::Vector3d(-t.normal_B);
   // Points above the plane, inside the table's extents (in its principal axes).
   pcl::PointCloud<pcl::PointXYZ>::Ptr above(new pcl::PointCloud<pcl::PointXYZ>);

@@ -14,7 +14,9 @@ TargetDetector TargetDetector::Load(const std::string& templates, const std::str
 }
 
 TargetDetector::TargetDetector(TargetTemplates target, std::vector<int> order)
-    : target_(std::move(target)), order_(std::move(order)) {}
+    : target_(std::move(target)), order_(std::move(order)) {
+  if (order_.empty()) order_ = FileOrder(target_);
+}
 
 std::vector<std::string> TargetDetector::DropConstraints(const std::string& type) {
   std::vector<std::string> dropped;
@@ -37,10 +39,10 @@ std::vector<std::string> TargetDetector::DropConstraints(const std::string& type
   return dropped;
 }
 
-GraphDetections TargetDetector::Detect(const SceneGraph& graph) const {
+GraphDetections TargetDetector::Detect(const SceneGraph& graph, const std::vector<int>& order) const {
   GraphDetections d;
   d.target = target_.target;
-  d.match = MatchTemplates(target_, graph, order_);
+  d.match = MatchTemplates(target_, graph, order);
   if (d.target == "handle_drawer") {
     d.drawers = DescribeDrawers(target_, graph, d.match);
     for (const DrawerDetection& x : d.drawers) d.matched_nodes.insert(d.matched_nodes.end(), {x.top, x.front});

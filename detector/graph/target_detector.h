@@ -31,10 +31,13 @@ class TargetDetector {
  public:
   // `templates`: a shipped template name (handle_drawer, pointing_hand) or a
   // YAML path; `order_file`: a learned order for it (empty = file order).
+  // The constructor's empty `order` is the file order too.
   static TargetDetector Load(const std::string& templates, const std::string& order_file = "");
   TargetDetector(TargetTemplates target, std::vector<int> order);
 
-  GraphDetections Detect(const SceneGraph& graph) const;
+  GraphDetections Detect(const SceneGraph& graph) const { return Detect(graph, order_); }
+  // With another checking order (a permutation of the target's constraints), e.g. to time orders.
+  GraphDetections Detect(const SceneGraph& graph, const std::vector<int>& order) const;
   // Removes every constraint of kind `type` (e.g. "location" on a frame without a robot's base frame)
   // and keeps the order of the rest; returns the removed constraints' names.
   std::vector<std::string> DropConstraints(const std::string& type);

@@ -18,8 +18,8 @@ Verb AddTable3Verb(CLI::App& parent) {
   c->add_option("--train", options->train_targets, "training frames with the target")->check(CLI::Range(1, 10000));
   c->add_option("--test", options->test_targets, "test frames with the target")->check(CLI::Range(1, 10000));
   c->add_option("--backgrounds", options->backgrounds, "background frames, half train, half test")->check(CLI::Range(0, 10000));
-  c->add_option("--random-orders", options->random_orders)->check(CLI::Range(1, 100000));
-  c->add_option("--random-measured", options->random_measured, "random orders timed for real")->check(CLI::Range(1, 100000));
+  c->add_option("--random-orders", options->random_orders, "random orders, each timed on every test frame")
+      ->check(CLI::Range(1, 100000));
   c->add_option("--orders-out", options->orders_out, "directory for the learned orders (JSON)");
   AddJsonOption(*c, *json);
   return {c, [options, json] {

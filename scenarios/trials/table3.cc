@@ -1,9 +1,12 @@
 #include "scenarios/trials/table3.h"
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <sstream>
 #include <utility>
 
@@ -18,26 +21,62 @@ namespace graph = detector::graph;
 
 namespace {
 
-// Mean checking time (ms per frame) of the real detector with `order` on the test frames. Each
-// frame is checked kRepeats times and its fastest run counts: checks take microseconds, and the
-// first run of an order pays cache misses and timer jitter that are not the order's cost.
-constexpr int kRepeats = 5;
-double MeasureMs(const graph::TargetTemplates& t, const std::vector<LabelledGraph>& test, const std::vector<int>& order) {
-  double seconds = 0;
+// One order on the test frames, ms per frame: Algorithm 1's lines 2-15 with the scene-graph features
+// its checks compute, and the whole detection (segmentation, the lazy graph, matching, description).
+// Each frame starts from a graph that has forgotten its features, and one clock times each run.
+struct OrderTime {
+  double check_ms = 0, detect_ms = 0;
+};
+OrderTime Measure(const graph::TargetDetector& detector, const std::vector<LabelledGraph>& test, const std::vector<int>& order) {
+  OrderTime time;
   for (const LabelledGraph& f : test) {
-    double fastest = INFINITY;
-    for (int k = 0; k < kRepeats; ++k) fastest = std::min(fastest, graph::MatchTemplates(t, f.graph, order).stats.total_seconds);
-    seconds += fastest;
+    f.graph.ForgetFeatures();
+    const auto t0 = std::chrono::steady_clock::now();
+    const graph::GraphDetections d = detector.Detect(f.graph, order);
+    const double detect_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    time.check_ms += 1000 * d.match.stats.total_seconds;
+    time.detect_ms += f.segmentation_ms + f.graph.build_ms + detect_ms;
   }
-  return 1000 * seconds / test.size();
+  time.check_ms /= test.size();
+  time.detect_ms /= test.size();
+  return time;
+}
+
+// Where the time of checking every constraint on every candidate of the recorded frames goes:
+// each feature computed once on every surface (every pair for the adjacency), each constraint's own work.
+std::string DescribeCosts(const graph::TargetTemplates& target, const graph::OrderTrainingSet& set) {
+  std::array<double, graph::feature::kCount> feature{};
+  double adjacency = 0;
+  for (const graph::RecordedFrame& f : set.frames) {
+    for (const auto& node : f.feature_seconds) {
+      for (int k = 0; k < graph::feature::kCount; ++k) feature[k] += node[k];
+    }
+    for (float a : f.adjacency_seconds) adjacency += a;
+  }
+  const double per_frame = 1000.0 / std::max<size_t>(1, set.frames.size());
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(3) << "  features, ms per frame on every surface: centroid " << feature[0] * per_frame
+     << ", plane " << feature[1] * per_frame << ", extents " << feature[2] * per_frame << ", contour "
+     << feature[3] * per_frame << ", band " << feature[4] * per_frame << "; adjacency of every pair " << adjacency * per_frame
+     << "\n  checks' own work, ms per frame on every candidate:";
+  for (size_t c = 0; c < target.constraints.size(); ++c) {
+    double seconds = 0;
+    for (const graph::RecordedFrame& f : set.frames) {
+      for (float x : f.node_seconds[c]) seconds += x;
+      for (float x : f.edge_seconds[c]) seconds += x;
+    }
+    os << (c ? ", " : " ") << target.constraints[c].name << " " << seconds * per_frame;
+  }
+  os << "\n";
+  return os.str();
 }
 
 }  // namespace
 
 Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std::ostream& log) {
-  SEEKSIM_THROW_UNLESS(o.random_orders >= 1 && o.random_measured >= 1 && o.sampling_orders >= 1,
-                       "table3: order counts must be >= 1");
-  graph::TargetTemplates target = graph::TargetTemplates::Load(graph::TemplatePath(target_name));
+  SEEKSIM_THROW_UNLESS(o.random_orders >= 1 && o.sampling_orders >= 1, "table3: order counts must be >= 1");
+  const graph::TargetDetector detector(graph::TargetTemplates::Load(graph::TemplatePath(target_name)), {});
+  const graph::TargetTemplates& target = detector.target();
   TargetDatasetOptions data;
   data.target = target_name;
   log << target_name << ": generating training frames (seed " << o.seed << ")\n";
@@ -56,6 +95,7 @@ Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std:
   for (const auto& f : test) test_graphs.push_back(&f.graph);
   const graph::OrderTrainingSet train_set = graph::OrderTrainingSet::Record(target, train_graphs);
   const graph::OrderTrainingSet test_set = graph::OrderTrainingSet::Record(target, test_graphs);
+  log << target_name << ": on the test frames\n" << DescribeCosts(target, test_set);
 
   Table3Row row;
   row.target = target_name;
@@ -73,34 +113,37 @@ Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std:
       graph::SaveOrder(*l, target, o.orders_out + "/" + target_name + "_" + l->policy + ".json");
     }
   }
-  row.sampling_ms = MeasureMs(target, test, sampling.order);
-  row.greedy_ms = MeasureMs(target, test, greedy.order);
-  row.optimal_ms = MeasureMs(target, test, optimal.order);
-  // Random: modelled over all random orders, measured over the first random_measured.
+  log << target_name << ": timing the orders on " << test.size() << " test frames\n";
+  row.sampling_ms = Measure(detector, test, sampling.order).check_ms;
+  const OrderTime greedy_time = Measure(detector, test, greedy.order);
+  row.greedy_ms = greedy_time.check_ms;
+  row.detect_ms_greedy = greedy_time.detect_ms;
+  row.optimal_ms = Measure(detector, test, optimal.order).check_ms;
+  // Random: every random order measured, and modelled by replaying the recorded test frames.
   const auto random_policy = graph::MakeCheckOrderPolicy("random");
-  double modelled = 0, measured = 0;
+  double modelled = 0;
   for (int k = 0; k < o.random_orders; ++k) {
     const graph::LearnedOrder r = random_policy->Learn(target, test_set, o.seed * 1000 + k);
     modelled += graph::Replay(target, test_set, r.order).modelled_seconds;
-    if (k < o.random_measured) measured += MeasureMs(target, test, r.order);
+    const OrderTime t = Measure(detector, test, r.order);
+    row.random_ms += t.check_ms / o.random_orders;
+    row.detect_ms_random += t.detect_ms / o.random_orders;
   }
   row.random_modelled_ms = 1000 * modelled / o.random_orders / test.size();
-  row.random_ms = measured / std::min(o.random_measured, o.random_orders);
 
-  // Detection quality with the greedy order.
-  const graph::TargetDetector detector(std::move(target), greedy.order);  // takes `target`, not used below
+  // Detection quality with the greedy order; the segmentation and the lazy graph's own time.
   TargetScore q;
-  double segment = 0;
   for (const LabelledGraph& f : test) {
-    segment += f.segmentation_ms;
-    ScoreFrame(detector.Detect(f.graph), f.truth, q);
+    f.graph.ForgetFeatures();
+    row.segment_ms += f.segmentation_ms / test.size();
+    row.graph_ms += f.graph.build_ms / test.size();
+    ScoreFrame(detector.Detect(f.graph, greedy.order), f.truth, q);
   }
   row.precision = q.precision();
   row.recall = q.recall();
   row.position_error_mm_median = Median(q.position_mm);
   row.angle_error_deg_median = Median(q.angle_deg);
   row.handle_error_mm_median = Median(q.handle_mm);
-  row.segment_ms = segment / test.size();
   return row;
 }
 
@@ -128,13 +171,23 @@ std::string FormatTable3(const std::vector<Table3Row>& rows) {
                   r.random_ms / std::max(r.greedy_ms, 1e-9), r.random_modelled_ms);
     os << line;
   }
-  os << "goals: Algorithm 2 / optimal <= 1.15 on both; random / Algorithm 2 >= 10 on the handle box\n\n";
-  std::snprintf(line, sizeof line, "%-15s %9s %7s %14s %11s %11s %12s\n", "detection", "precision", "recall",
-                "position (mm)", "angle (deg)", "handle (mm)", "segment (ms)");
+  os << "goals: Algorithm 2 / optimal <= 1.15 on both; random / Algorithm 2 >= 10 on the handle box, >= 4 on the "
+        "pointing hand\n\n";
+  std::snprintf(line, sizeof line, "%-15s %12s %12s %10s %12s %10s\n", "whole frame", "segment (ms)", "graph (ms)",
+                "detect: A2", "random (ms)", "A2/random");
   os << line;
   for (const Table3Row& r : rows) {
-    std::snprintf(line, sizeof line, "%-15s %9.3f %7.3f %14.1f %11.2f %11.1f %12.1f\n", r.label.c_str(), r.precision,
-                  r.recall, r.position_error_mm_median, r.angle_error_deg_median, r.handle_error_mm_median, r.segment_ms);
+    std::snprintf(line, sizeof line, "%-15s %12.2f %12.2f %10.2f %12.2f %10.3f\n", r.label.c_str(), r.segment_ms, r.graph_ms,
+                  r.detect_ms_greedy, r.detect_ms_random, r.detect_ms_greedy / std::max(r.detect_ms_random, 1e-9));
+    os << line;
+  }
+  os << "goal: detection with Algorithm 2's order <= 25 ms and <= 0.6 x random's\n\n";
+  std::snprintf(line, sizeof line, "%-15s %9s %7s %14s %11s %11s\n", "detection", "precision", "recall",
+                "position (mm)", "angle (deg)", "handle (mm)");
+  os << line;
+  for (const Table3Row& r : rows) {
+    std::snprintf(line, sizeof line, "%-15s %9.3f %7.3f %14.1f %11.2f %11.1f\n", r.label.c_str(), r.precision,
+                  r.recall, r.position_error_mm_median, r.angle_error_deg_median, r.handle_error_mm_median);
     os << line;
   }
   os << "(medians over true detections; position: drawer top centre or fingertip, angle: front normal or pointing "
@@ -143,7 +196,7 @@ std::string FormatTable3(const std::vector<Table3Row>& rows) {
 }
 
 nlohmann::json Table3Json(const std::vector<Table3Row>& rows, const Table3Options& o) {
-  nlohmann::json j = {{"schema_version", 2}, {"seed", o.seed}, {"git_revision", kGitRevision}};
+  nlohmann::json j = {{"schema_version", 3}, {"random_orders", o.random_orders}, {"seed", o.seed}, {"git_revision", kGitRevision}};
   for (const Table3Row& r : rows) {
     nlohmann::json row = {{"random_ms", r.random_ms},
                           {"random_modelled_ms", r.random_modelled_ms},
@@ -157,6 +210,9 @@ nlohmann::json Table3Json(const std::vector<Table3Row>& rows, const Table3Option
                           {"recall", r.recall},
                           {"angle_error_deg_median", r.angle_error_deg_median},
                           {"segment_ms", r.segment_ms},
+                          {"graph_ms", r.graph_ms},
+                          {"detect_ms_random", r.detect_ms_random},
+                          {"detect_ms_greedy", r.detect_ms_greedy},
                           {"test_frames", r.test_frames}};
     if (r.label == "handle_box") {
       row["top_error_mm_median"] = r.position_error_mm_median;

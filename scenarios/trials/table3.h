@@ -2,11 +2,13 @@
 // `seeksim table3`: seed 000's Table III for the handle drawer and the
 // pointing hand. For each target, orders are learned on training frames
 // (recorded, timed outcomes); on test frames the real detector checks
-// constraints in each order and its checking time (Algorithm 1 lines 2-15)
-// is measured. Random is the mean over random orders: measured for
-// `random_measured` of them and modelled (measured costs c(F) x replayed
-// check counts) for all `random_orders`. Detection quality (greedy order) is
-// scored against ground truth.
+// constraints in each order and its checking time (Algorithm 1 lines 2-15,
+// with the scene-graph features the checks compute on demand) is measured
+// with one clock per order and frame, from a graph that has forgotten its
+// features; the whole frame's detection is timed with it. Random is the mean
+// over `random_orders` measured random orders (and, beside it, the same
+// orders modelled by replaying the recorded test frames). Detection quality
+// (greedy order) is scored against ground truth.
 
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -23,7 +25,6 @@ struct Table3Options {
   std::vector<std::string> targets = TargetSceneNames();
   int train_targets = 50, test_targets = 50, backgrounds = 100;  // backgrounds split half/half
   int random_orders = 300;
-  int random_measured = 20;
   int sampling_orders = 300;
   std::string orders_out;  // directory for the learned orders (JSON); empty = none
 };
@@ -37,7 +38,10 @@ struct Table3Row {
   // Medians over true detections: drawer top centre / fingertip (mm), front normal / pointing direction (deg),
   // handle (mm, drawers only).
   double position_error_mm_median = 0, angle_error_deg_median = 0, handle_error_mm_median = 0;
-  double segment_ms = 0;   // mean per test frame
+  double segment_ms = 0;   // mean per test frame: the segmentation
+  double graph_ms = 0;     // the lazy graph's own work (points, pixel lists)
+  // Whole-frame detection (segmentation, graph, matching, description), mean per test frame.
+  double detect_ms_random = 0, detect_ms_greedy = 0;
   int test_frames = 0;
 };
 

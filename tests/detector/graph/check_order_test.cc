@@ -81,6 +81,31 @@ TEST(CheckOrderTest, ReplayCountsChecksOnlyWhereStillNeeded) {
   EXPECT_DOUBLE_EQ(r.stats.seconds[1], 128);
 }
 
+// A feature is charged to the first check that reads it, as the scene graph computes it then.
+TEST(CheckOrderTest, ReplayChargesEachFeatureToTheFirstCheckThatReadsIt) {
+  const TargetTemplates t = SingleNode();  // size (extents), orientation (plane), location (centroid), size
+  OrderTrainingSet data = Independent({0, 0, 0, 0}, {1, 1, 1, 1});
+  RecordedFrame& frame = data.frames[0];
+  std::array<float, feature::kCount> cost{};
+  cost[0] = 10, cost[1] = 100, cost[2] = 1000, cost[3] = 1e4, cost[4] = 1e5;  // centroid, plane, extents, contour, band
+  frame.feature_seconds.assign(frame.n, cost);
+  const double n = frame.n;
+  const ReplayResult cheap_first = Replay(t, data, {2, 1, 0, 3});
+  EXPECT_DOUBLE_EQ(cheap_first.stats.seconds[2], n * (1 + 10));
+  EXPECT_DOUBLE_EQ(cheap_first.stats.seconds[1], n * (1 + 100));
+  EXPECT_DOUBLE_EQ(cheap_first.stats.seconds[0], n * (1 + 1000));
+  EXPECT_DOUBLE_EQ(cheap_first.stats.seconds[3], n * 1);
+  const ReplayResult size_first = Replay(t, data, {0, 1, 2, 3});
+  EXPECT_DOUBLE_EQ(size_first.stats.seconds[0], n * (1 + 10 + 100 + 1000));
+  EXPECT_DOUBLE_EQ(size_first.stats.seconds[1], n * 1);
+  EXPECT_DOUBLE_EQ(size_first.modelled_seconds, cheap_first.modelled_seconds);  // everything passes: same features
+  // Where the location rejects half, the extents are paid for only on the other half.
+  OrderTrainingSet half = Independent({0, 0, 2, 0}, {1, 1, 1, 1});
+  half.frames[0].feature_seconds.assign(half.frames[0].n, cost);
+  const ReplayResult rejecting = Replay(t, half, {2, 0, 1, 3});
+  EXPECT_DOUBLE_EQ(rejecting.stats.seconds[0], n / 2 * (1 + 100 + 1000));
+}
+
 TEST(CheckOrderTest, OrdersRoundTripThroughJsonAndBadFilesAreNamed) {
   const TargetTemplates t = SingleNode();
   LearnedOrder o;

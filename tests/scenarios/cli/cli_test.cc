@@ -194,24 +194,29 @@ TEST(CliTest, TheSearchSemanticsFlagsAndRocRejectBadValues) {
 TEST(CliTest, Table3WritesTheIssuesKeys) {
   const std::string json = ::testing::TempDir() + "/cli_table3.json";
   fs::remove(json);
-  const CliRun r = Seeksim("table3 --train 2 --test 2 --backgrounds 2 --random-orders 3 --random-measured 1 --json " + json);
+  const CliRun r = Seeksim("table3 --train 2 --test 2 --backgrounds 2 --random-orders 3 --json " + json);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("Algorithm 2"));
   std::ifstream in(json);
   const nlohmann::json j = nlohmann::json::parse(in);
   for (const char* key : {"random_ms", "sampling_ms", "greedy_ms", "optimal_ms", "greedy_runs", "sampling_runs",
-                          "precision", "recall"}) {
+                          "precision", "recall", "detect_ms_random", "detect_ms_greedy", "graph_ms"}) {
     EXPECT_TRUE(j["handle_box"].contains(key)) << key;
     EXPECT_TRUE(j["pointing_hand"].contains(key)) << key;
   }
   EXPECT_EQ(j["handle_box"]["greedy_runs"], 28);  // 7 + 6 + ... + 1 replays for 7 constraints
   EXPECT_EQ(j["pointing_hand"]["greedy_runs"], 21);  // 6 + 5 + ... + 1
   EXPECT_EQ(j["handle_box"]["sampling_runs"], 300);
+  // The whole frame's detection includes the segmentation and the graph's own work.
+  for (const char* target : {"handle_box", "pointing_hand"}) {
+    EXPECT_GT(j[target]["detect_ms_greedy"].get<double>(), j[target]["segment_ms"].get<double>()) << target;
+    EXPECT_GT(j[target]["detect_ms_random"].get<double>(), j[target]["segment_ms"].get<double>()) << target;
+  }
 }
 
 TEST(CliTest, BenchDetectLoadsALearnedOrderAndNamesABadOne) {
   const std::string dir = ::testing::TempDir() + "/cli_orders";
-  ASSERT_EQ(Seeksim("table3 --target handle_drawer --train 2 --test 1 --backgrounds 2 --random-orders 2 --random-measured 1 "
+  ASSERT_EQ(Seeksim("table3 --target handle_drawer --train 2 --test 1 --backgrounds 2 --random-orders 2 "
                     "--orders-out " + dir).status, 0);
   const CliRun r = Seeksim("bench detect --frames 1 --order " + dir + "/handle_drawer_greedy.json");
   EXPECT_EQ(r.status, 0) << r.output;
