@@ -40,8 +40,15 @@ Eigen::Vector3d Centroid(const std::vector<Eigen::Vector3d>& points) {
 
 void Axes(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centroid, Eigen::Vector3d& axis1,
           Eigen::Vector3d& axis2, Eigen::Vector3d& normal) {
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) cov += (p - centroid) * (p - centroid).transpose();
+  // The six distinct sums of the scatter matrix (the same products, in the same order, as the full outer
+  // product would add: a third of the work on the largest surfaces).
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  for (const auto& p : points) {
+    const double x = p.x() - centroid.x(), y = p.y() - centroid.y(), z = p.z() - centroid.z();
+    xx += x * x, xy += x * y, xz += x * z, yy += y * y, yz += y * z, zz += z * z;
+  }
+  Eigen::Matrix3d cov;
+  cov << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending eigenvalues
   normal = eig.eigenvectors().col(0);
   axis2 = eig.eigenvectors().col(1);

@@ -95,7 +95,8 @@ class DetectionSource final : public FrameSource {
     const bool present = Uniform(rng, 0, 1) >= s_.absent_rate;
     for (int draw = 0; draw < kViewDraws; ++draw) {
       const Eigen::Vector3d look = scene_.Place(present, rng);
-      std::optional<sim::RgbdFrame> frame = scene_.View(look, rng, s_.width, s_.height, s_.faults.luminosity);
+      std::optional<sim::RgbdFrame> frame =
+          scene_.View(look, rng, s_.width, s_.height, s_.faults.luminosity, noise_.min_range);
       if (!frame) continue;
       SourceFrame out;
       out.frame = std::move(*frame);
@@ -108,7 +109,8 @@ class DetectionSource final : public FrameSource {
       out.info["luminosity"] = s_.faults.luminosity;
       return out;
     }
-    SEEKSIM_THROW(s_.name << ": frame " << index << ": no reachable view in " << kViewDraws << " draws");
+    SEEKSIM_THROW(s_.name << ": frame " << index << ": no reachable view with the target beyond the sensor's minimum range in "
+                          << kViewDraws << " draws");
   }
 
   const sim::World& world() const override { return scene_.world(); }

@@ -181,7 +181,7 @@ Eigen::Vector3d TargetScene::Place(bool present, Rng& rng) {
 }
 
 std::optional<sim::RgbdFrame> TargetScene::View(const Eigen::Vector3d& look, Rng& rng, int width, int height,
-                                                double light_scale) {
+                                                double light_scale, double min_range) {
   const Eigen::Vector3d eye = impl_->placer->Eye(impl_->home_eye, look, rng);
   sim::IkOptions ik;
   ik.initial_guesses = {impl_->home};
@@ -192,7 +192,19 @@ std::optional<sim::RgbdFrame> TargetScene::View(const Eigen::Vector3d& look, Rng
   render.width = width;
   render.height = height;
   render.light_scale = light_scale;
-  return impl_->renderer.Render(impl_->world, impl_->world.camera_id(impl_->info.robot_camera), render);
+  sim::RgbdFrame frame = impl_->renderer.Render(impl_->world, impl_->world.camera_id(impl_->info.robot_camera), render);
+  if (impl_->present && min_range > 0) {
+    long target = 0, too_near = 0;
+    for (int v = 0; v < frame.body_labels.rows; ++v) {
+      for (int u = 0; u < frame.body_labels.cols; ++u) {
+        if (!impl_->placer->IsTargetBody(frame.body_labels.at<int>(v, u))) continue;
+        ++target;
+        too_near += frame.depth.at<float>(v, u) < min_range;
+      }
+    }
+    if (too_near > target / 100) return std::nullopt;
+  }
+  return frame;
 }
 
 TargetTruth TargetScene::Truth(const detector::graph::SceneGraph* graph, const sim::RgbdFrame& frame, int step) const {
@@ -218,10 +230,12 @@ std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, s
   for (int i = 0; i < total; ++i) {
     const bool present = i < o.targets;
     const Eigen::Vector3d look = scene.Place(present, rng);
-    std::optional<sim::RgbdFrame> frame = scene.View(look, rng, o.width, o.height);
+    std::optional<sim::RgbdFrame> frame = scene.View(look, rng, o.width, o.height, 1.0, o.noise.min_range);
     if (!frame) {
       // Redraw this frame's randomization (the seed sequence stays deterministic).
-      SEEKSIM_THROW_UNLESS(++redraws < 20 * total, o.target << " dataset: the wrist camera cannot reach the sampled views");
+      SEEKSIM_THROW_UNLESS(++redraws < 20 * total,
+                           o.target << " dataset: the wrist camera cannot reach the sampled views, or sees the target "
+                                       "only nearer than the sensor's minimum range");
       --i;
       continue;
     }

@@ -73,9 +73,11 @@ class TargetScene {
   // Resets the scene and places the target; returns the point the camera should look at.
   Eigen::Vector3d Place(bool present, std::mt19937_64& rng);
   // Draws an eye near the arm's home view of `look`, moves the arm there by IK and renders (before
-  // any sensor model), the lights scaled by `light_scale`. nullopt when the arm cannot reach the view (draw again).
+  // any sensor model), the lights scaled by `light_scale`. nullopt (draw again) when the arm cannot
+  // reach the view, or when more than 1% of the target's pixels lie nearer than `min_range` (the
+  // sensor's: it would see no depth there, and whoever captured the frame would have stepped back).
   std::optional<sim::RgbdFrame> View(const Eigen::Vector3d& look, std::mt19937_64& rng, int width, int height,
-                                     double light_scale = 1.0);
+                                     double light_scale = 1.0, double min_range = 0.0);
   // Ground truth of the last placement (scoring and labels only); with a graph, its target surfaces.
   TargetTruth Truth(const detector::graph::SceneGraph* graph, const sim::RgbdFrame& frame, int step) const;
   sim::World& world();

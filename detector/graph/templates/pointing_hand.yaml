@@ -17,7 +17,7 @@ nodes:
       - type: hand_shape
         outline: [[0.005, -0.04], [0.095, -0.04], [0.095, 0.0175], [0.183, 0.0175],
                   [0.183, 0.0365], [0.095, 0.0365], [0.095, 0.04], [0.005, 0.04]]
-        max_distance: 0.3
+        min_overlap: 0.7
         max_solidity: 0.85
 edges:
   - nodes: [arm, hand]

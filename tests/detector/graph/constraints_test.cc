@@ -147,16 +147,16 @@ cv::Mat HandMask(bool finger) {
   return mask;
 }
 
-constexpr const char* kHandShape = R"({type: hand_shape, max_distance: 0.3, max_solidity: 0.85,
+constexpr const char* kHandShape = R"({type: hand_shape, min_overlap: 0.7, max_solidity: 0.85,
   outline: [[0.005, -0.04], [0.095, -0.04], [0.095, 0.0175], [0.183, 0.0175], [0.183, 0.0365], [0.095, 0.0365], [0.095, 0.04], [0.005, 0.04]]})";
 
 TEST(ConstraintTest, HandShapeMatchesAPointingHandInAnyPoseAndNotAPalmOrABoard) {
   const HandShapeConstraint c(YAML::Load(kHandShape), "test");
   for (double yaw : {0.0, 0.7, 2.5}) {
     const SceneGraph hand = MaskGraph(HandMask(true), yaw);
-    EXPECT_TRUE(c.Check(hand, 0)) << "yaw " << yaw << ": distance " << c.Measure(hand, hand.nodes()[0]).distance;
+    EXPECT_TRUE(c.Check(hand, 0)) << "yaw " << yaw << ": overlap " << c.Measure(hand, hand.nodes()[0]).overlap;
     const SceneGraph palm = MaskGraph(HandMask(false), yaw);
-    EXPECT_FALSE(c.Check(palm, 0)) << "yaw " << yaw << ": distance " << c.Measure(palm, palm.nodes()[0]).distance;
+    EXPECT_FALSE(c.Check(palm, 0)) << "yaw " << yaw << ": overlap " << c.Measure(palm, palm.nodes()[0]).overlap;
   }
   // Mirrored (a left hand) matches too.
   cv::Mat left;
@@ -165,6 +165,14 @@ TEST(ConstraintTest, HandShapeMatchesAPointingHandInAnyPoseAndNotAPalmOrABoard) 
   cv::Mat board = cv::Mat::zeros(60, 110, CV_8UC1);
   cv::rectangle(board, cv::Rect(5, 10, 90, 40), cv::Scalar(255), cv::FILLED);
   EXPECT_FALSE(c.Check(MaskGraph(board, 0), 0));
+  // The overlap keeps the size: the same outline half as large again is no hand.
+  cv::Mat large;
+  cv::resize(HandMask(true), large, cv::Size(), 1.5, 1.5, cv::INTER_NEAREST);
+  EXPECT_FALSE(c.Check(MaskGraph(large, 0.4), 0)) << "overlap " << c.Measure(MaskGraph(large, 0.4), MaskGraph(large, 0.4).nodes()[0]).overlap;
+  // A finger a pixel narrower than the reference's, its tip lost, still matches.
+  cv::Mat thin = HandMask(false);
+  cv::rectangle(thin, cv::Rect(50, 11, 38, 8), cv::Scalar(255), cv::FILLED);
+  EXPECT_TRUE(c.Check(MaskGraph(thin, 1.1), 0)) << "overlap " << c.Measure(MaskGraph(thin, 1.1), MaskGraph(thin, 1.1).nodes()[0]).overlap;
 }
 
 TEST(ConstraintTest, HandArmRelationship) {
@@ -190,13 +198,15 @@ TEST(ConstraintFactoryTest, BadParametersNameTheFieldAndValue) {
   EXPECT_THROW(MakeConstraint(YAML::Load("{type: colour}"), "x"), Error);
   EXPECT_THROW(MakeConstraint(YAML::Load("{type: orientation, direction: sideways, max_angle_deg: 5}"), "x"), Error);
   try {
-    MakeConstraint(YAML::Load("{type: hand_shape, max_distance: 0.3, max_solidity: 0.85, outline: [[0, 0], [1, 0], [1, 1], [0]]}"), "hand.yaml: h");
+    MakeConstraint(YAML::Load("{type: hand_shape, min_overlap: 0.7, max_solidity: 0.85, outline: [[0, 0], [1, 0], [1, 1], [0]]}"), "hand.yaml: h");
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("hand.yaml: h: field 'outline[3]' must be [x, y]"));
   }
-  EXPECT_THROW(MakeConstraint(YAML::Load("{type: hand_shape, max_distance: 0.3, max_solidity: 0.85}"), "x"), Error);
-  EXPECT_THROW(MakeConstraint(YAML::Load("{type: hand_shape, max_distance: 0.3, max_solidity: 0.85, outline: [[0, 0], [1, 0], [2, 0], [3, 0]]}"), "x"),
+  EXPECT_THROW(MakeConstraint(YAML::Load("{type: hand_shape, min_overlap: 0.7, max_solidity: 0.85}"), "x"), Error);
+  EXPECT_THROW(MakeConstraint(YAML::Load("{type: hand_shape, min_overlap: 1.5, max_solidity: 0.85, outline: [[0, 0], [1, 0], [1, 1], [0, 1]]}"), "x"),
+               Error);
+  EXPECT_THROW(MakeConstraint(YAML::Load("{type: hand_shape, min_overlap: 0.7, max_solidity: 0.85, outline: [[0, 0], [1, 0], [2, 0], [3, 0]]}"), "x"),
                Error);  // no area
   EXPECT_THROW(MakeConstraint(YAML::Load("{type: hand_arm_relationship, gap: [0, 1], max_offset: -1, max_angle_deg: 30}"), "x"),
                Error);
