@@ -36,13 +36,9 @@ HandShapeConstraint::HandShapeConstraint(const YAML::Node& e, const std::string&
 }
 
 std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNode& node) {
-  return PlanarOutline(graph, node, node.contour);
-}
-
-std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNode& node, const std::vector<cv::Point>& contour) {
   std::vector<cv::Point2f> out;
   const cv::Mat& points = graph.points_B();
-  for (const cv::Point& px : contour) {
+  for (const cv::Point& px : node.contour) {
     if (px.x < 0 || px.y < 0 || px.x >= points.cols || px.y >= points.rows) continue;
     const cv::Vec3f& p = points.at<cv::Vec3f>(px.y, px.x);
     if (!std::isfinite(p[0])) continue;

@@ -50,9 +50,8 @@ class HandShapeConstraint final : public Constraint {
   double min_overlap_, max_solidity_;
 };
 
-// The surface's outer contour (or `contour`, image pixels) in its own plane: (along axis1, along
-// axis2) of each contour pixel's point, metres. Pixels without a point are skipped.
+// The surface's outer contour in its own plane: (along axis1, along axis2)
+// of each contour pixel's point, metres. Pixels without a point are skipped.
 std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNode& node);
-std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNode& node, const std::vector<cv::Point>& contour);
 
 }  // namespace seeksim::detector::graph
