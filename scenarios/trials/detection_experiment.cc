@@ -75,8 +75,8 @@ void DetectionExperiment::Prepare() {
 
 bool DetectionExperiment::TakeView(DetectionTrial& t, const Eigen::Vector3d& look, std::mt19937_64& rng) {
   const DetectionScenario& s = scenario_;
-  std::optional<sim::RgbdFrame> frame = scene_->View(look, rng, s.width, s.height, s.faults.luminosity);
-  if (!frame) return false;  // the arm cannot reach this view: the caller draws another
+  std::optional<sim::RgbdFrame> frame = scene_->View(look, rng, s.width, s.height, s.faults.luminosity, noise_.min_range);
+  if (!frame) return false;  // the arm cannot reach this view, or it is too close for the sensor: the caller draws another
   ++t.views;
   sim::ApplySensorNoise(noise_, rng, *frame);
   sim::ApplyFrameFaults(s.faults, rng, *frame);
@@ -123,7 +123,7 @@ DetectionTrial DetectionExperiment::RunDetectionTrial(int index) {
     for (int attempt = 0; !done && attempt < 20 * scenario_.views && t.views < scenario_.views; ++attempt) {
       done = TakeView(t, look, rng);
     }
-    if (!done) t.error = t.views == 0 ? "no view of the target was reachable" : "every view was lost (" + t.messages.back() + ")";
+    if (!done) t.error = t.views == 0 ? "no view of the target was reachable beyond the sensor's minimum range" : "every view was lost (" + t.messages.back() + ")";
   } catch (const std::exception& e) {
     t.error = e.what();  // the simulation or a view failed: an outcome of this trial
   }
