@@ -125,7 +125,7 @@ OrderTrainingSet OrderTrainingSet::Record(const TargetTemplates& target, const s
   }
   set.cost.resize(nf);
   for (int f = 0; f < nf; ++f) set.cost[f] = checks[f] > 0 ? seconds[f] / checks[f] : 0.0;
-  // The matcher's overhead per check: Algorithm 1 over the recorded outcomes, with no geometry, in file order.
+  // The matcher's overhead per evaluation: Algorithm 1 over the recorded outcomes, with no geometry, in file order.
   long overhead_checks = 0;
   const auto t0 = Clock::now();
   std::vector<std::uint32_t> candidates;

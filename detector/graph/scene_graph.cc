@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -198,11 +199,7 @@ void SceneGraph::Compute(int s, unsigned wanted) const {
     }
     return;
   }
-  auto count = [&](unsigned f) {
-    for (int k = 0; k < feature::kCount; ++k) {
-      if (f == (1u << k)) ++counts_.node[k];
-    }
-  };
+  auto count = [&](unsigned f) { ++counts_.node[std::countr_zero(f)]; };
   if (missing & feature::kCentroid) {
     n.centroid_B = Centroid(n.points_B);
     count(feature::kCentroid);

@@ -24,10 +24,12 @@ namespace {
 // One order on the test frames, ms per frame: Algorithm 1's lines 2-15 with the scene-graph features
 // its checks compute, and the whole detection (segmentation, the lazy graph, matching, description).
 // Each frame starts from a graph that has forgotten its features, and one clock times each run.
+// `score`, when given, gets each frame's detections (after the clock).
 struct OrderTime {
   double check_ms = 0, detect_ms = 0;
 };
-OrderTime Measure(const graph::TargetDetector& detector, const std::vector<LabelledGraph>& test, const std::vector<int>& order) {
+OrderTime Measure(const graph::TargetDetector& detector, const std::vector<LabelledGraph>& test, const std::vector<int>& order,
+                  TargetScore* score = nullptr) {
   OrderTime time;
   for (const LabelledGraph& f : test) {
     f.graph.ForgetFeatures();
@@ -36,6 +38,7 @@ OrderTime Measure(const graph::TargetDetector& detector, const std::vector<Label
     const double detect_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     time.check_ms += 1000 * d.match.stats.total_seconds;
     time.detect_ms += f.segmentation_ms + f.graph.build_ms + detect_ms;
+    if (score) ScoreFrame(d, f.truth, *score);
   }
   time.check_ms /= test.size();
   time.detect_ms /= test.size();
@@ -115,7 +118,8 @@ Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std:
   }
   log << target_name << ": timing the orders on " << test.size() << " test frames\n";
   row.sampling_ms = Measure(detector, test, sampling.order).check_ms;
-  const OrderTime greedy_time = Measure(detector, test, greedy.order);
+  TargetScore q;  // detection quality with the greedy order
+  const OrderTime greedy_time = Measure(detector, test, greedy.order, &q);
   row.greedy_ms = greedy_time.check_ms;
   row.detect_ms_greedy = greedy_time.detect_ms;
   row.optimal_ms = Measure(detector, test, optimal.order).check_ms;
@@ -131,13 +135,10 @@ Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std:
   }
   row.random_modelled_ms = 1000 * modelled / o.random_orders / test.size();
 
-  // Detection quality with the greedy order; the segmentation and the lazy graph's own time.
-  TargetScore q;
+  // The segmentation and the lazy graph's own time.
   for (const LabelledGraph& f : test) {
-    f.graph.ForgetFeatures();
     row.segment_ms += f.segmentation_ms / test.size();
     row.graph_ms += f.graph.build_ms / test.size();
-    ScoreFrame(detector.Detect(f.graph, greedy.order), f.truth, q);
   }
   row.precision = q.precision();
   row.recall = q.recall();
