@@ -272,8 +272,9 @@ class OptimalOrder final : public CheckOrderPolicy {
 
  protected:
   LearnedOrder DoLearn(const TargetTemplates& t, const OrderTrainingSet& data, std::uint64_t) const override {
-    SEEKSIM_THROW_UNLESS(t.constraints.size() <= 9, "optimal order: " << t.constraints.size()
-                                                                      << " constraints are too many to enumerate (at most 9)");
+    SEEKSIM_THROW_UNLESS(t.constraints.size() <= kOptimalMaxConstraints,
+                         "optimal order: " << t.constraints.size() << " constraints are too many to enumerate (at most "
+                                           << kOptimalMaxConstraints << ")");
     LearnedOrder best;
     double best_cost = std::numeric_limits<double>::infinity();
     std::vector<int> order = Identity(t.constraints.size());

@@ -72,6 +72,9 @@ class CheckOrderPolicy {
   virtual LearnedOrder DoLearn(const TargetTemplates& target, const OrderTrainingSet& data, std::uint64_t seed) const = 0;
 };
 
+// The most constraints "optimal" enumerates every permutation of (9! replays); a target with more has none.
+constexpr size_t kOptimalMaxConstraints = 9;
+
 // "random", "sampling" (samples = 300), "greedy", "optimal".
 std::unique_ptr<CheckOrderPolicy> MakeCheckOrderPolicy(const std::string& name, int samples = 300);
 

@@ -80,13 +80,14 @@ void DetectOnSeededFrames(const std::string& target, const DemoOptions& options,
   data.on_frame = [&](int i, const sim::RgbdFrame& frame, const LabelledGraph& item) {
     const detector::graph::GraphDetections found = detector.Detect(item.graph);
     const int before = score.tp;
+    const size_t errors = score.position_mm.size();
     ScoreFrame(found, item.truth, score);  // scoring only
     const bool ok = item.truth.present ? score.tp > before && found.count() == 1 : found.count() == 0;
     correct += ok;
     const std::string png = (dir / ("frame_" + std::to_string(i) + ".png")).string();
     sim::WriteImageAtomically(DrawDetections(frame, item.graph, data.segmentation.downsample, found), png);
     log << "  frame " << i << ": " << (item.truth.present ? "target" : "background") << ", " << found.count() << " detected";
-    if (score.tp > before) log << ", error " << score.position_mm.back() << " mm";
+    if (score.position_mm.size() > errors) log << ", error " << score.position_mm.back() << " mm";
     log << (ok ? "" : "  MISS") << "  " << png << "\n";
   };
   GenerateTargetFrames(data, log);

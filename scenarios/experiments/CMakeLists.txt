@@ -11,6 +11,7 @@ seeksim_library(seeksim_experiments
     scene_catalog.cc
     scorecard.cc
     sweep_levels.cc
+    target_scene_file.cc
     view_options.cc
   DEPS seeksim_planner)
 target_compile_definitions(seeksim_experiments PUBLIC

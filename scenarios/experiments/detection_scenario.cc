@@ -1,9 +1,11 @@
 #include "scenarios/experiments/detection_scenario.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "scenarios/experiments/scenario_fields.h"
 #include "scenarios/experiments/scenario_file.h"
+#include "scenarios/experiments/target_scene_file.h"
 #include "sim/check.h"
 #include "sim/yaml_fields.h"
 
@@ -19,8 +21,12 @@ DetectionScenario ParseDetection(const YAML::Node& root, const std::string& w) {
   const std::string kind = yaml::String(root, "kind", w);
   SEEKSIM_THROW_UNLESS(kind == "detection", w << ": field 'kind' = '" << kind << "' must be 'detection'");
   s.target = yaml::String(root, "target", w);
-  SEEKSIM_THROW_UNLESS(s.target == "handle_drawer" || s.target == "pointing_hand",
-                       w << ": field 'target' = '" << s.target << "' must be handle_drawer or pointing_hand");
+  const std::vector<std::string> targets = TargetSceneNames();
+  if (std::find(targets.begin(), targets.end(), s.target) == targets.end()) {
+    std::string known;
+    for (const std::string& n : targets) known += (known.empty() ? "" : ", ") + n;
+    SEEKSIM_THROW(w << ": field 'target' = '" << s.target << "' must be a target with a scene (" << known << ")");
+  }
   s.seed = static_cast<std::uint64_t>(yaml::IntegerOr(root, "seed", 1, 0, 2147483647, w));
   s.trials = yaml::IntegerOr(root, "trials", s.trials, 1, 100000, w);
   s.absent_rate = yaml::NumberOr(root, "absent_rate", s.absent_rate, 0, 1, w);

@@ -17,7 +17,7 @@ namespace seeksim::scenarios {
 
 struct DetectionScenario {
   std::string name = "drawer_detection";
-  std::string target = "handle_drawer";  // handle_drawer | pointing_hand
+  std::string target = "handle_drawer";  // one of TargetSceneNames()
   std::uint64_t seed = 1;
   int trials = 20;
   double absent_rate = 0.0;               // fraction of trials without the target

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "scenarios/experiments/target_scene_file.h"
 #include "sim/check.h"
 
 namespace seeksim::scenarios {
@@ -44,13 +45,10 @@ SceneInfo ResolveScene(const std::string& name_or_path) {
 }
 
 SceneInfo SceneOfTarget(const std::string& target) {
-  std::string known;
   for (const SceneInfo& s : ShippedScenes()) {
-    if (s.graph_target.empty()) continue;
-    if (s.graph_target == target) return ResolveScene(s.name);
-    known += (known.empty() ? "" : ", ") + s.graph_target;
+    if (!s.graph_target.empty() && s.graph_target == target) return ResolveScene(s.name);
   }
-  SEEKSIM_THROW("target '" << target << "' is not the target of a shipped scene (" << known << ")");
+  return ResolveScene(LoadShippedTargetSceneFile(target).scene);  // throws, naming the targets with a scene
 }
 
 sim::World LoadScene(const SceneInfo& scene) {

@@ -30,8 +30,9 @@ std::vector<SceneInfo> ShippedScenes();
 // perfect sensor, camera must be given). Throws naming the argument when
 // it is neither a shipped scene nor an existing file.
 SceneInfo ResolveScene(const std::string& name_or_path);
-// The shipped scene whose graph_target is `target` (baxter_drawer for handle_drawer, ...); throws
-// naming the target and the known ones when no scene has it.
+// The shipped scene whose graph_target is `target` (baxter_drawer for handle_drawer, ...), else the
+// scene of the target's target scene file (target_scene_file.h: baxter_drawer for box, ...); throws
+// naming the target and the known ones when it has neither.
 SceneInfo SceneOfTarget(const std::string& target);
 
 }  // namespace seeksim::scenarios

@@ -6,6 +6,7 @@
 
 #include "scenarios/setup/hand_rig.h"
 #include "scenarios/experiments/scene_catalog.h"
+#include "scenarios/experiments/target_scene_file.h"
 #include "sim/arm.h"
 #include "sim/check.h"
 #include "sim/renderer.h"
@@ -135,10 +136,96 @@ class HandPlacer final : public TargetPlacer {
   HandRig rig_;
 };
 
+// Any target with a target scene file: one of its instances moved and turned in the file's region,
+// the others and the removed bodies out of the workspace; the instance's geometry is unchanged.
+class BodyPlacer final : public TargetPlacer {
+ public:
+  BodyPlacer(sim::World& world, TargetSceneFile file) : world_(world), m_(world.mutable_model()), file_(std::move(file)) {
+    for (const std::string& name : file_.instances) instances_.push_back(BodyNamed(name, "instances"));
+    for (const std::string& name : file_.remove) removed_.push_back(BodyNamed(name, "remove"));
+  }
+
+  void Restore() override {
+    for (const Saved& s : saved_) {
+      std::copy(s.pos.begin(), s.pos.end(), m_.body_pos + 3 * s.body);
+      std::copy(s.quat.begin(), s.quat.end(), m_.body_quat + 4 * s.body);
+    }
+    saved_.clear();
+  }
+
+  Eigen::Vector3d Eye(const Eigen::Vector3d& home_eye, const Eigen::Vector3d&, Rng& rng) const override {
+    const Eigen::Vector3d& j = file_.eye_jitter;
+    return home_eye + Eigen::Vector3d(Uniform(rng, -j.x(), j.x()), Uniform(rng, -j.y(), j.y()), Uniform(rng, -j.z(), j.z()));
+  }
+
+  Eigen::Vector3d Place(bool present, Rng& rng) override {
+    for (int b : removed_) MoveOut(b);
+    placed_ = present ? instances_[std::uniform_int_distribution<size_t>(0, instances_.size() - 1)(rng)] : -1;
+    for (int b : instances_) {
+      if (b != placed_) MoveOut(b);
+    }
+    const Eigen::Vector3d at(Uniform(rng, file_.x.first, file_.x.second), Uniform(rng, file_.y.first, file_.y.second),
+                             present ? m_.body_pos[3 * placed_ + 2] : 0.0);
+    const double yaw = Uniform(rng, file_.yaw_deg.first, file_.yaw_deg.second) * M_PI / 180;
+    if (present) {
+      Save(placed_);
+      m_.body_pos[3 * placed_ + 0] = at.x();
+      m_.body_pos[3 * placed_ + 1] = at.y();
+      const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+      m_.body_quat[4 * placed_ + 0] = q.w(), m_.body_quat[4 * placed_ + 1] = q.x();
+      m_.body_quat[4 * placed_ + 2] = q.y(), m_.body_quat[4 * placed_ + 3] = q.z();
+    }
+    world_.Forward();
+    if (!present) {
+      // The empty region, at the height of the first instance's origin.
+      return Eigen::Vector3d(at.x(), at.y(), world_.body_pose(instances_.front()).translation().z()) + file_.look;
+    }
+    return world_.body_pose(placed_).translation() + file_.look;
+  }
+
+  void ReadTruth(TargetTruth& t) const override {
+    t.object.instance = placed_ >= 0 ? mj_id2name(&m_, mjOBJ_BODY, placed_) : "";
+    if (placed_ >= 0) t.object.origin_B = world_.body_pose(placed_).translation();
+  }
+
+  bool IsTargetBody(int body) const override {
+    for (; placed_ >= 0 && body > 0; body = m_.body_parentid[body]) {
+      if (body == placed_) return true;
+    }
+    return false;
+  }
+
+ private:
+  struct Saved {
+    int body;
+    std::vector<mjtNum> pos, quat;
+  };
+  int BodyNamed(const std::string& name, const char* field) const {
+    const int b = mj_name2id(&m_, mjOBJ_BODY, name.c_str());
+    SEEKSIM_THROW_UNLESS(b > 0, file_.file << ": field '" << field << "' names body '" << name << "', which scene '"
+                                           << file_.scene << "' does not have");
+    return b;
+  }
+  void Save(int b) {
+    saved_.push_back({b, {m_.body_pos + 3 * b, m_.body_pos + 3 * b + 3}, {m_.body_quat + 4 * b, m_.body_quat + 4 * b + 4}});
+  }
+  void MoveOut(int b) {
+    Save(b);
+    m_.body_pos[3 * b + 1] += 8.0;  // out of the workspace
+  }
+
+  sim::World& world_;
+  mjModel& m_;
+  const TargetSceneFile file_;
+  std::vector<int> instances_, removed_;
+  std::vector<Saved> saved_;
+  int placed_ = -1;
+};
+
 std::unique_ptr<TargetPlacer> MakePlacer(const std::string& target, sim::World& world) {
   if (target == "handle_drawer") return std::make_unique<DrawerPlacer>(world);
   if (target == "pointing_hand") return std::make_unique<HandPlacer>(world);
-  SEEKSIM_THROW("target dataset: target '" << target << "' is not handle_drawer or pointing_hand");
+  return std::make_unique<BodyPlacer>(world, LoadShippedTargetSceneFile(target));
 }
 
 // Surfaces most of whose pixels show the target's bodies (body labels at the graph's pixels).
@@ -256,6 +343,5 @@ const std::vector<double>& DrawerCabinetScales() {
   return scales;
 }
 
-std::vector<std::string> TargetSceneNames() { return {"handle_drawer", "pointing_hand"}; }
 
 }  // namespace seeksim::scenarios

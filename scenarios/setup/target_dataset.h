@@ -7,7 +7,9 @@
 //
 //   handle_drawer: baxter_drawer, the cabinet moved, turned and scaled;
 //   pointing_hand: baxter_pointing, the forearm moved and turned above the
-//                  table, the wrist and index-finger angles varied.
+//                  table, the wrist and index-finger angles varied;
+//   any other target with a target scene file (models/targets/, e.g. box,
+//                  microwave): one of its instances moved and turned.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "detector/graph/scene_graph.h"
+#include "scenarios/experiments/target_scene_file.h"
 #include "scenarios/setup/hand_rig.h"
 #include "sim/renderer.h"
 #include "sim/rgbd_frame.h"
@@ -34,10 +37,17 @@ struct DrawerTruth {
   std::vector<Eigen::Vector3d> handles_B;
 };
 
+// A target placed from its target scene file (a box, the microwave).
+struct PlacedObjectTruth {
+  std::string instance;   // the body placed in view
+  Eigen::Vector3d origin_B = Eigen::Vector3d::Zero();
+};
+
 struct TargetTruth {
   bool present = false;
   DrawerTruth drawer;
   PointingTruth pointing;
+  PlacedObjectTruth object;
   // Scene-graph surfaces that lie on the target (most of their pixels are its bodies).
   std::vector<int> target_nodes;
 };
@@ -49,7 +59,7 @@ struct LabelledGraph {
 };
 
 struct TargetDatasetOptions {
-  std::string target = "handle_drawer";   // handle_drawer | pointing_hand
+  std::string target = "handle_drawer";   // one of TargetSceneNames()
   std::uint64_t seed = 1;
   int targets = 50;        // frames with the target
   int backgrounds = 50;    // frames without it
@@ -92,8 +102,6 @@ class TargetScene {
 // Renders, applies the sensor model and builds scene graphs. Progress to `log`.
 std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& options, std::ostream& log);
 
-// The targets a TargetScene can place (the CLI's choices for table3 and bench detect).
-std::vector<std::string> TargetSceneNames();
 // The uniform scales the drawer cabinet is drawn at (models/catalogue.yaml has one object for each).
 const std::vector<double>& DrawerCabinetScales();
 

@@ -92,7 +92,7 @@ bool DetectionExperiment::TakeView(DetectionTrial& t, const Eigen::Vector3d& loo
     sim::MaybeThrowDetectorFault(s.faults, rng);
     const detector::graph::SceneGraph graph = detector::graph::SceneGraph::Build(*frame, segmentation);
     found = detector_->Detect(graph);
-    truth = scene_->Truth(nullptr, *frame, segmentation.downsample);  // scoring only
+    truth = scene_->Truth(&graph, *frame, segmentation.downsample);  // scoring only
   } catch (const sim::InjectedFault& e) {
     ++t.lost_views;
     t.messages.push_back(std::string("detector failed: ") + e.what());
@@ -100,9 +100,9 @@ bool DetectionExperiment::TakeView(DetectionTrial& t, const Eigen::Vector3d& loo
   }
   TargetScore score;
   ScoreFrame(found, truth, score);
-  t.detections = static_cast<int>(found.drawers.size() + found.pointing.size());
+  t.detections = static_cast<int>(found.count());
   t.success = t.present ? score.tp == 1 : t.detections == 0;
-  if (score.tp == 1) t.error_mm = score.position_mm.front();
+  if (score.tp == 1 && !score.position_mm.empty()) t.error_mm = score.position_mm.front();
   t.false_positives = score.fp;
   t.missed = score.fn;
   return true;

@@ -18,14 +18,14 @@ TrialOutcome DetectionOutcome(const DetectionTrial& t) {
   o.missed = t.missed;
   o.snapshots = t.views;
   o.lost_views = t.lost_views;
-  if (t.success && t.present) o.error_mm = t.error_mm;
+  if (t.success && t.present) o.error_mm = t.error_mm;  // none when the target has no position to score
   o.error = t.error;
   o.wall_s = t.wall_s;
   std::ostringstream d;
   d << (t.present ? "present" : "absent") << ", " << t.views << " view(s), " << t.lost_views << " lost, " << t.detections
     << " detection(s)";
   if (!t.error.empty()) d << ", ERROR " << t.error;
-  if (t.success && t.present) d << ", error " << t.error_mm << " mm";
+  if (t.success && t.present && t.error_mm) d << ", error " << *t.error_mm << " mm";
   o.description = d.str();
   return o;
 }
@@ -61,7 +61,7 @@ nlohmann::json DetectionSummaryJson(const DetectionSummary& r, const DetectionSc
   for (const DetectionTrial& t : r.runs) {
     nlohmann::json j = {{"index", t.index}, {"present", t.present}, {"views", t.views}, {"lost_views", t.lost_views},
                         {"detections", t.detections}, {"success", t.success}, {"messages", t.messages}};
-    if (t.success && t.present) j["error_mm"] = t.error_mm;
+    if (t.success && t.present && t.error_mm) j["error_mm"] = *t.error_mm;
     if (!t.error.empty()) j["error"] = t.error;
     runs.push_back(j);
   }

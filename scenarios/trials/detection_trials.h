@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,9 @@ struct DetectionTrial {
   int detections = 0;
   int false_positives = 0, missed = 0;  // of the view that was scored
   bool success = false;
-  double error_mm = 0;                  // a true detection's position error
+  // A true detection's position error (drawer top centre, fingertip); none for a target described by
+  // its surfaces alone (a box, the microwave).
+  std::optional<double> error_mm;
   std::string error;                    // the trial ended by an error: no view succeeded, or the simulation failed
   std::vector<std::string> messages;    // why each lost view was lost
   double wall_s = 0;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -74,6 +75,14 @@ std::string DescribeCosts(const graph::TargetTemplates& target, const graph::Ord
   return os.str();
 }
 
+// `x` with `decimals`, or "-" when it is not a number (no optimal order, no located detections).
+std::string Fixed(double x, int decimals) {
+  if (!std::isfinite(x)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", decimals, x);
+  return text;
+}
+
 }  // namespace
 
 Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std::ostream& log) {
@@ -106,14 +115,22 @@ Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std:
   row.test_frames = static_cast<int>(test.size());
   const graph::LearnedOrder sampling = graph::MakeCheckOrderPolicy("sampling", o.sampling_orders)->Learn(target, train_set, o.seed);
   const graph::LearnedOrder greedy = graph::MakeCheckOrderPolicy("greedy")->Learn(target, train_set, o.seed);
-  const graph::LearnedOrder optimal = graph::MakeCheckOrderPolicy("optimal")->Learn(target, train_set, o.seed);
+  // The optimal order enumerates every permutation: a target with more constraints has none (NaN).
+  const bool enumerable = target.constraints.size() <= graph::kOptimalMaxConstraints;
+  std::optional<graph::LearnedOrder> optimal;
+  if (enumerable) {
+    optimal = graph::MakeCheckOrderPolicy("optimal")->Learn(target, train_set, o.seed);
+  } else {
+    log << target_name << ": no optimal order (" << target.constraints.size() << " constraints; at most "
+        << graph::kOptimalMaxConstraints << " are enumerated)\n";
+  }
   row.sampling_runs = sampling.runs;
   row.greedy_runs = greedy.runs;
-  row.optimal_runs = optimal.runs;
+  row.optimal_runs = optimal ? optimal->runs : 0;
   if (!o.orders_out.empty()) {
     std::filesystem::create_directories(o.orders_out);
-    for (const auto* l : {&sampling, &greedy, &optimal}) {
-      graph::SaveOrder(*l, target, o.orders_out + "/" + target_name + "_" + l->policy + ".json");
+    for (const graph::LearnedOrder* l : {&sampling, &greedy, optimal ? &*optimal : static_cast<const graph::LearnedOrder*>(nullptr)}) {
+      if (l) graph::SaveOrder(*l, target, o.orders_out + "/" + target_name + "_" + l->policy + ".json");
     }
   }
   log << target_name << ": timing the orders on " << test.size() << " test frames\n";
@@ -122,7 +139,7 @@ Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std:
   const OrderTime greedy_time = Measure(detector, test, greedy.order, &q);
   row.greedy_ms = greedy_time.check_ms;
   row.detect_ms_greedy = greedy_time.detect_ms;
-  row.optimal_ms = Measure(detector, test, optimal.order).check_ms;
+  row.optimal_ms = optimal ? Measure(detector, test, optimal->order).check_ms : NAN;
   // Random: every random order measured, and modelled by replaying the recorded test frames.
   const auto random_policy = graph::MakeCheckOrderPolicy("random");
   double modelled = 0;
@@ -156,9 +173,10 @@ std::string FormatTable3(const std::vector<Table3Row>& rows) {
                 "Optimal", "paper (R / S / A2 / O)", "test frames");
   os << line;
   for (const Table3Row& r : rows) {
-    const char* paper = r.label == "handle_box" ? "382.6 / 28.0 / 24.6 / 19.3" : "43.2 / 8.1 / 8.8 / 8.1";
-    std::snprintf(line, sizeof line, "%-15s %10.3f %10.3f %12.3f %10.3f   %-28s %d\n", r.label.c_str(), r.random_ms,
-                  r.sampling_ms, r.greedy_ms, r.optimal_ms, paper, r.test_frames);
+    const char* paper = r.label == "handle_box" ? "382.6 / 28.0 / 24.6 / 19.3"
+                        : r.label == "pointing_hand" ? "43.2 / 8.1 / 8.8 / 8.1" : "-";
+    std::snprintf(line, sizeof line, "%-15s %10.3f %10.3f %12.3f %10s   %-28s %d\n", r.label.c_str(), r.random_ms,
+                  r.sampling_ms, r.greedy_ms, Fixed(r.optimal_ms, 3).c_str(), paper, r.test_frames);
     os << line;
   }
   os << "\n";
@@ -166,9 +184,9 @@ std::string FormatTable3(const std::vector<Table3Row>& rows) {
                 "random/A2", "random modelled");
   os << line;
   for (const Table3Row& r : rows) {
-    const char* paper_runs = r.label == "handle_box" ? "28" : "21";
-    std::snprintf(line, sizeof line, "%-15s %10d %7d (%s) %12d %10.3f %14.1f %12.3f ms\n", r.label.c_str(), r.sampling_runs,
-                  r.greedy_runs, paper_runs, r.optimal_runs, r.greedy_ms / std::max(r.optimal_ms, 1e-9),
+    const char* paper_runs = r.label == "handle_box" ? "28" : r.label == "pointing_hand" ? "21" : "-";
+    std::snprintf(line, sizeof line, "%-15s %10d %7d (%s) %12d %10s %14.1f %12.3f ms\n", r.label.c_str(), r.sampling_runs,
+                  r.greedy_runs, paper_runs, r.optimal_runs, Fixed(r.greedy_ms / std::max(r.optimal_ms, 1e-9), 3).c_str(),
                   r.random_ms / std::max(r.greedy_ms, 1e-9), r.random_modelled_ms);
     os << line;
   }
@@ -187,12 +205,17 @@ std::string FormatTable3(const std::vector<Table3Row>& rows) {
                 "position (mm)", "angle (deg)", "handle (mm)");
   os << line;
   for (const Table3Row& r : rows) {
-    std::snprintf(line, sizeof line, "%-15s %9.3f %7.3f %14.1f %11.2f %11.1f\n", r.label.c_str(), r.precision,
-                  r.recall, r.position_error_mm_median, r.angle_error_deg_median, r.handle_error_mm_median);
+    const bool located = r.label == "handle_box" || r.label == "pointing_hand";  // others: surfaces only
+    std::snprintf(line, sizeof line, "%-15s %9.3f %7.3f %14s %11s %11s\n", r.label.c_str(), r.precision, r.recall,
+                  Fixed(located ? r.position_error_mm_median : NAN, 1).c_str(),
+                  Fixed(located ? r.angle_error_deg_median : NAN, 2).c_str(),
+                  Fixed(r.label == "handle_box" ? r.handle_error_mm_median : NAN, 1).c_str());
     os << line;
   }
   os << "(medians over true detections; position: drawer top centre or fingertip, angle: front normal or pointing "
-        "direction)\n";
+        "direction; another target's detection is its surfaces, true when at least half lie on the target; no optimal "
+        "order for more than "
+     << graph::kOptimalMaxConstraints << " constraints)\n";
   return os.str();
 }
 
@@ -218,8 +241,10 @@ nlohmann::json Table3Json(const std::vector<Table3Row>& rows, const Table3Option
     if (r.label == "handle_box") {
       row["top_error_mm_median"] = r.position_error_mm_median;
       row["handle_error_mm_median"] = r.handle_error_mm_median;
-    } else {
+    } else if (r.label == "pointing_hand") {
       row["fingertip_error_mm_median"] = r.position_error_mm_median;
+    } else {
+      row.erase("angle_error_deg_median");
     }
     j[r.label] = row;
   }

@@ -22,7 +22,7 @@ namespace seeksim::scenarios {
 
 struct Table3Options {
   std::uint64_t seed = 1;
-  std::vector<std::string> targets = TargetSceneNames();
+  std::vector<std::string> targets = {"handle_drawer", "pointing_hand"};  // the paper's; any of TargetSceneNames()
   int train_targets = 50, test_targets = 50, backgrounds = 100;  // backgrounds split half/half
   int random_orders = 300;
   int sampling_orders = 300;

@@ -38,6 +38,16 @@ void ScoreFrame(const detector::graph::GraphDetections& d, const TargetTruth& tr
   for (const detector::graph::PointingDetection& x : d.pointing) {
     score_one(x.fingertip_B, truth.pointing.fingertip_B, x.direction_B, truth.pointing.direction_B);
   }
+  // Any other target: an object is the target when at least half of its surfaces lie on it.
+  for (const std::vector<int>& object : d.objects) {
+    int on = 0;
+    for (int n : object) on += std::find(truth.target_nodes.begin(), truth.target_nodes.end(), n) != truth.target_nodes.end();
+    if (!truth.present || hit || 2 * on < static_cast<int>(object.size())) {
+      ++q.fp;
+    } else {
+      hit = true;
+    }
+  }
   q.tp += hit;
   if (truth.present && !hit) ++q.fn;
 }

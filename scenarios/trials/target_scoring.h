@@ -1,8 +1,10 @@
 #pragma once
 // Scoring seed 000 detections against ground truth (scoring only: the
-// detector never sees the truth). A detection is true within 5 cm of the
-// truth (drawer top centre, fingertip), at most one per frame; the others
-// are false positives.
+// detector never sees the truth). A drawer or pointing detection is true
+// within 5 cm of the truth (drawer top centre, fingertip); any other target's
+// object is true when at least half of its surfaces lie on the placed
+// instance (TargetTruth::target_nodes, which the caller must fill). At most
+// one true detection per frame; the others are false positives.
 
 #include <vector>
 

@@ -214,6 +214,26 @@ TEST(CliTest, Table3WritesTheIssuesKeys) {
   }
 }
 
+// Every shipped template runs through table3 with no code of its own: the box and the microwave are
+// drawn from their target scene files (models/targets/) and described by their surfaces.
+TEST(CliTest, Table3RunsEveryShippedTemplate) {
+  const std::string json = ::testing::TempDir() + "/cli_table3_any.json";
+  fs::remove(json);
+  const CliRun r = Seeksim("table3 --target box --target microwave --train 3 --test 3 --backgrounds 2 --random-orders 2 "
+                           "--json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("box: no optimal order (13 constraints; at most 9 are enumerated)"));
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["box"]["optimal_ms"].is_null());  // not enumerable: no number rather than a made-up one
+  EXPECT_EQ(j["box"]["greedy_runs"], 91);         // 13 + 12 + ... + 1
+  EXPECT_EQ(j["microwave"]["optimal_runs"], 24);  // 4! orders
+  for (const char* target : {"box", "microwave"}) {
+    EXPECT_GT(j[target]["greedy_ms"].get<double>(), 0) << target;
+    EXPECT_GT(j[target]["recall"].get<double>(), 0) << target;  // found in some of the 3 test frames
+  }
+}
+
 TEST(CliTest, BenchDetectLoadsALearnedOrderAndNamesABadOne) {
   const std::string dir = ::testing::TempDir() + "/cli_orders";
   ASSERT_EQ(Seeksim("table3 --target handle_drawer --train 2 --test 1 --backgrounds 2 --random-orders 2 "
