@@ -7,4 +7,5 @@ seeksim_library(seeksim_planner
     pointing_ray.cc
     world_model.cc
     interaction_state_machine.cc
+    next_view.cc
   DEPS seeksim_detector)

@@ -50,6 +50,7 @@ target_link_libraries(detector_fusion_fusion_detector_test PRIVATE opencv_imgcod
 seeksim_test(planner_region_search_test seeksim_planner planner/region_search_test.cc)
 seeksim_test(planner_pointing_ray_test seeksim_planner planner/pointing_ray_test.cc)
 seeksim_test(planner_world_model_test seeksim_planner planner/world_model_test.cc)
+seeksim_test(planner_next_view_test seeksim_planner planner/next_view_test.cc)
 seeksim_test(planner_interaction_state_machine_test seeksim_planner planner/interaction_state_machine_test.cc)
 # The closed-loop green-box tests share one trained model: its training is a ctest fixture, run before
 # them, so that no test idles on the model cache's lock.
@@ -97,6 +98,7 @@ seeksim_test(scenarios_datasets_dataset_generation_test seeksim_datasets scenari
 seeksim_test(scenarios_datasets_object_catalogue_test seeksim_datasets scenarios/datasets/object_catalogue_test.cc)
 add_dependencies(scenarios_datasets_dataset_generation_test seeksim)
 seeksim_test(scenarios_trials_tuning_test seeksim_trials scenarios/trials/tuning_test.cc)
+seeksim_test(scenarios_trials_second_look_test seeksim_trials scenarios/trials/second_look_test.cc)
 add_dependencies(scenarios_trials_tuning_test seeksim)
 # Scale-out: a one-node Slurm cluster on localhost runs a 4-task generate array and its merge
 # (skipped, exit 77, when not root or Slurm/munge are missing; ./run.sh installs them).

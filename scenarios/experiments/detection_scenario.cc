@@ -16,7 +16,7 @@ DetectionScenario ParseDetection(const YAML::Node& root, const std::string& w) {
   DetectionScenario s;
   s.name = std::filesystem::path(w).stem().string();
   yaml::CheckKeys(root, {"kind", "target", "seed", "trials", "absent_rate", "width", "height", "sensor_noise", "order",
-                         "views", "faults"},
+                         "views", "second_look", "faults"},
                   w);
   const std::string kind = yaml::String(root, "kind", w);
   SEEKSIM_THROW_UNLESS(kind == "detection", w << ": field 'kind' = '" << kind << "' must be 'detection'");
@@ -40,6 +40,7 @@ DetectionScenario ParseDetection(const YAML::Node& root, const std::string& w) {
     if (std::filesystem::is_regular_file(beside)) s.order_file = beside.string();
   }
   s.views = yaml::IntegerOr(root, "views", s.views, 1, 20, w);
+  s.second_look = yaml::BooleanOr(root, "second_look", s.second_look, w);
   s.faults = ReadFaults(root, w);
   return s;
 }

@@ -4,7 +4,8 @@
 // not, the image size and sensor, the check order, views per trial, and
 // injected faults. Each trial renders the target (or a background) as
 // target_dataset.h randomizes it and runs the real detector; a lost frame or a
-// failed detection is retried from a new view up to `views` times.
+// failed detection is retried from a new view up to `views` times (a failed
+// one from where its scene graph points, `second_look`).
 
 #include <yaml-cpp/yaml.h>
 
@@ -25,7 +26,8 @@ struct DetectionScenario {
   std::string noise = "xtion";            // none | xtion
   std::string order_file;                 // check order JSON; empty = the template's file order
   std::string template_file;              // the target's template graph YAML; empty = the shipped one
-  int views = 3;                          // views per trial (retries after a lost frame or failed detection)
+  int views = 3;                          // views per trial (retries after a lost frame, second looks)
+  bool second_look = true;                // after a view that finds nothing, look again where its graph points
   sim::FaultOptions faults;
 };
 

@@ -9,5 +9,6 @@ width: 640
 height: 480
 sensor_noise: xtion          # none | xtion
 # order: orders/handle_drawer.json   # a learned check order (seeksim table3 --orders-out); absent = the template's order
-views: 3                     # a lost frame or a failed detection is retried from a new view, up to this many
+views: 3                     # views per trial: a lost frame is retried from a new view, up to this many
+second_look: true            # a view that finds nothing is followed by one from where its scene graph points
 faults: {}                   # as in green-box scenarios

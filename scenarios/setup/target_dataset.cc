@@ -269,9 +269,19 @@ Eigen::Vector3d TargetScene::Place(bool present, Rng& rng) {
 
 std::optional<sim::RgbdFrame> TargetScene::View(const Eigen::Vector3d& look, Rng& rng, int width, int height,
                                                 double light_scale, double min_range) {
-  const Eigen::Vector3d eye = impl_->placer->Eye(impl_->home_eye, look, rng);
+  return Look(impl_->placer->Eye(impl_->home_eye, look, rng), look, false, width, height, light_scale, min_range);
+}
+
+std::optional<sim::RgbdFrame> TargetScene::ViewFrom(const Eigen::Vector3d& eye, const Eigen::Vector3d& look, int width,
+                                                    int height, double light_scale, double min_range) {
+  return Look(eye, look, true, width, height, light_scale, min_range);
+}
+
+std::optional<sim::RgbdFrame> TargetScene::Look(const Eigen::Vector3d& eye, const Eigen::Vector3d& look, bool free_roll,
+                                                int width, int height, double light_scale, double min_range) {
   sim::IkOptions ik;
   ik.initial_guesses = {impl_->home};
+  ik.free_roll = free_roll;
   const sim::IkResult solution = impl_->arm.SolveIk(sim::LookAtPose(eye, look), ik);
   if (!solution.solved()) return std::nullopt;
   impl_->arm.SetJointPositions(solution.q);

@@ -88,6 +88,10 @@ class TargetScene {
   // sensor's: it would see no depth there, and whoever captured the frame would have stepped back).
   std::optional<sim::RgbdFrame> View(const Eigen::Vector3d& look, std::mt19937_64& rng, int width, int height,
                                      double light_scale = 1.0, double min_range = 0.0);
+  // As View, from a given eye (a planned next view, planner/next_view.h), at whatever roll about the
+  // optical axis the arm reaches (a detector in the base frame needs no upright image).
+  std::optional<sim::RgbdFrame> ViewFrom(const Eigen::Vector3d& eye, const Eigen::Vector3d& look, int width, int height,
+                                         double light_scale = 1.0, double min_range = 0.0);
   // Ground truth of the last placement (scoring and labels only); with a graph, its target surfaces.
   TargetTruth Truth(const detector::graph::SceneGraph* graph, const sim::RgbdFrame& frame, int step) const;
   sim::World& world();
@@ -95,6 +99,8 @@ class TargetScene {
   const sim::World& world() const;
 
  private:
+  std::optional<sim::RgbdFrame> Look(const Eigen::Vector3d& eye, const Eigen::Vector3d& look, bool free_roll, int width,
+                                     int height, double light_scale, double min_range);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

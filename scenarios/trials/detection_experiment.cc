@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "detector/graph/template_graph.h"
+#include "planner/next_view.h"
 #include "scenarios/experiments/derived_seed.h"
 #include "scenarios/trials/target_scoring.h"
 #include "scenarios/trials/template_parameters.h"
@@ -73,17 +74,21 @@ void DetectionExperiment::Prepare() {
   scene_ = std::make_unique<TargetScene>(scenario_.target);
 }
 
-bool DetectionExperiment::TakeView(DetectionTrial& t, const Eigen::Vector3d& look, std::mt19937_64& rng) {
+DetectionExperiment::ViewOutcome DetectionExperiment::TakeView(DetectionTrial& t, const Eigen::Vector3d* eye,
+                                                               const Eigen::Vector3d& look, std::mt19937_64& rng,
+                                                               std::optional<planner::NextView>& next) {
   const DetectionScenario& s = scenario_;
-  std::optional<sim::RgbdFrame> frame = scene_->View(look, rng, s.width, s.height, s.faults.luminosity, noise_.min_range);
-  if (!frame) return false;  // the arm cannot reach this view, or it is too close for the sensor: the caller draws another
+  std::optional<sim::RgbdFrame> frame = eye ? scene_->ViewFrom(*eye, look, s.width, s.height, s.faults.luminosity, noise_.min_range)
+                                            : scene_->View(look, rng, s.width, s.height, s.faults.luminosity, noise_.min_range);
+  // The arm cannot reach this view, or it is too close for the sensor: the caller draws or plans another.
+  if (!frame) return ViewOutcome::kUnreachable;
   ++t.views;
   sim::ApplySensorNoise(noise_, rng, *frame);
   sim::ApplyFrameFaults(s.faults, rng, *frame);
   if (sim::DrawDroppedFrame(s.faults, rng)) {
     ++t.lost_views;
     t.messages.push_back("frame lost (injected fault)");
-    return false;
+    return ViewOutcome::kLost;
   }
   const detector::graph::SegmentationOptions segmentation;
   detector::graph::GraphDetections found;
@@ -92,20 +97,30 @@ bool DetectionExperiment::TakeView(DetectionTrial& t, const Eigen::Vector3d& loo
     sim::MaybeThrowDetectorFault(s.faults, rng);
     const detector::graph::SceneGraph graph = detector::graph::SceneGraph::Build(*frame, segmentation);
     found = detector_->Detect(graph);
+    // Nothing found: the partial graph says where to look next (the detector's view, no ground truth).
+    next.reset();
+    if (found.count() == 0 && s.second_look) {
+      planner::NextViewOptions plan;
+      plan.min_range = noise_.min_range;
+      next = planner::PlanNextView(detector_->target(), graph, frame->X_BC.translation(), plan);
+    }
     truth = scene_->Truth(&graph, *frame, segmentation.downsample);  // scoring only
   } catch (const sim::InjectedFault& e) {
     ++t.lost_views;
     t.messages.push_back(std::string("detector failed: ") + e.what());
-    return false;
+    return ViewOutcome::kLost;
   }
   TargetScore score;
   ScoreFrame(found, truth, score);
+  ++t.looks;
   t.detections = static_cast<int>(found.count());
+  if (t.detections > 0 && t.views_to_detect == 0) t.views_to_detect = t.views;
   t.success = t.present ? score.tp == 1 : t.detections == 0;
+  t.error_mm.reset();
   if (score.tp == 1 && !score.position_mm.empty()) t.error_mm = score.position_mm.front();
   t.false_positives = score.fp;
   t.missed = score.fn;
-  return true;
+  return ViewOutcome::kScored;
 }
 
 DetectionTrial DetectionExperiment::RunDetectionTrial(int index) {
@@ -118,12 +133,36 @@ DetectionTrial DetectionExperiment::RunDetectionTrial(int index) {
   std::mt19937_64 rng(t.seed);
   t.present = std::uniform_real_distribution<double>(0, 1)(rng) >= scenario_.absent_rate;
   try {
-    const Eigen::Vector3d look = scene_->Place(t.present, rng);
-    bool done = false;
-    for (int attempt = 0; !done && attempt < 20 * scenario_.views && t.views < scenario_.views; ++attempt) {
-      done = TakeView(t, look, rng);
+    const Eigen::Vector3d first_look = scene_->Place(t.present, rng);
+    if (after_place_) after_place_(*scene_);
+    // Views near the arm's home view until one is scored (lost ones are retried); then, while nothing
+    // is found and views remain, the planned next views: the first reachable eye of each plan.
+    std::optional<planner::NextView> next;
+    bool scored = false;
+    for (int attempt = 0; !scored && attempt < 20 * scenario_.views && t.views < scenario_.views; ++attempt) {
+      scored = TakeView(t, nullptr, first_look, rng, next) == ViewOutcome::kScored;
     }
-    if (!done) t.error = t.views == 0 ? "no view of the target was reachable beyond the sensor's minimum range" : "every view was lost (" + t.messages.back() + ")";
+    while (scored && next && t.views < scenario_.views) {
+      const planner::NextView plan = *next;
+      bool taken = false;
+      for (const Eigen::Vector3d& eye : plan.eyes_B) {
+        const ViewOutcome v = TakeView(t, &eye, plan.look_B, rng, next);
+        if (v == ViewOutcome::kUnreachable) continue;
+        taken = true;
+        std::ostringstream m;
+        m << "second look at surface " << plan.surface << " (" << plan.score << " of node " << plan.template_node
+          << "'s constraints) from (" << eye.x() << ", " << eye.y() << ", " << eye.z() << ")"
+          << (v == ViewOutcome::kLost ? ": lost" : "");
+        t.messages.push_back(m.str());
+        if (v == ViewOutcome::kLost) next = plan;  // the same plan again from its next eye
+        break;
+      }
+      if (!taken) {
+        t.messages.push_back("no planned next view was reachable");
+        break;
+      }
+    }
+    if (!scored) t.error = t.views == 0 ? "no view of the target was reachable beyond the sensor's minimum range" : "every view was lost (" + t.messages.back() + ")";
   } catch (const std::exception& e) {
     t.error = e.what();  // the simulation or a view failed: an outcome of this trial
   }

@@ -3,17 +3,21 @@
 // detection). Trial i draws from DerivedSeed(seed, i) alone: whether the target
 // is there, its placement and the views near the arm's home view. Each view is
 // rendered, passed through the sensor model and the injected faults, and the
-// real graph detector runs on it; a lost frame or a failed detection is
-// recorded and retried from a new view, up to `views` per trial. Success: the
+// real graph detector runs on it; a lost frame is recorded and retried from
+// a new view. A view that finds nothing is followed by a second look (planner/
+// next_view.h: the most promising surface of its scene graph from elsewhere)
+// while views remain, up to `views` per trial. Success: the
 // target found within 5 cm (scored against ground truth), or no detection when
 // it is absent.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "detector/graph/target_detector.h"
+#include "planner/next_view.h"
 #include "scenarios/experiments/detection_scenario.h"
 #include "scenarios/experiments/experiment.h"
 #include "scenarios/setup/target_dataset.h"
@@ -40,6 +44,9 @@ class DetectionExperiment final : public Experiment {
   std::unique_ptr<Experiment> At(const std::vector<ParameterValue>& point) const override;
 
   const DetectionScenario& scenario() const { return scenario_; }
+  // Called after each trial's placement, before its first view: a set-up of one's own (a test turns
+  // the cabinet so that the first view shows only its side). The trial's draws are unchanged.
+  void set_after_place(std::function<void(TargetScene&)> after_place) { after_place_ = std::move(after_place); }
   // Trial `index` in full (every view's message); RunTrial's outcome is DetectionOutcome of it.
   DetectionTrial RunDetectionTrial(int index);
   // Every trial in full, one progress line each, and their summary.
@@ -53,14 +60,18 @@ class DetectionExperiment final : public Experiment {
   // The template graph as YAML: the scenario's file or the shipped one, with the point's thresholds.
   std::string TemplateYaml() const;
   void Prepare();
-  // One view of a trial: false when it was lost (the reason appended to the trial's messages).
-  bool TakeView(DetectionTrial& trial, const Eigen::Vector3d& look, std::mt19937_64& rng);
+  enum class ViewOutcome { kUnreachable, kLost, kScored };
+  // One view of a trial from `eye` (nullptr: drawn near the arm's home view) towards `look`; lost: the
+  // reason appended to the trial's messages. A scored view that found nothing sets `next` (second look).
+  ViewOutcome TakeView(DetectionTrial& trial, const Eigen::Vector3d* eye, const Eigen::Vector3d& look, std::mt19937_64& rng,
+                       std::optional<planner::NextView>& next);
 
   DetectionScenario scenario_;
   sim::SensorNoiseOptions noise_;  // scenario_.noise
   std::vector<ParameterValue> template_point_;
   std::unique_ptr<detector::graph::TargetDetector> detector_;
   std::unique_ptr<TargetScene> scene_;
+  std::function<void(TargetScene&)> after_place_;
 };
 
 }  // namespace seeksim::scenarios

@@ -34,6 +34,27 @@ DetectionSummary RunDetectionTrials(const DetectionScenario& s, std::ostream& pr
   return DetectionExperiment(s).RunSummary(progress);
 }
 
+namespace {
+
+// How many views the true detections needed: the mean, and how many needed more than one (a second look).
+struct ViewsToDetect {
+  double mean = 0;
+  int detections = 0, after_first = 0;
+};
+ViewsToDetect CountViewsToDetect(const DetectionSummary& r) {
+  ViewsToDetect v;
+  for (const DetectionTrial& t : r.runs) {
+    if (!t.present || !t.success || t.views_to_detect == 0) continue;
+    ++v.detections;
+    v.after_first += t.views_to_detect > 1;
+    v.mean += t.views_to_detect;
+  }
+  if (v.detections > 0) v.mean /= v.detections;
+  return v;
+}
+
+}  // namespace
+
 std::string FormatDetectionSummary(const DetectionSummary& r, const DetectionScenario& s) {
   std::ostringstream os;
   os << s.name << ": " << r.score.trials << " trials (" << r.score.present << " with the " << s.target << "), " << s.width << "x"
@@ -50,6 +71,9 @@ std::string FormatDetectionSummary(const DetectionSummary& r, const DetectionSce
   row("views lost (frame, detector)", r.score.lost_views);
   row("views per trial, mean", r.score.snapshots_mean);
   row("views per trial, worst", r.score.snapshots_max);
+  const ViewsToDetect v = CountViewsToDetect(r);
+  row("views per true detection, mean", v.mean);
+  row("true detections after a 2nd look", v.after_first);
   row("position error mm, median", r.score.error_mm_median);
   row("position error mm, p95", r.score.error_mm_p95);
   row("wall s per trial", r.score.wall_s_per_trial);
@@ -60,15 +84,18 @@ nlohmann::json DetectionSummaryJson(const DetectionSummary& r, const DetectionSc
   nlohmann::json runs = nlohmann::json::array();
   for (const DetectionTrial& t : r.runs) {
     nlohmann::json j = {{"index", t.index}, {"present", t.present}, {"views", t.views}, {"lost_views", t.lost_views},
-                        {"detections", t.detections}, {"success", t.success}, {"messages", t.messages}};
+                        {"views_to_detect", t.views_to_detect}, {"detections", t.detections}, {"success", t.success},
+                        {"messages", t.messages}};
     if (t.success && t.present && t.error_mm) j["error_mm"] = *t.error_mm;
     if (!t.error.empty()) j["error"] = t.error;
     runs.push_back(j);
   }
+  const ViewsToDetect v = CountViewsToDetect(r);
   return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"scenario", s.name}, {"target", s.target},
           {"seed", s.seed}, {"trials", r.score.trials}, {"present_trials", r.score.present}, {"success_rate", r.score.success_rate},
           {"false_positives", r.score.false_positives}, {"missed", r.score.missed}, {"trial_errors", r.score.trial_errors},
           {"lost_views", r.score.lost_views}, {"views_mean", r.score.snapshots_mean}, {"views_max", r.score.snapshots_max},
+          {"views_per_detection_mean", v.mean}, {"detections_after_second_look", v.after_first}, {"second_look", s.second_look},
           {"error_mm_median", r.score.error_mm_median}, {"error_mm_p95", r.score.error_mm_p95},
           {"wall_s_per_trial", r.score.wall_s_per_trial}, {"runs", runs}};
 }

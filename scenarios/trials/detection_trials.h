@@ -19,7 +19,9 @@ struct DetectionTrial {
   bool present = false;
   int views = 0;                        // views taken (snapshots), including lost ones
   int lost_views = 0;
-  int detections = 0;
+  int looks = 0;                        // views scored (not lost)
+  int views_to_detect = 0;              // views taken when the first detection came; 0 = none
+  int detections = 0;                   // of the last scored view
   int false_positives = 0, missed = 0;  // of the view that was scored
   bool success = false;
   // A true detection's position error (drawer top centre, fingertip); none for a target described by

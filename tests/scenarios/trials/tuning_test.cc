@@ -50,6 +50,7 @@ TEST(TuningTest, SweepsAConstraintThresholdOfTheDrawerTemplate) {
   std::ostringstream log;
   DetectionScenario scenario = LoadDetectionScenario("drawer_detection");
   scenario.trials = 2;
+  scenario.second_look = false;  // one view per trial: a second look may see the whole cabinet front as one surface
   DetectionExperiment drawer(scenario);
   TuneOptions o;
   o.params = {ParseSweptParameter("front.size.width[0]=0.08,0.5", "--param"),
