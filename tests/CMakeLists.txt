@@ -81,6 +81,7 @@ seeksim_test(scenarios_interaction_session_test seeksim_interaction scenarios/in
 seeksim_test(scenarios_experiments_interaction_scenario_test seeksim_experiments scenarios/experiments/interaction_scenario_test.cc)
 seeksim_test(scenarios_setup_hand_trajectory_test seeksim_setup scenarios/setup/hand_trajectory_test.cc)
 seeksim_test(scenarios_setup_target_dataset_test seeksim_setup scenarios/setup/target_dataset_test.cc)
+seeksim_test(scenarios_setup_hand_rig_test seeksim_setup scenarios/setup/hand_rig_test.cc)
 seeksim_test(sim_yaml_fields_test seeksim_sim sim/yaml_fields_test.cc)
 seeksim_test(sim_json_fields_test seeksim_sim sim/json_fields_test.cc)
 seeksim_test(sim_files_test seeksim_sim sim/files_test.cc)

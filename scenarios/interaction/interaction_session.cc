@@ -193,6 +193,7 @@ class Session {
     Clock::time_point start = Clock::now();
     sim::RgbdFrame frame = renderer_.Render(world_, camera_, render_);
     render_ms_.push_back(MsSince(start));
+    const int hand_pixels = rig_.VisibleHandPixels(renderer_, camera_, frame);  // scoring only
     std::mt19937_64 noise_rng(rng_());
     sim::ApplySensorNoise(noise_, noise_rng, frame);
 
@@ -205,16 +206,21 @@ class Session {
     fsm.Update(t, ray);
     interact_ms_.push_back(MsSince(start));
     LogTransitions(fsm, logged_, log_);
-    Record(t, tracked, ray, truth, fsm);
+    Record(t, tracked, ray, truth, hand_pixels, fsm);
     if (!o_.out.empty() && (o_.write_frames || video_)) WriteFeedback(k, DrawFeedback(frame, fsm, ray, t));
   }
 
   // Scoring only: the frame's detection against the hand's truth.
   void Record(double t, const graph::TrackedPointing& tracked, const std::optional<planner::PointingRay>& ray,
-              const PointingTruth& truth, const planner::InteractionStateMachine& fsm) {
+              const PointingTruth& truth, int hand_pixels, const planner::InteractionStateMachine& fsm) {
     InteractionFrame f;
     f.time_s = t;
     f.detected = ray.has_value();
+    f.hand_pixels = hand_pixels;
+    if (hand_pixels >= kVisibleHandPixels * static_cast<double>(r_.width) * r_.height / (640.0 * 480.0)) {
+      ++r_.visible_frames;
+      r_.detected_in_visible += f.detected;
+    }
     f.tracking = tracked.tracking;
     f.state = static_cast<int>(fsm.state());
     if (fsm.pointed()) f.pointed = fsm.world().objects[*fsm.pointed()].name;
@@ -336,6 +342,10 @@ std::string FormatInteraction(const InteractionResult& r) {
                 "hand detected in %d of %zu frames; median fingertip error %.1f mm, direction error %.2f deg\n",
                 r.detected_frames, r.frames.size(), 1000 * r.median_fingertip_error_m, r.median_direction_error_deg);
   os << line;
+  std::snprintf(line, sizeof line, "hand in view (palm and finger >= %d pixels at 640x480) in %d frames, detected in %d of them (%.1f%%)\n",
+                kVisibleHandPixels, r.visible_frames, r.detected_in_visible,
+                r.visible_frames ? 100.0 * r.detected_in_visible / r.visible_frames : 0.0);
+  os << line;
   std::snprintf(line, sizeof line,
                 "rates (wall clock, medians): detection + interaction %.1f ms = %.1f fps; bare render %.1f ms = %.1f fps; "
                 "whole loop %.1f fps\n",
@@ -352,7 +362,8 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
   }
   nlohmann::json frames = nlohmann::json::array();
   for (const InteractionFrame& f : r.frames) {
-    frames.push_back({{"time_s", f.time_s}, {"detected", f.detected}, {"tracking", f.tracking}, {"state", f.state}, {"pointed", f.pointed},
+    frames.push_back({{"time_s", f.time_s}, {"detected", f.detected}, {"hand_pixels", f.hand_pixels}, {"tracking", f.tracking},
+                      {"state", f.state}, {"pointed", f.pointed},
                       {"fingertip_error_m", NumberOrNull(f.fingertip_error_m)},
                       {"direction_error_deg", NumberOrNull(f.direction_error_deg)}});
   }
@@ -390,6 +401,8 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
           {"interact_ms", r.interact_ms},
           {"render_ms", r.render_ms},
           {"detected_frames", r.detected_frames},
+          {"visible_frames", r.visible_frames},
+          {"detected_in_visible", r.detected_in_visible},
           {"median_fingertip_error_m", NumberOrNull(r.median_fingertip_error_m)},
           {"median_direction_error_deg", NumberOrNull(r.median_direction_error_deg)},
           {"frames", frames},

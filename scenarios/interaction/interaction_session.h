@@ -25,12 +25,16 @@ struct InteractionRunOptions {
   int width = 0, height = 0; // override the scenario's resolution; 0 = the scenario's
 };
 
+// A frame's hand is in view when its palm and finger show at least this many pixels at 640x480.
+constexpr int kVisibleHandPixels = 1500;
+
 struct InteractionFrame {
   double time_s = 0;
   bool detected = false;
   bool tracking = false;                // segmented in the region of interest around the last hand
   int state = 1;
   std::string pointed;                  // the object the ray points at, "" for none
+  int hand_pixels = 0;                  // pixels showing the palm or the finger (scoring only)
   double fingertip_error_m = NAN;       // detection vs ground truth (scoring only)
   double direction_error_deg = NAN;
 };
@@ -63,6 +67,9 @@ struct InteractionResult {
   double render_fps = 0;    // bare render rate
   double loop_fps = 0;      // the whole simulated loop with physics, rendering, drawing and writing
   int detected_frames = 0;
+  // Frames in which the palm and finger show at least kVisibleHandPixels (at 640x480; scaled with the
+  // image's area), and of those, the frames in which the hand was detected (scoring only).
+  int visible_frames = 0, detected_in_visible = 0;
   double median_fingertip_error_m = NAN, median_direction_error_deg = NAN;
   // Whether the session did what the scenario expects (the command, within 0.2 s of expected_time_s).
   bool passed = false;

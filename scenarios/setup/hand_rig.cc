@@ -91,4 +91,26 @@ bool HandRig::IsHandBody(int body) const {
   return false;
 }
 
+std::vector<int> HandRig::PalmAndFingerGeoms() const {
+  std::vector<int> geoms;
+  for (int g = 0; g < m_.ngeom; ++g) {
+    const int body = m_.geom_bodyid[g];
+    if (body != arm_body_ && IsHandBody(body)) geoms.push_back(g);
+  }
+  return geoms;
+}
+
+int HandRig::VisibleHandPixels(sim::Renderer& renderer, int camera, const sim::RgbdFrame& frame) const {
+  const cv::Rect all(0, 0, frame.depth.cols, frame.depth.rows);
+  cv::Mat depth;
+  const cv::Mat silhouette = renderer.RenderSilhouette(world_, camera, all.width, all.height, all, PalmAndFingerGeoms(), &depth);
+  int visible = 0;
+  for (int v = 0; v < all.height; ++v) {
+    for (int u = 0; u < all.width; ++u) {
+      visible += silhouette.at<unsigned char>(v, u) && std::abs(depth.at<float>(v, u) - frame.depth.at<float>(v, u)) < 0.01f;
+    }
+  }
+  return visible;
+}
+
 }  // namespace seeksim::scenarios

@@ -5,7 +5,10 @@
 // its ground truth goes to scoring only.
 
 #include <Eigen/Geometry>
+#include <vector>
 
+#include "sim/renderer.h"
+#include "sim/rgbd_frame.h"
 #include "sim/world.h"
 
 namespace seeksim::scenarios {
@@ -43,6 +46,11 @@ class HandRig {
   PointingTruth Truth() const;
   // Whether `body` is the forearm or one of its children.
   bool IsHandBody(int body) const;
+  // The hand's own geoms: the palm and the index finger (the bodies below the forearm), not the sleeve.
+  std::vector<int> PalmAndFingerGeoms() const;
+  // Scoring only: the pixels of `frame` (before the sensor model) that show the palm or the finger: its
+  // silhouette from `camera`, where nothing stands in front of it (within 1 cm of the frame's depth).
+  int VisibleHandPixels(sim::Renderer& renderer, int camera, const sim::RgbdFrame& frame) const;
 
  private:
   sim::World& world_;

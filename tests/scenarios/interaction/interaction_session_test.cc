@@ -42,6 +42,11 @@ TEST_F(InteractionSessionTest, HeatTheMugWithinATenthOfASecondOfTheScript) {
   EXPECT_EQ(r.world_model, "ground_truth");
   // Perception, scored against ground truth: most frames find the hand, and the ray is accurate.
   EXPECT_GT(r.detected_frames, static_cast<int>(0.8 * r.frames.size()));
+  // The hand is in full view throughout: every frame shows its palm and finger, and the hand is found
+  // in at least 90% of them (the goal for every shipped session).
+  EXPECT_EQ(r.visible_frames, static_cast<int>(r.frames.size()));
+  EXPECT_LE(r.detected_in_visible, r.detected_frames);
+  EXPECT_GE(r.detected_in_visible, 0.9 * r.visible_frames) << FormatInteraction(r);
   EXPECT_LT(r.median_fingertip_error_m, 0.02);
   EXPECT_LT(r.median_direction_error_deg, 5.0);
   // The dragged mug ended inside the microwave's area.
