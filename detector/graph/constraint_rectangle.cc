@@ -6,7 +6,11 @@
 //  - rectangularity: the convex hull of its outline in its own plane (metres, so an oblique view keeps
 //    the shape) over the smallest rectangle around that outline: 1 for a rectangle, 0.5 for a
 //    right triangle, pi/4 for a disc. A face with a corner hidden by something in front of it loses
-//    that corner here, so the box template asks only 0.75 and cannot tell a disc from a rectangle.
+//    that corner here, so the box template asks only 0.75, which a disc passes;
+//  - straight edges (optional, min_straight_edges): of the outline's free edge (its pixels beside
+//    neither the image's border nor an occluder), the share that lies within a tolerance (6% of the
+//    rectangle's short side, at least 1 cm) of the smallest rectangle's sides, in the plane: about 1
+//    for a rectangle however much of it is hidden or cut off, 0.57 for a disc or a cut disc.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -25,8 +29,11 @@ class RectangleConstraint final : public Constraint {
  public:
   RectangleConstraint(const YAML::Node& e, const std::string& w)
       : min_fill_(Number(e, "min_fill", w)), min_rectangularity_(Number(e, "min_rectangularity", w)),
+        min_straight_edges_(e["min_straight_edges"] ? Number(e, "min_straight_edges", w) : 0.0),
         occluder_distance_(Length(e, "occluder_distance", true, w)) {
-    CheckKeys(e, {"type", "min_fill", "min_rectangularity", "occluder_distance"}, w);
+    CheckKeys(e, {"type", "min_fill", "min_rectangularity", "min_straight_edges", "occluder_distance"}, w);
+    SEEKSIM_THROW_UNLESS(min_straight_edges_ >= 0 && min_straight_edges_ <= 1,
+                         w << ": field 'min_straight_edges' = " << ExactNumber(min_straight_edges_) << " must be in [0, 1]");
     for (const auto& [key, v] : {std::pair{"min_fill", min_fill_}, std::pair{"min_rectangularity", min_rectangularity_}}) {
       SEEKSIM_THROW_UNLESS(v > 0 && v <= 1, w << ": field '" << key << "' = " << ExactNumber(v) << " must be in (0, 1]");
     }
@@ -38,7 +45,8 @@ class RectangleConstraint final : public Constraint {
  protected:
   bool DoCheckNode(const SceneGraph& g, const SurfaceNode& n) const override {
     if (n.contour.size() < 8) return false;
-    return Rectangularity(g, n) >= min_rectangularity_ && Fill(g, n) >= min_fill_;
+    return Rectangularity(g, n) >= min_rectangularity_ && Fill(g, n) >= min_fill_ &&
+           (min_straight_edges_ <= 0 || StraightEdges(g, n) >= min_straight_edges_);
   }
 
  private:
@@ -57,6 +65,42 @@ class RectangleConstraint final : public Constraint {
     const cv::RotatedRect box = cv::minAreaRect(outline);
     const double rect = static_cast<double>(box.size.width) * box.size.height;
     return rect > 0 ? std::abs(cv::contourArea(hull)) / rect : 0;
+  }
+
+  double StraightEdges(const SceneGraph& g, const SurfaceNode& n) const {
+    const cv::Mat& points = g.points_B();
+    std::vector<cv::Point2f> outline, free;
+    for (const cv::Point& px : n.contour) {
+      if (px.x < 0 || px.y < 0 || px.x >= points.cols || px.y >= points.rows) continue;
+      const cv::Vec3f& p = points.at<cv::Vec3f>(px.y, px.x);
+      if (!std::isfinite(p[0])) continue;
+      const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - n.centroid_B;
+      const cv::Point2f q(static_cast<float>(d.dot(n.axis1_B)), static_cast<float>(d.dot(n.axis2_B)));
+      outline.push_back(q);
+      bool hidden = px.x == 0 || px.y == 0 || px.x == points.cols - 1 || px.y == points.rows - 1;
+      for (int dv = -1; dv <= 1 && !hidden; ++dv) {
+        for (int du = -1; du <= 1 && !hidden; ++du) hidden = Occludes(g, n, px.x + du, px.y + dv);
+      }
+      if (!hidden) free.push_back(q);
+    }
+    // Too little free edge to judge (a face seen mostly through its occluders): no objection.
+    if (outline.size() < 8 || free.size() < std::max<size_t>(8, outline.size() / 4)) return 1;
+    const cv::RotatedRect box = cv::minAreaRect(outline);
+    cv::Point2f corner[4];
+    box.points(corner);
+    // The rectangle's frame from its corners: axes along two adjacent sides, half-lengths a and b.
+    const Eigen::Vector2d o(box.center.x, box.center.y), side1(corner[1].x - corner[0].x, corner[1].y - corner[0].y),
+        side2(corner[2].x - corner[1].x, corner[2].y - corner[1].y);
+    const double a = 0.5 * side1.norm(), b = 0.5 * side2.norm();
+    if (a <= 0 || b <= 0) return 0;
+    const Eigen::Vector2d e1 = side1 / (2 * a), e2 = side2 / (2 * b);
+    const double tolerance = std::max(0.01, 0.06 * 2 * std::min(a, b));
+    size_t near = 0;
+    for (const cv::Point2f& q : free) {
+      const Eigen::Vector2d r = Eigen::Vector2d(q.x, q.y) - o;
+      near += std::min(std::abs(a - std::abs(r.dot(e1))), std::abs(b - std::abs(r.dot(e2)))) <= tolerance;
+    }
+    return static_cast<double>(near) / free.size();
   }
 
   double Fill(const SceneGraph& g, const SurfaceNode& n) const {
@@ -79,7 +123,7 @@ class RectangleConstraint final : public Constraint {
     return total > 0 ? static_cast<double>(filled) / total : 0;
   }
 
-  double min_fill_, min_rectangularity_, occluder_distance_;
+  double min_fill_, min_rectangularity_, min_straight_edges_, occluder_distance_;
 };
 
 }  // namespace

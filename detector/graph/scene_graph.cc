@@ -317,6 +317,13 @@ SceneGraph SceneGraph::FromParts(std::vector<SurfaceNode> nodes, const std::vect
     g.edges_[e.b * n + e.a] = SurfaceEdge{e.b, e.a, e.adjacent, e.shared_boundary};
   }
   g.points_B_ = points_B.empty() ? cv::Mat(1, 1, CV_32FC3, cv::Scalar::all(NAN)) : points_B;
+  // The labels from the nodes' pixels (those inside the points' grid), -1 elsewhere.
+  g.labels_ = cv::Mat(g.points_B_.size(), CV_32SC1, cv::Scalar(-1));
+  for (const SurfaceNode& node : g.nodes_) {
+    for (const cv::Point& p : node.pixels) {
+      if (p.x >= 0 && p.y >= 0 && p.x < g.labels_.cols && p.y < g.labels_.rows) g.labels_.at<int>(p) = node.id;
+    }
+  }
   g.built_ = feature::kAll;
   g.edges_built_ = true;
   g.ForgetFeatures();

@@ -74,7 +74,8 @@ class SceneGraph {
   static SceneGraph Build(const sim::SensorFrame& frame, const SegmentationOptions& options = {});
   // From given segment labels (tests, other segmenters).
   static SceneGraph FromLabels(const sim::SensorFrame& frame, const cv::Mat& labels, int count);
-  // From nodes and edges built by hand (tests); edges default to not adjacent.
+  // From nodes and edges built by hand (tests); edges default to not adjacent; the labels are the
+  // nodes' pixels on the grid of `points_B`.
   static SceneGraph FromParts(std::vector<SurfaceNode> nodes, const std::vector<SurfaceEdge>& edges,
                               cv::Mat points_B = cv::Mat());
 

@@ -134,7 +134,7 @@ SceneGraph MaskGraph(const cv::Mat& mask, double yaw) {
   }
   PrincipalExtents(n.points_B, n.centroid_B, n.axis1_B, n.axis2_B, n.normal_B, n.extent1, n.extent2, &n.centre_B);
   std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);  // dense, as the graph keeps it
   n.contour = contours.at(0);
   return SceneGraph::FromParts({n}, {}, points);
 }
@@ -145,6 +145,30 @@ cv::Mat HandMask(bool finger) {
   cv::rectangle(mask, cv::Rect(5, 10, 45, 40), cv::Scalar(255), cv::FILLED);
   if (finger) cv::rectangle(mask, cv::Rect(50, 10, 45, 10), cv::Scalar(255), cv::FILLED);
   return mask;
+}
+
+// A box's face from a disc: rectangularity (pi/4) lets the disc through, the straight edges do not;
+// a rectangle passes both, whole or cut off by the image's border.
+TEST(ConstraintTest, RectangleStraightEdgesTellADiscFromABoxFace) {
+  const auto rectangle = [](const std::string& extra) {
+    return MakeConstraint(YAML::Load("{type: rectangle, min_fill: 0.85, min_rectangularity: 0.75, occluder_distance: 0.01" +
+                                     extra + "}"), "test");
+  };
+  const std::unique_ptr<Constraint> loose = rectangle(""), straight = rectangle(", min_straight_edges: 0.8");
+  cv::Mat disc = cv::Mat::zeros(140, 140, CV_8UC1), cut_disc = cv::Mat::zeros(140, 100, CV_8UC1);
+  cv::circle(disc, {70, 70}, 60, cv::Scalar(255), cv::FILLED);     // 0.24 m across
+  cv::circle(cut_disc, {60, 70}, 60, cv::Scalar(255), cv::FILLED);  // cut by the right border
+  cv::Mat face = cv::Mat::zeros(140, 140, CV_8UC1), cut_face = cv::Mat::zeros(140, 100, CV_8UC1);
+  cv::rectangle(face, cv::Rect(20, 30, 100, 70), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(cut_face, cv::Rect(20, 30, 80, 70), cv::Scalar(255), cv::FILLED);
+  for (double yaw : {0.0, 0.6}) {
+    EXPECT_TRUE(loose->Check(MaskGraph(disc, yaw), 0)) << "yaw " << yaw;
+    EXPECT_FALSE(straight->Check(MaskGraph(disc, yaw), 0)) << "yaw " << yaw;
+    EXPECT_FALSE(straight->Check(MaskGraph(cut_disc, yaw), 0)) << "yaw " << yaw;
+    EXPECT_TRUE(straight->Check(MaskGraph(face, yaw), 0)) << "yaw " << yaw;
+    EXPECT_TRUE(straight->Check(MaskGraph(cut_face, yaw), 0)) << "yaw " << yaw;
+  }
+  EXPECT_THROW(rectangle(", min_straight_edges: 1.5"), Error);
 }
 
 constexpr const char* kHandShape = R"({type: hand_shape, min_overlap: 0.7, max_solidity: 0.85,
