@@ -12,6 +12,10 @@ void PointingTrackerOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(margin_px >= 0, "pointing tracker: margin_px = " << margin_px << " must be >= 0");
   SEEKSIM_THROW_UNLESS(arm_reach_m >= 0 && arm_reach_m < 5, "pointing tracker: arm_reach_m = " << arm_reach_m << " must be in [0, 5)");
   SEEKSIM_THROW_UNLESS(max_lost_frames >= 0, "pointing tracker: max_lost_frames = " << max_lost_frames << " must be >= 0");
+  SEEKSIM_THROW_UNLESS(retry_angular_threshold_deg >= 0 && retry_angular_threshold_deg < search.angular_threshold_deg,
+                       "pointing tracker: retry_angular_threshold_deg = " << retry_angular_threshold_deg
+                                                                          << " must be in [0, the segmentation's "
+                                                                          << search.angular_threshold_deg << ")");
 }
 
 PointingTracker::PointingTracker(TargetDetector detector, PointingTrackerOptions options)
@@ -31,9 +35,18 @@ TrackedPointing PointingTracker::Update(const sim::SensorFrame& frame) {
   out.roi = roi_ ? *roi_ : cv::Rect(0, 0, frame.width(), frame.height());
   SegmentationOptions segmentation = options_.search;
   if (out.tracking) segmentation.downsample = options_.track_downsample;
-  const SceneGraph g = SceneGraph::Build(out.tracking ? sim::CropFrame(frame, out.roi) : frame, segmentation);
+  const sim::SensorFrame region = out.tracking ? sim::CropFrame(frame, out.roi) : frame;
+  SceneGraph g = SceneGraph::Build(region, segmentation);
+  GraphDetections d = detector_.Detect(g);
+  if (d.pointing.empty() && out.tracking && options_.retry_angular_threshold_deg > 0) {
+    // A palm nearly in line with the sleeve grows into it at the usual angle: look once more, finer.
+    SegmentationOptions fine = segmentation;
+    fine.angular_threshold_deg = options_.retry_angular_threshold_deg;
+    g = SceneGraph::Build(region, fine);
+    d = detector_.Detect(g);
+    out.retried = true;
+  }
   out.surfaces = g.size();
-  const GraphDetections d = detector_.Detect(g);
   if (!d.pointing.empty()) {
     out.detection = d.pointing.front();
     // The next region: this detection's arm and hand, in full-resolution pixels, grown by the margin.

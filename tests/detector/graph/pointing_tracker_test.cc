@@ -65,6 +65,9 @@ TEST_F(PointingTrackerTest, BadOptionsAndEmptyFramesAreErrors) {
   PointingTracker tracker(TargetDetector::Load("pointing_hand"));
   EXPECT_THROW(tracker.Update(sim::RgbdFrame{}), Error);
   EXPECT_NO_THROW(PointingTrackerOptions{}.Validate());
+  PointingTrackerOptions coarse;
+  coarse.retry_angular_threshold_deg = coarse.search.angular_threshold_deg;  // a retry must be finer
+  EXPECT_THROW(coarse.Validate(), Error);
 }
 
 }  // namespace

@@ -70,6 +70,9 @@ TEST_F(InteractionSessionTest, PointingAtEmptySpaceForFiveSecondsSelectsNothing)
   EXPECT_FALSE(r.command.has_value());
   EXPECT_GE(r.frames.back().time_s, 5.0);
   EXPECT_GT(r.detected_frames, 0);  // the hand was seen: nothing was selected because nothing was pointed at
+  // Its palm nearly in line with the sleeve: found in 63 of 76 frames before the tracker's finer retry.
+  EXPECT_EQ(r.visible_frames, static_cast<int>(r.frames.size()));
+  EXPECT_GE(r.detected_in_visible, 0.9 * r.visible_frames) << FormatInteraction(r);
 }
 
 TEST_F(InteractionSessionTest, PointingAwayBeforeConfirmationReturnsToWaiting) {
