@@ -154,7 +154,7 @@ DetectionTrial DetectionExperiment::RunDetectionTrial(int index) {
           << "'s constraints) from (" << eye.x() << ", " << eye.y() << ", " << eye.z() << ")"
           << (v == ViewOutcome::kLost ? ": lost" : "");
         t.messages.push_back(m.str());
-        if (v == ViewOutcome::kLost) next = plan;  // the same plan again from its next eye
+        if (v == ViewOutcome::kLost) next = plan;  // lost: the same plan again, from its first reachable eye
         break;
       }
       if (!taken) {
