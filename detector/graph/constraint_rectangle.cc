@@ -45,8 +45,13 @@ class RectangleConstraint final : public Constraint {
  protected:
   bool DoCheckNode(const SceneGraph& g, const SurfaceNode& n) const override {
     if (n.contour.size() < 8) return false;
-    return Rectangularity(g, n) >= min_rectangularity_ && Fill(g, n) >= min_fill_ &&
-           (min_straight_edges_ <= 0 || StraightEdges(g, n) >= min_straight_edges_);
+    // The outline in the plane and the smallest rectangle around it, once for both measures.
+    std::vector<cv::Point> pixels;
+    const std::vector<cv::Point2f> outline = PlanarOutline(g, n, &pixels);
+    if (outline.size() < 8) return false;
+    const cv::RotatedRect box = cv::minAreaRect(outline);
+    return Rectangularity(outline, box) >= min_rectangularity_ && Fill(g, n) >= min_fill_ &&
+           (min_straight_edges_ <= 0 || StraightEdges(g, n, outline, pixels, box) >= min_straight_edges_);
   }
 
  private:
@@ -57,35 +62,28 @@ class RectangleConstraint final : public Constraint {
     return std::isfinite(p[0]) && (Eigen::Vector3d(p[0], p[1], p[2]) - n.centroid_B).dot(n.normal_B) > occluder_distance_;
   }
 
-  double Rectangularity(const SceneGraph& g, const SurfaceNode& n) const {
-    const std::vector<cv::Point2f> outline = PlanarOutline(g, n);
-    if (outline.size() < 8) return 0;
+  static double Rectangularity(const std::vector<cv::Point2f>& outline, const cv::RotatedRect& box) {
     std::vector<cv::Point2f> hull;
     cv::convexHull(outline, hull);
-    const cv::RotatedRect box = cv::minAreaRect(outline);
     const double rect = static_cast<double>(box.size.width) * box.size.height;
     return rect > 0 ? std::abs(cv::contourArea(hull)) / rect : 0;
   }
 
-  double StraightEdges(const SceneGraph& g, const SurfaceNode& n) const {
+  // `outline[i]` is the point of contour pixel `pixels[i]`; `box` the smallest rectangle around the outline.
+  double StraightEdges(const SceneGraph& g, const SurfaceNode& n, const std::vector<cv::Point2f>& outline,
+                       const std::vector<cv::Point>& pixels, const cv::RotatedRect& box) const {
     const cv::Mat& points = g.points_B();
-    std::vector<cv::Point2f> outline, free;
-    for (const cv::Point& px : n.contour) {
-      if (px.x < 0 || px.y < 0 || px.x >= points.cols || px.y >= points.rows) continue;
-      const cv::Vec3f& p = points.at<cv::Vec3f>(px.y, px.x);
-      if (!std::isfinite(p[0])) continue;
-      const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - n.centroid_B;
-      const cv::Point2f q(static_cast<float>(d.dot(n.axis1_B)), static_cast<float>(d.dot(n.axis2_B)));
-      outline.push_back(q);
+    std::vector<cv::Point2f> free;
+    for (size_t i = 0; i < outline.size(); ++i) {
+      const cv::Point& px = pixels[i];
       bool hidden = px.x == 0 || px.y == 0 || px.x == points.cols - 1 || px.y == points.rows - 1;
       for (int dv = -1; dv <= 1 && !hidden; ++dv) {
         for (int du = -1; du <= 1 && !hidden; ++du) hidden = Occludes(g, n, px.x + du, px.y + dv);
       }
-      if (!hidden) free.push_back(q);
+      if (!hidden) free.push_back(outline[i]);
     }
     // Too little free edge to judge (a face seen mostly through its occluders): no objection.
-    if (outline.size() < 8 || free.size() < std::max<size_t>(8, outline.size() / 4)) return 1;
-    const cv::RotatedRect box = cv::minAreaRect(outline);
+    if (free.size() < std::max<size_t>(8, outline.size() / 4)) return 1;
     cv::Point2f corner[4];
     box.points(corner);
     // The rectangle's frame from its corners: axes along two adjacent sides, half-lengths a and b.

@@ -35,8 +35,9 @@ HandShapeConstraint::HandShapeConstraint(const YAML::Node& e, const std::string&
   SEEKSIM_THROW_UNLESS(std::abs(cv::contourArea(outline_)) > 1e-6, w << ": field 'outline' encloses no area");
 }
 
-std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNode& node) {
+std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNode& node, std::vector<cv::Point>* pixels) {
   std::vector<cv::Point2f> out;
+  if (pixels) pixels->clear();
   const cv::Mat& points = graph.points_B();
   for (const cv::Point& px : node.contour) {
     if (px.x < 0 || px.y < 0 || px.x >= points.cols || px.y >= points.rows) continue;
@@ -44,6 +45,7 @@ std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNod
     if (!std::isfinite(p[0])) continue;
     const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - node.centroid_B;
     out.emplace_back(static_cast<float>(d.dot(node.axis1_B)), static_cast<float>(d.dot(node.axis2_B)));
+    if (pixels) pixels->push_back(px);
   }
   return out;
 }

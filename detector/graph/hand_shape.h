@@ -51,7 +51,9 @@ class HandShapeConstraint final : public Constraint {
 };
 
 // The surface's outer contour in its own plane: (along axis1, along axis2)
-// of each contour pixel's point, metres. Pixels without a point are skipped.
-std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNode& node);
+// of each contour pixel's point, metres. Pixels without a point are skipped;
+// `pixels`, when given, gets the contour pixel of each outline point.
+std::vector<cv::Point2f> PlanarOutline(const SceneGraph& graph, const SurfaceNode& node,
+                                       std::vector<cv::Point>* pixels = nullptr);
 
 }  // namespace seeksim::detector::graph

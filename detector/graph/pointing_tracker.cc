@@ -44,7 +44,6 @@ TrackedPointing PointingTracker::Update(const sim::SensorFrame& frame) {
     fine.angular_threshold_deg = options_.retry_angular_threshold_deg;
     g = SceneGraph::Build(region, fine);
     d = detector_.Detect(g);
-    out.retried = true;
   }
   out.surfaces = g.size();
   if (!d.pointing.empty()) {

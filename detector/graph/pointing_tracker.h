@@ -41,7 +41,6 @@ struct TrackedPointing {
   bool tracking = false;   // this frame was segmented inside `roi` (else: the whole frame searched)
   cv::Rect roi;            // full-resolution pixels of the segmented region
   int surfaces = 0;        // scene-graph nodes
-  bool retried = false;    // the region was segmented again, finer (retry_angular_threshold_deg)
 };
 
 class PointingTracker {
