@@ -82,6 +82,7 @@ std::vector<std::pair<const char*, double SensorNoiseOptions::*>> NoiseFields() 
           {"depth_sigma_quadratic", &SensorNoiseOptions::depth_sigma_quadratic},
           {"baseline", &SensorNoiseOptions::baseline},
           {"subpixel", &SensorNoiseOptions::subpixel},
+          {"lateral_length_px", &SensorNoiseOptions::lateral_length_px},
           {"edge_jump", &SensorNoiseOptions::edge_jump},
           {"edge_dropout", &SensorNoiseOptions::edge_dropout},
           {"grazing_start_deg", &SensorNoiseOptions::grazing_start_deg},
@@ -145,7 +146,7 @@ SensorNoiseOptions SensorNoiseOptions::FromName(const std::string& name) {
 
 bool SensorNoiseOptions::enabled() const {
   return min_range > 0 || max_range > 0 || depth_sigma_const > 0 || depth_sigma_quadratic > 0 ||
-         baseline > 0 || (edge_jump > 0 && edge_dropout > 0) || grazing_start_deg < 90 ||
+         baseline > 0 || lateral_length_px > 0 || (edge_jump > 0 && edge_dropout > 0) || grazing_start_deg < 90 ||
          random_dropout > 0 || color_sigma > 0;
 }
 
@@ -162,6 +163,8 @@ void SensorNoiseOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(finite_nonneg(baseline), "noise.baseline = " << baseline << " must be >= 0");
   SEEKSIM_THROW_UNLESS(std::isfinite(subpixel) && subpixel >= 1,
                        "noise.subpixel = " << subpixel << " must be >= 1");
+  SEEKSIM_THROW_UNLESS(finite_nonneg(lateral_length_px) && lateral_length_px <= 50,
+                       "noise.lateral_length_px = " << lateral_length_px << " must be in [0, 50]");
   SEEKSIM_THROW_UNLESS(finite_nonneg(edge_jump), "noise.edge_jump = " << edge_jump << " must be >= 0");
   SEEKSIM_THROW_UNLESS(probability(edge_dropout),
                        "noise.edge_dropout = " << edge_dropout << " must be in [0, 1]");
@@ -175,6 +178,64 @@ void SensorNoiseOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(finite_nonneg(color_sigma), "noise.color_sigma = " << color_sigma << " must be >= 0");
 }
 
+std::vector<double> LateralKernel(double length_px) {
+  if (!(length_px > 0)) return {1.0};
+  const int half = static_cast<int>(std::ceil(6 * length_px));
+  std::vector<double> h(2 * half + 1);
+  double sum = 0;
+  for (int n = -half; n <= half; ++n) sum += h[n + half] = std::exp(-std::abs(n) / length_px);
+  for (double& x : h) x /= sum;
+  return h;
+}
+
+double LateralCorrelation(const std::vector<double>& h, int d) {
+  double c = 0, c0 = 0;
+  for (size_t n = 0; n < h.size(); ++n) {
+    c0 += h[n] * h[n];
+    if (n + d < h.size()) c += h[n] * h[n + d];
+  }
+  return c / c0;
+}
+
+namespace {
+
+// One pass of the lateral smoothing along rows (or, transposed, columns): within each run of valid
+// pixels without an edge (clean depth jumping by more than `jump` relative), the two-sided
+// exponential average sum_m a^|n-m| z_m / sum_m a^|n-m|, by a forward and a backward recursion.
+void SmoothRuns(cv::Mat& depth, const cv::Mat& clean, double length_px, double jump) {
+  const double a = std::exp(-1.0 / length_px);
+  std::vector<double> fz, fw, bz, bw;
+  for (int v = 0; v < depth.rows; ++v) {
+    double* z = depth.ptr<double>(v);
+    const float* c = clean.ptr<float>(v);
+    for (int start = 0; start < depth.cols;) {
+      if (!std::isfinite(z[start])) {
+        ++start;
+        continue;
+      }
+      int end = start + 1;
+      while (end < depth.cols && std::isfinite(z[end]) &&
+             !(jump > 0 && std::abs(c[end] - c[end - 1]) > jump * std::min(c[end], c[end - 1]))) {
+        ++end;
+      }
+      const int n = end - start;
+      fz.assign(n, 0), fw.assign(n, 0), bz.assign(n, 0), bw.assign(n, 0);
+      for (int i = 0; i < n; ++i) {
+        fz[i] = z[start + i] + (i ? a * fz[i - 1] : 0);
+        fw[i] = 1 + (i ? a * fw[i - 1] : 0);
+      }
+      for (int i = n - 1; i >= 0; --i) {
+        bz[i] = z[start + i] + (i + 1 < n ? a * bz[i + 1] : 0);
+        bw[i] = 1 + (i + 1 < n ? a * bw[i + 1] : 0);
+      }
+      for (int i = 0; i < n; ++i) z[start + i] = (fz[i] + bz[i] - z[start + i]) / (fw[i] + bw[i] - 1);
+      start = end;
+    }
+  }
+}
+
+}  // namespace
+
 void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorFrame& frame) {
   o.Validate();
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() && frame.depth.type() == CV_32FC1,
@@ -184,9 +245,27 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
   std::normal_distribution<double> normal(0.0, 1.0);
   const CameraIntrinsics& k = frame.intrinsics;
   const double start = o.grazing_start_deg * M_PI / 180, end = o.grazing_end_deg * M_PI / 180;
+  // The smoothing averages the noise down by sum h^2 per axis; drawing it that much larger keeps
+  // each pixel's sigma at sigma(z) (away from a surface's edges).
+  const std::vector<double> kernel = LateralKernel(o.lateral_length_px);
+  double gain = 0;
+  for (double x : kernel) gain += x * x;
+  const double noise_scale = 1.0 / gain;
 
-  // Dropout decisions read the noiseless depth, so they are made on a copy.
+  auto quantize = [&](double noisy) {
+    if (o.baseline > 0 && noisy > 0) {
+      const double step = 1.0 / o.subpixel;
+      const double disparity = std::max(step, std::round(k.fx * o.baseline / noisy / step) * step);
+      noisy = k.fx * o.baseline / disparity;
+    }
+    return noisy > 0 ? static_cast<float>(noisy) : kNan;
+  };
+
+  // Dropout decisions read the noiseless depth, so they are made on a copy. With the lateral
+  // smoothing the noisy depth is kept (in double) until it is smoothed, then quantized.
   const cv::Mat clean = frame.depth.clone();
+  const bool smooth = o.lateral_length_px > 0;
+  cv::Mat noisy_depth(smooth ? frame.depth.size() : cv::Size(), CV_64FC1, cv::Scalar(NAN));
   for (int v = 0; v < h; ++v) {
     float* z = frame.depth.ptr<float>(v);
     for (int u = 0; u < w; ++u) {
@@ -207,13 +286,22 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
         z[u] = kNan;
         continue;
       }
-      double noisy = z0 + o.DepthSigma(z0) * normal(rng);
-      if (o.baseline > 0 && noisy > 0) {
-        const double step = 1.0 / o.subpixel;
-        const double disparity = std::max(step, std::round(k.fx * o.baseline / noisy / step) * step);
-        noisy = k.fx * o.baseline / disparity;
+      const double noisy = z0 + noise_scale * o.DepthSigma(z0) * normal(rng);
+      if (smooth) {
+        noisy_depth.at<double>(v, u) = noisy;
+      } else {
+        z[u] = quantize(noisy);
       }
-      z[u] = noisy > 0 ? static_cast<float>(noisy) : kNan;
+    }
+  }
+  if (smooth) {
+    SmoothRuns(noisy_depth, clean, o.lateral_length_px, o.edge_jump);
+    cv::Mat noisy_t = noisy_depth.t(), clean_t = clean.t();
+    SmoothRuns(noisy_t, clean_t, o.lateral_length_px, o.edge_jump);
+    noisy_depth = noisy_t.t();
+    for (int v = 0; v < h; ++v) {
+      float* z = frame.depth.ptr<float>(v);
+      for (int u = 0; u < w; ++u) z[u] = std::isfinite(noisy_depth.at<double>(v, u)) ? quantize(noisy_depth.at<double>(v, u)) : kNan;
     }
   }
 

@@ -5,6 +5,11 @@
 //  - dropout at depth discontinuities (the projector/camera baseline shadows
 //    the far side of an edge) and at grazing incidence;
 //  - axial Gaussian noise with sigma(z) = depth_sigma_const + depth_sigma_quadratic * z^2;
+//  - lateral smoothing (the block matching's window): the noisy depth is averaged with weights
+//    exp(-|du| / L) exp(-|dv| / L) over the pixels of its own surface (a run of valid pixels with no
+//    edge_jump between neighbours), L = lateral_length_px. It flattens small relief (a handle's bar)
+//    and correlates the noise as a real sensor's is; the noise drawn before it is scaled so that each
+//    pixel's sigma is still sigma(z);
 //  - disparity quantization: z is rounded to the depth of the nearest
 //    1/subpixel disparity step, disparity = fx * baseline / z;
 //  - random pixel dropout; Gaussian colour noise in 8-bit units.
@@ -27,6 +32,7 @@ struct SensorNoiseOptions {
   double depth_sigma_quadratic = 0.0;  // 1/m (sigma in m at z metres: c + q z^2)
   double baseline = 0.0;               // m, projector to IR camera; 0 = no quantization
   double subpixel = 8.0;               // disparity steps per pixel
+  double lateral_length_px = 0.0;      // decay length L of the lateral smoothing; 0 = off
   double edge_jump = 0.0;              // relative depth jump that marks an edge; 0 = off
   double edge_dropout = 0.0;           // probability an edge pixel is dropped
   double grazing_start_deg = 90.0;     // incidence where grazing dropout starts
@@ -61,6 +67,11 @@ struct SensorNoiseOptions {
   // The depth step of the disparity quantization at depth z for focal length fx (0 when off).
   double QuantizationStep(double z, double fx) const { return baseline > 0 ? z * z / (fx * baseline * subpixel) : 0; }
 };
+
+// The lateral smoothing's 1-D kernel exp(-|n| / L), |n| <= 6 L, normalized to sum 1 ({1} when L = 0).
+std::vector<double> LateralKernel(double length_px);
+// The correlation of the smoothed noise between pixels d apart along a row or column (1 at d = 0).
+double LateralCorrelation(const std::vector<double>& kernel, int d);
 
 // Applies the model in place. Throws if the options are invalid or the frame
 // has no depth image.

@@ -26,13 +26,21 @@ std::string Table(const NoiseFit& fit) {
   std::snprintf(line, sizeof line, "%d planes; sigma(z) = %.5f + %.5f z^2 m (shipped Xtion-like: 0 + 0.00150 z^2)\n", fit.planes,
                 fit.sigma_const, fit.sigma_quadratic);
   os << line;
-  std::snprintf(line, sizeof line, "%7s %8s %11s %11s %8s %11s %10s %10s\n", "z (m)", "points", "sigma (mm)", "fitted (mm)",
-                "fit/meas", "xtion (mm)", "step (mm)", "xtion step");
+  std::snprintf(line, sizeof line, "lateral smoothing L = %.2f px (shipped Xtion-like: 0); the fitted model's residuals within %.1f%% of the measured at every lag and depth\n",
+                fit.lateral_length_px, 100 * fit.residual_error);
+  os << line;
+  std::snprintf(line, sizeof line, "%7s %8s %11s %11s %8s %11s %10s %10s   %s\n", "z (m)", "points", "sigma (mm)", "fitted (mm)",
+                "fit/meas", "xtion (mm)", "step (mm)", "xtion step", "residual sigma (mm) measured/model at lags 1 2 3 4 px");
   os << line;
   for (const NoiseBin& b : fit.bins) {
-    std::snprintf(line, sizeof line, "%7.2f %8d %11.2f %11.2f %8.2f %11.2f %10.1f %10.1f\n", b.z, b.points, 1000 * b.sigma,
+    std::snprintf(line, sizeof line, "%7.2f %8d %11.2f %11.2f %8.2f %11.2f %10.1f %10.1f  ", b.z, b.points, 1000 * b.sigma,
                   1000 * b.fitted, b.fitted / b.sigma, 1000 * b.model, 1000 * b.step, 1000 * b.model_step);
     os << line;
+    for (size_t i = 0; i < b.lag_sigma.size(); ++i) {
+      std::snprintf(line, sizeof line, " %5.2f/%-5.2f", 1000 * b.lag_sigma[i], 1000 * b.model_lag_sigma[i]);
+      os << line;
+    }
+    os << "\n";
   }
   std::snprintf(line, sizeof line,
                 "largest fit error %.1f%%; depth edges %d, %.1f%% with a missing pixel: edge_dropout %.3f (shipped 0.6); subpixel %.2f (shipped 8)\n",
@@ -52,7 +60,7 @@ Verb AddFitNoiseVerb(CLI::App& parent) {
   c->add_option("--intrinsics", request->intrinsics, "intrinsics file of PNG frames");
   c->add_option("--depth-scale", request->depth_scale, "depth units per metre")->check(CLI::PositiveNumber);
   c->add_option("--out", request->out, "write the fitted sensor preset (YAML) for a scenario's sensor_noise field");
-  AddJsonOption(*c, *json, "write sigma_const, sigma_quadratic, bins, max_relative_error, edge_dropout as JSON");
+  AddJsonOption(*c, *json, "write sigma_const, sigma_quadratic, lateral_length_px, bins, max_relative_error, edge_dropout as JSON");
   return {c, [request, json] {
             std::vector<sim::SensorFrame> frames;
             for (const std::string& path : request->frames) {
@@ -69,7 +77,7 @@ Verb AddFitNoiseVerb(CLI::App& parent) {
             nlohmann::json bins = nlohmann::json::array();
             for (const NoiseBin& b : fit.bins) {
               bins.push_back({{"z_m", b.z}, {"points", b.points}, {"sigma_m", b.sigma}, {"fitted_m", b.fitted}, {"xtion_m", b.model},
-                              {"step_m", b.step}, {"xtion_step_m", b.model_step}});
+                              {"step_m", b.step}, {"xtion_step_m", b.model_step}, {"lag_sigma_m", b.lag_sigma}, {"model_lag_sigma_m", b.model_lag_sigma}});
             }
             const nlohmann::json j = {{"schema_version", 1},
                                       {"git_revision", kGitRevision},
@@ -81,6 +89,8 @@ Verb AddFitNoiseVerb(CLI::App& parent) {
                                       {"edge_gap_fraction", fit.edge_gap_fraction},
                                       {"edge_dropout", fit.fitted.edge_dropout},
                                       {"subpixel", fit.fitted.subpixel},
+                                      {"lateral_length_px", fit.lateral_length_px},
+                                      {"residual_error", fit.residual_error},
                                       {"bins", bins}};
             if (!request->out.empty()) {
               std::string from;

@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <map>
+#include <random>
 #include <tuple>
 #include <opencv2/imgproc.hpp>
 
@@ -15,7 +17,11 @@ namespace graph = detector::graph;
 
 namespace {
 
-constexpr int kSecondDifferenceStep = 2;  // pixels
+// The lags (pixels) of the second differences: with independent noise their variance is the same
+// at every lag; a sensor's lateral smoothing makes it grow with the lag.
+constexpr int kLags[] = {1, 2, 3, 4};
+constexpr int kLagCount = sizeof kLags / sizeof kLags[0];
+
 
 // The standard deviation of `v` without its outliers (a triple that straddles a plane's edge): the
 // central 96% first (quantized depth has no useful median absolute deviation), then clipped at 3.5
@@ -43,14 +49,15 @@ double RobustSigma(std::vector<double>& v) {
   return sigma;
 }
 
-// Median gap between neighbouring distinct values of `z` (m); 0 when fewer than 20 distinct values.
+// Median gap between neighbouring distinct values of `z` (m); 0 when fewer than 4 distinct values. A
+// bin of unquantized depth gives a gap near the float's resolution.
 double QuantizationStep(std::vector<double> z) {
   std::sort(z.begin(), z.end());
   std::vector<double> gaps;
   for (size_t i = 1; i < z.size(); ++i) {
     if (z[i] - z[i - 1] > 1e-6) gaps.push_back(z[i] - z[i - 1]);
   }
-  if (gaps.size() < 20) return 0;
+  if (gaps.size() < 3) return 0;
   std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
   return gaps[gaps.size() / 2];
 }
@@ -79,6 +86,122 @@ void FitSigma(const std::vector<NoiseBin>& bins, double& c, double& q) {
   if (q < 0) solve(true, false);
 }
 
+using LagResiduals = std::array<std::vector<double>, kLagCount>;
+
+// The second differences of inverse depth centred on pixel (r, c) at every lag, along its row and
+// its column, whose three pixels are valid and on the same plane (`same(r, c)`), in metres of depth
+// along the ray (z_plane is the plane's depth there). Returns whether any was taken.
+template <typename Same>
+bool AddLagResiduals(const cv::Mat& depth, int r, int c, double z_plane, Same same, LagResiduals& out) {
+  const float z = depth.at<float>(r, c);
+  bool any = false;
+  for (int i = 0; i < kLagCount; ++i) {
+    const int k = kLags[i];
+    for (const auto& [dr, dc] : {std::pair{0, k}, std::pair{k, 0}}) {
+      if (r - dr < 0 || c - dc < 0 || r + dr >= depth.rows || c + dc >= depth.cols) continue;
+      const float a = depth.at<float>(r - dr, c - dc), b = depth.at<float>(r + dr, c + dc);
+      if (!std::isfinite(a) || !std::isfinite(b) || !same(r - dr, c - dc) || !same(r + dr, c + dc)) continue;
+      out[i].push_back((1.0 / z - 0.5 * (1.0 / a + 1.0 / b)) * z_plane * z_plane / std::sqrt(1.5));
+      any = true;
+    }
+  }
+  return any;
+}
+
+// The residuals' sigma at every lag that the sensor model gives on a patch of a plane like the
+// bin's (its depth, its inverse depth's slope per pixel), with a per-pixel sigma `sigma` and lateral
+// smoothing `length`: the fit inverts the model by running it. The same seed for every call, so the
+// result changes smoothly with sigma and length.
+std::array<double, kLagCount> SimulatedLagSigmas(const NoiseBin& b, const sim::SensorNoiseOptions& quantization, double fx,
+                                                 double sigma, double length) {
+  constexpr int kPatch = 64;
+  sim::SensorFrame patch;
+  patch.intrinsics.width = patch.intrinsics.height = kPatch;
+  patch.intrinsics.fx = patch.intrinsics.fy = fx;
+  patch.intrinsics.cx = patch.intrinsics.cy = (kPatch - 1) / 2.0;
+  patch.depth.create(kPatch, kPatch, CV_32FC1);
+  cv::Mat truth(kPatch, kPatch, CV_64FC1);
+  for (int r = 0; r < kPatch; ++r) {
+    for (int c = 0; c < kPatch; ++c) {
+      const double w = 1 / b.z + b.slope_u * (c - kPatch / 2) + b.slope_v * (r - kPatch / 2);
+      truth.at<double>(r, c) = 1 / w;
+      patch.depth.at<float>(r, c) = static_cast<float>(1 / w);
+    }
+  }
+  sim::SensorNoiseOptions model;
+  model.depth_sigma_const = sigma;
+  model.lateral_length_px = length;
+  model.baseline = quantization.baseline;
+  model.subpixel = quantization.subpixel;
+  std::mt19937_64 rng(1);
+  sim::ApplySensorNoise(model, rng, patch);
+  LagResiduals residuals;
+  auto same = [](int, int) { return true; };
+  for (int r = 0; r < kPatch; ++r) {
+    for (int c = 0; c < kPatch; ++c) {
+      if (std::isfinite(patch.depth.at<float>(r, c))) AddLagResiduals(patch.depth, r, c, truth.at<double>(r, c), same, residuals);
+    }
+  }
+  std::array<double, kLagCount> sigmas{};
+  for (int i = 0; i < kLagCount; ++i) sigmas[i] = RobustSigma(residuals[i]);
+  return sigmas;
+}
+
+// For a lateral smoothing `length`, the bin's per-pixel sigma whose simulated residuals match the
+// measured ones on average over the lags (bisection in log sigma); returns the mean squared log misfit.
+double FitBinSigma(const NoiseBin& b, const sim::SensorNoiseOptions& quantization, double fx, double length, double& sigma) {
+  auto mean_log = [](const std::array<double, kLagCount>& s) {
+    double m = 0;
+    for (double x : s) m += std::log(std::max(x, 1e-9)) / kLagCount;
+    return m;
+  };
+  const double target = mean_log(b.lag_sigma);
+  double lo = std::log(b.lag_sigma[0] * 0.05), hi = std::log(b.lag_sigma[kLagCount - 1] * 4);
+  for (int round = 0; round < 12; ++round) {
+    const double mid = 0.5 * (lo + hi);
+    (mean_log(SimulatedLagSigmas(b, quantization, fx, std::exp(mid), length)) < target ? lo : hi) = mid;
+  }
+  sigma = std::exp(0.5 * (lo + hi));
+  const std::array<double, kLagCount> s = SimulatedLagSigmas(b, quantization, fx, sigma, length);
+  double err = 0;
+  for (int i = 0; i < kLagCount; ++i) err += std::pow(std::log(s[i] / b.lag_sigma[i]), 2) / kLagCount;
+  return err;
+}
+
+// The lateral smoothing's length L (0 to 6 px, in steps of 0.5 and then of 0.125 about the best) that
+// best explains how the residuals grow with the lag in every bin, then each bin's per-pixel sigma.
+void FitLateralSmoothing(NoiseFit& fit, const sim::SensorNoiseOptions& quantization) {
+  double best = INFINITY;
+  auto consider = [&](double length) {
+    double err = 0, weight = 0;
+    for (const NoiseBin& b : fit.bins) {
+      double sigma = 0;
+      const double w = std::min(b.points, 5000);
+      err += w * FitBinSigma(b, quantization, fit.fx, length, sigma);
+      weight += w;
+    }
+    if (err / weight < best) best = err / weight, fit.lateral_length_px = length;
+  };
+  for (int step = 0; step <= 12; ++step) consider(0.5 * step);
+  const double coarse = fit.lateral_length_px;
+  for (int step = -3; step <= 3; ++step) {
+    if (step != 0 && coarse + 0.125 * step >= 0) consider(coarse + 0.125 * step);
+  }
+  for (NoiseBin& b : fit.bins) FitBinSigma(b, quantization, fit.fx, fit.lateral_length_px, b.sigma);
+}
+
+// The residuals the fitted model (sigma(z), L, quantization) gives in each bin, and the worst relative
+// difference from the measured ones.
+void CheckResiduals(NoiseFit& fit, const sim::SensorNoiseOptions& quantization) {
+  fit.residual_error = 0;
+  for (NoiseBin& b : fit.bins) {
+    b.model_lag_sigma = SimulatedLagSigmas(b, quantization, fit.fx, b.fitted, fit.lateral_length_px);
+    for (int i = 0; i < kLagCount; ++i) {
+      fit.residual_error = std::max(fit.residual_error, std::abs(b.model_lag_sigma[i] - b.lag_sigma[i]) / b.lag_sigma[i]);
+    }
+  }
+}
+
 }  // namespace
 
 void NoiseFitOptions::Validate() const {
@@ -92,7 +215,9 @@ NoiseFit FitSensorNoise(const std::vector<sim::SensorFrame>& frames, const Noise
   o.Validate();
   SEEKSIM_THROW_UNLESS(!frames.empty(), "fit-noise: no frames");
   NoiseFit fit;
-  std::map<int, std::vector<double>> residuals, depths;  // by bin: depth errors along the ray; depths
+  std::map<int, LagResiduals> residuals;  // by bin and lag: depth errors along the ray
+  std::map<int, std::vector<double>> depths;              // by bin
+  std::map<int, std::array<double, 2>> slope_sum;         // by bin: |d(1/z)/du|, |d(1/z)/dv|
   std::map<int, double> z_sum;
   long jumps = 0, gapped = 0;
   for (const sim::SensorFrame& raw : frames) {
@@ -112,7 +237,7 @@ NoiseFit FitSensorNoise(const std::vector<sim::SensorFrame>& frames, const Noise
     const cv::Mat& depth = raw.depth;
     // Each large plane's pixels with its holes closed: the segmentation leaves out the pixels that
     // stray furthest from the plane, and the noise measured on what it kept alone would be too small.
-    const int ds = o.segmentation.downsample, k = kSecondDifferenceStep;
+    const int ds = o.segmentation.downsample;
     cv::Mat plane(g.labels().size(), CV_32SC1, cv::Scalar(-1));
     for (const graph::SurfaceNode& n : g.nodes()) {
       if (!large[n.id]) continue;
@@ -123,8 +248,8 @@ NoiseFit FitSensorNoise(const std::vector<sim::SensorFrame>& frames, const Noise
     }
     auto plane_at = [&](int r, int c) { return plane.at<int>(std::min(r / ds, plane.rows - 1), std::min(c / ds, plane.cols - 1)); };
     const sim::CameraIntrinsics& K = raw.intrinsics;
-    for (int r = k; r + k < depth.rows; ++r) {
-      for (int c = k; c + k < depth.cols; ++c) {
+    for (int r = 0; r < depth.rows; ++r) {
+      for (int c = 0; c < depth.cols; ++c) {
         const int l = plane_at(r, c);
         if (l < 0) continue;
         const float z = depth.at<float>(r, c);
@@ -135,15 +260,14 @@ NoiseFit FitSensorNoise(const std::vector<sim::SensorFrame>& frames, const Noise
         const Eigen::Vector3d ray((c - K.cx) / K.fx, (r - K.cy) / K.fy, 1.0);
         const double z_plane = n.normal_B.dot(n.centroid_B) / n.normal_B.dot(ray);
         if (!(z_plane > 0) || std::abs(z - z_plane) > 0.1 * z_plane) continue;  // an occluder, not the plane
-        for (const auto& [dr, dc] : {std::pair{0, k}, std::pair{k, 0}}) {
-          const float a = depth.at<float>(r - dr, c - dc), b = depth.at<float>(r + dr, c + dc);
-          if (!std::isfinite(a) || !std::isfinite(b) || plane_at(r - dr, c - dc) != l || plane_at(r + dr, c + dc) != l) continue;
-          const double e = (1.0 / z - 0.5 * (1.0 / a + 1.0 / b)) * z_plane * z_plane / std::sqrt(1.5);
-          const int bin = static_cast<int>(std::floor(z_plane / o.bin_width));
-          residuals[bin].push_back(e);
-          depths[bin].push_back(z);
-          z_sum[bin] += z_plane;
-        }
+        const int bin = static_cast<int>(std::floor(z_plane / o.bin_width));
+        if (!AddLagResiduals(depth, r, c, z_plane, [&](int rr, int cc) { return plane_at(rr, cc) == l; }, residuals[bin])) continue;
+        depths[bin].push_back(z);
+        z_sum[bin] += z_plane;
+        // The inverse depth's slope per pixel on this plane, w = n . ray / (n . centroid).
+        const double d = n.normal_B.dot(n.centroid_B);
+        slope_sum[bin][0] += std::abs(n.normal_B.x() / (K.fx * d));
+        slope_sum[bin][1] += std::abs(n.normal_B.y() / (K.fy * d));
       }
     }
     // Edge dropout along rows of the full-resolution depth.
@@ -163,37 +287,51 @@ NoiseFit FitSensorNoise(const std::vector<sim::SensorFrame>& frames, const Noise
       }
     }
   }
-  for (auto& [bin, r] : residuals) {
-    if (static_cast<int>(r.size()) < o.min_bin_points) continue;
+  for (auto& [bin, lags] : residuals) {
     NoiseBin b;
-    b.points = static_cast<int>(r.size());
+    b.points = static_cast<int>(depths[bin].size());
+    if (b.points < o.min_bin_points || static_cast<int>(lags[kLagCount - 1].size()) < o.min_bin_points / 4) continue;
     b.z = z_sum[bin] / b.points;
-    b.sigma = RobustSigma(r);
+    b.slope_u = slope_sum[bin][0] / b.points;
+    b.slope_v = slope_sum[bin][1] / b.points;
+    for (int i = 0; i < kLagCount; ++i) b.lag_sigma[i] = RobustSigma(lags[i]);
     b.model = o.base.DepthSigma(b.z);
     b.step = QuantizationStep(depths[bin]);
     b.model_step = o.base.QuantizationStep(b.z, fit.fx);
-    if (b.sigma > 0) fit.bins.push_back(b);
+    if (b.lag_sigma[1] > 0) fit.bins.push_back(b);
   }
   SEEKSIM_THROW_UNLESS(!fit.bins.empty(), "fit-noise: no depth bin holds " << o.min_bin_points << " points of large planes ("
                                                                          << fit.planes << " planes found); give frames with walls, a floor or a table");
-  FitSigma(fit.bins, fit.sigma_const, fit.sigma_quadratic);
   std::vector<double> subpixels;
-  for (NoiseBin& b : fit.bins) {
-    b.fitted = fit.sigma_const + fit.sigma_quadratic * b.z * b.z;
-    fit.max_relative_error = std::max(fit.max_relative_error, std::abs(b.fitted - b.sigma) / b.sigma);
+  for (const NoiseBin& b : fit.bins) {
     // A step resolved well above the file's own resolution (1 mm) says what the disparity step is.
     if (b.step > 0.002 && o.base.baseline > 0) subpixels.push_back(b.z * b.z / (fit.fx * o.base.baseline * b.step));
   }
-  fit.edges = static_cast<int>(jumps);
-  fit.edge_gap_fraction = jumps ? static_cast<double>(gapped) / jumps : 0;
   fit.fitted = o.base;
-  fit.fitted.depth_sigma_const = fit.sigma_const;
-  fit.fitted.depth_sigma_quadratic = fit.sigma_quadratic;
-  fit.fitted.edge_dropout = 1 - std::sqrt(std::max(0.0, 1 - fit.edge_gap_fraction));
   if (!subpixels.empty()) {
     std::nth_element(subpixels.begin(), subpixels.begin() + subpixels.size() / 2, subpixels.end());
     fit.fitted.subpixel = std::max(1.0, subpixels[subpixels.size() / 2]);
   }
+  // The frames are quantized when the median bin resolves a step of at least a fifth of the base
+  // model's (unquantized depth gives gaps near the float's resolution, thousands of times smaller).
+  sim::SensorNoiseOptions quantization;
+  std::vector<double> step_ratios;
+  for (const NoiseBin& b : fit.bins) step_ratios.push_back(b.model_step > 0 ? b.step / b.model_step : 0);
+  std::nth_element(step_ratios.begin(), step_ratios.begin() + step_ratios.size() / 2, step_ratios.end());
+  if (step_ratios[step_ratios.size() / 2] >= 0.2) quantization.baseline = o.base.baseline, quantization.subpixel = fit.fitted.subpixel;
+  FitLateralSmoothing(fit, quantization);
+  FitSigma(fit.bins, fit.sigma_const, fit.sigma_quadratic);
+  for (NoiseBin& b : fit.bins) {
+    b.fitted = fit.sigma_const + fit.sigma_quadratic * b.z * b.z;
+    fit.max_relative_error = std::max(fit.max_relative_error, std::abs(b.fitted - b.sigma) / b.sigma);
+  }
+  CheckResiduals(fit, quantization);
+  fit.edges = static_cast<int>(jumps);
+  fit.edge_gap_fraction = jumps ? static_cast<double>(gapped) / jumps : 0;
+  fit.fitted.depth_sigma_const = fit.sigma_const;
+  fit.fitted.lateral_length_px = fit.lateral_length_px;
+  fit.fitted.depth_sigma_quadratic = fit.sigma_quadratic;
+  fit.fitted.edge_dropout = 1 - std::sqrt(std::max(0.0, 1 - fit.edge_gap_fraction));
   return fit;
 }
 

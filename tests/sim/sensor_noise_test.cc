@@ -110,6 +110,69 @@ TEST_F(SensorNoiseTest, EdgesOfABoxLoseReturnsFlatRegionsKeepThem) {
   EXPECT_TRUE(std::isfinite(frame.depth.at<float>(10, 10)));
 }
 
+// The lateral smoothing keeps each pixel's sigma at sigma(z) and correlates neighbours by the
+// kernel's correlation (lag 1 and 4 along a row).
+TEST_F(SensorNoiseTest, LateralSmoothingKeepsSigmaAndCorrelatesNeighbours) {
+  SensorNoiseOptions o;
+  o.depth_sigma_const = 0.002;
+  o.lateral_length_px = 2.0;
+  RgbdFrame frame = FloorFrame(1.0);
+  const cv::Mat clean = frame.depth.clone();
+  std::mt19937_64 rng(3);
+  ApplySensorNoise(o, rng, frame);
+  const cv::Mat e = frame.depth - clean;
+  double sq = 0, lag1 = 0, lag4 = 0;
+  int n = 0;
+  for (int v = 20; v < e.rows - 20; ++v) {
+    for (int u = 20; u < e.cols - 20; ++u) {
+      const double x = e.at<float>(v, u);
+      sq += x * x, lag1 += x * e.at<float>(v, u + 1), lag4 += x * e.at<float>(v, u + 4), ++n;
+    }
+  }
+  EXPECT_NEAR(std::sqrt(sq / n), 0.002, 0.0002);
+  const std::vector<double> kernel = LateralKernel(2.0);
+  EXPECT_NEAR(lag1 / sq, LateralCorrelation(kernel, 1), 0.05);
+  EXPECT_NEAR(lag4 / sq, LateralCorrelation(kernel, 4), 0.05);
+  EXPECT_GT(LateralCorrelation(kernel, 1), 0.8);
+  EXPECT_DOUBLE_EQ(LateralCorrelation(LateralKernel(0), 1), 0.0);
+}
+
+// A bar 1.5 cm wide standing 2 cm off a floor 1.4 m below: the smoothing flattens its relief (as a
+// real sensor's does to a handle) but does not reach across the bar's edges into the floor beyond
+// them, nor across a depth jump.
+TEST_F(SensorNoiseTest, LateralSmoothingFlattensSmallRelief) {
+  World world = World::FromString(SceneXml(R"(<camera name="down" pos="0 0 1.4" fovy="45"/>
+      <geom type="box" pos="0 0 0.01" size="0.0075 0.1 0.01"/>
+      <geom type="box" pos="0.25 0 0.2" size="0.05 0.05 0.2"/>)"));
+  Renderer renderer(world);
+  const RgbdFrame clean = renderer.Render(world, "down");
+  auto relief = [&](double length, double* tower_edge) {
+    RgbdFrame f = clean;
+    f.depth = clean.depth.clone();
+    SensorNoiseOptions o;
+    o.lateral_length_px = length;
+    o.edge_jump = 0.03;
+    std::mt19937_64 rng(1);
+    ApplySensorNoise(o, rng, f);
+    // The bar's centre row: floor depth minus the bar's depth at its middle.
+    const int v = f.height() / 2, u = f.width() / 2;
+    if (tower_edge) {
+      // The tower's top, 1 m from the camera: the pixel just inside its far edge (x = 0.3 m, with the
+      // floor 0.4 m below beyond it) keeps its depth. (Its near edge meets its side face, which the
+      // camera sees and the smoothing rounds, as a real sensor rounds a convex corner.)
+      const Eigen::Vector2d p = *f.intrinsics.Project(Eigen::Vector3d(0.2985, 0.0, 1.0));
+      *tower_edge = f.depth.at<float>(static_cast<int>(p.y()), static_cast<int>(p.x()));
+    }
+    return f.depth.at<float>(v, u + 40) - f.depth.at<float>(v, u);
+  };
+  double edge_sharp = 0, edge_smooth = 0;
+  const double sharp = relief(0, &edge_sharp), smooth = relief(2.5, &edge_smooth);
+  EXPECT_NEAR(sharp, 0.02, 0.001);
+  EXPECT_LT(smooth, 0.8 * sharp);  // of a 6 px bar, L = 2.5 px keeps about 3/4
+  EXPECT_GT(smooth, 0.002);
+  EXPECT_NEAR(edge_smooth, edge_sharp, 1e-4);
+}
+
 TEST_F(SensorNoiseTest, SameSeedSameFrameOtherSeedOtherFrame) {
   const RgbdFrame clean = FloorFrame(1.2);
   auto noisy = [&](std::uint64_t seed) {

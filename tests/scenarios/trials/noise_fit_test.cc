@@ -17,18 +17,14 @@ using testing::SceneXml;
 
 class NoiseFitTest : public testing::MujocoTest {};
 
-// Walls at 1, 2 and 3 m, each filling a third of the view, with the Xtion-like noise of a known
-// sigma(z) (no quantization, which the second differences would see as noise too): the fit finds it.
-TEST_F(NoiseFitTest, RecoversTheSigmaOfARenderedSensor) {
+// Two frames of walls at 1, 2 and 3 m, each filling a third of the view, with the given noise.
+std::vector<sim::SensorFrame> RenderedWalls(const sim::SensorNoiseOptions& noise) {
   sim::World world = sim::World::FromString(SceneXml(R"(
     <geom name="near" type="box" pos="1 0.45 1" size="0.01 0.3 2" rgba="0.8 0.8 0.8 1"/>
     <geom name="middle" type="box" pos="2 0 1" size="0.01 0.4 2" rgba="0.8 0.8 0.8 1"/>
     <geom name="far" type="box" pos="3 -0.9 1" size="0.01 0.7 2" rgba="0.8 0.8 0.8 1"/>
     <camera name="eye" pos="0 0 1" xyaxes="0 -1 0 0 0 1" fovy="50"/>)"));
   sim::Renderer renderer(world);
-  sim::SensorNoiseOptions noise;
-  noise.depth_sigma_const = 0.0005;
-  noise.depth_sigma_quadratic = 0.0012;  // Kinect-like: 1.7 mm at 1 m, 11 mm at 3 m
   std::vector<sim::SensorFrame> frames;
   std::mt19937_64 rng(7);
   for (int i = 0; i < 2; ++i) {
@@ -36,15 +32,29 @@ TEST_F(NoiseFitTest, RecoversTheSigmaOfARenderedSensor) {
     sim::ApplySensorNoise(noise, rng, frame);
     frames.push_back(frame);
   }
+  return frames;
+}
+
+NoiseFit FitWalls(const sim::SensorNoiseOptions& noise) {
   NoiseFitOptions o;
   o.segmentation.max_curvature = 0.03;
-  const NoiseFit fit = FitSensorNoise(frames, o);
+  return FitSensorNoise(RenderedWalls(noise), o);
+}
+
+// Independent noise of a known sigma(z), no quantization: the fit finds sigma(z) and no smoothing.
+TEST_F(NoiseFitTest, RecoversTheSigmaOfARenderedSensor) {
+  sim::SensorNoiseOptions noise;
+  noise.depth_sigma_const = 0.0005;
+  noise.depth_sigma_quadratic = 0.0012;  // Kinect-like: 1.7 mm at 1 m, 11 mm at 3 m
+  const NoiseFit fit = FitWalls(noise);
   ASSERT_GE(fit.bins.size(), 3u);
   for (const NoiseBin& b : fit.bins) {
     EXPECT_NEAR(b.sigma, noise.DepthSigma(b.z), 0.1 * noise.DepthSigma(b.z)) << "at z " << b.z;
   }
   EXPECT_LT(fit.max_relative_error, 0.1);
   EXPECT_NEAR(fit.sigma_quadratic, 0.0012, 0.0001);
+  EXPECT_LT(fit.lateral_length_px, 0.3);
+  EXPECT_LT(fit.residual_error, 0.1);
   // The preset it writes loads back as the same model.
   const sim::SensorNoiseOptions back = [&] {
     const std::string path = ::testing::TempDir() + "/fitted_noise.yaml";
@@ -53,6 +63,30 @@ TEST_F(NoiseFitTest, RecoversTheSigmaOfARenderedSensor) {
   }();
   EXPECT_DOUBLE_EQ(back.depth_sigma_quadratic, fit.fitted.depth_sigma_quadratic);
   EXPECT_DOUBLE_EQ(back.edge_dropout, fit.fitted.edge_dropout);
+  EXPECT_DOUBLE_EQ(back.lateral_length_px, fit.fitted.lateral_length_px);
+}
+
+// The Xtion-like quantization and a lateral smoothing of 2 px, as the real Kinects measured have
+// (1.4-1.9 px): the fit finds the smoothing's length and the per-pixel sigma under both.
+TEST_F(NoiseFitTest, RecoversTheLateralSmoothingOfAQuantizedSensor) {
+  sim::SensorNoiseOptions noise;
+  noise.depth_sigma_quadratic = 0.0015;
+  noise.baseline = 0.075;
+  noise.subpixel = 8;
+  noise.lateral_length_px = 2.0;
+  const NoiseFit fit = FitWalls(noise);
+  ASSERT_GE(fit.bins.size(), 3u);
+  EXPECT_NEAR(fit.lateral_length_px, 2.0, 0.3);
+  // The walls' bins within 10%; the floor's small bins (a few hundred to a few thousand points,
+  // seen at a grazing slope) within 25%.
+  for (const NoiseBin& b : fit.bins) {
+    const double tolerance = b.points >= 20000 ? 0.1 : 0.25;
+    EXPECT_NEAR(b.sigma, noise.DepthSigma(b.z), tolerance * noise.DepthSigma(b.z)) << "at z " << b.z << ", " << b.points << " points";
+  }
+  EXPECT_NEAR(fit.sigma_quadratic, 0.0015, 0.0002);
+  // The worst bin and lag (a small floor bin) within 25%: the estimator's own scatter there.
+  EXPECT_LT(fit.residual_error, 0.25);
+  EXPECT_NEAR(fit.fitted.subpixel, 8, 1);
 }
 
 TEST_F(NoiseFitTest, AFrameWithoutLargePlanesIsRefused) {
