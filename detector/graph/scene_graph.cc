@@ -114,9 +114,18 @@ SceneGraph SceneGraph::Build(const sim::SensorFrame& full, const SegmentationOpt
   const double seg_ms = MsSince(t0);
   const auto t1 = std::chrono::steady_clock::now();
   SceneGraph g = FromLabels(frame, segments.labels, segments.count);
+  g.AttachFullFrame(full, options.downsample);
   g.segmentation_ms = seg_ms;
   g.build_ms = MsSince(t1);
   return g;
+}
+
+void SceneGraph::AttachFullFrame(const sim::SensorFrame& full, int step) {
+  SEEKSIM_THROW_UNLESS(step >= 1 && full.depth.cols >= labels_.cols * step - (step - 1) && full.depth.rows >= labels_.rows * step - (step - 1),
+                       "SceneGraph: a full frame of " << full.depth.cols << "x" << full.depth.rows << " does not fit a grid of "
+                                                      << labels_.cols << "x" << labels_.rows << " at step " << step);
+  full_frame_ = full;
+  grid_step_ = step;
 }
 
 SceneGraph SceneGraph::FromLabels(const sim::SensorFrame& frame, const cv::Mat& labels, int count) {
@@ -124,6 +133,7 @@ SceneGraph SceneGraph::FromLabels(const sim::SensorFrame& frame, const cv::Mat& 
                        "SceneGraph: labels must be int32 of the frame's size");
   SceneGraph g;
   g.labels_ = labels.clone();
+  g.full_frame_ = frame;
   g.X_BC_ = frame.X_BC;
   g.fx_ = frame.intrinsics.fx;
   const int w = frame.depth.cols, h = frame.depth.rows;

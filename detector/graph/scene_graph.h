@@ -94,6 +94,13 @@ class SceneGraph {
   // The frame's points in the base frame (organized, NaN invalid) for constraints that look around a surface.
   const cv::Mat& points_B() const { return points_B_; }
   const cv::Mat& labels() const { return labels_; }
+  // The frame at its own resolution (colour, intrinsics, pose) for constraints that look at colour,
+  // and how many of its pixels one grid pixel spans: Build keeps the frame it was given;
+  // FromLabels the grid's frame (step 1) unless AttachFullFrame gives the full one. Empty images
+  // for graphs built FromParts.
+  const sim::SensorFrame& full_frame() const { return full_frame_; }
+  int grid_step() const { return grid_step_; }
+  void AttachFullFrame(const sim::SensorFrame& full, int step);
   double segmentation_ms = 0;   // time of SegmentPlanes
   double build_ms = 0;          // time of the lazy graph's own work (points, pixel lists), no feature
 
@@ -109,6 +116,8 @@ class SceneGraph {
   mutable std::vector<cv::Mat> band_;          // per node: pixels within Reach of it (on BandBox)
   mutable FeatureCounts counts_;
   cv::Mat points_B_;                           // CV_32FC3
+  sim::SensorFrame full_frame_;                // images shared with the caller's frame
+  int grid_step_ = 1;
   cv::Mat labels_;
   Eigen::Isometry3d X_BC_ = Eigen::Isometry3d::Identity();
   double fx_ = 1;

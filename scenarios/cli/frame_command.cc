@@ -1,11 +1,14 @@
 #include "scenarios/cli/frame_command.h"
 
+#include "detector/graph/has_handle.h"
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "detector/graph/has_handle.h"
 #include "detector/graph/target_detector.h"
 #include "detector/graph/up_direction.h"
 #include "scenarios/cli/detect_command.h"
@@ -81,6 +84,7 @@ PreparedFrame Prepare(const FrameRequest& r) {
   small.X_BC = p.frame.X_BC;
   const auto t1 = std::chrono::steady_clock::now();
   p.graph = graph::SceneGraph::FromLabels(small, planes.labels, planes.count);
+  p.graph.AttachFullFrame(p.frame, ds);
   p.graph.segmentation_ms = segmentation_ms;
   p.graph.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   p.segments = FullResolutionSegments(p.graph.labels(), p.frame.depth.size(), ds);
@@ -178,6 +182,33 @@ FrameReport RunSegmentFrame(const FrameRequest& r) {
   return report;
 }
 
+// Every handle that the target's has_handle constraints find on the detected objects' surfaces
+// (a door holds two, a front of several doors more), as found: full-resolution pixel (by colour) or
+// grid pixel (by depth), base-frame position, length and width.
+nlohmann::json HandlesJson(const graph::TargetTemplates& target, const graph::SceneGraph& g, const graph::GraphDetections& d,
+                           std::ostream& table) {
+  nlohmann::json handles = nlohmann::json::array();
+  for (const std::vector<int>& object : d.objects) {
+    for (int s : object) {
+      for (const graph::TemplateConstraint& c : target.constraints) {
+        const auto* has_handle = dynamic_cast<const graph::HasHandleConstraint*>(c.constraint.get());
+        if (!has_handle) continue;
+        for (const graph::FoundHandle& h : has_handle->FindHandles(g, g.node(s))) {
+          handles.push_back({{"surface", s},
+                             {"constraint", c.name},
+                             {"pixel", {h.pixel.x, h.pixel.y}},
+                             {"position_B", sim::VectorJson(h.centre_B)},
+                             {"length_m", h.length},
+                             {"width_m", h.width}});
+          table << "handle on surface " << s << " (" << c.name << ") at pixel (" << Fixed(h.pixel.x, 0) << ", " << Fixed(h.pixel.y, 0)
+                << "), " << Fixed(h.length) << " x " << Fixed(h.width) << " m\n";
+        }
+      }
+    }
+  }
+  return handles;
+}
+
 FrameReport RunDetectFrame(const FrameRequest& r) {
   SEEKSIM_THROW_UNLESS(!r.target.empty(), "detect --frame: give --target NAME or a template file");
   graph::TargetDetector detector = graph::TargetDetector::Load(r.target, r.order_file);
@@ -197,6 +228,7 @@ FrameReport RunDetectFrame(const FrameRequest& r) {
   report.json = CommonJson(r, p);
   report.json.update(DetectionsJson(d));
   report.json["constraints_left_out"] = dropped;
+  report.json["handles"] = HandlesJson(detector.target(), p.graph, d, os);
   if (!p.captured.labels.empty()) {
     std::vector<cv::Mat> masks;
     for (const graph::DrawerDetection& x : d.drawers) masks.push_back(DetectionMask(p, {x.top, x.front}));

@@ -117,6 +117,47 @@ TEST_F(HasHandleTest, FindsABarInFrontOfABoardAndNothingOnABareOne) {
   }
 }
 
+// A white door 3 m away (a Kinect's depth step there is 2-4 cm) with, flush on it, a dark vertical
+// bar (a handle, 12 x 2 cm), a dashed dark line from its top to its foot (a gap between doors, whose
+// contrast comes and goes) and a dark panel 28 cm tall (the darker side of a step along its edge):
+// by colour the bar alone is a handle; by depth nothing is.
+TEST_F(HasHandleTest, ByColourFindsAFlushBarAloneOnADoor) {
+  sim::World world = sim::World::FromString(testing::SceneXml(R"(
+    <geom type="box" pos="3.01 0 0.8" size="0.01 0.5 0.7" rgba="0.9 0.9 0.9 1"/>
+    <geom type="box" pos="2.998 0.15 0.8" size="0.002 0.01 0.06" rgba="0.3 0.3 0.3 1"/>
+    <geom type="box" pos="2.998 -0.1 0.20" size="0.002 0.004 0.075" rgba="0.3 0.3 0.3 1"/>
+    <geom type="box" pos="2.998 -0.1 0.40" size="0.002 0.004 0.075" rgba="0.3 0.3 0.3 1"/>
+    <geom type="box" pos="2.998 -0.1 0.60" size="0.002 0.004 0.075" rgba="0.3 0.3 0.3 1"/>
+    <geom type="box" pos="2.998 -0.1 0.80" size="0.002 0.004 0.075" rgba="0.3 0.3 0.3 1"/>
+    <geom type="box" pos="2.998 -0.1 1.00" size="0.002 0.004 0.075" rgba="0.3 0.3 0.3 1"/>
+    <geom type="box" pos="2.998 -0.1 1.20" size="0.002 0.004 0.075" rgba="0.3 0.3 0.3 1"/>
+    <geom type="box" pos="2.998 -0.1 1.40" size="0.002 0.004 0.075" rgba="0.3 0.3 0.3 1"/>
+    <geom type="box" pos="2.998 -0.35 0.8" size="0.002 0.1 0.14" rgba="0.4 0.4 0.4 1"/>
+    <camera name="eye" pos="0 0 0.8" xyaxes="0 -1 0 0 0 1" fovy="45"/>)"));
+  sim::Renderer renderer(world);
+  const SceneGraph g = SceneGraph::Build(renderer.Render(world, "eye"));
+  int door = -1;
+  for (const SurfaceNode& n : g.nodes()) {
+    if (std::abs(n.normal_B.x()) > 0.9 && n.extent1 > 1.0) door = n.id;
+  }
+  ASSERT_GE(door, 0) << "the door was not segmented";
+  const HasHandleConstraint colour(YAML::Load("{type: has_handle, by: colour, length: [0.06, 0.35], max_width: 0.04, margin: 0.02}"), "test");
+  const std::vector<FoundHandle> found = colour.FindHandles(g, g.node(door));
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_LT((found[0].centre_B - Eigen::Vector3d(3.0, 0.15, 0.8)).norm(), 0.02);
+  EXPECT_NEAR(found[0].length, 0.12, 0.02);
+  // Only horizontal bars: none.
+  const HasHandleConstraint horizontal(
+      YAML::Load("{type: has_handle, by: colour, length: [0.06, 0.35], max_width: 0.04, margin: 0.02, direction: horizontal}"), "test");
+  EXPECT_TRUE(horizontal.FindHandles(g, g.node(door)).empty());
+  const HasHandleConstraint depth(
+      YAML::Load("{type: has_handle, offset: [0.015, 0.07], length: [0.06, 0.35], max_width: 0.05, margin: 0.02, min_points: 10}"), "test");
+  EXPECT_FALSE(depth.FindHandle(g, g.node(door)).has_value());
+  // Fields of the other mode are refused.
+  EXPECT_THROW(HasHandleConstraint(YAML::Load("{type: has_handle, by: colour, length: [0.06, 0.35], max_width: 0.04, margin: 0.02, min_points: 10}"), "test"), Error);
+  EXPECT_THROW(HasHandleConstraint(YAML::Load("{type: has_handle, by: smell, length: [0.06, 0.35], max_width: 0.04, margin: 0.02}"), "test"), Error);
+}
+
 // A flat surface drawn as a mask at 2 mm per pixel, lying on the plane z = 0.1 of the base frame turned by
 // `yaw`: the graph (with organized points) and its one node, built as SceneGraph::FromLabels would.
 SceneGraph MaskGraph(const cv::Mat& mask, double yaw) {

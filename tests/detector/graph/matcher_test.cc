@@ -138,7 +138,7 @@ TEST(TemplateGraphTest, ErrorsNameTheFileAndField) {
     TemplatePath("drawer");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("unknown target 'drawer' (shipped: box, handle_drawer, microwave, pointing_hand"));
+    EXPECT_THAT(e.what(), HasSubstr("unknown target 'drawer' (shipped: box, cupboard_door, handle_drawer, microwave, pointing_hand"));
   }
   try {
     TargetTemplates::Load("/no/such/template.yaml");

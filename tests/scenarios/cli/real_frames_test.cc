@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "sim/json_fields.h"
@@ -74,6 +76,43 @@ TEST(RealFrames, NoPointingHandWhereNoOneIsPointing) {
     EXPECT_EQ(j.value("detections", nlohmann::json::array()).size(), 0u) << f.name;
     // Without a robot's base frame the location constraints are left out, and the JSON says so.
     EXPECT_EQ(j.value("constraints_left_out", nlohmann::json::array()).size(), 2u) << f.name;
+  }
+}
+
+// The office's cupboard handles, marked by hand on office1_rgb.png (full-resolution pixels): the
+// upper cupboards' pair (one behind a clothes hanger), the middle pair, a small one at the left
+// door's top, the tall left door's faint pair, the right wardrobe's pair. Other handles in view (the
+// room door's lever, the desk pedestal's drawers) count as true if found, not as missed.
+constexpr double kCupboardHandles[][2] = {{507, 59}, {517, 52}, {432, 132}, {438, 129}, {398, 149}, {434, 289}, {542, 316}, {560, 321}};
+constexpr double kOtherHandles[][2] = {{269, 272}, {87, 423}, {86, 433}, {87, 442}, {85, 452}};
+
+// 3-4 m away a Kinect's depth steps hide a bar's relief; cupboard_door finds the handles by colour.
+// Every handle it finds is a handle, half the cupboards' handles are found, on both fronts, and no
+// other real frame (no cupboard in view) gives any.
+TEST(RealFrames, CupboardHandlesAreFoundByColour) {
+  SEEKSIM_REAL_FRAMES_OR_SKIP(real);
+  const nlohmann::json j = RunJson("detect", "--target cupboard_door --frame " + real + "/pcl_office1/office1.pcd", "cupboards");
+  const nlohmann::json handles = j.value("handles", nlohmann::json::array());
+  std::set<int> found, surfaces;
+  for (const nlohmann::json& h : handles) {
+    const double u = h["pixel"][0], v = h["pixel"][1];
+    auto near = [&](const double (&p)[2]) { return std::hypot(p[0] - u, p[1] - v) <= 6; };
+    bool labelled = false;
+    for (size_t i = 0; i < std::size(kCupboardHandles); ++i) {
+      if (!near(kCupboardHandles[i])) continue;
+      labelled = true;
+      found.insert(static_cast<int>(i));
+      surfaces.insert(h.value("surface", -1));
+    }
+    for (const auto& p : kOtherHandles) labelled = labelled || near(p);
+    EXPECT_TRUE(labelled) << "a handle where there is none: " << h.dump();
+  }
+  EXPECT_GE(found.size(), 4u) << handles.dump();
+  EXPECT_GE(surfaces.size(), 2u) << handles.dump();
+  for (const RealFrame& f : kFrames) {
+    if (std::string(f.name) == "office") continue;
+    const nlohmann::json other = RunJson("detect", "--target cupboard_door --frame " + real + "/" + f.args, std::string(f.name) + "_door");
+    EXPECT_EQ(other.value("handles", nlohmann::json::array()).size(), 0u) << f.name;
   }
 }
 
