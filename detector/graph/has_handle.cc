@@ -108,6 +108,10 @@ std::vector<FoundHandle> HasHandleConstraint::ByDepth(const SceneGraph& g, const
 namespace seeksim::detector::graph {
 namespace {
 
+// How far off its surface's plane a handle found by colour may stand (its median point): a bar's
+// standoff (up to 7 cm) and the depth's noise and steps 4 m away.
+constexpr double kMaxStandoff = 0.12;
+
 // Where the ray through full-resolution pixel `px` meets the surface's plane, in the camera frame;
 // nullopt when it runs (nearly) along the plane or behind the camera.
 std::optional<Eigen::Vector3d> OnPlane(const sim::CameraIntrinsics& K, const Eigen::Vector3d& normal_C, double offset_C,
@@ -126,7 +130,7 @@ std::vector<FoundHandle> HasHandleConstraint::ByColour(const SceneGraph& g, cons
   std::vector<FoundHandle> found;
   const sim::SensorFrame& F = g.full_frame();
   const int step = g.grid_step();
-  if (F.rgb.empty() || n.pixels.empty()) return found;
+  if (F.rgb.empty() || F.depth.empty() || n.pixels.empty()) return found;
   // The surface's plane in the camera frame, and its depth at its centroid.
   const Eigen::Isometry3d X_CB = F.X_BC.inverse();
   const Eigen::Vector3d normal_C = X_CB.linear() * n.normal_B, centroid_C = X_CB * n.centroid_B;
@@ -156,11 +160,14 @@ std::vector<FoundHandle> HasHandleConstraint::ByColour(const SceneGraph& g, cons
   const int window = std::clamp(2 * static_cast<int>(1.5 * max_width_ * px_per_m) + 1, 7, 31);
   cv::Mat background;
   cv::medianBlur(grey, background, window);
+  auto darker = [&](int x, int y, double fraction) {  // by `fraction` of the contrast asked for
+    const double bg = background.at<unsigned char>(y, x);
+    return bg - grey.at<unsigned char>(y, x) > fraction * std::max(min_contrast_ * bg, 8.0);
+  };
   cv::Mat dark = cv::Mat::zeros(grey.size(), CV_8UC1);
   for (int v = 0; v < grey.rows; ++v) {
     for (int u = 0; u < grey.cols; ++u) {
-      const double bg = background.at<unsigned char>(v, u), l = grey.at<unsigned char>(v, u);
-      if (bg - l > std::max(min_contrast_ * bg, 8.0)) dark.at<unsigned char>(v, u) = 255;
+      if (darker(u, v, 1.0)) dark.at<unsigned char>(v, u) = 255;
     }
   }
   const double cos20 = std::cos(20 * M_PI / 180), sin20 = std::sin(20 * M_PI / 180);
@@ -173,8 +180,7 @@ std::vector<FoundHandle> HasHandleConstraint::ByColour(const SceneGraph& g, cons
   auto is_dark = [&](const cv::Point2d& p, double fraction) {  // -1: off the surface
     const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
     if (x < 0 || y < 0 || x >= grey.cols || y >= grey.rows || !inside.at<unsigned char>(y, x)) return -1;
-    const double bg = background.at<unsigned char>(y, x);
-    return bg - grey.at<unsigned char>(y, x) > fraction * std::max(min_contrast_ * bg, 8.0) ? 1 : 0;
+    return darker(x, y, fraction) ? 1 : 0;
   };
   // A bar's pieces (a handle's feet, its shine) are joined along the direction it runs in, so
   // vertical and horizontal bars are looked for apart: a pair of vertical handles side by side stays
@@ -212,7 +218,12 @@ std::vector<FoundHandle> HasHandleConstraint::ByColour(const SceneGraph& g, cons
         lo = std::min(lo, d.dot(axis)), hi = std::max(hi, d.dot(axis));
         lo2 = std::min(lo2, d.dot(across)), hi2 = std::max(hi2, d.dot(across));
       }
-      const double length_px = hi - lo + 1, width_px = hi2 - lo2 + 1;
+      // Its width is that of its middle cross-sections (the median over its length), not of its
+      // feet: a bar handle stands on two mounts that widen its ends.
+      std::vector<int> section(static_cast<size_t>(std::lround(hi - lo)) + 1, 0);
+      for (const cv::Point& p : blob) ++section[static_cast<size_t>(std::lround((cv::Point2d(p) - mean).dot(axis) - lo))];
+      std::nth_element(section.begin(), section.begin() + section.size() / 2, section.end());
+      const double length_px = hi - lo + 1, width_px = std::max(1, section[section.size() / 2]);
       if (length_px < 3 * width_px) continue;
       // Measured on the plane: the rays through its ends and its middle meet it.
       const auto a = OnPlane(F.intrinsics, normal_C, offset_C, offset + mean + axis * lo);
@@ -223,6 +234,19 @@ std::vector<FoundHandle> HasHandleConstraint::ByColour(const SceneGraph& g, cons
       if (!internal::In(length, length_) || width > max_width_) continue;
       const double vertical = std::abs((F.X_BC.linear() * (*b - *a)).normalized().z());
       if (vertical_bars ? vertical < cos20 : vertical > sin20) continue;
+      // On the surface: a handle stands a few centimetres off its door (whatever the depth's steps),
+      // a chair's dark post in front of a wall half a metre or more.
+      std::vector<double> standoff;
+      for (const cv::Point& p : blob) {
+        const float z = F.depth.at<float>(box.y + p.y, box.x + p.x);
+        if (!std::isfinite(z)) continue;
+        const Eigen::Vector3d q = F.intrinsics.Backproject(box.x + p.x, box.y + p.y, z);
+        standoff.push_back(offset_C - normal_C.dot(q));
+      }
+      // Most of it must have depth: what has none is nearer than the sensor's range or a hole.
+      if (standoff.size() < blob.size() / 2) continue;
+      std::nth_element(standoff.begin(), standoff.begin() + standoff.size() / 2, standoff.end());
+      if (std::abs(standoff[standoff.size() / 2]) > kMaxStandoff) continue;
       // Darker than the door on both sides along most of its length: the darker side of a step (a
       // frame's edge, a shadow's) is not.
       int flanked = 0, along = 0;

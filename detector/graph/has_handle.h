@@ -7,11 +7,13 @@
 //    `length`, width at most `max_width`, at least `min_points` points;
 //  - by colour (`by: colour`): a bar darker than the surface around it (by `min_contrast` of the
 //    local median brightness), on the full-resolution image inside the surface (`margin` in from its
-//    outline), measured on the surface's plane: length in `length`, width at most `max_width`, at
-//    least 3 times longer than wide, along `direction` (vertical, horizontal or any, within 20 deg),
-//    and alone: the line it lies on does not go on past its ends (a gap between doors, a frame's
-//    edge or a shadow line does). Bar handles 3-4 m away, whose 2-4 cm of relief a Kinect's depth
-//    steps hide, are found this way.
+//    outline), measured on the surface's plane: length in `length`, width (its middle cross-sections',
+//    not its feet's) at most `max_width`, at least 3 times longer than wide, along `direction`
+//    (vertical, horizontal or any, within 20 deg); on the surface by depth (most of it with depth,
+//    its median within 12 cm of the plane); darker than the surface on both its sides (the darker
+//    side of a step is not); and alone: the line it lies on does not go on past its ends (a gap
+//    between doors, a frame's edge does). Bar handles 3-4 m away, whose 2-4 cm of relief a Kinect's
+//    depth steps hide, are found this way.
 
 #include <optional>
 #include <vector>

@@ -22,7 +22,6 @@ namespace {
 constexpr int kLags[] = {1, 2, 3, 4};
 constexpr int kLagCount = sizeof kLags / sizeof kLags[0];
 
-
 // The standard deviation of `v` without its outliers (a triple that straddles a plane's edge): the
 // central 96% first (quantized depth has no useful median absolute deviation), then clipped at 3.5
 // sigma until it settles.

@@ -119,8 +119,8 @@ TEST_F(HasHandleTest, FindsABarInFrontOfABoardAndNothingOnABareOne) {
 
 // A white door 3 m away (a Kinect's depth step there is 2-4 cm) with, flush on it, a dark vertical
 // bar (a handle, 12 x 2 cm), a dashed dark line from its top to its foot (a gap between doors, whose
-// contrast comes and goes) and a dark panel 28 cm tall (the darker side of a step along its edge):
-// by colour the bar alone is a handle; by depth nothing is.
+// contrast comes and goes), a dark panel 28 cm tall (the darker side of a step along its edge) and a
+// dark post 60 cm in front of it: by colour the bar alone is a handle; by depth nothing is.
 TEST_F(HasHandleTest, ByColourFindsAFlushBarAloneOnADoor) {
   sim::World world = sim::World::FromString(testing::SceneXml(R"(
     <geom type="box" pos="3.01 0 0.8" size="0.01 0.5 0.7" rgba="0.9 0.9 0.9 1"/>
@@ -133,6 +133,7 @@ TEST_F(HasHandleTest, ByColourFindsAFlushBarAloneOnADoor) {
     <geom type="box" pos="2.998 -0.1 1.20" size="0.002 0.004 0.075" rgba="0.3 0.3 0.3 1"/>
     <geom type="box" pos="2.998 -0.1 1.40" size="0.002 0.004 0.075" rgba="0.3 0.3 0.3 1"/>
     <geom type="box" pos="2.998 -0.35 0.8" size="0.002 0.1 0.14" rgba="0.4 0.4 0.4 1"/>
+    <geom type="cylinder" fromto="2.4 0.32 0.7 2.4 0.32 0.86" size="0.012" rgba="0.3 0.3 0.3 1"/>
     <camera name="eye" pos="0 0 0.8" xyaxes="0 -1 0 0 0 1" fovy="45"/>)"));
   sim::Renderer renderer(world);
   const SceneGraph g = SceneGraph::Build(renderer.Render(world, "eye"));

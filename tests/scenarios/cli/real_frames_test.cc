@@ -83,11 +83,11 @@ TEST(RealFrames, NoPointingHandWhereNoOneIsPointing) {
 // upper cupboards' pair (one behind a clothes hanger), the middle pair, a small one at the left
 // door's top, the tall left door's faint pair, the right wardrobe's pair. Other handles in view (the
 // room door's lever, the desk pedestal's drawers) count as true if found, not as missed.
-constexpr double kCupboardHandles[][2] = {{507, 59}, {517, 52}, {432, 132}, {438, 129}, {398, 149}, {434, 289}, {542, 316}, {560, 321}};
+constexpr double kCupboardHandles[][2] = {{507, 59}, {517, 52}, {432, 132}, {438, 129}, {398, 149}, {434, 286}, {542, 316}, {560, 321}};
 constexpr double kOtherHandles[][2] = {{269, 272}, {87, 423}, {86, 433}, {87, 442}, {85, 452}};
 
 // 3-4 m away a Kinect's depth steps hide a bar's relief; cupboard_door finds the handles by colour.
-// Every handle it finds is a handle, half the cupboards' handles are found, on both fronts, and no
+// Every handle it finds is a handle, 5 of the cupboards' 8 handles are found, on both fronts, and no
 // other real frame (no cupboard in view) gives any.
 TEST(RealFrames, CupboardHandlesAreFoundByColour) {
   SEEKSIM_REAL_FRAMES_OR_SKIP(real);
@@ -107,7 +107,7 @@ TEST(RealFrames, CupboardHandlesAreFoundByColour) {
     for (const auto& p : kOtherHandles) labelled = labelled || near(p);
     EXPECT_TRUE(labelled) << "a handle where there is none: " << h.dump();
   }
-  EXPECT_GE(found.size(), 4u) << handles.dump();
+  EXPECT_GE(found.size(), 5u) << handles.dump();
   EXPECT_GE(surfaces.size(), 2u) << handles.dump();
   for (const RealFrame& f : kFrames) {
     if (std::string(f.name) == "office") continue;
