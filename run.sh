@@ -67,14 +67,14 @@ build_sanitized() {
 # the sanitizers in shorter tests: the green-box test model (250 s; the model cache keys on the
 # executable, so the sanitized build trains its own) with the closed loops that need it, the CPT
 # counts over a dataset (117 s), a green-box experiment's trials (109 s), the CLI's interaction
-# session (87 s) and its benchmark (23 s), and three loops over every real frame (24-27 s). Training stays sanitized in GreenBoxTrainingTest.SamplesAre*,
+# session (87 s) and its benchmark (23 s), and four loops over every real frame or sensor (24-27 s). Training stays sanitized in GreenBoxTrainingTest.SamplesAre*,
 # the search in the region-search and fusion-detector tests, the session in InteractionSessionTest.Writes*.
 SANITIZE_SKIP='InteractionSessionTest\.(HeatTheMug|SeededHandJitter|AnObjectDragged|PointingAtEmptySpace|PointingAway)'
 SANITIZE_SKIP+='|TuningTest\.OneAndTwoWorkersGiveTheSameCsv|DatasetGenerationTest\.SurvivesTwentyFiveKills'
 SANITIZE_SKIP+='|^slurm_array_test$|GreenBoxTrainingTest\.TheCacheTrainsOnceAndKeysOnTheOptions'
 SANITIZE_SKIP+='|^GreenBoxTestModel\.|^GreenBoxClosedLoopTest\.|DatasetTrainingTest\.CptCountsOverADataset'
 SANITIZE_SKIP+='|GreenBoxExperimentTest\.EachTrialStandsAlone|CliTest\.InteractPrintsTheTransitions|CliTest\.BenchInteractPrints'
-SANITIZE_SKIP+='|RealFrames\.(SegmentationCovers|NoPointingHand|CupboardHandles)'  # 24-27 s: every real frame through the CLI; the other RealFrames tests read each kind
+SANITIZE_SKIP+='|RealFrames\.(SegmentationCovers|NoPointingHand|CupboardHandles|FittedNoise)'  # 24-27 s: every real frame (or sensor) through the CLI; the other RealFrames tests read each kind
 # Two more process-orchestration tests (a dataset by two local workers, 15 s; their quiet mode, 13 s),
 # whose writer and merge run sanitized in the shard, resume and full-disk tests.
 SANITIZE_SKIP+='|DatasetGenerationTest\.(TwoWorkersWriteTheSameBytesAsOne|QuietWorkersPrintNothing)'

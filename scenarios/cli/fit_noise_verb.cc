@@ -26,8 +26,11 @@ std::string Table(const NoiseFit& fit) {
   std::snprintf(line, sizeof line, "%d planes; sigma(z) = %.5f + %.5f z^2 m (shipped Xtion-like: 0 + 0.00150 z^2)\n", fit.planes,
                 fit.sigma_const, fit.sigma_quadratic);
   os << line;
-  std::snprintf(line, sizeof line, "lateral smoothing L = %.2f px (shipped Xtion-like: 0); the fitted model's residuals within %.1f%% of the measured at every lag and depth\n",
-                fit.lateral_length_px, 100 * fit.residual_error);
+  std::snprintf(line, sizeof line,
+                "lateral smoothing L = %.2f px (shipped Xtion-like: 0); the fitted model's residuals within %.1f%% of the measured at every lag "
+                "and depth (at lags 1, 2, 3, 4 px: %.1f, %.1f, %.1f, %.1f%%)\n",
+                fit.lateral_length_px, 100 * fit.residual_error, 100 * fit.residual_error_by_lag[0], 100 * fit.residual_error_by_lag[1],
+                100 * fit.residual_error_by_lag[2], 100 * fit.residual_error_by_lag[3]);
   os << line;
   std::snprintf(line, sizeof line, "%7s %8s %11s %11s %8s %11s %10s %10s   %s\n", "z (m)", "points", "sigma (mm)", "fitted (mm)",
                 "fit/meas", "xtion (mm)", "step (mm)", "xtion step", "residual sigma (mm) measured/model at lags 1 2 3 4 px");
@@ -91,6 +94,7 @@ Verb AddFitNoiseVerb(CLI::App& parent) {
                                       {"subpixel", fit.fitted.subpixel},
                                       {"lateral_length_px", fit.lateral_length_px},
                                       {"residual_error", fit.residual_error},
+                                      {"residual_error_by_lag", fit.residual_error_by_lag},
                                       {"bins", bins}};
             if (!request->out.empty()) {
               std::string from;

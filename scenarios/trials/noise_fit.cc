@@ -196,7 +196,9 @@ void CheckResiduals(NoiseFit& fit, const sim::SensorNoiseOptions& quantization) 
   for (NoiseBin& b : fit.bins) {
     b.model_lag_sigma = SimulatedLagSigmas(b, quantization, fit.fx, b.fitted, fit.lateral_length_px);
     for (int i = 0; i < kLagCount; ++i) {
-      fit.residual_error = std::max(fit.residual_error, std::abs(b.model_lag_sigma[i] - b.lag_sigma[i]) / b.lag_sigma[i]);
+      const double error = std::abs(b.model_lag_sigma[i] - b.lag_sigma[i]) / b.lag_sigma[i];
+      fit.residual_error_by_lag[i] = std::max(fit.residual_error_by_lag[i], error);
+      fit.residual_error = std::max(fit.residual_error, error);
     }
   }
 }

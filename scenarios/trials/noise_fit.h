@@ -63,6 +63,7 @@ struct NoiseFit {
   double max_relative_error = 0;  // max over bins of |fitted - sigma| / sigma
   double lateral_length_px = 0;   // the fitted lateral smoothing's length L
   double residual_error = 0;      // max over bins and lags of |model's - measured residual sigma| / measured
+  std::array<double, 4> residual_error_by_lag{};  // the same at each lag (1, 2, 3, 4 px), max over bins
   double edge_gap_fraction = 0;   // f above
   int edges = 0;
   double fx = 0;                  // the frames' mean focal length

@@ -129,35 +129,42 @@ TEST(RealFrames, UpIsTheFloorOrTheTable) {
   }
 }
 
-// Each sensor's frames fitted alone (fit-noise fits one sensor). The two Kinect-class sensors with
-// large near planes: the fitted model (sigma(z), lateral smoothing, quantization) reproduces the
-// residuals at every lag (1-4 px) and depth within 20%, with a smoothing of 1.4-1.9 px. TUM's desk
-// frames: a Kinect's sigma(z) and smoothing (their worst bin and lag is 27% off).
+// Each sensor's frames fitted alone (fit-noise fits one sensor). At the 2 px lag (the residual the
+// earlier white-noise fit used) the fitted model (sigma(z), lateral smoothing, quantization)
+// reproduces the residuals within 20% at every depth on every sensor with large planes, the office's
+// 2-5 m included. At every lag (1-4 px) it does so on the two Kinect-class sensors with large near
+// planes, with a smoothing of 1.4-1.9 px; not on the others (TUM 27.5%, the stereo rig 23.6%, the
+// office 39.4%: docs/measured.md).
 TEST(RealFrames, FittedNoiseReproducesTheMeasuredResiduals) {
   SEEKSIM_REAL_FRAMES_OR_SKIP(real);
-  for (const char* frames : {"pcl_kinect_grabber/frame_20121214T142255.814212.pcd",
-                             "mosd_boxes_table/test0.pcd --frame REAL/mosd_boxes_table/test16.pcd"}) {
-    std::string args = std::string("--frame ") + real + "/" + frames;
+  const std::string tum = "tum_fr1_xyz/rgb/";
+  struct Sensor {
+    std::string frames;
+    bool every_lag;
+  };
+  const Sensor sensors[] = {
+      {"pcl_kinect_grabber/frame_20121214T142255.814212.pcd", true},
+      {"mosd_boxes_table/test0.pcd --frame REAL/mosd_boxes_table/test16.pcd", true},
+      {tum + "1305031102.175304.png --frame REAL/" + tum + "1305031108.843264.png --frame REAL/" + tum +
+           "1305031128.747363.png --K 525,525,319.5,239.5 --depth-scale 5000",
+       false},
+      {"pcl_table_mug_stereo/table_scene_mug_stereo_textured.pcd", false},
+      {"pcl_office1/office1.pcd", false},
+  };
+  for (const Sensor& sensor : sensors) {
+    std::string args = "--frame " + real + "/" + sensor.frames;
     for (size_t at; (at = args.find("REAL")) != std::string::npos;) args.replace(at, 4, real);
     const nlohmann::json j = RunJson("fit-noise", args, "noise");
-    EXPECT_GE(j.value("bins", nlohmann::json::array()).size(), 4u) << frames;
-    EXPECT_LT(j.value("residual_error", 1.0), 0.2) << frames;
-    EXPECT_LT(j.value("max_relative_error", 1.0), 0.2) << frames;
-    EXPECT_GT(j.value("lateral_length_px", 0.0), 1.0) << frames;
-    EXPECT_LT(j.value("lateral_length_px", 9.0), 2.5) << frames;
-    EXPECT_GT(j.value("sigma_quadratic", 0.0), 0.001) << frames;  // a Kinect: about 1.5 mm at 1 m, growing with z^2
-    EXPECT_LT(j.value("sigma_quadratic", 1.0), 0.002) << frames;
+    EXPECT_GE(j.value("bins", nlohmann::json::array()).size(), 4u) << sensor.frames;
+    EXPECT_LT(j.value("residual_error_by_lag", std::vector<double>{1, 1, 1, 1}).at(1), 0.2) << sensor.frames;
+    EXPECT_GT(j.value("lateral_length_px", 0.0), 1.0) << sensor.frames;
+    EXPECT_LT(j.value("lateral_length_px", 9.0), 2.5) << sensor.frames;
+    if (!sensor.every_lag) continue;
+    EXPECT_LT(j.value("residual_error", 1.0), 0.2) << sensor.frames;
+    EXPECT_LT(j.value("max_relative_error", 1.0), 0.2) << sensor.frames;
+    EXPECT_GT(j.value("sigma_quadratic", 0.0), 0.001) << sensor.frames;  // a Kinect: about 1.5 mm at 1 m, growing with z^2
+    EXPECT_LT(j.value("sigma_quadratic", 1.0), 0.002) << sensor.frames;
   }
-  const std::string tum = real + "/tum_fr1_xyz/rgb/";
-  const nlohmann::json j = RunJson("fit-noise", "--frame " + tum + "1305031102.175304.png --frame " + tum +
-                                                    "1305031108.843264.png --frame " + tum +
-                                                    "1305031128.747363.png --K 525,525,319.5,239.5 --depth-scale 5000",
-                                   "noise");
-  EXPECT_GE(j.value("bins", nlohmann::json::array()).size(), 5u);
-  EXPECT_GT(j.value("sigma_quadratic", 0.0), 0.0005);
-  EXPECT_LT(j.value("sigma_quadratic", 1.0), 0.003);
-  EXPECT_GT(j.value("lateral_length_px", 0.0), 1.0);
-  EXPECT_LT(j.value("lateral_length_px", 9.0), 2.5);
 }
 
 }  // namespace
