@@ -1,7 +1,5 @@
 #include "scenarios/cli/frame_command.h"
 
-#include "detector/graph/has_handle.h"
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

@@ -171,22 +171,22 @@ double FitBinSigma(const NoiseBin& b, const sim::SensorNoiseOptions& quantizatio
 // best explains how the residuals grow with the lag in every bin, then each bin's per-pixel sigma.
 void FitLateralSmoothing(NoiseFit& fit, const sim::SensorNoiseOptions& quantization) {
   double best = INFINITY;
+  std::vector<double> sigmas(fit.bins.size()), best_sigmas;
   auto consider = [&](double length) {
     double err = 0, weight = 0;
-    for (const NoiseBin& b : fit.bins) {
-      double sigma = 0;
-      const double w = std::min(b.points, 5000);
-      err += w * FitBinSigma(b, quantization, fit.fx, length, sigma);
+    for (size_t i = 0; i < fit.bins.size(); ++i) {
+      const double w = std::min(fit.bins[i].points, 5000);
+      err += w * FitBinSigma(fit.bins[i], quantization, fit.fx, length, sigmas[i]);
       weight += w;
     }
-    if (err / weight < best) best = err / weight, fit.lateral_length_px = length;
+    if (err / weight < best) best = err / weight, fit.lateral_length_px = length, best_sigmas = sigmas;
   };
   for (int step = 0; step <= 12; ++step) consider(0.5 * step);
   const double coarse = fit.lateral_length_px;
   for (int step = -3; step <= 3; ++step) {
     if (step != 0 && coarse + 0.125 * step >= 0) consider(coarse + 0.125 * step);
   }
-  for (NoiseBin& b : fit.bins) FitBinSigma(b, quantization, fit.fx, fit.lateral_length_px, b.sigma);
+  for (size_t i = 0; i < fit.bins.size(); ++i) fit.bins[i].sigma = best_sigmas[i];
 }
 
 // The residuals the fitted model (sigma(z), L, quantization) gives in each bin, and the worst relative
