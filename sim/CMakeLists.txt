@@ -18,6 +18,7 @@ seeksim_library(seeksim_sim
     yaml_fields.cc
     json_fields.cc
     fault_injection.cc
+    write_queue.cc
   DEPS mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE_DEPS ${CMAKE_DL_LIBS} opencv_imgcodecs TBB::tbb
     ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})

@@ -34,10 +34,6 @@ std::optional<Eigen::Vector2d> CameraIntrinsics::Project(const Eigen::Vector3d& 
   return Eigen::Vector2d(fx * p_C.x() / p_C.z() + cx, fy * p_C.y() / p_C.z() + cy);
 }
 
-Eigen::Vector3d CameraIntrinsics::Backproject(double u, double v, double z) const {
-  return Eigen::Vector3d((u - cx) * z / fx, (v - cy) * z / fy, z);
-}
-
 Eigen::Isometry3d MujocoCameraToOptical() {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();

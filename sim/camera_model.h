@@ -27,7 +27,9 @@ struct CameraIntrinsics {
   // the point is not in front of the camera.
   std::optional<Eigen::Vector2d> Project(const Eigen::Vector3d& p_C) const;
   // The optical-frame point at pixel (u, v) with depth z along the optical axis.
-  Eigen::Vector3d Backproject(double u, double v, double z) const;
+  Eigen::Vector3d Backproject(double u, double v, double z) const {
+    return Eigen::Vector3d((u - cx) * z / fx, (v - cy) * z / fy, z);
+  }
 };
 
 // Rotation from MuJoCo's camera frame (x right, y up, looking along -z) to the

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <opencv2/core.hpp>
+#include <tbb/parallel_for.h>
 
 #include "sim/check.h"
 #include "sim/yaml_fields.h"
@@ -28,9 +29,9 @@ bool AtEdge(const cv::Mat& depth, int u, int v, double jump) {
   return false;
 }
 
-// Angle between the surface normal (from neighbouring back-projected points)
-// and the viewing ray; NaN where the neighbourhood is incomplete.
-double Incidence(const cv::Mat& depth, const CameraIntrinsics& k, int u, int v) {
+// Cosine of the angle between the surface normal (from neighbouring back-projected points) and the
+// viewing ray; NaN where the neighbourhood is incomplete.
+double IncidenceCosine(const cv::Mat& depth, const CameraIntrinsics& k, int u, int v) {
   if (u + 1 >= depth.cols || v + 1 >= depth.rows) return NAN;
   const float z = depth.at<float>(v, u), zu = depth.at<float>(v, u + 1),
               zv = depth.at<float>(v + 1, u);
@@ -39,7 +40,7 @@ double Incidence(const cv::Mat& depth, const CameraIntrinsics& k, int u, int v) 
   const Eigen::Vector3d n = (k.Backproject(u + 1, v, zu) - p).cross(k.Backproject(u, v + 1, zv) - p);
   const double norm = n.norm() * p.norm();
   if (norm <= 0) return NAN;
-  return std::acos(std::min(1.0, std::abs(n.dot(p)) / norm));
+  return std::min(1.0, std::abs(n.dot(p)) / norm);
 }
 
 }  // namespace
@@ -204,8 +205,8 @@ namespace {
 // exponential average sum_m a^|n-m| z_m / sum_m a^|n-m|, by a forward and a backward recursion.
 void SmoothRuns(cv::Mat& depth, const cv::Mat& clean, double length_px, double jump) {
   const double a = std::exp(-1.0 / length_px);
-  std::vector<double> fz, fw, bz, bw;
-  for (int v = 0; v < depth.rows; ++v) {
+  tbb::parallel_for(0, depth.rows, [&](int v) {
+    std::vector<double> fz, fw, bz, bw;
     double* z = depth.ptr<double>(v);
     const float* c = clean.ptr<float>(v);
     for (int start = 0; start < depth.cols;) {
@@ -231,7 +232,17 @@ void SmoothRuns(cv::Mat& depth, const cv::Mat& clean, double length_px, double j
       for (int i = 0; i < n; ++i) z[start + i] = (fz[i] + bz[i] - z[start + i]) / (fw[i] + bw[i] - 1);
       start = end;
     }
-  }
+  });
+}
+
+// The seed of row `row`'s stream in pass `pass` of a frame keyed by `key` (SplitMix64's finalizer
+// over the three, so neighbouring rows' streams are unrelated).
+std::uint64_t RowSeed(std::uint64_t key, std::uint64_t pass, int row) {
+  std::uint64_t x = key ^ (pass * 0xd1b54a32d192ed03ULL) ^ (static_cast<std::uint64_t>(row) * 0x9e3779b97f4a7c15ULL);
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return x != 0 ? x : 1;  // cv::RNG(0) is a fixed state of its own
 }
 
 }  // namespace
@@ -241,10 +252,13 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() && frame.depth.type() == CV_32FC1,
                        "frame of camera '" << frame.camera << "' has no float depth image");
   const int w = frame.depth.cols, h = frame.depth.rows;
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  // The frame's one draw from the caller's generator keys a stream per row and pass (cv::RNG's
+  // multiply-with-carry generator, its ziggurat normals): rows run in parallel, and the frame is
+  // the same whatever the thread count.
+  const std::uint64_t key = rng();
   const CameraIntrinsics& k = frame.intrinsics;
   const double start = o.grazing_start_deg * M_PI / 180, end = o.grazing_end_deg * M_PI / 180;
+  const double cos_start = std::cos(start);
   // The smoothing averages the noise down by sum h^2 per axis; drawing it that much larger keeps
   // each pixel's sigma at sigma(z) (away from a surface's edges).
   const std::vector<double> kernel = LateralKernel(o.lateral_length_px);
@@ -266,34 +280,42 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
   const cv::Mat clean = frame.depth.clone();
   const bool smooth = o.lateral_length_px > 0;
   cv::Mat noisy_depth(smooth ? frame.depth.size() : cv::Size(), CV_64FC1, cv::Scalar(NAN));
-  for (int v = 0; v < h; ++v) {
+  const bool depth_noise = o.min_range > 0 || o.max_range > 0 || o.depth_sigma_const > 0 || o.depth_sigma_quadratic > 0 ||
+                           o.baseline > 0 || smooth || (o.edge_jump > 0 && o.edge_dropout > 0) || start < M_PI / 2 ||
+                           o.random_dropout > 0;
+  tbb::parallel_for(0, depth_noise ? h : 0, [&](int v) {
+    cv::RNG r(RowSeed(key, 0, v));
+    cv::Mat gaussian(1, w, CV_32FC1);
+    r.fill(gaussian, cv::RNG::NORMAL, 0.0, 1.0);
+    const float* g = gaussian.ptr<float>();
     float* z = frame.depth.ptr<float>(v);
     for (int u = 0; u < w; ++u) {
       const float z0 = clean.at<float>(v, u);
       if (!std::isfinite(z0)) continue;
       bool drop = (o.min_range > 0 && z0 < o.min_range) || (o.max_range > 0 && z0 > o.max_range);
       if (!drop && o.edge_jump > 0 && o.edge_dropout > 0 && AtEdge(clean, u, v, o.edge_jump)) {
-        drop = uniform(rng) < o.edge_dropout;
+        drop = r.uniform(0.0, 1.0) < o.edge_dropout;
       }
       if (!drop && start < M_PI / 2) {
-        const double angle = Incidence(clean, k, u, v);
-        if (std::isfinite(angle) && angle > start) {
-          drop = angle >= end || uniform(rng) < (angle - start) / (end - start);
+        const double cosine = IncidenceCosine(clean, k, u, v);
+        if (std::isfinite(cosine) && cosine < cos_start) {
+          const double angle = std::acos(cosine);
+          drop = angle >= end || r.uniform(0.0, 1.0) < (angle - start) / (end - start);
         }
       }
-      if (!drop && o.random_dropout > 0) drop = uniform(rng) < o.random_dropout;
+      if (!drop && o.random_dropout > 0) drop = r.uniform(0.0, 1.0) < o.random_dropout;
       if (drop) {
         z[u] = kNan;
         continue;
       }
-      const double noisy = z0 + noise_scale * o.DepthSigma(z0) * normal(rng);
+      const double noisy = z0 + noise_scale * o.DepthSigma(z0) * g[u];
       if (smooth) {
         noisy_depth.at<double>(v, u) = noisy;
       } else {
         z[u] = quantize(noisy);
       }
     }
-  }
+  });
   if (smooth) {
     SmoothRuns(noisy_depth, clean, o.lateral_length_px, o.edge_jump);
     cv::Mat noisy_t = noisy_depth.t(), clean_t = clean.t();
@@ -306,12 +328,14 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
   }
 
   if (o.color_sigma > 0) {
-    for (int v = 0; v < h; ++v) {
+    tbb::parallel_for(0, h, [&](int v) {
+      cv::RNG r(RowSeed(key, 1, v));
+      cv::Mat noise(1, 3 * w, CV_32FC1);
+      r.fill(noise, cv::RNG::NORMAL, 0.0, o.color_sigma);
       unsigned char* px = frame.rgb.ptr<unsigned char>(v);
-      for (int i = 0; i < 3 * w; ++i) {
-        px[i] = cv::saturate_cast<unsigned char>(px[i] + o.color_sigma * normal(rng));
-      }
-    }
+      const float* n = noise.ptr<float>();
+      for (int i = 0; i < 3 * w; ++i) px[i] = cv::saturate_cast<unsigned char>(px[i] + n[i]);
+    });
   }
 }
 

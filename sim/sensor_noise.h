@@ -13,8 +13,9 @@
 //  - disparity quantization: z is rounded to the depth of the nearest
 //    1/subpixel disparity step, disparity = fx * baseline / z;
 //  - random pixel dropout; Gaussian colour noise in 8-bit units.
-// Labels are ground truth and are not touched. Every draw comes from the
-// generator passed in; the same seed gives the same frame.
+// Labels are ground truth and are not touched. The frame takes one draw from
+// the generator passed in, which seeds a stream per image row (rows run in
+// parallel); the same seed gives the same frame whatever the thread count.
 
 #include <cstdint>
 #include <random>

@@ -8,9 +8,8 @@
 #include "detector/graph/target_detector.h"
 #include "scenarios/experiments/build_info.h"
 #include "scenarios/experiments/statistics.h"
-#include "scenarios/experiments/scene_catalog.h"
+#include "scenarios/setup/target_dataset.h"
 #include "sim/check.h"
-#include "sim/renderer.h"
 #include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios {
@@ -19,13 +18,10 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   SEEKSIM_THROW_UNLESS(o.frames >= 1, "--frames = " << o.frames << " must be >= 1");
   namespace graph = detector::graph;
   using Clock = std::chrono::steady_clock;
-  const SceneInfo scene = SceneOfTarget(o.target);
-  sim::World world = LoadScene(scene);
-  sim::Renderer renderer(world);
-  sim::RenderOptions render;
-  render.width = o.width;
-  render.height = o.height;
-  render.labels = false;
+  // A new placement of the target and a new view of it for every frame, as the detection
+  // scenarios and Table III draw them (target_dataset.h), each through the Xtion model.
+  TargetScene scene(o.target);
+  const sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::Xtion();
   const graph::TargetDetector detector = graph::TargetDetector::Load(o.target, o.order_file);
   SEEKSIM_THROW_UNLESS(o.method == "pcl" || o.method == "opencv", "--method '" << o.method << "' must be pcl or opencv");
   graph::SegmentationOptions segmentation;
@@ -34,8 +30,14 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   std::vector<double> segment, build, check, total;
   DetectBenchmarkResult r;
   for (int i = -1; i < o.frames; ++i) {
-    sim::RgbdFrame frame = renderer.Render(world, world.camera_id(scene.robot_camera), render);
-    sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
+    std::optional<sim::RgbdFrame> view;
+    for (int draw = 0; draw < 50 && !view; ++draw) {
+      const Eigen::Vector3d look = scene.Place(true, rng);
+      view = scene.View(look, rng, o.width, o.height, 1.0, noise.min_range);
+    }
+    SEEKSIM_THROW_UNLESS(view, "bench detect: no reachable view of the " << o.target << " in 50 draws");
+    sim::RgbdFrame& frame = *view;
+    sim::ApplySensorNoise(noise, rng, frame);
     // Bare segmentation, then the whole detection, on the same frame.
     auto t0 = Clock::now();
     graph::SegmentPlanes(graph::Subsample(frame, segmentation.downsample), segmentation.OnDownsampledGrid());
@@ -62,7 +64,7 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
 std::string FormatDetectBenchmark(const DetectBenchmarkResult& r, const DetectBenchmarkOptions& o) {
   char line[512];
   std::snprintf(line, sizeof line,
-                "%s detection (%s segmentation) at %dx%d, median of %d frames (xtion noise), found in %d\n"
+                "%s detection (%s segmentation) at %dx%d, median of %d views (a new placement and view each, xtion noise), found in %d\n"
                 "  bare segmentation   %8.1f ms\n  scene graph         %8.1f ms\n  constraint checking %8.2f ms\n"
                 "  whole detection     %8.1f ms   (%.2fx the bare segmentation; goal <= 30 ms)\n",
                 o.target.c_str(), o.method.c_str(), o.width, o.height, r.frames, r.detections, r.segment_ms, r.graph_ms, r.check_ms, r.detect_ms,

@@ -40,6 +40,7 @@ struct SweepPointBenchmarkResult {
   double wall_s = 0;
   double bare_render_ms = 0;       // per frame at the scenario's size
   double ratio_to_bare = 0;        // wall / (snapshots x bare render)
+  double training_s = 0;           // resolving the detector before the clock starts (training it on a build's first run)
   double goal_s = 60;
   bool goal_met = false;
 };

@@ -1,21 +1,35 @@
 #include "scenarios/bench/interact_benchmark.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "scenarios/experiments/build_info.h"
 
 namespace seeksim::scenarios {
+namespace fs = std::filesystem;
 
 InteractBenchmarkResult RunInteractBenchmark(const InteractBenchmarkOptions& o) {
   InteractionRunOptions run;
   run.width = o.width;
   run.height = o.height;
+  // What `seeksim interact --out` writes, into a folder of its own.
+  const fs::path dir = fs::temp_directory_path() / ("seeksim_bench_interact_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  run.out = dir.string();
   std::ostringstream quiet;
   InteractBenchmarkResult r;
-  r.session = RunInteraction(InteractionScenario::Load(o.scenario), run, quiet);
-  r.ratio = r.session.fps / std::max(r.session.render_fps, 1e-9);
-  r.goal_met = r.session.fps >= o.goal_fps;
+  try {
+    r.session = RunInteraction(InteractionScenario::Load(o.scenario), run, quiet);
+  } catch (...) {
+    fs::remove_all(dir);
+    throw;
+  }
+  fs::remove_all(dir);
+  r.ratio = r.session.loop_fps / std::max(r.session.render_fps, 1e-9);
+  r.goal_met = r.session.loop_fps >= o.goal_fps;
   return r;
 }
 
@@ -29,15 +43,18 @@ std::string FormatInteractBenchmark(const InteractBenchmarkResult& r, const Inte
   os << line;
   std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f\n", "bare render (baseline)", s.render_ms, s.render_fps);
   os << line;
+  std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f   (mean: physics to MP4)\n", "whole loop", 1000 / std::max(s.loop_fps, 1e-9),
+                s.loop_fps);
+  os << line;
   std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f\n", "detection (pointing-hand tracker)", s.detect_ms, 1000 / std::max(s.detect_ms, 1e-9));
   os << line;
   std::snprintf(line, sizeof line, "%-36s %9.3f\n", "interaction (state machine)", s.interact_ms);
   os << line;
   std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f\n", "detection + interaction", s.detect_ms + s.interact_ms, s.fps);
   os << line;
-  std::snprintf(line, sizeof line, "detection + interaction / bare render rate: %.2f\n", r.ratio);
+  std::snprintf(line, sizeof line, "whole loop / bare render rate: %.2f\n", r.ratio);
   os << line;
-  std::snprintf(line, sizeof line, "goal >= %.0f fps: %s (hand found in %d of %zu frames; command %s)\n", o.goal_fps,
+  std::snprintf(line, sizeof line, "goal: whole loop >= %.0f fps: %s (hand found in %d of %zu frames; command %s)\n", o.goal_fps,
                 r.goal_met ? "met" : "NOT met", s.detected_frames, s.frames.size(), s.command ? s.command->c_str() : "none");
   os << line;
   return os.str();
@@ -46,7 +63,7 @@ std::string FormatInteractBenchmark(const InteractBenchmarkResult& r, const Inte
 nlohmann::json InteractBenchmarkJson(const InteractBenchmarkResult& r, const InteractBenchmarkOptions& o) {
   const InteractionResult& s = r.session;
   return {{"schema_version", 1}, {"scenario", s.scenario}, {"seed", s.seed}, {"git_revision", kGitRevision},
-          {"width", s.width}, {"height", s.height}, {"frames", s.frames.size()}, {"fps", s.fps},
+          {"width", s.width}, {"height", s.height}, {"frames", s.frames.size()}, {"loop_fps", s.loop_fps}, {"fps", s.fps},
           {"render_fps", s.render_fps}, {"detect_ms", s.detect_ms}, {"interact_ms", s.interact_ms},
           {"render_ms", s.render_ms}, {"ratio", r.ratio}, {"goal_fps", o.goal_fps}, {"goal_met", r.goal_met}};
 }

@@ -1,8 +1,10 @@
 #pragma once
-// `seeksim bench interact`: the rate of detection plus interaction (the
-// pointing-hand tracker and the state machine, per camera frame) over a whole
-// scripted session at 640x480, beside the bare render rate of the same frames
-// measured in the same run. Goal (issue 5): 15 frames per second or more.
+// `seeksim bench interact`: the whole closed loop of a scripted session at
+// 640x480 (physics, render, the scoring pass, sensor model, pointing-hand
+// tracker, state machine, feedback drawing, its PNG frames and MP4 written to a
+// temporary folder and removed after), beside the bare render rate of the same
+// frames measured in the same run. Goal (issue 19): the whole loop at 15 frames
+// per second or more. Detection plus interaction alone is the second figure.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,8 +21,8 @@ struct InteractBenchmarkOptions {
 
 struct InteractBenchmarkResult {
   InteractionResult session;
-  double ratio = 0;       // detection-plus-interaction fps / bare render fps
-  bool goal_met = false;  // fps >= goal_fps
+  double ratio = 0;       // whole-loop fps / bare render fps
+  bool goal_met = false;  // session.loop_fps >= goal_fps
 };
 
 InteractBenchmarkResult RunInteractBenchmark(const InteractBenchmarkOptions& options);

@@ -1,4 +1,4 @@
-// `seeksim bench interact`: detection plus interaction rate beside the bare render rate
+// `seeksim bench interact`: the whole interaction loop's rate beside the bare render rate
 // (bench/interact_benchmark.h).
 
 #include <iostream>
@@ -11,11 +11,11 @@ namespace seeksim::scenarios::cli {
 Verb AddBenchInteractVerb(CLI::App& parent) {
   auto o = std::make_shared<InteractBenchmarkOptions>();
   auto json = std::make_shared<std::string>();
-  CLI::App* c = parent.add_subcommand("interact", "detection plus interaction rate beside the bare render rate");
+  CLI::App* c = parent.add_subcommand("interact", "the whole interaction loop's rate beside the bare render rate");
   c->add_option("--scenario", o->scenario, "shipped scenario name or YAML file");
   c->add_option("--width", o->width)->check(CLI::Range(16, 4096));
   c->add_option("--height", o->height)->check(CLI::Range(16, 4096));
-  AddJsonOption(*c, *json, "write fps, render_fps, ratio, goal_met as JSON");
+  AddJsonOption(*c, *json, "write loop_fps, fps, render_fps, ratio, goal_met as JSON");
   return {c, [o, json] {
             const InteractBenchmarkResult r = RunInteractBenchmark(*o);
             PrintAndWrite(FormatInteractBenchmark(r, *o), InteractBenchmarkJson(r, *o), *json, std::cout);

@@ -15,6 +15,7 @@
 #include "sim/check.h"
 #include "sim/files.h"
 #include "sim/frame_io.h"
+#include "sim/write_queue.h"
 #include "sim/yaml_fields.h"
 
 namespace seeksim::scenarios {
@@ -136,13 +137,21 @@ GenerateReport GenerateDataset(const GenerateOptions& o, std::ostream& progress)
   std::ostringstream quiet;
   ProgressBar bar(o.quiet ? quiet : progress, "frames", report.frames, done, o.terminal);
   bar.Update(done);
+  std::vector<int> todo;
   for (int i : mine) {
-    if (writer.done().count(i)) continue;
+    if (!writer.done().count(i)) todo.push_back(i);
+  }
+  // Frame i + 1 renders while frame i is encoded and written; the files are the same as a serial
+  // run's, since each frame's draws come from its own seed.
+  sim::WriteQueue queue;
+  for (int i : todo) {
     const std::uint64_t frame_seed = DerivedSeed(seed, i);
-    writer.WriteFrame(i, frame_seed, source->Render(i, frame_seed));
+    auto frame = std::make_shared<SourceFrame>(source->Render(i, frame_seed));
+    queue.Push([&writer, i, frame_seed, frame] { writer.WriteFrame(i, frame_seed, *frame); });
     ++report.rendered;
     bar.Update(++done);
   }
+  queue.Wait();
   bar.Finish();
   writer.Finish(mine, source->models());
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

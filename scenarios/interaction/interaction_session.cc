@@ -23,6 +23,7 @@
 #include "sim/frame_io.h"
 #include "sim/renderer.h"
 #include "sim/sensor_noise.h"
+#include "sim/write_queue.h"
 
 namespace seeksim::scenarios {
 namespace graph = detector::graph;
@@ -124,6 +125,7 @@ class Session {
     const Clock::time_point loop_start = Clock::now();
     const double t0 = world_.time();
     for (int k = 0; k < frames_; ++k) Frame(k, t0, trajectory, fsm);
+    writes_.Wait();
     const double loop_ms = MsSince(loop_start);
     if (video_) video_->Finish();
     Finish(fsm, loop_ms);
@@ -234,13 +236,16 @@ class Session {
     r_.frames.push_back(f);
   }
 
+  // PNG and MP4 encoding run on the write queue, in frame order, while the loop goes on.
   void WriteFeedback(int k, const cv::Mat& view) {
-    if (o_.write_frames) {
-      char name[64];
-      std::snprintf(name, sizeof name, "/frames/frame_%04d.png", k);
-      sim::WriteImageAtomically(view, o_.out + name);
-    }
-    if (video_) video_->Write(view);
+    writes_.Push([this, k, view] {
+      if (o_.write_frames) {
+        char name[64];
+        std::snprintf(name, sizeof name, "/frames/frame_%04d.png", k);
+        sim::WriteImageAtomically(view, o_.out + name);
+      }
+      if (video_) video_->Write(view);
+    });
   }
 
   void Finish(const planner::InteractionStateMachine& fsm, double loop_ms) {
@@ -284,6 +289,7 @@ class Session {
   int frames_ = 0;
   InteractionResult r_;
   std::unique_ptr<VideoOut> video_;
+  sim::WriteQueue writes_;              // declared after video_: it finishes its jobs before video_ goes
   std::vector<double> render_ms_, detect_ms_, interact_ms_, tip_errors_, angle_errors_;
   size_t logged_ = 0;
 };

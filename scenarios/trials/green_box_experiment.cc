@@ -104,17 +104,18 @@ std::unique_ptr<Experiment> GreenBoxExperiment::At(const std::vector<ParameterVa
   return copy;
 }
 
+std::string GreenBoxModelDir(const GreenBoxTrialOptions& o, std::ostream& progress) {
+  if (!o.model_dir.empty()) return o.model_dir;
+  // The detector trained for this camera by this build, trained now on first use.
+  GreenBoxTrainingOptions train;
+  train.width = o.view.width;
+  train.height = o.view.height;
+  train.noise = o.view.noise;
+  return CachedGreenBoxModel(train, DefaultCacheRoot(), progress);
+}
+
 detector::fusion::FusionModel GreenBoxExperiment::LoadModel() const {
-  std::string model_dir = options_.model_dir;
-  if (model_dir.empty()) {
-    // The detector trained for this camera by this build, trained now on first use.
-    GreenBoxTrainingOptions train;
-    train.width = options_.view.width;
-    train.height = options_.view.height;
-    train.noise = options_.view.noise;
-    model_dir = CachedGreenBoxModel(train, DefaultCacheRoot(), std::cerr);
-  }
-  return detector::fusion::FusionModel::Load(model_dir);
+  return detector::fusion::FusionModel::Load(GreenBoxModelDir(options_, std::cerr));
 }
 
 void GreenBoxExperiment::Prepare() {

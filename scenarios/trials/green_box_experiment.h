@@ -23,6 +23,10 @@ namespace seeksim::scenarios {
 
 struct GreenBoxLabelledFrames;
 
+// The detector the trials of `options` use: options.model_dir, or the one this build trained for
+// their camera, from the model cache (trained now, with progress to `progress`, when absent).
+std::string GreenBoxModelDir(const GreenBoxTrialOptions& options, std::ostream& progress);
+
 class GreenBoxExperiment final : public Experiment {
  public:
   // Validates the options; the detector (options.model_dir) and the scene load on the first trial.

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <tbb/global_control.h>
+
 #include "sim/check.h"
 #include "sim/renderer.h"
 #include "tests/support/error_of.h"
@@ -187,6 +189,27 @@ TEST_F(SensorNoiseTest, SameSeedSameFrameOtherSeedOtherFrame) {
   EXPECT_EQ(0, std::memcmp(a.depth.data, b.depth.data, a.depth.total() * 4));
   EXPECT_EQ(cv::norm(a.rgb, b.rgb, cv::NORM_INF), 0);
   EXPECT_NE(0, std::memcmp(a.depth.data, c.depth.data, a.depth.total() * 4));
+}
+
+// Rows run in parallel, each from its own stream: one thread or many give the same bytes, with the
+// smoothing (which reads whole rows and columns) on.
+TEST_F(SensorNoiseTest, TheFrameDoesNotDependOnTheThreadCount) {
+  const RgbdFrame clean = FloorFrame(1.2);
+  SensorNoiseOptions o = SensorNoiseOptions::Xtion();
+  o.lateral_length_px = 1.5;
+  auto noisy = [&](int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    RgbdFrame f = clean;
+    f.depth = clean.depth.clone();
+    f.rgb = clean.rgb.clone();
+    std::mt19937_64 rng(9);
+    ApplySensorNoise(o, rng, f);
+    return f;
+  };
+  const RgbdFrame one = noisy(1), many = noisy(4);
+  EXPECT_EQ(0, std::memcmp(one.depth.data, many.depth.data, one.depth.total() * 4));
+  EXPECT_EQ(cv::norm(one.rgb, many.rgb, cv::NORM_INF), 0);
+  EXPECT_GT(cv::norm(one.rgb, clean.rgb, cv::NORM_INF), 0);
 }
 
 TEST_F(SensorNoiseTest, PerfectSensorChangesNothing) {

@@ -331,7 +331,7 @@ TEST(CliTest, BenchInteractPrintsTheRateBesideTheRenderRate) {
   EXPECT_THAT(r.output, HasSubstr("bare render (baseline)"));
   std::ifstream in(json);
   const nlohmann::json j = nlohmann::json::parse(in);
-  for (const char* key : {"fps", "render_fps", "ratio", "goal_met"}) EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"loop_fps", "fps", "render_fps", "ratio", "goal_met"}) EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["frames"], 16);
 }
 

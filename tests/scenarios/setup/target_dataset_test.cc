@@ -22,7 +22,9 @@ std::string TempFile(const std::string& name, const std::string& text) {
   return path;
 }
 
-// The placed instance's surfaces are the target's; frames without it have none.
+// The placed instance's surfaces are the target's; frames without it have none. The frames are
+// noiseless: what is checked is the labelling, and at 320x240 the sensor noise can keep a box's
+// top (some 200 points of the segmented grid) from being segmented at all.
 TEST(TargetDatasetTest, ATargetSceneFilePlacesOneInstancePerFrame) {
   TargetDatasetOptions o;
   o.target = "box";
@@ -30,6 +32,7 @@ TEST(TargetDatasetTest, ATargetSceneFilePlacesOneInstancePerFrame) {
   o.backgrounds = 2;
   o.width = 320;
   o.height = 240;
+  o.noise = sim::SensorNoiseOptions::Perfect();
   std::ostringstream log;
   const std::vector<LabelledGraph> frames = GenerateTargetFrames(o, log);
   ASSERT_EQ(frames.size(), 5u);
