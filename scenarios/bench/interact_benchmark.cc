@@ -15,6 +15,7 @@ InteractBenchmarkResult RunInteractBenchmark(const InteractBenchmarkOptions& o) 
   InteractionRunOptions run;
   run.width = o.width;
   run.height = o.height;
+  run.pipelined = o.pipelined;
   // What `seeksim interact --out` writes, into a folder of its own.
   const fs::path dir = fs::temp_directory_path() / ("seeksim_bench_interact_" + std::to_string(getpid()));
   fs::remove_all(dir);
@@ -65,7 +66,7 @@ nlohmann::json InteractBenchmarkJson(const InteractBenchmarkResult& r, const Int
   return {{"schema_version", 1}, {"scenario", s.scenario}, {"seed", s.seed}, {"git_revision", kGitRevision},
           {"width", s.width}, {"height", s.height}, {"frames", s.frames.size()}, {"loop_fps", s.loop_fps}, {"fps", s.fps},
           {"render_fps", s.render_fps}, {"detect_ms", s.detect_ms}, {"interact_ms", s.interact_ms},
-          {"render_ms", s.render_ms}, {"ratio", r.ratio}, {"goal_fps", o.goal_fps}, {"goal_met", r.goal_met}};
+          {"render_ms", s.render_ms}, {"ratio", r.ratio}, {"goal_fps", o.goal_fps}, {"goal_met", r.goal_met}, {"pipelined", o.pipelined}};
 }
 
 }  // namespace seeksim::scenarios

@@ -17,6 +17,7 @@ struct InteractBenchmarkOptions {
   std::string scenario = "pointing_heat_mug";
   int width = 640, height = 480;
   double goal_fps = 15;
+  bool pipelined = true;  // InteractionRunOptions::pipelined
 };
 
 struct InteractBenchmarkResult {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <random>
 #include <sstream>
 
 #include "scenarios/experiments/build_info.h"
@@ -11,6 +12,7 @@
 #include "sim/check.h"
 #include "sim/point_cloud.h"
 #include "sim/renderer.h"
+#include "sim/sensor_noise.h"
 #include "sim/world.h"
 
 namespace seeksim::scenarios {
@@ -49,10 +51,12 @@ RenderBenchmarkResult RunRenderBenchmark(const RenderBenchmarkOptions& o) {
     sim::RenderOptions options;
     options.width = o.width;
     options.height = o.height;
-    std::vector<double> bare, full;
+    std::vector<double> bare, full, noisy;
     // Both paths keep their buffers across frames, as a streaming loop does.
     sim::RgbdFrame frame;
     sim::PointCloud cloud;
+    const sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::FromName(scene.default_noise);
+    std::mt19937_64 rng(1);
     // Interleaved, so that both methods see the same machine load.
     for (int i = -3; i < o.frames; ++i) {
       auto t0 = Clock::now();
@@ -62,9 +66,13 @@ RenderBenchmarkResult RunRenderBenchmark(const RenderBenchmarkOptions& o) {
       renderer.Render(world, camera, options, frame,
                       [&cloud](const sim::RgbdFrame& f) { sim::CloudInBase(f, cloud); });
       const double f = MillisecondsSince(t0);
+      t0 = Clock::now();
+      sim::ApplySensorNoise(noise, rng, frame);
+      const double n = MillisecondsSince(t0);
       if (i >= 0) {
         bare.push_back(b);
         full.push_back(f);
+        noisy.push_back(n);
       }
     }
     SceneRenderTiming t;
@@ -73,6 +81,8 @@ RenderBenchmarkResult RunRenderBenchmark(const RenderBenchmarkOptions& o) {
     t.bare_ms = Median(bare);
     t.full_ms = Median(full);
     t.ratio = t.full_ms / t.bare_ms;
+    t.noise = scene.default_noise;
+    t.noise_ms = Median(noisy);
     const int steps = static_cast<int>(o.physics_seconds / world.timestep());
     const auto t0 = Clock::now();
     world.Step(steps);
@@ -88,12 +98,12 @@ std::string FormatTable(const RenderBenchmarkResult& r) {
   char line[256];
   os << "render benchmark at " << r.width << "x" << r.height << ", median of " << r.frames
      << " frames, GL " << r.gl << "\n";
-  std::snprintf(line, sizeof line, "%-18s %-20s %10s %10s %8s %12s\n", "scene", "camera", "bare ms",
-                "full ms", "ratio", "physics RTF");
+  std::snprintf(line, sizeof line, "%-18s %-20s %10s %10s %8s %12s %18s\n", "scene", "camera", "bare ms",
+                "full ms", "ratio", "physics RTF", "sensor model ms");
   os << line;
   for (const SceneRenderTiming& t : r.scenes) {
-    std::snprintf(line, sizeof line, "%-18s %-20s %10.2f %10.2f %8.3f %12.1f\n", t.scene.c_str(),
-                  t.camera.c_str(), t.bare_ms, t.full_ms, t.ratio, t.realtime_factor);
+    std::snprintf(line, sizeof line, "%-18s %-20s %10.2f %10.2f %8.3f %12.1f %9.2f (%s)\n", t.scene.c_str(),
+                  t.camera.c_str(), t.bare_ms, t.full_ms, t.ratio, t.realtime_factor, t.noise_ms, t.noise.c_str());
     os << line;
   }
   std::snprintf(line, sizeof line, "worst full/bare ratio: %.3f (goal <= 1.3)\n", r.worst_ratio);
@@ -105,7 +115,7 @@ nlohmann::json ToJson(const RenderBenchmarkResult& r) {
   nlohmann::json j;
   j["schema_version"] = 1;
   j["git_revision"] = kGitRevision;
-  j["seed"] = 0;  // no random draws in this benchmark
+  j["seed"] = 1;  // the sensor model's generator
   j["width"] = r.width;
   j["height"] = r.height;
   j["frames"] = r.frames;
@@ -118,7 +128,9 @@ nlohmann::json ToJson(const RenderBenchmarkResult& r) {
                            {"bare_ms", t.bare_ms},
                            {"full_ms", t.full_ms},
                            {"ratio", t.ratio},
-                           {"physics_realtime_factor", t.realtime_factor}});
+                           {"physics_realtime_factor", t.realtime_factor},
+                           {"noise", t.noise},
+                           {"noise_ms", t.noise_ms}});
   }
   return j;
 }

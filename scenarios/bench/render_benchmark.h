@@ -2,7 +2,8 @@
 // `seeksim bench render`: per shipped scene at one resolution, the bare MuJoCo
 // cost (mjr_render + mjr_readPixels of RGB and raw depth) against the full
 // RgbdFrame (RGB, metric depth, labels, base-frame cloud), measured
-// interleaved in one run, plus the physics real-time factor.
+// interleaved in one run, plus the physics real-time factor and the time of
+// the scene's sensor model on the full frame (its own figure, not in "full").
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,6 +25,8 @@ struct SceneRenderTiming {
   double full_ms = 0;       // median ms/frame
   double ratio = 0;         // full / bare
   double realtime_factor = 0;  // simulated seconds per wall second
+  std::string noise;        // the scene's sensor preset
+  double noise_ms = 0;      // median ms/frame of that preset on the full frame (sim::ApplySensorNoise)
 };
 
 struct RenderBenchmarkResult {

@@ -15,6 +15,7 @@ Verb AddBenchInteractVerb(CLI::App& parent) {
   c->add_option("--scenario", o->scenario, "shipped scenario name or YAML file");
   c->add_option("--width", o->width)->check(CLI::Range(16, 4096));
   c->add_option("--height", o->height)->check(CLI::Range(16, 4096));
+  c->add_flag("--pipelined,!--serial", o->pipelined, "one frame after the other (the default senses frame k + 1 while frame k is detected)");
   AddJsonOption(*c, *json, "write loop_fps, fps, render_fps, ratio, goal_met as JSON");
   return {c, [o, json] {
             const InteractBenchmarkResult r = RunInteractBenchmark(*o);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <opencv2/videoio.hpp>
 #include <random>
 #include <sstream>
@@ -124,7 +125,7 @@ class Session {
     planner::InteractionStateMachine fsm(world_model, s_.interaction);
     const Clock::time_point loop_start = Clock::now();
     const double t0 = world_.time();
-    for (int k = 0; k < frames_; ++k) Frame(k, t0, trajectory, fsm);
+    Loop(t0, trajectory, fsm);
     writes_.Wait();
     const double loop_ms = MsSince(loop_start);
     if (video_) video_->Finish();
@@ -188,19 +189,50 @@ class Session {
     rig_.Apply(pose);
   }
 
-  void Frame(int k, double t0, const HandTrajectory& trajectory, planner::InteractionStateMachine& fsm) {
-    const double t = FrameTime(k);
-    MoveTheWorld(k, t0, trajectory);
-    const PointingTruth truth = rig_.Truth();
-    Clock::time_point start = Clock::now();
-    sim::RgbdFrame frame = renderer_.Render(world_, camera_, render_);
-    render_ms_.push_back(MsSince(start));
-    const int hand_pixels = rig_.VisibleHandPixels(renderer_, camera_, frame);  // scoring only
-    std::mt19937_64 noise_rng(rng_());
-    sim::ApplySensorNoise(noise_, noise_rng, frame);
+  // What the simulation gives the robot at frame k: the sensor's frame, and the truth for scoring.
+  struct Sensed {
+    int k = 0;
+    sim::RgbdFrame frame;
+    PointingTruth truth;
+    int hand_pixels = 0;
+  };
 
-    start = Clock::now();
-    const graph::TrackedPointing tracked = tracker_.Update(frame);
+  // The frames, each sensed (on this thread, which holds the GL context) while the one before is
+  // detected (on another): nothing the detection yields moves the world, so the results are the
+  // serial run's (InteractionRunOptions::pipelined).
+  void Loop(double t0, const HandTrajectory& trajectory, planner::InteractionStateMachine& fsm) {
+    std::future<void> detecting;
+    for (int k = 0; k < frames_; ++k) {
+      auto sensed = std::make_shared<Sensed>(Sense(k, t0, trajectory));
+      if (!o_.pipelined) {
+        Respond(*sensed, fsm);
+        continue;
+      }
+      if (detecting.valid()) detecting.get();
+      detecting = std::async(std::launch::async, [this, sensed, &fsm] { Respond(*sensed, fsm); });
+    }
+    if (detecting.valid()) detecting.get();
+  }
+
+  Sensed Sense(int k, double t0, const HandTrajectory& trajectory) {
+    Sensed out;
+    out.k = k;
+    MoveTheWorld(k, t0, trajectory);
+    out.truth = rig_.Truth();
+    const Clock::time_point start = Clock::now();
+    out.frame = renderer_.Render(world_, camera_, render_);
+    render_ms_.push_back(MsSince(start));
+    out.hand_pixels = rig_.VisibleHandPixels(renderer_, camera_, out.frame);  // scoring only
+    std::mt19937_64 noise_rng(rng_());
+    sim::ApplySensorNoise(noise_, noise_rng, out.frame);
+    return out;
+  }
+
+  // The robot's side of frame k: tracker, state machine, scoring, feedback.
+  void Respond(const Sensed& sensed, planner::InteractionStateMachine& fsm) {
+    const double t = FrameTime(sensed.k);
+    Clock::time_point start = Clock::now();
+    const graph::TrackedPointing tracked = tracker_.Update(sensed.frame);
     std::optional<planner::PointingRay> ray;
     if (tracked.detection) ray = planner::PointingRay::Make(tracked.detection->fingertip_B, tracked.detection->direction_B);
     detect_ms_.push_back(MsSince(start));
@@ -208,8 +240,8 @@ class Session {
     fsm.Update(t, ray);
     interact_ms_.push_back(MsSince(start));
     LogTransitions(fsm, logged_, log_);
-    Record(t, tracked, ray, truth, hand_pixels, fsm);
-    if (!o_.out.empty() && (o_.write_frames || video_)) WriteFeedback(k, DrawFeedback(frame, fsm, ray, t));
+    Record(t, tracked, ray, sensed.truth, sensed.hand_pixels, fsm);
+    if (!o_.out.empty() && (o_.write_frames || video_)) WriteFeedback(sensed.k, DrawFeedback(sensed.frame, fsm, ray, t));
   }
 
   // Scoring only: the frame's detection against the hand's truth.

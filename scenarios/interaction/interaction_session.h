@@ -23,6 +23,9 @@ struct InteractionRunOptions {
   bool write_frames = true;  // the feedback view as a PNG sequence (with out)
   bool write_video = true;   // ... and as an MP4 (with out)
   int width = 0, height = 0; // override the scenario's resolution; 0 = the scenario's
+  // Frame k + 1's physics, render and sensor model run while frame k is detected; the results are
+  // the serial run's (false: one frame after the other).
+  bool pipelined = true;
 };
 
 // A frame's hand is in view when its palm and finger show at least this many pixels at 640x480.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "sim/check.h"
@@ -115,6 +116,46 @@ TEST_F(InteractionSessionTest, WritesTheFeedbackFramesVideoAndSessionCompletely)
   }
   EXPECT_EQ(j["frames"].size(), r.frames.size());
   EXPECT_EQ(j["width"], 320);
+}
+
+// Frame k + 1 is sensed while frame k is detected: every frame's outcome, the feedback frames and
+// the command are the serial run's.
+TEST_F(InteractionSessionTest, ThePipelinedLoopGivesTheSerialRunsResults) {
+  InteractionScenario s = InteractionScenario::Load("pointing_heat_mug");
+  s.duration_s = 1.5;
+  auto run = [&](bool pipelined) {
+    InteractionRunOptions o;
+    o.out = ::testing::TempDir() + (pipelined ? "/interaction_pipelined" : "/interaction_serial");
+    std::filesystem::remove_all(o.out);
+    o.write_video = false;
+    o.pipelined = pipelined;  // at 640x480: the tracker finds no hand at 320x240
+    return std::make_pair(Run(s, o), o.out);
+  };
+  const auto [serial, serial_out] = run(false);
+  const auto [pipelined, pipelined_out] = run(true);
+  ASSERT_EQ(serial.frames.size(), pipelined.frames.size());
+  int detected = 0;
+  for (size_t i = 0; i < serial.frames.size(); ++i) {
+    const InteractionFrame &a = serial.frames[i], &b = pipelined.frames[i];
+    EXPECT_EQ(a.detected, b.detected) << "frame " << i;
+    EXPECT_EQ(a.state, b.state) << "frame " << i;
+    EXPECT_EQ(a.hand_pixels, b.hand_pixels) << "frame " << i;
+    EXPECT_EQ(a.pointed, b.pointed) << "frame " << i;
+    if (a.detected && b.detected) {
+      EXPECT_EQ(a.fingertip_error_m, b.fingertip_error_m) << "frame " << i;
+    }
+    detected += a.detected;
+  }
+  EXPECT_GT(detected, 0);
+  EXPECT_EQ(serial.command, pipelined.command);
+  for (size_t k = 0; k < serial.frames.size(); ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/frames/frame_%04zu.png", k);
+    std::ifstream a(serial_out + name, std::ios::binary), b(pipelined_out + name, std::ios::binary);
+    const std::string bytes_a((std::istreambuf_iterator<char>(a)), {}), bytes_b((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(bytes_a.empty()) << name;
+    EXPECT_EQ(bytes_a, bytes_b) << name;
+  }
 }
 
 TEST_F(InteractionSessionTest, AnUnknownPointAtObjectAndAnUnreachableViewAreErrorsNamingTheField) {
