@@ -327,7 +327,7 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
     }
   }
 
-  if (o.color_sigma > 0) {
+  if (o.color_sigma > 0 && !frame.rgb.empty()) {  // a depth-only frame has no colour to disturb
     tbb::parallel_for(0, h, [&](int v) {
       cv::RNG r(RowSeed(key, 1, v));
       cv::Mat noise(1, 3 * w, CV_32FC1);

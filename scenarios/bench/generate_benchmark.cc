@@ -18,20 +18,6 @@
 namespace seeksim::scenarios {
 namespace fs = std::filesystem;
 
-namespace {
-
-double BareRenderMs(const std::string& scene, int width, int height) {
-  RenderBenchmarkOptions r;
-  r.scenes = {scene};
-  r.width = width;
-  r.height = height;
-  r.frames = 30;
-  r.physics_seconds = 0.1;
-  return RunRenderBenchmark(r).scenes.at(0).bare_ms;
-}
-
-}  // namespace
-
 GenerateBenchmarkResult RunGenerateBenchmark(const GenerateBenchmarkOptions& o) {
   SEEKSIM_THROW_UNLESS(o.frames >= 4, "bench generate: --frames = " << o.frames << " must be >= 4");
   GenerateBenchmarkResult r;

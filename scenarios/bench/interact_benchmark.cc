@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "scenarios/bench/render_benchmark.h"
 #include "scenarios/experiments/build_info.h"
 
 namespace seeksim::scenarios {
@@ -22,14 +23,16 @@ InteractBenchmarkResult RunInteractBenchmark(const InteractBenchmarkOptions& o) 
   run.out = dir.string();
   std::ostringstream quiet;
   InteractBenchmarkResult r;
+  const InteractionScenario scenario = InteractionScenario::Load(o.scenario);
+  r.bare_render_fps = 1000.0 / BareRenderMs(scenario.scene, o.width, o.height);
   try {
-    r.session = RunInteraction(InteractionScenario::Load(o.scenario), run, quiet);
+    r.session = RunInteraction(scenario, run, quiet);
   } catch (...) {
     fs::remove_all(dir);
     throw;
   }
   fs::remove_all(dir);
-  r.ratio = r.session.loop_fps / std::max(r.session.render_fps, 1e-9);
+  r.ratio = r.session.loop_fps / std::max(r.bare_render_fps, 1e-9);
   r.goal_met = r.session.loop_fps >= o.goal_fps;
   return r;
 }
@@ -42,10 +45,13 @@ std::string FormatInteractBenchmark(const InteractBenchmarkResult& r, const Inte
      << " (medians per frame, wall clock)\n";
   std::snprintf(line, sizeof line, "%-36s %9s %9s\n", "stage", "ms", "fps");
   os << line;
-  std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f\n", "bare render (baseline)", s.render_ms, s.render_fps);
+  std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f   (the scene alone, before the session)\n", "bare render (baseline)",
+                1000 / std::max(r.bare_render_fps, 1e-9), r.bare_render_fps);
   os << line;
   std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f   (mean: physics to MP4)\n", "whole loop", 1000 / std::max(s.loop_fps, 1e-9),
                 s.loop_fps);
+  os << line;
+  std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f\n", "render in the loop", s.render_ms, s.render_fps);
   os << line;
   std::snprintf(line, sizeof line, "%-36s %9.2f %9.1f\n", "detection (pointing-hand tracker)", s.detect_ms, 1000 / std::max(s.detect_ms, 1e-9));
   os << line;
@@ -65,7 +71,7 @@ nlohmann::json InteractBenchmarkJson(const InteractBenchmarkResult& r, const Int
   const InteractionResult& s = r.session;
   return {{"schema_version", 1}, {"scenario", s.scenario}, {"seed", s.seed}, {"git_revision", kGitRevision},
           {"width", s.width}, {"height", s.height}, {"frames", s.frames.size()}, {"loop_fps", s.loop_fps}, {"fps", s.fps},
-          {"render_fps", s.render_fps}, {"detect_ms", s.detect_ms}, {"interact_ms", s.interact_ms},
+          {"bare_render_fps", r.bare_render_fps}, {"render_fps", s.render_fps}, {"detect_ms", s.detect_ms}, {"interact_ms", s.interact_ms},
           {"render_ms", s.render_ms}, {"ratio", r.ratio}, {"goal_fps", o.goal_fps}, {"goal_met", r.goal_met}, {"pipelined", o.pipelined}};
 }
 

@@ -22,7 +22,10 @@ struct InteractBenchmarkOptions {
 
 struct InteractBenchmarkResult {
   InteractionResult session;
-  double ratio = 0;       // whole-loop fps / bare render fps
+  // The scene's bare render at the session's size, measured alone before the session (the loop's
+  // own render times, session.render_ms, share the cores with the detection when pipelined).
+  double bare_render_fps = 0;
+  double ratio = 0;       // whole-loop fps / bare_render_fps
   bool goal_met = false;  // session.loop_fps >= goal_fps
 };
 

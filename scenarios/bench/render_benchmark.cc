@@ -93,6 +93,16 @@ RenderBenchmarkResult RunRenderBenchmark(const RenderBenchmarkOptions& o) {
   return result;
 }
 
+double BareRenderMs(const std::string& scene, int width, int height) {
+  RenderBenchmarkOptions r;
+  r.scenes = {scene};
+  r.width = width;
+  r.height = height;
+  r.frames = 30;
+  r.physics_seconds = 0.1;
+  return RunRenderBenchmark(r).scenes.at(0).bare_ms;
+}
+
 std::string FormatTable(const RenderBenchmarkResult& r) {
   std::ostringstream os;
   char line[256];

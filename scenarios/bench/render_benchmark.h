@@ -37,6 +37,9 @@ struct RenderBenchmarkResult {
 };
 
 RenderBenchmarkResult RunRenderBenchmark(const RenderBenchmarkOptions& options);
+// The median bare render of a scene's robot camera at width x height (30 frames): the baseline the
+// other benchmarks measure in their own run.
+double BareRenderMs(const std::string& scene, int width, int height);
 std::string FormatTable(const RenderBenchmarkResult& result);
 // Same figures; the headline full/bare at the worst scene under "ratio".
 nlohmann::json ToJson(const RenderBenchmarkResult& result);
