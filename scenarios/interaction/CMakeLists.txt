@@ -4,6 +4,7 @@ seeksim_library(seeksim_interaction
   SOURCES
     interaction_experiment.cc
     interaction_session.cc
+    interaction_report.cc
     interaction_view.cc
     interaction_world.cc
   DEPS seeksim_report
