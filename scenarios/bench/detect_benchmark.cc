@@ -30,11 +30,7 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   std::vector<double> segment, build, check, total;
   DetectBenchmarkResult r;
   for (int i = -1; i < o.frames; ++i) {
-    std::optional<sim::RgbdFrame> view;
-    for (int draw = 0; draw < 50 && !view; ++draw) {
-      const Eigen::Vector3d look = scene.Place(true, rng);
-      view = scene.View(look, rng, o.width, o.height, 1.0, noise.min_range);
-    }
+    std::optional<sim::RgbdFrame> view = scene.PlaceAndView(true, rng, o.width, o.height, 1.0, noise.min_range, 50);
     SEEKSIM_THROW_UNLESS(view, "bench detect: no reachable view of the " << o.target << " in 50 draws");
     sim::RgbdFrame& frame = *view;
     sim::ApplySensorNoise(noise, rng, frame);

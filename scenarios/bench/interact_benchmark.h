@@ -2,9 +2,10 @@
 // `seeksim bench interact`: the whole closed loop of a scripted session at
 // 640x480 (physics, render, the scoring pass, sensor model, pointing-hand
 // tracker, state machine, feedback drawing, its PNG frames and MP4 written to a
-// temporary folder and removed after), beside the bare render rate of the same
-// frames measured in the same run. Goal (issue 19): the whole loop at 15 frames
-// per second or more. Detection plus interaction alone is the second figure.
+// temporary folder and removed after), beside the bare render rate of the
+// scenario's scene and camera at the same size, measured alone just before the
+// session. Goal (issue 19): the whole loop at 15 frames per second or more.
+// Detection plus interaction alone is the second figure.
 
 #include <nlohmann/json.hpp>
 #include <string>

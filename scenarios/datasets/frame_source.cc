@@ -93,24 +93,20 @@ class DetectionSource final : public FrameSource {
   SourceFrame Render(int index, std::uint64_t seed) override {
     Rng rng(seed);
     const bool present = Uniform(rng, 0, 1) >= s_.absent_rate;
-    for (int draw = 0; draw < kViewDraws; ++draw) {
-      const Eigen::Vector3d look = scene_.Place(present, rng);
-      std::optional<sim::RgbdFrame> frame =
-          scene_.View(look, rng, s_.width, s_.height, s_.faults.luminosity, noise_.min_range);
-      if (!frame) continue;
-      SourceFrame out;
-      out.frame = std::move(*frame);
-      sim::ApplySensorNoise(noise_, rng, out.frame);
-      sim::ApplyFrameFaults(s_.faults, rng, out.frame);
-      out.depth_mm = sim::DepthToMillimetres(out.frame.depth);
-      out.instances = annotator_->Annotate(scene_.world(), scene_.renderer(), out.frame, out.depth_mm);
-      out.info["target"] = s_.target;
-      out.info["target_present"] = present;
-      out.info["luminosity"] = s_.faults.luminosity;
-      return out;
-    }
-    SEEKSIM_THROW(s_.name << ": frame " << index << ": no reachable view with the target beyond the sensor's minimum range in "
-                          << kViewDraws << " draws");
+    std::optional<sim::RgbdFrame> frame =
+        scene_.PlaceAndView(present, rng, s_.width, s_.height, s_.faults.luminosity, noise_.min_range, kViewDraws);
+    SEEKSIM_THROW_UNLESS(frame, s_.name << ": frame " << index << ": no reachable view with the target beyond the sensor's minimum range in "
+                                        << kViewDraws << " draws");
+    SourceFrame out;
+    out.frame = std::move(*frame);
+    sim::ApplySensorNoise(noise_, rng, out.frame);
+    sim::ApplyFrameFaults(s_.faults, rng, out.frame);
+    out.depth_mm = sim::DepthToMillimetres(out.frame.depth);
+    out.instances = annotator_->Annotate(scene_.world(), scene_.renderer(), out.frame, out.depth_mm);
+    out.info["target"] = s_.target;
+    out.info["target_present"] = present;
+    out.info["luminosity"] = s_.faults.luminosity;
+    return out;
   }
 
   const sim::World& world() const override { return scene_.world(); }

@@ -267,6 +267,16 @@ Eigen::Vector3d TargetScene::Place(bool present, Rng& rng) {
   return impl_->placer->Place(present, rng);
 }
 
+std::optional<sim::RgbdFrame> TargetScene::PlaceAndView(bool present, std::mt19937_64& rng, int width, int height,
+                                                        double light_scale, double min_range, int draws) {
+  for (int draw = 0; draw < draws; ++draw) {
+    const Eigen::Vector3d look = Place(present, rng);
+    std::optional<sim::RgbdFrame> frame = View(look, rng, width, height, light_scale, min_range);
+    if (frame) return frame;
+  }
+  return std::nullopt;
+}
+
 std::optional<sim::RgbdFrame> TargetScene::View(const Eigen::Vector3d& look, Rng& rng, int width, int height,
                                                 double light_scale, double min_range) {
   return Look(impl_->placer->Eye(impl_->home_eye, look, rng), look, false, width, height, light_scale, min_range);

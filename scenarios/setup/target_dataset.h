@@ -88,6 +88,10 @@ class TargetScene {
   // sensor's: it would see no depth there, and whoever captured the frame would have stepped back).
   std::optional<sim::RgbdFrame> View(const Eigen::Vector3d& look, std::mt19937_64& rng, int width, int height,
                                      double light_scale = 1.0, double min_range = 0.0);
+  // Place then View, both drawn again while the view is out of reach, at most `draws` times; nullopt
+  // when no draw gave a view.
+  std::optional<sim::RgbdFrame> PlaceAndView(bool present, std::mt19937_64& rng, int width, int height, double light_scale,
+                                             double min_range, int draws);
   // As View, from a given eye (a planned next view, planner/next_view.h), at whatever roll about the
   // optical axis the arm reaches (a detector in the base frame needs no upright image).
   std::optional<sim::RgbdFrame> ViewFrom(const Eigen::Vector3d& eye, const Eigen::Vector3d& look, int width, int height,
