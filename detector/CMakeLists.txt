@@ -6,6 +6,7 @@ seeksim_library(seeksim_detector
     fusion/levels.cc
     fusion/image_region.cc
     fusion/bayes_net.cc
+    fusion/sensor_order.cc
     fusion/colour_sensor.cc
     fusion/background_model.cc
     fusion/box_pose_fit.cc

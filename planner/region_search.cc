@@ -98,12 +98,12 @@ class Ledger {
     }
     return false;
   }
-  RegionAnalysis Look(Region& region, const std::vector<Region>& children) {
+  RegionAnalysis Look(Region& region, const detector::fusion::Settle& settle) {
     region.id = next_id_++;
     RegionAnalysis a;
     for (int attempt = 0; attempt <= o_.view_retries; ++attempt) {
       if (attempt > 0 && OverBudget()) break;  // no budget for another look: the search ends at its next step
-      a = analyzer_.Analyze(region, children);
+      a = analyzer_.Analyze(region, settle);
       result_.time_s += a.time_s;
       result_.travel_m += a.travel_m;
       // A lost frame was taken all the same.
@@ -134,7 +134,7 @@ class Ledger {
       return {RegionOutcome::kUnknown, p, std::nullopt, ""};
     }
     const Refinement r = analyzer_.Refine(location, ApproachRegions(region, location.centre_B.head<2>(), o_),
-                                          o_.max_snapshots - result_.snapshots);
+                                          o_.max_snapshots - result_.snapshots, {p, o_.min_prob, o_.max_prob});
     result_.refine_snapshots += r.snapshots;
     result_.snapshots += r.snapshots;
     result_.time_s += r.time_s;
@@ -194,13 +194,17 @@ class BestFirstSearch final : public SearchPolicy {
       Region region = queue.top();
       queue.pop();
       const bool deepest = region.depth >= o.max_depth;
-      std::vector<Region> children = deepest ? std::vector<Region>{} : Split(region, o.margin);
-      const RegionAnalysis a = ledger.Look(region, children);
+      const double prior = paper ? region.probability : o.prior;
+      // What this look decides: below MAXDEPTH a rejection under min_prob, at MAXDEPTH no best found
+      // under best_found_min_prob; a FOUND at or above max_prob where one may be declared.
+      const detector::fusion::Settle settle{prior, deepest ? o.best_found_min_prob : o.min_prob,
+                                            !deepest || o.found_at_max_depth ? o.max_prob : 2.0};
+      const RegionAnalysis a = ledger.Look(region, settle);
       if (!a.captured) {
         ledger.Record(region, RegionOutcome::kUnreachable, 0, a.message);
         continue;
       }
-      double p = a.evidence.Posterior(paper ? region.probability : o.prior);
+      double p = a.evidence.Posterior(prior);
       std::optional<detector::fusion::BoxEstimate> location = a.location;
       std::string message;
       if ((!deepest || o.found_at_max_depth) && p >= o.max_prob && a.location) {
@@ -220,8 +224,13 @@ class BestFirstSearch final : public SearchPolicy {
         continue;
       }
       ledger.Record(region, RegionOutcome::kLikely, p, message);
+      std::vector<Region> children = Split(region, o.margin);
+      const std::vector<detector::fusion::Evidence> child_evidence = analyzer.ChildEvidence(children);
+      SEEKSIM_THROW_UNLESS(child_evidence.size() == children.size(), "analyzer '" << analyzer.name() << "' gave "
+                                                                                  << child_evidence.size() << " child evidences for "
+                                                                                  << children.size() << " children");
       for (size_t i = 0; i < children.size(); ++i) {
-        children[i].probability = a.child_evidence.at(i).Posterior(paper ? p : o.prior);
+        children[i].probability = child_evidence[i].Posterior(paper ? p : o.prior);
         children[i].parent = region.id;
         children[i].id = 1000000 + ledger.next_id() * 4 + static_cast<int>(i);
         queue.push(children[i]);
@@ -242,7 +251,8 @@ class ExhaustiveSearch : public SearchPolicy {
     std::optional<detector::fusion::BoxEstimate> best_location;
     for (Region region : Order(o)) {
       if (ledger.OverBudget()) return ledger.Finish(SearchStatus::kBudgetExhausted, std::max(best_p, 0.0), best_location);
-      const RegionAnalysis a = ledger.Look(region, {});
+      // What the look decides: REJECT under min_prob, no best found under best_found_min_prob, FOUND.
+      const RegionAnalysis a = ledger.Look(region, {o.prior, std::min(o.min_prob, o.best_found_min_prob), o.max_prob});
       if (!a.captured) {
         ledger.Record(region, RegionOutcome::kUnreachable, 0, a.message);
         continue;

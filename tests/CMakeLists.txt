@@ -45,6 +45,7 @@ seeksim_test(scenarios_cli_bad_input_test seeksim_cli scenarios/cli/bad_input_te
 add_dependencies(scenarios_cli_bad_input_test seeksim)
 target_link_libraries(scenarios_cli_bad_input_test PRIVATE opencv_imgcodecs)
 seeksim_test(detector_fusion_bayes_net_test seeksim_detector detector/fusion/bayes_net_test.cc)
+seeksim_test(detector_fusion_sensor_order_test seeksim_detector detector/fusion/sensor_order_test.cc)
 seeksim_test(detector_fusion_box_pose_fit_test seeksim_planner detector/fusion/box_pose_fit_test.cc)
 seeksim_test(detector_fusion_sensors_test seeksim_detector detector/fusion/sensors_test.cc)
 seeksim_test(detector_fusion_fusion_detector_test seeksim_detector detector/fusion/fusion_detector_test.cc)

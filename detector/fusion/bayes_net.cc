@@ -79,6 +79,29 @@ Evidence BayesNet::Likelihoods(const Observation& observation) const {
   return e;
 }
 
+std::pair<Evidence, Evidence> BayesNet::EvidenceBounds(const Observation& observation,
+                                                       const std::array<bool, kNumSensors>& pending) const {
+  Evidence low = Likelihoods(observation), high = low;
+  for (int s = 0; s < kNumSensors; ++s) {
+    const Sensor sensor = static_cast<Sensor>(s);
+    if (!pending[s] || observation.read[s] || (!ReadsEverySample(s) && !Informs(sensor, observation.partial))) continue;
+    // Ratios compared cross-multiplied: a smoothed-free row may hold a zero.
+    std::pair<double, double> lowest{1, 0}, highest{0, 1};  // (given present, given absent): ratios +inf and 0
+    bool first = true;
+    for (int l = 0; l < kNumLevels; ++l) {
+      const double p = Likelihood(sensor, static_cast<Level>(l), true, observation.partial);
+      const double a = Likelihood(sensor, static_cast<Level>(l), false, observation.partial);
+      if (p == 0 && a == 0) continue;  // a level neither class ever gave cannot be read
+      if (first || p * lowest.second < lowest.first * a) lowest = {p, a};
+      if (first || p * highest.second > highest.first * a) highest = {p, a};
+      first = false;
+    }
+    low.given_present *= lowest.first, low.given_absent *= lowest.second;
+    high.given_present *= highest.first, high.given_absent *= highest.second;
+  }
+  return {low, high};
+}
+
 double BayesNet::Posterior(const Observation& observation, double prior_present) const {
   return Likelihoods(observation).Posterior(prior_present);
 }

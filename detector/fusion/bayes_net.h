@@ -26,6 +26,7 @@
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "detector/fusion/levels.h"
 
@@ -75,6 +76,14 @@ class BayesNet {
   bool Informs(Sensor sensor, bool partial = false) const;
   // The likelihoods of an observation, the product over the sensors that read it and inform.
   Evidence Likelihoods(const Observation& observation) const;
+  // The least and the most that an observation could say for presence once the `pending` sensors
+  // (not read in it yet) have read too, whatever they read: its likelihoods times each pending
+  // sensor's level of the lowest, and of the highest, likelihood ratio. A posterior is monotone in
+  // the ratio, so with any prior the observation's posterior, once read whole, lies between theirs;
+  // and so does it with the pending sensors left out (each sensor has a level of ratio at most 1 and
+  // one of at least 1, its rows summing to 1 both).
+  std::pair<Evidence, Evidence> EvidenceBounds(const Observation& observation,
+                                               const std::array<bool, kNumSensors>& pending) const;
   // Equation 5 with the network's prior p(O = present).
   double Posterior(const Observation& observation) const;
   // Equation 5 with another prior (the search passes each region's prior).

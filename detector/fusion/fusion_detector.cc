@@ -1,5 +1,6 @@
 #include "detector/fusion/fusion_detector.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -82,6 +83,7 @@ void FusionModel::Save(const std::string& directory) const {
                      {"texture", ThresholdsJson(options.texture)},
                      {"view", {{"partial_below", options.partial_below}}}};
   j["floor_z"] = options.floor_z;
+  j["sensor_order"] = sensor_order.ToJson();
   j["templates"] = nlohmann::json::array();
   for (size_t i = 0; i < templates_rgb.size(); ++i) {
     const std::string name = "template_" + std::to_string(i) + ".png";
@@ -102,7 +104,7 @@ FusionModel FusionModel::Load(const std::string& directory) {
 FusionModel FusionModel::Parse(const std::string& text, const std::string& directory, const std::string& path) {
   const nlohmann::json j = json::Parse(text, path);
   json::CheckKeys(j, {"schema_version", "seed", "box", "colour", "background", "template_distance_m", "focal_px", "cpt",
-                      "thresholds", "floor_z", "templates"}, path);
+                      "thresholds", "floor_z", "templates", "sensor_order"}, path);
   const std::int64_t schema = json::IntegerIn(j, "schema_version", 0, 1000, path);
   SEEKSIM_THROW_UNLESS(schema == 4, path << ": field 'schema_version' = " << schema
                                          << " is not 4 (a model of another seeksim version: train it again)");
@@ -127,6 +129,7 @@ FusionModel FusionModel::Parse(const std::string& text, const std::string& direc
   m.options.partial_below = json::NumberIn(view, "partial_below", 0, 1, path + ": thresholds.view");
   m.options.floor_z = json::NumberIn(j, "floor_z", -100, 100, path);
   m.options.Validate();
+  if (j.contains("sensor_order")) m.sensor_order = SensorOrder::FromJson(j["sensor_order"], path);
   const nlohmann::json& templates = json::Array(j, "templates", -1, path);
   SEEKSIM_THROW_UNLESS(!templates.empty(), path << ": field 'templates' is empty");
   for (size_t i = 0; i < templates.size(); ++i) {
@@ -151,11 +154,23 @@ FusionDetector::FusionDetector(FusionModel model)
   model_.options.Validate();
 }
 
+namespace {
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The likelihood ratio p(e | present) / p(e | absent) (1 where the evidence says nothing).
+double Ratio(const Evidence& e) {
+  if (e.given_absent > 0) return e.given_present / e.given_absent;
+  return e.given_present > 0 ? INFINITY : 1.0;
+}
+}  // namespace
+
 FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC,
                                                  const PoseUncertainty& X_BC_sigma) const {
   SEEKSIM_THROW_UNLESS(!frame.rgb.empty() && frame.rgb.type() == CV_8UC3, "FusionDetector: empty image from camera '"
                                                                               << frame.camera << "'");
   SEEKSIM_THROW_UNLESS(X_BC.matrix().allFinite(), "FusionDetector: camera pose has non-finite entries");
+  const auto t0 = Clock::now();
   Prepared p;
   p.frame = &frame;
   p.X_BC = X_BC;
@@ -176,22 +191,23 @@ FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, 
     if (stats.at<int>(i, cv::CC_STAT_AREA) >= model_.options.min_blob_fraction * p.expected_area) blobs.push_back(i);
   }
   if (blobs.empty()) return p;
-  cv::Mat grey;
-  cv::cvtColor(frame.rgb, grey, cv::COLOR_RGB2GRAY);
-  const ShapeSensor::Prepared keypoints = shape_.Prepare(grey);
+  cv::cvtColor(frame.rgb, p.grey, cv::COLOR_RGB2GRAY);
   for (int i : blobs) {
     const cv::Rect bounds(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
                           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    p.candidates.push_back(Examine(frame, grey, keypoints, X_BC, labels, i, bounds, p.hidden));
+    p.candidates.push_back(Examine(frame, X_BC, labels, i, bounds));
     p.candidates.back().view.X_BC_sigma = X_BC_sigma;
   }
+  // The colour reading's time, shared by the candidates it found.
+  const double seconds = SecondsSince(t0) / p.candidates.size();
+  for (Candidate& c : p.candidates) c.seconds[static_cast<int>(Sensor::kColour)] = seconds;
   return p;
 }
 
-Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& grey, const ShapeSensor::Prepared& keypoints,
-                                  const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label, const cv::Rect& bounds,
-                                  const cv::Mat& hidden) const {
+Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC, const cv::Mat& labels,
+                                  int label, const cv::Rect& bounds) const {
   Candidate c;
+  c.read.fill(true);  // until the blob proves to have a face to read
   c.bounds = bounds;
   cv::compare(labels(bounds), label, c.mask, cv::CMP_EQ);
   c.area = cv::countNonZero(c.mask);
@@ -206,7 +222,6 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
   c.guess = TriangleSimilarityPose(c.view, model_.box, focal);
   c.fit = FitBoxPose({c.view}, model_.box, c.guess, FitOptions());
   c.silhouette = ProjectSilhouette(c.fit.pose, model_.box, X_BC, frame.intrinsics);
-  std::array<cv::Point2d, 4> face;
   const Eigen::Isometry3d X_CB = X_BC.inverse();
   const Eigen::Vector3d standing(c.fit.pose.centre_B.x(), c.fit.pose.centre_B.y(), model_.options.floor_z);
   if (const auto uv = frame.intrinsics.Project(X_CB * standing)) {
@@ -217,20 +232,42 @@ Candidate FusionDetector::Examine(const sim::SensorFrame& frame, const cv::Mat& 
   for (int k = 0; k < 4; ++k) {
     const auto uv = frame.intrinsics.Project(X_CB * top[k]);
     if (!uv) return c;
-    face[k] = cv::Point2d(uv->x(), uv->y());
+    c.face[k] = cv::Point2d(uv->x(), uv->y());
     quad.emplace_back(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
   }
-  c.shape = shape_.Score(keypoints, c.mask, bounds, c.view.outline, c.silhouette, cv::contourArea(quad), frame.rgb.size(), hidden);
+  c.face_area_px = cv::contourArea(quad);
   // Where the box shows: its blob with the holes its print leaves filled.
-  cv::Mat visible = cv::Mat::zeros(frame.rgb.size(), CV_8UC1);
+  c.shown = cv::Mat::zeros(frame.rgb.size(), CV_8UC1);
   std::vector<cv::Point> outline;
   for (const cv::Point2d& q : c.view.outline) outline.emplace_back(cvRound(q.x), cvRound(q.y));
-  cv::fillPoly(visible, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255));
-  const std::optional<double> texture = texture_.Score(grey, face, visible);
-  c.texture = texture.value_or(0);
-  c.texture_read = texture.has_value();
-  c.visible = VisibleFraction(c.silhouette, visible);
+  cv::fillPoly(c.shown, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255));
+  c.visible = VisibleFraction(c.silhouette, c.shown);
+  c.read = {true, false, false};
   return c;
+}
+
+void FusionDetector::Read(Prepared& p, Candidate& c, Sensor sensor) const {
+  const int s = static_cast<int>(sensor);
+  if (c.read[s]) return;
+  const auto t0 = Clock::now();
+  const sim::SensorFrame& frame = *p.frame;
+  if (sensor == Sensor::kShape) {
+    if (!p.keypoints) p.keypoints = shape_.Prepare(p.grey);
+    c.shape = shape_.Score(*p.keypoints, c.mask, c.bounds, c.view.outline, c.silhouette, c.face_area_px, frame.rgb.size(),
+                           p.hidden);
+  } else if (sensor == Sensor::kTexture) {
+    const std::optional<double> texture = texture_.Score(p.grey, c.face, c.shown);
+    c.texture = texture.value_or(0);
+    c.texture_read = texture.has_value();
+  }
+  c.read[s] = true;
+  c.seconds[s] = SecondsSince(t0);
+}
+
+void FusionDetector::ReadAll(Prepared& p) const {
+  for (Candidate& c : p.candidates) {
+    for (Sensor s : kFileOrder) Read(p, c, s);
+  }
 }
 
 BoxFitOptions FusionDetector::FitOptions() const {
@@ -251,51 +288,85 @@ double FusionDetector::RegionColour(const Prepared& p, const ImageRegion& region
 SensorScores FusionDetector::CandidateScores(const Prepared& p, double region_colour, const Candidate& c) const {
   SensorScores s;
   s.colour = std::max(region_colour, std::min(1.0, c.area / p.expected_area));
-  s.shape = c.shape.score();
-  s.texture = c.texture;
-  s.texture_read = c.texture_read;
+  s.shape_read = c.read[static_cast<int>(Sensor::kShape)];
+  if (s.shape_read) s.shape = c.shape.score();
+  s.texture_read = c.read[static_cast<int>(Sensor::kTexture)] && c.texture_read;
+  if (s.texture_read) s.texture = c.texture;
   s.visible = c.visible;
   return s;
 }
 
-std::optional<std::pair<const Candidate*, SensorScores>> FusionDetector::Best(const Prepared& p, const ImageRegion& region) const {
-  // The candidate whose scores say most for the box (the highest likelihood ratio), so that a look-alike
-  // beside a partly hidden box does not speak for the region; among equals, and with a network not
-  // trained yet (training scores its samples before it counts them), the best outline and print.
-  std::optional<std::pair<const Candidate*, SensorScores>> best;
-  double best_ratio = 0;
-  const double colour = RegionColour(p, region);
-  const bool untrained = model_.cpt.empty();
-  for (const Candidate& c : p.candidates) {
-    if (!region.Catches(c.floor_point)) continue;
-    const SensorScores s = CandidateScores(p, colour, c);
-    double ratio = 1;
-    if (!untrained) {
-      const Evidence e = Likelihoods(s);
-      ratio = e.given_absent > 0 ? e.given_present / e.given_absent : INFINITY;
-    }
-    const bool better = !best || ratio > best_ratio ||
-                        (ratio == best_ratio && s.shape + s.texture > best->second.shape + best->second.texture);
-    if (better) best = std::make_pair(&c, s), best_ratio = ratio;
-  }
-  return best;
-}
-
-SensorScores FusionDetector::Score(const Prepared& p, const ImageRegion& region) const {
-  SensorScores s;
-  if (region.empty()) return s;
+FusionDetector::Judgement FusionDetector::Judge(Prepared& p, const ImageRegion& region, const Settle& settle) const {
+  Judgement j;
+  if (region.empty()) return j;
   // Colour: the fraction of the box's expected area that matches (seed 001), counting the whole blob of
   // a candidate that stands in the region.
-  s.colour = RegionColour(p, region);
-  if (const auto best = Best(p, region)) s = best->second;
-  return s;
+  const double colour = RegionColour(p, region);
+  j.scores.colour = colour;
+  std::vector<Candidate*> standing;
+  for (Candidate& c : p.candidates) {
+    if (region.Catches(c.floor_point)) standing.push_back(&c);
+  }
+  // A network not trained yet (training scores its samples before it counts them) reads everything.
+  const bool untrained = model_.cpt.empty();
+  const bool may_settle = !untrained && !settle.never();
+  std::vector<Candidate*> live = standing;
+  const SensorSequence& order = may_settle ? model_.sensor_order.sensors : kFileOrder;
+  for (int k = 0; k < kNumSensors && !live.empty(); ++k) {
+    for (Candidate* c : live) Read(p, *c, order[k]);
+    if (!may_settle || k + 1 == kNumSensors) continue;
+    // How much each candidate could say for the box once the rest is read; the region's evidence is
+    // its likeliest candidate's, so its bounds are the greatest of each.
+    std::vector<std::pair<Evidence, Evidence>> bounds;
+    double most_low = 0;
+    for (Candidate* c : live) {
+      std::array<bool, kNumSensors> pending;
+      for (int s = 0; s < kNumSensors; ++s) pending[s] = !c->read[s];
+      bounds.push_back(model_.cpt.EvidenceBounds(Discretize(CandidateScores(p, colour, *c)), pending));
+      most_low = std::max(most_low, Ratio(bounds.back().first));
+    }
+    std::vector<Candidate*> kept;
+    std::pair<Evidence, Evidence> region_bounds{Evidence{0, 1}, Evidence{0, 1}};
+    for (size_t i = 0; i < live.size(); ++i) {
+      if (Ratio(bounds[i].second) < most_low) continue;  // another candidate is likelier whatever this one reads
+      kept.push_back(live[i]);
+      if (Ratio(bounds[i].first) >= Ratio(region_bounds.first)) region_bounds.first = bounds[i].first;
+      if (Ratio(bounds[i].second) >= Ratio(region_bounds.second)) region_bounds.second = bounds[i].second;
+    }
+    live = kept;
+    const Settled settled = SettledBy(region_bounds, settle);
+    // Settled high, the look needs its candidate: only where one is left.
+    if (settled == Settled::kBelow || (settled == Settled::kAtOrAbove && live.size() == 1)) {
+      j.settled = settled;
+      break;
+    }
+  }
+  // The candidate whose scores say most for the box (the highest likelihood ratio), so that a look-alike
+  // beside a partly hidden box does not speak for the region; among equals, and untrained, the best
+  // outline and print.
+  double best_ratio = 0;
+  for (Candidate* c : live) {
+    const SensorScores s = CandidateScores(p, colour, *c);
+    const double ratio = untrained ? 1 : Ratio(Likelihoods(s));
+    const bool better = !j.candidate || ratio > best_ratio ||
+                        (ratio == best_ratio && s.shape + s.texture > j.scores.shape + j.scores.texture);
+    if (better) j.candidate = c, j.scores = s, best_ratio = ratio;
+  }
+  if (!untrained) j.evidence = Likelihoods(j.scores);  // untrained, the evidence says nothing
+  for (const Candidate* c : standing) {
+    for (int s = 0; s < kNumSensors; ++s) j.seconds[s] += c->read[s] ? c->seconds[s] : 0;
+  }
+  return j;
 }
+
+SensorScores FusionDetector::Score(Prepared& p, const ImageRegion& region) const { return Judge(p, region).scores; }
 
 Observation FusionDetector::Discretize(const SensorScores& s) const {
   Observation o;
   o.levels[0] = fusion::Discretize(s.colour, model_.options.colour);
   o.levels[1] = fusion::Discretize(s.shape, model_.options.shape);
   o.levels[2] = fusion::Discretize(s.texture, model_.options.texture);
+  o.read[1] = s.shape_read;
   o.read[2] = s.texture_read;
   o.partial = s.visible < model_.options.partial_below;
   return o;
@@ -338,20 +409,23 @@ std::optional<BoxEstimate> FusionDetector::FromDepth(const Prepared& p, const Ca
   return e;
 }
 
-std::optional<BoxEstimate> FusionDetector::Localize(const Prepared& p, const ImageRegion& region) const {
-  if (region.empty()) return std::nullopt;
-  const auto best = Best(p, region);
-  if (!best || best->first->fit.points == 0) return std::nullopt;
-  const Candidate* c = best->first;
-  BoxEstimate e = FromDepth(p, *c).value_or(BoxEstimate{});
+std::optional<BoxEstimate> FusionDetector::Localize(Prepared& p, const ImageRegion& region) const {
+  const Judgement j = Judge(p, region);
+  if (!j.candidate) return std::nullopt;
+  return Locate(p, *j.candidate);
+}
+
+std::optional<BoxEstimate> FusionDetector::Locate(const Prepared& p, const Candidate& c) const {
+  if (c.fit.points == 0) return std::nullopt;
+  BoxEstimate e = FromDepth(p, c).value_or(BoxEstimate{});
   if (!e.from_depth) {
-    e.centre_B = c->fit.pose.centre_B;
-    e.yaw = c->fit.pose.yaw;
+    e.centre_B = c.fit.pose.centre_B;
+    e.yaw = c.fit.pose.yaw;
   }
-  e.pixels = c->area;
-  e.fit_rms_px = c->fit.rms_px;
-  e.triangle_distance = (c->guess.centre_B - p.X_BC.translation()).norm() - model_.box.height / 2;
-  e.views = {c->view};
+  e.pixels = c.area;
+  e.fit_rms_px = c.fit.rms_px;
+  e.triangle_distance = (c.guess.centre_B - p.X_BC.translation()).norm() - model_.box.height / 2;
+  e.views = {c.view};
   e.corners_B = BoxCorners(BoxPose{e.centre_B, e.yaw}, model_.box);
   return e;
 }

@@ -3,15 +3,19 @@
 // region of a snapshot, discretized and fused by the naive Bayes network
 // (equation 5), and the box's 3D pose.
 //
-// A snapshot is prepared once: the colour-and-foreground mask, its blobs of
-// about the box's size (the candidates), and for each candidate the box
-// pose fitted to its outline (box_pose_fit.h: triangle similarity, then
-// least squares), its shape score (outline against the fitted silhouette,
-// RANSAC-verified keypoints) and its texture score (the rectified top face
-// against the templates). A region then scores the colour that fills it and
-// the best candidate standing in it (by its fitted floor point, so that a box
-// on a region's edge belongs to one region, not neither). With depth (an RGB-D camera), the pose
-// comes from the blob's top surface instead.
+// A snapshot is prepared once: the colour-and-foreground mask and its blobs
+// of about the box's size (the candidates), each with the box pose fitted to
+// its outline (box_pose_fit.h: triangle similarity, then least squares). That
+// is the colour sensor's reading. The shape score (outline against the fitted
+// silhouette, RANSAC-verified keypoints) and the texture score (the rectified
+// top face against the templates) are read on demand, once per candidate: a
+// region reads its sensors in the model's learned order (sensor_order.h) on
+// the candidates standing in it (by their fitted floor points, so that a box
+// on a region's edge belongs to one region, not neither) and stops once the
+// search's decision is settled. A region then scores the colour that fills
+// it and the candidate standing in it that the network finds likeliest the
+// box. With depth (an RGB-D camera), the pose comes from the blob's top
+// surface instead.
 //
 // Reads only the frame's images, K and the camera pose the arm reports.
 
@@ -27,6 +31,7 @@
 #include "detector/fusion/colour_sensor.h"
 #include "detector/fusion/image_region.h"
 #include "detector/fusion/levels.h"
+#include "detector/fusion/sensor_order.h"
 #include "detector/fusion/shape_sensor.h"
 #include "detector/fusion/texture_sensor.h"
 #include "sim/rgbd_frame.h"
@@ -59,6 +64,7 @@ struct FusionModel {
   BayesNet cpt;
   BoxDimensions box;
   FusionOptions options;
+  SensorOrder sensor_order;             // learned in training (file order in a model saved without one)
   std::uint64_t seed = 0;               // training seed, recorded
 
   // Writes DIR/model.json and DIR/template_K.png atomically.
@@ -72,6 +78,9 @@ struct FusionModel {
 
 struct SensorScores {
   double colour = 0, shape = 0, texture = 0;
+  // Whether the shape sensor read the candidate: false where the look was settled without it
+  // (shape is then 0 and the network leaves the sensor out).
+  bool shape_read = true;
   // Whether the texture sensor read the print: false where too little of the candidate's face shows
   // to judge it (texture is then 0 and the network leaves the sensor out).
   bool texture_read = true;
@@ -81,7 +90,8 @@ struct SensorScores {
   // One sensor's score, in kSensorNames' order; none where the sensor read nothing.
   std::optional<double> reading(int sensor) const {
     if (sensor == static_cast<int>(Sensor::kTexture)) return texture_read ? std::optional<double>(texture) : std::nullopt;
-    return sensor == static_cast<int>(Sensor::kColour) ? colour : shape;
+    if (sensor == static_cast<int>(Sensor::kShape)) return shape_read ? std::optional<double>(shape) : std::nullopt;
+    return colour;
   }
 };
 
@@ -104,6 +114,10 @@ struct BoxEstimate {
 
 // One blob of the snapshot that could be the box, with what the sensors made of it.
 struct Candidate {
+  // Which sensors have read it (colour with the blob; shape and texture on demand) and what each took,
+  // s. A blob too small to outline or whose face leaves the image has nothing more to read.
+  std::array<bool, kNumSensors> read{true, false, false};
+  std::array<double, kNumSensors> seconds{};
   cv::Rect bounds;
   cv::Mat mask;                  // 8-bit, within bounds
   cv::Point2f centre;            // image pixels
@@ -115,10 +129,13 @@ struct Candidate {
   BoxPose guess;                 // Algorithm 3's triangle-similarity pose, the fit's start
   BoxFit fit;
   std::vector<cv::Point2d> silhouette;
-  ShapeSensor::Parts shape;
-  double texture = 0;
+  std::array<cv::Point2d, 4> face;  // the fitted top face in the image
+  double face_area_px = 0;
+  cv::Mat shown;                 // image-sized: the blob with the holes its print leaves filled
+  double visible = 0;            // fraction of the fitted silhouette that `shown` covers
+  ShapeSensor::Parts shape;      // once read
+  double texture = 0;            // once read
   bool texture_read = true;      // too little of the face showed to judge its print: false (texture 0)
-  double visible = 0;            // fraction of the fitted silhouette that the (filled) blob covers
 };
 
 class FusionDetector {
@@ -132,30 +149,54 @@ class FusionDetector {
     double expected_area = 0;    // box top face in pixels at that distance
     cv::Mat object_mask;         // colour AND foreground
     cv::Mat hidden;              // foreground but not the box's colour: what may stand in front of it
+    cv::Mat grey;
+    std::optional<ShapeSensor::Prepared> keypoints;  // ORB over the image, on the first shape reading
     std::vector<Candidate> candidates;
   };
-  // Once per snapshot. X_BC is the camera pose the arm reports, X_BC_sigma the arm's stated accuracy
-  // (it weights the view in a fit over several); the frame must outlive the result.
+  // Once per snapshot: the colour sensor's reading. X_BC is the camera pose the arm reports,
+  // X_BC_sigma the arm's stated accuracy (it weights the view in a fit over several); the frame must
+  // outlive the result.
   Prepared Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC, const PoseUncertainty& X_BC_sigma = {}) const;
-  SensorScores Score(const Prepared& prepared, const ImageRegion& region) const;
+  // One sensor's reading of a candidate of `prepared`, unless it has one; timed into candidate.seconds.
+  void Read(Prepared& prepared, Candidate& candidate, Sensor sensor) const;
+  // Every sensor on every candidate, as a detector without a sensor order reads a snapshot.
+  void ReadAll(Prepared& prepared) const;
+
+  // A region judged: its scores (a sensor skipped unread), their evidence, the candidate they are of
+  // (none where no candidate stands in the region), whether and how the look was settled early, and
+  // the time the sensors read took on the region's candidates (including readings made before).
+  struct Judgement {
+    SensorScores scores;
+    Evidence evidence;
+    Candidate* candidate = nullptr;
+    Settled settled = Settled::kOpen;
+    std::array<double, kNumSensors> seconds{};
+  };
+  // Reads the sensors of the region's candidates in the model's order and stops once `settle`
+  // decides the look whatever the rest could read: with the sensors skipped left out, the posterior
+  // lies on the side the whole reading would give. A candidate that cannot be the region's likeliest
+  // whatever it reads is read no further. The default Settle reads every sensor.
+  Judgement Judge(Prepared& prepared, const ImageRegion& region, const Settle& settle = {}) const;
+  // Every sensor: Judge's scores with the default Settle.
+  SensorScores Score(Prepared& prepared, const ImageRegion& region) const;
   Observation Discretize(const SensorScores& scores) const;
   // What the scores say about presence (Eq. 5 without its prior) and the posterior with a prior.
   Evidence Likelihoods(const SensorScores& scores) const;
   double Posterior(const SensorScores& scores, double prior) const;
-  std::optional<BoxEstimate> Localize(const Prepared& prepared, const ImageRegion& region) const;
+  // The box at the region's likeliest candidate (every sensor read), or at a candidate Judge chose.
+  std::optional<BoxEstimate> Localize(Prepared& prepared, const ImageRegion& region) const;
+  std::optional<BoxEstimate> Locate(const Prepared& prepared, const Candidate& candidate) const;
   // The pose fitted to every view of `estimate` and `more` together (the approach's refinement).
   BoxEstimate Refit(const BoxEstimate& estimate, const std::vector<BoxObservation>& more) const;
 
   const FusionModel& model() const { return model_; }
 
  private:
-  Candidate Examine(const sim::SensorFrame& frame, const cv::Mat& grey, const ShapeSensor::Prepared& keypoints,
-                    const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label, const cv::Rect& bounds,
-                    const cv::Mat& hidden) const;
+  Candidate Examine(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label,
+                    const cv::Rect& bounds) const;
   double RegionColour(const Prepared& prepared, const ImageRegion& region) const;
+  // A candidate's scores as far as its sensors have read.
   SensorScores CandidateScores(const Prepared& prepared, double region_colour, const Candidate& candidate) const;
-  // The candidate standing in the region that the network finds likeliest the box, with its scores.
-  std::optional<std::pair<const Candidate*, SensorScores>> Best(const Prepared& prepared, const ImageRegion& region) const;
   std::optional<BoxEstimate> FromDepth(const Prepared& prepared, const Candidate& candidate) const;
   BoxFitOptions FitOptions() const;
 

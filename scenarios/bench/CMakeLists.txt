@@ -7,4 +7,5 @@ seeksim_library(seeksim_bench
     interact_benchmark.cc
     render_benchmark.cc
     search_benchmark.cc
+    sweep_point_benchmark.cc
   DEPS seeksim_interaction)

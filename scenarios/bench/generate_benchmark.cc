@@ -9,9 +9,6 @@
 
 #include "scenarios/experiments/build_info.h"
 #include "scenarios/datasets/dataset_generation.h"
-#include "scenarios/experiments/green_box_scenario.h"
-#include "scenarios/trials/green_box_experiment.h"
-#include "scenarios/trials/green_box_trials.h"
 #include "scenarios/bench/render_benchmark.h"
 #include "sim/check.h"
 
@@ -61,44 +58,6 @@ nlohmann::json GenerateBenchmarkJson(const GenerateBenchmarkResult& r) {
           {"height", r.height}, {"bare_render_fps", r.bare_render_fps}, {"fps_1_worker", r.fps_1_worker},
           {"fps_2_workers", r.fps_2_workers}, {"speedup_2_workers", r.speedup_2_workers},
           {"ratio", r.ratio_1_worker_to_bare}};
-}
-
-SweepPointBenchmarkResult RunSweepPointBenchmark(const SweepPointBenchmarkOptions& o) {
-  GreenBoxTrialOptions t = LoadGreenBoxScenario(o.scenario);
-  t.trials = o.trials;
-  if (!o.model_dir.empty()) t.model_dir = o.model_dir;
-  SweepPointBenchmarkResult r;
-  r.trials = o.trials;
-  r.bare_render_ms = BareRenderMs("st12_green_box", t.view.width, t.view.height);
-  std::ostringstream quiet;
-  // The first run after a build trains its detector (minutes): that is not the sweep point's time.
-  const auto trained = std::chrono::steady_clock::now();
-  t.model_dir = GreenBoxModelDir(t, quiet);
-  r.training_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - trained).count();
-  const auto t0 = std::chrono::steady_clock::now();
-  const GreenBoxSummary s = RunGreenBoxTrials(t, quiet);
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const GreenBoxTrial& trial : s.runs) r.snapshots += trial.result.snapshots;
-  r.ratio_to_bare = r.snapshots > 0 ? r.wall_s / (r.snapshots * r.bare_render_ms / 1000) : 0;
-  r.goal_met = r.wall_s < r.goal_s;
-  return r;
-}
-
-std::string FormatSweepPointBenchmark(const SweepPointBenchmarkResult& r) {
-  char s[512];
-  std::snprintf(s, sizeof s,
-                "one sweep point: %d green-box trials, %d snapshots\n  %-36s %8.1f s   (goal < %.0f s: %s)\n"
-                "  %-36s %8.1f s\n  %-36s %8.2f\n  %-36s %8.1f s   (not in the wall time)\n",
-                r.trials, r.snapshots, "wall time", r.wall_s, r.goal_s, r.goal_met ? "met" : "NOT met",
-                "bare render of as many snapshots", r.snapshots * r.bare_render_ms / 1000, "ratio (wall / bare)",
-                r.ratio_to_bare, "detector training or cache load", r.training_s);
-  return s;
-}
-
-nlohmann::json SweepPointBenchmarkJson(const SweepPointBenchmarkResult& r) {
-  return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"trials", r.trials}, {"snapshots", r.snapshots},
-          {"wall_s", r.wall_s}, {"bare_render_ms", r.bare_render_ms}, {"ratio", r.ratio_to_bare},
-          {"goal_s", r.goal_s}, {"goal_met", r.goal_met}, {"training_s", r.training_s}};
 }
 
 }  // namespace seeksim::scenarios

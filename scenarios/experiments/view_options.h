@@ -35,6 +35,10 @@ struct ViewOptions {
   sim::MotionOptions motion;
   sim::FaultOptions faults;       // injected faults (luminosity and arm error add to the above)
   std::uint64_t seed = 1;         // sensor noise, fault and pose-error draws
+  // A look reads the detector's sensors in the model's learned order and stops once the search's
+  // decision is settled (sensor_order.h); false: every sensor on every candidate of the snapshot,
+  // read when it is prepared (the detector without an order).
+  bool ordered_sensors = true;
 };
 
 }  // namespace seeksim::scenarios

@@ -8,6 +8,7 @@
 #include "detector/fusion/texture_sensor.h"
 #include "scenarios/experiments/view_options.h"
 #include "planner/region.h"
+#include "planner/region_search.h"
 #include "scenarios/setup/green_box_layout.h"
 #include "scenarios/setup/green_box_setup.h"
 #include "sim/check.h"
@@ -89,11 +90,26 @@ class Trainer {
     Samples();
     model().options = LearnCutoffs(result_.samples, model().options);
     model().cpt = CountSamples(model(), result_.samples, o_.laplace);
+    LearnOrder();
     return std::move(result_);
   }
 
  private:
   fusion::FusionModel& model() { return result_.model; }
+
+  // 6. The order the sensors read in (Algorithm 2 on the samples' levels and measured times), for the
+  // search's default cuts.
+  void LearnOrder() {
+    const fusion::FusionDetector detector(model());
+    std::vector<fusion::SensorSample> samples;
+    for (const ScoreSample& x : result_.samples) samples.push_back({detector.Discretize(x.scores), x.present, x.seconds});
+    const planner::SearchOptions search;
+    model().sensor_order = fusion::LearnSensorOrder(model().cpt, samples, {search.prior, search.min_prob, search.max_prob});
+    const fusion::SensorReplay& r = model().sensor_order.replay;
+    progress_ << "sensor order (Algorithm 2): " << model().sensor_order.Names() << "; " << r.settled_early << " of "
+              << r.samples << " samples settled early, sensor time " << r.seconds / std::max(r.all_seconds, 1e-12)
+              << " of every sensor's\n";
+  }
 
   // The hand camera straight down at `centre` from `height` (free roll).
   void MoveTo(const Eigen::Vector2d& centre, double height) {

@@ -21,7 +21,10 @@
 //      in 2 of 40 trials), while empty regions stay rejected because the
 //      present row has almost nothing where they score;
 //   5. the discretization cut-offs, learned from those samples' quantiles
-//      (LearnLevelThresholds), and the CPT counts under them.
+//      (LearnLevelThresholds), and the CPT counts under them;
+//   6. the order the sensors read in, learned by Algorithm 2 on the samples'
+//      levels and measured times for the search's default MinProbValue,
+//      MaxProbValue and prior (sensor_order.h).
 // Steps 4 and 5 on their own, on any labelled frames: region_samples.h.
 
 #include <cstdint>

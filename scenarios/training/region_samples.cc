@@ -13,7 +13,7 @@ std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, cons
                                     const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& truth, double border,
                                     const std::vector<Eigen::Vector2d>& lookalikes, bool truth_shows,
                                     const std::vector<Eigen::Vector2d>& hidden_lookalikes) {
-  const auto prepared = detector.Prepare(frame, X_BC);
+  auto prepared = detector.Prepare(frame, X_BC);
   const double tan_half_fov = std::tan(frame.intrinsics.vertical_fov() / 2);
   planner::Region region;
   region.centre = X_BC.translation().head<2>();
@@ -24,7 +24,9 @@ std::vector<ScoreSample> ScoreUnits(const fusion::FusionDetector& detector, cons
   for (const planner::Region& unit : units) {
     const detector::fusion::ImageRegion roi = planner::RegionRoi(unit, 0.0, frame.intrinsics, X_BC, ViewOptions{}.catch_margin);
     ScoreSample x;
-    x.scores = detector.Score(prepared, roi);
+    const fusion::FusionDetector::Judgement judged = detector.Judge(prepared, roi);
+    x.scores = judged.scores;
+    x.seconds = judged.seconds;
     planner::Region catchment = unit;  // where the detector lets an object belong to the unit
     catchment.half += Eigen::Vector2d::Constant(ViewOptions{}.catch_margin);
     x.present = truth.allFinite() && catchment.Contains(truth.head<2>());

@@ -6,6 +6,7 @@
 // 5.5; steps 4 and 5 of green_box_training.h).
 
 #include <Eigen/Geometry>
+#include <array>
 #include <vector>
 
 #include "detector/fusion/fusion_detector.h"
@@ -18,6 +19,9 @@ struct ScoreSample {
   bool present = false;
   bool lookalike = false;      // a look-alike's centre is in the unit (an absent unit may hold one too)
   double view_height = 0;      // m, the camera above the floor
+  // What each sensor's reading of the unit's candidates took, s (all read): what the sensor order is
+  // learned from (sensor_order.h).
+  std::array<double, detector::fusion::kNumSensors> seconds{};
 };
 
 // The units one labelled image scores: its framed region (camera height x tan(fovy/2) - border) and

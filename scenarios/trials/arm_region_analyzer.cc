@@ -1,5 +1,6 @@
 #include "scenarios/trials/arm_region_analyzer.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "sim/check.h"
@@ -112,12 +113,17 @@ ArmRegionAnalyzer::Shot ArmRegionAnalyzer::Capture(const Eigen::Vector2d& centre
 
 detector::fusion::FusionDetector::Prepared ArmRegionAnalyzer::Prepare(const Shot& shot) {
   sim::MaybeThrowDetectorFault(options_.faults, rng_);
-  return detector_->Prepare(shot.frame, shot.X_BC_reported, stated_accuracy_);
+  auto prepared = detector_->Prepare(shot.frame, shot.X_BC_reported, stated_accuracy_);
+  if (!options_.ordered_sensors) detector_->ReadAll(prepared);
+  return prepared;
 }
 
-RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vector<Region>& children) {
+RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const detector::fusion::Settle& settle) {
+  look_.reset();
+  auto look = std::make_unique<Look>();
   RegionAnalysis a;
-  Shot shot = Capture(region.centre, ViewHeight(region), &region);
+  Shot& shot = look->shot;
+  shot = Capture(region.centre, ViewHeight(region), &region);
   a.time_s = shot.time_s;
   a.travel_m = shot.travel_m;
   if (!shot.ok) {
@@ -126,16 +132,16 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
     return a;
   }
   try {
-    const auto prepared = Prepare(shot);
-    const sim::CameraIntrinsics& K = shot.frame.intrinsics;
-    const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, K, shot.X_BC_reported, options_.catch_margin);
-    a.scores = detector_->Score(prepared, roi);
-    a.evidence = detector_->Likelihoods(*a.scores);
-    for (const Region& child : children) {
-      const detector::fusion::ImageRegion child_roi = RegionRoi(child, floor_z_, K, shot.X_BC_reported, options_.catch_margin);
-      a.child_evidence.push_back(detector_->Likelihoods(detector_->Score(prepared, child_roi)));
-    }
-    a.location = detector_->Localize(prepared, roi);
+    const auto t0 = std::chrono::steady_clock::now();
+    look->prepared = Prepare(shot);
+    const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, shot.frame.intrinsics, shot.X_BC_reported, options_.catch_margin);
+    const auto judged = detector_->Judge(*look->prepared, roi, options_.ordered_sensors ? settle : detector::fusion::Settle{});
+    a.scores = judged.scores;
+    a.evidence = judged.evidence;
+    a.settled = judged.settled;
+    if (judged.candidate) a.location = detector_->Locate(*look->prepared, *judged.candidate);
+    settled_early_ += judged.settled != detector::fusion::Settled::kOpen;
+    detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } catch (const sim::InjectedFault& e) {
     // An injected detector fault is a failed view, recorded with its reason, not the end of the
     // search; any other exception is a bug or a bad input and ends the trial as an error.
@@ -147,20 +153,38 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const std::vec
     return failed;
   }
   a.captured = true;
+  look_ = std::move(look);
   return a;
 }
 
+std::vector<detector::fusion::Evidence> ArmRegionAnalyzer::DoChildEvidence(const std::vector<Region>& children) {
+  std::vector<detector::fusion::Evidence> evidence;
+  if (!look_) return evidence;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Shot& shot = look_->shot;
+  for (const Region& child : children) {
+    const detector::fusion::ImageRegion roi = RegionRoi(child, floor_z_, shot.frame.intrinsics, shot.X_BC_reported, options_.catch_margin);
+    evidence.push_back(detector_->Judge(*look_->prepared, roi).evidence);
+  }
+  detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return evidence;
+}
+
 planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstimate& estimate,
-                                                const std::vector<Region>& approach, int max_snapshots) {
+                                                const std::vector<Region>& approach, int max_snapshots,
+                                                const detector::fusion::Settle& settle) {
   planner::Refinement r;
   r.estimate = estimate;
   // Approach: views straight above the current estimate, each framing the next region of the approach
   // (closer each time, down to MAXDEPTH's regions). Each view's fused
   // evidence about the object at the estimate multiplies in (the second look); the pose is fitted to
-  // the FOUND view and every approach view together (least squares over all of them).
+  // the FOUND view and every approach view together (least squares over all of them). The last view
+  // decides: it reads its sensors in order until the search's verdict on the evidence so far and its
+  // own is settled (the views before it cannot know what the later ones will see).
   std::vector<detector::fusion::BoxObservation> seen_on_approach;
-  for (Region framed : approach) {
+  for (size_t i = 0; i < approach.size(); ++i) {
     if (r.snapshots >= max_snapshots) break;
+    Region framed = approach[i];
     framed.centre = r.estimate->centre_B.head<2>();
     Shot shot = Capture(framed.centre, ViewHeight(framed), &framed);
     r.time_s += shot.time_s;
@@ -172,15 +196,21 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
       Region near;  // the estimate's surroundings, not any green blob in the view
       near.centre = r.estimate->centre_B.head<2>();
       near.half = Eigen::Vector2d::Constant(detector_->model().box.length);
-      const auto prepared = Prepare(shot);
+      const auto t0 = std::chrono::steady_clock::now();
+      auto prepared = Prepare(shot);
       const detector::fusion::ImageRegion roi = RegionRoi(near, floor_z_, shot.frame.intrinsics, shot.X_BC_reported);
-      const detector::fusion::Evidence e = detector_->Likelihoods(detector_->Score(prepared, roi));
-      r.evidence.given_present *= e.given_present;
-      r.evidence.given_absent *= e.given_absent;
-      if (const auto seen = detector_->Localize(prepared, roi)) {
+      const bool last = i + 1 == approach.size() || r.snapshots >= max_snapshots;
+      const detector::fusion::Settle verdict{r.evidence.Posterior(settle.prior), settle.below, settle.at_or_above};
+      const auto judged = detector_->Judge(prepared, roi, last && options_.ordered_sensors ? verdict : detector::fusion::Settle{});
+      settled_early_ += judged.settled != detector::fusion::Settled::kOpen;
+      r.evidence.given_present *= judged.evidence.given_present;
+      r.evidence.given_absent *= judged.evidence.given_absent;
+      const auto seen = judged.candidate ? detector_->Locate(prepared, *judged.candidate) : std::nullopt;
+      if (seen) {
         seen_on_approach.insert(seen_on_approach.end(), seen->views.begin(), seen->views.end());
         r.estimate = detector_->Refit(estimate, seen_on_approach);
       }
+      detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     } catch (const sim::InjectedFault&) {
       continue;  // a failed refinement view leaves the estimate and the evidence as they were
     }

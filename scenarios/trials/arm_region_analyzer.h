@@ -8,6 +8,8 @@
 // the accuracy it states.
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -37,11 +39,16 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
   // The height at which `region` plus the border fits the image of a camera turned as X_BC is.
   double FramingHeight(const Region& region, const Eigen::Isometry3d& X_BC) const;
   int snapshots() const { return snapshots_; }
+  // The detector's time so far (preparing snapshots, judging regions, locating, refining), s, and the
+  // looks settled before every sensor read.
+  double detection_seconds() const { return detection_s_; }
+  int settled_early() const { return settled_early_; }
 
  protected:
-  RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) override;
+  RegionAnalysis DoAnalyze(const Region& region, const detector::fusion::Settle& settle) override;
+  std::vector<detector::fusion::Evidence> DoChildEvidence(const std::vector<Region>& children) override;
   planner::Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, const std::vector<Region>& approach,
-                               int max_snapshots) override;
+                               int max_snapshots, const detector::fusion::Settle& settle) override;
 
  private:
   struct Shot {
@@ -58,7 +65,8 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
   // IK for a view down at `centre` from `height`, lowered in 5 cm steps until reachable.
   sim::IkResult Reach(const Eigen::Vector2d& centre, double height) const;
   sim::CameraIntrinsics Intrinsics() const;
-  // The detector's work on a shot, with the injected detector fault drawn first.
+  // The detector's work on a shot, with the injected detector fault drawn first (and every sensor read
+  // without ordered_sensors).
   detector::fusion::FusionDetector::Prepared Prepare(const Shot& shot);
 
   sim::World* world_;
@@ -72,6 +80,14 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
   ViewOptions options_;
   std::mt19937_64 rng_;
   int snapshots_ = 0;
+  // The latest look's snapshot, prepared (its frame outlives the preparation that points into it).
+  struct Look {
+    Shot shot;
+    std::optional<detector::fusion::FusionDetector::Prepared> prepared;
+  };
+  std::unique_ptr<Look> look_;
+  double detection_s_ = 0;
+  int settled_early_ = 0;
 };
 
 }  // namespace seeksim::scenarios

@@ -153,6 +153,8 @@ GreenBoxTrial GreenBoxExperiment::RunGreenBoxTrial(int index) {
     search.seed = seed;
     ArmRegionAnalyzer analyzer(*scene_->world, *scene_->arm, *scene_->renderer, *detector_, o.search.workspace.floor_z, view);
     trial.result = policy_->Run(analyzer, search);
+    trial.detection_s = analyzer.detection_seconds();
+    trial.settled_early = analyzer.settled_early();
   } catch (const std::exception& e) {
     // A trial that fails (the simulation went unstable, a view could not be made) is an outcome
     // of the experiment, recorded with its reason; the other trials go on.

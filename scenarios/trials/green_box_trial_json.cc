@@ -30,6 +30,8 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
   j["travel_m"] = t.result.travel_m;
   j["success"] = t.success;
   j["wall_s"] = t.wall_s;
+  j["detection_s"] = t.detection_s;
+  j["settled_early"] = t.settled_early;
   if (t.result.location) {
     const auto& l = *t.result.location;
     j["estimate"] = {{"x", l.centre_B.x()}, {"y", l.centre_B.y()}, {"z", l.centre_B.z()}, {"yaw", l.yaw},
@@ -46,7 +48,8 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
                           {"probability", s.probability}, {"message", s.message}});
     if (s.scores) {
       j["steps"].back()["scores"] = {{"colour", s.scores->colour}, {"shape", s.scores->shape}, {"texture", s.scores->texture},
-                                         {"visible", s.scores->visible}, {"texture_read", s.scores->texture_read}};
+                                         {"visible", s.scores->visible}, {"shape_read", s.scores->shape_read},
+                                         {"texture_read", s.scores->texture_read}};
     }
   }
   return j;
@@ -84,6 +87,8 @@ GreenBoxTrial TrialFromJson(const nlohmann::json& j, const std::string& source) 
     t.success = j.at("success");
     t.error_mm = j.value("error_mm", 0.0);
     t.wall_s = j.value("wall_s", 0.0);
+    t.detection_s = j.value("detection_s", 0.0);
+    t.settled_early = j.value("settled_early", 0);
     if (j.contains("estimate")) {
       detector::fusion::BoxEstimate e;
       e.centre_B = Eigen::Vector3d(j["estimate"].at("x"), j["estimate"].at("y"), j["estimate"].at("z"));

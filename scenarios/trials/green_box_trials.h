@@ -29,6 +29,8 @@ struct GreenBoxTrial {
   bool success = false;
   std::string error;                // the trial failed with this error (simulation, IK, ...); not success
   double wall_s = 0;
+  double detection_s = 0;           // of wall_s, the detector's (ArmRegionAnalyzer::detection_seconds)
+  int settled_early = 0;            // looks settled before every sensor read
 };
 
 struct GreenBoxSummary {

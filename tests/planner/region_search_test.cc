@@ -20,16 +20,18 @@ class ScriptedAnalyzer final : public RegionAnalyzer {
   std::vector<Region> looked;
   std::vector<std::vector<Region>> approaches;  // what each Refine was asked to frame
   std::vector<detector::fusion::Evidence> approach_evidence;  // what each approach's views say (then nothing)
+  std::vector<detector::fusion::Settle> settles;              // what each look was told it decides
+  int child_requests = 0;
   static double Ratio(bool hit, int depth) { return !hit ? 0.05 : depth >= 3 ? 20.0 : 4.0; }
 
  protected:
-  RegionAnalysis DoAnalyze(const Region& region, const std::vector<Region>& children) override {
+  RegionAnalysis DoAnalyze(const Region& region, const detector::fusion::Settle& settle) override {
     looked.push_back(region);
+    settles.push_back(settle);
     RegionAnalysis a;
     a.captured = true;
     a.time_s = 1.0;
     a.evidence = Score(region);
-    for (const Region& c : children) a.child_evidence.push_back(Score(c));
     if (target_ && region.Contains(*target_)) {
       detector::fusion::BoxEstimate e;
       e.centre_B = Eigen::Vector3d(target_->x(), target_->y(), 0.025);
@@ -37,7 +39,14 @@ class ScriptedAnalyzer final : public RegionAnalyzer {
     }
     return a;
   }
-  Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, const std::vector<Region>& approach, int) override {
+  std::vector<detector::fusion::Evidence> DoChildEvidence(const std::vector<Region>& children) override {
+    std::vector<detector::fusion::Evidence> evidence;
+    for (const Region& c : children) evidence.push_back(Score(c));
+    child_requests += 1;
+    return evidence;
+  }
+  Refinement DoRefine(const detector::fusion::BoxEstimate& estimate, const std::vector<Region>& approach, int,
+                      const detector::fusion::Settle&) override {
     approaches.push_back(approach);
     const size_t k = approaches.size() - 1;
     return {estimate, k < approach_evidence.size() ? approach_evidence[k] : detector::fusion::Evidence{}, 0};
@@ -293,7 +302,8 @@ class LosingAnalyzer final : public RegionAnalyzer {
   int looks = 0;
 
  protected:
-  RegionAnalysis DoAnalyze(const Region&, const std::vector<Region>&) override {
+  std::vector<detector::fusion::Evidence> DoChildEvidence(const std::vector<Region>&) override { return {}; }
+  RegionAnalysis DoAnalyze(const Region&, const detector::fusion::Settle&) override {
     ++looks;
     RegionAnalysis a;
     a.lost = true;

@@ -89,7 +89,8 @@ TEST_F(GreenBoxClosedLoopTest, UpCloseTheLookalikesScoreFarBelowTheBox) {
     render.labels = false;
     sim::RgbdFrame frame = scene.renderer->Render(*scene.world, scene.world->camera_id(scene.arm->camera()), render);
     frame.depth = cv::Mat();  // the colour camera
-    const auto prepared = detector.Prepare(frame, scene.arm->camera_pose());
+    auto prepared = detector.Prepare(frame, scene.arm->camera_pose());
+    detector.ReadAll(prepared);
     detector::fusion::SensorScores best;
     for (const auto& c : prepared.candidates) {
       if (c.shape.score() + c.texture > best.shape + best.texture) best = {0, c.shape.score(), c.texture};
@@ -108,6 +109,43 @@ TEST_F(GreenBoxClosedLoopTest, UpCloseTheLookalikesScoreFarBelowTheBox) {
     EXPECT_LT(other.texture, 0.35) << kind;
     EXPECT_LT(other.shape, 0.3) << kind;
   }
+}
+
+TEST_F(GreenBoxClosedLoopTest, TheSensorOrderSkipsSensorsAndChangesNoTrialsOutcome) {
+  const detector::fusion::FusionModel model = detector::fusion::FusionModel::Load(model_dir_);
+  EXPECT_EQ(model.sensor_order.policy, "greedy");
+  EXPECT_EQ(model.sensor_order.sensors[0], detector::fusion::Sensor::kColour);
+  // Look-alikes in every trial, the box in half: looks a sensor can settle early.
+  GreenBoxTrialOptions o;
+  o.trials = 4;
+  o.seed = 23;
+  o.absent_rate = 0.5;
+  o.lookalikes_min = 2;
+  o.lookalikes_max = 3;
+  o.model_dir = model_dir_;
+  std::ostringstream log;
+  const GreenBoxSummary ordered = RunGreenBoxTrials(o, log);
+  o.view.ordered_sensors = false;
+  const GreenBoxSummary all = RunGreenBoxTrials(o, log);
+  int settled = 0;
+  for (size_t i = 0; i < ordered.runs.size(); ++i) {
+    const GreenBoxTrial &a = ordered.runs[i], &b = all.runs[i];
+    settled += a.settled_early;
+    EXPECT_EQ(b.settled_early, 0);
+    EXPECT_EQ(a.result.status, b.result.status) << "trial " << i << "\n" << log.str();
+    EXPECT_EQ(a.result.snapshots, b.result.snapshots) << "trial " << i;
+    EXPECT_EQ(a.success, b.success) << "trial " << i;
+    ASSERT_EQ(a.result.steps.size(), b.result.steps.size()) << "trial " << i;
+    for (size_t k = 0; k < a.result.steps.size(); ++k) {
+      EXPECT_EQ(a.result.steps[k].outcome, b.result.steps[k].outcome) << "trial " << i << " step " << k;
+      // A look settled early left a sensor unread; one read whole has the baseline's scores.
+      const auto &sa = a.result.steps[k].scores, &sb = b.result.steps[k].scores;
+      if (sa && sb && sa->shape_read && sa->texture_read == sb->texture_read) {
+        EXPECT_EQ(sa->shape, sb->shape);
+      }
+    }
+  }
+  EXPECT_GT(settled, 0) << "no look was settled before its last sensor";
 }
 
 TEST_F(GreenBoxClosedLoopTest, AFailingDetectorIsRecordedNotFatal) {
