@@ -195,10 +195,10 @@ class BestFirstSearch final : public SearchPolicy {
       queue.pop();
       const bool deepest = region.depth >= o.max_depth;
       const double prior = paper ? region.probability : o.prior;
-      // What this look decides: below MAXDEPTH a rejection under min_prob, at MAXDEPTH no best found
-      // under best_found_min_prob; a FOUND at or above max_prob where one may be declared.
-      const detector::fusion::Settle settle{prior, deepest ? o.best_found_min_prob : o.min_prob,
-                                            !deepest || o.found_at_max_depth ? o.max_prob : 2.0};
+      // What this look settles: below MAXDEPTH a rejection under min_prob, at MAXDEPTH no best found
+      // under best_found_min_prob. Never a FOUND: the approach starts from the look's posterior, so
+      // its value, not only its side of max_prob, decides what follows.
+      const detector::fusion::Settle settle{prior, deepest ? o.best_found_min_prob : o.min_prob, 2.0};
       const RegionAnalysis a = ledger.Look(region, settle);
       if (!a.captured) {
         ledger.Record(region, RegionOutcome::kUnreachable, 0, a.message);
@@ -251,8 +251,9 @@ class ExhaustiveSearch : public SearchPolicy {
     std::optional<detector::fusion::BoxEstimate> best_location;
     for (Region region : Order(o)) {
       if (ledger.OverBudget()) return ledger.Finish(SearchStatus::kBudgetExhausted, std::max(best_p, 0.0), best_location);
-      // What the look decides: REJECT under min_prob, no best found under best_found_min_prob, FOUND.
-      const RegionAnalysis a = ledger.Look(region, {o.prior, std::min(o.min_prob, o.best_found_min_prob), o.max_prob});
+      // What the look settles: REJECT under min_prob and no best found under best_found_min_prob (never a
+      // FOUND, whose posterior the approach starts from).
+      const RegionAnalysis a = ledger.Look(region, {o.prior, std::min(o.min_prob, o.best_found_min_prob), 2.0});
       if (!a.captured) {
         ledger.Record(region, RegionOutcome::kUnreachable, 0, a.message);
         continue;

@@ -83,7 +83,8 @@ void ParseLookalikes(const YAML::Node& d, const std::string& w, GreenBoxTrialOpt
 void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions& o) {
   const std::string at = w + ": search";
   yaml::CheckKeys(s, {"max_depth", "max_prob", "min_prob", "max_snapshots", "max_time_s", "max_wall_s", "view_retries",
-                      "initial_split", "found_at_max_depth", "best_found_min_prob", "reject", "region_prior"}, at);
+                      "initial_split", "found_at_max_depth", "best_found_min_prob", "reject", "region_prior",
+                      "sensor_order"}, at);
   o.search.max_depth = yaml::IntegerOr(s, "max_depth", o.search.max_depth, 1, 6, at);
   o.search.max_prob = yaml::NumberOr(s, "max_prob", o.search.max_prob, 0, 1, at);
   o.search.min_prob = yaml::NumberOr(s, "min_prob", o.search.min_prob, 0, 1, at);
@@ -111,6 +112,7 @@ void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions
   }
   o.search.found_at_max_depth = yaml::BooleanOr(s, "found_at_max_depth", o.search.found_at_max_depth, at);
   o.search.best_found_min_prob = yaml::NumberOr(s, "best_found_min_prob", o.search.best_found_min_prob, 0, 1, at);
+  o.view.ordered_sensors = yaml::BooleanOr(s, "sensor_order", o.view.ordered_sensors, at);
   if (s["reject"]) o.search.reject = planner::ParseReject(yaml::String(s, "reject", at), at + ": field 'reject'");
   if (s["region_prior"]) {
     o.search.region_prior = planner::ParseRegionPrior(yaml::String(s, "region_prior", at), at + ": field 'region_prior'");

@@ -36,6 +36,9 @@ search:
   found_at_max_depth: true   # a region at MAXDEPTH at or above MaxProbValue ends the search FOUND
   best_found_min_prob: 0.5   # queue empty: the best region at MAXDEPTH declares the box at or above this
                              # posterior, else "absent" (Algorithm 1 returns it whatever: 0)
+  sensor_order: true         # a look reads its sensors in the learned order and stops once its outcome is
+                             # settled | false: every sensor on every candidate (slower; each look's outcome
+                             # is the same, a FOUND's posterior may differ)
   max_snapshots: 80          # budget
   view_retries: 1            # another look at a region whose frame was lost or whose detection failed
 arm:

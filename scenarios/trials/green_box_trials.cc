@@ -84,6 +84,7 @@ nlohmann::json SummaryJson(const GreenBoxSummary& s, const GreenBoxTrialOptions&
           {"reject", planner::RejectName(o.search.reject)},
           {"found_at_max_depth", o.search.found_at_max_depth},
           {"best_found_min_prob", o.search.best_found_min_prob},
+          {"sensor_order", o.view.ordered_sensors},
           {"initial_split", {o.search.initial_rows, o.search.initial_cols}},
           {"wall_s_per_trial", s.score.wall_s_per_trial},
           {"travel_m_per_trial", s.travel_m_per_trial}};

@@ -110,6 +110,35 @@ TEST(RegionSearchTest, BestFirstDescendsTowardsTheObjectAndRespectsMaxDepth) {
   EXPECT_NEAR(r.time_s, r.snapshots * 1.0, 1e-9);
 }
 
+TEST(RegionSearchTest, EachLookIsToldWhatItSettlesAndChildrenAreAskedForOnlyWhereItSplits) {
+  SearchOptions o;
+  o.best_found_min_prob = 0.4;
+  const Eigen::Vector2d target(0.31, -0.22);
+  ScriptedAnalyzer analyzer(target);
+  const SearchResult r = MakeSearchPolicy("best-first")->Run(analyzer, o);
+  ASSERT_EQ(analyzer.settles.size(), analyzer.looked.size());
+  int likely = 0;
+  for (const SearchStep& step : r.steps) likely += step.outcome == RegionOutcome::kLikely;
+  EXPECT_GT(likely, 0);
+  EXPECT_EQ(analyzer.child_requests, likely);  // a rejected or found region's children are never scored
+  for (size_t i = 0; i < analyzer.looked.size(); ++i) {
+    const detector::fusion::Settle& settle = analyzer.settles[i];
+    // The region's own prior (paper: prior / #splits, then the parent's posterior) and the cut its
+    // look decides by: MinProbValue above MAXDEPTH, best_found_min_prob at it; never a FOUND, whose
+    // posterior the approach starts from.
+    EXPECT_DOUBLE_EQ(settle.prior, analyzer.looked[i].probability);
+    EXPECT_DOUBLE_EQ(settle.below, analyzer.looked[i].depth >= o.max_depth ? 0.4 : o.min_prob);
+    EXPECT_GT(settle.at_or_above, 1.0);
+  }
+  // The lawnmower's looks settle by the lower of the two cuts, with the workspace prior.
+  ScriptedAnalyzer mower(target);
+  MakeSearchPolicy("lawnmower")->Run(mower, o);
+  ASSERT_FALSE(mower.settles.empty());
+  EXPECT_DOUBLE_EQ(mower.settles.front().prior, o.prior);
+  EXPECT_DOUBLE_EQ(mower.settles.front().below, o.min_prob);
+  EXPECT_EQ(mower.child_requests, 0);
+}
+
 TEST(RegionSearchTest, TheApproachFramesOneRegionOfEachLevelDownToMaxDepth) {
   SearchOptions o;
   Region found = InitialSplit(o.workspace, o.initial_rows, o.initial_cols, 0.1).front();
