@@ -9,6 +9,7 @@
 #include "scenarios/experiments/view_options.h"
 #include "scenarios/experiments/build_info.h"
 #include "scenarios/datasets/bop_reader.h"
+#include "scenarios/training/training_tables.h"
 #include "sim/check.h"
 
 namespace seeksim::scenarios {
@@ -39,6 +40,8 @@ GreenBoxTrainingResult TrainCptFromDataset(const std::string& dataset, const std
   result.model = detector::fusion::FusionModel::Load(base_model);
   progress << dataset << ": " << data.frames.size() << " frames, the box visible in " << data.with_box << "\n";
   result.model.cpt = CountCpt(result.model, data.frames, data.poses, data.truths, ViewOptions{}.border, &result.samples);
+  result.model.sensor_order = LearnSampleSensorOrder(result.model, result.samples);
+  progress << FormatSensorOrder(result.model.sensor_order);
   result.images = static_cast<int>(data.frames.size());
   return result;
 }

@@ -8,9 +8,9 @@
 #include "detector/fusion/texture_sensor.h"
 #include "scenarios/experiments/view_options.h"
 #include "planner/region.h"
-#include "planner/region_search.h"
 #include "scenarios/setup/green_box_layout.h"
 #include "scenarios/setup/green_box_setup.h"
+#include "scenarios/training/training_tables.h"
 #include "sim/check.h"
 #include "sim/ground_truth.h"
 
@@ -97,18 +97,10 @@ class Trainer {
  private:
   fusion::FusionModel& model() { return result_.model; }
 
-  // 6. The order the sensors read in (Algorithm 2 on the samples' levels and measured times), for the
-  // search's default cuts.
+  // 6. The order the sensors read in (Algorithm 2 on the samples' levels and measured times).
   void LearnOrder() {
-    const fusion::FusionDetector detector(model());
-    std::vector<fusion::SensorSample> samples;
-    for (const ScoreSample& x : result_.samples) samples.push_back({detector.Discretize(x.scores), x.present, x.seconds});
-    const planner::SearchOptions search;
-    model().sensor_order = fusion::LearnSensorOrder(model().cpt, samples, {search.prior, search.min_prob, search.max_prob});
-    const fusion::SensorReplay& r = model().sensor_order.replay;
-    progress_ << "sensor order (Algorithm 2): " << model().sensor_order.Names() << "; " << r.settled_early << " of "
-              << r.samples << " samples settled early, sensor time " << r.seconds / std::max(r.all_seconds, 1e-12)
-              << " of every sensor's\n";
+    model().sensor_order = LearnSampleSensorOrder(model(), result_.samples);
+    progress_ << FormatSensorOrder(model().sensor_order);
   }
 
   // The hand camera straight down at `centre` from `height` (free roll).

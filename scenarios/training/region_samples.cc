@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "planner/region.h"
+#include "planner/region_search.h"
 #include "scenarios/experiments/view_options.h"
 #include "sim/check.h"
 
@@ -63,6 +64,14 @@ fusion::BayesNet CountSamples(const fusion::FusionModel& model, const std::vecto
   fusion::BayesNet cpt(model.cpt.prior(), laplace);
   for (const ScoreSample& x : samples) cpt.Count(detector.Discretize(x.scores), x.present);
   return cpt;
+}
+
+fusion::SensorOrder LearnSampleSensorOrder(const fusion::FusionModel& model, const std::vector<ScoreSample>& samples) {
+  const fusion::FusionDetector detector(model);
+  std::vector<fusion::SensorSample> sensed;
+  for (const ScoreSample& x : samples) sensed.push_back({detector.Discretize(x.scores), x.present, x.seconds});
+  const planner::SearchOptions search;
+  return fusion::LearnSensorOrder(model.cpt, sensed, {search.prior, search.min_prob, search.max_prob});
 }
 
 fusion::BayesNet CountCpt(const fusion::FusionModel& model, const std::vector<sim::RgbdFrame>& frames,

@@ -42,6 +42,12 @@ detector::fusion::FusionOptions LearnCutoffs(const std::vector<ScoreSample>& sam
 detector::fusion::BayesNet CountSamples(const detector::fusion::FusionModel& model, const std::vector<ScoreSample>& samples,
                                         double laplace);
 
+// Step 6 on its own: the order `model`'s sensors read in, learned by Algorithm 2 on the samples'
+// levels (under `model`'s cut-offs and CPTs) and measured times, for the search's default
+// MinProbValue, MaxProbValue and prior (sensor_order.h).
+detector::fusion::SensorOrder LearnSampleSensorOrder(const detector::fusion::FusionModel& model,
+                                                     const std::vector<ScoreSample>& samples);
+
 // Step 4 on its own: the CPT counts of labelled images (camera poses in the base frame, box centres or
 // NaN when absent), each scoring its framed region (camera height x tan(fovy/2) - border) and its four
 // sub-regions with `model`'s sensors. Appends the scores to `samples` when given.

@@ -20,6 +20,14 @@ std::string SamplesCsv(const std::vector<ScoreSample>& samples) {
   return os.str();
 }
 
+std::string FormatSensorOrder(const fusion::SensorOrder& o) {
+  char line[256];
+  std::snprintf(line, sizeof line, "sensor order (%s): %s; %ld of %d samples settled before their last sensor, %.3f of every sensor's time\n",
+                o.policy == "greedy" ? "Algorithm 2" : o.policy.c_str(), o.Names().c_str(), o.replay.settled_early,
+                o.replay.samples, o.replay.seconds / std::max(o.replay.all_seconds, 1e-12));
+  return line;
+}
+
 std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples) {
   std::ostringstream os;
   char line[256];

@@ -18,6 +18,8 @@ std::string FormatCptTables(const detector::fusion::BayesNet& cpt);
 // Score quantiles (10/50/90%) per sensor for present and absent samples: what
 // the discretization thresholds cut.
 std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples);
+// The learned sensor order and what it saved on its samples, a line.
+std::string FormatSensorOrder(const detector::fusion::SensorOrder& order);
 
 // The samples as CSV (colour, shape, texture, visible, present, lookalike, view_height_m), one a line: what the
 // cut-offs and CPTs were learned from, for a user to study or learn them otherwise.
