@@ -196,9 +196,11 @@ class BestFirstSearch final : public SearchPolicy {
       const bool deepest = region.depth >= o.max_depth;
       const double prior = paper ? region.probability : o.prior;
       // What this look settles: below MAXDEPTH a rejection under min_prob, at MAXDEPTH no best found
-      // under best_found_min_prob. Never a FOUND: the approach starts from the look's posterior, so
-      // its value, not only its side of max_prob, decides what follows.
-      const detector::fusion::Settle settle{prior, deepest ? o.best_found_min_prob : o.min_prob, 2.0};
+      // under best_found_min_prob (nor a FOUND, where one may be declared there). Never a FOUND: the
+      // approach starts from the look's posterior, so its value, not only its side of max_prob,
+      // decides what follows.
+      const double deepest_below = std::min(o.best_found_min_prob, o.found_at_max_depth ? o.max_prob : 1.0);
+      const detector::fusion::Settle settle{prior, deepest ? deepest_below : o.min_prob, 2.0};
       const RegionAnalysis a = ledger.Look(region, settle);
       if (!a.captured) {
         ledger.Record(region, RegionOutcome::kUnreachable, 0, a.message);

@@ -130,6 +130,19 @@ TEST(RegionSearchTest, EachLookIsToldWhatItSettlesAndChildrenAreAskedForOnlyWher
     EXPECT_DOUBLE_EQ(settle.below, analyzer.looked[i].depth >= o.max_depth ? 0.4 : o.min_prob);
     EXPECT_GT(settle.at_or_above, 1.0);
   }
+  // A best found declared only above MaxProbValue: a look at MAXDEPTH that may be FOUND is never
+  // settled below it.
+  o.best_found_min_prob = 0.95;
+  ScriptedAnalyzer strict(target);
+  MakeSearchPolicy("best-first")->Run(strict, o);
+  int deepest = 0;
+  for (size_t i = 0; i < strict.looked.size(); ++i) {
+    if (strict.looked[i].depth < o.max_depth) continue;
+    ++deepest;
+    EXPECT_DOUBLE_EQ(strict.settles[i].below, o.max_prob);
+  }
+  EXPECT_GT(deepest, 0);
+  o.best_found_min_prob = 0.4;
   // The lawnmower's looks settle by the lower of the two cuts, with the workspace prior.
   ScriptedAnalyzer mower(target);
   MakeSearchPolicy("lawnmower")->Run(mower, o);
