@@ -12,6 +12,7 @@ seeksim_library(seeksim_detector
     fusion/box_pose_fit.cc
     fusion/shape_sensor.cc
     fusion/texture_sensor.cc
+    fusion/fusion_model.cc
     fusion/fusion_detector.cc
     graph/plane_segmentation.cc
     graph/scene_graph.cc

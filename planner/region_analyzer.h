@@ -26,7 +26,6 @@ struct RegionAnalysis {
   std::string message;         // why not captured
   detector::fusion::Evidence evidence;                     // for the region itself
   std::optional<detector::fusion::SensorScores> scores;    // what the evidence was made of (for the record)
-  detector::fusion::Settled settled = detector::fusion::Settled::kOpen;  // decided before every sensor read
   std::optional<detector::fusion::BoxEstimate> location;
   double time_s = 0;           // simulated time spent (motion + capture)
   double travel_m = 0;         // camera path length

@@ -138,7 +138,6 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const detector
     const auto judged = detector_->Judge(*look->prepared, roi, options_.ordered_sensors ? settle : detector::fusion::Settle{});
     a.scores = judged.scores;
     a.evidence = judged.evidence;
-    a.settled = judged.settled;
     if (judged.candidate) a.location = detector_->Locate(*look->prepared, *judged.candidate);
     settled_early_ += judged.settled != detector::fusion::Settled::kOpen;
     detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
