@@ -31,6 +31,28 @@ bool Judgeable(const BayesNet& cpt, const Observation& o) {
   return cpt.Informs(Sensor::kColour, o.partial) && cpt.Informs(Sensor::kShape, o.partial);
 }
 
+// A sample as far as some of its sensors have read it, the rest pending.
+class Partial {
+ public:
+  explicit Partial(const Observation& whole) : whole_(whole), seen_(whole) {
+    seen_.read.fill(false);
+    pending_.fill(true);
+  }
+  void Read(Sensor sensor) {
+    const int s = static_cast<int>(sensor);
+    seen_.read[s] = whole_.read[s];
+    pending_[s] = false;
+  }
+  // Where the bounds of what the pending sensors could read put the sample.
+  Settled By(const BayesNet& cpt, const Settle& settle) const { return SettledBy(cpt.EvidenceBounds(seen_, pending_), settle); }
+  const Observation& seen() const { return seen_; }
+
+ private:
+  const Observation& whole_;
+  Observation seen_;
+  std::array<bool, kNumSensors> pending_;
+};
+
 // The decision a whole observation gives (kOpen: between the cuts).
 Settled Decision(const BayesNet& cpt, const Observation& o, const Settle& settle) {
   const Evidence e = cpt.Likelihoods(o);
@@ -46,24 +68,19 @@ SensorReplay ReplaySensorOrder(const BayesNet& cpt, const std::vector<SensorSamp
   for (const SensorSample& x : samples) {
     if (!Judgeable(cpt, x.observation)) continue;
     ++r.samples;
-    Observation seen = x.observation;
-    seen.read.fill(false);
-    std::array<bool, kNumSensors> pending;
-    pending.fill(true);
+    Partial partial(x.observation);
     for (int s = 0; s < kNumSensors; ++s) r.all_seconds += x.seconds[s];
     for (int k = 0; k < kNumSensors; ++k) {
-      const int s = static_cast<int>(order[k]);
-      seen.read[s] = x.observation.read[s];
-      pending[s] = false;
-      r.seconds += x.seconds[s];
-      ++r.reads[s];
+      partial.Read(order[k]);
+      r.seconds += x.seconds[static_cast<int>(order[k])];
+      ++r.reads[static_cast<int>(order[k])];
       if (k + 1 == kNumSensors) break;
-      if (SettledBy(cpt.EvidenceBounds(seen, pending), settle) != Settled::kOpen) {
+      if (partial.By(cpt, settle) != Settled::kOpen) {
         ++r.settled_early;
         break;
       }
     }
-    r.changed += Decision(cpt, seen, settle) != Decision(cpt, x.observation, settle);
+    r.changed += Decision(cpt, partial.seen(), settle) != Decision(cpt, x.observation, settle);
   }
   return r;
 }
@@ -86,17 +103,13 @@ SensorOrder LearnSensorOrder(const BayesNet& cpt, const std::vector<SensorSample
       double N = 0, n = 0, seconds = 0;
       for (const SensorSample& x : samples) {
         if (!Judgeable(cpt, x.observation)) continue;
-        Observation seen = x.observation;
-        seen.read.fill(false);
-        std::array<bool, kNumSensors> pending;
-        pending.fill(true);
-        for (Sensor s : chosen) seen.read[static_cast<int>(s)] = x.observation.read[static_cast<int>(s)], pending[static_cast<int>(s)] = false;
-        if (SettledBy(cpt.EvidenceBounds(seen, pending), settle) != Settled::kOpen) continue;
+        Partial partial(x.observation);
+        for (Sensor s : chosen) partial.Read(s);
+        if (partial.By(cpt, settle) != Settled::kOpen) continue;
         ++N;
         seconds += x.seconds[static_cast<int>(f)];
-        seen.read[static_cast<int>(f)] = x.observation.read[static_cast<int>(f)];
-        pending[static_cast<int>(f)] = false;
-        n += SettledBy(cpt.EvidenceBounds(seen, pending), settle) != Settled::kOpen;
+        partial.Read(f);
+        n += partial.By(cpt, settle) != Settled::kOpen;
       }
       const double c = N > 0 ? seconds / N : 0;
       const double h = N == 0 ? std::numeric_limits<double>::infinity() : (n / N) / std::max(c, 1e-12);
