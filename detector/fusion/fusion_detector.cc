@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
+#include "sim/stopwatch.h"
 
 namespace seeksim::detector::fusion {
 
@@ -39,7 +40,7 @@ FusionDetector::FusionDetector(FusionModel model)
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using sim::SecondsSince;
 
 // The likelihood ratio p(e | present) / p(e | absent) (1 where the evidence says nothing).
 double Ratio(const Evidence& e) {

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "sim/check.h"
+#include "sim/stopwatch.h"
 #include "sim/files.h"
 #include "sim/json_fields.h"
 
@@ -19,7 +20,7 @@ namespace seeksim::detector::graph {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-float SecondsSince(Clock::time_point t0) { return std::chrono::duration<float>(Clock::now() - t0).count(); }
+using sim::SecondsSince;
 
 // The features' times on a graph that has forgotten them, in dependency order, then every pair's adjacency.
 void RecordFeatures(const SceneGraph& g, RecordedFrame& frame) {
@@ -136,7 +137,7 @@ OrderTrainingSet OrderTrainingSet::Record(const TargetTemplates& target, const s
         [&](int f, int s, int t) { return frame.edge[f][s * frame.n + t] != 0; }, candidates, stats);
     for (long c : stats.evaluations) overhead_checks += c;
   }
-  set.overhead_seconds = overhead_checks > 0 ? std::chrono::duration<double>(Clock::now() - t0).count() / overhead_checks : 0;
+  set.overhead_seconds = overhead_checks > 0 ? SecondsSince(t0) / overhead_checks : 0;
   return set;
 }
 

@@ -10,6 +10,7 @@
 #include "scenarios/experiments/green_box_scenario.h"
 #include "scenarios/trials/green_box_experiment.h"
 #include "scenarios/trials/green_box_trials.h"
+#include "sim/stopwatch.h"
 
 namespace seeksim::scenarios {
 
@@ -47,12 +48,12 @@ SweepPointBenchmarkResult RunSweepPointBenchmark(const SweepPointBenchmarkOption
   // The first run after a build trains its detector (minutes): that is not the sweep point's time.
   const auto trained = std::chrono::steady_clock::now();
   t.model_dir = GreenBoxModelDir(t, quiet);
-  r.training_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - trained).count();
+  r.training_s = sim::SecondsSince(trained);
   r.sensor_order = detector::fusion::FusionModel::Load(t.model_dir).sensor_order.Names();
   t.view.ordered_sensors = true;
   auto t0 = std::chrono::steady_clock::now();
   const GreenBoxSummary s = RunGreenBoxTrials(t, quiet);
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_s = sim::SecondsSince(t0);
   for (const GreenBoxTrial& trial : s.runs) r.settled_early += trial.settled_early;
   r.detection_ms_per_snapshot = DetectionMsPerSnapshot(s, &r.snapshots);
   r.ratio_to_bare = r.snapshots > 0 ? r.wall_s / (r.snapshots * r.bare_render_ms / 1000) : 0;
@@ -61,7 +62,7 @@ SweepPointBenchmarkResult RunSweepPointBenchmark(const SweepPointBenchmarkOption
   t.view.ordered_sensors = false;
   t0 = std::chrono::steady_clock::now();
   const GreenBoxSummary all = RunGreenBoxTrials(t, quiet);
-  r.all_sensors_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.all_sensors_wall_s = sim::SecondsSince(t0);
   r.all_sensors_detection_ms_per_snapshot = DetectionMsPerSnapshot(all, &r.all_sensors_snapshots);
   r.sensor_time_ratio = r.all_sensors_detection_ms_per_snapshot > 0
                             ? r.detection_ms_per_snapshot / r.all_sensors_detection_ms_per_snapshot : 0;

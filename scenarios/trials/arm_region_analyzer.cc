@@ -5,6 +5,7 @@
 
 #include "sim/check.h"
 #include "sim/fault_injection.h"
+#include "sim/stopwatch.h"
 
 namespace seeksim::scenarios {
 
@@ -140,7 +141,7 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const detector
     a.evidence = judged.evidence;
     if (judged.candidate) a.location = detector_->Locate(*look->prepared, *judged.candidate);
     settled_early_ += judged.settled != detector::fusion::Settled::kOpen;
-    detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    detection_s_ += sim::SecondsSince(t0);
   } catch (const sim::InjectedFault& e) {
     // An injected detector fault is a failed view, recorded with its reason, not the end of the
     // search; any other exception is a bug or a bad input and ends the trial as an error.
@@ -165,7 +166,7 @@ std::vector<detector::fusion::Evidence> ArmRegionAnalyzer::DoChildEvidence(const
     const detector::fusion::ImageRegion roi = RegionRoi(child, floor_z_, shot.frame.intrinsics, shot.X_BC_reported, options_.catch_margin);
     evidence.push_back(detector_->Judge(*look_->prepared, roi).evidence);
   }
-  detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  detection_s_ += sim::SecondsSince(t0);
   return evidence;
 }
 
@@ -209,7 +210,7 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
         seen_on_approach.insert(seen_on_approach.end(), seen->views.begin(), seen->views.end());
         r.estimate = detector_->Refit(estimate, seen_on_approach);
       }
-      detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      detection_s_ += sim::SecondsSince(t0);
     } catch (const sim::InjectedFault&) {
       continue;  // a failed refinement view leaves the estimate and the evidence as they were
     }
