@@ -158,8 +158,10 @@ std::string GlBackendName(GlBackend backend) {
   return backend == GlBackend::kEgl ? "egl" : "osmesa";
 }
 
+GlContext::GlProc GlContext::proc(const char* name) const { return get_proc_ ? get_proc_(name) : nullptr; }
+
 std::string GlContext::renderer_string() const {
-  auto get_string = get_proc_ ? reinterpret_cast<GetStringFn>(get_proc_("glGetString")) : nullptr;
+  auto get_string = reinterpret_cast<GetStringFn>(proc("glGetString"));
   if (get_string == nullptr) return "unknown";
   const unsigned char* renderer = get_string(kGlRenderer);
   const unsigned char* version = get_string(kGlVersion);

@@ -31,6 +31,9 @@ class GlContext {
   virtual void MakeCurrent() = 0;
   // GL_RENDERER and GL_VERSION strings (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)").
   std::string renderer_string() const;
+  // The back-end's entry point `name` (e.g. "glReadPixels"), or nullptr.
+  using GlProc = void (*)();
+  GlProc proc(const char* name) const;
 
  protected:
   using ProcAddressFn = void (*(*)(const char*))();

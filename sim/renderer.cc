@@ -1,10 +1,14 @@
 #include "sim/renderer.h"
 
 #include <cmath>
+#include <cstdint>
 #include <future>
 #include <limits>
 #include <vector>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <GL/gl.h>
 #include <opencv2/core.hpp>
 #include <tbb/parallel_for.h>
 
@@ -12,17 +16,123 @@
 #include "sim/gl_context.h"
 
 namespace seeksim::sim {
+namespace {
+
+// Drops the model geoms whose bounding sphere lies wholly outside the view frustum of `camera`
+// (a label pass at `aspect` = width / height): they draw no pixel, yet llvmpipe transforms their
+// every vertex. Decor and planes (no bounding sphere) stay. Keeps the order.
+void CullOutsideFrustum(mjvScene& scene, double aspect) {
+  const mjvGLCamera& c = scene.camera[0];
+  const Eigen::Vector3f pos(c.pos), forward(c.forward), up(c.up);
+  const Eigen::Vector3f right = forward.cross(up);
+  const float n = c.frustum_near, half_w = 0.5f * (c.frustum_top - c.frustum_bottom) * static_cast<float>(aspect);
+  // Side planes through the eye: x = slope * z (left, right) and y = slope * z (bottom, top).
+  const float left = (c.frustum_center - half_w) / n, right_slope = (c.frustum_center + half_w) / n;
+  const float bottom = c.frustum_bottom / n, top = c.frustum_top / n;
+  auto beyond = [](float coord, float z, float slope, float r, float sign) {
+    return sign * (coord - slope * z) > r * std::sqrt(1 + slope * slope);
+  };
+  int kept = 0;
+  for (int i = 0; i < scene.ngeom; ++i) {
+    const mjvGeom& g = scene.geoms[i];
+    const float r = g.modelrbound;
+    if (g.objtype == mjOBJ_GEOM && r > 0) {
+      const Eigen::Vector3f d = Eigen::Vector3f(g.pos) - pos;
+      const float z = d.dot(forward), x = d.dot(right), y = d.dot(up);
+      if (z < n - r || z > c.frustum_far + r || beyond(x, z, left, r, -1) || beyond(x, z, right_slope, r, 1) ||
+          beyond(y, z, bottom, r, -1) || beyond(y, z, top, r, 1)) {
+        continue;
+      }
+    }
+    scene.geoms[kept++] = g;
+  }
+  scene.ngeom = kept;
+}
+
+}  // namespace
 
 struct Renderer::Impl {
+  // One pass's pixels as GL holds them, bottom row first.
+  struct Pixels {
+    int channels = 3;
+    std::vector<unsigned char> colour;
+    std::vector<float> depth;        // in [0, 1], from mjr_readPixels
+    std::vector<uint32_t> packed;    // depth << 8 | stencil, from the direct read
+    bool direct = false;
+
+    const unsigned char* colour_at(size_t pixel) const { return &colour[channels * pixel]; }
+    // The depth-buffer value in [0, 1] (Mesa's own conversion of a 24-bit depth, bit for bit).
+    float depth01(size_t pixel) const {
+      return direct ? static_cast<float>((packed[pixel] >> 8) * (1.0 / 0xffffff)) : depth[pixel];
+    }
+  };
+
+  // Reads the offscreen buffer. Directly, as RGBA and depth packed with the stencil, where the
+  // buffer is single-sampled with a 24-bit depth and 8-bit stencil: on llvmpipe that takes 0.2 ms
+  // of a 640x480 frame, where mjr_readPixels' RGB and float depth take 0.9 ms. Elsewhere (e.g. a
+  // multisampled buffer) through mjr_readPixels.
+  class PixelReader {
+   public:
+    PixelReader() = default;
+    PixelReader(const GlContext& gl, const mjrContext& context) : fbo_(context.offFBO) {
+      bind_ = reinterpret_cast<BindFramebufferFn>(gl.proc("glBindFramebuffer"));
+      read_buffer_ = reinterpret_cast<ReadBufferFn>(gl.proc("glReadBuffer"));
+      read_ = reinterpret_cast<ReadPixelsFn>(gl.proc("glReadPixels"));
+      auto attachment = reinterpret_cast<AttachmentParameterFn>(gl.proc("glGetFramebufferAttachmentParameteriv"));
+      auto get_error = reinterpret_cast<GetErrorFn>(gl.proc("glGetError"));
+      if (!bind_ || !read_buffer_ || !read_ || !attachment || !get_error || context.offSamples != 0) return;
+      while (get_error() != GL_NO_ERROR) {
+      }
+      GLint depth_bits = 0, stencil_bits = 0;
+      bind_(GL_READ_FRAMEBUFFER, fbo_);
+      attachment(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth_bits);
+      attachment(GL_READ_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil_bits);
+      direct_ = get_error() == GL_NO_ERROR && depth_bits == 24 && stencil_bits == 8;
+    }
+
+    // The pass just drawn over `viewport`: colour, and depth unless `with_depth` is false.
+    void Read(const mjrRect& viewport, bool with_depth, mjrContext& context, Pixels& out) const {
+      const size_t n = static_cast<size_t>(viewport.width) * viewport.height;
+      out.direct = direct_;
+      out.channels = direct_ ? 4 : 3;
+      out.colour.resize(out.channels * n);
+      if (!direct_) {
+        if (with_depth) out.depth.resize(n);
+        mjr_readPixels(out.colour.data(), with_depth ? out.depth.data() : nullptr, viewport, &context);
+        return;
+      }
+      bind_(GL_READ_FRAMEBUFFER, fbo_);
+      read_buffer_(GL_COLOR_ATTACHMENT0);
+      read_(viewport.left, viewport.bottom, viewport.width, viewport.height, GL_RGBA, GL_UNSIGNED_BYTE,
+            out.colour.data());
+      if (!with_depth) return;
+      out.packed.resize(n);
+      read_(viewport.left, viewport.bottom, viewport.width, viewport.height, GL_DEPTH_STENCIL,
+            GL_UNSIGNED_INT_24_8, out.packed.data());
+    }
+
+   private:
+    using BindFramebufferFn = void (*)(GLenum, GLuint);
+    using ReadBufferFn = void (*)(GLenum);
+    using ReadPixelsFn = void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
+    using AttachmentParameterFn = void (*)(GLenum, GLenum, GLenum, GLint*);
+    using GetErrorFn = GLenum (*)();
+    unsigned fbo_ = 0;
+    bool direct_ = false;
+    BindFramebufferFn bind_ = nullptr;
+    ReadBufferFn read_buffer_ = nullptr;
+    ReadPixelsFn read_ = nullptr;
+  };
+
   const mjModel* model = nullptr;
   GlContext* gl = nullptr;
   mjvScene scene;
   mjrContext context;
   mjvOption option;
   mjvCamera camera;
-  std::vector<unsigned char> rgb;
-  std::vector<unsigned char> ids;
-  std::vector<float> depth;
+  PixelReader reader;
+  Pixels colour_pass;  // read by the conversion worker while the label pass draws
+  Pixels label_pass;
 
   explicit Impl(const mjModel& m) : model(&m), gl(&SharedGlContext()) {
     mjv_defaultScene(&scene);
@@ -39,6 +149,7 @@ struct Renderer::Impl {
     mjr_setBuffer(mjFB_OFFSCREEN, &context);
     SEEKSIM_THROW_UNLESS(context.currentBuffer == mjFB_OFFSCREEN,
                          "offscreen framebuffer is incomplete (GL: " << gl->renderer_string() << ")");
+    reader = PixelReader(*gl, context);
   }
   ~Impl() {
     mjr_freeContext(&context);
@@ -170,18 +281,19 @@ cv::Mat Renderer::RenderSilhouette(World& world, int camera_id, int width, int h
         c.frustum_bottom = static_cast<float>(bottom);
       }
       const mjrRect viewport{0, 0, tw, th};
-      r.ids.resize(3 * static_cast<size_t>(tw) * th);
-      if (depth) r.depth.resize(static_cast<size_t>(tw) * th);
       mjr_render(viewport, &r.scene, &r.context);
-      mjr_readPixels(r.ids.data(), depth ? r.depth.data() : nullptr, viewport, &r.context);
+      Impl::Pixels& px = r.label_pass;
+      r.reader.Read(viewport, depth != nullptr, r.context, px);
       for (int row = 0; row < th; ++row) {
         const size_t src = static_cast<size_t>(th - 1 - row) * tw;
-        const unsigned char* px = &r.ids[3 * src];
         unsigned char* out = mask.ptr<unsigned char>(y0 - window.y + row) + (x0 - window.x);
-        for (int col = 0; col < tw; ++col, px += 3) out[col] = (px[0] | px[1] | px[2]) ? 255 : 0;
+        for (int col = 0; col < tw; ++col) {
+          const unsigned char* c = px.colour_at(src + col);
+          out[col] = (c[0] | c[1] | c[2]) ? 255 : 0;
+        }
         if (!depth) continue;
         float* z = depth->ptr<float>(y0 - window.y + row) + (x0 - window.x);
-        for (int col = 0; col < tw; ++col) z[col] = out[col] ? metres(r.depth[src + col], 0.0f) : 0.0f;
+        for (int col = 0; col < tw; ++col) z[col] = out[col] ? metres(px.depth01(src + col), 0.0f) : 0.0f;
       }
     }
   }
@@ -202,14 +314,12 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
   SEEKSIM_THROW_UNLESS(std::isfinite(options.light_scale) && options.light_scale >= 0,
                        "light scale " << options.light_scale << " must be finite and >= 0");
   const mjModel& m = *r.model;
-  const size_t n = static_cast<size_t>(w) * h;
-  r.rgb.resize(3 * n);
-  r.depth.resize(n);
   const mjrRect viewport{0, 0, w, h};
 
   // Colour and depth pass.
   r.DrawScene(world, camera_id, w, h, options.light_scale);
-  mjr_readPixels(r.rgb.data(), r.depth.data(), viewport, &r.context);
+  const Impl::Pixels& colour = r.colour_pass;
+  r.reader.Read(viewport, true, r.context, r.colour_pass);
 
   frame.camera = world.name_of(mjOBJ_CAMERA, camera_id);
   frame.time = world.time();
@@ -225,11 +335,16 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
   // draws the segmentation pass.
   auto convert = [&] {
     tbb::parallel_for(0, h, [&](int row) {
-      const int src = h - 1 - row;
-      std::copy_n(&r.rgb[3 * static_cast<size_t>(src) * w], 3 * w, frame.rgb.ptr<unsigned char>(row));
-      const float* d = &r.depth[static_cast<size_t>(src) * w];
+      const size_t src = static_cast<size_t>(h - 1 - row) * w;
+      unsigned char* rgb = frame.rgb.ptr<unsigned char>(row);
+      if (colour.channels == 3) {
+        std::copy_n(colour.colour_at(src), 3 * w, rgb);
+      } else {
+        const unsigned char* c = colour.colour_at(src);
+        for (int col = 0; col < w; ++col, c += 4, rgb += 3) std::copy_n(c, 3, rgb);
+      }
       float* z = frame.depth.ptr<float>(row);
-      for (int col = 0; col < w; ++col) z[col] = metres(d[col], nan);
+      for (int col = 0; col < w; ++col) z[col] = metres(colour.depth01(src + col), nan);
     });
     if (overlap) overlap(frame);
   };
@@ -241,31 +356,36 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
   }
   std::future<void> converted = std::async(std::launch::async, convert);
 
-  // Segmentation pass.
-  r.ids.resize(3 * n);
+  // Segmentation pass. Its colour is the scene geom's segid + 1; segid -> model geom and body
+  // (-1 for decor that is not a model geom), taken before the cull.
+  std::vector<int> geom_of_segment(r.scene.ngeom, -1), body_of_segment(r.scene.ngeom, -1);
+  for (int i = 0; i < r.scene.ngeom; ++i) {
+    const mjvGeom& g = r.scene.geoms[i];
+    if (g.objtype == mjOBJ_GEOM && g.segid >= 0 && g.segid < r.scene.ngeom) {
+      geom_of_segment[g.segid] = g.objid;
+      body_of_segment[g.segid] = m.geom_bodyid[g.objid];
+    }
+  }
+  const Impl::Pixels& ids = r.label_pass;
   {
     const Impl::LabelPass labels(r.scene);
+    CullOutsideFrustum(r.scene, static_cast<double>(w) / h);
     mjr_render(viewport, &r.scene, &r.context);
-    mjr_readPixels(r.ids.data(), nullptr, viewport, &r.context);
-  }
-
-  // Scene geom index -> model geom id (-1 for decor that is not a model geom).
-  std::vector<int> geom_of_segment(r.scene.ngeom, -1);
-  for (int i = 0; i < r.scene.ngeom; ++i) {
-    if (r.scene.geoms[i].objtype == mjOBJ_GEOM) geom_of_segment[i] = r.scene.geoms[i].objid;
+    r.reader.Read(viewport, false, r.context, r.label_pass);
   }
   converted.get();
   frame.geom_labels.create(h, w, CV_32SC1);
   frame.body_labels.create(h, w, CV_32SC1);
+  const int segments = static_cast<int>(geom_of_segment.size());
   tbb::parallel_for(0, h, [&](int row) {
-    const unsigned char* px = &r.ids[3 * static_cast<size_t>(h - 1 - row) * w];
+    const unsigned char* px = ids.colour_at(static_cast<size_t>(h - 1 - row) * w);
     int* geom = frame.geom_labels.ptr<int>(row);
     int* body = frame.body_labels.ptr<int>(row);
-    for (int col = 0; col < w; ++col, px += 3) {
+    for (int col = 0; col < w; ++col, px += ids.channels) {
       const int id = px[0] + 256 * px[1] + 65536 * px[2];
-      const int g = (id > 0 && id <= r.scene.ngeom) ? geom_of_segment[id - 1] : -1;
-      geom[col] = g;
-      body[col] = g >= 0 ? m.geom_bodyid[g] : -1;
+      const bool known = id > 0 && id <= segments;
+      geom[col] = known ? geom_of_segment[id - 1] : -1;
+      body[col] = known ? body_of_segment[id - 1] : -1;
     }
   });
 }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "sim/check.h"
 #include "tests/support/mujoco_test.h"
@@ -201,6 +203,86 @@ TEST_F(RendererTest, SilhouetteWindowsAgreeWithTheLabelPassAndEachOther) {
   EXPECT_GT(cv::countNonZero(inside), 500);
   EXPECT_THROW(renderer.RenderSilhouette(world, camera, 640, 480, cv::Rect(0, 0, 0, 10), {box}), Error);
   EXPECT_THROW(renderer.RenderSilhouette(world, camera, 640, 480, cv::Rect(0, 0, 10, 10), {world.model().ngeom}), Error);
+}
+
+// The frame's pixels are MuJoCo's own (mjr_readPixels of RGB and float depth, as RenderRaw reads
+// them) bit for bit, though the renderer reads the buffer directly.
+TEST_F(RendererTest, TheFramesPixelsAreMujocosReadbackBitForBit) {
+  World world = World::FromString(SceneXml(kDownScene));
+  Renderer renderer(world);
+  const int w = 320, h = 240, camera = world.camera_id("down");
+  RenderOptions options;
+  options.width = w;
+  options.height = h;
+  const RgbdFrame frame = renderer.Render(world, camera, options);
+  std::vector<unsigned char> rgb(3 * w * h);
+  std::vector<float> raw(w * h);
+  renderer.RenderRaw(world, camera, w, h, rgb.data(), raw.data());
+  const double near = world.model().stat.extent * world.model().vis.map.znear;
+  const double far = world.model().stat.extent * world.model().vis.map.zfar;
+  const float n = static_cast<float>(near), k = 1.0f - static_cast<float>(near / far);
+  int rgb_differ = 0, depth_differ = 0, finite = 0;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t src = static_cast<size_t>(h - 1 - v) * w + u;
+      const cv::Vec3b c = frame.rgb.at<cv::Vec3b>(v, u);
+      rgb_differ += c[0] != rgb[3 * src] || c[1] != rgb[3 * src + 1] || c[2] != rgb[3 * src + 2];
+      const float z = frame.depth.at<float>(v, u);
+      if (raw[src] >= 1.0f) {
+        depth_differ += !std::isnan(z);
+      } else {
+        ++finite;
+        depth_differ += z != n / (1.0f - raw[src] * k);
+      }
+    }
+  }
+  EXPECT_EQ(rgb_differ, 0);
+  EXPECT_EQ(depth_differ, 0);
+  EXPECT_GT(finite, w * h / 2);
+}
+
+// The label pass leaves out the geoms wholly outside the view. Boxes in a ring around the view's
+// edge (some inside, some straddling it, some beyond it) and a ball behind the camera: every pixel
+// where a geom drawn alone is the nearest surface carries its label, no label lies outside its
+// geom's silhouette, and the labelled pixels are the union of the silhouettes.
+TEST_F(RendererTest, TheLabelPassCullsOnlyGeomsOutsideTheView) {
+  std::string body = R"(<camera name="down" pos="0 0 1" fovy="60"/>)";
+  std::vector<std::string> names;
+  for (int i = 0; i < 24; ++i) {
+    const double a = 2 * M_PI * i / 24, r = 0.45 + 0.12 * (i % 3);  // the view's half width at the floor is 0.58 m
+    const std::string name = "ring" + std::to_string(i);
+    names.push_back(name);
+    body += "<geom name=\"" + name + "\" type=\"box\" pos=\"" + std::to_string(r * std::cos(a)) + " " +
+            std::to_string(r * std::sin(a)) + " 0.05\" size=\"0.04 0.04 0.05\" rgba=\"0 0.5 1 1\"/>";
+  }
+  body += R"(<geom name="behind" type="sphere" pos="0 0 1.3" size="0.1"/>)";
+  World world = World::FromString(SceneXml(body));
+  Renderer renderer(world);
+  RenderOptions options;
+  options.width = 320;
+  options.height = 240;
+  const RgbdFrame frame = renderer.Render(world, "down", options);
+  const int camera = world.camera_id("down");
+  std::vector<int> all;
+  int straddling = 0;
+  for (const std::string& name : names) {
+    const int g = world.geom_id(name);
+    all.push_back(g);
+    cv::Mat depth;
+    const cv::Mat alone = renderer.RenderSilhouette(world, camera, 320, 240, cv::Rect(0, 0, 320, 240), {g}, &depth);
+    const cv::Mat nearest = alone & (cv::abs(depth - frame.depth) < 1e-5);
+    EXPECT_EQ(cv::countNonZero(nearest & (frame.geom_labels != g)), 0) << name;
+    EXPECT_EQ(cv::countNonZero((frame.geom_labels == g) & ~alone), 0) << name;
+    const int shown = cv::countNonZero(frame.geom_labels == g);
+    straddling += shown > 0 && (cv::countNonZero(alone.col(0)) > 0 || cv::countNonZero(alone.col(319)) > 0 ||
+                                cv::countNonZero(alone.row(0)) > 0 || cv::countNonZero(alone.row(239)) > 0);
+  }
+  EXPECT_GE(straddling, 4);
+  all.push_back(world.geom_id("floor"));
+  all.push_back(world.geom_id("behind"));
+  const cv::Mat any = renderer.RenderSilhouette(world, camera, 320, 240, cv::Rect(0, 0, 320, 240), all);
+  EXPECT_EQ(cv::countNonZero(any != (frame.geom_labels >= 0)), 0);
+  EXPECT_EQ(cv::countNonZero(frame.geom_labels == world.geom_id("behind")), 0);
 }
 
 }  // namespace
