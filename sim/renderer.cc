@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <GL/gl.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
 #include "sim/check.h"
@@ -62,8 +63,9 @@ struct Renderer::Impl {
 
     const unsigned char* colour_at(size_t pixel) const { return &colour[channels * pixel]; }
     // The depth-buffer value in [0, 1] (Mesa's own conversion of a 24-bit depth, bit for bit).
-    float depth01(size_t pixel) const {
-      return direct ? static_cast<float>((packed[pixel] >> 8) * (1.0 / 0xffffff)) : depth[pixel];
+    float depth01(size_t pixel) const { return direct ? Unpack(packed[pixel]) : depth[pixel]; }
+    static float Unpack(uint32_t packed) {
+      return static_cast<float>(static_cast<int32_t>(packed >> 8) * (1.0 / 0xffffff));
     }
   };
 
@@ -124,6 +126,93 @@ struct Renderer::Impl {
     ReadPixelsFn read_ = nullptr;
   };
 
+  // A framebuffer of the image's own size for the label pass. MuJoCo's offscreen buffer is the
+  // model's offwidth x offheight (1280x960 in the shipped scenes), and llvmpipe's clearing and
+  // binning cost grows with the buffer, not the viewport: 0.3 ms of a 640x480 label pass. It is
+  // also single-sampled whatever the model's offsamples, so no label is blended at an edge.
+  class LabelBuffer {
+   public:
+    explicit LabelBuffer(const GlContext& gl)
+        : gen_framebuffers_(Get<GenFn>(gl, "glGenFramebuffers")),
+          gen_renderbuffers_(Get<GenFn>(gl, "glGenRenderbuffers")),
+          delete_framebuffers_(Get<DeleteFn>(gl, "glDeleteFramebuffers")),
+          delete_renderbuffers_(Get<DeleteFn>(gl, "glDeleteRenderbuffers")),
+          bind_framebuffer_(Get<BindFn>(gl, "glBindFramebuffer")),
+          bind_renderbuffer_(Get<BindFn>(gl, "glBindRenderbuffer")),
+          storage_(Get<StorageFn>(gl, "glRenderbufferStorage")),
+          attach_(Get<AttachFn>(gl, "glFramebufferRenderbuffer")),
+          status_(Get<StatusFn>(gl, "glCheckFramebufferStatus")),
+          read_pixels_(Get<ReadPixelsFn>(gl, "glReadPixels")),
+          read_buffer_(Get<ReadBufferFn>(gl, "glReadBuffer")) {}
+    ~LabelBuffer() {
+      if (fbo_ == 0) return;
+      delete_framebuffers_(1, &fbo_);
+      delete_renderbuffers_(2, renderbuffers_);
+    }
+    LabelBuffer(const LabelBuffer&) = delete;
+    LabelBuffer& operator=(const LabelBuffer&) = delete;
+
+    // Binds it for drawing at width x height, made or remade as needed.
+    void Bind(int width, int height) {
+      if (fbo_ == 0 || width != width_ || height != height_) Make(width, height);
+      bind_framebuffer_(GL_FRAMEBUFFER, fbo_);
+    }
+    // Its RGBA pixels, bottom row first; then binds MuJoCo's buffer `offscreen` again.
+    void Read(Pixels& out, unsigned offscreen) const {
+      out.direct = true;
+      out.channels = 4;
+      out.colour.resize(4 * static_cast<size_t>(width_) * height_);
+      bind_framebuffer_(GL_FRAMEBUFFER, fbo_);
+      read_buffer_(GL_COLOR_ATTACHMENT0);
+      read_pixels_(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.colour.data());
+      bind_framebuffer_(GL_FRAMEBUFFER, offscreen);
+    }
+
+   private:
+    using GenFn = void (*)(GLsizei, GLuint*);
+    using DeleteFn = void (*)(GLsizei, const GLuint*);
+    using BindFn = void (*)(GLenum, GLuint);
+    using StorageFn = void (*)(GLenum, GLenum, GLsizei, GLsizei);
+    using AttachFn = void (*)(GLenum, GLenum, GLenum, GLuint);
+    using StatusFn = GLenum (*)(GLenum);
+    using ReadPixelsFn = void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
+    using ReadBufferFn = void (*)(GLenum);
+    template <typename Fn>
+    static Fn Get(const GlContext& gl, const char* name) {
+      auto fn = reinterpret_cast<Fn>(gl.proc(name));
+      SEEKSIM_THROW_UNLESS(fn != nullptr, "GL entry point " << name << " is missing (GL: " << gl.renderer_string() << ")");
+      return fn;
+    }
+    void Make(int width, int height) {
+      if (fbo_ == 0) {
+        gen_framebuffers_(1, &fbo_);
+        gen_renderbuffers_(2, renderbuffers_);
+      }
+      bind_renderbuffer_(GL_RENDERBUFFER, renderbuffers_[0]);
+      storage_(GL_RENDERBUFFER, GL_RGBA8, width, height);
+      bind_renderbuffer_(GL_RENDERBUFFER, renderbuffers_[1]);
+      storage_(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+      bind_framebuffer_(GL_FRAMEBUFFER, fbo_);
+      attach_(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[0]);
+      attach_(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
+      const GLenum status = status_(GL_FRAMEBUFFER);
+      SEEKSIM_THROW_UNLESS(status == GL_FRAMEBUFFER_COMPLETE, "the label pass's " << width << "x" << height
+                                                                 << " framebuffer is incomplete (status " << status << ")");
+      width_ = width;
+      height_ = height;
+    }
+    GenFn gen_framebuffers_, gen_renderbuffers_;
+    DeleteFn delete_framebuffers_, delete_renderbuffers_;
+    BindFn bind_framebuffer_, bind_renderbuffer_;
+    StorageFn storage_;
+    AttachFn attach_;
+    StatusFn status_;
+    ReadPixelsFn read_pixels_;
+    ReadBufferFn read_buffer_;
+    GLuint fbo_ = 0, renderbuffers_[2] = {0, 0};
+    int width_ = 0, height_ = 0;
+  };
+
   const mjModel* model = nullptr;
   GlContext* gl = nullptr;
   mjvScene scene;
@@ -131,8 +220,11 @@ struct Renderer::Impl {
   mjvOption option;
   mjvCamera camera;
   PixelReader reader;
-  Pixels colour_pass;  // read by the conversion worker while the label pass draws
-  Pixels label_pass;
+  std::unique_ptr<LabelBuffer> label_buffer;
+  Pixels colour_pass;
+  Pixels label_pass;  // decoded on a worker while the colour pass draws
+  std::vector<int> geom_of_segment, body_of_segment;
+  std::vector<mjvGeom> all_geoms;  // the scene's geoms, kept across the label pass's cull
 
   explicit Impl(const mjModel& m) : model(&m), gl(&SharedGlContext()) {
     mjv_defaultScene(&scene);
@@ -150,8 +242,11 @@ struct Renderer::Impl {
     SEEKSIM_THROW_UNLESS(context.currentBuffer == mjFB_OFFSCREEN,
                          "offscreen framebuffer is incomplete (GL: " << gl->renderer_string() << ")");
     reader = PixelReader(*gl, context);
+    label_buffer = std::make_unique<LabelBuffer>(*gl);
   }
   ~Impl() {
+    gl->MakeCurrent();
+    label_buffer.reset();
     mjr_freeContext(&context);
     mjv_freeScene(&scene);
   }
@@ -207,6 +302,11 @@ struct Renderer::Impl {
 
   void DrawScene(World& world, int camera_id, int width, int height, double light_scale) {
     UpdateScene(world, camera_id);
+    DrawColour(mjrRect{0, 0, width, height}, light_scale);
+  }
+
+  // The colour pass of the scene as UpdateScene left it.
+  void DrawColour(const mjrRect& viewport, double light_scale) {
     if (light_scale != 1.0) {
       for (int i = 0; i < scene.nlight; ++i) {
         for (int c = 0; c < 3; ++c) {
@@ -218,7 +318,49 @@ struct Renderer::Impl {
     }
     scene.flags[mjRND_SEGMENT] = 0;
     scene.flags[mjRND_IDCOLOR] = 0;
-    mjr_render(mjrRect{0, 0, width, height}, &scene, &context);
+    mjr_render(viewport, &scene, &context);
+  }
+
+  // The segmentation pass of the scene as UpdateScene left it (which it leaves as it found it),
+  // read; the returned future fills frame.geom_labels and body_labels from it. Each pixel's colour
+  // is its scene geom's segid + 1: segid -> model geom and body, -1 for decor.
+  std::future<void> DrawLabels(const mjrRect& viewport, RgbdFrame& frame) {
+    const int w = viewport.width, h = viewport.height;
+    geom_of_segment.assign(scene.ngeom, -1);
+    body_of_segment.assign(scene.ngeom, -1);
+    for (int i = 0; i < scene.ngeom; ++i) {
+      const mjvGeom& g = scene.geoms[i];
+      if (g.objtype == mjOBJ_GEOM && g.segid >= 0 && g.segid < scene.ngeom) {
+        geom_of_segment[g.segid] = g.objid;
+        body_of_segment[g.segid] = model->geom_bodyid[g.objid];
+      }
+    }
+    all_geoms.assign(scene.geoms, scene.geoms + scene.ngeom);
+    {
+      const LabelPass labels(scene);
+      CullOutsideFrustum(scene, static_cast<double>(w) / h);
+      label_buffer->Bind(w, h);
+      mjr_render(viewport, &scene, &context);
+      label_buffer->Read(label_pass, context.offFBO);
+    }
+    std::copy(all_geoms.begin(), all_geoms.end(), scene.geoms);
+    scene.ngeom = static_cast<int>(all_geoms.size());
+    frame.geom_labels.create(h, w, CV_32SC1);
+    frame.body_labels.create(h, w, CV_32SC1);
+    return std::async(std::launch::async, [this, &frame, w, h] {
+      const int segments = static_cast<int>(geom_of_segment.size());
+      tbb::parallel_for(0, h, [&](int row) {
+        const unsigned char* px = label_pass.colour_at(static_cast<size_t>(h - 1 - row) * w);
+        int* geom = frame.geom_labels.ptr<int>(row);
+        int* body = frame.body_labels.ptr<int>(row);
+        for (int col = 0; col < w; ++col, px += label_pass.channels) {
+          const int id = px[0] + 256 * px[1] + 65536 * px[2];
+          const bool known = id > 0 && id <= segments;
+          geom[col] = known ? geom_of_segment[id - 1] : -1;
+          body[col] = known ? body_of_segment[id - 1] : -1;
+        }
+      });
+    });
   }
 };
 
@@ -315,9 +457,20 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
                        "light scale " << options.light_scale << " must be finite and >= 0");
   const mjModel& m = *r.model;
   const mjrRect viewport{0, 0, w, h};
+  r.UpdateScene(world, camera_id);
+
+  // The label pass first: its colours are decoded on a worker while GL draws the colour pass,
+  // which is several times dearer (shadows, lights, textures).
+  std::future<void> labelled;
+  if (options.labels) {
+    labelled = r.DrawLabels(viewport, frame);
+  } else {
+    frame.geom_labels.release();
+    frame.body_labels.release();
+  }
 
   // Colour and depth pass.
-  r.DrawScene(world, camera_id, w, h, options.light_scale);
+  r.DrawColour(viewport, options.light_scale);
   const Impl::Pixels& colour = r.colour_pass;
   r.reader.Read(viewport, true, r.context, r.colour_pass);
 
@@ -331,63 +484,25 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
   frame.depth.create(h, w, CV_32FC1);
   const Impl::MetricDepth metres = r.metric_depth();
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  // Flip, metric depth and the caller's overlap work run on a worker while GL
-  // draws the segmentation pass.
-  auto convert = [&] {
-    tbb::parallel_for(0, h, [&](int row) {
-      const size_t src = static_cast<size_t>(h - 1 - row) * w;
-      unsigned char* rgb = frame.rgb.ptr<unsigned char>(row);
-      if (colour.channels == 3) {
-        std::copy_n(colour.colour_at(src), 3 * w, rgb);
-      } else {
-        const unsigned char* c = colour.colour_at(src);
-        for (int col = 0; col < w; ++col, c += 4, rgb += 3) std::copy_n(c, 3, rgb);
-      }
-      float* z = frame.depth.ptr<float>(row);
-      for (int col = 0; col < w; ++col) z[col] = metres(colour.depth01(src + col), nan);
-    });
-    if (overlap) overlap(frame);
-  };
-  if (!options.labels) {
-    convert();
-    frame.geom_labels.release();
-    frame.body_labels.release();
-    return;
-  }
-  std::future<void> converted = std::async(std::launch::async, convert);
-
-  // Segmentation pass. Its colour is the scene geom's segid + 1; segid -> model geom and body
-  // (-1 for decor that is not a model geom), taken before the cull.
-  std::vector<int> geom_of_segment(r.scene.ngeom, -1), body_of_segment(r.scene.ngeom, -1);
-  for (int i = 0; i < r.scene.ngeom; ++i) {
-    const mjvGeom& g = r.scene.geoms[i];
-    if (g.objtype == mjOBJ_GEOM && g.segid >= 0 && g.segid < r.scene.ngeom) {
-      geom_of_segment[g.segid] = g.objid;
-      body_of_segment[g.segid] = m.geom_bodyid[g.objid];
-    }
-  }
-  const Impl::Pixels& ids = r.label_pass;
-  {
-    const Impl::LabelPass labels(r.scene);
-    CullOutsideFrustum(r.scene, static_cast<double>(w) / h);
-    mjr_render(viewport, &r.scene, &r.context);
-    r.reader.Read(viewport, false, r.context, r.label_pass);
-  }
-  converted.get();
-  frame.geom_labels.create(h, w, CV_32SC1);
-  frame.body_labels.create(h, w, CV_32SC1);
-  const int segments = static_cast<int>(geom_of_segment.size());
   tbb::parallel_for(0, h, [&](int row) {
-    const unsigned char* px = ids.colour_at(static_cast<size_t>(h - 1 - row) * w);
-    int* geom = frame.geom_labels.ptr<int>(row);
-    int* body = frame.body_labels.ptr<int>(row);
-    for (int col = 0; col < w; ++col, px += ids.channels) {
-      const int id = px[0] + 256 * px[1] + 65536 * px[2];
-      const bool known = id > 0 && id <= segments;
-      geom[col] = known ? geom_of_segment[id - 1] : -1;
-      body[col] = known ? body_of_segment[id - 1] : -1;
+    const size_t src = static_cast<size_t>(h - 1 - row) * w;
+    unsigned char* rgb = frame.rgb.ptr<unsigned char>(row);
+    if (colour.channels == 3) {
+      std::copy_n(colour.colour_at(src), 3 * w, rgb);
+    } else {
+      cv::cvtColor(cv::Mat(1, w, CV_8UC4, const_cast<unsigned char*>(colour.colour_at(src))),
+                   cv::Mat(1, w, CV_8UC3, rgb), cv::COLOR_RGBA2RGB);
+    }
+    float* z = frame.depth.ptr<float>(row);
+    if (colour.direct) {
+      const uint32_t* packed = &colour.packed[src];
+      for (int col = 0; col < w; ++col) z[col] = metres(Impl::Pixels::Unpack(packed[col]), nan);
+    } else {
+      for (int col = 0; col < w; ++col) z[col] = metres(colour.depth[src + col], nan);
     }
   });
+  if (overlap) overlap(frame);
+  if (labelled.valid()) labelled.get();
 }
 
 }  // namespace seeksim::sim
