@@ -266,6 +266,9 @@ struct Renderer::Impl {
 
   void UpdateScene(World& world, int camera_id) {
     gl->MakeCurrent();
+    // The process's Renderers share one GL context, and mjr_render draws into whichever buffer is
+    // bound: another Renderer's, when it drew last (or was made since).
+    mjr_setBuffer(mjFB_OFFSCREEN, &context);
     camera.type = mjCAMERA_FIXED;
     camera.fixedcamid = camera_id;
     mjv_updateScene(model, &world.data(), &option, nullptr, &camera, mjCAT_ALL, &scene);

@@ -285,5 +285,30 @@ TEST_F(RendererTest, TheLabelPassCullsOnlyGeomsOutsideTheView) {
   EXPECT_EQ(cv::countNonZero(frame.geom_labels == world.geom_id("behind")), 0);
 }
 
+// Renderers share the process's GL context: each draws its own scene into its own buffer, whichever
+// drew or was made last.
+TEST_F(RendererTest, RenderersTakingTurnsEachDrawTheirOwnScene) {
+  World a = World::FromString(SceneXml(kDownScene), "a");
+  World b = World::FromString(SceneXml(R"(<camera name="down" pos="0 0 1" fovy="60"/>
+    <geom name="ball" type="sphere" pos="0.1 0 0.2" size="0.1" rgba="0 1 0 1"/>)"), "b");
+  RenderOptions options;
+  options.width = 160;
+  options.height = 120;
+  for (const bool labels : {false, true}) {
+    options.labels = labels;
+    Renderer first(a);
+    const RgbdFrame alone = first.Render(a, "down", options);
+    Renderer second(b);
+    const RgbdFrame after_made = first.Render(a, "down", options);
+    const RgbdFrame other = second.Render(b, "down", options);
+    const RgbdFrame after_drawn = first.Render(a, "down", options);
+    auto differing = [](const cv::Mat& x, const cv::Mat& y) { return cv::countNonZero(cv::Mat(x != y).reshape(1)); };
+    EXPECT_EQ(differing(alone.rgb, after_made.rgb), 0) << "labels " << labels;
+    EXPECT_EQ(differing(alone.rgb, after_drawn.rgb), 0) << "labels " << labels;
+    EXPECT_EQ(differing(alone.depth, after_drawn.depth), 0) << "labels " << labels;
+    EXPECT_GT(differing(alone.rgb, other.rgb), 1000) << "labels " << labels;
+  }
+}
+
 }  // namespace
 }  // namespace seeksim::sim
