@@ -2,7 +2,7 @@
   <!-- Seed 001: an ST12 (ST Robotics R12) 5-axis arm with a camera in its hand views its empty workspace (no green
        box; for background models) inside the 1.14 m square workspace centred on its base (x, y in [-0.57, 0.57]). Floor at z = 0. -->
   <compiler angle="radian" eulerseq="XYZ" autolimits="true"/>
-  <option timestep="0.002" integrator="implicit"/>
+  <option timestep="0.002" integrator="Euler"/>
   <visual>
     <global offwidth="1280" offheight="960"/>
     <map znear="0.01" zfar="50"/>
