@@ -16,7 +16,9 @@ struct GenerateBenchmarkOptions {
 
 struct GenerateBenchmarkResult {
   int frames = 0, width = 0, height = 0;
-  double bare_render_fps = 0;   // mjr_render + readPixels of RGB and depth, no labels or files
+  // mjr_render + readPixels of RGB and depth, no labels or files: measured before the runs and after
+  // them; the baseline is the rate of their mean frame time.
+  double bare_render_fps_before = 0, bare_render_fps_after = 0, bare_render_fps = 0;
   double fps_1_worker = 0, fps_2_workers = 0;
   double speedup_2_workers = 0;  // fps_2_workers / fps_1_worker
   double ratio_1_worker_to_bare = 0;

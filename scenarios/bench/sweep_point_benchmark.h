@@ -20,7 +20,9 @@ struct SweepPointBenchmarkOptions {
 struct SweepPointBenchmarkResult {
   int trials = 0, snapshots = 0;
   double wall_s = 0;
-  double bare_render_ms = 0;       // per frame at the scenario's size
+  // The bare render of the scenario's scene at its size, per frame: measured before the trials and
+  // after them, and their mean, the baseline (the machine's speed drifts over a minute's run).
+  double bare_render_ms_before = 0, bare_render_ms_after = 0, bare_render_ms = 0;
   double ratio_to_bare = 0;        // wall / (snapshots x bare render)
   double training_s = 0;           // resolving the detector before the clock starts (training it on a build's first run)
   double goal_s = 60;
