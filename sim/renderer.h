@@ -42,10 +42,12 @@ class Renderer {
   RgbdFrame Render(World& world, int camera_id, const RenderOptions& options = {});
   // The same into an existing frame, reusing its image buffers when the size
   // matches (streaming loops avoid reallocating four images per frame).
-  // `overlap`, when given, runs on a worker thread as soon as RGB, depth,
-  // K and X_BC are in `frame` (labels are not yet), while GL draws the
-  // segmentation pass: e.g. building the point cloud. It has finished when
-  // Render returns.
+  // The label pass is drawn first, into a buffer of the image's size, and
+  // decoded on a worker while GL draws the colour pass. `overlap`, when
+  // given, runs on the calling thread as soon as RGB, depth, K and X_BC are
+  // in `frame`, while the labels may still be decoding (do not read them
+  // there): e.g. building the point cloud. Both have finished when Render
+  // returns.
   using OverlapFn = std::function<void(const RgbdFrame&)>;
   void Render(World& world, int camera_id, const RenderOptions& options, RgbdFrame& frame,
               const OverlapFn& overlap = nullptr);
