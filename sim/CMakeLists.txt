@@ -5,6 +5,7 @@ seeksim_library(seeksim_sim
     world.cc
     gl_context.cc
     renderer.cc
+    framebuffers.cc
     camera_model.cc
     rgbd_frame.cc
     sensor_noise.cc

@@ -1,19 +1,18 @@
 #include "sim/renderer.h"
 
 #include <cmath>
-#include <cstdint>
 #include <future>
 #include <limits>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <GL/gl.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
 #include "sim/check.h"
+#include "sim/framebuffers.h"
 #include "sim/gl_context.h"
 
 namespace seeksim::sim {
@@ -53,166 +52,6 @@ void CullOutsideFrustum(mjvScene& scene, double aspect) {
 }  // namespace
 
 struct Renderer::Impl {
-  // One pass's pixels as GL holds them, bottom row first.
-  struct Pixels {
-    int channels = 3;
-    std::vector<unsigned char> colour;
-    std::vector<float> depth;        // in [0, 1], from mjr_readPixels
-    std::vector<uint32_t> packed;    // depth << 8 | stencil, from the direct read
-    bool direct = false;
-
-    const unsigned char* colour_at(size_t pixel) const { return &colour[channels * pixel]; }
-    // The depth-buffer value in [0, 1] (Mesa's own conversion of a 24-bit depth, bit for bit).
-    float depth01(size_t pixel) const { return direct ? Unpack(packed[pixel]) : depth[pixel]; }
-    static float Unpack(uint32_t packed) {
-      return static_cast<float>(static_cast<int32_t>(packed >> 8) * (1.0 / 0xffffff));
-    }
-  };
-
-  // Reads the offscreen buffer. Directly, as RGBA and depth packed with the stencil, where the
-  // buffer is single-sampled with a 24-bit depth and 8-bit stencil: on llvmpipe that takes 0.2 ms
-  // of a 640x480 frame, where mjr_readPixels' RGB and float depth take 0.9 ms. Elsewhere (e.g. a
-  // multisampled buffer) through mjr_readPixels.
-  class PixelReader {
-   public:
-    PixelReader() = default;
-    PixelReader(const GlContext& gl, const mjrContext& context) : fbo_(context.offFBO) {
-      bind_ = reinterpret_cast<BindFramebufferFn>(gl.proc("glBindFramebuffer"));
-      read_buffer_ = reinterpret_cast<ReadBufferFn>(gl.proc("glReadBuffer"));
-      read_ = reinterpret_cast<ReadPixelsFn>(gl.proc("glReadPixels"));
-      auto attachment = reinterpret_cast<AttachmentParameterFn>(gl.proc("glGetFramebufferAttachmentParameteriv"));
-      auto get_error = reinterpret_cast<GetErrorFn>(gl.proc("glGetError"));
-      if (!bind_ || !read_buffer_ || !read_ || !attachment || !get_error || context.offSamples != 0) return;
-      while (get_error() != GL_NO_ERROR) {
-      }
-      GLint depth_bits = 0, stencil_bits = 0;
-      bind_(GL_READ_FRAMEBUFFER, fbo_);
-      attachment(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth_bits);
-      attachment(GL_READ_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil_bits);
-      direct_ = get_error() == GL_NO_ERROR && depth_bits == 24 && stencil_bits == 8;
-    }
-
-    // The pass just drawn over `viewport`: colour, and depth unless `with_depth` is false.
-    void Read(const mjrRect& viewport, bool with_depth, mjrContext& context, Pixels& out) const {
-      const size_t n = static_cast<size_t>(viewport.width) * viewport.height;
-      out.direct = direct_;
-      out.channels = direct_ ? 4 : 3;
-      out.colour.resize(out.channels * n);
-      if (!direct_) {
-        if (with_depth) out.depth.resize(n);
-        mjr_readPixels(out.colour.data(), with_depth ? out.depth.data() : nullptr, viewport, &context);
-        return;
-      }
-      bind_(GL_READ_FRAMEBUFFER, fbo_);
-      read_buffer_(GL_COLOR_ATTACHMENT0);
-      read_(viewport.left, viewport.bottom, viewport.width, viewport.height, GL_RGBA, GL_UNSIGNED_BYTE,
-            out.colour.data());
-      if (!with_depth) return;
-      out.packed.resize(n);
-      read_(viewport.left, viewport.bottom, viewport.width, viewport.height, GL_DEPTH_STENCIL,
-            GL_UNSIGNED_INT_24_8, out.packed.data());
-    }
-
-   private:
-    using BindFramebufferFn = void (*)(GLenum, GLuint);
-    using ReadBufferFn = void (*)(GLenum);
-    using ReadPixelsFn = void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
-    using AttachmentParameterFn = void (*)(GLenum, GLenum, GLenum, GLint*);
-    using GetErrorFn = GLenum (*)();
-    unsigned fbo_ = 0;
-    bool direct_ = false;
-    BindFramebufferFn bind_ = nullptr;
-    ReadBufferFn read_buffer_ = nullptr;
-    ReadPixelsFn read_ = nullptr;
-  };
-
-  // A framebuffer of the image's own size for the label pass. MuJoCo's offscreen buffer is the
-  // model's offwidth x offheight (1280x960 in the shipped scenes), and llvmpipe's clearing and
-  // binning cost grows with the buffer, not the viewport: 0.3 ms of a 640x480 label pass. It is
-  // also single-sampled whatever the model's offsamples, so no label is blended at an edge.
-  class LabelBuffer {
-   public:
-    explicit LabelBuffer(const GlContext& gl)
-        : gen_framebuffers_(Get<GenFn>(gl, "glGenFramebuffers")),
-          gen_renderbuffers_(Get<GenFn>(gl, "glGenRenderbuffers")),
-          delete_framebuffers_(Get<DeleteFn>(gl, "glDeleteFramebuffers")),
-          delete_renderbuffers_(Get<DeleteFn>(gl, "glDeleteRenderbuffers")),
-          bind_framebuffer_(Get<BindFn>(gl, "glBindFramebuffer")),
-          bind_renderbuffer_(Get<BindFn>(gl, "glBindRenderbuffer")),
-          storage_(Get<StorageFn>(gl, "glRenderbufferStorage")),
-          attach_(Get<AttachFn>(gl, "glFramebufferRenderbuffer")),
-          status_(Get<StatusFn>(gl, "glCheckFramebufferStatus")),
-          read_pixels_(Get<ReadPixelsFn>(gl, "glReadPixels")),
-          read_buffer_(Get<ReadBufferFn>(gl, "glReadBuffer")) {}
-    ~LabelBuffer() {
-      if (fbo_ == 0) return;
-      delete_framebuffers_(1, &fbo_);
-      delete_renderbuffers_(2, renderbuffers_);
-    }
-    LabelBuffer(const LabelBuffer&) = delete;
-    LabelBuffer& operator=(const LabelBuffer&) = delete;
-
-    // Binds it for drawing at width x height, made or remade as needed.
-    void Bind(int width, int height) {
-      if (fbo_ == 0 || width != width_ || height != height_) Make(width, height);
-      bind_framebuffer_(GL_FRAMEBUFFER, fbo_);
-    }
-    // Its RGBA pixels, bottom row first; then binds MuJoCo's buffer `offscreen` again.
-    void Read(Pixels& out, unsigned offscreen) const {
-      out.direct = true;
-      out.channels = 4;
-      out.colour.resize(4 * static_cast<size_t>(width_) * height_);
-      bind_framebuffer_(GL_FRAMEBUFFER, fbo_);
-      read_buffer_(GL_COLOR_ATTACHMENT0);
-      read_pixels_(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.colour.data());
-      bind_framebuffer_(GL_FRAMEBUFFER, offscreen);
-    }
-
-   private:
-    using GenFn = void (*)(GLsizei, GLuint*);
-    using DeleteFn = void (*)(GLsizei, const GLuint*);
-    using BindFn = void (*)(GLenum, GLuint);
-    using StorageFn = void (*)(GLenum, GLenum, GLsizei, GLsizei);
-    using AttachFn = void (*)(GLenum, GLenum, GLenum, GLuint);
-    using StatusFn = GLenum (*)(GLenum);
-    using ReadPixelsFn = void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
-    using ReadBufferFn = void (*)(GLenum);
-    template <typename Fn>
-    static Fn Get(const GlContext& gl, const char* name) {
-      auto fn = reinterpret_cast<Fn>(gl.proc(name));
-      SEEKSIM_THROW_UNLESS(fn != nullptr, "GL entry point " << name << " is missing (GL: " << gl.renderer_string() << ")");
-      return fn;
-    }
-    void Make(int width, int height) {
-      if (fbo_ == 0) {
-        gen_framebuffers_(1, &fbo_);
-        gen_renderbuffers_(2, renderbuffers_);
-      }
-      bind_renderbuffer_(GL_RENDERBUFFER, renderbuffers_[0]);
-      storage_(GL_RENDERBUFFER, GL_RGBA8, width, height);
-      bind_renderbuffer_(GL_RENDERBUFFER, renderbuffers_[1]);
-      storage_(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-      bind_framebuffer_(GL_FRAMEBUFFER, fbo_);
-      attach_(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[0]);
-      attach_(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
-      const GLenum status = status_(GL_FRAMEBUFFER);
-      SEEKSIM_THROW_UNLESS(status == GL_FRAMEBUFFER_COMPLETE, "the label pass's " << width << "x" << height
-                                                                 << " framebuffer is incomplete (status " << status << ")");
-      width_ = width;
-      height_ = height;
-    }
-    GenFn gen_framebuffers_, gen_renderbuffers_;
-    DeleteFn delete_framebuffers_, delete_renderbuffers_;
-    BindFn bind_framebuffer_, bind_renderbuffer_;
-    StorageFn storage_;
-    AttachFn attach_;
-    StatusFn status_;
-    ReadPixelsFn read_pixels_;
-    ReadBufferFn read_buffer_;
-    GLuint fbo_ = 0, renderbuffers_[2] = {0, 0};
-    int width_ = 0, height_ = 0;
-  };
-
   const mjModel* model = nullptr;
   GlContext* gl = nullptr;
   mjvScene scene;
@@ -220,9 +59,9 @@ struct Renderer::Impl {
   mjvOption option;
   mjvCamera camera;
   PixelReader reader;
-  std::unique_ptr<LabelBuffer> label_buffer;
-  Pixels colour_pass;
-  Pixels label_pass;  // decoded on a worker while the colour pass draws
+  std::unique_ptr<LabelFramebuffer> label_buffer;
+  GlPixels colour_pass;
+  GlPixels label_pass;  // decoded on a worker while the colour pass draws
   std::vector<int> geom_of_segment, body_of_segment;
   std::vector<mjvGeom> all_geoms;  // the scene's geoms, kept across the label pass's cull
 
@@ -242,7 +81,7 @@ struct Renderer::Impl {
     SEEKSIM_THROW_UNLESS(context.currentBuffer == mjFB_OFFSCREEN,
                          "offscreen framebuffer is incomplete (GL: " << gl->renderer_string() << ")");
     reader = PixelReader(*gl, context);
-    label_buffer = std::make_unique<LabelBuffer>(*gl);
+    label_buffer = std::make_unique<LabelFramebuffer>(*gl);
   }
   ~Impl() {
     gl->MakeCurrent();
@@ -427,7 +266,7 @@ cv::Mat Renderer::RenderSilhouette(World& world, int camera_id, int width, int h
       }
       const mjrRect viewport{0, 0, tw, th};
       mjr_render(viewport, &r.scene, &r.context);
-      Impl::Pixels& px = r.label_pass;
+      GlPixels& px = r.label_pass;
       r.reader.Read(viewport, depth != nullptr, r.context, px);
       for (int row = 0; row < th; ++row) {
         const size_t src = static_cast<size_t>(th - 1 - row) * tw;
@@ -474,7 +313,7 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
 
   // Colour and depth pass.
   r.DrawColour(viewport, options.light_scale);
-  const Impl::Pixels& colour = r.colour_pass;
+  const GlPixels& colour = r.colour_pass;
   r.reader.Read(viewport, true, r.context, r.colour_pass);
 
   frame.camera = world.name_of(mjOBJ_CAMERA, camera_id);
@@ -499,7 +338,7 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
     float* z = frame.depth.ptr<float>(row);
     if (colour.direct) {
       const uint32_t* packed = &colour.packed[src];
-      for (int col = 0; col < w; ++col) z[col] = metres(Impl::Pixels::Unpack(packed[col]), nan);
+      for (int col = 0; col < w; ++col) z[col] = metres(GlPixels::Unpack(packed[col]), nan);
     } else {
       for (int col = 0; col < w; ++col) z[col] = metres(colour.depth[src + col], nan);
     }
