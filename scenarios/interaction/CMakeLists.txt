@@ -7,5 +7,4 @@ seeksim_library(seeksim_interaction
     interaction_report.cc
     interaction_view.cc
     interaction_world.cc
-  DEPS seeksim_report
-  PRIVATE_DEPS opencv_videoio)
+  DEPS seeksim_report)

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <future>
-#include <opencv2/videoio.hpp>
 #include <random>
 #include <sstream>
 
@@ -24,6 +23,7 @@
 #include "sim/frame_io.h"
 #include "sim/renderer.h"
 #include "sim/sensor_noise.h"
+#include "sim/video_file.h"
 #include "sim/write_queue.h"
 
 namespace seeksim::scenarios {
@@ -51,30 +51,6 @@ void LogTransitions(const planner::InteractionStateMachine& fsm, size_t& seen, s
     if (t.to == planner::InteractionState::kDone) log << "  command " << *fsm.command() << " (area " << t.area << ")\n";
   }
 }
-
-// Writes the feedback video to a temporary name and renames it when complete.
-class VideoOut {
- public:
-  VideoOut(const std::string& path, double fps, cv::Size size) : path_(path), partial_(path + ".partial.mp4") {
-    writer_.open(partial_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size);
-    SEEKSIM_THROW_UNLESS(writer_.isOpened(), "interaction: cannot write the video " << partial_ << " (OpenCV's FFMPEG back-end)");
-  }
-  ~VideoOut() {
-    if (writer_.isOpened()) {
-      writer_.release();
-      std::filesystem::remove(partial_);  // incomplete: never left behind
-    }
-  }
-  void Write(const cv::Mat& bgr) { writer_.write(bgr); }
-  void Finish() {
-    writer_.release();
-    std::filesystem::rename(partial_, path_);
-  }
-
- private:
-  std::string path_, partial_;
-  cv::VideoWriter writer_;
-};
 
 // One closed-loop session: set-up and the world model, the scripted command, then frame after frame
 // (physics, the jittered hand, render, sensor, tracker, state machine, feedback), then the result.
@@ -112,7 +88,7 @@ class Session {
     if (r_.expected_command) log_ << "  the script implies " << *r_.expected_command << " at " << *r_.expected_time_s << " s\n";
     if (!o_.out.empty()) {
       std::filesystem::create_directories(o_.out + "/frames");
-      if (o_.write_video) video_ = std::make_unique<VideoOut>(o_.out + "/feedback.mp4", s_.frame_rate_hz, cv::Size(r_.width, r_.height));
+      if (o_.write_video) video_ = std::make_unique<sim::VideoFile>(o_.out + "/feedback.mp4", s_.frame_rate_hz, cv::Size(r_.width, r_.height));
     }
     planner::InteractionStateMachine fsm(world_model, s_.interaction);
     const Clock::time_point loop_start = Clock::now();
@@ -312,7 +288,7 @@ class Session {
   sim::RenderOptions render_;           // the session's size, no labels
   int frames_ = 0;
   InteractionResult r_;
-  std::unique_ptr<VideoOut> video_;
+  std::unique_ptr<sim::VideoFile> video_;
   sim::WriteQueue writes_;              // declared after video_: it finishes its jobs before video_ goes
   std::vector<double> render_ms_, detect_ms_, interact_ms_, tip_errors_, angle_errors_;
   size_t logged_ = 0;
