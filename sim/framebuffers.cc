@@ -37,8 +37,7 @@ PixelReader::PixelReader(const GlContext& gl, const mjrContext& context) : fbo_(
 void PixelReader::Read(const mjrRect& viewport, bool with_depth, mjrContext& context, GlPixels& out) const {
   const size_t n = static_cast<size_t>(viewport.width) * viewport.height;
   out.direct = direct_;
-  out.channels = direct_ ? 4 : 3;
-  out.colour.resize(out.channels * n);
+  out.colour.resize(out.channels() * n);
   if (!direct_) {
     if (with_depth) out.depth.resize(n);
     mjr_readPixels(out.colour.data(), with_depth ? out.depth.data() : nullptr, viewport, &context);
@@ -79,8 +78,7 @@ void LabelFramebuffer::Bind(int width, int height) {
 
 void LabelFramebuffer::Read(GlPixels& out, unsigned offscreen) const {
   out.direct = true;
-  out.channels = 4;
-  out.colour.resize(4 * static_cast<size_t>(width_) * height_);
+  out.colour.resize(out.channels() * static_cast<size_t>(width_) * height_);
   bind_framebuffer_(GL_FRAMEBUFFER, fbo_);
   read_buffer_(GL_COLOR_ATTACHMENT0);
   read_pixels_(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.colour.data());

@@ -11,15 +11,16 @@
 
 namespace seeksim::sim {
 
-// One pass's pixels as GL holds them, bottom row first.
+// One pass's pixels as GL holds them, bottom row first: RGBA and packed depth when read directly,
+// RGB and float depth through mjr_readPixels.
 struct GlPixels {
-  int channels = 3;
   std::vector<unsigned char> colour;
   std::vector<float> depth;        // in [0, 1], from mjr_readPixels
   std::vector<uint32_t> packed;    // depth << 8 | stencil, from the direct read
   bool direct = false;
 
-  const unsigned char* colour_at(size_t pixel) const { return &colour[channels * pixel]; }
+  int channels() const { return direct ? 4 : 3; }
+  const unsigned char* colour_at(size_t pixel) const { return &colour[channels() * pixel]; }
   // The depth-buffer value in [0, 1] (Mesa's own conversion of a 24-bit depth, bit for bit).
   float depth01(size_t pixel) const { return direct ? Unpack(packed[pixel]) : depth[pixel]; }
   static float Unpack(uint32_t packed) {

@@ -195,7 +195,7 @@ struct Renderer::Impl {
         const unsigned char* px = label_pass.colour_at(static_cast<size_t>(h - 1 - row) * w);
         int* geom = frame.geom_labels.ptr<int>(row);
         int* body = frame.body_labels.ptr<int>(row);
-        for (int col = 0; col < w; ++col, px += label_pass.channels) {
+        for (int col = 0; col < w; ++col, px += label_pass.channels()) {
           const int id = px[0] + 256 * px[1] + 65536 * px[2];
           const bool known = id > 0 && id <= segments;
           geom[col] = known ? geom_of_segment[id - 1] : -1;
@@ -329,7 +329,7 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
   tbb::parallel_for(0, h, [&](int row) {
     const size_t src = static_cast<size_t>(h - 1 - row) * w;
     unsigned char* rgb = frame.rgb.ptr<unsigned char>(row);
-    if (colour.channels == 3) {
+    if (colour.channels() == 3) {
       std::copy_n(colour.colour_at(src), 3 * w, rgb);
     } else {
       cv::cvtColor(cv::Mat(1, w, CV_8UC4, const_cast<unsigned char*>(colour.colour_at(src))),
