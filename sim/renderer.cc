@@ -336,12 +336,7 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
                    cv::Mat(1, w, CV_8UC3, rgb), cv::COLOR_RGBA2RGB);
     }
     float* z = frame.depth.ptr<float>(row);
-    if (colour.direct) {
-      const uint32_t* packed = &colour.packed[src];
-      for (int col = 0; col < w; ++col) z[col] = metres(GlPixels::Unpack(packed[col]), nan);
-    } else {
-      for (int col = 0; col < w; ++col) z[col] = metres(colour.depth[src + col], nan);
-    }
+    for (int col = 0; col < w; ++col) z[col] = metres(colour.depth01(src + col), nan);
   });
   if (overlap) overlap(frame);
   if (labelled.valid()) labelled.get();
