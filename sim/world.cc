@@ -88,6 +88,20 @@ MjModelPtr LoadXml(const char* filename, const mjVFS* vfs, const std::string& la
   return model;
 }
 
+// Whether collision detection could ever find a contact: an explicit <pair>, or two geoms whose
+// contype and conaffinity match on bodies that move apart (MuJoCo never collides geoms welded to one
+// body, and bodies welded to the world have weld id 0). A superset of MuJoCo's own filter.
+bool ContactsPossible(const mjModel& m) {
+  if (m.npair > 0) return true;
+  for (int a = 0; a < m.ngeom; ++a) {
+    for (int b = a + 1; b < m.ngeom; ++b) {
+      const bool types_match = (m.geom_contype[a] & m.geom_conaffinity[b]) || (m.geom_contype[b] & m.geom_conaffinity[a]);
+      if (types_match && m.body_weldid[m.geom_bodyid[a]] != m.body_weldid[m.geom_bodyid[b]]) return true;
+    }
+  }
+  return false;
+}
+
 int Lookup(const mjModel& m, mjtObj type, const char* kind, const std::string& name) {
   const int id = mj_name2id(&m, type, name.c_str());
   SEEKSIM_THROW_UNLESS(id >= 0, "unknown " << kind << " '" << name << "' in the model");
@@ -126,6 +140,9 @@ World World::FromString(const std::string& xml, const std::string& label) {
 World::World(MjModelPtr model, std::string source)
     : model_(std::move(model)), data_(mj_makeData(model_.get())), source_(std::move(source)) {
   SEEKSIM_THROW_UNLESS(data_ != nullptr, "cannot allocate mjData for '" << source_ << "'");
+  // Where no two geoms can touch, collision detection only costs time (4 of the 7 us of an ST12 step).
+  contacts_possible_ = ContactsPossible(*model_);
+  if (!contacts_possible_) model_->opt.disableflags |= mjDSBL_CONTACT;
   const mjModel& m = *model_;
   for (int a = 0; a < m.nu; ++a) {
     const int j = m.actuator_trnid[2 * a];

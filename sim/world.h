@@ -39,6 +39,10 @@ class World {
   const mjData& data() const { return *data_; }
   mjData& data() { return *data_; }
   const std::string& source() const { return source_; }
+  // Whether any two geoms of the model can touch (see World(): when none can, collision detection is
+  // switched off, which changes no motion). Decided at load from contype, conaffinity and which bodies
+  // move: changing those later through mutable_model() is not supported.
+  bool contacts_possible() const { return contacts_possible_; }
 
   // Lookups by name; each throws seeksim::Error naming the kind and the name.
   int body_id(const std::string& name) const;
@@ -79,6 +83,7 @@ class World {
   MjModelPtr model_;
   MjDataPtr data_;
   std::string source_;
+  bool contacts_possible_ = true;
   // Position servos on hinge/slide joints: actuator id, joint qpos address, joint dof address.
   struct Servo {
     int actuator, qpos, dof;

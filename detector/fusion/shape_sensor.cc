@@ -107,7 +107,7 @@ bool ShapeSensor::Plausible(const cv::Mat& H, const Template& t, double face_are
   return aspect > expected / 1.4 && aspect < expected * 1.4;
 }
 
-int ShapeSensor::Inliers(const Prepared& p, const cv::Rect& area, double face_area_px) const {
+int ShapeSensor::Inliers(const Prepared& p, const cv::Rect& area, double face_area_px, int enough) const {
   cv::Mat descriptors;
   std::vector<cv::Point2f> points;
   for (size_t i = 0; i < p.keypoints.size(); ++i) {
@@ -119,6 +119,7 @@ int ShapeSensor::Inliers(const Prepared& p, const cv::Rect& area, double face_ar
   const cv::BFMatcher matcher(cv::NORM_HAMMING);
   int best = 0;
   for (const Template& t : templates_) {
+    if (best >= enough) break;
     std::vector<std::vector<cv::DMatch>> knn;
     matcher.knnMatch(descriptors, t.descriptors, knn, 2);
     std::vector<cv::Point2f> from, to;
@@ -128,7 +129,8 @@ int ShapeSensor::Inliers(const Prepared& p, const cv::Rect& area, double face_ar
         to.push_back(points[m[0].queryIdx]);
       }
     }
-    if (from.size() < 5) continue;
+    // A homography's inliers are some of its matches.
+    if (from.size() < 5 || static_cast<int>(from.size()) <= best) continue;
     cv::Mat inliers;
     const cv::Mat H = cv::findHomography(from, to, cv::RANSAC, options_.ransac_px, inliers, 500, 0.995);
     if (!H.empty() && Plausible(H, t, face_area_px)) best = std::max(best, cv::countNonZero(inliers));
@@ -146,7 +148,8 @@ ShapeSensor::Parts ShapeSensor::Score(const Prepared& p, const cv::Mat& blob, co
   parts.outline = std::max(mapped(parts.iou, options_.iou_floor, options_.iou_full),
                            mapped(parts.support, options_.support_floor, options_.support_full));
   const cv::Rect grown(bounds.x - bounds.width / 8, bounds.y - bounds.height / 8, bounds.width * 5 / 4, bounds.height * 5 / 4);
-  parts.keypoints = std::min(1.0, static_cast<double>(Inliers(p, grown, face_area_px)) / options_.saturating_inliers);
+  parts.keypoints = std::min(1.0, static_cast<double>(Inliers(p, grown, face_area_px, options_.saturating_inliers)) /
+                                               options_.saturating_inliers);
   return parts;
 }
 

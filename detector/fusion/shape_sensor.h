@@ -21,6 +21,7 @@
 //    fitted silhouette's top face has. A box printed otherwise, or speckle
 //    around a plain tin, gives matches but no such homography.
 
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <vector>
@@ -65,8 +66,12 @@ class ShapeSensor {
               const std::vector<cv::Point2d>& silhouette, double face_area_px, cv::Size image,
               const cv::Mat& hidden = cv::Mat()) const;
   // The RANSAC inliers of the best template against the keypoints inside `area` whose homography
-  // maps the face onto a plausible face of about `face_area_px`; 0 when none does.
-  int Inliers(const Prepared& prepared, const cv::Rect& area, double face_area_px) const;
+  // maps the face onto a plausible face of about `face_area_px`; 0 when none does. With `enough`,
+  // the search stops at the first template with that many (the score saturates there), and a
+  // template with no more ratio-test matches than the best so far is not fitted: neither changes
+  // the result up to `enough`.
+  int Inliers(const Prepared& prepared, const cv::Rect& area, double face_area_px,
+              int enough = std::numeric_limits<int>::max()) const;
 
  private:
   ShapeOptions options_;

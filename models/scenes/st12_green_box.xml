@@ -45,6 +45,6 @@
 
   <!-- home: qpos lists every joint of the scene in model order (see models/README.md); ctrl = actuated joints -->
   <keyframe>
-    <key name="home" qpos="0 -0.3015 1.6017 1.8414 -1.5708 0.25 0.15 0.025 1 0 0 0" ctrl="0 -0.3015 1.6017 1.8414 -1.5708"/>
+    <key name="home" qpos="0 -0.3015 1.6017 1.8414 -1.5708" ctrl="0 -0.3015 1.6017 1.8414 -1.5708"/>
   </keyframe>
 </mujoco>

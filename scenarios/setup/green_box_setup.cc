@@ -15,9 +15,8 @@ GreenBoxScene GreenBoxScene::Load() {
   s.arm = std::make_unique<sim::Arm>(*s.world, info.arm_joints, info.robot_camera);
   s.renderer = std::make_unique<sim::Renderer>(*s.world);
   s.box_body = s.world->body_id("green_box");
-  const int joint = s.world->model().body_jntadr[s.box_body];
-  SEEKSIM_THROW_UNLESS(joint >= 0 && s.world->model().jnt_type[joint] == mjJNT_FREE, "green_box has no free joint");
-  s.box_qpos = s.world->model().jnt_qposadr[joint];
+  SEEKSIM_THROW_UNLESS(s.world->model().body_jntnum[s.box_body] == 0 && s.world->model().body_parentid[s.box_body] == 0,
+                       "green_box must be a static body of the worldbody (placed through body_pos)");
   for (const std::string& kind : LookalikeKinds()) s.lookalike_bodies[kind] = s.world->body_id("lookalike_" + kind);
   s.occluder_body = s.world->body_id("occluder");
   s.box_material = mj_name2id(&s.world->model(), mjOBJ_MATERIAL, "green_box_mat");
@@ -32,24 +31,6 @@ GreenBoxScene GreenBoxScene::Load() {
   return s;
 }
 
-void GreenBoxScene::PlaceBox(double x, double y, double yaw) {
-  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceBox: non-finite placement");
-  mjData& d = world->data();
-  const double half_height = world->model().geom_size[3 * world->model().body_geomadr[box_body] + 2];
-  d.qpos[box_qpos + 0] = x;
-  d.qpos[box_qpos + 1] = y;
-  d.qpos[box_qpos + 2] = half_height;
-  d.qpos[box_qpos + 3] = std::cos(yaw / 2);
-  d.qpos[box_qpos + 4] = 0;
-  d.qpos[box_qpos + 5] = 0;
-  d.qpos[box_qpos + 6] = std::sin(yaw / 2);
-  const int dof = world->model().jnt_dofadr[world->model().body_jntadr[box_body]];
-  for (int i = 0; i < 6; ++i) d.qvel[dof + i] = 0;
-  world->Forward();
-}
-
-void GreenBoxScene::RemoveBox() { PlaceBox(8.0, 8.0, 0.0); }
-
 namespace {
 void PlaceStatic(sim::World& world, int body, double x, double y, double yaw) {
   mjModel& m = world.mutable_model();
@@ -62,6 +43,14 @@ void PlaceStatic(sim::World& world, int body, double x, double y, double yaw) {
 }
 }  // namespace
 
+void GreenBoxScene::PlaceBox(double x, double y, double yaw) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceBox: non-finite placement");
+  const double half_height = world->model().geom_size[3 * world->model().body_geomadr[box_body] + 2];
+  PlaceStatic(*world, box_body, x, y, yaw);
+  world->mutable_model().body_pos[3 * box_body + 2] = half_height;
+  world->Forward();
+}
+
 void GreenBoxScene::PlaceLookalike(const std::string& kind, double x, double y, double yaw) {
   SEEKSIM_THROW_UNLESS(std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw), "PlaceLookalike: non-finite placement");
   const auto body = lookalike_bodies.find(kind);
@@ -69,6 +58,8 @@ void GreenBoxScene::PlaceLookalike(const std::string& kind, double x, double y, 
   PlaceStatic(*world, body->second, x, y, yaw);
   world->Forward();
 }
+
+void GreenBoxScene::RemoveBox() { PlaceBox(8.0, 8.0, 0.0); }
 
 void GreenBoxScene::RemoveLookalikes() {
   double y = 6.0;

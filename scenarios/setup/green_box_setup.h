@@ -22,7 +22,6 @@ struct GreenBoxScene {
   std::unique_ptr<sim::Arm> arm;
   std::unique_ptr<sim::Renderer> renderer;
   int box_body = -1;
-  int box_qpos = -1;
   std::map<std::string, int> lookalike_bodies;  // by kind
   int occluder_body = -1;
   int box_material = -1;
@@ -31,7 +30,7 @@ struct GreenBoxScene {
 
   // Loads models/scenes/st12_green_box.xml at its home keyframe.
   static GreenBoxScene Load();
-  // Puts the box on the floor at (x, y) with yaw; mj_forward.
+  // Puts the box on the floor at (x, y) with yaw (a static body, like the look-alikes); mj_forward.
   void PlaceBox(double x, double y, double yaw);
   // Moves the box far outside the workspace (the "absent" case).
   void RemoveBox();

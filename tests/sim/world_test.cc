@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "sim/check.h"
 #include "tests/support/mujoco_test.h"
@@ -109,6 +110,64 @@ TEST_F(WorldTest, ResetToKeyframeHoldsServos) {
   // Gravity compensation plus the servo hold the link where the keyframe put it.
   held.Step(1000);
   EXPECT_NEAR(held.data().qpos[0], 0.7, 1e-4);
+}
+
+// An arm whose links collide with nothing, over a floor and a static block: no two geoms can touch.
+const char* kArmOverStaticBlock = R"(<mujoco>
+    <compiler angle="radian" autolimits="true"/>
+    <worldbody>
+      <geom name="floor" type="plane" size="2 2 0.1"/>
+      <body name="block" pos="0.4 0 0.05"><geom type="box" size="0.05 0.05 0.05"/></body>
+      <body name="link" pos="0 0 0.5">
+        <joint name="hinge" type="hinge" axis="0 1 0" damping="2" armature="0.01" range="-1.5 1.5"/>
+        <geom type="capsule" fromto="0 0 0 0.5 0 0" size="0.03" contype="0" conaffinity="0"/></body>
+    </worldbody>
+    <actuator><position name="hinge" joint="hinge" kp="200" ctrlrange="-1.5 1.5"/></actuator></mujoco>)";
+
+TEST_F(WorldTest, CollisionDetectionIsOffWhereNoTwoGeomsCanTouchAndTheMotionIsUnchanged) {
+  World world = World::FromString(kArmOverStaticBlock);
+  EXPECT_FALSE(world.contacts_possible());
+  // The same model in plain MuJoCo, collision detection on: the swing matches to the last bit.
+  char error[512] = "";
+  auto vfs_storage = std::make_unique<mjVFS>();  // about 2 MB: not on the stack
+  mjVFS& vfs = *vfs_storage;
+  mj_defaultVFS(&vfs);
+  const std::string xml = kArmOverStaticBlock;
+  ASSERT_EQ(mj_makeEmptyFileVFS(&vfs, "arm.xml", static_cast<int>(xml.size())), 0);
+  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[mj_findFileVFS(&vfs, "arm.xml")]));
+  mjModel* m = mj_loadXML("arm.xml", &vfs, error, sizeof error);
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_EQ(m->opt.disableflags & mjDSBL_CONTACT, 0);
+  mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  for (int i = 0; i < 400; ++i) {
+    world.data().ctrl[0] = d->ctrl[0] = 1.2 * std::min(1.0, i / 200.0);  // a 1.2 rad swing
+    // World::Step compensates gravity on servo-driven joints; so does this loop.
+    d->qfrc_applied[0] = d->qfrc_bias[0];
+    mj_step(m, d);
+    world.Step(1);
+    ASSERT_EQ(world.data().qpos[0], d->qpos[0]) << "step " << i;
+    ASSERT_EQ(world.data().qvel[0], d->qvel[0]) << "step " << i;
+  }
+  EXPECT_GT(d->qpos[0], 1.0);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  mj_deleteVFS(&vfs);
+}
+
+TEST_F(WorldTest, ABodyThatCanTouchKeepsItsContacts) {
+  // A free ball over the floor, a ball that can touch only the floor, and the ST12's shipped scene
+  // (its arm collides with nothing and every object on its floor is static).
+  World ball = World::FromString(SceneXml(R"(
+    <body name="ball" pos="0 0 0.2"><freejoint/><geom type="sphere" size="0.05"/></body>)"));
+  EXPECT_TRUE(ball.contacts_possible());
+  ball.Step(1000);  // 2 s: fallen, and resting on the floor
+  EXPECT_GT(ball.data().ncon, 0);
+  EXPECT_NEAR(ball.data().qpos[2], 0.05, 0.002);
+  World only_floor = World::FromString(SceneXml(R"(
+    <body name="ball" pos="0 0 0.2"><freejoint/><geom type="sphere" size="0.05" contype="0" conaffinity="1"/></body>)"));
+  EXPECT_TRUE(only_floor.contacts_possible());
+  EXPECT_FALSE(World::FromFile(testing::ScenePath("st12_green_box")).contacts_possible());
 }
 
 }  // namespace

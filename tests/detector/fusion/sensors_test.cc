@@ -207,7 +207,14 @@ TEST(ShapeSensorTest, KeypointsVerifyThePrintThroughAPlausibleHomography) {
   std::vector<cv::Point2f> q = {quad[0], quad[1], quad[2], quad[3]};
   const double area = cv::contourArea(q);
   const cv::Rect around = cv::boundingRect(q);
-  EXPECT_GE(sensor.Inliers(sensor.Prepare(seen), around, area), 12);
+  const ShapeSensor::Prepared keypoints = sensor.Prepare(seen);
+  const int all = sensor.Inliers(keypoints, around, area);
+  EXPECT_GE(all, 12);
+  // Stopping at enough inliers changes the count only above `enough`, and the same face twice gives
+  // the same count (the second is not fitted: it cannot have more).
+  EXPECT_GE(sensor.Inliers(keypoints, around, area, 12), 12);
+  EXPECT_EQ(sensor.Inliers(keypoints, around, area, all + 1), all);
+  EXPECT_EQ(ShapeSensor(std::vector<cv::Mat>{big, big}).Inliers(keypoints, around, area), all);
   // The same keypoints would need a face four times larger than the fitted one: not plausible.
   EXPECT_EQ(sensor.Inliers(sensor.Prepare(seen), around, area / 4), 0);
   // A plain image has nothing to verify.
