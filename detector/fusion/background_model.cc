@@ -93,8 +93,13 @@ void BackgroundModel::BuildTable() {
 
 cv::Mat BackgroundModel::Foreground(const cv::Mat& rgb_image) const {
   SEEKSIM_THROW_UNLESS(!rgb_image.empty() && rgb_image.type() == CV_8UC3, "BackgroundModel::Foreground: empty or non-RGB image");
-  cv::Mat rgb;  // HSV from here on
-  cv::cvtColor(rgb_image, rgb, cv::COLOR_RGB2HSV);
+  cv::Mat hsv;
+  cv::cvtColor(rgb_image, hsv, cv::COLOR_RGB2HSV);
+  return ForegroundOfHsv(hsv);
+}
+
+cv::Mat BackgroundModel::ForegroundOfHsv(const cv::Mat& rgb) const {
+  SEEKSIM_THROW_UNLESS(!rgb.empty() && rgb.type() == CV_8UC3, "BackgroundModel::Foreground: empty or non-HSV image");
   cv::Mat mask(rgb.size(), CV_8UC1);
   const float threshold = static_cast<float>(threshold_);
   for (int r = 0; r < rgb.rows; ++r) {

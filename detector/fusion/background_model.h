@@ -31,6 +31,8 @@ class BackgroundModel {
   static BackgroundModel Train(const std::vector<cv::Mat>& rgb, const BackgroundOptions& options = {});
   // 255 where a pixel is not background (after morphology).
   cv::Mat Foreground(const cv::Mat& rgb) const;
+  // The same from the image already in HSV (cv::COLOR_RGB2HSV), as the detector has it.
+  cv::Mat ForegroundOfHsv(const cv::Mat& hsv) const;
   double threshold() const { return threshold_; }
 
   nlohmann::json ToJson() const;

@@ -51,6 +51,12 @@ struct Evidence {
   double given_present = 1, given_absent = 1;
   // Equation 5 with prior p(O = present); the prior itself when both likelihoods are 0.
   double Posterior(double prior) const;
+  // Independent observations' evidence together (the naive Bayes product, as over several views).
+  Evidence& operator*=(const Evidence& other) {
+    given_present *= other.given_present;
+    given_absent *= other.given_absent;
+    return *this;
+  }
 };
 
 class BayesNet {

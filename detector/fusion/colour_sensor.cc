@@ -63,8 +63,14 @@ HsvBounds LearnHsvBounds(const std::vector<cv::Mat>& rgb, const std::vector<cv::
 
 cv::Mat ColourMask(const cv::Mat& rgb, const HsvBounds& bounds) {
   SEEKSIM_THROW_UNLESS(!rgb.empty() && rgb.type() == CV_8UC3, "ColourMask: image is empty or not 8-bit RGB");
-  cv::Mat hsv, mask;
+  cv::Mat hsv;
   cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  return ColourMaskOfHsv(hsv, bounds);
+}
+
+cv::Mat ColourMaskOfHsv(const cv::Mat& hsv, const HsvBounds& bounds) {
+  SEEKSIM_THROW_UNLESS(!hsv.empty() && hsv.type() == CV_8UC3, "ColourMask: image is empty or not 8-bit HSV");
+  cv::Mat mask;
   cv::inRange(hsv, bounds.lower, bounds.upper, mask);
   return mask;
 }

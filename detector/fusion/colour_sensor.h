@@ -33,5 +33,7 @@ HsvBounds LearnHsvBounds(const std::vector<cv::Mat>& rgb, const std::vector<cv::
 
 // 255 where an RGB pixel is inside the bounds.
 cv::Mat ColourMask(const cv::Mat& rgb, const HsvBounds& bounds);
+// The same from the image already in HSV (cv::COLOR_RGB2HSV).
+cv::Mat ColourMaskOfHsv(const cv::Mat& hsv, const HsvBounds& bounds);
 
 }  // namespace seeksim::detector::fusion

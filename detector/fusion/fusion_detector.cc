@@ -23,11 +23,17 @@ double VisibleFraction(const std::vector<cv::Point2d>& silhouette, const cv::Mat
   if (silhouette.size() < 3) return 0;
   std::vector<cv::Point> polygon;
   for (const cv::Point2d& q : silhouette) polygon.emplace_back(cvRound(q.x), cvRound(q.y));
-  cv::Mat inside = cv::Mat::zeros(shown.size(), CV_8UC1);
+  // Over the polygon's bounds in the image alone (it has no pixels elsewhere); fillPoly draws
+  // pixel centres, so the bounds grow by one either way.
+  const cv::Rect box = cv::boundingRect(polygon);
+  const cv::Rect area_px = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) & cv::Rect(cv::Point(), shown.size());
+  if (area_px.empty()) return 0;
+  for (cv::Point& q : polygon) q -= area_px.tl();
+  cv::Mat inside = cv::Mat::zeros(area_px.size(), CV_8UC1);
   cv::fillPoly(inside, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255));
   const int area = cv::countNonZero(inside);
   if (area == 0) return 0;
-  cv::bitwise_and(inside, shown, inside);
+  cv::bitwise_and(inside, shown(area_px), inside);
   return static_cast<double>(cv::countNonZero(inside)) / area;
 }
 
@@ -64,8 +70,10 @@ FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, 
   p.distance = std::max(0.05, height / std::max(axis_down, 0.2));
   const double f = frame.intrinsics.fx;
   p.expected_area = (f * model_.box.length / p.distance) * (f * model_.box.width / p.distance);
-  const cv::Mat foreground = model_.background.Foreground(frame.rgb);
-  cv::bitwise_and(ColourMask(frame.rgb, model_.colour), foreground, p.object_mask);
+  cv::Mat hsv;
+  cv::cvtColor(frame.rgb, hsv, cv::COLOR_RGB2HSV);
+  const cv::Mat foreground = model_.background.ForegroundOfHsv(hsv);
+  cv::bitwise_and(ColourMaskOfHsv(hsv, model_.colour), foreground, p.object_mask);
   cv::bitwise_and(foreground, ~p.object_mask, p.hidden);
 
   cv::Mat labels, stats, centroids;
@@ -181,24 +189,34 @@ SensorScores FusionDetector::CandidateScores(const Prepared& p, double region_co
 }
 
 FusionDetector::Judgement FusionDetector::Judge(Prepared& p, const ImageRegion& region, const Settle& settle) const {
+  return ReadRegion(p, region, settle, false);
+}
+
+FusionDetector::Judgement FusionDetector::Choose(Prepared& p, const ImageRegion& region) const {
+  return ReadRegion(p, region, Settle{}, true);
+}
+
+FusionDetector::Judgement FusionDetector::ReadRegion(Prepared& p, const ImageRegion& region, const Settle& settle,
+                                                     bool until_chosen) const {
   Judgement j;
   if (region.empty()) return j;
   // Colour: the fraction of the box's expected area that matches (seed 001), counting the whole blob of
   // a candidate that stands in the region.
   const double colour = RegionColour(p, region);
   j.scores.colour = colour;
+  j.region_colour = colour;
   std::vector<Candidate*> standing;
   for (Candidate& c : p.candidates) {
     if (region.Catches(c.floor_point)) standing.push_back(&c);
   }
   // A network not trained yet (training scores its samples before it counts them) reads everything.
   const bool untrained = model_.cpt.empty();
-  const bool may_settle = !untrained && !settle.never();
+  const bool may_stop = !untrained && (until_chosen || !settle.never());
   std::vector<Candidate*> live = standing;
-  const SensorSequence& order = may_settle ? model_.sensor_order.sensors : kFileOrder;
+  const SensorSequence& order = may_stop ? model_.sensor_order.sensors : kFileOrder;
   for (int k = 0; k < kNumSensors && !live.empty(); ++k) {
     for (Candidate* c : live) Read(p, *c, order[k]);
-    if (!may_settle || k + 1 == kNumSensors) continue;
+    if (!may_stop || k + 1 == kNumSensors) continue;
     // How much each candidate could say for the box once the rest is read; the region's evidence is
     // its likeliest candidate's, so its bounds are the greatest of each.
     std::vector<std::pair<Evidence, Evidence>> bounds;
@@ -224,6 +242,7 @@ FusionDetector::Judgement FusionDetector::Judge(Prepared& p, const ImageRegion& 
       j.settled = settled;
       break;
     }
+    if (until_chosen && live.size() == 1) break;
   }
   // The candidate whose scores say most for the box (the highest likelihood ratio), so that a look-alike
   // beside a partly hidden box does not speak for the region; among equals, and untrained, the best
@@ -241,6 +260,49 @@ FusionDetector::Judgement FusionDetector::Judge(Prepared& p, const ImageRegion& 
     for (int s = 0; s < kNumSensors; ++s) j.seconds[s] += c->read[s] ? c->seconds[s] : 0;
   }
   return j;
+}
+
+Evidence FusionDetector::Complete(std::vector<View>& views, const Settle& settle, Settled* settled) const {
+  if (settled) *settled = Settled::kOpen;
+  const bool untrained = model_.cpt.empty();
+  const bool may_settle = !untrained && !settle.never();
+  const SensorSequence& order = may_settle ? model_.sensor_order.sensors : kFileOrder;
+  const auto scores = [&](const View& v) { return CandidateScores(*v.prepared, v.judged.region_colour, *v.judged.candidate); };
+  for (int k = 0; k <= kNumSensors; ++k) {
+    if (may_settle) {
+      // How far the product could still move: each view's bounds given its pending sensors.
+      std::pair<Evidence, Evidence> product;
+      bool pending = false;
+      for (const View& v : views) {
+        if (!v.judged.candidate) {
+          product.first *= v.judged.evidence;
+          product.second *= v.judged.evidence;
+          continue;
+        }
+        std::array<bool, kNumSensors> unread;
+        for (int s = 0; s < kNumSensors; ++s) pending |= unread[s] = !v.judged.candidate->read[s];
+        const auto bounds = model_.cpt.EvidenceBounds(Discretize(scores(v)), unread);
+        product.first *= bounds.first;
+        product.second *= bounds.second;
+      }
+      const Settled by = SettledBy(product, settle);
+      if (by != Settled::kOpen) {
+        if (settled && pending) *settled = by;
+        break;
+      }
+    }
+    if (k == kNumSensors) break;
+    for (View& v : views) {
+      if (v.judged.candidate) Read(*v.prepared, *v.judged.candidate, order[k]);
+    }
+  }
+  Evidence e;
+  for (const View& v : views) {
+    // Untrained, a candidate's evidence says nothing (as Judge's).
+    if (!v.judged.candidate) e *= v.judged.evidence;
+    else if (!untrained) e *= Likelihoods(scores(v));
+  }
+  return e;
 }
 
 SensorScores FusionDetector::Score(Prepared& p, const ImageRegion& region) const { return Judge(p, region).scores; }

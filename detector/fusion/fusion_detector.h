@@ -133,12 +133,26 @@ class FusionDetector {
     Candidate* candidate = nullptr;
     Settled settled = Settled::kOpen;
     std::array<double, kNumSensors> seconds{};
+    double region_colour = 0;  // the colour that fills the region, whatever stands in it
   };
   // Reads the sensors of the region's candidates in the model's order and stops once `settle`
   // decides the look whatever the rest could read: with the sensors skipped left out, the posterior
   // lies on the side the whole reading would give. A candidate that cannot be the region's likeliest
   // whatever it reads is read no further. The default Settle reads every sensor.
   Judgement Judge(Prepared& prepared, const ImageRegion& region, const Settle& settle = {}) const;
+  // Reads only until the region's likeliest candidate is known (in the model's order), leaving the
+  // rest of its sensors unread: for one of several views whose evidence multiplies, read on by Complete.
+  Judgement Choose(Prepared& prepared, const ImageRegion& region) const;
+  // One of several views of the same place (an approach's): its snapshot and what Choose made of it.
+  struct View {
+    Prepared* prepared = nullptr;
+    Judgement judged;
+  };
+  // The views' evidence together (the product). Their candidates' sensors are read in the model's
+  // order, each sensor across every view before the next, until `settle` decides the product
+  // whatever the rest could read (a sensor left unread is left out of a view's evidence); the default
+  // Settle reads every sensor. `settled`, when given, says whether and how it stopped early.
+  Evidence Complete(std::vector<View>& views, const Settle& settle = {}, Settled* settled = nullptr) const;
   // Every sensor: Judge's scores with the default Settle.
   SensorScores Score(Prepared& prepared, const ImageRegion& region) const;
   Observation Discretize(const SensorScores& scores) const;
@@ -160,6 +174,8 @@ class FusionDetector {
   // A candidate's scores as far as its sensors have read.
   SensorScores CandidateScores(const Prepared& prepared, double region_colour, const Candidate& candidate) const;
   std::optional<BoxEstimate> FromDepth(const Prepared& prepared, const Candidate& candidate) const;
+  // Judge, or with `until_chosen` Choose.
+  Judgement ReadRegion(Prepared& prepared, const ImageRegion& region, const Settle& settle, bool until_chosen) const;
   BoxFitOptions FitOptions() const;
 
   FusionModel model_;

@@ -176,17 +176,21 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
   planner::Refinement r;
   r.estimate = estimate;
   // Approach: views straight above the current estimate, each framing the next region of the approach
-  // (closer each time, down to MAXDEPTH's regions). Each view's fused
-  // evidence about the object at the estimate multiplies in (the second look); the pose is fitted to
-  // the FOUND view and every approach view together (least squares over all of them). The last view
-  // decides: it reads its sensors in order until the search's verdict on the evidence so far and its
-  // own is settled (the views before it cannot know what the later ones will see).
+  // (closer each time, down to MAXDEPTH's regions). Each view's fused evidence about the object at the
+  // estimate multiplies in (the second look); the pose is fitted to the FOUND view and every approach
+  // view together (least squares over all of them). A view reads only what choosing its candidate
+  // needs (the colour fit is the pose); with the sensor order, the views' other sensors are read at
+  // the end, in order across every view, until the search's verdict on their product is settled.
+  std::vector<std::unique_ptr<Look>> looks;  // the views' snapshots, kept until their sensors are read
+  std::vector<detector::fusion::FusionDetector::View> views;
   std::vector<detector::fusion::BoxObservation> seen_on_approach;
   for (size_t i = 0; i < approach.size(); ++i) {
     if (r.snapshots >= max_snapshots) break;
     Region framed = approach[i];
     framed.centre = r.estimate->centre_B.head<2>();
-    Shot shot = Capture(framed.centre, ViewHeight(framed), &framed);
+    auto look = std::make_unique<Look>();
+    look->shot = Capture(framed.centre, ViewHeight(framed), &framed);
+    const Shot& shot = look->shot;
     r.time_s += shot.time_s;
     r.travel_m += shot.travel_m;
     if (!shot.ok && !shot.lost) continue;
@@ -197,24 +201,27 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
       near.centre = r.estimate->centre_B.head<2>();
       near.half = Eigen::Vector2d::Constant(detector_->model().box.length);
       const auto t0 = std::chrono::steady_clock::now();
-      auto prepared = Prepare(shot);
+      look->prepared = Prepare(shot);
       const detector::fusion::ImageRegion roi = RegionRoi(near, floor_z_, shot.frame.intrinsics, shot.X_BC_reported);
-      const bool last = i + 1 == approach.size() || r.snapshots >= max_snapshots;
-      const detector::fusion::Settle verdict{r.evidence.Posterior(settle.prior), settle.below, settle.at_or_above};
-      const auto judged = detector_->Judge(prepared, roi, last && options_.ordered_sensors ? verdict : detector::fusion::Settle{});
-      settled_early_ += judged.settled != detector::fusion::Settled::kOpen;
-      r.evidence.given_present *= judged.evidence.given_present;
-      r.evidence.given_absent *= judged.evidence.given_absent;
-      const auto seen = judged.candidate ? detector_->Locate(prepared, *judged.candidate) : std::nullopt;
+      auto judged = options_.ordered_sensors ? detector_->Choose(*look->prepared, roi) : detector_->Judge(*look->prepared, roi);
+      const auto seen = judged.candidate ? detector_->Locate(*look->prepared, *judged.candidate) : std::nullopt;
       if (seen) {
         seen_on_approach.insert(seen_on_approach.end(), seen->views.begin(), seen->views.end());
         r.estimate = detector_->Refit(estimate, seen_on_approach);
       }
+      views.push_back({&*look->prepared, std::move(judged)});
+      looks.push_back(std::move(look));
       detection_s_ += sim::SecondsSince(t0);
     } catch (const sim::InjectedFault&) {
       continue;  // a failed refinement view leaves the estimate and the evidence as they were
     }
   }
+  const auto t0 = std::chrono::steady_clock::now();
+  detector::fusion::Settled settled = detector::fusion::Settled::kOpen;
+  const detector::fusion::Settle verdict = options_.ordered_sensors ? settle : detector::fusion::Settle{};
+  r.evidence = detector_->Complete(views, verdict, &settled);
+  settled_early_ += settled != detector::fusion::Settled::kOpen;
+  detection_s_ += sim::SecondsSince(t0);
   return r;
 }
 

@@ -3,10 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
 
@@ -97,6 +99,30 @@ TEST_F(FusionModelTest, EachBadFieldIsNamed) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("model.json: field 'seed' appears twice in one object"));
+  }
+}
+
+TEST(VisibleFractionTest, ItIsTheShareOfTheWholeImagesPolygonThatShows) {
+  // Against the polygon drawn over the whole image: polygons inside, across the image's edges and
+  // wholly outside, over a random mask.
+  cv::RNG rng(7);
+  cv::Mat shown(120, 160, CV_8UC1);
+  rng.fill(shown, cv::RNG::UNIFORM, 0, 2);
+  shown *= 255;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<cv::Point2d> polygon;
+    const cv::Point2d centre(rng.uniform(-40.0, 200.0), rng.uniform(-40.0, 160.0));
+    for (int k = 0; k < 6; ++k) {
+      const double angle = k * CV_PI / 3 + rng.uniform(0.0, 0.5), radius = rng.uniform(1.0, 60.0);
+      polygon.push_back(centre + radius * cv::Point2d(std::cos(angle), std::sin(angle)));
+    }
+    std::vector<cv::Point> pixels;
+    for (const cv::Point2d& q : polygon) pixels.emplace_back(cvRound(q.x), cvRound(q.y));
+    cv::Mat inside = cv::Mat::zeros(shown.size(), CV_8UC1);
+    cv::fillPoly(inside, std::vector<std::vector<cv::Point>>{pixels}, cv::Scalar(255));
+    const int area = cv::countNonZero(inside);
+    const double expected = area > 0 ? static_cast<double>(cv::countNonZero(inside & shown)) / area : 0.0;
+    EXPECT_EQ(VisibleFraction(polygon, shown), expected) << "polygon " << trial;
   }
 }
 

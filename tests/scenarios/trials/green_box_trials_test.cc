@@ -135,6 +135,11 @@ TEST_F(GreenBoxClosedLoopTest, TheSensorOrderSkipsSensorsAndChangesNoTrialsOutco
     EXPECT_EQ(a.result.status, b.result.status) << "trial " << i << "\n" << log.str();
     EXPECT_EQ(a.result.snapshots, b.result.snapshots) << "trial " << i;
     EXPECT_EQ(a.success, b.success) << "trial " << i;
+    // The approach reads its views' sensors at its end: the refined pose is the baseline's.
+    ASSERT_EQ(a.result.location.has_value(), b.result.location.has_value()) << "trial " << i;
+    if (a.result.location) {
+      EXPECT_EQ(a.result.location->centre_B, b.result.location->centre_B) << "trial " << i;
+    }
     ASSERT_EQ(a.result.steps.size(), b.result.steps.size()) << "trial " << i;
     for (size_t k = 0; k < a.result.steps.size(); ++k) {
       EXPECT_EQ(a.result.steps[k].outcome, b.result.steps[k].outcome) << "trial " << i << " step " << k;
