@@ -116,10 +116,10 @@ int ShapeSensor::Inliers(const Prepared& p, const cv::Rect& area, double face_ar
     points.push_back(p.keypoints[i].pt);
   }
   if (descriptors.rows < 4) return 0;
-  const cv::BFMatcher matcher(cv::NORM_HAMMING);
-  int best = 0;
-  for (const Template& t : templates_) {
-    if (best >= enough) break;
+  // One template's inliers (0 where its homography is implausible); `best`, the most found so far,
+  // skips a template that could not beat it: a homography's inliers are some of its matches.
+  const auto fit = [&](const Template& t, int best) {
+    const cv::BFMatcher matcher(cv::NORM_HAMMING);
     std::vector<std::vector<cv::DMatch>> knn;
     matcher.knnMatch(descriptors, t.descriptors, knn, 2);
     std::vector<cv::Point2f> from, to;
@@ -129,13 +129,19 @@ int ShapeSensor::Inliers(const Prepared& p, const cv::Rect& area, double face_ar
         to.push_back(points[m[0].queryIdx]);
       }
     }
-    // A homography's inliers are some of its matches.
-    if (from.size() < 5 || static_cast<int>(from.size()) <= best) continue;
+    if (from.size() < 5 || static_cast<int>(from.size()) <= best) return 0;
     cv::Mat inliers;
     const cv::Mat H = cv::findHomography(from, to, cv::RANSAC, options_.ransac_px, inliers, 500, 0.995);
-    if (!H.empty() && Plausible(H, t, face_area_px)) best = std::max(best, cv::countNonZero(inliers));
-  }
-  return best;
+    return !H.empty() && Plausible(H, t, face_area_px) ? cv::countNonZero(inliers) : 0;
+  };
+  // The templates split between the threads (RANSAC draws from a generator of its own per call, so
+  // the count is the same whatever the split), each thread's in turn until it has `enough`.
+  std::vector<int> found(templates_.size(), 0);
+  cv::parallel_for_(cv::Range(0, static_cast<int>(templates_.size())), [&](const cv::Range& range) {
+    int best = 0;
+    for (int i = range.start; i < range.end && best < enough; ++i) best = std::max(best, found[i] = fit(templates_[i], best));
+  });
+  return *std::max_element(found.begin(), found.end());
 }
 
 ShapeSensor::Parts ShapeSensor::Score(const Prepared& p, const cv::Mat& blob, const cv::Rect& bounds,
