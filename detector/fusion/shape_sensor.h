@@ -66,10 +66,11 @@ class ShapeSensor {
               const std::vector<cv::Point2d>& silhouette, double face_area_px, cv::Size image,
               const cv::Mat& hidden = cv::Mat()) const;
   // The RANSAC inliers of the best template against the keypoints inside `area` whose homography
-  // maps the face onto a plausible face of about `face_area_px`; 0 when none does. With `enough`,
-  // the search stops at the first template with that many (the score saturates there), and a
-  // template with no more ratio-test matches than the best so far is not fitted: neither changes
-  // the result up to `enough`.
+  // maps the face onto a plausible face of about `face_area_px`; 0 when none does. The templates are
+  // split between the threads; with `enough`, a thread stops once one of its templates has that many
+  // (the score saturates there), and a template with no more ratio-test matches than the thread's
+  // best so far is not fitted: neither changes the result up to `enough` (above it, the count may
+  // depend on the split).
   int Inliers(const Prepared& prepared, const cv::Rect& area, double face_area_px,
               int enough = std::numeric_limits<int>::max()) const;
 
