@@ -3,6 +3,7 @@
 // SEEKSIM_CLI is the binary's path, defined for every test target (tests/CMakeLists.txt).
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -32,10 +33,13 @@ inline CliRun Seeksim(const std::string& args, const std::string& env = "") {
   return run;
 }
 
-// Writes `text` to TempDir()/name and returns the path.
+// Writes `text` to TempDir()/name and returns the path. The file appears whole (written beside it,
+// then renamed): ctest runs tests in parallel processes whose fixtures write the same files.
 inline std::string TempFile(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
+  const std::string tmp = path + ".tmp" + std::to_string(getpid());
+  std::ofstream(tmp) << text;
+  std::rename(tmp.c_str(), path.c_str());
   return path;
 }
 

@@ -1,6 +1,8 @@
 // The bad inputs of README's table, one test each, through the seeksim binary: each exits 1 with one
 // line naming the file, field and value (or the cause), quickly, leaving nothing half-written.
 
+#include <unistd.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -43,8 +45,14 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
              "kind: interaction\nscene: st12_green_box\nobjects: {static: [floor], tabletop: [green_box]}\ntable: floor\n"
              "hand: {keyframes: [{t: 0, wrist: [1, 0, 0.5], point_at: [0.5, 0, 0]}]}\n");
     // A 40x30 frame pair, a plane 1.5 m away: too small for any large plane.
-    cv::imwrite(t + "/frame_rgb.png", cv::Mat(30, 40, CV_8UC3, cv::Scalar(90, 90, 90)));
-    cv::imwrite(t + "/frame_depth.png", cv::Mat(30, 40, CV_16UC1, cv::Scalar(1500)));
+    // Written beside and renamed, as TempFile does: another test's process may be reading them.
+    const auto write_png = [&](const std::string& name, const cv::Mat& image) {
+      const std::string tmp = t + "/" + name + "." + std::to_string(getpid()) + ".png";
+      cv::imwrite(tmp, image);
+      fs::rename(tmp, t + "/" + name + ".png");
+    };
+    write_png("frame_rgb", cv::Mat(30, 40, CV_8UC3, cv::Scalar(90, 90, 90)));
+    write_png("frame_depth", cv::Mat(30, 40, CV_16UC1, cv::Scalar(1500)));
     TempFile("bad_input/typo_noise.yaml", "sigma: 0.002\n");
     TempFile("bad_input/noisy.yaml", "kind: detection\ntarget: handle_drawer\nsensor_noise: typo_noise.yaml\n");
     TempFile("bad_input/self_edge.yaml",
