@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "sim/check.h"
+#include "sim/files.h"
 
 namespace seeksim::sim {
 namespace {
@@ -85,7 +86,7 @@ void VideoFile::Finish() {
   SEEKSIM_THROW_UNLESS(impl_->writer != nullptr, "video " << impl_->path << " is already finished");
   impl_->plugin->close(impl_->writer);
   impl_->writer = nullptr;
-  std::filesystem::rename(impl_->partial, impl_->path);
+  CommitTemporaryFile(impl_->partial, impl_->path, true, "the encoder left no video");
 }
 
 }  // namespace seeksim::sim
