@@ -84,28 +84,28 @@ std::optional<double> TextureSensor::Score(const cv::Mat& grey, const std::array
   // The camera saw the face's long side over this many pixels: blur the templates to match.
   const cv::Point2d side = corners_px[1] - corners_px[0];
   const double seen = std::min(1.0, std::hypot(side.x, side.y) / face_.width);
+  // Each template is correlated on its own, on every core; the best is the same whatever the split.
   std::vector<double> scores(faces_.size(), 0.0);
   cv::parallel_for_(cv::Range(0, static_cast<int>(faces_.size())), [&](const cv::Range& range) {
-  for (int i = range.start; i < range.end; ++i) {
-    const cv::Mat& f = faces_[i];
-    cv::Mat t = f;  // the template itself, or a blurred copy (never written into: it is shared)
-    if (seen < 0.95) {
-      cv::Mat small, blurred;
-      cv::resize(f, small, cv::Size(), std::max(seen, 0.05), std::max(seen, 0.05), cv::INTER_AREA);
-      cv::resize(small, blurred, face_, 0, 0, cv::INTER_LINEAR);
-      t = blurred;
+    for (int i = range.start; i < range.end; ++i) {
+      const cv::Mat& f = faces_[i];
+      cv::Mat t = f;  // the template itself, or a blurred copy (never written into: it is shared)
+      if (seen < 0.95) {
+        cv::Mat small, blurred;
+        cv::resize(f, small, cv::Size(), std::max(seen, 0.05), std::max(seen, 0.05), cv::INTER_AREA);
+        cv::resize(small, blurred, face_, 0, 0, cv::INTER_LINEAR);
+        t = blurred;
+      }
+      cv::Mat response;
+      const cv::Mat high = HighPass(t, options_.highpass_sigma_px);
+      if (shown.empty()) cv::matchTemplate(observed, high(inner), response, cv::TM_CCOEFF_NORMED);
+      else cv::matchTemplate(observed, high(inner), response, cv::TM_CCOEFF_NORMED, shown);
+      double lo = 0, hi = 0;
+      cv::minMaxLoc(response, &lo, &hi);
+      if (std::isfinite(hi)) scores[i] = hi;
     }
-    cv::Mat response;
-    const cv::Mat high = HighPass(t, options_.highpass_sigma_px);
-    if (shown.empty()) cv::matchTemplate(observed, high(inner), response, cv::TM_CCOEFF_NORMED);
-    else cv::matchTemplate(observed, high(inner), response, cv::TM_CCOEFF_NORMED, shown);
-    double lo = 0, hi = 0;
-    cv::minMaxLoc(response, &lo, &hi);
-    if (std::isfinite(hi)) scores[i] = hi;
-  }
   });
-  const double best = std::max(0.0, *std::max_element(scores.begin(), scores.end()));
-  return std::clamp(best, 0.0, 1.0);
+  return std::clamp(*std::max_element(scores.begin(), scores.end()), 0.0, 1.0);
 }
 
 }  // namespace seeksim::detector::fusion
