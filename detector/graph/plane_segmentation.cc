@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/rgbd.hpp>
 
@@ -30,6 +32,7 @@ void SegmentationOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(bilateral_sigma_depth > 0,
                        "segmentation.bilateral_sigma_depth = " << bilateral_sigma_depth << " must be > 0");
   SEEKSIM_THROW_UNLESS(downsample >= 1 && downsample <= 8, "segmentation.downsample = " << downsample << " must be in [1, 8]");
+  SEEKSIM_THROW_UNLESS(normal_bands >= 0, "segmentation.normal_bands = " << normal_bands << " must be >= 0");
   SEEKSIM_THROW_UNLESS(merge_angle_deg >= 0 && merge_angle_deg < 45,
                        "segmentation.merge_angle_deg = " << merge_angle_deg << " must be in [0, 45)");
   SEEKSIM_THROW_UNLESS(merge_min_contact >= 1, "segmentation.merge_min_contact = " << merge_min_contact << " must be >= 1");
@@ -151,6 +154,53 @@ int MergeCoplanar(cv::Mat& labels, const std::vector<Eigen::Vector4d>& planes, c
   return next;
 }
 
+// PCL's integral-image normals of an organized cloud, its rows split into one band per core. Each
+// band's estimator builds the same integral images and depth-change map over the whole cloud, so a
+// band's normals are those one pass over the image gives. One pass (computeFeatureFull) leaves the
+// last `border` rows and columns without a normal; a band (computeFeaturePart) computes the first
+// of them, so that row and that column are cleared here: the normals equal one pass's, bit for bit.
+pcl::PointCloud<pcl::Normal>::Ptr EstimateNormals(const pcl::PointCloud<pcl::PointXYZRGB>::Ptr& cloud, const SegmentationOptions& o) {
+  const int w = static_cast<int>(cloud->width), h = static_cast<int>(cloud->height);
+  const int bands = std::clamp(o.normal_bands > 0 ? o.normal_bands : cv::getNumThreads(), 1, std::max(1, h / 16));
+  pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>(w, h));
+  const auto estimate = [&](int band) {
+    pcl::IntegralImageNormalEstimation<pcl::PointXYZRGB, pcl::Normal> ne;
+    ne.setNormalEstimationMethod(ne.COVARIANCE_MATRIX);
+    ne.setMaxDepthChangeFactor(static_cast<float>(o.max_depth_change));
+    ne.setNormalSmoothingSize(static_cast<float>(o.normal_smoothing));
+    ne.setDepthDependentSmoothing(true);
+    ne.setInputCloud(cloud);
+    if (bands == 1) {
+      ne.compute(*normals);
+      return;
+    }
+    const int v0 = h * band / bands, v1 = h * (band + 1) / bands;
+    pcl::IndicesPtr rows(new pcl::Indices(static_cast<size_t>(v1 - v0) * w));
+    std::iota(rows->begin(), rows->end(), v0 * w);
+    ne.setIndices(rows);
+    pcl::PointCloud<pcl::Normal> part;
+    ne.compute(part);
+    std::copy(part.begin(), part.end(), normals->begin() + static_cast<std::ptrdiff_t>(v0) * w);
+  };
+  cv::parallel_for_(cv::Range(0, bands), [&](const cv::Range& r) {
+    for (int band = r.start; band < r.end; ++band) estimate(band);
+  });
+  normals->width = w;
+  normals->height = h;
+  normals->is_dense = false;
+  const int border = static_cast<int>(static_cast<float>(o.normal_smoothing));
+  if (bands > 1 && border > 0 && border < std::min(w, h)) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const auto clear = [&](int u, int v) {
+      pcl::Normal& n = normals->at(u, v);
+      n.normal_x = n.normal_y = n.normal_z = n.curvature = nan;
+    };
+    for (int u = 0; u < w; ++u) clear(u, h - border);
+    for (int v = 0; v < h; ++v) clear(w - border, v);
+  }
+  return normals;
+}
+
 // RANSAC planes in the pieces the planes left (SegmentationOptions::split_remainder), added to `out`.
 void SplitRemainder(const sim::SensorFrame& frame, const pcl::PointCloud<pcl::PointXYZRGB>::Ptr& cloud, const SegmentationOptions& o,
                     PlaneSegments& out) {
@@ -266,14 +316,7 @@ PlaneSegments SegmentPlanes(const sim::SensorFrame& raw, const SegmentationOptio
     }
   }
   cloud->is_dense = false;
-  pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
-  pcl::IntegralImageNormalEstimation<pcl::PointXYZRGB, pcl::Normal> ne;
-  ne.setNormalEstimationMethod(ne.COVARIANCE_MATRIX);
-  ne.setMaxDepthChangeFactor(static_cast<float>(o.max_depth_change));
-  ne.setNormalSmoothingSize(static_cast<float>(o.normal_smoothing));
-  ne.setDepthDependentSmoothing(true);
-  ne.setInputCloud(cloud);
-  ne.compute(*normals);
+  const pcl::PointCloud<pcl::Normal>::Ptr normals = EstimateNormals(cloud, o);
 
   pcl::OrganizedMultiPlaneSegmentation<pcl::PointXYZRGB, pcl::Normal, pcl::Label> mps;
   mps.setMinInliers(static_cast<unsigned>(o.min_inliers));

@@ -46,6 +46,9 @@ struct SegmentationOptions {
   // ClusterRemainder finds it) is split by RANSAC (PCL's SACSegmentation, the distance threshold
   // scaled with depth) into planes of at least min_inliers pixels, each one image-connected piece.
   bool split_remainder = false;
+  // Normals are estimated in this many bands of rows at once; any count gives the same normals.
+  // 0 = one band per OpenCV thread.
+  int normal_bands = 0;
   // The scene graph is built on every `downsample`-th pixel in each direction
   // (surfaces are decimetres across; a 640x480 frame gives 320x240 points).
   int downsample = 2;

@@ -4,11 +4,13 @@
 
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <random>
 
 #include "detector/fusion/fusion_detector.h"
 #include "detector/graph/scene_graph.h"
 #include "sim/check.h"
 #include "sim/renderer.h"
+#include "sim/sensor_noise.h"
 #include "tests/support/mujoco_test.h"
 
 namespace seeksim::detector::graph {
@@ -49,6 +51,32 @@ TEST_P(PlaneSegmentationTest, FindsTheFloorAndABoxTop) {
   }
   EXPECT_TRUE(floor);
   EXPECT_TRUE(top);
+}
+
+// The normals are estimated in bands of rows, one per thread: the planes are those of one pass
+// over the image, label for label, whatever the number of bands (on a noisy frame of several surfaces
+// at several depths, so that every band holds planes and their borders).
+TEST(PlaneSegmentationBandsTest, ThePlanesDoNotDependOnTheNumberOfBands) {
+  sim::World world = sim::World::FromString(testing::SceneXml(R"(
+    <geom name="box" type="box" pos="1.2 0 0.2" size="0.25 0.2 0.2"/>
+    <geom name="slab" type="box" pos="1.6 0.45 0.35" size="0.15 0.2 0.35" euler="0 0 0.6"/>
+    <geom name="wall" type="box" pos="2.4 0 1" size="0.05 2 1"/>
+    <camera name="eye" pos="0 0 1.2" xyaxes="0 -1 0 0.6 0 0.8" fovy="60"/>)"));
+  sim::Renderer renderer(world);
+  sim::RgbdFrame frame = renderer.Render(world, "eye");
+  std::mt19937_64 rng(3);
+  sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
+  SegmentationOptions o;
+  const sim::SensorFrame grid = Subsample(frame, o.downsample);
+  o.normal_bands = 1;
+  const PlaneSegments one = SegmentPlanes(grid, o.OnDownsampledGrid());
+  for (int bands : {2, 3, 5}) {
+    o.normal_bands = bands;
+    const PlaneSegments banded = SegmentPlanes(grid, o.OnDownsampledGrid());
+    EXPECT_EQ(banded.count, one.count) << bands << " bands";
+    EXPECT_EQ(cv::countNonZero(banded.labels != one.labels), 0) << bands << " bands";
+  }
+  EXPECT_GE(one.count, 4);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, PlaneSegmentationTest,
