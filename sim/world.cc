@@ -21,12 +21,15 @@ struct VfsDeleter {
 };
 
 // MuJoCo's warnings are errors here. Its default handler prints them to stdout and appends them to
-// ./MUJOCO_LOG.TXT; this one keeps the last one of the thread for the next check to throw.
+// ./MUJOCO_LOG.TXT; this one keeps the last one of the thread for the next check to throw. It is
+// put back at every load, not once a process: whoever set another one since (a test fixture, a
+// program that embeds seeksim) would otherwise get the warnings of the model being loaded.
 thread_local std::string pending_warning;
 void RecordWarning(const char* message) { pending_warning = message; }
 void InstallWarningHandler() {
-  static std::once_flag once;
-  std::call_once(once, [] { mju_user_warning = RecordWarning; });
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (mju_user_warning != RecordWarning) mju_user_warning = RecordWarning;
 }
 
 void ThrowPendingWarning(const std::string& where) {
