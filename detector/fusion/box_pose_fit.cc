@@ -166,19 +166,23 @@ std::vector<cv::Point2d> ProjectSilhouette(const BoxPose& pose, const BoxDimensi
 }
 
 double SignedDistance(const std::vector<cv::Point2d>& poly, const cv::Point2d& p) {
-  double nearest = INFINITY;
+  // The nearest edge by squared distance, one square root at the end: sqrt is monotonic and
+  // correctly rounded, so this is the distance a root per edge gives, to the bit.
+  double nearest2 = INFINITY;
   int positive = 0, negative = 0;
-  for (size_t i = 0; i < poly.size(); ++i) {
-    const cv::Point2d a = poly[i], b = poly[(i + 1) % poly.size()];
+  const size_t n = poly.size();
+  for (size_t i = 0; i < n; ++i) {
+    const cv::Point2d a = poly[i], b = poly[i + 1 < n ? i + 1 : 0];
     const cv::Point2d ab = b - a, ap = p - a;
     const double length2 = ab.dot(ab);
     const double t = length2 > 0 ? std::clamp(ap.dot(ab) / length2, 0.0, 1.0) : 0.0;
     const cv::Point2d d = ap - t * ab;
-    nearest = std::min(nearest, std::sqrt(d.dot(d)));
+    nearest2 = std::min(nearest2, d.dot(d));
     const double cross = ab.x * ap.y - ab.y * ap.x;
     positive += cross > 0;
     negative += cross < 0;
   }
+  const double nearest = std::sqrt(nearest2);
   const bool inside = positive == 0 || negative == 0;
   return inside ? nearest : -nearest;
 }
