@@ -65,7 +65,8 @@ void FaultOptions::Validate(const std::string& where) const {
 void ApplyFrameFaults(const FaultOptions& o, std::mt19937_64& rng, SensorFrame& frame) {
   o.Validate();
   if (!o.frame_faults()) return;
-  SEEKSIM_THROW_UNLESS(!frame.depth.empty() && !frame.rgb.empty(), "fault injection: the frame is empty");
+  // A colour-only camera's frame has no depth: its depth faults draw nothing.
+  SEEKSIM_THROW_UNLESS(!frame.rgb.empty(), "fault injection: the frame is empty");
   const SensorNoiseOptions xtion = SensorNoiseOptions::Xtion();
   std::normal_distribution<double> gauss(0, 1);
   for (int v = 0; v < frame.depth.rows; ++v) {

@@ -314,7 +314,7 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
   // Colour and depth pass.
   r.DrawColour(viewport, options.light_scale);
   const GlPixels& colour = r.colour_pass;
-  r.reader.Read(viewport, true, r.context, r.colour_pass);
+  r.reader.Read(viewport, options.depth, r.context, r.colour_pass);
 
   frame.camera = world.name_of(mjOBJ_CAMERA, camera_id);
   frame.time = world.time();
@@ -323,7 +323,11 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
 
   // MuJoCo reads back bottom row first: flip once here, row 0 = top from now on.
   frame.rgb.create(h, w, CV_8UC3);
-  frame.depth.create(h, w, CV_32FC1);
+  if (options.depth) {
+    frame.depth.create(h, w, CV_32FC1);
+  } else {
+    frame.depth.release();
+  }
   const Impl::MetricDepth metres = r.metric_depth();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   tbb::parallel_for(0, h, [&](int row) {
@@ -335,6 +339,7 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
       cv::cvtColor(cv::Mat(1, w, CV_8UC4, const_cast<unsigned char*>(colour.colour_at(src))),
                    cv::Mat(1, w, CV_8UC3, rgb), cv::COLOR_RGBA2RGB);
     }
+    if (!options.depth) return;
     float* z = frame.depth.ptr<float>(row);
     for (int col = 0; col < w; ++col) z[col] = metres(colour.depth01(src + col), nan);
   });

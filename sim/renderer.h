@@ -21,6 +21,9 @@ struct RenderOptions {
   int height = 480;
   // Run the segmentation pass and fill geom_labels / body_labels.
   bool labels = true;
+  // Read the depth buffer into `depth` (metres). A colour-only camera measures none: false leaves
+  // `depth` empty and skips its read and conversion.
+  bool depth = true;
   // Multiplies every light's ambient, diffuse and specular colour (luminosity).
   double light_scale = 1.0;
 };

@@ -249,9 +249,12 @@ std::uint64_t RowSeed(std::uint64_t key, std::uint64_t pass, int row) {
 
 void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorFrame& frame) {
   o.Validate();
-  SEEKSIM_THROW_UNLESS(!frame.depth.empty() && frame.depth.type() == CV_32FC1,
-                       "frame of camera '" << frame.camera << "' has no float depth image");
-  const int w = frame.depth.cols, h = frame.depth.rows;
+  // A colour-only camera's frame has no depth: it gets the colour noise alone.
+  SEEKSIM_THROW_UNLESS(!frame.depth.empty() || !frame.rgb.empty(), "frame of camera '" << frame.camera << "' has no image");
+  SEEKSIM_THROW_UNLESS(frame.depth.empty() || frame.depth.type() == CV_32FC1,
+                       "frame of camera '" << frame.camera << "' has a depth image that is not float metres");
+  const bool has_depth = !frame.depth.empty();
+  const int w = has_depth ? frame.depth.cols : frame.rgb.cols, h = has_depth ? frame.depth.rows : frame.rgb.rows;
   // The frame's one draw from the caller's generator keys a stream per row and pass (cv::RNG's
   // multiply-with-carry generator, its ziggurat normals): rows run in parallel, and the frame is
   // the same whatever the thread count.
@@ -277,12 +280,12 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
 
   // Dropout decisions read the noiseless depth, so they are made on a copy. With the lateral
   // smoothing the noisy depth is kept (in double) until it is smoothed, then quantized.
-  const cv::Mat clean = frame.depth.clone();
-  const bool smooth = o.lateral_length_px > 0;
+  const bool smooth = has_depth && o.lateral_length_px > 0;
+  const bool depth_noise = has_depth && (o.min_range > 0 || o.max_range > 0 || o.depth_sigma_const > 0 ||
+                                         o.depth_sigma_quadratic > 0 || o.baseline > 0 || smooth ||
+                                         (o.edge_jump > 0 && o.edge_dropout > 0) || start < M_PI / 2 || o.random_dropout > 0);
+  const cv::Mat clean = depth_noise ? frame.depth.clone() : cv::Mat();
   cv::Mat noisy_depth(smooth ? frame.depth.size() : cv::Size(), CV_64FC1, cv::Scalar(NAN));
-  const bool depth_noise = o.min_range > 0 || o.max_range > 0 || o.depth_sigma_const > 0 || o.depth_sigma_quadratic > 0 ||
-                           o.baseline > 0 || smooth || (o.edge_jump > 0 && o.edge_dropout > 0) || start < M_PI / 2 ||
-                           o.random_dropout > 0;
   tbb::parallel_for(0, depth_noise ? h : 0, [&](int v) {
     cv::RNG r(RowSeed(key, 0, v));
     cv::Mat gaussian(1, w, CV_32FC1);

@@ -95,12 +95,12 @@ ArmRegionAnalyzer::Shot ArmRegionAnalyzer::Capture(const Eigen::Vector2d& centre
   sim::RenderOptions render;
   render.width = options_.width;
   render.height = options_.height;
-  render.labels = false;  // the detector never reads labels
+  render.labels = false;                                // the detector never reads labels
+  render.depth = options_.sensor != CameraSensor::kColour;  // a colour camera measures no depth
   render.light_scale = options_.light_scale;
   shot.frame = renderer_->Render(*world_, world_->camera_id(arm_->camera()), render);
   if (options_.noise.enabled()) sim::ApplySensorNoise(options_.noise, rng_, shot.frame);
   sim::ApplyFrameFaults(options_.faults, rng_, shot.frame);
-  if (options_.sensor == CameraSensor::kColour) shot.frame.depth = cv::Mat();  // a colour camera measures no depth
   ++snapshots_;
   if (sim::DrawDroppedFrame(options_.faults, rng_)) {
     shot.lost = true;

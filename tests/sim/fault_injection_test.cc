@@ -51,6 +51,24 @@ TEST(FaultInjectionTest, DepthDropoutDropsThatFractionOfValidPixels) {
   EXPECT_NEAR(dropped / double(frame.depth.total()), 0.3, 0.02);
 }
 
+// A colour-only camera's frame has no depth: its depth faults have nothing to act on and draw
+// nothing, its colour faults act as on any frame; a frame with no colour image is an error.
+TEST(FaultInjectionTest, AColourOnlyFrameTakesItsColourFaultsAlone) {
+  FaultOptions f;
+  f.Set("depth_dropout", 0.3);
+  f.Set("colour_noise", 20);
+  RgbdFrame frame = Flat(1.0, 64);
+  const cv::Mat before = frame.rgb.clone();
+  frame.depth = cv::Mat();
+  std::mt19937_64 rng(4);
+  ApplyFrameFaults(f, rng, frame);
+  EXPECT_TRUE(frame.depth.empty());
+  EXPECT_GT(cv::norm(frame.rgb, before, cv::NORM_INF), 0.0);
+  RgbdFrame no_colour = Flat(1.0, 64);
+  no_colour.rgb = cv::Mat();
+  EXPECT_THROW(ApplyFrameFaults(f, rng, no_colour), Error);
+}
+
 TEST(FaultInjectionTest, NoiseScalesAsAskedAndIsSeeded) {
   FaultOptions f;
   f.Set("depth_noise_scale", 10);

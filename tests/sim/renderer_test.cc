@@ -114,6 +114,24 @@ TEST_F(RendererTest, SameStateRendersIdenticalFrames) {
   EXPECT_EQ(0, std::memcmp(a.depth.data, b.depth.data, a.depth.total() * sizeof(float)));
 }
 
+// A colour-only camera's frame: the same colour image and labels, no depth, and the next frame
+// into the same buffers has its depth again.
+TEST_F(RendererTest, AFrameWithoutDepthHasTheSameColourAndNoDepth) {
+  World world = World::FromString(SceneXml(kDownScene));
+  Renderer renderer(world);
+  const RgbdFrame full = renderer.Render(world, "down");
+  RenderOptions colour_only;
+  colour_only.depth = false;
+  RgbdFrame frame;
+  renderer.Render(world, world.camera_id("down"), colour_only, frame);
+  EXPECT_TRUE(frame.depth.empty());
+  EXPECT_EQ(cv::norm(full.rgb, frame.rgb, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(full.geom_labels, frame.geom_labels, cv::NORM_INF), 0);
+  renderer.Render(world, world.camera_id("down"), RenderOptions{}, frame);
+  ASSERT_EQ(frame.depth.size(), full.depth.size());
+  EXPECT_EQ(0, std::memcmp(full.depth.data, frame.depth.data, full.depth.total() * sizeof(float)));
+}
+
 TEST_F(RendererTest, LightScaleDarkensTheImage) {
   World world = World::FromString(SceneXml(kDownScene));
   Renderer renderer(world);

@@ -212,6 +212,27 @@ TEST_F(SensorNoiseTest, TheFrameDoesNotDependOnTheThreadCount) {
   EXPECT_GT(cv::norm(one.rgb, clean.rgb, cv::NORM_INF), 0);
 }
 
+// A colour-only frame (no depth) gets the colour noise the same seed gives a frame with depth,
+// byte for byte: depth and colour draw from streams of their own.
+TEST_F(SensorNoiseTest, AColourOnlyFrameGetsTheSameColourNoise) {
+  const RgbdFrame clean = FloorFrame(1.2);
+  const SensorNoiseOptions o = SensorNoiseOptions::Xtion();
+  RgbdFrame with_depth = clean, colour_only = clean;
+  with_depth.depth = clean.depth.clone();
+  with_depth.rgb = clean.rgb.clone();
+  colour_only.depth = cv::Mat();
+  colour_only.rgb = clean.rgb.clone();
+  std::mt19937_64 a(4), b(4);
+  ApplySensorNoise(o, a, with_depth);
+  ApplySensorNoise(o, b, colour_only);
+  EXPECT_TRUE(colour_only.depth.empty());
+  EXPECT_GT(cv::norm(with_depth.rgb, clean.rgb, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(with_depth.rgb, colour_only.rgb, cv::NORM_INF), 0);
+  EXPECT_EQ(a(), b());  // the caller's generator moved on alike
+  RgbdFrame empty;
+  EXPECT_THROW(ApplySensorNoise(o, a, empty), Error);
+}
+
 TEST_F(SensorNoiseTest, PerfectSensorChangesNothing) {
   RgbdFrame frame = FloorFrame(1.0);
   const cv::Mat before = frame.depth.clone();
