@@ -32,6 +32,8 @@ void SegmentationOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(bilateral_sigma_depth > 0,
                        "segmentation.bilateral_sigma_depth = " << bilateral_sigma_depth << " must be > 0");
   SEEKSIM_THROW_UNLESS(downsample >= 1 && downsample <= 8, "segmentation.downsample = " << downsample << " must be in [1, 8]");
+  SEEKSIM_THROW_UNLESS(reference_width >= 0 && reference_width <= 100000,
+                       "segmentation.reference_width = " << reference_width << " must be in [0, 100000]");
   SEEKSIM_THROW_UNLESS(normal_bands >= 0, "segmentation.normal_bands = " << normal_bands << " must be >= 0");
   SEEKSIM_THROW_UNLESS(merge_angle_deg >= 0 && merge_angle_deg < 45,
                        "segmentation.merge_angle_deg = " << merge_angle_deg << " must be in [0, 45)");
@@ -41,6 +43,18 @@ void SegmentationOptions::Validate() const {
 void ClusterOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(distance > 0 && std::isfinite(distance), "clusters.distance = " << distance << " must be > 0");
   SEEKSIM_THROW_UNLESS(min_points >= 1, "clusters.min_points = " << min_points << " must be >= 1");
+}
+
+SegmentationOptions SegmentationOptions::ForWidth(int width) const {
+  SEEKSIM_THROW_UNLESS(width >= 1, "segmentation: a frame " << width << " pixels wide");
+  if (reference_width == 0) return *this;
+  const double ratio = static_cast<double>(width) / reference_width;
+  SegmentationOptions scaled = *this;
+  scaled.downsample = std::clamp(static_cast<int>(std::lround(downsample * ratio)), 1, 8);
+  scaled.min_inliers = std::max(3, static_cast<int>(std::lround(min_inliers * ratio * ratio)));
+  scaled.normal_smoothing = normal_smoothing * ratio;
+  scaled.reference_width = 0;
+  return scaled;
 }
 
 SegmentationOptions SegmentationOptions::OnDownsampledGrid() const {

@@ -52,7 +52,17 @@ struct SegmentationOptions {
   // The scene graph is built on every `downsample`-th pixel in each direction
   // (surfaces are decimetres across; a 640x480 frame gives 320x240 points).
   int downsample = 2;
+  // downsample, min_inliers and normal_smoothing are pixels of a frame `reference_width` wide. A
+  // frame of another width gets them scaled (ForWidth), so that the grid, the smallest plane and the
+  // smoothing cover the same share of the view at any resolution: a 320x240 frame is segmented on
+  // every pixel, a 1280x960 one on every fourth, both on a grid of 320x240 like a 640x480 frame.
+  // 0 = they are pixels of the frame itself.
+  int reference_width = 640;
   void Validate() const;
+  // These options for a frame `width` pixels wide, as pixels of that frame (reference_width 0):
+  // downsample scaled and rounded (in [1, 8]), min_inliers scaled by the square of the ratio,
+  // normal_smoothing by the ratio. Options with reference_width 0 come back as they are.
+  SegmentationOptions ForWidth(int width) const;
   // These options as they apply on the downsampled grid: min_inliers and
   // normal_smoothing are given in full-resolution pixels and are scaled down.
   SegmentationOptions OnDownsampledGrid() const;

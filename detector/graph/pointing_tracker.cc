@@ -35,6 +35,8 @@ TrackedPointing PointingTracker::Update(const sim::SensorFrame& frame) {
   out.roi = roi_ ? *roi_ : cv::Rect(0, 0, frame.width(), frame.height());
   SegmentationOptions segmentation = options_.search;
   if (out.tracking) segmentation.downsample = options_.track_downsample;
+  // In pixels of the whole frame: the region is a crop of it, at its resolution.
+  segmentation = segmentation.ForWidth(frame.width());
   const sim::SensorFrame region = out.tracking ? sim::CropFrame(frame, out.roi) : frame;
   SceneGraph g = SceneGraph::Build(region, segmentation);
   GraphDetections d = detector_.Detect(g);

@@ -106,8 +106,10 @@ sim::SensorFrame Subsample(const sim::SensorFrame& frame, int step) {
   return small;
 }
 
-SceneGraph SceneGraph::Build(const sim::SensorFrame& full, const SegmentationOptions& options) {
-  options.Validate();
+SceneGraph SceneGraph::Build(const sim::SensorFrame& full, const SegmentationOptions& given) {
+  given.Validate();
+  SEEKSIM_THROW_UNLESS(!full.depth.empty(), "SceneGraph: frame of camera '" << full.camera << "' has no depth");
+  const SegmentationOptions options = given.ForWidth(full.depth.cols);
   const auto t0 = std::chrono::steady_clock::now();
   const sim::SensorFrame frame = Subsample(full, options.downsample);
   const PlaneSegments segments = SegmentPlanes(frame, options.OnDownsampledGrid());

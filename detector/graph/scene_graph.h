@@ -67,7 +67,8 @@ struct SurfaceEdge {
 
 class SceneGraph {
  public:
-  // Segments `frame` (every options.downsample-th pixel), builds nodes with
+  // Segments `frame` (on every grid_step()-th pixel: options.downsample, for the frame's width as
+  // SegmentationOptions::ForWidth scales it), builds nodes with
   // PCA in the base frame (X_BC of the frame) and all edges. Pixel
   // coordinates of the graph (pixels, contours, labels) are those of the
   // downsampled image.

@@ -85,7 +85,7 @@ void DetectOnSeededFrames(const std::string& target, const DemoOptions& options,
     const bool ok = item.truth.present ? score.tp > before && found.count() == 1 : found.count() == 0;
     correct += ok;
     const std::string png = (dir / ("frame_" + std::to_string(i) + ".png")).string();
-    sim::WriteImageAtomically(DrawDetections(frame, item.graph, data.segmentation.downsample, found), png);
+    sim::WriteImageAtomically(DrawDetections(frame, item.graph, found), png);
     log << "  frame " << i << ": " << (item.truth.present ? "target" : "background") << ", " << found.count() << " detected";
     if (score.position_mm.size() > errors) log << ", error " << score.position_mm.back() << " mm";
     log << (ok ? "" : "  MISS") << "  " << png << "\n";

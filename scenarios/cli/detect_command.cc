@@ -16,8 +16,8 @@
 namespace seeksim::scenarios {
 namespace graph = detector::graph;
 
-cv::Mat DrawDetections(const sim::SensorFrame& frame, const graph::SceneGraph& g, int downsample,
-                       const graph::GraphDetections& d) {
+cv::Mat DrawDetections(const sim::SensorFrame& frame, const graph::SceneGraph& g, const graph::GraphDetections& d) {
+  const int downsample = g.grid_step();
   cv::Mat image;
   cv::cvtColor(frame.rgb, image, cv::COLOR_RGB2BGR);
   cv::Mat tint = image.clone();
@@ -179,7 +179,7 @@ DetectReport RunDetect(const DetectRequest& r) {
     cv::Mat rgb;
     cv::cvtColor(frame.rgb, rgb, cv::COLOR_RGB2BGR);
     sim::WriteImageAtomically(rgb, r.out + "/rgb.png");
-    sim::WriteImageAtomically(DrawDetections(frame, g, segmentation.downsample, report.detections), r.out + "/overlay.png");
+    sim::WriteImageAtomically(DrawDetections(frame, g, report.detections), r.out + "/overlay.png");
     sim::WriteTextAtomically(report.json.dump(2) + "\n", r.out + "/detections.json");
   }
   return report;

@@ -37,7 +37,7 @@ DetectReport RunDetect(const DetectRequest& request);
 // The frame with the graph's surfaces tinted, matched ones outlined and the
 // detections drawn, at the frame's resolution (the graph was built on every
 // `downsample`-th pixel).
-cv::Mat DrawDetections(const sim::SensorFrame& frame, const detector::graph::SceneGraph& graph, int downsample,
+cv::Mat DrawDetections(const sim::SensorFrame& frame, const detector::graph::SceneGraph& graph,
                        const detector::graph::GraphDetections& detections);
 
 // The printed table: every surface of `graph` with the template nodes it can still play or its

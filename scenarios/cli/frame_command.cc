@@ -51,10 +51,11 @@ PreparedFrame Prepare(const FrameRequest& r) {
   p.captured = ReadFrameFile(r.file);
   p.frame = p.captured.frame;
   r.segmentation.Validate();
-  const int ds = r.segmentation.downsample;
+  const graph::SegmentationOptions segmentation = r.segmentation.ForWidth(p.frame.width());
+  const int ds = segmentation.downsample;
   sim::SensorFrame small = graph::Subsample(p.frame, ds);
   const auto t0 = std::chrono::steady_clock::now();
-  const graph::PlaneSegments planes = graph::SegmentPlanes(small, r.segmentation.OnDownsampledGrid());
+  const graph::PlaneSegments planes = graph::SegmentPlanes(small, segmentation.OnDownsampledGrid());
   const double segmentation_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (r.up == "auto" || (r.up.empty() && !p.captured.has_pose)) {
     sim::SensorFrame in_camera = small;
@@ -242,7 +243,7 @@ FrameReport RunDetectFrame(const FrameRequest& r) {
   }
   if (!r.out.empty()) {
     WriteImages(r, p);
-    sim::WriteImageAtomically(DrawDetections(p.frame, p.graph, r.segmentation.downsample, d), r.out + "/overlay.png");
+    sim::WriteImageAtomically(DrawDetections(p.frame, p.graph, d), r.out + "/overlay.png");
     sim::WriteTextAtomically(report.json.dump(2) + "\n", r.out + "/detections.json");
   }
   report.table = os.str();

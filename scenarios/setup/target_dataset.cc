@@ -350,7 +350,7 @@ std::vector<LabelledGraph> GenerateTargetFrames(const TargetDatasetOptions& o, s
     sim::ApplySensorNoise(o.noise, noise_rng, *frame);
     LabelledGraph item{detector::graph::SceneGraph::Build(*frame, o.segmentation), {}, 0};
     item.segmentation_ms = item.graph.segmentation_ms;
-    item.truth = scene.Truth(&item.graph, *frame, o.segmentation.downsample);
+    item.truth = scene.Truth(&item.graph, *frame, item.graph.grid_step());
     if (o.on_frame) o.on_frame(i, *frame, item);
     frames.push_back(std::move(item));
     if ((i + 1) % 10 == 0 || i + 1 == total) log << "  " << o.target << " frames: " << i + 1 << "/" << total << "\n" << std::flush;

@@ -104,7 +104,7 @@ DetectionExperiment::ViewOutcome DetectionExperiment::TakeView(DetectionTrial& t
       plan.min_range = noise_.min_range;
       next = planner::PlanNextView(detector_->target(), graph, frame->X_BC.translation(), plan);
     }
-    truth = scene_->Truth(&graph, *frame, segmentation.downsample);  // scoring only
+    truth = scene_->Truth(&graph, *frame, graph.grid_step());  // scoring only
   } catch (const sim::InjectedFault& e) {
     ++t.lost_views;
     t.messages.push_back(std::string("detector failed: ") + e.what());

@@ -238,7 +238,7 @@ NoiseFit FitSensorNoise(const std::vector<sim::SensorFrame>& frames, const Noise
     const cv::Mat& depth = raw.depth;
     // Each large plane's pixels with its holes closed: the segmentation leaves out the pixels that
     // stray furthest from the plane, and the noise measured on what it kept alone would be too small.
-    const int ds = o.segmentation.downsample;
+    const int ds = g.grid_step();
     cv::Mat plane(g.labels().size(), CV_32SC1, cv::Scalar(-1));
     for (const graph::SurfaceNode& n : g.nodes()) {
       if (!large[n.id]) continue;

@@ -11,7 +11,7 @@
 namespace seeksim::testing {
 
 sim::RgbdFrame MoveToHomeViewAndRender(sim::World& world, const std::function<void(sim::World&)>& prepare,
-                                       std::uint64_t noise_seed) {
+                                       std::uint64_t noise_seed, int width, int height) {
   sim::Arm arm(world, {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"}, "left_wrist_camera");
   world.Reset("home");
   const Eigen::Isometry3d view = arm.camera_pose();
@@ -26,7 +26,10 @@ sim::RgbdFrame MoveToHomeViewAndRender(sim::World& world, const std::function<vo
   EXPECT_TRUE(solution.solved()) << solution.message;
   EXPECT_TRUE(arm.MoveTo(solution.q).settled());
   sim::Renderer renderer(world);
-  sim::RgbdFrame frame = renderer.Render(world, "left_wrist_camera");
+  sim::RenderOptions size;
+  size.width = width;
+  size.height = height;
+  sim::RgbdFrame frame = renderer.Render(world, "left_wrist_camera", size);
   std::mt19937_64 rng(noise_seed);
   sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
   return frame;

@@ -15,6 +15,6 @@ namespace seeksim::testing {
 // joints), then the arm moves and the frame is rendered with noise seeded
 // by `noise_seed`. Test failures (IK, settling) are reported through gtest.
 sim::RgbdFrame MoveToHomeViewAndRender(sim::World& world, const std::function<void(sim::World&)>& prepare,
-                                       std::uint64_t noise_seed);
+                                       std::uint64_t noise_seed, int width = 640, int height = 480);
 
 }  // namespace seeksim::testing

@@ -53,6 +53,28 @@ TEST_P(PlaneSegmentationTest, FindsTheFloorAndABoxTop) {
   EXPECT_TRUE(top);
 }
 
+// Pixel sizes are for a 640-pixel-wide frame: another width scales them so that the grid and the
+// smallest plane keep their share of the view; options in the frame's own pixels stay as they are.
+TEST(SegmentationOptionsTest, PixelSizesScaleWithTheFrameWidth) {
+  const SegmentationOptions o;
+  const SegmentationOptions same = o.ForWidth(640), half = o.ForWidth(320), twice = o.ForWidth(1280);
+  EXPECT_EQ(same.downsample, o.downsample);
+  EXPECT_EQ(same.min_inliers, o.min_inliers);
+  EXPECT_EQ(half.downsample, 1);
+  EXPECT_EQ(twice.downsample, 4);
+  for (const SegmentationOptions& s : {same, half, twice}) {
+    EXPECT_EQ(s.reference_width, 0);
+    EXPECT_EQ(s.OnDownsampledGrid().min_inliers, o.OnDownsampledGrid().min_inliers);
+    EXPECT_DOUBLE_EQ(s.OnDownsampledGrid().normal_smoothing, o.OnDownsampledGrid().normal_smoothing);
+    EXPECT_EQ(s.ForWidth(100).downsample, s.downsample);  // already in pixels of its frame
+  }
+  EXPECT_EQ(o.ForWidth(8000).downsample, 8);
+  EXPECT_EQ(o.ForWidth(16).downsample, 1);
+  SegmentationOptions bad;
+  bad.reference_width = -1;
+  EXPECT_THROW(bad.Validate(), Error);
+}
+
 // The normals are estimated in bands of rows, one per thread: the planes are those of one pass
 // over the image, label for label, whatever the number of bands (on a noisy frame of several surfaces
 // at several depths, so that every band holds planes and their borders).

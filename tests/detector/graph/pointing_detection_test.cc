@@ -20,7 +20,7 @@ namespace {
 struct PointingView {
   sim::World world = sim::World::FromFile(testing::ScenePath("baxter_pointing"));
   sim::RgbdFrame frame;
-  explicit PointingView(bool with_hand) {
+  explicit PointingView(bool with_hand, int width = 640, int height = 480) {
     frame = testing::MoveToHomeViewAndRender(
         world,
         [&](sim::World& w) {
@@ -28,7 +28,7 @@ struct PointingView {
           w.data().qpos[w.model().jnt_qposadr[w.joint_id("hand_wrist")]] = 0.25;
           if (!with_hand) w.data().mocap_pos[3 * w.model().body_mocapid[w.body_id("hand_arm")] + 1] = 6.0;
         },
-        11);
+        11, width, height);
   }
 };
 
@@ -46,6 +46,23 @@ TEST_F(PointingDetectionTest, FindsTheFingertipAndTheArmDirectionClosedLoop) {
   const Eigen::Vector3d forearm = view.world.body_pose(view.world.body_id("hand_arm")).linear().col(0);
   EXPECT_LT((d.fingertip_B - tip).norm(), 0.02) << "fingertip " << d.fingertip_B.transpose() << " true " << tip.transpose();
   EXPECT_GT(d.direction_B.dot(forearm), std::cos(10 * M_PI / 180)) << d.direction_B.transpose();
+}
+
+// The segmentation's pixel sizes are for a 640-pixel-wide frame and scale with the frame: the same
+// view at half and at twice the resolution is segmented on a grid of the same size and the hand is
+// found at each (before the scaling, a 320x240 frame's 160x120 grid broke the finger off the palm).
+TEST_F(PointingDetectionTest, FindsTheHandAtHalfAndTwiceTheResolution) {
+  const TargetDetector detector = TargetDetector::Load("pointing_hand");
+  for (const cv::Size size : {cv::Size(320, 240), cv::Size(1280, 960)}) {
+    PointingView view(true, size.width, size.height);
+    const SceneGraph g = SceneGraph::Build(view.frame);
+    EXPECT_EQ(g.labels().size(), cv::Size(320, 240)) << size;
+    EXPECT_EQ(g.grid_step() * 320, size.width);
+    const GraphDetections found = detector.Detect(g);
+    ASSERT_EQ(found.pointing.size(), 1u) << size;
+    const Eigen::Vector3d tip = view.world.site_pose(view.world.site_id("hand_fingertip")).translation();
+    EXPECT_LT((found.pointing[0].fingertip_B - tip).norm(), 0.03) << size;
+  }
 }
 
 TEST_F(PointingDetectionTest, NoHandNoDetection) {
