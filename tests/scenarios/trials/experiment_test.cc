@@ -70,11 +70,16 @@ TEST(DetectionExperimentTest, AGridPointChangesTheTemplateAndABadNameIsAnError) 
   const DetectionExperiment drawer(d);
   EXPECT_THROW(drawer.CheckParameter("back.size.width[0]"), Error);
   EXPECT_NO_THROW(drawer.CheckParameter("front.size.width[0]"));
-  // A front at least 0.5 m wide is no drawer's: the drawer is never found with it.
-  std::unique_ptr<Experiment> wide = drawer.At({{"front.size.width[0]", 0.5}});
+  // A front at most 0.1 m high is no drawer's (the cabinets' are 0.14-0.18 m, and fronts the
+  // segmentation merges are higher still): the drawer is never found with it. A lower bound of
+  // 0.5 m was not enough, since three merged fronts of a large cabinet measure 0.5-0.56 m.
+  std::unique_ptr<Experiment> narrow = drawer.At({{"front.size.width[1]", 0.1}});
   std::ostringstream log;
-  EXPECT_EQ(wide->Run(log).success_rate, 0.0) << log.str();
-  EXPECT_EQ(wide->trials(), 2);
+  EXPECT_EQ(narrow->Run(log).success_rate, 0.0) << log.str();
+  EXPECT_EQ(narrow->trials(), 2);
+  // The same trials with the shipped template find the drawer: the grid point is what failed them.
+  std::ostringstream shipped_log;
+  EXPECT_GT(drawer.At({})->Run(shipped_log).success_rate, 0.0) << shipped_log.str();
 }
 
 class GreenBoxExperimentTest : public ::testing::Test {
