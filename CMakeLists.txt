@@ -57,13 +57,15 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(TBB REQUIRED)
 
-# The git revision goes into every JSON output.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SEEKSIM_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SEEKSIM_GIT_REVISION)
-  set(SEEKSIM_GIT_REVISION unknown)
-endif()
+# The git revision goes into every JSON output. It is read at every build, not at configure time,
+# into one generated source (scenarios/experiments/build_info.h declares it).
+set(SEEKSIM_GIT_REVISION_CC ${CMAKE_BINARY_DIR}/generated/git_revision.cc)
+add_custom_target(seeksim_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${SEEKSIM_GIT_REVISION_CC}
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${SEEKSIM_GIT_REVISION_CC}
+  COMMENT "Reading the git revision"
+  VERBATIM)
 
 function(seeksim_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})

@@ -13,7 +13,10 @@ seeksim_library(seeksim_experiments
     sweep_levels.cc
     target_scene_file.cc
     view_options.cc
+    ${SEEKSIM_GIT_REVISION_CC}
   DEPS seeksim_planner)
-target_compile_definitions(seeksim_experiments PUBLIC
-  SEEKSIM_GIT_REVISION="${SEEKSIM_GIT_REVISION}" SEEKSIM_VERSION="${PROJECT_VERSION}"
+# The generated revision stays out of the unity batches: a new commit recompiles it alone.
+set_source_files_properties(${SEEKSIM_GIT_REVISION_CC} PROPERTIES GENERATED ON SKIP_UNITY_BUILD_INCLUSION ON)
+add_dependencies(seeksim_experiments seeksim_git_revision)
+target_compile_definitions(seeksim_experiments PUBLIC SEEKSIM_VERSION="${PROJECT_VERSION}"
   SEEKSIM_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/scenarios/library")
