@@ -19,10 +19,9 @@ struct CliRun {
   std::string output;  // stdout and stderr together
 };
 
-// `env` (e.g. "SEEKSIM_GL=egl") is put before the command.
-inline CliRun Seeksim(const std::string& args, const std::string& env = "") {
+// A shell command's exit status and its standard output (add 2>&1 for stderr too).
+inline CliRun RunCommand(const std::string& command) {
   CliRun run;
-  const std::string command = env + (env.empty() ? "" : " ") + SEEKSIM_CLI + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
   std::array<char, 4096> buffer;
@@ -31,6 +30,11 @@ inline CliRun Seeksim(const std::string& args, const std::string& env = "") {
   const int raw = pclose(pipe);
   run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return run;
+}
+
+// `env` (e.g. "SEEKSIM_GL=egl") is put before the command.
+inline CliRun Seeksim(const std::string& args, const std::string& env = "") {
+  return RunCommand(env + (env.empty() ? "" : " ") + SEEKSIM_CLI + " " + args + " 2>&1");
 }
 
 // Writes `text` to TempDir()/name and returns the path. The file appears whole (written beside it,
