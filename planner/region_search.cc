@@ -11,25 +11,6 @@
 
 namespace seeksim::planner {
 
-void SearchOptions::Validate() const {
-  SEEKSIM_THROW_UNLESS(initial_rows >= 1 && initial_rows <= 8 && initial_cols >= 1 && initial_cols <= 8,
-                       "initial_split = [" << initial_rows << ", " << initial_cols << "] must have rows and cols in [1, 8]");
-  SEEKSIM_THROW_UNLESS(max_depth >= 1 && max_depth <= 6, "MAXDEPTH = " << max_depth << " must be in [1, 6]");
-  SEEKSIM_THROW_UNLESS(std::isfinite(min_prob) && std::isfinite(max_prob) && 0 <= min_prob && min_prob < max_prob &&
-                           max_prob <= 1,
-                       "MinProbValue = " << min_prob << ", MaxProbValue = " << max_prob
-                                         << " must satisfy 0 <= MinProbValue < MaxProbValue <= 1");
-  SEEKSIM_THROW_UNLESS(prior > 0 && prior <= 1, "prior = " << prior << " must be in (0, 1]");
-  SEEKSIM_THROW_UNLESS(std::isfinite(best_found_min_prob) && best_found_min_prob >= 0 && best_found_min_prob <= 1,
-                       "best_found_min_prob = " << best_found_min_prob << " must be in [0, 1]");
-  SEEKSIM_THROW_UNLESS(margin >= 0 && margin < 1, "margin = " << margin << " must be in [0, 1)");
-  SEEKSIM_THROW_UNLESS(view_retries >= 0 && view_retries <= 10, "view_retries = " << view_retries << " must be in [0, 10]");
-  SEEKSIM_THROW_UNLESS(max_snapshots >= 1, "max_snapshots = " << max_snapshots << " must be >= 1");
-  SEEKSIM_THROW_UNLESS(max_time_s > 0, "max_time_s = " << max_time_s << " must be > 0");
-  SEEKSIM_THROW_UNLESS(std::isfinite(max_wall_s) && max_wall_s >= 0, "max_wall_s = " << max_wall_s << " must be >= 0");
-  SEEKSIM_THROW_UNLESS(workspace.side > 0, "workspace side = " << workspace.side << " must be > 0");
-}
-
 const char* SearchStatusName(SearchStatus s) {
   switch (s) {
     case SearchStatus::kFound: return "found";
@@ -49,24 +30,6 @@ const char* RegionOutcomeName(RegionOutcome o) {
     case RegionOutcome::kUnreachable: return "UNREACHABLE";
   }
   return "?";
-}
-
-const char* RegionPriorName(SearchOptions::RegionPrior rule) {
-  return rule == SearchOptions::RegionPrior::kPaper ? "paper" : "fixed";
-}
-
-const char* RejectName(SearchOptions::Reject scope) { return scope == SearchOptions::Reject::kRegion ? "region" : "search"; }
-
-SearchOptions::RegionPrior ParseRegionPrior(const std::string& name, const std::string& field) {
-  if (name == "paper") return SearchOptions::RegionPrior::kPaper;
-  if (name == "fixed") return SearchOptions::RegionPrior::kFixed;
-  SEEKSIM_THROW(field << " = '" << name << "' must be paper or fixed");
-}
-
-SearchOptions::Reject ParseReject(const std::string& name, const std::string& field) {
-  if (name == "region") return SearchOptions::Reject::kRegion;
-  if (name == "search") return SearchOptions::Reject::kSearch;
-  SEEKSIM_THROW(field << " = '" << name << "' must be region or search");
 }
 
 SearchResult SearchPolicy::Run(RegionAnalyzer& analyzer, const SearchOptions& options) {

@@ -44,30 +44,9 @@
 
 #include "planner/region.h"
 #include "planner/region_analyzer.h"
+#include "planner/search_options.h"
 
 namespace seeksim::planner {
-
-struct SearchOptions {
-  Workspace workspace;
-  int initial_rows = 2;          // the initial split: rows along base y ...
-  int initial_cols = 3;          // ... by columns along base x (2 x 3: the paper's 6 first images)
-  int max_depth = 3;             // MAXDEPTH
-  double max_prob = 0.9;         // MaxProbValue
-  double min_prob = 0.1;         // MinProbValue
-  double prior = 0.5;            // prior probability that the object is in the workspace
-  double margin = 0.15;          // overlap of split regions, fraction of their half side
-  bool found_at_max_depth = true;
-  double best_found_min_prob = 0.5;  // a best found at MAXDEPTH declares the object at or above this
-  enum class RegionPrior { kPaper, kFixed } region_prior = RegionPrior::kPaper;
-  enum class Reject { kRegion, kSearch } reject = Reject::kRegion;
-  int max_snapshots = 80;        // budget
-  int view_retries = 1;          // another look at a region whose frame was lost or whose detection failed
-  double max_time_s = 600;       // budget, simulated seconds
-  double max_wall_s = 0;         // budget, wall-clock seconds of the whole search (0: none; results then
-                                 // depend on the machine, so it is off unless asked for)
-  std::uint64_t seed = 1;        // for the random policy
-  void Validate() const;
-};
 
 enum class SearchStatus { kFound, kBestFound, kAbsent, kBudgetExhausted };
 const char* SearchStatusName(SearchStatus status);
@@ -111,13 +90,6 @@ class SearchPolicy {
 
 std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name);  // best-first | lawnmower | random
 std::vector<std::string> SearchPolicyNames();
-
-// The YAML and CLI spellings: paper | fixed, region | search.
-const char* RegionPriorName(SearchOptions::RegionPrior rule);
-const char* RejectName(SearchOptions::Reject scope);
-// Throw naming `field` and the value on anything else.
-SearchOptions::RegionPrior ParseRegionPrior(const std::string& name, const std::string& field);
-SearchOptions::Reject ParseReject(const std::string& name, const std::string& field);
 
 // The regions an approach to `at` after a FOUND in `found` frames: one of each level below it, the
 // size of a child, centred on `at`, down to max_depth; one level below `found` when it is at max_depth.

@@ -17,6 +17,7 @@ seeksim_library(seeksim_sim
     frame_io.cc
     files.cc
     yaml_fields.cc
+    option_schema.cc
     json_fields.cc
     fault_injection.cc
     write_queue.cc

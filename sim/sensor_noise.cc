@@ -68,9 +68,30 @@ SensorNoiseOptions SensorNoiseOptions::StMc33() {
   return o;
 }
 
+const std::vector<NoisePreset>& NoisePresets() {
+  static const std::vector<NoisePreset> presets = {
+      {"none", "a perfect sensor: the frame as rendered", SensorNoiseOptions::Perfect()},
+      {"xtion", "ASUS Xtion PRO-like structured light (seed 000's camera): 0.8-3.5 m, dropout, sigma(z), quantization",
+       SensorNoiseOptions::Xtion()},
+      {"st_mc33", "Sentech ST-MC33-like colour board camera (seed 001's): colour noise only", SensorNoiseOptions::StMc33()},
+  };
+  return presets;
+}
+
 const std::vector<std::string>& SensorNoiseOptions::PresetNames() {
-  static const std::vector<std::string> names = {"none", "xtion", "st_mc33"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const NoisePreset& p : NoisePresets()) n.push_back(p.name);
+    return n;
+  }();
   return names;
+}
+
+std::string SensorNoiseOptions::PresetChoices() {
+  std::string list;
+  for (const std::string& n : PresetNames()) list += n + ", ";
+  if (list.size() >= 2) list.resize(list.size() - 2);
+  return list + " or a preset .yaml file";
 }
 
 namespace {
@@ -90,13 +111,6 @@ std::vector<std::pair<const char*, double SensorNoiseOptions::*>> NoiseFields() 
           {"grazing_end_deg", &SensorNoiseOptions::grazing_end_deg},
           {"random_dropout", &SensorNoiseOptions::random_dropout},
           {"color_sigma", &SensorNoiseOptions::color_sigma}};
-}
-
-bool IsPresetFile(const std::string& name) {
-  auto ends = [&](const std::string& tail) {
-    return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
-  };
-  return ends(".yaml") || ends(".yml");
 }
 
 }  // namespace
@@ -137,12 +151,19 @@ std::string SensorNoiseOptions::ToYaml(const std::string& comment) const {
   return os.str();
 }
 
+bool SensorNoiseOptions::IsPresetFile(const std::string& name) {
+  auto ends = [&](const std::string& tail) {
+    return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  return ends(".yaml") || ends(".yml");
+}
+
 SensorNoiseOptions SensorNoiseOptions::FromName(const std::string& name) {
   if (IsPresetFile(name)) return Load(name);
-  if (name == "none") return Perfect();
-  if (name == "xtion") return Xtion();
-  if (name == "st_mc33") return StMc33();
-  SEEKSIM_THROW("noise model '" << name << "' is not known (use none, xtion, st_mc33 or a preset .yaml file)");
+  for (const NoisePreset& p : NoisePresets()) {
+    if (p.name == name) return p.options;
+  }
+  SEEKSIM_THROW("noise model '" << name << "' is not known (use " << PresetChoices() << ")");
 }
 
 bool SensorNoiseOptions::enabled() const {

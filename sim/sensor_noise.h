@@ -49,8 +49,12 @@ struct SensorNoiseOptions {
   // Sentech ST-MC33-like colour board camera (seed 001's hand camera): colour noise only
   // (sigma 3 in 8-bit units); a colour camera gives no depth (see models/README.md).
   static SensorNoiseOptions StMc33();
-  // The preset names, in order: none, xtion, st_mc33.
+  // The preset names of NoisePresets(), in order: none, xtion, st_mc33.
   static const std::vector<std::string>& PresetNames();
+  // "none, xtion, st_mc33 or a preset .yaml file": what a sensor model may be named, for messages.
+  static std::string PresetChoices();
+  // A name that FromName reads as a preset file: one ending in .yaml or .yml.
+  static bool IsPresetFile(const std::string& name);
   // By preset name (one of PresetNames()) or a preset file (a name ending in .yaml or .yml, e.g. one
   // that `seeksim fit-noise --out` wrote). Throws on others.
   static SensorNoiseOptions FromName(const std::string& name);
@@ -68,6 +72,15 @@ struct SensorNoiseOptions {
   // The depth step of the disparity quantization at depth z for focal length fx (0 when off).
   double QuantizationStep(double z, double fx) const { return baseline > 0 ? z * z / (fx * baseline * subpixel) : 0; }
 };
+
+// A named sensor model. NoisePresets() is the one list of them: every loader and every verb's
+// --noise reads it, so a preset added there is known everywhere.
+struct NoisePreset {
+  std::string name;
+  std::string doc;  // one line
+  SensorNoiseOptions options;
+};
+const std::vector<NoisePreset>& NoisePresets();
 
 // The lateral smoothing's 1-D kernel exp(-|n| / L), |n| <= 6 L, normalized to sum 1 ({1} when L = 0).
 std::vector<double> LateralKernel(double length_px);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/check.h"
+#include "sim/simulation_error.h"
 #include "sim/files.h"
 
 namespace seeksim::sim {
@@ -214,16 +215,21 @@ void World::Forward() {
 }
 
 void World::CheckState(const char* where) const {
-  ThrowPendingWarning(std::string(where) + " of '" + source_ + "'");
+  // A warning or a non-finite state in a step is the simulation's failure, an outcome of its trial.
+  try {
+    ThrowPendingWarning(std::string(where) + " of '" + source_ + "'");
+  } catch (const Error& e) {
+    throw SimulationError(e.what());
+  }
   for (int i = 0; i < mjNWARNING; ++i) {
-    SEEKSIM_THROW_UNLESS(data_->warning[i].number == 0,
-                         "MuJoCo warning in " << where << " of '" << source_ << "': "
-                                              << mju_warningText(i, data_->warning[i].lastinfo));
+    SEEKSIM_SIMULATION_UNLESS(data_->warning[i].number == 0,
+                              "MuJoCo warning in " << where << " of '" << source_ << "': "
+                                                   << mju_warningText(i, data_->warning[i].lastinfo));
   }
   for (int i = 0; i < model_->nq; ++i) {
-    SEEKSIM_THROW_UNLESS(std::isfinite(data_->qpos[i]),
-                         "simulation of '" << source_ << "' became unstable in " << where
-                                           << ": qpos[" << i << "] = " << data_->qpos[i]);
+    SEEKSIM_SIMULATION_UNLESS(std::isfinite(data_->qpos[i]),
+                              "simulation of '" << source_ << "' became unstable in " << where
+                                                << ": qpos[" << i << "] = " << data_->qpos[i]);
   }
 }
 

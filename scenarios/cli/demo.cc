@@ -58,7 +58,7 @@ void SearchForTheGreenBox(const DemoOptions& options, std::ostream& log) {
   trials.out_dir = (std::filesystem::path(options.out) / "green_box_run").string();
   log << "closed-loop green-box search, " << trials.trials << " trials:\n";
   GreenBoxExperiment experiment(trials);
-  const Experiment::Report run = experiment.RunReport(log);
+  const Experiment::Report run = experiment.Run(log);
   log << "\nscorecard\n" << run.table << "  per-trial JSON: " << trials.out_dir << "/\n";
 }
 

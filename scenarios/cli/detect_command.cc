@@ -81,9 +81,10 @@ sim::RgbdFrame RobotCameraFrame(const SceneInfo& scene, const DetectRequest& r, 
   render.width = r.width;
   render.height = r.height;
   sim::RgbdFrame frame = renderer.Render(world, world.camera_id(scene.robot_camera), render);
-  if (noise == "xtion") {
+  const sim::SensorNoiseOptions sensor = sim::SensorNoiseOptions::FromName(noise);
+  if (sensor.enabled()) {
     std::mt19937_64 rng(r.seed);
-    sim::ApplySensorNoise(sim::SensorNoiseOptions::Xtion(), rng, frame);
+    sim::ApplySensorNoise(sensor, rng, frame);
   }
   return frame;
 }
@@ -160,7 +161,6 @@ DetectReport RunDetect(const DetectRequest& r) {
   SEEKSIM_THROW_UNLESS(!target.empty(), "detect: scene '" << r.scene << "' has no graph target; give --target");
   const graph::TargetDetector detector = graph::TargetDetector::Load(target, r.order_file);
   const std::string noise = r.noise.empty() ? scene.default_noise : r.noise;
-  SEEKSIM_THROW_UNLESS(noise == "none" || noise == "xtion", "detect: --noise '" << noise << "' must be none or xtion");
   const sim::RgbdFrame frame = RobotCameraFrame(scene, r, noise);
   const graph::SegmentationOptions segmentation;
   const graph::SceneGraph g = graph::SceneGraph::Build(frame, segmentation);

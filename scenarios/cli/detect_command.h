@@ -21,7 +21,7 @@ struct DetectRequest {
   std::string target;          // template name or YAML path; empty = the scene's graph target
   std::string order_file;      // learned order (JSON); empty = file order
   std::uint64_t seed = 1;      // sensor noise
-  std::string noise;           // "none" | "xtion"; empty = the scene's
+  std::string noise;           // a preset (sim::NoisePresets) or a preset .yaml file; empty = the scene's
   int width = 640, height = 480;
   std::string out;             // empty = write nothing
 };

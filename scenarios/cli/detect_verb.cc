@@ -23,7 +23,7 @@ Verb AddDetectVerb(CLI::App& parent) {
   c->add_option("--template", request->target, "a template YAML file (the same as --target FILE)")->excludes("--target");
   c->add_option("--order", request->order_file, "check order JSON (seeksim table3 --orders-out)");
   c->add_option("--seed", request->seed, "seed of the sensor noise");
-  c->add_option("--noise", request->noise, "sensor model (default: the scene's)")->check(CLI::IsMember({"none", "xtion"}));
+  AddNoiseOption(*c, request->noise, "sensor model (default: the scene's)");
   c->add_option("--width", request->width)->check(CLI::Range(1, 100000));
   c->add_option("--height", request->height)->check(CLI::Range(1, 100000));
   c->add_option("--out", request->out, "directory for rgb.png, overlay.png, detections.json");

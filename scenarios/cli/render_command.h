@@ -14,7 +14,7 @@ struct RenderRequest {
   int width = 640;
   int height = 480;
   std::uint64_t seed = 0;
-  std::string noise;          // "none" | "xtion"; empty = the scene's default (bare file: none)
+  std::string noise;          // a preset (sim::NoisePresets) or a preset .yaml file; empty = the scene's default (bare file: none)
   std::string out;            // directory
   bool previews = false;      // also depth_preview.png and labels_preview.png
 };

@@ -15,8 +15,7 @@ Verb AddRenderVerb(CLI::App& parent) {
   c->add_option("--width", request->width, "image width")->check(CLI::Range(1, 100000));
   c->add_option("--height", request->height, "image height")->check(CLI::Range(1, 100000));
   c->add_option("--seed", request->seed, "seed of the sensor noise");
-  c->add_option("--noise", request->noise, "sensor model (default: the scene's; bare files: none)")
-      ->check(CLI::IsMember({"none", "xtion"}));
+  AddNoiseOption(*c, request->noise, "sensor model (default: the scene's; bare files: none)");
   c->add_option("--out", request->out, "output directory")->required();
   c->add_flag("--preview", request->previews, "also write depth_preview.png and labels_preview.png");
   return {c, [request] {

@@ -1,10 +1,12 @@
 // `seeksim run SCENARIO`: the closed-loop trials of a scenario of any kind
 // (experiment_kinds.h). The scenario file gives every field; options given on
 // the command line override it, and an option the scenario's kind has no use
-// for is an error that names it.
+// for is an error that names it. Exits 2 when any trial ended by an error (a
+// sim::SimulationError: the simulation or the trial's world failed), 0 otherwise.
 
 #include <cmath>
 #include <iostream>
+#include <map>
 
 #include "planner/region_search.h"
 #include "scenarios/cli/experiment_kinds.h"
@@ -16,11 +18,11 @@ namespace {
 
 // The options given on the command line, and only those, as overrides.
 struct RunArgs {
-  std::string scenario, json, noise, policy, model, out, sensor, initial_split, reject, region_prior;
-  bool found_at_max_depth = true;
+  std::string scenario, json, noise, policy, model, out, sensor;
   std::uint64_t seed = 0;
-  int trials = 0, max_depth = 0, max_snapshots = 0, width = 0, height = 0;
-  double absent_rate = 0, max_prob = 0, min_prob = 0, pose_error_mm = 0, pose_error_deg = 0;
+  int trials = 0, width = 0, height = 0;
+  double absent_rate = 0, pose_error_mm = 0, pose_error_deg = 0;
+  std::map<std::string, std::string> search;  // by schema name: the flag's text, read by the schema
 };
 
 ExperimentOverrides Overrides(const CLI::App& c, const RunArgs& a) {
@@ -32,27 +34,27 @@ ExperimentOverrides Overrides(const CLI::App& c, const RunArgs& a) {
   if (given("--policy")) v.policy = a.policy;
   if (given("--model")) v.model_dir = a.model;
   if (given("--out")) v.out_dir = a.out;
-  if (given("--max-depth")) v.max_depth = a.max_depth;
-  if (given("--max-prob")) v.max_prob = a.max_prob;
-  if (given("--min-prob")) v.min_prob = a.min_prob;
-  if (given("--max-snapshots")) v.max_snapshots = a.max_snapshots;
   if (given("--width")) v.width = a.width;
   if (given("--height")) v.height = a.height;
   if (given("--noise")) v.noise = a.noise;
   if (given("--pose-error-mm")) v.pose_error_mm = a.pose_error_mm;
   if (given("--pose-error-deg")) v.pose_error_deg = a.pose_error_deg;
   if (given("--sensor")) v.sensor = a.sensor;
-  if (given("--initial-split")) v.initial_split = a.initial_split;
-  if (given("--found-at-max-depth")) v.found_at_max_depth = a.found_at_max_depth;
-  if (given("--reject")) v.reject = a.reject;
-  if (given("--region-prior")) v.region_prior = a.region_prior;
+  for (const auto& field : planner::SearchOptionsSchema().fields()) {
+    if (given(field.info.flag.c_str())) v.search.emplace_back(field.info.name, a.search.at(field.info.name));
+  }
   return v;
 }
 
 int Run(const CLI::App& c, const RunArgs& a) {
   const std::unique_ptr<Experiment> experiment = MakeExperiment(a.scenario, Overrides(c, a));
-  const Experiment::Report r = experiment->RunReport(std::cout);
+  const Experiment::Report r = experiment->Run(std::cout);
   PrintAndWrite("\n" + r.table, r.json, a.json, std::cout);
+  // A trial the simulation ended is no result: scripts and CI must not read the run as a pass.
+  if (r.score.trial_errors > 0) {
+    std::cerr << "seeksim: run: " << r.score.trial_errors << " of " << r.score.trials << " trials ended by an error\n";
+    return 2;
+  }
   return 0;
 }
 
@@ -69,10 +71,6 @@ Verb AddRunVerb(CLI::App& parent) {
   c->add_option("--policy", a->policy, "search policy (green_box)")->check(CLI::IsMember(planner::SearchPolicyNames()));
   c->add_option("--model", a->model, "trained detector (seeksim train-cpt --out; green_box)");
   c->add_option("--out", a->out, "directory for per-trial JSON and the ROC (green_box)");
-  c->add_option("--max-depth", a->max_depth, "MAXDEPTH (green_box)")->check(CLI::Range(1, 6));
-  c->add_option("--max-prob", a->max_prob, "MaxProbValue (green_box)");
-  c->add_option("--min-prob", a->min_prob, "MinProbValue (green_box)");
-  c->add_option("--max-snapshots", a->max_snapshots, "snapshot budget (green_box)")->check(CLI::Range(1, 100000));
   c->add_option("--width", a->width)->check(CLI::Range(1, 100000));
   c->add_option("--height", a->height)->check(CLI::Range(1, 100000));
   AddJsonOption(*c, a->json, "write the summary as JSON");
@@ -80,12 +78,13 @@ Verb AddRunVerb(CLI::App& parent) {
       ->check(CLI::Range(0.0, 1000.0));
   c->add_option("--pose-error-deg", a->pose_error_deg, "injected arm pose error, per-axis sigma (deg; green_box)")
       ->check(CLI::Range(0.0, 90.0));
-  c->add_option("--noise", a->noise, "sensor model of the robot camera")->check(CLI::IsMember(sim::SensorNoiseOptions::PresetNames()));
+  AddNoiseOption(*c, a->noise, "sensor model of the robot camera");
   c->add_option("--sensor", a->sensor, "what reaches the detector (green_box): colour | rgbd");
-  c->add_option("--initial-split", a->initial_split, "the search's initial split ROWSxCOLS (green_box; paper: 2x3)");
-  c->add_option("--found-at-max-depth", a->found_at_max_depth, "a region at MAXDEPTH may end the search FOUND (green_box)");
-  c->add_option("--reject", a->reject, "a REJECT drops the region or ends the search (green_box): region | search");
-  c->add_option("--region-prior", a->region_prior, "Eq. 5's prior per region (green_box): paper | fixed");
+  // The search's settings, one flag each from their schema (checked there, as a scenario file's are).
+  for (const auto& field : planner::SearchOptionsSchema().fields()) {
+    c->add_option(field.info.flag, a->search[field.info.name],
+                  field.info.doc + " (green_box; " + options::ShowAllowed(field.info) + ")");
+  }
   return {c, [c, a] { return Run(*c, *a); }};
 }
 

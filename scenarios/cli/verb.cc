@@ -1,5 +1,6 @@
 #include "scenarios/cli/verb.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -7,6 +8,7 @@
 #include <filesystem>
 
 #include "sim/check.h"
+#include "sim/sensor_noise.h"
 #include "sim/files.h"
 
 namespace seeksim::scenarios::cli {
@@ -16,6 +18,17 @@ CLI::Option* AddJsonOption(CLI::App& command, std::string& path, const std::stri
   return command.add_option("--json", path, what)->check([](const std::string& p) {
     return std::filesystem::is_directory(p) ? "--json " + p + " is a directory; give a file name" : std::string();
   });
+}
+
+CLI::Option* AddNoiseOption(CLI::App& command, std::string& noise, const std::string& what) {
+  std::string presets;
+  for (const sim::NoisePreset& p : sim::NoisePresets()) presets += (presets.empty() ? "" : " | ") + p.name;
+  return command.add_option("--noise", noise, what + ": " + presets + " | a preset .yaml file (seeksim fit-noise --out)")
+      ->check([](const std::string& n) {
+        const std::vector<std::string>& names = sim::SensorNoiseOptions::PresetNames();
+        if (std::find(names.begin(), names.end(), n) != names.end() || sim::SensorNoiseOptions::IsPresetFile(n)) return std::string();
+        return "--noise " + n + " must be " + sim::SensorNoiseOptions::PresetChoices();
+      });
 }
 
 namespace {

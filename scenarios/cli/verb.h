@@ -31,6 +31,9 @@ struct VerbEntry {
 const std::vector<VerbEntry>& Verbs();
 
 // --json FILE on `command`; `what` says which figures it writes.
+// --noise: a sensor model by preset name (sim::NoisePresets) or a preset .yaml file, the same in
+// every verb that takes one; `what` says whose camera it models.
+CLI::Option* AddNoiseOption(CLI::App& command, std::string& noise, const std::string& what);
 CLI::Option* AddJsonOption(CLI::App& command, std::string& path, const std::string& what = "write the figures as JSON");
 // The one way a verb reports: `table` on `out`, then, when `json_path` is not empty, `json` written
 // atomically there (its directory created) and a line saying so.

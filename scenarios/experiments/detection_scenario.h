@@ -23,7 +23,7 @@ struct DetectionScenario {
   int trials = 20;
   double absent_rate = 0.0;               // fraction of trials without the target
   int width = 640, height = 480;
-  std::string noise = "xtion";            // none | xtion
+  std::string noise = "xtion";            // a preset (sim::NoisePresets) or a preset .yaml file
   std::string order_file;                 // check order JSON; empty = the template's file order
   std::string template_file;              // the target's template graph YAML; empty = the shipped one
   int views = 3;                          // views per trial (retries after a lost frame, second looks)

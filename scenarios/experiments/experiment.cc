@@ -3,24 +3,23 @@
 #include <algorithm>
 #include <chrono>
 
+#include "planner/search_options.h"
 #include "scenarios/experiments/derived_seed.h"
 #include "sim/check.h"
+#include "sim/simulation_error.h"
 
 namespace seeksim::scenarios {
 
 std::vector<std::string> ExperimentOverrides::SetBeyond(const std::vector<std::string>& accepted) const {
-  const std::vector<std::pair<const char*, bool>> flags = {
+  std::vector<std::pair<std::string, bool>> flags = {
       {"--trials", trials.has_value()},           {"--seed", seed.has_value()},
       {"--absent-rate", absent_rate.has_value()}, {"--width", width.has_value()},
       {"--height", height.has_value()},           {"--noise", noise.has_value()},
       {"--policy", policy.has_value()},           {"--model", model_dir.has_value()},
-      {"--out", out_dir.has_value()},             {"--max-depth", max_depth.has_value()},
-      {"--max-snapshots", max_snapshots.has_value()}, {"--max-prob", max_prob.has_value()},
-      {"--min-prob", min_prob.has_value()},       {"--pose-error-mm", pose_error_mm.has_value()},
+      {"--out", out_dir.has_value()},             {"--pose-error-mm", pose_error_mm.has_value()},
       {"--pose-error-deg", pose_error_deg.has_value()}, {"--sensor", sensor.has_value()},
-      {"--initial-split", initial_split.has_value()}, {"--found-at-max-depth", found_at_max_depth.has_value()},
-      {"--reject", reject.has_value()},           {"--region-prior", region_prior.has_value()},
       {"--dataset", cpt_dataset.has_value()}};
+  for (const auto& [name, text] : search) flags.emplace_back(planner::SearchOptionsSchema().Find(name)->info.flag, true);
   std::vector<std::string> beyond;
   for (const auto& [flag, set] : flags) {
     if (set && std::find(accepted.begin(), accepted.end(), flag) == accepted.end()) beyond.push_back(flag);
@@ -42,28 +41,38 @@ TrialOutcome Experiment::RunTrial(int index) {
   SEEKSIM_THROW_UNLESS(index >= 0 && index < trials(), name() << ": trial " << index << " is not in [0, " << trials() << ")");
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t trial_seed = DerivedSeed(seed(), index);
-  TrialOutcome outcome = DoRunTrial(index, trial_seed);
+  TrialOutcome outcome;
+  try {
+    outcome = DoRunTrial(index, trial_seed);
+  } catch (const sim::SimulationError& e) {
+    outcome = TrialOutcome{};
+    outcome.error = e.what();
+    outcome.description = std::string("ERROR ") + e.what();
+  } catch (const std::exception& e) {
+    SEEKSIM_THROW(name() << ": trial " << index << " (seed " << trial_seed << "): " << e.what());
+  }
   outcome.index = index;
   outcome.seed = trial_seed;
-  outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The kind's own time, where it measured one without its one-off preparation (loading a model).
+  if (outcome.wall_s == 0) outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return outcome;
 }
 
-Scorecard Experiment::Run(std::ostream& progress) {
+std::vector<TrialOutcome> Experiment::RunTrials(std::ostream& progress) {
   SEEKSIM_THROW_UNLESS(trials() >= 1, name() << ": --trials = " << trials() << " must be >= 1");
   std::vector<TrialOutcome> outcomes;
   for (int i = 0; i < trials(); ++i) {
     outcomes.push_back(RunTrial(i));
     progress << ProgressLine(outcomes.back(), trials()) << std::flush;
   }
-  return ScoreTrials(name(), kind(), seed(), outcomes);
+  return outcomes;
 }
 
 void Experiment::PrepareGrid(const std::vector<std::string>&, std::ostream&) {}
 
-Experiment::Report Experiment::RunReport(std::ostream& progress) {
+Experiment::Report Experiment::Summarize(const std::vector<TrialOutcome>& outcomes) const {
   Report r;
-  r.score = Run(progress);
+  r.score = ScoreTrials(name(), kind(), seed(), outcomes);
   r.json = ScorecardJson(r.score);
   r.table = FormatScorecard(r.score);
   return r;

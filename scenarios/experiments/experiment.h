@@ -17,6 +17,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenarios/experiments/scorecard.h"
@@ -35,14 +36,10 @@ struct ExperimentOverrides {
   std::optional<std::string> policy;           // a search policy's name
   std::optional<std::string> model_dir;        // a trained detector
   std::optional<std::string> out_dir;          // per-trial files
-  std::optional<int> max_depth, max_snapshots;
-  std::optional<double> max_prob, min_prob;
   std::optional<double> pose_error_mm, pose_error_deg;
   std::optional<std::string> sensor;           // colour | rgbd
-  std::optional<std::string> initial_split;    // ROWSxCOLS
-  std::optional<bool> found_at_max_depth;
-  std::optional<std::string> reject;           // region | search
-  std::optional<std::string> region_prior;     // paper | fixed
+  // Search settings by their schema name (planner::SearchOptionsSchema), each as its flag's text.
+  std::vector<std::pair<std::string, std::string>> search;
   std::optional<std::string> cpt_dataset;      // --dataset: the dataset a tuning point's CPTs are counted on
   // The flags that are set and not in `accepted`, as "--flag" names.
   std::vector<std::string> SetBeyond(const std::vector<std::string>& accepted) const;
@@ -77,23 +74,31 @@ class Experiment {
   // valid (a tuning grid leaves it out and says why).
   virtual std::unique_ptr<Experiment> At(const std::vector<ParameterValue>& point) const = 0;
 
-  // Trial `index` (0 <= index < trials()) from DerivedSeed(seed(), index) alone, timed.
+  // Trial `index` (0 <= index < trials()): DoRunTrial(index, DerivedSeed(seed(), index)), timed
+  // (unless the kind timed it itself, leaving out its one-off preparation). A
+  // sim::SimulationError ends the trial as an error (an outcome, counted in trial_errors); any other
+  // exception escapes as seeksim::Error naming the scenario, the trial and its seed.
   TrialOutcome RunTrial(int index);
-  // Every trial in order, one progress line each, and their scorecard.
-  Scorecard Run(std::ostream& progress);
+  // Every trial in order, one progress line each: the one trial loop of every kind.
+  std::vector<TrialOutcome> RunTrials(std::ostream& progress);
 
   // What `seeksim run` shows of a whole run: the scorecard, the kind's table and JSON (which hold the
-  // scorecard's figures under the kind's keys), and the files the run wrote.
+  // scorecard's figures under the kind's keys).
   struct Report {
     Scorecard score;
     std::string table;
     nlohmann::json json;
   };
-  // Every trial in order, as Run, reported in the kind's terms; the default is the bare scorecard.
-  virtual Report RunReport(std::ostream& progress);
+  // Every trial (RunTrials), summarized in the kind's terms (Summarize).
+  Report Run(std::ostream& progress) { return Summarize(RunTrials(progress)); }
 
  protected:
+  // The trial from `seed` alone, its record in the outcome's `record` for Summarize. `index` only
+  // names the trial (and picks a grid's entry where the scenario lists positions). Records a
+  // sim::SimulationError as the trial's error where it has more to keep than RunTrial would.
   virtual TrialOutcome DoRunTrial(int index, std::uint64_t seed) = 0;
+  // The report of a run from its trials' outcomes, in order; the default is the bare scorecard.
+  virtual Report Summarize(const std::vector<TrialOutcome>& outcomes) const;
 };
 
 // Throws naming the flags of `overrides` that `kind` (of scenario `name`) has no use for.

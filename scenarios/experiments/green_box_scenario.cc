@@ -82,41 +82,10 @@ void ParseLookalikes(const YAML::Node& d, const std::string& w, GreenBoxTrialOpt
 
 void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions& o) {
   const std::string at = w + ": search";
-  yaml::CheckKeys(s, {"max_depth", "max_prob", "min_prob", "max_snapshots", "max_time_s", "max_wall_s", "view_retries",
-                      "initial_split", "found_at_max_depth", "best_found_min_prob", "reject", "region_prior",
-                      "sensor_order"}, at);
-  o.search.max_depth = yaml::IntegerOr(s, "max_depth", o.search.max_depth, 1, 6, at);
-  o.search.max_prob = yaml::NumberOr(s, "max_prob", o.search.max_prob, 0, 1, at);
-  o.search.min_prob = yaml::NumberOr(s, "min_prob", o.search.min_prob, 0, 1, at);
+  planner::SearchOptionsSchema().Read(s, o.search, at, {"sensor_order"});
   SEEKSIM_THROW_UNLESS(o.search.min_prob < o.search.max_prob,
                        at << ": min_prob = " << o.search.min_prob << " must be below max_prob = " << o.search.max_prob);
-  o.search.max_snapshots = yaml::IntegerOr(s, "max_snapshots", o.search.max_snapshots, 1, 100000, at);
-  o.search.max_time_s = yaml::NumberOr(s, "max_time_s", o.search.max_time_s, 1, 1e6, at);
-  o.search.max_wall_s = yaml::NumberOr(s, "max_wall_s", o.search.max_wall_s, 0, 1e6, at);
-  o.search.view_retries = yaml::IntegerOr(s, "view_retries", o.search.view_retries, 0, 10, at);
-  if (const YAML::Node split = s["initial_split"]) {
-    SEEKSIM_THROW_UNLESS(split.IsSequence() && split.size() == 2,
-                         at << ": field 'initial_split' must be [rows, cols] (2 x 3: the paper's 6 first images)");
-    int* targets[] = {&o.search.initial_rows, &o.search.initial_cols};
-    for (int k = 0; k < 2; ++k) {
-      const std::string field = at + ": field 'initial_split[" + std::to_string(k) + "]'";
-      int value = 0;
-      try {
-        value = split[k].as<int>();
-      } catch (const YAML::Exception&) {
-        SEEKSIM_THROW(field << " = '" << split[k].Scalar() << "' must be an integer");
-      }
-      SEEKSIM_THROW_UNLESS(value >= 1 && value <= 8, field << " = " << value << " must be in [1, 8]");
-      *targets[k] = value;
-    }
-  }
-  o.search.found_at_max_depth = yaml::BooleanOr(s, "found_at_max_depth", o.search.found_at_max_depth, at);
-  o.search.best_found_min_prob = yaml::NumberOr(s, "best_found_min_prob", o.search.best_found_min_prob, 0, 1, at);
   o.view.ordered_sensors = yaml::BooleanOr(s, "sensor_order", o.view.ordered_sensors, at);
-  if (s["reject"]) o.search.reject = planner::ParseReject(yaml::String(s, "reject", at), at + ": field 'reject'");
-  if (s["region_prior"]) {
-    o.search.region_prior = planner::ParseRegionPrior(yaml::String(s, "region_prior", at), at + ": field 'region_prior'");
-  }
 }
 
 GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w) {

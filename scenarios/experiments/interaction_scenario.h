@@ -30,7 +30,7 @@ struct InteractionScenario {
   std::uint64_t seed = 1;
   // The wrist camera's view: the arm moves there before the session; absent = the scene's keyframe.
   std::optional<Eigen::Vector3d> camera_eye_B, camera_look_at_B;
-  std::string noise = "xtion";   // none | xtion
+  std::string noise = "xtion";   // a preset (sim::NoisePresets) or a preset .yaml file
   int width = 640, height = 480;
   double frame_rate_hz = 15;
   double duration_s = 10;

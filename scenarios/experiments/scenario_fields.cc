@@ -32,8 +32,8 @@ std::string ReadSensorNoise(const YAML::Node& root, const std::string& fallback,
   const std::vector<std::string>& presets = sim::SensorNoiseOptions::PresetNames();
   if (std::find(presets.begin(), presets.end(), noise) != presets.end()) return noise;
   const std::filesystem::path file(noise);
-  SEEKSIM_THROW_UNLESS(file.extension() == ".yaml" || file.extension() == ".yml",
-                       where << ": field 'sensor_noise' = '" << noise << "' must be none, xtion, st_mc33 or a preset .yaml file");
+  SEEKSIM_THROW_UNLESS(sim::SensorNoiseOptions::IsPresetFile(noise),
+                       where << ": field 'sensor_noise' = '" << noise << "' must be " << sim::SensorNoiseOptions::PresetChoices());
   const std::string path = file.is_absolute() || directory.empty() ? noise : (std::filesystem::path(directory) / file).string();
   try {
     sim::SensorNoiseOptions::Load(path);  // refused here, naming the scenario, rather than mid-run

@@ -6,6 +6,7 @@
 // adds to it. Scoring against ground truth happens before a TrialOutcome is
 // made: the outcome holds only the verdict.
 
+#include <any>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -27,6 +28,7 @@ struct TrialOutcome {
   std::string error;                 // the trial ended by an error (the simulation, an unreachable view); not a success
   std::string description;           // one line for the progress log: status, snapshots, error
   double wall_s = 0;
+  std::any record;                   // the kind's own record of the trial (GreenBoxTrial, DetectionTrial) for its summary
 };
 
 struct Scorecard {

@@ -5,6 +5,7 @@
 
 #include "scenarios/interaction/interaction_session.h"
 #include "sim/check.h"
+#include "sim/simulation_error.h"
 
 namespace seeksim::scenarios {
 
@@ -50,7 +51,7 @@ TrialOutcome InteractionExperiment::DoRunTrial(int, std::uint64_t seed) {
     d << (r.command ? *r.command : "no command") << ", hand detected in " << r.detected_frames << " of " << r.frames.size()
       << " frames";
     o.description = d.str();
-  } catch (const Error& e) {
+  } catch (const sim::SimulationError& e) {
     o.error = e.what();
     o.description = std::string("ERROR ") + e.what();
   }

@@ -4,6 +4,7 @@
 
 #include "scenarios/experiments/scene_catalog.h"
 #include "sim/check.h"
+#include "sim/simulation_error.h"
 #include "sim/ground_truth.h"
 
 namespace seeksim::scenarios {
@@ -115,7 +116,8 @@ Eigen::Vector3d GreenBoxScene::RandomPlacement(std::mt19937_64& rng, double half
     const double a = yaw(rng);
     if (Clear(p, 0.08, moving < 0 ? box_body : moving)) return Eigen::Vector3d(p.x(), p.y(), a);
   }
-  SEEKSIM_THROW("RandomPlacement: no clear spot found in 1000 draws");
+  // The trial's world cannot be laid out: an outcome of this trial, not a bad input.
+  throw sim::SimulationError("RandomPlacement: no clear spot for the box or a look-alike in 1000 draws");
 }
 
 }  // namespace seeksim::scenarios

@@ -13,6 +13,7 @@
 #include "sim/fault_injection.h"
 #include "sim/files.h"
 #include "sim/sensor_noise.h"
+#include "sim/simulation_error.h"
 
 namespace seeksim::scenarios {
 
@@ -123,13 +124,12 @@ DetectionExperiment::ViewOutcome DetectionExperiment::TakeView(DetectionTrial& t
   return ViewOutcome::kScored;
 }
 
-DetectionTrial DetectionExperiment::RunDetectionTrial(int index) {
-  SEEKSIM_THROW_UNLESS(index >= 0 && index < scenario_.trials, name() << ": trial " << index << " is not in [0, " << scenario_.trials << ")");
+TrialOutcome DetectionExperiment::DoRunTrial(int index, std::uint64_t seed) {
   Prepare();
   const auto t0 = std::chrono::steady_clock::now();
   DetectionTrial t;
   t.index = index;
-  t.seed = DerivedSeed(scenario_.seed, index);
+  t.seed = seed;
   std::mt19937_64 rng(t.seed);
   t.present = std::uniform_real_distribution<double>(0, 1)(rng) >= scenario_.absent_rate;
   try {
@@ -162,32 +162,43 @@ DetectionTrial DetectionExperiment::RunDetectionTrial(int index) {
         break;
       }
     }
-    if (!scored) t.error = t.views == 0 ? "no view of the target was reachable beyond the sensor's minimum range" : "every view was lost (" + t.messages.back() + ")";
-  } catch (const std::exception& e) {
-    t.error = e.what();  // the simulation or a view failed: an outcome of this trial
+    if (!scored && t.views == 0) {
+      t.error = "no view of the target was reachable beyond the sensor's minimum range";
+    } else if (!scored) {
+      // Every view was lost to injected faults: nothing was declared, a miss where the target was there.
+      t.success = !t.present;
+      t.missed = t.present ? 1 : 0;
+      t.messages.push_back("every view was lost");
+    }
+  } catch (const sim::SimulationError& e) {
+    t.error = e.what();  // the simulation failed: an outcome of this trial
   }
   t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return t;
+  TrialOutcome outcome = DetectionOutcome(t);
+  outcome.record = std::move(t);
+  return outcome;
 }
 
-DetectionSummary DetectionExperiment::RunSummary(std::ostream& progress) {
-  const DetectionScenario& s = scenario_;
+DetectionTrial DetectionExperiment::RunDetectionTrial(int index) {
+  const TrialOutcome outcome = RunTrial(index);
+  SEEKSIM_THROW_UNLESS(outcome.record.has_value(), name() << ": trial " << index << " ended without its record: " << outcome.error);
+  return std::any_cast<const DetectionTrial&>(outcome.record);
+}
+
+DetectionSummary DetectionExperiment::Summary(const std::vector<TrialOutcome>& outcomes) const {
   DetectionSummary summary;
-  std::vector<TrialOutcome> outcomes;
-  for (int i = 0; i < s.trials; ++i) {
-    summary.runs.push_back(RunDetectionTrial(i));
-    outcomes.push_back(DetectionOutcome(summary.runs.back()));
-    progress << ProgressLine(outcomes.back(), s.trials);
+  for (const TrialOutcome& outcome : outcomes) {
+    SEEKSIM_THROW_UNLESS(outcome.record.has_value(), name() << ": trial " << outcome.index << " has no record: " << outcome.error);
+    summary.runs.push_back(std::any_cast<const DetectionTrial&>(outcome.record));
   }
-  summary.score = ScoreTrials(s.name, "detection", s.seed, outcomes);
+  summary.score = ScoreTrials(scenario_.name, "detection", scenario_.seed, outcomes);
   return summary;
 }
 
-Experiment::Report DetectionExperiment::RunReport(std::ostream& progress) {
-  const DetectionSummary summary = RunSummary(progress);
+Experiment::Report DetectionExperiment::Summarize(const std::vector<TrialOutcome>& outcomes) const {
+  const DetectionSummary summary = Summary(outcomes);
   return {summary.score, FormatDetectionSummary(summary, scenario_), DetectionSummaryJson(summary, scenario_)};
 }
 
-TrialOutcome DetectionExperiment::DoRunTrial(int index, std::uint64_t) { return DetectionOutcome(RunDetectionTrial(index)); }
-
 }  // namespace seeksim::scenarios
+

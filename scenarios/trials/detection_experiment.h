@@ -47,14 +47,16 @@ class DetectionExperiment final : public Experiment {
   // Called after each trial's placement, before its first view: a set-up of one's own (a test turns
   // the cabinet so that the first view shows only its side). The trial's draws are unchanged.
   void set_after_place(std::function<void(TargetScene&)> after_place) { after_place_ = std::move(after_place); }
-  // Trial `index` in full (every view's message); RunTrial's outcome is DetectionOutcome of it.
+  // Trial `index` in full (every view's message): the record of RunTrial(index).
   DetectionTrial RunDetectionTrial(int index);
-  // Every trial in full, one progress line each, and their summary.
-  DetectionSummary RunSummary(std::ostream& progress);
-  Report RunReport(std::ostream& progress) override;
+  // Every trial in full (RunTrials: one progress line each), and their summary.
+  DetectionSummary RunSummary(std::ostream& progress) { return Summary(RunTrials(progress)); }
+  // The summary of a run's outcomes (each holding its DetectionTrial).
+  DetectionSummary Summary(const std::vector<TrialOutcome>& outcomes) const;
 
  protected:
   TrialOutcome DoRunTrial(int index, std::uint64_t seed) override;
+  Report Summarize(const std::vector<TrialOutcome>& outcomes) const override;
 
  private:
   // The template graph as YAML: the scenario's file or the shipped one, with the point's thresholds.

@@ -27,7 +27,7 @@ struct DetectionTrial {
   // A true detection's position error (drawer top centre, fingertip); none for a target described by
   // its surfaces alone (a box, the microwave).
   std::optional<double> error_mm;
-  std::string error;                    // the trial ended by an error: no view succeeded, or the simulation failed
+  std::string error;                    // the trial ended by an error: no view was reachable, or the simulation failed
   std::vector<std::string> messages;    // why each lost view was lost
   double wall_s = 0;
 };

@@ -21,6 +21,7 @@
 #include "sim/frame_io.h"
 #include "sim/check.h"
 #include "sim/sensor_noise.h"
+#include "sim/simulation_error.h"
 
 namespace seeksim::scenarios {
 
@@ -39,27 +40,14 @@ std::unique_ptr<GreenBoxExperiment> GreenBoxExperiment::Load(const std::string& 
   if (v.policy) o.policy = *v.policy;
   if (v.model_dir) o.model_dir = *v.model_dir;
   if (v.out_dir) o.out_dir = *v.out_dir;
-  if (v.max_depth) o.search.max_depth = *v.max_depth;
-  if (v.max_prob) o.search.max_prob = *v.max_prob;
-  if (v.min_prob) o.search.min_prob = *v.min_prob;
-  if (v.max_snapshots) o.search.max_snapshots = *v.max_snapshots;
   if (v.width) o.view.width = *v.width;
   if (v.height) o.view.height = *v.height;
   if (v.noise) o.view.noise = sim::SensorNoiseOptions::FromName(*v.noise);
   if (v.pose_error_mm) o.view.motion.pose_error_position = *v.pose_error_mm / 1000;
   if (v.pose_error_deg) o.view.motion.pose_error_angle = *v.pose_error_deg * M_PI / 180;
   if (v.sensor) o.view.sensor = ParseCameraSensor(*v.sensor, "--sensor");
-  if (v.initial_split) {
-    int rows = 0, cols = 0;
-    char x = 0, rest = 0;
-    SEEKSIM_THROW_UNLESS(std::sscanf(v.initial_split->c_str(), "%d%c%d%c", &rows, &x, &cols, &rest) == 3 && x == 'x',
-                         "--initial-split = '" << *v.initial_split << "' must be ROWSxCOLS, such as 2x3");
-    o.search.initial_rows = rows;
-    o.search.initial_cols = cols;
-  }
-  if (v.found_at_max_depth) o.search.found_at_max_depth = *v.found_at_max_depth;
-  if (v.reject) o.search.reject = planner::ParseReject(*v.reject, "--reject");
-  if (v.region_prior) o.search.region_prior = planner::ParseRegionPrior(*v.region_prior, "--region-prior");
+  const auto& search = planner::SearchOptionsSchema();
+  for (const auto& [name, text] : v.search) search.Set(o.search, name, text, search.Find(name)->info.flag);
   auto experiment = std::make_unique<GreenBoxExperiment>(std::move(o));
   if (v.cpt_dataset) experiment->set_cpt_dataset(*v.cpt_dataset);
   return experiment;
@@ -131,12 +119,10 @@ void GreenBoxExperiment::Prepare() {
   scene_ = std::make_unique<GreenBoxScene>(GreenBoxScene::Load());
 }
 
-GreenBoxTrial GreenBoxExperiment::RunGreenBoxTrial(int index) {
-  SEEKSIM_THROW_UNLESS(index >= 0 && index < options_.trials, name() << ": trial " << index << " is not in [0, " << options_.trials << ")");
+TrialOutcome GreenBoxExperiment::DoRunTrial(int index, std::uint64_t seed) {
   Prepare();
   const auto t0 = std::chrono::steady_clock::now();
   const GreenBoxTrialOptions& o = options_;
-  const std::uint64_t seed = DerivedSeed(o.seed, index);
   std::mt19937_64 rng(seed);
   GreenBoxTrial trial;
   trial.index = index;
@@ -155,40 +141,45 @@ GreenBoxTrial GreenBoxExperiment::RunGreenBoxTrial(int index) {
     trial.result = policy_->Run(analyzer, search);
     trial.detection_s = analyzer.detection_seconds();
     trial.settled_early = analyzer.settled_early();
-  } catch (const std::exception& e) {
-    // A trial that fails (the simulation went unstable, a view could not be made) is an outcome
-    // of the experiment, recorded with its reason; the other trials go on.
+  } catch (const sim::SimulationError& e) {
+    // The simulation went unstable or the layout could not be made: an outcome of this trial,
+    // recorded with its reason (and its layout so far); the other trials go on.
     trial.error = e.what();
     trial.result = planner::SearchResult{};
     trial.result.message = trial.error;
   }
   ScoreGreenBoxTrial(trial, scene_->BoxCentre(), scene_->BoxYaw(), o.success_error_mm);
   trial.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return trial;
+  if (!o.out_dir.empty()) {
+    std::filesystem::create_directories(o.out_dir);
+    char file[64];
+    std::snprintf(file, sizeof file, "trial_%04d.json", index);
+    nlohmann::json j = TrialJson(trial);
+    j["seed"] = trial.seed;
+    sim::WriteTextAtomically(j.dump(2) + "\n", (std::filesystem::path(o.out_dir) / file).string());
+  }
+  TrialOutcome outcome = GreenBoxOutcome(trial);
+  outcome.record = std::move(trial);
+  return outcome;
 }
 
-GreenBoxSummary GreenBoxExperiment::RunSummary(std::ostream& progress) {
+GreenBoxTrial GreenBoxExperiment::RunGreenBoxTrial(int index) {
+  const TrialOutcome outcome = RunTrial(index);
+  SEEKSIM_THROW_UNLESS(outcome.record.has_value(), name() << ": trial " << index << " ended without its record: " << outcome.error);
+  return std::any_cast<const GreenBoxTrial&>(outcome.record);
+}
+
+GreenBoxSummary GreenBoxExperiment::Summary(const std::vector<TrialOutcome>& outcomes) const {
   const GreenBoxTrialOptions& o = options_;
-  if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
   GreenBoxSummary summary;
-  std::vector<TrialOutcome> outcomes;
   double travel = 0;
-  for (int i = 0; i < o.trials; ++i) {
-    GreenBoxTrial trial = RunGreenBoxTrial(i);
-    outcomes.push_back(GreenBoxOutcome(trial));
-    travel += trial.result.travel_m;
-    if (!o.out_dir.empty()) {
-      char name[64];
-      std::snprintf(name, sizeof name, "trial_%04d.json", i);
-      nlohmann::json j = TrialJson(trial);
-      j["seed"] = trial.seed;
-      sim::WriteTextAtomically(j.dump(2) + "\n", (std::filesystem::path(o.out_dir) / name).string());
-    }
-    progress << ProgressLine(outcomes.back(), o.trials);
-    summary.runs.push_back(std::move(trial));
+  for (const TrialOutcome& outcome : outcomes) {
+    SEEKSIM_THROW_UNLESS(outcome.record.has_value(), name() << ": trial " << outcome.index << " has no record: " << outcome.error);
+    summary.runs.push_back(std::any_cast<const GreenBoxTrial&>(outcome.record));
+    travel += summary.runs.back().result.travel_m;
   }
   summary.score = ScoreTrials(o.scenario, "green_box", o.seed, outcomes);
-  summary.travel_m_per_trial = travel / o.trials;
+  summary.travel_m_per_trial = travel / static_cast<double>(outcomes.size());
   std::vector<double> yaw;
   for (const GreenBoxTrial& t : summary.runs) {
     if (t.present && DeclaredFound(t)) yaw.push_back(t.yaw_error_deg);
@@ -198,11 +189,9 @@ GreenBoxSummary GreenBoxExperiment::RunSummary(std::ostream& progress) {
   return summary;
 }
 
-Experiment::Report GreenBoxExperiment::RunReport(std::ostream& progress) {
-  const GreenBoxSummary summary = RunSummary(progress);
+Experiment::Report GreenBoxExperiment::Summarize(const std::vector<TrialOutcome>& outcomes) const {
+  const GreenBoxSummary summary = Summary(outcomes);
   return {summary.score, FormatSummary(summary, options_), SummaryJson(summary, options_)};
 }
-
-TrialOutcome GreenBoxExperiment::DoRunTrial(int index, std::uint64_t) { return GreenBoxOutcome(RunGreenBoxTrial(index)); }
 
 }  // namespace seeksim::scenarios

@@ -52,15 +52,19 @@ class GreenBoxExperiment final : public Experiment {
   void set_cpt_dataset(const std::string& dataset) { cpt_dataset_ = dataset; }
   const GreenBoxTrialOptions& options() const { return options_; }
 
-  // Trial `index` in full (the search's steps, the layout); RunTrial's outcome is GreenBoxOutcome of it.
+  // Trial `index` in full (the search's steps, the layout): the record of RunTrial(index).
   GreenBoxTrial RunGreenBoxTrial(int index);
-  // Every trial in full, one progress line each, per-trial JSON into options().out_dir, and their summary.
-  GreenBoxSummary RunSummary(std::ostream& progress);
-  // RunSummary as `seeksim run` shows it, with OUT/roc.csv when the run had trials with and without the box.
-  Report RunReport(std::ostream& progress) override;
+  // Every trial in full (RunTrials: one progress line each, per-trial JSON into options().out_dir),
+  // and their summary.
+  GreenBoxSummary RunSummary(std::ostream& progress) { return Summary(RunTrials(progress)); }
+  // The summary of a run's outcomes (each holding its GreenBoxTrial).
+  GreenBoxSummary Summary(const std::vector<TrialOutcome>& outcomes) const;
 
  protected:
+  // The trial from `seed`; its JSON into options().out_dir when set.
   TrialOutcome DoRunTrial(int index, std::uint64_t seed) override;
+  // Summary as `seeksim run` shows it.
+  Report Summarize(const std::vector<TrialOutcome>& outcomes) const override;
 
  private:
   // The detector, the policy and the scene, made on first use.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "planner/search_options.h"
 #include "sim/check.h"
 
 namespace seeksim::scenarios {
@@ -33,29 +34,19 @@ bool IsDetectorParameter(const std::string& name) {
 }
 
 std::string CanonicalGreenBoxParameter(const std::string& name) {
-  if (name == "MAXDEPTH" || name == "max_depth") return "max_depth";
-  if (name == "MaxProbValue" || name == "max_prob") return "max_prob";
-  if (name == "MinProbValue" || name == "min_prob") return "min_prob";
-  if (name == "max_snapshots" || name == "initial_rows" || name == "initial_cols" || name == "margin" || IsDetectorParameter(name)) return name;
-  SEEKSIM_THROW("--param " << name << ": not a tunable parameter (MAXDEPTH, MaxProbValue, MinProbValue, max_snapshots, "
-                              "initial_rows, initial_cols, margin, a cut-off SENSOR_LEVEL: colour|shape|texture _ "
-                              "unlikely|likely|found, or a colour bound hsv_lower_h ... hsv_upper_v)");
+  if (IsDetectorParameter(name)) return name;
+  const std::string field = planner::SearchOptionsSchema().TuneField(name);
+  if (!field.empty()) return field;
+  std::string names;
+  for (const std::string& n : planner::SearchOptionsSchema().TuneNames()) names += n + ", ";
+  SEEKSIM_THROW("--param " << name << ": not a tunable parameter (" << names
+                           << "a cut-off SENSOR_LEVEL: colour|shape|texture _ unlikely|likely|found, or a colour bound "
+                              "hsv_lower_h ... hsv_upper_v)");
 }
 
 void ApplySearchParameter(GreenBoxTrialOptions& o, const std::string& name, double v) {
-  const std::string n = CanonicalGreenBoxParameter(name);
-  if (IsDetectorParameter(n)) return;
-  auto integer = [&](double x) {
-    SEEKSIM_THROW_UNLESS(x == std::floor(x), "--param " << name << " = " << x << " must be an integer");
-    return static_cast<int>(x);
-  };
-  if (n == "max_depth") o.search.max_depth = integer(v);
-  if (n == "max_prob") o.search.max_prob = v;
-  if (n == "min_prob") o.search.min_prob = v;
-  if (n == "max_snapshots") o.search.max_snapshots = integer(v);
-  if (n == "initial_rows") o.search.initial_rows = integer(v);
-  if (n == "initial_cols") o.search.initial_cols = integer(v);
-  if (n == "margin") o.search.margin = v;
+  if (IsDetectorParameter(name)) return;
+  planner::SearchOptionsSchema().Tune(o.search, name, v);
 }
 
 void ApplyDetectorParameter(detector::fusion::FusionModel& m, const std::string& name, double v) {

@@ -1,8 +1,7 @@
 #pragma once
-// The parameters a tuning grid may set on a green-box experiment, by seed 001's
-// names or ours: MAXDEPTH | max_depth, MaxProbValue | max_prob, MinProbValue |
-// min_prob, max_snapshots, initial_rows, initial_cols, margin (the search); and the
-// detector's discretization cut-offs SENSOR_LEVEL (colour|shape|texture _
+// The parameters a tuning grid may set on a green-box experiment: the search's,
+// by the tune names of planner::SearchOptionsSchema() (seed 001's names or ours:
+// MAXDEPTH | max_depth, MaxProbValue | max_prob, ...); and the detector's discretization cut-offs SENSOR_LEVEL (colour|shape|texture _
 // unlikely|likely|found) and the colour test's HSV bounds hsv_lower_h ...
 // hsv_upper_v (OpenCV units: H 0-180, S and V 0-255), which change the
 // detector's model and so its CPTs.
@@ -18,8 +17,8 @@ namespace seeksim::scenarios {
 std::string CanonicalGreenBoxParameter(const std::string& name);
 // A cut-off or an HSV bound: the detector's model, not the search.
 bool IsDetectorParameter(const std::string& name);
-// Sets a search parameter on `options`; detector parameters are left alone. Throws when an integer
-// parameter gets a fraction.
+// Sets a search parameter on `options`; detector parameters are left alone. Throws naming the
+// parameter when the value is outside the schema's bounds (a fraction for an integer).
 void ApplySearchParameter(GreenBoxTrialOptions& options, const std::string& name, double value);
 // Sets a detector parameter on `model`.
 void ApplyDetectorParameter(detector::fusion::FusionModel& model, const std::string& name, double value);

@@ -32,7 +32,7 @@ RobustnessReport RunRobustness(Experiment& experiment, const std::vector<SweptPa
       *injected = scenario_faults;
       injected->Set(f.name, level, "--fault " + f.name);
       std::ostringstream quiet;
-      const RobustnessLevel r{level, experiment.Run(quiet)};
+      const RobustnessLevel r{level, experiment.Run(quiet).score};
       holding = holding && r.score.success_rate >= 0.9;
       if (holding) curve.last_level_at_90 = level;
       const double first = curve.levels.empty() ? r.score.success_rate : curve.levels.front().score.success_rate;

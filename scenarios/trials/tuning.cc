@@ -187,7 +187,7 @@ TuneReport RunTune(Experiment& base, const TuneOptions& o, std::ostream& progres
       if (static_cast<int>(i % o.shard_count) != o.shard_index) continue;
       const auto p0 = std::chrono::steady_clock::now();
       std::ostringstream quiet;
-      TunePoint p{valid[i].first, valid[i].second->Run(quiet)};
+      TunePoint p{valid[i].first, valid[i].second->Run(quiet).score};
       p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
       progress << "  " << Describe(report.names, p.values) << ": success " << p.score.success_rate << ", snapshots "
                << p.score.snapshots_mean << ", error " << p.score.error_mm_median << " mm (" << p.wall_s << " s)\n"

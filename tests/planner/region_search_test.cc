@@ -429,10 +429,13 @@ TEST(RegionSearchTest, BadOptionsAndPolicyNamesAreErrors) {
   SearchOptions split;
   split.initial_cols = 0;
   EXPECT_THROW(MakeSearchPolicy("best-first")->Run(analyzer, split), Error);
-  EXPECT_THROW(ParseRegionPrior("flat", "search: field 'region_prior'"), Error);
-  EXPECT_THROW(ParseReject("all", "search: field 'reject'"), Error);
-  EXPECT_EQ(ParseRegionPrior("fixed", "x"), SearchOptions::RegionPrior::kFixed);
-  EXPECT_EQ(ParseReject("search", "x"), SearchOptions::Reject::kSearch);
+  SearchOptions o2;
+  EXPECT_THROW(SearchOptionsSchema().Set(o2, "region_prior", "flat", "--region-prior"), Error);
+  EXPECT_THROW(SearchOptionsSchema().Set(o2, "reject", "all", "--reject"), Error);
+  SearchOptionsSchema().Set(o2, "region_prior", "fixed", "--region-prior");
+  SearchOptionsSchema().Set(o2, "reject", "search", "--reject");
+  EXPECT_EQ(o2.region_prior, SearchOptions::RegionPrior::kFixed);
+  EXPECT_EQ(o2.reject, SearchOptions::Reject::kSearch);
 }
 
 }  // namespace

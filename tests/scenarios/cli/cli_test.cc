@@ -353,8 +353,9 @@ TEST(CliTest, RobustnessSweepsAFaultOverDrawerDetectionAndPlotsIt) {
   const auto& thrown = j["faults"][1]["levels"];
   ASSERT_EQ(thrown.size(), 3u);
   EXPECT_EQ(thrown[0]["lost_views"], 0);
-  // The detector throws on every view: every trial ends in an error after its 3 views, recorded.
-  EXPECT_EQ(thrown[2]["trial_errors"], 3);
+  // The detector throws on every view: every trial loses its 3 views and misses the drawer; an
+  // injected fault is never a trial's error.
+  EXPECT_EQ(thrown[2]["trial_errors"], 0);
   EXPECT_EQ(thrown[2]["lost_views"], 9);
   EXPECT_EQ(thrown[2]["success_rate"], 0.0);
   for (const char* key : {"level", "success_rate", "snapshots_mean", "error_mm_median", "trial_errors", "lost_views"}) {

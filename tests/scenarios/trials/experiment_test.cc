@@ -3,6 +3,7 @@
 // whole run, whatever ran before it), the scorecard of Run is the scorecard of
 // its outcomes, and the kind's copies at a grid point change only that point.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -14,6 +15,8 @@
 #include "scenarios/trials/detection_experiment.h"
 #include "scenarios/trials/green_box_experiment.h"
 #include "sim/check.h"
+#include "sim/simulation_error.h"
+#include "tests/support/error_of.h"
 
 namespace seeksim::scenarios {
 namespace {
@@ -47,7 +50,7 @@ void ExpectTrialsStandAlone(const std::function<std::unique_ptr<Experiment>()>& 
   EXPECT_THROW(alone->RunTrial(alone->trials()), Error);
   EXPECT_THROW(alone->RunTrial(-1), Error);
   std::ostringstream log;
-  const Scorecard s = alone->Run(log);
+  const Scorecard s = alone->Run(log).score;
   EXPECT_EQ(s.trials, alone->trials());
   EXPECT_EQ(s.kind, alone->kind());
   EXPECT_DOUBLE_EQ(s.success_rate, ScoreTrials(s.scenario, s.kind, s.seed, in_order).success_rate);
@@ -75,11 +78,31 @@ TEST(DetectionExperimentTest, AGridPointChangesTheTemplateAndABadNameIsAnError) 
   // 0.5 m was not enough, since three merged fronts of a large cabinet measure 0.5-0.56 m.
   std::unique_ptr<Experiment> narrow = drawer.At({{"front.size.width[1]", 0.1}});
   std::ostringstream log;
-  EXPECT_EQ(narrow->Run(log).success_rate, 0.0) << log.str();
+  EXPECT_EQ(narrow->Run(log).score.success_rate, 0.0) << log.str();
   EXPECT_EQ(narrow->trials(), 2);
   // The same trials with the shipped template find the drawer: the grid point is what failed them.
   std::ostringstream shipped_log;
-  EXPECT_GT(drawer.At({})->Run(shipped_log).success_rate, 0.0) << shipped_log.str();
+  EXPECT_GT(drawer.At({})->Run(shipped_log).score.success_rate, 0.0) << shipped_log.str();
+}
+
+// Only the simulation's failure is a trial's error; any other exception is a bug that stops the run,
+// naming the trial and its seed.
+TEST(DetectionExperimentTest, OnlyASimulationErrorEndsATrialAsAnError) {
+  DetectionScenario d = LoadDetectionScenario("drawer_detection");
+  d.trials = 2;
+  d.width = 160;
+  d.height = 120;
+  DetectionExperiment unstable(d);
+  unstable.set_after_place([](TargetScene&) { throw sim::SimulationError("qpos[3] = nan"); });
+  std::ostringstream log;
+  const Scorecard s = unstable.Run(log).score;
+  EXPECT_EQ(s.trial_errors, 2);
+  EXPECT_EQ(unstable.RunDetectionTrial(1).error, "qpos[3] = nan");
+  DetectionExperiment buggy(d);
+  buggy.set_after_place([](TargetScene&) { throw std::logic_error("index out of range"); });
+  EXPECT_THAT(testing::ErrorOf([&] { buggy.RunTrial(1); }),
+              ::testing::HasSubstr("drawer_detection: trial 1 (seed " + std::to_string(DerivedSeed(d.seed, 1)) +
+                                   "): index out of range"));
 }
 
 class GreenBoxExperimentTest : public ::testing::Test {
