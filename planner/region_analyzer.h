@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "detector/fusion/fusion_detector.h"
+#include "detector/fusion/evidence.h"
 #include "planner/region.h"
 
 namespace seeksim::planner {

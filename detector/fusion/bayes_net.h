@@ -28,13 +28,10 @@
 #include <string>
 #include <utility>
 
+#include "detector/fusion/evidence.h"
 #include "detector/fusion/levels.h"
 
 namespace seeksim::detector::fusion {
-
-enum class Sensor { kColour = 0, kShape = 1, kTexture = 2 };
-inline constexpr int kNumSensors = 3;
-inline constexpr std::array<const char*, kNumSensors> kSensorNames = {"colour", "shape", "texture"};
 
 struct Observation {
   std::array<Level, kNumSensors> levels{};
@@ -45,19 +42,6 @@ struct Observation {
   bool partial = false;  // the view V
 };
 
-// What one observation says about presence before any prior: p(observation | O)
-// for O = present and absent. Default: no information.
-struct Evidence {
-  double given_present = 1, given_absent = 1;
-  // Equation 5 with prior p(O = present); the prior itself when both likelihoods are 0.
-  double Posterior(double prior) const;
-  // Independent observations' evidence together (the naive Bayes product, as over several views).
-  Evidence& operator*=(const Evidence& other) {
-    given_present *= other.given_present;
-    given_absent *= other.given_absent;
-    return *this;
-  }
-};
 
 class BayesNet {
  public:

@@ -62,7 +62,7 @@ FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, 
   SEEKSIM_THROW_UNLESS(X_BC.matrix().allFinite(), "FusionDetector: camera pose has non-finite entries");
   const auto t0 = Clock::now();
   Prepared p;
-  p.frame = &frame;
+  p.frame = frame;
   p.X_BC = X_BC;
   // Distance from the camera to the box top, along the optical axis, for a box on the floor.
   const double axis_down = -X_BC.linear().col(2).z();
@@ -142,7 +142,7 @@ void FusionDetector::Read(Prepared& p, Candidate& c, Sensor sensor) const {
   const int s = static_cast<int>(sensor);
   if (c.read[s]) return;
   const auto t0 = Clock::now();
-  const sim::SensorFrame& frame = *p.frame;
+  const sim::SensorFrame& frame = p.frame;
   if (sensor == Sensor::kShape) {
     if (!p.keypoints) p.keypoints = shape_.Prepare(p.grey);
     c.shape = shape_.Score(*p.keypoints, c.mask, c.bounds, c.view.outline, c.silhouette, c.face_area_px, frame.rgb.size(),
@@ -253,7 +253,7 @@ FusionDetector::Judgement FusionDetector::ReadRegion(Prepared& p, const ImageReg
     const double ratio = untrained ? 1 : Ratio(Likelihoods(s));
     const bool better = !j.candidate || ratio > best_ratio ||
                         (ratio == best_ratio && s.shape + s.texture > j.scores.shape + j.scores.texture);
-    if (better) j.candidate = c, j.scores = s, best_ratio = ratio;
+    if (better) j.candidate = static_cast<size_t>(c - p.candidates.data()), j.scores = s, best_ratio = ratio;
   }
   if (!untrained) j.evidence = Likelihoods(j.scores);  // untrained, the evidence says nothing
   for (const Candidate* c : standing) {
@@ -267,7 +267,10 @@ Evidence FusionDetector::Complete(std::vector<View>& views, const Settle& settle
   const bool untrained = model_.cpt.empty();
   const bool may_settle = !untrained && !settle.never();
   const SensorSequence& order = may_settle ? model_.sensor_order.sensors : kFileOrder;
-  const auto scores = [&](const View& v) { return CandidateScores(*v.prepared, v.judged.region_colour, *v.judged.candidate); };
+  const auto candidate = [](View& v) -> Candidate& { return v.prepared.candidates[*v.judged.candidate]; };
+  const auto scores = [&](const View& v) {
+    return CandidateScores(v.prepared, v.judged.region_colour, v.prepared.candidates[*v.judged.candidate]);
+  };
   for (int k = 0; k <= kNumSensors; ++k) {
     if (may_settle) {
       // How far the product could still move: each view's bounds given its pending sensors.
@@ -280,7 +283,7 @@ Evidence FusionDetector::Complete(std::vector<View>& views, const Settle& settle
           continue;
         }
         std::array<bool, kNumSensors> unread;
-        for (int s = 0; s < kNumSensors; ++s) pending |= unread[s] = !v.judged.candidate->read[s];
+        for (int s = 0; s < kNumSensors; ++s) pending |= unread[s] = !v.prepared.candidates[*v.judged.candidate].read[s];
         const auto bounds = model_.cpt.EvidenceBounds(Discretize(scores(v)), unread);
         product.first *= bounds.first;
         product.second *= bounds.second;
@@ -293,7 +296,7 @@ Evidence FusionDetector::Complete(std::vector<View>& views, const Settle& settle
     }
     if (k == kNumSensors) break;
     for (View& v : views) {
-      if (v.judged.candidate) Read(*v.prepared, *v.judged.candidate, order[k]);
+      if (v.judged.candidate) Read(v.prepared, candidate(v), order[k]);
     }
   }
   Evidence e;
@@ -325,7 +328,7 @@ double FusionDetector::Posterior(const SensorScores& s, double prior) const {
 }
 
 std::optional<BoxEstimate> FusionDetector::FromDepth(const Prepared& p, const Candidate& c) const {
-  const sim::SensorFrame& frame = *p.frame;
+  const sim::SensorFrame& frame = p.frame;
   if (frame.depth.empty()) return std::nullopt;
   std::vector<Eigen::Vector3d> points_B;
   for (int r = 0; r < c.mask.rows; ++r) {
@@ -358,7 +361,7 @@ std::optional<BoxEstimate> FusionDetector::FromDepth(const Prepared& p, const Ca
 std::optional<BoxEstimate> FusionDetector::Localize(Prepared& p, const ImageRegion& region) const {
   const Judgement j = Judge(p, region);
   if (!j.candidate) return std::nullopt;
-  return Locate(p, *j.candidate);
+  return Locate(p, p.candidates[*j.candidate]);
 }
 
 std::optional<BoxEstimate> FusionDetector::Locate(const Prepared& p, const Candidate& c) const {

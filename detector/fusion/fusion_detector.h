@@ -29,6 +29,7 @@
 #include "detector/fusion/box_pose_fit.h"
 #include "detector/fusion/fusion_model.h"
 #include "detector/fusion/colour_sensor.h"
+#include "detector/fusion/evidence.h"
 #include "detector/fusion/image_region.h"
 #include "detector/fusion/levels.h"
 #include "detector/fusion/sensor_order.h"
@@ -37,42 +38,6 @@
 #include "sim/rgbd_frame.h"
 
 namespace seeksim::detector::fusion {
-
-struct SensorScores {
-  double colour = 0, shape = 0, texture = 0;
-  // Whether the shape sensor read the candidate: false where the look was settled without it
-  // (shape is then 0 and the network leaves the sensor out).
-  bool shape_read = true;
-  // Whether the texture sensor read the print: false where too little of the candidate's face shows
-  // to judge it (texture is then 0 and the network leaves the sensor out).
-  bool texture_read = true;
-  // How much of the candidate's fitted silhouette its blob fills (1 without a candidate): below the
-  // network's partial-view cut the view is judged by the partial-view tables (bayes_net.h).
-  double visible = 1;
-  // One sensor's score, in kSensorNames' order; none where the sensor read nothing.
-  std::optional<double> reading(int sensor) const {
-    if (sensor == static_cast<int>(Sensor::kTexture)) return texture_read ? std::optional<double>(texture) : std::nullopt;
-    if (sensor == static_cast<int>(Sensor::kShape)) return shape_read ? std::optional<double>(shape) : std::nullopt;
-    return colour;
-  }
-};
-
-inline std::array<Eigen::Vector3d, 8> ZeroCorners() {
-  std::array<Eigen::Vector3d, 8> corners;
-  corners.fill(Eigen::Vector3d::Zero());
-  return corners;
-}
-
-struct BoxEstimate {
-  Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();
-  double yaw = 0;                          // rad, of the long side about z
-  std::array<Eigen::Vector3d, 8> corners_B = ZeroCorners();
-  double triangle_distance = 0;            // m, Algorithm 3 (length * F / pixels)
-  bool from_depth = false;
-  int pixels = 0;
-  double fit_rms_px = 0;                   // the silhouette fit's residual
-  std::vector<BoxObservation> views;       // what the estimate was fitted to (refinement adds to them)
-};
 
 // One blob of the snapshot that could be the box, with what the sensors made of it.
 struct Candidate {
@@ -105,7 +70,7 @@ class FusionDetector {
   explicit FusionDetector(FusionModel model);
 
   struct Prepared {
-    const sim::SensorFrame* frame = nullptr;
+    sim::SensorFrame frame;      // the snapshot (its images shared with the caller's, not copied)
     Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
     double distance = 0;         // camera to box top along the view, m
     double expected_area = 0;    // box top face in pixels at that distance
@@ -116,8 +81,7 @@ class FusionDetector {
     std::vector<Candidate> candidates;
   };
   // Once per snapshot: the colour sensor's reading. X_BC is the camera pose the arm reports,
-  // X_BC_sigma the arm's stated accuracy (it weights the view in a fit over several); the frame must
-  // outlive the result.
+  // X_BC_sigma the arm's stated accuracy (it weights the view in a fit over several).
   Prepared Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC, const PoseUncertainty& X_BC_sigma = {}) const;
   // One sensor's reading of a candidate of `prepared`, unless it has one; timed into candidate.seconds.
   void Read(Prepared& prepared, Candidate& candidate, Sensor sensor) const;
@@ -130,7 +94,7 @@ class FusionDetector {
   struct Judgement {
     SensorScores scores;
     Evidence evidence;
-    Candidate* candidate = nullptr;
+    std::optional<size_t> candidate;  // its index in the Prepared's candidates
     Settled settled = Settled::kOpen;
     std::array<double, kNumSensors> seconds{};
     double region_colour = 0;  // the colour that fills the region, whatever stands in it
@@ -145,7 +109,7 @@ class FusionDetector {
   Judgement Choose(Prepared& prepared, const ImageRegion& region) const;
   // One of several views of the same place (an approach's): its snapshot and what Choose made of it.
   struct View {
-    Prepared* prepared = nullptr;
+    Prepared prepared;
     Judgement judged;
   };
   // The views' evidence together (the product). Their candidates' sensors are read in the model's

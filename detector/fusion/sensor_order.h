@@ -24,16 +24,6 @@
 
 namespace seeksim::detector::fusion {
 
-// What a look decides: with the region's prior, a posterior below `below` (and below `at_or_above`)
-// or at or above `at_or_above` settles it. The default never settles (every sensor is read).
-struct Settle {
-  double prior = 0.5;
-  double below = 0;
-  double at_or_above = 2;
-  bool never() const { return below <= 0 && at_or_above > 1; }
-  void Validate() const;
-};
-
 enum class Settled { kOpen, kBelow, kAtOrAbove };
 // Where the posteriors of the bounds (low, high) put a look under `settle`.
 Settled SettledBy(const std::pair<Evidence, Evidence>& bounds, const Settle& settle);

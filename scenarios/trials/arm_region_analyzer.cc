@@ -139,7 +139,7 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const detector
     const auto judged = detector_->Judge(*look->prepared, roi, options_.ordered_sensors ? settle : detector::fusion::Settle{});
     a.scores = judged.scores;
     a.evidence = judged.evidence;
-    if (judged.candidate) a.location = detector_->Locate(*look->prepared, *judged.candidate);
+    if (judged.candidate) a.location = detector_->Locate(*look->prepared, look->prepared->candidates[*judged.candidate]);
     settled_early_ += judged.settled != detector::fusion::Settled::kOpen;
     detection_s_ += sim::SecondsSince(t0);
   } catch (const sim::InjectedFault& e) {
@@ -181,8 +181,7 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
   // view together (least squares over all of them). A view reads only what choosing its candidate
   // needs (the colour fit is the pose); with the sensor order, the views' other sensors are read at
   // the end, in order across every view, until the search's verdict on their product is settled.
-  std::vector<std::unique_ptr<Look>> looks;  // the views' snapshots, kept until their sensors are read
-  std::vector<detector::fusion::FusionDetector::View> views;
+  std::vector<detector::fusion::FusionDetector::View> views;  // each owns its snapshot until its sensors are read
   std::vector<detector::fusion::BoxObservation> seen_on_approach;
   for (size_t i = 0; i < approach.size(); ++i) {
     if (r.snapshots >= max_snapshots) break;
@@ -204,13 +203,13 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
       look->prepared = Prepare(shot);
       const detector::fusion::ImageRegion roi = RegionRoi(near, floor_z_, shot.frame.intrinsics, shot.X_BC_reported);
       auto judged = options_.ordered_sensors ? detector_->Choose(*look->prepared, roi) : detector_->Judge(*look->prepared, roi);
-      const auto seen = judged.candidate ? detector_->Locate(*look->prepared, *judged.candidate) : std::nullopt;
+      const auto seen =
+          judged.candidate ? detector_->Locate(*look->prepared, look->prepared->candidates[*judged.candidate]) : std::nullopt;
       if (seen) {
         seen_on_approach.insert(seen_on_approach.end(), seen->views.begin(), seen->views.end());
         r.estimate = detector_->Refit(estimate, seen_on_approach);
       }
-      views.push_back({&*look->prepared, std::move(judged)});
-      looks.push_back(std::move(look));
+      views.push_back({std::move(*look->prepared), std::move(judged)});
       detection_s_ += sim::SecondsSince(t0);
     } catch (const sim::InjectedFault&) {
       continue;  // a failed refinement view leaves the estimate and the evidence as they were

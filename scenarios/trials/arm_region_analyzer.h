@@ -80,7 +80,7 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
   ViewOptions options_;
   std::mt19937_64 rng_;
   int snapshots_ = 0;
-  // The latest look's snapshot, prepared (its frame outlives the preparation that points into it).
+  // The latest look's snapshot and its preparation (which shares the snapshot's images).
   struct Look {
     Shot shot;
     std::optional<detector::fusion::FusionDetector::Prepared> prepared;

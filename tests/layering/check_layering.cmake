@@ -1,5 +1,6 @@
 # The rooms stack one way: a source file may include headers of its own room and of the rooms below
-# it, never of a room above. Run as `cmake -DSOURCE_DIR=... -P check_layering.cmake`; it lists every
+# it, never of a room above; so may a test of the room (tests/ROOM/), which links only the room's
+# library and those below it. Run as `cmake -DSOURCE_DIR=... -P check_layering.cmake`; it lists every
 # include that runs the wrong way and fails if there is one. The link order of the CMake libraries
 # catches back-edges to compiled code; this also catches header-only ones.
 set(ROOMS sim detector planner scenarios/experiments scenarios/setup scenarios/datasets scenarios/training
@@ -8,7 +9,8 @@ list(LENGTH ROOMS room_count)
 set(violations 0)
 set(index 0)
 foreach(room IN LISTS ROOMS)
-  file(GLOB_RECURSE sources "${SOURCE_DIR}/${room}/*.h" "${SOURCE_DIR}/${room}/*.cc")
+  file(GLOB_RECURSE sources "${SOURCE_DIR}/${room}/*.h" "${SOURCE_DIR}/${room}/*.cc"
+       "${SOURCE_DIR}/tests/${room}/*.h" "${SOURCE_DIR}/tests/${room}/*.cc")
   math(EXPR above "${index} + 1")
   while(above LESS room_count)
     list(GET ROOMS ${above} higher)

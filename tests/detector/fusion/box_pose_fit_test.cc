@@ -9,13 +9,21 @@
 #include <random>
 #include <tuple>
 
-#include "planner/region.h"
 #include "sim/check.h"
 
 namespace seeksim::detector::fusion {
 namespace {
 
 const BoxDimensions kBox;
+
+// The optical frame `height` above (x, y) on the floor, looking straight down (image right = world -y,
+// image down = world -x), as the ST12's hand camera looks at a region.
+Eigen::Isometry3d LookDownPose(const Eigen::Vector2d& centre, double height) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(centre.x(), centre.y(), height);
+  X.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+  return X;
+}
 
 sim::CameraIntrinsics Camera() { return sim::CameraIntrinsics::FromFovy(45 * M_PI / 180, 640, 480); }
 
@@ -52,7 +60,7 @@ TEST(BoxPoseFitTest, SignedDistanceIsPositiveInsideAndZeroOnTheBoundary) {
 
 TEST(BoxPoseFitTest, TriangleSimilarityGivesTheDistanceFromTheApparentLength) {
   const BoxPose truth{Eigen::Vector3d(0.30, 0.05, 0.025), 0.0};
-  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, 0.05}, 0.55, 0.0);
+  const Eigen::Isometry3d X_BC = LookDownPose({0.30, 0.05}, 0.55);
   const BoxPose guess = TriangleSimilarityPose(View(truth, X_BC), kBox, Camera().fx);
   // Within a few percent of the distance: the blob's long side includes a sliver of side face.
   EXPECT_LT((guess.centre_B - truth.centre_B).norm(), 0.03);
@@ -61,7 +69,7 @@ TEST(BoxPoseFitTest, TriangleSimilarityGivesTheDistanceFromTheApparentLength) {
 
 TEST(BoxPoseFitTest, OneViewFitsThePoseInThreeDimensionsWithinAMillimetre) {
   for (const BoxPose& truth : {BoxPose{Eigen::Vector3d(0.32, -0.12, 0.025), 0.5}, BoxPose{Eigen::Vector3d(0.25, 0.10, 0.025), -1.2}}) {
-    const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, -0.05}, 0.45, 0.0);
+    const Eigen::Isometry3d X_BC = LookDownPose({0.30, -0.05}, 0.45);
     const BoxObservation view = View(truth, X_BC);
     BoxPose start = TriangleSimilarityPose(view, kBox, Camera().fx);
     const BoxFit fit = FitBoxPose({view}, kBox, start);
@@ -76,7 +84,7 @@ TEST(BoxPoseFitTest, AllViewsTogetherPinTheDistanceThatOneFarViewLeavesLoose) {
   const BoxPose truth{Eigen::Vector3d(0.28, 0.20, 0.025), 0.3};
   std::vector<BoxObservation> views;
   for (const auto& [x, y, h] : {std::tuple{0.10, 0.25, 0.85}, std::tuple{0.28, 0.20, 0.35}, std::tuple{0.30, 0.18, 0.25}}) {
-    views.push_back(View(truth, planner::LookDownPose({x, y}, h, 0.0)));
+    views.push_back(View(truth, LookDownPose({x, y}, h)));
   }
   const BoxPose start{truth.centre_B + Eigen::Vector3d(0.02, -0.015, 0.03), truth.yaw + 0.1};
   const BoxFit far = FitBoxPose({views.front()}, kBox, start);
@@ -88,7 +96,7 @@ TEST(BoxPoseFitTest, AllViewsTogetherPinTheDistanceThatOneFarViewLeavesLoose) {
 
 TEST(BoxPoseFitTest, AHiddenCornerIsTrimmedAway) {
   const BoxPose truth{Eigen::Vector3d(0.30, 0.0, 0.025), 0.2};
-  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, 0.0}, 0.40, 0.0);
+  const Eigen::Isometry3d X_BC = LookDownPose({0.30, 0.0}, 0.40);
   const BoxObservation whole = View(truth, X_BC);
   const cv::Rect box = OutlineBounds(whole);
   const BoxObservation part = View(truth, X_BC, cv::Rect(box.x, box.y, box.width / 3, box.height / 3));
@@ -101,7 +109,7 @@ TEST(BoxPoseFitTest, TheFloorPriorFitsAHalfHiddenFarBoxWhereItCanStand) {
   // Seen from 0.85 m with half its blob hidden (under a bench), the outline alone leaves the distance
   // loose; knowing the box stands on the floor pins it.
   const BoxPose truth{Eigen::Vector3d(0.22, 0.08, 0.025), 0.7};
-  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.30, 0.0}, 0.85, 0.0);
+  const Eigen::Isometry3d X_BC = LookDownPose({0.30, 0.0}, 0.85);
   const cv::Rect box = OutlineBounds(View(truth, X_BC));
   const BoxObservation half = View(truth, X_BC, cv::Rect(box.x, box.y, box.width / 2, box.height + 1));
   const BoxPose start = TriangleSimilarityPose(half, kBox, Camera().fx);
@@ -124,7 +132,7 @@ TEST(BoxPoseFitTest, AnOccludersEdgeAcrossTheBlobDoesNotPullTheFit) {
   // visible part (the trim then keeps the wrong points); counted robustly inside, the cut barely
   // pulls and the fit finds the box the visible edges bound.
   const BoxPose truth{Eigen::Vector3d(0.36, -0.02, 0.025), 0.65};
-  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.38, -0.10}, 0.85, 0.0);
+  const Eigen::Isometry3d X_BC = LookDownPose({0.38, -0.10}, 0.85);
   const cv::Rect box = OutlineBounds(View(truth, X_BC));
   const BoxObservation cut = View(truth, X_BC, cv::Rect(box.x, box.y, box.width * 2 / 5, box.height + 1));
   const BoxPose start = TriangleSimilarityPose(cut, kBox, Camera().fx);
@@ -146,7 +154,7 @@ TEST(BoxPoseFitTest, ABoxShowingOneEndIsFittedUnderItsOccluderFromSeveralStarts)
   // side runs either way. Where the box lies along the image's axes the visible part is a rectangle
   // that a box the other way round, cut on two sides, explains as well: one view cannot tell them
   // apart (the approach's other views do), so not every yaw is asked of it.
-  const Eigen::Isometry3d X_BC = planner::LookDownPose({0.38, -0.10}, 0.85, 0.0);
+  const Eigen::Isometry3d X_BC = LookDownPose({0.38, -0.10}, 0.85);
   BoxFitOptions multi;
   multi.floor_z = 0.0;
   BoxFitOptions single = multi;
@@ -180,7 +188,7 @@ double ApproachMedianError(int n, bool stated, int draws) {
     std::vector<BoxObservation> views;
     for (int i = 0; i < n; ++i) {
       const auto& [x, y, h] = looks[i];
-      const Eigen::Isometry3d X_true = planner::LookDownPose({x, y}, h, 0.0);
+      const Eigen::Isometry3d X_true = LookDownPose({x, y}, h);
       BoxObservation v = View(truth, X_true);
       v.X_BC.translation() += sigma_m * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
       const Eigen::Vector3d turn = sigma_rad * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
@@ -210,7 +218,7 @@ TEST(BoxPoseFitTest, ViewsWeightedByTheArmsStatedAccuracyAverageItsPoseErrorOut)
   EXPECT_LT(three, two);
   // One view: the weight scales every point alike and the fit is the same.
   const BoxPose truth{Eigen::Vector3d(0.30, -0.10, 0.025), 0.5};
-  BoxObservation view = View(truth, planner::LookDownPose({0.42, -0.04}, 0.75, 0.0));
+  BoxObservation view = View(truth, LookDownPose({0.42, -0.04}, 0.75));
   BoxFitOptions o;
   o.floor_z = 0.0;
   const BoxPose start = TriangleSimilarityPose(view, kBox, Camera().fx);
