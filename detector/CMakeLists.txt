@@ -31,6 +31,7 @@ seeksim_library(seeksim_detector
     graph/tabletop_objects.cc
     graph/up_direction.cc
     graph/kitchen_perception.cc
+    graph/target_describer.cc
     graph/target_detector.cc
     graph/template_graph.cc
     graph/matcher.cc

@@ -43,44 +43,7 @@ GraphDetections TargetDetector::Detect(const SceneGraph& graph, const std::vecto
   GraphDetections d;
   d.target = target_.target;
   d.match = MatchTemplates(target_, graph, order);
-  if (d.target == "handle_drawer") {
-    d.drawers = DescribeDrawers(target_, graph, d.match);
-    for (const DrawerDetection& x : d.drawers) d.matched_nodes.insert(d.matched_nodes.end(), {x.top, x.front});
-  } else if (d.target == "pointing_hand") {
-    d.pointing = DescribePointing(target_, graph, d.match);
-    for (const PointingDetection& x : d.pointing) d.matched_nodes.insert(d.matched_nodes.end(), {x.arm, x.hand});
-  } else {
-    // Other targets are described by their matched surfaces alone: matches sharing a surface are one object.
-    std::vector<int> group(graph.size(), -1);
-    for (const TemplateMatch& m : d.match.matches) {
-      int into = -1;
-      for (int s : m.scene_nodes) {
-        if (group[s] >= 0 && into < 0) into = group[s];
-      }
-      if (into < 0) {
-        into = static_cast<int>(d.objects.size());
-        d.objects.emplace_back();
-      }
-      for (int s : m.scene_nodes) {
-        if (group[s] >= 0 && group[s] != into) {  // joins two objects: move the other's nodes in
-          const int other = group[s];
-          for (int t : d.objects[other]) group[t] = into;
-          d.objects[into].insert(d.objects[into].end(), d.objects[other].begin(), d.objects[other].end());
-          d.objects[other].clear();
-        }
-        if (group[s] != into) {
-          group[s] = into;
-          d.objects[into].push_back(s);
-        }
-      }
-    }
-    d.objects.erase(std::remove_if(d.objects.begin(), d.objects.end(), [](const std::vector<int>& o) { return o.empty(); }),
-                    d.objects.end());
-    for (std::vector<int>& o : d.objects) std::sort(o.begin(), o.end());
-    for (int s = 0; s < graph.size(); ++s) {
-      if (d.match.candidates[s] != 0) d.matched_nodes.push_back(s);
-    }
-  }
+  FindTargetDescriber(target_.describer).Describe(target_, graph, d);
   std::sort(d.matched_nodes.begin(), d.matched_nodes.end());
   d.matched_nodes.erase(std::unique(d.matched_nodes.begin(), d.matched_nodes.end()), d.matched_nodes.end());
   return d;

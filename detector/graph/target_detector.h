@@ -1,31 +1,17 @@
 #pragma once
 // A seed 000 target detector: a target's template graphs, the constraint
 // checking order it uses (learned and loaded from JSON, or the file order),
-// and what its matches say (drawers: box pose and handle; pointing hands:
-// fingertip and arm direction; any other target, e.g. the microwave: the
-// surfaces that can play one of its template nodes).
+// and what its matches say, by the template file's describer
+// (target_describer.h: drawers' box pose and handle, pointing hands' fingertip
+// and arm direction, or the surfaces of any other target).
 
 #include <string>
 #include <vector>
 
 #include "detector/graph/check_order.h"
-#include "detector/graph/drawer_detection.h"
-#include "detector/graph/pointing_detection.h"
+#include "detector/graph/target_describer.h"
 
 namespace seeksim::detector::graph {
-
-// Detections of one target (the other target's list stays empty).
-struct GraphDetections {
-  std::string target;
-  std::vector<DrawerDetection> drawers;
-  std::vector<PointingDetection> pointing;
-  // Any other target (a microwave, a box): one object per group of template matches that share a
-  // scene node, as its scene nodes (ascending).
-  std::vector<std::vector<int>> objects;
-  std::vector<int> matched_nodes;   // scene nodes in some detection, ascending
-  MatchResult match;                // Algorithm 1's U(s) and check statistics
-  size_t count() const { return drawers.size() + pointing.size() + objects.size(); }
-};
 
 class TargetDetector {
  public:

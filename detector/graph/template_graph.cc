@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "detector/graph/target_describer.h"
 #include "sim/check.h"
 #include "sim/files.h"
 #include "sim/yaml_fields.h"
@@ -80,8 +81,26 @@ TargetTemplates TargetTemplates::Parse(const std::string& text, const std::strin
   }
   TargetTemplates t;
   try {
-    yaml::CheckKeys(root, {"target", "nodes", "edges", "templates"}, source);
+    yaml::CheckKeys(root, {"target", "describer", "placer", "paper", "nodes", "edges", "templates"}, source);
     t.target = yaml::String(root, "target", source);
+    t.describer = yaml::StringOr(root, "describer", t.describer, source);
+    try {
+      FindTargetDescriber(t.describer);
+    } catch (const Error& e) {
+      SEEKSIM_THROW(source << ": field 'describer' = '" << t.describer << "': " << e.what());
+    }
+    t.placer = yaml::StringOr(root, "placer", "", source);
+    if (const YAML::Node p = root["paper"]) {
+      const std::string at = source + ": paper";
+      yaml::CheckKeys(p, {"name", "table3_ms", "table3_greedy_runs"}, at);
+      TargetTemplates::PaperFigures paper;
+      paper.name = yaml::String(p, "name", at);
+      paper.table3_ms = yaml::Numbers(p, "table3_ms", 0, 1e6, at);
+      SEEKSIM_THROW_UNLESS(paper.table3_ms.empty() || paper.table3_ms.size() == 4,
+                           at << ": field 'table3_ms' must be [random, sampling, algorithm2, optimal]");
+      paper.table3_greedy_runs = yaml::IntegerOr(p, "table3_greedy_runs", 0, 0, 1000000, at);
+      t.paper = paper;
+    }
     const YAML::Node nodes = root["nodes"];
     SEEKSIM_THROW_UNLESS(nodes && nodes.IsMap() && nodes.size() > 0, source << ": field 'nodes' must be a non-empty map of node ids");
     for (const auto& kv : nodes) {

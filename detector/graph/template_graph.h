@@ -14,6 +14,7 @@
 // each is named "type(node)" or "type(a,b)" ("#2", "#3" for repeats).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,19 @@ class TargetTemplates {
   static TargetTemplates Parse(const std::string& yaml, const std::string& source);
 
   std::string target;
+  // How a match becomes a detection (target_describer.h): drawer | pointing_hand | surfaces.
+  std::string describer = "surfaces";
+  // How a simulated scene places the target for datasets and trials (scenarios/setup/target_placer.h):
+  // empty, the target's scene file models/targets/TARGET.yaml places it.
+  std::string placer;
+  // The paper's figures for this target, where seed 000 gives them (for comparison only): its name
+  // in Table III and the Random / Sampling / Algorithm 2 / Optimal ms and Algorithm 2's runs.
+  struct PaperFigures {
+    std::string name;
+    std::vector<double> table3_ms;
+    int table3_greedy_runs = 0;
+  };
+  std::optional<PaperFigures> paper;
   std::vector<std::string> node_ids;      // V_T
   std::vector<TemplateConstraint> constraints;  // F
   std::vector<TemplateGraph> templates;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "detector/graph/template_graph.h"
 #include "scenarios/experiments/scene_catalog.h"
 #include "sim/check.h"
 #include "sim/yaml_fields.h"
@@ -54,20 +55,22 @@ TargetSceneFile LoadShippedTargetSceneFile(const std::string& target) {
   return f;
 }
 
-bool IsCodedTarget(const std::string& target) { return target == "handle_drawer" || target == "pointing_hand"; }
+std::string TemplatePlacer(const std::string& target) {
+  return detector::graph::TargetTemplates::Load(detector::graph::ShippedTemplatePath(target)).placer;
+}
 
 std::vector<std::string> TargetSceneNames() {
-  std::vector<std::string> files;
-  const std::filesystem::path dir = ModelsDirectory() + "/targets";
-  if (std::filesystem::is_directory(dir)) {
-    for (const auto& e : std::filesystem::directory_iterator(dir)) {
-      if (e.path().extension() == ".yaml" && !IsCodedTarget(e.path().stem().string())) files.push_back(e.path().stem().string());
+  // The targets placed by code of their own (their templates name a placer), then those with a scene file.
+  std::vector<std::string> coded, files;
+  for (const std::string& t : detector::graph::ShippedTargets()) {
+    if (!TemplatePlacer(t).empty()) {
+      coded.push_back(t);
+    } else if (std::filesystem::is_regular_file(TargetSceneFilePath(t))) {
+      files.push_back(t);
     }
   }
-  std::sort(files.begin(), files.end());
-  std::vector<std::string> names = {"handle_drawer", "pointing_hand"};
-  names.insert(names.end(), files.begin(), files.end());
-  return names;
+  coded.insert(coded.end(), files.begin(), files.end());
+  return coded;
 }
 
 }  // namespace seeksim::scenarios

@@ -37,11 +37,11 @@ TargetSceneFile LoadTargetSceneFile(const std::string& path);
 std::string TargetSceneFilePath(const std::string& target);
 // The shipped target scene file of `target`; throws, listing the targets with a scene, when it has none.
 TargetSceneFile LoadShippedTargetSceneFile(const std::string& target);
-// The targets whose frames setup/target_dataset.h places by code of their own (the drawer cabinet
-// scaled, the pointing forearm articulated): handle_drawer, pointing_hand.
-bool IsCodedTarget(const std::string& target);
+// The placer a shipped target's template names (setup/target_placer.h: placed by code of its own, the
+// drawer cabinet scaled, the pointing forearm articulated); empty where its scene file places it.
+std::string TemplatePlacer(const std::string& target);
 // The targets a TargetScene can place (the CLI's choices for table3 and bench detect, and a detection
-// scenario's): the coded ones, then every target with a shipped target scene file.
+// scenario's): those with a placer of their own, then every target with a shipped target scene file.
 std::vector<std::string> TargetSceneNames();
 
 }  // namespace seeksim::scenarios

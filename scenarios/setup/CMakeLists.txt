@@ -7,4 +7,5 @@ seeksim_library(seeksim_setup
     hand_rig.cc
     hand_trajectory.cc
     target_dataset.cc
+    target_placer.cc
   DEPS seeksim_experiments)

@@ -111,7 +111,11 @@ Table3Row RunTable3(const std::string& target_name, const Table3Options& o, std:
 
   Table3Row row;
   row.target = target_name;
-  row.label = target_name == "handle_drawer" ? "handle_box" : target_name;
+  row.paper = target.paper;
+  row.label = target.paper ? target.paper->name : target_name;
+  const graph::TargetDescriber& describer = graph::FindTargetDescriber(target.describer);
+  row.located_point = describer.located_point();
+  row.locates_handle = describer.locates_handle();
   row.test_frames = static_cast<int>(test.size());
   const graph::LearnedOrder sampling = graph::MakeCheckOrderPolicy("sampling", o.sampling_orders)->Learn(target, train_set, o.seed);
   const graph::LearnedOrder greedy = graph::MakeCheckOrderPolicy("greedy")->Learn(target, train_set, o.seed);
@@ -173,10 +177,13 @@ std::string FormatTable3(const std::vector<Table3Row>& rows) {
                 "Optimal", "paper (R / S / A2 / O)", "test frames");
   os << line;
   for (const Table3Row& r : rows) {
-    const char* paper = r.label == "handle_box" ? "382.6 / 28.0 / 24.6 / 19.3"
-                        : r.label == "pointing_hand" ? "43.2 / 8.1 / 8.8 / 8.1" : "-";
+    std::string paper = "-";
+    if (r.paper && r.paper->table3_ms.size() == 4) {
+      paper.clear();
+      for (double ms : r.paper->table3_ms) paper += (paper.empty() ? "" : " / ") + Fixed(ms, 1);
+    }
     std::snprintf(line, sizeof line, "%-15s %10.3f %10.3f %12.3f %10s   %-28s %d\n", r.label.c_str(), r.random_ms,
-                  r.sampling_ms, r.greedy_ms, Fixed(r.optimal_ms, 3).c_str(), paper, r.test_frames);
+                  r.sampling_ms, r.greedy_ms, Fixed(r.optimal_ms, 3).c_str(), paper.c_str(), r.test_frames);
     os << line;
   }
   os << "\n";
@@ -184,9 +191,9 @@ std::string FormatTable3(const std::vector<Table3Row>& rows) {
                 "random/A2", "random modelled");
   os << line;
   for (const Table3Row& r : rows) {
-    const char* paper_runs = r.label == "handle_box" ? "28" : r.label == "pointing_hand" ? "21" : "-";
+    const std::string paper_runs = r.paper && r.paper->table3_greedy_runs > 0 ? std::to_string(r.paper->table3_greedy_runs) : "-";
     std::snprintf(line, sizeof line, "%-15s %10d %7d (%s) %12d %10s %14.1f %12.3f ms\n", r.label.c_str(), r.sampling_runs,
-                  r.greedy_runs, paper_runs, r.optimal_runs, Fixed(r.greedy_ms / std::max(r.optimal_ms, 1e-9), 3).c_str(),
+                  r.greedy_runs, paper_runs.c_str(), r.optimal_runs, Fixed(r.greedy_ms / std::max(r.optimal_ms, 1e-9), 3).c_str(),
                   r.random_ms / std::max(r.greedy_ms, 1e-9), r.random_modelled_ms);
     os << line;
   }
@@ -205,11 +212,11 @@ std::string FormatTable3(const std::vector<Table3Row>& rows) {
                 "position (mm)", "angle (deg)", "handle (mm)");
   os << line;
   for (const Table3Row& r : rows) {
-    const bool located = r.label == "handle_box" || r.label == "pointing_hand";  // others: surfaces only
+    const bool located = !r.located_point.empty();  // others: surfaces only
     std::snprintf(line, sizeof line, "%-15s %9.3f %7.3f %14s %11s %11s\n", r.label.c_str(), r.precision, r.recall,
                   Fixed(located ? r.position_error_mm_median : NAN, 1).c_str(),
                   Fixed(located ? r.angle_error_deg_median : NAN, 2).c_str(),
-                  Fixed(r.label == "handle_box" ? r.handle_error_mm_median : NAN, 1).c_str());
+                  Fixed(r.locates_handle ? r.handle_error_mm_median : NAN, 1).c_str());
     os << line;
   }
   os << "(medians over true detections; position: drawer top centre or fingertip, angle: front normal or pointing "
@@ -238,14 +245,13 @@ nlohmann::json Table3Json(const std::vector<Table3Row>& rows, const Table3Option
                           {"detect_ms_random", r.detect_ms_random},
                           {"detect_ms_greedy", r.detect_ms_greedy},
                           {"test_frames", r.test_frames}};
-    if (r.label == "handle_box") {
-      row["top_error_mm_median"] = r.position_error_mm_median;
-      row["handle_error_mm_median"] = r.handle_error_mm_median;
-    } else if (r.label == "pointing_hand") {
-      row["fingertip_error_mm_median"] = r.position_error_mm_median;
+    // Keyed by what the target's detections locate: top_error_mm_median, fingertip_error_mm_median.
+    if (!r.located_point.empty()) {
+      row[r.located_point + "_error_mm_median"] = r.position_error_mm_median;
     } else {
       row.erase("angle_error_deg_median");
     }
+    if (r.locates_handle) row["handle_error_mm_median"] = r.handle_error_mm_median;
     j[r.label] = row;
   }
   return j;

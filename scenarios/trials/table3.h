@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,12 @@ struct Table3Options {
 
 struct Table3Row {
   std::string target;      // template name
-  std::string label;       // Table III's row: handle_box, pointing_hand
+  std::string label;       // Table III's row: the paper's name (handle_box), else the template's
+  // What the target's detections locate (its describer): "top", "fingertip", or empty (surfaces alone),
+  // and whether a handle too.
+  std::string located_point;
+  bool locates_handle = false;
+  std::optional<detector::graph::TargetTemplates::PaperFigures> paper;  // the paper's figures, where it has them
   double random_ms = 0, random_modelled_ms = 0, sampling_ms = 0, greedy_ms = 0, optimal_ms = 0;
   int greedy_runs = 0, sampling_runs = 0, optimal_runs = 0;
   double precision = 0, recall = 0;

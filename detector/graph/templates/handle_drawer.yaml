@@ -1,6 +1,9 @@
 # Seed 000 Table I: a drawer with a handle, seen as its top and a front
 # (two nodes). Units: metres and degrees, base frame (z up).
 target: handle_drawer
+describer: drawer          # a match is a drawer: box pose, front normal, handle (target_describer.h)
+placer: drawer_cabinet     # scenes place the Baxter's drawer cabinet (scenarios/setup/target_placer.h)
+paper: {name: handle_box, table3_ms: [382.6, 28.0, 24.6, 19.3], table3_greedy_runs: 28}   # seed 000 Table III
 nodes:
   top:
     constraints:

@@ -3,6 +3,9 @@
 # location cuboid is the space above the kitchen table of baxter_pointing
 # (table top at z = -0.18): no arm lies on the floor or flies at the ceiling.
 target: pointing_hand
+describer: pointing_hand   # a match is a pointing hand: fingertip and arm direction
+placer: hand               # scenes place the scripted hand and arm
+paper: {name: pointing_hand, table3_ms: [43.2, 8.1, 8.8, 8.1], table3_greedy_runs: 21}    # seed 000 Table III
 nodes:
   arm:
     constraints:
