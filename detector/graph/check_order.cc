@@ -290,13 +290,37 @@ class OptimalOrder final : public CheckOrderPolicy {
 
 }  // namespace
 
+namespace {
+
+// Every check-order policy, registered once: its name and how it is made (`samples` is the sampling
+// policy's; the others ignore it).
+using PolicyFactory = std::unique_ptr<CheckOrderPolicy> (*)(int samples);
+const std::vector<std::pair<std::string, PolicyFactory>>& Policies() {
+  static const std::vector<std::pair<std::string, PolicyFactory>> policies = {
+      {"random", [](int) -> std::unique_ptr<CheckOrderPolicy> { return std::make_unique<RandomOrder>(); }},
+      {"sampling", [](int samples) -> std::unique_ptr<CheckOrderPolicy> { return std::make_unique<SamplingOrder>(samples); }},
+      {"greedy", [](int) -> std::unique_ptr<CheckOrderPolicy> { return std::make_unique<GreedyOrder>(); }},
+      {"optimal", [](int) -> std::unique_ptr<CheckOrderPolicy> { return std::make_unique<OptimalOrder>(); }},
+  };
+  return policies;
+}
+
+}  // namespace
+
+std::vector<std::string> CheckOrderPolicyNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, make] : Policies()) names.push_back(name);
+  return names;
+}
+
 std::unique_ptr<CheckOrderPolicy> MakeCheckOrderPolicy(const std::string& name, int samples) {
   SEEKSIM_THROW_UNLESS(samples >= 1, "sampling policy: samples = " << samples << " must be >= 1");
-  if (name == "random") return std::make_unique<RandomOrder>();
-  if (name == "sampling") return std::make_unique<SamplingOrder>(samples);
-  if (name == "greedy") return std::make_unique<GreedyOrder>();
-  if (name == "optimal") return std::make_unique<OptimalOrder>();
-  SEEKSIM_THROW("check-order policy '" << name << "' is not known (random, sampling, greedy, optimal)");
+  std::string known;
+  for (const auto& [n, make] : Policies()) {
+    if (n == name) return make(samples);
+    known += (known.empty() ? "" : ", ") + n;
+  }
+  SEEKSIM_THROW("check-order policy '" << name << "' is not known (" << known << ")");
 }
 
 void SaveOrder(const LearnedOrder& o, const TargetTemplates& t, const std::string& path, const nlohmann::json& provenance) {

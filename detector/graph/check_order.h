@@ -75,8 +75,11 @@ class CheckOrderPolicy {
 // The most constraints "optimal" enumerates every permutation of (9! replays); a target with more has none.
 constexpr size_t kOptimalMaxConstraints = 9;
 
-// "random", "sampling" (samples = 300), "greedy", "optimal".
+// A registered policy by name: "random", "sampling" (samples = 300), "greedy", "optimal"; throws
+// listing them on any other.
 std::unique_ptr<CheckOrderPolicy> MakeCheckOrderPolicy(const std::string& name, int samples = 300);
+// The registered policies' names, in order (random, sampling, greedy, optimal).
+std::vector<std::string> CheckOrderPolicyNames();
 
 // Orders on disk: {"schema_version", "target", "policy", "seed", "runs", "order": [constraint names]}.
 // `provenance` (what the order was learned from: dataset, seed, revision), when given, is stored under

@@ -1,6 +1,7 @@
 #pragma once
 // `seeksim bench search`: the green-box search goals, measured against the
-// lawnmower baseline on the same seeded trials in the same run.
+// lawnmower baseline on the same seeded trials in the same run, beside every
+// other registered search policy.
 
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -11,11 +12,13 @@
 namespace seeksim::scenarios {
 
 struct SearchBenchmarkResult {
-  GreenBoxSummary best_first, lawnmower;
+  // Every registered search policy (planner::SearchPolicyNames(): best-first first) on the same trials.
+  std::vector<std::pair<std::string, GreenBoxSummary>> policies;
+  const GreenBoxSummary& of(const std::string& policy) const;
   double snapshot_ratio = 0;  // mean snapshots, best-first / lawnmower, present trials
 };
 
-// Runs `options` with best-first and again with the lawnmower.
+// Runs `options` with every registered search policy, each on the same seeded trials.
 SearchBenchmarkResult RunSearchBenchmark(GreenBoxTrialOptions options, std::ostream& progress);
 std::string FormatSearchBenchmark(const SearchBenchmarkResult& r);
 nlohmann::json SearchBenchmarkJson(const SearchBenchmarkResult& r, const GreenBoxTrialOptions& options);

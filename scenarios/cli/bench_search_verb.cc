@@ -22,7 +22,7 @@ struct SearchArgs {
 
 Verb AddBenchSearchVerb(CLI::App& parent) {
   auto a = std::make_shared<SearchArgs>();
-  CLI::App* c = parent.add_subcommand("search", "green-box search goals against the lawnmower baseline");
+  CLI::App* c = parent.add_subcommand("search", "green-box search goals against the lawnmower baseline, beside every search policy");
   c->add_option("--scenario", a->scenario, "a green_box scenario (shipped name or YAML file)");
   c->add_option("--trials", a->trials)->check(CLI::Range(1, 100000));
   c->add_option("--seed", a->seed);
@@ -38,7 +38,7 @@ Verb AddBenchSearchVerb(CLI::App& parent) {
             std::ostringstream quiet;
             const SearchBenchmarkResult r = RunSearchBenchmark(o, quiet);
             std::cout << "green-box search on " << o.scenario << ", " << o.trials << " seeded trials (seed " << o.seed
-                      << ", absent rate " << o.absent_rate << "), both policies on the same trials\n";
+                      << ", absent rate " << o.absent_rate << "), every search policy on the same trials\n";
             nlohmann::json j = SearchBenchmarkJson(r, o);
             j["git_revision"] = kGitRevision;
             PrintAndWrite(FormatSearchBenchmark(r), j, a->json, std::cout);

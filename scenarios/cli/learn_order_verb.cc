@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "detector/graph/check_order.h"
 #include "scenarios/cli/verb.h"
 #include "scenarios/experiments/build_info.h"
 #include "scenarios/training/dataset_training.h"
@@ -37,8 +38,8 @@ Verb AddLearnOrderVerb(CLI::App& parent) {
   c->add_option("--dataset", a->train, "training dataset (seeksim generate of a detection scenario)")->required();
   c->add_option("--test", a->test, "a second dataset to replay the order on");
   c->add_option("--target", a->target, "handle_drawer | pointing_hand | template YAML");
-  c->add_option("--policy", a->policy, "greedy (Algorithm 2) | sampling | optimal | random")
-      ->check(CLI::IsMember({"greedy", "sampling", "optimal", "random"}));
+  c->add_option("--policy", a->policy, "a check-order policy (greedy: Algorithm 2)")
+      ->check(CLI::IsMember(detector::graph::CheckOrderPolicyNames()));
   c->add_option("--out", a->out, "order JSON (with its provenance)")->required();
   AddJsonOption(*c, a->json);
   return {c, [a] {

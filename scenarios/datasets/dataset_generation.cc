@@ -31,8 +31,9 @@ ojson Request(const GenerateOptions& o, const ScenarioFile& f, std::uint64_t see
   r["git_revision"] = kGitRevision;
   r["scenario"] = f.name;
   r["scenario_kind"] = f.kind;
-  // A detection dataset says whose detector it trains, so that learn-order can refuse another target's.
-  if (f.kind == "detection" && f.root["target"] && f.root["target"].IsScalar()) r["target"] = f.root["target"].Scalar();
+  // A dataset of a scenario with a target says whose detector it trains, so that learn-order can
+  // refuse another target's.
+  if (f.root["target"] && f.root["target"].IsScalar()) r["target"] = f.root["target"].Scalar();
   r["scenario_fnv1a"] = FileHash(f.file);
   r["seed"] = seed;
   r["frames"] = o.frames;

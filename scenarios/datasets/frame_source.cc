@@ -121,19 +121,41 @@ class DetectionSource final : public FrameSource {
 
 }  // namespace
 
+const std::vector<DatasetKind>& DatasetKinds() {
+  static const std::vector<DatasetKind> kinds = {
+      {"green_box", DatasetUse::kCpts,
+       [](const ScenarioFile& f, int width, int height) -> std::unique_ptr<FrameSource> {
+         GreenBoxTrialOptions o = GreenBoxScenarioFromYaml(f.root, f.file);
+         o.scenario = f.name;
+         return std::make_unique<GreenBoxSource>(std::move(o), width, height);
+       }},
+      {"detection", DatasetUse::kCheckOrders,
+       [](const ScenarioFile& f, int width, int height) -> std::unique_ptr<FrameSource> {
+         DetectionScenario s = DetectionScenarioFromYaml(f.root, f.file);
+         s.name = f.name;
+         return std::make_unique<DetectionSource>(std::move(s), width, height);
+       }},
+  };
+  return kinds;
+}
+
+const DatasetKind* DatasetKindNamed(const std::string& kind) {
+  for (const DatasetKind& k : DatasetKinds()) {
+    if (k.kind == kind) return &k;
+  }
+  return nullptr;
+}
+
+const DatasetKind& FindDatasetKind(const std::string& kind, const std::string& where) {
+  if (const DatasetKind* k = DatasetKindNamed(kind)) return *k;
+  std::string known;
+  for (const DatasetKind& k : DatasetKinds()) known += (known.empty() ? "" : " and ") + k.kind;
+  SEEKSIM_THROW(where << ": datasets are generated from " << known << " scenarios, not kind '" << kind << "'");
+}
+
 std::unique_ptr<FrameSource> MakeFrameSource(const ScenarioFile& f, int width, int height) {
   SEEKSIM_THROW_UNLESS(width >= 0 && height >= 0, "frame source: width/height must be >= 0");
-  if (f.kind == "green_box") {
-    GreenBoxTrialOptions o = GreenBoxScenarioFromYaml(f.root, f.file);
-    o.scenario = f.name;
-    return std::make_unique<GreenBoxSource>(std::move(o), width, height);
-  }
-  if (f.kind == "detection") {
-    DetectionScenario s = DetectionScenarioFromYaml(f.root, f.file);
-    s.name = f.name;
-    return std::make_unique<DetectionSource>(std::move(s), width, height);
-  }
-  SEEKSIM_THROW(f.file << ": datasets are generated from green_box and detection scenarios, not kind '" << f.kind << "'");
+  return FindDatasetKind(f.kind, f.file).make(f, width, height);
 }
 
 }  // namespace seeksim::scenarios

@@ -44,7 +44,23 @@ class FrameSource {
   std::unique_ptr<BopAnnotator> annotator_;  // made by the constructor of each source from its world as loaded
 };
 
-// A source for a green_box or detection scenario; width/height > 0 override the scenario's.
+// What a kind's datasets train: the green-box detector's CPTs (train-cpt, tune --dataset) or a
+// target's check order (learn-order).
+enum class DatasetUse { kCpts, kCheckOrders };
+// A scenario kind datasets are generated from, registered once: its use and its frame source.
+struct DatasetKind {
+  std::string kind;
+  DatasetUse use;
+  std::unique_ptr<FrameSource> (*make)(const ScenarioFile& scenario, int width, int height);
+};
+// The kinds: green_box, detection.
+const std::vector<DatasetKind>& DatasetKinds();
+// The kind of that name, or null.
+const DatasetKind* DatasetKindNamed(const std::string& kind);
+// The kind of that name; throws naming `where` and the kinds.
+const DatasetKind& FindDatasetKind(const std::string& kind, const std::string& where);
+
+// A source for a scenario of a dataset kind; width/height > 0 override the scenario's.
 std::unique_ptr<FrameSource> MakeFrameSource(const ScenarioFile& scenario, int width = 0, int height = 0);
 
 }  // namespace seeksim::scenarios

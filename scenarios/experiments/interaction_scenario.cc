@@ -17,12 +17,19 @@ InteractionScenario InteractionScenario::Load(const std::string& name_or_path) {
 
 namespace {
 
-// perception: the views the robot looks from before the session, and the microwave's depth.
+// perception: the views the robot looks from before the session, and the depths of the objects
+// perceived by their fronts.
 void ParsePerception(const YAML::Node& root, const std::string& w, InteractionScenario& s) {
   if (const YAML::Node p = root["perception"]) {
     const std::string at = w + ": perception";
-    yaml::CheckKeys(p, {"views", "microwave_depth", "map"}, at);
-    s.microwave_depth = yaml::NumberOr(p, "microwave_depth", s.microwave_depth, 0.05, 2, at);
+    yaml::CheckKeys(p, {"views", "front_depths", "map"}, at);
+    if (const YAML::Node d = p["front_depths"]) {
+      SEEKSIM_THROW_UNLESS(d.IsMap(), at << ": field 'front_depths' must be a map of object to depth (m)");
+      for (const auto& kv : d) {
+        const std::string name = kv.first.Scalar();
+        s.front_depths[name] = yaml::NumberIn(d, name, 0.05, 2, at + ".front_depths");
+      }
+    }
     s.map_objects = yaml::Strings(p, "map", at);
     if (const YAML::Node views = p["views"]) {
       SEEKSIM_THROW_UNLESS(views.IsSequence(), at << ": field 'views' must be a list");

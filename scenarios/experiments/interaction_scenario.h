@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,12 +37,15 @@ struct InteractionScenario {
   double duration_s = 10;
   std::string world_model = "ground_truth";  // ground_truth | detection
   // world_model: detection. The robot first looks from these views (and then from the session's
-  // camera view) with the person out of sight; the microwave's depth, which its front does not show.
+  // camera view) with the person out of sight. A static object with a shipped template of its name
+  // (the microwave) is perceived by it as a box behind the front it matches, `front_depths` deep
+  // (m: a front does not show its depth; default_front_depth where the scenario gives none).
   struct View {
     Eigen::Vector3d eye_B, look_at_B;
   };
   std::vector<View> perception_views;
-  double microwave_depth = 0.34;
+  std::map<std::string, double> front_depths;
+  static constexpr double default_front_depth = 0.34;  // a microwave's
   // Static objects the robot knows from a stored map rather than perceives (world_model: detection);
   // each must be a static object. They enter the world model with source "map".
   std::vector<std::string> map_objects;

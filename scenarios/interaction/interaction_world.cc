@@ -103,11 +103,15 @@ planner::WorldModel WorldModelFromDetection(sim::World& world, sim::Arm& arm, Ha
   rig.Hide();  // the person has not come yet
   std::vector<InteractionScenario::View> views = s.perception_views;
   views.push_back({*s.camera_eye_B, *s.camera_look_at_B});
-  const graph::TargetDetector microwave_detector = graph::TargetDetector::Load("microwave");
-  const bool wants_microwave = std::count(s.static_objects.begin(), s.static_objects.end(), "microwave") > 0;
+  // The static objects with a template of their name, each perceived as a box behind its matched front.
+  const std::vector<std::string> shipped = graph::ShippedTargets();
+  std::map<std::string, graph::TargetDetector> front_detectors;
+  for (const std::string& name : s.static_objects) {
+    if (name != s.table && std::count(shipped.begin(), shipped.end(), name)) front_detectors.emplace(name, graph::TargetDetector::Load(name));
+  }
 
   std::optional<graph::PerceivedTable> table;
-  std::optional<graph::PerceivedBox> microwave;
+  std::map<std::string, graph::PerceivedBox> fronted;
   std::vector<graph::TabletopObject> clusters;
   for (size_t v = 0; v < views.size(); ++v) {
     const sim::RgbdFrame frame = LookAndRender(world, arm, renderer, s, views[v].eye_B, views[v].look_at_B, rng);
@@ -119,7 +123,13 @@ planner::WorldModel WorldModelFromDetection(sim::World& world, sim::Arm& arm, Ha
       table = seen;
       if (last) clusters = graph::FindTabletopObjects(g, seen->node);
     }
-    if (wants_microwave && !microwave) microwave = graph::PerceiveFrontedBox(g, microwave_detector, s.microwave_depth);
+    for (const auto& [name, detector] : front_detectors) {
+      if (fronted.count(name)) continue;
+      const auto depth = s.front_depths.find(name);
+      const auto box = graph::PerceiveFrontedBox(g, detector, depth != s.front_depths.end() ? depth->second
+                                                                                           : InteractionScenario::default_front_depth);
+      if (box) fronted.emplace(name, *box);
+    }
   }
   SEEKSIM_THROW_UNLESS(table, s.file << ": world_model: detection: no table (a large surface facing up) in any view");
 
@@ -127,14 +137,14 @@ planner::WorldModel WorldModelFromDetection(sim::World& world, sim::Arm& arm, Ha
   for (const std::string& name : s.static_objects) {
     if (name == s.table) {
       w.objects.push_back({s.table, table->slab.centre_B, table->slab.size, false, "detection"});
-    } else if (name == "microwave" && microwave) {
-      w.objects.push_back({"microwave", microwave->centre_B, microwave->size, false, "detection"});
+    } else if (const auto box = fronted.find(name); box != fronted.end()) {
+      w.objects.push_back({name, box->second.centre_B, box->second.size, false, "detection"});
     } else if (std::count(s.map_objects.begin(), s.map_objects.end(), name)) {
       planner::WorldObject o = truth.objects[truth.IndexOf(name)];
       o.source = "map";  // declared in the scenario as known from a stored map, not perceived
       w.objects.push_back(o);
     } else {
-      log << "  static object '" << name << "' was not " << (name == "microwave" ? "detected" : "perceived (no detector for it)")
+      log << "  static object '" << name << "' was not " << (front_detectors.count(name) ? "detected" : "perceived (no detector for it)")
           << " and is not in perception.map: it is missing\n";
       w.missing.push_back(name);
     }

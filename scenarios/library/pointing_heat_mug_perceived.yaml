@@ -19,7 +19,7 @@ perception:
   map: [shelf, fridge]         # static objects known from a stored map (no detector for them)
   views:                       # looked at first; then the camera view above
     - {eye: [0.55, 0.0, 0.45], look_at: [1.55, -0.55, -0.05]}   # the shelf with the microwave
-  microwave_depth: 0.34        # m, behind the detected front (a front does not show its depth)
+  front_depths: {microwave: 0.34}   # m, behind the detected front (a front does not show its depth)
 table: table                   # the static object whose top is the plane the dragged object moves on
 objects:
   static: [table, shelf, microwave, fridge]

@@ -9,6 +9,7 @@
 #include "scenarios/experiments/view_options.h"
 #include "scenarios/experiments/build_info.h"
 #include "scenarios/datasets/bop_reader.h"
+#include "scenarios/datasets/frame_source.h"
 #include "scenarios/training/training_tables.h"
 #include "sim/check.h"
 
@@ -16,9 +17,10 @@ namespace seeksim::scenarios {
 
 GreenBoxLabelledFrames LoadGreenBoxFrames(const std::string& dataset) {
   const BopReader reader(dataset);
-  SEEKSIM_THROW_UNLESS(reader.request().value("scenario_kind", "") == "green_box",
-                       dataset << ": CPTs are counted over a green_box dataset, not '"
-                               << reader.request().value("scenario_kind", "") << "'");
+  const std::string kind = reader.request().value("scenario_kind", "");
+  const DatasetKind* dataset_kind = DatasetKindNamed(kind);
+  SEEKSIM_THROW_UNLESS(dataset_kind && dataset_kind->use == DatasetUse::kCpts,
+                       dataset << ": CPTs are counted over a green_box dataset, not '" << kind << "'");
   GreenBoxLabelledFrames out;
   for (int i = 0; i < reader.frames(); ++i) {
     BopFrame f = reader.Frame(i);
@@ -68,8 +70,10 @@ std::vector<const detector::graph::SceneGraph*> Pointers(const std::vector<detec
 // An order is learned for one target over frames of a detection scenario of that target.
 void CheckDetectionDataset(const BopReader& reader, const std::string& dir, const std::string& target) {
   const std::string kind = reader.request().value("scenario_kind", "");
-  SEEKSIM_THROW_UNLESS(kind == "detection", dir << ": a check order is learned over a detection dataset, not a '" << kind
-                                                << "' one (scenario '" << reader.request().value("scenario", "") << "')");
+  const DatasetKind* dataset_kind = DatasetKindNamed(kind);
+  SEEKSIM_THROW_UNLESS(dataset_kind && dataset_kind->use == DatasetUse::kCheckOrders,
+                       dir << ": a check order is learned over a detection dataset, not a '" << kind << "' one (scenario '"
+                           << reader.request().value("scenario", "") << "')");
   const std::string for_target = reader.request().value("target", target);
   SEEKSIM_THROW_UNLESS(for_target == target, dir << ": the dataset was generated for target '" << for_target << "', not '"
                                                  << target << "'");

@@ -191,7 +191,7 @@ DetectionSummary DetectionExperiment::Summary(const std::vector<TrialOutcome>& o
     SEEKSIM_THROW_UNLESS(outcome.record.has_value(), name() << ": trial " << outcome.index << " has no record: " << outcome.error);
     summary.runs.push_back(std::any_cast<const DetectionTrial&>(outcome.record));
   }
-  summary.score = ScoreTrials(scenario_.name, "detection", scenario_.seed, outcomes);
+  summary.score = ScoreTrials(scenario_.name, kind(), scenario_.seed, outcomes);
   return summary;
 }
 

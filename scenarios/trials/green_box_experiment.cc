@@ -178,7 +178,7 @@ GreenBoxSummary GreenBoxExperiment::Summary(const std::vector<TrialOutcome>& out
     summary.runs.push_back(std::any_cast<const GreenBoxTrial&>(outcome.record));
     travel += summary.runs.back().result.travel_m;
   }
-  summary.score = ScoreTrials(o.scenario, "green_box", o.seed, outcomes);
+  summary.score = ScoreTrials(o.scenario, kind(), o.seed, outcomes);
   summary.travel_m_per_trial = travel / static_cast<double>(outcomes.size());
   std::vector<double> yaw;
   for (const GreenBoxTrial& t : summary.runs) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -125,6 +126,51 @@ TEST(CheckOrderTest, OrdersRoundTripThroughJsonAndBadFilesAreNamed) {
   EXPECT_THROW(LoadOrder(path, t), Error);
   EXPECT_THROW(LoadOrder("/no/such/order.json", t), Error);
   EXPECT_THROW(MakeCheckOrderPolicy("clever"), Error);
+}
+
+// Every registered check-order policy on shared training sets: its order is a permutation of the
+// target's constraints, it is labelled with its name, it is the same from the same seed, and its
+// modelled cost is its replay's and never below the optimum; and it removes the same candidates.
+class CheckOrderPolicyConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CheckOrderPolicyConformance, LearnsAValidSeededOrderNoCheaperThanTheOptimum) {
+  const TargetTemplates t = SingleNode();
+  for (const auto& [fail, cost] : std::vector<std::pair<std::vector<int>, std::vector<double>>>{
+           {{1, 3, 2, 1}, {1e-6, 4e-6, 2e-6, 3e-7}}, {{3, 1, 1, 2}, {5e-6, 1e-6, 2e-6, 2e-6}}, {{0, 0, 4, 0}, {1e-6, 1e-6, 1e-6, 1e-6}}}) {
+    const OrderTrainingSet data = Independent(fail, cost);
+    const auto policy = MakeCheckOrderPolicy(GetParam(), 20);
+    EXPECT_EQ(policy->name(), GetParam());
+    const LearnedOrder a = policy->Learn(t, data, 7);
+    EXPECT_EQ(a.policy, GetParam());
+    std::vector<int> sorted = a.order;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(sorted, (std::vector<int>{0, 1, 2, 3}));
+    const LearnedOrder b = MakeCheckOrderPolicy(GetParam(), 20)->Learn(t, data, 7);
+    EXPECT_EQ(a.order, b.order);
+    EXPECT_NEAR(a.training_seconds, Replay(t, data, a.order).modelled_seconds, 1e-15);
+    const LearnedOrder optimal = MakeCheckOrderPolicy("optimal")->Learn(t, data, 1);
+    EXPECT_GE(a.training_seconds, optimal.training_seconds - 1e-15);
+    // Whatever the order, the same candidates are removed (Algorithm 1's result does not depend on it).
+    auto removed = [&](const std::vector<int>& order) {
+      const CheckStats stats = Replay(t, data, order).stats;
+      long n = 0;
+      for (long r : stats.rejections) n += r;
+      return n;
+    };
+    EXPECT_EQ(removed(a.order), removed(optimal.order));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPolicies, CheckOrderPolicyConformance, ::testing::ValuesIn(CheckOrderPolicyNames()),
+                         [](const auto& info) { return info.param; });
+
+TEST(CheckOrderTest, AnUnknownPolicyListsTheRegisteredOnes) {
+  try {
+    MakeCheckOrderPolicy("annealing");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("(random, sampling, greedy, optimal)"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
