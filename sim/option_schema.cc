@@ -2,20 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <set>
 #include <sstream>
 
 #include "sim/check.h"
+#include "sim/yaml_fields.h"
 
 namespace seeksim::options {
 namespace {
-
-std::string Shown(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a map";
-  return "nothing";
-}
 
 std::string Join(const std::vector<std::string>& names, const char* last) {
   std::string list;
@@ -23,25 +16,18 @@ std::string Join(const std::vector<std::string>& names, const char* last) {
   return list;
 }
 
-double ScalarNumber(const YAML::Node& n, const std::string& what) {
-  double v = 0;
-  SEEKSIM_THROW_UNLESS(n.IsScalar() && YAML::convert<double>::decode(n, v), what << " = " << Shown(n) << " is not a number");
-  SEEKSIM_THROW_UNLESS(std::isfinite(v), what << " = " << n.Scalar() << " is not finite");
-  return v;
-}
-
 // The two numbers of a grid: [rows, cols] or "ROWSxCOLS".
 Value GridNumbers(const YAML::Node& n, const std::string& what) {
   if (n.IsSequence()) {
     SEEKSIM_THROW_UNLESS(n.size() == 2, what << " must be [rows, cols], not " << n.size() << " number(s)");
-    return {ScalarNumber(n[0], what + " rows"), ScalarNumber(n[1], what + " cols")};
+    return {yaml::ScalarNumber(n[0], what + " rows"), yaml::ScalarNumber(n[1], what + " cols")};
   }
-  SEEKSIM_THROW_UNLESS(n.IsScalar(), what << " = " << Shown(n) << " must be [rows, cols]");
+  SEEKSIM_THROW_UNLESS(n.IsScalar(), what << " = " << yaml::Shown(n) << " must be [rows, cols]");
   const std::string& s = n.Scalar();
   const size_t x = s.find('x');
   SEEKSIM_THROW_UNLESS(x != std::string::npos && x > 0 && x + 1 < s.size(),
                        what << " = '" << s << "' must be ROWSxCOLS, such as 2x3 ([rows, cols] in a file)");
-  return {ScalarNumber(YAML::Node(s.substr(0, x)), what + " rows"), ScalarNumber(YAML::Node(s.substr(x + 1)), what + " cols")};
+  return {yaml::ScalarNumber(YAML::Node(s.substr(0, x)), what + " rows"), yaml::ScalarNumber(YAML::Node(s.substr(x + 1)), what + " cols")};
 }
 
 }  // namespace
@@ -83,12 +69,12 @@ Value ReadValue(const FieldInfo& info, const YAML::Node& node, const std::string
   switch (info.kind) {
     case FieldKind::kBoolean: {
       bool b = false;
-      SEEKSIM_THROW_UNLESS(node.IsScalar() && YAML::convert<bool>::decode(node, b), what << " = " << Shown(node) << " must be true or false");
+      SEEKSIM_THROW_UNLESS(node.IsScalar() && YAML::convert<bool>::decode(node, b), what << " = " << yaml::Shown(node) << " must be true or false");
       value = {b ? 1.0 : 0.0};
       break;
     }
     case FieldKind::kChoice: {
-      SEEKSIM_THROW_UNLESS(node.IsScalar(), what << " = " << Shown(node) << " must be " << Join(info.choices, " or "));
+      SEEKSIM_THROW_UNLESS(node.IsScalar(), what << " = " << yaml::Shown(node) << " must be " << Join(info.choices, " or "));
       for (size_t i = 0; i < info.choices.size(); ++i) {
         if (node.Scalar() == info.choices[i]) value = {static_cast<double>(i)};
       }
@@ -97,7 +83,7 @@ Value ReadValue(const FieldInfo& info, const YAML::Node& node, const std::string
     }
     case FieldKind::kGrid: value = GridNumbers(node, what); break;
     case FieldKind::kInteger:
-    case FieldKind::kNumber: value = {ScalarNumber(node, what)}; break;
+    case FieldKind::kNumber: value = {yaml::ScalarNumber(node, what)}; break;
   }
   CheckValue(info, value, what);
   return value;
@@ -130,18 +116,6 @@ std::string ShowAllowed(const FieldInfo& info) {
 }
 
 namespace internal {
-
-void CheckMapKeys(const YAML::Node& map, const std::vector<std::string>& keys, const std::string& where) {
-  SEEKSIM_THROW_UNLESS(map.IsMap(), where << ": must be a map, not " << Shown(map));
-  const std::set<std::string> allowed(keys.begin(), keys.end());
-  std::set<std::string> seen;
-  for (const auto& kv : map) {
-    SEEKSIM_THROW_UNLESS(kv.first.IsScalar(), where << ": a field name must be a plain name, not " << Shown(kv.first));
-    const std::string key = kv.first.Scalar();
-    SEEKSIM_THROW_UNLESS(seen.insert(key).second, where << ": field '" << key << "' appears twice");
-    SEEKSIM_THROW_UNLESS(allowed.count(key), where << ": unknown field '" << key << "' (known: " << Join(keys, ", ") << ")");
-  }
-}
 
 YAML::Node ParseScalar(const std::string& text, const std::string& what) {
   // A command line's value is one word: read as a YAML scalar, never as a document (no lists, no maps).

@@ -15,8 +15,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
+#include <type_traits>
 #include <string>
 #include <vector>
+
+#include "sim/yaml_fields.h"
 
 namespace seeksim::options {
 
@@ -76,7 +79,6 @@ std::string ShowValue(const FieldInfo& info, const Value& value);
 std::string ShowAllowed(const FieldInfo& info);
 
 namespace internal {
-void CheckMapKeys(const YAML::Node& map, const std::vector<std::string>& keys, const std::string& where);
 YAML::Node ParseScalar(const std::string& text, const std::string& what);
 [[noreturn]] void ThrowNotTunable(const std::string& name, const std::vector<std::string>& names);
 [[noreturn]] void ThrowUnknownField(const std::string& name);
@@ -95,6 +97,12 @@ class Schema {
   explicit Schema(std::vector<Field<Options>> fields) : fields_(std::move(fields)) {}
 
   const std::vector<Field<Options>>& fields() const { return fields_; }
+  // What the table says of each field, in order.
+  std::vector<FieldInfo> Infos() const {
+    std::vector<FieldInfo> infos;
+    for (const Field<Options>& f : fields_) infos.push_back(f.info);
+    return infos;
+  }
   // The field named `name`, or null.
   const Field<Options>* Find(const std::string& name) const {
     for (const Field<Options>& f : fields_) {
@@ -108,7 +116,7 @@ class Schema {
   void Read(const YAML::Node& map, Options& options, const std::string& where, const std::vector<std::string>& extra = {}) const {
     std::vector<std::string> keys = extra;
     for (const Field<Options>& f : fields_) keys.push_back(f.info.name);
-    internal::CheckMapKeys(map, keys, where);
+    yaml::CheckKeys(map, keys, where);
     for (const Field<Options>& f : fields_) {
       if (const YAML::Node n = map[f.info.name]) f.set(options, ReadValue(f.info, n, where + ": field '" + f.info.name + "'"));
     }
@@ -179,30 +187,57 @@ class Schema {
   std::vector<Field<Options>> fields_;
 };
 
-// Fields of the usual member types.
-template <class O>
-Field<O> IntegerField(FieldInfo info, int O::*member) {
+// Fields of the usual types. `access` is a member pointer (&Options::max_depth) or a callable that
+// gives the member's reference ([](Options& o) -> int& { return o.view.width; }).
+namespace internal {
+template <class O, class Access>
+decltype(auto) Member(Access access, O& o) {
+  return std::invoke(access, o);
+}
+template <class O, class Access>
+decltype(auto) ReadMember(Access access, const O& o) {
+  return std::invoke(access, const_cast<O&>(o));  // read only
+}
+}  // namespace internal
+
+template <class O, class Access>
+Field<O> IntegerField(FieldInfo info, Access access) {
   info.kind = FieldKind::kInteger;
-  return {std::move(info), [member](const O& o) { return Value{static_cast<double>(o.*member)}; },
-          [member](O& o, const Value& v) { o.*member = static_cast<int>(v[0]); }};
+  return {std::move(info), [access](const O& o) { return Value{static_cast<double>(internal::ReadMember(access, o))}; },
+          [access](O& o, const Value& v) {
+            auto& m = internal::Member(access, o);
+            m = static_cast<std::remove_reference_t<decltype(m)>>(v[0]);
+          }};
 }
-template <class O>
-Field<O> NumberField(FieldInfo info, double O::*member) {
+template <class O, class Access>
+Field<O> NumberField(FieldInfo info, Access access) {
   info.kind = FieldKind::kNumber;
-  return {std::move(info), [member](const O& o) { return Value{o.*member}; }, [member](O& o, const Value& v) { o.*member = v[0]; }};
+  return {std::move(info), [access](const O& o) { return Value{internal::ReadMember(access, o)}; },
+          [access](O& o, const Value& v) { internal::Member(access, o) = v[0]; }};
 }
-template <class O>
-Field<O> BooleanField(FieldInfo info, bool O::*member) {
+// A number given in other units than it is kept in: kept = to_kept(given), given = to_given(kept)
+// (mm kept in m: v / 1000 and v * 1000).
+template <class O, class Access>
+Field<O> ConvertedNumberField(FieldInfo info, Access access, double (*to_kept)(double), double (*to_given)(double)) {
+  info.kind = FieldKind::kNumber;
+  return {std::move(info), [access, to_given](const O& o) { return Value{to_given(internal::ReadMember(access, o))}; },
+          [access, to_kept](O& o, const Value& v) { internal::Member(access, o) = to_kept(v[0]); }};
+}
+template <class O, class Access>
+Field<O> BooleanField(FieldInfo info, Access access) {
   info.kind = FieldKind::kBoolean;
-  return {std::move(info), [member](const O& o) { return Value{o.*member ? 1.0 : 0.0}; },
-          [member](O& o, const Value& v) { o.*member = v[0] != 0; }};
+  return {std::move(info), [access](const O& o) { return Value{internal::ReadMember(access, o) ? 1.0 : 0.0}; },
+          [access](O& o, const Value& v) { internal::Member(access, o) = v[0] != 0; }};
 }
 // An enum whose values are 0, 1, ... in the order of `info.choices`.
-template <class O, class Enum>
-Field<O> ChoiceField(FieldInfo info, Enum O::*member) {
+template <class O, class Access>
+Field<O> ChoiceField(FieldInfo info, Access access) {
   info.kind = FieldKind::kChoice;
-  return {std::move(info), [member](const O& o) { return Value{static_cast<double>(static_cast<int>(o.*member))}; },
-          [member](O& o, const Value& v) { o.*member = static_cast<Enum>(static_cast<int>(v[0])); }};
+  return {std::move(info), [access](const O& o) { return Value{static_cast<double>(static_cast<int>(internal::ReadMember(access, o)))}; },
+          [access](O& o, const Value& v) {
+            auto& m = internal::Member(access, o);
+            m = static_cast<std::remove_reference_t<decltype(m)>>(static_cast<int>(v[0]));
+          }};
 }
 template <class O>
 Field<O> GridField(FieldInfo info, int O::*rows, int O::*cols) {

@@ -11,20 +11,6 @@
 namespace seeksim::yaml {
 namespace {
 
-std::string Shown(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a map";
-  return "nothing";
-}
-
-double AsNumber(const YAML::Node& n, const std::string& what) {
-  double v = 0;
-  SEEKSIM_THROW_UNLESS(n.IsScalar() && YAML::convert<double>::decode(n, v), what << " = " << Shown(n) << " is not a number");
-  SEEKSIM_THROW_UNLESS(std::isfinite(v), what << " = " << v << " is not finite");
-  return v;
-}
-
 const YAML::Node Required(const YAML::Node& map, const std::string& key, const std::string& where) {
   SEEKSIM_THROW_UNLESS(map.IsMap(), where << ": must be a map, not " << Shown(map));
   const YAML::Node n = map[key];
@@ -43,7 +29,25 @@ YAML::Node LoadFile(const std::string& path) {
   }
 }
 
+std::string Shown(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+double ScalarNumber(const YAML::Node& n, const std::string& what) {
+  double v = 0;
+  SEEKSIM_THROW_UNLESS(n.IsScalar() && YAML::convert<double>::decode(n, v), what << " = " << Shown(n) << " is not a number");
+  SEEKSIM_THROW_UNLESS(std::isfinite(v), what << " = " << v << " is not finite");
+  return v;
+}
+
 void CheckKeys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& where) {
+  CheckKeys(map, std::vector<std::string>(allowed.begin(), allowed.end()), where);
+}
+
+void CheckKeys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& where) {
   SEEKSIM_THROW_UNLESS(map.IsMap(), where << ": must be a map, not " << Shown(map));
   const std::set<std::string> keys(allowed.begin(), allowed.end());
   std::set<std::string> seen;
@@ -53,13 +57,13 @@ void CheckKeys(const YAML::Node& map, std::initializer_list<const char*> allowed
     SEEKSIM_THROW_UNLESS(seen.insert(key).second, where << ": field '" << key << "' appears twice");
     if (keys.count(key)) continue;
     std::ostringstream known;
-    for (const char* k : allowed) known << (known.tellp() ? ", " : "") << k;
+    for (const std::string& k : allowed) known << (known.tellp() ? ", " : "") << k;
     SEEKSIM_THROW(where << ": unknown field '" << key << "' (known: " << known.str() << ")");
   }
 }
 
 double Number(const YAML::Node& map, const std::string& key, const std::string& where) {
-  return AsNumber(Required(map, key, where), where + ": field '" + key + "'");
+  return ScalarNumber(Required(map, key, where), where + ": field '" + key + "'");
 }
 
 double NumberIn(const YAML::Node& map, const std::string& key, double lo, double hi, const std::string& where) {
@@ -101,14 +105,14 @@ std::pair<double, double> Range(const YAML::Node& map, const std::string& key, c
   const YAML::Node n = Required(map, key, where);
   const std::string what = where + ": field '" + key + "'";
   SEEKSIM_THROW_UNLESS(n.IsSequence() && n.size() == 2, what << " must be [min, max], not " << Shown(n));
-  const double lo = AsNumber(n[0], what + "[0]"), hi = AsNumber(n[1], what + "[1]");
+  const double lo = ScalarNumber(n[0], what + "[0]"), hi = ScalarNumber(n[1], what + "[1]");
   SEEKSIM_THROW_UNLESS(lo <= hi, what << " = [" << lo << ", " << hi << "] must have min <= max");
   return {lo, hi};
 }
 
 Eigen::Vector3d Vector3(const YAML::Node& value, const std::string& what) {
   SEEKSIM_THROW_UNLESS(value.IsSequence() && value.size() == 3, what << " must be [x, y, z], not " << Shown(value));
-  return Eigen::Vector3d(AsNumber(value[0], what + "[0]"), AsNumber(value[1], what + "[1]"), AsNumber(value[2], what + "[2]"));
+  return Eigen::Vector3d(ScalarNumber(value[0], what + "[0]"), ScalarNumber(value[1], what + "[1]"), ScalarNumber(value[2], what + "[2]"));
 }
 
 Eigen::Vector3d Vector3(const YAML::Node& map, const std::string& key, const std::string& where) {
@@ -137,7 +141,7 @@ std::vector<double> Numbers(const YAML::Node& map, const std::string& key, doubl
   SEEKSIM_THROW_UNLESS(n.IsSequence(), where << ": field '" << key << "' must be a list of numbers, not " << Shown(n));
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string at = where + ": field '" + key + "'[" + std::to_string(i) + "]";
-    const double v = AsNumber(n[i], at);
+    const double v = ScalarNumber(n[i], at);
     SEEKSIM_THROW_UNLESS(v >= lo && v <= hi, at << " = " << ExactNumber(v) << " is outside [" << ExactNumber(lo) << ", " << ExactNumber(hi) << "]");
     out.push_back(v);
   }

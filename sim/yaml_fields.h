@@ -20,6 +20,12 @@ YAML::Node LoadFile(const std::string& path);
 // Throws when `map` is not a map, has a key outside `allowed` (a typo must not be ignored) or has a
 // key twice (YAML parsers keep one of them silently).
 void CheckKeys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& where);
+void CheckKeys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& where);
+
+// A node as a message shows it: 'text', a list, a map, nothing.
+std::string Shown(const YAML::Node& node);
+// A scalar as a finite number; throws naming `what` (the file and field, or a flag) and the value.
+double ScalarNumber(const YAML::Node& node, const std::string& what);
 
 double Number(const YAML::Node& map, const std::string& key, const std::string& where);
 // The number, which must lie in [lo, hi].

@@ -123,6 +123,7 @@ seeksim_test(scenarios_datasets_frame_source_test seeksim_datasets scenarios/dat
 # The rooms stack one way: no include runs against the order sim < detector < planner < scenarios/...
 add_test(NAME layering_test COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
 seeksim_test(scenarios_experiments_scorecard_test seeksim_experiments scenarios/experiments/scorecard_test.cc)
+seeksim_test(scenarios_experiments_option_tables_test seeksim_experiments scenarios/experiments/option_tables_test.cc)
 seeksim_test(scenarios_experiments_build_info_test seeksim_experiments scenarios/experiments/build_info_test.cc)
 seeksim_test(scenarios_trials_experiment_test seeksim_trials scenarios/trials/experiment_test.cc)
 seeksim_test(detector_graph_kitchen_perception_test seeksim_detector detector/graph/kitchen_perception_test.cc)

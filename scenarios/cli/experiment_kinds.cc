@@ -1,5 +1,6 @@
 #include "scenarios/cli/experiment_kinds.h"
 
+#include <algorithm>
 #include <functional>
 #include <utility>
 
@@ -14,11 +15,20 @@ namespace {
 
 using Factory = std::function<std::unique_ptr<Experiment>(const std::string&, const ExperimentOverrides&)>;
 
-const std::vector<std::pair<std::string, Factory>>& Kinds() {
-  static const std::vector<std::pair<std::string, Factory>> kinds = {
-      {"green_box", [](const std::string& f, const ExperimentOverrides& o) { return GreenBoxExperiment::Load(f, o); }},
-      {"detection", [](const std::string& f, const ExperimentOverrides& o) { return DetectionExperiment::Load(f, o); }},
-      {"interaction", [](const std::string& f, const ExperimentOverrides& o) { return InteractionExperiment::Load(f, o); }},
+struct Kind {
+  std::string name;
+  Factory make;
+  std::vector<options::FieldInfo> (*settings)();
+};
+
+const std::vector<Kind>& Kinds() {
+  static const std::vector<Kind> kinds = {
+      {"green_box", [](const std::string& f, const ExperimentOverrides& o) { return GreenBoxExperiment::Load(f, o); },
+       &GreenBoxExperiment::Settings},
+      {"detection", [](const std::string& f, const ExperimentOverrides& o) { return DetectionExperiment::Load(f, o); },
+       &DetectionExperiment::Settings},
+      {"interaction", [](const std::string& f, const ExperimentOverrides& o) { return InteractionExperiment::Load(f, o); },
+       &InteractionExperiment::Settings},
   };
   return kinds;
 }
@@ -27,14 +37,31 @@ const std::vector<std::pair<std::string, Factory>>& Kinds() {
 
 std::vector<std::string> ExperimentKinds() {
   std::vector<std::string> names;
-  for (const auto& [kind, factory] : Kinds()) names.push_back(kind);
+  for (const Kind& k : Kinds()) names.push_back(k.name);
   return names;
+}
+
+std::vector<KindSetting> ExperimentSettings() {
+  std::vector<KindSetting> settings;
+  for (const Kind& k : Kinds()) {
+    for (const options::FieldInfo& info : k.settings()) {
+      if (info.flag.empty()) continue;
+      auto same = std::find_if(settings.begin(), settings.end(), [&](const KindSetting& s) { return s.info.flag == info.flag; });
+      if (same == settings.end()) {
+        settings.push_back({info, {k.name}, {options::ShowAllowed(info)}});
+      } else {
+        same->kinds.push_back(k.name);
+        same->allowed.push_back(options::ShowAllowed(info));
+      }
+    }
+  }
+  return settings;
 }
 
 std::unique_ptr<Experiment> MakeExperiment(const std::string& name_or_path, const ExperimentOverrides& overrides) {
   const ScenarioFile file = OpenScenario(name_or_path);
-  for (const auto& [kind, factory] : Kinds()) {
-    if (kind == file.kind) return factory(file.file, overrides);
+  for (const Kind& k : Kinds()) {
+    if (k.name == file.kind) return k.make(file.file, overrides);
   }
   std::string known;
   for (const std::string& k : ExperimentKinds()) known += (known.empty() ? "" : ", ") + k;

@@ -28,7 +28,7 @@ Verb AddRobustnessVerb(CLI::App& parent) {
             std::vector<SweptParameter> faults;
             for (const std::string& f : a->faults) faults.push_back(ParseSweptParameter(f, "--fault"));
             ExperimentOverrides overrides;
-            if (c->count("--trials")) overrides.trials = a->trials;
+            if (c->count("--trials")) overrides.Set("--trials", std::to_string(a->trials));
             if (c->count("--model")) overrides.model_dir = a->model;
             const std::unique_ptr<Experiment> experiment = MakeExperiment(a->scenario, overrides);
             const RobustnessReport report = RunRobustness(*experiment, faults, std::cout);

@@ -4,45 +4,34 @@
 // for is an error that names it. Exits 2 when any trial ended by an error (a
 // sim::SimulationError: the simulation or the trial's world failed), 0 otherwise.
 
-#include <cmath>
+#include <algorithm>
 #include <iostream>
 #include <map>
 
 #include "planner/region_search.h"
 #include "scenarios/cli/experiment_kinds.h"
 #include "scenarios/cli/verb.h"
-#include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios::cli {
 namespace {
 
 // The options given on the command line, and only those, as overrides.
 struct RunArgs {
-  std::string scenario, json, noise, policy, model, out, sensor;
-  std::uint64_t seed = 0;
-  int trials = 0, width = 0, height = 0;
-  double absent_rate = 0, pose_error_mm = 0, pose_error_deg = 0;
-  std::map<std::string, std::string> search;  // by schema name: the flag's text, read by the schema
+  std::string scenario, json, noise, policy, model, out;
+  // Every kind's settings by flag (ExperimentSettings): the text, read by the kind's table.
+  std::map<std::string, std::string> settings;
 };
 
 ExperimentOverrides Overrides(const CLI::App& c, const RunArgs& a) {
   ExperimentOverrides v;
   auto given = [&](const char* flag) { return c.count(flag) > 0; };
-  if (given("--trials")) v.trials = a.trials;
-  if (given("--seed")) v.seed = a.seed;
-  if (given("--absent-rate")) v.absent_rate = a.absent_rate;
+  for (const KindSetting& s : ExperimentSettings()) {
+    if (given(s.info.flag.c_str())) v.Set(s.info.flag, a.settings.at(s.info.flag));
+  }
   if (given("--policy")) v.policy = a.policy;
   if (given("--model")) v.model_dir = a.model;
   if (given("--out")) v.out_dir = a.out;
-  if (given("--width")) v.width = a.width;
-  if (given("--height")) v.height = a.height;
   if (given("--noise")) v.noise = a.noise;
-  if (given("--pose-error-mm")) v.pose_error_mm = a.pose_error_mm;
-  if (given("--pose-error-deg")) v.pose_error_deg = a.pose_error_deg;
-  if (given("--sensor")) v.sensor = a.sensor;
-  for (const auto& field : planner::SearchOptionsSchema().fields()) {
-    if (given(field.info.flag.c_str())) v.search.emplace_back(field.info.name, a.search.at(field.info.name));
-  }
   return v;
 }
 
@@ -65,26 +54,23 @@ Verb AddRunVerb(CLI::App& parent) {
   CLI::App* c = parent.add_subcommand("run", "closed-loop trials of a scenario (green_box, detection, interaction)");
   c->add_option("scenario", a->scenario, "shipped scenario name (st12_green_box, drawer_detection, ...) or YAML file")
       ->required();
-  c->add_option("--trials", a->trials)->check(CLI::Range(1, 100000));
-  c->add_option("--seed", a->seed);
-  c->add_option("--absent-rate", a->absent_rate, "fraction of trials without the target")->check(CLI::Range(0.0, 1.0));
+  // Every kind's settings, one flag each from their tables (checked there, as a scenario file's are).
+  for (const KindSetting& s : ExperimentSettings()) {
+    // The kinds that take it, each with its bounds where they differ.
+    const bool one_bound = std::all_of(s.allowed.begin(), s.allowed.end(), [&](const std::string& b) { return b == s.allowed[0]; });
+    std::string kinds;
+    for (size_t k = 0; k < s.kinds.size(); ++k) {
+      kinds += (k == 0 ? "" : one_bound ? ", " : "; ") + s.kinds[k] + (one_bound ? "" : ": " + s.allowed[k]);
+    }
+    c->add_option(s.info.flag, a->settings[s.info.flag], s.info.doc + " (" + kinds + (one_bound ? "; " + s.allowed[0] : "") + ")")
+        ->type_name(s.info.kind == options::FieldKind::kGrid ? "ROWSxCOLS" : s.info.kind == options::FieldKind::kNumber ? "NUMBER"
+                    : s.info.kind == options::FieldKind::kInteger ? "INT" : "TEXT");
+  }
   c->add_option("--policy", a->policy, "search policy (green_box)")->check(CLI::IsMember(planner::SearchPolicyNames()));
   c->add_option("--model", a->model, "trained detector (seeksim train-cpt --out; green_box)");
   c->add_option("--out", a->out, "directory for per-trial JSON and the ROC (green_box)");
-  c->add_option("--width", a->width)->check(CLI::Range(1, 100000));
-  c->add_option("--height", a->height)->check(CLI::Range(1, 100000));
-  AddJsonOption(*c, a->json, "write the summary as JSON");
-  c->add_option("--pose-error-mm", a->pose_error_mm, "injected arm pose error, per-axis sigma (mm; green_box)")
-      ->check(CLI::Range(0.0, 1000.0));
-  c->add_option("--pose-error-deg", a->pose_error_deg, "injected arm pose error, per-axis sigma (deg; green_box)")
-      ->check(CLI::Range(0.0, 90.0));
   AddNoiseOption(*c, a->noise, "sensor model of the robot camera");
-  c->add_option("--sensor", a->sensor, "what reaches the detector (green_box): colour | rgbd");
-  // The search's settings, one flag each from their schema (checked there, as a scenario file's are).
-  for (const auto& field : planner::SearchOptionsSchema().fields()) {
-    c->add_option(field.info.flag, a->search[field.info.name],
-                  field.info.doc + " (green_box; " + options::ShowAllowed(field.info) + ")");
-  }
+  AddJsonOption(*c, a->json, "write the summary as JSON");
   return {c, [c, a] { return Run(*c, *a); }};
 }
 

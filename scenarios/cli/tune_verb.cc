@@ -38,7 +38,7 @@ Verb AddTuneVerb(CLI::App& parent) {
             for (const std::string& p : a->params) tune.params.push_back(ParseSweptParameter(p, "--param"));
             std::tie(tune.shard_index, tune.shard_count) = ParseShard(a->shard);
             ExperimentOverrides overrides;
-            if (c->count("--trials")) overrides.trials = a->trials;
+            if (c->count("--trials")) overrides.Set("--trials", std::to_string(a->trials));
             if (!tune.model_dir.empty()) overrides.model_dir = tune.model_dir;
             if (!tune.dataset.empty()) overrides.cpt_dataset = tune.dataset;
             const std::unique_ptr<Experiment> experiment = MakeExperiment(tune.scenario, overrides);

@@ -10,14 +10,33 @@
 #include "sim/yaml_fields.h"
 
 namespace seeksim::scenarios {
+
+const options::Schema<DetectionScenario>& DetectionScenarioSchema() {
+  using O = DetectionScenario;
+  using options::Info;
+  static const options::Schema<O> schema({
+      options::IntegerField<O>(Info("seed", "--seed", "every random draw of the trials comes from this seed").In({0, 2147483647}), &O::seed),
+      options::IntegerField<O>(Info("trials", "--trials", "closed-loop trials").In({1, 100000}), &O::trials),
+      options::NumberField<O>(Info("absent_rate", "--absent-rate", "fraction of trials with the target out of view (no detection should come)")
+                                  .In({0, 1}),
+                              &O::absent_rate),
+      options::IntegerField<O>(Info("width", "--width", "image width, pixels").In({16, 1280}), &O::width),
+      options::IntegerField<O>(Info("height", "--height", "image height, pixels").In({16, 960}), &O::height),
+      options::IntegerField<O>(Info("views", "--views", "views per trial: a lost frame is retried from a new view, up to this many")
+                                   .In({1, 20}),
+                               &O::views),
+      options::BooleanField<O>(Info("second_look", "--second-look", "a view that finds nothing is followed by one from where its scene graph points"),
+                               &O::second_look),
+  });
+  return schema;
+}
+
 namespace {
 
 DetectionScenario ParseDetection(const YAML::Node& root, const std::string& w) {
   DetectionScenario s;
   s.name = std::filesystem::path(w).stem().string();
-  yaml::CheckKeys(root, {"kind", "target", "seed", "trials", "absent_rate", "width", "height", "sensor_noise", "order",
-                         "views", "second_look", "faults"},
-                  w);
+  DetectionScenarioSchema().Read(root, s, w, {"kind", "target", "sensor_noise", "order", "faults"});
   const std::string kind = yaml::String(root, "kind", w);
   SEEKSIM_THROW_UNLESS(kind == "detection", w << ": field 'kind' = '" << kind << "' must be 'detection'");
   s.target = yaml::String(root, "target", w);
@@ -27,11 +46,6 @@ DetectionScenario ParseDetection(const YAML::Node& root, const std::string& w) {
     for (const std::string& n : targets) known += (known.empty() ? "" : ", ") + n;
     SEEKSIM_THROW(w << ": field 'target' = '" << s.target << "' must be a target with a scene (" << known << ")");
   }
-  s.seed = static_cast<std::uint64_t>(yaml::IntegerOr(root, "seed", 1, 0, 2147483647, w));
-  s.trials = yaml::IntegerOr(root, "trials", s.trials, 1, 100000, w);
-  s.absent_rate = yaml::NumberOr(root, "absent_rate", s.absent_rate, 0, 1, w);
-  s.width = yaml::IntegerOr(root, "width", s.width, 16, 1280, w);
-  s.height = yaml::IntegerOr(root, "height", s.height, 16, 960, w);
   s.noise = ReadSensorNoise(root, s.noise, w, std::filesystem::path(w).parent_path().string());
   s.order_file = yaml::StringOr(root, "order", "", w);
   if (!s.order_file.empty() && std::filesystem::path(s.order_file).is_relative()) {
@@ -39,8 +53,6 @@ DetectionScenario ParseDetection(const YAML::Node& root, const std::string& w) {
     const std::filesystem::path beside = std::filesystem::path(w).parent_path() / s.order_file;
     if (std::filesystem::is_regular_file(beside)) s.order_file = beside.string();
   }
-  s.views = yaml::IntegerOr(root, "views", s.views, 1, 20, w);
-  s.second_look = yaml::BooleanOr(root, "second_look", s.second_look, w);
   s.faults = ReadFaults(root, w);
   return s;
 }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sim/fault_injection.h"
+#include "sim/option_schema.h"
 
 namespace seeksim::scenarios {
 
@@ -30,6 +31,10 @@ struct DetectionScenario {
   bool second_look = true;                // after a view that finds nothing, look again where its graph points
   sim::FaultOptions faults;
 };
+
+// The option table of a detection scenario's settings (sim/option_schema.h): it reads the file and the
+// command line's flags alike, and docs/scenarios.md shows it.
+const options::Schema<DetectionScenario>& DetectionScenarioSchema();
 
 DetectionScenario LoadDetectionScenario(const std::string& name_or_path);
 DetectionScenario DetectionScenarioFromYaml(const YAML::Node& root, const std::string& file);

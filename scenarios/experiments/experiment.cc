@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 
-#include "planner/search_options.h"
 #include "scenarios/experiments/derived_seed.h"
 #include "sim/check.h"
 #include "sim/simulation_error.h"
@@ -11,15 +10,13 @@
 namespace seeksim::scenarios {
 
 std::vector<std::string> ExperimentOverrides::SetBeyond(const std::vector<std::string>& accepted) const {
-  std::vector<std::pair<std::string, bool>> flags = {
-      {"--trials", trials.has_value()},           {"--seed", seed.has_value()},
-      {"--absent-rate", absent_rate.has_value()}, {"--width", width.has_value()},
-      {"--height", height.has_value()},           {"--noise", noise.has_value()},
-      {"--policy", policy.has_value()},           {"--model", model_dir.has_value()},
-      {"--out", out_dir.has_value()},             {"--pose-error-mm", pose_error_mm.has_value()},
-      {"--pose-error-deg", pose_error_deg.has_value()}, {"--sensor", sensor.has_value()},
-      {"--dataset", cpt_dataset.has_value()}};
-  for (const auto& [name, text] : search) flags.emplace_back(planner::SearchOptionsSchema().Find(name)->info.flag, true);
+  std::vector<std::pair<std::string, bool>> flags;
+  for (const auto& [flag, text] : settings) flags.emplace_back(flag, true);
+  flags.insert(flags.end(), {{"--noise", noise.has_value()},
+                             {"--policy", policy.has_value()},
+                             {"--model", model_dir.has_value()},
+                             {"--out", out_dir.has_value()},
+                             {"--dataset", cpt_dataset.has_value()}});
   std::vector<std::string> beyond;
   for (const auto& [flag, set] : flags) {
     if (set && std::find(accepted.begin(), accepted.end(), flag) == accepted.end()) beyond.push_back(flag);
@@ -27,14 +24,23 @@ std::vector<std::string> ExperimentOverrides::SetBeyond(const std::vector<std::s
   return beyond;
 }
 
-void RejectOverrides(const ExperimentOverrides& overrides, const std::vector<std::string>& accepted, const std::string& name,
-                     const std::string& kind) {
+void ApplyOverrides(const ExperimentOverrides& overrides, const std::vector<SettingsTarget>& targets,
+                    const std::vector<std::string>& typed, const std::string& name, const std::string& kind) {
+  std::vector<std::string> accepted;
+  for (const SettingsTarget& t : targets) accepted.insert(accepted.end(), t.flags().begin(), t.flags().end());
+  accepted.insert(accepted.end(), typed.begin(), typed.end());
   const std::vector<std::string> beyond = overrides.SetBeyond(accepted);
-  if (beyond.empty()) return;
-  std::string list;
-  for (const std::string& f : accepted) list += (list.empty() ? "" : ", ") + f;
-  SEEKSIM_THROW(beyond.front() << " does not apply to " << name << " (kind " << kind << ": "
-                               << (list.empty() ? "no options" : list) << ")");
+  if (!beyond.empty()) {
+    std::string list;
+    for (const std::string& f : accepted) list += (list.empty() ? "" : ", ") + f;
+    SEEKSIM_THROW(beyond.front() << " does not apply to " << name << " (kind " << kind << ": "
+                                 << (list.empty() ? "no options" : list) << ")");
+  }
+  for (const auto& [flag, text] : overrides.settings) {
+    for (const SettingsTarget& t : targets) {
+      if (t.Apply(flag, text)) break;
+    }
+  }
 }
 
 TrialOutcome Experiment::RunTrial(int index) {

@@ -12,6 +12,7 @@
 // interaction/interaction_experiment.h (a scripted pointing session).
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -21,29 +22,59 @@
 #include <vector>
 
 #include "scenarios/experiments/scorecard.h"
+#include "sim/option_schema.h"
 #include "sim/fault_injection.h"
 
 namespace seeksim::scenarios {
 
-// Settings given on the command line over a scenario file's fields. A kind takes those it has and
-// throws naming the flag of any other that is set (ApplyOverrides).
+// Settings given on the command line over a scenario file's fields. The numbers, switches and choices
+// are `settings` by flag, each read by the kind's option tables (SettingsTarget) with the checks and
+// messages a scenario file's value gets; the names of files and strategies are typed. A kind takes
+// those it has and throws naming the flag of any other that is set (ApplyOverrides).
 struct ExperimentOverrides {
-  std::optional<int> trials;
-  std::optional<std::uint64_t> seed;
-  std::optional<double> absent_rate;
-  std::optional<int> width, height;
-  std::optional<std::string> noise;            // none | xtion
+  std::vector<std::pair<std::string, std::string>> settings;  // {"--max-depth", "4"}, in the command line's order
+  std::optional<std::string> noise;            // a preset (sim::NoisePresets) or a preset .yaml file
   std::optional<std::string> policy;           // a search policy's name
   std::optional<std::string> model_dir;        // a trained detector
   std::optional<std::string> out_dir;          // per-trial files
-  std::optional<double> pose_error_mm, pose_error_deg;
-  std::optional<std::string> sensor;           // colour | rgbd
-  // Search settings by their schema name (planner::SearchOptionsSchema), each as its flag's text.
-  std::vector<std::pair<std::string, std::string>> search;
   std::optional<std::string> cpt_dataset;      // --dataset: the dataset a tuning point's CPTs are counted on
+  void Set(const std::string& flag, const std::string& text) { settings.emplace_back(flag, text); }
   // The flags that are set and not in `accepted`, as "--flag" names.
   std::vector<std::string> SetBeyond(const std::vector<std::string>& accepted) const;
 };
+
+// One options table over one struct of a kind's: the command line's settings it has flags for.
+class SettingsTarget {
+ public:
+  template <class Options>
+  SettingsTarget(const options::Schema<Options>& schema, Options& options) {
+    for (const auto& f : schema.fields()) {
+      if (!f.info.flag.empty()) flags_.push_back(f.info.flag);
+    }
+    set_ = [&schema, &options](const std::string& flag, const std::string& text) {
+      for (const auto& f : schema.fields()) {
+        if (f.info.flag == flag) {
+          schema.Set(options, f.info.name, text, flag);
+          return true;
+        }
+      }
+      return false;
+    };
+  }
+  const std::vector<std::string>& flags() const { return flags_; }
+  // Sets the field with `flag` from `text`; false when the table has no such flag.
+  bool Apply(const std::string& flag, const std::string& text) const { return set_(flag, text); }
+
+ private:
+  std::vector<std::string> flags_;
+  std::function<bool(const std::string&, const std::string&)> set_;
+};
+
+// Applies `overrides` to a kind's scenario `name`: each setting to the first of `targets` with its flag.
+// Throws naming the first flag of `overrides` that neither a target nor `typed` (the typed flags the
+// kind takes: --noise, --policy, --model, --out, --dataset) accepts, and the kind's flags.
+void ApplyOverrides(const ExperimentOverrides& overrides, const std::vector<SettingsTarget>& targets,
+                    const std::vector<std::string>& typed, const std::string& name, const std::string& kind);
 
 // One value of a tuning grid's point.
 struct ParameterValue {
@@ -100,9 +131,5 @@ class Experiment {
   // The report of a run from its trials' outcomes, in order; the default is the bare scorecard.
   virtual Report Summarize(const std::vector<TrialOutcome>& outcomes) const;
 };
-
-// Throws naming the flags of `overrides` that `kind` (of scenario `name`) has no use for.
-void RejectOverrides(const ExperimentOverrides& overrides, const std::vector<std::string>& accepted, const std::string& name,
-                     const std::string& kind);
 
 }  // namespace seeksim::scenarios

@@ -23,6 +23,54 @@ std::string LookalikeKindList() {
   return list;
 }
 
+const options::Schema<GreenBoxTrialOptions>& GreenBoxRunSchema() {
+  using O = GreenBoxTrialOptions;
+  using options::Info;
+  static const options::Schema<O> schema({
+      options::IntegerField<O>(Info("seed", "--seed", "every random draw of the trials comes from this seed").In({0, 2147483647}), &O::seed),
+      options::IntegerField<O>(Info("trials", "--trials", "closed-loop trials")
+                                   .In({1, 100000}),
+                               &O::trials),
+      options::NumberField<O>(Info("absent_rate", "--absent-rate", "fraction of trials without the box (they should end \"absent\")").In({0, 1}),
+                              &O::absent_rate),
+      options::NumberField<O>(Info("success_error_mm", "--success-error-mm", "a found box counts within this distance (3D, mm) of its true centre")
+                                  .In({0.1, 1000}),
+                              &O::success_error_mm),
+      options::BooleanField<O>(Info("clutter", "--clutter", "the scene's red, blue, yellow, card and white clutter stays in the workspace"),
+                               &O::clutter),
+  });
+  return schema;
+}
+
+const options::Schema<GreenBoxTrialOptions>& GreenBoxCameraSchema() {
+  using O = GreenBoxTrialOptions;
+  using options::Info;
+  static const options::Schema<O> schema({
+      options::ChoiceField<O>(Info("sensor", "--sensor", "what reaches the detector: colour (the paper's ST-MC33, no depth) or rgbd")
+                                  .OneOf({CameraSensorName(CameraSensor::kColour), CameraSensorName(CameraSensor::kRgbd)}),
+                              [](O& o) -> CameraSensor& { return o.view.sensor; }),
+      options::IntegerField<O>(Info("width", "--width", "image width, pixels").In({16, 1280}), [](O& o) -> int& { return o.view.width; }),
+      options::IntegerField<O>(Info("height", "--height", "image height, pixels").In({16, 960}), [](O& o) -> int& { return o.view.height; }),
+  });
+  return schema;
+}
+
+const options::Schema<GreenBoxTrialOptions>& GreenBoxArmSchema() {
+  using O = GreenBoxTrialOptions;
+  using options::Info;
+  static const options::Schema<O> schema({
+      options::ConvertedNumberField<O>(Info("pose_error_mm", "--pose-error-mm",
+                                         "the arm's reported camera pose differs from the true one: per-axis sigma, mm")
+                                        .In({0, 200}),
+                                       [](O& o) -> double& { return o.view.motion.pose_error_position; },
+                                       [](double mm) { return mm / 1000; }, [](double m) { return m * 1000; }),
+      options::ConvertedNumberField<O>(Info("pose_error_deg", "--pose-error-deg", "... and its angle, per-axis sigma, degrees").In({0, 30}),
+                                       [](O& o) -> double& { return o.view.motion.pose_error_angle; },
+                                       [](double deg) { return deg * M_PI / 180; }, [](double rad) { return rad * 180 / M_PI; }),
+  });
+  return schema;
+}
+
 namespace {
 
 void ParseBox(const YAML::Node& b, const std::string& w, GreenBoxTrialOptions& o) {
@@ -91,13 +139,10 @@ void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions
 GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w) {
   GreenBoxTrialOptions o;
   o.scenario = std::filesystem::path(w).stem().string();
-  yaml::CheckKeys(root, {"kind", "seed", "trials", "absent_rate", "policy", "model", "success_error_mm", "camera", "box",
-                         "lighting", "clutter", "lookalikes", "occluder", "search", "arm", "faults"},
-                  w);
+  GreenBoxRunSchema().Read(root, o, w,
+                           {"kind", "policy", "model", "camera", "box", "lighting", "lookalikes", "occluder", "search", "arm", "faults"});
   const std::string kind = yaml::String(root, "kind", w);
   SEEKSIM_THROW_UNLESS(kind == "green_box", w << ": field 'kind' = '" << kind << "' must be 'green_box'");
-  o.seed = static_cast<std::uint64_t>(yaml::IntegerOr(root, "seed", 1, 0, 2147483647, w));
-  o.absent_rate = yaml::NumberOr(root, "absent_rate", o.absent_rate, 0, 1, w);
   o.policy = yaml::StringOr(root, "policy", o.policy, w);
   const std::vector<std::string> policies = planner::SearchPolicyNames();
   if (std::find(policies.begin(), policies.end(), o.policy) == policies.end()) {
@@ -107,19 +152,14 @@ GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w)
   }
   o.model_dir = yaml::StringOr(root, "model", o.model_dir, w);
   o.view.noise = sim::SensorNoiseOptions::StMc33();  // the colour camera's, unless the camera section says otherwise
-  o.success_error_mm = yaml::NumberOr(root, "success_error_mm", o.success_error_mm, 0.1, 1000, w);
   if (const YAML::Node c = root["camera"]) {
     const std::string at = w + ": camera";
-    yaml::CheckKeys(c, {"sensor", "width", "height", "sensor_noise"}, at);
-    if (c["sensor"]) o.view.sensor = ParseCameraSensor(yaml::String(c, "sensor", at), at + ": field 'sensor'");
-    o.view.width = yaml::IntegerOr(c, "width", o.view.width, 16, 1280, at);
-    o.view.height = yaml::IntegerOr(c, "height", o.view.height, 16, 960, at);
+    GreenBoxCameraSchema().Read(c, o, at, {"sensor_noise"});
     const char* fallback = o.view.sensor == CameraSensor::kColour ? "st_mc33" : "none";
     o.view.noise = sim::SensorNoiseOptions::FromName(ReadSensorNoise(c, fallback, at, std::filesystem::path(w).parent_path().string()));
   }
   if (const YAML::Node b = root["box"]) ParseBox(b, w, o);
   if (const YAML::Node l = root["lighting"]) ParseLighting(l, w, o);
-  o.clutter = yaml::BooleanOr(root, "clutter", o.clutter, w);
   if (const YAML::Node d = root["lookalikes"]) ParseLookalikes(d, w, o);
   if (const YAML::Node d = root["occluder"]) {
     const std::string at = w + ": occluder";
@@ -127,15 +167,11 @@ GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w)
     o.occluder = yaml::BooleanOr(d, "present", false, at);
   }
   if (const YAML::Node s = root["search"]) ParseSearch(s, w, o);
-  if (const YAML::Node a = root["arm"]) {
-    const std::string at = w + ": arm";
-    yaml::CheckKeys(a, {"pose_error_mm", "pose_error_deg"}, at);
-    o.view.motion.pose_error_position = yaml::NumberOr(a, "pose_error_mm", 0, 0, 200, at) / 1000;
-    o.view.motion.pose_error_angle = yaml::NumberOr(a, "pose_error_deg", 0, 0, 30, at) * M_PI / 180;
-  }
+  if (const YAML::Node a = root["arm"]) GreenBoxArmSchema().Read(a, o, w + ": arm");
   o.view.faults = ReadFaults(root, w);
+  // Fixed positions: by default one trial for each position under each luminosity.
   const int grid = o.positions.empty() ? 0 : static_cast<int>(o.positions.size() * std::max<size_t>(1, o.luminosities.size()));
-  o.trials = yaml::IntegerOr(root, "trials", grid > 0 ? grid : o.trials, 1, 100000, w);
+  if (!root["trials"] && grid > 0) o.trials = grid;
   return o;
 }
 

@@ -48,6 +48,13 @@ struct GreenBoxTrialOptions {
   ViewOptions view;        // view.faults: the injected faults
 };
 
+// The option tables of a green_box scenario's settings (sim/option_schema.h): the file's top level, its
+// `camera:` and `arm:` sections (the search's is planner::SearchOptionsSchema()). They read the file
+// and the command line's flags alike, and docs/scenarios.md shows them.
+const options::Schema<GreenBoxTrialOptions>& GreenBoxRunSchema();
+const options::Schema<GreenBoxTrialOptions>& GreenBoxCameraSchema();
+const options::Schema<GreenBoxTrialOptions>& GreenBoxArmSchema();
+
 // A shipped scenario's name or a YAML file of kind green_box.
 GreenBoxTrialOptions LoadGreenBoxScenario(const std::string& name_or_path);
 GreenBoxTrialOptions GreenBoxScenarioFromYaml(const YAML::Node& root, const std::string& file);

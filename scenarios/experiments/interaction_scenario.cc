@@ -10,6 +10,20 @@
 
 namespace seeksim::scenarios {
 
+const options::Schema<InteractionScenario>& InteractionScenarioSchema() {
+  using O = InteractionScenario;
+  using options::Info;
+  static const options::Schema<O> schema({
+      options::IntegerField<O>(Info("seed", "--seed", "the hand's jitter and the sensor noise come from this seed").In({0, 2147483647}),
+                               &O::seed),
+      options::IntegerField<O>(Info("width", "--width", "image width, pixels").In({16, 4096}), &O::width),
+      options::IntegerField<O>(Info("height", "--height", "image height, pixels").In({16, 4096}), &O::height),
+      options::NumberField<O>(Info("frame_rate_hz", "--frame-rate-hz", "frames a second the camera takes").In({1, 120}), &O::frame_rate_hz),
+      options::NumberField<O>(Info("duration_s", "--duration-s", "the session's length, s").In({0.1, 600}), &O::duration_s),
+  });
+  return schema;
+}
+
 InteractionScenario InteractionScenario::Load(const std::string& name_or_path) {
   const ScenarioFile f = OpenScenario(name_or_path, "interaction");
   return FromYaml(f.root, f.file);
@@ -115,13 +129,12 @@ InteractionScenario InteractionScenario::Parse(const YAML::Node& root, const std
   s.file = file;
   s.name = std::filesystem::path(file).stem().string();
   const std::string& w = file;
-  yaml::CheckKeys(root, {"kind", "scene", "seed", "camera", "sensor_noise", "width", "height", "frame_rate_hz", "duration_s",
-                         "world_model", "perception", "table", "objects", "areas", "interaction", "hand", "expect"},
-                  w);
+  InteractionScenarioSchema().Read(root, s, w,
+                                   {"kind", "scene", "camera", "sensor_noise", "world_model", "perception", "table", "objects", "areas",
+                                    "interaction", "hand", "expect"});
   const std::string kind = yaml::String(root, "kind", w);
   SEEKSIM_THROW_UNLESS(kind == "interaction", w << ": field 'kind' = '" << kind << "' must be 'interaction'");
   s.scene = yaml::StringOr(root, "scene", s.scene, w);
-  s.seed = static_cast<std::uint64_t>(yaml::IntegerOr(root, "seed", 1, 0, 2147483647, w));
   if (const YAML::Node c = root["camera"]) {
     const std::string at = w + ": camera";
     yaml::CheckKeys(c, {"eye", "look_at"}, at);
@@ -130,10 +143,6 @@ InteractionScenario InteractionScenario::Parse(const YAML::Node& root, const std
     SEEKSIM_THROW_UNLESS((*s.camera_eye_B - *s.camera_look_at_B).norm() > 0.1, at << ": eye and look_at must be over 0.1 m apart");
   }
   s.noise = ReadSensorNoise(root, s.noise, w, std::filesystem::path(file).parent_path().string());
-  s.width = yaml::IntegerOr(root, "width", s.width, 16, 4096, w);
-  s.height = yaml::IntegerOr(root, "height", s.height, 16, 4096, w);
-  s.frame_rate_hz = yaml::NumberOr(root, "frame_rate_hz", s.frame_rate_hz, 1, 120, w);
-  s.duration_s = yaml::NumberOr(root, "duration_s", s.duration_s, 0.1, 600, w);
   s.world_model = yaml::StringOr(root, "world_model", s.world_model, w);
   SEEKSIM_THROW_UNLESS(s.world_model == "ground_truth" || s.world_model == "detection",
                        w << ": field 'world_model' = '" << s.world_model << "' must be ground_truth or detection");

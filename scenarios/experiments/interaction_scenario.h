@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "planner/interaction_state_machine.h"
+#include "sim/option_schema.h"
 
 namespace seeksim::scenarios {
 
@@ -65,5 +66,9 @@ struct InteractionScenario {
  private:
   static InteractionScenario Parse(const YAML::Node& root, const std::string& file);
 };
+
+// The option table of an interaction scenario's settings (sim/option_schema.h): it reads the file and
+// the command line's flags alike, and docs/scenarios.md shows it.
+const options::Schema<InteractionScenario>& InteractionScenarioSchema();
 
 }  // namespace seeksim::scenarios

@@ -14,14 +14,36 @@ InteractionExperiment::InteractionExperiment(InteractionScenario scenario, int t
   SEEKSIM_THROW_UNLESS(trials_ >= 1, "--trials = " << trials_ << " must be >= 1");
 }
 
+namespace {
+
+// How many times a session is run (each trial its own seed): the one setting of the kind that is not
+// the scenario file's.
+struct SessionRuns {
+  int trials = 1;
+};
+
+const options::Schema<SessionRuns>& SessionRunsSchema() {
+  static const options::Schema<SessionRuns> schema({options::IntegerField<SessionRuns>(
+      options::Info("trials", "--trials", "runs of the scripted session, each from its own seed").In({1, 100000}), &SessionRuns::trials)});
+  return schema;
+}
+
+}  // namespace
+
 std::unique_ptr<InteractionExperiment> InteractionExperiment::Load(const std::string& name_or_path,
                                                                    const ExperimentOverrides& v) {
   InteractionScenario s = InteractionScenario::Load(name_or_path);
-  RejectOverrides(v, {"--trials", "--seed", "--width", "--height"}, s.name, "interaction");
-  if (v.seed) s.seed = *v.seed;
-  if (v.width) s.width = *v.width;
-  if (v.height) s.height = *v.height;
-  return std::make_unique<InteractionExperiment>(std::move(s), v.trials.value_or(1));
+  SessionRuns runs;
+  ApplyOverrides(v, {SettingsTarget(SessionRunsSchema(), runs), SettingsTarget(InteractionScenarioSchema(), s)}, {}, s.name,
+                 "interaction");
+  return std::make_unique<InteractionExperiment>(std::move(s), runs.trials);
+}
+
+std::vector<options::FieldInfo> InteractionExperiment::Settings() {
+  std::vector<options::FieldInfo> infos = SessionRunsSchema().Infos();
+  const std::vector<options::FieldInfo> scenario = InteractionScenarioSchema().Infos();
+  infos.insert(infos.end(), scenario.begin(), scenario.end());
+  return infos;
 }
 
 std::string InteractionExperiment::CheckParameter(const std::string& name) const {

@@ -20,6 +20,8 @@ class InteractionExperiment final : public Experiment {
   // A shipped scenario's name or a YAML file of kind interaction: --trials, --seed, --width and --height
   // apply; other overrides are errors.
   static std::unique_ptr<InteractionExperiment> Load(const std::string& name_or_path, const ExperimentOverrides& overrides = {});
+  // The settings a command line may give it: the runs of the session, and the scenario's table.
+  static std::vector<options::FieldInfo> Settings();
 
   std::string kind() const override { return "interaction"; }
   std::string name() const override { return scenario_.name; }

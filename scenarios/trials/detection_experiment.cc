@@ -18,19 +18,14 @@
 namespace seeksim::scenarios {
 
 DetectionExperiment::DetectionExperiment(DetectionScenario scenario) : scenario_(std::move(scenario)) {
-  SEEKSIM_THROW_UNLESS(scenario_.trials >= 1, "--trials = " << scenario_.trials << " must be >= 1");
+  DetectionScenarioSchema().Validate(scenario_, scenario_.name);
   scenario_.faults.Validate(scenario_.name + ": faults");
   noise_ = sim::SensorNoiseOptions::FromName(scenario_.noise);
 }
 
 std::unique_ptr<DetectionExperiment> DetectionExperiment::Load(const std::string& name_or_path, const ExperimentOverrides& v) {
   DetectionScenario d = LoadDetectionScenario(name_or_path);
-  RejectOverrides(v, {"--trials", "--seed", "--absent-rate", "--width", "--height", "--noise"}, d.name, "detection");
-  if (v.trials) d.trials = *v.trials;
-  if (v.seed) d.seed = *v.seed;
-  if (v.absent_rate) d.absent_rate = *v.absent_rate;
-  if (v.width) d.width = *v.width;
-  if (v.height) d.height = *v.height;
+  ApplyOverrides(v, {SettingsTarget(DetectionScenarioSchema(), d)}, {"--noise"}, d.name, "detection");
   if (v.noise) d.noise = *v.noise;
   return std::make_unique<DetectionExperiment>(std::move(d));
 }

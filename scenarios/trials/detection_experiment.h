@@ -32,6 +32,8 @@ class DetectionExperiment final : public Experiment {
   explicit DetectionExperiment(DetectionScenario scenario);
   // A shipped scenario's name or a YAML file of kind detection, with the command line's overrides.
   static std::unique_ptr<DetectionExperiment> Load(const std::string& name_or_path, const ExperimentOverrides& overrides = {});
+  // The settings a command line may give it: DetectionScenarioSchema()'s fields.
+  static std::vector<options::FieldInfo> Settings() { return DetectionScenarioSchema().Infos(); }
 
   std::string kind() const override { return "detection"; }
   std::string name() const override { return scenario_.name; }

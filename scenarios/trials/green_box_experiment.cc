@@ -26,31 +26,33 @@
 namespace seeksim::scenarios {
 
 GreenBoxExperiment::GreenBoxExperiment(GreenBoxTrialOptions options) : options_(std::move(options)) {
-  SEEKSIM_THROW_UNLESS(options_.trials >= 1, "--trials = " << options_.trials << " must be >= 1");
-  SEEKSIM_THROW_UNLESS(options_.absent_rate >= 0 && options_.absent_rate <= 1,
-                       "--absent-rate = " << options_.absent_rate << " must be in [0, 1]");
+  GreenBoxRunSchema().Validate(options_, "green_box");
+  GreenBoxCameraSchema().Validate(options_, "green_box.camera");
+  GreenBoxArmSchema().Validate(options_, "green_box.arm");
   options_.search.Validate();
 }
 
 std::unique_ptr<GreenBoxExperiment> GreenBoxExperiment::Load(const std::string& name_or_path, const ExperimentOverrides& v) {
   GreenBoxTrialOptions o = LoadGreenBoxScenario(name_or_path);
-  if (v.trials) o.trials = *v.trials;
-  if (v.seed) o.seed = *v.seed;
-  if (v.absent_rate) o.absent_rate = *v.absent_rate;
+  ApplyOverrides(v,
+                 {SettingsTarget(GreenBoxRunSchema(), o), SettingsTarget(GreenBoxCameraSchema(), o), SettingsTarget(GreenBoxArmSchema(), o),
+                  SettingsTarget(planner::SearchOptionsSchema(), o.search)},
+                 {"--noise", "--policy", "--model", "--out", "--dataset"}, o.scenario, "green_box");
   if (v.policy) o.policy = *v.policy;
   if (v.model_dir) o.model_dir = *v.model_dir;
   if (v.out_dir) o.out_dir = *v.out_dir;
-  if (v.width) o.view.width = *v.width;
-  if (v.height) o.view.height = *v.height;
   if (v.noise) o.view.noise = sim::SensorNoiseOptions::FromName(*v.noise);
-  if (v.pose_error_mm) o.view.motion.pose_error_position = *v.pose_error_mm / 1000;
-  if (v.pose_error_deg) o.view.motion.pose_error_angle = *v.pose_error_deg * M_PI / 180;
-  if (v.sensor) o.view.sensor = ParseCameraSensor(*v.sensor, "--sensor");
-  const auto& search = planner::SearchOptionsSchema();
-  for (const auto& [name, text] : v.search) search.Set(o.search, name, text, search.Find(name)->info.flag);
   auto experiment = std::make_unique<GreenBoxExperiment>(std::move(o));
   if (v.cpt_dataset) experiment->set_cpt_dataset(*v.cpt_dataset);
   return experiment;
+}
+
+std::vector<options::FieldInfo> GreenBoxExperiment::Settings() {
+  std::vector<options::FieldInfo> infos = GreenBoxRunSchema().Infos();
+  for (const auto& more : {GreenBoxCameraSchema().Infos(), GreenBoxArmSchema().Infos(), planner::SearchOptionsSchema().Infos()}) {
+    infos.insert(infos.end(), more.begin(), more.end());
+  }
+  return infos;
 }
 
 std::string GreenBoxExperiment::CheckParameter(const std::string& name) const {

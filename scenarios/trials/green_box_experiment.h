@@ -33,6 +33,8 @@ class GreenBoxExperiment final : public Experiment {
   explicit GreenBoxExperiment(GreenBoxTrialOptions options);
   // A shipped scenario's name or a YAML file of kind green_box, with the command line's overrides.
   static std::unique_ptr<GreenBoxExperiment> Load(const std::string& name_or_path, const ExperimentOverrides& overrides = {});
+  // The settings a command line may give it: its tables' fields (run, camera, arm, search).
+  static std::vector<options::FieldInfo> Settings();
 
   std::string kind() const override { return "green_box"; }
   std::string name() const override { return options_.scenario; }

@@ -91,7 +91,7 @@ const BadInput kBadInputs[] = {
     {"GenerateBadSplit", "generate --scenario drawer_detection --frames 2 --split Train! --out $T/g",
      "--split: split 'Train!' must be 1-32 lower-case letters, digits or '_'"},
     {"CheckBopNotADataset", "check-bop $T/dir", "'$T/dir' is not a complete seeksim dataset (no dataset.json)"},
-    {"NanPoseError", "run st12_green_box --pose-error-deg nan", "--pose-error-deg = nan is not a finite number"},
+    {"NanPoseError", "run st12_green_box --pose-error-deg nan", "--pose-error-deg = 'nan' is not a number"},
     {"UnknownVerb", "frobnicate", "unknown verb 'frobnicate'"},
     {"NanInMjcfCamera", "render --scene $T/nan_camera.xml --camera down --out $T/o", "MuJoCo warning in loading MJCF '$T/nan_camera.xml': XML contains a 'NaN'"},
     {"MjcfFromADevice", "render --scene /dev/zero --out $T/o", "scene '/dev/zero' is neither a shipped scene"},

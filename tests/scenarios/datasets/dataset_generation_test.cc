@@ -376,7 +376,8 @@ bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds 
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-// Every file outside .progress is whole: PNGs decode at the dataset's size, JSON parses.
+// Every file outside .progress is whole: PNGs decode at the dataset's size, JSON parses, PLY models
+// have their header.
 void ExpectNothingPartial(const fs::path& dir) {
   if (!fs::exists(dir)) return;
   for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
@@ -399,6 +400,12 @@ void ExpectNothingPartial(const fs::path& dir) {
         parses = false;
       }
       EXPECT_TRUE(parses) << "partial JSON " << p;
+    } else if (it->path().extension() == ".ply") {
+      // The object models, written (each whole, through a temporary name) when the frames are done:
+      // a kill during the finish leaves some of them.
+      const std::string ply = Read(it->path());
+      EXPECT_EQ(ply.rfind("ply\n", 0), 0u) << "not a PLY " << p;
+      EXPECT_NE(ply.find("end_header"), std::string::npos) << "partial PLY " << p;
     } else {
       ADD_FAILURE() << "unexpected file " << p;
     }

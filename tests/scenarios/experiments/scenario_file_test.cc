@@ -81,7 +81,7 @@ TEST(ScenarioFileTest, BadGreenBoxFieldsAreNamedWithTheirValue) {
       {k + "lighting: {luminosity: [0.5, 0.2]}\n", "luminosity"},
       {k + "lighting: {luminosities: [0.6, 9]}\n", "'luminosities'[1] = 9"},
       {k + "lighting: {luminosity: [0.5, 1], luminosities: [1]}\n", "not both"},
-      {k + "clutter: maybe\n", "field 'clutter' must be true or false"},
+      {k + "clutter: maybe\n", "field 'clutter' = 'maybe' must be true or false"},
       {k + "lookalikes: {count: [1, 4]}\n", "field 'count' = [1, 4] must be whole numbers in [0, 3]"},
       {k + "lookalikes: {count: [0.5, 1]}\n", "must be whole numbers"},
       {k + "lookalikes: {kinds: [tin, vase]}\n", "field 'kinds' has 'vase'"},

@@ -5,6 +5,7 @@
 
 #include "scenarios/experiments/experiment.h"
 #include "sim/check.h"
+#include "tests/support/error_of.h"
 
 namespace seeksim::scenarios {
 namespace {
@@ -58,16 +59,27 @@ TEST(ScorecardTest, JsonRoundTripsAndAMissingFieldIsNamed) {
 }
 
 TEST(ExperimentOverridesTest, AFlagTheKindHasNoUseForIsNamed) {
+  struct Toy {
+    int trials = 1;
+  };
+  static const options::Schema<Toy> schema(
+      {options::IntegerField<Toy>(options::Info("trials", "--trials", "trials").In({1, 10}), &Toy::trials)});
+  Toy toy;
   ExperimentOverrides o;
-  o.trials = 3;
-  EXPECT_NO_THROW(RejectOverrides(o, {"--trials"}, "drawer_detection", "detection"));
+  o.Set("--trials", "3");
+  ApplyOverrides(o, {SettingsTarget(schema, toy)}, {}, "drawer_detection", "detection");
+  EXPECT_EQ(toy.trials, 3);
+  o.Set("--trials", "30");
+  EXPECT_THAT(testing::ErrorOf([&] { ApplyOverrides(o, {SettingsTarget(schema, toy)}, {}, "drawer_detection", "detection"); }),
+              ::testing::HasSubstr("--trials = 30 is outside [1, 10]"));
+  o.settings.clear();
   o.policy = "lawnmower";
-  try {
-    RejectOverrides(o, {"--trials"}, "drawer_detection", "detection");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("--policy does not apply to drawer_detection (kind detection: --trials)"));
-  }
+  EXPECT_THAT(testing::ErrorOf([&] { ApplyOverrides(o, {SettingsTarget(schema, toy)}, {}, "drawer_detection", "detection"); }),
+              ::testing::HasSubstr("--policy does not apply to drawer_detection (kind detection: --trials)"));
+  o.policy.reset();
+  o.Set("--max-depth", "3");
+  EXPECT_THAT(testing::ErrorOf([&] { ApplyOverrides(o, {SettingsTarget(schema, toy)}, {"--noise"}, "drawer_detection", "detection"); }),
+              ::testing::HasSubstr("--max-depth does not apply to drawer_detection (kind detection: --trials, --noise)"));
 }
 
 }  // namespace
