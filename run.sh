@@ -83,6 +83,10 @@ SANITIZE_SKIP+='|DatasetGenerationTest\.(TwoWorkersWriteTheSameBytesAsOne|QuietW
 # TLS instead reports libraries' thread-local blocks as leaks). The shape sensor stays sanitized in the
 # other ShapeSensorTest and the fusion-detector tests.
 SANITIZE_SKIP+='|ShapeSensorTest\.KeypointsVerifyThePrintThroughAPlausibleHomography'
+# The same tracer crash, after the test passed (with LSAN_OPTIONS=use_tls=0 it reports only glibc's
+# dl-open and glib's thread-local blocks). The second look runs sanitized in NextViewTest and the
+# detection experiment's tests (DetectionExperimentTest, RunVerbTest).
+SANITIZE_SKIP+='|SecondLookTest\.FindsADrawerWhoseFirstViewShowsOnlyItsSide'
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "scenarios/experiments/scorecard.h"
-#include "sim/option_schema.h"
 #include "sim/fault_injection.h"
+#include "sim/option_schema.h"
 
 namespace seeksim::scenarios {
 
