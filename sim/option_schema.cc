@@ -1,7 +1,6 @@
 #include "sim/option_schema.h"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "sim/check.h"

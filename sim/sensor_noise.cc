@@ -1,5 +1,6 @@
 #include "sim/sensor_noise.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <limits>
@@ -156,6 +157,11 @@ bool SensorNoiseOptions::IsPresetFile(const std::string& name) {
     return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
   };
   return ends(".yaml") || ends(".yml");
+}
+
+bool SensorNoiseOptions::IsPresetName(const std::string& name) {
+  const std::vector<std::string>& names = PresetNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 SensorNoiseOptions SensorNoiseOptions::FromName(const std::string& name) {

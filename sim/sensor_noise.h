@@ -55,6 +55,8 @@ struct SensorNoiseOptions {
   static std::string PresetChoices();
   // A name that FromName reads as a preset file: one ending in .yaml or .yml.
   static bool IsPresetFile(const std::string& name);
+  // One of PresetNames().
+  static bool IsPresetName(const std::string& name);
   // By preset name (one of PresetNames()) or a preset file (a name ending in .yaml or .yml, e.g. one
   // that `seeksim fit-noise --out` wrote). Throws on others.
   static SensorNoiseOptions FromName(const std::string& name);

@@ -1,6 +1,5 @@
 #include "scenarios/cli/verb.h"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -25,8 +24,7 @@ CLI::Option* AddNoiseOption(CLI::App& command, std::string& noise, const std::st
   for (const sim::NoisePreset& p : sim::NoisePresets()) presets += (presets.empty() ? "" : " | ") + p.name;
   return command.add_option("--noise", noise, what + ": " + presets + " | a preset .yaml file (seeksim fit-noise --out)")
       ->check([](const std::string& n) {
-        const std::vector<std::string>& names = sim::SensorNoiseOptions::PresetNames();
-        if (std::find(names.begin(), names.end(), n) != names.end() || sim::SensorNoiseOptions::IsPresetFile(n)) return std::string();
+        if (sim::SensorNoiseOptions::IsPresetName(n) || sim::SensorNoiseOptions::IsPresetFile(n)) return std::string();
         return "--noise " + n + " must be " + sim::SensorNoiseOptions::PresetChoices();
       });
 }

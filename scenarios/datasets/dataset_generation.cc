@@ -10,6 +10,7 @@
 #include "scenarios/experiments/derived_seed.h"
 #include "scenarios/datasets/frame_source.h"
 #include "scenarios/datasets/progress_bar.h"
+#include "scenarios/experiments/scenario_fields.h"
 #include "scenarios/experiments/scenario_file.h"
 #include "scenarios/datasets/worker_processes.h"
 #include "sim/check.h"
@@ -113,7 +114,7 @@ GenerateReport GenerateDataset(const GenerateOptions& o, std::ostream& progress)
   SplitOf({{"split", o.split}}, "--split");
   const ScenarioFile f = OpenScenario(o.scenario);
   const std::uint64_t seed =
-      o.seed != 0 ? o.seed : static_cast<std::uint64_t>(yaml::IntegerOr(f.root, "seed", 1, 0, 2147483647, f.file));
+      o.seed != 0 ? o.seed : static_cast<std::uint64_t>(yaml::IntegerOr(f.root, "seed", 1, static_cast<int>(kSeedBounds.lo), static_cast<int>(kSeedBounds.hi), f.file));
   std::unique_ptr<FrameSource> source = MakeFrameSource(f, o.width, o.height);
   // One run at a time writes into a directory: a second one is told, not left to collide on renames.
   std::error_code ec;

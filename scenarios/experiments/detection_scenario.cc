@@ -15,13 +15,13 @@ const options::Schema<DetectionScenario>& DetectionScenarioSchema() {
   using O = DetectionScenario;
   using options::Info;
   static const options::Schema<O> schema({
-      options::IntegerField<O>(Info("seed", "--seed", "every random draw of the trials comes from this seed").In({0, 2147483647}), &O::seed),
-      options::IntegerField<O>(Info("trials", "--trials", "closed-loop trials").In({1, 100000}), &O::trials),
+      SeedRow<O>(&O::seed),
+      TrialsRow<O>(&O::trials),
       options::NumberField<O>(Info("absent_rate", "--absent-rate", "fraction of trials with the target out of view (no detection should come)")
                                   .In({0, 1}),
                               &O::absent_rate),
-      options::IntegerField<O>(Info("width", "--width", "image width, pixels").In({16, 1280}), &O::width),
-      options::IntegerField<O>(Info("height", "--height", "image height, pixels").In({16, 960}), &O::height),
+      WidthRow<O>(&O::width),
+      HeightRow<O>(&O::height),
       options::IntegerField<O>(Info("views", "--views", "views per trial: a lost frame is retried from a new view, up to this many")
                                    .In({1, 20}),
                                &O::views),

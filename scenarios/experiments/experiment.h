@@ -22,10 +22,21 @@
 #include <vector>
 
 #include "scenarios/experiments/scorecard.h"
+#include "sim/check.h"
 #include "sim/fault_injection.h"
 #include "sim/option_schema.h"
 
 namespace seeksim::scenarios {
+
+// The kind's record of a trial (TrialOutcome::record, as its DoRunTrial left it); throws naming the
+// scenario `name` and the trial when the outcome has none of that type (the trial ended before its kind
+// made one).
+template <class Record>
+const Record& RecordOf(const TrialOutcome& outcome, const std::string& name) {
+  const Record* record = std::any_cast<Record>(&outcome.record);
+  SEEKSIM_THROW_UNLESS(record, name << ": trial " << outcome.index << " has no record: " << outcome.error);
+  return *record;
+}
 
 // Settings given on the command line over a scenario file's fields. The numbers, switches and choices
 // are `settings` by flag, each read by the kind's option tables (SettingsTarget) with the checks and

@@ -27,10 +27,8 @@ const options::Schema<GreenBoxTrialOptions>& GreenBoxRunSchema() {
   using O = GreenBoxTrialOptions;
   using options::Info;
   static const options::Schema<O> schema({
-      options::IntegerField<O>(Info("seed", "--seed", "every random draw of the trials comes from this seed").In({0, 2147483647}), &O::seed),
-      options::IntegerField<O>(Info("trials", "--trials", "closed-loop trials")
-                                   .In({1, 100000}),
-                               &O::trials),
+      SeedRow<O>(&O::seed),
+      TrialsRow<O>(&O::trials),
       options::NumberField<O>(Info("absent_rate", "--absent-rate", "fraction of trials without the box (they should end \"absent\")").In({0, 1}),
                               &O::absent_rate),
       options::NumberField<O>(Info("success_error_mm", "--success-error-mm", "a found box counts within this distance (3D, mm) of its true centre")
@@ -49,8 +47,8 @@ const options::Schema<GreenBoxTrialOptions>& GreenBoxCameraSchema() {
       options::ChoiceField<O>(Info("sensor", "--sensor", "what reaches the detector: colour (the paper's ST-MC33, no depth) or rgbd")
                                   .OneOf({CameraSensorName(CameraSensor::kColour), CameraSensorName(CameraSensor::kRgbd)}),
                               [](O& o) -> CameraSensor& { return o.view.sensor; }),
-      options::IntegerField<O>(Info("width", "--width", "image width, pixels").In({16, 1280}), [](O& o) -> int& { return o.view.width; }),
-      options::IntegerField<O>(Info("height", "--height", "image height, pixels").In({16, 960}), [](O& o) -> int& { return o.view.height; }),
+      WidthRow<O>([](O& o) -> int& { return o.view.width; }),
+      HeightRow<O>([](O& o) -> int& { return o.view.height; }),
   });
   return schema;
 }

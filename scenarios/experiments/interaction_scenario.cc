@@ -14,10 +14,9 @@ const options::Schema<InteractionScenario>& InteractionScenarioSchema() {
   using O = InteractionScenario;
   using options::Info;
   static const options::Schema<O> schema({
-      options::IntegerField<O>(Info("seed", "--seed", "the hand's jitter and the sensor noise come from this seed").In({0, 2147483647}),
-                               &O::seed),
-      options::IntegerField<O>(Info("width", "--width", "image width, pixels").In({16, 4096}), &O::width),
-      options::IntegerField<O>(Info("height", "--height", "image height, pixels").In({16, 4096}), &O::height),
+      SeedRow<O>(&O::seed, "the hand's jitter and the sensor noise come from this seed"),
+      WidthRow<O>(&O::width, 4096),
+      HeightRow<O>(&O::height, 4096),
       options::NumberField<O>(Info("frame_rate_hz", "--frame-rate-hz", "frames a second the camera takes").In({1, 120}), &O::frame_rate_hz),
       options::NumberField<O>(Info("duration_s", "--duration-s", "the session's length, s").In({0.1, 600}), &O::duration_s),
   });

@@ -29,8 +29,7 @@ sim::FaultOptions ReadFaults(const YAML::Node& root, const std::string& where) {
 std::string ReadSensorNoise(const YAML::Node& root, const std::string& fallback, const std::string& where,
                             const std::string& directory) {
   const std::string noise = yaml::StringOr(root, "sensor_noise", fallback, where);
-  const std::vector<std::string>& presets = sim::SensorNoiseOptions::PresetNames();
-  if (std::find(presets.begin(), presets.end(), noise) != presets.end()) return noise;
+  if (sim::SensorNoiseOptions::IsPresetName(noise)) return noise;
   const std::filesystem::path file(noise);
   SEEKSIM_THROW_UNLESS(sim::SensorNoiseOptions::IsPresetFile(noise),
                        where << ": field 'sensor_noise' = '" << noise << "' must be " << sim::SensorNoiseOptions::PresetChoices());

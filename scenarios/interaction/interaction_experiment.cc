@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "scenarios/experiments/scenario_fields.h"
 #include "scenarios/interaction/interaction_session.h"
 #include "sim/check.h"
 #include "sim/simulation_error.h"
@@ -23,8 +24,8 @@ struct SessionRuns {
 };
 
 const options::Schema<SessionRuns>& SessionRunsSchema() {
-  static const options::Schema<SessionRuns> schema({options::IntegerField<SessionRuns>(
-      options::Info("trials", "--trials", "runs of the scripted session, each from its own seed").In({1, 100000}), &SessionRuns::trials)});
+  static const options::Schema<SessionRuns> schema(
+      {TrialsRow<SessionRuns>(&SessionRuns::trials, "runs of the scripted session, each from its own seed")});
   return schema;
 }
 

@@ -175,16 +175,13 @@ TrialOutcome DetectionExperiment::DoRunTrial(int index, std::uint64_t seed) {
 }
 
 DetectionTrial DetectionExperiment::RunDetectionTrial(int index) {
-  const TrialOutcome outcome = RunTrial(index);
-  SEEKSIM_THROW_UNLESS(outcome.record.has_value(), name() << ": trial " << index << " ended without its record: " << outcome.error);
-  return std::any_cast<const DetectionTrial&>(outcome.record);
+  return RecordOf<DetectionTrial>(RunTrial(index), name());
 }
 
 DetectionSummary DetectionExperiment::Summary(const std::vector<TrialOutcome>& outcomes) const {
   DetectionSummary summary;
   for (const TrialOutcome& outcome : outcomes) {
-    SEEKSIM_THROW_UNLESS(outcome.record.has_value(), name() << ": trial " << outcome.index << " has no record: " << outcome.error);
-    summary.runs.push_back(std::any_cast<const DetectionTrial&>(outcome.record));
+    summary.runs.push_back(RecordOf<DetectionTrial>(outcome, name()));
   }
   summary.score = ScoreTrials(scenario_.name, kind(), scenario_.seed, outcomes);
   return summary;

@@ -166,9 +166,7 @@ TrialOutcome GreenBoxExperiment::DoRunTrial(int index, std::uint64_t seed) {
 }
 
 GreenBoxTrial GreenBoxExperiment::RunGreenBoxTrial(int index) {
-  const TrialOutcome outcome = RunTrial(index);
-  SEEKSIM_THROW_UNLESS(outcome.record.has_value(), name() << ": trial " << index << " ended without its record: " << outcome.error);
-  return std::any_cast<const GreenBoxTrial&>(outcome.record);
+  return RecordOf<GreenBoxTrial>(RunTrial(index), name());
 }
 
 GreenBoxSummary GreenBoxExperiment::Summary(const std::vector<TrialOutcome>& outcomes) const {
@@ -176,8 +174,7 @@ GreenBoxSummary GreenBoxExperiment::Summary(const std::vector<TrialOutcome>& out
   GreenBoxSummary summary;
   double travel = 0;
   for (const TrialOutcome& outcome : outcomes) {
-    SEEKSIM_THROW_UNLESS(outcome.record.has_value(), name() << ": trial " << outcome.index << " has no record: " << outcome.error);
-    summary.runs.push_back(std::any_cast<const GreenBoxTrial&>(outcome.record));
+    summary.runs.push_back(RecordOf<GreenBoxTrial>(outcome, name()));
     travel += summary.runs.back().result.travel_m;
   }
   summary.score = ScoreTrials(o.scenario, kind(), o.seed, outcomes);
