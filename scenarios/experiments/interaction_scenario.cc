@@ -39,6 +39,7 @@ void ParsePerception(const YAML::Node& root, const std::string& w, InteractionSc
     if (const YAML::Node d = p["front_depths"]) {
       SEEKSIM_THROW_UNLESS(d.IsMap(), at << ": field 'front_depths' must be a map of object to depth (m)");
       for (const auto& kv : d) {
+        SEEKSIM_THROW_UNLESS(kv.first.IsScalar(), at << ": field 'front_depths' has a key that is not an object's name");
         const std::string name = kv.first.Scalar();
         s.front_depths[name] = yaml::NumberIn(d, name, 0.05, 2, at + ".front_depths");
       }

@@ -77,6 +77,10 @@ TEST(InteractionScenarioTest, EachBadFieldIsNamedWithItsValue) {
       {"kind: interaction\nobjects: {static: [table], tabletop: [mug]}\nhand: {jitter: {position_m: 0.5}, keyframes: [{t: 0}]}\n",
        "position_m' = 0.5 is outside"},
       {m + "seed: 1\nseed: 2\n", "field 'seed' appears twice"},
+      {m + "perception: {front_depths: {microwave: 3}}\n", "front_depths: field 'microwave' = 3 is outside [0.05, 2]"},
+      {m + "perception: {front_depths: {[a]: 0.3}}\n", "field 'front_depths' has a key that is not an object's name"},
+      {m + "perception: {front_depths: [0.3]}\n", "field 'front_depths' must be a map of object to depth"},
+      {m + "perception: {microwave_depth: 0.3}\n", "unknown field 'microwave_depth'"},
   };
   for (const auto& c : cases) {
     const std::string error = ErrorOf(c.yaml);
