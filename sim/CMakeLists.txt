@@ -9,6 +9,8 @@ seeksim_library(seeksim_sim
     camera_model.cc
     rgbd_frame.cc
     sensor_noise.cc
+    colour_camera.cc
+    lens_distortion.cc
     arm.cc
     ground_truth.cc
     rigid_links.cc

@@ -34,6 +34,27 @@ std::optional<Eigen::Vector2d> CameraIntrinsics::Project(const Eigen::Vector3d& 
   return Eigen::Vector2d(fx * p_C.x() / p_C.z() + cx, fy * p_C.y() / p_C.z() + cy);
 }
 
+Eigen::Vector2d LensDistortion::Distort(const Eigen::Vector2d& xy) const {
+  const double x = xy.x(), y = xy.y(), r2 = x * x + y * y;
+  const double radial = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  return {x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x), y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y};
+}
+
+Eigen::Vector2d LensDistortion::Undistort(const Eigen::Vector2d& xy_d) const {
+  Eigen::Vector2d xy = xy_d;
+  for (int i = 0; i < 50; ++i) {
+    // x = (x_d - tangential(x)) / radial(x), the iteration OpenCV's undistortPoints uses.
+    const double x = xy.x(), y = xy.y(), r2 = x * x + y * y;
+    const double radial = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
+    const Eigen::Vector2d tangential(2 * p1 * x * y + p2 * (r2 + 2 * x * x), p1 * (r2 + 2 * y * y) + 2 * p2 * x * y);
+    const Eigen::Vector2d next = (xy_d - tangential) / radial;
+    const double step = (next - xy).norm();
+    xy = next;
+    if (step < 1e-12) break;
+  }
+  return xy;
+}
+
 Eigen::Isometry3d MujocoCameraToOptical() {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();

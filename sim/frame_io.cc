@@ -62,6 +62,7 @@ nlohmann::json CameraJson(const RgbdFrame& frame, const nlohmann::json& metadata
   j["width"] = frame.width();
   j["height"] = frame.height();
   j["K"] = MatrixRowsJson(frame.intrinsics.K());
+  j["distortion"] = frame.intrinsics.distortion.coefficients();  // OpenCV's k1, k2, p1, p2, k3
   j["X_BC"] = MatrixRowsJson(frame.X_BC.matrix());
   j["time_s"] = frame.time;
   j["depth_unit_m"] = 0.001;

@@ -7,12 +7,15 @@
 #include <limits>
 
 #include "sim/check.h"
+#include "sim/lens_distortion.h"
 #include "sim/frame_io.h"
 
 namespace seeksim::sim {
 namespace {
 
 void FillCloud(const SensorFrame& frame, const Eigen::Isometry3d& X, PointCloud& cloud) {
+  // A distorted frame's cloud is organized on the pinhole grid of its K.
+  if (frame.intrinsics.distortion.any()) return FillCloud(Undistorted(frame), X, cloud);
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() && frame.depth.size == frame.rgb.size,
                        "frame of camera '" << frame.camera << "' has an empty or mismatched depth image");
   const CameraIntrinsics& k = frame.intrinsics;

@@ -320,6 +320,13 @@ void Renderer::Render(World& world, int camera_id, const RenderOptions& options,
   frame.time = world.time();
   frame.intrinsics = CameraIntrinsics::FromFovy(m.cam_fovy[camera_id] * M_PI / 180.0, w, h);
   frame.X_BC = world.camera_pose_mujoco(camera_id) * MujocoCameraToOptical();
+  {
+    // The camera's velocity in its own frame (MuJoCo's axes: x right, y up, z back), to the optical axes.
+    mjtNum v[6];
+    mj_objectVelocity(&m, &world.data(), mjOBJ_CAMERA, camera_id, v, 1);
+    const Eigen::Vector3d flip(1, -1, -1);
+    frame.V_C << flip.x() * v[0], flip.y() * v[1], flip.z() * v[2], flip.x() * v[3], flip.y() * v[4], flip.z() * v[5];
+  }
 
   // MuJoCo reads back bottom row first: flip once here, row 0 = top from now on.
   frame.rgb.create(h, w, CV_8UC3);

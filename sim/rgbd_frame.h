@@ -18,6 +18,8 @@ struct SensorFrame {
   cv::Mat depth;        // CV_32FC1, metres along the optical axis, NaN = no return
   CameraIntrinsics intrinsics;
   Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();  // optical frame C in base B
+  // The camera's spatial velocity when the frame was taken, in C: angular (rad/s) then linear (m/s).
+  Eigen::Matrix<double, 6, 1> V_C = Eigen::Matrix<double, 6, 1>::Zero();
   double time = 0;      // simulated time, seconds
   std::string camera;   // MJCF camera name
 

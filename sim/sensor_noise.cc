@@ -120,6 +120,7 @@ SensorNoiseOptions SensorNoiseOptions::Load(const std::string& path, const Senso
   const YAML::Node root = yaml::LoadFile(path);
   SEEKSIM_THROW_UNLESS(root.IsMap(), path << ": a sensor preset must be a map of field to value");
   SensorNoiseOptions o = base;
+  const options::Schema<ColourCameraOptions>& colour = ColourCameraSchema();
   for (const auto& kv : root) {
     SEEKSIM_THROW_UNLESS(kv.first.IsScalar(), path << ": a field name must be a plain name");
     const std::string key = kv.first.Scalar();
@@ -129,9 +130,14 @@ SensorNoiseOptions SensorNoiseOptions::Load(const std::string& path, const Senso
       o.*field = yaml::Number(root, key, path);
       known = true;
     }
+    if (const options::Field<ColourCameraOptions>* f = colour.Find(key)) {
+      f->set(o.colour, options::ReadValue(f->info, kv.second, path + ": field '" + key + "'"));
+      known = true;
+    }
     if (!known) {
       std::string names;
       for (const auto& [name, field] : NoiseFields()) names += std::string(names.empty() ? "" : ", ") + name;
+      for (const options::FieldInfo& info : colour.Infos()) names += ", " + info.name;
       SEEKSIM_THROW(path << ": unknown field '" << key << "' (known: " << names << ")");
     }
   }
@@ -149,6 +155,9 @@ std::string SensorNoiseOptions::ToYaml(const std::string& comment) const {
   for (std::string line; std::getline(lines, line);) os << "# " << line << "\n";
   os.precision(17);  // loads back to the same doubles
   for (const auto& [name, field] : NoiseFields()) os << name << ": " << this->*field << "\n";
+  for (const options::Field<ColourCameraOptions>& f : ColourCameraSchema().fields()) {
+    os << f.info.name << ": " << options::ShowValue(f.info, f.get(colour)) << "\n";
+  }
   return os.str();
 }
 
@@ -175,7 +184,7 @@ SensorNoiseOptions SensorNoiseOptions::FromName(const std::string& name) {
 bool SensorNoiseOptions::enabled() const {
   return min_range > 0 || max_range > 0 || depth_sigma_const > 0 || depth_sigma_quadratic > 0 ||
          baseline > 0 || lateral_length_px > 0 || (edge_jump > 0 && edge_dropout > 0) || grazing_start_deg < 90 ||
-         random_dropout > 0 || color_sigma > 0;
+         random_dropout > 0 || color_sigma > 0 || colour.enabled();
 }
 
 void SensorNoiseOptions::Validate() const {
@@ -204,6 +213,7 @@ void SensorNoiseOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(probability(random_dropout),
                        "noise.random_dropout = " << random_dropout << " must be in [0, 1]");
   SEEKSIM_THROW_UNLESS(finite_nonneg(color_sigma), "noise.color_sigma = " << color_sigma << " must be >= 0");
+  colour.Validate("noise");
 }
 
 std::vector<double> LateralKernel(double length_px) {
@@ -262,19 +272,12 @@ void SmoothRuns(cv::Mat& depth, const cv::Mat& clean, double length_px, double j
   });
 }
 
-// The seed of row `row`'s stream in pass `pass` of a frame keyed by `key` (SplitMix64's finalizer
-// over the three, so neighbouring rows' streams are unrelated).
-std::uint64_t RowSeed(std::uint64_t key, std::uint64_t pass, int row) {
-  std::uint64_t x = key ^ (pass * 0xd1b54a32d192ed03ULL) ^ (static_cast<std::uint64_t>(row) * 0x9e3779b97f4a7c15ULL);
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x != 0 ? x : 1;  // cv::RNG(0) is a fixed state of its own
-}
-
 }  // namespace
 
-void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorFrame& frame) {
+namespace {
+
+void Apply(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorFrame& frame, ColourCameraState* state,
+           const std::vector<cv::Mat*>& labels) {
   o.Validate();
   // A colour-only camera's frame has no depth: it gets the colour noise alone.
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() || !frame.rgb.empty(), "frame of camera '" << frame.camera << "' has no image");
@@ -314,7 +317,7 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
   const cv::Mat clean = depth_noise ? frame.depth.clone() : cv::Mat();
   cv::Mat noisy_depth(smooth ? frame.depth.size() : cv::Size(), CV_64FC1, cv::Scalar(NAN));
   tbb::parallel_for(0, depth_noise ? h : 0, [&](int v) {
-    cv::RNG r(RowSeed(key, 0, v));
+    cv::RNG r(NoiseStreamSeed(key, 0, v));
     cv::Mat gaussian(1, w, CV_32FC1);
     r.fill(gaussian, cv::RNG::NORMAL, 0.0, 1.0);
     const float* g = gaussian.ptr<float>();
@@ -357,9 +360,10 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
     }
   }
 
+  if (o.colour.enabled()) ApplyColourCamera(o.colour, key, state, frame, labels);
   if (o.color_sigma > 0 && !frame.rgb.empty()) {  // a depth-only frame has no colour to disturb
     tbb::parallel_for(0, h, [&](int v) {
-      cv::RNG r(RowSeed(key, 1, v));
+      cv::RNG r(NoiseStreamSeed(key, 1, v));
       cv::Mat noise(1, 3 * w, CV_32FC1);
       r.fill(noise, cv::RNG::NORMAL, 0.0, o.color_sigma);
       unsigned char* px = frame.rgb.ptr<unsigned char>(v);
@@ -367,6 +371,16 @@ void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorF
       for (int i = 0; i < 3 * w; ++i) px[i] = cv::saturate_cast<unsigned char>(px[i] + n[i]);
     });
   }
+}
+
+}  // namespace
+
+void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, SensorFrame& frame, ColourCameraState* state) {
+  Apply(o, rng, frame, state, {});
+}
+
+void ApplySensorNoise(const SensorNoiseOptions& o, std::mt19937_64& rng, RgbdFrame& frame, ColourCameraState* state) {
+  Apply(o, rng, frame, state, {&frame.geom_labels, &frame.body_labels});
 }
 
 }  // namespace seeksim::sim

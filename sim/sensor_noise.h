@@ -12,7 +12,10 @@
 //    pixel's sigma is still sigma(z);
 //  - disparity quantization: z is rounded to the depth of the nearest
 //    1/subpixel disparity step, disparity = fx * baseline / z;
-//  - random pixel dropout; Gaussian colour noise in 8-bit units.
+//  - random pixel dropout; Gaussian colour noise in 8-bit units (color_sigma, constant);
+//  - a colour camera's image formation (`colour`, sim/colour_camera.h): signal-dependent noise,
+//    blur, lens distortion, vignetting, white balance, auto-exposure, JPEG, motion blur. Its
+//    fields sit in the same preset file, by the names of ColourCameraSchema().
 // Labels are ground truth and are not touched. The frame takes one draw from
 // the generator passed in, which seeds a stream per image row (rows run in
 // parallel); the same seed gives the same frame whatever the thread count.
@@ -22,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/colour_camera.h"
 #include "sim/rgbd_frame.h"
 
 namespace seeksim::sim {
@@ -40,6 +44,7 @@ struct SensorNoiseOptions {
   double grazing_end_deg = 90.0;       // incidence where every pixel is dropped
   double random_dropout = 0.0;         // probability any valid pixel is dropped
   double color_sigma = 0.0;            // 8-bit units
+  ColourCameraOptions colour;          // the colour camera's image formation; all off by default
 
   // Everything off: the frame is returned as rendered.
   static SensorNoiseOptions Perfect() { return {}; }
@@ -89,8 +94,14 @@ std::vector<double> LateralKernel(double length_px);
 // The correlation of the smoothed noise between pixels d apart along a row or column (1 at d = 0).
 double LateralCorrelation(const std::vector<double>& kernel, int d);
 
-// Applies the model in place. Throws if the options are invalid or the frame
-// has no depth image.
-void ApplySensorNoise(const SensorNoiseOptions& options, std::mt19937_64& rng, SensorFrame& frame);
+// Applies the model in place: the depth terms on the pinhole render, then the colour camera
+// (whose lens remaps the depth too), then color_sigma. `state` carries the colour camera's
+// auto-exposure from frame to frame of one camera (null: each frame settled). Throws if the
+// options are invalid or the frame has no image.
+void ApplySensorNoise(const SensorNoiseOptions& options, std::mt19937_64& rng, SensorFrame& frame,
+                      ColourCameraState* state = nullptr);
+// The same for a rendered frame, whose labels the lens remaps with the images.
+void ApplySensorNoise(const SensorNoiseOptions& options, std::mt19937_64& rng, RgbdFrame& frame,
+                      ColourCameraState* state = nullptr);
 
 }  // namespace seeksim::sim

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
+#include "sim/lens_distortion.h"
 #include "sim/stopwatch.h"
 
 namespace seeksim::detector::fusion {
@@ -57,6 +58,8 @@ double Ratio(const Evidence& e) {
 
 FusionDetector::Prepared FusionDetector::Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC,
                                                  const PoseUncertainty& X_BC_sigma) const {
+  // A calibrated lens's frame is seen as the pinhole image of its K.
+  if (frame.intrinsics.distortion.any()) return Prepare(sim::Undistorted(frame), X_BC, X_BC_sigma);
   SEEKSIM_THROW_UNLESS(!frame.rgb.empty() && frame.rgb.type() == CV_8UC3, "FusionDetector: empty image from camera '"
                                                                               << frame.camera << "'");
   SEEKSIM_THROW_UNLESS(X_BC.matrix().allFinite(), "FusionDetector: camera pose has non-finite entries");

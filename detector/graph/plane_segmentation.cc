@@ -16,6 +16,7 @@
 #include <opencv2/rgbd.hpp>
 
 #include "sim/check.h"
+#include "sim/lens_distortion.h"
 #include "sim/point_cloud.h"
 
 namespace seeksim::detector::graph {
@@ -314,6 +315,8 @@ PlaneSegments ClusterRemainder(const sim::SensorFrame& frame, const PlaneSegment
 }
 
 PlaneSegments SegmentPlanes(const sim::SensorFrame& raw, const SegmentationOptions& o) {
+  // A calibrated lens's frame is seen as the pinhole image of its K.
+  if (raw.intrinsics.distortion.any()) return SegmentPlanes(sim::Undistorted(raw), o);
   o.Validate();
   SEEKSIM_THROW_UNLESS(!raw.depth.empty(), "SegmentPlanes: frame of camera '" << raw.camera << "' has no depth");
   const sim::SensorFrame frame = SmoothDepth(raw, o);

@@ -2,6 +2,7 @@
 
 #include "detector/graph/scene_graph.h"
 #include "sim/check.h"
+#include "sim/lens_distortion.h"
 
 namespace seeksim::detector::graph {
 
@@ -29,6 +30,8 @@ void PointingTracker::Reset() {
 }
 
 TrackedPointing PointingTracker::Update(const sim::SensorFrame& frame) {
+  // A calibrated lens's frame is seen as the pinhole image of its K.
+  if (frame.intrinsics.distortion.any()) return Update(sim::Undistorted(frame));
   SEEKSIM_THROW_UNLESS(!frame.depth.empty() && !frame.rgb.empty(), "pointing tracker: the frame of camera '" << frame.camera << "' is empty");
   TrackedPointing out;
   out.tracking = roi_.has_value();

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
+#include "sim/lens_distortion.h"
 
 namespace seeksim::detector::graph {
 namespace {
@@ -107,6 +108,8 @@ sim::SensorFrame Subsample(const sim::SensorFrame& frame, int step) {
 }
 
 SceneGraph SceneGraph::Build(const sim::SensorFrame& full, const SegmentationOptions& given) {
+  // A calibrated lens's frame is seen as the pinhole image of its K.
+  if (full.intrinsics.distortion.any()) return Build(sim::Undistorted(full), given);
   given.Validate();
   SEEKSIM_THROW_UNLESS(!full.depth.empty(), "SceneGraph: frame of camera '" << full.camera << "' has no depth");
   const SegmentationOptions options = given.ForWidth(full.depth.cols);

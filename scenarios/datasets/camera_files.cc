@@ -89,6 +89,13 @@ IntrinsicsFile ReadIntrinsicsMap(const std::string& path) {
       in.K = {json::NumberIn(K[0][0], -1e6, 1e6, path + ": K"), json::NumberIn(K[1][1], -1e6, 1e6, path + ": K"),
               json::NumberIn(K[0][2], -1e6, 1e6, path + ": K"), json::NumberIn(K[1][2], -1e6, 1e6, path + ": K")};
       if (j.contains("X_BC")) in.X_BC = RowsPose(j["X_BC"], path);
+      if (j.contains("distortion")) {
+        const nlohmann::json& d = j["distortion"];
+        SEEKSIM_THROW_UNLESS(d.is_array() && d.size() == 5, path << ": field 'distortion' must be 5 numbers (k1, k2, p1, p2, k3)");
+        const std::string what = path + ": distortion";
+        in.distortion = {json::NumberIn(d[0], -1, 1, what), json::NumberIn(d[1], -1, 1, what), json::NumberIn(d[2], -0.1, 0.1, what),
+                         json::NumberIn(d[3], -0.1, 0.1, what), json::NumberIn(d[4], -1, 1, what)};
+      }
       in.units_per_m = 1000.0;  // seeksim depth PNGs are millimetres
     } else {
       const char* keys[4] = {"fx", "fy", "cx", "cy"};

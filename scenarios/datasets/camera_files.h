@@ -12,6 +12,8 @@
 #include <optional>
 #include <string>
 
+#include "sim/camera_model.h"
+
 namespace seeksim::scenarios {
 
 // What an intrinsics file gives.
@@ -19,6 +21,7 @@ struct IntrinsicsFile {
   std::array<double, 4> K{};           // fx, fy, cx, cy (pixels)
   std::optional<double> units_per_m;   // depth scale, when the source states one
   std::optional<Eigen::Isometry3d> X_BC;
+  sim::LensDistortion distortion;      // a seeksim camera.json's "distortion" (OpenCV's k1, k2, p1, p2, k3); none otherwise
   std::string source;                  // the file, or "--K"
 };
 

@@ -148,6 +148,7 @@ CapturedFrame ReadPngFrame(const FrameFileOptions& o) {
     out.frame.rgb = cv::Mat(out.frame.depth.size(), CV_8UC3, cv::Scalar(128, 128, 128));
   }
   out.frame.intrinsics = MakeIntrinsics(in.K, out.frame.depth.size());
+  out.frame.intrinsics.distortion = in.distortion;
   if (in.X_BC) {
     out.frame.X_BC = *in.X_BC;
     out.has_pose = true;

@@ -13,6 +13,7 @@
 #include "scenarios/training/training_tables.h"
 #include "sim/check.h"
 #include "sim/ground_truth.h"
+#include "sim/lens_distortion.h"
 
 namespace seeksim::scenarios {
 namespace fusion = detector::fusion;
@@ -113,11 +114,12 @@ class Trainer {
     scene_.arm->MoveTo(solution.q);
   }
 
-  // A frame as the hand camera gives it: rendered with labels (training only), with the camera's noise.
+  // A frame as the detector sees the hand camera's: rendered with labels (training only), with the
+  // camera's noise, undistorted with its calibration.
   sim::RgbdFrame Render() {
     sim::RgbdFrame frame = scene_.renderer->Render(*scene_.world, camera_, labelled_);
     if (o_.noise.enabled()) sim::ApplySensorNoise(o_.noise, rng_, frame);
-    return frame;
+    return sim::Undistorted(frame);
   }
 
   // 1. Background: the empty workspace from every view and luminosity.

@@ -1,0 +1,258 @@
+#include "sim/colour_camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <tbb/parallel_for.h>
+
+#include "sim/check.h"
+#include "sim/lens_distortion.h"
+
+namespace seeksim::sim {
+
+std::uint64_t NoiseStreamSeed(std::uint64_t key, std::uint64_t pass, int row) {
+  std::uint64_t x = key ^ (pass * 0xd1b54a32d192ed03ULL) ^ (static_cast<std::uint64_t>(row) * 0x9e3779b97f4a7c15ULL);
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return x != 0 ? x : 1;  // cv::RNG(0) is a fixed state of its own
+}
+
+const options::Schema<ColourCameraOptions>& ColourCameraSchema() {
+  using O = ColourCameraOptions;
+  using options::Info;
+  static const options::Schema<O> schema({
+      options::NumberField<O>(Info("read_noise_r", "", "red read noise sigma, 8-bit units at gain 1").In({0, 50}), &O::read_noise_r),
+      options::NumberField<O>(Info("read_noise_g", "", "green read noise sigma, 8-bit units at gain 1").In({0, 50}), &O::read_noise_g),
+      options::NumberField<O>(Info("read_noise_b", "", "blue read noise sigma, 8-bit units at gain 1").In({0, 50}), &O::read_noise_b),
+      options::NumberField<O>(Info("shot_noise_r", "", "red shot noise: variance per 8-bit unit of signal at gain 1").In({0, 20}),
+                              &O::shot_noise_r),
+      options::NumberField<O>(Info("shot_noise_g", "", "green shot noise: variance per 8-bit unit of signal at gain 1").In({0, 20}),
+                              &O::shot_noise_g),
+      options::NumberField<O>(Info("shot_noise_b", "", "blue shot noise: variance per 8-bit unit of signal at gain 1").In({0, 20}),
+                              &O::shot_noise_b),
+      options::NumberField<O>(Info("blur_sigma_px", "", "optical blur: the Gaussian PSF's sigma in pixels").In({0, 20}), &O::blur_sigma_px),
+      options::NumberField<O>(Info("defocus_focus_m", "", "focus distance of the defocus blur (frames with depth); 0 = none").In({0, 100}),
+                              &O::defocus_focus_m),
+      options::NumberField<O>(Info("defocus_px_per_diopter", "", "PSF sigma in pixels per dioptre |1/z - 1/focus|").In({0, 50}),
+                              &O::defocus_px_per_diopter),
+      options::NumberField<O>(Info("k1", "", "radial distortion r^2 (OpenCV)").In({-1, 1}), &O::k1),
+      options::NumberField<O>(Info("k2", "", "radial distortion r^4 (OpenCV)").In({-1, 1}), &O::k2),
+      options::NumberField<O>(Info("p1", "", "tangential distortion (OpenCV)").In({-0.1, 0.1}), &O::p1),
+      options::NumberField<O>(Info("p2", "", "tangential distortion (OpenCV)").In({-0.1, 0.1}), &O::p2),
+      options::NumberField<O>(Info("k3", "", "radial distortion r^6 (OpenCV)").In({-1, 1}), &O::k3),
+      options::NumberField<O>(Info("vignetting", "", "fraction of the light lost at the image's corners").In({0, 0.95}), &O::vignetting),
+      options::NumberField<O>(Info("white_balance_sigma", "", "sigma of ln(gain) of red and of blue, drawn per frame").In({0, 1}),
+                              &O::white_balance_sigma),
+      options::BooleanField<O>(Info("auto_exposure", "", "the gain follows the scene's brightness"), &O::auto_exposure),
+      options::NumberField<O>(Info("exposure_target", "", "mean luminance auto-exposure aims at, 8-bit units").In({1, 254}),
+                              &O::exposure_target),
+      options::NumberField<O>(Info("exposure_lag_s", "", "auto-exposure's time constant, s").In({0, 60}), &O::exposure_lag_s),
+      options::NumberField<O>(Info("exposure_min", "", "lowest gain auto-exposure sets").In({0.01, 1}), &O::exposure_min),
+      options::NumberField<O>(Info("exposure_max", "", "highest gain auto-exposure sets").In({1, 1000}), &O::exposure_max),
+      options::IntegerField<O>(Info("jpeg_quality", "", "JPEG compression quality; 0 = none").In({0, 100}), &O::jpeg_quality),
+      options::NumberField<O>(Info("exposure_time_s", "", "exposure time of the motion blur; 0 = none").In({0, 1}), &O::exposure_time_s),
+      options::NumberField<O>(Info("motion_blur_depth_m", "", "depth of the motion blur's flow in frames without depth, m")
+                                  .In({0.01, 1000}), &O::motion_blur_depth_m),
+  });
+  return schema;
+}
+
+bool ColourCameraOptions::enabled() const {
+  return noisy() || blur_sigma_px > 0 || (defocus_focus_m > 0 && defocus_px_per_diopter > 0) || distortion().any() ||
+         vignetting > 0 || white_balance_sigma > 0 || auto_exposure || jpeg_quality > 0 || exposure_time_s > 0;
+}
+
+double ColourCameraOptions::NoiseSigma(int c, double signal, double gain) const {
+  const double read[] = {read_noise_r, read_noise_g, read_noise_b}, shot[] = {shot_noise_r, shot_noise_g, shot_noise_b};
+  return std::sqrt(gain * gain * read[c] * read[c] + gain * shot[c] * std::max(0.0, signal));
+}
+
+void ColourCameraOptions::Validate(const std::string& where) const {
+  ColourCameraSchema().Validate(*this, where);
+  SEEKSIM_THROW_UNLESS(exposure_min < exposure_max, where << ".exposure_min = " << exposure_min << " must be below exposure_max = "
+                                                          << exposure_max);
+}
+
+namespace {
+
+// The image averaged along each pixel's optical flow over the exposure; returns the largest flow (px).
+double MotionBlur(const ColourCameraOptions& o, SensorFrame& frame) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  const Eigen::Vector3d w = frame.V_C.head<3>(), vel = frame.V_C.tail<3>();
+  const int width = frame.rgb.cols, height = frame.rgb.rows;
+  cv::Mat du(height, width, CV_32FC1), dv(height, width, CV_32FC1);
+  const bool has_depth = !frame.depth.empty();
+  double largest = 0;
+  for (int v = 0; v < height; ++v) {
+    float* pu = du.ptr<float>(v);
+    float* pv = dv.ptr<float>(v);
+    const float* z = has_depth ? frame.depth.ptr<float>(v) : nullptr;
+    for (int u = 0; u < width; ++u) {
+      const double x = (u - k.cx) / k.fx, y = (v - k.cy) / k.fy;
+      const double depth = z && std::isfinite(z[u]) && z[u] > 0 ? z[u] : o.motion_blur_depth_m;
+      // The image motion of a static point seen from a camera moving with (w, vel).
+      const double xdot = (-vel.x() + x * vel.z()) / depth + x * y * w.x() - (1 + x * x) * w.y() + y * w.z();
+      const double ydot = (-vel.y() + y * vel.z()) / depth + (1 + y * y) * w.x() - x * y * w.y() - x * w.z();
+      pu[u] = static_cast<float>(k.fx * xdot * o.exposure_time_s);
+      pv[u] = static_cast<float>(k.fy * ydot * o.exposure_time_s);
+      largest = std::max<double>(largest, std::hypot(pu[u], pv[u]));
+    }
+  }
+  if (largest < 0.25) return largest;
+  const int samples = std::min(32, static_cast<int>(std::ceil(largest)) + 1);
+  cv::Mat sum(height, width, CV_32FC3, cv::Scalar::all(0)), mx(height, width, CV_32FC1), my(height, width, CV_32FC1), shifted;
+  for (int s = 0; s < samples; ++s) {
+    const float t = static_cast<float>(s) / (samples - 1) - 0.5f;
+    for (int v = 0; v < height; ++v) {
+      float* x = mx.ptr<float>(v);
+      float* y = my.ptr<float>(v);
+      const float* pu = du.ptr<float>(v);
+      const float* pv = dv.ptr<float>(v);
+      for (int u = 0; u < width; ++u) x[u] = u + t * pu[u], y[u] = v + t * pv[u];
+    }
+    cv::remap(frame.rgb, shifted, mx, my, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::accumulate(shifted, sum);
+  }
+  sum.convertTo(frame.rgb, CV_8UC3, 1.0 / samples);
+  return largest;
+}
+
+// The PSF: a Gaussian, widened by defocus where the frame has depth.
+void OpticalBlur(const ColourCameraOptions& o, SensorFrame& frame) {
+  const bool defocus = o.defocus_focus_m > 0 && o.defocus_px_per_diopter > 0 && !frame.depth.empty();
+  if (!defocus) {
+    if (o.blur_sigma_px > 0) cv::GaussianBlur(frame.rgb, frame.rgb, cv::Size(), o.blur_sigma_px, o.blur_sigma_px, cv::BORDER_REFLECT);
+    return;
+  }
+  // Each pixel's sigma, and the image blurred at a ladder of sigmas it interpolates between.
+  constexpr double kLevels[] = {0, 0.5, 1, 1.5, 2, 3, 4, 6, 8};
+  constexpr int kCount = sizeof kLevels / sizeof kLevels[0];
+  cv::Mat sigma(frame.rgb.size(), CV_32FC1);
+  double largest = 0;
+  for (int v = 0; v < sigma.rows; ++v) {
+    const float* z = frame.depth.ptr<float>(v);
+    float* s = sigma.ptr<float>(v);
+    for (int u = 0; u < sigma.cols; ++u) {
+      const double dioptres = std::isfinite(z[u]) && z[u] > 0 ? std::abs(1.0 / z[u] - 1.0 / o.defocus_focus_m) : 0;
+      s[u] = static_cast<float>(std::min(kLevels[kCount - 1], std::hypot(o.blur_sigma_px, o.defocus_px_per_diopter * dioptres)));
+      largest = std::max<double>(largest, s[u]);
+    }
+  }
+  int top = 1;
+  while (top < kCount - 1 && kLevels[top] < largest) ++top;
+  std::vector<cv::Mat> levels(top + 1);
+  levels[0] = frame.rgb;
+  for (int i = 1; i <= top; ++i) cv::GaussianBlur(frame.rgb, levels[i], cv::Size(), kLevels[i], kLevels[i], cv::BORDER_REFLECT);
+  cv::Mat out(frame.rgb.size(), CV_8UC3);
+  tbb::parallel_for(0, out.rows, [&](int v) {
+    const float* s = sigma.ptr<float>(v);
+    unsigned char* px = out.ptr<unsigned char>(v);
+    for (int u = 0; u < out.cols; ++u) {
+      int i = 0;
+      while (i + 1 < top && kLevels[i + 1] < s[u]) ++i;
+      const double t = std::clamp((s[u] - kLevels[i]) / (kLevels[i + 1] - kLevels[i]), 0.0, 1.0);
+      const unsigned char* a = levels[i].ptr<unsigned char>(v) + 3 * u;
+      const unsigned char* b = levels[i + 1].ptr<unsigned char>(v) + 3 * u;
+      for (int c = 0; c < 3; ++c) px[3 * u + c] = cv::saturate_cast<unsigned char>((1 - t) * a[c] + t * b[c]);
+    }
+  });
+  frame.rgb = out;
+}
+
+}  // namespace
+
+ColourCameraApplied ApplyColourCamera(const ColourCameraOptions& o, std::uint64_t key, ColourCameraState* state, SensorFrame& frame,
+                                      const std::vector<cv::Mat*>& labels) {
+  o.Validate();
+  ColourCameraApplied applied;
+  if (frame.rgb.empty() || !o.enabled()) return applied;
+  SEEKSIM_THROW_UNLESS(frame.rgb.type() == CV_8UC3, "frame of camera '" << frame.camera << "' has a colour image that is not 8-bit RGB");
+  const int width = frame.rgb.cols, height = frame.rgb.rows;
+
+  // The light, as the lens forms it.
+  if (o.exposure_time_s > 0) applied.motion_blur_px = MotionBlur(o, frame);
+  if (o.distortion().any()) ApplyLensDistortion(o.distortion(), frame, labels);
+  OpticalBlur(o, frame);
+
+  // The frame's own draws: white balance.
+  std::mt19937_64 frame_rng(NoiseStreamSeed(key, 2, -1));
+  if (o.white_balance_sigma > 0) {
+    std::normal_distribution<double> n(0.0, o.white_balance_sigma);
+    applied.white_balance[0] = std::exp(n(frame_rng));
+    applied.white_balance[2] = std::exp(n(frame_rng));
+  }
+
+  // The signal before the gain: vignetting and white balance, in float.
+  const CameraIntrinsics& k = frame.intrinsics;
+  const double corner2 = std::max({k.cx * k.cx + k.cy * k.cy, (width - 1 - k.cx) * (width - 1 - k.cx) + k.cy * k.cy,
+                                   k.cx * k.cx + (height - 1 - k.cy) * (height - 1 - k.cy),
+                                   (width - 1 - k.cx) * (width - 1 - k.cx) + (height - 1 - k.cy) * (height - 1 - k.cy), 1.0});
+  cv::Mat signal(height, width, CV_32FC3);
+  std::vector<double> row_luminance(height, 0.0);
+  tbb::parallel_for(0, height, [&](int v) {
+    const unsigned char* px = frame.rgb.ptr<unsigned char>(v);
+    float* s = signal.ptr<float>(v);
+    double sum = 0;
+    for (int u = 0; u < width; ++u) {
+      const double r2 = ((u - k.cx) * (u - k.cx) + (v - k.cy) * (v - k.cy)) / corner2;
+      const double light = 1 - o.vignetting * r2;
+      for (int c = 0; c < 3; ++c) s[3 * u + c] = static_cast<float>(px[3 * u + c] * light * applied.white_balance[c]);
+      sum += 0.299 * s[3 * u] + 0.587 * s[3 * u + 1] + 0.114 * s[3 * u + 2];
+    }
+    row_luminance[v] = sum;
+  });
+
+  // The exposure's gain.
+  if (o.auto_exposure) {
+    double mean = 0;
+    for (double s : row_luminance) mean += s;
+    mean /= static_cast<double>(width) * height;
+    const double settled = std::clamp(o.exposure_target / std::max(mean, 1e-3), o.exposure_min, o.exposure_max);
+    applied.gain = settled;
+    if (state && state->gain > 0 && std::isfinite(state->time) && frame.time >= state->time) {
+      const double a = o.exposure_lag_s > 0 ? 1 - std::exp(-(frame.time - state->time) / o.exposure_lag_s) : 1.0;
+      applied.gain = std::exp(std::log(state->gain) + a * (std::log(settled) - std::log(state->gain)));
+    }
+    if (state) *state = {applied.gain, frame.time};
+  }
+
+  // The sensor: gain, full well, noise, 8 bits. The sigma of each channel by signal level, for this gain.
+  const float gain = static_cast<float>(applied.gain);
+  std::vector<float> sigma(3 * 256, 0.f);
+  for (int c = 0; c < 3; ++c) {
+    for (int i = 0; i < 256; ++i) sigma[256 * c + i] = static_cast<float>(o.NoiseSigma(c, i, applied.gain));
+  }
+  const bool noisy = o.noisy();
+  tbb::parallel_for(0, height, [&](int v) {
+    cv::Mat gaussian(1, noisy ? 3 * width : 1, CV_32FC1);
+    if (noisy) {
+      cv::RNG r(NoiseStreamSeed(key, 3, v));
+      r.fill(gaussian, cv::RNG::NORMAL, 0.0, 1.0);
+    }
+    const float* g = gaussian.ptr<float>();
+    const float* s = signal.ptr<float>(v);
+    unsigned char* px = frame.rgb.ptr<unsigned char>(v);
+    for (int i = 0; i < 3 * width; ++i) {
+      const float exposed = std::min(255.f, gain * s[i]);
+      const float noise = noisy ? sigma[256 * (i % 3) + static_cast<int>(exposed + 0.5f)] * g[i] : 0.f;
+      px[i] = cv::saturate_cast<unsigned char>(exposed + noise);
+    }
+  });
+
+  // The camera's compression.
+  if (o.jpeg_quality > 0) {
+    cv::Mat bgr;
+    cv::cvtColor(frame.rgb, bgr, cv::COLOR_RGB2BGR);
+    std::vector<unsigned char> bytes;
+    SEEKSIM_THROW_UNLESS(cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality}),
+                         "frame of camera '" << frame.camera << "': JPEG encoding failed");
+    cv::cvtColor(cv::imdecode(bytes, cv::IMREAD_COLOR), frame.rgb, cv::COLOR_BGR2RGB);
+  }
+  return applied;
+}
+
+}  // namespace seeksim::sim

@@ -1,0 +1,183 @@
+#include "sim/lens_distortion.h"
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <utility>
+
+#include <opencv2/imgproc.hpp>
+
+#include "sim/check.h"
+
+namespace seeksim::sim {
+namespace {
+
+// A remapping table for cv::remap: for each output pixel, the source pixel.
+struct Maps {
+  cv::Mat x, y;              // CV_32FC1
+  CameraIntrinsics camera;   // of the output image
+};
+
+using MapKey = std::array<double, 12>;
+
+MapKey KeyOf(int kind, const CameraIntrinsics& k, const LensDistortion& d) {
+  return {static_cast<double>(kind), static_cast<double>(k.width), static_cast<double>(k.height), k.fx, k.fy, k.cx, k.cy,
+          d.k1, d.k2, d.p1, d.p2, d.k3};
+}
+
+// The tables last used (a closed loop uses one camera at one size, a sweep a few).
+std::shared_ptr<const Maps> Cached(const MapKey& key, Maps (*make)(const CameraIntrinsics&, const LensDistortion&),
+                                   const CameraIntrinsics& k, const LensDistortion& d) {
+  static std::mutex mutex;
+  static std::vector<std::pair<MapKey, std::shared_ptr<const Maps>>> cache;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [cached_key, maps] : cache) {
+      if (cached_key == key) return maps;
+    }
+  }
+  auto maps = std::make_shared<const Maps>(make(k, d));
+  std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= 8) cache.erase(cache.begin());
+  cache.emplace_back(key, maps);
+  return maps;
+}
+
+// Where the ray of distorted pixel (u, v) of camera `out` meets the pinhole render of focal `f`
+// and the same principal point.
+Eigen::Vector2d RenderPixel(const CameraIntrinsics& out, double f_x, double f_y, double u, double v) {
+  const Eigen::Vector2d xy = out.distortion.Undistort({(u - out.cx) / out.fx, (v - out.cy) / out.fy});
+  return {f_x * xy.x() + out.cx, f_y * xy.y() + out.cy};
+}
+
+// Distorted camera (key's intrinsics, with the distortion) -> render pixel.
+Maps DistortMaps(const CameraIntrinsics& render, const LensDistortion& d) {
+  CameraIntrinsics out = DistortedIntrinsics(render, d);
+  Maps m{cv::Mat(render.height, render.width, CV_32FC1), cv::Mat(render.height, render.width, CV_32FC1), out};
+  for (int v = 0; v < render.height; ++v) {
+    float* mx = m.x.ptr<float>(v);
+    float* my = m.y.ptr<float>(v);
+    for (int u = 0; u < render.width; ++u) {
+      const Eigen::Vector2d p = RenderPixel(out, render.fx, render.fy, u, v);
+      mx[u] = static_cast<float>(p.x());
+      my[u] = static_cast<float>(p.y());
+    }
+  }
+  return m;
+}
+
+// Pinhole pixel of the frame's K -> its distorted pixel.
+Maps UndistortMaps(const CameraIntrinsics& k, const LensDistortion& d) {
+  CameraIntrinsics pinhole = k;
+  pinhole.distortion = {};
+  Maps m{cv::Mat(k.height, k.width, CV_32FC1), cv::Mat(k.height, k.width, CV_32FC1), pinhole};
+  for (int v = 0; v < k.height; ++v) {
+    float* mx = m.x.ptr<float>(v);
+    float* my = m.y.ptr<float>(v);
+    for (int u = 0; u < k.width; ++u) {
+      const Eigen::Vector2d p = d.Distort({(u - k.cx) / k.fx, (v - k.cy) / k.fy});
+      mx[u] = static_cast<float>(k.fx * p.x() + k.cx);
+      my[u] = static_cast<float>(k.fy * p.y() + k.cy);
+    }
+  }
+  return m;
+}
+
+void CheckFinite(const LensDistortion& d) {
+  for (double c : d.coefficients()) SEEKSIM_THROW_UNLESS(std::isfinite(c), "lens distortion coefficient " << c << " is not finite");
+}
+
+cv::Mat RemapNearest(const cv::Mat& image, const Maps& m, const cv::Scalar& outside) {
+  cv::Mat out;
+  cv::remap(image, out, m.x, m.y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, outside);
+  return out;
+}
+
+}  // namespace
+
+double LensFocalScale(const CameraIntrinsics& render, const LensDistortion& d) {
+  CheckFinite(d);
+  SEEKSIM_THROW_UNLESS(render.width > 0 && render.height > 0 && render.fx > 0 && render.fy > 0,
+                       "intrinsics " << render.width << "x" << render.height << " fx " << render.fx << " fy " << render.fy
+                                     << " are not a camera's");
+  if (!d.any()) return 1.0;
+  // True when every border pixel of the distorted camera with focal scale s sees a ray inside the render.
+  auto inside = [&](double s) {
+    CameraIntrinsics out = render;
+    out.fx *= s;
+    out.fy *= s;
+    out.distortion = d;
+    auto ok = [&](double u, double v) {
+      const Eigen::Vector2d p = RenderPixel(out, render.fx, render.fy, u, v);
+      return p.x() >= -0.5 && p.y() >= -0.5 && p.x() <= render.width - 0.5 && p.y() <= render.height - 0.5;
+    };
+    const double w = render.width - 1, h = render.height - 1;
+    const int n = 64;
+    for (int i = 0; i <= n; ++i) {
+      const double a = w * i / n, b = h * i / n;
+      if (!ok(a, 0) || !ok(a, h) || !ok(0, b) || !ok(w, b)) return false;
+    }
+    return true;
+  };
+  if (inside(1.0)) return 1.0;
+  double lo = 1.0, hi = 4.0;
+  SEEKSIM_THROW_UNLESS(inside(hi), "lens distortion (" << d.k1 << ", " << d.k2 << ", " << d.p1 << ", " << d.p2 << ", " << d.k3
+                                                       << ") folds the image over: no field of view fits the render");
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (inside(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+CameraIntrinsics DistortedIntrinsics(const CameraIntrinsics& render, const LensDistortion& d) {
+  const double s = LensFocalScale(render, d);
+  CameraIntrinsics out = render;
+  out.fx *= s;
+  out.fy *= s;
+  out.distortion = d;
+  return out;
+}
+
+void ApplyLensDistortion(const LensDistortion& d, SensorFrame& frame, const std::vector<cv::Mat*>& labels) {
+  SEEKSIM_THROW_UNLESS(!frame.intrinsics.distortion.any(), "frame of camera '" << frame.camera << "' is distorted already");
+  CheckFinite(d);
+  if (!d.any()) return;
+  const std::shared_ptr<const Maps> m = Cached(KeyOf(0, frame.intrinsics, d), DistortMaps, frame.intrinsics, d);
+  if (!frame.rgb.empty()) {
+    cv::Mat out;
+    cv::remap(frame.rgb, out, m->x, m->y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    frame.rgb = out;
+  }
+  if (!frame.depth.empty()) frame.depth = RemapNearest(frame.depth, *m, cv::Scalar(NAN));
+  for (cv::Mat* l : labels) {
+    if (l && !l->empty()) *l = RemapNearest(*l, *m, cv::Scalar(-1));
+  }
+  frame.intrinsics = m->camera;
+}
+
+SensorFrame Undistorted(const SensorFrame& frame) {
+  if (!frame.intrinsics.distortion.any()) return frame;
+  const LensDistortion& d = frame.intrinsics.distortion;
+  CheckFinite(d);
+  const std::shared_ptr<const Maps> m = Cached(KeyOf(1, frame.intrinsics, d), UndistortMaps, frame.intrinsics, d);
+  SensorFrame out = frame;
+  if (!frame.rgb.empty()) cv::remap(frame.rgb, out.rgb, m->x, m->y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
+  if (!frame.depth.empty()) out.depth = RemapNearest(frame.depth, *m, cv::Scalar(NAN));
+  out.intrinsics = m->camera;
+  return out;
+}
+
+RgbdFrame Undistorted(const RgbdFrame& frame) {
+  if (!frame.intrinsics.distortion.any()) return frame;
+  RgbdFrame out = frame;
+  static_cast<SensorFrame&>(out) = Undistorted(static_cast<const SensorFrame&>(frame));
+  const std::shared_ptr<const Maps> m = Cached(KeyOf(1, frame.intrinsics, frame.intrinsics.distortion), UndistortMaps, frame.intrinsics,
+                                               frame.intrinsics.distortion);
+  if (!frame.geom_labels.empty()) out.geom_labels = RemapNearest(frame.geom_labels, *m, cv::Scalar(-1));
+  if (!frame.body_labels.empty()) out.body_labels = RemapNearest(frame.body_labels, *m, cv::Scalar(-1));
+  return out;
+}
+
+}  // namespace seeksim::sim
