@@ -11,10 +11,12 @@ seeksim_library(seeksim_trials
     green_box_trials.cc
     robustness.cc
     noise_fit.cc
+    colour_fit.cc
     roc.cc
     segmentation_scoring.cc
     table3.cc
     target_scoring.cc
     template_parameters.cc
     tuning.cc
-  DEPS seeksim_training)
+  DEPS seeksim_training
+  PRIVATE_DEPS opencv_imgcodecs)
