@@ -97,7 +97,7 @@ fuzz() {
   local seconds=${1:-60} failed=0
   printf '%-24s %12s %8s\n' target executions crashes
   for t in scenario_yaml_fuzz template_yaml_fuzz order_json_fuzz cpt_json_fuzz trajectory_yaml_fuzz mjcf_fuzz model_json_fuzz \
-           dataset_json_fuzz tune_csv_fuzz frame_intrinsics_fuzz; do
+           dataset_json_fuzz tune_csv_fuzz frame_intrinsics_fuzz noise_preset_fuzz; do
     local dir=out/fuzz/$t
     mkdir -p "$dir/corpus"
     local log=$dir/fuzz.log

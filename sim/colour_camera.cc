@@ -45,6 +45,7 @@ const options::Schema<ColourCameraOptions>& ColourCameraSchema() {
       options::NumberField<O>(Info("p2", "", "tangential distortion (OpenCV)").In({-0.1, 0.1}), &O::p2),
       options::NumberField<O>(Info("k3", "", "radial distortion r^6 (OpenCV)").In({-1, 1}), &O::k3),
       options::NumberField<O>(Info("vignetting", "", "fraction of the light lost at the image's corners").In({0, 0.95}), &O::vignetting),
+      options::BooleanField<O>(Info("auto_white_balance", "", "grey-world white balance per frame"), &O::auto_white_balance),
       options::NumberField<O>(Info("white_balance_sigma", "", "sigma of ln(gain) of red and of blue, drawn per frame").In({0, 1}),
                               &O::white_balance_sigma),
       options::BooleanField<O>(Info("auto_exposure", "", "the gain follows the scene's brightness"), &O::auto_exposure),
@@ -63,7 +64,7 @@ const options::Schema<ColourCameraOptions>& ColourCameraSchema() {
 
 bool ColourCameraOptions::enabled() const {
   return noisy() || blur_sigma_px > 0 || (defocus_focus_m > 0 && defocus_px_per_diopter > 0) || distortion().any() ||
-         vignetting > 0 || white_balance_sigma > 0 || auto_exposure || jpeg_quality > 0 || exposure_time_s > 0;
+         vignetting > 0 || auto_white_balance || white_balance_sigma > 0 || auto_exposure || jpeg_quality > 0 || exposure_time_s > 0;
 }
 
 double ColourCameraOptions::NoiseSigma(int c, double signal, double gain) const {
@@ -84,22 +85,32 @@ double MotionBlur(const ColourCameraOptions& o, SensorFrame& frame) {
   const CameraIntrinsics& k = frame.intrinsics;
   const Eigen::Vector3d w = frame.V_C.head<3>(), vel = frame.V_C.tail<3>();
   const int width = frame.rgb.cols, height = frame.rgb.rows;
-  cv::Mat du(height, width, CV_32FC1), dv(height, width, CV_32FC1);
   const bool has_depth = !frame.depth.empty();
+  // The image motion over the exposure of a static point at pixel (u, v), seen from a camera moving with (w, vel).
+  auto flow = [&](int u, int v) {
+    const float* z = has_depth ? frame.depth.ptr<float>(v) : nullptr;
+    const double x = (u - k.cx) / k.fx, y = (v - k.cy) / k.fy;
+    const double depth = z && std::isfinite(z[u]) && z[u] > 0 ? z[u] : o.motion_blur_depth_m;
+    const double xdot = (-vel.x() + x * vel.z()) / depth + x * y * w.x() - (1 + x * x) * w.y() + y * w.z();
+    const double ydot = (-vel.y() + y * vel.z()) / depth + (1 + y * y) * w.x() - x * y * w.y() - x * w.z();
+    return Eigen::Vector2d(k.fx * xdot * o.exposure_time_s, k.fy * ydot * o.exposure_time_s);
+  };
+  // A camera at rest (a settled arm) costs one look at a coarse grid.
+  double coarse = 0;
+  for (int v = 0; v < height; v += 8) {
+    for (int u = 0; u < width; u += 8) coarse = std::max(coarse, flow(u, v).norm());
+  }
+  if (coarse < 0.1) return coarse;
+  cv::Mat du(height, width, CV_32FC1), dv(height, width, CV_32FC1);
   double largest = 0;
   for (int v = 0; v < height; ++v) {
     float* pu = du.ptr<float>(v);
     float* pv = dv.ptr<float>(v);
-    const float* z = has_depth ? frame.depth.ptr<float>(v) : nullptr;
     for (int u = 0; u < width; ++u) {
-      const double x = (u - k.cx) / k.fx, y = (v - k.cy) / k.fy;
-      const double depth = z && std::isfinite(z[u]) && z[u] > 0 ? z[u] : o.motion_blur_depth_m;
-      // The image motion of a static point seen from a camera moving with (w, vel).
-      const double xdot = (-vel.x() + x * vel.z()) / depth + x * y * w.x() - (1 + x * x) * w.y() + y * w.z();
-      const double ydot = (-vel.y() + y * vel.z()) / depth + (1 + y * y) * w.x() - x * y * w.y() - x * w.z();
-      pu[u] = static_cast<float>(k.fx * xdot * o.exposure_time_s);
-      pv[u] = static_cast<float>(k.fy * ydot * o.exposure_time_s);
-      largest = std::max<double>(largest, std::hypot(pu[u], pv[u]));
+      const Eigen::Vector2d d = flow(u, v);
+      pu[u] = static_cast<float>(d.x());
+      pv[u] = static_cast<float>(d.y());
+      largest = std::max(largest, d.norm());
     }
   }
   if (largest < 0.25) return largest;
@@ -178,39 +189,43 @@ ColourCameraApplied ApplyColourCamera(const ColourCameraOptions& o, std::uint64_
   if (o.distortion().any()) ApplyLensDistortion(o.distortion(), frame, labels);
   OpticalBlur(o, frame);
 
-  // The frame's own draws: white balance.
+  // White balance: grey world (the channels' means over every other pixel), then the frame's own draws.
+  if (o.auto_white_balance) {
+    double mean[3] = {0, 0, 0};
+    for (int v = 0; v < height; v += 2) {
+      const unsigned char* px = frame.rgb.ptr<unsigned char>(v);
+      for (int u = 0; u < width; u += 2) mean[0] += px[3 * u], mean[1] += px[3 * u + 1], mean[2] += px[3 * u + 2];
+    }
+    if (mean[0] > 0 && mean[2] > 0) {
+      applied.white_balance[0] = std::clamp(mean[1] / mean[0], 0.5, 2.0);
+      applied.white_balance[2] = std::clamp(mean[1] / mean[2], 0.5, 2.0);
+    }
+  }
   std::mt19937_64 frame_rng(NoiseStreamSeed(key, 2, -1));
   if (o.white_balance_sigma > 0) {
     std::normal_distribution<double> n(0.0, o.white_balance_sigma);
-    applied.white_balance[0] = std::exp(n(frame_rng));
-    applied.white_balance[2] = std::exp(n(frame_rng));
+    applied.white_balance[0] *= std::exp(n(frame_rng));
+    applied.white_balance[2] *= std::exp(n(frame_rng));
   }
 
-  // The signal before the gain: vignetting and white balance, in float.
+  // Vignetting: the light at (u, v) is 1 - vignetting r^2 / r_corner^2.
   const CameraIntrinsics& k = frame.intrinsics;
   const double corner2 = std::max({k.cx * k.cx + k.cy * k.cy, (width - 1 - k.cx) * (width - 1 - k.cx) + k.cy * k.cy,
                                    k.cx * k.cx + (height - 1 - k.cy) * (height - 1 - k.cy),
                                    (width - 1 - k.cx) * (width - 1 - k.cx) + (height - 1 - k.cy) * (height - 1 - k.cy), 1.0});
-  cv::Mat signal(height, width, CV_32FC3);
-  std::vector<double> row_luminance(height, 0.0);
-  tbb::parallel_for(0, height, [&](int v) {
-    const unsigned char* px = frame.rgb.ptr<unsigned char>(v);
-    float* s = signal.ptr<float>(v);
-    double sum = 0;
-    for (int u = 0; u < width; ++u) {
-      const double r2 = ((u - k.cx) * (u - k.cx) + (v - k.cy) * (v - k.cy)) / corner2;
-      const double light = 1 - o.vignetting * r2;
-      for (int c = 0; c < 3; ++c) s[3 * u + c] = static_cast<float>(px[3 * u + c] * light * applied.white_balance[c]);
-      sum += 0.299 * s[3 * u] + 0.587 * s[3 * u + 1] + 0.114 * s[3 * u + 2];
-    }
-    row_luminance[v] = sum;
-  });
+  auto light = [&](int u, int v) { return 1 - o.vignetting * ((u - k.cx) * (u - k.cx) + (v - k.cy) * (v - k.cy)) / corner2; };
 
-  // The exposure's gain.
+  // The exposure's gain, from the mean luminance of the light reaching the sensor (every other pixel).
   if (o.auto_exposure) {
-    double mean = 0;
-    for (double s : row_luminance) mean += s;
-    mean /= static_cast<double>(width) * height;
+    double sum = 0;
+    long n = 0;
+    for (int v = 0; v < height; v += 2) {
+      const unsigned char* px = frame.rgb.ptr<unsigned char>(v);
+      for (int u = 0; u < width; u += 2, ++n) {
+        sum += light(u, v) * (0.299 * applied.white_balance[0] * px[3 * u] + 0.587 * px[3 * u + 1] + 0.114 * applied.white_balance[2] * px[3 * u + 2]);
+      }
+    }
+    const double mean = sum / std::max<long>(1, n);
     const double settled = std::clamp(o.exposure_target / std::max(mean, 1e-3), o.exposure_min, o.exposure_max);
     applied.gain = settled;
     if (state && state->gain > 0 && std::isfinite(state->time) && frame.time >= state->time) {
@@ -220,37 +235,67 @@ ColourCameraApplied ApplyColourCamera(const ColourCameraOptions& o, std::uint64_
     if (state) *state = {applied.gain, frame.time};
   }
 
-  // The sensor: gain, full well, noise, 8 bits. The sigma of each channel by signal level, for this gain.
-  const float gain = static_cast<float>(applied.gain);
+  // The sensor: vignetting, white balance and gain, full well, noise, 8 bits; the noise's sigma of
+  // each channel by exposed level (for this gain) from a table.
   std::vector<float> sigma(3 * 256, 0.f);
   for (int c = 0; c < 3; ++c) {
     for (int i = 0; i < 256; ++i) sigma[256 * c + i] = static_cast<float>(o.NoiseSigma(c, i, applied.gain));
   }
+  const float channel_gain[3] = {static_cast<float>(applied.gain * applied.white_balance[0]), static_cast<float>(applied.gain),
+                                 static_cast<float>(applied.gain * applied.white_balance[2])};
   const bool noisy = o.noisy();
+  std::vector<float> column_r2(width);  // (u - cx)^2 / r_corner^2
+  for (int u = 0; u < width; ++u) column_r2[u] = static_cast<float>((u - k.cx) * (u - k.cx) / corner2);
   tbb::parallel_for(0, height, [&](int v) {
-    cv::Mat gaussian(1, noisy ? 3 * width : 1, CV_32FC1);
-    if (noisy) {
-      cv::RNG r(NoiseStreamSeed(key, 3, v));
-      r.fill(gaussian, cv::RNG::NORMAL, 0.0, 1.0);
-    }
-    const float* g = gaussian.ptr<float>();
-    const float* s = signal.ptr<float>(v);
+    const float row_r2 = static_cast<float>((v - k.cy) * (v - k.cy) / corner2), vignetting = static_cast<float>(o.vignetting);
+    // Unit-variance noise as the sum of four uniforms (Irwin-Hall: a Gaussian's shape to within its
+    // tails beyond 3.5 sigma) from one xorshift64* draw a sample: the row's own stream.
+    std::uint64_t state = NoiseStreamSeed(key, 3, v);
+    auto unit_noise = [&state] {
+      state ^= state >> 12, state ^= state << 25, state ^= state >> 27;
+      const std::uint64_t x = state * 0x2545f4914f6cdd1dULL;
+      const int sum = static_cast<int>(x & 0xffff) + static_cast<int>((x >> 16) & 0xffff) + static_cast<int>((x >> 32) & 0xffff) +
+                      static_cast<int>(x >> 48);
+      return static_cast<float>((sum - 2 * 65535.5) * (1.7320508075688772 / 65536.0));
+    };
     unsigned char* px = frame.rgb.ptr<unsigned char>(v);
-    for (int i = 0; i < 3 * width; ++i) {
-      const float exposed = std::min(255.f, gain * s[i]);
-      const float noise = noisy ? sigma[256 * (i % 3) + static_cast<int>(exposed + 0.5f)] * g[i] : 0.f;
-      px[i] = cv::saturate_cast<unsigned char>(exposed + noise);
+    for (int u = 0; u < width; ++u) {
+      const float l = 1.f - vignetting * (row_r2 + column_r2[u]);
+      for (int c = 0; c < 3; ++c) {
+        const int i = 3 * u + c;
+        const float exposed = std::min(255.f, channel_gain[c] * l * px[i]);
+        const float noise = noisy ? sigma[256 * c + static_cast<int>(exposed + 0.5f)] * unit_noise() : 0.f;
+        px[i] = cv::saturate_cast<unsigned char>(exposed + noise);
+      }
     }
   });
 
   // The camera's compression.
+  // In strips of whole 16-row MCUs, coded in parallel: JPEG's loss is per MCU, so only the decoder's
+  // chroma upsampling across a strip's edge differs from coding the frame whole.
   if (o.jpeg_quality > 0) {
-    cv::Mat bgr;
-    cv::cvtColor(frame.rgb, bgr, cv::COLOR_RGB2BGR);
-    std::vector<unsigned char> bytes;
-    SEEKSIM_THROW_UNLESS(cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality}),
-                         "frame of camera '" << frame.camera << "': JPEG encoding failed");
-    cv::cvtColor(cv::imdecode(bytes, cv::IMREAD_COLOR), frame.rgb, cv::COLOR_BGR2RGB);
+    constexpr int kStrip = 128;
+    const int strips = (height + kStrip - 1) / kStrip;
+    std::vector<int> failed(strips, 0);
+    tbb::parallel_for(0, strips, [&](int s) {
+      const cv::Rect rows(0, s * kStrip, width, std::min(kStrip, height - s * kStrip));
+      cv::Mat bgr, decoded;
+      cv::cvtColor(frame.rgb(rows), bgr, cv::COLOR_RGB2BGR);
+      std::vector<unsigned char> bytes;
+      if (!cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality})) {
+        failed[s] = 1;
+        return;
+      }
+      decoded = cv::imdecode(bytes, cv::IMREAD_COLOR);
+      if (decoded.size() != bgr.size()) {
+        failed[s] = 1;
+        return;
+      }
+      cv::Mat out = frame.rgb(rows);
+      cv::cvtColor(decoded, out, cv::COLOR_BGR2RGB);
+    });
+    SEEKSIM_THROW_UNLESS(std::find(failed.begin(), failed.end(), 1) == failed.end(),
+                         "frame of camera '" << frame.camera << "': JPEG coding failed");
   }
   return applied;
 }

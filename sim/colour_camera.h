@@ -9,8 +9,9 @@
 //  - optical blur: a Gaussian PSF of blur_sigma_px, and defocus for frames with depth: the PSF
 //    widens by defocus_px_per_diopter pixels per dioptre |1/z - 1/defocus_focus_m|;
 //  - vignetting: the light falls off as 1 - vignetting (r / r_corner)^2;
-//  - white balance: the red and blue gains relative to green are exp(N(0, white_balance_sigma))
-//    per frame (the camera's auto white balance misjudging the light's colour);
+//  - white balance: with auto_white_balance, the red and blue gains that make the frame's mean grey
+//    (grey world, clamped to [0.5, 2]); then each is scaled by exp(N(0, white_balance_sigma)) per
+//    frame (the camera misjudging the light's colour);
 //  - exposure: a gain m multiplies the signal. With auto_exposure, m brings the frame's mean
 //    luminance to exposure_target (clamped to [exposure_min, exposure_max]), following a change
 //    of the scene with a first-order lag of exposure_lag_s when frames come in a sequence
@@ -42,6 +43,7 @@ struct ColourCameraOptions {
   double defocus_px_per_diopter = 0; // PSF sigma (px) per dioptre of defocus
   double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;  // OpenCV lens distortion
   double vignetting = 0;             // fraction of light lost at the image corner
+  bool auto_white_balance = false;   // grey-world gains per frame
   double white_balance_sigma = 0;    // sigma of ln(gain) of red and blue per frame
   bool auto_exposure = false;
   double exposure_target = 110;      // mean luminance auto-exposure aims at, 8-bit units

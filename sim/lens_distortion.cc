@@ -17,7 +17,13 @@ namespace {
 struct Maps {
   cv::Mat x, y;              // CV_32FC1
   CameraIntrinsics camera;   // of the output image
+  cv::Mat fixed, fraction;   // the same in OpenCV's fixed point (CV_16SC2, CV_16UC1): remaps twice as fast
 };
+
+Maps WithFixedPoint(Maps m) {
+  cv::convertMaps(m.x, m.y, m.fixed, m.fraction, CV_16SC2);
+  return m;
+}
 
 using MapKey = std::array<double, 12>;
 
@@ -37,7 +43,7 @@ std::shared_ptr<const Maps> Cached(const MapKey& key, Maps (*make)(const CameraI
       if (cached_key == key) return maps;
     }
   }
-  auto maps = std::make_shared<const Maps>(make(k, d));
+  auto maps = std::make_shared<const Maps>(WithFixedPoint(make(k, d)));
   std::lock_guard<std::mutex> lock(mutex);
   if (cache.size() >= 8) cache.erase(cache.begin());
   cache.emplace_back(key, maps);
@@ -54,7 +60,7 @@ Eigen::Vector2d RenderPixel(const CameraIntrinsics& out, double f_x, double f_y,
 // Distorted camera (key's intrinsics, with the distortion) -> render pixel.
 Maps DistortMaps(const CameraIntrinsics& render, const LensDistortion& d) {
   CameraIntrinsics out = DistortedIntrinsics(render, d);
-  Maps m{cv::Mat(render.height, render.width, CV_32FC1), cv::Mat(render.height, render.width, CV_32FC1), out};
+  Maps m{cv::Mat(render.height, render.width, CV_32FC1), cv::Mat(render.height, render.width, CV_32FC1), out, cv::Mat(), cv::Mat()};
   for (int v = 0; v < render.height; ++v) {
     float* mx = m.x.ptr<float>(v);
     float* my = m.y.ptr<float>(v);
@@ -71,7 +77,7 @@ Maps DistortMaps(const CameraIntrinsics& render, const LensDistortion& d) {
 Maps UndistortMaps(const CameraIntrinsics& k, const LensDistortion& d) {
   CameraIntrinsics pinhole = k;
   pinhole.distortion = {};
-  Maps m{cv::Mat(k.height, k.width, CV_32FC1), cv::Mat(k.height, k.width, CV_32FC1), pinhole};
+  Maps m{cv::Mat(k.height, k.width, CV_32FC1), cv::Mat(k.height, k.width, CV_32FC1), pinhole, cv::Mat(), cv::Mat()};
   for (int v = 0; v < k.height; ++v) {
     float* mx = m.x.ptr<float>(v);
     float* my = m.y.ptr<float>(v);
@@ -90,7 +96,13 @@ void CheckFinite(const LensDistortion& d) {
 
 cv::Mat RemapNearest(const cv::Mat& image, const Maps& m, const cv::Scalar& outside) {
   cv::Mat out;
-  cv::remap(image, out, m.x, m.y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, outside);
+  cv::remap(image, out, m.x, m.y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, outside);  // rounds (the fixed-point map floors)
+  return out;
+}
+
+cv::Mat RemapLinear(const cv::Mat& image, const Maps& m, int border, const cv::Scalar& outside = {}) {
+  cv::Mat out;
+  cv::remap(image, out, m.fixed, m.fraction, cv::INTER_LINEAR, border, outside);
   return out;
 }
 
@@ -146,9 +158,7 @@ void ApplyLensDistortion(const LensDistortion& d, SensorFrame& frame, const std:
   if (!d.any()) return;
   const std::shared_ptr<const Maps> m = Cached(KeyOf(0, frame.intrinsics, d), DistortMaps, frame.intrinsics, d);
   if (!frame.rgb.empty()) {
-    cv::Mat out;
-    cv::remap(frame.rgb, out, m->x, m->y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    frame.rgb = out;
+    frame.rgb = RemapLinear(frame.rgb, *m, cv::BORDER_REPLICATE);
   }
   if (!frame.depth.empty()) frame.depth = RemapNearest(frame.depth, *m, cv::Scalar(NAN));
   for (cv::Mat* l : labels) {
@@ -163,7 +173,7 @@ SensorFrame Undistorted(const SensorFrame& frame) {
   CheckFinite(d);
   const std::shared_ptr<const Maps> m = Cached(KeyOf(1, frame.intrinsics, d), UndistortMaps, frame.intrinsics, d);
   SensorFrame out = frame;
-  if (!frame.rgb.empty()) cv::remap(frame.rgb, out.rgb, m->x, m->y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
+  if (!frame.rgb.empty()) out.rgb = RemapLinear(frame.rgb, *m, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
   if (!frame.depth.empty()) out.depth = RemapNearest(frame.depth, *m, cv::Scalar(NAN));
   out.intrinsics = m->camera;
   return out;

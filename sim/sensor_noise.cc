@@ -65,7 +65,25 @@ SensorNoiseOptions SensorNoiseOptions::Xtion() {
 
 SensorNoiseOptions SensorNoiseOptions::StMc33() {
   SensorNoiseOptions o;
-  o.color_sigma = 3.0;
+  ColourCameraOptions& c = o.colour;
+  // Fitted by `seeksim fit-noise --colour` (docs/measured.md) on two colour frames of a Kinect-class
+  // camera's 640x480 Bayer colour sensor (../shared/real/pcl_kinect_grabber, frames 142255.814212 and
+  // 142256.068683), the nearest webcam-class sensor among the real frames: the noise level function
+  // of the finest scale, and the PSF.
+  c.read_noise_r = 0.46, c.read_noise_g = 0.46, c.read_noise_b = 0.48;
+  c.blur_sigma_px = 0.70;
+  // Assumed (no ST-MC33 calibration or capture is published): an M12 board lens of about 50 degrees
+  // with a webcam's barrel distortion and corner fall-off, a webcam's auto white balance and
+  // auto-exposure, MJPEG as USB webcams deliver 640x480, and 1/50 s exposures.
+  c.k1 = -0.12, c.k2 = 0.02;
+  c.vignetting = 0.25;
+  c.auto_white_balance = true;
+  c.white_balance_sigma = 0.03;
+  c.auto_exposure = true;
+  c.exposure_target = 110;
+  c.exposure_lag_s = 0.3;
+  c.jpeg_quality = 85;
+  c.exposure_time_s = 0.02;
   return o;
 }
 
@@ -74,7 +92,9 @@ const std::vector<NoisePreset>& NoisePresets() {
       {"none", "a perfect sensor: the frame as rendered", SensorNoiseOptions::Perfect()},
       {"xtion", "ASUS Xtion PRO-like structured light (seed 000's camera): 0.8-3.5 m, dropout, sigma(z), quantization",
        SensorNoiseOptions::Xtion()},
-      {"st_mc33", "Sentech ST-MC33-like colour board camera (seed 001's): colour noise only", SensorNoiseOptions::StMc33()},
+      {"st_mc33", "webcam-class colour board camera (seed 001's ST-MC33): noise and PSF fitted to real frames; lens, vignetting, "
+                  "white balance, auto-exposure, MJPEG and motion blur assumed",
+       SensorNoiseOptions::StMc33()},
   };
   return presets;
 }

@@ -51,8 +51,9 @@ struct SensorNoiseOptions {
   // ASUS Xtion PRO-like defaults (0.8-3.5 m, 7.5 cm baseline, 1/8 px disparity,
   // ~1.5 mm noise at 1 m growing with z^2).
   static SensorNoiseOptions Xtion();
-  // Sentech ST-MC33-like colour board camera (seed 001's hand camera): colour noise only
-  // (sigma 3 in 8-bit units); a colour camera gives no depth (see models/README.md).
+  // A webcam-class colour board camera for seed 001's Sentech ST-MC33 (its hand camera): the noise
+  // and PSF fitted to real frames, the rest assumed (sensor_noise.cc says which); a colour camera
+  // gives no depth (see models/README.md).
   static SensorNoiseOptions StMc33();
   // The preset names of NoisePresets(), in order: none, xtion, st_mc33.
   static const std::vector<std::string>& PresetNames();

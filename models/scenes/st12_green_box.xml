@@ -38,6 +38,11 @@
     <light name="sun" directional="true" castshadow="true" pos="0 0 4" dir="0.3 -0.25 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
     <light name="fill" directional="false" castshadow="false" pos="1.6 -1.4 2.4" dir="-0.5 0.45 -0.75" cutoff="60" exponent="2"
            diffuse="0.3 0.3 0.3" specular="0.1 0.1 0.1"/>
+    <!-- two lamps a scenario's world section may switch on (world.lamps), off as modelled -->
+    <light name="lamp_a" active="false" directional="false" castshadow="false" pos="-1.2 1.0 2.0" dir="0.45 -0.38 -0.8" cutoff="50"
+           exponent="3" diffuse="0.3 0.3 0.3" specular="0.1 0.1 0.1"/>
+    <light name="lamp_b" active="false" directional="false" castshadow="false" pos="1.1 1.3 1.8" dir="-0.42 -0.5 -0.75" cutoff="50"
+           exponent="3" diffuse="0.3 0.3 0.3" specular="0.1 0.1 0.1"/>
     <camera name="overview" pos="1.3 -1.1 1.2" xyaxes="0.6606 0.7507 -0.0000 -0.3808 0.3351 0.8618" fovy="45"/>
     <!-- straight down over the workspace (image right = +x, image up = +y): seeksim report draws search paths on it -->
     <camera name="top" pos="0 0 2.4" xyaxes="1 0 0 0 1 0" fovy="32"/>

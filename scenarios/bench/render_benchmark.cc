@@ -55,7 +55,8 @@ RenderBenchmarkResult RunRenderBenchmark(const RenderBenchmarkOptions& o) {
     // Both paths keep their buffers across frames, as a streaming loop does.
     sim::RgbdFrame frame;
     sim::PointCloud cloud;
-    const sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::FromName(scene.default_noise);
+    const std::string preset = o.noise.empty() ? scene.default_noise : o.noise;
+    const sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::FromName(preset);
     std::mt19937_64 rng(1);
     // Interleaved, so that both methods see the same machine load.
     for (int i = -3; i < o.frames; ++i) {
@@ -81,8 +82,10 @@ RenderBenchmarkResult RunRenderBenchmark(const RenderBenchmarkOptions& o) {
     t.bare_ms = Median(bare);
     t.full_ms = Median(full);
     t.ratio = t.full_ms / t.bare_ms;
-    t.noise = scene.default_noise;
+    t.noise = preset;
     t.noise_ms = Median(noisy);
+    t.preset_ratio = (t.bare_ms + t.noise_ms) / t.bare_ms;
+    result.worst_preset_ratio = std::max(result.worst_preset_ratio, t.preset_ratio);
     const int steps = static_cast<int>(o.physics_seconds / world.timestep());
     const auto t0 = Clock::now();
     world.Step(steps);
@@ -108,15 +111,16 @@ std::string FormatTable(const RenderBenchmarkResult& r) {
   char line[256];
   os << "render benchmark at " << r.width << "x" << r.height << ", median of " << r.frames
      << " frames, GL " << r.gl << "\n";
-  std::snprintf(line, sizeof line, "%-18s %-20s %10s %10s %8s %12s %18s\n", "scene", "camera", "bare ms",
-                "full ms", "ratio", "physics RTF", "sensor model ms");
+  std::snprintf(line, sizeof line, "%-18s %-20s %10s %10s %8s %12s %16s %16s\n", "scene", "camera", "bare ms",
+                "full ms", "ratio", "physics RTF", "sensor model ms", "(bare+model)/bare");
   os << line;
   for (const SceneRenderTiming& t : r.scenes) {
-    std::snprintf(line, sizeof line, "%-18s %-20s %10.2f %10.2f %8.3f %12.1f %9.2f (%s)\n", t.scene.c_str(),
-                  t.camera.c_str(), t.bare_ms, t.full_ms, t.ratio, t.realtime_factor, t.noise_ms, t.noise.c_str());
+    std::snprintf(line, sizeof line, "%-18s %-20s %10.2f %10.2f %8.3f %12.1f %16.2f %16.3f  (%s)\n", t.scene.c_str(),
+                  t.camera.c_str(), t.bare_ms, t.full_ms, t.ratio, t.realtime_factor, t.noise_ms, t.preset_ratio, t.noise.c_str());
     os << line;
   }
-  std::snprintf(line, sizeof line, "worst full/bare ratio: %.3f (goal <= 1.3)\n", r.worst_ratio);
+  std::snprintf(line, sizeof line, "worst full/bare ratio: %.3f (goal <= 1.3); worst (bare + sensor model)/bare: %.3f (goal <= 1.3)\n",
+                r.worst_ratio, r.worst_preset_ratio);
   os << line;
   return os.str();
 }
@@ -131,6 +135,7 @@ nlohmann::json ToJson(const RenderBenchmarkResult& r) {
   j["frames"] = r.frames;
   j["gl"] = r.gl;
   j["ratio"] = r.worst_ratio;
+  j["preset_ratio"] = r.worst_preset_ratio;
   j["scenes"] = nlohmann::json::array();
   for (const SceneRenderTiming& t : r.scenes) {
     j["scenes"].push_back({{"scene", t.scene},
@@ -140,7 +145,8 @@ nlohmann::json ToJson(const RenderBenchmarkResult& r) {
                            {"ratio", t.ratio},
                            {"physics_realtime_factor", t.realtime_factor},
                            {"noise", t.noise},
-                           {"noise_ms", t.noise_ms}});
+                           {"noise_ms", t.noise_ms},
+                           {"preset_ratio", t.preset_ratio}});
   }
   return j;
 }

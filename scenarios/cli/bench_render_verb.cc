@@ -15,6 +15,7 @@ Verb AddBenchRenderVerb(CLI::App& parent) {
   c->add_option("--height", o->height)->check(CLI::Range(1, 100000));
   c->add_option("--frames", o->frames, "timed frames per scene")->check(CLI::Range(1, 100000));
   c->add_option("--scene", o->scenes, "scenes (default: all shipped)");
+  AddNoiseOption(*c, o->noise, "the sensor preset to time (default: each scene's own)");
   AddJsonOption(*c, *json);
   return {c, [o, json] {
             const RenderBenchmarkResult r = RunRenderBenchmark(*o);

@@ -16,6 +16,11 @@ const std::vector<std::string>& LookalikeKinds() {
   return kinds;
 }
 
+const std::vector<std::string>& GreenThingKinds() {
+  static const std::vector<std::string> kinds = {"ball", "mat", "mug"};
+  return kinds;
+}
+
 std::string LookalikeKindList() {
   const std::vector<std::string>& k = LookalikeKinds();
   std::string list;
@@ -126,6 +131,32 @@ void ParseLookalikes(const YAML::Node& d, const std::string& w, GreenBoxTrialOpt
                           << o.lookalike_kinds.size() << " (the scene has one of each)");
 }
 
+// A [min, max] of `map`'s `key` within [lo, hi] (whole numbers when `whole`).
+std::pair<double, double> RangeIn(const YAML::Node& map, const char* key, double lo, double hi, bool whole, const std::string& at) {
+  const auto [a, b] = yaml::Range(map, key, at);
+  SEEKSIM_THROW_UNLESS(a >= lo && b <= hi && (!whole || (a == std::floor(a) && b == std::floor(b))),
+                       at << ": field '" << key << "' = [" << a << ", " << b << "] must be " << (whole ? "whole numbers " : "") << "in ["
+                          << lo << ", " << hi << "]");
+  return {a, b};
+}
+
+void ParseWorld(const YAML::Node& d, const std::string& w, GreenBoxTrialOptions& o) {
+  const std::string at = w + ": world";
+  yaml::CheckKeys(d, {"green_things", "box_specular", "lamps", "light_temperature_k", "sun_tilt_deg"}, at);
+  GreenBoxWorld& v = o.world;
+  if (d["green_things"]) {
+    const auto [lo, hi] = RangeIn(d, "green_things", 0, static_cast<double>(GreenThingKinds().size()), true, at);
+    v.green_things_min = static_cast<int>(lo), v.green_things_max = static_cast<int>(hi);
+  }
+  if (d["box_specular"]) std::tie(v.box_specular_min, v.box_specular_max) = RangeIn(d, "box_specular", 0, 1, false, at);
+  if (d["lamps"]) {
+    const auto [lo, hi] = RangeIn(d, "lamps", 0, 2, true, at);
+    v.lamps_min = static_cast<int>(lo), v.lamps_max = static_cast<int>(hi);
+  }
+  if (d["light_temperature_k"]) std::tie(v.temperature_min_k, v.temperature_max_k) = RangeIn(d, "light_temperature_k", 2000, 10000, false, at);
+  if (d["sun_tilt_deg"]) v.sun_tilt_max_deg = yaml::NumberIn(d, "sun_tilt_deg", 0, 60, at);
+}
+
 void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions& o) {
   const std::string at = w + ": search";
   planner::SearchOptionsSchema().Read(s, o.search, at, {"sensor_order"});
@@ -138,7 +169,7 @@ GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w)
   GreenBoxTrialOptions o;
   o.scenario = std::filesystem::path(w).stem().string();
   GreenBoxRunSchema().Read(root, o, w,
-                           {"kind", "policy", "model", "camera", "box", "lighting", "lookalikes", "occluder", "search", "arm", "faults"});
+                           {"kind", "policy", "model", "camera", "box", "lighting", "lookalikes", "occluder", "world", "search", "arm", "faults"});
   const std::string kind = yaml::String(root, "kind", w);
   SEEKSIM_THROW_UNLESS(kind == "green_box", w << ": field 'kind' = '" << kind << "' must be 'green_box'");
   o.policy = yaml::StringOr(root, "policy", o.policy, w);
@@ -164,6 +195,7 @@ GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w)
     yaml::CheckKeys(d, {"present"}, at);
     o.occluder = yaml::BooleanOr(d, "present", false, at);
   }
+  if (const YAML::Node d = root["world"]) ParseWorld(d, w, o);
   if (const YAML::Node s = root["search"]) ParseSearch(s, w, o);
   if (const YAML::Node a = root["arm"]) GreenBoxArmSchema().Read(a, o, w + ": arm");
   o.view.faults = ReadFaults(root, w);

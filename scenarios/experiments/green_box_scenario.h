@@ -21,6 +21,19 @@ namespace seeksim::scenarios {
 // same as "tin, printed_box or bottle_pack" for messages.
 const std::vector<std::string>& LookalikeKinds();
 std::string LookalikeKindList();
+// The green things of the same file that are neither boxes nor of the box's size (ball, mat, mug):
+// what a world's `green_things` draws from.
+const std::vector<std::string>& GreenThingKinds();
+
+// How a trial's world varies beyond the paper's (a scenario's `world:` section). Each is drawn per
+// trial after the paper's draws, so a scenario without it lays out as before.
+struct GreenBoxWorld {
+  int green_things_min = 0, green_things_max = 0;        // how many of GreenThingKinds(), 0-3
+  double box_specular_min = -1, box_specular_max = -1;   // the box's specular and shininess in [0, 1]; < 0: as modelled
+  int lamps_min = 0, lamps_max = 0;                      // of the scene's two lamps switched on, each aimed at a random workspace point
+  double temperature_min_k = 0, temperature_max_k = 0;   // each light's colour temperature (K), in [2000, 10000]; 0: white
+  double sun_tilt_max_deg = -1;                          // the sun's tilt from straight down in [0, max], azimuth uniform; < 0: as modelled
+};
 
 struct GreenBoxTrialOptions {
   std::string scenario = "st12_green_box";  // the name it came from (written into the outputs)
@@ -44,6 +57,7 @@ struct GreenBoxTrialOptions {
   std::vector<std::string> lookalike_kinds = LookalikeKinds();
   bool occluder = false;            // a low bench over part of the box (or at a random spot without it)
   double colour_jitter = 0;         // each colour channel of the box scaled by U(1 - j, 1) per trial
+  GreenBoxWorld world;
   planner::SearchOptions search;
   ViewOptions view;        // view.faults: the injected faults
 };

@@ -27,7 +27,13 @@ struct GreenBoxLayout {
   std::optional<Eigen::Vector3d> occluder;                      // x, y, yaw
   Eigen::Vector3d colour = Eigen::Vector3d::Ones();             // the box's colour scale
   double luminosity = 1;                                        // the index's light scale (before the view's and the faults')
+  double box_specular = -1;                                     // the box's specular and shininess; < 0 = as modelled
+  std::vector<LightSetting> lights;                             // the lights as set (empty = as modelled)
 };
+
+// The RGB of light of colour temperature `kelvin` (2000-10000 K), relative to 6500 K's white, at the
+// same luminance: a blackbody's colour, interpolated in a table of it.
+Eigen::Vector3d LightColour(double kelvin);
 
 // Lays out trial (or dataset frame) `index` in the scene: clutter, box (random, fixed or absent),
 // look-alikes, occluder and box colour, drawing from `rng`.

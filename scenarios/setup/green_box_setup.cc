@@ -19,10 +19,23 @@ GreenBoxScene GreenBoxScene::Load() {
   SEEKSIM_THROW_UNLESS(s.world->model().body_jntnum[s.box_body] == 0 && s.world->model().body_parentid[s.box_body] == 0,
                        "green_box must be a static body of the worldbody (placed through body_pos)");
   for (const std::string& kind : LookalikeKinds()) s.lookalike_bodies[kind] = s.world->body_id("lookalike_" + kind);
+  for (const std::string& kind : GreenThingKinds()) s.lookalike_bodies[kind] = s.world->body_id("lookalike_" + kind);
   s.occluder_body = s.world->body_id("occluder");
   s.box_material = mj_name2id(&s.world->model(), mjOBJ_MATERIAL, "green_box_mat");
   SEEKSIM_THROW_UNLESS(s.box_material >= 0, "st12_green_box: no material 'green_box_mat'");
   const mjModel& m = s.world->model();
+  s.box_specular_home = m.mat_specular[s.box_material];
+  s.box_shininess_home = m.mat_shininess[s.box_material];
+  for (int i = 0; i < m.nlight; ++i) {
+    LightSetting l;
+    l.name = s.world->name_of(mjOBJ_LIGHT, i);
+    l.active = m.light_active[i] != 0;
+    l.dir = Eigen::Vector3d(m.light_dir[3 * i], m.light_dir[3 * i + 1], m.light_dir[3 * i + 2]);
+    s.lights_home.push_back(l);
+    std::array<float, 9> c;
+    for (int k = 0; k < 3; ++k) c[k] = m.light_ambient[3 * i + k], c[3 + k] = m.light_diffuse[3 * i + k], c[6 + k] = m.light_specular[3 * i + k];
+    s.light_colours_home.push_back(c);
+  }
   for (int b = 1; b < m.nbody; ++b) {
     if (m.body_parentid[b] == 0 && s.world->name_of(mjOBJ_BODY, b).rfind("clutter_", 0) == 0) {
       s.clutter_bodies.push_back(b);
@@ -75,6 +88,36 @@ void GreenBoxScene::PlaceOccluder(double x, double y, double yaw) {
 }
 
 void GreenBoxScene::RemoveOccluder() { PlaceOccluder(-6.0, 6.0, 0.0); }
+
+void GreenBoxScene::SetBoxSpecular(double specular) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(specular) && specular <= 1, "SetBoxSpecular: specular " << specular << " is not in [0, 1]");
+  mjModel& m = world->mutable_model();
+  m.mat_specular[box_material] = specular < 0 ? box_specular_home : static_cast<float>(specular);
+  m.mat_shininess[box_material] = specular < 0 ? box_shininess_home : static_cast<float>(specular);
+}
+
+void GreenBoxScene::SetLights(const std::vector<LightSetting>& lights) {
+  mjModel& m = world->mutable_model();
+  auto set = [&](int i, const LightSetting& l) {
+    SEEKSIM_THROW_UNLESS(l.dir.allFinite() && l.dir.norm() > 0 && l.colour.allFinite() && (l.colour.array() >= 0).all(),
+                         "SetLights: light '" << l.name << "' has an invalid direction or colour");
+    m.light_active[i] = l.active;
+    const Eigen::Vector3d d = l.dir.normalized();
+    for (int k = 0; k < 3; ++k) {
+      m.light_dir[3 * i + k] = d[k];
+      m.light_ambient[3 * i + k] = static_cast<float>(light_colours_home[i][k] * l.colour[k]);
+      m.light_diffuse[3 * i + k] = static_cast<float>(light_colours_home[i][3 + k] * l.colour[k]);
+      m.light_specular[3 * i + k] = static_cast<float>(light_colours_home[i][6 + k] * l.colour[k]);
+    }
+  };
+  for (size_t i = 0; i < lights_home.size(); ++i) set(static_cast<int>(i), lights_home[i]);
+  for (const LightSetting& l : lights) {
+    const int i = mj_name2id(&m, mjOBJ_LIGHT, l.name.c_str());
+    SEEKSIM_THROW_UNLESS(i >= 0, "SetLights: the scene has no light '" << l.name << "'");
+    set(i, l);
+  }
+  world->Forward();
+}
 
 void GreenBoxScene::SetBoxColour(const Eigen::Vector3d& scale) {
   SEEKSIM_THROW_UNLESS(scale.allFinite() && (scale.array() >= 0).all(), "SetBoxColour: invalid scale");

@@ -4,6 +4,7 @@
 // labels and scoring only).
 
 #include <Eigen/Geometry>
+#include <array>
 #include <map>
 #include <memory>
 #include <random>
@@ -17,6 +18,15 @@
 
 namespace seeksim::scenarios {
 
+// One light of the scene as a trial sets it: on or off, its direction, and its colour as a factor of
+// the modelled one (per channel).
+struct LightSetting {
+  std::string name;
+  bool active = true;
+  Eigen::Vector3d dir = -Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d colour = Eigen::Vector3d::Ones();
+};
+
 struct GreenBoxScene {
   std::unique_ptr<sim::World> world;
   std::unique_ptr<sim::Arm> arm;
@@ -27,6 +37,9 @@ struct GreenBoxScene {
   int box_material = -1;
   std::vector<int> clutter_bodies;       // clutter_*
   std::vector<Eigen::Vector3d> clutter_home;
+  std::vector<LightSetting> lights_home;  // every light as modelled, in model order
+  std::vector<std::array<float, 9>> light_colours_home;  // ambient, diffuse, specular
+  float box_specular_home = 0, box_shininess_home = 0;
 
   // Loads models/scenes/st12_green_box.xml at its home keyframe.
   static GreenBoxScene Load();
@@ -43,6 +56,10 @@ struct GreenBoxScene {
   void RemoveOccluder();
   // Scales the box's colour (its material multiplies its texture) per channel; (1, 1, 1) = as modelled.
   void SetBoxColour(const Eigen::Vector3d& scale);
+  // The box material's specular and shininess; < 0 = as modelled.
+  void SetBoxSpecular(double specular);
+  // Every light as modelled, then those of `lights` by name; mj_forward. Throws on an unknown name.
+  void SetLights(const std::vector<LightSetting>& lights);
   // The clutter where the scene has it, or all of it far outside the workspace.
   void SetClutter(bool present);
   // Ground truth: the box centre and yaw.

@@ -32,7 +32,7 @@ namespace seeksim::scenarios {
 struct ColourFitOptions {
   int bin_width = 16;            // 8-bit units of intensity per NLF bin
   int min_blocks = 25;           // blocks for a bin to count
-  double block_percentile = 0.2;
+  double block_percentile = 0.05;
   double min_edge_contrast = 40;
   double edge_percentile = 0.25;
   int min_edges = 30;

@@ -17,6 +17,13 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
     layout["lookalikes"].push_back({{"kind", a.kind}, {"x", a.at.x()}, {"y", a.at.y()}, {"yaw", a.at.z()}});
   }
   if (t.layout.occluder) layout["occluder"] = sim::VectorJson(*t.layout.occluder);
+  if (t.layout.box_specular >= 0) layout["box_specular"] = t.layout.box_specular;
+  if (!t.layout.lights.empty()) {
+    layout["lights"] = nlohmann::json::array();
+    for (const LightSetting& l : t.layout.lights) {
+      layout["lights"].push_back({{"name", l.name}, {"active", l.active}, {"dir", sim::VectorJson(l.dir)}, {"colour", sim::VectorJson(l.colour)}});
+    }
+  }
   j["layout"] = layout;
   if (!t.error.empty()) j["error"] = t.error;
   j["status"] = t.error.empty() ? planner::SearchStatusName(t.result.status) : "error";
@@ -74,6 +81,13 @@ GreenBoxTrial TrialFromJson(const nlohmann::json& j, const std::string& source) 
         }
       }
       if (l.contains("occluder")) t.layout.occluder = Eigen::Vector3d(l["occluder"][0], l["occluder"][1], l["occluder"][2]);
+      t.layout.box_specular = l.value("box_specular", -1.0);
+      if (l.contains("lights")) {
+        for (const nlohmann::json& a : l["lights"]) {
+          t.layout.lights.push_back({a.at("name"), a.at("active"), Eigen::Vector3d(a.at("dir")[0], a.at("dir")[1], a.at("dir")[2]),
+                                     Eigen::Vector3d(a.at("colour")[0], a.at("colour")[1], a.at("colour")[2])});
+        }
+      }
     }
     t.error = j.value("error", "");
     const std::string status = j.at("status");

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -24,6 +25,7 @@
 #include "scenarios/experiments/interaction_scenario.h"
 #include "scenarios/experiments/scene_catalog.h"
 #include "sim/check.h"
+#include "sim/sensor_noise.h"
 #include "sim/world.h"
 
 namespace seeksim::fuzz {
@@ -144,6 +146,24 @@ void FrameIntrinsics(const std::string& bytes) {
   Rejecting([&] { scenarios::ReadFrameFile(o); });
 }
 
+void NoisePreset(const std::string& bytes) {
+  namespace fs = std::filesystem;
+  static const fs::path file = fs::temp_directory_path() / ("seeksim_fuzz_preset_" + std::to_string(getpid()) + ".yaml");
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  Rejecting([&] {
+    const sim::SensorNoiseOptions o = sim::SensorNoiseOptions::Load(file.string());
+    sim::RgbdFrame f;
+    f.intrinsics = sim::CameraIntrinsics::FromFovy(1.0, 16, 12);
+    f.rgb = cv::Mat(12, 16, CV_8UC3, cv::Scalar(40, 120, 200));
+    f.depth = cv::Mat(12, 16, CV_32FC1, cv::Scalar(1.2f));
+    f.geom_labels = cv::Mat(12, 16, CV_32SC1, cv::Scalar(3));
+    f.V_C << 0.3, -0.2, 0.1, 0.05, 0.02, -0.1;
+    std::mt19937_64 rng(1);
+    sim::ColourCameraState state;
+    for (int i = 0; i < 2; ++i, f.time += 0.1) sim::ApplySensorNoise(o, rng, f, &state);
+  });
+}
+
 void TuneCsv(const std::string& bytes) {
   Rejecting([&] {
     const scenarios::TuneCsv t = scenarios::ParseTuneCsv(bytes, "fuzz.csv");
@@ -179,7 +199,8 @@ const std::vector<Target>& Targets() {
       {"scenario_yaml_fuzz", ScenarioYaml}, {"template_yaml_fuzz", TemplateYaml},
       {"order_json_fuzz", OrderJson},       {"cpt_json_fuzz", CptJson},
       {"trajectory_yaml_fuzz", TrajectoryYaml}, {"mjcf_fuzz", Mjcf}, {"model_json_fuzz", ModelJson},
-      {"dataset_json_fuzz", DatasetJson}, {"tune_csv_fuzz", TuneCsv}, {"frame_intrinsics_fuzz", FrameIntrinsics}};
+      {"dataset_json_fuzz", DatasetJson}, {"tune_csv_fuzz", TuneCsv}, {"frame_intrinsics_fuzz", FrameIntrinsics},
+      {"noise_preset_fuzz", NoisePreset}};
   return targets;
 }
 

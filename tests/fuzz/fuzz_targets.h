@@ -25,6 +25,7 @@ void ModelJson(const std::string& bytes);       // the green-box detector model 
 void DatasetJson(const std::string& bytes);     // a dataset's JSON files, read by BopReader with a frame
 void TuneCsv(const std::string& bytes);         // tune.csv as the report reads it
 void FrameIntrinsics(const std::string& bytes); // a captured frame's intrinsics file (XML, JSON, YAML)
+void NoisePreset(const std::string& bytes);     // a sensor preset file (fit-noise --out), applied to a small frame
 
 const std::vector<Target>& Targets();
 

@@ -115,6 +115,19 @@ TEST(ColourCameraTest, TheEdgeSpreadOfAStepIsThePsfs) {
   }
 }
 
+TEST(ColourCameraTest, GreyWorldWhiteBalanceTakesOutAColourCast) {
+  SensorFrame f = Flat(0);
+  f.rgb.setTo(cv::Scalar(150, 100, 60));  // a warm cast over a grey scene
+  ColourCameraOptions o;
+  o.auto_white_balance = true;
+  const ColourCameraApplied a = ApplyColourCamera(o, 1, nullptr, f);
+  EXPECT_NEAR(a.white_balance[0], 100.0 / 150, 1e-9);
+  EXPECT_NEAR(a.white_balance[2], 100.0 / 60, 1e-9);
+  const cv::Scalar mean = cv::mean(f.rgb);
+  EXPECT_NEAR(mean[0], 100, 1);
+  EXPECT_NEAR(mean[2], 100, 1);
+}
+
 TEST(ColourCameraTest, VignettingDarkensTheCornersByItsFraction) {
   SensorFrame f = Flat(200);
   ColourCameraOptions o;

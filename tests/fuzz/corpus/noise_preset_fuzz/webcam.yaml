@@ -1,0 +1,27 @@
+# every colour field on
+color_sigma: 0
+read_noise_r: 0.46
+read_noise_g: 0.46
+read_noise_b: 0.48
+shot_noise_r: 0.01
+shot_noise_g: 0.01
+shot_noise_b: 0.02
+blur_sigma_px: 0.7
+defocus_focus_m: 0.5
+defocus_px_per_diopter: 1.5
+k1: -0.12
+k2: 0.02
+p1: 0.001
+p2: -0.001
+k3: 0
+vignetting: 0.25
+auto_white_balance: true
+white_balance_sigma: 0.03
+auto_exposure: true
+exposure_target: 110
+exposure_lag_s: 0.3
+exposure_min: 0.25
+exposure_max: 8
+jpeg_quality: 85
+exposure_time_s: 0.02
+motion_blur_depth_m: 1

@@ -1,0 +1,12 @@
+min_range: 0.8
+max_range: 3.5
+depth_sigma_quadratic: 0.0015
+baseline: 0.075
+subpixel: 8
+lateral_length_px: 1.5
+edge_jump: 0.03
+edge_dropout: 0.6
+grazing_start_deg: 70
+grazing_end_deg: 85
+random_dropout: 0.002
+color_sigma: 2
