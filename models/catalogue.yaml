@@ -39,3 +39,6 @@ objects:
   - {id: 29, body: hand_arm}
   - {id: 30, body: hand}
   - {id: 31, body: hand_index}
+  - {id: 32, body: lookalike_ball}
+  - {id: 33, body: lookalike_mat}
+  - {id: 34, body: lookalike_mug}

@@ -95,6 +95,7 @@ seeksim_test(scenarios_experiments_interaction_scenario_test seeksim_experiments
 seeksim_test(scenarios_setup_hand_trajectory_test seeksim_setup scenarios/setup/hand_trajectory_test.cc)
 seeksim_test(scenarios_setup_target_dataset_test seeksim_setup scenarios/setup/target_dataset_test.cc)
 seeksim_test(scenarios_setup_hand_rig_test seeksim_setup scenarios/setup/hand_rig_test.cc)
+seeksim_test(scenarios_setup_green_box_layout_test seeksim_setup scenarios/setup/green_box_layout_test.cc)
 seeksim_test(sim_yaml_fields_test seeksim_sim sim/yaml_fields_test.cc)
 seeksim_test(sim_option_schema_test seeksim_sim sim/option_schema_test.cc)
 seeksim_test(planner_search_options_test seeksim_planner planner/search_options_test.cc)

@@ -16,6 +16,15 @@
              markrgb="0.66 0.62 0.55" width="512" height="512"/>
     <material name="scene_mat_floor" texture="scene_tex_floor" texrepeat="4 4" texuniform="true" specular="0.05" shininess="0.05"/>
     <material name="scene_mat_marker" rgba="0.25 0.25 0.28 1" specular="0"/>
+    <!-- the floors a scenario's world.floors may lay instead (models/textures/make_textures.cc draws them; 1 mm a pixel) -->
+    <texture name="scene_tex_floor_wood" type="2d" file="../textures/floor_wood.png"/>
+    <material name="scene_mat_floor_wood" texture="scene_tex_floor_wood" texrepeat="3.9 3.9" texuniform="true" specular="0.25" shininess="0.3"/>
+    <texture name="scene_tex_floor_carpet" type="2d" file="../textures/floor_carpet.png"/>
+    <material name="scene_mat_floor_carpet" texture="scene_tex_floor_carpet" texrepeat="3.9 3.9" texuniform="true" specular="0" shininess="0"/>
+    <texture name="scene_tex_floor_lino" type="2d" file="../textures/floor_lino.png"/>
+    <material name="scene_mat_floor_lino" texture="scene_tex_floor_lino" texrepeat="3.9 3.9" texuniform="true" specular="0.4" shininess="0.5"/>
+    <texture name="scene_tex_floor_pattern" type="2d" file="../textures/floor_pattern.png"/>
+    <material name="scene_mat_floor_pattern" texture="scene_tex_floor_pattern" texrepeat="3.9 3.9" texuniform="true" specular="0.3" shininess="0.4"/>
   </asset>
 
   <include file="../st12/st12.xml"/>

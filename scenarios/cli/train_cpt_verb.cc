@@ -96,6 +96,8 @@ Verb AddTrainCptVerb(CLI::App& parent) {
   c->add_option("--partial-below", t.fusion.partial_below,
                  "a view is partial (its own CPTs) where the blob fills less than this of its fitted silhouette")
       ->check(CLI::Range(0.0, 1.0));
+  c->add_option("--floors", t.floors, "floors the workspace may have (beige, wood, carpet, lino, pattern): the background is learned on "
+                                     "each, each image lays one (default: the scene's)");
   c->add_option("--width", t.width)->check(CLI::Range(1, 100000));
   c->add_option("--height", t.height)->check(CLI::Range(1, 100000));
   c->add_option("--out", a->out, "model directory (model.json, template_*.png)");

@@ -16,6 +16,11 @@ const std::vector<std::string>& LookalikeKinds() {
   return kinds;
 }
 
+const std::vector<std::string>& FloorKinds() {
+  static const std::vector<std::string> kinds = {"beige", "wood", "carpet", "lino", "pattern"};
+  return kinds;
+}
+
 const std::vector<std::string>& GreenThingKinds() {
   static const std::vector<std::string> kinds = {"ball", "mat", "mug"};
   return kinds;
@@ -142,8 +147,18 @@ std::pair<double, double> RangeIn(const YAML::Node& map, const char* key, double
 
 void ParseWorld(const YAML::Node& d, const std::string& w, GreenBoxTrialOptions& o) {
   const std::string at = w + ": world";
-  yaml::CheckKeys(d, {"green_things", "box_specular", "lamps", "light_temperature_k", "sun_tilt_deg"}, at);
+  yaml::CheckKeys(d, {"floors", "green_things", "box_specular", "lamps", "light_temperature_k", "sun_tilt_deg"}, at);
   GreenBoxWorld& v = o.world;
+  if (d["floors"]) {
+    v.floors = yaml::Strings(d, "floors", at);
+    SEEKSIM_THROW_UNLESS(!v.floors.empty(), at << ": field 'floors' must not be empty");
+    for (const std::string& f : v.floors) {
+      if (std::find(FloorKinds().begin(), FloorKinds().end(), f) != FloorKinds().end()) continue;
+      std::string names;
+      for (const std::string& k : FloorKinds()) names += (names.empty() ? "" : ", ") + k;
+      SEEKSIM_THROW(at << ": field 'floors' has '" << f << "': use " << names);
+    }
+  }
   if (d["green_things"]) {
     const auto [lo, hi] = RangeIn(d, "green_things", 0, static_cast<double>(GreenThingKinds().size()), true, at);
     v.green_things_min = static_cast<int>(lo), v.green_things_max = static_cast<int>(hi);

@@ -25,9 +25,13 @@ std::string LookalikeKindList();
 // what a world's `green_things` draws from.
 const std::vector<std::string>& GreenThingKinds();
 
+// The floors the scene may lay: beige (the paper's, as modelled), wood, carpet, lino, pattern.
+const std::vector<std::string>& FloorKinds();
+
 // How a trial's world varies beyond the paper's (a scenario's `world:` section). Each is drawn per
 // trial after the paper's draws, so a scenario without it lays out as before.
 struct GreenBoxWorld {
+  std::vector<std::string> floors;                       // each trial lays one of these (FloorKinds()); empty: as modelled
   int green_things_min = 0, green_things_max = 0;        // how many of GreenThingKinds(), 0-3
   double box_specular_min = -1, box_specular_max = -1;   // the box's specular and shininess in [0, 1]; < 0: as modelled
   int lamps_min = 0, lamps_max = 0;                      // of the scene's two lamps switched on, each aimed at a random workspace point

@@ -1,4 +1,5 @@
-# Rung 3 of the green-box difficulty ladder: rung 2 with a cluttered, unevenly lit room. One or two
+# Rung 3 of the green-box difficulty ladder: rung 2 with a cluttered, unevenly lit room on one of four
+# floors (beige, wood, lino, carpet). One or two
 # look-alikes (the box's colour and size: a tin, a printed box, a bottle pack) and up to two green
 # things that are not boxes (a ball, a cloth mat, a mug); up to two extra lamps aimed at random
 # spots; a box that may be glossy; warmer light; more arm error.
@@ -16,6 +17,7 @@ lighting:
 lookalikes:
   count: [1, 2]
 world:
+  floors: [beige, wood, lino, carpet]
   green_things: [0, 2]
   lamps: [0, 2]
   box_specular: [0, 0.6]

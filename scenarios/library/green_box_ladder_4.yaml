@@ -1,5 +1,5 @@
 # Rung 4, the top of the green-box difficulty ladder: every camera and world effect at once. The
-# webcam-class camera; the bench over part of the box; two or three look-alikes and up to three
+# webcam-class camera; any of five floors (beige, wood, carpet, lino, patterned tiles); the bench over part of the box; two or three look-alikes and up to three
 # green things; colour jitter 0.15; a wide luminosity range; lamps, glossy box, warm to cold light
 # and a low sun; 3 mm / 0.3 degrees of arm error.
 kind: green_box
@@ -18,6 +18,7 @@ lookalikes:
 occluder:
   present: true
 world:
+  floors: [beige, wood, carpet, lino, pattern]
   green_things: [0, 3]
   lamps: [0, 2]
   box_specular: [0, 0.8]

@@ -15,7 +15,7 @@ camera:
   sensor: colour             # colour (the paper's ST-MC33: no depth reaches the detector) | rgbd
   width: 640
   height: 480
-  sensor_noise: st_mc33      # none | xtion | st_mc33 (colour noise, sigma 3 of 255; the default for colour)
+  sensor_noise: st_mc33      # none | xtion | st_mc33 (the webcam-class camera; the default for colour)
 box:                         # positions: [[x, y, yaw_deg], ...]; absent = uniformly random, clear of clutter
   colour_jitter: 0           # each colour channel of the box scaled by U(1 - j, 1) per trial (j <= 0.5)
 lighting:

@@ -21,6 +21,7 @@ void ApplyGreenBoxLayout(GreenBoxScene& scene, const GreenBoxLayout& l) {
     scene.RemoveOccluder();
   }
   scene.SetBoxColour(l.colour);
+  scene.SetFloor(l.floor);
   scene.SetBoxSpecular(l.box_specular);
   scene.SetLights(l.lights);
 }
@@ -91,6 +92,10 @@ GreenBoxLayout SetUpGreenBoxTrial(GreenBoxScene& scene, const GreenBoxTrialOptio
   }
   // The world's variation beyond the paper's, after its draws.
   const GreenBoxWorld& w = o.world;
+  if (!w.floors.empty()) {
+    l.floor = w.floors[std::uniform_int_distribution<size_t>(0, w.floors.size() - 1)(rng)];
+    scene.SetFloor(l.floor);
+  }
   if (w.green_things_max > 0) {
     const int n = std::uniform_int_distribution<int>(w.green_things_min, w.green_things_max)(rng);
     std::vector<std::string> kinds = GreenThingKinds();

@@ -27,6 +27,7 @@ struct GreenBoxLayout {
   std::optional<Eigen::Vector3d> occluder;                      // x, y, yaw
   Eigen::Vector3d colour = Eigen::Vector3d::Ones();             // the box's colour scale
   double luminosity = 1;                                        // the index's light scale (before the view's and the faults')
+  std::string floor;                                            // FloorKinds()' name; empty = as modelled
   double box_specular = -1;                                     // the box's specular and shininess; < 0 = as modelled
   std::vector<LightSetting> lights;                             // the lights as set (empty = as modelled)
 };

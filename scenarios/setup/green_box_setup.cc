@@ -24,6 +24,14 @@ GreenBoxScene GreenBoxScene::Load() {
   s.box_material = mj_name2id(&s.world->model(), mjOBJ_MATERIAL, "green_box_mat");
   SEEKSIM_THROW_UNLESS(s.box_material >= 0, "st12_green_box: no material 'green_box_mat'");
   const mjModel& m = s.world->model();
+  s.floor_geom = mj_name2id(&m, mjOBJ_GEOM, "floor");
+  SEEKSIM_THROW_UNLESS(s.floor_geom >= 0, "st12_green_box: no geom 'floor'");
+  for (const std::string& kind : FloorKinds()) {
+    const std::string name = kind == "beige" ? "scene_mat_floor" : "scene_mat_floor_" + kind;
+    const int id = mj_name2id(&m, mjOBJ_MATERIAL, name.c_str());
+    SEEKSIM_THROW_UNLESS(id >= 0, "st12_green_box: no material '" << name << "' for floor '" << kind << "'");
+    s.floor_materials[kind] = id;
+  }
   s.box_specular_home = m.mat_specular[s.box_material];
   s.box_shininess_home = m.mat_shininess[s.box_material];
   for (int i = 0; i < m.nlight; ++i) {
@@ -88,6 +96,12 @@ void GreenBoxScene::PlaceOccluder(double x, double y, double yaw) {
 }
 
 void GreenBoxScene::RemoveOccluder() { PlaceOccluder(-6.0, 6.0, 0.0); }
+
+void GreenBoxScene::SetFloor(const std::string& kind) {
+  const auto m = floor_materials.find(kind.empty() ? "beige" : kind);
+  SEEKSIM_THROW_UNLESS(m != floor_materials.end(), "floor '" << kind << "' is not one the scene has");
+  world->mutable_model().geom_matid[floor_geom] = m->second;
+}
 
 void GreenBoxScene::SetBoxSpecular(double specular) {
   SEEKSIM_THROW_UNLESS(std::isfinite(specular) && specular <= 1, "SetBoxSpecular: specular " << specular << " is not in [0, 1]");

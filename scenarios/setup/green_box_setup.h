@@ -40,6 +40,8 @@ struct GreenBoxScene {
   std::vector<LightSetting> lights_home;  // every light as modelled, in model order
   std::vector<std::array<float, 9>> light_colours_home;  // ambient, diffuse, specular
   float box_specular_home = 0, box_shininess_home = 0;
+  int floor_geom = -1;
+  std::map<std::string, int> floor_materials;  // by FloorKinds()' name
 
   // Loads models/scenes/st12_green_box.xml at its home keyframe.
   static GreenBoxScene Load();
@@ -56,6 +58,8 @@ struct GreenBoxScene {
   void RemoveOccluder();
   // Scales the box's colour (its material multiplies its texture) per channel; (1, 1, 1) = as modelled.
   void SetBoxColour(const Eigen::Vector3d& scale);
+  // The floor of that kind (FloorKinds()); "" = as modelled (beige). Throws on an unknown kind.
+  void SetFloor(const std::string& kind);
   // The box material's specular and shininess; < 0 = as modelled.
   void SetBoxSpecular(double specular);
   // Every light as modelled, then those of `lights` by name; mj_forward. Throws on an unknown name.

@@ -42,6 +42,10 @@ void GreenBoxTrainingOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(samples_per_class >= 10 && samples_per_class <= 1000000,
                        "--samples-per-class = " << samples_per_class << " must be in [10, 1000000]");
   SEEKSIM_THROW_UNLESS(!luminosities.empty(), "at least one luminosity is needed");
+  for (const std::string& f : floors) {
+    SEEKSIM_THROW_UNLESS(std::find(FloorKinds().begin(), FloorKinds().end(), f) != FloorKinds().end(),
+                         "--floors: '" << f << "' is not a floor the scene has (beige, wood, carpet, lino, pattern)");
+  }
   for (double l : luminosities) SEEKSIM_THROW_UNLESS(l > 0 && l <= 4, "luminosity " << l << " must be in (0, 4]");
   SEEKSIM_THROW_UNLESS(std::isfinite(laplace) && laplace >= 0, "--laplace = " << laplace << " must be >= 0");
   SEEKSIM_THROW_UNLESS(lookalike_rate >= 0 && lookalike_rate <= 1, "lookalike_rate = " << lookalike_rate << " must be in [0, 1]");
@@ -126,13 +130,18 @@ class Trainer {
   void Background() {
     scene_.RemoveBox();
     std::vector<cv::Mat> empty;
+    const std::vector<std::string> floors = o_.floors.empty() ? std::vector<std::string>{""} : o_.floors;
     for (const TrainingView& v : kViews) {
       MoveTo(v.centre, v.height);
       for (double lum : o_.luminosities) {
         labelled_.light_scale = lum;
-        empty.push_back(Render().rgb);
+        for (const std::string& floor : floors) {
+          scene_.SetFloor(floor);
+          empty.push_back(Render().rgb);
+        }
       }
     }
+    scene_.SetFloor("");
     model().background = fusion::BackgroundModel::Train(empty);
     progress_ << "background: GMM of " << empty.size() << " empty-workspace images\n";
   }
@@ -237,6 +246,7 @@ class Trainer {
     std::uniform_real_distribution<double> unit(0, 1), yaw(-M_PI, M_PI);
     scene_.RemoveBox();
     scene_.RemoveLookalikes();
+    if (!o_.floors.empty()) scene_.SetFloor(o_.floors[std::uniform_int_distribution<size_t>(0, o_.floors.size() - 1)(rng_)]);
     lookalikes_.clear();
     lookalike_bodies_.clear();
     benched_ = -1;

@@ -60,6 +60,9 @@ struct GreenBoxTrainingOptions {
   double min_visible_fraction = 0.5;
   double present_rate = 0.8;                       // fraction of images with the box in view
   sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::StMc33();  // on every training image
+  // The floors the workspace may have (FloorKinds()): the background is learned on each, and each
+  // labelled image lays one at random. Empty: the scene's own.
+  std::vector<std::string> floors;
   detector::fusion::FusionOptions fusion;          // all but the cut-offs, which training learns
   void Validate() const;
 };

@@ -47,8 +47,8 @@ std::string OptionsText(const GreenBoxTrainingOptions& o) {
                       {"occluder_rate", o.occluder_rate},
                       {"min_visible_fraction", o.min_visible_fraction},
                       {"present_rate", o.present_rate},
-                      {"color_sigma", o.noise.color_sigma},
-                      {"noise_enabled", o.noise.enabled()},
+                      {"noise", o.noise.ToYaml()},  // every field of the camera's model
+                      {"floors", o.floors},
                       {"floor_z", o.fusion.floor_z},
                       {"min_blob_fraction", o.fusion.min_blob_fraction},
                       {"floor_sigma_m", o.fusion.floor_sigma_m},

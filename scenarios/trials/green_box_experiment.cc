@@ -101,6 +101,7 @@ std::string GreenBoxModelDir(const GreenBoxTrialOptions& o, std::ostream& progre
   train.width = o.view.width;
   train.height = o.view.height;
   train.noise = o.view.noise;
+  train.floors = o.world.floors;  // the background of every floor the trials may lay
   return CachedGreenBoxModel(train, DefaultCacheRoot(), progress);
 }
 

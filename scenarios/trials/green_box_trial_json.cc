@@ -17,6 +17,7 @@ nlohmann::json TrialJson(const GreenBoxTrial& t) {
     layout["lookalikes"].push_back({{"kind", a.kind}, {"x", a.at.x()}, {"y", a.at.y()}, {"yaw", a.at.z()}});
   }
   if (t.layout.occluder) layout["occluder"] = sim::VectorJson(*t.layout.occluder);
+  if (!t.layout.floor.empty()) layout["floor"] = t.layout.floor;
   if (t.layout.box_specular >= 0) layout["box_specular"] = t.layout.box_specular;
   if (!t.layout.lights.empty()) {
     layout["lights"] = nlohmann::json::array();
@@ -81,6 +82,7 @@ GreenBoxTrial TrialFromJson(const nlohmann::json& j, const std::string& source) 
         }
       }
       if (l.contains("occluder")) t.layout.occluder = Eigen::Vector3d(l["occluder"][0], l["occluder"][1], l["occluder"][2]);
+      t.layout.floor = l.value("floor", std::string());
       t.layout.box_specular = l.value("box_specular", -1.0);
       if (l.contains("lights")) {
         for (const nlohmann::json& a : l["lights"]) {

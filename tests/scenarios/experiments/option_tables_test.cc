@@ -10,6 +10,7 @@
 #include "scenarios/experiments/detection_scenario.h"
 #include "scenarios/experiments/green_box_scenario.h"
 #include "scenarios/experiments/interaction_scenario.h"
+#include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios {
 namespace {
@@ -34,6 +35,11 @@ TEST(OptionTablesTest, TheDocsShowEveryKindsTables) {
   ExpectDocumented(GreenBoxArmSchema(), GreenBoxTrialOptions(), "green_box: arm");
   ExpectDocumented(DetectionScenarioSchema(), DetectionScenario(), "detection");
   ExpectDocumented(InteractionScenarioSchema(), InteractionScenario(), "interaction");
+}
+
+// The colour camera's fields of a sensor preset file, at the webcam-class preset's values.
+TEST(OptionTablesTest, TheDocsShowTheColourCamerasTable) {
+  ExpectDocumented(sim::ColourCameraSchema(), sim::SensorNoiseOptions::StMc33().colour, "the colour camera (st_mc33)");
 }
 
 }  // namespace
