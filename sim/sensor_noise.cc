@@ -70,7 +70,7 @@ SensorNoiseOptions SensorNoiseOptions::StMc33() {
   // camera's 640x480 Bayer colour sensor (../shared/real/pcl_kinect_grabber, frames 142255.814212 and
   // 142256.068683), the nearest webcam-class sensor among the real frames: the noise level function
   // of the finest scale, and the PSF.
-  c.read_noise_r = 0.46, c.read_noise_g = 0.46, c.read_noise_b = 0.48;
+  c.read_noise_r = 0.48, c.read_noise_g = 0.46, c.read_noise_b = 0.50;
   c.blur_sigma_px = 0.70;
   // Assumed (no ST-MC33 calibration or capture is published): an M12 board lens of about 50 degrees
   // with a webcam's barrel distortion and corner fall-off, a webcam's auto white balance and

@@ -80,7 +80,14 @@ ShapeSensor::ShapeSensor(const std::vector<cv::Mat>& faces_grey, const ShapeOpti
     std::vector<cv::KeyPoint> kp;
     Template t;
     t.face = f.size();
-    orb_->detectAndCompute(f, cv::noArray(), kp, t.descriptors);
+    // A face a dim or soft camera saw (auto-exposure, blur, JPEG) may have no corner above FAST's
+    // usual threshold: lower it until the face has a few.
+    for (int fast : {20, 10, 5}) {
+      const cv::Ptr<cv::ORB> orb = fast == 20 ? orb_ : cv::ORB::create(options.orb_features, 1.2f, 8, options.patch_px, 0, 2,
+                                                                         cv::ORB::HARRIS_SCORE, options.patch_px, fast);
+      orb->detectAndCompute(f, cv::noArray(), kp, t.descriptors);
+      if (kp.size() >= 4) break;
+    }
     for (const cv::KeyPoint& k : kp) t.points.push_back(k.pt);
     if (t.points.size() >= 4) templates_.push_back(std::move(t));
   }

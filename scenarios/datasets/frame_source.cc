@@ -14,6 +14,18 @@
 #include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios {
+
+namespace {
+
+// BOP's cameras are pinholes: a dataset's images are the camera's undistorted, which for a render is
+// the render itself. So the camera model is applied without its lens (no resampling of the labels,
+// which the annotations must match pixel for pixel).
+sim::SensorNoiseOptions PinholeCamera(sim::SensorNoiseOptions o) {
+  o.colour.k1 = o.colour.k2 = o.colour.p1 = o.colour.p2 = o.colour.k3 = 0;
+  return o;
+}
+
+}  // namespace
 namespace {
 
 using Rng = std::mt19937_64;
@@ -58,7 +70,7 @@ class GreenBoxSource final : public FrameSource {
       render.height = o_.view.height;
       render.light_scale = luminosity;
       out.frame = scene_.renderer->Render(*scene_.world, scene_.world->camera_id(scene_.arm->camera()), render);
-      if (o_.view.noise.enabled()) sim::ApplySensorNoise(o_.view.noise, rng, out.frame);
+      if (o_.view.noise.enabled()) sim::ApplySensorNoise(PinholeCamera(o_.view.noise), rng, out.frame);
       sim::ApplyFrameFaults(o_.view.faults, rng, out.frame);
       out.depth_mm = sim::DepthToMillimetres(out.frame.depth);
       out.instances = annotator_->Annotate(*scene_.world, *scene_.renderer, out.frame, out.depth_mm);
@@ -99,7 +111,7 @@ class DetectionSource final : public FrameSource {
                                         << kViewDraws << " draws");
     SourceFrame out;
     out.frame = std::move(*frame);
-    sim::ApplySensorNoise(noise_, rng, out.frame);
+    sim::ApplySensorNoise(PinholeCamera(noise_), rng, out.frame);
     sim::ApplyFrameFaults(s_.faults, rng, out.frame);
     out.depth_mm = sim::DepthToMillimetres(out.frame.depth);
     out.instances = annotator_->Annotate(scene_.world(), scene_.renderer(), out.frame, out.depth_mm);

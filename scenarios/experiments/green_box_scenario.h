@@ -40,6 +40,9 @@ struct GreenBoxWorld {
 };
 
 struct GreenBoxTrialOptions {
+  // The ST12's hand camera is the webcam-class colour camera unless told otherwise, as the detector
+  // trained by default (GreenBoxTrainingOptions) expects.
+  GreenBoxTrialOptions() { view.noise = sim::SensorNoiseOptions::StMc33(); }
   std::string scenario = "st12_green_box";  // the name it came from (written into the outputs)
   int trials = 10;
   std::uint64_t seed = 1;

@@ -324,7 +324,7 @@ ColourFit FitColourCamera(const std::vector<sim::SensorFrame>& frames, const std
                           const ColourFitOptions& o) {
   ColourFit fit;
   fit.measured = MeasureColour(frames, o);
-  SEEKSIM_THROW_UNLESS(!fit.measured.nlf.empty(), "colour fit: no intensity bin has " << o.min_blocks << " unclipped 8x8 blocks");
+  SEEKSIM_THROW_UNLESS(!fit.measured.nlf.empty(), "colour fit: no intensity bin has " << o.min_blocks << " unclipped 16x16 blocks");
   SEEKSIM_THROW_UNLESS(fit.measured.edges >= o.min_edges,
                        "colour fit: " << fit.measured.edges << " strong straight edges found, " << o.min_edges << " needed");
   sim::ColourCameraOptions m = o.base;

@@ -1,13 +1,14 @@
 #pragma once
 // A colour camera measured on captured frames and fitted to the colour camera model's terms
 // (sim/colour_camera.h), so a scenario can use a real camera (`sensor_noise: FILE`):
-//  - the noise level function (NLF) per channel: each 8x8 block of a frame (none clipped) gives its
-//    mean and the sigma of its 3x3 high-pass residual (x sqrt(9/8), white noise's factor); in each
-//    intensity bin the 20th percentile of its blocks' sigmas is the noise's (texture only adds to a
-//    block's sigma). The model's NLF is measured by the same estimator on flat frames it made, so
-//    the percentile's bias and the compression's smoothing are on both sides; read and shot noise
-//    are fitted by weighted least squares of sigma^2 = read^2 + shot I, then corrected by what the
-//    simulated NLF misses, three times;
+//  - the noise level function (NLF) per channel: each unclipped 16x16 block gives its mean and the
+//    RMS of its finest diagonal wavelet band (HH = (a - b - c + d) / 2 over its 2x2 cells: white
+//    noise's sigma, and little of smooth shading or straight edges); in each intensity bin the 5th
+//    percentile of its blocks' values is the noise's (texture only adds). What the estimator reads
+//    of white noise through the model's own rounding and compression is simulated, each bin's
+//    measured sigma is inverted through it, and sigma^2 = read^2 + shot I is fitted per channel by
+//    the smallest largest relative error over the bins. The model's NLF (ModelNlf) is measured by
+//    the same estimator on flat frames the model made;
 //  - the edge spread: at strong straight edges (gradient maxima with flat sides, contrast >= 40),
 //    the 10-90% rise of the luminance profile across the edge; the 25th percentile over the edges
 //    (the sharpest, a step's, show the PSF; blurred objects only widen). The PSF's sigma is the one
@@ -32,7 +33,7 @@ namespace seeksim::scenarios {
 struct ColourFitOptions {
   int bin_width = 16;            // 8-bit units of intensity per NLF bin
   int min_blocks = 25;           // blocks for a bin to count
-  double block_percentile = 0.05;
+  double block_percentile = 0.05;  // of the blocks of a bin
   double min_edge_contrast = 40;
   double edge_percentile = 0.25;
   int min_edges = 30;

@@ -1,8 +1,8 @@
 # every colour field on
 color_sigma: 0
-read_noise_r: 0.46
+read_noise_r: 0.48
 read_noise_g: 0.46
-read_noise_b: 0.48
+read_noise_b: 0.5
 shot_noise_r: 0.01
 shot_noise_g: 0.01
 shot_noise_b: 0.02
