@@ -213,7 +213,9 @@ ColourCameraApplied ApplyColourCamera(const ColourCameraOptions& o, std::uint64_
   const double corner2 = std::max({k.cx * k.cx + k.cy * k.cy, (width - 1 - k.cx) * (width - 1 - k.cx) + k.cy * k.cy,
                                    k.cx * k.cx + (height - 1 - k.cy) * (height - 1 - k.cy),
                                    (width - 1 - k.cx) * (width - 1 - k.cx) + (height - 1 - k.cy) * (height - 1 - k.cy), 1.0});
-  auto light = [&](int u, int v) { return 1 - o.vignetting * ((u - k.cx) * (u - k.cx) + (v - k.cy) * (v - k.cy)) / corner2; };
+  std::vector<double> column_r2(width);  // (u - cx)^2 / r_corner^2
+  for (int u = 0; u < width; ++u) column_r2[u] = (u - k.cx) * (u - k.cx) / corner2;
+  auto light = [&](int u, int v) { return 1 - o.vignetting * ((v - k.cy) * (v - k.cy) / corner2 + column_r2[u]); };
 
   // The exposure's gain, from the mean luminance of the light reaching the sensor (every other pixel).
   if (o.auto_exposure) {
@@ -244,8 +246,6 @@ ColourCameraApplied ApplyColourCamera(const ColourCameraOptions& o, std::uint64_
   const float channel_gain[3] = {static_cast<float>(applied.gain * applied.white_balance[0]), static_cast<float>(applied.gain),
                                  static_cast<float>(applied.gain * applied.white_balance[2])};
   const bool noisy = o.noisy();
-  std::vector<float> column_r2(width);  // (u - cx)^2 / r_corner^2
-  for (int u = 0; u < width; ++u) column_r2[u] = static_cast<float>((u - k.cx) * (u - k.cx) / corner2);
   tbb::parallel_for(0, height, [&](int v) {
     const float row_r2 = static_cast<float>((v - k.cy) * (v - k.cy) / corner2), vignetting = static_cast<float>(o.vignetting);
     // Unit-variance noise as the sum of four uniforms (Irwin-Hall: a Gaussian's shape to within its
@@ -260,7 +260,7 @@ ColourCameraApplied ApplyColourCamera(const ColourCameraOptions& o, std::uint64_
     };
     unsigned char* px = frame.rgb.ptr<unsigned char>(v);
     for (int u = 0; u < width; ++u) {
-      const float l = 1.f - vignetting * (row_r2 + column_r2[u]);
+      const float l = 1.f - vignetting * (row_r2 + static_cast<float>(column_r2[u]));
       for (int c = 0; c < 3; ++c) {
         const int i = 3 * u + c;
         const float exposed = std::min(255.f, channel_gain[c] * l * px[i]);

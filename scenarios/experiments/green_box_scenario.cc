@@ -110,13 +110,20 @@ void ParseLighting(const YAML::Node& l, const std::string& w, GreenBoxTrialOptio
   SEEKSIM_THROW_UNLESS(!l["luminosities"] || !o.luminosities.empty(), at << ": field 'luminosities' must not be empty");
 }
 
+// A [min, max] of `map`'s `key` within [lo, hi] (whole numbers when `whole`).
+std::pair<double, double> RangeIn(const YAML::Node& map, const char* key, double lo, double hi, bool whole, const std::string& at) {
+  const auto [a, b] = yaml::Range(map, key, at);
+  SEEKSIM_THROW_UNLESS(a >= lo && b <= hi && (!whole || (a == std::floor(a) && b == std::floor(b))),
+                       at << ": field '" << key << "' = [" << a << ", " << b << "] must be " << (whole ? "whole numbers " : "") << "in ["
+                          << lo << ", " << hi << "]");
+  return {a, b};
+}
+
 void ParseLookalikes(const YAML::Node& d, const std::string& w, GreenBoxTrialOptions& o) {
   const std::string at = w + ": lookalikes";
   yaml::CheckKeys(d, {"count", "kinds"}, at);
   if (d["count"]) {
-    const auto [lo, hi] = yaml::Range(d, "count", at);
-    SEEKSIM_THROW_UNLESS(lo == std::floor(lo) && hi == std::floor(hi) && lo >= 0 && hi <= 3,
-                         at << ": field 'count' = [" << lo << ", " << hi << "] must be whole numbers in [0, 3]");
+    const auto [lo, hi] = RangeIn(d, "count", 0, 3, true, at);
     o.lookalikes_min = static_cast<int>(lo);
     o.lookalikes_max = static_cast<int>(hi);
   }
@@ -134,15 +141,6 @@ void ParseLookalikes(const YAML::Node& d, const std::string& w, GreenBoxTrialOpt
   SEEKSIM_THROW_UNLESS(o.lookalikes_max <= static_cast<int>(o.lookalike_kinds.size()),
                        at << ": field 'count' asks for up to " << o.lookalikes_max << " but 'kinds' names "
                           << o.lookalike_kinds.size() << " (the scene has one of each)");
-}
-
-// A [min, max] of `map`'s `key` within [lo, hi] (whole numbers when `whole`).
-std::pair<double, double> RangeIn(const YAML::Node& map, const char* key, double lo, double hi, bool whole, const std::string& at) {
-  const auto [a, b] = yaml::Range(map, key, at);
-  SEEKSIM_THROW_UNLESS(a >= lo && b <= hi && (!whole || (a == std::floor(a) && b == std::floor(b))),
-                       at << ": field '" << key << "' = [" << a << ", " << b << "] must be " << (whole ? "whole numbers " : "") << "in ["
-                          << lo << ", " << hi << "]");
-  return {a, b};
 }
 
 void ParseWorld(const YAML::Node& d, const std::string& w, GreenBoxTrialOptions& o) {
