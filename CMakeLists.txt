@@ -56,6 +56,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(TBB REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # The git revision goes into every JSON output. It is read at every build, not at configure time,
 # into one generated source (scenarios/experiments/build_info.h declares it).

@@ -13,7 +13,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake ninja-build pkg-config ccache
   libmujoco-dev libosmesa6-dev libegl-dev libgl-dev libegl1 libgl1-mesa-dri
-  libeigen3-dev libopencv-dev libpcl-dev libgtest-dev libbenchmark-dev
+  libeigen3-dev libopencv-dev libpcl-dev libgtest-dev libbenchmark-dev zlib1g-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev gnuplot-nox
   clang libclang-rt-14-dev
   slurmctld slurmd slurm-client munge)  # the Slurm array test starts its own one-node cluster

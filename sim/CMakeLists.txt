@@ -16,8 +16,10 @@ seeksim_library(seeksim_sim
     rigid_links.cc
     link_mesh.cc
     point_cloud.cc
+    pcd_header.cc
     frame_io.cc
     files.cc
+    image_file.cc
     yaml_fields.cc
     option_schema.cc
     json_fields.cc
@@ -25,7 +27,7 @@ seeksim_library(seeksim_sim
     write_queue.cc
     video_file.cc
   DEPS mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp
-  PRIVATE_DEPS ${CMAKE_DL_LIBS} opencv_imgcodecs TBB::tbb
+  PRIVATE_DEPS ${CMAKE_DL_LIBS} opencv_imgcodecs TBB::tbb ZLIB::ZLIB
     ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
 # PCL headers are only needed by the cloud translation units (point_cloud.cc, frame_io.cc).
 target_include_directories(seeksim_sim SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})

@@ -7,7 +7,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -69,9 +71,56 @@ namespace {
 
 std::string ParentOf(const std::string& path) { return fs::path(path).parent_path().string(); }
 
-void RefuseDirectory(const std::string& path) {
+// Where an output goes: a new or regular file (through a symbolic link, its target) is replaced
+// whole; a character device or a FIFO (/dev/stdout, a pipe) is written in place; anything else is refused.
+enum class Target { kFile, kStream };
+
+Target OutputTarget(const std::string& path) {
   std::error_code ec;
-  SEEKSIM_THROW_UNLESS(!fs::is_directory(path, ec), "cannot write '" << path << "': it is a directory");
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) return Target::kFile;
+  SEEKSIM_THROW_UNLESS(!fs::is_directory(status), "cannot write '" << path << "': it is a directory");
+  if (fs::is_regular_file(status)) return Target::kFile;
+  if (fs::is_character_file(status) || fs::is_fifo(status)) return Target::kStream;
+  SEEKSIM_THROW("cannot write '" << path << "': it is " << (fs::is_block_file(status) ? "a block device" : fs::is_socket(status) ? "a socket" : "not a regular file")
+                                 << ", which seeksim never writes (give a file, a character device or a FIFO)");
+}
+
+// A regular file's real path: a symbolic link is followed, so the link stays and its target is replaced.
+std::string FileBehindLinks(const std::string& path) {
+  fs::path p(path);
+  std::error_code ec;
+  for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
+    const fs::path target = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = target.is_absolute() ? target : p.parent_path() / target;
+  }
+  return p.string();
+}
+
+void WriteAll(int fd, const char* data, std::size_t size, std::size_t& done) {
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+// Writes into a character device or FIFO as it is; a FIFO without a reader is refused, not waited for.
+void WriteToStream(const char* data, std::size_t size, const std::string& path) {
+  std::cout.flush();  // what the verb printed before comes before, on /dev/stdout
+  std::fflush(nullptr);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+  SEEKSIM_THROW_UNLESS(fd >= 0, "cannot write '" << path << "': "
+                                                 << (errno == ENXIO ? "a FIFO that nobody reads" : std::strerror(errno)));
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  std::size_t done = 0;
+  WriteAll(fd, data, size, done);
+  const int error = done < size ? errno : 0;
+  const bool closed = ::close(fd) == 0;
+  SEEKSIM_THROW_UNLESS(done == size, "cannot write '" << path << "': " << (error ? std::strerror(error) : "short write"));
+  SEEKSIM_THROW_UNLESS(closed, "cannot write '" << path << "': " << std::strerror(errno));
 }
 
 void Rename(const std::string& tmp, const std::string& path) {
@@ -82,31 +131,35 @@ void Rename(const std::string& tmp, const std::string& path) {
   SEEKSIM_THROW("cannot write '" << path << "': " << ec.message());
 }
 
-void WriteBytesAtomically(const char* data, std::size_t size, const std::string& path, const std::string& tmp) {
-  RefuseDirectory(path);
+void WriteBytes(const char* data, std::size_t size, const std::string& given, const std::string& tmp_dir, const std::string& suffix) {
+  if (OutputTarget(given) == Target::kStream) return WriteToStream(data, size, given);
+  const std::string path = FileBehindLinks(given);
+  const std::string tmp = TemporaryPath(path, tmp_dir, suffix);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  SEEKSIM_THROW_UNLESS(fd >= 0, "cannot write '" << path << "': " << WriteFailureCause(ParentOf(tmp)));
+  SEEKSIM_THROW_UNLESS(fd >= 0, "cannot write '" << given << "': " << WriteFailureCause(ParentOf(tmp)));
   std::size_t done = 0;
-  while (done < size) {
-    const ssize_t n = ::write(fd, data + done, size - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
+  WriteAll(fd, data, size, done);
   std::string cause;
   if (done < size) cause = WriteFailureCause(ParentOf(tmp));
   if (::close(fd) != 0 && cause.empty()) cause = WriteFailureCause(ParentOf(tmp));
   if (!cause.empty()) {
     ::unlink(tmp.c_str());
-    SEEKSIM_THROW("cannot write '" << path << "': " << cause);
+    SEEKSIM_THROW("cannot write '" << given << "': " << cause);
   }
   Rename(tmp, path);
 }
 
 }  // namespace
 
+std::string OutputTemporaryPath(const std::string& path, const std::string& tmp_dir, const std::string& suffix) {
+  if (OutputTarget(path) == Target::kStream) {  // never beside a device (in /dev) or a FIFO
+    return (fs::temp_directory_path() / ("seeksim_" + std::to_string(::getpid()) + "_" + fs::path(path).filename().string() + suffix)).string();
+  }
+  return TemporaryPath(FileBehindLinks(path), tmp_dir, suffix);
+}
+
 void WriteTextAtomically(const std::string& text, const std::string& path, const std::string& tmp_dir) {
-  WriteBytesAtomically(text.data(), text.size(), path, TemporaryPath(path, tmp_dir, ".tmp"));
+  WriteBytes(text.data(), text.size(), path, tmp_dir, ".tmp");
 }
 
 void WriteImageAtomically(const cv::Mat& image, const std::string& path, const std::string& tmp_dir) {
@@ -120,8 +173,7 @@ void WriteImageAtomically(const cv::Mat& image, const std::string& path, const s
     SEEKSIM_THROW("cannot encode image '" << path << "': " << e.what());
   }
   SEEKSIM_THROW_UNLESS(ok && !bytes.empty(), "cannot encode image '" << path << "' as " << extension);
-  WriteBytesAtomically(reinterpret_cast<const char*>(bytes.data()), bytes.size(), path,
-                       TemporaryPath(path, tmp_dir, ".tmp" + extension));
+  WriteBytes(reinterpret_cast<const char*>(bytes.data()), bytes.size(), path, tmp_dir, ".tmp" + extension);
 }
 
 void CommitTemporaryFile(const std::string& tmp, const std::string& path, bool written, const std::string& cause) {
@@ -132,8 +184,25 @@ void CommitTemporaryFile(const std::string& tmp, const std::string& path, bool w
     fs::remove(tmp, ec);
     SEEKSIM_THROW("cannot write '" << path << "': " << why);
   }
-  RefuseDirectory(path);
-  Rename(tmp, path);
+  Target target = Target::kFile;
+  try {
+    target = OutputTarget(path);
+  } catch (const Error&) {
+    fs::remove(tmp, ec);
+    throw;
+  }
+  if (target == Target::kStream) {  // the writer's file, copied into the device or pipe
+    std::string bytes;
+    try {
+      bytes = ReadTextFile(tmp, "temporary file");
+    } catch (const Error&) {
+      fs::remove(tmp, ec);
+      throw;
+    }
+    fs::remove(tmp, ec);
+    return WriteToStream(bytes.data(), bytes.size(), path);
+  }
+  Rename(tmp, FileBehindLinks(path));
 }
 
 FileLock::FileLock(const std::string& path, Mode mode, const std::string& what)

@@ -3,10 +3,13 @@
 //
 // Reading: a path must name a regular file no larger than a limit, so a directory, a device
 // (/dev/zero would be read forever) or a pipe is refused, naming the file.
-// Writing: every output is written under a temporary name (beside it, or in `tmp_dir` on the same
-// file system, which long runs keep out of their outputs), every write, flush and close is checked,
-// and only a complete file is renamed into place. On failure the temporary file is removed and the
-// error names the file and the cause ("No space left on device").
+// Writing, one way for every output: a new or regular file is written under a temporary name (beside
+// it, or in `tmp_dir` on the same file system, which long runs keep out of their outputs), every
+// write, flush and close is checked, and only a complete file is renamed into place; through a
+// symbolic link, the link's target is replaced and the link kept. A character device or a FIFO
+// (/dev/stdout, /dev/null, a named pipe with a reader) is written in place, never replaced; a
+// directory, a block device or a socket is refused. On failure the temporary file is removed and
+// the error names the file and the cause ("No space left on device").
 
 #include <cstdint>
 #include <string>
@@ -27,11 +30,15 @@ std::string ReadTextFile(const std::string& path, const std::string& what = "fil
 
 // The temporary name the writes below use for `path`.
 std::string TemporaryPath(const std::string& path, const std::string& tmp_dir, const std::string& suffix);
+// The temporary name for a writer that writes its file itself, then CommitTemporaryFile: beside a
+// symbolic link's target.
+std::string OutputTemporaryPath(const std::string& path, const std::string& tmp_dir, const std::string& suffix);
 void WriteTextAtomically(const std::string& text, const std::string& path, const std::string& tmp_dir = "");
 // Encoded by the file name's extension (.png, .jpg) in memory, then written as above.
 void WriteImageAtomically(const cv::Mat& image, const std::string& path, const std::string& tmp_dir = "");
-// For writers that write a file themselves (PCL's PCD writer, gnuplot): checks that `tmp` exists and
-// is not empty and renames it to `path`; otherwise removes it and throws with `cause`.
+// For writers that write a file themselves (PCL's PCD writer, gnuplot, the video encoder): checks
+// that `tmp` exists and is not empty and renames it to `path` (or copies it into a device or FIFO
+// and removes it); otherwise removes it and throws with `cause`.
 void CommitTemporaryFile(const std::string& tmp, const std::string& path, bool written, const std::string& cause = "");
 // Why a write under `directory` may have failed: "No space left on device" when its file system is
 // full, otherwise the current errno's text.

@@ -1,5 +1,7 @@
 #include "sim/point_cloud.h"
 
+#include <pcl/console/print.h>
+#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <tbb/parallel_for.h>
 
@@ -7,6 +9,8 @@
 #include <limits>
 
 #include "sim/check.h"
+#include "sim/files.h"
+#include "sim/pcd_header.h"
 #include "sim/lens_distortion.h"
 #include "sim/frame_io.h"
 
@@ -64,7 +68,7 @@ PointCloud::Ptr CloudInBase(const SensorFrame& frame) {
 void CloudInBase(const SensorFrame& frame, PointCloud& cloud) { FillCloud(frame, frame.X_BC, cloud); }
 
 void SavePcd(const PointCloud& cloud, const std::string& path, const std::string& tmp_dir) {
-  const std::string tmp = TemporaryPath(path, tmp_dir, ".tmp");
+  const std::string tmp = OutputTemporaryPath(path, tmp_dir, ".tmp");
   bool written = false;
   std::string cause;
   try {
@@ -75,11 +79,26 @@ void SavePcd(const PointCloud& cloud, const std::string& path, const std::string
   CommitTemporaryFile(tmp, path, written, cause);
 }
 
+void LoadPcd(const std::string& path, pcl::PCLPointCloud2& blob) {
+  CheckPcdFile(ReadTextFile(path, "point cloud"), path);
+  const pcl::console::VERBOSITY_LEVEL level = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  int rc = -1;
+  try {
+    rc = pcl::io::loadPCDFile(path, blob);
+  } catch (const pcl::PCLException& e) {
+    pcl::console::setVerbosityLevel(level);
+    SEEKSIM_THROW(path << ": PCL cannot read the point cloud: " << e.detailedMessage());
+  }
+  pcl::console::setVerbosityLevel(level);
+  SEEKSIM_THROW_UNLESS(rc >= 0, path << ": PCL cannot read the point cloud (its header and sizes are consistent; the data is not)");
+}
+
 PointCloud::Ptr LoadPcd(const std::string& path) {
+  pcl::PCLPointCloud2 blob;
+  LoadPcd(path, blob);
   auto cloud = std::make_shared<PointCloud>();
-  CheckInputFile(path, "point cloud");
-  SEEKSIM_THROW_UNLESS(pcl::io::loadPCDFile(path, *cloud) == 0,
-                       "cannot read point cloud '" << path << "'");
+  pcl::fromPCLPointCloud2(blob, *cloud);
   return cloud;
 }
 

@@ -3,6 +3,7 @@
 // SensorFrame, in the camera optical frame or the robot base frame, and PCD I/O.
 // This header and point_cloud.cc are the only sim/ files that include PCL.
 
+#include <pcl/PCLPointCloud2.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -23,6 +24,9 @@ void CloudInBase(const SensorFrame& frame, PointCloud& cloud);
 
 // Writes a binary PCD atomically (temporary name, then rename). Throws naming the path.
 void SavePcd(const PointCloud& cloud, const std::string& path, const std::string& tmp_dir = "");
+// Reads a PCD file whose header and data sizes sim::CheckPcdFile accepted (pcd_header.h), with PCL's
+// console quiet. Throws seeksim::Error naming the file, field and value.
+void LoadPcd(const std::string& path, pcl::PCLPointCloud2& blob);
 PointCloud::Ptr LoadPcd(const std::string& path);
 
 }  // namespace seeksim::sim

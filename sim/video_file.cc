@@ -60,7 +60,7 @@ VideoFile::VideoFile(const std::string& path, double fps, cv::Size size) : impl_
                        "cannot write the video " << path << " at " << fps << " fps, " << size.width << "x" << size.height);
   impl_->plugin = &plugin;
   impl_->path = path;
-  impl_->partial = path + ".partial.mp4";
+  impl_->partial = OutputTemporaryPath(path, "", ".partial.mp4");
   impl_->size = size;
   impl_->writer = plugin.open(impl_->partial.c_str(), fps, size.width, size.height);
   SEEKSIM_THROW_UNLESS(impl_->writer != nullptr,

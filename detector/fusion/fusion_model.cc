@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
+#include "sim/image_file.h"
 #include "sim/files.h"
 #include "sim/json_fields.h"
 
@@ -113,8 +114,7 @@ FusionModel FusionModel::Parse(const std::string& text, const std::string& direc
     SEEKSIM_THROW_UNLESS(templates[i].is_string() && fs::path(templates[i].get<std::string>()).filename() == templates[i].get<std::string>(),
                          what << " = " << json::Shown(templates[i]) << " must be an image file name in the model directory");
     const std::string file = (fs::path(directory) / templates[i].get<std::string>()).string();
-    sim::CheckInputFile(file, "template image");
-    cv::Mat bgr = cv::imread(file, cv::IMREAD_COLOR);
+    cv::Mat bgr = sim::ReadImageFile(file, cv::IMREAD_COLOR, "template image");
     SEEKSIM_THROW_UNLESS(!bgr.empty() && bgr.cols >= 8 && bgr.rows >= 8, what << ": cannot read '" << file << "' as an image");
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);

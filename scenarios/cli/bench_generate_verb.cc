@@ -12,9 +12,9 @@ Verb AddBenchGenerateVerb(CLI::App& parent) {
   auto o = std::make_shared<GenerateBenchmarkOptions>();
   auto json = std::make_shared<std::string>();
   CLI::App* c = parent.add_subcommand("generate", "dataset fps with 1 and 2 workers beside the bare render rate");
-  c->add_option("--frames", o->frames)->check(CLI::Range(4, 100000));
-  c->add_option("--width", o->width)->check(CLI::Range(16, 1280));
-  c->add_option("--height", o->height)->check(CLI::Range(16, 960));
+  c->add_option("--frames", o->frames)->check(WholeIn(4, 100000));
+  c->add_option("--width", o->width)->check(WholeIn(16, 1280));
+  c->add_option("--height", o->height)->check(WholeIn(16, 960));
   AddJsonOption(*c, *json, "write the figures as JSON (headline ratio: 1 worker / bare)");
   return {c, [o, json] {
             const GenerateBenchmarkResult r = RunGenerateBenchmark(*o);

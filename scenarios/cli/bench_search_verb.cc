@@ -24,9 +24,9 @@ Verb AddBenchSearchVerb(CLI::App& parent) {
   auto a = std::make_shared<SearchArgs>();
   CLI::App* c = parent.add_subcommand("search", "green-box search goals against the lawnmower baseline, beside every search policy");
   c->add_option("--scenario", a->scenario, "a green_box scenario (shipped name or YAML file)");
-  c->add_option("--trials", a->trials)->check(CLI::Range(1, 100000));
+  c->add_option("--trials", a->trials)->check(WholeIn(1, 100000));
   c->add_option("--seed", a->seed);
-  c->add_option("--absent-rate", a->absent_rate)->check(CLI::Range(0.0, 1.0));
+  c->add_option("--absent-rate", a->absent_rate)->check(NumberIn(0.0, 1.0));
   c->add_option("--model", a->model, "trained detector (default: the scenario's, or the cached one)");
   AddJsonOption(*c, a->json, "write the figures as JSON (headline: ratio)");
   return {c, [c, a] {

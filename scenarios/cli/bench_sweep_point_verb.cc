@@ -13,7 +13,7 @@ Verb AddBenchSweepPointVerb(CLI::App& parent) {
   auto json = std::make_shared<std::string>();
   CLI::App* c = parent.add_subcommand("sweep-point", "one 100-trial green-box sweep point against 1 minute");
   c->add_option("--scenario", o->scenario, "a green_box scenario (default st12_green_box)");
-  c->add_option("--trials", o->trials)->check(CLI::Range(1, 100000));
+  c->add_option("--trials", o->trials)->check(WholeIn(1, 100000));
   c->add_option("--model", o->model_dir, "trained detector (default: the scenario's)");
   AddJsonOption(*c, *json);
   return {c, [o, json] {

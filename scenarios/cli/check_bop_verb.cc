@@ -18,9 +18,9 @@ Verb AddCheckBopVerb(CLI::App& parent) {
   CLI::App* c = parent.add_subcommand("check-bop", "check a generated dataset against every rule of the BOP layout");
   c->add_option("dir", a->check.dir, "dataset directory (seeksim generate --out)")->required();
   c->add_option("--depth-tolerance-mm", a->check.depth_tolerance_mm, "model against depth: tolerance in mm")
-      ->capture_default_str()->check(CLI::Range(0.0, 1000.0));
+      ->capture_default_str()->check(NumberIn(0.0, 1000.0));
   c->add_option("--min-agreement", a->check.min_agreement, "share of an instance's points that must agree")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+      ->capture_default_str()->check(NumberIn(0.0, 1.0));
   AddJsonOption(*c, a->json, "write frames, instances, objects, violations and each rule's checked / violations / first as JSON");
   return {c, [a] {
             const BopCheckReport r = CheckBopDataset(a->check);

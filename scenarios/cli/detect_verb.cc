@@ -24,8 +24,8 @@ Verb AddDetectVerb(CLI::App& parent) {
   c->add_option("--order", request->order_file, "check order JSON (seeksim table3 --orders-out)");
   c->add_option("--seed", request->seed, "seed of the sensor noise");
   AddNoiseOption(*c, request->noise, "sensor model (default: the scene's)");
-  c->add_option("--width", request->width)->check(CLI::Range(1, 100000));
-  c->add_option("--height", request->height)->check(CLI::Range(1, 100000));
+  c->add_option("--width", request->width)->check(WholeIn(1, 100000));
+  c->add_option("--height", request->height)->check(WholeIn(1, 100000));
   c->add_option("--out", request->out, "directory for rgb.png, overlay.png, detections.json");
   AddJsonOption(*c, *json, "write the detections as JSON");
   return {c, [c, request, frame, K, json] {

@@ -166,7 +166,7 @@ Verb AddFitNoiseVerb(CLI::App& parent) {
   c->add_option("--holdout", request->holdout, "with --colour: frames of the same camera not fitted on, to measure the fit's error on");
   c->add_option("--K", request->K, "intrinsics fx,fy,cx,cy of PNG frames");
   c->add_option("--intrinsics", request->intrinsics, "intrinsics file of PNG frames");
-  c->add_option("--depth-scale", request->depth_scale, "depth units per metre")->check(CLI::PositiveNumber);
+  c->add_option("--depth-scale", request->depth_scale, "depth units per metre")->check(Positive());
   c->add_option("--out", request->out, "write the fitted sensor preset (YAML) for a scenario's sensor_noise field");
   AddJsonOption(*c, *json, "write sigma_const, sigma_quadratic, lateral_length_px, bins, max_relative_error, edge_dropout as JSON "
                            "(--colour: read_noise, shot_noise, blur_sigma_px, jpeg_quality, bins, and with --holdout nlf_error_max, "

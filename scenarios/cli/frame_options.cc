@@ -10,11 +10,11 @@ void AddFrameOptions(CLI::App& c, FrameRequest& r, std::string& K_text, bool fra
   c.add_option("--K", K_text, "intrinsics fx,fy,cx,cy in pixels");
   c.add_option("--intrinsics", r.file.intrinsics, "intrinsics file: PCL intrinsics.xml, camera.json, or JSON/YAML with fx fy cx cy");
   c.add_option("--depth-scale", r.file.depth_scale, "depth units per metre (1000 mm, 5000 TUM, 8000 SR305; default 1000)")
-      ->check(CLI::PositiveNumber);
-  c.add_option("--image", r.file.image, "BOP scene: image id (default: the first)")->check(CLI::NonNegativeNumber);
+      ->check(Positive());
+  c.add_option("--image", r.file.image, "BOP scene: image id (default: the first)")->check(WholeIn(0, 2147483647));
   c.add_option("--up", r.up, "auto (from the floor or table plane) or a camera pose file (JSON with X_BC); default: the file's pose, else auto");
   c.add_option("--max-curvature", r.segmentation.max_curvature, "segmentation: largest surface curvature that starts a plane")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
 }
 
 void FinishFrameOptions(FrameRequest& r, const std::string& K_text) {

@@ -31,13 +31,13 @@ Verb AddGenerateVerb(CLI::App& parent) {
   GenerateOptions& g = a->gen;
   CLI::App* c = parent.add_subcommand("generate", "render a labelled dataset of a scenario in the BOP layout");
   c->add_option("--scenario", g.scenario, "green_box or detection scenario (name or YAML file)")->required();
-  c->add_option("--frames", g.frames, "frames in the whole dataset")->check(CLI::Range(1, 10000000));
+  c->add_option("--frames", g.frames, "frames in the whole dataset")->check(WholeIn(1, 10000000));
   c->add_option("--out", g.out, "dataset directory (rerun with the same arguments to resume)")->required();
   c->add_option("--shard", a->shard, "I/N: this process renders frames i with i % N == I (seeksim merge joins them)");
-  c->add_option("--workers", g.workers, "local worker processes, merged at the end")->check(CLI::Range(1, 64));
+  c->add_option("--workers", g.workers, "local worker processes, merged at the end")->check(WholeIn(1, 64));
   c->add_option("--seed", g.seed, "seed (default: the scenario's)");
-  c->add_option("--width", g.width, "override the scenario's image width")->check(CLI::Range(16, 1280));
-  c->add_option("--height", g.height, "override the scenario's image height")->check(CLI::Range(16, 960));
+  c->add_option("--width", g.width, "override the scenario's image width")->check(WholeIn(16, 1280));
+  c->add_option("--height", g.height, "override the scenario's image height")->check(WholeIn(16, 960));
   c->add_flag("--pcd", g.pcd, "also write each frame's cloud (cloud/NNNNNN.pcd)");
   c->add_option("--split", g.split, "the BOP split folder the scene is written in (train, train_pbr, val, test, ...)")->capture_default_str();
   AddJsonOption(*c, a->json, "write frames, rendered, wall_s, fps as JSON");

@@ -19,8 +19,8 @@ Verb AddInteractVerb(CLI::App& parent) {
   CLI::App* c = parent.add_subcommand("interact", "a scripted pointing session (seed 000 VII) in closed loop");
   c->add_option("--scenario", a->scenario, "shipped scenario name or YAML file");
   c->add_option("--out", a->run.out, "directory for frames/, feedback.mp4 and session.json");
-  c->add_option("--width", a->run.width, "override the scenario's image width")->check(CLI::Range(16, 4096));
-  c->add_option("--height", a->run.height, "override the scenario's image height")->check(CLI::Range(16, 4096));
+  c->add_option("--width", a->run.width, "override the scenario's image width")->check(WholeIn(16, 4096));
+  c->add_option("--height", a->run.height, "override the scenario's image height")->check(WholeIn(16, 4096));
   c->add_flag("--no-frames", a->no_frames, "do not write the PNG sequence");
   c->add_flag("--no-video", a->no_video, "do not write the MP4");
   c->add_flag("--pipelined,!--serial", a->run.pipelined, "one frame after the other (the default senses frame k + 1 while frame k is detected; the same results)");

@@ -12,8 +12,8 @@ Verb AddRenderVerb(CLI::App& parent) {
   CLI::App* c = parent.add_subcommand("render", "render one camera of a scene to RGB-D files");
   c->add_option("--scene", request->scene, "shipped scene name or MJCF file")->required();
   c->add_option("--camera", request->camera, "MJCF camera (default: the scene's robot camera)");
-  c->add_option("--width", request->width, "image width")->check(CLI::Range(1, 100000));
-  c->add_option("--height", request->height, "image height")->check(CLI::Range(1, 100000));
+  c->add_option("--width", request->width, "image width")->check(WholeIn(1, 100000));
+  c->add_option("--height", request->height, "image height")->check(WholeIn(1, 100000));
   c->add_option("--seed", request->seed, "seed of the sensor noise");
   AddNoiseOption(*c, request->noise, "sensor model (default: the scene's; bare files: none)");
   c->add_option("--out", request->out, "output directory")->required();

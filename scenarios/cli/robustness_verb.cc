@@ -20,7 +20,7 @@ Verb AddRobustnessVerb(CLI::App& parent) {
   CLI::App* c = parent.add_subcommand("robustness", "success, snapshots and error per level of injected faults");
   c->add_option("--scenario", a->scenario, "green_box or detection scenario (name or YAML file)")->required();
   c->add_option("--fault", a->faults, "NAME=LEVELS, mild to severe (a,b,c | lo:hi[:step]); repeatable")->required();
-  c->add_option("--trials", a->trials, "trials per level (default: the scenario's)")->check(CLI::Range(1, 100000));
+  c->add_option("--trials", a->trials, "trials per level (default: the scenario's)")->check(WholeIn(1, 100000));
   c->add_option("--model", a->model, "trained green-box detector (default: the scenario's)");
   c->add_option("--out", a->out, "directory for robustness.png");
   AddJsonOption(*c, a->json, "write the levels as JSON");

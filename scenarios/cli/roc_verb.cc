@@ -56,7 +56,7 @@ Verb AddRocVerb(CLI::App& parent) {
   CLI::App* c = parent.add_subcommand("roc", "seed 001 Figure 10: the green-box search rerun at every MaxProbValue");
   c->add_option("--scenario", a->scenario, "a green_box scenario with and without the box (default green_box_lookalikes)");
   c->add_option("--max-prob", a->thresholds, "the MaxProbValues, comma-separated")->delimiter(',');
-  c->add_option("--trials", a->trials)->check(CLI::Range(2, 100000));
+  c->add_option("--trials", a->trials)->check(WholeIn(2, 100000));
   c->add_option("--seed", a->seed);
   c->add_option("--model", a->model, "trained detector (default: the scenario's, or the cached one)");
   c->add_option("--out", a->out, "directory for roc.csv and roc.png");

@@ -3,19 +3,28 @@
 // and exit status 1; usage errors are reported by CLI11, also with status 1.
 
 #include <CLI/CLI.hpp>
+#include <opencv2/core/utils/logger.hpp>
+#include <pcl/console/print.h>
 
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "scenarios/cli/verb.h"
+#include "scenarios/datasets/worker_processes.h"
 #include "scenarios/experiments/build_info.h"
 
 int main(int argc, char** argv) {
   using namespace seeksim::scenarios;
+  TieToParent();
   CLI::App app{"seeksim: simulation-in-the-loop testbed for task-specific robot perception"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(kVersion) + " (" + kGitRevision + ")");
+  // Library warnings (OpenCV's "[ WARN:0@...]", PCL's reader lines) stay off stderr unless asked for:
+  // an error is one line in seeksim's words.
+  bool verbose = false;
+  app.add_flag("--verbose", verbose, "let OpenCV's and PCL's own warnings through to stderr");
+  app.fallthrough();
   CLI::App* bench = app.add_subcommand("bench", "benchmarks, each against a baseline measured in the same run");
   bench->require_subcommand(1);
 
@@ -33,6 +42,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;
+  }
+  if (!verbose) {
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   }
   try {
     cli::CheckParsedNumbers(app);

@@ -15,11 +15,11 @@ Verb AddTable3Verb(CLI::App& parent) {
   c->add_option("--target", options->targets, "targets (default: handle_drawer pointing_hand)")
       ->check(CLI::IsMember(TargetSceneNames()));
   c->add_option("--seed", options->seed);
-  c->add_option("--train", options->train_targets, "training frames with the target")->check(CLI::Range(1, 10000));
-  c->add_option("--test", options->test_targets, "test frames with the target")->check(CLI::Range(1, 10000));
-  c->add_option("--backgrounds", options->backgrounds, "background frames, half train, half test")->check(CLI::Range(0, 10000));
+  c->add_option("--train", options->train_targets, "training frames with the target")->check(WholeIn(1, 10000));
+  c->add_option("--test", options->test_targets, "test frames with the target")->check(WholeIn(1, 10000));
+  c->add_option("--backgrounds", options->backgrounds, "background frames, half train, half test")->check(WholeIn(0, 10000));
   c->add_option("--random-orders", options->random_orders, "random orders, each timed on every test frame")
-      ->check(CLI::Range(1, 100000));
+      ->check(WholeIn(1, 100000));
   c->add_option("--orders-out", options->orders_out, "directory for the learned orders (JSON)");
   AddJsonOption(*c, *json);
   return {c, [options, json] {

@@ -81,25 +81,25 @@ Verb AddTrainCptVerb(CLI::App& parent) {
   CLI::App* c = parent.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
   c->add_option("--seed", t.seed, "seed of the box placements");
   c->add_option("--samples-per-class", t.samples_per_class, "region samples of each class (present, absent) the CPTs count")
-      ->check(CLI::Range(10, 1000000));
+      ->check(WholeIn(10, 1000000));
   c->add_option("--laplace", t.laplace, "CPT smoothing added to every count (0: the paper's plain counts)")
-      ->check(CLI::Range(0.0, 1000.0));
+      ->check(NumberIn(0.0, 1000.0));
   c->add_option("--lookalike-rate", t.lookalike_rate, "fraction of training images with look-alikes in view")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(NumberIn(0.0, 1.0));
   c->add_option("--lookalike-share", t.lookalike_share, "fraction of the absent samples that hold a look-alike")
-      ->check(CLI::Range(0.0, 0.99));
+      ->check(NumberIn(0.0, 0.99));
   c->add_option("--occluder-rate", t.occluder_rate, "fraction of training images with the bench in view (over part of the box)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(NumberIn(0.0, 1.0));
   c->add_option("--min-visible", t.min_visible_fraction,
                  "a unit holding the box is a present sample only where this fraction of the box shows")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(NumberIn(0.0, 1.0));
   c->add_option("--partial-below", t.fusion.partial_below,
                  "a view is partial (its own CPTs) where the blob fills less than this of its fitted silhouette")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(NumberIn(0.0, 1.0));
   c->add_option("--floors", t.floors, "floors the workspace may have (beige, wood, carpet, lino, pattern): the background is learned on "
                                      "each, each image lays one (default: the scene's)");
-  c->add_option("--width", t.width)->check(CLI::Range(1, 100000));
-  c->add_option("--height", t.height)->check(CLI::Range(1, 100000));
+  c->add_option("--width", t.width)->check(WholeIn(1, 100000));
+  c->add_option("--height", t.height)->check(WholeIn(1, 100000));
   c->add_option("--out", a->out, "model directory (model.json, template_*.png)");
   AddJsonOption(*c, a->json, "write the CPT counts as JSON");
   c->add_option("--dataset", a->dataset, "count the CPTs over a green_box dataset (seeksim generate) instead");

@@ -25,10 +25,10 @@ Verb AddTuneVerb(CLI::App& parent) {
   c->add_option("--scenario", t.scenario, "green_box or detection scenario (name or YAML file)")->required();
   c->add_option("--param", a->params, "NAME=VALUES (a,b,c | lo:hi[:step]): MAXDEPTH, MaxProbValue, MinProbValue, ...")
       ->required();
-  c->add_option("--trials", a->trials, "trials per point (default: the scenario's)")->check(CLI::Range(1, 100000));
+  c->add_option("--trials", a->trials, "trials per point (default: the scenario's)")->check(WholeIn(1, 100000));
   c->add_option("--model", t.model_dir, "trained detector (default: the scenario's)");
   c->add_option("--dataset", t.dataset, "green_box dataset for the CPTs of detector cut-offs (colour_found, ...)");
-  c->add_option("--workers", t.workers, "worker processes, each a share of the points")->check(CLI::Range(1, 64));
+  c->add_option("--workers", t.workers, "worker processes, each a share of the points")->check(WholeIn(1, 64));
   c->add_option("--out", a->out, "directory for tune.csv");
   AddJsonOption(*c, a->json, "write the points, the front and the recommendation as JSON");
   c->add_option("--shard", a->shard, "I/N: run the points p with p % N == I (workers, Slurm array tasks)");

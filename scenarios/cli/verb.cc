@@ -29,6 +29,41 @@ CLI::Option* AddNoiseOption(CLI::App& command, std::string& noise, const std::st
       });
 }
 
+CLI::Validator WholeIn(long long lo, long long hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) {
+        long long v = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (error == std::errc() && end == text.data() + text.size() && v >= lo && v <= hi) return std::string();
+        return text + " must be a whole number in " + range;
+      },
+      "INT in " + range);
+}
+
+CLI::Validator NumberIn(double lo, double hi) {
+  const std::string range = "[" + ExactNumber(lo) + ", " + ExactNumber(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (!text.empty() && end == text.c_str() + text.size() && v >= lo && v <= hi) return std::string();
+        return text + " must be a number in " + range;
+      },
+      "NUMBER in " + range);
+}
+
+CLI::Validator Positive() {
+  return CLI::Validator(
+      [](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (!text.empty() && end == text.c_str() + text.size() && v > 0) return std::string();
+        return text + " must be a number > 0";
+      },
+      "NUMBER > 0");
+}
+
 namespace {
 
 void CheckNumber(const CLI::Option& option, const std::string& value) {

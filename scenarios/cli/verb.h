@@ -38,6 +38,12 @@ CLI::Option* AddJsonOption(CLI::App& command, std::string& path, const std::stri
 // The one way a verb reports: `table` on `out`, then, when `json_path` is not empty, `json` written
 // atomically there (its directory created) and a line saying so.
 void PrintAndWrite(const std::string& table, const nlohmann::json& json, const std::string& json_path, std::ostream& out);
+// The checks of a number option, in seeksim's words ("--width: 32.5 must be a whole number in
+// [1, 100000]"); CLI11's own Range says "not in range" for 32.5 and prints DBL_MAX in 309 digits.
+CLI::Validator WholeIn(long long lo, long long hi);
+CLI::Validator NumberIn(double lo, double hi);
+// A number > 0 (and finite: CheckParsedNumbers).
+CLI::Validator Positive();
 // Every number given on the command line of the parsed verb, checked after CLI11 has parsed it:
 // a FLOAT must be finite (NaN passes CLI::Range), an unsigned number (a seed) a whole number in
 // [0, 2^64 - 1] (CLI11 would wrap -1 and saturate 2^64). Throws seeksim::Error naming the option.

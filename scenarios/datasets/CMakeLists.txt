@@ -6,6 +6,7 @@ seeksim_library(seeksim_datasets
     bop_check.cc
     bop_dataset.cc
     bop_models.cc
+    ply_header.cc
     bop_reader.cc
     camera_files.cc
     dataset_generation.cc

@@ -16,6 +16,7 @@
 #include "scenarios/datasets/object_catalogue.h"
 #include "sim/camera_model.h"
 #include "sim/check.h"
+#include "sim/image_file.h"
 #include "sim/json_fields.h"
 
 namespace seeksim::scenarios {
@@ -24,7 +25,7 @@ using ojson = nlohmann::ordered_json;
 
 namespace {
 
-const char* const kRules[] = {"layout", "ids", "camera", "masks", "counts", "visib_fract", "boxes", "model_mask", "model_depth", "test_targets"};
+const char* const kRules[] = {"layout", "types", "ids", "models", "camera", "poses", "masks", "counts", "visib_fract", "boxes", "model_mask", "model_depth", "test_targets"};
 
 class Rules {
  public:
@@ -57,12 +58,40 @@ ojson ReadJson(Rules& rules, const fs::path& path) {
   }
 }
 
+// An image, or empty where it is missing or damaged (a layout violation the caller names).
+cv::Mat ReadOrEmpty(const fs::path& path, int flags) {
+  try {
+    return sim::ReadImageFile(path.string(), flags);
+  } catch (const Error&) {
+    return cv::Mat();
+  }
+}
+
 BopBox BoxOf(const ojson& j) {
   BopBox b{-2, -2, -2, -2};
   if (j.is_array() && j.size() == 4) {
     for (int k = 0; k < 4; ++k) b[k] = j[k].is_number_integer() ? j[k].get<int>() : -2;
   }
   return b;
+}
+
+// Every field of `entry` named in `numbers` is a number (`whole`: an integer), and every array field
+// in `arrays` holds `size` numbers; the first field that is not is named.
+std::string WrongTypes(const ojson& entry, std::initializer_list<const char*> whole, std::initializer_list<std::pair<const char*, size_t>> arrays,
+                       std::initializer_list<const char*> numbers = {}) {
+  if (!entry.is_object()) return "is " + std::string(entry.type_name()) + ", not an object";
+  for (const char* f : whole) {
+    if (!entry.contains(f) || !entry[f].is_number_integer()) return std::string("field '") + f + "' = " + (entry.contains(f) ? entry[f].dump() : "(missing)") + " is not a whole number";
+  }
+  for (const char* f : numbers) {
+    if (!entry.contains(f) || !entry[f].is_number()) return std::string("field '") + f + "' = " + (entry.contains(f) ? entry[f].dump() : "(missing)") + " is not a number";
+  }
+  for (const auto& [f, size] : arrays) {
+    const bool ok = entry.contains(f) && entry[f].is_array() && entry[f].size() == size &&
+                    std::all_of(entry[f].begin(), entry[f].end(), [](const ojson& v) { return v.is_number() && std::isfinite(v.get<double>()); });
+    if (!ok) return std::string("field '") + f + "' = " + (entry.contains(f) ? entry[f].dump().substr(0, 80) : "(missing)") + " is not " + std::to_string(size) + " finite numbers";
+  }
+  return "";
 }
 
 std::string BoxText(const BopBox& b) {
@@ -167,17 +196,89 @@ BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
   const ojson models_info = ReadJson(rules, root / "models" / "models_info.json");
   const ojson cameras = ReadJson(rules, scene / "scene_camera.json"), gts = ReadJson(rules, scene / "scene_gt.json");
   const ojson infos = ReadJson(rules, scene / "scene_gt_info.json");
-  if (!camera_file.is_object() || !objects.is_object() || !models_info.is_object() || !cameras.is_object() || !gts.is_object() ||
-      !infos.is_object()) {
-    return finish();
+  // Each file an object of entries; a dataset holds frames and objects.
+  bool objects_all = true;
+  for (const auto& [file, j] : {std::pair<const char*, const ojson*>{"camera.json", &camera_file}, {"objects.json", &objects},
+                                {"models/models_info.json", &models_info}, {"scene_camera.json", &cameras}, {"scene_gt.json", &gts},
+                                {"scene_gt_info.json", &infos}}) {
+    if (j->is_null()) {
+      objects_all = false;  // unreadable: already a layout violation
+      continue;
+    }
+    objects_all = rules.Check("types", j->is_object(), [&] { return std::string(file) + " is a JSON " + j->type_name() + ", not an object"; }) && objects_all;
   }
+  if (!objects_all) return finish();
+  rules.Check("layout", !objects.empty(), [&] { return std::string("objects.json holds no object"); });
+  rules.Check("layout", !cameras.empty(), [&] { return std::string("scene_camera.json holds no frame"); });
+  for (const char* f : {"fx", "fy", "cx", "cy", "depth_scale"}) {
+    rules.Check("types", camera_file.contains(f) && camera_file[f].is_number(),
+                [&] { return std::string("camera.json: field '") + f + "' is missing or not a number"; });
+  }
+  rules.Check("types", camera_file.contains("width") && camera_file["width"].is_number_integer() && camera_file.contains("height") &&
+                           camera_file["height"].is_number_integer(),
+              [&] { return std::string("camera.json: fields 'width' and 'height' must be whole numbers"); });
+  // models_info.json: BOP's fields, numbers, with positive sizes and diameter.
+  for (const auto& item : models_info.items()) {
+    const ojson& m = item.value();
+    const std::string where = "models_info.json: model " + item.key();
+    const std::string wrong = WrongTypes(m, {}, {}, {"diameter", "min_x", "min_y", "min_z", "size_x", "size_y", "size_z"});
+    if (!rules.Check("types", wrong.empty(), [&] { return where + ": " + wrong; })) continue;
+    const double d = m["diameter"].get<double>();
+    const bool positive = std::isfinite(d) && d > 0 && m["size_x"].get<double>() > 0 && m["size_y"].get<double>() > 0 && m["size_z"].get<double>() > 0;
+    rules.Check("models", positive, [&] {
+      return where + ": diameter " + m["diameter"].dump() + " and sizes " + m["size_x"].dump() + ", " + m["size_y"].dump() + ", " + m["size_z"].dump() +
+             " must be > 0 mm";
+    });
+  }
+  // Every frame's entries: numbers where BOP's format has numbers.
+  bool typed = true;
+  for (const auto& [key, cam] : cameras.items()) {
+    const std::string wrong = WrongTypes(cam, {}, {{"cam_K", 9}}, {"depth_scale"});
+    typed = rules.Check("types", wrong.empty(), [&] { return "scene_camera.json: frame " + key + ": " + wrong; }) && typed;
+    if (!wrong.empty()) continue;
+    const double scale = cam["depth_scale"].get<double>();
+    rules.Check("camera", std::isfinite(scale) && scale > 0,
+                [&] { return "scene_camera.json: frame " + key + ": depth_scale " + cam["depth_scale"].dump() + " must be > 0 mm per unit"; });
+    try {
+      (void)std::stoi(key);
+    } catch (const std::exception&) {
+      typed = rules.Check("types", false, [&] { return "scene_camera.json: key '" + key + "' is not an image id"; }) && typed;
+    }
+  }
+  for (const auto& [file, j] : {std::pair<const char*, const ojson*>{"scene_gt.json", &gts}, {"scene_gt_info.json", &infos}}) {
+    const bool gt = std::string(file) == "scene_gt.json";
+    for (const auto& [key, list] : j->items()) {
+      if (!rules.Check("types", list.is_array(), [&] { return std::string(file) + ": frame " + key + " is not a list of instances"; })) {
+        typed = false;
+        continue;
+      }
+      for (size_t g = 0; g < list.size(); ++g) {
+        const std::string wrong = gt ? WrongTypes(list[g], {"obj_id"}, {{"cam_R_m2c", 9}, {"cam_t_m2c", 3}})
+                                     : WrongTypes(list[g], {"px_count_all", "px_count_valid", "px_count_visib"}, {{"bbox_obj", 4}, {"bbox_visib", 4}}, {"visib_fract"});
+        typed = rules.Check("types", wrong.empty(), [&] { return std::string(file) + ": frame " + key + " instance " + std::to_string(g) + ": " + wrong; }) && typed;
+        if (gt && wrong.empty()) {
+          const double z = list[g]["cam_t_m2c"][2].get<double>();
+          rules.Check("poses", z > 0, [&] {
+            return "scene_gt.json: frame " + key + " instance " + std::to_string(g) + ": cam_t_m2c z = " + ExactNumber(z) + " mm puts the object behind the camera";
+          });
+        }
+      }
+    }
+  }
+  if (!typed) return finish();
   // Objects: the catalogue's, each with its model.
   const ObjectCatalogue& catalogue = ObjectCatalogue::Default();
   std::map<int, PlyModel> models;
   for (const auto& item : objects.items()) {
     const std::string key = item.key();
     const ojson o = item.value();
-    const int id = std::stoi(key);
+    int id = -1;
+    try {
+      id = std::stoi(key);
+    } catch (const std::exception&) {
+      rules.Check("ids", false, [&] { return "objects.json: key '" + key + "' is not an obj_id"; });
+      continue;
+    }
     const CatalogueEntry* e = nullptr;
     for (const CatalogueEntry& c : catalogue.objects) {
       if (c.id == id) e = &c;
@@ -203,8 +304,8 @@ BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
   for (const auto& [key, cam] : cameras.items()) {
     ++report.frames;
     const std::string name = BopFrameName(std::stoi(key)), where = "frame " + key;
-    const cv::Mat rgb = cv::imread((scene / "rgb" / (name + ".png")).string(), cv::IMREAD_COLOR);
-    const cv::Mat depth = cv::imread((scene / "depth" / (name + ".png")).string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat rgb = ReadOrEmpty(scene / "rgb" / (name + ".png"), cv::IMREAD_COLOR);
+    const cv::Mat depth = ReadOrEmpty(scene / "depth" / (name + ".png"), cv::IMREAD_UNCHANGED);
     if (!rules.Check("layout", !rgb.empty() && depth.type() == CV_16UC1 && depth.size() == rgb.size(),
                      [&] { return where + ": rgb/depth missing, unreadable, of other sizes or depth not 16-bit"; })) {
       continue;
@@ -227,8 +328,8 @@ BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
       const int id = gt.value("obj_id", -1);
       rules.Check("ids", objects.contains(std::to_string(id)), [&] { return inst + ": obj_id " + std::to_string(id) + " is not in objects.json"; });
       const std::string mask_name = BopMaskName(std::stoi(key), static_cast<int>(g));
-      const cv::Mat mask = cv::imread((scene / "mask" / mask_name).string(), cv::IMREAD_UNCHANGED);
-      const cv::Mat visib = cv::imread((scene / "mask_visib" / mask_name).string(), cv::IMREAD_UNCHANGED);
+      const cv::Mat mask = ReadOrEmpty(scene / "mask" / mask_name, cv::IMREAD_UNCHANGED);
+      const cv::Mat visib = ReadOrEmpty(scene / "mask_visib" / mask_name, cv::IMREAD_UNCHANGED);
       if (!rules.Check("layout", !mask.empty() && !visib.empty(), [&] { return inst + ": mask/ or mask_visib/" + mask_name + " missing"; })) continue;
       const bool binary = mask.type() == CV_8UC1 && visib.type() == CV_8UC1 && mask.size() == rgb.size() && visib.size() == rgb.size() &&
                           cv::countNonZero((mask != 0) & (mask != 255)) == 0 && cv::countNonZero((visib != 0) & (visib != 255)) == 0;

@@ -2,9 +2,16 @@
 // `seeksim check-bop DIR`: every rule of bop_dataset.h checked on a complete dataset, each with the
 // number of times it was checked and the first violation found:
 //   layout         the root files, the split's scene files, every image and mask present and readable
+//                  (a PNG whole: sim/image_file.h; a PLY whose header its body holds: ply_header.h), at
+//                  least one frame and one object
+//   types          numbers where BOP's format has numbers: camera.json's, scene_camera's cam_K and
+//                  depth_scale, scene_gt's obj_id, cam_R_m2c and cam_t_m2c, scene_gt_info's counts,
+//                  boxes and visib_fract, models_info's diameter, min_* and size_*
 //   ids            every obj_id in objects.json, models_info.json and models/, and objects.json's name,
 //                  body and scale the object catalogue's for that id
-//   camera         camera.json's K and size those of every frame
+//   models         models_info's diameter and sizes > 0 mm
+//   camera         camera.json's K and size those of every frame; every depth_scale > 0
+//   poses          every object in front of the camera (cam_t_m2c z > 0)
 //   masks          mask and mask_visib of the image's size, 0/255, mask_visib inside mask
 //   counts         px_count_visib = |mask_visib|, px_count_valid = |mask with depth|,
 //                  px_count_all >= |mask| (equal when bbox_obj lies inside the image)

@@ -7,6 +7,9 @@
 #include <sstream>
 
 #include "scenarios/datasets/bop_models.h"
+#include "scenarios/datasets/ply_header.h"
+#include "sim/image_file.h"
+#include "sim/pcd_header.h"
 #include "sim/json_fields.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
@@ -67,6 +70,20 @@ void CheckComplete(const std::string& dir) {
 const char* const kImageFolders[] = {"rgb", "depth", "mask", "mask_visib", "cloud"};
 // Files of the dataset's root that every shard writes alike.
 const char* const kRootFiles[] = {"camera.json", "objects.json", "models"};
+
+// A shard's file, checked before merge copies it: a PNG whole and of the dataset's size, a PCD or PLY
+// whose header its data holds.
+void CheckShardFile(const fs::path& file, cv::Size size) {
+  const std::string ext = file.extension().string(), path = file.string();
+  if (ext == ".png") {
+    const cv::Size s = sim::CheckPngBytes(ReadTextFile(path), path);
+    SEEKSIM_THROW_UNLESS(s == size, path << ": the image is " << s.width << "x" << s.height << ", the dataset's frames " << size.width << "x" << size.height);
+  } else if (ext == ".pcd") {
+    sim::CheckPcdFile(ReadTextFile(path, "point cloud"), path);
+  } else if (ext == ".ply") {
+    CheckPlyFile(ReadTextFile(path, "model"), path);
+  }
+}
 
 void CopyAtomically(const fs::path& from, const fs::path& to, const std::string& tmp) {
   const std::string part = sim::TemporaryPath(to.string(), tmp, ".tmp");
@@ -253,6 +270,15 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
       SEEKSIM_THROW_UNLESS(ReadTextFile((fs::path(shards[s]) / file).string()) == ReadTextFile((fs::path(shards[0]) / file).string()),
                            shards[s] << ": " << file << " differs from " << shards[0] << "'s");
     }
+    // The models: each whole, and the same in every shard.
+    for (const auto& e : fs::directory_iterator(fs::path(shards[s]) / "models")) {
+      if (e.path().extension() != ".ply") continue;
+      const std::string mine = ReadTextFile(e.path().string(), "model");
+      CheckPlyFile(mine, e.path().string());
+      const fs::path first = fs::path(shards[0]) / "models" / e.path().filename();
+      SEEKSIM_THROW_UNLESS(fs::is_regular_file(first) && ReadTextFile(first.string(), "model") == mine,
+                           e.path().string() << " differs from " << first.string() << " (or is missing there)");
+    }
   }
   // The output may hold what an interrupted merge (or a local run's workers, in .progress) left, nothing else.
   if (fs::exists(out)) {
@@ -268,6 +294,8 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
   const fs::path scene(BopWriter::SceneDir(out, merged_request));
   std::map<int, ojson> camera, gt, info;
   const int frames = static_cast<int>(json::IntegerIn(merged_request, "frames", 1, 10000000, shards[0] + "/dataset.json"));
+  const cv::Size size(static_cast<int>(json::IntegerIn(merged_request, "width", 1, 100000, shards[0] + "/dataset.json")),
+                      static_cast<int>(json::IntegerIn(merged_request, "height", 1, 100000, shards[0] + "/dataset.json")));
   for (int s = 0; s < n; ++s) {
     CheckShardFrames(shards[s], BopWriter::SceneDir(shards[s], merged_request), shard_of[s], n, frames, merged_request.value("pcd", false));
   }
@@ -276,7 +304,10 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
     for (const char* folder : kImageFolders) {
       if (!fs::is_directory(from / folder)) continue;
       fs::create_directories(scene / folder);
-      for (const auto& e : fs::directory_iterator(from / folder)) CopyAtomically(e.path(), scene / folder / e.path().filename(), tmp);
+      for (const auto& e : fs::directory_iterator(from / folder)) {
+        CheckShardFile(e.path(), size);
+        CopyAtomically(e.path(), scene / folder / e.path().filename(), tmp);
+      }
     }
     const ojson c = ReadOrderedFile((from / "scene_camera.json").string()), g = ReadOrderedFile((from / "scene_gt.json").string()),
                 i = ReadOrderedFile((from / "scene_gt_info.json").string());

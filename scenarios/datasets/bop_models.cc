@@ -1,6 +1,7 @@
 #include "scenarios/datasets/bop_models.h"
 
 #include <pcl/PolygonMesh.h>
+#include <pcl/console/print.h>
 #include <pcl/conversions.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "scenarios/datasets/ply_header.h"
 #include "sim/check.h"
 #include "sim/files.h"
 
@@ -92,8 +94,21 @@ void WriteBopModels(const std::vector<BopModel>& models, const std::string& dir,
     }
     const std::string path = (fs::path(dir) / ModelFileName(model.entry.id)).string();
     const std::string part = sim::TemporaryPath(path, tmp, ".ply");
-    SEEKSIM_THROW_UNLESS(pcl::io::savePLYFileBinary(part, polygons) == 0, "cannot write the model " << part);
-    fs::rename(part, path);
+    // PCL's writer does not report a full disk: the file it left must be as long as its header says.
+    bool whole = false;
+    std::string cause;
+    try {
+      whole = pcl::io::savePLYFileBinary(part, polygons) == 0;
+      if (whole) {
+        const std::string written = sim::ReadTextFile(part, "model");
+        const PlyHeader h = CheckPlyFile(written, part);
+        whole = static_cast<std::int64_t>(written.size() - h.body_offset) == h.TriangleBodyBytes();
+      }
+    } catch (const std::exception& e) {
+      whole = false;
+    }
+    if (!whole) cause = sim::WriteFailureCause(dir);
+    sim::CommitTemporaryFile(part, path, whole, cause);
     infos[std::to_string(model.entry.id)] = ModelInfo(model);
   }
   sim::WriteTextAtomically(infos.dump(2) + "\n", (fs::path(dir) / "models_info.json").string(), tmp);
@@ -101,8 +116,18 @@ void WriteBopModels(const std::vector<BopModel>& models, const std::string& dir,
 
 PlyModel ReadPlyModel(const std::string& path) {
   SEEKSIM_THROW_UNLESS(fs::is_regular_file(path), path << ": no such model");
+  CheckPlyFile(sim::ReadTextFile(path, "model"), path);
   pcl::PolygonMesh mesh;
-  SEEKSIM_THROW_UNLESS(pcl::io::loadPLYFile(path, mesh) == 0, path << ": not a PLY model PCL can read");
+  const pcl::console::VERBOSITY_LEVEL level = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  int rc = -1;
+  try {
+    rc = pcl::io::loadPLYFile(path, mesh);
+  } catch (const std::exception& e) {
+    rc = -1;
+  }
+  pcl::console::setVerbosityLevel(level);
+  SEEKSIM_THROW_UNLESS(rc == 0, path << ": PCL cannot read the PLY model (its header and sizes are consistent; the data is not)");
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::fromPCLPointCloud2(mesh.cloud, cloud);
   PlyModel out;

@@ -10,6 +10,7 @@
 #include "scenarios/datasets/bop_dataset.h"
 #include "sim/json_fields.h"
 #include "sim/check.h"
+#include "sim/image_file.h"
 #include "sim/frame_io.h"
 
 namespace seeksim::scenarios {
@@ -44,6 +45,14 @@ BopReader::BopReader(const std::string& dir) : dir_(dir) {
                        "'" << dir << "' is not a complete dataset (no dataset.json)");
   request_ = ReadJson(fs::path(dir) / "dataset.json");
   objects_ = ReadJson(fs::path(dir) / "objects.json");
+  // The dataset's camera.json: BOP's map of the intrinsics, read whole even though each frame's
+  // scene_camera entry carries them, so that a damaged dataset is refused here.
+  const std::string camera_file = (fs::path(dir) / "camera.json").string();
+  const nlohmann::json camera = ReadJson(camera_file);
+  SEEKSIM_THROW_UNLESS(camera.is_object(), camera_file << ": must be a JSON object");
+  for (const char* f : {"fx", "fy", "cx", "cy", "depth_scale", "width", "height"}) {
+    SEEKSIM_THROW_UNLESS(camera.contains(f) && camera[f].is_number(), camera_file << ": field '" << f << "' is missing or not a number");
+  }
   SEEKSIM_THROW_UNLESS(request_.is_object(), dir << "/dataset.json: must be a JSON object");
   scene_ = BopWriter::SceneDir(dir, request_);
   camera_ = ReadJson(fs::path(scene_) / "scene_camera.json");
@@ -77,8 +86,8 @@ BopFrame BopReader::ReadFrame(int index, bool masks) const {
   BopFrame out;
   out.index = index;
   const nlohmann::json& cam = camera_.at(key);
-  const cv::Mat bgr = cv::imread((scene / "rgb" / (name + ".png")).string(), cv::IMREAD_COLOR);
-  const cv::Mat depth_mm = cv::imread((scene / "depth" / (name + ".png")).string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat bgr = sim::ReadImageFile((scene / "rgb" / (name + ".png")).string(), cv::IMREAD_COLOR, "colour image");
+  const cv::Mat depth_mm = sim::ReadImageFile((scene / "depth" / (name + ".png")).string(), cv::IMREAD_UNCHANGED, "depth image");
   SEEKSIM_THROW_UNLESS(!bgr.empty() && depth_mm.type() == CV_16UC1 && depth_mm.size() == bgr.size(),
                        dir_ << ": frame " << index << ": rgb/depth missing or unreadable");
   cv::cvtColor(bgr, out.frame.rgb, cv::COLOR_BGR2RGB);
@@ -112,10 +121,13 @@ BopFrame BopReader::ReadFrame(int index, bool masks) const {
     const std::string id = obj_id.dump();
     SEEKSIM_THROW_UNLESS(objects_.contains(id), dir_ << ": frame " << key << ": obj_id " << id << " is not in objects.json");
     o.name = objects_[id].at("name");
-    o.X_BM = out.frame.X_BC * ParseBopPose(gt[k].at("cam_R_m2c"), gt[k].at("cam_t_m2c"), dir_ + ": frame " + key);
+    const Eigen::Isometry3d X_CM = ParseBopPose(gt[k].at("cam_R_m2c"), gt[k].at("cam_t_m2c"), dir_ + ": frame " + key);
+    SEEKSIM_THROW_UNLESS(X_CM.translation().z() > 0, dir_ << "/scene_gt.json: frame " << key << " instance " << k << ": cam_t_m2c z = "
+                                                          << ExactNumber(1000 * X_CM.translation().z()) << " mm puts the object behind the camera");
+    o.X_BM = out.frame.X_BC * X_CM;
     if (masks) {
-      o.mask = cv::imread((scene / "mask_visib" / BopMaskName(index, static_cast<int>(k))).string(),
-                          cv::IMREAD_GRAYSCALE);
+      o.mask = sim::ReadImageFile((scene / "mask_visib" / BopMaskName(index, static_cast<int>(k))).string(), cv::IMREAD_GRAYSCALE,
+                                  "mask");
       SEEKSIM_THROW_UNLESS(!o.mask.empty(), dir_ << ": frame " << key << ": mask " << k << " missing");
       o.visible_pixels = cv::countNonZero(o.mask);
     }

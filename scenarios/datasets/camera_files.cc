@@ -46,6 +46,7 @@ IntrinsicsFile ReadPclIntrinsicsXml(const std::string& path) {
   if (const std::optional<double> f = number(section("depth"), "z_multiplication_factor")) {
     SEEKSIM_THROW_UNLESS(std::isfinite(*f) && *f > 0, path << ": field 'z_multiplication_factor' must be > 0, got " << ExactNumber(*f));
     in.units_per_m = 1.0 / *f;
+    CheckDepthScale(*in.units_per_m, path + ": field 'z_multiplication_factor' = " + ExactNumber(*f) + " m per unit");
   }
   in.source = path;
   CheckIntrinsics(in.K, path);
@@ -61,8 +62,11 @@ Eigen::Isometry3d RowsPose(const nlohmann::json& rows, const std::string& where)
   }
   Eigen::Isometry3d X;
   X.matrix() = m;
-  SEEKSIM_THROW_UNLESS((X.linear().transpose() * X.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-4,
-                       where << ": field 'X_BC' is not a rigid transform");
+  SEEKSIM_THROW_UNLESS((X.linear().transpose() * X.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-4 && X.linear().determinant() > 0,
+                       where << ": field 'X_BC' is not a rigid transform (its rotation is not orthonormal with determinant 1)");
+  SEEKSIM_THROW_UNLESS(std::abs(m(3, 0)) + std::abs(m(3, 1)) + std::abs(m(3, 2)) + std::abs(m(3, 3) - 1) < 1e-9,
+                       where << ": field 'X_BC' row 4 is [" << ExactNumber(m(3, 0)) << ", " << ExactNumber(m(3, 1)) << ", " << ExactNumber(m(3, 2))
+                             << ", " << ExactNumber(m(3, 3)) << "]; a rigid transform's is [0, 0, 0, 1]");
   return X;
 }
 
@@ -77,7 +81,11 @@ IntrinsicsFile ReadIntrinsicsMap(const std::string& path) {
     yaml::CheckKeys(map, {"fx", "fy", "cx", "cy", "depth_scale", "width", "height"}, path);
     const char* keys[4] = {"fx", "fy", "cx", "cy"};
     for (int i = 0; i < 4; ++i) in.K[i] = yaml::NumberIn(map, keys[i], -1e6, 1e6, path);
-    if (map["depth_scale"]) in.units_per_m = 1000.0 / yaml::NumberIn(map, "depth_scale", 1e-9, 1e9, path);
+    if (map["depth_scale"]) {
+      const double mm = yaml::NumberIn(map, "depth_scale", 1e-9, 1e9, path);
+      in.units_per_m = 1000.0 / mm;
+      CheckDepthScale(*in.units_per_m, path + ": field 'depth_scale' = " + ExactNumber(mm) + " mm per unit");
+    }
   } else {
     const nlohmann::json j = json::ReadFile(path, "intrinsics file");
     SEEKSIM_THROW_UNLESS(j.is_object(), path << ": must be a JSON object");
@@ -100,7 +108,11 @@ IntrinsicsFile ReadIntrinsicsMap(const std::string& path) {
     } else {
       const char* keys[4] = {"fx", "fy", "cx", "cy"};
       for (int i = 0; i < 4; ++i) in.K[i] = json::NumberIn(j, keys[i], -1e6, 1e6, path);
-      if (j.contains("depth_scale")) in.units_per_m = 1000.0 / json::NumberAbove(j, "depth_scale", 0, 1e9, path);
+      if (j.contains("depth_scale")) {
+        const double mm = json::NumberAbove(j, "depth_scale", 0, 1e9, path);
+        in.units_per_m = 1000.0 / mm;
+        CheckDepthScale(*in.units_per_m, path + ": field 'depth_scale' = " + ExactNumber(mm) + " mm per unit");
+      }
     }
   }
   CheckIntrinsics(in.K, path);
@@ -112,6 +124,18 @@ IntrinsicsFile ReadIntrinsicsMap(const std::string& path) {
 void CheckIntrinsics(const std::array<double, 4>& K, const std::string& where) {
   for (double v : K) SEEKSIM_THROW_UNLESS(std::isfinite(v), where << ": intrinsics must be finite, got " << ExactNumber(v));
   SEEKSIM_THROW_UNLESS(K[0] > 0 && K[1] > 0, where << ": focal lengths must be > 0, got fx " << ExactNumber(K[0]) << ", fy " << ExactNumber(K[1]));
+  const char* names[4] = {"fx", "fy", "cx", "cy"};
+  for (int i = 0; i < 4; ++i) {
+    SEEKSIM_THROW_UNLESS(std::abs(K[i]) <= kMaxIntrinsicsPx, where << ": " << names[i] << " = " << ExactNumber(K[i]) << " is beyond "
+                                                                   << ExactNumber(kMaxIntrinsicsPx) << " px, the limit of a camera's intrinsics");
+  }
+}
+
+void CheckDepthScale(double units_per_m, const std::string& where) {
+  SEEKSIM_THROW_UNLESS(std::isfinite(units_per_m) && units_per_m >= kMinDepthUnitsPerM && units_per_m <= kMaxDepthUnitsPerM,
+                       where << ": a depth scale of " << ExactNumber(units_per_m) << " depth units per metre is outside ["
+                             << ExactNumber(kMinDepthUnitsPerM) << ", " << ExactNumber(kMaxDepthUnitsPerM)
+                             << "] (1000 for millimetres, 5000 for TUM, 8000 for the SR305)");
 }
 
 IntrinsicsFile ReadIntrinsicsFile(const std::string& path) {

@@ -25,8 +25,15 @@ struct IntrinsicsFile {
   std::string source;                  // the file, or "--K"
 };
 
-// Throws naming `where` unless the four numbers are finite and the focal lengths positive.
+// Bounds of what a camera file may say: focal lengths in (0, 100000] px and a principal point within
+// 100000 px of the image's corner; a depth scale of 10 to 100000 units per metre (decimetres to
+// hundredths of a millimetre: a 16-bit depth of 1 to 6553 m at most).
+inline constexpr double kMaxIntrinsicsPx = 1e5;
+inline constexpr double kMinDepthUnitsPerM = 10, kMaxDepthUnitsPerM = 1e5;
+// Throws naming `where` unless the four numbers are finite and within the bounds above.
 void CheckIntrinsics(const std::array<double, 4>& K, const std::string& where);
+// Throws naming `where` (the field or option the scale came from) unless the scale is within the bounds above.
+void CheckDepthScale(double units_per_m, const std::string& where);
 // An intrinsics file of any kind above, by its extension (.xml is PCL's).
 IntrinsicsFile ReadIntrinsicsFile(const std::string& path);
 // A camera pose file.

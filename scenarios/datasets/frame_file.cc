@@ -4,9 +4,8 @@
 #include "scenarios/datasets/bop_reader.h"
 
 #include <pcl/PCLPointCloud2.h>
-#include <pcl/console/print.h>
-#include <pcl/io/pcd_io.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -17,6 +16,8 @@
 
 #include "sim/check.h"
 #include "sim/files.h"
+#include "sim/image_file.h"
+#include "sim/point_cloud.h"
 #include "sim/json_fields.h"
 #include "sim/yaml_fields.h"
 
@@ -49,11 +50,14 @@ IntrinsicsFile FindIntrinsics(const FrameFileOptions& o, const fs::path& frame_p
                                        "or --intrinsics FILE");
 }
 
-// Depth in metres from a 16-bit depth PNG.
-cv::Mat DepthFromPng(const std::string& path, double units_per_m) {
-  sim::CheckInputFile(path, "depth image");
-  const cv::Mat raw = cv::imread(path, cv::IMREAD_UNCHANGED);
-  SEEKSIM_THROW_UNLESS(!raw.empty(), path << ": not a readable image");
+// Beyond this median depth a frame is not an RGB-D sensor's (their ranges end before 20 m): the
+// depth scale is wrong.
+constexpr double kMaxMedianDepthM = 50;
+
+// Depth in metres from a 16-bit depth PNG at `units_per_m`, which `scale_source` gave.
+cv::Mat DepthFromPng(const std::string& path, double units_per_m, const std::string& scale_source) {
+  CheckDepthScale(units_per_m, scale_source);
+  const cv::Mat raw = sim::ReadImageFile(path, cv::IMREAD_UNCHANGED, "depth image");
   SEEKSIM_THROW_UNLESS(raw.type() == CV_16UC1, path << ": a depth image must be 16-bit single-channel, this one has "
                                                     << raw.channels() << " channel(s) of " << 8 * raw.elemSize1() << " bits");
   cv::Mat depth(raw.size(), CV_32FC1);
@@ -62,13 +66,24 @@ cv::Mat DepthFromPng(const std::string& path, double units_per_m) {
     float* z = depth.ptr<float>(r);
     for (int c = 0; c < raw.cols; ++c) z[c] = d[c] == 0 ? NAN : static_cast<float>(d[c] / units_per_m);
   }
+  std::vector<unsigned short> valid;
+  for (int r = 0; r < raw.rows; r += 4) {
+    for (int c = 0; c < raw.cols; c += 4) {
+      if (raw.at<unsigned short>(r, c) != 0) valid.push_back(raw.at<unsigned short>(r, c));
+    }
+  }
+  if (!valid.empty()) {
+    std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
+    const double median_m = valid[valid.size() / 2] / units_per_m;
+    SEEKSIM_THROW_UNLESS(median_m <= kMaxMedianDepthM, path << ": at " << ExactNumber(units_per_m) << " depth units per metre (" << scale_source
+                                                            << ") the median depth is " << ExactNumber(median_m) << " m, beyond any RGB-D sensor's "
+                                                            << ExactNumber(kMaxMedianDepthM) << " m; is the depth scale right?");
+  }
   return depth;
 }
 
 cv::Mat ColourFromPng(const std::string& path) {
-  sim::CheckInputFile(path, "colour image");
-  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  SEEKSIM_THROW_UNLESS(!bgr.empty(), path << ": not a readable image");
+  const cv::Mat bgr = sim::ReadImageFile(path, cv::IMREAD_COLOR, "colour image");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   return rgb;
@@ -119,9 +134,7 @@ std::string DepthBeside(const fs::path& colour) {
 }
 
 CapturedFrame ReadPngFrame(const FrameFileOptions& o) {
-  sim::CheckInputFile(o.path, "frame image");
-  const cv::Mat probe = cv::imread(o.path, cv::IMREAD_UNCHANGED);
-  SEEKSIM_THROW_UNLESS(!probe.empty(), o.path << ": not a readable image");
+  const cv::Mat probe = sim::ReadImageFile(o.path, cv::IMREAD_UNCHANGED, "frame image");
   CapturedFrame out;
   std::string depth_path, colour_path;
   if (probe.type() == CV_16UC1) {  // depth only
@@ -138,7 +151,8 @@ CapturedFrame ReadPngFrame(const FrameFileOptions& o) {
   }
   const IntrinsicsFile in = FindIntrinsics(o, depth_path);
   const double units = o.depth_scale > 0 ? o.depth_scale : in.units_per_m.value_or(1000.0);
-  out.frame.depth = DepthFromPng(depth_path, units);
+  const std::string scale_source = o.depth_scale > 0 ? "--depth-scale" : in.units_per_m ? in.source : "the default, millimetres";
+  out.frame.depth = DepthFromPng(depth_path, units, scale_source);
   if (out.has_colour) {
     out.frame.rgb = ColourFromPng(colour_path);
     SEEKSIM_THROW_UNLESS(out.frame.rgb.size() == out.frame.depth.size(),
@@ -193,13 +207,8 @@ std::array<double, 3> FitAxis(const std::vector<std::array<double, 2>>& samples)
 }
 
 CapturedFrame ReadPcdFrame(const FrameFileOptions& o) {
-  sim::CheckInputFile(o.path, "point cloud");
   pcl::PCLPointCloud2 cloud;
-  pcl::console::VERBOSITY_LEVEL level = pcl::console::getVerbosityLevel();
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  const int rc = pcl::io::loadPCDFile(o.path, cloud);
-  pcl::console::setVerbosityLevel(level);
-  SEEKSIM_THROW_UNLESS(rc >= 0, o.path << ": not a readable PCD file");
+  sim::LoadPcd(o.path, cloud);
   SEEKSIM_THROW_UNLESS(cloud.height > 1 && cloud.width > 1,
                        o.path << ": the cloud is not organized (" << cloud.width << " x " << cloud.height
                               << " points); a frame needs one point per pixel");
@@ -319,7 +328,8 @@ CapturedFrame ReadBopScene(const FrameFileOptions& o, fs::path scene) {
   std::string colour = BopImage(scene, "rgb", id);
   if (colour.empty()) colour = BopImage(scene, "gray", id);
   CapturedFrame out;
-  out.frame.depth = DepthFromPng(depth, o.depth_scale > 0 ? o.depth_scale : 1000.0 / mm_per_unit);
+  out.frame.depth = DepthFromPng(depth, o.depth_scale > 0 ? o.depth_scale : 1000.0 / mm_per_unit,
+                                 o.depth_scale > 0 ? "--depth-scale" : where + ": depth_scale " + ExactNumber(mm_per_unit) + " mm per unit");
   out.has_colour = !colour.empty();
   if (out.has_colour) {
     out.frame.rgb = ColourFromPng(colour);
@@ -354,6 +364,7 @@ void FrameFileOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(!path.empty(), "--frame: no frame file given");
   SEEKSIM_THROW_UNLESS(std::isfinite(depth_scale) && depth_scale >= 0,
                        "--depth-scale must be > 0 depth units per metre, got " << ExactNumber(depth_scale));
+  if (depth_scale > 0) CheckDepthScale(depth_scale, "--depth-scale");
   if (K) CheckIntrinsics(*K, "--K");
 }
 

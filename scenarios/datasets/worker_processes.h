@@ -15,6 +15,16 @@ namespace seeksim::scenarios {
 // after all of them have ended. A worker's stdout goes to /dev/null; its stderr is kept.
 void RunWorkers(const std::vector<std::vector<std::string>>& arguments, const std::function<void()>& poll = nullptr);
 
+// A worker's life is tied to its parent's: RunWorkers names the parent in the worker's environment
+// (SEEKSIM_WORKER_OF), and the worker, first thing in main, asks the kernel to kill it when that
+// parent dies (PR_SET_PDEATHSIG), so `kill -9` of a sweep leaves no worker running. A no-op in a
+// process that is not a worker.
+void TieToParent();
+
+// A scratch folder of this process in the temporary directory, PREFIX<pid>, created; first removes the
+// PREFIX<pid> folders of processes that no longer run (what a killed sweep left behind).
+std::string ScratchDirectory(const std::string& prefix);
+
 // Parses "I/N" (0 <= I < N); throws naming `flag`.
 std::pair<int, int> ParseShard(const std::string& text, const std::string& flag = "--shard");
 

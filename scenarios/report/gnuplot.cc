@@ -10,8 +10,8 @@
 namespace seeksim::scenarios {
 
 void RunGnuplot(const std::string& commands, const std::string& png, int width, int height) {
-  const std::string script = png + ".gp", messages = png + ".gp.log";
-  const std::string tmp = png + ".tmp.png";
+  const std::string tmp = sim::OutputTemporaryPath(png, "", ".tmp.png");
+  const std::string script = tmp + ".gp", messages = tmp + ".gp.log";
   std::ostringstream gp;
   gp << "set terminal pngcairo noenhanced size " << width << "," << height << "\nset output '" << tmp << "'\n" << commands;
   sim::WriteTextAtomically(gp.str(), script);
@@ -22,8 +22,7 @@ void RunGnuplot(const std::string& commands, const std::string& png, int width, 
   if (std::filesystem::is_regular_file(messages, ec)) said = sim::ReadTextFile(messages, "gnuplot's messages", 1 << 20);
   std::filesystem::remove(messages, ec);
   if (status == 0 && std::filesystem::is_regular_file(tmp, ec) && std::filesystem::file_size(tmp, ec) > 0) {
-    std::filesystem::rename(tmp, png);
-    return;
+    return sim::CommitTemporaryFile(tmp, png, true);
   }
   std::filesystem::remove(tmp, ec);
   const bool installed = std::system("command -v gnuplot >/dev/null 2>&1") == 0;

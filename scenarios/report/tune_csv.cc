@@ -53,6 +53,16 @@ TuneCsv ParseTuneCsv(const std::string& text, const std::string& source) {
     std::vector<std::string> cells = Cells(line);
     SEEKSIM_THROW_UNLESS(cells.size() == t.columns.size(), source << ": line " << line_number << " has " << cells.size()
                                                                   << " cells where the header has " << t.columns.size());
+    // The measured columns hold numbers (nan where a point had no success); pareto 0 or 1.
+    for (const char* name : {"snapshots_mean", "error_mm_median", "success_rate", "pareto"}) {
+      const std::string& cell = cells[static_cast<size_t>(t.Column(name) - 1)];
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      const bool number = !cell.empty() && end == cell.c_str() + cell.size();
+      const bool ok = std::string(name) == "pareto" ? number && (v == 0 || v == 1) : number;
+      SEEKSIM_THROW_UNLESS(ok, source << ": line " << line_number << ": column '" << name << "' = '" << cell.substr(0, 32) << "' is not "
+                                      << (std::string(name) == "pareto" ? "0 or 1" : "a number"));
+    }
     t.rows.push_back(std::move(cells));
   }
   return t;

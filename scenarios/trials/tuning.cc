@@ -67,8 +67,7 @@ std::vector<std::pair<std::vector<double>, std::unique_ptr<Experiment>>> ValidPo
 
 // The points run by `workers` processes of this binary, each a shard; their points in grid order.
 std::vector<TunePoint> RunInWorkers(const TuneOptions& o, int trials, size_t points) {
-  const std::string dir = fs::temp_directory_path() / ("seeksim_tune_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  const std::string dir = ScratchDirectory("seeksim_tune_");
   std::vector<std::vector<std::string>> args;
   for (int w = 0; w < o.workers; ++w) {
     std::vector<std::string> a = {"tune", "--scenario", o.scenario, "--trials", std::to_string(trials),
