@@ -266,21 +266,22 @@ ReportResult WriteReport(const ReportOptions& o, std::ostream& progress) {
     if (n.rfind("trial_", 0) == 0 && e.path().extension() == ".json") trials.push_back(e.path());
   }
   std::sort(trials.begin(), trials.end());
+  // Each section's line once it is drawn: a section that fails says so alone.
   if (!trials.empty()) {
-    progress << "report: " << trials.size() << " trials\n";
     TrialsSection(page, trials, o.path_trials);
+    progress << "report: " << trials.size() << " trials\n";
   }
   if (fs::is_regular_file(dir / "tune.csv")) {
-    progress << "report: tune.csv\n";
     TuneSection(page, dir / "tune.csv");
+    progress << "report: tune.csv\n";
   }
   if (fs::is_regular_file(dir / "table3.json")) {
-    progress << "report: table3.json\n";
     Table3Section(page, ReadJson(dir / "table3.json"));
+    progress << "report: table3.json\n";
   }
   if (fs::is_regular_file(dir / "robustness.json")) {
-    progress << "report: robustness.json\n";
     RobustnessSection(page, dir, ReadJson(dir / "robustness.json"));
+    progress << "report: robustness.json\n";
   }
   return page.Write();
 }

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 #include <sys/mount.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "sim/check.h"
 #include "tests/support/error_of.h"
@@ -52,6 +54,43 @@ TEST(FilesTest, AFailedWriteLeavesNeitherTheFileNorItsTemporary) {
   EXPECT_THAT(ErrorOf([&] { WriteTextAtomically("x", (dir / "none" / "b.txt").string()); }), HasSubstr("No such file or directory"));
   EXPECT_THAT(ErrorOf([&] { WriteImageAtomically(cv::Mat(), (dir / "c.png").string()); }), HasSubstr("the image is empty"));
   EXPECT_EQ(Names(dir), (std::vector<std::string>{"a.txt", "sub"}));
+}
+
+// What is not a regular file is never replaced: a character device or a FIFO is written in place,
+// a link keeps pointing at its target, which is replaced.
+TEST(FilesTest, ADeviceOrFifoIsWrittenInPlaceAndALinkKept) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("files_nodes_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  WriteTextAtomically("{}\n", "/dev/null");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_THAT(ErrorOf([&] { WriteTextAtomically("x", "/dev/full"); }), HasSubstr("cannot write '/dev/full': No space left on device"));
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  // A FIFO with a reader gets the bytes; without one, the write is refused at once, not waited for.
+  const fs::path fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THAT(ErrorOf([&] { WriteTextAtomically("x", fifo.string()); }), HasSubstr("a FIFO that nobody reads"));
+  std::string received;
+  std::thread reader([&] { received = std::string(std::istreambuf_iterator<char>(std::ifstream(fifo).rdbuf()), {}); });
+  for (int i = 0; i < 200 && ErrorOf([&] { WriteTextAtomically("through the pipe\n", fifo.string()); }) != "no error"; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  reader.join();
+  EXPECT_EQ(received, "through the pipe\n");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  // A symbolic link: the target is written, the link stays.
+  fs::create_symlink("target.json", dir / "link.json");
+  WriteTextAtomically("linked\n", (dir / "link.json").string());
+  EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
+  EXPECT_EQ(ReadTextFile((dir / "target.json").string()), "linked\n");
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"link.json", "pipe", "target.json"}));
+  // A writer that writes its own file (PCL's, gnuplot's) into a device: copied in, its temporary removed.
+  const std::string tmp = OutputTemporaryPath("/dev/null", "", ".tmp");
+  EXPECT_FALSE(tmp.starts_with("/dev/"));
+  std::ofstream(tmp) << "made by another writer";
+  CommitTemporaryFile(tmp, "/dev/null", true);
+  EXPECT_FALSE(fs::exists(tmp));
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
 TEST(FilesTest, AFullDiskIsNamedAndLeavesNoTemporaryFile) {

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "tests/support/cli_run.h"
 #include "tests/support/mujoco_test.h"
@@ -55,6 +56,34 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     write_png("frame_depth", cv::Mat(30, 40, CV_16UC1, cv::Scalar(1500)));
     TempFile("bad_input/typo_noise.yaml", "sigma: 0.002\n");
     TempFile("bad_input/noisy.yaml", "kind: detection\ntarget: handle_drawer\nsensor_noise: typo_noise.yaml\n");
+    // Issue 44: damaged real-frame files.
+    const std::string pcd_header =
+        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH %W\nHEIGHT %H\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS %P\nDATA %D\n";
+    const auto pcd = [&](const std::string& w, const std::string& h, const std::string& p, const std::string& d) {
+      return Replace(Replace(Replace(Replace(pcd_header, "%W", w), "%H", h), "%P", p), "%D", d);
+    };
+    TempFile("bad_input/empty.pcd", "");
+    TempFile("bad_input/no_header.pcd", "1 2 3\n4 5 6\n");
+    TempFile("bad_input/cut_header.pcd", pcd("4", "4", "16", "binary").substr(0, 50));
+    TempFile("bad_input/compressed_zero.pcd", pcd("4", "4", "16", "binary_compressed") + std::string(8, '\0'));
+    TempFile("bad_input/negative_width.pcd", pcd("-64", "2", "128", "binary"));
+    TempFile("bad_input/huge.pcd", pcd("200000", "200000", "40000000000", "binary"));
+    TempFile("bad_input/points_mismatch.pcd", pcd("4", "4", "17", "binary") + std::string(16 * 12, '\0'));
+    TempFile("bad_input/words.pcd", pcd("2", "2", "4", "ascii") + "a b c\n1 2 3\n1 2 3\n1 2 3\n");
+    TempFile("bad_input/short_rows.pcd", pcd("2", "2", "4", "ascii") + "1 2\n1 2 3\n1 2 3\n1 2 3\n");
+    TempFile("bad_input/short_data.pcd", pcd("4", "4", "16", "binary") + std::string(100, '\0'));
+    TempFile("bad_input/zmult.xml",
+             "<rgb><focal_length_x>50</focal_length_x><focal_length_y>50</focal_length_y><principal_point_x>19.5</principal_point_x>"
+             "<principal_point_y>14.5</principal_point_y></rgb><depth><z_multiplication_factor>1e40</z_multiplication_factor></depth>");
+    TempFile("bad_input/up_bottom_row.json", "{\"X_BC\": [[1,0,0,0],[0,1,0,0],[0,0,1,1],[0,0,1,1]]}");
+    fs::create_directories(t + "/tune_x");
+    TempFile("bad_input/tune_x/tune.csv", "max_depth,success_rate,snapshots_mean,error_mm_median,trial_errors,pareto\n3,x,5,2.1,0,1\n");
+    {
+      std::vector<unsigned char> png;
+      cv::imencode(".png", cv::Mat(30, 40, CV_8UC3, cv::Scalar(90, 90, 90)), png);
+      TempFile("bad_input/cut_rgb.png", std::string(png.begin(), png.end() - 20));
+    }
+    write_png("cut_depth", cv::Mat(30, 40, CV_16UC1, cv::Scalar(1500)));
     TempFile("bad_input/self_edge.yaml",
              "target: x\nnodes:\n  a: {constraints: [{type: size, length: [0.1, 1], width: [0.1, 1]}]}\n"
              "templates: [{nodes: [a], edges: [[a, a]]}]\n");
@@ -111,6 +140,31 @@ const BadInput kBadInputs[] = {
     {"FrameWithASimulatedOption", "detect --target box --frame $T/frame_rgb.png --scene baxter_drawer", "--scene is for a simulated scene"},
     {"SimulatedWithAFrameOption", "detect --scene baxter_drawer --depth-scale 5000", "--depth-scale needs a captured --frame"},
     {"FitNoiseWithoutPlanes", "fit-noise --frame $T/frame_rgb.png --K 50,50,19.5,14.5", "no depth bin holds"},
+    // Issue 44.
+    {"PcdEmpty", "segment --frame $T/empty.pcd", "$T/empty.pcd: the PCD file is empty"},
+    {"PcdWithoutAHeader", "segment --frame $T/no_header.pcd", "$T/no_header.pcd: header line 1: unknown entry '1' (not a PCD file?)"},
+    {"PcdHeaderCutShort", "segment --frame $T/cut_header.pcd", "the PCD header ends before its DATA line (the file is cut short)"},
+    {"PcdCompressedSizesZero", "segment --frame $T/compressed_zero.pcd", "the compressed data unpacks to 0 bytes; the header's 16 points of 12 bytes need 192"},
+    {"PcdNegativeWidth", "segment --frame $T/negative_width.pcd", "field 'WIDTH' = -64 must be a whole number in [0, 67108864]"},
+    {"PcdTooManyPoints", "segment --frame $T/huge.pcd", "field 'POINTS' = 40000000000 must be a whole number in [0, 67108864]"},
+    {"PcdPointsNotWidthTimesHeight", "segment --frame $T/points_mismatch.pcd", "field 'POINTS' = 17 but WIDTH x HEIGHT = 4 x 4 = 16"},
+    {"PcdRowsOfWords", "segment --frame $T/words.pcd", "data row 1: 'a' is not a number"},
+    {"PcdShortRows", "segment --frame $T/short_rows.pcd", "data row 1 has 2 values; the header's FIELDS and COUNT need 3"},
+    {"PcdDataCutShort", "segment --frame $T/short_data.pcd", "need 192 bytes of data, the file holds 100 (cut short?)"},
+    {"DepthScaleTiny", "segment --frame $T/frame_rgb.png --K 50,50,19.5,14.5 --depth-scale 1e-40", "--depth-scale: a depth scale of 1e-40 depth units per metre is outside [10, 100000]"},
+    {"DepthScaleOfKilometres", "fit-noise --frame $T/frame_rgb.png --K 50,50,19.5,14.5 --depth-scale 1e-3", "a depth scale of 0.001 depth units per metre is outside [10, 100000]"},
+    {"DepthScaleZero", "segment --frame $T/frame_rgb.png --K 50,50,19.5,14.5 --depth-scale 0", "--depth-scale: 0 must be a number > 0"},
+    {"DepthOfAThousandKilometres", "segment --frame $T/frame_rgb.png --K 50,50,19.5,14.5 --depth-scale 10",
+     "the median depth is 150 m, beyond any RGB-D sensor's 50 m; is the depth scale right?"},
+    {"IntrinsicsZMultiplicationHuge", "segment --frame $T/frame_rgb.png --intrinsics $T/zmult.xml",
+     "zmult.xml: field 'z_multiplication_factor' = 1e+40 m per unit: a depth scale of 1e-40 depth units per metre"},
+    {"FocalLengthHuge", "segment --frame $T/frame_rgb.png --K 1e300,50,19.5,14.5", "fx = 1e+300 is beyond 100000 px"},
+    {"UpPoseBottomRow", "segment --frame $T/frame_rgb.png --K 50,50,19.5,14.5 --up $T/up_bottom_row.json",
+     "up_bottom_row.json: field 'X_BC' row 4 is [0, 0, 1, 1]; a rigid transform's is [0, 0, 0, 1]"},
+    {"WidthNotWhole", "render --scene baxter_drawer --width 32.5 --out $T/o", "--width: 32.5 must be a whole number in [1, 100000]"},
+    {"RangeBoundsReadable", "check-bop $T/dir --depth-tolerance-mm -1", "must be a number in [0, 1000]"},
+    {"PngCutShort", "segment --frame $T/cut_rgb.png --depth $T/cut_depth.png --K 50,50,19.5,14.5", "$T/cut_rgb.png: the PNG's chunk 'IDAT' claims"},
+    {"TuneCsvWithAWord", "report $T/tune_x", "tune.csv: line 2: column 'success_rate' = 'x' is not a number"},
     {"ScenarioNoisePresetUnknownField", "run $T/noisy.yaml --trials 1", "noisy.yaml: field 'sensor_noise': $T/typo_noise.yaml: unknown field 'sigma'"},
 };
 

@@ -17,6 +17,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -27,9 +29,12 @@
 
 #include "scenarios/datasets/bop_check.h"
 #include "scenarios/datasets/bop_dataset.h"
+#include "scenarios/datasets/bop_models.h"
 #include "sim/check.h"
 #include "sim/files.h"
+#include "scenarios/datasets/bop_reader.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/error_of.h"
 
 extern char** environ;
 
@@ -172,6 +177,22 @@ TEST_F(DatasetGenerationTest, EveryKindOfSceneGivesADatasetWithNoBopViolation) {
   }
 }
 
+// At the scenario's own 640x480 the table's top spans 780 px, seen obliquely: check-bop's reference
+// depth rasterizes it without the holes through which its underside once showed (issue 44).
+TEST_F(DatasetGenerationTest, ADatasetAtTheDefaultResolutionHasNoBopViolation) {
+  GenerateOptions o = Small(Fresh("default_resolution"));
+  o.scenario = "pointing_hand_detection";
+  o.frames = 2;
+  o.width = o.height = 0;
+  std::ostringstream log;
+  GenerateDataset(o, log);
+  BopCheckOptions check;
+  check.dir = o.out;
+  const BopCheckReport r = CheckBopDataset(check);
+  EXPECT_EQ(r.violations(), 0) << r.Table();
+  EXPECT_GT(r.rules[std::find_if(r.rules.begin(), r.rules.end(), [](const BopRule& x) { return x.name == "model_depth"; }) - r.rules.begin()].checked, 0);
+}
+
 // check-bop finds what it checks: a mask, a count and a pose broken in turn are each one violation of their rule.
 TEST_F(DatasetGenerationTest, CheckBopFindsABrokenMaskCountAndPose) {
   const std::string dir = Fresh("broken");
@@ -200,6 +221,61 @@ TEST_F(DatasetGenerationTest, CheckBopFindsABrokenMaskCountAndPose) {
   }
   std::ofstream(scene / "scene_gt.json") << gt.dump(2);
   EXPECT_GE(violations_of("model_mask"), 1);
+}
+
+// check-bop checks what the BOP format promises (issue 44): each file an object and not empty,
+// numbers where numbers belong, objects in front of the camera, positive scales and sizes, whole
+// models. BopReader (learn-order, train-cpt --dataset) refuses the same damage.
+TEST_F(DatasetGenerationTest, CheckBopAndTheReaderRefuseWhatTheFormatForbids) {
+  const std::string dir = Fresh("forbidden");
+  const fs::path scene = fs::path(dir) / "train/000000";
+  struct Damage {
+    const char* rule;
+    const char* first;  // a part of the rule's first violation
+    std::function<void()> apply;
+  };
+  const auto edit = [&](const fs::path& file, const std::function<void(nlohmann::ordered_json&)>& change) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(Read(file));
+    change(j);
+    std::ofstream(file) << j.dump(2);
+  };
+  const std::string model = (fs::path(dir) / "models" / fs::directory_iterator(fs::path(reference_dir_) / "models")->path().filename()).string();
+  const std::vector<Damage> damages = {
+      {"types", "objects.json is a JSON array, not an object", [&] { std::ofstream(fs::path(dir) / "objects.json") << "[]"; }},
+      {"layout", "objects.json holds no object", [&] { std::ofstream(fs::path(dir) / "objects.json") << "{}"; }},
+      {"poses", "puts the object behind the camera", [&] { edit(scene / "scene_gt.json", [](auto& j) { j["0"][0]["cam_t_m2c"][2] = -500; }); }},
+      {"camera", "depth_scale 0 must be > 0", [&] { edit(scene / "scene_camera.json", [](auto& j) { j["0"]["depth_scale"] = 0; }); }},
+      {"models", "must be > 0 mm", [&] { edit(fs::path(dir) / "models/models_info.json", [](auto& j) { j.begin().value()["diameter"] = -3; }); }},
+      {"types", "field 'size_x' = \"big\" is not a number",
+       [&] { edit(fs::path(dir) / "models/models_info.json", [](auto& j) { j.begin().value()["size_x"] = "big"; }); }},
+      {"types", "field 'px_count_all' = \"x\" is not a whole number", [&] { edit(scene / "scene_gt_info.json", [](auto& j) { j["0"][0]["px_count_all"] = "x"; }); }},
+      {"layout", "element 'face' count 4000000000", [&] {
+         std::string bytes = Read(model);
+         const size_t at = bytes.find("element face ");
+         bytes.replace(at, bytes.find('\n', at) - at, "element face 4000000000");
+         std::ofstream(model, std::ios::binary) << bytes;
+       }},
+      {"layout", "the PLY file is empty", [&] { std::ofstream(model, std::ios::trunc); }},
+  };
+  for (const Damage& d : damages) {
+    fs::remove_all(dir);
+    fs::copy(reference_dir_, dir, fs::copy_options::recursive);
+    d.apply();
+    BopCheckOptions check;
+    check.dir = dir;
+    const BopCheckReport r = CheckBopDataset(check);
+    const auto rule = std::find_if(r.rules.begin(), r.rules.end(), [&](const BopRule& x) { return x.name == d.rule; });
+    ASSERT_NE(rule, r.rules.end()) << d.rule;
+    EXPECT_GE(rule->violations, 1) << d.first << "\n" << r.Table();
+    EXPECT_THAT(rule->first, HasSubstr(d.first)) << r.Table();
+  }
+  // The reader: a pose behind the camera, a camera.json that is not JSON.
+  fs::remove_all(dir);
+  fs::copy(reference_dir_, dir, fs::copy_options::recursive);
+  edit(scene / "scene_gt.json", [](auto& j) { j["0"][0]["cam_t_m2c"][2] = -500; });
+  EXPECT_THAT(testing::ErrorOf([&] { BopReader(dir).Frame(0, false); }), HasSubstr("instance 0: cam_t_m2c z = -500 mm puts the object behind the camera"));
+  std::ofstream(fs::path(dir) / "camera.json") << "not json";
+  EXPECT_THAT(testing::ErrorOf([&] { BopReader reader(dir); }), HasSubstr("camera.json"));
 }
 
 TEST_F(DatasetGenerationTest, ThreeShardsMergeIntoTheSameBytes) {
@@ -249,7 +325,18 @@ TEST_F(DatasetGenerationTest, MergeRefusesShardsThatLackFrames) {
   const std::string bytes = Read(image);
   fs::remove(image);
   EXPECT_THAT(error_of(), HasSubstr("merge: shard '" + shards[0] + "' lacks " + image.string() + " (frame 0)"));
+  // A damaged image or model is refused, not copied.
+  std::ofstream(image, std::ios::binary) << "PNG\n\n\n";
+  EXPECT_THAT(error_of(), HasSubstr(image.string() + ": not a PNG file"));
   std::ofstream(image, std::ios::binary) << bytes;
+  for (const auto& e : fs::directory_iterator(fs::path(shards[1]) / "models")) {
+    if (e.path().extension() != ".ply") continue;
+    const std::string ply = Read(e.path());
+    std::ofstream(e.path(), std::ios::trunc);
+    EXPECT_THAT(error_of(), HasSubstr(e.path().string() + ": the PLY file is empty"));
+    std::ofstream(e.path(), std::ios::binary) << ply;
+    break;
+  }
   // Shards that claim more frames than they hold (the request says 6, each holds 2).
   for (const std::string& shard : shards) {
     const fs::path request = fs::path(shard) / "dataset.json";
@@ -298,6 +385,7 @@ TEST_F(DatasetGenerationTest, AFullDiskStopsCleanlyAndResumesToTheSameBytes) {
     if (!e.is_regular_file() || rel.starts_with(".progress")) continue;
     if (e.path().extension() == ".png" && cv::imread(e.path().string(), cv::IMREAD_UNCHANGED).empty()) partial.push_back(rel);
     if (e.file_size() == 0) partial.push_back(rel);
+    if (e.path().extension() == ".ply" && testing::ErrorOf([&] { ReadPlyModel(e.path().string()); }) != "no error") partial.push_back(rel);
   }
   // Space is freed: the same run completes to the bytes of the uninterrupted one.
   ::mount("tmpfs", dir.c_str(), "tmpfs", MS_REMOUNT, "size=64m");
