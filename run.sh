@@ -78,6 +78,8 @@ SANITIZE_SKIP+='|RealFrames\.(SegmentationCovers|NoPointingHand|CupboardHandles|
 # Two more process-orchestration tests (a dataset by two local workers, 15 s; their quiet mode, 13 s),
 # whose writer and merge run sanitized in the shard, resume and full-disk tests.
 SANITIZE_SKIP+='|DatasetGenerationTest\.(TwoWorkersWriteTheSameBytesAsOne|QuietWorkersPrintNothing)'
+# A sweep killed with its two workers (TieToParent runs sanitized in every CLI test's process).
+SANITIZE_SKIP+='|WorkerProcessesTest\.WorkersDieWithTheirParent'
 # Not a leak and not our code: run alone, this test's process makes clang 14's LeakSanitizer tracer
 # crash at exit on a bogus dynamic-TLS range of glibc 2.36 (the test itself passes; scanning without
 # TLS instead reports libraries' thread-local blocks as leaks). The shape sensor stays sanitized in the
@@ -97,12 +99,25 @@ fuzz() {
   local seconds=${1:-60} failed=0
   printf '%-24s %12s %8s\n' target executions crashes
   for t in scenario_yaml_fuzz template_yaml_fuzz order_json_fuzz cpt_json_fuzz trajectory_yaml_fuzz mjcf_fuzz model_json_fuzz \
-           dataset_json_fuzz tune_csv_fuzz frame_intrinsics_fuzz noise_preset_fuzz; do
+           dataset_json_fuzz tune_csv_fuzz frame_intrinsics_fuzz noise_preset_fuzz frame_pcd_fuzz frame_png_fuzz ply_model_fuzz; do
     local dir=out/fuzz/$t
     mkdir -p "$dir/corpus"
     local log=$dir/fuzz.log
+    # The real frames' files seed the frame readers too, where ../shared/real is present (read in place,
+    # cut to 64 KiB by libFuzzer: their headers, chunks and first rows).
+    local pattern="" real=()
+    case $t in
+      frame_pcd_fuzz) pattern='*.pcd' ;;
+      frame_png_fuzz) pattern='*.png' ;;
+      frame_intrinsics_fuzz) pattern='intrinsics.xml' ;;
+    esac
+    if [ -n "$pattern" ] && [ -d ../shared/real ]; then
+      rm -rf "$dir/real" && mkdir -p "$dir/real"
+      find "$(cd ../shared/real && pwd)" -name "$pattern" -exec ln -sf {} "$dir/real/" \;
+      real=(-max_len=65536 "$dir/real")
+    fi
     if build-sanitize/fuzz/$t -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$dir/" \
-        "$dir/corpus" "tests/fuzz/corpus/$t" >"$log" 2>&1; then :; else failed=1; fi
+        "$dir/corpus" "tests/fuzz/corpus/$t" "${real[@]}" >"$log" 2>&1; then :; else failed=1; fi
     local runs crashes
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
     crashes=$(find "$dir" -maxdepth 1 -name 'crash-*' -o -maxdepth 1 -name 'leak-*' -o -maxdepth 1 -name 'timeout-*' | wc -l)

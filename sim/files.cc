@@ -59,11 +59,13 @@ std::string TemporaryPath(const std::string& path, const std::string& tmp_dir, c
   return (fs::path(tmp_dir) / (p.parent_path().filename().string() + "_" + p.filename().string() + suffix)).string();
 }
 
-std::string WriteFailureCause(const std::string& directory) {
+std::string WriteFailureCause(const std::string& directory, std::uintmax_t needed) {
   const int error = errno;
   struct statvfs s {};
   const std::string dir = directory.empty() ? "." : directory;
-  if (::statvfs(dir.c_str(), &s) == 0 && s.f_bavail == 0) return std::strerror(ENOSPC);
+  if (::statvfs(dir.c_str(), &s) == 0 && (s.f_bavail == 0 || static_cast<std::uintmax_t>(s.f_bavail) * s.f_frsize < needed)) {
+    return std::strerror(ENOSPC);
+  }
   return error ? std::strerror(error) : "unknown cause";
 }
 

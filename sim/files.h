@@ -41,8 +41,9 @@ void WriteImageAtomically(const cv::Mat& image, const std::string& path, const s
 // and removes it); otherwise removes it and throws with `cause`.
 void CommitTemporaryFile(const std::string& tmp, const std::string& path, bool written, const std::string& cause = "");
 // Why a write under `directory` may have failed: "No space left on device" when its file system is
-// full, otherwise the current errno's text.
-std::string WriteFailureCause(const std::string& directory);
+// full, otherwise the current errno's text;
+// `needed` (bytes, when known) also counts as full when less is free.
+std::string WriteFailureCause(const std::string& directory, std::uintmax_t needed = 0);
 
 // An exclusive advisory lock on a file (created if needed) or a directory, held for the object's lifetime.
 // Blocking waits for the holder; otherwise a lock held by another process throws, naming `what`.

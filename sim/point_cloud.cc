@@ -5,6 +5,8 @@
 #include <pcl/io/pcd_io.h>
 #include <tbb/parallel_for.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -75,6 +77,12 @@ void SavePcd(const PointCloud& cloud, const std::string& path, const std::string
     written = pcl::io::savePCDFileBinary(tmp, cloud) == 0;
   } catch (const pcl::PCLException& e) {
     cause = e.detailedMessage();
+  }
+  if (!written) {  // a full disk is named as such, whatever PCL's own words were
+    // PCL allocates the whole file first: a disk with less free than that is full for this cloud.
+    const std::uintmax_t needed = cloud.size() * (4 * sizeof(float)) + 1024;
+    const std::string disk = WriteFailureCause(std::filesystem::path(tmp).parent_path().string(), needed);
+    if (cause.empty() || disk == std::strerror(ENOSPC)) cause = disk;
   }
   CommitTemporaryFile(tmp, path, written, cause);
 }

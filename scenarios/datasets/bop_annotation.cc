@@ -79,8 +79,15 @@ BopAnnotator::BopAnnotator(const sim::World& world, const ObjectCatalogue& catal
     const sim::TriangleMesh mesh = sim::LinkMesh(world, link);
     for (const Eigen::Vector3d& v : mesh.vertices) l.box.extend(v);
     for (const CatalogueEntry* e : entries) {
-      BopModel model{*e, mesh.Scaled(e->scale), {}, {}};
+      BopModel model{*e, mesh.Scaled(e->scale), {0, 0, 0}, {}, {}};
       FindSymmetries(world, link, e->scale, model);
+      // Into the model frame: centred on the bounding box, the symmetries conjugated to match.
+      Eigen::AlignedBox3d box;
+      for (const Eigen::Vector3d& v : model.mesh.vertices) box.extend(v);
+      model.centre = box.center();
+      for (Eigen::Vector3d& v : model.mesh.vertices) v -= model.centre;
+      for (Eigen::Vector3d& o : model.continuous_z) o -= Eigen::Vector3d(model.centre.x(), model.centre.y(), 0);
+      for (Eigen::Isometry3d& S : model.discrete) S.translation() += S.linear() * model.centre - model.centre;
       models_.push_back(std::move(model));
     }
     links_.push_back(std::move(l));
@@ -142,7 +149,9 @@ std::vector<BopInstance> BopAnnotator::Annotate(sim::World& world, sim::Renderer
     in.px_count_all = cv::countNonZero(silhouette);
     if (in.px_count_all == 0) continue;
     in.obj_id = e->id;
-    in.X_CM = X_CL;
+    const auto model = std::find_if(models_.begin(), models_.end(), [&](const BopModel& m) { return m.entry.id == e->id; });
+    SEEKSIM_THROW_UNLESS(model != models_.end(), where_ << ": no model of obj_id " << e->id);
+    in.X_CM = X_CL * Eigen::Translation3d(model->centre);
     in.mask = cv::Mat::zeros(H, W, CV_8UC1);
     const cv::Rect inside = window & image;
     if (!inside.empty()) silhouette(inside - window.tl()).copyTo(in.mask(inside));

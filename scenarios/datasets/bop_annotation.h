@@ -40,19 +40,23 @@ using BopBox = std::array<int, 4>;
 // The BOP box of the non-zero pixels of `mask` shifted by `origin`; [-1, -1, -1, -1] when none.
 BopBox MaskBox(const cv::Mat& mask, cv::Point origin = {0, 0});
 
+// A model's frame is BOP's: the link's frame moved to the centre of the model's 3D bounding box
+// (p_link = p_model + centre), so methods that assume centred models (the BOP format document's
+// convention) read seeksim's datasets as they read the others.
 struct BopModel {
   CatalogueEntry entry;
-  sim::TriangleMesh mesh;  // in the link frame, metres, at the entry's scale
+  sim::TriangleMesh mesh;           // in the model frame, metres, at the entry's scale
+  Eigen::Vector3d centre{0, 0, 0};  // the bounding box's centre in the link frame, metres
   // Symmetries where they are plain: a link of untextured solids of revolution about one line
   // parallel to its z axis (that line's point at z = 0, metres), or a single untextured box (its
   // half turns about its three axes).
-  std::vector<Eigen::Vector3d> continuous_z;                           // 0 or 1 offsets
+  std::vector<Eigen::Vector3d> continuous_z;                           // 0 or 1 offsets (model frame)
   std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> discrete;
 };
 
 struct BopInstance {
   int obj_id = 0;
-  Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();  // model (link) frame in the optical frame
+  Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();  // model frame (see BopModel) in the optical frame
   cv::Mat mask;        // CV_8UC1 of the image's size: the full silhouette inside the image
   cv::Mat mask_visib;  // CV_8UC1: the visible pixels
   int px_count_all = 0, px_count_valid = 0, px_count_visib = 0;

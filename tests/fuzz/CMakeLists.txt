@@ -4,7 +4,8 @@
 set(SEEKSIM_FUZZ_TARGETS
   scenario_yaml_fuzz:ScenarioYaml template_yaml_fuzz:TemplateYaml order_json_fuzz:OrderJson
   cpt_json_fuzz:CptJson trajectory_yaml_fuzz:TrajectoryYaml mjcf_fuzz:Mjcf model_json_fuzz:ModelJson
-  dataset_json_fuzz:DatasetJson tune_csv_fuzz:TuneCsv frame_intrinsics_fuzz:FrameIntrinsics noise_preset_fuzz:NoisePreset)
+  dataset_json_fuzz:DatasetJson tune_csv_fuzz:TuneCsv frame_intrinsics_fuzz:FrameIntrinsics noise_preset_fuzz:NoisePreset
+  frame_pcd_fuzz:FramePcd frame_png_fuzz:FramePng ply_model_fuzz:PlyModel)
 foreach(pair ${SEEKSIM_FUZZ_TARGETS})
   string(REPLACE ":" ";" parts ${pair})
   list(GET parts 0 name)

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -16,6 +17,7 @@
 #include "detector/fusion/fusion_detector.h"
 #include "detector/graph/check_order.h"
 #include "detector/graph/template_graph.h"
+#include "scenarios/datasets/bop_models.h"
 #include "scenarios/datasets/bop_reader.h"
 #include "scenarios/datasets/frame_file.h"
 #include "scenarios/report/tune_csv.h"
@@ -146,6 +148,56 @@ void FrameIntrinsics(const std::string& bytes) {
   Rejecting([&] { scenarios::ReadFrameFile(o); });
 }
 
+void FramePcd(const std::string& bytes) {
+  namespace fs = std::filesystem;
+  static const fs::path file = fs::temp_directory_path() / ("seeksim_fuzz_frame_" + std::to_string(getpid()) + ".pcd");
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  scenarios::FrameFileOptions o;
+  o.path = file.string();
+  Rejecting([&] { scenarios::ReadFrameFile(o); });
+}
+
+void FramePng(const std::string& bytes) {
+  // A TUM-style sequence (rgb/1.png, depth/1.png, associations.txt) of which the input replaces one
+  // file, chosen by its content: a 16-bit grey PNG is the depth image, another PNG the colour image,
+  // anything else associations.txt. Read from the colour image, as `--frame rgb/1.png` would.
+  namespace fs = std::filesystem;
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("seeksim_fuzz_png_" + std::to_string(getpid()));
+    fs::create_directories(d / "rgb");
+    fs::create_directories(d / "depth");
+    return d;
+  }();
+  static const std::string colour = [] {
+    std::vector<unsigned char> b;
+    cv::imencode(".png", cv::Mat(8, 6, CV_8UC3, cv::Scalar(10, 20, 30)), b);
+    return std::string(b.begin(), b.end());
+  }();
+  static const std::string depth = [] {
+    std::vector<unsigned char> b;
+    cv::imencode(".png", cv::Mat(8, 6, CV_16UC1, cv::Scalar(4000)), b);
+    return std::string(b.begin(), b.end());
+  }();
+  static const std::string associations = "# timestamp rgb timestamp depth\n1.0 rgb/1.png 1.0 depth/1.png\n";
+  const bool png = bytes.size() >= 26 && bytes.compare(1, 3, "PNG") == 0;
+  const bool is_depth = png && bytes[24] == 16 && bytes[25] == 0;
+  std::ofstream(dir / "rgb/1.png", std::ios::binary | std::ios::trunc) << (png && !is_depth ? bytes : colour);
+  std::ofstream(dir / "depth/1.png", std::ios::binary | std::ios::trunc) << (is_depth ? bytes : depth);
+  std::ofstream(dir / "associations.txt", std::ios::binary | std::ios::trunc) << (png ? associations : bytes);
+  scenarios::FrameFileOptions o;
+  o.path = (dir / "rgb/1.png").string();
+  o.K = std::array<double, 4>{50, 50, 2.5, 3.5};
+  o.depth_scale = 5000;
+  Rejecting([&] { scenarios::ReadFrameFile(o); });
+}
+
+void PlyModel(const std::string& bytes) {
+  namespace fs = std::filesystem;
+  static const fs::path file = fs::temp_directory_path() / ("seeksim_fuzz_model_" + std::to_string(getpid()) + ".ply");
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  Rejecting([&] { scenarios::ReadPlyModel(file.string()); });
+}
+
 void NoisePreset(const std::string& bytes) {
   namespace fs = std::filesystem;
   static const fs::path file = fs::temp_directory_path() / ("seeksim_fuzz_preset_" + std::to_string(getpid()) + ".yaml");
@@ -200,7 +252,8 @@ const std::vector<Target>& Targets() {
       {"order_json_fuzz", OrderJson},       {"cpt_json_fuzz", CptJson},
       {"trajectory_yaml_fuzz", TrajectoryYaml}, {"mjcf_fuzz", Mjcf}, {"model_json_fuzz", ModelJson},
       {"dataset_json_fuzz", DatasetJson}, {"tune_csv_fuzz", TuneCsv}, {"frame_intrinsics_fuzz", FrameIntrinsics},
-      {"noise_preset_fuzz", NoisePreset}};
+      {"noise_preset_fuzz", NoisePreset}, {"frame_pcd_fuzz", FramePcd}, {"frame_png_fuzz", FramePng},
+      {"ply_model_fuzz", PlyModel}};
   return targets;
 }
 

@@ -26,6 +26,9 @@ void DatasetJson(const std::string& bytes);     // a dataset's JSON files, read 
 void TuneCsv(const std::string& bytes);         // tune.csv as the report reads it
 void FrameIntrinsics(const std::string& bytes); // a captured frame's intrinsics file (XML, JSON, YAML)
 void NoisePreset(const std::string& bytes);     // a sensor preset file (fit-noise --out), applied to a small frame
+void FramePcd(const std::string& bytes);        // a captured frame's organized PCD (--frame X.pcd)
+void FramePng(const std::string& bytes);        // a TUM-style colour + depth PNG pair and its associations.txt
+void PlyModel(const std::string& bytes);        // a dataset's PLY model (check-bop, merge)
 
 const std::vector<Target>& Targets();
 

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "sim/check.h"
+#include "sim/point_cloud.h"
 #include "tests/support/error_of.h"
 
 namespace seeksim::sim {
@@ -103,8 +104,11 @@ TEST(FilesTest, AFullDiskIsNamedAndLeavesNoTemporaryFile) {
   const cv::Mat noise(300, 300, CV_8UC3);
   cv::randu(noise, 0, 255);
   const std::string image_error = ErrorOf([&] { WriteImageAtomically(noise, (dir / "noise.png").string()); });
+  PointCloud cloud(640, 480);
+  const std::string cloud_error = ErrorOf([&] { SavePcd(cloud, (dir / "cloud.pcd").string()); });
   const std::vector<std::string> left = Names(dir);
   ::umount(dir.c_str());
+  EXPECT_THAT(cloud_error, HasSubstr("cannot write '" + (dir / "cloud.pcd").string() + "': No space left on device"));
   EXPECT_THAT(e, HasSubstr("cannot write '" + (dir / "big.txt").string() + "': No space left on device"));
   EXPECT_THAT(image_error, HasSubstr("No space left on device"));
   EXPECT_TRUE(left.empty()) << left.front();
