@@ -208,9 +208,12 @@ BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
   const ojson infos = ReadJson(rules, scene / "scene_gt_info.json");
   // Each file an object of entries; a dataset holds frames and objects.
   bool objects_all = true;
-  for (const auto& [file, j] : {std::pair<const char*, const ojson*>{"camera.json", &camera_file}, {"objects.json", &objects},
-                                {"models/models_info.json", &models_info}, {"scene_camera.json", &cameras}, {"scene_gt.json", &gts},
-                                {"scene_gt_info.json", &infos}}) {
+  // (No structured bindings below: clang 14 cannot capture them in the lambdas.)
+  for (const auto& entry : {std::pair<const char*, const ojson*>{"camera.json", &camera_file}, {"objects.json", &objects},
+                            {"models/models_info.json", &models_info}, {"scene_camera.json", &cameras}, {"scene_gt.json", &gts},
+                            {"scene_gt_info.json", &infos}}) {
+    const char* file = entry.first;
+    const ojson* j = entry.second;
     if (j->is_null()) {
       objects_all = false;  // unreadable: already a layout violation
       continue;
@@ -242,7 +245,9 @@ BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
   }
   // Every frame's entries: numbers where BOP's format has numbers.
   bool typed = true;
-  for (const auto& [key, cam] : cameras.items()) {
+  for (const auto& item : cameras.items()) {
+    const std::string key = item.key();
+    const ojson& cam = item.value();
     const std::string wrong = WrongTypes(cam, {}, {{"cam_K", 9}}, {"depth_scale"});
     typed = rules.Check("types", wrong.empty(), [&] { return "scene_camera.json: frame " + key + ": " + wrong; }) && typed;
     if (!wrong.empty()) continue;
@@ -255,9 +260,12 @@ BopCheckReport CheckBopDataset(const BopCheckOptions& o) {
       typed = rules.Check("types", false, [&] { return "scene_camera.json: key '" + key + "' is not an image id"; }) && typed;
     }
   }
-  for (const auto& [file, j] : {std::pair<const char*, const ojson*>{"scene_gt.json", &gts}, {"scene_gt_info.json", &infos}}) {
+  for (const auto& entry : {std::pair<const char*, const ojson*>{"scene_gt.json", &gts}, {"scene_gt_info.json", &infos}}) {
+    const char* file = entry.first;
     const bool gt = std::string(file) == "scene_gt.json";
-    for (const auto& [key, list] : j->items()) {
+    for (const auto& item : entry.second->items()) {
+      const std::string key = item.key();
+      const ojson& list = item.value();
       if (!rules.Check("types", list.is_array(), [&] { return std::string(file) + ": frame " + key + " is not a list of instances"; })) {
         typed = false;
         continue;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "sim/check.h"
@@ -20,6 +21,12 @@ int TypeBytes(const std::string& type) {
   return it == kSizes.end() ? 0 : it->second;
 }
 
+// The properties a model's elements may have: BOP's models' (and PCL's writer's). PCL's reader asserts
+// (aborts the process) on layouts outside them, such as a green and blue without a red.
+const std::set<std::string> kVertexProperties = {"x", "y", "z", "nx", "ny", "nz", "red", "green", "blue", "alpha", "curvature",
+                                                 "texture_u", "texture_v"};
+const std::set<std::string> kFaceLists = {"vertex_indices", "vertex_index", "texcoord"};
+
 }  // namespace
 
 std::int64_t PlyHeader::TriangleBodyBytes() const {
@@ -35,6 +42,7 @@ PlyHeader CheckPlyFile(const std::string& bytes, const std::string& path) {
     std::string name;
     std::int64_t count = 0;
     std::int64_t min_bytes = 0;  // binary: scalars and list counts; the smallest an instance can be
+    std::set<std::string> names;
   };
   std::vector<Element> elements;
   bool ended = false, face_list = false;
@@ -59,6 +67,8 @@ PlyHeader CheckPlyFile(const std::string& bytes, const std::string& path) {
       SEEKSIM_THROW_UNLESS(w.size() == 3, where << ": 'element NAME COUNT', got '" << line.substr(0, 60) << "'");
       Element e;
       e.name = w[1];
+      SEEKSIM_THROW_UNLESS(e.name == "vertex" || e.name == "face", where << ": element '" << e.name.substr(0, 32) << "' is not a model's (vertex, face)");
+      for (const Element& before : elements) SEEKSIM_THROW_UNLESS(before.name != e.name, where << ": element '" << e.name << "' is given twice");
       const std::int64_t limit = e.name == "vertex" ? kMaxPlyVertices : kMaxPlyFaces;
       const auto [end, error] = std::from_chars(w[2].data(), w[2].data() + w[2].size(), e.count);
       SEEKSIM_THROW_UNLESS(error == std::errc() && end == w[2].data() + w[2].size() && e.count >= 0 && e.count <= limit,
@@ -69,7 +79,11 @@ PlyHeader CheckPlyFile(const std::string& bytes, const std::string& path) {
     } else if (w[0] == "property") {
       SEEKSIM_THROW_UNLESS(!elements.empty(), where << ": a property before any element");
       Element& e = elements.back();
+      const std::string& name = w.back();
+      SEEKSIM_THROW_UNLESS(e.names.insert(name).second, where << ": property '" << name.substr(0, 32) << "' is given twice");
       if (w.size() == 5 && w[1] == "list") {
+        SEEKSIM_THROW_UNLESS(e.name == "face" && kFaceLists.count(name), where << ": list '" << name.substr(0, 32) << "' of element '" << e.name
+                                                                                << "' is not one a model has (a face's vertex_indices or texcoord)");
         SEEKSIM_THROW_UNLESS(TypeBytes(w[2]) > 0 && TypeBytes(w[3]) > 0, where << ": list types '" << w[2].substr(0, 16) << "' '" << w[3].substr(0, 16)
                                                                               << "' are not PLY types");
         e.min_bytes += TypeBytes(w[2]);
@@ -80,6 +94,9 @@ PlyHeader CheckPlyFile(const std::string& bytes, const std::string& path) {
         }
       } else {
         SEEKSIM_THROW_UNLESS(w.size() == 3 && TypeBytes(w[1]) > 0, where << ": 'property TYPE NAME' with a PLY type, got '" << line.substr(0, 60) << "'");
+        SEEKSIM_THROW_UNLESS(e.name == "vertex" && kVertexProperties.count(name),
+                             where << ": property '" << name.substr(0, 32) << "' of element '" << e.name
+                                   << "' is not one a model has (a vertex's x, y, z, nx, ny, nz, red, green, blue, alpha, curvature, texture_u, texture_v)");
         e.min_bytes += TypeBytes(w[1]);
         if (e.name == "vertex") h.vertex_bytes += TypeBytes(w[1]);
       }
@@ -92,6 +109,12 @@ PlyHeader CheckPlyFile(const std::string& bytes, const std::string& path) {
   h.body_offset = at;
   SEEKSIM_THROW_UNLESS(!h.format.empty(), path << ": the PLY header has no format line");
   SEEKSIM_THROW_UNLESS(h.vertices > 0, path << ": the PLY holds no vertex");
+  for (const Element& e : elements) {
+    if (e.name != "vertex") continue;
+    SEEKSIM_THROW_UNLESS(e.names.count("x") && e.names.count("y") && e.names.count("z"), path << ": the PLY's vertices lack x, y or z");
+    const int colours = static_cast<int>(e.names.count("red") + e.names.count("green") + e.names.count("blue"));
+    SEEKSIM_THROW_UNLESS(colours == 0 || colours == 3, path << ": the PLY's vertices have some of red, green and blue; give all three or none");
+  }
   SEEKSIM_THROW_UNLESS(h.faces == 0 || face_list, path << ": the PLY's faces have no vertex_indices list");
   const std::int64_t body = static_cast<std::int64_t>(bytes.size() - h.body_offset);
   std::int64_t instances = 0, smallest = 0;
