@@ -16,7 +16,7 @@ seeksim_library(seeksim_sim
     rigid_links.cc
     link_mesh.cc
     point_cloud.cc
-    pcd_header.cc
+    pcd_file.cc
     frame_io.cc
     files.cc
     image_file.cc
@@ -29,7 +29,7 @@ seeksim_library(seeksim_sim
   DEPS mujoco::mujoco Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE_DEPS ${CMAKE_DL_LIBS} opencv_imgcodecs TBB::tbb ZLIB::ZLIB
     ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
-# PCL headers are only needed by the cloud translation units (point_cloud.cc, frame_io.cc).
+# PCL headers are only needed by the cloud translation units (point_cloud.cc, pcd_file.cc, frame_io.cc).
 target_include_directories(seeksim_sim SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(seeksim_sim PUBLIC SEEKSIM_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 

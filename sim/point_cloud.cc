@@ -1,6 +1,5 @@
 #include "sim/point_cloud.h"
 
-#include <pcl/console/print.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <tbb/parallel_for.h>
@@ -12,7 +11,7 @@
 
 #include "sim/check.h"
 #include "sim/files.h"
-#include "sim/pcd_header.h"
+#include "sim/pcd_file.h"
 #include "sim/lens_distortion.h"
 #include "sim/frame_io.h"
 
@@ -88,18 +87,8 @@ void SavePcd(const PointCloud& cloud, const std::string& path, const std::string
 }
 
 void LoadPcd(const std::string& path, pcl::PCLPointCloud2& blob) {
-  CheckPcdFile(ReadTextFile(path, "point cloud"), path);
-  const pcl::console::VERBOSITY_LEVEL level = pcl::console::getVerbosityLevel();
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  int rc = -1;
-  try {
-    rc = pcl::io::loadPCDFile(path, blob);
-  } catch (const pcl::PCLException& e) {
-    pcl::console::setVerbosityLevel(level);
-    SEEKSIM_THROW(path << ": PCL cannot read the point cloud: " << e.detailedMessage());
-  }
-  pcl::console::setVerbosityLevel(level);
-  SEEKSIM_THROW_UNLESS(rc >= 0, path << ": PCL cannot read the point cloud (its header and sizes are consistent; the data is not)");
+  const std::string bytes = ReadTextFile(path, "point cloud");
+  blob = DecodePcd(bytes, CheckPcdFile(bytes, path), path);
 }
 
 PointCloud::Ptr LoadPcd(const std::string& path) {

@@ -1,7 +1,7 @@
 #pragma once
 // Organized point clouds (width x height, NaN where depth is invalid) from an
 // SensorFrame, in the camera optical frame or the robot base frame, and PCD I/O.
-// This header and point_cloud.cc are the only sim/ files that include PCL.
+// This header, point_cloud.cc and pcd_file.h/.cc are the only sim/ files that include PCL.
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/point_cloud.h>
@@ -24,8 +24,7 @@ void CloudInBase(const SensorFrame& frame, PointCloud& cloud);
 
 // Writes a binary PCD atomically (temporary name, then rename). Throws naming the path.
 void SavePcd(const PointCloud& cloud, const std::string& path, const std::string& tmp_dir = "");
-// Reads a PCD file whose header and data sizes sim::CheckPcdFile accepted (pcd_header.h), with PCL's
-// console quiet. Throws seeksim::Error naming the file, field and value.
+// Reads a PCD file (pcd_file.h: checked, then decoded). Throws seeksim::Error naming the file, field and value.
 void LoadPcd(const std::string& path, pcl::PCLPointCloud2& blob);
 PointCloud::Ptr LoadPcd(const std::string& path);
 

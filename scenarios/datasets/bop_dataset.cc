@@ -9,7 +9,7 @@
 #include "scenarios/datasets/bop_models.h"
 #include "scenarios/datasets/ply_header.h"
 #include "sim/image_file.h"
-#include "sim/pcd_header.h"
+#include "sim/pcd_file.h"
 #include "sim/json_fields.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"

@@ -1,6 +1,9 @@
-#include "sim/pcd_header.h"
+#include "sim/pcd_file.h"
+
+#include <pcl/io/lzf.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -72,6 +75,26 @@ void CheckAscii(const std::string& bytes, const PcdHeader& h, const std::string&
   }
   SEEKSIM_THROW_UNLESS(row == h.points, path << ": the data holds " << row << " rows; the header's POINTS is " << h.points
                                              << " (the file is cut short?)");
+}
+
+// PCL's reader goes on reading header lines after DATA (skipping blank and '#' lines) until one is not
+// a header keyword: binary data that begins with "COLUMNS" or "WIDTH" would be taken for one, and the
+// header it then believes allocates what the file does not hold. Such a file is refused here.
+void CheckDataIsNotHeader(const std::string& bytes, std::size_t at, const std::string& path) {
+  static const char* const kKeywords[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  for (int lines = 0; at < bytes.size() && lines < 4096; ++lines) {
+    std::size_t stop = bytes.find('\n', at);
+    if (stop == std::string::npos) stop = bytes.size();
+    const std::vector<std::string> words = Words(bytes.substr(at, std::min<std::size_t>(stop - at, 256)));
+    at = stop + 1;
+    if (words.empty() || words[0][0] == '#') continue;
+    for (const char* k : kKeywords) {
+      SEEKSIM_THROW_UNLESS(words[0].compare(0, std::strlen(k), k) != 0,
+                           path << ": the data after the DATA line begins with '" << words[0].substr(0, 16)
+                                << "', which PCL's reader would take for a header line");
+    }
+    return;
+  }
 }
 
 }  // namespace
@@ -154,6 +177,7 @@ PcdHeader CheckPcdFile(const std::string& bytes, const std::string& path) {
                        path << ": WIDTH x HEIGHT = " << h.width << " x " << h.height << " is over the limit of " << kMaxPcdPoints << " points");
   SEEKSIM_THROW_UNLESS(h.points == h.width * h.height, path << ": field 'POINTS' = " << h.points << " but WIDTH x HEIGHT = " << h.width
                                                            << " x " << h.height << " = " << h.width * h.height);
+  CheckDataIsNotHeader(bytes, h.data_offset, path);
   const std::int64_t need = h.points * h.point_bytes();
   const std::int64_t have = static_cast<std::int64_t>(bytes.size() - h.data_offset);
   if (h.data == "binary") {
@@ -172,6 +196,123 @@ PcdHeader CheckPcdFile(const std::string& bytes, const std::string& path) {
     CheckAscii(bytes, h, path);
   }
   return h;
+}
+
+}  // namespace seeksim::sim
+
+namespace seeksim::sim {
+namespace {
+
+std::uint8_t Datatype(const PcdField& f, const std::string& path) {
+  using F = pcl::PCLPointField;
+  if (f.type == 'F') return f.size == 4 ? F::FLOAT32 : F::FLOAT64;
+  const bool is_signed = f.type == 'I';
+  switch (f.size) {
+    case 1: return is_signed ? F::INT8 : F::UINT8;
+    case 2: return is_signed ? F::INT16 : F::UINT16;
+    case 4: return is_signed ? F::INT32 : F::UINT32;
+    case 8: return is_signed ? F::INT64 : F::UINT64;
+  }
+  SEEKSIM_THROW(path << ": field '" << f.name << "' has no PCL type");
+}
+
+// One ascii value into its field's bytes; integers must be whole and within their type.
+void Store(double v, const PcdField& f, std::uint8_t* out, const std::string& path, std::int64_t row) {
+  auto whole = [&](double lo, double hi) {
+    SEEKSIM_THROW_UNLESS(std::isfinite(v) && v == std::floor(v) && v >= lo && v <= hi,
+                         path << ": data row " << row + 1 << ": field '" << f.name << "' = " << ExactNumber(v) << " does not fit its type "
+                              << f.type << f.size);
+  };
+  if (f.type == 'F') {
+    if (f.size == 4) {
+      const float x = static_cast<float>(v);
+      std::memcpy(out, &x, 4);
+    } else {
+      std::memcpy(out, &v, 8);
+    }
+    return;
+  }
+  const double bits = 8.0 * f.size;
+  if (f.type == 'I') {
+    whole(-std::pow(2.0, bits - 1), std::pow(2.0, bits - 1) - 1);
+    const std::int64_t x = static_cast<std::int64_t>(v);
+    std::memcpy(out, &x, static_cast<std::size_t>(f.size));  // little-endian: the low bytes
+  } else {
+    whole(0, std::pow(2.0, bits) - 1);
+    const std::uint64_t x = static_cast<std::uint64_t>(v);
+    std::memcpy(out, &x, static_cast<std::size_t>(f.size));
+  }
+}
+
+}  // namespace
+
+pcl::PCLPointCloud2 DecodePcd(const std::string& bytes, const PcdHeader& h, const std::string& path) {
+  pcl::PCLPointCloud2 cloud;
+  cloud.width = static_cast<std::uint32_t>(h.width);
+  cloud.height = static_cast<std::uint32_t>(h.height);
+  cloud.point_step = static_cast<std::uint32_t>(h.point_bytes());
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.is_dense = false;
+  std::vector<std::uint32_t> offsets;
+  std::uint32_t offset = 0;
+  for (const PcdField& f : h.fields) {
+    pcl::PCLPointField p;
+    p.name = f.name;
+    p.offset = offset;
+    p.datatype = Datatype(f, path);
+    p.count = static_cast<std::uint32_t>(f.count);
+    cloud.fields.push_back(p);
+    offsets.push_back(offset);
+    offset += static_cast<std::uint32_t>(f.size * f.count);
+  }
+  const std::size_t n = static_cast<std::size_t>(h.points), step = cloud.point_step;
+  cloud.data.resize(n * step);
+  if (h.data == "binary") {
+    if (!cloud.data.empty()) std::memcpy(cloud.data.data(), bytes.data() + h.data_offset, cloud.data.size());
+  } else if (h.data == "binary_compressed") {
+    std::uint32_t compressed = 0, uncompressed = 0;
+    std::memcpy(&compressed, bytes.data() + h.data_offset, 4);
+    std::memcpy(&uncompressed, bytes.data() + h.data_offset + 4, 4);
+    if (n > 0) {
+      // Stored field by field (all x, then all y, ...); unpacked, then interleaved point by point.
+      std::vector<std::uint8_t> fields(uncompressed);
+      const unsigned got = pcl::lzfDecompress(bytes.data() + h.data_offset + 8, compressed, fields.data(), uncompressed);
+      SEEKSIM_THROW_UNLESS(got == uncompressed, path << ": the compressed data is damaged (it unpacks to " << got << " of its " << uncompressed << " bytes)");
+      std::size_t block = 0;
+      for (std::size_t k = 0; k < h.fields.size(); ++k) {
+        const std::size_t width = static_cast<std::size_t>(h.fields[k].size) * h.fields[k].count;
+        for (std::size_t i = 0; i < n; ++i) std::memcpy(cloud.data.data() + i * step + offsets[k], fields.data() + block + i * width, width);
+        block += n * width;
+      }
+    }
+  } else {  // ascii: CheckPcdFile found POINTS rows of numbers, one per value
+    std::size_t at = h.data_offset;
+    std::int64_t row = 0;
+    while (at < bytes.size() && row < h.points) {
+      std::size_t stop = bytes.find('\n', at);
+      if (stop == std::string::npos) stop = bytes.size();
+      const char* p = bytes.data() + at;
+      const char* const end = bytes.data() + stop;
+      at = stop + 1;
+      std::vector<double> values;
+      while (p < end) {
+        while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+        if (p == end) break;
+        const char* token = p;
+        while (p < end && *p != ' ' && *p != '\t' && *p != '\r') ++p;
+        values.push_back(std::strtod(std::string(token, p).c_str(), nullptr));
+      }
+      if (values.empty()) continue;
+      std::size_t v = 0;
+      for (std::size_t k = 0; k < h.fields.size(); ++k) {
+        for (int c = 0; c < h.fields[k].count; ++c, ++v) {
+          Store(values[v], h.fields[k], cloud.data.data() + static_cast<std::size_t>(row) * step + offsets[k] + c * h.fields[k].size, path, row);
+        }
+      }
+      ++row;
+    }
+  }
+  return cloud;
 }
 
 }  // namespace seeksim::sim

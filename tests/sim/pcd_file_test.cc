@@ -1,11 +1,19 @@
-#include "sim/pcd_header.h"
+#include "sim/pcd_file.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <cstdint>
 #include <cstring>
 #include <string>
+
+#include <pcl/io/pcd_io.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "tests/support/error_of.h"
 
@@ -22,7 +30,7 @@ std::string Header(const std::string& width, const std::string& height, const st
 
 std::string Error(const std::string& bytes) { return ErrorOf([&] { CheckPcdFile(bytes, "f.pcd"); }); }
 
-TEST(PcdHeaderTest, AWholeFileOfEachKindPasses) {
+TEST(PcdFileTest, AWholeFileOfEachKindPasses) {
   const PcdHeader binary = CheckPcdFile(Header("2", "2", "4", "binary") + std::string(48, '\0'), "f.pcd");
   EXPECT_EQ(binary.width, 2);
   EXPECT_EQ(binary.point_bytes(), 12);
@@ -34,7 +42,45 @@ TEST(PcdHeaderTest, AWholeFileOfEachKindPasses) {
   EXPECT_EQ(CheckPcdFile(Header("2", "2", "4", "binary_compressed") + sizes + "12345", "f.pcd").data, "binary_compressed");
 }
 
-TEST(PcdHeaderTest, EachInconsistencyIsNamed) {
+// The decoder gives what PCL's reader gives, field for field and byte for byte, on every kind of file:
+// the fuzz seeds (binary, ascii, binary_compressed) and, where ../shared/real is present, the real clouds.
+TEST(PcdFileTest, DecodesWhatPclsReaderReads) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(fs::path(SEEKSIM_SOURCE_DIR) / "tests/fuzz/corpus/frame_pcd_fuzz")) files.push_back(e.path());
+  const fs::path real = fs::path(SEEKSIM_SOURCE_DIR) / "../shared/real";
+  if (fs::is_directory(real)) {
+    for (const auto& e : fs::recursive_directory_iterator(real)) {
+      if (e.path().extension() == ".pcd") files.push_back(e.path());
+    }
+  } else {
+    std::cout << "../shared/real is absent: only the seeds are compared\n";
+  }
+  ASSERT_GE(files.size(), 3u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream os;
+    os << in.rdbuf();
+    const std::string bytes = os.str();
+    const pcl::PCLPointCloud2 mine = DecodePcd(bytes, CheckPcdFile(bytes, file.string()), file.string());
+    pcl::PCLPointCloud2 theirs;
+    ASSERT_EQ(pcl::io::loadPCDFile(file.string(), theirs), 0);
+    EXPECT_EQ(mine.width, theirs.width);
+    EXPECT_EQ(mine.height, theirs.height);
+    EXPECT_EQ(mine.point_step, theirs.point_step);
+    ASSERT_EQ(mine.fields.size(), theirs.fields.size());
+    for (size_t k = 0; k < mine.fields.size(); ++k) {
+      EXPECT_EQ(mine.fields[k].name, theirs.fields[k].name);
+      EXPECT_EQ(mine.fields[k].offset, theirs.fields[k].offset);
+      EXPECT_EQ(mine.fields[k].datatype, theirs.fields[k].datatype);
+      EXPECT_EQ(mine.fields[k].count, theirs.fields[k].count);
+    }
+    EXPECT_TRUE(mine.data == theirs.data);
+  }
+}
+
+TEST(PcdFileTest, EachInconsistencyIsNamed) {
   EXPECT_THAT(Error(""), HasSubstr("f.pcd: the PCD file is empty"));
   EXPECT_THAT(Error("hello\n"), HasSubstr("unknown entry 'hello'"));
   EXPECT_THAT(Error(Header("2", "2", "4", "binary").substr(0, 40)), HasSubstr("ends before its DATA line"));
@@ -49,6 +95,10 @@ TEST(PcdHeaderTest, EachInconsistencyIsNamed) {
   EXPECT_THAT(Error("FIELDS x y\nSIZE 4\nTYPE F F\nWIDTH 1\nPOINTS 1\nDATA binary\n"), HasSubstr("SIZE has 1 entries for 2 FIELDS"));
   EXPECT_THAT(Error("FIELDS x\nSIZE 3\nTYPE F\nWIDTH 1\nPOINTS 1\nDATA binary\n"), HasSubstr("SIZE = 3 must be 1, 2, 4 or 8"));
   EXPECT_THAT(Error("FIELDS x\nSIZE 4\nTYPE F\nWIDTH 1\nPOINTS 1\nDATA zip\n"), HasSubstr("must be ascii, binary or binary_compressed"));
+  // PCL reads on after DATA: binary data that spells a header keyword would be parsed as one (found by frame_pcd_fuzz).
+  EXPECT_THAT(Error(Header("2", "2", "4", "binary") + "COLUMNS" + std::string(41, '\0')),
+              HasSubstr("the data after the DATA line begins with 'COLUMNS"));
+  EXPECT_THAT(Error(Header("2", "2", "4", "binary") + "\n# x\nWIDTH" + std::string(38, '\0')), HasSubstr("begins with 'WIDTH"));
 }
 
 }  // namespace
