@@ -15,7 +15,7 @@ PACKAGES=(build-essential cmake ninja-build pkg-config ccache
   libmujoco-dev libosmesa6-dev libegl-dev libgl-dev libegl1 libgl1-mesa-dri
   libeigen3-dev libopencv-dev libpcl-dev libgtest-dev libbenchmark-dev zlib1g-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev gnuplot-nox
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev lld
   slurmctld slurmd slurm-client munge)  # the Slurm array test starts its own one-node cluster
 
 install_missing() {
@@ -94,32 +94,48 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressi
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 # Each fuzz target for $1 seconds on a scratch corpus seeded from tests/fuzz/corpus/; a crash leaves
-# its input in out/fuzz/<target>/ and fails the run.
+# its input in out/fuzz/<target>/ and fails the run. As many targets run at once as there are cores
+# (each libFuzzer process uses one).
+FUZZ_TARGETS=(scenario_yaml_fuzz template_yaml_fuzz order_json_fuzz cpt_json_fuzz trajectory_yaml_fuzz mjcf_fuzz
+  model_json_fuzz dataset_json_fuzz tune_csv_fuzz frame_intrinsics_fuzz noise_preset_fuzz frame_pcd_fuzz
+  frame_png_fuzz ply_model_fuzz)
+
+fuzz_one() {
+  local t=$1 seconds=$2
+  local dir=out/fuzz/$t
+  rm -f "$dir/status"
+  mkdir -p "$dir/corpus"
+  # The real frames' files seed the frame readers too, where ../shared/real is present (read in place,
+  # cut to 64 KiB by libFuzzer: their headers, chunks and first rows).
+  local pattern="" real=()
+  case $t in
+    frame_pcd_fuzz) pattern='*.pcd' ;;
+    frame_png_fuzz) pattern='*.png' ;;
+    frame_intrinsics_fuzz) pattern='intrinsics.xml' ;;
+  esac
+  if [ -n "$pattern" ] && [ -d ../shared/real ]; then
+    rm -rf "$dir/real" && mkdir -p "$dir/real"
+    find "$(cd ../shared/real && pwd)" -name "$pattern" -exec ln -sf {} "$dir/real/" \;
+    real=(-max_len=65536 "$dir/real")
+  fi
+  local rc=0
+  build-sanitize/fuzz/$t -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$dir/" \
+    "$dir/corpus" "tests/fuzz/corpus/$t" "${real[@]}" >"$dir/fuzz.log" 2>&1 || rc=$?
+  echo $rc >"$dir/status"
+}
+
 fuzz() {
-  local seconds=${1:-60} failed=0
+  local seconds=${1:-60} failed=0 t
+  for t in "${FUZZ_TARGETS[@]}"; do
+    while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
+    fuzz_one "$t" "$seconds" &
+  done
+  wait
   printf '%-24s %12s %8s\n' target executions crashes
-  for t in scenario_yaml_fuzz template_yaml_fuzz order_json_fuzz cpt_json_fuzz trajectory_yaml_fuzz mjcf_fuzz model_json_fuzz \
-           dataset_json_fuzz tune_csv_fuzz frame_intrinsics_fuzz noise_preset_fuzz frame_pcd_fuzz frame_png_fuzz ply_model_fuzz; do
-    local dir=out/fuzz/$t
-    mkdir -p "$dir/corpus"
-    local log=$dir/fuzz.log
-    # The real frames' files seed the frame readers too, where ../shared/real is present (read in place,
-    # cut to 64 KiB by libFuzzer: their headers, chunks and first rows).
-    local pattern="" real=()
-    case $t in
-      frame_pcd_fuzz) pattern='*.pcd' ;;
-      frame_png_fuzz) pattern='*.png' ;;
-      frame_intrinsics_fuzz) pattern='intrinsics.xml' ;;
-    esac
-    if [ -n "$pattern" ] && [ -d ../shared/real ]; then
-      rm -rf "$dir/real" && mkdir -p "$dir/real"
-      find "$(cd ../shared/real && pwd)" -name "$pattern" -exec ln -sf {} "$dir/real/" \;
-      real=(-max_len=65536 "$dir/real")
-    fi
-    if build-sanitize/fuzz/$t -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$dir/" \
-        "$dir/corpus" "tests/fuzz/corpus/$t" "${real[@]}" >"$log" 2>&1; then :; else failed=1; fi
-    local runs crashes
-    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  for t in "${FUZZ_TARGETS[@]}"; do
+    local dir=out/fuzz/$t runs crashes
+    [ "$(cat "$dir/status" 2>/dev/null)" = 0 ] || failed=1
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/fuzz.log" | tail -1)
     crashes=$(find "$dir" -maxdepth 1 -name 'crash-*' -o -maxdepth 1 -name 'leak-*' -o -maxdepth 1 -name 'timeout-*' | wc -l)
     printf '%-24s %12s %8s\n' "$t" "${runs:-?}" "$crashes"
   done
