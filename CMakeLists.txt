@@ -51,6 +51,25 @@ if(SEEKSIM_SANITIZE)
   endif()
 endif()
 
+# SEEKSIM_PYTHON: the Python module `seeksim` (scenarios/python, pybind11), a second front end beside
+# the CLI, built into build/python. Not in the sanitized build: the interpreter is not instrumented.
+option(SEEKSIM_PYTHON "build the Python module seeksim (pybind11, Debian's python3)" ON)
+if(SEEKSIM_SANITIZE)
+  set(SEEKSIM_PYTHON OFF)
+endif()
+if(SEEKSIM_PYTHON)
+  # The libraries link into the module's shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # Debian's interpreter, whose python3-numpy and python3-pytest the module and its tests use (a
+  # python3 earlier on PATH, a pyenv's, has neither).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+endif()
+
 find_package(mujoco 2.2.2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OSMesa and EGL are opened with dlopen at run time (sim/gl_context.cc); their headers must exist.

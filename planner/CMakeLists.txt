@@ -4,6 +4,7 @@ seeksim_library(seeksim_planner
   SOURCES
     region.cc
     search_options.cc
+    search_episode.cc
     region_search.cc
     pointing_ray.cc
     world_model.cc

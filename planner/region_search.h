@@ -3,31 +3,14 @@
 // baselines, behind one interface.
 //
 // Best-first (Algorithms 1 and 2): the initial rows x cols split enters a
-// priority queue with prior / #splits; the head region is looked at; the
-// analyzer's evidence and the region's prior give its posterior p (Eq. 5):
-//   FOUND   p >= max_prob      -> approach the estimate (refining it), one view
-//                                 framing a region of each level below the
-//                                 FOUND one about the estimate, down to
-//                                 MAXDEPTH (at least one: MAXDEPTH is as close
-//                                 as the camera comes, the paper's reliable
-//                                 limit, so it trades snapshots for accuracy):
-//                                 the approach views' evidence updates p and
-//                                 it is judged again (the second look): still
-//                                 >= max_prob, the search stops FOUND; below
-//                                 min_prob, the region is rejected on
-//                                 approach; in between it is LIKELY (below
-//                                 MAXDEPTH split, at MAXDEPTH a best found)
-//   REJECT  p <  min_prob      -> the region is dropped (reject: region), or
-//                                 the search ends "absent" (reject: search,
-//                                 Algorithm 1 read literally)
-//   LIKELY  otherwise          -> split into 4 with margins, each child tagged
-//                                 with the posterior of its part of the image
-//   at MAXDEPTH: UNKNOWN, and the best such p is kept (bestFound); with
-//   found_at_max_depth (default) a p >= max_prob there also stops the search.
-// Queue empty: the best found at MAXDEPTH if its p >= best_found_min_prob,
-// else absent. Algorithm 1 returns bestFound whatever its p (0 here); the
-// default 0.5 declares the object only where it is likelier there than not,
-// since a best found far below MaxProbValue was most often a look-alike.
+// priority queue with prior / #splits; the head region (the likeliest, the
+// first opened among equals) is looked at and judged by the rules of
+// search_episode.h (FOUND and the approach, REJECT, LIKELY and the split,
+// UNKNOWN at MAXDEPTH with the best kept). Queue empty: the best found at
+// MAXDEPTH if its p >= best_found_min_prob, else absent. Algorithm 1 returns
+// bestFound whatever its p (0 here); the default 0.5 declares the object only
+// where it is likelier there than not, since a best found far below
+// MaxProbValue was most often a look-alike.
 // The region prior (region_prior): `paper` uses prior / #splits for the
 // initial regions and, for a child's part of its parent's image, the parent's
 // posterior; `fixed` uses `prior` for every region and part.
@@ -36,7 +19,9 @@
 // with the workspace prior `prior`.
 // Every policy stops on a snapshot budget or simulated time, and says which.
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,48 +29,40 @@
 
 #include "planner/region.h"
 #include "planner/region_analyzer.h"
+#include "planner/search_episode.h"
 #include "planner/search_options.h"
 
 namespace seeksim::planner {
 
-enum class SearchStatus { kFound, kBestFound, kAbsent, kBudgetExhausted };
-const char* SearchStatusName(SearchStatus status);
-
-enum class RegionOutcome { kFound, kRejected, kLikely, kUnknown, kUnreachable };
-const char* RegionOutcomeName(RegionOutcome outcome);
-
-struct SearchStep {
-  Region region;
-  RegionOutcome outcome = RegionOutcome::kUnknown;
-  double probability = 0;
-  std::string message;
-  std::optional<detector::fusion::SensorScores> scores;  // the sensors' scores of the look, when it was taken
-};
-
-struct SearchResult {
-  SearchStatus status = SearchStatus::kAbsent;
-  std::string message;
-  double probability = 0;
-  std::optional<detector::fusion::BoxEstimate> location;
-  std::vector<SearchStep> steps;   // regions looked at, in order
-  int snapshots = 0;               // including the refinement
-  int refine_snapshots = 0;
-  int rejected_on_approach = 0;    // FOUND hypotheses the approach views did not confirm (rejected or likely again)
-  int lost_views = 0;              // looks whose frame was lost or whose detection failed
-  double time_s = 0;               // simulated
-  double travel_m = 0;
-  bool declared_present() const { return status == SearchStatus::kFound || status == SearchStatus::kBestFound; }
-};
-
+// A policy chooses the next action of a search episode (search_episode.h holds the rules every policy
+// shares: the judgement of each look, the approach, the split, the budgets).
 class SearchPolicy {
  public:
   virtual ~SearchPolicy() = default;
-  // Validates the options, then runs the policy against the analyzer.
+  // Validates the options, then runs the policy against the analyzer: its episode (Start), then its
+  // actions (Choose) until the episode ends.
   SearchResult Run(RegionAnalyzer& analyzer, const SearchOptions& options);
   virtual std::string name() const = 0;
+  // The episode this policy searches: the quadtree (the default), or the finest regions in an order.
+  virtual SearchEpisode Start(RegionAnalyzer& analyzer, const SearchOptions& options) const;
+  // The next action in `episode`, which has not ended and has an open region.
+  virtual SearchAction Choose(const SearchEpisode& episode) = 0;
+};
 
- protected:
-  virtual SearchResult DoRun(RegionAnalyzer& analyzer, const SearchOptions& options) = 0;
+// Best-first's choice: the open region with the highest priority, the first opened among equals.
+std::size_t LikeliestOpen(const std::vector<Region>& open);
+
+// A policy over the quadtree whose choice is `choose`'s (a Python callable, a test's script).
+class FunctionPolicy final : public SearchPolicy {
+ public:
+  FunctionPolicy(std::string name, std::function<SearchAction(const SearchEpisode&)> choose)
+      : name_(std::move(name)), choose_(std::move(choose)) {}
+  std::string name() const override { return name_; }
+  SearchAction Choose(const SearchEpisode& episode) override { return choose_(episode); }
+
+ private:
+  std::string name_;
+  std::function<SearchAction(const SearchEpisode&)> choose_;
 };
 
 std::unique_ptr<SearchPolicy> MakeSearchPolicy(const std::string& name);  // best-first | lawnmower | random

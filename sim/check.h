@@ -18,6 +18,13 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A file, scene or scenario named at an input boundary that does not exist (the Python module raises
+// FileNotFoundError for it; the CLI reports it as any other Error).
+class NotFound : public Error {
+ public:
+  using Error::Error;
+};
+
 // A number as an error message shows it: as written, with up to 15 significant digits
 // (2147483647, not 2.14748e+09; 0.3, not 0.29999999999999999).
 inline std::string ExactNumber(double v) {
@@ -44,6 +51,16 @@ namespace internal {
     std::ostringstream seeksim_check_os_;                                         \
     seeksim_check_os_ << message << " [" << __func__ << "]";                      \
     throw ::seeksim::Error(seeksim_check_os_.str());                              \
+  } while (false)
+
+// SEEKSIM_THROW_UNLESS for a named file that does not exist: throws seeksim::NotFound.
+#define SEEKSIM_NOT_FOUND_UNLESS(condition, message)                              \
+  do {                                                                            \
+    if (!(condition)) {                                                           \
+      std::ostringstream seeksim_check_os_;                                       \
+      seeksim_check_os_ << message << " [" << __func__ << "]";                    \
+      throw ::seeksim::NotFound(seeksim_check_os_.str());                         \
+    }                                                                             \
   } while (false)
 
 #define SEEKSIM_THROW_UNLESS(condition, message)                                  \

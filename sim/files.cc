@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 void CheckInputFile(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  SEEKSIM_THROW_UNLESS(fs::exists(status), what << " '" << path << "': no such file");
+  SEEKSIM_NOT_FOUND_UNLESS(fs::exists(status), what << " '" << path << "': no such file");
   SEEKSIM_THROW_UNLESS(!fs::is_directory(status), what << " '" << path << "' is a directory, not a file");
   SEEKSIM_THROW_UNLESS(fs::is_regular_file(status),
                        what << " '" << path << "' is not a regular file (a device, pipe or socket is never read)");

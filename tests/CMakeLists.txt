@@ -49,7 +49,8 @@ seeksim_test(detector_graph_test seeksim_detector
   detector/graph/pointing_tracker_test.cc detector/graph/kitchen_perception_test.cc)
 seeksim_test(planner_test seeksim_planner
   planner/region_search_test.cc planner/pointing_ray_test.cc planner/world_model_test.cc
-  planner/next_view_test.cc planner/interaction_state_machine_test.cc planner/search_options_test.cc)
+  planner/next_view_test.cc planner/interaction_state_machine_test.cc planner/search_options_test.cc
+  planner/search_episode_test.cc)
 seeksim_test(scenarios_setup_test seeksim_setup
   scenarios/setup/hand_trajectory_test.cc scenarios/setup/target_dataset_test.cc
   scenarios/setup/hand_rig_test.cc scenarios/setup/green_box_layout_test.cc)
@@ -102,3 +103,18 @@ add_test(NAME slurm_array_test
 set_tests_properties(slurm_array_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 # The rooms stack one way: no include runs against the order sim < detector < planner < scenarios/...
 add_test(NAME layering_test COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
+# The Python module's tests (tests/python, Debian's python3-pytest), one ctest test a file, against
+# the build's CLI; the green-box model they share is trained once by the CLI, as a fixture.
+if(SEEKSIM_PYTHON)
+  set(python_test_model ${CMAKE_CURRENT_BINARY_DIR}/python_test_model)
+  add_test(NAME python.test_model COMMAND seeksim train-cpt --samples-per-class 300 --out ${python_test_model})
+  set_tests_properties(python.test_model PROPERTIES FIXTURES_SETUP python_test_model COST 900 TIMEOUT 600)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${python_tests})
+    get_filename_component(stem ${file} NAME_WE)
+    add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    set_tests_properties(python.${stem} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SEEKSIM_CLI=$<TARGET_FILE:seeksim>;SEEKSIM_TEST_MODEL=${python_test_model}"
+      FIXTURES_REQUIRED python_test_model TIMEOUT 600)
+  endforeach()
+endif()

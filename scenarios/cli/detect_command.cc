@@ -7,11 +7,9 @@
 
 #include "scenarios/experiments/build_info.h"
 #include "scenarios/report/overlay_drawing.h"
-#include "scenarios/experiments/scene_catalog.h"
+#include "scenarios/experiments/scene_frames.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
-#include "sim/renderer.h"
-#include "sim/sensor_noise.h"
 
 namespace seeksim::scenarios {
 namespace graph = detector::graph;
@@ -74,21 +72,6 @@ nlohmann::json DetectionsJson(const graph::GraphDetections& d) {
 namespace {
 
 // The robot camera's frame of the scene, through the sensor model `noise` seeded with `seed`.
-sim::RgbdFrame RobotCameraFrame(const SceneInfo& scene, const DetectRequest& r, const std::string& noise) {
-  sim::World world = LoadScene(scene);
-  sim::Renderer renderer(world);
-  sim::RenderOptions render;
-  render.width = r.width;
-  render.height = r.height;
-  sim::RgbdFrame frame = renderer.Render(world, world.camera_id(scene.robot_camera), render);
-  const sim::SensorNoiseOptions sensor = sim::SensorNoiseOptions::FromName(noise);
-  if (sensor.enabled()) {
-    std::mt19937_64 rng(r.seed);
-    sim::ApplySensorNoise(sensor, rng, frame);
-  }
-  return frame;
-}
-
 // The template nodes surface `n` can still play, or per node its first failing node constraint
 // ("NODE: edges" where it passed them all and lost its role to an edge).
 std::string Roles(const graph::SceneGraph& g, const graph::SurfaceNode& n, const graph::TargetTemplates& t,
@@ -155,13 +138,14 @@ std::string DetectTable(const std::string& target, const graph::SceneGraph& g, c
 }
 
 DetectReport RunDetect(const DetectRequest& r) {
-  const SceneInfo scene = ResolveScene(r.scene);
+  SceneFrames frames(r.scene, r.seed);
+  const SceneInfo& scene = frames.info();
   SEEKSIM_THROW_UNLESS(!scene.robot_camera.empty(), "detect: scene '" << r.scene << "' has no robot camera");
   const std::string target = r.target.empty() ? scene.graph_target : r.target;
   SEEKSIM_THROW_UNLESS(!target.empty(), "detect: scene '" << r.scene << "' has no graph target; give --target");
   const graph::TargetDetector detector = graph::TargetDetector::Load(target, r.order_file);
   const std::string noise = r.noise.empty() ? scene.default_noise : r.noise;
-  const sim::RgbdFrame frame = RobotCameraFrame(scene, r, noise);
+  const sim::RgbdFrame frame = frames.Render(scene.robot_camera, r.width, r.height, noise);
   const graph::SegmentationOptions segmentation;
   const graph::SceneGraph g = graph::SceneGraph::Build(frame, segmentation);
   DetectReport report;

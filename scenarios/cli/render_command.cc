@@ -1,16 +1,12 @@
 #include "scenarios/cli/render_command.h"
 
 #include <filesystem>
-#include <random>
 
 #include "scenarios/experiments/build_info.h"
-#include "scenarios/experiments/scene_catalog.h"
+#include "scenarios/experiments/scene_frames.h"
 #include "sim/check.h"
 #include "sim/frame_io.h"
 #include "sim/ground_truth.h"
-#include "sim/renderer.h"
-#include "sim/sensor_noise.h"
-#include "sim/world.h"
 
 namespace seeksim::scenarios {
 namespace {
@@ -40,37 +36,26 @@ nlohmann::json GroundTruthJson(const sim::World& world, const sim::RgbdFrame& fr
 }  // namespace
 
 RenderReport RenderToDirectory(const RenderRequest& request) {
-  const SceneInfo scene = ResolveScene(request.scene);
+  SceneFrames scene(request.scene, request.seed);
   SEEKSIM_THROW_UNLESS(!request.out.empty(), "--out: an output directory is required");
-  const std::string camera = request.camera.empty() ? scene.robot_camera : request.camera;
-  SEEKSIM_THROW_UNLESS(!camera.empty(),
-                       "--camera: '" << scene.path << "' is a bare MJCF file, name one of its cameras");
-  const std::string noise = request.noise.empty() ? scene.default_noise : request.noise;
-  const sim::SensorNoiseOptions sensor = sim::SensorNoiseOptions::FromName(noise);
+  const std::string camera = scene.Camera(request.camera);
+  const std::string noise = scene.Noise(request.noise);
+  const sim::RgbdFrame frame = scene.Render(camera, request.width, request.height, noise);
+  const SceneInfo& info = scene.info();
 
-  sim::World world = LoadScene(scene);
-  const int camera_id = world.camera_id(camera);
-  sim::Renderer renderer(world);
-  sim::RenderOptions options;
-  options.width = request.width;
-  options.height = request.height;
-  sim::RgbdFrame frame = renderer.Render(world, camera_id, options);
-  std::mt19937_64 rng(request.seed);
-  if (sensor.enabled()) sim::ApplySensorNoise(sensor, rng, frame);
-
-  nlohmann::json metadata = {{"scene", scene.name.empty() ? scene.path : scene.name},
-                             {"scene_file", scene.path},
+  nlohmann::json metadata = {{"scene", info.name.empty() ? info.path : info.name},
+                             {"scene_file", info.path},
                              {"seed", request.seed},
                              {"noise", noise},
                              {"git_revision", kGitRevision}};
   RenderReport report;
-  report.scene_path = scene.path;
+  report.scene_path = info.path;
   report.camera = camera;
   report.noise = noise;
-  report.gl = renderer.gl_renderer();
+  report.gl = scene.gl();
   report.files = sim::WriteFrame(frame, request.out, metadata);
   report.ground_truth = (std::filesystem::path(request.out) / "objects.json").string();
-  sim::WriteTextAtomically(GroundTruthJson(world, frame, metadata).dump(2) + "\n", report.ground_truth);
+  sim::WriteTextAtomically(GroundTruthJson(scene.world(), frame, metadata).dump(2) + "\n", report.ground_truth);
   if (request.previews) {
     sim::WriteImageAtomically(sim::DepthPreview(frame.depth), request.out + "/depth_preview.png");
     sim::WriteImageAtomically(sim::LabelPreview(frame.geom_labels), request.out + "/labels_preview.png");

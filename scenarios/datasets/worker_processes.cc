@@ -51,12 +51,26 @@ std::string ScratchDirectory(const std::string& prefix) {
   return dir.string();
 }
 
+namespace {
+std::string& WorkerProgram() {
+  static std::string program;
+  return program;
+}
+}  // namespace
+
+void SetWorkerProgram(const std::string& path) { WorkerProgram() = path; }
+
 void RunWorkers(const std::vector<std::vector<std::string>>& arguments, const std::function<void()>& poll) {
   SEEKSIM_THROW_UNLESS(!arguments.empty(), "RunWorkers: no workers");
   char exe[4096];
-  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-  SEEKSIM_THROW_UNLESS(n > 0, "cannot find this program's path (/proc/self/exe): " << std::strerror(errno));
-  exe[n] = '\0';
+  if (WorkerProgram().empty()) {
+    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    SEEKSIM_THROW_UNLESS(n > 0, "cannot find this program's path (/proc/self/exe): " << std::strerror(errno));
+    exe[n] = '\0';
+  } else {
+    SEEKSIM_THROW_UNLESS(WorkerProgram().size() < sizeof exe, "worker program path too long: " << WorkerProgram());
+    std::strcpy(exe, WorkerProgram().c_str());
+  }
   // The workers' environment: this one's, naming this process as their parent (TieToParent).
   std::string worker_of = std::string(kWorkerOf) + "=" + std::to_string(::getpid());
   std::vector<char*> env;

@@ -1,5 +1,5 @@
 #pragma once
-// Local scale-out: run copies of this program (/proc/self/exe) as worker
+// Local scale-out: run copies of this program (/proc/self/exe, or SetWorkerProgram's) as worker
 // processes, each with its own arguments (its shard), one renderer each, and
 // wait for them all. The same --shard I/N arguments are what a Slurm array
 // task passes, so a local sweep and a cluster job run the same code.
@@ -14,6 +14,10 @@ namespace seeksim::scenarios {
 // `poll` runs about every 0.2 s while they run (progress). Throws naming the first worker that failed,
 // after all of them have ended. A worker's stdout goes to /dev/null; its stderr is kept.
 void RunWorkers(const std::vector<std::vector<std::string>>& arguments, const std::function<void()>& poll = nullptr);
+
+// The program RunWorkers starts: this one (/proc/self/exe) unless set. The Python module sets the
+// seeksim CLI, whose verbs the workers' arguments name (in python3, /proc/self/exe is the interpreter).
+void SetWorkerProgram(const std::string& path);
 
 // A worker's life is tied to its parent's: RunWorkers names the parent in the worker's environment
 // (SEEKSIM_WORKER_OF), and the worker, first thing in main, asks the kernel to kill it when that

@@ -9,6 +9,7 @@ seeksim_library(seeksim_experiments
     scenario_fields.cc
     scenario_file.cc
     scene_catalog.cc
+    scene_frames.cc
     scorecard.cc
     sweep_levels.cc
     target_scene_file.cc

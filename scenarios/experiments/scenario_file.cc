@@ -44,7 +44,7 @@ ScenarioFile OpenScenario(const std::string& name_or_path) {
   if (file.empty()) {
     std::string known;
     for (const std::string& n : ShippedScenarios()) known += (known.empty() ? "" : ", ") + n;
-    SEEKSIM_THROW("scenario '" << name_or_path << "' is neither a file nor a shipped scenario (shipped: " << known << ")");
+    SEEKSIM_NOT_FOUND_UNLESS(false, "scenario '" << name_or_path << "' is neither a file nor a shipped scenario (shipped: " << known << ")");
   }
   ScenarioFile s;
   s.file = file;

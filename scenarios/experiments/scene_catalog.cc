@@ -31,14 +31,14 @@ std::vector<SceneInfo> ShippedScenes() {
 SceneInfo ResolveScene(const std::string& name_or_path) {
   for (const SceneInfo& s : ShippedScenes()) {
     if (s.name == name_or_path) {
-      SEEKSIM_THROW_UNLESS(fs::is_regular_file(s.path),
+      SEEKSIM_NOT_FOUND_UNLESS(fs::is_regular_file(s.path),
                            "scene '" << s.name << "': model file '" << s.path << "' is missing");
       return s;
     }
   }
   std::string known;
   for (const SceneInfo& s : ShippedScenes()) known += (known.empty() ? "" : ", ") + s.name;
-  SEEKSIM_THROW_UNLESS(fs::is_regular_file(name_or_path),
+  SEEKSIM_NOT_FOUND_UNLESS(fs::is_regular_file(name_or_path),
                        "scene '" << name_or_path << "' is neither a shipped scene (" << known
                                  << ") nor an existing MJCF file");
   return SceneInfo{"", name_or_path, "", "", "none", {}, ""};

@@ -1,5 +1,6 @@
 #include "scenarios/training/model_cache.h"
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,6 +30,17 @@ struct Fnv {
     for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xff)) * 1099511628211ull;
   }
 };
+
+// The file that holds this code: the executable, or the shared object it was loaded from (the Python
+// module, in python3, whose /proc/self/exe is the interpreter).
+std::string BuildBinary() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&DefaultCacheRoot), &info) != 0 && info.dli_fname != nullptr &&
+      fs::path(info.dli_fname).is_absolute() && fs::is_regular_file(info.dli_fname)) {
+    return info.dli_fname;
+  }
+  return "/proc/self/exe";
+}
 
 std::string Bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -68,7 +80,7 @@ std::string DefaultCacheRoot() {
 std::string GreenBoxModelKey(const GreenBoxTrainingOptions& o) {
   Fnv fnv;
   fnv.Add(OptionsText(o));
-  fnv.Add(Bytes("/proc/self/exe"));
+  fnv.Add(Bytes(BuildBinary()));
   // The scene and every model file it may include, in a fixed order.
   const fs::path models = fs::path(ResolveScene("st12_green_box").path).parent_path().parent_path();
   std::vector<fs::path> files;

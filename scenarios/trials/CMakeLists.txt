@@ -5,6 +5,7 @@ seeksim_library(seeksim_trials
     arm_region_analyzer.cc
     detection_experiment.cc
     detection_trials.cc
+    green_box_episode.cc
     green_box_experiment.cc
     green_box_parameters.cc
     green_box_trial_json.cc

@@ -43,6 +43,9 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
   // looks settled before every sensor read.
   double detection_seconds() const { return detection_s_; }
   int settled_early() const { return settled_early_; }
+  // The latest look's snapshot as the sensor gave it (its labels stay behind), null when that look
+  // captured nothing (the camera never got there, the frame was lost or the detector failed).
+  const sim::SensorFrame* last_frame() const { return look_ ? &look_->shot.frame : nullptr; }
 
  protected:
   RegionAnalysis DoAnalyze(const Region& region, const detector::fusion::Settle& settle) override;

@@ -15,6 +15,7 @@
 #include "scenarios/setup/green_box_layout.h"
 #include "scenarios/training/dataset_training.h"
 #include "scenarios/trials/arm_region_analyzer.h"
+#include "scenarios/trials/green_box_episode.h"
 #include "scenarios/trials/green_box_parameters.h"
 #include "scenarios/trials/green_box_trial_json.h"
 #include "scenarios/trials/roc.h"
@@ -118,52 +119,26 @@ void GreenBoxExperiment::Prepare() {
     model.cpt = CountCpt(model, cpt_frames_->frames, cpt_frames_->poses, cpt_frames_->truths, options_.view.border, nullptr);
   }
   detector_ = std::make_unique<detector::fusion::FusionDetector>(std::move(model));
-  policy_ = planner::MakeSearchPolicy(options_.policy);
+  if (!policy_) policy_ = planner::MakeSearchPolicy(options_.policy);
   scene_ = std::make_unique<GreenBoxScene>(GreenBoxScene::Load());
+}
+
+std::unique_ptr<GreenBoxEpisode> GreenBoxExperiment::BeginTrial(int index) {
+  SEEKSIM_THROW_UNLESS(index >= 0 && index < trials(), name() << ": trial " << index << " is not one of its " << trials() << " trials");
+  Prepare();
+  return std::make_unique<GreenBoxEpisode>(options_, *scene_, *detector_, *policy_, index, DerivedSeed(seed(), index));
+}
+
+void GreenBoxExperiment::set_policy(std::unique_ptr<planner::SearchPolicy> policy) {
+  SEEKSIM_THROW_UNLESS(policy, name() << ": set_policy without a policy");
+  policy_ = std::move(policy);
 }
 
 TrialOutcome GreenBoxExperiment::DoRunTrial(int index, std::uint64_t seed) {
   Prepare();
-  const auto t0 = std::chrono::steady_clock::now();
-  const GreenBoxTrialOptions& o = options_;
-  std::mt19937_64 rng(seed);
-  GreenBoxTrial trial;
-  trial.index = index;
-  trial.seed = seed;
-  trial.present = std::uniform_real_distribution<double>(0, 1)(rng) >= o.absent_rate;
-  try {
-    trial.layout = SetUpGreenBoxTrial(*scene_, o, index, trial.present, rng);
-    trial.truth = trial.layout.box;
-    trial.luminosity = trial.layout.luminosity;
-    ViewOptions view = o.view;
-    view.seed = seed;
-    view.light_scale *= trial.luminosity;
-    planner::SearchOptions search = o.search;
-    search.seed = seed;
-    ArmRegionAnalyzer analyzer(*scene_->world, *scene_->arm, *scene_->renderer, *detector_, o.search.workspace.floor_z, view);
-    trial.result = policy_->Run(analyzer, search);
-    trial.detection_s = analyzer.detection_seconds();
-    trial.settled_early = analyzer.settled_early();
-  } catch (const sim::SimulationError& e) {
-    // The simulation went unstable or the layout could not be made: an outcome of this trial,
-    // recorded with its reason (and its layout so far); the other trials go on.
-    trial.error = e.what();
-    trial.result = planner::SearchResult{};
-    trial.result.message = trial.error;
-  }
-  ScoreGreenBoxTrial(trial, scene_->BoxCentre(), scene_->BoxYaw(), o.success_error_mm);
-  trial.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!o.out_dir.empty()) {
-    std::filesystem::create_directories(o.out_dir);
-    char file[64];
-    std::snprintf(file, sizeof file, "trial_%04d.json", index);
-    nlohmann::json j = TrialJson(trial);
-    j["seed"] = trial.seed;
-    sim::WriteTextAtomically(j.dump(2) + "\n", (std::filesystem::path(o.out_dir) / file).string());
-  }
-  TrialOutcome outcome = GreenBoxOutcome(trial);
-  outcome.record = std::move(trial);
-  return outcome;
+  GreenBoxEpisode episode(options_, *scene_, *detector_, *policy_, index, seed);
+  episode.Drive(*policy_);
+  return episode.Finish();
 }
 
 GreenBoxTrial GreenBoxExperiment::RunGreenBoxTrial(int index) {
@@ -191,7 +166,10 @@ GreenBoxSummary GreenBoxExperiment::Summary(const std::vector<TrialOutcome>& out
 
 Experiment::Report GreenBoxExperiment::Summarize(const std::vector<TrialOutcome>& outcomes) const {
   const GreenBoxSummary summary = Summary(outcomes);
-  return {summary.score, FormatSummary(summary, options_), SummaryJson(summary, options_)};
+  // The policy that ran: the scenario's, or the one set_policy gave (a Python callable's name).
+  GreenBoxTrialOptions shown = options_;
+  if (policy_) shown.policy = policy_->name();
+  return {summary.score, FormatSummary(summary, shown), SummaryJson(summary, shown)};
 }
 
 }  // namespace seeksim::scenarios

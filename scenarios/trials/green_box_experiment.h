@@ -22,6 +22,7 @@
 namespace seeksim::scenarios {
 
 struct GreenBoxLabelledFrames;
+class GreenBoxEpisode;
 
 // The detector the trials of `options` use: options.model_dir, or the one this build trained for
 // their camera, from the model cache (trained now, with progress to `progress`, when absent).
@@ -53,6 +54,13 @@ class GreenBoxExperiment final : public Experiment {
   // by PrepareGrid and shared by every point.
   void set_cpt_dataset(const std::string& dataset) { cpt_dataset_ = dataset; }
   const GreenBoxTrialOptions& options() const { return options_; }
+
+  // Trial `index` a look at a time, laid out and its policy's episode started, for an agent that acts
+  // itself (the Python environment); its Finish() gives what RunTrial(index) would for the same actions.
+  std::unique_ptr<GreenBoxEpisode> BeginTrial(int index);
+  // Replaces the scenario's search policy (a user's: a Python callable, a test's script) for every trial.
+  void set_policy(std::unique_ptr<planner::SearchPolicy> policy);
+  const planner::SearchPolicy* policy() const { return policy_.get(); }
 
   // Trial `index` in full (the search's steps, the layout): the record of RunTrial(index).
   GreenBoxTrial RunGreenBoxTrial(int index);

@@ -4,7 +4,7 @@
 # include that runs the wrong way and fails if there is one. The link order of the CMake libraries
 # catches back-edges to compiled code; this also catches header-only ones.
 set(ROOMS sim detector planner scenarios/experiments scenarios/setup scenarios/datasets scenarios/training
-  scenarios/trials scenarios/report scenarios/interaction scenarios/bench scenarios/cli)
+  scenarios/trials scenarios/report scenarios/interaction scenarios/bench scenarios/cli scenarios/python)
 list(LENGTH ROOMS room_count)
 set(violations 0)
 set(index 0)

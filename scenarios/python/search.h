@@ -1,0 +1,34 @@
+#pragma once
+// What the search and scenario bindings share: a Python action as a search action, and the handle of a
+// green-box trial played a look at a time.
+
+#include <pybind11/pybind11.h>
+
+#include <cstddef>
+#include <memory>
+
+#include "planner/search_episode.h"
+#include "scenarios/trials/green_box_episode.h"
+
+namespace seeksim::python {
+
+namespace py = pybind11;
+
+// The search now, as a dict that owns its contents: "open" (a list of Region), "last_look", "result",
+// "options" and "done" (what a Python search policy is given, and GreenBoxTrial.search).
+py::dict SearchView(const planner::SearchEpisode& episode);
+
+// An open region's index (an int below `open`), 'found' or 'absent'; throws seeksim::Error otherwise.
+planner::SearchAction ActionFromPython(const py::handle& action, std::size_t open);
+
+// A trial's episode and the generation of its scenario's scene it was laid out in: the scenario plays
+// one trial at a time, so a handle whose scenario has laid out another since refuses every call.
+struct GreenBoxTrialHandle {
+  int index = 0;
+  std::unique_ptr<scenarios::GreenBoxEpisode> episode;
+  std::shared_ptr<int> generation;
+  int born = 0;
+  void Check() const;  // throws RuntimeError when finished or outdated
+};
+
+}  // namespace seeksim::python
