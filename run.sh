@@ -16,7 +16,7 @@ PACKAGES=(build-essential cmake ninja-build pkg-config ccache
   libeigen3-dev libopencv-dev libpcl-dev libgtest-dev libbenchmark-dev zlib1g-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev gnuplot-nox
   clang libclang-rt-14-dev lld
-  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (scenarios/python) and its tests
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-opencv  # the Python module (scenarios/python), its tests and examples
   slurmctld slurmd slurm-client munge)  # the Slurm array test starts its own one-node cluster
 
 install_missing() {

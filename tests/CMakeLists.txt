@@ -115,6 +115,6 @@ if(SEEKSIM_PYTHON)
     add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
     set_tests_properties(python.${stem} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SEEKSIM_CLI=$<TARGET_FILE:seeksim>;SEEKSIM_TEST_MODEL=${python_test_model}"
-      FIXTURES_REQUIRED python_test_model TIMEOUT 600)
+      FIXTURES_REQUIRED python_test_model TIMEOUT 600 COST 200)  # started early, beside the long C++ tests
   endforeach()
 endif()

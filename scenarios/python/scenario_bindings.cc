@@ -19,7 +19,9 @@
 #include "scenarios/python/bindings.h"
 #include "scenarios/python/search.h"
 #include "scenarios/trials/green_box_experiment.h"
+#include "scenarios/python/frame.h"
 #include "scenarios/trials/green_box_trial_json.h"
+#include "scenarios/trials/region_judge.h"
 #include "sim/check.h"
 
 namespace seeksim::python {
@@ -39,6 +41,76 @@ std::string FlagText(const py::handle& value) {
   }
   return py::str(value);
 }
+
+// The name a Python callable goes by in the run's JSON.
+std::string CallableName(const py::object& f) { return py::str(py::getattr(f, "__name__", py::str("python"))); }
+
+double Likelihood(const py::dict& verdict, const char* key, const std::string& name) {
+  SEEKSIM_THROW_UNLESS(verdict.contains(key), "detector '" << name << "': its verdict has no '" << key << "'");
+  try {
+    return verdict[key].cast<double>();
+  } catch (const py::cast_error&) {
+    SEEKSIM_THROW("detector '" << name << "': '" << key << "' must be a number, not " << std::string(py::repr(verdict[key])));
+  }
+}
+
+// A verdict from Python: {"given_present": p, "given_absent": q, "estimate": (x, y, z) or {"x", "y", "z", "yaw"}}.
+scenarios::RegionVerdict VerdictFromPython(const py::handle& result, const std::string& name) {
+  SEEKSIM_THROW_UNLESS(py::isinstance<py::dict>(result), "detector '" << name << "' must return a dict with given_present and "
+                                                                       "given_absent (and an estimate where it saw the box), not "
+                                                                       << std::string(py::repr(result)));
+  const py::dict d = py::reinterpret_borrow<py::dict>(result);
+  scenarios::RegionVerdict v;
+  v.evidence.given_present = Likelihood(d, "given_present", name);
+  v.evidence.given_absent = Likelihood(d, "given_absent", name);
+  if (d.contains("estimate") && !d["estimate"].is_none()) {
+    const py::object e = d["estimate"];
+    detector::fusion::BoxEstimate b;
+    try {
+      if (py::isinstance<py::dict>(e)) {
+        const py::dict ed = py::reinterpret_borrow<py::dict>(e);
+        b.centre_B = Eigen::Vector3d(ed["x"].cast<double>(), ed["y"].cast<double>(), ed["z"].cast<double>());
+        if (ed.contains("yaw")) b.yaw = ed["yaw"].cast<double>();
+      } else {
+        const std::vector<double> xyz = e.cast<std::vector<double>>();
+        SEEKSIM_THROW_UNLESS(xyz.size() == 3, "detector '" << name << "': an estimate (x, y, z) has 3 numbers, not " << xyz.size());
+        b.centre_B = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+      }
+    } catch (const py::error_already_set&) {
+      SEEKSIM_THROW("detector '" << name << "': the estimate must be (x, y, z) or {x, y, z[, yaw]}, not " << std::string(py::repr(e)));
+    } catch (const py::cast_error&) {
+      SEEKSIM_THROW("detector '" << name << "': the estimate must be (x, y, z) or {x, y, z[, yaw]}, not " << std::string(py::repr(e)));
+    }
+    v.location = b;
+  }
+  return v;
+}
+
+// A Python callable as the closed loop's detector: detector(frame, region) -> verdict.
+class PythonJudge final : public scenarios::RegionJudge {
+ public:
+  PythonJudge(py::object detector, std::shared_ptr<std::optional<py::error_already_set>> raised)
+      : detector_(std::move(detector)), name_(CallableName(detector_)), raised_(std::move(raised)) {}
+  ~PythonJudge() override {
+    py::gil_scoped_acquire gil;
+    detector_ = py::object();
+  }
+  std::string name() const override { return name_; }
+  scenarios::RegionVerdict Judge(const sim::SensorFrame& frame, const planner::Region& region) override {
+    try {
+      return VerdictFromPython(detector_(Frame::Sensor(frame), region), name_);
+    } catch (py::error_already_set& e) {
+      const std::string what = e.what();
+      *raised_ = std::move(e);
+      SEEKSIM_THROW("the detector raised " << what);
+    }
+  }
+
+ private:
+  py::object detector_;
+  std::string name_;
+  std::shared_ptr<std::optional<py::error_already_set>> raised_;
+};
 
 class Scenario {
  public:
@@ -104,7 +176,7 @@ class Scenario {
     if (py::isinstance<py::str>(policy)) return g.set_policy(planner::MakeSearchPolicy(policy.cast<std::string>()));
     SEEKSIM_THROW_UNLESS(PyCallable_Check(policy.ptr()), "Scenario.run: policy must be a policy's name, a callable or None");
     g.set_policy(std::make_unique<planner::FunctionPolicy>(
-        std::string(py::str(py::getattr(policy, "__name__", py::str("python")))),
+        CallableName(policy),
         [policy, raised](const planner::SearchEpisode& episode) {
           try {
             const py::object action = policy(SearchView(episode));
@@ -118,6 +190,17 @@ class Scenario {
         }));
   }
 
+  // The detector for the next run: a Python callable, or None (the fusion detector).
+  void UseDetector(const py::object& detector, std::shared_ptr<std::optional<py::error_already_set>> raised) {
+    if (detector.is_none()) {
+      if (auto* g = dynamic_cast<scenarios::GreenBoxExperiment*>(experiment_.get())) g->set_judge(nullptr);
+      return;
+    }
+    scenarios::GreenBoxExperiment& g = green_box("run");
+    SEEKSIM_THROW_UNLESS(PyCallable_Check(detector.ptr()), "Scenario.run: detector must be a callable (frame, region) or None");
+    g.set_judge(std::make_shared<PythonJudge>(detector, std::move(raised)));
+  }
+
   int Bump() { return ++*generation_; }
   std::shared_ptr<int> generation() const { return generation_; }
 
@@ -127,17 +210,6 @@ class Scenario {
   std::unique_ptr<scenarios::Experiment> experiment_;
   std::shared_ptr<int> generation_ = std::make_shared<int>(0);
 };
-
-// Re-raises the Python exception a policy raised as RuntimeError(`message`) chained to it; else rethrows.
-[[noreturn]] void RaiseFromPolicy(const std::shared_ptr<std::optional<py::error_already_set>>& raised, const std::string& message) {
-  if (raised->has_value()) {
-    py::error_already_set e = std::move(**raised);
-    raised->reset();
-    py::raise_from(e, PyExc_RuntimeError, message.c_str());
-    throw py::error_already_set();
-  }
-  throw;
-}
 
 py::object OutcomeRecord(const scenarios::TrialOutcome& o, const scenarios::Experiment& experiment) {
   if (const auto* t = std::any_cast<scenarios::GreenBoxTrial>(&o.record)) {
@@ -170,48 +242,54 @@ void BindScenario(py::module_& m) {
       }, "a green-box scenario's snapshots: (width, height)")
       .def(
           "run",
-          [](Scenario& s, std::optional<int> trials, std::optional<std::uint64_t> seed, const py::object& policy, bool progress) {
+          [](Scenario& s, std::optional<int> trials, std::optional<std::uint64_t> seed, const py::object& policy,
+             const py::object& detector, bool progress) {
             if (seed) s.Reseed(*seed);
             if (trials) s.experiment().set_trials(*trials);
             auto raised = std::make_shared<std::optional<py::error_already_set>>();
             s.UsePolicy(policy, raised);
+            s.UseDetector(detector, raised);
             s.Bump();
             std::ostringstream quiet;
             try {
               return ToPython(s.experiment().Run(progress ? static_cast<std::ostream&>(std::cerr) : quiet).json);
             } catch (const std::exception& e) {
-              RaiseFromPolicy(raised, e.what());
+              RaiseCallbackError(raised, e.what());
             }
           },
-          py::arg("trials") = py::none(), py::arg("seed") = py::none(), py::arg("policy") = py::none(), py::arg("progress") = false,
+          py::arg("trials") = py::none(), py::arg("seed") = py::none(), py::arg("policy") = py::none(),
+          py::arg("detector") = py::none(), py::arg("progress") = false,
           "every trial; the scorecard as `seeksim run --json` writes it")
       .def(
           "trial",
-          [](Scenario& s, int index, const py::object& policy) {
+          [](Scenario& s, int index, const py::object& policy, const py::object& detector) {
             auto raised = std::make_shared<std::optional<py::error_already_set>>();
             s.UsePolicy(policy, raised);
+            s.UseDetector(detector, raised);
             s.Bump();
             SEEKSIM_THROW_UNLESS(index >= 0 && index < s.experiment().trials(),
                                  "Scenario.trial: " << index << " is not one of its " << s.experiment().trials() << " trials");
             try {
               return OutcomeRecord(s.experiment().RunTrial(index), s.experiment());
             } catch (const std::exception& e) {
-              RaiseFromPolicy(raised, e.what());
+              RaiseCallbackError(raised, e.what());
             }
           },
-          py::arg("index"), py::arg("policy") = py::none(), "trial `index` alone (from the run's seed and the index), its record")
+          py::arg("index"), py::arg("policy") = py::none(), py::arg("detector") = py::none(), "trial `index` alone (from the run's seed and the index), its record")
       .def(
           "begin_trial",
-          [](Scenario& s, int index) {
+          [](Scenario& s, int index, const py::object& detector) {
             scenarios::GreenBoxExperiment& g = s.green_box("begin_trial");
             GreenBoxTrialHandle h;
+            h.raised = std::make_shared<std::optional<py::error_already_set>>();
+            s.UseDetector(detector, h.raised);
             h.index = index;
             h.episode = g.BeginTrial(index);
             h.generation = s.generation();
             h.born = s.Bump();
             return h;
           },
-          py::arg("index"), py::keep_alive<0, 1>(),
+          py::arg("index"), py::arg("detector") = py::none(), py::keep_alive<0, 1>(),
           "a green-box trial a look at a time (what GreenBoxSearchEnv steps); the scenario plays one trial at a time");
 }
 

@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "planner/search_episode.h"
 #include "scenarios/trials/green_box_episode.h"
@@ -21,10 +23,16 @@ py::dict SearchView(const planner::SearchEpisode& episode);
 // An open region's index (an int below `open`), 'found' or 'absent'; throws seeksim::Error otherwise.
 planner::SearchAction ActionFromPython(const py::handle& action, std::size_t open);
 
+// Inside a catch block: raises the Python exception a callback (a policy, a detector) raised and left in
+// `raised` again, as RuntimeError(`message`) chained to it; rethrows the exception being handled when
+// there is none.
+[[noreturn]] void RaiseCallbackError(const std::shared_ptr<std::optional<py::error_already_set>>& raised, const std::string& message);
+
 // A trial's episode and the generation of its scenario's scene it was laid out in: the scenario plays
 // one trial at a time, so a handle whose scenario has laid out another since refuses every call.
 struct GreenBoxTrialHandle {
   int index = 0;
+  std::shared_ptr<std::optional<py::error_already_set>> raised;  // what its Python detector raised
   std::unique_ptr<scenarios::GreenBoxEpisode> episode;
   std::shared_ptr<int> generation;
   int born = 0;

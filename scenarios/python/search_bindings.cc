@@ -93,6 +93,16 @@ planner::SearchAction ActionFromPython(const py::handle& action, std::size_t ope
   return planner::SearchAction::Look(static_cast<std::size_t>(i));
 }
 
+void RaiseCallbackError(const std::shared_ptr<std::optional<py::error_already_set>>& raised, const std::string& message) {
+  if (raised && raised->has_value()) {
+    py::error_already_set e = std::move(**raised);
+    raised->reset();
+    py::raise_from(e, PyExc_RuntimeError, message.c_str());
+    throw py::error_already_set();
+  }
+  throw;
+}
+
 void GreenBoxTrialHandle::Check() const {
   if (!episode) throw std::runtime_error("GreenBoxTrial: this trial is finished");
   if (*generation != born) {
@@ -136,7 +146,12 @@ void BindSearch(py::module_& m) {
       }, "the latest look's snapshot as the sensor gave it (no labels); None when it captured nothing")
       .def("act", [](GreenBoxTrialHandle& t, const py::handle& action) {
         t.Check();
-        t.episode->Act(ActionFromPython(action, t.episode->search().open().size()));
+        const planner::SearchAction a = ActionFromPython(action, t.episode->search().open().size());
+        try {
+          t.episode->Act(a);
+        } catch (const std::exception& e) {
+          RaiseCallbackError(t.raised, "green_box trial " + std::to_string(t.index) + ": " + e.what());
+        }
       }, py::arg("action"), "an open region's index (look at it), 'found' (declare the likeliest located look) or 'absent'")
       .def("finish", [](GreenBoxTrialHandle& t) {
         t.Check();

@@ -12,9 +12,9 @@ namespace seeksim::scenarios {
 using planner::LookDownPose;
 
 ArmRegionAnalyzer::ArmRegionAnalyzer(sim::World& world, sim::Arm& arm, sim::Renderer& renderer,
-                                     const detector::fusion::FusionDetector& detector, double floor_z,
+                                     const detector::fusion::FusionDetector* detector, double floor_z,
                                      ViewOptions options)
-    : world_(&world), arm_(&arm), renderer_(&renderer), detector_(&detector), floor_z_(floor_z),
+    : world_(&world), arm_(&arm), renderer_(&renderer), detector_(detector), floor_z_(floor_z),
       stated_accuracy_{options.motion.pose_error_position, options.motion.pose_error_angle},
       options_(std::move(options)), rng_(options_.seed) {
   // The pose the arm starts in is a good starting guess for every view.
@@ -120,6 +120,7 @@ detector::fusion::FusionDetector::Prepared ArmRegionAnalyzer::Prepare(const Shot
 }
 
 RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const detector::fusion::Settle& settle) {
+  SEEKSIM_THROW_UNLESS(detector_ || judge_, "ArmRegionAnalyzer: neither the fusion detector nor a judge to ask");
   look_.reset();
   auto look = std::make_unique<Look>();
   RegionAnalysis a;
@@ -133,6 +134,16 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const detector
     return a;
   }
   try {
+    if (judge_) {
+      // A user's detector in place of the fusion one: the injected detector fault drawn first, as there.
+      sim::MaybeThrowDetectorFault(options_.faults, rng_);
+      const RegionVerdict v = AskJudge(shot, region);
+      a.evidence = v.evidence;
+      a.location = v.location;
+      a.captured = true;
+      look_ = std::move(look);
+      return a;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     look->prepared = Prepare(shot);
     const detector::fusion::ImageRegion roi = RegionRoi(region, floor_z_, shot.frame.intrinsics, shot.X_BC_reported, options_.catch_margin);
@@ -160,6 +171,10 @@ RegionAnalysis ArmRegionAnalyzer::DoAnalyze(const Region& region, const detector
 std::vector<detector::fusion::Evidence> ArmRegionAnalyzer::DoChildEvidence(const std::vector<Region>& children) {
   std::vector<detector::fusion::Evidence> evidence;
   if (!look_) return evidence;
+  if (judge_) {
+    for (const Region& child : children) evidence.push_back(AskJudge(look_->shot, child).evidence);
+    return evidence;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const Shot& shot = look_->shot;
   for (const Region& child : children) {
@@ -175,6 +190,29 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
                                                 const detector::fusion::Settle& settle) {
   planner::Refinement r;
   r.estimate = estimate;
+  if (judge_) {
+    // A user's detector: each approach view's verdict about the region about the estimate multiplies
+    // in, and its latest location is the estimate.
+    for (size_t i = 0; i < approach.size() && r.snapshots < max_snapshots; ++i) {
+      Region framed = approach[i];
+      framed.centre = r.estimate->centre_B.head<2>();
+      const Shot shot = Capture(framed.centre, ViewHeight(framed), &framed);
+      r.time_s += shot.time_s;
+      r.travel_m += shot.travel_m;
+      if (!shot.ok && !shot.lost) continue;
+      ++r.snapshots;
+      if (!shot.ok) continue;
+      try {
+        sim::MaybeThrowDetectorFault(options_.faults, rng_);
+        const RegionVerdict v = AskJudge(shot, framed);
+        r.evidence *= v.evidence;
+        if (v.location) r.estimate = v.location;
+      } catch (const sim::InjectedFault&) {
+        continue;
+      }
+    }
+    return r;
+  }
   // Approach: views straight above the current estimate, each framing the next region of the approach
   // (closer each time, down to MAXDEPTH's regions). Each view's fused evidence about the object at the
   // estimate multiplies in (the second look); the pose is fitted to the FOUND view and every approach
@@ -222,6 +260,21 @@ planner::Refinement ArmRegionAnalyzer::DoRefine(const detector::fusion::BoxEstim
   settled_early_ += settled != detector::fusion::Settled::kOpen;
   detection_s_ += sim::SecondsSince(t0);
   return r;
+}
+
+RegionVerdict ArmRegionAnalyzer::AskJudge(const Shot& shot, const Region& region) {
+  const auto t0 = std::chrono::steady_clock::now();
+  sim::SensorFrame seen = shot.frame;  // the images shared; the pose the arm reports, not the true one
+  seen.X_BC = shot.X_BC_reported;
+  const RegionVerdict v = judge_->Judge(seen, region);
+  const auto& e = v.evidence;
+  SEEKSIM_THROW_UNLESS(std::isfinite(e.given_present) && std::isfinite(e.given_absent) && e.given_present >= 0 && e.given_absent >= 0,
+                       "detector '" << judge_->name() << "': likelihoods must be finite and >= 0, not " << e.given_present << " and "
+                                    << e.given_absent);
+  SEEKSIM_THROW_UNLESS(!v.location || v.location->centre_B.allFinite(),
+                       "detector '" << judge_->name() << "': the location must be finite");
+  detection_s_ += sim::SecondsSince(t0);
+  return v;
 }
 
 }  // namespace seeksim::scenarios

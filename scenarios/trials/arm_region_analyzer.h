@@ -16,6 +16,7 @@
 #include "detector/fusion/fusion_detector.h"
 #include "planner/region_analyzer.h"
 #include "scenarios/experiments/view_options.h"
+#include "scenarios/trials/region_judge.h"
 #include "sim/arm.h"
 #include "sim/renderer.h"
 
@@ -28,8 +29,9 @@ using planner::RegionAnalyzer;
 
 class ArmRegionAnalyzer final : public RegionAnalyzer {
  public:
+  // `detector` may be null only when a judge (set_judge) judges every look instead.
   ArmRegionAnalyzer(sim::World& world, sim::Arm& arm, sim::Renderer& renderer,
-                    const detector::fusion::FusionDetector& detector, double floor_z, ViewOptions options);
+                    const detector::fusion::FusionDetector* detector, double floor_z, ViewOptions options);
   std::string name() const override { return "arm+fusion"; }
 
   // The camera pose (optical frame) that frames `region`, before IK.
@@ -46,6 +48,9 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
   // The latest look's snapshot as the sensor gave it (its labels stay behind), null when that look
   // captured nothing (the camera never got there, the frame was lost or the detector failed).
   const sim::SensorFrame* last_frame() const { return look_ ? &look_->shot.frame : nullptr; }
+  // A detector to ask in place of the fusion detector (region_judge.h), or null for the fusion one.
+  // It must outlive the analyzer.
+  void set_judge(RegionJudge* judge) { judge_ = judge; }
 
  protected:
   RegionAnalysis DoAnalyze(const Region& region, const detector::fusion::Settle& settle) override;
@@ -89,6 +94,9 @@ class ArmRegionAnalyzer final : public RegionAnalyzer {
     std::optional<detector::fusion::FusionDetector::Prepared> prepared;
   };
   std::unique_ptr<Look> look_;
+  RegionJudge* judge_ = nullptr;
+  // The judge's verdict on `region` in `shot` (the frame with the reported pose), timed.
+  RegionVerdict AskJudge(const Shot& shot, const Region& region);
   double detection_s_ = 0;
   int settled_early_ = 0;
 };

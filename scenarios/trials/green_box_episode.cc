@@ -11,8 +11,8 @@
 
 namespace seeksim::scenarios {
 
-GreenBoxEpisode::GreenBoxEpisode(const GreenBoxTrialOptions& o, GreenBoxScene& scene, const detector::fusion::FusionDetector& detector,
-                                 const planner::SearchPolicy& policy, int index, std::uint64_t seed)
+GreenBoxEpisode::GreenBoxEpisode(const GreenBoxTrialOptions& o, GreenBoxScene& scene, const detector::fusion::FusionDetector* detector,
+                                 RegionJudge* judge, const planner::SearchPolicy& policy, int index, std::uint64_t seed)
     : options_(o), scene_(scene), start_(std::chrono::steady_clock::now()) {
   std::mt19937_64 rng(seed);
   trial_.index = index;
@@ -33,6 +33,7 @@ GreenBoxEpisode::GreenBoxEpisode(const GreenBoxTrialOptions& o, GreenBoxScene& s
     trial_.error = e.what();
   }
   analyzer_ = std::make_unique<ArmRegionAnalyzer>(*scene_.world, *scene_.arm, *scene_.renderer, detector, o.search.workspace.floor_z, view);
+  analyzer_->set_judge(judge);
   search_ = std::make_unique<planner::SearchEpisode>(policy.Start(*analyzer_, search_options_));
 }
 

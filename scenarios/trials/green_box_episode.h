@@ -26,10 +26,11 @@ namespace seeksim::scenarios {
 class GreenBoxEpisode {
  public:
   // Lays trial `index` out from `seed` and starts `policy`'s episode (its layout of regions). A
-  // sim::SimulationError while laying it out ends the trial at once (error()). The scene, detector and
+  // sim::SimulationError while laying it out ends the trial at once (error()). Every look is judged by
+  // `judge` where given (a user's detector), else by the fusion `detector`. The scene, detectors and
   // options must outlive the episode.
-  GreenBoxEpisode(const GreenBoxTrialOptions& options, GreenBoxScene& scene, const detector::fusion::FusionDetector& detector,
-                  const planner::SearchPolicy& policy, int index, std::uint64_t seed);
+  GreenBoxEpisode(const GreenBoxTrialOptions& options, GreenBoxScene& scene, const detector::fusion::FusionDetector* detector,
+                  RegionJudge* judge, const planner::SearchPolicy& policy, int index, std::uint64_t seed);
   GreenBoxEpisode(const GreenBoxEpisode&) = delete;
   GreenBoxEpisode& operator=(const GreenBoxEpisode&) = delete;
 

@@ -111,7 +111,14 @@ detector::fusion::FusionModel GreenBoxExperiment::LoadModel() const {
 }
 
 void GreenBoxExperiment::Prepare() {
+  // The fusion detector only where no user's detector judges the looks (it may need training).
+  if (!detector_ && !judge_) PrepareDetector();
   if (scene_) return;
+  if (!policy_) policy_ = planner::MakeSearchPolicy(options_.policy);
+  scene_ = std::make_unique<GreenBoxScene>(GreenBoxScene::Load());
+}
+
+void GreenBoxExperiment::PrepareDetector() {
   detector::fusion::FusionModel model = base_model_ ? *base_model_ : LoadModel();
   if (!detector_point_.empty()) {
     // The cut-offs decide which level each score falls in, so the CPTs are counted again with them.
@@ -119,15 +126,15 @@ void GreenBoxExperiment::Prepare() {
     model.cpt = CountCpt(model, cpt_frames_->frames, cpt_frames_->poses, cpt_frames_->truths, options_.view.border, nullptr);
   }
   detector_ = std::make_unique<detector::fusion::FusionDetector>(std::move(model));
-  if (!policy_) policy_ = planner::MakeSearchPolicy(options_.policy);
-  scene_ = std::make_unique<GreenBoxScene>(GreenBoxScene::Load());
 }
 
 std::unique_ptr<GreenBoxEpisode> GreenBoxExperiment::BeginTrial(int index) {
   SEEKSIM_THROW_UNLESS(index >= 0 && index < trials(), name() << ": trial " << index << " is not one of its " << trials() << " trials");
   Prepare();
-  return std::make_unique<GreenBoxEpisode>(options_, *scene_, *detector_, *policy_, index, DerivedSeed(seed(), index));
+  return std::make_unique<GreenBoxEpisode>(options_, *scene_, detector_.get(), judge_.get(), *policy_, index, DerivedSeed(seed(), index));
 }
+
+void GreenBoxExperiment::set_judge(std::shared_ptr<RegionJudge> judge) { judge_ = std::move(judge); }
 
 void GreenBoxExperiment::set_policy(std::unique_ptr<planner::SearchPolicy> policy) {
   SEEKSIM_THROW_UNLESS(policy, name() << ": set_policy without a policy");
@@ -136,7 +143,7 @@ void GreenBoxExperiment::set_policy(std::unique_ptr<planner::SearchPolicy> polic
 
 TrialOutcome GreenBoxExperiment::DoRunTrial(int index, std::uint64_t seed) {
   Prepare();
-  GreenBoxEpisode episode(options_, *scene_, *detector_, *policy_, index, seed);
+  GreenBoxEpisode episode(options_, *scene_, detector_.get(), judge_.get(), *policy_, index, seed);
   episode.Drive(*policy_);
   return episode.Finish();
 }
@@ -169,7 +176,9 @@ Experiment::Report GreenBoxExperiment::Summarize(const std::vector<TrialOutcome>
   // The policy that ran: the scenario's, or the one set_policy gave (a Python callable's name).
   GreenBoxTrialOptions shown = options_;
   if (policy_) shown.policy = policy_->name();
-  return {summary.score, FormatSummary(summary, shown), SummaryJson(summary, shown)};
+  nlohmann::json json = SummaryJson(summary, shown);
+  json["detector"] = judge_ ? judge_->name() : "fusion";
+  return {summary.score, FormatSummary(summary, shown), json};
 }
 
 }  // namespace seeksim::scenarios

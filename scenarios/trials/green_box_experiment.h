@@ -23,6 +23,7 @@ namespace seeksim::scenarios {
 
 struct GreenBoxLabelledFrames;
 class GreenBoxEpisode;
+class RegionJudge;
 
 // The detector the trials of `options` use: options.model_dir, or the one this build trained for
 // their camera, from the model cache (trained now, with progress to `progress`, when absent).
@@ -61,6 +62,9 @@ class GreenBoxExperiment final : public Experiment {
   // Replaces the scenario's search policy (a user's: a Python callable, a test's script) for every trial.
   void set_policy(std::unique_ptr<planner::SearchPolicy> policy);
   const planner::SearchPolicy* policy() const { return policy_.get(); }
+  // A user's detector (a Python callable) to judge every look in place of the fusion detector, which
+  // is then not loaded (nor trained); null for the fusion detector again.
+  void set_judge(std::shared_ptr<RegionJudge> judge);
 
   // Trial `index` in full (the search's steps, the layout): the record of RunTrial(index).
   GreenBoxTrial RunGreenBoxTrial(int index);
@@ -77,8 +81,9 @@ class GreenBoxExperiment final : public Experiment {
   Report Summarize(const std::vector<TrialOutcome>& outcomes) const override;
 
  private:
-  // The detector, the policy and the scene, made on first use.
+  // The detector (unless a judge is set), the policy and the scene, made on first use.
   void Prepare();
+  void PrepareDetector();
 
   GreenBoxTrialOptions options_;
   std::vector<ParameterValue> detector_point_;                // applied to the model on Prepare
@@ -90,6 +95,7 @@ class GreenBoxExperiment final : public Experiment {
   detector::fusion::FusionModel LoadModel() const;
   std::unique_ptr<detector::fusion::FusionDetector> detector_;
   std::unique_ptr<planner::SearchPolicy> policy_;
+  std::shared_ptr<RegionJudge> judge_;
   std::unique_ptr<GreenBoxScene> scene_;
 };
 

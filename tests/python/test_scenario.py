@@ -3,6 +3,7 @@ search policy enters the closed loop."""
 
 import json
 
+import numpy as np
 import pytest
 
 import seeksim
@@ -93,3 +94,49 @@ def test_settings_are_checked_as_the_clis_flags_are(cli, model):
         seeksim.Scenario.load("no_such_scenario")
     with pytest.raises(ValueError, match="only green_box scenarios"):
         seeksim.Scenario.load("drawer_detection").begin_trial(0)
+
+
+def test_a_python_detector_judges_every_look_in_the_closed_loop(model):
+    scenario = seeksim.Scenario.load("st12_green_box", model=model, trials=2)
+    calls = []
+
+    def constant(frame, region):
+        calls.append((frame.has_labels, frame.X_BC.copy(), region.depth))
+        return {"given_present": 1.0, "given_absent": 1.0}
+
+    r = scenario.run(detector=constant)
+    assert r["detector"] == "constant" and r["trials"] == 2
+    assert calls and not any(labels for labels, _, _ in calls)
+    for _, X, _ in calls:
+        assert np.allclose(X[:3, :3].T @ X[:3, :3], np.eye(3), atol=1e-9)
+    # Evidence that says nothing leaves every region at its prior: nothing is declared.
+    for i in range(2):
+        assert scenario.trial(i, detector=constant)["status"] in ("absent", "budget_exhausted")
+    assert scenario.run()["detector"] == "fusion"
+
+
+def test_a_detector_that_raises_or_answers_badly_is_a_clear_error(model):
+    scenario = seeksim.Scenario.load("st12_green_box", model=model, trials=1)
+
+    def broken(frame, region):
+        raise KeyError("no green here")
+
+    with pytest.raises(RuntimeError, match=r"trial 0 \(seed \d+\): the detector raised KeyError") as e:
+        scenario.run(detector=broken)
+    assert isinstance(e.value.__cause__, KeyError)
+    for bad, message in [
+        (None, "must return a dict"),
+        ({"given_present": 1.0}, "has no 'given_absent'"),
+        ({"given_present": "high", "given_absent": 1.0}, "'given_present' must be a number"),
+        ({"given_present": -1.0, "given_absent": 1.0}, "likelihoods must be finite and >= 0"),
+        ({"given_present": float("nan"), "given_absent": 1.0}, "likelihoods must be finite"),
+        ({"given_present": 1.0, "given_absent": 1.0, "estimate": (1, 2)}, "has 3 numbers, not 2"),
+        ({"given_present": 1.0, "given_absent": 1.0, "estimate": "here"}, "the estimate must be"),
+        ({"given_present": 1.0, "given_absent": 1.0, "estimate": (np.nan, 0, 0)}, "location must be finite"),
+    ]:
+        with pytest.raises(ValueError, match=message):
+            scenario.run(detector=lambda frame, region, bad=bad: bad)
+    trial = scenario.begin_trial(0, detector=broken)
+    with pytest.raises(RuntimeError, match="green_box trial 0: the detector raised KeyError") as e:
+        trial.act(0)
+    assert isinstance(e.value.__cause__, KeyError)

@@ -23,11 +23,13 @@ class GreenBoxSearchEnv:
     region split into four, a region below min_prob rejected. The reward is -1 a snapshot (approach
     views and retries included) and, when the episode ends, +success_reward for a success or
     -failure_penalty otherwise. Ground truth reaches `info` only when the episode ends.
+    `detector`, a callable (frame, region) -> verdict, judges every look in place of the fusion
+    detector (as Scenario.run(detector=...) does).
     """
 
     metadata = {"render_modes": []}
 
-    def __init__(self, scenario="st12_green_box", success_reward=100.0, failure_penalty=100.0, **settings):
+    def __init__(self, scenario="st12_green_box", success_reward=100.0, failure_penalty=100.0, detector=None, **settings):
         self.scenario = Scenario.load(scenario, **settings)
         if self.scenario.kind != "green_box":
             raise ValueError(f"GreenBoxSearchEnv: scenario {scenario!r} is of kind {self.scenario.kind}, not green_box")
@@ -38,7 +40,8 @@ class GreenBoxSearchEnv:
         self._next_trial = 0
         self._trial = None
         self._done = False
-        first = self.scenario.begin_trial(0)
+        self._detector = detector
+        first = self.scenario.begin_trial(0, detector=detector)
         options = first.search["options"]
         first = None
         rows, cols, depth = options["initial_rows"], options["initial_cols"], options["max_depth"]
@@ -70,7 +73,7 @@ class GreenBoxSearchEnv:
             raise ValueError(f"GreenBoxSearchEnv.reset: trial {index} is not one of the scenario's {self.scenario.trials} trials")
         self._next_trial = index + 1
         self._trial = None
-        self._trial = self.scenario.begin_trial(index)
+        self._trial = self.scenario.begin_trial(index, detector=self._detector)
         self._snapshots = 0
         self._done = self._trial.done
         obs = self._observation()
