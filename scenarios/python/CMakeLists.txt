@@ -3,6 +3,7 @@
 pybind11_add_module(seeksim_python MODULE NO_EXTRAS
   module.cc
   errors.cc
+  to_python.cc
   frame_bindings.cc
   scene_bindings.cc
   search_bindings.cc

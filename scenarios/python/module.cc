@@ -7,12 +7,6 @@
 #include "scenarios/experiments/build_info.h"
 #include "scenarios/python/bindings.h"
 
-namespace seeksim::python {
-
-py::object ToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
-
-}  // namespace seeksim::python
-
 PYBIND11_MODULE(_seeksim, m) {
   namespace py = pybind11;
   using namespace seeksim::python;
