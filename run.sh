@@ -140,7 +140,19 @@ fuzz() {
     crashes=$(find "$dir" -maxdepth 1 -name 'crash-*' -o -maxdepth 1 -name 'leak-*' -o -maxdepth 1 -name 'timeout-*' | wc -l)
     printf '%-24s %12s %8s\n' "$t" "${runs:-?}" "$crashes"
   done
-  [ $failed -eq 0 ] || { echo "run.sh: a fuzz target found a crash; see out/fuzz/*/fuzz.log" >&2; return 1; }
+  [ $failed -eq 0 ] && return 0
+  # CI keeps only what is printed: each failing target's error, the top of its stack and the input.
+  for t in "${FUZZ_TARGETS[@]}"; do
+    local dir=out/fuzz/$t
+    [ "$(cat "$dir/status" 2>/dev/null)" = 0 ] && continue
+    echo "run.sh: $t failed; from $dir/fuzz.log:" >&2
+    grep -m1 -A24 -E '^==[0-9]+== ?ERROR|^SUMMARY|deadly signal' "$dir/fuzz.log" | cut -c1-220 >&2 || tail -20 "$dir/fuzz.log" >&2
+    for f in "$dir"/crash-* "$dir"/leak-* "$dir"/timeout-*; do
+      [ -f "$f" ] && { echo "input $f, as base64:" >&2; head -c 4096 "$f" | base64 -w 100 >&2; }
+    done
+  done
+  echo "run.sh: a fuzz target found a crash; see out/fuzz/*/fuzz.log" >&2
+  return 1
 }
 
 install_missing

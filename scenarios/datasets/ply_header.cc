@@ -22,7 +22,8 @@ int TypeBytes(const std::string& type) {
 }
 
 // The properties a model's elements may have: BOP's models' (and PCL's writer's). PCL's reader asserts
-// (aborts the process) on layouts outside them, such as a green and blue without a red.
+// (aborts the process) on layouts outside them, such as a green and blue without a red, or a colour
+// that is not a uchar: it packs red, green and blue (and alpha) into one field as they come.
 const std::set<std::string> kVertexProperties = {"x", "y", "z", "nx", "ny", "nz", "red", "green", "blue", "alpha", "curvature",
                                                  "texture_u", "texture_v"};
 const std::set<std::string> kFaceLists = {"vertex_indices", "vertex_index", "texcoord"};
@@ -43,6 +44,8 @@ PlyHeader CheckPlyFile(const std::string& bytes, const std::string& path) {
     std::int64_t count = 0;
     std::int64_t min_bytes = 0;  // binary: scalars and list counts; the smallest an instance can be
     std::set<std::string> names;
+    std::vector<std::string> colours;  // red, green, blue, alpha in the order given
+    std::string last;                  // the property given last
   };
   std::vector<Element> elements;
   bool ended = false, face_list = false;
@@ -97,6 +100,17 @@ PlyHeader CheckPlyFile(const std::string& bytes, const std::string& path) {
         SEEKSIM_THROW_UNLESS(e.name == "vertex" && kVertexProperties.count(name),
                              where << ": property '" << name.substr(0, 32) << "' of element '" << e.name
                                    << "' is not one a model has (a vertex's x, y, z, nx, ny, nz, red, green, blue, alpha, curvature, texture_u, texture_v)");
+        const bool position = name == "x" || name == "y" || name == "z";
+        SEEKSIM_THROW_UNLESS(!position || w[1] == "float" || w[1] == "float32",
+                             where << ": vertex property '" << name << "' must be a float, got '" << w[1].substr(0, 16) << "'");
+        const bool colour = name == "red" || name == "green" || name == "blue" || name == "alpha";
+        SEEKSIM_THROW_UNLESS(!colour || w[1] == "uchar" || w[1] == "uint8",
+                             where << ": colour property '" << name << "' must be a uchar, got '" << w[1].substr(0, 16) << "'");
+        const bool previous_colour = !e.colours.empty() && e.last == e.colours.back();
+        SEEKSIM_THROW_UNLESS(!colour || e.colours.empty() || previous_colour,
+                             where << ": colour property '" << name << "' must follow the other colours directly (red, green, blue, then alpha)");
+        if (colour) e.colours.push_back(name);
+        e.last = name;
         e.min_bytes += TypeBytes(w[1]);
         if (e.name == "vertex") h.vertex_bytes += TypeBytes(w[1]);
       }
@@ -112,8 +126,9 @@ PlyHeader CheckPlyFile(const std::string& bytes, const std::string& path) {
   for (const Element& e : elements) {
     if (e.name != "vertex") continue;
     SEEKSIM_THROW_UNLESS(e.names.count("x") && e.names.count("y") && e.names.count("z"), path << ": the PLY's vertices lack x, y or z");
-    const int colours = static_cast<int>(e.names.count("red") + e.names.count("green") + e.names.count("blue"));
-    SEEKSIM_THROW_UNLESS(colours == 0 || colours == 3, path << ": the PLY's vertices have some of red, green and blue; give all three or none");
+    const std::vector<std::string> rgb = {"red", "green", "blue"}, rgba = {"red", "green", "blue", "alpha"};
+    SEEKSIM_THROW_UNLESS(e.colours.empty() || e.colours == rgb || e.colours == rgba,
+                         path << ": the PLY's vertex colours must be red, green, blue (and alpha) in that order, or none");
   }
   SEEKSIM_THROW_UNLESS(h.faces == 0 || face_list, path << ": the PLY's faces have no vertex_indices list");
   const std::int64_t body = static_cast<std::int64_t>(bytes.size() - h.body_offset);

@@ -41,5 +41,26 @@ TEST(PlyHeaderTest, EachInconsistencyIsNamed) {
   EXPECT_THAT(Error("ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty quad x\nend_header\n"), HasSubstr("with a PLY type"));
 }
 
+// PCL's reader aborts on colours that are not uchar or not together (fuzzing found both), and reads
+// positions that are not floats as zeros.
+std::string Coloured(const std::string& colours) {
+  return "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n" + colours + "end_header\n0 0 0 1 2 3\n";
+}
+
+TEST(PlyHeaderTest, PositionsAndColoursHaveTheTypesAndOrderPclReads) {
+  EXPECT_NO_THROW(CheckPlyFile(Coloured("property uchar red\nproperty uchar green\nproperty uchar blue\n"), "m.ply"));
+  EXPECT_NO_THROW(CheckPlyFile(Coloured("property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n"), "m.ply"));
+  EXPECT_THAT(Error(Coloured("property short red\nproperty uchar green\nproperty uchar blue\n")),
+              HasSubstr("m.ply: PLY header line 7: colour property 'red' must be a uchar, got 'short'"));
+  EXPECT_THAT(Error(Coloured("property float red\nproperty uchar green\nproperty uchar blue\n")), HasSubstr("'red' must be a uchar"));
+  EXPECT_THAT(Error(Coloured("property uchar red\nproperty float nx\nproperty uchar green\nproperty uchar blue\n")),
+              HasSubstr("colour property 'green' must follow the other colours directly"));
+  EXPECT_THAT(Error(Coloured("property uchar blue\nproperty uchar green\nproperty uchar red\n")), HasSubstr("red, green, blue (and alpha) in that order"));
+  EXPECT_THAT(Error("ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty float y\nproperty float z\nend_header\n0 0 0\n"),
+              HasSubstr("PLY header line 4: vertex property 'x' must be a float, got 'double'"));
+  EXPECT_THAT(Error(Coloured("property uchar alpha\n")), HasSubstr("in that order, or none"));
+  EXPECT_THAT(Error(Coloured("property uchar green\nproperty uchar blue\n")), HasSubstr("in that order, or none"));
+}
+
 }  // namespace
 }  // namespace seeksim::scenarios
