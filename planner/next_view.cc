@@ -7,6 +7,8 @@
 namespace seeksim::planner {
 namespace graph = detector::graph;
 
+int MaxNextViewEyes(const NextViewOptions& o) { return 4 * (1 + static_cast<int>(o.turns_deg.size())); }
+
 std::optional<NextView> PlanNextView(const graph::TargetTemplates& target, const graph::SceneGraph& g,
                                      const Eigen::Vector3d& eye_B, const NextViewOptions& o) {
   NextView best;

@@ -40,6 +40,9 @@ struct NextView {
   std::vector<Eigen::Vector3d> eyes_B;               // in order of preference
 };
 
+// The most eyes a plan lists under `options`: head-on and each turn, level and raised, at two distances.
+int MaxNextViewEyes(const NextViewOptions& options);
+
 // `eye_B`: where the camera of the view that found nothing was.
 std::optional<NextView> PlanNextView(const detector::graph::TargetTemplates& target, const detector::graph::SceneGraph& graph,
                                      const Eigen::Vector3d& eye_B, const NextViewOptions& options = {});

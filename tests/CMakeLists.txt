@@ -68,7 +68,7 @@ add_dependencies(scenarios_datasets_test seeksim)
 seeksim_test(scenarios_trials_test seeksim_trials LIBS opencv_imgcodecs SOURCES
   scenarios/trials/segmentation_scoring_test.cc scenarios/trials/noise_fit_test.cc
   scenarios/trials/colour_fit_test.cc scenarios/trials/tuning_test.cc scenarios/trials/second_look_test.cc
-  scenarios/trials/experiment_test.cc)
+  scenarios/trials/experiment_test.cc scenarios/trials/detection_episode_test.cc)
 add_dependencies(scenarios_trials_test seeksim)
 # The training tests go first (COST): the green-box model cache's tests take minutes.
 seeksim_test(scenarios_training_test seeksim_training COST 500

@@ -7,6 +7,7 @@ pybind11_add_module(seeksim_python MODULE NO_EXTRAS
   frame_bindings.cc
   scene_bindings.cc
   search_bindings.cc
+  detection_trial_bindings.cc
   scenario_bindings.cc
   detector_bindings.cc)
 set_target_properties(seeksim_python PROPERTIES

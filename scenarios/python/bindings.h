@@ -17,6 +17,7 @@ void BindErrors(py::module_& m);    // seeksim::NotFound, Error, SimulationError
 void BindFrame(py::module_& m);     // Frame: images as NumPy arrays sharing the frame's memory
 void BindScene(py::module_& m);     // Scene: a shipped scene or MJCF file, rendered
 void BindSearch(py::module_& m);    // Region, the search episode, a green-box trial a look at a time
+void BindDetectionTrial(py::module_& m);  // a detection trial a view at a time
 void BindScenario(py::module_& m);  // Scenario: load, run, trial, a Python search policy
 void BindDetectors(py::module_& m); // GraphDetector, FusionDetector
 

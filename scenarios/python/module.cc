@@ -19,6 +19,7 @@ PYBIND11_MODULE(_seeksim, m) {
   BindFrame(m);
   BindScene(m);
   BindSearch(m);
+  BindDetectionTrial(m);
   BindScenario(m);
   BindDetectors(m);
 }

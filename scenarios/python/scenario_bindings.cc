@@ -1,6 +1,7 @@
 // Scenario: a shipped scenario or a YAML file of any kind (the CLI's registry), with settings over its
 // fields as `seeksim run`'s flags give them. run() gives the JSON `seeksim run --json` writes; trial(i)
-// one trial's record; begin_trial(i) a green-box trial a look at a time. A green-box scenario's search
+// one trial's record; begin_trial(i) a green-box trial a look at a time, or a detection trial a view at
+// a time. A green-box scenario's search
 // policy may be a Python callable: given the search (a dict: "open" regions, "last_look", "result",
 // "options"), it returns an open region's index, 'found' or 'absent'. An exception it raises ends the
 // run with a RuntimeError naming the trial, chained to it.
@@ -18,8 +19,10 @@
 #include "scenarios/cli/experiment_kinds.h"
 #include "scenarios/python/bindings.h"
 #include "scenarios/python/search.h"
-#include "scenarios/trials/green_box_experiment.h"
+#include "scenarios/python/detection_trial.h"
 #include "scenarios/python/frame.h"
+#include "scenarios/trials/detection_experiment.h"
+#include "scenarios/trials/green_box_experiment.h"
 #include "scenarios/trials/green_box_trial_json.h"
 #include "scenarios/trials/region_judge.h"
 #include "sim/check.h"
@@ -217,6 +220,11 @@ py::object OutcomeRecord(const scenarios::TrialOutcome& o, const scenarios::Expe
     j["seed"] = o.seed;
     return ToPython(j);
   }
+  if (const auto* t = std::any_cast<scenarios::DetectionTrial>(&o.record)) {
+    nlohmann::json j = scenarios::DetectionTrialJson(*t);
+    j["seed"] = o.seed;
+    return ToPython(j);
+  }
   nlohmann::json j = {{"index", o.index}, {"seed", o.seed}, {"present", o.present}, {"success", o.success},
                       {"false_positives", o.false_positives}, {"missed", o.missed}, {"snapshots", o.snapshots},
                       {"lost_views", o.lost_views}, {"description", o.description}, {"wall_s", o.wall_s}, {"kind", experiment.kind()}};
@@ -237,9 +245,12 @@ void BindScenario(py::module_& m) {
       .def_property_readonly("seed", [](const Scenario& s) { return s.experiment().seed(); })
       .def_property_readonly("trials", [](const Scenario& s) { return s.experiment().trials(); })
       .def_property_readonly("image_size", [](Scenario& s) {
+        if (const auto* d = dynamic_cast<const scenarios::DetectionExperiment*>(&s.experiment())) {
+          return std::make_pair(d->scenario().width, d->scenario().height);
+        }
         const auto& view = s.green_box("image_size").options().view;
         return std::make_pair(view.width, view.height);
-      }, "a green-box scenario's snapshots: (width, height)")
+      }, "a green-box scenario's snapshots or a detection scenario's views: (width, height)")
       .def(
           "run",
           [](Scenario& s, std::optional<int> trials, std::optional<std::uint64_t> seed, const py::object& policy,
@@ -278,19 +289,34 @@ void BindScenario(py::module_& m) {
           py::arg("index"), py::arg("policy") = py::none(), py::arg("detector") = py::none(), "trial `index` alone (from the run's seed and the index), its record")
       .def(
           "begin_trial",
-          [](Scenario& s, int index, const py::object& detector) {
+          [](Scenario& s, int index, const py::object& detector) -> py::object {
+            if (auto* d = dynamic_cast<scenarios::DetectionExperiment*>(&s.experiment())) {
+              SEEKSIM_THROW_UNLESS(detector.is_none(), "Scenario.begin_trial: a detection scenario's detector is the graph detector");
+              DetectionTrialHandle h;
+              h.kind = "DetectionTrial";
+              h.index = index;
+              h.episode = d->BeginTrial(index);
+              h.generation = s.generation();
+              h.born = s.Bump();
+              return py::cast(std::move(h));
+            }
+            SEEKSIM_THROW_UNLESS(dynamic_cast<scenarios::GreenBoxExperiment*>(&s.experiment()),
+                                 "Scenario.begin_trial: scenario '" << s.experiment().name() << "' is of kind " << s.experiment().kind()
+                                                                    << "; only green_box and detection scenarios play a trial a step at a time");
             scenarios::GreenBoxExperiment& g = s.green_box("begin_trial");
             GreenBoxTrialHandle h;
+            h.kind = "GreenBoxTrial";
             h.raised = std::make_shared<std::optional<py::error_already_set>>();
             s.UseDetector(detector, h.raised);
             h.index = index;
             h.episode = g.BeginTrial(index);
             h.generation = s.generation();
             h.born = s.Bump();
-            return h;
+            return py::cast(std::move(h));
           },
           py::arg("index"), py::arg("detector") = py::none(), py::keep_alive<0, 1>(),
-          "a green-box trial a look at a time (what GreenBoxSearchEnv steps); the scenario plays one trial at a time");
+          "a green-box trial a look at a time (what GreenBoxSearchEnv steps) or a detection trial a view at a time (what "
+          "ActiveViewEnv steps); the scenario plays one trial at a time");
 }
 
 }  // namespace seeksim::python

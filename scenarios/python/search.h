@@ -1,6 +1,6 @@
 #pragma once
 // What the search and scenario bindings share: a Python action as a search action, and the handle of a
-// green-box trial played a look at a time.
+// green-box trial played a look at a time (trial_handle.h).
 
 #include <pybind11/pybind11.h>
 
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "planner/search_episode.h"
+#include "scenarios/python/trial_handle.h"
 #include "scenarios/trials/green_box_episode.h"
 
 namespace seeksim::python {
@@ -28,15 +29,6 @@ planner::SearchAction ActionFromPython(const py::handle& action, std::size_t ope
 // there is none.
 [[noreturn]] void RaiseCallbackError(const std::shared_ptr<std::optional<py::error_already_set>>& raised, const std::string& message);
 
-// A trial's episode and the generation of its scenario's scene it was laid out in: the scenario plays
-// one trial at a time, so a handle whose scenario has laid out another since refuses every call.
-struct GreenBoxTrialHandle {
-  int index = 0;
-  std::shared_ptr<std::optional<py::error_already_set>> raised;  // what its Python detector raised
-  std::unique_ptr<scenarios::GreenBoxEpisode> episode;
-  std::shared_ptr<int> generation;
-  int born = 0;
-  void Check() const;  // throws RuntimeError when finished or outdated
-};
+using GreenBoxTrialHandle = TrialHandle<scenarios::GreenBoxEpisode>;
 
 }  // namespace seeksim::python

@@ -103,13 +103,6 @@ void RaiseCallbackError(const std::shared_ptr<std::optional<py::error_already_se
   throw;
 }
 
-void GreenBoxTrialHandle::Check() const {
-  if (!episode) throw std::runtime_error("GreenBoxTrial: this trial is finished");
-  if (*generation != born) {
-    throw std::runtime_error("GreenBoxTrial: its scenario has laid out another trial since (a scenario plays one trial at a time)");
-  }
-}
-
 void BindSearch(py::module_& m) {
   py::class_<planner::Region>(m, "Region", "A rectangle of the floor workspace (base frame, metres) and its queue priority")
       .def_property_readonly("centre", [](const planner::Region& r) { return Eigen::Vector2d(r.centre); })

@@ -3,6 +3,7 @@
 seeksim_library(seeksim_trials
   SOURCES
     arm_region_analyzer.cc
+    detection_episode.cc
     detection_experiment.cc
     detection_trials.cc
     green_box_episode.cc

@@ -3,10 +3,10 @@
 // detection). Trial i draws from DerivedSeed(seed, i) alone: whether the target
 // is there, its placement and the views near the arm's home view. Each view is
 // rendered, passed through the sensor model and the injected faults, and the
-// real graph detector runs on it; a lost frame is recorded and retried from
-// a new view. A view that finds nothing is followed by a second look (planner/
-// next_view.h: the most promising surface of its scene graph from elsewhere)
-// while views remain, up to `views` per trial. Success: the
+// real graph detector runs on it (detection_episode.h); a lost frame is
+// recorded and retried from a new view. A view that finds nothing is followed
+// by a second look (planner/next_view.h: the most promising surface of its
+// scene graph from elsewhere) while views remain, up to `views` per trial. Success: the
 // target found within 5 cm (scored against ground truth), or no detection when
 // it is absent.
 
@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "detector/graph/target_detector.h"
-#include "planner/next_view.h"
 #include "scenarios/experiments/detection_scenario.h"
 #include "scenarios/experiments/experiment.h"
 #include "scenarios/setup/target_dataset.h"
+#include "scenarios/trials/detection_episode.h"
 #include "scenarios/trials/detection_trials.h"
 #include "sim/sensor_noise.h"
 
@@ -51,6 +51,8 @@ class DetectionExperiment final : public Experiment {
   void set_after_place(std::function<void(TargetScene&)> after_place) { after_place_ = std::move(after_place); }
   // Trial `index` in full (every view's message): the record of RunTrial(index).
   DetectionTrial RunDetectionTrial(int index);
+  // Trial `index` a view at a time (what ActiveViewEnv steps); the experiment plays one trial at a time.
+  std::unique_ptr<DetectionEpisode> BeginTrial(int index);
   // Every trial in full (RunTrials: one progress line each), and their summary.
   DetectionSummary RunSummary(std::ostream& progress) { return Summary(RunTrials(progress)); }
   // The summary of a run's outcomes (each holding its DetectionTrial).
@@ -64,12 +66,6 @@ class DetectionExperiment final : public Experiment {
   // The template graph as YAML: the scenario's file or the shipped one, with the point's thresholds.
   std::string TemplateYaml() const;
   void Prepare();
-  enum class ViewOutcome { kUnreachable, kLost, kScored };
-  // One view of a trial from `eye` (nullptr: drawn near the arm's home view) towards `look`; lost: the
-  // reason appended to the trial's messages. A scored view that found nothing sets `next` (second look).
-  ViewOutcome TakeView(DetectionTrial& trial, const Eigen::Vector3d* eye, const Eigen::Vector3d& look, std::mt19937_64& rng,
-                       std::optional<planner::NextView>& next);
-
   DetectionScenario scenario_;
   sim::SensorNoiseOptions noise_;  // scenario_.noise
   std::vector<ParameterValue> template_point_;

@@ -80,16 +80,18 @@ std::string FormatDetectionSummary(const DetectionSummary& r, const DetectionSce
   return os.str();
 }
 
+nlohmann::json DetectionTrialJson(const DetectionTrial& t) {
+  nlohmann::json j = {{"index", t.index}, {"present", t.present}, {"views", t.views}, {"lost_views", t.lost_views},
+                      {"views_to_detect", t.views_to_detect}, {"detections", t.detections}, {"success", t.success},
+                      {"messages", t.messages}};
+  if (t.success && t.present && t.error_mm) j["error_mm"] = *t.error_mm;
+  if (!t.error.empty()) j["error"] = t.error;
+  return j;
+}
+
 nlohmann::json DetectionSummaryJson(const DetectionSummary& r, const DetectionScenario& s) {
   nlohmann::json runs = nlohmann::json::array();
-  for (const DetectionTrial& t : r.runs) {
-    nlohmann::json j = {{"index", t.index}, {"present", t.present}, {"views", t.views}, {"lost_views", t.lost_views},
-                        {"views_to_detect", t.views_to_detect}, {"detections", t.detections}, {"success", t.success},
-                        {"messages", t.messages}};
-    if (t.success && t.present && t.error_mm) j["error_mm"] = *t.error_mm;
-    if (!t.error.empty()) j["error"] = t.error;
-    runs.push_back(j);
-  }
+  for (const DetectionTrial& t : r.runs) runs.push_back(DetectionTrialJson(t));
   const ViewsToDetect v = CountViewsToDetect(r);
   return {{"schema_version", 1}, {"git_revision", kGitRevision}, {"scenario", s.name}, {"target", s.target},
           {"seed", s.seed}, {"trials", r.score.trials}, {"present_trials", r.score.present}, {"success_rate", r.score.success_rate},

@@ -42,6 +42,8 @@ TrialOutcome DetectionOutcome(const DetectionTrial& trial);
 
 DetectionSummary RunDetectionTrials(const DetectionScenario& scenario, std::ostream& progress);
 std::string FormatDetectionSummary(const DetectionSummary& summary, const DetectionScenario& scenario);
+// One trial's entry of the summary's "runs".
+nlohmann::json DetectionTrialJson(const DetectionTrial& trial);
 nlohmann::json DetectionSummaryJson(const DetectionSummary& summary, const DetectionScenario& scenario);
 
 }  // namespace seeksim::scenarios

@@ -20,7 +20,7 @@ def run_example(name, *args, model=None, cwd=None):
 
 
 def test_every_example_is_tested():
-    assert sorted(p.name for p in EXAMPLES.glob("*.py")) == ["best_first.py", "opencv_detector.py", "random_policy.py", "render_frame.py", "sweep_max_depth.py"]
+    assert sorted(p.name for p in EXAMPLES.glob("*.py")) == ["active_view.py", "best_first.py", "opencv_detector.py", "random_policy.py", "render_frame.py", "sweep_max_depth.py"]
 
 
 def test_render_frame(tmp_path):
@@ -28,7 +28,7 @@ def test_render_frame(tmp_path):
     assert "left_wrist_camera, 320 x 240" in out and "cloud" in out
 
 
-@pytest.mark.parametrize("name", ["best_first.py", "opencv_detector.py", "random_policy.py", "sweep_max_depth.py"])
+@pytest.mark.parametrize("name", ["active_view.py", "best_first.py", "opencv_detector.py", "random_policy.py", "sweep_max_depth.py"])
 def test_search_examples(name, model):
     out = run_example(name, 2, model=model)
     lines = [l for l in out.splitlines() if l.strip()]

@@ -92,8 +92,10 @@ def test_settings_are_checked_as_the_clis_flags_are(cli, model):
         seeksim.Scenario.load("st12_green_box", flavour=1)
     with pytest.raises(FileNotFoundError, match="neither a file nor a shipped scenario"):
         seeksim.Scenario.load("no_such_scenario")
-    with pytest.raises(ValueError, match="only green_box scenarios"):
-        seeksim.Scenario.load("drawer_detection").begin_trial(0)
+    with pytest.raises(ValueError, match="only green_box and detection scenarios play a trial a step at a time"):
+        seeksim.Scenario.load("pointing_heat_mug").begin_trial(0)
+    with pytest.raises(ValueError, match="only green_box scenarios search regions"):
+        seeksim.Scenario.load("drawer_detection").run(policy="random")
 
 
 def test_a_python_detector_judges_every_look_in_the_closed_loop(model):

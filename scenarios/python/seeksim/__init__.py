@@ -2,6 +2,7 @@
 Gymnasium-style environments over its closed loop (docs/python.md)."""
 
 from seeksim._seeksim import (  # noqa: F401
+    DetectionTrial,
     FusionDetector,
     Frame,
     GraphDetector,
@@ -12,10 +13,12 @@ from seeksim._seeksim import (  # noqa: F401
     cli,
     git_revision,
 )
-from seeksim.envs import GreenBoxSearchEnv  # noqa: F401
+from seeksim.envs import ActiveViewEnv, GreenBoxSearchEnv, SecondLook  # noqa: F401
 from seeksim.spaces import to_gymnasium  # noqa: F401
 
 __all__ = [
+    "ActiveViewEnv",
+    "DetectionTrial",
     "Frame",
     "FusionDetector",
     "GraphDetector",
@@ -24,6 +27,7 @@ __all__ = [
     "Region",
     "Scenario",
     "Scene",
+    "SecondLook",
     "cli",
     "git_revision",
     "to_gymnasium",

@@ -156,6 +156,201 @@ class GreenBoxSearchEnv:
         return record
 
 
+class ActiveViewEnv:
+    """Seed 000's detection from more than one view: the Baxter chooses its wrist camera's next view
+    until the graph detector finds the target.
+
+    Each episode is one trial of a detection scenario (drawer_detection, pointing_hand_detection):
+    trial i is laid out from the scenario's seed and i alone, as `seeksim run` lays it out. An action
+    is a view, six numbers: the eye and the point it looks at (base frame, m). The words 'home' (a
+    view drawn near the arm's home view, as every trial's first), 'stop' (declare what the last
+    scored view found) and an int k (the k-th eye of the planned next view, toward its look point)
+    are actions too. A view the arm cannot reach, or too close for the sensor, takes no view and
+    costs nothing. Every view taken is rendered, put through the sensor model and the scenario's
+    faults, and the graph detector runs on it; after a view that finds nothing, the view's partial
+    scene graph proposes the next view (planner/next_view.h), which the observation carries.
+
+    The episode terminates when a view finds a target or at 'stop', and is truncated when the
+    scenario's views are spent or after max_steps actions. The reward is -1 a view taken (lost ones
+    included) and, when the episode ends, +success_reward for a success (the target found within
+    5 cm, or nothing reported where it is absent) or -failure_penalty otherwise. Ground truth
+    reaches `info` only when the episode ends.
+    """
+
+    metadata = {"render_modes": []}
+    # Eyes and look points lie within this many metres of the Baxter's base.
+    REACH = 5.0
+
+    def __init__(self, scenario="drawer_detection", success_reward=100.0, failure_penalty=100.0, max_steps=None, **settings):
+        self.scenario = Scenario.load(scenario, **settings)
+        if self.scenario.kind != "detection":
+            raise ValueError(f"ActiveViewEnv: scenario {scenario!r} is of kind {self.scenario.kind}, not detection")
+        self.success_reward = float(success_reward)
+        self.failure_penalty = float(failure_penalty)
+        self._settings = dict(settings)
+        self._name = scenario
+        self._next_trial = 0
+        self._trial = None
+        self._done = False
+        probe = self.scenario.begin_trial(0)
+        self.max_plan_eyes = probe.max_plan_eyes
+        # As many actions as a trial may draw home views: enough for every view, unreachable ones included.
+        self.max_steps = int(max_steps) if max_steps is not None else probe.home_draws_left
+        probe = None
+        self.width, self.height = self.scenario.image_size
+        r = self.REACH
+        self.action_space = spaces.box(-r, r, (6,), "float64")
+        self.observation_space = spaces.dict_space({
+            "rgb": spaces.box(0, 255, (self.height, self.width, 3), "uint8"),
+            "depth": spaces.box(0.0, math.inf, (self.height, self.width), "float32"),
+            "eye": spaces.box(-r, r, (3,), "float64"),
+            "look": spaces.box(-r, r, (3,), "float64"),
+            "home_look": spaces.box(-r, r, (3,), "float64"),
+            "detections": spaces.box(0, 2 ** 31 - 1, (), "int64"),
+            "views_left": spaces.box(0, 2 ** 31 - 1, (), "int64"),
+            "plan_look": spaces.box(-r, r, (3,), "float64"),
+            "plan_eyes": spaces.box(-r, r, (self.max_plan_eyes, 3), "float64"),
+            "plan_mask": spaces.multi_binary(self.max_plan_eyes),
+            "plan_score": spaces.box(0.0, 1.0, (), "float64"),
+        })
+
+    # -- the Gymnasium API ---------------------------------------------------------------
+    def reset(self, seed=None, options=None):
+        """Starts the next trial (or options["trial"]); seed sets the scenario's seed and starts at trial 0."""
+        options = options or {}
+        if seed is not None:
+            self.scenario = Scenario.load(self._name, **{**self._settings, "seed": int(seed)})
+            self._next_trial = 0
+        index = int(options.get("trial", self._next_trial))
+        if not 0 <= index < self.scenario.trials:
+            raise ValueError(f"ActiveViewEnv.reset: trial {index} is not one of the scenario's {self.scenario.trials} trials")
+        self._next_trial = index + 1
+        self._trial = None
+        self._trial = self.scenario.begin_trial(index)
+        self._steps = 0
+        self._views = 0
+        self._done = self._trial.done
+        self._last = self._trial.last
+        obs = self._observation()
+        info = {"trial": index, "seed": self.scenario.seed}
+        if self._done:  # the trial's world could not be laid out
+            info.update(self._final())
+        return obs, info
+
+    def step(self, action):
+        if self._done:
+            raise RuntimeError("ActiveViewEnv.step: the episode has ended; call reset()")
+        if self._trial is None:
+            raise RuntimeError("ActiveViewEnv.step: call reset() first")
+        result = self._trial.act(self._action(action))
+        self._steps += 1
+        self._last = self._trial.last
+        reward = -float(self._last["views"] - self._views)
+        self._views = self._last["views"]
+        obs = self._observation()
+        info = {"result": result, "views": self._views, "detections": self._last["detections"],
+                "next_view": self._last["next_view"]}
+        terminated = truncated = False
+        if self._trial.done:
+            stopped = isinstance(action, str) and action == "stop"
+            terminated = self._last["views_left"] > 0 or bool(self._last["detections"]) or stopped
+            truncated = not terminated
+        elif self._steps >= self.max_steps:
+            self._trial.note(f"ActiveViewEnv: truncated after {self._steps} actions")
+            self._trial.act("stop")
+            truncated = True
+        if terminated or truncated:
+            self._done = True
+            final = self._final()
+            info.update(final)
+            reward += self.success_reward if final["success"] else -self.failure_penalty
+        return obs, reward, terminated, truncated, info
+
+    def close(self):
+        self._trial = None
+
+    # -- helpers ---------------------------------------------------------------------------
+    def next_view(self):
+        """Where the latest scored view's scene graph points (look, eyes, surface, score), or None."""
+        return self._last["next_view"] if self._trial is not None and not self._done else None
+
+    def frame(self):
+        """The latest view's frame (a seeksim.Frame without labels), or None."""
+        return self._trial.frame if self._trial is not None and not self._done else None
+
+    def _action(self, action):
+        if isinstance(action, str):
+            return action
+        if isinstance(action, (int, np.integer)) and not isinstance(action, bool):
+            plan = self._last["next_view"]
+            k = int(action)
+            if plan is None:
+                raise ValueError(f"ActiveViewEnv.step: action {k} names a planned eye, but no next view is planned")
+            if not 0 <= k < len(plan["eyes"]):
+                raise ValueError(f"ActiveViewEnv.step: the next view has {len(plan['eyes'])} eyes; {k} is not one")
+            return (plan["eyes"][k], plan["look"])
+        return np.asarray(action, dtype=np.float64).reshape(-1)
+
+    def _observation(self):
+        last = self._last
+        obs = {
+            "eye": np.asarray(last.get("eye", (0.0, 0.0, 0.0)), dtype=np.float64),
+            "look": np.asarray(last.get("look", (0.0, 0.0, 0.0)), dtype=np.float64),
+            "home_look": np.asarray(self._trial.home_look if self._trial is not None else (0.0, 0.0, 0.0), dtype=np.float64),
+            "detections": np.int64(len(last["detections"])),
+            "views_left": np.int64(last["views_left"]),
+        }
+        eyes = np.zeros((self.max_plan_eyes, 3))
+        mask = np.zeros(self.max_plan_eyes, dtype=np.int8)
+        plan = last["next_view"]
+        if plan is not None:
+            for i, e in enumerate(plan["eyes"]):
+                eyes[i] = e
+                mask[i] = 1
+        obs["plan_look"] = np.asarray(plan["look"] if plan is not None else (0.0, 0.0, 0.0), dtype=np.float64)
+        obs["plan_eyes"] = eyes
+        obs["plan_mask"] = mask
+        obs["plan_score"] = np.float64(plan["score"] if plan is not None else 0.0)
+        # The view just taken (read-only arrays over its frame's memory); zeros and NaN depth before the
+        # first view and where the frame was dropped.
+        frame = self._trial.frame if self._trial is not None else None
+        obs["rgb"] = frame.rgb if frame is not None else np.zeros((self.height, self.width, 3), dtype=np.uint8)
+        obs["depth"] = frame.depth if frame is not None else np.full((self.height, self.width), np.nan, dtype=np.float32)
+        return obs
+
+    def _final(self):
+        record = self._trial.finish()
+        record["success"] = bool(record["success"])
+        self._trial = None
+        return record
+
+
+class SecondLook:
+    """Seed 000's own policy over ActiveViewEnv, as `seeksim run` plays a detection scenario with
+    second_look on: home views until one is scored (a lost or unreachable one is drawn again), then
+    the planned next view from its first reachable eye (after a lost one, the same plan again from
+    its first eye), and a stop when nothing is planned or no planned eye is reachable. Call it with
+    each observation and info (reset's first); it returns the next action."""
+
+    def __init__(self):
+        self._scored = False
+        self._eye = 0
+
+    def __call__(self, obs, info):
+        result = info.get("result")
+        if result is None:  # reset's info: a new episode
+            self._scored = False
+        if result == "scored":
+            self._scored = True
+        if not self._scored:
+            return "home"
+        eyes = int(obs["plan_mask"].sum())
+        self._eye = self._eye + 1 if result == "unreachable" else 0
+        if eyes == 0 or self._eye >= eyes:
+            return "stop"
+        return self._eye
+
+
 def likeliest(obs):
     """Best-first's choice in an observation: the open region of highest priority, the first opened
     (lowest id) among equals."""
@@ -167,4 +362,4 @@ def likeliest(obs):
     return best[2]
 
 
-__all__ = ["GreenBoxSearchEnv", "likeliest", "REGION_COLUMNS"]
+__all__ = ["ActiveViewEnv", "GreenBoxSearchEnv", "SecondLook", "likeliest", "REGION_COLUMNS"]
