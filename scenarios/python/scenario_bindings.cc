@@ -244,6 +244,9 @@ void BindScenario(py::module_& m) {
       .def_property_readonly("kind", [](const Scenario& s) { return s.experiment().kind(); })
       .def_property_readonly("seed", [](const Scenario& s) { return s.experiment().seed(); })
       .def_property_readonly("trials", [](const Scenario& s) { return s.experiment().trials(); })
+      .def_property_readonly("search_options", [](Scenario& s) {
+        return ToPython(SearchOptionsJson(s.green_box("search_options").options().search));
+      }, "a green-box scenario's search options, as a trial's search has them under \"options\"")
       .def_property_readonly("image_size", [](Scenario& s) {
         if (const auto* d = dynamic_cast<const scenarios::DetectionExperiment*>(&s.experiment())) {
           return std::make_pair(d->scenario().width, d->scenario().height);

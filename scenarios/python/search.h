@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +21,9 @@ namespace py = pybind11;
 // The search now, as a dict that owns its contents: "open" (a list of Region), "last_look", "result",
 // "options" and "done" (what a Python search policy is given, and GreenBoxTrial.search).
 py::dict SearchView(const planner::SearchEpisode& episode);
+
+// The search's options as "options" has them: MAXDEPTH, thresholds, the initial split, the workspace.
+nlohmann::json SearchOptionsJson(const planner::SearchOptions& options);
 
 // An open region's index (an int below `open`), 'found' or 'absent'; throws seeksim::Error otherwise.
 planner::SearchAction ActionFromPython(const py::handle& action, std::size_t open);

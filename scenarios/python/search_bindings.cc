@@ -58,21 +58,21 @@ nlohmann::json ResultJson(const planner::SearchEpisode& e) {
   return j;
 }
 
-nlohmann::json OptionsJson(const planner::SearchOptions& o) {
+}  // namespace
+
+nlohmann::json SearchOptionsJson(const planner::SearchOptions& o) {
   return {{"max_depth", o.max_depth},     {"min_prob", o.min_prob},         {"max_prob", o.max_prob},
           {"prior", o.prior},             {"initial_rows", o.initial_rows}, {"initial_cols", o.initial_cols},
           {"margin", o.margin},           {"max_snapshots", o.max_snapshots}, {"best_found_min_prob", o.best_found_min_prob},
           {"workspace", {{"x", o.workspace.centre.x()}, {"y", o.workspace.centre.y()}, {"side", o.workspace.side}}}};
 }
 
-}  // namespace
-
 py::dict SearchView(const planner::SearchEpisode& e) {
   py::dict view;
   view["open"] = py::cast(e.open());
   view["last_look"] = ToPython(LookJson(e));
   view["result"] = ToPython(ResultJson(e));
-  view["options"] = ToPython(OptionsJson(e.options()));
+  view["options"] = ToPython(SearchOptionsJson(e.options()));
   view["done"] = e.done();
   return view;
 }

@@ -83,6 +83,14 @@ def test_a_policy_that_declares_ends_the_search(model):
     assert once["snapshots"] >= 1 and len(once["steps"]) == 1
 
 
+def test_search_options_are_the_trials(model):
+    s = seeksim.Scenario.load("st12_green_box", model=model, max_depth=4, trials=1)
+    assert s.search_options["max_depth"] == 4
+    assert s.search_options == s.begin_trial(0).search["options"]
+    with pytest.raises(ValueError, match="only green_box scenarios"):
+        seeksim.Scenario.load("drawer_detection").search_options
+
+
 def test_settings_are_checked_as_the_clis_flags_are(cli, model):
     with pytest.raises(ValueError) as e:
         seeksim.Scenario.load("st12_green_box", max_depth=99)

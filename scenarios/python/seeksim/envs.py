@@ -41,9 +41,7 @@ class GreenBoxSearchEnv:
         self._trial = None
         self._done = False
         self._detector = detector
-        first = self.scenario.begin_trial(0, detector=detector)
-        options = first.search["options"]
-        first = None
+        options = self.scenario.search_options
         rows, cols, depth = options["initial_rows"], options["initial_cols"], options["max_depth"]
         # At most every region of the quadtree down to MAXDEPTH is open at once.
         self.max_regions = rows * cols * (4 ** depth - 1) // 3
