@@ -12,7 +12,69 @@ from seeksim._seeksim import Scenario
 REGION_COLUMNS = ("x", "y", "half_x", "half_y", "depth", "probability")
 
 
-class GreenBoxSearchEnv:
+class _TrialEnv:
+    """What both environments share: a scenario of one kind, a trial an episode (laid out from the
+    scenario's seed and its index alone), reset's rules, and the reward at the end."""
+
+    metadata = {"render_modes": []}
+    KIND = None
+
+    def __init__(self, scenario, success_reward, failure_penalty, settings):
+        self.scenario = Scenario.load(scenario, **settings)
+        if self.scenario.kind != self.KIND:
+            raise ValueError(f"{type(self).__name__}: scenario {scenario!r} is of kind {self.scenario.kind}, not {self.KIND}")
+        self.success_reward = float(success_reward)
+        self.failure_penalty = float(failure_penalty)
+        self._settings = dict(settings)
+        self._name = scenario
+        self._next_trial = 0
+        self._trial = None
+        self._done = False
+        self.width, self.height = self.scenario.image_size
+
+    def reset(self, seed=None, options=None):
+        """Starts the next trial (or options["trial"]); seed sets the scenario's seed and starts at trial 0."""
+        options = options or {}
+        if seed is not None:
+            self.scenario = Scenario.load(self._name, **{**self._settings, "seed": int(seed)})
+            self._next_trial = 0
+        index = int(options.get("trial", self._next_trial))
+        if not 0 <= index < self.scenario.trials:
+            raise ValueError(f"{type(self).__name__}.reset: trial {index} is not one of the scenario's {self.scenario.trials} trials")
+        self._next_trial = index + 1
+        self._trial = None
+        self._begin(index)
+        self._done = self._trial.done
+        obs = self._observation()
+        info = {"trial": index, "seed": self.scenario.seed}
+        if self._done:  # the trial's world could not be laid out
+            info.update(self._final())
+        return obs, info
+
+    def close(self):
+        self._trial = None
+
+    def _check_step(self):
+        if self._done:
+            raise RuntimeError(f"{type(self).__name__}.step: the episode has ended; call reset()")
+        if self._trial is None:
+            raise RuntimeError(f"{type(self).__name__}.step: call reset() first")
+
+    def _end(self, info, reward):
+        """The episode's end: the trial's record into info, and the reward with the outcome's."""
+        self._done = True
+        final = self._final()
+        info.update(final)
+        return reward + (self.success_reward if final["success"] else -self.failure_penalty)
+
+    def _final(self):
+        record = self._trial.finish()
+        record["success"] = bool(record["success"])
+        self._trial = None
+        return record
+
+
+class GreenBoxSearchEnv(_TrialEnv):
     """Seed 001's search for the green box, a look per step.
 
     Each episode is one trial of a green_box scenario: trial i is laid out from the scenario's seed
@@ -27,26 +89,16 @@ class GreenBoxSearchEnv:
     detector (as Scenario.run(detector=...) does).
     """
 
-    metadata = {"render_modes": []}
+    KIND = "green_box"
 
     def __init__(self, scenario="st12_green_box", success_reward=100.0, failure_penalty=100.0, detector=None, **settings):
-        self.scenario = Scenario.load(scenario, **settings)
-        if self.scenario.kind != "green_box":
-            raise ValueError(f"GreenBoxSearchEnv: scenario {scenario!r} is of kind {self.scenario.kind}, not green_box")
-        self.success_reward = float(success_reward)
-        self.failure_penalty = float(failure_penalty)
-        self._settings = dict(settings)
-        self._name = scenario
-        self._next_trial = 0
-        self._trial = None
-        self._done = False
+        super().__init__(scenario, success_reward, failure_penalty, settings)
         self._detector = detector
         options = self.scenario.search_options
         rows, cols, depth = options["initial_rows"], options["initial_cols"], options["max_depth"]
         # At most every region of the quadtree down to MAXDEPTH is open at once.
         self.max_regions = rows * cols * (4 ** depth - 1) // 3
         side = options["workspace"]["side"]
-        self.width, self.height = self.scenario.image_size
         self.action_space = spaces.discrete(self.max_regions + 2)
         self.FOUND = self.max_regions
         self.ABSENT = self.max_regions + 1
@@ -59,32 +111,13 @@ class GreenBoxSearchEnv:
             "depth": spaces.box(0.0, math.inf, (self.height, self.width), "float32"),
         })
 
-    # -- the Gymnasium API ---------------------------------------------------------------
-    def reset(self, seed=None, options=None):
-        """Starts the next trial (or options["trial"]); seed sets the scenario's seed and starts at trial 0."""
-        options = options or {}
-        if seed is not None:
-            self.scenario = Scenario.load(self._name, **{**self._settings, "seed": int(seed)})
-            self._next_trial = 0
-        index = int(options.get("trial", self._next_trial))
-        if not 0 <= index < self.scenario.trials:
-            raise ValueError(f"GreenBoxSearchEnv.reset: trial {index} is not one of the scenario's {self.scenario.trials} trials")
-        self._next_trial = index + 1
-        self._trial = None
+    # -- the Gymnasium API (reset: _TrialEnv's) ----------------------------------------------
+    def _begin(self, index):
         self._trial = self.scenario.begin_trial(index, detector=self._detector)
         self._snapshots = 0
-        self._done = self._trial.done
-        obs = self._observation()
-        info = {"trial": index, "seed": self.scenario.seed}
-        if self._done:  # the trial's world could not be laid out
-            info.update(self._final())
-        return obs, info
 
     def step(self, action):
-        if self._done:
-            raise RuntimeError("GreenBoxSearchEnv.step: the episode has ended; call reset()")
-        if self._trial is None:
-            raise RuntimeError("GreenBoxSearchEnv.step: call reset() first")
+        self._check_step()
         self._trial.act(self._action(action))
         search = self._trial.search
         snapshots = search["result"]["snapshots"]
@@ -94,14 +127,8 @@ class GreenBoxSearchEnv:
         info = {"look": search["last_look"], "snapshots": snapshots}
         terminated = self._trial.done
         if terminated:
-            self._done = True
-            final = self._final()
-            info.update(final)
-            reward += self.success_reward if final["success"] else -self.failure_penalty
+            reward = self._end(info, reward)
         return obs, reward, terminated, False, info
-
-    def close(self):
-        self._trial = None
 
     # -- helpers ---------------------------------------------------------------------------
     def open_regions(self):
@@ -147,14 +174,7 @@ class GreenBoxSearchEnv:
             obs["depth"] = np.full((self.height, self.width), np.nan, dtype=np.float32)
         return obs
 
-    def _final(self):
-        record = self._trial.finish()
-        record["success"] = bool(record["success"])
-        self._trial = None
-        return record
-
-
-class ActiveViewEnv:
+class ActiveViewEnv(_TrialEnv):
     """Seed 000's detection from more than one view: the Baxter chooses its wrist camera's next view
     until the graph detector finds the target.
 
@@ -175,27 +195,17 @@ class ActiveViewEnv:
     reaches `info` only when the episode ends.
     """
 
-    metadata = {"render_modes": []}
+    KIND = "detection"
     # Eyes and look points lie within this many metres of the Baxter's base.
     REACH = 5.0
 
     def __init__(self, scenario="drawer_detection", success_reward=100.0, failure_penalty=100.0, max_steps=None, **settings):
-        self.scenario = Scenario.load(scenario, **settings)
-        if self.scenario.kind != "detection":
-            raise ValueError(f"ActiveViewEnv: scenario {scenario!r} is of kind {self.scenario.kind}, not detection")
-        self.success_reward = float(success_reward)
-        self.failure_penalty = float(failure_penalty)
-        self._settings = dict(settings)
-        self._name = scenario
-        self._next_trial = 0
-        self._trial = None
-        self._done = False
+        super().__init__(scenario, success_reward, failure_penalty, settings)
         probe = self.scenario.begin_trial(0)
         self.max_plan_eyes = probe.max_plan_eyes
         # As many actions as a trial may draw home views: enough for every view, unreachable ones included.
         self.max_steps = int(max_steps) if max_steps is not None else probe.home_draws_left
         probe = None
-        self.width, self.height = self.scenario.image_size
         r = self.REACH
         self.action_space = spaces.box(-r, r, (6,), "float64")
         self.observation_space = spaces.dict_space({
@@ -212,34 +222,15 @@ class ActiveViewEnv:
             "plan_score": spaces.box(0.0, 1.0, (), "float64"),
         })
 
-    # -- the Gymnasium API ---------------------------------------------------------------
-    def reset(self, seed=None, options=None):
-        """Starts the next trial (or options["trial"]); seed sets the scenario's seed and starts at trial 0."""
-        options = options or {}
-        if seed is not None:
-            self.scenario = Scenario.load(self._name, **{**self._settings, "seed": int(seed)})
-            self._next_trial = 0
-        index = int(options.get("trial", self._next_trial))
-        if not 0 <= index < self.scenario.trials:
-            raise ValueError(f"ActiveViewEnv.reset: trial {index} is not one of the scenario's {self.scenario.trials} trials")
-        self._next_trial = index + 1
-        self._trial = None
+    # -- the Gymnasium API (reset: _TrialEnv's) ----------------------------------------------
+    def _begin(self, index):
         self._trial = self.scenario.begin_trial(index)
         self._steps = 0
         self._views = 0
-        self._done = self._trial.done
         self._last = self._trial.last
-        obs = self._observation()
-        info = {"trial": index, "seed": self.scenario.seed}
-        if self._done:  # the trial's world could not be laid out
-            info.update(self._final())
-        return obs, info
 
     def step(self, action):
-        if self._done:
-            raise RuntimeError("ActiveViewEnv.step: the episode has ended; call reset()")
-        if self._trial is None:
-            raise RuntimeError("ActiveViewEnv.step: call reset() first")
+        self._check_step()
         result = self._trial.act(self._action(action))
         self._steps += 1
         self._last = self._trial.last
@@ -258,14 +249,8 @@ class ActiveViewEnv:
             self._trial.act("stop")
             truncated = True
         if terminated or truncated:
-            self._done = True
-            final = self._final()
-            info.update(final)
-            reward += self.success_reward if final["success"] else -self.failure_penalty
+            reward = self._end(info, reward)
         return obs, reward, terminated, truncated, info
-
-    def close(self):
-        self._trial = None
 
     # -- helpers ---------------------------------------------------------------------------
     def next_view(self):
@@ -315,13 +300,6 @@ class ActiveViewEnv:
         obs["rgb"] = frame.rgb if frame is not None else np.zeros((self.height, self.width, 3), dtype=np.uint8)
         obs["depth"] = frame.depth if frame is not None else np.full((self.height, self.width), np.nan, dtype=np.float32)
         return obs
-
-    def _final(self):
-        record = self._trial.finish()
-        record["success"] = bool(record["success"])
-        self._trial = None
-        return record
-
 
 class SecondLook:
     """Seed 000's own policy over ActiveViewEnv, as `seeksim run` plays a detection scenario with
