@@ -14,6 +14,10 @@ seeksim_library(seeksim_detector
     fusion/texture_sensor.cc
     fusion/fusion_model.cc
     fusion/fusion_detector.cc
+    fusion/paper_colour.cc
+    fusion/paper_candidates.cc
+    fusion/paper_shape.cc
+    fusion/paper_texture.cc
     graph/plane_segmentation.cc
     graph/scene_graph.cc
     graph/constraint_factory.cc

@@ -41,7 +41,7 @@ seeksim_test(sim_test seeksim_sim
   sim/fault_injection_test.cc)
 seeksim_test(detector_fusion_test seeksim_detector LIBS opencv_imgcodecs SOURCES
   detector/fusion/bayes_net_test.cc detector/fusion/sensor_order_test.cc detector/fusion/box_pose_fit_test.cc
-  detector/fusion/sensors_test.cc detector/fusion/fusion_detector_test.cc)
+  detector/fusion/sensors_test.cc detector/fusion/fusion_detector_test.cc detector/fusion/paper_sensors_test.cc)
 seeksim_test(detector_graph_test seeksim_detector
   detector/graph/constraints_test.cc detector/graph/matcher_test.cc detector/graph/scene_graph_test.cc
   detector/graph/check_order_test.cc detector/graph/plane_segmentation_test.cc
