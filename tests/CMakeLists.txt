@@ -72,7 +72,8 @@ seeksim_test(scenarios_trials_test seeksim_trials LIBS opencv_imgcodecs SOURCES
 add_dependencies(scenarios_trials_test seeksim)
 # The training tests go first (COST): the green-box model cache's tests take minutes.
 seeksim_test(scenarios_training_test seeksim_training COST 500
-  scenarios/training/dataset_training_test.cc scenarios/training/green_box_training_test.cc)
+  scenarios/training/dataset_training_test.cc scenarios/training/green_box_training_test.cc
+  scenarios/training/training_tables_test.cc)
 seeksim_test(scenarios_report_test seeksim_report scenarios/report/report_test.cc)
 seeksim_test(scenarios_cli_test seeksim_cli LIBS opencv_imgcodecs SOURCES
   scenarios/cli/cli_test.cc scenarios/cli/run_verb_test.cc scenarios/cli/verb_test.cc

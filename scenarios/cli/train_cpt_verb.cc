@@ -52,6 +52,7 @@ int Train(const TrainArgs& a) {
   }
   std::cout << "), seed " << provenance["seed"] << "\n\n";
   nlohmann::json json = r.model.cpt.ToJson();
+  json.update(CptBesidePaperJson(r.model.cpt));
   json.update(provenance);
   json["images"] = r.images;
   json["samples"] = r.samples.size();

@@ -50,45 +50,88 @@ std::string FormatScoreQuantiles(const std::vector<ScoreSample>& samples) {
   return os.str();
 }
 
+namespace {
+
+// Seed 001's Tables 1-3, rows T then F (3000 training images a row).
+constexpr double kPaperCounts[3][2][4] = {{{12, 21, 74, 2893}, {2886, 78, 23, 13}},
+                                          {{11, 18, 54, 2917}, {2904, 71, 19, 6}},
+                                          {{7, 13, 42, 2938}, {2929, 55, 12, 4}}};
+
+std::array<double, 4> Normalized(const std::array<double, 4>& row) {
+  double total = 0;
+  for (double x : row) total += x;
+  std::array<double, 4> out{};
+  for (int l = 0; l < 4; ++l) out[l] = total > 0 ? row[l] / total : 0.0;
+  return out;
+}
+
+nlohmann::json RowsJson(const CptBesidePaper::Rows& rows) { return {{"T", rows[0]}, {"F", rows[1]}}; }
+
+}  // namespace
+
+std::array<CptBesidePaper, 3> CompareWithPaper(const fusion::BayesNet& cpt) {
+  static_assert(fusion::kNumLevels == 4 && fusion::kNumSensors == 3);
+  std::array<CptBesidePaper, 3> out;
+  for (int s = 0; s < 3; ++s) {
+    for (int row = 0; row < 2; ++row) {
+      const int o = row == 0 ? 1 : 0;  // counts()[s][o]: o = 1 the box there
+      std::array<double, 4> paper{};
+      for (int l = 0; l < 4; ++l) out[s].counts[row][l] = cpt.counts()[s][o][l], paper[l] = kPaperCounts[s][row][l];
+      out[s].normalized[row] = Normalized(out[s].counts[row]);
+      out[s].paper[row] = Normalized(paper);
+      for (int l = 0; l < 4; ++l) out[s].difference[row][l] = out[s].normalized[row][l] - out[s].paper[row][l];
+    }
+  }
+  return out;
+}
+
+nlohmann::json CptBesidePaperJson(const fusion::BayesNet& cpt) {
+  const std::array<CptBesidePaper, 3> tables = CompareWithPaper(cpt);
+  nlohmann::json j;
+  const char* keys[] = {"cpt_colour", "cpt_shape", "cpt_texture"};
+  for (int s = 0; s < 3; ++s) {
+    nlohmann::json t = RowsJson(tables[s].normalized);
+    t["paper"] = RowsJson(tables[s].paper);
+    t["difference"] = RowsJson(tables[s].difference);
+    t["counts"] = RowsJson(tables[s].counts);
+    t["levels"] = fusion::kLevelNames;
+    j[keys[s]] = t;
+  }
+  return j;
+}
+
 std::string FormatCptTables(const fusion::BayesNet& cpt) {
   std::ostringstream os;
   const char* titles[] = {"Table 1: CPT counts for Color matching", "Table 2: CPT counts for Shape matching",
                           "Table 3: CPT counts for Texture matching"};
   const char prefix[] = {'C', 'S', 'T'};
-  // Seed 001's Tables 1-3, rows T then F (3000 training images a row).
-  const double paper[3][2][4] = {{{12, 21, 74, 2893}, {2886, 78, 23, 13}},
-                                 {{11, 18, 54, 2917}, {2904, 71, 19, 6}},
-                                 {{7, 13, 42, 2938}, {2929, 55, 12, 4}}};
+  const std::array<CptBesidePaper, 3> tables = CompareWithPaper(cpt);
   char line[256];
+  auto cells = [&](const std::array<double, 4>& row, const char* format) {
+    for (double x : row) {
+      std::snprintf(line, sizeof line, format, x);
+      os << line;
+    }
+  };
   for (int s = 0; s < fusion::kNumSensors; ++s) {
-    os << titles[s] << " (counts; the row normalized; the paper's row normalized)\n";
+    os << titles[s] << " (counts; the row normalized; the paper's row normalized; normalized - paper)\n";
     std::snprintf(line, sizeof line, "%-7s", "Object");
     os << line;
     for (int l = 0; l < fusion::kNumLevels; ++l) {
       std::snprintf(line, sizeof line, " %c_%-9s", prefix[s], fusion::kLevelNames[l]);
       os << line;
     }
-    os << " | normalized              | paper\n";
-    for (int o = 1; o >= 0; --o) {
-      const auto& row = cpt.counts()[s][o];
-      double total = 0, paper_total = 0;
-      for (int l = 0; l < fusion::kNumLevels; ++l) total += row[l], paper_total += paper[s][1 - o][l];
-      std::snprintf(line, sizeof line, "%-7s", o ? "T" : "F");
+    os << " | normalized              | paper                   | difference\n";
+    for (int row = 0; row < 2; ++row) {
+      std::snprintf(line, sizeof line, "%-7s", row == 0 ? "T" : "F");
       os << line;
-      for (int l = 0; l < fusion::kNumLevels; ++l) {
-        std::snprintf(line, sizeof line, " %11.0f", row[l]);
-        os << line;
-      }
+      cells(tables[s].counts[row], " %11.0f");
       os << " |";
-      for (int l = 0; l < fusion::kNumLevels; ++l) {
-        std::snprintf(line, sizeof line, " %5.3f", total > 0 ? row[l] / total : 0.0);
-        os << line;
-      }
+      cells(tables[s].normalized[row], " %5.3f");
       os << " |";
-      for (int l = 0; l < fusion::kNumLevels; ++l) {
-        std::snprintf(line, sizeof line, " %5.3f", paper[s][1 - o][l] / paper_total);
-        os << line;
-      }
+      cells(tables[s].paper[row], " %5.3f");
+      os << " |";
+      cells(tables[s].difference[row], " %+6.3f");
       os << "\n";
     }
     os << "\n";
