@@ -8,6 +8,7 @@ seeksim_library(seeksim_detector
     fusion/bayes_net.cc
     fusion/sensor_order.cc
     fusion/colour_sensor.cc
+    fusion/gaussian_mixture.cc
     fusion/background_model.cc
     fusion/box_pose_fit.cc
     fusion/shape_sensor.cc
@@ -15,6 +16,7 @@ seeksim_library(seeksim_detector
     fusion/fusion_model.cc
     fusion/fusion_detector.cc
     fusion/paper_colour.cc
+    fusion/paper_background.cc
     fusion/paper_candidates.cc
     fusion/paper_shape.cc
     fusion/paper_texture.cc

@@ -1,9 +1,10 @@
 #include "detector/fusion/background_model.h"
 
+#include "detector/fusion/gaussian_mixture.h"
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ml.hpp>
 #include <random>
 
 #include "sim/check.h"
@@ -40,26 +41,16 @@ BackgroundModel BackgroundModel::Train(const std::vector<cv::Mat>& rgb, const Ba
       samples.push_back(cv::Mat(1, 3, CV_64F, const_cast<double*>(s)).clone());
     }
   }
-  cv::Ptr<cv::ml::EM> em = cv::ml::EM::create();
-  em->setClustersNumber(o.components);
-  em->setCovarianceMatrixType(cv::ml::EM::COV_MAT_GENERIC);
-  em->setTermCriteria(cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-4));
-  cv::theRNG().state = o.seed;  // EM's k-means initialisation draws from OpenCV's generator
-  SEEKSIM_THROW_UNLESS(em->trainEM(samples), "BackgroundModel::Train: EM did not converge");
+  // Rendered backgrounds have few distinct colours, so EM components collapse;
+  // a variance floor of (variance_floor)^2 stands for sensor colour noise.
+  const GaussianMixture g = GaussianMixture::Fit(samples, o.components, o.seed, o.variance_floor);
   BackgroundModel model;
   model.open_px_ = o.open_px;
   model.close_px_ = o.close_px;
-  const cv::Mat weights = em->getWeights(), means = em->getMeans();
-  std::vector<cv::Mat> covs;
-  em->getCovs(covs);
   for (int k = 0; k < o.components; ++k) {
-    cv::Matx33d cov;
-    covs[k].convertTo(cv::Mat(cov), CV_64F);
-    // Rendered backgrounds have few distinct colours, so EM components collapse;
-    // a variance floor of (variance_floor)^2 stands for sensor colour noise.
-    cov += cv::Matx33d::eye() * (o.variance_floor * o.variance_floor);
-    model.weights_.push_back(weights.at<double>(k));
-    model.means_.emplace_back(means.at<double>(k, 0), means.at<double>(k, 1), means.at<double>(k, 2));
+    const cv::Matx33d& cov = g.covariances[k];
+    model.weights_.push_back(g.weights[k]);
+    model.means_.push_back(g.means[k]);
     model.inverse_covariances_.push_back(cov.inv());
     model.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * cv::determinant(cov)));
   }

@@ -1,7 +1,8 @@
 // The paper profile's sensors (issue 38) on hand-made images with known answers: a printed box, a box
 // printed otherwise, a plain box, a tin of the same green and the bare floor. The SVM's thresholds
-// separate the training pixels; Algorithm 3 keeps the box's top and drops the tin and a small square;
-// SIFT's good matches and the sum of squared differences score the box's print above the others.
+// separate the training pixels; equation 4's density tells the box from the floor; Algorithm 3 keeps
+// the box's top and drops the tin and a small square; SIFT's good matches and the sum of squared
+// differences score the box's print above the others.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "detector/fusion/colour_sensor.h"
+#include "detector/fusion/paper_background.h"
 #include "detector/fusion/paper_candidates.h"
 #include "detector/fusion/paper_colour.h"
 #include "detector/fusion/paper_shape.h"
@@ -108,6 +110,22 @@ TEST(PaperColourTest, BadTrainingSetsAreRefused) {
   PaperColourOptions o;
   o.gamma = -1;
   EXPECT_THROW(o.Validate(), Error);
+}
+
+TEST(PaperBackgroundTest, EquationFoursDensityTellsTheBoxFromTheFloor) {
+  const PaperBackground background = PaperBackground::Train({Floor(11), Floor(12)});
+  EXPECT_GT(background.LogDensity(cv::Vec3b(205, 190, 160)), background.log_threshold());  // the floor's beige
+  EXPECT_LT(background.LogDensity(cv::Vec3b(40, 170, 60)), background.log_threshold());    // the box's green
+  cv::Mat image = Floor(13), mask = cv::Mat::zeros(480, 640, CV_8UC1);
+  Paste(image, Face("SEEK", 2), {300, 220}, 30, 1.0, &mask);
+  const cv::Mat foreground = background.Foreground(image);
+  cv::Mat on_box, on_floor;
+  cv::bitwise_and(foreground, mask, on_box);
+  cv::bitwise_and(foreground, ~mask, on_floor);
+  EXPECT_GT(cv::countNonZero(on_box), 0.95 * cv::countNonZero(mask));
+  EXPECT_LT(cv::countNonZero(on_floor), 0.002 * 640 * 480);
+  EXPECT_THROW(PaperBackground::Train({}), Error);
+  EXPECT_THROW(background.Foreground(cv::Mat()), Error);
 }
 
 TEST(PaperCandidatesTest, AlgorithmThreeKeepsTheBoxTopAndDropsATinAndASmallSquare) {

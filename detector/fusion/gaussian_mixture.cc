@@ -1,0 +1,55 @@
+#include "detector/fusion/gaussian_mixture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/ml.hpp>
+
+#include "sim/check.h"
+
+namespace seeksim::detector::fusion {
+
+GaussianMixture GaussianMixture::Fit(const cv::Mat& samples, int components, unsigned seed, double variance_floor) {
+  SEEKSIM_THROW_UNLESS(components > 0, "GaussianMixture: " << components << " components");
+  SEEKSIM_THROW_UNLESS(samples.type() == CV_64FC1 && samples.cols == 3 && samples.rows >= components,
+                       "GaussianMixture: " << samples.rows << " samples of " << samples.cols << " channels for " << components
+                                           << " components (3 channels, at least one sample a component)");
+  cv::Ptr<cv::ml::EM> em = cv::ml::EM::create();
+  em->setClustersNumber(components);
+  em->setCovarianceMatrixType(cv::ml::EM::COV_MAT_GENERIC);
+  em->setTermCriteria(cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-4));
+  cv::theRNG().state = seed;  // EM's k-means initialisation draws from OpenCV's generator
+  SEEKSIM_THROW_UNLESS(em->trainEM(samples), "GaussianMixture: EM did not converge");
+  GaussianMixture g;
+  const cv::Mat weights = em->getWeights(), means = em->getMeans();
+  std::vector<cv::Mat> covs;
+  em->getCovs(covs);
+  for (int k = 0; k < components; ++k) {
+    cv::Matx33d cov;
+    covs[k].convertTo(cv::Mat(cov), CV_64F);
+    cov += cv::Matx33d::eye() * (variance_floor * variance_floor);
+    g.weights.push_back(weights.at<double>(k));
+    g.means.emplace_back(means.at<double>(k, 0), means.at<double>(k, 1), means.at<double>(k, 2));
+    g.covariances.push_back(cov);
+  }
+  return g;
+}
+
+double GaussianMixture::LogDensity(const cv::Vec3d& x) const {
+  // log-sum-exp over the components, so that a colour far from all of them is not a log of 0.
+  std::vector<double> terms;
+  double top = -INFINITY;
+  for (size_t k = 0; k < weights.size(); ++k) {
+    if (weights[k] <= 0) continue;
+    const cv::Vec3d d = x - means[k];
+    const double mahalanobis2 = (d.t() * covariances[k].inv() * d)(0);
+    const double log_normalizer = -0.5 * std::log(std::pow(2 * M_PI, 3) * cv::determinant(covariances[k]));
+    terms.push_back(std::log(weights[k]) + log_normalizer - 0.5 * mahalanobis2);
+    top = std::max(top, terms.back());
+  }
+  if (!std::isfinite(top)) return -INFINITY;
+  double sum = 0;
+  for (double t : terms) sum += std::exp(t - top);
+  return top + std::log(sum);
+}
+
+}  // namespace seeksim::detector::fusion
