@@ -9,6 +9,7 @@ seeksim_library(seeksim_detector
     fusion/sensor_order.cc
     fusion/colour_sensor.cc
     fusion/gaussian_mixture.cc
+    fusion/colour_table.cc
     fusion/background_model.cc
     fusion/box_pose_fit.cc
     fusion/shape_sensor.cc

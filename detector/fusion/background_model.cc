@@ -12,9 +12,6 @@
 
 namespace seeksim::detector::fusion {
 namespace {
-constexpr int kBins = 32;
-constexpr int kShift = 3;  // 256 / 32
-
 // An OpenCV HSV colour (h in [0, 180)) as a point of the HSV cone: (s cos h, s sin h, v). Hue is an
 // angle, and it means less the greyer the colour: the noise of a grey floor swings its hue
 // widely (and across 0 for a brownish one) but moves it little here.
@@ -73,13 +70,7 @@ double BackgroundModel::Distance(const cv::Vec3d& x) const {
 }
 
 void BackgroundModel::BuildTable() {
-  table_.resize(kBins * kBins * kBins);
-  const double half = (1 << kShift) / 2.0;
-  for (int r = 0; r < kBins; ++r)
-    for (int g = 0; g < kBins; ++g)
-      for (int b = 0; b < kBins; ++b)
-        table_[(r * kBins + g) * kBins + b] = static_cast<float>(
-            Distance(Cone((r << kShift) + half, (g << kShift) + half, (b << kShift) + half)));
+  table_ = ColourTable([this](double h, double s, double v) { return Distance(Cone(h, s, v)); });
 }
 
 cv::Mat BackgroundModel::Foreground(const cv::Mat& rgb_image) const {
@@ -89,21 +80,9 @@ cv::Mat BackgroundModel::Foreground(const cv::Mat& rgb_image) const {
   return ForegroundOfHsv(hsv);
 }
 
-cv::Mat BackgroundModel::ForegroundOfHsv(const cv::Mat& rgb) const {
-  SEEKSIM_THROW_UNLESS(!rgb.empty() && rgb.type() == CV_8UC3, "BackgroundModel::Foreground: empty or non-HSV image");
-  cv::Mat mask(rgb.size(), CV_8UC1);
-  const float threshold = static_cast<float>(threshold_);
-  for (int r = 0; r < rgb.rows; ++r) {
-    const cv::Vec3b* px = rgb.ptr<cv::Vec3b>(r);
-    unsigned char* m = mask.ptr<unsigned char>(r);
-    for (int c = 0; c < rgb.cols; ++c) {
-      const int index = ((px[c][0] >> kShift) * kBins + (px[c][1] >> kShift)) * kBins + (px[c][2] >> kShift);
-      m[c] = table_[index] > threshold ? 255 : 0;
-    }
-  }
-  if (open_px_ > 1) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {open_px_, open_px_}));
-  if (close_px_ > 1) cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {close_px_, close_px_}));
-  return mask;
+cv::Mat BackgroundModel::ForegroundOfHsv(const cv::Mat& hsv) const {
+  SEEKSIM_THROW_UNLESS(!hsv.empty() && hsv.type() == CV_8UC3, "BackgroundModel::Foreground: empty or non-HSV image");
+  return table_.Mask(hsv, static_cast<float>(threshold_), true, open_px_, close_px_);
 }
 
 nlohmann::json BackgroundModel::ToJson() const {

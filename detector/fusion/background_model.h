@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "detector/fusion/colour_table.h"
+
 namespace seeksim::detector::fusion {
 
 struct BackgroundOptions {
@@ -48,7 +50,7 @@ class BackgroundModel {
   std::vector<double> log_normalizers_;
   double threshold_ = 0;
   int open_px_ = 3, close_px_ = 5;
-  std::vector<float> table_;  // 32^3 Mahalanobis distances to the nearest component
+  ColourTable table_;  // Mahalanobis distances to the nearest component
 };
 
 }  // namespace seeksim::detector::fusion

@@ -2,17 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "sim/check.h"
 
 namespace seeksim::detector::fusion {
-namespace {
-constexpr int kRgbBins = 32;
-constexpr int kRgbShift = 3;  // 256 / 32
-}  // namespace
-
 void PaperBackgroundOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(components >= 1 && components <= 64, "paper background: components " << components << " must be in [1, 64]");
   SEEKSIM_THROW_UNLESS(samples_per_image >= 1 && samples_per_image <= 1000000,
@@ -48,31 +42,14 @@ PaperBackground PaperBackground::Train(const std::vector<cv::Mat>& rgb, const Pa
   const size_t k = static_cast<size_t>(o.quantile * (densities.size() - 1));
   std::nth_element(densities.begin(), densities.begin() + k, densities.end());
   b.log_threshold_ = densities[k];
-  b.table_.resize(kRgbBins * kRgbBins * kRgbBins);
-  const double half = (1 << kRgbShift) / 2.0;
-  for (int r = 0; r < kRgbBins; ++r)
-    for (int g = 0; g < kRgbBins; ++g)
-      for (int bl = 0; bl < kRgbBins; ++bl)
-        b.table_[(r * kRgbBins + g) * kRgbBins + bl] =
-            static_cast<float>(b.mixture_.LogDensity(cv::Vec3d((r << kRgbShift) + half, (g << kRgbShift) + half, (bl << kRgbShift) + half)));
+  const GaussianMixture& mixture = b.mixture_;
+  b.table_ = ColourTable([&mixture](double r, double g, double bl) { return mixture.LogDensity(cv::Vec3d(r, g, bl)); });
   return b;
 }
 
 cv::Mat PaperBackground::Foreground(const cv::Mat& rgb) const {
   SEEKSIM_THROW_UNLESS(!rgb.empty() && rgb.type() == CV_8UC3, "paper background: an empty or non-RGB image");
-  cv::Mat mask(rgb.size(), CV_8UC1);
-  const float threshold = static_cast<float>(log_threshold_);
-  for (int r = 0; r < rgb.rows; ++r) {
-    const cv::Vec3b* px = rgb.ptr<cv::Vec3b>(r);
-    unsigned char* m = mask.ptr<unsigned char>(r);
-    for (int c = 0; c < rgb.cols; ++c) {
-      const int index = ((px[c][0] >> kRgbShift) * kRgbBins + (px[c][1] >> kRgbShift)) * kRgbBins + (px[c][2] >> kRgbShift);
-      m[c] = table_[index] < threshold ? 255 : 0;
-    }
-  }
-  if (open_px_ > 1) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {open_px_, open_px_}));
-  if (close_px_ > 1) cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {close_px_, close_px_}));
-  return mask;
+  return table_.Mask(rgb, static_cast<float>(log_threshold_), false, open_px_, close_px_);
 }
 
 }  // namespace seeksim::detector::fusion

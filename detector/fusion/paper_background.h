@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "detector/fusion/colour_table.h"
 #include "detector/fusion/gaussian_mixture.h"
 
 namespace seeksim::detector::fusion {
@@ -42,7 +43,7 @@ class PaperBackground {
   GaussianMixture mixture_;
   double log_threshold_ = 0;
   int open_px_ = 3, close_px_ = 5;
-  std::vector<float> table_;  // 32^3 log densities, at each RGB bin's centre
+  ColourTable table_;  // log densities
 };
 
 }  // namespace seeksim::detector::fusion
