@@ -40,17 +40,10 @@ BackgroundModel BackgroundModel::Train(const std::vector<cv::Mat>& rgb, const Ba
   }
   // Rendered backgrounds have few distinct colours, so EM components collapse;
   // a variance floor of (variance_floor)^2 stands for sensor colour noise.
-  const GaussianMixture g = GaussianMixture::Fit(samples, o.components, o.seed, o.variance_floor);
   BackgroundModel model;
+  model.mixture_ = GaussianMixture::Fit(samples, o.components, o.seed, o.variance_floor);
   model.open_px_ = o.open_px;
   model.close_px_ = o.close_px;
-  for (int k = 0; k < o.components; ++k) {
-    const cv::Matx33d& cov = g.covariances[k];
-    model.weights_.push_back(g.weights[k]);
-    model.means_.push_back(g.means[k]);
-    model.inverse_covariances_.push_back(cov.inv());
-    model.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * cv::determinant(cov)));
-  }
   model.threshold_ = o.threshold_sigma;
   model.BuildTable();
   return model;
@@ -61,10 +54,9 @@ double BackgroundModel::Distance(const cv::Vec3d& x) const {
   // that no component explains within `threshold` sigmas has a background
   // density (equation 4) below that component's density at that distance.
   double best = INFINITY;
-  for (size_t k = 0; k < weights_.size(); ++k) {
-    if (weights_[k] < 0.01) continue;
-    const cv::Vec3d d = x - means_[k];
-    best = std::min(best, std::sqrt((d.t() * inverse_covariances_[k] * d)(0)));
+  for (size_t k = 0; k < mixture_.components().size(); ++k) {
+    if (mixture_.components()[k].weight < 0.01) continue;
+    best = std::min(best, mixture_.Mahalanobis(k, x));
   }
   return best;
 }
@@ -90,11 +82,10 @@ nlohmann::json BackgroundModel::ToJson() const {
   j["threshold_sigma"] = threshold_;
   j["open_px"] = open_px_;
   j["close_px"] = close_px_;
-  for (size_t k = 0; k < weights_.size(); ++k) {
-    const cv::Matx33d cov = inverse_covariances_[k].inv();
+  for (const GaussianMixture::Component& k : mixture_.components()) {
     nlohmann::json c = nlohmann::json::array();
-    for (int i = 0; i < 9; ++i) c.push_back(cov.val[i]);
-    j["components"].push_back({{"weight", weights_[k]}, {"mean_cone", {means_[k][0], means_[k][1], means_[k][2]}}, {"covariance", c}});
+    for (int i = 0; i < 9; ++i) c.push_back(k.covariance.val[i]);
+    j["components"].push_back({{"weight", k.weight}, {"mean_cone", {k.mean[0], k.mean[1], k.mean[2]}}, {"covariance", c}});
   }
   return j;
 }
@@ -109,6 +100,7 @@ BackgroundModel BackgroundModel::FromJson(const nlohmann::json& j, const std::st
   const nlohmann::json& components = json::Array(j, "components", -1, where);
   SEEKSIM_THROW_UNLESS(!components.empty(), where << ": field 'components' is empty");
   double total_weight = 0;
+  std::vector<GaussianMixture::Component> mixture;
   for (size_t k = 0; k < components.size(); ++k) {
     const std::string at = where + ".components[" + std::to_string(k) + "]";
     const nlohmann::json& c = components[k];
@@ -123,14 +115,16 @@ BackgroundModel BackgroundModel::FromJson(const nlohmann::json& j, const std::st
     cv::Matx31d eigenvalues;
     cv::eigen(cov, eigenvalues);
     SEEKSIM_THROW_UNLESS(eigenvalues(2) > 0, at << ": field 'covariance' is not positive definite (smallest eigenvalue " << eigenvalues(2) << ")");
-    m.weights_.push_back(weight);
-    m.means_.emplace_back(json::NumberIn(mean[0], -255, 255, at + ": field 'mean_cone[0]'"),
-                          json::NumberIn(mean[1], -255, 255, at + ": field 'mean_cone[1]'"),
-                          json::NumberIn(mean[2], 0, 255, at + ": field 'mean_cone[2]'"));
-    m.inverse_covariances_.push_back(cov.inv());
-    m.log_normalizers_.push_back(-0.5 * std::log(std::pow(2 * M_PI, 3) * cv::determinant(cov)));
+    GaussianMixture::Component component;
+    component.weight = weight;
+    component.mean = cv::Vec3d(json::NumberIn(mean[0], -255, 255, at + ": field 'mean_cone[0]'"),
+                               json::NumberIn(mean[1], -255, 255, at + ": field 'mean_cone[1]'"),
+                               json::NumberIn(mean[2], 0, 255, at + ": field 'mean_cone[2]'"));
+    component.covariance = cov;
+    mixture.push_back(component);
   }
   SEEKSIM_THROW_UNLESS(std::abs(total_weight - 1) <= 1e-3, where << ": the components' weights sum to " << total_weight << ", not 1");
+  m.mixture_ = GaussianMixture(std::move(mixture));
   m.BuildTable();
   return m;
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "detector/fusion/colour_table.h"
+#include "detector/fusion/gaussian_mixture.h"
 
 namespace seeksim::detector::fusion {
 
@@ -44,10 +45,7 @@ class BackgroundModel {
   void BuildTable();
   double Distance(const cv::Vec3d& hsv) const;
 
-  std::vector<double> weights_;
-  std::vector<cv::Vec3d> means_;
-  std::vector<cv::Matx33d> inverse_covariances_;
-  std::vector<double> log_normalizers_;
+  GaussianMixture mixture_;
   double threshold_ = 0;
   int open_px_ = 3, close_px_ = 5;
   ColourTable table_;  // Mahalanobis distances to the nearest component
