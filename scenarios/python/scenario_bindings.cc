@@ -1,10 +1,9 @@
 // Scenario: a shipped scenario or a YAML file of any kind (the CLI's registry), with settings over its
 // fields as `seeksim run`'s flags give them. run() gives the JSON `seeksim run --json` writes; trial(i)
 // one trial's record; begin_trial(i) a green-box trial a look at a time, or a detection trial a view at
-// a time. A green-box scenario's search
-// policy may be a Python callable: given the search (a dict: "open" regions, "last_look", "result",
-// "options"), it returns an open region's index, 'found' or 'absent'. An exception it raises ends the
-// run with a RuntimeError naming the trial, chained to it.
+// a time. A green-box scenario's search policy may be a Python callable: given the search (a dict:
+// "open" regions, "last_look", "result", "options"), it returns an open region's index, 'found' or
+// 'absent'. An exception it raises ends the run with a RuntimeError naming the trial, chained to it.
 
 #include <pybind11/stl.h>
 
@@ -18,9 +17,9 @@
 #include "planner/region_search.h"
 #include "scenarios/cli/experiment_kinds.h"
 #include "scenarios/python/bindings.h"
-#include "scenarios/python/search.h"
 #include "scenarios/python/detection_trial.h"
 #include "scenarios/python/frame.h"
+#include "scenarios/python/search.h"
 #include "scenarios/trials/detection_experiment.h"
 #include "scenarios/trials/green_box_experiment.h"
 #include "scenarios/trials/green_box_trial_json.h"
@@ -303,16 +302,15 @@ void BindScenario(py::module_& m) {
               h.born = s.Bump();
               return py::cast(std::move(h));
             }
-            SEEKSIM_THROW_UNLESS(dynamic_cast<scenarios::GreenBoxExperiment*>(&s.experiment()),
-                                 "Scenario.begin_trial: scenario '" << s.experiment().name() << "' is of kind " << s.experiment().kind()
-                                                                    << "; only green_box and detection scenarios play a trial a step at a time");
-            scenarios::GreenBoxExperiment& g = s.green_box("begin_trial");
+            auto* g = dynamic_cast<scenarios::GreenBoxExperiment*>(&s.experiment());
+            SEEKSIM_THROW_UNLESS(g, "Scenario.begin_trial: scenario '" << s.experiment().name() << "' is of kind " << s.experiment().kind()
+                                                                      << "; only green_box and detection scenarios play a trial a step at a time");
             GreenBoxTrialHandle h;
             h.kind = "GreenBoxTrial";
             h.raised = std::make_shared<std::optional<py::error_already_set>>();
             s.UseDetector(detector, h.raised);
             h.index = index;
-            h.episode = g.BeginTrial(index);
+            h.episode = g->BeginTrial(index);
             h.generation = s.generation();
             h.born = s.Bump();
             return py::cast(std::move(h));
