@@ -9,6 +9,7 @@ seeksim_library(seeksim_sim
     camera_model.cc
     rgbd_frame.cc
     sensor_noise.cc
+    sensor_noise_options.cc
     colour_camera.cc
     lens_distortion.cc
     arm.cc

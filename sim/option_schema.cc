@@ -92,7 +92,12 @@ std::string ShowValue(const FieldInfo& info, const Value& value) {
   switch (info.kind) {
     case FieldKind::kBoolean: return value[0] != 0 ? "true" : "false";
     case FieldKind::kChoice: return info.choices.at(static_cast<size_t>(value[0]));
-    case FieldKind::kGrid: return "[" + ExactNumber(value[0]) + ", " + ExactNumber(value[1]) + "]";
+    case FieldKind::kGrid: {
+      // A stream, not `+`: gcc 12 at -O3 warns falsely (-Werror=restrict) on that concatenation inlined here.
+      std::ostringstream text;
+      text << "[" << ExactNumber(value[0]) << ", " << ExactNumber(value[1]) << "]";
+      return text.str();
+    }
     case FieldKind::kInteger:
     case FieldKind::kNumber: return ExactNumber(value[0]);
   }
