@@ -4,6 +4,7 @@ seeksim_library(seeksim_datasets
   SOURCES
     bop_annotation.cc
     bop_check.cc
+    model_projection.cc
     bop_dataset.cc
     bop_models.cc
     ply_header.cc
