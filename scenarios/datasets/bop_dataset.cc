@@ -71,18 +71,20 @@ const char* const kImageFolders[] = {"rgb", "depth", "mask", "mask_visib", "clou
 // Files of the dataset's root that every shard writes alike.
 const char* const kRootFiles[] = {"camera.json", "objects.json", "models"};
 
-// A shard's file, checked before merge copies it: a PNG whole and of the dataset's size, a PCD or PLY
-// whose header its data holds.
-void CheckShardFile(const fs::path& file, cv::Size size) {
+// A shard's file, read whole and checked before merge writes it: a PNG whole and of the dataset's size,
+// a PCD or PLY whose header its data holds. Returns the bytes it checked, so that they are read once.
+std::string CheckedShardFile(const fs::path& file, cv::Size size) {
   const std::string ext = file.extension().string(), path = file.string();
+  std::string bytes = ReadTextFile(path, ext == ".pcd" ? "point cloud" : ext == ".ply" ? "model" : "file");
   if (ext == ".png") {
-    const cv::Size s = sim::CheckPngBytes(ReadTextFile(path), path);
+    const cv::Size s = sim::CheckPngBytes(bytes, path);
     SEEKSIM_THROW_UNLESS(s == size, path << ": the image is " << s.width << "x" << s.height << ", the dataset's frames " << size.width << "x" << size.height);
   } else if (ext == ".pcd") {
-    sim::CheckPcdFile(ReadTextFile(path, "point cloud"), path);
+    sim::CheckPcdFile(bytes, path);
   } else if (ext == ".ply") {
-    CheckPlyFile(ReadTextFile(path, "model"), path);
+    CheckPlyFile(bytes, path);
   }
+  return bytes;
 }
 
 void CopyAtomically(const fs::path& from, const fs::path& to, const std::string& tmp) {
@@ -305,8 +307,7 @@ void MergeBopDatasets(const std::vector<std::string>& shards, const std::string&
       if (!fs::is_directory(from / folder)) continue;
       fs::create_directories(scene / folder);
       for (const auto& e : fs::directory_iterator(from / folder)) {
-        CheckShardFile(e.path(), size);
-        CopyAtomically(e.path(), scene / folder / e.path().filename(), tmp);
+        sim::WriteTextAtomically(CheckedShardFile(e.path(), size), (scene / folder / e.path().filename()).string(), tmp);
       }
     }
     const ojson c = ReadOrderedFile((from / "scene_camera.json").string()), g = ReadOrderedFile((from / "scene_gt.json").string()),

@@ -82,11 +82,16 @@ cv::Mat DepthFromPng(const std::string& path, double units_per_m, const std::str
   return depth;
 }
 
-cv::Mat ColourFromPng(const std::string& path) {
-  const cv::Mat bgr = sim::ReadImageFile(path, cv::IMREAD_COLOR, "colour image");
+// An 8-bit image as OpenCV decodes it unchanged (grey, BGR or BGRA), as RGB.
+cv::Mat RgbOf(const cv::Mat& decoded) {
   cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  const int code = decoded.channels() == 1 ? cv::COLOR_GRAY2RGB : decoded.channels() == 4 ? cv::COLOR_BGRA2RGB : cv::COLOR_BGR2RGB;
+  cv::cvtColor(decoded, rgb, code);
   return rgb;
+}
+
+cv::Mat ColourFromPng(const std::string& path) {
+  return RgbOf(sim::ReadImageFile(path, cv::IMREAD_COLOR, "colour image"));
 }
 
 sim::CameraIntrinsics MakeIntrinsics(const std::array<double, 4>& K, cv::Size size) {
@@ -154,7 +159,7 @@ CapturedFrame ReadPngFrame(const FrameFileOptions& o) {
   const std::string scale_source = o.depth_scale > 0 ? "--depth-scale" : in.units_per_m ? in.source : "the default, millimetres";
   out.frame.depth = DepthFromPng(depth_path, units, scale_source);
   if (out.has_colour) {
-    out.frame.rgb = ColourFromPng(colour_path);
+    out.frame.rgb = RgbOf(probe);  // the image read above, read once
     SEEKSIM_THROW_UNLESS(out.frame.rgb.size() == out.frame.depth.size(),
                          colour_path << " is " << out.frame.rgb.cols << "x" << out.frame.rgb.rows << " but " << depth_path << " is "
                                      << out.frame.depth.cols << "x" << out.frame.depth.rows << "; they must be the same size");

@@ -2,6 +2,8 @@
 // Running the seeksim binary from a test: its exit status and its output (stdout and stderr together).
 // SEEKSIM_CLI is the binary's path, defined for every test target (tests/CMakeLists.txt).
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,8 +11,11 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+extern char** environ;
 
 namespace seeksim::testing {
 
@@ -45,6 +50,23 @@ inline std::string TempFile(const std::string& name, const std::string& text) {
   std::ofstream(tmp) << text;
   std::rename(tmp.c_str(), path.c_str());
   return path;
+}
+
+// Starts seeksim with `args` (without the program), its output discarded, and returns its pid
+// (0 if it could not start) for the test to wait for or kill.
+inline pid_t SpawnSeeksim(std::vector<std::string> args) {
+  args.insert(args.begin(), SEEKSIM_CLI);
+  std::vector<char*> argv;
+  for (std::string& s : args) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, SEEKSIM_CLI, &actions, nullptr, argv.data(), environ) != 0) pid = 0;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
 }
 
 }  // namespace seeksim::testing

@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -36,7 +35,6 @@
 #include "tests/support/cli_run.h"
 #include "tests/support/error_of.h"
 
-extern char** environ;
 
 namespace seeksim::scenarios {
 namespace {
@@ -434,25 +432,9 @@ TEST_F(DatasetGenerationTest, ResumesAfterAnInterruptionAndRefusesAnotherRequest
 }
 
 // Runs seeksim generate and kills it with SIGKILL after `delay`; returns whether it had finished.
-// Starts seeksim with `args`, its output discarded.
-pid_t Spawn(const std::vector<std::string>& args) {
-  std::vector<std::string> a = args;
-  a.insert(a.begin(), SEEKSIM_CLI);
-  std::vector<char*> argv;
-  for (std::string& s : a) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  EXPECT_EQ(posix_spawn(&pid, SEEKSIM_CLI, &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
 bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay) {
-  const pid_t pid = Spawn(args);
+  const pid_t pid = testing::SpawnSeeksim(args);
+  EXPECT_GT(pid, 0);
   const auto until = std::chrono::steady_clock::now() + delay;
   int status = 0;
   while (std::chrono::steady_clock::now() < until) {
@@ -511,7 +493,8 @@ int Records(const std::string& dir) {
 // `before` are recorded, plus `extra_ms` (so kills land at any point of writing a frame); returns
 // whether it finished first.
 bool RunAndKillAfterFrames(const std::vector<std::string>& args, const std::string& dir, int before, int more, int extra_ms) {
-  const pid_t pid = Spawn(args);
+  const pid_t pid = testing::SpawnSeeksim(args);
+  EXPECT_GT(pid, 0);
   int status = 0;
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < give_up) {

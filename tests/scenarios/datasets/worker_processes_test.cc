@@ -1,8 +1,8 @@
 #include "scenarios/datasets/worker_processes.h"
 
-#include <fcntl.h>
+#include "tests/support/cli_run.h"
+
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,8 +15,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace seeksim::scenarios {
 namespace {
@@ -41,18 +39,9 @@ bool Alive(pid_t pid) {
 
 // `kill -9` of a sweep leaves no worker running, and the next sweep removes the scratch folder it left.
 TEST(WorkerProcessesTest, WorkersDieWithTheirParentAndItsScratchIsRemovedNextTime) {
-  std::vector<std::string> args = {SEEKSIM_CLI, "tune", "--scenario", "drawer_detection", "--trials", "400", "--workers", "2",
-                                   "--param", "front.size.width[0]=0.1,0.15,0.2,0.25", "--out", ::testing::TempDir() + "/workers_tune"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t parent = 0;
-  ASSERT_EQ(posix_spawn(&parent, SEEKSIM_CLI, &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t parent = testing::SpawnSeeksim({"tune", "--scenario", "drawer_detection", "--trials", "400", "--workers", "2",
+                                   "--param", "front.size.width[0]=0.1,0.15,0.2,0.25", "--out", ::testing::TempDir() + "/workers_tune"});
+  ASSERT_GT(parent, 0) << "seeksim did not start";
   std::vector<pid_t> workers;
   for (int i = 0; i < 600 && workers.size() < 2; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
