@@ -15,6 +15,9 @@ seeksim_library(seeksim_detector
     fusion/shape_sensor.cc
     fusion/texture_sensor.cc
     fusion/fusion_model.cc
+    fusion/detector_profile.cc
+    fusion/seeksim_sensors.cc
+    fusion/paper_sensors.cc
     fusion/fusion_detector.cc
     fusion/paper_colour.cc
     fusion/paper_background.cc

@@ -78,16 +78,7 @@ cv::Mat BackgroundModel::ForegroundOfHsv(const cv::Mat& hsv) const {
 }
 
 nlohmann::json BackgroundModel::ToJson() const {
-  nlohmann::json j;
-  j["threshold_sigma"] = threshold_;
-  j["open_px"] = open_px_;
-  j["close_px"] = close_px_;
-  for (const GaussianMixture::Component& k : mixture_.components()) {
-    nlohmann::json c = nlohmann::json::array();
-    for (int i = 0; i < 9; ++i) c.push_back(k.covariance.val[i]);
-    j["components"].push_back({{"weight", k.weight}, {"mean_cone", {k.mean[0], k.mean[1], k.mean[2]}}, {"covariance", c}});
-  }
-  return j;
+  return {{"threshold_sigma", threshold_}, {"open_px", open_px_}, {"close_px", close_px_}, {"components", mixture_.ToJson("mean_cone")}};
 }
 
 BackgroundModel BackgroundModel::FromJson(const nlohmann::json& j, const std::string& source) {
@@ -97,34 +88,8 @@ BackgroundModel BackgroundModel::FromJson(const nlohmann::json& j, const std::st
   m.threshold_ = json::NumberAbove(j, "threshold_sigma", 0, 1e3, where);
   m.open_px_ = j.contains("open_px") ? static_cast<int>(json::IntegerIn(j, "open_px", 0, 255, where)) : 3;
   m.close_px_ = j.contains("close_px") ? static_cast<int>(json::IntegerIn(j, "close_px", 0, 255, where)) : 5;
-  const nlohmann::json& components = json::Array(j, "components", -1, where);
-  SEEKSIM_THROW_UNLESS(!components.empty(), where << ": field 'components' is empty");
-  double total_weight = 0;
-  std::vector<GaussianMixture::Component> mixture;
-  for (size_t k = 0; k < components.size(); ++k) {
-    const std::string at = where + ".components[" + std::to_string(k) + "]";
-    const nlohmann::json& c = components[k];
-    json::CheckKeys(c, {"weight", "mean_cone", "covariance"}, at);
-    const double weight = json::NumberAbove(c, "weight", 0, 1, at);
-    total_weight += weight;
-    const nlohmann::json& mean = json::Array(c, "mean_cone", 3, at);
-    const nlohmann::json& covariance = json::Array(c, "covariance", 9, at);
-    cv::Matx33d cov;
-    for (int i = 0; i < 9; ++i) cov.val[i] = json::NumberIn(covariance[i], -1e9, 1e9, at + ": field 'covariance[" + std::to_string(i) + "]'");
-    SEEKSIM_THROW_UNLESS(cv::norm(cov - cov.t()) <= 1e-6 * std::max(1.0, cv::norm(cov)), at << ": field 'covariance' is not symmetric");
-    cv::Matx31d eigenvalues;
-    cv::eigen(cov, eigenvalues);
-    SEEKSIM_THROW_UNLESS(eigenvalues(2) > 0, at << ": field 'covariance' is not positive definite (smallest eigenvalue " << eigenvalues(2) << ")");
-    GaussianMixture::Component component;
-    component.weight = weight;
-    component.mean = cv::Vec3d(json::NumberIn(mean[0], -255, 255, at + ": field 'mean_cone[0]'"),
-                               json::NumberIn(mean[1], -255, 255, at + ": field 'mean_cone[1]'"),
-                               json::NumberIn(mean[2], 0, 255, at + ": field 'mean_cone[2]'"));
-    component.covariance = cov;
-    mixture.push_back(component);
-  }
-  SEEKSIM_THROW_UNLESS(std::abs(total_weight - 1) <= 1e-3, where << ": the components' weights sum to " << total_weight << ", not 1");
-  m.mixture_ = GaussianMixture(std::move(mixture));
+  m.mixture_ = GaussianMixture::FromJson(json::Array(j, "components", -1, where), "mean_cone", cv::Vec3d(-255, -255, 0),
+                                         cv::Vec3d(255, 255, 255), where);
   m.BuildTable();
   return m;
 }

@@ -3,83 +3,43 @@
 // region of a snapshot, discretized and fused by the naive Bayes network
 // (equation 5), and the box's 3D pose.
 //
-// A snapshot is prepared once: the colour-and-foreground mask and its blobs
-// of about the box's size (the candidates), each with the box pose fitted to
-// its outline (box_pose_fit.h: triangle similarity, then least squares). That
-// is the colour sensor's reading. The shape score (outline against the fitted
-// silhouette, RANSAC-verified keypoints) and the texture score (the rectified
-// top face against the templates) are read on demand, once per candidate: a
-// region reads its sensors in the model's learned order (sensor_order.h) on
-// the candidates standing in it (by their fitted floor points, so that a box
-// on a region's edge belongs to one region, not neither) and stops once the
-// search's decision is settled. A region then scores the colour that fills
-// it and the candidate standing in it that the network finds likeliest the
-// box. With depth (an RGB-D camera), the pose comes from the blob's top
-// surface instead.
+// A snapshot is prepared once by the model's profile's sensors
+// (snapshot_sensors.h: seeksim's or the paper's): the colour reading finds
+// the candidates. The shape and texture scores are read on demand, once per
+// candidate: a region reads its sensors in the model's learned order
+// (sensor_order.h) on the candidates standing in it (by their floor points,
+// so that a box on a region's edge belongs to one region, not neither) and
+// stops once the search's decision is settled. A region then scores the
+// colour that fills it and the candidate standing in it that the network
+// finds likeliest the box. The profile places the box.
 //
 // Reads only the frame's images, K and the camera pose the arm reports.
 
 #include <Eigen/Geometry>
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "detector/fusion/bayes_net.h"
-#include "detector/fusion/box_pose_fit.h"
-#include "detector/fusion/fusion_model.h"
-#include "detector/fusion/colour_sensor.h"
 #include "detector/fusion/evidence.h"
+#include "detector/fusion/fusion_model.h"
 #include "detector/fusion/image_region.h"
 #include "detector/fusion/levels.h"
 #include "detector/fusion/sensor_order.h"
-#include "detector/fusion/shape_sensor.h"
-#include "detector/fusion/texture_sensor.h"
+#include "detector/fusion/snapshot.h"
+#include "detector/fusion/snapshot_sensors.h"
 #include "sim/rgbd_frame.h"
 
 namespace seeksim::detector::fusion {
-
-// One blob of the snapshot that could be the box, with what the sensors made of it.
-struct Candidate {
-  // Which sensors have read it (colour with the blob; shape and texture on demand) and what each took,
-  // s. A blob too small to outline or whose face leaves the image has nothing more to read.
-  std::array<bool, kNumSensors> read{true, false, false};
-  std::array<double, kNumSensors> seconds{};
-  cv::Rect bounds;
-  cv::Mat mask;                  // 8-bit, within bounds
-  cv::Point2f centre;            // image pixels
-  cv::Point2f floor_point;       // where the fitted box stands, projected into the image (the centre
-                                 // without a fit): which region a box belongs to, free of the
-                                 // parallax of its top
-  int area = 0;
-  BoxObservation view;
-  BoxPose guess;                 // Algorithm 3's triangle-similarity pose, the fit's start
-  BoxFit fit;
-  std::vector<cv::Point2d> silhouette;
-  std::array<cv::Point2d, 4> face;  // the fitted top face in the image
-  double face_area_px = 0;
-  cv::Mat shown;                 // image-sized: the blob with the holes its print leaves filled
-  double visible = 0;            // fraction of the fitted silhouette that `shown` covers
-  ShapeSensor::Parts shape;      // once read
-  double texture = 0;            // once read
-  bool texture_read = true;      // too little of the face showed to judge its print: false (texture 0)
-};
 
 class FusionDetector {
  public:
   explicit FusionDetector(FusionModel model);
 
-  struct Prepared {
-    sim::SensorFrame frame;      // the snapshot (its images shared with the caller's, not copied)
-    Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
-    double distance = 0;         // camera to box top along the view, m
-    double expected_area = 0;    // box top face in pixels at that distance
-    cv::Mat object_mask;         // colour AND foreground
-    cv::Mat hidden;              // foreground but not the box's colour: what may stand in front of it
-    cv::Mat grey;
-    std::optional<ShapeSensor::Prepared> keypoints;  // ORB over the image, on the first shape reading
-    std::vector<Candidate> candidates;
-  };
+  // A snapshot as the profile's sensors found it (snapshot.h).
+  using Prepared = Snapshot;
   // Once per snapshot: the colour sensor's reading. X_BC is the camera pose the arm reports,
   // X_BC_sigma the arm's stated accuracy (it weights the view in a fit over several).
   Prepared Prepare(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC, const PoseUncertainty& X_BC_sigma = {}) const;
@@ -129,29 +89,17 @@ class FusionDetector {
   // The pose fitted to every view of `estimate` and `more` together (the approach's refinement).
   BoxEstimate Refit(const BoxEstimate& estimate, const std::vector<BoxObservation>& more) const;
 
-  const FusionModel& model() const { return model_; }
+  const FusionModel& model() const { return *model_; }
 
  private:
-  Candidate Examine(const sim::SensorFrame& frame, const Eigen::Isometry3d& X_BC, const cv::Mat& labels, int label,
-                    const cv::Rect& bounds) const;
   double RegionColour(const Prepared& prepared, const ImageRegion& region) const;
   // A candidate's scores as far as its sensors have read.
   SensorScores CandidateScores(const Prepared& prepared, double region_colour, const Candidate& candidate) const;
-  std::optional<BoxEstimate> FromDepth(const Prepared& prepared, const Candidate& candidate) const;
   // Judge, or with `until_chosen` Choose.
   Judgement ReadRegion(Prepared& prepared, const ImageRegion& region, const Settle& settle, bool until_chosen) const;
-  BoxFitOptions FitOptions() const;
 
-  FusionModel model_;
-  ShapeSensor shape_;
-  TextureSensor texture_;
+  std::shared_ptr<const FusionModel> model_;
+  std::shared_ptr<const SnapshotSensors> sensors_;  // the model's profile's
 };
-
-// Grey copies of RGB templates.
-std::vector<cv::Mat> GreyTemplates(const std::vector<cv::Mat>& rgb);
-
-// The fraction of the polygon's pixels (image coordinates) where the 8-bit mask `shown` is set; 0 for
-// a polygon of fewer than three points or no pixels.
-double VisibleFraction(const std::vector<cv::Point2d>& silhouette, const cv::Mat& shown);
 
 }  // namespace seeksim::detector::fusion

@@ -50,8 +50,9 @@ void FusionModel::Save(const std::string& directory) const {
   j["schema_version"] = 4;
   j["seed"] = seed;
   j["box"] = {{"length", box.length}, {"width", box.width}, {"height", box.height}};
+  j["detector"] = ProfileName(profile);
   j["colour"] = colour.ToJson();
-  j["background"] = background.ToJson();
+  j["background"] = profile == DetectorProfile::kPaper ? paper_background.value().ToJson() : background.ToJson();
   j["template_distance_m"] = template_distance;
   j["focal_px"] = focal_px;
   j["cpt"] = cpt.ToJson();
@@ -80,7 +81,7 @@ FusionModel FusionModel::Load(const std::string& directory) {
 
 FusionModel FusionModel::Parse(const std::string& text, const std::string& directory, const std::string& path) {
   const nlohmann::json j = json::Parse(text, path);
-  json::CheckKeys(j, {"schema_version", "seed", "box", "colour", "background", "template_distance_m", "focal_px", "cpt",
+  json::CheckKeys(j, {"schema_version", "detector", "seed", "box", "colour", "background", "template_distance_m", "focal_px", "cpt",
                       "thresholds", "floor_z", "templates", "sensor_order"}, path);
   const std::int64_t schema = json::IntegerIn(j, "schema_version", 0, 1000, path);
   SEEKSIM_THROW_UNLESS(schema == 4, path << ": field 'schema_version' = " << schema
@@ -92,7 +93,13 @@ FusionModel FusionModel::Parse(const std::string& text, const std::string& direc
   m.box = {json::NumberAbove(box, "length", 0, 10, path + ": box"), json::NumberAbove(box, "width", 0, 10, path + ": box"),
            json::NumberAbove(box, "height", 0, 10, path + ": box")};
   m.colour = HsvBounds::FromJson(json::Object(j, "colour", path), path);
-  m.background = BackgroundModel::FromJson(json::Object(j, "background", path), path);
+  // A model saved before the profiles existed is seeksim's.
+  if (j.contains("detector")) {
+    SEEKSIM_THROW_UNLESS(j["detector"].is_string(), path << ": field 'detector' = " << json::Shown(j["detector"]) << " must be \"seeksim\" or \"paper\"");
+    m.profile = ProfileFromName(j["detector"].get<std::string>(), path + ": field 'detector'");
+  }
+  if (m.profile == DetectorProfile::kPaper) m.paper_background = PaperBackground::FromJson(json::Object(j, "background", path), path);
+  else m.background = BackgroundModel::FromJson(json::Object(j, "background", path), path);
   m.template_distance = json::NumberAbove(j, "template_distance_m", 0, 100, path);
   m.focal_px = json::NumberAbove(j, "focal_px", 0, 1e6, path);
   m.cpt = BayesNet::FromJson(json::Object(j, "cpt", path), path);

@@ -1,11 +1,13 @@
 #pragma once
 // What the green-box detector learns in training (green_box_training.h) and
-// how it is kept: the colour bounds, the background GMM, the template faces,
+// how it is kept: its profile (detector_profile.h), the colour bounds, the
+// background GMM (the profile's), the template faces,
 // Algorithm 3's focal length, the CPTs, the discretization cut-offs and the
 // sensor order, in DIR/model.json beside the template PNGs.
 
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,7 +15,9 @@
 #include "detector/fusion/bayes_net.h"
 #include "detector/fusion/box_pose_fit.h"
 #include "detector/fusion/colour_sensor.h"
+#include "detector/fusion/detector_profile.h"
 #include "detector/fusion/levels.h"
+#include "detector/fusion/paper_background.h"
 #include "detector/fusion/sensor_order.h"
 
 namespace seeksim::detector::fusion {
@@ -36,8 +40,10 @@ struct FusionOptions {
 // Everything the detector learns in training, saved as one JSON document
 // plus template PNGs in a directory.
 struct FusionModel {
-  HsvBounds colour;
-  BackgroundModel background;
+  DetectorProfile profile = DetectorProfile::kSeeksim;  // whose sensors (model.json's "detector")
+  HsvBounds colour;                     // seeksim's percentile box, or the paper's SVM-learned bounds
+  BackgroundModel background;           // seeksim's profile
+  std::optional<PaperBackground> paper_background;  // the paper's: equation 4's GMM over RGB
   std::vector<cv::Mat> templates_rgb;   // five rectified top faces, RGB, the canonical face size
   double template_distance = 0.5;       // m
   double focal_px = 0;                  // Algorithm 3's calibrated focal length

@@ -5,6 +5,7 @@
 #include <opencv2/ml.hpp>
 
 #include "sim/check.h"
+#include "sim/json_fields.h"
 
 namespace seeksim::detector::fusion {
 
@@ -60,6 +61,45 @@ double GaussianMixture::LogDensity(const cv::Vec3d& x) const {
   double sum = 0;
   for (double t : terms) sum += std::exp(t - top);
   return top + std::log(sum);
+}
+
+nlohmann::json GaussianMixture::ToJson(const std::string& mean_key) const {
+  nlohmann::json j = nlohmann::json::array();
+  for (const Component& k : components_) {
+    nlohmann::json c = nlohmann::json::array();
+    for (int i = 0; i < 9; ++i) c.push_back(k.covariance.val[i]);
+    j.push_back({{"weight", k.weight}, {mean_key, {k.mean[0], k.mean[1], k.mean[2]}}, {"covariance", c}});
+  }
+  return j;
+}
+
+GaussianMixture GaussianMixture::FromJson(const nlohmann::json& components, const std::string& mean_key, const cv::Vec3d& low,
+                                          const cv::Vec3d& high, const std::string& where) {
+  SEEKSIM_THROW_UNLESS(components.is_array() && !components.empty(), where << ": field 'components' must be a non-empty array");
+  double total_weight = 0;
+  std::vector<Component> mixture;
+  for (size_t k = 0; k < components.size(); ++k) {
+    const std::string at = where + ".components[" + std::to_string(k) + "]";
+    const nlohmann::json& c = components[k];
+    json::CheckKeys(c, {"weight", mean_key.c_str(), "covariance"}, at);
+    Component component;
+    component.weight = json::NumberAbove(c, "weight", 0, 1, at);
+    total_weight += component.weight;
+    const nlohmann::json& mean = json::Array(c, mean_key, 3, at);
+    const nlohmann::json& covariance = json::Array(c, "covariance", 9, at);
+    for (int i = 0; i < 3; ++i) {
+      component.mean[i] = json::NumberIn(mean[i], low[i], high[i], at + ": field '" + mean_key + "[" + std::to_string(i) + "]'");
+    }
+    cv::Matx33d& cov = component.covariance;
+    for (int i = 0; i < 9; ++i) cov.val[i] = json::NumberIn(covariance[i], -1e9, 1e9, at + ": field 'covariance[" + std::to_string(i) + "]'");
+    SEEKSIM_THROW_UNLESS(cv::norm(cov - cov.t()) <= 1e-6 * std::max(1.0, cv::norm(cov)), at << ": field 'covariance' is not symmetric");
+    cv::Matx31d eigenvalues;
+    cv::eigen(cov, eigenvalues);
+    SEEKSIM_THROW_UNLESS(eigenvalues(2) > 0, at << ": field 'covariance' is not positive definite (smallest eigenvalue " << eigenvalues(2) << ")");
+    mixture.push_back(component);
+  }
+  SEEKSIM_THROW_UNLESS(std::abs(total_weight - 1) <= 1e-3, where << ": the components' weights sum to " << total_weight << ", not 1");
+  return GaussianMixture(std::move(mixture));
 }
 
 }  // namespace seeksim::detector::fusion

@@ -5,7 +5,9 @@
 // both background models share: seeksim's over the HSV cone
 // (background_model.h) and the paper profile's over RGB (paper_background.h).
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 namespace seeksim::detector::fusion {
@@ -32,6 +34,13 @@ class GaussianMixture {
   double Mahalanobis(size_t k, const cv::Vec3d& x) const;
   // log of sum_k w_k N(x; mu_k, Sigma_k).
   double LogDensity(const cv::Vec3d& x) const;
+
+  // The components as a JSON array of {weight, <mean_key>: [3], covariance: [9]}.
+  nlohmann::json ToJson(const std::string& mean_key) const;
+  // Read back, every field checked (naming `where` and the field): weights in (0, 1] that sum to 1,
+  // means within [low, high] per channel, covariances symmetric and positive definite.
+  static GaussianMixture FromJson(const nlohmann::json& components, const std::string& mean_key, const cv::Vec3d& low,
+                                  const cv::Vec3d& high, const std::string& where);
 
  private:
   std::vector<Component> components_;

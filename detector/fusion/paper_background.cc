@@ -5,6 +5,7 @@
 #include <random>
 
 #include "sim/check.h"
+#include "sim/json_fields.h"
 
 namespace seeksim::detector::fusion {
 void PaperBackgroundOptions::Validate() const {
@@ -42,8 +43,28 @@ PaperBackground PaperBackground::Train(const std::vector<cv::Mat>& rgb, const Pa
   const size_t k = static_cast<size_t>(o.quantile * (densities.size() - 1));
   std::nth_element(densities.begin(), densities.begin() + k, densities.end());
   b.log_threshold_ = densities[k];
-  const GaussianMixture& mixture = b.mixture_;
-  b.table_ = ColourTable([&mixture](double r, double g, double bl) { return mixture.LogDensity(cv::Vec3d(r, g, bl)); });
+  b.BuildTable();
+  return b;
+}
+
+void PaperBackground::BuildTable() {
+  table_ = ColourTable([this](double r, double g, double b) { return mixture_.LogDensity(cv::Vec3d(r, g, b)); });
+}
+
+nlohmann::json PaperBackground::ToJson() const {
+  return {{"log_threshold", log_threshold_}, {"open_px", open_px_}, {"close_px", close_px_}, {"components", mixture_.ToJson("mean_rgb")}};
+}
+
+PaperBackground PaperBackground::FromJson(const nlohmann::json& j, const std::string& source) {
+  const std::string where = source + ": background";
+  json::CheckKeys(j, {"log_threshold", "open_px", "close_px", "components"}, where);
+  PaperBackground b;
+  b.log_threshold_ = json::NumberIn(j, "log_threshold", -1e4, 1e4, where);
+  b.open_px_ = static_cast<int>(json::IntegerIn(j, "open_px", 0, 255, where));
+  b.close_px_ = static_cast<int>(json::IntegerIn(j, "close_px", 0, 255, where));
+  b.mixture_ = GaussianMixture::FromJson(json::Array(j, "components", -1, where), "mean_rgb", cv::Vec3d(0, 0, 0),
+                                         cv::Vec3d(255, 255, 255), where);
+  b.BuildTable();
   return b;
 }
 

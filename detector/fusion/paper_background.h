@@ -9,7 +9,9 @@
 // background_model.h, seeksim's (the HSV cone, and the nearest component's
 // distance in sigmas instead of the density).
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "detector/fusion/colour_table.h"
@@ -39,7 +41,13 @@ class PaperBackground {
   double log_threshold() const { return log_threshold_; }
   const GaussianMixture& mixture() const { return mixture_; }
 
+  nlohmann::json ToJson() const;
+  // Throws naming `source`'s field on anything missing or malformed.
+  static PaperBackground FromJson(const nlohmann::json& j, const std::string& source);
+
  private:
+  void BuildTable();
+
   GaussianMixture mixture_;
   double log_threshold_ = 0;
   int open_px_ = 3, close_px_ = 5;

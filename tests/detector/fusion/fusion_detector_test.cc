@@ -1,4 +1,5 @@
 #include "detector/fusion/fusion_detector.h"
+#include "detector/fusion/seeksim_sensors.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -93,7 +93,7 @@ TEST_F(GreenBoxClosedLoopTest, UpCloseTheLookalikesScoreFarBelowTheBox) {
     detector.ReadAll(prepared);
     detector::fusion::SensorScores best;
     for (const auto& c : prepared.candidates) {
-      if (c.shape.score() + c.texture > best.shape + best.texture) best = {0, c.shape.score(), c.texture};
+      if (c.shape + c.texture > best.shape + best.texture) best = {0, c.shape, c.texture};
     }
     return best;
   };
