@@ -93,6 +93,10 @@ SearchEpisode::Confirmation SearchEpisode::Confirm(const Region& region, double 
   result_.snapshots += r.snapshots;
   result_.time_s += r.time_s;
   result_.travel_m += r.travel_m;
+  if (!o_.confirm_on_approach) {  // the paper's: the approach refines where the box is, never whether
+    Record(region, RegionOutcome::kFound, p);
+    return {RegionOutcome::kFound, p, r.estimate.value_or(location), ""};
+  }
   const double confirmed = r.evidence.Posterior(p);
   if (confirmed >= o_.max_prob && r.estimate) {
     Record(region, RegionOutcome::kFound, confirmed);

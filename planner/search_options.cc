@@ -48,6 +48,10 @@ const options::Schema<SearchOptions>& SearchOptionsSchema() {
                                    "queue empty: the best region at MAXDEPTH declares the object at or above this (Algorithm 1: 0)")
                                   .In({0, 1}),
                               &O::best_found_min_prob),
+      options::BooleanField<O>(Info("confirm_on_approach", "--confirm-on-approach",
+                                    "a FOUND stands only if the approach's views keep it at or above MaxProbValue | false: the approach "
+                                    "only refines the position (section 7 read literally)"),
+                               &O::confirm_on_approach),
       options::IntegerField<O>(Info("max_snapshots", "--max-snapshots", "budget: every look counts, retries and approach views too")
                                    .Tunable({"max_snapshots"})
                                    .In({1, 100000}),

@@ -22,6 +22,9 @@ struct SearchOptions {
   double margin = 0.15;          // overlap of split regions, fraction of their half side
   bool found_at_max_depth = true;
   double best_found_min_prob = 0.5;  // a best found at MAXDEPTH declares the object at or above this
+  // The approach after a FOUND multiplies its views' evidence into the posterior, which must stay at or
+  // above max_prob; false: the approach only refines the position (section 7), the FOUND stands.
+  bool confirm_on_approach = true;
   enum class RegionPrior { kPaper, kFixed } region_prior = RegionPrior::kPaper;
   enum class Reject { kRegion, kSearch } reject = Reject::kRegion;
   int max_snapshots = 80;        // budget

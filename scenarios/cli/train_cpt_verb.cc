@@ -17,6 +17,7 @@ namespace {
 
 struct TrainArgs {
   GreenBoxTrainingOptions train;
+  std::string detector = "seeksim";
   std::string out = "out/green_box_model", json, dataset, base = "out/green_box_model";
 };
 
@@ -24,6 +25,7 @@ struct TrainArgs {
 nlohmann::json Provenance(const TrainArgs& a) {
   nlohmann::json provenance = {{"git_revision", kGitRevision}, {"version", kVersion}};
   if (a.dataset.empty()) {
+    provenance["detector"] = detector::fusion::ProfileName(a.train.profile);
     provenance["seed"] = a.train.seed;
     provenance["source"] = "rendered (seed 001 section 6 views)";
     return provenance;
@@ -80,6 +82,9 @@ Verb AddTrainCptVerb(CLI::App& parent) {
   auto a = std::make_shared<TrainArgs>();
   GreenBoxTrainingOptions& t = a->train;
   CLI::App* c = parent.add_subcommand("train-cpt", "train the green-box detector and its CPTs in simulation");
+  c->add_option("--detector", a->detector, "whose sensors: seeksim, or paper (seed 001's section 4 as written, trained as its "
+                                           "section 6: no look-alikes or occluder, plain counts, no partial view)")
+      ->check(CLI::IsMember({"seeksim", "paper"}));
   c->add_option("--seed", t.seed, "seed of the box placements");
   c->add_option("--samples-per-class", t.samples_per_class, "region samples of each class (present, absent) the CPTs count")
       ->check(WholeIn(10, 1000000));
@@ -105,7 +110,19 @@ Verb AddTrainCptVerb(CLI::App& parent) {
   AddJsonOption(*c, a->json, "write the CPT counts as JSON");
   c->add_option("--dataset", a->dataset, "count the CPTs over a green_box dataset (seeksim generate) instead");
   c->add_option("--base-model", a->base, "with --dataset: the model whose colour, background and templates are kept");
-  return {c, [a] { return Train(*a); }};
+  return {c, [a, c] {
+            // The profile's defaults for what was not given (GreenBoxTrainingOptions::ForProfile).
+            GreenBoxTrainingOptions& t = a->train;
+            const GreenBoxTrainingOptions d = GreenBoxTrainingOptions::ForProfile(
+                detector::fusion::ProfileFromName(a->detector, "--detector"));
+            t.profile = d.profile;
+            if (!c->count("--laplace")) t.laplace = d.laplace;
+            if (!c->count("--lookalike-rate")) t.lookalike_rate = d.lookalike_rate;
+            if (!c->count("--lookalike-share")) t.lookalike_share = d.lookalike_share;
+            if (!c->count("--occluder-rate")) t.occluder_rate = d.occluder_rate;
+            if (!c->count("--partial-below")) t.fusion.partial_below = d.fusion.partial_below;
+            return Train(*a);
+          }};
 }
 
 }  // namespace seeksim::scenarios::cli

@@ -39,6 +39,11 @@ const options::Schema<GreenBoxTrialOptions>& GreenBoxRunSchema() {
   static const options::Schema<O> schema({
       SeedRow<O>(&O::seed),
       TrialsRow<O>(&O::trials),
+      // In the order of DetectorProfile.
+      options::ChoiceField<O>(Info("detector", "--detector", "whose sensors judge the looks: seeksim, or paper (seed 001's section 4 as "
+                                                            "written, trained as its section 6)")
+                                  .OneOf({"seeksim", "paper"}),
+                              &O::detector),
       options::NumberField<O>(Info("absent_rate", "--absent-rate", "fraction of trials without the box (they should end \"absent\")").In({0, 1}),
                               &O::absent_rate),
       options::NumberField<O>(Info("success_error_mm", "--success-error-mm", "a found box counts within this distance (3D, mm) of its true centre")

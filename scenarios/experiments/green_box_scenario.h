@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "detector/fusion/detector_profile.h"
 #include "planner/region_search.h"
 #include "scenarios/experiments/view_options.h"
 
@@ -48,6 +49,9 @@ struct GreenBoxTrialOptions {
   std::uint64_t seed = 1;
   double absent_rate = 0.0;
   std::string policy = "best-first";
+  // Whose sensors judge the looks (detector_profile.h): the model trained for the scenario is this
+  // profile's, and a given model must be of it.
+  detector::fusion::DetectorProfile detector = detector::fusion::DetectorProfile::kSeeksim;
   std::string model_dir;            // a trained detector; empty: the one trained for this build (training/model_cache.h)
   std::string out_dir;              // per-trial JSON; empty = none
   double success_error_mm = 10.0;

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "detector/fusion/paper_colour.h"
 #include "detector/fusion/texture_sensor.h"
 #include "scenarios/experiments/view_options.h"
 #include "planner/region.h"
@@ -37,6 +38,19 @@ cv::Mat BodyMask(const sim::World& world, const sim::RgbdFrame& frame, int body)
 }
 
 }  // namespace
+
+GreenBoxTrainingOptions GreenBoxTrainingOptions::ForProfile(fusion::DetectorProfile profile) {
+  GreenBoxTrainingOptions o;
+  o.profile = profile;
+  if (profile == fusion::DetectorProfile::kPaper) {
+    o.laplace = 0;
+    o.lookalike_rate = 0;
+    o.lookalike_share = 0;
+    o.occluder_rate = 0;
+    o.fusion.partial_below = 0;
+  }
+  return o;
+}
 
 void GreenBoxTrainingOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(samples_per_class >= 10 && samples_per_class <= 1000000,
@@ -82,6 +96,7 @@ class Trainer {
                                           << " px in the template views (" << kTemplateDistance << " m away); the shape and texture "
                                           << "templates need at least " << kMinTemplateFacePx << " px: use --height >= "
                                           << std::lround(std::ceil(o.height * kMinTemplateFacePx / face_px)));
+    model().profile = o.profile;
     model().seed = o.seed;
     model().options = o.fusion;
     model().cpt = fusion::BayesNet(0.5, o.laplace);
@@ -91,7 +106,14 @@ class Trainer {
     Background();
     Templates();
     ColourImages();
-    model().colour = fusion::LearnHsvBounds(box_rgb_, box_masks_);
+    if (paper()) {
+      const fusion::PaperColourModel svm = fusion::LearnPaperColour(box_rgb_, box_masks_, o_.seed);
+      model().colour = svm.bounds;
+      progress_ << "colour: SVM on the box's and the background's pixels, training accuracy " << svm.training_accuracy << ", "
+                << svm.support_vectors << " support vectors\n";
+    } else {
+      model().colour = fusion::LearnHsvBounds(box_rgb_, box_masks_);
+    }
     Samples();
     model().options = LearnCutoffs(result_.samples, model().options);
     model().cpt = CountSamples(model(), result_.samples, o_.laplace);
@@ -101,6 +123,7 @@ class Trainer {
 
  private:
   fusion::FusionModel& model() { return result_.model; }
+  bool paper() const { return o_.profile == fusion::DetectorProfile::kPaper; }
 
   // 6. The order the sensors read in (Algorithm 2 on the samples' levels and measured times).
   void LearnOrder() {
@@ -142,8 +165,15 @@ class Trainer {
       }
     }
     scene_.SetFloor("");
-    model().background = fusion::BackgroundModel::Train(empty);
-    progress_ << "background: GMM of " << empty.size() << " empty-workspace images\n";
+    if (paper()) {
+      fusion::PaperBackgroundOptions b;
+      b.seed = static_cast<unsigned>(o_.seed);
+      model().paper_background = fusion::PaperBackground::Train(empty, b);
+      progress_ << "background: equation 4's GMM over RGB of " << empty.size() << " empty-workspace images\n";
+    } else {
+      model().background = fusion::BackgroundModel::Train(empty);
+      progress_ << "background: GMM of " << empty.size() << " empty-workspace images\n";
+    }
   }
 
   // 2. Templates and focal calibration: camera 0.5 m above the box top. Five views of the box at

@@ -1,15 +1,16 @@
 #pragma once
-// `seeksim train-cpt`: trains the green-box fusion detector in simulation as
-// seed 001 section 6 did: images of the workspace from 6 arm positions under
+// `seeksim train-cpt`: trains the green-box fusion detector (either profile,
+// detector_profile.h) in simulation as seed 001 section 6 did: images of the workspace from 6 arm positions under
 // 3 luminosities, with the box present (random placements in view) or
 // absent, and look-alikes (models/objects/lookalikes.xml) in view of some.
 // Every image gets the camera's colour noise. Ground truth labels the
 // training images only.
-//   1. background GMM on the empty workspace;
+//   1. background GMM on the empty workspace (seeksim's over the HSV cone, or
+//      the paper's over RGB with equation 4's threshold);
 //   2. five template views (camera 0.5 m above the box), their top faces
 //      rectified, and Algorithm 3's focal calibration from the first;
 //   3. HSV bounds from the box's pixels in the templates and one image per
-//      view and luminosity;
+//      view and luminosity (seeksim's percentiles, or the paper's SVM);
 //   4. region samples: each image scores its framed region and its 4
 //      sub-regions (the units the search scores), labelled by whether the box
 //      centre is inside; a unit holding only a look-alike is a negative.
@@ -39,6 +40,9 @@
 namespace seeksim::scenarios {
 
 struct GreenBoxTrainingOptions {
+  // Whose sensors are trained (detector_profile.h). The paper's learns its colour bounds with an SVM
+  // and its background as equation 4's GMM over RGB; ForProfile gives it the paper's training.
+  detector::fusion::DetectorProfile profile = detector::fusion::DetectorProfile::kSeeksim;
   std::uint64_t seed = 1;
   int samples_per_class = 3000;                    // region samples of each class the CPTs count
   std::vector<double> luminosities = {0.6, 1.0, 1.4};
@@ -65,6 +69,10 @@ struct GreenBoxTrainingOptions {
   std::vector<std::string> floors;
   detector::fusion::FusionOptions fusion;          // all but the cut-offs, which training learns
   void Validate() const;
+  // The defaults of a profile. The paper's trains as section 6 did: 6 arm positions, 3 luminosities,
+  // no look-alikes and no occluder in view, plain counts (laplace 0) and no partial-view tables
+  // (partial_below 0: the paper's network has no such variable).
+  static GreenBoxTrainingOptions ForProfile(detector::fusion::DetectorProfile profile);
 };
 
 

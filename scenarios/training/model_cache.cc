@@ -48,7 +48,8 @@ std::string Bytes(const fs::path& path) {
 }
 
 std::string OptionsText(const GreenBoxTrainingOptions& o) {
-  nlohmann::json j = {{"seed", o.seed},
+  nlohmann::json j = {{"detector", detector::fusion::ProfileName(o.profile)},
+                      {"seed", o.seed},
                       {"samples_per_class", o.samples_per_class},
                       {"luminosities", o.luminosities},
                       {"width", o.width},

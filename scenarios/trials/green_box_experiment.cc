@@ -98,7 +98,7 @@ std::unique_ptr<Experiment> GreenBoxExperiment::At(const std::vector<ParameterVa
 std::string GreenBoxModelDir(const GreenBoxTrialOptions& o, std::ostream& progress) {
   if (!o.model_dir.empty()) return o.model_dir;
   // The detector trained for this camera by this build, trained now on first use.
-  GreenBoxTrainingOptions train;
+  GreenBoxTrainingOptions train = GreenBoxTrainingOptions::ForProfile(o.detector);
   train.width = o.view.width;
   train.height = o.view.height;
   train.noise = o.view.noise;
@@ -107,7 +107,14 @@ std::string GreenBoxModelDir(const GreenBoxTrialOptions& o, std::ostream& progre
 }
 
 detector::fusion::FusionModel GreenBoxExperiment::LoadModel() const {
-  return detector::fusion::FusionModel::Load(GreenBoxModelDir(options_, std::cerr));
+  const std::string dir = GreenBoxModelDir(options_, std::cerr);
+  detector::fusion::FusionModel model = detector::fusion::FusionModel::Load(dir);
+  SEEKSIM_THROW_UNLESS(model.profile == options_.detector,
+                       dir << "/model.json is a '" << detector::fusion::ProfileName(model.profile) << "' detector, but scenario '"
+                           << options_.scenario << "' runs detector '" << detector::fusion::ProfileName(options_.detector)
+                           << "' (set detector: " << detector::fusion::ProfileName(model.profile) << " or --detector, or give a "
+                           << detector::fusion::ProfileName(options_.detector) << " model)");
+  return model;
 }
 
 void GreenBoxExperiment::Prepare() {

@@ -217,6 +217,27 @@ TEST(RegionSearchTest, AFoundTheApproachDoubtsIsJudgedAgainAsALook) {
   for (const SearchStep& s : gone.steps) EXPECT_NE(s.region.parent, rejected->region.id);  // no child of it was looked at
 }
 
+TEST(RegionSearchTest, WithoutConfirmationTheApproachRefinesTheFoundButNeverQuestionsIt) {
+  // Section 7 read literally (confirm_on_approach false): the approach's views refine where the box is;
+  // the FOUND stands at the posterior that found it, however much the views doubt it.
+  const Eigen::Vector2d target(0.4, -0.3);
+  SearchOptions o;
+  o.max_prob = 0.6;
+  o.confirm_on_approach = false;
+  ScriptedAnalyzer refuted(target);
+  refuted.approach_evidence = {{1e-4, 1.0}};
+  const SearchResult r = MakeSearchPolicy("best-first")->Run(refuted, o);
+  ASSERT_EQ(r.status, SearchStatus::kFound);
+  EXPECT_EQ(r.rejected_on_approach, 0);
+  ASSERT_EQ(refuted.approaches.size(), 1u);  // it approached once, to refine
+  EXPECT_GE(r.probability, o.max_prob);
+  // With confirmation (the default) the same doubt rejects that FOUND.
+  o.confirm_on_approach = true;
+  ScriptedAnalyzer confirming(target);
+  confirming.approach_evidence = {{1e-4, 1.0}};
+  EXPECT_EQ(MakeSearchPolicy("best-first")->Run(confirming, o).rejected_on_approach, 1);
+}
+
 TEST(RegionSearchTest, ABestFoundBelowItsThresholdEndsAbsent) {
   const Eigen::Vector2d target(0.4, -0.3);
   SearchOptions o;

@@ -48,6 +48,16 @@ TEST(ScenarioFileTest, ThePapersGridIsSixPositionsTimesThreeLuminosities) {
   EXPECT_EQ(o.scenario, "green_box_paper_grid");
 }
 
+TEST(ScenarioFileTest, ThePapersOwnMethodRunsAlgorithmsOneAndTwoAsThePaperDoes) {
+  const GreenBoxTrialOptions o = LoadGreenBoxScenario("st12_paper");
+  EXPECT_EQ(o.detector, detector::fusion::DetectorProfile::kPaper);
+  EXPECT_FALSE(o.search.found_at_max_depth);
+  EXPECT_DOUBLE_EQ(o.search.best_found_min_prob, 0.0);
+  EXPECT_FALSE(o.search.confirm_on_approach);
+  EXPECT_FALSE(o.view.ordered_sensors);
+  EXPECT_EQ(LoadGreenBoxScenario("st12_green_box").detector, detector::fusion::DetectorProfile::kSeeksim);
+}
+
 TEST(ScenarioFileTest, AWrongKindOrAnUnknownNameIsNamed) {
   try {
     LoadGreenBoxScenario("drawer_detection");
@@ -102,6 +112,8 @@ TEST(ScenarioFileTest, BadGreenBoxFieldsAreNamedWithTheirValue) {
       {k + "faults: {smoke: 1}\n", "unknown field 'smoke'"},
       {k + "faults: {dropped_frame: 0.1, dropped_frame: 0.2}\n", "appears twice"},
       {k + "lightning: {}\n", "unknown field 'lightning'"},
+      {k + "detector: cnn\n", "field 'detector' = 'cnn' must be seeksim or paper"},
+      {k + "search: {confirm_on_approach: 2}\n", "field 'confirm_on_approach' = '2' must be true or false"},
   };
   for (const BadField& c : cases) {
     try {

@@ -89,6 +89,50 @@ TEST(GreenBoxTrainingTest, ThePapersPlainCountsTrainToo) {
   EXPECT_FALSE(r.model.cpt.empty());
 }
 
+TEST(GreenBoxTrainingTest, ThePaperProfileTrainsItsOwnSensorsAsSectionSixDidAndIsKeptSo) {
+  namespace fusion = detector::fusion;
+  GreenBoxTrainingOptions o = GreenBoxTrainingOptions::ForProfile(fusion::DetectorProfile::kPaper);
+  o.samples_per_class = 40;
+  o.width = 320;
+  o.height = 240;
+  std::ostringstream log;
+  const GreenBoxTrainingResult r = TrainGreenBox(o, log);
+  const fusion::FusionModel& m = r.model;
+  EXPECT_EQ(m.profile, fusion::DetectorProfile::kPaper);
+  ASSERT_TRUE(m.paper_background.has_value());
+  EXPECT_NE(log.str().find("SVM"), std::string::npos);
+  EXPECT_NE(log.str().find("equation 4"), std::string::npos);
+  // Plain counts, no look-alike among the negatives, no partial-view table.
+  EXPECT_DOUBLE_EQ(m.cpt.laplace(), 0.0);
+  EXPECT_FALSE(m.cpt.has_partial());
+  for (const ScoreSample& s : r.samples) EXPECT_FALSE(s.lookalike);
+  // Algorithm 3 found the box in some present units (their texture was read on its quadrilateral) and
+  // the SVM's colour separates the classes: present units score more colour than absent ones.
+  int found = 0;
+  double colour[2] = {0, 0};
+  for (const ScoreSample& s : r.samples) {
+    found += s.present && s.scores.texture > 0;
+    colour[s.present] += s.scores.colour;
+  }
+  EXPECT_GT(found, 0);
+  EXPECT_GT(colour[1], 5 * colour[0]);
+  // model.json records the profile and the paper's background; it loads back as it was saved.
+  const std::string dir = ::testing::TempDir() + "/paper_model";
+  std::filesystem::remove_all(dir);
+  m.Save(dir);
+  const fusion::FusionModel back = fusion::FusionModel::Load(dir);
+  EXPECT_EQ(back.profile, fusion::DetectorProfile::kPaper);
+  ASSERT_TRUE(back.paper_background.has_value());
+  EXPECT_DOUBLE_EQ(back.paper_background->log_threshold(), m.paper_background->log_threshold());
+  EXPECT_EQ(back.paper_background->mixture().components().size(), m.paper_background->mixture().components().size());
+  EXPECT_EQ(back.cpt.counts(), m.cpt.counts());
+  // A seeksim model's options are not the paper's.
+  const GreenBoxTrainingOptions seeksim = GreenBoxTrainingOptions::ForProfile(fusion::DetectorProfile::kSeeksim);
+  EXPECT_GT(seeksim.laplace, 0);
+  EXPECT_GT(seeksim.lookalike_rate, 0);
+  EXPECT_NE(GreenBoxModelKey(seeksim), GreenBoxModelKey(GreenBoxTrainingOptions::ForProfile(fusion::DetectorProfile::kPaper)));
+}
+
 TEST(GreenBoxTrainingTest, BadOptionsAreErrorsBeforeAnyRendering) {
   std::ostringstream log;
   for (auto bad : {+[](GreenBoxTrainingOptions& x) { x.samples_per_class = 5; },
