@@ -185,6 +185,7 @@ Experiment::Report GreenBoxExperiment::Summarize(const std::vector<TrialOutcome>
   if (policy_) shown.policy = policy_->name();
   nlohmann::json json = SummaryJson(summary, shown);
   json["detector"] = judge_ ? judge_->name() : "fusion";
+  if (!judge_) json["detector_profile"] = detector::fusion::ProfileName(options_.detector);  // whose sensors it fused
   return {summary.score, FormatSummary(summary, shown), json};
 }
 
