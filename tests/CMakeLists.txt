@@ -68,7 +68,7 @@ add_dependencies(scenarios_datasets_test seeksim)
 seeksim_test(scenarios_trials_test seeksim_trials LIBS opencv_imgcodecs SOURCES
   scenarios/trials/segmentation_scoring_test.cc scenarios/trials/noise_fit_test.cc
   scenarios/trials/colour_fit_test.cc scenarios/trials/tuning_test.cc scenarios/trials/second_look_test.cc
-  scenarios/trials/experiment_test.cc scenarios/trials/detection_episode_test.cc)
+  scenarios/trials/experiment_test.cc scenarios/trials/detection_episode_test.cc scenarios/trials/calibration_test.cc)
 add_dependencies(scenarios_trials_test seeksim)
 # The training tests go first (COST): the green-box model cache's tests take minutes.
 seeksim_test(scenarios_training_test seeksim_training COST 500
@@ -82,7 +82,8 @@ add_dependencies(scenarios_cli_test seeksim)
 add_dependencies(scenarios_experiments_test seeksim)  # build_info_test runs it
 # The closed-loop green-box tests share one trained model: its training is a ctest fixture, run before
 # them, so that no test idles on the model cache's lock.
-add_executable(scenarios_trials_green_box_trials_test scenarios/trials/green_box_trials_test.cc)
+add_executable(scenarios_trials_green_box_trials_test scenarios/trials/green_box_trials_test.cc scenarios/trials/comparison_test.cc
+  scenarios/trials/roc_test.cc)
 target_compile_options(scenarios_trials_green_box_trials_test PRIVATE ${SEEKSIM_WARNINGS})
 target_link_libraries(scenarios_trials_green_box_trials_test PRIVATE seeksim_test_support seeksim_trials)
 target_compile_definitions(scenarios_trials_green_box_trials_test PRIVATE

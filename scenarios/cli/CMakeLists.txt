@@ -25,6 +25,8 @@ seeksim_library(seeksim_cli
     render_verb.cc
     report_verb.cc
     roc_verb.cc
+    calibration_verb.cc
+    compare_verb.cc
     robustness_verb.cc
     run_verb.cc
     scenes_verb.cc

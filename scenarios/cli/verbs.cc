@@ -14,6 +14,8 @@ Verb AddDemoVerb(CLI::App& parent);
 Verb AddScenesVerb(CLI::App& parent);
 Verb AddRunVerb(CLI::App& parent);
 Verb AddRobustnessVerb(CLI::App& parent);
+Verb AddCompareVerb(CLI::App& parent);
+Verb AddCalibrationVerb(CLI::App& parent);
 Verb AddGenerateVerb(CLI::App& parent);
 Verb AddMergeVerb(CLI::App& parent);
 Verb AddCheckBopVerb(CLI::App& parent);
@@ -32,7 +34,7 @@ Verb AddBenchInteractVerb(CLI::App& parent);
 const std::vector<VerbEntry>& Verbs() {
   static const std::vector<VerbEntry> verbs = {
       {"", AddRenderVerb},       {"", AddDetectVerb},       {"", AddSegmentVerb},      {"", AddFitNoiseVerb},       {"", AddTable3Verb},      {"", AddInteractVerb},
-      {"", AddDemoVerb},         {"", AddScenesVerb},       {"", AddRunVerb},         {"", AddRobustnessVerb},
+      {"", AddDemoVerb},         {"", AddScenesVerb},       {"", AddRunVerb},         {"", AddRobustnessVerb}, {"", AddCompareVerb}, {"", AddCalibrationVerb},
       {"", AddGenerateVerb},     {"", AddMergeVerb},        {"", AddCheckBopVerb}, {"", AddTuneVerb},        {"", AddLearnOrderVerb},
       {"", AddReportVerb},       {"", AddTrainCptVerb},     {"", AddRocVerb},          {"bench", AddBenchRenderVerb},
       {"bench", AddBenchDetectVerb}, {"bench", AddBenchGenerateVerb}, {"bench", AddBenchSweepPointVerb},

@@ -8,6 +8,7 @@ seed: 1                      # every random draw of the trials comes from this s
 trials: 10                   # closed-loop trials (with box.positions: positions x luminosities by default)
 absent_rate: 0.3             # fraction of trials without the box (they should end "absent")
 policy: best-first           # best-first | lawnmower | random
+detector: seeksim            # seeksim | paper (seed 001's own sensors as written: st12_paper)
 # model: DIR                 # a trained detector (seeksim train-cpt --out); absent: the one trained for this
                              # build and camera on first use, kept in the cache (docs/scenarios.md)
 success_error_mm: 10         # a found box counts within this distance (3D) of its true centre
@@ -36,6 +37,8 @@ search:
   found_at_max_depth: true   # a region at MAXDEPTH at or above MaxProbValue ends the search FOUND
   best_found_min_prob: 0.5   # queue empty: the best region at MAXDEPTH declares the box at or above this
                              # posterior, else "absent" (Algorithm 1 returns it whatever: 0)
+  confirm_on_approach: true  # a FOUND stands only if the approach's views keep it at or above MaxProbValue
+                             # | false: the approach only refines the position (section 7 read literally)
   sensor_order: true         # a look reads its sensors in the learned order and stops once its outcome is
                              # settled | false: every sensor on every candidate (slower; each look's outcome
                              # is the same, a FOUND's posterior may differ)

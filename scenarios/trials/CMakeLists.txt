@@ -11,6 +11,8 @@ seeksim_library(seeksim_trials
     green_box_parameters.cc
     green_box_trial_json.cc
     green_box_trials.cc
+    calibration.cc
+    comparison.cc
     robustness.cc
     noise_fit.cc
     colour_fit.cc

@@ -49,4 +49,23 @@ void WriteRocCsv(const std::vector<RocPoint>& roc, const std::string& path) {
   sim::WriteTextAtomically(os.str(), path);
 }
 
+int DistinctRocPoints(const std::vector<RocPoint>& roc) {
+  std::vector<std::pair<double, double>> pairs;
+  for (const RocPoint& p : roc) pairs.emplace_back(p.false_positive_rate, p.false_negative_rate);
+  std::sort(pairs.begin(), pairs.end());
+  return static_cast<int>(std::unique(pairs.begin(), pairs.end()) - pairs.begin());
+}
+
+std::optional<double> RocArea(const std::vector<RocPoint>& roc) {
+  if (DistinctRocPoints(roc) < 2) return std::nullopt;
+  std::vector<std::pair<double, double>> curve = {{0.0, 0.0}, {1.0, 1.0}};  // (false positives, true positives)
+  for (const RocPoint& p : roc) curve.emplace_back(p.false_positive_rate, 1 - p.false_negative_rate);
+  std::sort(curve.begin(), curve.end());
+  double area = 0;
+  for (size_t i = 1; i < curve.size(); ++i) {
+    area += (curve[i].first - curve[i - 1].first) * 0.5 * (curve[i].second + curve[i - 1].second);
+  }
+  return area;
+}
+
 }  // namespace seeksim::scenarios

@@ -8,6 +8,7 @@
 // present trials not found within the success distance. Written as CSV
 // (report/trial_plots.h plots it).
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -28,5 +29,11 @@ struct RocPoint {
 std::vector<RocPoint> RerunRoc(const GreenBoxTrialOptions& options, const std::vector<double>& thresholds,
                                std::ostream& progress);
 void WriteRocCsv(const std::vector<RocPoint>& roc, const std::string& path);
+// The area under the ROC as true positives (1 - false negatives) against false positives, the
+// trapezoids through the points sorted by false positives, from (0, 0) to (1, 1); none where the
+// points are fewer than two distinct (false positive, false negative) pairs, which draw no curve.
+std::optional<double> RocArea(const std::vector<RocPoint>& roc);
+// The distinct (false positive, false negative) pairs among the points.
+int DistinctRocPoints(const std::vector<RocPoint>& roc);
 
 }  // namespace seeksim::scenarios

@@ -11,20 +11,14 @@
 #include "scenarios/trials/green_box_trials.h"
 #include "planner/region.h"
 #include "sim/check.h"
+#include "tests/support/green_box_test_model.h"
 #include "tests/support/mujoco_test.h"
 
 namespace seeksim::scenarios {
 namespace {
 
-// The closed-loop tests' detector: one training for every test of this binary, whichever process gets
-// there first (model_cache.h). ctest runs GreenBoxTestModel.IsTrainedOnce first, as a fixture, so that
-// no test waits on the cache's lock while a core could run another test.
-std::string TestModel() {
-  GreenBoxTrainingOptions train;
-  train.samples_per_class = 600;
-  std::ostringstream log;
-  return CachedGreenBoxModel(train, ::testing::TempDir() + "/seeksim_model_cache", log);
-}
+// The closed-loop tests' detector (tests/support/green_box_test_model.h).
+std::string TestModel() { return testing::GreenBoxTestModel(); }
 
 TEST(GreenBoxTestModel, IsTrainedOnce) {
   const std::string dir = TestModel();
