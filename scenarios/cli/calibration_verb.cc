@@ -33,7 +33,7 @@ Verb AddCalibrationVerb(CLI::App& parent) {
             if (c->count("--trials")) o.trials = a->trials;
             if (c->count("--seed")) o.seed = a->seed;
             const CalibrationReport report =
-                RunCalibration(o, a->profile.empty() ? o.scenario : ProfileLabel(a->profile), a->bins, std::cout);
+                RunCalibration(o, a->profile.empty() ? detector::fusion::ProfileName(o.detector) : ProfileLabel(a->profile), a->bins, std::cout);
             std::cout << "\n" << FormatCalibration(report);
             std::filesystem::create_directories(a->out);
             const std::string png = a->out + "/calibration.png";

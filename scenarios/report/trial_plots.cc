@@ -8,6 +8,23 @@
 #include "sim/frame_io.h"
 
 namespace seeksim::scenarios {
+namespace {
+
+// Runs `commands`, which read the data file `data` (written beside the PNG first, removed after,
+// whatever gnuplot did).
+void PlotWithData(const std::string& data, const std::string& commands, const std::string& png, int width, int height) {
+  const std::string file = png + ".dat";
+  sim::WriteTextAtomically(data, file);
+  try {
+    RunGnuplot(commands, png, width, height);
+  } catch (...) {
+    std::filesystem::remove(file);
+    throw;
+  }
+  std::filesystem::remove(file);
+}
+
+}  // namespace
 
 void PlotRoc(const std::string& csv, const std::string& png) { PlotRocCurves({{"ROC", csv}}, png); }
 
@@ -32,8 +49,7 @@ void PlotRobustness(const RobustnessReport& r, const std::string& png) {
     for (const RobustnessLevel& l : c.levels) d << l.level << " " << l.score.success_rate << " " << l.score.snapshots_mean << "\n";
     d << "\n\n";
   }
-  sim::WriteTextAtomically(d.str(), data);
-  const int n = static_cast<int>(r.curves.size());
+    const int n = static_cast<int>(r.curves.size());
   std::ostringstream gp;
   gp << "set multiplot layout " << n << ",1 title '" << r.scenario << ": success rate against injected fault ("
      << r.trials << " trials per level)'\nset yrange [-0.02:1.05]\nset y2range [0:*]\nset ytics nomirror\n"
@@ -45,13 +61,7 @@ void PlotRobustness(const RobustnessReport& r, const std::string& png) {
        << "0.9 with lines lc rgb '#606060' dt 3 lw 2 title '90%'\n";
   }
   gp << "unset multiplot\n";
-  try {
-    RunGnuplot(gp.str(), png, 720, 320 * n + 60);
-  } catch (...) {
-    std::filesystem::remove(data);
-    throw;
-  }
-  std::filesystem::remove(data);
+  PlotWithData(d.str(), gp.str(), png, 720, 320 * n + 60);
 }
 
 void PlotComparison(const ComparisonReport& r, const std::string& png) {
@@ -59,16 +69,12 @@ void PlotComparison(const ComparisonReport& r, const std::string& png) {
   // One line a scenario: its name, then each profile's success rate and snapshots (rows are scenario-major).
   const size_t n = r.profiles.size();
   std::ostringstream d;
-  d << "scenario";
-  for (size_t k = 0; k < n; ++k) d << " " << r.rows[k].profile << " " << r.rows[k].profile;
-  d << "\n";
   for (size_t i = 0; i + n <= r.rows.size(); i += n) {
     d << r.rows[i].scenario;
     for (size_t k = 0; k < n; ++k) d << " " << r.rows[i + k].score.success_rate << " " << r.rows[i + k].score.snapshots_present_median;
     d << "\n";
   }
-  sim::WriteTextAtomically(d.str(), data);
-  std::ostringstream gp;
+    std::ostringstream gp;
   gp << "set multiplot layout 2,1 title 'Profiles on the same trials (paired)'\n"
      << "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
      << "set grid ytics\nset key outside right top\nset xtics rotate by -20 noenhanced\nset key noenhanced\n";
@@ -82,13 +88,7 @@ void PlotComparison(const ComparisonReport& r, const std::string& png) {
     gp << "\n";
   }
   gp << "unset multiplot\n";
-  try {
-    RunGnuplot(gp.str(), png, 900, 640);
-  } catch (...) {
-    std::filesystem::remove(data);
-    throw;
-  }
-  std::filesystem::remove(data);
+  PlotWithData(d.str(), gp.str(), png, 900, 640);
 }
 
 void PlotCalibration(const CalibrationReport& r, const std::string& png) {
@@ -97,8 +97,7 @@ void PlotCalibration(const CalibrationReport& r, const std::string& png) {
   for (const CalibrationBin& b : r.bins) {
     if (b.looks > 0) d << b.mean_posterior << " " << b.observed << " " << b.looks << " " << 0.5 * (b.low + b.high) << "\n";
   }
-  sim::WriteTextAtomically(d.str(), data);
-  std::ostringstream gp;
+    std::ostringstream gp;
   char title[200];
   std::snprintf(title, sizeof title, "%s as %s: %d looks, ECE %.3f, Brier %.3f", r.scenario.c_str(), r.profile.c_str(), r.looks, r.ece,
                 r.brier);
@@ -109,13 +108,7 @@ void PlotCalibration(const CalibrationReport& r, const std::string& png) {
      << "' using 1:2 with linespoints pt 7 lw 2 title 'bins'\n"
      << "set yrange [0:*]\nset ylabel 'looks'\nset logscale y\nset boxwidth " << 0.9 / r.bins.size() << "\nset style fill solid 0.6\n"
      << "plot '" << data << "' using 4:3 with boxes title 'looks per bin'\nunset multiplot\n";
-  try {
-    RunGnuplot(gp.str(), png, 720, 720);
-  } catch (...) {
-    std::filesystem::remove(data);
-    throw;
-  }
-  std::filesystem::remove(data);
+  PlotWithData(d.str(), gp.str(), png, 720, 720);
 }
 
 }  // namespace seeksim::scenarios

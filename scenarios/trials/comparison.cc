@@ -21,6 +21,8 @@ std::string ProfileFile(const std::string& profile) {
   return profile;
 }
 
+GreenBoxTrialOptions ApplyProfile(GreenBoxTrialOptions o, const std::string& profile);
+
 }  // namespace
 
 std::string ProfileLabel(const std::string& profile) {
@@ -29,6 +31,15 @@ std::string ProfileLabel(const std::string& profile) {
 }
 
 GreenBoxTrialOptions WithProfile(GreenBoxTrialOptions o, const std::string& profile) {
+  try {
+    return ApplyProfile(std::move(o), profile);
+  } catch (const Error& e) {
+    SEEKSIM_THROW("profile '" << profile << "': " << e.what());
+  }
+}
+
+namespace {
+GreenBoxTrialOptions ApplyProfile(GreenBoxTrialOptions o, const std::string& profile) {
   const std::string name = ProfileFile(profile);
   // The whole file is checked as a scenario; only the fields it writes override.
   const GreenBoxTrialOptions p = LoadGreenBoxScenario(name);
@@ -47,6 +58,7 @@ GreenBoxTrialOptions WithProfile(GreenBoxTrialOptions o, const std::string& prof
                                   << " must be below max_prob = " << o.search.max_prob);
   return o;
 }
+}  // namespace
 
 ComparisonReport RunComparison(const std::vector<std::string>& scenarios, const std::vector<std::string>& profiles, int trials,
                                std::ostream& progress) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scenarios/trials/green_box_trials.h"
 #include "sim/check.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/green_box_test_model.h"
@@ -67,6 +68,20 @@ TEST(ComparisonTest, ABadProfileIsNamedBeforeAnyTrial) {
   EXPECT_THROW(RunComparison({"st12_green_box"}, {crossed}, 1, log), Error);  // 0.95 above st12's max_prob 0.9
   EXPECT_THROW(RunComparison({"drawer_detection"}, {"seeksim"}, 1, log), Error);  // not a green_box scenario
   EXPECT_TRUE(log.str().empty()) << log.str();  // nothing ran
+}
+
+TEST(ComparisonTest, AModelOfTheOtherProfileIsRefused) {
+  // The test model is seeksim's; st12_paper runs the paper's sensors.
+  GreenBoxTrialOptions o = LoadGreenBoxScenario("st12_paper");
+  o.trials = 1;
+  o.model_dir = testing::GreenBoxTestModel();
+  std::ostringstream log;
+  try {
+    RunGreenBoxTrials(o, log);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("is a 'seeksim' detector, but scenario 'st12_paper' runs detector 'paper'"));
+  }
 }
 
 TEST(ComparisonTest, EveryProfileRunsTheSameTrialsAndTheRowsSaySo) {
