@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "scenarios/cli/verb.h"
 #include "scenarios/report/trial_plots.h"

@@ -21,24 +21,6 @@ std::string ProfileFile(const std::string& profile) {
   return profile;
 }
 
-GreenBoxTrialOptions ApplyProfile(GreenBoxTrialOptions o, const std::string& profile);
-
-}  // namespace
-
-std::string ProfileLabel(const std::string& profile) {
-  if (profile == "paper" || profile == "seeksim") return profile;
-  return std::filesystem::path(profile).stem().string();
-}
-
-GreenBoxTrialOptions WithProfile(GreenBoxTrialOptions o, const std::string& profile) {
-  try {
-    return ApplyProfile(std::move(o), profile);
-  } catch (const Error& e) {
-    SEEKSIM_THROW("profile '" << profile << "': " << e.what());
-  }
-}
-
-namespace {
 GreenBoxTrialOptions ApplyProfile(GreenBoxTrialOptions o, const std::string& profile) {
   const std::string name = ProfileFile(profile);
   // The whole file is checked as a scenario; only the fields it writes override.
@@ -58,7 +40,21 @@ GreenBoxTrialOptions ApplyProfile(GreenBoxTrialOptions o, const std::string& pro
                                   << " must be below max_prob = " << o.search.max_prob);
   return o;
 }
+
 }  // namespace
+
+std::string ProfileLabel(const std::string& profile) {
+  if (profile == "paper" || profile == "seeksim") return profile;
+  return std::filesystem::path(profile).stem().string();
+}
+
+GreenBoxTrialOptions WithProfile(GreenBoxTrialOptions o, const std::string& profile) {
+  try {
+    return ApplyProfile(std::move(o), profile);
+  } catch (const Error& e) {
+    SEEKSIM_THROW("profile '" << profile << "': " << e.what());
+  }
+}
 
 ComparisonReport RunComparison(const std::vector<std::string>& scenarios, const std::vector<std::string>& profiles, int trials,
                                std::ostream& progress) {
