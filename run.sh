@@ -74,6 +74,10 @@ SANITIZE_SKIP='InteractionSessionTest\.(HeatTheMug|SeededHandJitter|AnObjectDrag
 SANITIZE_SKIP+='|TuningTest\.OneAndTwoWorkersGiveTheSameCsv|DatasetGenerationTest\.SurvivesTwentyFiveKills'
 SANITIZE_SKIP+='|^slurm_array_test$|GreenBoxTrainingTest\.TheCacheTrainsOnceAndKeysOnTheOptions'
 SANITIZE_SKIP+='|^GreenBoxTestModel\.|^GreenBoxClosedLoopTest\.|DatasetTrainingTest\.CptCountsOverADataset'
+# The closed loops of compare and the ROC on the same test model (180 s each sanitized, as each trains
+# it): a profile's overrides and errors stay sanitized in ComparisonTest.AProfile* and .ABadProfile*, the
+# ROC's arithmetic in RocTest.TheArea*, the paper's sensors in GreenBoxTrainingTest.ThePaperProfile*.
+SANITIZE_SKIP+='|ComparisonTest\.(EveryProfileRunsTheSameTrials|AModelOfTheOtherProfileIsRefused)|RocTest\.ALowerMaxProbValue'
 SANITIZE_SKIP+='|GreenBoxExperimentTest\.EachTrialStandsAlone|CliTest\.InteractPrintsTheTransitions|CliTest\.BenchInteractPrints'
 SANITIZE_SKIP+='|RealFrames\.(SegmentationCovers|NoPointingHand|CupboardHandles|FittedNoise)'  # 24-27 s: every real frame (or sensor) through the CLI; the other RealFrames tests read each kind
 # Two more process-orchestration tests (a dataset by two local workers, 15 s; their quiet mode, 13 s),
