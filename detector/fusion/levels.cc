@@ -76,7 +76,7 @@ LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<do
   }
   // Each cut-off to the middle of the stretch of grid over which, the others held, the information
   // stays within 0.1% of the best: the middle of the valley between two clusters, not its edge.
-  for (int k = 0; k < 3; ++k) {
+  auto stretch = [&](int k) {
     size_t at[3] = {cut[0], cut[1], cut[2]};
     const size_t lowest = k == 0 ? 0 : cut[k - 1] + 1, highest = k == 2 ? grid.size() - 1 : cut[k + 1] - 1;
     size_t from = cut[k], to = cut[k];
@@ -86,8 +86,17 @@ LevelThresholds LearnLevelThresholds(std::vector<double> present, std::vector<do
     };
     while (from > lowest && close(from - 1)) --from;
     while (to < highest && close(to + 1)) ++to;
+    return std::pair<size_t, size_t>(from, to);
+  };
+  for (int k = 0; k < 3; ++k) {
+    const auto [from, to] = stretch(k);
     cut[k] = (from + to) / 2;
   }
+  // Where no sample of either class reaches Found, splitting the top of the scores between Likely and
+  // Found told nothing apart: Found then starts as low as the information allows, so that it holds the
+  // scores the sensor is surest of (as Tables 1-3 count them) rather than none.
+  const double top = std::max(*std::max_element(present.begin(), present.end()), *std::max_element(absent.begin(), absent.end()));
+  if (top < grid[cut[2]]) cut[2] = stretch(2).first;
   double t[3] = {grid[cut[0]], grid[cut[1]], grid[cut[2]]};
   t[2] = std::max(t[2], Quantile(absent, 0.995) + 0.001);
   t[0] = std::clamp(t[0], 0.001, 0.998);

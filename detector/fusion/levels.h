@@ -31,8 +31,9 @@ Level Discretize(double score, const LevelThresholds& thresholds);
 // so that a cut falls in the valley between two clusters of scores (the box's
 // print and a look-alike's); then each cut-off moves to the middle of the
 // stretch over which the information stays within 0.1% of the best, so that
-// it lies mid-valley rather than against the last sample of one cluster; 0
-// and 1 are exact. Then Found is kept at least 0.001 above the absent 99.5%
+// it lies mid-valley rather than against the last sample of one cluster
+// (except that Found, where no sample would reach it, starts at the bottom of
+// its stretch instead: an empty top level keeps nothing); 0 and 1 are exact. Then Found is kept at least 0.001 above the absent 99.5%
 // (at most one absent sample in 200 is Found, even when a look-alike shares a
 // score with far views of the target), and each cut-off at least 0.001 above
 // the one before (a score of 0 is always Rejected). Throws when either class

@@ -58,9 +58,7 @@ void PaperSensors::Read(Snapshot& p, Candidate& c, Sensor sensor) const {
   } else if (sensor == Sensor::kTexture) {
     std::vector<cv::Point2f> face;
     for (const cv::Point2d& k : c.face) face.emplace_back(static_cast<float>(k.x), static_cast<float>(k.y));
-    const cv::RotatedRect rect = cv::minAreaRect(face);
-    const cv::Size face_px(std::max(1, cvRound(rect.size.width)), std::max(1, cvRound(rect.size.height)));
-    c.texture = texture_.Score(p.grey, c.bounds, face_px);
+    c.texture = texture_.Score(p.grey, cv::minAreaRect(face));
     c.texture_read = true;
   }
 }

@@ -15,33 +15,37 @@ PaperTextureSensor::PaperTextureSensor(const std::vector<cv::Mat>& faces_grey) :
   }
 }
 
-double PaperTextureSensor::Score(const cv::Mat& grey, const cv::Rect& region, cv::Size face_px) const {
+double PaperTextureSensor::Score(const cv::Mat& grey, const cv::RotatedRect& face) const {
   SEEKSIM_THROW_UNLESS(!grey.empty() && grey.type() == CV_8UC1, "paper texture: the image must be a non-empty grey image");
-  SEEKSIM_THROW_UNLESS(face_px.width > 0 && face_px.height > 0, "paper texture: the face's size " << face_px << " must be positive");
-  const cv::Rect image(cv::Point(), grey.size());
+  SEEKSIM_THROW_UNLESS(std::isfinite(face.center.x) && std::isfinite(face.center.y) && std::isfinite(face.size.width) &&
+                           std::isfinite(face.size.height) && std::isfinite(face.angle),
+                       "paper texture: the face's rectangle must be finite");
+  cv::Point2f k[4];
+  face.points(k);
+  const cv::Point2f along = cv::norm(k[1] - k[0]) >= cv::norm(k[2] - k[1]) ? k[1] - k[0] : k[2] - k[1];
+  const int longer = cvRound(std::max(face.size.width, face.size.height)), shorter = cvRound(std::min(face.size.width, face.size.height));
+  if (shorter < 2) return 0;
+  // The region turned so that its long side runs along x, centred in a patch with the margin around it.
+  const int margin = std::max(2, longer / 10);
+  const cv::Size patch(longer + 2 * margin, shorter + 2 * margin);
+  cv::Mat A = cv::getRotationMatrix2D(face.center, std::atan2(along.y, along.x) * 180 / M_PI, 1.0);
+  A.at<double>(0, 2) += patch.width / 2.0 - face.center.x;
+  A.at<double>(1, 2) += patch.height / 2.0 - face.center.y;
+  cv::Mat upright;
+  cv::warpAffine(grey, upright, A, patch, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   double best = 0;
-  for (const cv::Mat& face : faces_) {
-    // The template's long side along the face's long side, at the face's size in the image.
-    const bool wide = face.cols >= face.rows;
-    const int longer = std::max(face_px.width, face_px.height), shorter = std::min(face_px.width, face_px.height);
-    const cv::Size size = wide ? cv::Size(longer, shorter) : cv::Size(shorter, longer);
-    if (size.width > grey.cols || size.height > grey.rows) continue;
+  for (const cv::Mat& f : faces_) {
     cv::Mat scaled;
-    cv::resize(face, scaled, size, 0, 0, cv::INTER_AREA);
-    cv::Rect search = region & image;
-    if (search.empty()) search = cv::Rect(region.x + region.width / 2, region.y + region.height / 2, 1, 1) & image;
-    if (search.empty()) continue;
-    // Grown about its centre until it holds the template, then kept inside the image.
-    const int w = std::max(search.width, size.width), h = std::max(search.height, size.height);
-    cv::Rect grown(search.x + search.width / 2 - w / 2, search.y + search.height / 2 - h / 2, w, h);
-    grown.x = std::clamp(grown.x, 0, grey.cols - w);
-    grown.y = std::clamp(grown.y, 0, grey.rows - h);
-    cv::Mat sqdiff;
-    cv::matchTemplate(grey(grown), scaled, sqdiff, cv::TM_SQDIFF);
-    double lowest = 0, highest = 0;
-    cv::minMaxLoc(sqdiff, &lowest, &highest);
-    const double rms = std::sqrt(std::max(0.0, lowest) / size.area());
-    best = std::max(best, 1.0 - rms / 255.0);
+    cv::resize(f.cols >= f.rows ? f : f.t(), scaled, cv::Size(longer, shorter), 0, 0, cv::INTER_AREA);
+    for (int turn = 0; turn < 2; ++turn) {
+      if (turn == 1) cv::rotate(scaled, scaled, cv::ROTATE_180);
+      cv::Mat sqdiff;
+      cv::matchTemplate(upright, scaled, sqdiff, cv::TM_SQDIFF);
+      double lowest = 0, highest = 0;
+      cv::minMaxLoc(sqdiff, &lowest, &highest);
+      const double rms = std::sqrt(std::max(0.0, lowest) / scaled.total());
+      best = std::max(best, 1.0 - rms / 255.0);
+    }
   }
   return best;
 }

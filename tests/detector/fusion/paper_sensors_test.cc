@@ -1,11 +1,12 @@
 // The paper profile's sensors (issue 38) on hand-made images with known answers: a printed box, a box
 // printed otherwise, a plain box, a tin of the same green and the bare floor. The SVM's thresholds
 // separate the training pixels; equation 4's density tells the box from the floor; Algorithm 3 keeps
-// the box's top and drops the tin and a small square; SIFT's good matches and the sum of squared
+// the box's top and drops the tin and a small square, and finds a box whose side face shows; SIFT's good matches and the sum of squared
 // differences score the box's print above the others.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
@@ -146,6 +147,34 @@ TEST(PaperCandidatesTest, AlgorithmThreeKeepsTheBoxTopAndDropsATinAndASmallSquar
   EXPECT_THROW(FindPaperCandidates(image, 0), Error);
 }
 
+// A box seen off the camera's axis: its top face and, beside its long side, a dark side face. Lines 8
+// to 15 alone keep the outer outline, side face and all (its area far above the top's); the defaults
+// keep the top face's own contour first, and drop the outline around it.
+TEST(PaperCandidatesTest, ABoxWithASideFaceInViewGivesItsTopFaceFirst) {
+  cv::Mat image = Floor(5);
+  const std::vector<cv::Point> side = {{245, 190}, {395, 190}, {425, 145}, {275, 145}};
+  cv::fillConvexPoly(image, side, cv::Scalar(20, 60, 25), cv::LINE_AA);
+  Paste(image, Face("SEEK", 3), {320, 240}, 0, 1.0);
+  const double top = 150 * 100;
+  const std::vector<PaperCandidate> literal = FindPaperCandidates(image, top, PaperCandidateOptions::Literal());
+  ASSERT_EQ(literal.size(), 1u);
+  EXPECT_GT(literal[0].area_px, 1.3 * top);
+  const std::vector<PaperCandidate> found = FindPaperCandidates(image, top);
+  ASSERT_FALSE(found.empty());
+  EXPECT_NEAR(found[0].centre.x, 320, 3);
+  EXPECT_NEAR(found[0].centre.y, 240, 3);
+  EXPECT_NEAR(found[0].area_px, top, 0.05 * top);
+  for (std::size_t i = 1; i < found.size(); ++i) {  // the outline around the top face is dropped
+    EXPECT_LT(cv::pointPolygonTest(found[0].corners, found[i].centre, false), 0) << found[i].centre;
+  }
+  PaperCandidateOptions bad;
+  bad.close_px = -1;
+  EXPECT_THROW(FindPaperCandidates(image, top, bad), Error);
+  bad = {};
+  bad.min_rect_fill = 1.5;
+  EXPECT_THROW(FindPaperCandidates(image, top, bad), Error);
+}
+
 TEST(PaperShapeTest, TheBoxsPrintHasTheMostGoodMatches) {
   const PaperShapeSensor sensor(std::vector<cv::Mat>{Grey(Face("SEEK", 1))});
   auto score = [&](const cv::Mat& face) {
@@ -160,20 +189,24 @@ TEST(PaperShapeTest, TheBoxsPrintHasTheMostGoodMatches) {
   EXPECT_EQ(sensor.Score(Grey(Floor(6)), cv::Rect(1000, 1000, 50, 50)), 0);  // outside the image
 }
 
-TEST(PaperTextureTest, TheSumOfSquaredDifferencesScoresTheBoxsPrintHighest) {
+TEST(PaperTextureTest, TheSumOfSquaredDifferencesScoresTheBoxsPrintHighestAtAnyTurn) {
   const PaperTextureSensor sensor(std::vector<cv::Mat>{Grey(Face("SEEK", 1))});
-  auto score = [&](const cv::Mat& face) {
+  auto score = [&](const cv::Mat& face, double degrees) {
     cv::Mat image = Floor(7);
-    Paste(image, face, {300, 260}, 0, 1.2);
-    return sensor.Score(Grey(image), cv::Rect(200, 180, 200, 160), cv::Size(180, 120));
+    Paste(image, face, {300, 260}, degrees, 1.2);
+    return sensor.Score(Grey(image), cv::RotatedRect({300, 260}, {180, 120}, static_cast<float>(-degrees)));
   };
-  const double box = score(Face("SEEK", 1)), other = score(Face("TEA!", 8)), plain = score(Face("", 0));
-  EXPECT_GT(box, 0.9);
-  EXPECT_GT(box, other + 0.05);
-  EXPECT_GT(box, plain + 0.05);
-  // The bare floor matches the print worse than the box does.
-  EXPECT_LT(sensor.Score(Grey(Floor(8)), cv::Rect(200, 180, 200, 160), cv::Size(180, 120)), box - 0.1);
-  EXPECT_THROW(sensor.Score(Grey(Floor(8)), cv::Rect(0, 0, 10, 10), cv::Size(0, 5)), Error);
+  for (double degrees : {0.0, 25.0, 100.0, 200.0}) {
+    const double box = score(Face("SEEK", 1), degrees), other = score(Face("TEA!", 8), degrees), plain = score(Face("", 0), degrees);
+    EXPECT_GT(box, 0.9) << degrees;
+    EXPECT_GT(box, other + 0.05) << degrees;
+    EXPECT_GT(box, plain + 0.05) << degrees;
+    // The bare floor matches the print worse than the box does.
+    EXPECT_LT(sensor.Score(Grey(Floor(8)), cv::RotatedRect({300, 260}, {180, 120}, static_cast<float>(-degrees))), box - 0.1);
+  }
+  EXPECT_EQ(sensor.Score(Grey(Floor(8)), cv::RotatedRect({300, 260}, {180, 1}, 0)), 0);
+  EXPECT_THROW(sensor.Score(Grey(Floor(8)), cv::RotatedRect({NAN, 260}, {180, 120}, 0)), Error);
+  EXPECT_THROW(sensor.Score(cv::Mat(), cv::RotatedRect({300, 260}, {180, 120}, 0)), Error);
 }
 
 }  // namespace

@@ -244,6 +244,22 @@ TEST(LevelsTest, CutOffsAreLearnedFromTheSamplesQuantiles) {
   EXPECT_THROW(LearnLevelThresholds(present, {}), Error);
 }
 
+TEST(LevelsTest, FoundHoldsTheSurestScoresWhereNoScoreReachesTheValleysMiddle) {
+  // The paper profile's shape sensor: every absent score 0, the present ones spread over (0, 0.3].
+  // Splitting the present scores between Likely and Found tells nothing apart, so the middle of that
+  // stretch (about 0.5) would leave Found empty; Found starts low instead and holds most of them.
+  std::vector<double> present, absent(500, 0.0);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> spread(0.02, 0.3);
+  for (int i = 0; i < 500; ++i) present.push_back(i % 5 ? spread(rng) : 0.0);
+  const LevelThresholds t = LearnLevelThresholds(present, absent);
+  EXPECT_NO_THROW(t.Validate("learned"));
+  int found = 0;
+  for (double v : present) found += Discretize(v, t) == Level::kFound;
+  EXPECT_GT(found, 350);  // of the 400 present scores above 0
+  for (double v : absent) EXPECT_EQ(Discretize(v, t), Level::kRejected);
+}
+
 TEST(LevelsTest, FoundFallsInTheValleyBetweenALookalikeClusterAndTheTarget) {
   // Present: the target's print (0.85-1.0), a few far views (0.25-0.35). Absent: empty regions (0) and
   // look-alikes scoring up to 0.33. Found must lie between the look-alikes and the print, not against
