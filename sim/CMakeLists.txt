@@ -23,6 +23,7 @@ seeksim_library(seeksim_sim
     image_file.cc
     yaml_fields.cc
     option_schema.cc
+    option_schema_json.cc
     json_fields.cc
     fault_injection.cc
     write_queue.cc

@@ -175,14 +175,6 @@ void ParseWorld(const YAML::Node& d, const std::string& w, GreenBoxTrialOptions&
   if (d["sun_tilt_deg"]) v.sun_tilt_max_deg = yaml::NumberIn(d, "sun_tilt_deg", 0, 60, at);
 }
 
-void ParseSearch(const YAML::Node& s, const std::string& w, GreenBoxTrialOptions& o) {
-  const std::string at = w + ": search";
-  planner::SearchOptionsSchema().Read(s, o.search, at, {"sensor_order"});
-  SEEKSIM_THROW_UNLESS(o.search.min_prob < o.search.max_prob,
-                       at << ": min_prob = " << o.search.min_prob << " must be below max_prob = " << o.search.max_prob);
-  o.view.ordered_sensors = yaml::BooleanOr(s, "sensor_order", o.view.ordered_sensors, at);
-}
-
 GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w) {
   GreenBoxTrialOptions o;
   o.scenario = std::filesystem::path(w).stem().string();
@@ -214,7 +206,7 @@ GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w)
     o.occluder = yaml::BooleanOr(d, "present", false, at);
   }
   if (const YAML::Node d = root["world"]) ParseWorld(d, w, o);
-  if (const YAML::Node s = root["search"]) ParseSearch(s, w, o);
+  if (const YAML::Node s = root["search"]) ReadGreenBoxSearch(s, w, o);
   if (const YAML::Node a = root["arm"]) GreenBoxArmSchema().Read(a, o, w + ": arm");
   o.view.faults = ReadFaults(root, w);
   // Fixed positions: by default one trial for each position under each luminosity.
@@ -224,6 +216,14 @@ GreenBoxTrialOptions ParseGreenBox(const YAML::Node& root, const std::string& w)
 }
 
 }  // namespace
+
+void ReadGreenBoxSearch(const YAML::Node& search, const std::string& file, GreenBoxTrialOptions& o) {
+  const std::string at = file + ": search";
+  planner::SearchOptionsSchema().Read(search, o.search, at, {"sensor_order"});
+  SEEKSIM_THROW_UNLESS(o.search.min_prob < o.search.max_prob,
+                       at << ": min_prob = " << o.search.min_prob << " must be below max_prob = " << o.search.max_prob);
+  o.view.ordered_sensors = yaml::BooleanOr(search, "sensor_order", o.view.ordered_sensors, at);
+}
 
 GreenBoxTrialOptions GreenBoxScenarioFromYaml(const YAML::Node& root, const std::string& file) {
   return ParseScenario(root, file, ParseGreenBox);

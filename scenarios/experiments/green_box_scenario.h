@@ -83,5 +83,8 @@ const options::Schema<GreenBoxTrialOptions>& GreenBoxArmSchema();
 // A shipped scenario's name or a YAML file of kind green_box.
 GreenBoxTrialOptions LoadGreenBoxScenario(const std::string& name_or_path);
 GreenBoxTrialOptions GreenBoxScenarioFromYaml(const YAML::Node& root, const std::string& file);
+// The fields a `search:` section of `file` writes, over `o` (the search's, and `sensor_order`); throws
+// unless min_prob stays below max_prob.
+void ReadGreenBoxSearch(const YAML::Node& search, const std::string& file, GreenBoxTrialOptions& o);
 
 }  // namespace seeksim::scenarios

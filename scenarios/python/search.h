@@ -22,7 +22,8 @@ namespace py = pybind11;
 // "options" and "done" (what a Python search policy is given, and GreenBoxTrial.search).
 py::dict SearchView(const planner::SearchEpisode& episode);
 
-// The search's options as "options" has them: MAXDEPTH, thresholds, the initial split, the workspace.
+// The search's options as "options" has them: every field of planner::SearchOptionsSchema() under its
+// name (the initial split as initial_rows and initial_cols), and the workspace.
 nlohmann::json SearchOptionsJson(const planner::SearchOptions& options);
 
 // An open region's index (an int below `open`), 'found' or 'absent'; throws seeksim::Error otherwise.

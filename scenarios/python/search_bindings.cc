@@ -7,11 +7,13 @@
 #include <pybind11/stl.h>
 
 #include "planner/search_episode.h"
+#include "planner/search_options.h"
 #include "scenarios/python/bindings.h"
 #include "scenarios/python/frame.h"
 #include "scenarios/python/search.h"
 #include "scenarios/trials/green_box_trial_json.h"
 #include "sim/check.h"
+#include "sim/option_schema_json.h"
 
 namespace seeksim::python {
 namespace {
@@ -61,10 +63,9 @@ nlohmann::json ResultJson(const planner::SearchEpisode& e) {
 }  // namespace
 
 nlohmann::json SearchOptionsJson(const planner::SearchOptions& o) {
-  return {{"max_depth", o.max_depth},     {"min_prob", o.min_prob},         {"max_prob", o.max_prob},
-          {"prior", o.prior},             {"initial_rows", o.initial_rows}, {"initial_cols", o.initial_cols},
-          {"margin", o.margin},           {"max_snapshots", o.max_snapshots}, {"best_found_min_prob", o.best_found_min_prob},
-          {"workspace", {{"x", o.workspace.centre.x()}, {"y", o.workspace.centre.y()}, {"side", o.workspace.side}}}};
+  nlohmann::json j = options::ToJson(planner::SearchOptionsSchema(), o);
+  j["workspace"] = {{"x", o.workspace.centre.x()}, {"y", o.workspace.centre.y()}, {"side", o.workspace.side}};
+  return j;
 }
 
 py::dict SearchView(const planner::SearchEpisode& e) {

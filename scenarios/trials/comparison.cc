@@ -22,22 +22,18 @@ std::string ProfileFile(const std::string& profile) {
 }
 
 GreenBoxTrialOptions ApplyProfile(GreenBoxTrialOptions o, const std::string& profile) {
-  const std::string name = ProfileFile(profile);
+  const ScenarioFile f = OpenScenario(ProfileFile(profile), "green_box");
   // The whole file is checked as a scenario; only the fields it writes override.
-  const GreenBoxTrialOptions p = LoadGreenBoxScenario(name);
-  const ScenarioFile f = OpenScenario(name, "green_box");
+  const GreenBoxTrialOptions p = GreenBoxScenarioFromYaml(f.root, f.file);
   if (f.root["detector"]) o.detector = p.detector;
   if (f.root["model"]) o.model_dir = p.model_dir;
   if (const YAML::Node s = f.root["search"]) {
-    const std::string at = f.file + ": search";
-    const planner::Workspace workspace = o.search.workspace;
-    planner::SearchOptionsSchema().Read(s, o.search, at, {"sensor_order"});
-    o.search.workspace = workspace;
-    o.view.ordered_sensors = yaml::BooleanOr(s, "sensor_order", o.view.ordered_sensors, at);
+    try {
+      ReadGreenBoxSearch(s, f.file, o);
+    } catch (const Error& e) {
+      SEEKSIM_THROW(e.what() << " (profile " << f.file << " on scenario " << o.scenario << ")");
+    }
   }
-  SEEKSIM_THROW_UNLESS(o.search.min_prob < o.search.max_prob,
-                       "profile " << f.file << " on scenario " << o.scenario << ": min_prob = " << o.search.min_prob
-                                  << " must be below max_prob = " << o.search.max_prob);
   return o;
 }
 

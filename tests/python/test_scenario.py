@@ -86,6 +86,10 @@ def test_a_policy_that_declares_ends_the_search(model):
 def test_search_options_are_the_trials(model):
     s = seeksim.Scenario.load("st12_green_box", model=model, max_depth=4, trials=1)
     assert s.search_options["max_depth"] == 4
+    # Every field of the search's settings table, under its name.
+    o = s.search_options
+    assert (o["reject"], o["found_at_max_depth"], o["confirm_on_approach"]) == ("region", True, True)
+    assert (o["initial_rows"], o["initial_cols"], o["region_prior"]) == (2, 3, "paper")
     assert s.search_options == s.begin_trial(0).search["options"]
     with pytest.raises(ValueError, match="only green_box scenarios"):
         seeksim.Scenario.load("drawer_detection").search_options
