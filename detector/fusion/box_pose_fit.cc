@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
@@ -203,6 +204,24 @@ BoxPose TriangleSimilarityPose(const BoxObservation& view, const BoxDimensions& 
   const Eigen::Vector3d axis_B = view.X_BC.linear() * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
   pose.yaw = std::atan2(axis_B.y(), axis_B.x());
   return pose;
+}
+
+BoxPose TriangleSimilarityOverViews(const std::vector<BoxObservation>& views, const BoxDimensions& box, double focal_px) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double total = 0, nearest = std::numeric_limits<double>::infinity();
+  BoxPose out;
+  for (const BoxObservation& v : views) {
+    if (v.outline.size() < 3) continue;
+    const BoxPose pose = TriangleSimilarityPose(v, box, focal_px > 0 ? focal_px : v.K.fx);
+    const double d = std::max(1e-3, (pose.centre_B - v.X_BC.translation()).norm());
+    const double w = 1 / (d * d * d * d);
+    sum += w * pose.centre_B;
+    total += w;
+    if (d < nearest) nearest = d, out.yaw = pose.yaw;
+  }
+  SEEKSIM_THROW_UNLESS(total > 0, "TriangleSimilarityOverViews: none of " << views.size() << " views has an outline");
+  out.centre_B = sum / total;
+  return out;
 }
 
 BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions& box, const BoxPose& initial,

@@ -102,6 +102,11 @@ double SignedDistance(const std::vector<cv::Point2d>& convex, const cv::Point2d&
 // Step 1: Algorithm 3's distance along the blob centre's ray, and the blob's axis as yaw.
 // (The fit below starts from it, slid along the same ray to the floor's height when it knows the floor.)
 BoxPose TriangleSimilarityPose(const BoxObservation& view, const BoxDimensions& box, double focal_px);
+// Seed 001 section 7's refinement over the snapshots of an approach: each view's triangle similarity,
+// weighted by how well it measures. Distance = W F / P is off by D dP / P for a pixel error dP, so a
+// view's variance grows as (D / P)^2, as D^4: each view weighs 1 / D^4, and the yaw is the nearest
+// view's. Views with fewer than 3 outline points are left out; throws when none is left.
+BoxPose TriangleSimilarityOverViews(const std::vector<BoxObservation>& views, const BoxDimensions& box, double focal_px);
 // Step 2 from `initial`. Throws seeksim::Error on no view or an outline of fewer than 6 points.
 BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions& box, const BoxPose& initial,
                   const BoxFitOptions& options = {});

@@ -1,5 +1,6 @@
 #include "detector/fusion/paper_sensors.h"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "detector/fusion/seeksim_sensors.h"
@@ -78,20 +79,11 @@ std::optional<BoxEstimate> PaperSensors::Locate(const Snapshot& p, const Candida
 BoxEstimate PaperSensors::Refit(const BoxEstimate& estimate, const std::vector<BoxObservation>& more) const {
   BoxEstimate e = estimate;
   e.views.insert(e.views.end(), more.begin(), more.end());
-  if (e.views.empty()) return e;
-  // Each view's own triangle similarity, averaged; the yaw of the last (the nearest on an approach).
-  const double focal = model_->focal_px;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  int n = 0;
-  for (const BoxObservation& v : e.views) {
-    if (v.outline.size() < 3) continue;
-    const BoxPose pose = TriangleSimilarityPose(v, model_->box, focal > 0 ? focal : v.K.fx);
-    sum += pose.centre_B;
-    e.yaw = pose.yaw;
-    ++n;
-  }
-  if (n == 0) return e;
-  e.centre_B = sum / n;
+  const auto usable = std::count_if(e.views.begin(), e.views.end(), [](const BoxObservation& v) { return v.outline.size() >= 3; });
+  if (usable == 0) return e;
+  const BoxPose pose = TriangleSimilarityOverViews(e.views, model_->box, model_->focal_px);
+  e.centre_B = pose.centre_B;
+  e.yaw = pose.yaw;
   e.from_depth = false;
   e.corners_B = BoxCorners(BoxPose{e.centre_B, e.yaw}, model_->box);
   return e;

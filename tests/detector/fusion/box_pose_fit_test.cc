@@ -67,6 +67,25 @@ TEST(BoxPoseFitTest, TriangleSimilarityGivesTheDistanceFromTheApparentLength) {
   EXPECT_LT(YawError(guess.yaw, truth.yaw), 3 * M_PI / 180);
 }
 
+// An approach: a far view off to the side (its blob shows a side face, so it measures the box too near)
+// and a near view from above. The near view outweighs the far one by (D_far / D_near)^4, so the
+// refined position is nearer the truth than the plain mean of the two, and its yaw is the near view's.
+TEST(BoxPoseFitTest, TriangleSimilarityOverAnApproachTrustsTheNearViewsMost) {
+  const BoxPose truth{Eigen::Vector3d(0.30, 0.05, 0.025), 0.4};
+  const BoxObservation far = View(truth, LookDownPose({0.10, 0.25}, 0.85)), near = View(truth, LookDownPose({0.30, 0.05}, 0.35));
+  const BoxPose a = TriangleSimilarityPose(far, kBox, Camera().fx), b = TriangleSimilarityPose(near, kBox, Camera().fx);
+  const BoxPose refined = TriangleSimilarityOverViews({far, near}, kBox, Camera().fx);
+  const Eigen::Vector3d mean = (a.centre_B + b.centre_B) / 2;
+  EXPECT_LT((refined.centre_B - truth.centre_B).norm(), (mean - truth.centre_B).norm());
+  EXPECT_LT((refined.centre_B - b.centre_B).norm(), 0.1 * (a.centre_B - b.centre_B).norm());
+  EXPECT_DOUBLE_EQ(refined.yaw, b.yaw);
+  // Views without an outline are left out; none at all is an error.
+  BoxObservation empty = near;
+  empty.outline.clear();
+  EXPECT_TRUE(TriangleSimilarityOverViews({empty, near}, kBox, Camera().fx).centre_B.isApprox(b.centre_B));
+  EXPECT_THROW(TriangleSimilarityOverViews({empty}, kBox, Camera().fx), Error);
+}
+
 TEST(BoxPoseFitTest, OneViewFitsThePoseInThreeDimensionsWithinAMillimetre) {
   for (const BoxPose& truth : {BoxPose{Eigen::Vector3d(0.32, -0.12, 0.025), 0.5}, BoxPose{Eigen::Vector3d(0.25, 0.10, 0.025), -1.2}}) {
     const Eigen::Isometry3d X_BC = LookDownPose({0.30, -0.05}, 0.45);
