@@ -12,6 +12,7 @@ seeksim_library(seeksim_datasets
     camera_files.cc
     dataset_generation.cc
     frame_file.cc
+    pcd_frame.cc
     frame_source.cc
     object_catalogue.cc
     progress_bar.cc
