@@ -36,3 +36,11 @@ def model(cli, tmp_path_factory):
     out = tmp_path_factory.mktemp("model")
     run_cli(cli, "train-cpt", "--samples-per-class", 300, "--out", out)
     return str(out)
+
+
+@pytest.fixture(scope="session")
+def paper_model(cli, tmp_path_factory):
+    """The paper profile's detector (seed 001's own sensors), small: 100 region samples a class."""
+    out = tmp_path_factory.mktemp("paper_model")
+    run_cli(cli, "train-cpt", "--detector", "paper", "--samples-per-class", 100, "--out", out)
+    return str(out)

@@ -95,6 +95,21 @@ def test_search_options_are_the_trials(model):
         seeksim.Scenario.load("drawer_detection").search_options
 
 
+def test_the_papers_profile_runs_from_python_as_from_the_cli(cli, paper_model, tmp_path):
+    scenario = seeksim.Scenario.load("st12_paper", model=paper_model, trials=2)
+    o = scenario.search_options
+    assert (o["found_at_max_depth"], o["confirm_on_approach"], o["best_found_min_prob"]) == (False, False, 0)
+    ours = scenario.run()
+    assert ours["detector_profile"] == "paper"
+    run_cli(cli, "run", "st12_paper", "--trials", 2, "--model", paper_model, "--json", tmp_path / "run.json")
+    theirs = json.load(open(tmp_path / "run.json"))
+    for key in KEYS:
+        assert ours[key] == theirs[key], key
+    # A model of the other profile is refused, naming both.
+    with pytest.raises(ValueError, match="paper"):
+        seeksim.Scenario.load("st12_green_box", model=paper_model, trials=1).run()
+
+
 def test_settings_are_checked_as_the_clis_flags_are(cli, model):
     with pytest.raises(ValueError) as e:
         seeksim.Scenario.load("st12_green_box", max_depth=99)
