@@ -18,10 +18,13 @@ struct Maps {
   cv::Mat x, y;              // CV_32FC1
   CameraIntrinsics camera;   // of the output image
   cv::Mat fixed, fraction;   // the same in OpenCV's fixed point (CV_16SC2, CV_16UC1): remaps twice as fast
+  cv::Mat nearest;           // the same rounded to whole pixels (CV_16SC2), for nearest-neighbour remaps
 };
 
 Maps WithFixedPoint(Maps m) {
   cv::convertMaps(m.x, m.y, m.fixed, m.fraction, CV_16SC2);
+  cv::Mat unused;
+  cv::convertMaps(m.x, m.y, m.nearest, unused, CV_16SC2, true);  // rounds as a float map's INTER_NEAREST does
   return m;
 }
 
@@ -60,7 +63,7 @@ Eigen::Vector2d RenderPixel(const CameraIntrinsics& out, double f_x, double f_y,
 // Distorted camera (key's intrinsics, with the distortion) -> render pixel.
 Maps DistortMaps(const CameraIntrinsics& render, const LensDistortion& d) {
   CameraIntrinsics out = DistortedIntrinsics(render, d);
-  Maps m{cv::Mat(render.height, render.width, CV_32FC1), cv::Mat(render.height, render.width, CV_32FC1), out, cv::Mat(), cv::Mat()};
+  Maps m{cv::Mat(render.height, render.width, CV_32FC1), cv::Mat(render.height, render.width, CV_32FC1), out, cv::Mat(), cv::Mat(), cv::Mat()};
   for (int v = 0; v < render.height; ++v) {
     float* mx = m.x.ptr<float>(v);
     float* my = m.y.ptr<float>(v);
@@ -77,7 +80,7 @@ Maps DistortMaps(const CameraIntrinsics& render, const LensDistortion& d) {
 Maps UndistortMaps(const CameraIntrinsics& k, const LensDistortion& d) {
   CameraIntrinsics pinhole = k;
   pinhole.distortion = {};
-  Maps m{cv::Mat(k.height, k.width, CV_32FC1), cv::Mat(k.height, k.width, CV_32FC1), pinhole, cv::Mat(), cv::Mat()};
+  Maps m{cv::Mat(k.height, k.width, CV_32FC1), cv::Mat(k.height, k.width, CV_32FC1), pinhole, cv::Mat(), cv::Mat(), cv::Mat()};
   for (int v = 0; v < k.height; ++v) {
     float* mx = m.x.ptr<float>(v);
     float* my = m.y.ptr<float>(v);
@@ -96,7 +99,7 @@ void CheckFinite(const LensDistortion& d) {
 
 cv::Mat RemapNearest(const cv::Mat& image, const Maps& m, const cv::Scalar& outside) {
   cv::Mat out;
-  cv::remap(image, out, m.x, m.y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, outside);  // rounds (the fixed-point map floors)
+  cv::remap(image, out, m.nearest, cv::Mat(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, outside);
   return out;
 }
 
