@@ -25,6 +25,7 @@ seeksim_library(seeksim_detector
     fusion/paper_shape.cc
     fusion/paper_texture.cc
     graph/plane_segmentation.cc
+    graph/cell_planes.cc
     graph/scene_graph.cc
     graph/constraint_factory.cc
     graph/constraint_size.cc

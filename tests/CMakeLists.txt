@@ -44,7 +44,7 @@ seeksim_test(detector_fusion_test seeksim_detector LIBS opencv_imgcodecs SOURCES
   detector/fusion/sensors_test.cc detector/fusion/fusion_detector_test.cc detector/fusion/paper_sensors_test.cc)
 seeksim_test(detector_graph_test seeksim_detector
   detector/graph/constraints_test.cc detector/graph/matcher_test.cc detector/graph/scene_graph_test.cc
-  detector/graph/check_order_test.cc detector/graph/plane_segmentation_test.cc
+  detector/graph/check_order_test.cc detector/graph/plane_segmentation_test.cc detector/graph/cell_planes_test.cc
   detector/graph/up_direction_test.cc detector/graph/pointing_detection_test.cc
   detector/graph/pointing_tracker_test.cc detector/graph/kitchen_perception_test.cc)
 seeksim_test(planner_test seeksim_planner

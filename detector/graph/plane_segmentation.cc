@@ -1,5 +1,7 @@
 #include "detector/graph/plane_segmentation.h"
 
+#include "detector/graph/cell_planes.h"
+
 #include <pcl/console/print.h>
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/segmentation/euclidean_cluster_comparator.h>
@@ -39,6 +41,17 @@ void SegmentationOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(merge_angle_deg >= 0 && merge_angle_deg < 45,
                        "segmentation.merge_angle_deg = " << merge_angle_deg << " must be in [0, 45)");
   SEEKSIM_THROW_UNLESS(merge_min_contact >= 1, "segmentation.merge_min_contact = " << merge_min_contact << " must be >= 1");
+  cells.Validate();
+}
+
+void CellPlaneOptions::Validate() const {
+  SEEKSIM_THROW_UNLESS(cell_px >= 2 && cell_px <= 64, "segmentation.cells.cell_px = " << cell_px << " must be in [2, 64]");
+  SEEKSIM_THROW_UNLESS(min_valid_fraction > 0 && min_valid_fraction <= 1,
+                       "segmentation.cells.min_valid_fraction = " << min_valid_fraction << " must be in (0, 1]");
+  SEEKSIM_THROW_UNLESS(std::isfinite(sigma_c) && std::isfinite(sigma_q) && sigma_c > 0 && sigma_q >= 0,
+                       "segmentation.cells: sigma_c = " << sigma_c << " and sigma_q = " << sigma_q << " must be > 0 and >= 0");
+  SEEKSIM_THROW_UNLESS(planar_sigmas > 0 && std::isfinite(planar_sigmas),
+                       "segmentation.cells.planar_sigmas = " << planar_sigmas << " must be > 0");
 }
 
 void ClusterOptions::Validate() const {
@@ -321,6 +334,7 @@ PlaneSegments SegmentPlanes(const sim::SensorFrame& raw, const SegmentationOptio
   SEEKSIM_THROW_UNLESS(!raw.depth.empty(), "SegmentPlanes: frame of camera '" << raw.camera << "' has no depth");
   const sim::SensorFrame frame = SmoothDepth(raw, o);
   if (o.method == SegmentationMethod::kOpenCv) return SegmentWithOpenCv(frame, o);
+  if (o.method == SegmentationMethod::kCells) return SegmentWithCells(frame, o);
   const sim::PointCloud::Ptr cloud = sim::CloudInCamera(frame);
   // PCL's region-boundary tracer (OrganizedConnectedComponentSegmentation::findLabeledRegionBoundary,
   // PCL 1.13) can walk forever around a region that touches the image border: a one-pixel frame of

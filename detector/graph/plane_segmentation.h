@@ -5,8 +5,9 @@
 // the camera frame (where depth is z, as the depth-adaptive thresholds
 // assume); the caller transforms to the base frame.
 //
-// OpenCV's rgbd plane segmentation (cv::rgbd::RgbdPlane) is the other
-// method; `seeksim bench detect --method opencv` measures it against PCL's.
+// OpenCV's rgbd plane segmentation (cv::rgbd::RgbdPlane) and CAPE-class
+// cells (cell_planes.h) are the other methods; `seeksim bench detect
+// --method opencv|cells` measures them against PCL's.
 
 #include <opencv2/core.hpp>
 #include <vector>
@@ -15,13 +16,25 @@
 
 namespace seeksim::detector::graph {
 
-enum class SegmentationMethod { kPcl, kOpenCv };
+enum class SegmentationMethod { kPcl, kOpenCv, kCells };
+
+// The cells backend's own settings (cell_planes.h).
+struct CellPlaneOptions {
+  int cell_px = 10;                 // a cell's side, pixels of the segmented grid (20 full pixels at 640 wide, as CAPE's)
+  double min_valid_fraction = 0.6;  // of a cell's pixels with depth, for it to be fitted
+  double sigma_c = 0.002;           // m: the sensor's depth sigma(z) = sigma_c + sigma_q z^2
+  double sigma_q = 0.0015;          // 1/m
+  double planar_sigmas = 3;         // a cell is planar within this many sigmas rms; and points within this many belong
+  void Validate() const;
+};
 
 struct SegmentationOptions {
   // kPcl: IntegralImageNormalEstimation + OrganizedMultiPlaneSegmentation.
   // kOpenCv: cv::rgbd::RgbdNormals (FALS) + cv::rgbd::RgbdPlane with the
   // depth-dependent sensor error a z^2 (the Xtion model's quadratic).
+  // kCells: CAPE-class cells, region growing over them and pixel refinement (cell_planes.h).
   SegmentationMethod method = SegmentationMethod::kPcl;
+  CellPlaneOptions cells;
   int min_inliers = 300;               // pixels per plane
   double angular_threshold_deg = 8.0;  // normals within this of the plane's
   double distance_threshold = 0.015;   // m, point to plane

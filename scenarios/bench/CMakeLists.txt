@@ -3,6 +3,7 @@
 seeksim_library(seeksim_bench
   SOURCES
     detect_benchmark.cc
+    segment_benchmark.cc
     generate_benchmark.cc
     interact_benchmark.cc
     render_benchmark.cc

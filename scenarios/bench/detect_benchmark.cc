@@ -23,9 +23,12 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
   TargetScene scene(o.target);
   const sim::SensorNoiseOptions noise = sim::SensorNoiseOptions::Xtion();
   const graph::TargetDetector detector = graph::TargetDetector::Load(o.target, o.order_file);
-  SEEKSIM_THROW_UNLESS(o.method == "pcl" || o.method == "opencv", "--method '" << o.method << "' must be pcl or opencv");
+  SEEKSIM_THROW_UNLESS(o.method == "pcl" || o.method == "opencv" || o.method == "cells",
+                       "--method '" << o.method << "' must be pcl, opencv or cells");
   graph::SegmentationOptions segmentation;
-  segmentation.method = o.method == "pcl" ? graph::SegmentationMethod::kPcl : graph::SegmentationMethod::kOpenCv;
+  segmentation.method = o.method == "pcl"      ? graph::SegmentationMethod::kPcl
+                        : o.method == "cells" ? graph::SegmentationMethod::kCells
+                                              : graph::SegmentationMethod::kOpenCv;
   std::mt19937_64 rng(o.seed);
   std::vector<double> segment, build, check, total;
   DetectBenchmarkResult r;

@@ -7,6 +7,7 @@ seeksim_library(seeksim_cli
     bench_interact_verb.cc
     bench_render_verb.cc
     bench_search_verb.cc
+    bench_segment_verb.cc
     bench_sweep_point_verb.cc
     demo.cc
     demo_verb.cc

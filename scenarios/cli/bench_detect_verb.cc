@@ -18,7 +18,7 @@ Verb AddBenchDetectVerb(CLI::App& parent) {
   AddJsonOption(*c, *json, "write detect_ms and segment_ms as JSON");
   c->add_option("--order", o->order_file, "check order JSON (seeksim table3 --orders-out)");
   c->add_option("--target", o->target, "handle_drawer | pointing_hand")->check(CLI::IsMember(TargetSceneNames()));
-  c->add_option("--method", o->method, "plane segmentation: pcl | opencv")->check(CLI::IsMember({"pcl", "opencv"}));
+  c->add_option("--method", o->method, "plane segmentation: pcl | opencv | cells")->check(CLI::IsMember({"pcl", "opencv", "cells"}));
   return {c, [o, json] {
             const DetectBenchmarkResult r = RunDetectBenchmark(*o);
             PrintAndWrite(FormatDetectBenchmark(r, *o), DetectBenchmarkJson(r, *o), *json, std::cout);

@@ -139,14 +139,6 @@ cv::Mat DrawSegments(const cv::Mat& rgb, const cv::Mat& segments) {
   return image;
 }
 
-graph::SegmentationOptions CapturedFrameSegmentation() {
-  graph::SegmentationOptions o;
-  o.max_curvature = 0.03;
-  o.merge_angle_deg = 5;
-  o.split_remainder = true;
-  return o;
-}
-
 FrameReport RunSegmentFrame(const FrameRequest& r) {
   const PreparedFrame p = Prepare(r);
   const SegmentationScore score = ScoreSegmentation(p.segments, p.frame.depth, p.captured.labels);

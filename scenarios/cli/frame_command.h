@@ -18,12 +18,6 @@
 
 namespace seeksim::scenarios {
 
-// The segmentation captured frames default to: the simulated frames' options, but regions as curved as
-// 0.03 (real depth beyond 1.5 m and the SR305 at any range are too noisy for 0.001: whole walls and
-// floors are refused), adjacent coplanar planes merged (5 deg), and the smooth pieces left split into
-// planes by RANSAC (a floor and the front standing on it).
-detector::graph::SegmentationOptions CapturedFrameSegmentation();
-
 struct FrameRequest {
   FrameFileOptions file;
   std::string up;              // "" = the file's pose, else auto; "auto"; or an X_BC file

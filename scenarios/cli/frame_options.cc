@@ -1,5 +1,8 @@
 #include "scenarios/cli/frame_options.h"
 
+#include <map>
+#include <string>
+
 namespace seeksim::scenarios::cli {
 
 void AddFrameOptions(CLI::App& c, FrameRequest& r, std::string& K_text, bool frame_required) {
@@ -15,6 +18,14 @@ void AddFrameOptions(CLI::App& c, FrameRequest& r, std::string& K_text, bool fra
   c.add_option("--up", r.up, "auto (from the floor or table plane) or a camera pose file (JSON with X_BC); default: the file's pose, else auto");
   c.add_option("--max-curvature", r.segmentation.max_curvature, "segmentation: largest surface curvature that starts a plane")
       ->check(Positive());
+  const std::map<std::string, detector::graph::SegmentationMethod> backends = {
+      {"pcl", detector::graph::SegmentationMethod::kPcl},
+      {"cells", detector::graph::SegmentationMethod::kCells},
+      {"opencv", detector::graph::SegmentationMethod::kOpenCv}};
+  c.add_option("--backend", r.segmentation.method,
+               "plane segmentation: pcl (OrganizedMultiPlaneSegmentation, the default) | cells (CAPE-class) | opencv (RgbdPlane)")
+      ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
+      ->option_text("pcl|cells|opencv");
 }
 
 void FinishFrameOptions(FrameRequest& r, const std::string& K_text) {

@@ -26,6 +26,7 @@ Verb AddTrainCptVerb(CLI::App& parent);
 Verb AddRocVerb(CLI::App& parent);
 Verb AddBenchRenderVerb(CLI::App& parent);
 Verb AddBenchDetectVerb(CLI::App& parent);
+Verb AddBenchSegmentVerb(CLI::App& parent);
 Verb AddBenchGenerateVerb(CLI::App& parent);
 Verb AddBenchSweepPointVerb(CLI::App& parent);
 Verb AddBenchSearchVerb(CLI::App& parent);
@@ -37,7 +38,7 @@ const std::vector<VerbEntry>& Verbs() {
       {"", AddDemoVerb},         {"", AddScenesVerb},       {"", AddRunVerb},         {"", AddRobustnessVerb}, {"", AddCompareVerb}, {"", AddCalibrationVerb},
       {"", AddGenerateVerb},     {"", AddMergeVerb},        {"", AddCheckBopVerb}, {"", AddTuneVerb},        {"", AddLearnOrderVerb},
       {"", AddReportVerb},       {"", AddTrainCptVerb},     {"", AddRocVerb},          {"bench", AddBenchRenderVerb},
-      {"bench", AddBenchDetectVerb}, {"bench", AddBenchGenerateVerb}, {"bench", AddBenchSweepPointVerb},
+      {"bench", AddBenchDetectVerb}, {"bench", AddBenchSegmentVerb}, {"bench", AddBenchGenerateVerb}, {"bench", AddBenchSweepPointVerb},
       {"bench", AddBenchSearchVerb}, {"bench", AddBenchInteractVerb},
   };
   return verbs;

@@ -297,4 +297,12 @@ CapturedFrame ReadFrameFile(const FrameFileOptions& o) {
   return out;
 }
 
+detector::graph::SegmentationOptions CapturedFrameSegmentation() {
+  detector::graph::SegmentationOptions o;
+  o.max_curvature = 0.03;
+  o.merge_angle_deg = 5;
+  o.split_remainder = true;
+  return o;
+}
+
 }  // namespace seeksim::scenarios

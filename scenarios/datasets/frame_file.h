@@ -23,6 +23,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "detector/graph/plane_segmentation.h"
 #include "scenarios/datasets/camera_files.h"
 #include "sim/rgbd_frame.h"
 
@@ -48,6 +49,12 @@ struct CapturedFrame {
 
 // Reads one frame. Throws seeksim::Error naming the file and the problem.
 CapturedFrame ReadFrameFile(const FrameFileOptions& options);
+
+// The segmentation captured frames default to: the simulated frames' options, but regions as curved as
+// 0.03 (real depth beyond 1.5 m and the SR305 at any range are too noisy for 0.001: whole walls and
+// floors are refused), adjacent coplanar planes merged (5 deg), and the smooth pieces left split into
+// planes by RANSAC (a floor and the front standing on it).
+detector::graph::SegmentationOptions CapturedFrameSegmentation();
 
 
 }  // namespace seeksim::scenarios

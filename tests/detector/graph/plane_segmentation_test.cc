@@ -102,8 +102,10 @@ TEST(PlaneSegmentationBandsTest, ThePlanesDoNotDependOnTheNumberOfBands) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, PlaneSegmentationTest,
-                         ::testing::Values(SegmentationMethod::kPcl, SegmentationMethod::kOpenCv),
-                         [](const auto& info) { return info.param == SegmentationMethod::kPcl ? "Pcl" : "OpenCv"; });
+                         ::testing::Values(SegmentationMethod::kPcl, SegmentationMethod::kOpenCv, SegmentationMethod::kCells),
+                         [](const auto& info) {
+                           return info.param == SegmentationMethod::kPcl ? "Pcl" : info.param == SegmentationMethod::kOpenCv ? "OpenCv" : "Cells";
+                         });
 
 }  // namespace
 }  // namespace seeksim::detector::graph

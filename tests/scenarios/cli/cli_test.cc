@@ -257,6 +257,36 @@ TEST(CliTest, BenchDetectWritesDetectAndSegmentTimes) {
   EXPECT_GT(j["segment_ms"].get<double>(), 0.0);
 }
 
+// bench segment on simulated views only (an empty --real folder): both backends timed on the same
+// frames, the JSON under the keys; a --real folder that does not exist is refused.
+TEST(CliTest, BenchSegmentTimesTheCellsBackendBesidePcls) {
+  const std::string json = ::testing::TempDir() + "/cli_bench_segment.json", empty = ::testing::TempDir() + "/cli_no_real_frames";
+  fs::create_directories(empty);
+  const CliRun r = Seeksim("bench segment --frames 1 --repeats 1 --real " + empty + " --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("handle_drawer view 0"));
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["frames"].size(), 2u);  // one view of each Table III target
+  for (const char* key : {"cells_ms_median", "pcl_ms_median", "ratio", "plane_iou_median", "coverage_min"}) {
+    EXPECT_GT(j[key].get<double>(), 0.0) << key;
+  }
+  EXPECT_TRUE(j["table_iou_min"].is_null());  // no labelled frame
+  const CliRun bad = Seeksim("bench segment --frames 1 --real " + empty + "/absent");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_THAT(bad.output, HasSubstr("no such folder"));
+  // segment --backend chooses it for one frame; an unknown backend is refused.
+  const std::string frame = ::testing::TempDir() + "/cli_segment_frame";
+  ASSERT_EQ(Seeksim("render --scene baxter_drawer --noise xtion --out " + frame).status, 0);
+  const CliRun cells = Seeksim("segment --frame " + frame + " --backend cells --json " + frame + "/cells.json");
+  ASSERT_EQ(cells.status, 0) << cells.output;
+  std::ifstream cells_in(frame + "/cells.json");
+  EXPECT_GT(nlohmann::json::parse(cells_in)["planes"].get<int>(), 2);
+  const CliRun unknown = Seeksim("segment --frame " + frame + " --backend cape");
+  EXPECT_EQ(unknown.status, 1);
+  EXPECT_THAT(unknown.output, HasSubstr("--backend"));
+}
+
 TEST(CliTest, DetectFindsThePointingHandAndWritesTheOverlay) {
   const std::string dir = ::testing::TempDir() + "/cli_detect";
   fs::remove_all(dir);

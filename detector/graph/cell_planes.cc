@@ -1,0 +1,217 @@
+#include "detector/graph/cell_planes.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <queue>
+#include <vector>
+
+#include "sim/check.h"
+
+namespace seeksim::detector::graph {
+namespace {
+
+// Running sums of points: their count, sum and the sum of their outer products.
+struct Sums {
+  double n = 0;
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+  void Add(const Eigen::Vector3d& p) {
+    n += 1;
+    s += p;
+    ss += p * p.transpose();
+  }
+  void Add(const Sums& o) {
+    n += o.n;
+    s += o.s;
+    ss += o.ss;
+  }
+};
+
+struct Plane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // towards the camera
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double d = 0;    // normal . p + d = 0
+  double rms = 0;  // of the points about the plane
+  double Distance(const Eigen::Vector3d& p) const { return std::abs(normal.dot(p) + d); }
+};
+
+Plane Fit(const Sums& s) {
+  Plane p;
+  p.centroid = s.s / s.n;
+  const Eigen::Matrix3d scatter = s.ss / s.n - p.centroid * p.centroid.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  p.normal = eigen.eigenvectors().col(0);
+  if (p.normal.dot(p.centroid) > 0) p.normal = -p.normal;  // the camera is at the origin
+  p.d = -p.normal.dot(p.centroid);
+  p.rms = std::sqrt(std::max(0.0, eigen.eigenvalues()(0)));
+  return p;
+}
+
+// The rms distance of the points summed in `s` to `plane`: sqrt(E[(n.p + d)^2]).
+double RmsDistance(const Sums& s, const Plane& plane) {
+  const Eigen::Vector4d h(plane.normal.x(), plane.normal.y(), plane.normal.z(), plane.d);
+  Eigen::Matrix4d m;
+  m.topLeftCorner<3, 3>() = s.ss;
+  m.topRightCorner<3, 1>() = s.s;
+  m.bottomLeftCorner<1, 3>() = s.s.transpose();
+  m(3, 3) = s.n;
+  return std::sqrt(std::max(0.0, h.dot(m * h) / s.n));
+}
+
+int Root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+}  // namespace
+
+PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const SegmentationOptions& o) {
+  const CellPlaneOptions& c = o.cells;
+  const sim::CameraIntrinsics& k = frame.intrinsics;
+  const int W = frame.depth.cols, H = frame.depth.rows, side = c.cell_px;
+  const int cols = (W + side - 1) / side, rows = (H + side - 1) / side, cells = cols * rows;
+  auto sigma = [&](double z) { return c.sigma_c + c.sigma_q * z * z; };
+  // Within this of a plane a point belongs to it: the distance threshold, growing with depth, and never
+  // below the sensor's own scatter.
+  auto reach = [&](double z) { return std::max(o.distance_threshold * std::max(1.0, z), c.planar_sigmas * sigma(z)); };
+
+  // 1. Points and each cell's sums.
+  cv::Mat points(H, W, CV_32FC3, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
+  std::vector<Sums> sums(cells);
+  for (int v = 0; v < H; ++v) {
+    const float* z = frame.depth.ptr<float>(v);
+    cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+    for (int u = 0; u < W; ++u) {
+      if (!(z[u] > 0) || !std::isfinite(z[u])) continue;
+      const double x = (u - k.cx) * z[u] / k.fx, y = (v - k.cy) * z[u] / k.fy;
+      p[u] = cv::Vec3f(static_cast<float>(x), static_cast<float>(y), z[u]);
+      sums[(v / side) * cols + u / side].Add(Eigen::Vector3d(x, y, z[u]));
+    }
+  }
+  std::vector<Plane> cell_plane(cells);
+  std::vector<char> planar(cells, 0);
+  for (int i = 0; i < cells; ++i) {
+    const int cw = std::min(side, W - (i % cols) * side), ch = std::min(side, H - (i / cols) * side);
+    if (sums[i].n < c.min_valid_fraction * cw * ch || sums[i].n < 4) continue;
+    cell_plane[i] = Fit(sums[i]);
+    planar[i] = cell_plane[i].rms < c.planar_sigmas * sigma(cell_plane[i].centroid.z());
+  }
+
+  // 2. Region growing from the flattest cells.
+  std::vector<int> order;
+  for (int i = 0; i < cells; ++i) {
+    if (planar[i]) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cell_plane[a].rms < cell_plane[b].rms; });
+  const double cos_wide = std::cos(std::min(80.0, 2 * o.angular_threshold_deg) * M_PI / 180);
+  std::vector<int> region(cells, -1);
+  std::vector<Sums> region_sums;
+  std::vector<Plane> region_plane;
+  for (int seed : order) {
+    if (region[seed] >= 0) continue;
+    const int r = static_cast<int>(region_sums.size());
+    region_sums.push_back(sums[seed]);
+    region_plane.push_back(cell_plane[seed]);
+    region[seed] = r;
+    std::queue<int> open;
+    open.push(seed);
+    int since_fit = 0;
+    while (!open.empty()) {
+      const int i = open.front();
+      open.pop();
+      const int cu = i % cols, cv_ = i / cols;
+      const int next[4][2] = {{cu - 1, cv_}, {cu + 1, cv_}, {cu, cv_ - 1}, {cu, cv_ + 1}};
+      for (const auto& [nu, nv] : next) {
+        if (nu < 0 || nv < 0 || nu >= cols || nv >= rows) continue;
+        const int j = nv * cols + nu;
+        if (!planar[j] || region[j] >= 0) continue;
+        // The cell's own normal within twice the angle (a noisy cell's fit scatters; a crease's does not
+        // come near), and its points near the region's plane: their rms distance to it, from the sums.
+        const Plane& p = region_plane[r];
+        if (p.normal.dot(cell_plane[j].normal) < cos_wide) continue;
+        if (RmsDistance(sums[j], p) > reach(cell_plane[j].centroid.z())) continue;
+        region[j] = r;
+        region_sums[r].Add(sums[j]);
+        if (++since_fit >= 4) region_plane[r] = Fit(region_sums[r]), since_fit = 0;
+        open.push(j);
+      }
+    }
+    region_plane[r] = Fit(region_sums[r]);
+  }
+
+  // 3. Adjacent regions of one plane joined.
+  const int n = static_cast<int>(region_sums.size());
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  // One plane: the normals within twice the angle, and each region's points, rms, within reach of the
+  // other's plane (as a cell joins a region).
+  auto same_plane = [&](int a, int b) {
+    const Plane &pa = region_plane[a], &pb = region_plane[b];
+    return pa.normal.dot(pb.normal) >= cos_wide && RmsDistance(region_sums[b], pa) <= reach(pb.centroid.z()) &&
+           RmsDistance(region_sums[a], pb) <= reach(pa.centroid.z());
+  };
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (int i = 0; i < cells; ++i) {
+      if (region[i] < 0) continue;
+      for (int j : {i + 1, i + cols}) {
+        if ((j == i + 1 && (i + 1) % cols == 0) || j >= cells || region[j] < 0) continue;
+        const int a = Root(parent, region[i]), b = Root(parent, region[j]);
+        if (a == b || !same_plane(a, b)) continue;
+        parent[b] = a;
+        region_sums[a].Add(region_sums[b]);
+        region_plane[a] = Fit(region_sums[a]);
+        joined = true;
+      }
+    }
+  }
+  for (int i = 0; i < cells; ++i) {
+    if (region[i] >= 0) region[i] = Root(parent, region[i]);
+  }
+
+  // 4. Each valid pixel to the nearest plane among its cell's and the neighbouring cells' regions.
+  cv::Mat labels(H, W, CV_32SC1, cv::Scalar(-1));
+  std::vector<int> pixels(n, 0);
+  for (int v = 0; v < H; ++v) {
+    const cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+    int* l = labels.ptr<int>(v);
+    const int cv_ = v / side;
+    for (int u = 0; u < W; ++u) {
+      if (!std::isfinite(p[u][2])) continue;
+      const int cu = u / side;
+      const Eigen::Vector3d q(p[u][0], p[u][1], p[u][2]);
+      const double limit = reach(q.z());
+      int best = -1;
+      double nearest = limit;
+      for (int dv = -1; dv <= 1; ++dv) {
+        for (int du = -1; du <= 1; ++du) {
+          const int nu = cu + du, nv = cv_ + dv;
+          if (nu < 0 || nv < 0 || nu >= cols || nv >= rows) continue;
+          const int r = region[nv * cols + nu];
+          if (r < 0 || r == best) continue;
+          const double d = region_plane[r].Distance(q);
+          if (d <= nearest) nearest = d, best = r;
+        }
+      }
+      l[u] = best;
+      if (best >= 0) ++pixels[best];
+    }
+  }
+
+  // Regions of at least min_inliers pixels, largest first.
+  std::vector<int> kept;
+  for (int r = 0; r < n; ++r) {
+    if (pixels[r] >= o.min_inliers) kept.push_back(r);
+  }
+  std::stable_sort(kept.begin(), kept.end(), [&](int a, int b) { return pixels[a] > pixels[b]; });
+  std::vector<int> index(n, -1);
+  for (size_t i = 0; i < kept.size(); ++i) index[kept[i]] = static_cast<int>(i);
+  labels.forEach<int>([&](int& l, const int*) {
+    if (l >= 0) l = index[l];
+  });
+  return PlaneSegments{labels, static_cast<int>(kept.size())};
+}
+
+}  // namespace seeksim::detector::graph

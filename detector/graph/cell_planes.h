@@ -1,0 +1,31 @@
+#pragma once
+// Plane extraction in the class of CAPE (Proença and Gao, "Fast cylinder and
+// plane extraction from depth cameras for visual odometry", IROS 2018; issue
+// 42), the segmentation's `cells` backend beside PCL's
+// OrganizedMultiPlaneSegmentation (plane_segmentation.h):
+//   1. the organized cloud in square cells, each cell's plane fitted from its
+//      points' running sums (centroid and scatter, the normal the scatter's
+//      least eigenvector); a cell is planar where most of its pixels are valid
+//      and its points lie within a few sensor sigmas of the fit, the sigma
+//      depth-adaptive (sigma(z) = c + q z^2, as the Kinect-class sensors);
+//   2. region growing over the cell graph from the flattest cells: a
+//      neighbour joins where its normal is within the angular threshold of
+//      the region's and its centroid within the depth-adaptive distance of
+//      the region's plane, the region's plane refitted from the summed sums;
+//   3. adjacent regions of one plane joined (union-find);
+//   4. pixel-level refinement: each valid pixel takes the plane, among its
+//      cell's and the eight neighbouring cells' regions, that it lies
+//      nearest to within the distance; so region borders follow the
+//      surfaces' edges to the pixel, not the cells'.
+// Regions of fewer than `min_inliers` pixels are dropped. The frame is in the
+// camera's optical frame (depth is z), as SegmentPlanes gives it.
+
+#include "detector/graph/plane_segmentation.h"
+
+namespace seeksim::detector::graph {
+
+// The planes of `frame` (smoothed, on the segmented grid) by cells, with `options`' angular and
+// distance thresholds, minimum size and `cells` settings.
+PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const SegmentationOptions& options);
+
+}  // namespace seeksim::detector::graph
