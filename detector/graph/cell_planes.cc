@@ -167,6 +167,45 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
       }
     }
   }
+  // Coplanar regions that something in front of their plane splits (a table under the objects on it)
+  // joined too: along the image line between their centroids every pixel with depth lies on the plane
+  // (within reach) or in front of it. One behind it (a gap: the recess between two drawer fronts, the
+  // floor past a table's edge) keeps them apart.
+  auto pixel_of = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy); };
+  auto nothing_behind = [&](const Plane& plane, const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+    const int steps = static_cast<int>(std::ceil((to - from).norm()));
+    for (int t = 0; t <= steps; ++t) {
+      const Eigen::Vector2d q = from + (to - from) * (steps == 0 ? 0.0 : static_cast<double>(t) / steps);
+      const int u = static_cast<int>(std::lround(q.x())), v = static_cast<int>(std::lround(q.y()));
+      if (u < 0 || v < 0 || u >= W || v >= H) return false;
+      const cv::Vec3f& p = points.at<cv::Vec3f>(v, u);
+      if (!std::isfinite(p[2])) continue;
+      const Eigen::Vector3d x(p[0], p[1], p[2]);
+      // Signed: positive towards the camera (the normal points to it).
+      const double height = plane.normal.dot(x) + plane.d;
+      if (height < -reach(x.z())) return false;
+    }
+    return true;
+  };
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (int a = 0; a < n && !joined; ++a) {
+      if (Root(parent, a) != a) continue;
+      for (int b = a + 1; b < n && !joined; ++b) {
+        if (Root(parent, b) != b || !same_plane(a, b)) continue;
+        const Plane joint = [&] {
+          Sums both = region_sums[a];
+          both.Add(region_sums[b]);
+          return Fit(both);
+        }();
+        if (!nothing_behind(joint, pixel_of(region_plane[a].centroid), pixel_of(region_plane[b].centroid))) continue;
+        parent[b] = a;
+        region_sums[a].Add(region_sums[b]);
+        region_plane[a] = Fit(region_sums[a]);
+        joined = true;
+      }
+    }
+  }
   for (int i = 0; i < cells; ++i) {
     if (region[i] >= 0) region[i] = Root(parent, region[i]);
   }

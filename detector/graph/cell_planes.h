@@ -12,7 +12,11 @@
 //      neighbour joins where its normal is within the angular threshold of
 //      the region's and its centroid within the depth-adaptive distance of
 //      the region's plane, the region's plane refitted from the summed sums;
-//   3. adjacent regions of one plane joined (union-find);
+//   3. adjacent regions of one plane joined (union-find), and so are coplanar
+//      regions that something in front of their plane splits (a table under
+//      the objects on it): along the image line between their centroids no
+//      pixel lies behind the plane (a gap, such as the recess between two
+//      drawer fronts, keeps them apart);
 //   4. pixel-level refinement: each valid pixel takes the plane, among its
 //      cell's and the eight neighbouring cells' regions, that it lies
 //      nearest to within the distance; so region borders follow the

@@ -1,7 +1,8 @@
 // The cells backend (CAPE-class plane extraction) on a synthetic organized frame with known planes:
 // a floor seen obliquely and a wall standing on it, with depth noise that grows as z^2. Both planes
 // are found, the border between them follows the true edge within the noise (not the cells' 10-pixel
-// grid), a cell-sized bump on the floor is no plane, and bad settings are refused.
+// grid), a cell-sized bump on the floor is no plane; coplanar regions join across what stands in front
+// of their plane, not across a gap behind it; and bad settings are refused.
 
 #include "detector/graph/cell_planes.h"
 
@@ -107,6 +108,38 @@ TEST(CellPlanesTest, FindsBothPlanesAndTheirBorderWithinTheNoise) {
   EXPECT_LE(sum / columns, 1.0);
   // The bump lies 4 cm off the floor: its pixels are no plane's.
   EXPECT_LT(bump_planar, 12 * 12 / 4);
+}
+
+// A wall 2 m ahead with a vertical strip across the whole image: a pillar in front of the wall (1.5 m)
+// splits it into two regions that touch nowhere, and the wall is still one plane; a recess behind it
+// (2.3 m: the gap between two drawer fronts) keeps the two halves apart.
+TEST(CellPlanesTest, CoplanarRegionsJoinAcrossWhatStandsInFrontNotAcrossAGap) {
+  const sim::CameraIntrinsics k = Camera();
+  auto wall_with_strip = [&](double strip_z) {
+    sim::SensorFrame frame;
+    frame.intrinsics = k;
+    frame.depth = cv::Mat(k.height, k.width, CV_32FC1);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> unit(0, 1);
+    for (int v = 0; v < k.height; ++v) {
+      for (int u = 0; u < k.width; ++u) {
+        const double z = u >= 140 && u < 180 ? strip_z : 2.0;
+        frame.depth.at<float>(v, u) = static_cast<float>(z + (0.0005 + 0.0012 * z * z) * unit(rng));
+      }
+    }
+    SegmentationOptions o;
+    o.min_inliers = 200;
+    return SegmentWithCells(frame, o);
+  };
+  const PlaneSegments pillar = wall_with_strip(1.5), recess = wall_with_strip(2.3);
+  const int left = pillar.labels.at<int>(120, 60), right = pillar.labels.at<int>(120, 260);
+  ASSERT_GE(left, 0);
+  EXPECT_EQ(left, right);
+  EXPECT_NE(pillar.labels.at<int>(120, 160), left);  // the pillar is its own plane
+  const int left_r = recess.labels.at<int>(120, 60), right_r = recess.labels.at<int>(120, 260);
+  ASSERT_GE(left_r, 0);
+  ASSERT_GE(right_r, 0);
+  EXPECT_NE(left_r, right_r);
 }
 
 TEST(CellPlanesTest, BadSettingsAreRefusedNamingTheField) {
