@@ -22,13 +22,13 @@ struct RocArgs {
   std::uint64_t seed = 0;
 };
 
-// One profile's points as a table and as JSON.
-std::string RocTable(const std::vector<RocPoint>& roc, nlohmann::json& points) {
+// One profile's points as a table and as JSON: `curve` gets points, auc and distinct_points.
+std::string RocTable(const std::vector<RocPoint>& roc, nlohmann::json& curve) {
   char line[160];
   std::snprintf(line, sizeof line, "  %-14s %20s %20s %16s\n", "MaxProbValue", "false positive rate", "false negative rate",
                 "snapshots, mean");
   std::string table = line;
-  points = nlohmann::json::array();
+  nlohmann::json points = nlohmann::json::array();
   for (const RocPoint& p : roc) {
     std::snprintf(line, sizeof line, "  %-14.6g %20.3f %20.3f %16.2f\n", p.threshold, p.false_positive_rate,
                   p.false_negative_rate, p.snapshots_mean);
@@ -37,7 +37,11 @@ std::string RocTable(const std::vector<RocPoint>& roc, nlohmann::json& points) {
                       {"false_negative_rate", p.false_negative_rate}, {"snapshots_mean", p.snapshots_mean}});
   }
   const std::optional<double> auc = RocArea(roc);
-  std::snprintf(line, sizeof line, "  %d distinct points; area under the ROC %s\n", DistinctRocPoints(roc),
+  const int distinct = DistinctRocPoints(roc);
+  curve["points"] = points;
+  curve["auc"] = auc ? nlohmann::json(*auc) : nlohmann::json();
+  curve["distinct_points"] = distinct;
+  std::snprintf(line, sizeof line, "  %d distinct points; area under the ROC %s\n", distinct,
                 auc ? std::to_string(*auc).c_str() : "undefined (fewer than 2 distinct points)");
   return table + line;
 }
@@ -59,12 +63,7 @@ int Run(const CLI::App& c, const RocArgs& a) {
     const std::string csv = a.out + "/roc.csv", png = a.out + "/roc.png";
     WriteRocCsv(roc, csv);
     PlotRoc(csv, png);
-    nlohmann::json points;
-    table += RocTable(roc, points);
-    j["points"] = points;
-    const std::optional<double> auc = RocArea(roc);
-    j["auc"] = auc ? nlohmann::json(*auc) : nlohmann::json();
-    j["distinct_points"] = DistinctRocPoints(roc);
+    table += RocTable(roc, j);
     PrintAndWrite(table + "ROC: " + csv + ", " + png + "\n", j, a.json, std::cout);
     return 0;
   }
@@ -78,11 +77,9 @@ int Run(const CLI::App& c, const RocArgs& a) {
     const std::string csv = a.out + "/roc_" + label + ".csv";
     WriteRocCsv(roc, csv);
     curves.emplace_back(label, csv);
-    nlohmann::json points;
-    table += "profile " + label + ":\n" + RocTable(roc, points);
-    const std::optional<double> auc = RocArea(roc);
-    j["profiles"].push_back({{"profile", label}, {"points", points}, {"auc", auc ? nlohmann::json(*auc) : nlohmann::json()},
-                             {"distinct_points", DistinctRocPoints(roc)}});
+    nlohmann::json curve = {{"profile", label}};
+    table += "profile " + label + ":\n" + RocTable(roc, curve);
+    j["profiles"].push_back(curve);
   }
   const std::string png = a.out + "/roc.png";
   PlotRocCurves(curves, png);

@@ -10,10 +10,13 @@
 namespace seeksim::scenarios {
 namespace {
 
-// Runs `commands`, which read the data file `data` (written beside the PNG first, removed after,
-// whatever gnuplot did).
+// The data file a plot's commands read: beside its PNG.
+std::string DataFile(const std::string& png) { return png + ".dat"; }
+
+// Runs `commands`, which read `data` from DataFile(png) (written first, removed after, whatever
+// gnuplot did).
 void PlotWithData(const std::string& data, const std::string& commands, const std::string& png, int width, int height) {
-  const std::string file = png + ".dat";
+  const std::string file = DataFile(png);
   sim::WriteTextAtomically(data, file);
   try {
     RunGnuplot(commands, png, width, height);
@@ -42,14 +45,14 @@ void PlotRocCurves(const std::vector<std::pair<std::string, std::string>>& curve
 }
 
 void PlotRobustness(const RobustnessReport& r, const std::string& png) {
-  const std::string data = png + ".dat";
+  const std::string data = DataFile(png);
   std::ostringstream d;
   for (const RobustnessCurve& c : r.curves) {
     d << "# " << c.fault << "\n";
     for (const RobustnessLevel& l : c.levels) d << l.level << " " << l.score.success_rate << " " << l.score.snapshots_mean << "\n";
     d << "\n\n";
   }
-    const int n = static_cast<int>(r.curves.size());
+  const int n = static_cast<int>(r.curves.size());
   std::ostringstream gp;
   gp << "set multiplot layout " << n << ",1 title '" << r.scenario << ": success rate against injected fault ("
      << r.trials << " trials per level)'\nset yrange [-0.02:1.05]\nset y2range [0:*]\nset ytics nomirror\n"
@@ -65,7 +68,7 @@ void PlotRobustness(const RobustnessReport& r, const std::string& png) {
 }
 
 void PlotComparison(const ComparisonReport& r, const std::string& png) {
-  const std::string data = png + ".dat";
+  const std::string data = DataFile(png);
   // One line a scenario: its name, then each profile's success rate and snapshots (rows are scenario-major).
   const size_t n = r.profiles.size();
   std::ostringstream d;
@@ -74,7 +77,7 @@ void PlotComparison(const ComparisonReport& r, const std::string& png) {
     for (size_t k = 0; k < n; ++k) d << " " << r.rows[i + k].score.success_rate << " " << r.rows[i + k].score.snapshots_present_median;
     d << "\n";
   }
-    std::ostringstream gp;
+  std::ostringstream gp;
   gp << "set multiplot layout 2,1 title 'Profiles on the same trials (paired)'\n"
      << "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
      << "set grid ytics\nset key outside right top\nset xtics rotate by -20 noenhanced\nset key noenhanced\n";
@@ -92,12 +95,12 @@ void PlotComparison(const ComparisonReport& r, const std::string& png) {
 }
 
 void PlotCalibration(const CalibrationReport& r, const std::string& png) {
-  const std::string data = png + ".dat";
+  const std::string data = DataFile(png);
   std::ostringstream d;
   for (const CalibrationBin& b : r.bins) {
     if (b.looks > 0) d << b.mean_posterior << " " << b.observed << " " << b.looks << " " << 0.5 * (b.low + b.high) << "\n";
   }
-    std::ostringstream gp;
+  std::ostringstream gp;
   char title[200];
   std::snprintf(title, sizeof title, "%s as %s: %d looks, ECE %.3f, Brier %.3f", r.scenario.c_str(), r.profile.c_str(), r.looks, r.ece,
                 r.brier);
