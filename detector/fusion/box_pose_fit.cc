@@ -206,7 +206,7 @@ BoxPose TriangleSimilarityPose(const BoxObservation& view, const BoxDimensions& 
   return pose;
 }
 
-BoxPose TriangleSimilarityOverViews(const std::vector<BoxObservation>& views, const BoxDimensions& box, double focal_px) {
+std::optional<BoxPose> TriangleSimilarityOverViews(const std::vector<BoxObservation>& views, const BoxDimensions& box, double focal_px) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double total = 0, nearest = std::numeric_limits<double>::infinity();
   BoxPose out;
@@ -219,7 +219,7 @@ BoxPose TriangleSimilarityOverViews(const std::vector<BoxObservation>& views, co
     total += w;
     if (d < nearest) nearest = d, out.yaw = pose.yaw;
   }
-  SEEKSIM_THROW_UNLESS(total > 0, "TriangleSimilarityOverViews: none of " << views.size() << " views has an outline");
+  if (total == 0) return std::nullopt;
   out.centre_B = sum / total;
   return out;
 }

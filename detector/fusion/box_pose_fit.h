@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "sim/camera_model.h"
@@ -105,8 +106,8 @@ BoxPose TriangleSimilarityPose(const BoxObservation& view, const BoxDimensions& 
 // Seed 001 section 7's refinement over the snapshots of an approach: each view's triangle similarity,
 // weighted by how well it measures. Distance = W F / P is off by D dP / P for a pixel error dP, so a
 // view's variance grows as (D / P)^2, as D^4: each view weighs 1 / D^4, and the yaw is the nearest
-// view's. Views with fewer than 3 outline points are left out; throws when none is left.
-BoxPose TriangleSimilarityOverViews(const std::vector<BoxObservation>& views, const BoxDimensions& box, double focal_px);
+// view's. Views with fewer than 3 outline points are left out; none where none is left.
+std::optional<BoxPose> TriangleSimilarityOverViews(const std::vector<BoxObservation>& views, const BoxDimensions& box, double focal_px);
 // Step 2 from `initial`. Throws seeksim::Error on no view or an outline of fewer than 6 points.
 BoxFit FitBoxPose(const std::vector<BoxObservation>& views, const BoxDimensions& box, const BoxPose& initial,
                   const BoxFitOptions& options = {});

@@ -1,6 +1,5 @@
 #include "detector/fusion/paper_sensors.h"
 
-#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "detector/fusion/seeksim_sensors.h"
@@ -79,11 +78,10 @@ std::optional<BoxEstimate> PaperSensors::Locate(const Snapshot& p, const Candida
 BoxEstimate PaperSensors::Refit(const BoxEstimate& estimate, const std::vector<BoxObservation>& more) const {
   BoxEstimate e = estimate;
   e.views.insert(e.views.end(), more.begin(), more.end());
-  const auto usable = std::count_if(e.views.begin(), e.views.end(), [](const BoxObservation& v) { return v.outline.size() >= 3; });
-  if (usable == 0) return e;
-  const BoxPose pose = TriangleSimilarityOverViews(e.views, model_->box, model_->focal_px);
-  e.centre_B = pose.centre_B;
-  e.yaw = pose.yaw;
+  const std::optional<BoxPose> pose = TriangleSimilarityOverViews(e.views, model_->box, model_->focal_px);
+  if (!pose) return e;
+  e.centre_B = pose->centre_B;
+  e.yaw = pose->yaw;
   e.from_depth = false;
   e.corners_B = BoxCorners(BoxPose{e.centre_B, e.yaw}, model_->box);
   return e;

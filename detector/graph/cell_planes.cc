@@ -152,6 +152,12 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
     return pa.normal.dot(pb.normal) >= cos_wide && RmsDistance(region_sums[b], pa) <= reach(pb.centroid.z()) &&
            RmsDistance(region_sums[a], pb) <= reach(pa.centroid.z());
   };
+  // Region b into region a (both roots), a's plane refitted over both.
+  auto join = [&](int a, int b) {
+    parent[b] = a;
+    region_sums[a].Add(region_sums[b]);
+    region_plane[a] = Fit(region_sums[a]);
+  };
   for (bool joined = true; joined;) {
     joined = false;
     for (int i = 0; i < cells; ++i) {
@@ -160,9 +166,7 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
         if ((j == i + 1 && (i + 1) % cols == 0) || j >= cells || region[j] < 0) continue;
         const int a = Root(parent, region[i]), b = Root(parent, region[j]);
         if (a == b || !same_plane(a, b)) continue;
-        parent[b] = a;
-        region_sums[a].Add(region_sums[b]);
-        region_plane[a] = Fit(region_sums[a]);
+        join(a, b);
         joined = true;
       }
     }
@@ -193,15 +197,10 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
       if (Root(parent, a) != a) continue;
       for (int b = a + 1; b < n && !joined; ++b) {
         if (Root(parent, b) != b || !same_plane(a, b)) continue;
-        const Plane joint = [&] {
-          Sums both = region_sums[a];
-          both.Add(region_sums[b]);
-          return Fit(both);
-        }();
-        if (!nothing_behind(joint, pixel_of(region_plane[a].centroid), pixel_of(region_plane[b].centroid))) continue;
-        parent[b] = a;
-        region_sums[a].Add(region_sums[b]);
-        region_plane[a] = Fit(region_sums[a]);
+        Sums both = region_sums[a];
+        both.Add(region_sums[b]);
+        if (!nothing_behind(Fit(both), pixel_of(region_plane[a].centroid), pixel_of(region_plane[b].centroid))) continue;
+        join(a, b);
         joined = true;
       }
     }

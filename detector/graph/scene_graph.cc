@@ -107,6 +107,16 @@ sim::SensorFrame Subsample(const sim::SensorFrame& frame, int step) {
   return small;
 }
 
+cv::Mat UpsampleLabels(const cv::Mat& labels, cv::Size size, int step) {
+  SEEKSIM_THROW_UNLESS(step >= 1 && !labels.empty() && labels.type() == CV_32SC1,
+                       "UpsampleLabels: step " << step << " must be >= 1 and the labels a non-empty CV_32SC1 image");
+  cv::Mat full(size, CV_32SC1);
+  for (int r = 0; r < size.height; ++r) {
+    for (int c = 0; c < size.width; ++c) full.at<int>(r, c) = labels.at<int>(std::min(r / step, labels.rows - 1), std::min(c / step, labels.cols - 1));
+  }
+  return full;
+}
+
 SceneGraph SceneGraph::Build(const sim::SensorFrame& full, const SegmentationOptions& given) {
   // A calibrated lens's frame is seen as the pinhole image of its K.
   if (full.intrinsics.distortion.any()) return Build(sim::Undistorted(full), given);

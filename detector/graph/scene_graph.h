@@ -128,6 +128,9 @@ class SceneGraph {
 
 // Every `step`-th pixel of a frame in each direction, with intrinsics to match.
 sim::SensorFrame Subsample(const sim::SensorFrame& frame, int step);
+// The other way: a label image (CV_32SC1) of a frame subsampled by `step` at the frame's `size`, each
+// pixel taking the label of the subsampled pixel it fell on.
+cv::Mat UpsampleLabels(const cv::Mat& labels, cv::Size size, int step);
 
 // Principal extents: PCA of points; axes, full extents (1st to 99th
 // percentile along each) and the centre of that extent box (in the plane

@@ -48,16 +48,6 @@ Segmented Segment(const sim::SensorFrame& frame, graph::SegmentationOptions o, g
   return s;
 }
 
-cv::Mat FullResolution(const cv::Mat& small, cv::Size size, int downsample) {
-  cv::Mat full(size, CV_32SC1);
-  for (int r = 0; r < size.height; ++r) {
-    for (int c = 0; c < size.width; ++c) {
-      full.at<int>(r, c) = small.at<int>(std::min(r / downsample, small.rows - 1), std::min(c / downsample, small.cols - 1));
-    }
-  }
-  return full;
-}
-
 // The median over the reference's planes of the IoU with the candidate's plane that overlaps it most.
 double PlaneIouMedian(const cv::Mat& reference, int reference_count, const cv::Mat& candidate, int candidate_count) {
   if (reference_count == 0) return candidate_count == 0 ? 1.0 : 0.0;
@@ -93,8 +83,8 @@ SegmentFrameResult Compare(const std::string& name, const sim::SensorFrame& fram
   r.pcl_planes = pcl.planes.count;
   r.plane_iou_median = PlaneIouMedian(pcl.planes.labels, pcl.planes.count, cells.planes.labels, cells.planes.count);
   const cv::Size size = frame.depth.size();
-  const SegmentationScore a = ScoreSegmentation(FullResolution(cells.planes.labels, size, cells.downsample), frame.depth, labels);
-  const SegmentationScore b = ScoreSegmentation(FullResolution(pcl.planes.labels, size, pcl.downsample), frame.depth, labels);
+  const SegmentationScore a = ScoreSegmentation(graph::UpsampleLabels(cells.planes.labels, size, cells.downsample), frame.depth, labels);
+  const SegmentationScore b = ScoreSegmentation(graph::UpsampleLabels(pcl.planes.labels, size, pcl.downsample), frame.depth, labels);
   r.cells_coverage = a.coverage;
   r.pcl_coverage = b.coverage;
   r.cells_table_iou = a.table_iou;

@@ -33,16 +33,6 @@ struct PreparedFrame {
   int clusters = 0;
 };
 
-// The graph's labels (on every downsample-th pixel) at the frame's resolution.
-cv::Mat FullResolutionSegments(const cv::Mat& small, cv::Size size, int downsample) {
-  cv::Mat full(size, CV_32SC1);
-  for (int r = 0; r < size.height; ++r) {
-    for (int c = 0; c < size.width; ++c) full.at<int>(r, c) = small.at<int>(std::min(r / downsample, small.rows - 1),
-                                                                                  std::min(c / downsample, small.cols - 1));
-  }
-  return full;
-}
-
 // The frame segmented once, on the graph's grid; the scene graph is then built from those segments in
 // the chosen base frame (and, to estimate up, first in the camera's own frame: the segmentation does
 // not depend on the pose).
@@ -86,10 +76,10 @@ PreparedFrame Prepare(const FrameRequest& r) {
   p.graph.AttachFullFrame(p.frame, ds);
   p.graph.segmentation_ms = segmentation_ms;
   p.graph.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-  p.segments = FullResolutionSegments(p.graph.labels(), p.frame.depth.size(), ds);
+  p.segments = graph::UpsampleLabels(p.graph.labels(), p.frame.depth.size(), ds);
   const graph::PlaneSegments all = graph::ClusterRemainder(small, planes, r.clusters);
   p.clusters = all.count - planes.count;
-  p.with_clusters = FullResolutionSegments(all.labels, p.frame.depth.size(), ds);
+  p.with_clusters = graph::UpsampleLabels(all.labels, p.frame.depth.size(), ds);
   return p;
 }
 

@@ -74,16 +74,18 @@ TEST(BoxPoseFitTest, TriangleSimilarityOverAnApproachTrustsTheNearViewsMost) {
   const BoxPose truth{Eigen::Vector3d(0.30, 0.05, 0.025), 0.4};
   const BoxObservation far = View(truth, LookDownPose({0.10, 0.25}, 0.85)), near = View(truth, LookDownPose({0.30, 0.05}, 0.35));
   const BoxPose a = TriangleSimilarityPose(far, kBox, Camera().fx), b = TriangleSimilarityPose(near, kBox, Camera().fx);
-  const BoxPose refined = TriangleSimilarityOverViews({far, near}, kBox, Camera().fx);
+  const std::optional<BoxPose> over = TriangleSimilarityOverViews({far, near}, kBox, Camera().fx);
+  ASSERT_TRUE(over.has_value());
+  const BoxPose& refined = *over;
   const Eigen::Vector3d mean = (a.centre_B + b.centre_B) / 2;
   EXPECT_LT((refined.centre_B - truth.centre_B).norm(), (mean - truth.centre_B).norm());
   EXPECT_LT((refined.centre_B - b.centre_B).norm(), 0.1 * (a.centre_B - b.centre_B).norm());
   EXPECT_DOUBLE_EQ(refined.yaw, b.yaw);
-  // Views without an outline are left out; none at all is an error.
+  // Views without an outline are left out; with none at all there is no estimate.
   BoxObservation empty = near;
   empty.outline.clear();
-  EXPECT_TRUE(TriangleSimilarityOverViews({empty, near}, kBox, Camera().fx).centre_B.isApprox(b.centre_B));
-  EXPECT_THROW(TriangleSimilarityOverViews({empty}, kBox, Camera().fx), Error);
+  EXPECT_TRUE(TriangleSimilarityOverViews({empty, near}, kBox, Camera().fx)->centre_B.isApprox(b.centre_B));
+  EXPECT_FALSE(TriangleSimilarityOverViews({empty}, kBox, Camera().fx).has_value());
 }
 
 TEST(BoxPoseFitTest, OneViewFitsThePoseInThreeDimensionsWithinAMillimetre) {
