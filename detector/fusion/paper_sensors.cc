@@ -8,7 +8,7 @@
 namespace seeksim::detector::fusion {
 
 PaperSensors::PaperSensors(std::shared_ptr<const FusionModel> model)
-    : model_(std::move(model)), shape_(GreyTemplates(model_->templates_rgb)), texture_(GreyTemplates(model_->templates_rgb)) {
+    : model_(std::move(model)), shape_(GreyTemplates(model_->templates_rgb)), texture_(model_->templates_rgb) {
   SEEKSIM_THROW_UNLESS(model_->paper_background.has_value(), "the paper profile's model has no background GMM of equation 4");
 }
 
@@ -58,7 +58,7 @@ void PaperSensors::Read(Snapshot& p, Candidate& c, Sensor sensor) const {
   } else if (sensor == Sensor::kTexture) {
     std::vector<cv::Point2f> face;
     for (const cv::Point2d& k : c.face) face.emplace_back(static_cast<float>(k.x), static_cast<float>(k.y));
-    c.texture = texture_.Score(p.grey, cv::minAreaRect(face));
+    c.texture = texture_.Score(p.frame.rgb, cv::minAreaRect(face));
     c.texture_read = true;
   }
 }

@@ -8,8 +8,8 @@
 //     foreground (paper_background.h), counted inside each quadrilateral;
 //   shape: the share of SIFT keypoints inside the quadrilateral with a good
 //     match in a template (paper_shape.h; SURF is not in Debian's OpenCV);
-//   texture: matchTemplate's SQDIFF of the templates at the face's size over
-//     the candidate's bounds (paper_texture.h);
+//   texture: matchTemplate's SQDIFF of the colour templates at the face's
+//     size over the candidate's face turned upright (paper_texture.h);
 //   3D: triangle similarity, D = W F / P, back-projected through the
 //     quadrilateral's centre (TriangleSimilarityPose, shared with seeksim's
 //     first guess); the approach's snapshots refine it by averaging each

@@ -8,15 +8,19 @@
 
 namespace seeksim::detector::fusion {
 
-PaperTextureSensor::PaperTextureSensor(const std::vector<cv::Mat>& faces_grey) : faces_(faces_grey) {
+PaperTextureSensor::PaperTextureSensor(const std::vector<cv::Mat>& faces) : faces_(faces) {
   SEEKSIM_THROW_UNLESS(!faces_.empty(), "paper texture: no template face");
+  const int type = faces_.front().type();
+  SEEKSIM_THROW_UNLESS(type == CV_8UC1 || type == CV_8UC3, "paper texture: a template face must be an 8-bit grey or colour image");
   for (const cv::Mat& f : faces_) {
-    SEEKSIM_THROW_UNLESS(!f.empty() && f.type() == CV_8UC1, "paper texture: a template face must be a non-empty grey image");
+    SEEKSIM_THROW_UNLESS(!f.empty() && f.type() == type, "paper texture: the template faces must be non-empty images of one type");
   }
 }
 
-double PaperTextureSensor::Score(const cv::Mat& grey, const cv::RotatedRect& face) const {
-  SEEKSIM_THROW_UNLESS(!grey.empty() && grey.type() == CV_8UC1, "paper texture: the image must be a non-empty grey image");
+double PaperTextureSensor::Score(const cv::Mat& image, const cv::RotatedRect& face) const {
+  SEEKSIM_THROW_UNLESS(!image.empty() && image.type() == faces_.front().type(),
+                       "paper texture: the image must be non-empty and of the templates' type (" << faces_.front().channels()
+                                                                                                   << " channels)");
   SEEKSIM_THROW_UNLESS(std::isfinite(face.center.x) && std::isfinite(face.center.y) && std::isfinite(face.size.width) &&
                            std::isfinite(face.size.height) && std::isfinite(face.angle),
                        "paper texture: the face's rectangle must be finite");
@@ -32,7 +36,7 @@ double PaperTextureSensor::Score(const cv::Mat& grey, const cv::RotatedRect& fac
   A.at<double>(0, 2) += patch.width / 2.0 - face.center.x;
   A.at<double>(1, 2) += patch.height / 2.0 - face.center.y;
   cv::Mat upright;
-  cv::warpAffine(grey, upright, A, patch, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::warpAffine(image, upright, A, patch, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   double best = 0;
   for (const cv::Mat& f : faces_) {
     cv::Mat scaled;
@@ -43,7 +47,7 @@ double PaperTextureSensor::Score(const cv::Mat& grey, const cv::RotatedRect& fac
       cv::matchTemplate(upright, scaled, sqdiff, cv::TM_SQDIFF);
       double lowest = 0, highest = 0;
       cv::minMaxLoc(sqdiff, &lowest, &highest);
-      const double rms = std::sqrt(std::max(0.0, lowest) / scaled.total());
+      const double rms = std::sqrt(std::max(0.0, lowest) / (scaled.total() * scaled.channels()));
       best = std::max(best, 1.0 - rms / 255.0);
     }
   }

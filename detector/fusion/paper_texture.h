@@ -3,8 +3,15 @@
 // (issue 38): each of the template views compared against the overlapping
 // patches of the candidate's region by the sum of squared differences
 // (cv::matchTemplate with TM_SQDIFF), its extremes found by cv::minMaxLoc.
-// The output is the best match, 1 - RMS difference / 255: 1 for an exact
-// match, lower the more the grey levels differ.
+// The output is the best match, 1 - RMS difference / 255 over the pixels and
+// channels: 1 for an exact match, lower the more the images differ.
+//
+// The paper profile matches in colour (section 4.1.3 says nothing of grey,
+// which it names for the shape sensor, and its templates are photographs):
+// in grey, a grey patch of the box's luminance matched its print nearly as
+// well as the box did (issue 38: texture T->Found 0.047 in grey, 0.827 in
+// colour, docs/measured.md). Grey images work too, the templates and the
+// image alike.
 //
 // Each template is scaled to the size the box's top has in the image, and
 // the region is turned so that its long side lies along the template's (a
@@ -22,12 +29,13 @@ namespace seeksim::detector::fusion {
 
 class PaperTextureSensor {
  public:
-  // Templates: grey faces of the box (CV_8UC1), the five views.
-  explicit PaperTextureSensor(const std::vector<cv::Mat>& faces_grey);
-  // The best match of any template over the face `face` of `grey` (the candidate's rectangle): the
+  // Templates: faces of the box, the five views, all RGB (CV_8UC3) or all grey (CV_8UC1).
+  explicit PaperTextureSensor(const std::vector<cv::Mat>& faces);
+  // The best match of any template over the face `face` of `image` (the candidate's rectangle; of the
+  // templates' type): the
   // template scaled to the rectangle's size, the region around it turned upright with a margin of a
   // tenth of its long side to search over, both ways round. 0 where the rectangle is empty.
-  double Score(const cv::Mat& grey, const cv::RotatedRect& face) const;
+  double Score(const cv::Mat& image, const cv::RotatedRect& face) const;
 
  private:
   std::vector<cv::Mat> faces_;

@@ -34,9 +34,9 @@ cv::Mat Floor(int seed) {
   return out;
 }
 
-// A box's top face, 150 x 100: green with a dark print (a word, rings and a bar), or plain.
-cv::Mat Face(const std::string& word, int seed) {
-  cv::Mat f(100, 150, CV_8UC3, kGreen);
+// A box's top face, 150 x 100: green (or `base`) with a dark print (a word, rings and a bar), or plain.
+cv::Mat Face(const std::string& word, int seed, const cv::Scalar& base = kGreen) {
+  cv::Mat f(100, 150, CV_8UC3, base);
   if (word.empty()) return f;
   cv::putText(f, word, {14, 48}, cv::FONT_HERSHEY_DUPLEX, 1.1, cv::Scalar(20, 40, 20), 3, cv::LINE_AA);
   std::mt19937 rng(seed);
@@ -207,6 +207,23 @@ TEST(PaperTextureTest, TheSumOfSquaredDifferencesScoresTheBoxsPrintHighestAtAnyT
   EXPECT_EQ(sensor.Score(Grey(Floor(8)), cv::RotatedRect({300, 260}, {180, 1}, 0)), 0);
   EXPECT_THROW(sensor.Score(Grey(Floor(8)), cv::RotatedRect({NAN, 260}, {180, 120}, 0)), Error);
   EXPECT_THROW(sensor.Score(cv::Mat(), cv::RotatedRect({300, 260}, {180, 120}, 0)), Error);
+  EXPECT_THROW(sensor.Score(Floor(8), cv::RotatedRect({300, 260}, {180, 120}, 0)), Error);  // colour against grey templates
+}
+
+TEST(PaperTextureTest, InColourTheSamePrintOnAnotherHueOfTheSameGreyScoresLower) {
+  const cv::Scalar red_of_greens_grey(190, 90, 90);  // luminance 120, the green's 119
+  const cv::RotatedRect face({300, 260}, {180, 120}, -30);
+  auto score = [&](const PaperTextureSensor& sensor, const cv::Mat& box, bool grey) {
+    cv::Mat image = Floor(9);
+    Paste(image, box, {300, 260}, 30, 1.2);
+    return sensor.Score(grey ? Grey(image) : image, face);
+  };
+  const PaperTextureSensor in_grey(std::vector<cv::Mat>{Grey(Face("SEEK", 1))}), in_colour(std::vector<cv::Mat>{Face("SEEK", 1)});
+  const cv::Mat box = Face("SEEK", 1), red = Face("SEEK", 1, red_of_greens_grey);
+  EXPECT_GT(score(in_grey, red, true), score(in_grey, box, true) - 0.02);  // grey cannot tell them apart
+  EXPECT_GT(score(in_colour, box, false), 0.9);
+  EXPECT_LT(score(in_colour, red, false), score(in_colour, box, false) - 0.1);
+  EXPECT_THROW(PaperTextureSensor(std::vector<cv::Mat>{Face("SEEK", 1), Grey(Face("SEEK", 2))}), Error);  // one type
 }
 
 }  // namespace
