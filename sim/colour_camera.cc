@@ -1,3 +1,4 @@
+#include <array>
 #include "sim/colour_camera.h"
 
 #include <algorithm>
@@ -189,17 +190,40 @@ ColourCameraApplied ApplyColourCamera(const ColourCameraOptions& o, std::uint64_
   if (o.distortion().any()) ApplyLensDistortion(o.distortion(), frame, labels);
   OpticalBlur(o, frame);
 
-  // White balance: grey world (the channels' means over every other pixel), then the frame's own draws.
-  if (o.auto_white_balance) {
-    double mean[3] = {0, 0, 0};
-    for (int v = 0; v < height; v += 2) {
+  // The frame's light, every other pixel of every other row: each channel's mean (grey-world white
+  // balance) and its mean under the vignetting (auto-exposure), summed by row and then in row order,
+  // so that the gains are the same whatever the thread count.
+  const CameraIntrinsics& k = frame.intrinsics;
+  const double corner2 = std::max({k.cx * k.cx + k.cy * k.cy, (width - 1 - k.cx) * (width - 1 - k.cx) + k.cy * k.cy,
+                                   k.cx * k.cx + (height - 1 - k.cy) * (height - 1 - k.cy),
+                                   (width - 1 - k.cx) * (width - 1 - k.cx) + (height - 1 - k.cy) * (height - 1 - k.cy), 1.0});
+  std::vector<double> column_r2(width);  // (u - cx)^2 / r_corner^2
+  for (int u = 0; u < width; ++u) column_r2[u] = (u - k.cx) * (u - k.cx) / corner2;
+  // Vignetting: the light at (u, v) is 1 - vignetting r^2 / r_corner^2.
+  auto light = [&](int u, int v) { return 1 - o.vignetting * ((v - k.cy) * (v - k.cy) / corner2 + column_r2[u]); };
+  std::array<double, 3> mean{}, lit{};  // per channel: the mean, and the mean times the light
+  long sampled = 0;
+  if (o.auto_white_balance || o.auto_exposure) {
+    const int rows = (height + 1) / 2;
+    std::vector<std::array<double, 6>> by_row(rows);
+    tbb::parallel_for(0, rows, [&](int r) {
+      const int v = 2 * r;
       const unsigned char* px = frame.rgb.ptr<unsigned char>(v);
-      for (int u = 0; u < width; u += 2) mean[0] += px[3 * u], mean[1] += px[3 * u + 1], mean[2] += px[3 * u + 2];
+      std::array<double, 6>& sum = by_row[r];
+      sum.fill(0);
+      for (int u = 0; u < width; u += 2) {
+        const double l = light(u, v);
+        for (int c = 0; c < 3; ++c) sum[c] += px[3 * u + c], sum[3 + c] += l * px[3 * u + c];
+      }
+    });
+    for (const auto& sum : by_row) {
+      for (int c = 0; c < 3; ++c) mean[c] += sum[c], lit[c] += sum[3 + c];
     }
-    if (mean[0] > 0 && mean[2] > 0) {
-      applied.white_balance[0] = std::clamp(mean[1] / mean[0], 0.5, 2.0);
-      applied.white_balance[2] = std::clamp(mean[1] / mean[2], 0.5, 2.0);
-    }
+    sampled = static_cast<long>(rows) * ((width + 1) / 2);
+  }
+  if (o.auto_white_balance && mean[0] > 0 && mean[2] > 0) {
+    applied.white_balance[0] = std::clamp(mean[1] / mean[0], 0.5, 2.0);
+    applied.white_balance[2] = std::clamp(mean[1] / mean[2], 0.5, 2.0);
   }
   std::mt19937_64 frame_rng(NoiseStreamSeed(key, 2, -1));
   if (o.white_balance_sigma > 0) {
@@ -208,27 +232,11 @@ ColourCameraApplied ApplyColourCamera(const ColourCameraOptions& o, std::uint64_
     applied.white_balance[2] *= std::exp(n(frame_rng));
   }
 
-  // Vignetting: the light at (u, v) is 1 - vignetting r^2 / r_corner^2.
-  const CameraIntrinsics& k = frame.intrinsics;
-  const double corner2 = std::max({k.cx * k.cx + k.cy * k.cy, (width - 1 - k.cx) * (width - 1 - k.cx) + k.cy * k.cy,
-                                   k.cx * k.cx + (height - 1 - k.cy) * (height - 1 - k.cy),
-                                   (width - 1 - k.cx) * (width - 1 - k.cx) + (height - 1 - k.cy) * (height - 1 - k.cy), 1.0});
-  std::vector<double> column_r2(width);  // (u - cx)^2 / r_corner^2
-  for (int u = 0; u < width; ++u) column_r2[u] = (u - k.cx) * (u - k.cx) / corner2;
-  auto light = [&](int u, int v) { return 1 - o.vignetting * ((v - k.cy) * (v - k.cy) / corner2 + column_r2[u]); };
-
-  // The exposure's gain, from the mean luminance of the light reaching the sensor (every other pixel).
+  // The exposure's gain, from the mean luminance of the light reaching the sensor.
   if (o.auto_exposure) {
-    double sum = 0;
-    long n = 0;
-    for (int v = 0; v < height; v += 2) {
-      const unsigned char* px = frame.rgb.ptr<unsigned char>(v);
-      for (int u = 0; u < width; u += 2, ++n) {
-        sum += light(u, v) * (0.299 * applied.white_balance[0] * px[3 * u] + 0.587 * px[3 * u + 1] + 0.114 * applied.white_balance[2] * px[3 * u + 2]);
-      }
-    }
-    const double mean = sum / std::max<long>(1, n);
-    const double settled = std::clamp(o.exposure_target / std::max(mean, 1e-3), o.exposure_min, o.exposure_max);
+    const double luminance = (0.299 * applied.white_balance[0] * lit[0] + 0.587 * lit[1] + 0.114 * applied.white_balance[2] * lit[2]) /
+                             std::max<long>(1, sampled);
+    const double settled = std::clamp(o.exposure_target / std::max(luminance, 1e-3), o.exposure_min, o.exposure_max);
     applied.gain = settled;
     if (state && state->gain > 0 && std::isfinite(state->time) && frame.time >= state->time) {
       const double a = o.exposure_lag_s > 0 ? 1 - std::exp(-(frame.time - state->time) / o.exposure_lag_s) : 1.0;
@@ -246,57 +254,61 @@ ColourCameraApplied ApplyColourCamera(const ColourCameraOptions& o, std::uint64_
   const float channel_gain[3] = {static_cast<float>(applied.gain * applied.white_balance[0]), static_cast<float>(applied.gain),
                                  static_cast<float>(applied.gain * applied.white_balance[2])};
   const bool noisy = o.noisy();
-  tbb::parallel_for(0, height, [&](int v) {
+  // Row v exposed into `out` (RGB, or BGR for the JPEG coder).
+  auto expose = [&](int v, unsigned char* out, bool bgr) {
     const float row_r2 = static_cast<float>((v - k.cy) * (v - k.cy) / corner2), vignetting = static_cast<float>(o.vignetting);
     // Unit-variance noise as the sum of four uniforms (Irwin-Hall: a Gaussian's shape to within its
-    // tails beyond 3.5 sigma) from one xorshift64* draw a sample: the row's own stream.
-    std::uint64_t state = NoiseStreamSeed(key, 3, v);
-    auto unit_noise = [&state] {
-      state ^= state >> 12, state ^= state << 25, state ^= state >> 27;
-      const std::uint64_t x = state * 0x2545f4914f6cdd1dULL;
+    // tails beyond 3.5 sigma) from one xorshift64* draw a sample: each channel of the row its own
+    // stream, so that the three chains of draws run side by side.
+    std::uint64_t state[3] = {NoiseStreamSeed(key, 3, v), NoiseStreamSeed(key, 4, v), NoiseStreamSeed(key, 5, v)};
+    auto unit_noise = [](std::uint64_t& s) {
+      s ^= s >> 12, s ^= s << 25, s ^= s >> 27;
+      const std::uint64_t x = s * 0x2545f4914f6cdd1dULL;
       const int sum = static_cast<int>(x & 0xffff) + static_cast<int>((x >> 16) & 0xffff) + static_cast<int>((x >> 32) & 0xffff) +
                       static_cast<int>(x >> 48);
-      return static_cast<float>((sum - 2 * 65535.5) * (1.7320508075688772 / 65536.0));
+      return static_cast<float>(sum - 2 * 65535.5f) * static_cast<float>(1.7320508075688772 / 65536.0);
     };
-    unsigned char* px = frame.rgb.ptr<unsigned char>(v);
+    const unsigned char* px = frame.rgb.ptr<unsigned char>(v);
+    const float* table = sigma.data();
+    const int to[3] = {bgr ? 2 : 0, 1, bgr ? 0 : 2};
     for (int u = 0; u < width; ++u) {
       const float l = 1.f - vignetting * (row_r2 + static_cast<float>(column_r2[u]));
       for (int c = 0; c < 3; ++c) {
-        const int i = 3 * u + c;
-        const float exposed = std::min(255.f, channel_gain[c] * l * px[i]);
-        const float noise = noisy ? sigma[256 * c + static_cast<int>(exposed + 0.5f)] * unit_noise() : 0.f;
-        px[i] = cv::saturate_cast<unsigned char>(exposed + noise);
+        const float exposed = std::min(255.f, channel_gain[c] * l * px[3 * u + c]);
+        const float noise = noisy ? table[256 * c + static_cast<int>(exposed + 0.5f)] * unit_noise(state[c]) : 0.f;
+        out[3 * u + to[c]] = cv::saturate_cast<unsigned char>(exposed + noise);
       }
     }
-  });
-
-  // The camera's compression.
-  // In strips of whole 16-row MCUs, coded in parallel: JPEG's loss is per MCU, so only the decoder's
-  // chroma upsampling across a strip's edge differs from coding the frame whole.
-  if (o.jpeg_quality > 0) {
-    constexpr int kStrip = 128;
-    const int strips = (height + kStrip - 1) / kStrip;
-    std::vector<int> failed(strips, 0);
-    tbb::parallel_for(0, strips, [&](int s) {
-      const cv::Rect rows(0, s * kStrip, width, std::min(kStrip, height - s * kStrip));
-      cv::Mat bgr, decoded;
-      cv::cvtColor(frame.rgb(rows), bgr, cv::COLOR_RGB2BGR);
-      std::vector<unsigned char> bytes;
-      if (!cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality})) {
-        failed[s] = 1;
-        return;
-      }
-      decoded = cv::imdecode(bytes, cv::IMREAD_COLOR);
-      if (decoded.size() != bgr.size()) {
-        failed[s] = 1;
-        return;
-      }
-      cv::Mat out = frame.rgb(rows);
-      cv::cvtColor(decoded, out, cv::COLOR_BGR2RGB);
-    });
-    SEEKSIM_THROW_UNLESS(std::find(failed.begin(), failed.end(), 1) == failed.end(),
-                         "frame of camera '" << frame.camera << "': JPEG coding failed");
+  };
+  if (o.jpeg_quality <= 0) {
+    tbb::parallel_for(0, height, [&](int v) { expose(v, frame.rgb.ptr<unsigned char>(v), false); });
+    return applied;
   }
+  // The camera's compression, in strips of whole 16-row MCUs, each exposed and coded on its own thread:
+  // JPEG's loss is per MCU, so only the decoder's chroma upsampling across a strip's edge differs from
+  // coding the frame whole.
+  constexpr int kStrip = 80;
+  const int strips = (height + kStrip - 1) / kStrip;
+  std::vector<int> failed(strips, 0);
+  tbb::parallel_for(0, strips, [&](int s) {
+    const cv::Rect rows(0, s * kStrip, width, std::min(kStrip, height - s * kStrip));
+    cv::Mat bgr(rows.size(), CV_8UC3);
+    for (int v = rows.y; v < rows.y + rows.height; ++v) expose(v, bgr.ptr<unsigned char>(v - rows.y), true);
+    std::vector<unsigned char> bytes;
+    if (!cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality})) {
+      failed[s] = 1;
+      return;
+    }
+    const cv::Mat decoded = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    if (decoded.size() != bgr.size()) {
+      failed[s] = 1;
+      return;
+    }
+    cv::Mat out = frame.rgb(rows);
+    cv::cvtColor(decoded, out, cv::COLOR_BGR2RGB);
+  });
+  SEEKSIM_THROW_UNLESS(std::find(failed.begin(), failed.end(), 1) == failed.end(),
+                       "frame of camera '" << frame.camera << "': JPEG coding failed");
   return applied;
 }
 

@@ -1,11 +1,14 @@
 #include "sim/lens_distortion.h"
 
 #include <array>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <memory>
 #include <mutex>
 #include <utility>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/check.h"
@@ -19,12 +22,22 @@ struct Maps {
   CameraIntrinsics camera;   // of the output image
   cv::Mat fixed, fraction;   // the same in OpenCV's fixed point (CV_16SC2, CV_16UC1): remaps twice as fast
   cv::Mat nearest;           // the same rounded to whole pixels (CV_16SC2), for nearest-neighbour remaps
+  // The same as each output pixel's source index (y * cols + x) in an image of the map's own size,
+  // -1 outside it (CV_32SC1): the depth and label images are gathered through it in one pass.
+  cv::Mat source;
 };
 
 Maps WithFixedPoint(Maps m) {
   cv::convertMaps(m.x, m.y, m.fixed, m.fraction, CV_16SC2);
   cv::Mat unused;
   cv::convertMaps(m.x, m.y, m.nearest, unused, CV_16SC2, true);  // rounds as a float map's INTER_NEAREST does
+  m.source.create(m.nearest.size(), CV_32SC1);
+  const int cols = m.nearest.cols, rows = m.nearest.rows;
+  for (int v = 0; v < rows; ++v) {
+    const cv::Vec2s* p = m.nearest.ptr<cv::Vec2s>(v);
+    int* s = m.source.ptr<int>(v);
+    for (int u = 0; u < cols; ++u) s[u] = p[u][0] >= 0 && p[u][0] < cols && p[u][1] >= 0 && p[u][1] < rows ? p[u][1] * cols + p[u][0] : -1;
+  }
   return m;
 }
 
@@ -63,7 +76,7 @@ Eigen::Vector2d RenderPixel(const CameraIntrinsics& out, double f_x, double f_y,
 // Distorted camera (key's intrinsics, with the distortion) -> render pixel.
 Maps DistortMaps(const CameraIntrinsics& render, const LensDistortion& d) {
   CameraIntrinsics out = DistortedIntrinsics(render, d);
-  Maps m{cv::Mat(render.height, render.width, CV_32FC1), cv::Mat(render.height, render.width, CV_32FC1), out, cv::Mat(), cv::Mat(), cv::Mat()};
+  Maps m{cv::Mat(render.height, render.width, CV_32FC1), cv::Mat(render.height, render.width, CV_32FC1), out, cv::Mat(), cv::Mat(), cv::Mat(), cv::Mat()};
   for (int v = 0; v < render.height; ++v) {
     float* mx = m.x.ptr<float>(v);
     float* my = m.y.ptr<float>(v);
@@ -80,7 +93,7 @@ Maps DistortMaps(const CameraIntrinsics& render, const LensDistortion& d) {
 Maps UndistortMaps(const CameraIntrinsics& k, const LensDistortion& d) {
   CameraIntrinsics pinhole = k;
   pinhole.distortion = {};
-  Maps m{cv::Mat(k.height, k.width, CV_32FC1), cv::Mat(k.height, k.width, CV_32FC1), pinhole, cv::Mat(), cv::Mat(), cv::Mat()};
+  Maps m{cv::Mat(k.height, k.width, CV_32FC1), cv::Mat(k.height, k.width, CV_32FC1), pinhole, cv::Mat(), cv::Mat(), cv::Mat(), cv::Mat()};
   for (int v = 0; v < k.height; ++v) {
     float* mx = m.x.ptr<float>(v);
     float* my = m.y.ptr<float>(v);
@@ -97,10 +110,48 @@ void CheckFinite(const LensDistortion& d) {
   for (double c : d.coefficients()) SEEKSIM_THROW_UNLESS(std::isfinite(c), "lens distortion coefficient " << c << " is not finite");
 }
 
-cv::Mat RemapNearest(const cv::Mat& image, const Maps& m, const cv::Scalar& outside) {
-  cv::Mat out;
-  cv::remap(image, out, m.nearest, cv::Mat(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, outside);
-  return out;
+// An image remapped nearest, and the value of its pixels whose source lies outside.
+struct NearestImage {
+  cv::Mat* image;
+  double outside;  // NaN for depth, -1 for labels
+};
+
+// Each non-empty image replaced by its nearest-neighbour remap through `m`, as cv::remap with
+// INTER_NEAREST and BORDER_CONSTANT gives it, all in one pass over the map where they are 4-byte
+// single-channel images of the map's size (depth and labels always are), else one cv::remap each.
+void RemapNearest(const Maps& m, const std::vector<NearestImage>& images) {
+  std::vector<NearestImage> gathered;
+  for (const NearestImage& n : images) {
+    if (!n.image || n.image->empty()) continue;
+    const bool word = (n.image->type() == CV_32FC1 || n.image->type() == CV_32SC1) && n.image->isContinuous();
+    if (word && n.image->size() == m.source.size()) {
+      gathered.push_back(n);
+      continue;
+    }
+    cv::Mat out;
+    cv::remap(*n.image, out, m.nearest, cv::Mat(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(n.outside));
+    *n.image = out;
+  }
+  if (gathered.empty()) return;
+  std::vector<cv::Mat> out(gathered.size());
+  std::vector<std::uint32_t> outside(gathered.size());
+  for (size_t i = 0; i < gathered.size(); ++i) {
+    out[i].create(m.source.size(), gathered[i].image->type());
+    const float as_float = static_cast<float>(gathered[i].outside);
+    const std::int32_t as_int = static_cast<std::int32_t>(std::isnan(gathered[i].outside) ? 0 : gathered[i].outside);
+    std::memcpy(&outside[i], gathered[i].image->type() == CV_32FC1 ? static_cast<const void*>(&as_float) : &as_int, 4);
+  }
+  cv::parallel_for_(cv::Range(0, m.source.rows), [&](const cv::Range& rows) {
+    for (size_t i = 0; i < gathered.size(); ++i) {
+      const std::uint32_t* in = gathered[i].image->ptr<std::uint32_t>();
+      for (int v = rows.start; v < rows.end; ++v) {
+        const int* s = m.source.ptr<int>(v);
+        std::uint32_t* o = out[i].ptr<std::uint32_t>(v);
+        for (int u = 0; u < m.source.cols; ++u) o[u] = s[u] >= 0 ? in[s[u]] : outside[i];
+      }
+    }
+  });
+  for (size_t i = 0; i < gathered.size(); ++i) *gathered[i].image = out[i];
 }
 
 cv::Mat RemapLinear(const cv::Mat& image, const Maps& m, int border, const cv::Scalar& outside = {}) {
@@ -163,10 +214,9 @@ void ApplyLensDistortion(const LensDistortion& d, SensorFrame& frame, const std:
   if (!frame.rgb.empty()) {
     frame.rgb = RemapLinear(frame.rgb, *m, cv::BORDER_REPLICATE);
   }
-  if (!frame.depth.empty()) frame.depth = RemapNearest(frame.depth, *m, cv::Scalar(NAN));
-  for (cv::Mat* l : labels) {
-    if (l && !l->empty()) *l = RemapNearest(*l, *m, cv::Scalar(-1));
-  }
+  std::vector<NearestImage> nearest = {{&frame.depth, NAN}};
+  for (cv::Mat* l : labels) nearest.push_back({l, -1});
+  RemapNearest(*m, nearest);
   frame.intrinsics = m->camera;
 }
 
@@ -177,7 +227,7 @@ SensorFrame Undistorted(const SensorFrame& frame) {
   const std::shared_ptr<const Maps> m = Cached(KeyOf(1, frame.intrinsics, d), UndistortMaps, frame.intrinsics, d);
   SensorFrame out = frame;
   if (!frame.rgb.empty()) out.rgb = RemapLinear(frame.rgb, *m, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
-  if (!frame.depth.empty()) out.depth = RemapNearest(frame.depth, *m, cv::Scalar(NAN));
+  RemapNearest(*m, {{&out.depth, NAN}});
   out.intrinsics = m->camera;
   return out;
 }
@@ -188,8 +238,7 @@ RgbdFrame Undistorted(const RgbdFrame& frame) {
   static_cast<SensorFrame&>(out) = Undistorted(static_cast<const SensorFrame&>(frame));
   const std::shared_ptr<const Maps> m = Cached(KeyOf(1, frame.intrinsics, frame.intrinsics.distortion), UndistortMaps, frame.intrinsics,
                                                frame.intrinsics.distortion);
-  if (!frame.geom_labels.empty()) out.geom_labels = RemapNearest(frame.geom_labels, *m, cv::Scalar(-1));
-  if (!frame.body_labels.empty()) out.body_labels = RemapNearest(frame.body_labels, *m, cv::Scalar(-1));
+  RemapNearest(*m, {{&out.geom_labels, -1}, {&out.body_labels, -1}});
   return out;
 }
 

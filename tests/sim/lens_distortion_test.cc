@@ -120,6 +120,53 @@ TEST(LensDistortionTest, DepthAndLabelsMoveWithTheColourAndAreNeverBlended) {
   EXPECT_GT(cv::countNonZero(labels == 7), 5000);
 }
 
+// Each pixel of a distorted (then undistorted) frame takes the depth and labels of the one pixel its
+// ray comes from: a label naming its pixel (v * 640 + u) lands where the calibration says, to the
+// nearest pixel; a pixel whose ray leaves the image gets NaN depth and label -1.
+TEST(LensDistortionTest, EachPixelTakesItsSourcePixelsDepthAndLabels) {
+  RgbdFrame frame;
+  frame.intrinsics = Render640();
+  frame.rgb = cv::Mat(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
+  frame.depth.create(480, 640, CV_32FC1);
+  frame.geom_labels.create(480, 640, CV_32SC1);
+  frame.body_labels.create(480, 640, CV_32SC1);
+  for (int v = 0; v < 480; ++v) {
+    for (int u = 0; u < 640; ++u) {
+      frame.geom_labels.at<int>(v, u) = v * 640 + u, frame.body_labels.at<int>(v, u) = (v * 640 + u) / 7;
+      frame.depth.at<float>(v, u) = 1.0f + 0.001f * u;
+    }
+  }
+  const CameraIntrinsics render = frame.intrinsics;
+  ApplyLensDistortion(Barrel(), frame, {&frame.geom_labels, &frame.body_labels});
+  const CameraIntrinsics& k = frame.intrinsics;
+  double worst = 0;
+  for (int v = 0; v < 480; v += 3) {
+    for (int u = 0; u < 640; u += 3) {
+      const int l = frame.geom_labels.at<int>(v, u);
+      ASSERT_GE(l, 0) << u << "," << v;  // the distorted camera sees only the render's field
+      ASSERT_EQ(frame.body_labels.at<int>(v, u), l / 7);
+      ASSERT_EQ(frame.depth.at<float>(v, u), 1.0f + 0.001f * (l % 640));
+      const Eigen::Vector2d xy = k.distortion.Undistort({(u - k.cx) / k.fx, (v - k.cy) / k.fy});
+      const Eigen::Vector2d source(render.fx * xy.x() + render.cx, render.fy * xy.y() + render.cy);
+      worst = std::max(worst, (source - Eigen::Vector2d(l % 640, l / 640)).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LE(worst, 0.5 + 1e-3);
+  const RgbdFrame pinhole = Undistorted(frame);
+  const int centre = pinhole.geom_labels.at<int>(240, 320);
+  EXPECT_NEAR(centre % 640, 320, 1);
+  EXPECT_NEAR(centre / 640, 240, 1);
+  EXPECT_EQ(pinhole.body_labels.at<int>(240, 320), centre / 7);
+  // A pincushion lens images less than its pinhole sees: the pinhole's corners have no source.
+  RgbdFrame pincushion = frame;
+  pincushion.intrinsics.distortion = {0.3, 0, 0, 0, 0};
+  const RgbdFrame wide = Undistorted(pincushion);
+  EXPECT_TRUE(std::isnan(wide.depth.at<float>(0, 0)));
+  EXPECT_EQ(wide.geom_labels.at<int>(0, 0), -1);
+  EXPECT_EQ(wide.body_labels.at<int>(0, 0), -1);
+  EXPECT_GE(wide.geom_labels.at<int>(240, 320), 0);
+}
+
 TEST(LensDistortionTest, RefusesAFrameDistortedTwiceAndNonFiniteCoefficients) {
   SensorFrame frame;
   frame.intrinsics = Render640();
