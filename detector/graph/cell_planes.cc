@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <queue>
@@ -79,16 +80,30 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
 
   // 1. Points and each cell's sums.
   cv::Mat points(H, W, CV_32FC3, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
-  std::vector<Sums> sums(cells);
+  std::vector<double> ray_x(W), ray_y(H);  // x / z of each column, y / z of each row
+  for (int u = 0; u < W; ++u) ray_x[u] = (u - k.cx) / k.fx;
+  for (int v = 0; v < H; ++v) ray_y[v] = (v - k.cy) / k.fy;
+  // Per cell: the count, the sums of x, y, z and of xx, xy, xz, yy, yz, zz.
+  std::vector<std::array<double, 10>> raw(cells, std::array<double, 10>{});
   for (int v = 0; v < H; ++v) {
     const float* z = frame.depth.ptr<float>(v);
     cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+    std::array<double, 10>* row = raw.data() + (v / side) * cols;
     for (int u = 0; u < W; ++u) {
       if (!(z[u] > 0) || !std::isfinite(z[u])) continue;
-      const double x = (u - k.cx) * z[u] / k.fx, y = (v - k.cy) * z[u] / k.fy;
+      const double zz = z[u], x = ray_x[u] * zz, y = ray_y[v] * zz;
       p[u] = cv::Vec3f(static_cast<float>(x), static_cast<float>(y), z[u]);
-      sums[(v / side) * cols + u / side].Add(Eigen::Vector3d(x, y, z[u]));
+      std::array<double, 10>& a = row[u / side];
+      a[0] += 1, a[1] += x, a[2] += y, a[3] += zz;
+      a[4] += x * x, a[5] += x * y, a[6] += x * zz, a[7] += y * y, a[8] += y * zz, a[9] += zz * zz;
     }
+  }
+  std::vector<Sums> sums(cells);
+  for (int i = 0; i < cells; ++i) {
+    const std::array<double, 10>& a = raw[i];
+    sums[i].n = a[0];
+    sums[i].s = Eigen::Vector3d(a[1], a[2], a[3]);
+    sums[i].ss << a[4], a[5], a[6], a[5], a[7], a[8], a[6], a[8], a[9];
   }
   std::vector<Plane> cell_plane(cells);
   std::vector<char> planar(cells, 0);
@@ -209,29 +224,39 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
     if (region[i] >= 0) region[i] = Root(parent, region[i]);
   }
 
-  // 4. Each valid pixel to the nearest plane among its cell's and the neighbouring cells' regions.
+  // 4. Each valid pixel to the nearest plane among its cell's and the neighbouring cells' regions
+  // (each cell's distinct ones listed once, in the order of the 3 x 3 block).
+  std::vector<std::array<int, 9>> near(cells);
+  std::vector<int> near_count(cells, 0);
+  for (int i = 0; i < cells; ++i) {
+    const int cu = i % cols, cv_ = i / cols;
+    for (int dv = -1; dv <= 1; ++dv) {
+      for (int du = -1; du <= 1; ++du) {
+        const int nu = cu + du, nv = cv_ + dv;
+        if (nu < 0 || nv < 0 || nu >= cols || nv >= rows) continue;
+        const int r = region[nv * cols + nu];
+        if (r < 0 || std::find(near[i].begin(), near[i].begin() + near_count[i], r) != near[i].begin() + near_count[i]) continue;
+        near[i][near_count[i]++] = r;
+      }
+    }
+  }
   cv::Mat labels(H, W, CV_32SC1, cv::Scalar(-1));
   std::vector<int> pixels(n, 0);
   for (int v = 0; v < H; ++v) {
     const cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
     int* l = labels.ptr<int>(v);
-    const int cv_ = v / side;
+    const int row = (v / side) * cols;
     for (int u = 0; u < W; ++u) {
       if (!std::isfinite(p[u][2])) continue;
-      const int cu = u / side;
+      const int cell = row + u / side;
+      if (near_count[cell] == 0) continue;
       const Eigen::Vector3d q(p[u][0], p[u][1], p[u][2]);
-      const double limit = reach(q.z());
       int best = -1;
-      double nearest = limit;
-      for (int dv = -1; dv <= 1; ++dv) {
-        for (int du = -1; du <= 1; ++du) {
-          const int nu = cu + du, nv = cv_ + dv;
-          if (nu < 0 || nv < 0 || nu >= cols || nv >= rows) continue;
-          const int r = region[nv * cols + nu];
-          if (r < 0 || r == best) continue;
-          const double d = region_plane[r].Distance(q);
-          if (d <= nearest) nearest = d, best = r;
-        }
+      double nearest = reach(q.z());
+      for (int m = 0; m < near_count[cell]; ++m) {
+        const int r = near[cell][m];
+        const double d = region_plane[r].Distance(q);
+        if (d <= nearest) nearest = d, best = r;
       }
       l[u] = best;
       if (best >= 0) ++pixels[best];
