@@ -42,7 +42,8 @@ Plane Fit(const Sums& s) {
   Plane p;
   p.centroid = s.s / s.n;
   const Eigen::Matrix3d scatter = s.ss / s.n - p.centroid * p.centroid.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(scatter);  // closed form for 3 x 3: several times faster than the iterative solver
   p.normal = eigen.eigenvectors().col(0);
   if (p.normal.dot(p.centroid) > 0) p.normal = -p.normal;  // the camera is at the origin
   p.d = -p.normal.dot(p.centroid);
@@ -89,13 +90,16 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
     const float* z = frame.depth.ptr<float>(v);
     cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
     std::array<double, 10>* row = raw.data() + (v / side) * cols;
-    for (int u = 0; u < W; ++u) {
-      if (!(z[u] > 0) || !std::isfinite(z[u])) continue;
-      const double zz = z[u], x = ray_x[u] * zz, y = ray_y[v] * zz;
-      p[u] = cv::Vec3f(static_cast<float>(x), static_cast<float>(y), z[u]);
-      std::array<double, 10>& a = row[u / side];
-      a[0] += 1, a[1] += x, a[2] += y, a[3] += zz;
-      a[4] += x * x, a[5] += x * y, a[6] += x * zz, a[7] += y * y, a[8] += y * zz, a[9] += zz * zz;
+    for (int cu = 0; cu < cols; ++cu) {
+      double a[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+      for (int u = cu * side, end = std::min(W, u + side); u < end; ++u) {
+        if (!(z[u] > 0) || !std::isfinite(z[u])) continue;
+        const double zz = z[u], x = ray_x[u] * zz, y = ray_y[v] * zz;
+        p[u] = cv::Vec3f(static_cast<float>(x), static_cast<float>(y), z[u]);
+        a[0] += 1, a[1] += x, a[2] += y, a[3] += zz;
+        a[4] += x * x, a[5] += x * y, a[6] += x * zz, a[7] += y * y, a[8] += y * zz, a[9] += zz * zz;
+      }
+      for (int m = 0; m < 10; ++m) row[cu][m] += a[m];
     }
   }
   std::vector<Sums> sums(cells);
@@ -245,21 +249,21 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
   for (int v = 0; v < H; ++v) {
     const cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
     int* l = labels.ptr<int>(v);
-    const int row = (v / side) * cols;
-    for (int u = 0; u < W; ++u) {
-      if (!std::isfinite(p[u][2])) continue;
-      const int cell = row + u / side;
+    for (int cell = (v / side) * cols, cu = 0; cu < cols; ++cu, ++cell) {
       if (near_count[cell] == 0) continue;
-      const Eigen::Vector3d q(p[u][0], p[u][1], p[u][2]);
-      int best = -1;
-      double nearest = reach(q.z());
-      for (int m = 0; m < near_count[cell]; ++m) {
-        const int r = near[cell][m];
-        const double d = region_plane[r].Distance(q);
-        if (d <= nearest) nearest = d, best = r;
+      for (int u = cu * side, end = std::min(W, u + side); u < end; ++u) {
+        if (!std::isfinite(p[u][2])) continue;
+        const Eigen::Vector3d q(p[u][0], p[u][1], p[u][2]);
+        int best = -1;
+        double nearest = reach(q.z());
+        for (int m = 0; m < near_count[cell]; ++m) {
+          const int r = near[cell][m];
+          const double d = region_plane[r].Distance(q);
+          if (d <= nearest) nearest = d, best = r;
+        }
+        l[u] = best;
+        if (best >= 0) ++pixels[best];
       }
-      l[u] = best;
-      if (best >= 0) ++pixels[best];
     }
   }
 

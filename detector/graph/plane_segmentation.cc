@@ -81,15 +81,15 @@ SegmentationOptions SegmentationOptions::OnDownsampledGrid() const {
 namespace {
 
 // The frame with its depth bilaterally filtered (holes stay holes and are not smoothed into).
-sim::SensorFrame SmoothDepth(const sim::SensorFrame& frame, const SegmentationOptions& o) {
-  if (o.bilateral_diameter < 2) return frame;
-  cv::Mat valid = frame.depth == frame.depth;  // false at NaN
+sim::SensorFrame SmoothDepth(const sim::SensorFrame& frame, int diameter, double sigma_depth) {
+  if (diameter < 2) return frame;
+  const cv::Mat hole = frame.depth != frame.depth;  // true at NaN
   cv::Mat filled = frame.depth.clone();
-  filled.setTo(0, ~valid);
+  cv::patchNaNs(filled, 0);
   cv::Mat smooth;
   // Holes are 0 m: far from any surface's depth, so they get no weight.
-  cv::bilateralFilter(filled, smooth, o.bilateral_diameter, o.bilateral_sigma_depth, o.bilateral_diameter / 2.0);
-  smooth.setTo(std::numeric_limits<float>::quiet_NaN(), ~valid);
+  cv::bilateralFilter(filled, smooth, diameter, sigma_depth, diameter / 2.0);
+  smooth.setTo(std::numeric_limits<float>::quiet_NaN(), hole);
   sim::SensorFrame out = frame;
   out.depth = smooth;
   return out;
@@ -332,7 +332,8 @@ PlaneSegments SegmentPlanes(const sim::SensorFrame& raw, const SegmentationOptio
   if (raw.intrinsics.distortion.any()) return SegmentPlanes(sim::Undistorted(raw), o);
   o.Validate();
   SEEKSIM_THROW_UNLESS(!raw.depth.empty(), "SegmentPlanes: frame of camera '" << raw.camera << "' has no depth");
-  const sim::SensorFrame frame = SmoothDepth(raw, o);
+  const bool cells = o.method == SegmentationMethod::kCells;
+  const sim::SensorFrame frame = SmoothDepth(raw, cells ? o.cells.bilateral_diameter : o.bilateral_diameter, o.bilateral_sigma_depth);
   if (o.method == SegmentationMethod::kOpenCv) return SegmentWithOpenCv(frame, o);
   if (o.method == SegmentationMethod::kCells) return SegmentWithCells(frame, o);
   const sim::PointCloud::Ptr cloud = sim::CloudInCamera(frame);

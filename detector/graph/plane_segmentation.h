@@ -25,6 +25,10 @@ struct CellPlaneOptions {
   double sigma_c = 0.002;           // m: the sensor's depth sigma(z) = sigma_c + sigma_q z^2
   double sigma_q = 0.0015;          // 1/m
   double planar_sigmas = 3;         // a cell is planar within this many sigmas rms; and points within this many belong
+  // The depth smoothing before the cells (SegmentationOptions::bilateral_diameter's, for this backend):
+  // a cell's fit averages its hundred points, so a narrower filter than the per-pixel normals need
+  // serves (bench segment: 3 px keeps 5 px's planes, coverage and table IoU within 0.006, in 0.5 ms less).
+  int bilateral_diameter = 3;
   void Validate() const;
 };
 
