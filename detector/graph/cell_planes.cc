@@ -8,6 +8,7 @@
 #include <queue>
 #include <vector>
 
+#include "detector/graph/union_find.h"
 #include "sim/check.h"
 
 namespace seeksim::detector::graph {
@@ -60,11 +61,6 @@ double RmsDistance(const Sums& s, const Plane& plane) {
   m.bottomLeftCorner<1, 3>() = s.s.transpose();
   m(3, 3) = s.n;
   return std::sqrt(std::max(0.0, h.dot(m * h) / s.n));
-}
-
-int Root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
 }
 
 }  // namespace
@@ -162,8 +158,7 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
 
   // 3. Adjacent regions of one plane joined.
   const int n = static_cast<int>(region_sums.size());
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<int> parent = Singletons(n);
   // One plane: the normals within twice the angle, and each region's points, rms, within reach of the
   // other's plane (as a cell joins a region).
   auto same_plane = [&](int a, int b) {

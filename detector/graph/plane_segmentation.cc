@@ -17,6 +17,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/rgbd.hpp>
 
+#include "detector/graph/union_find.h"
 #include "sim/check.h"
 #include "sim/lens_distortion.h"
 #include "sim/point_cloud.h"
@@ -122,11 +123,6 @@ PlaneSegments SegmentWithOpenCv(const sim::SensorFrame& frame, const Segmentatio
   return out;
 }
 
-int Find(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
 // Merges adjacent coplanar planes (SegmentationOptions::merge_angle_deg) of `labels` in place; `planes`
 // holds each label's unit normal n and offset d (n.p + d = 0) in the camera frame. Returns the new count.
 int MergeCoplanar(cv::Mat& labels, const std::vector<Eigen::Vector4d>& planes, const pcl::PointCloud<pcl::PointXYZRGB>& cloud,
@@ -157,19 +153,18 @@ int MergeCoplanar(cv::Mat& labels, const std::vector<Eigen::Vector4d>& planes, c
     const double z = centroid[of].z();
     return std::abs(planes[plane].head<3>().dot(centroid[of]) + planes[plane][3]) <= o.distance_threshold * std::max(1.0, z * z);
   };
-  std::vector<int> parent(n);
-  for (int i = 0; i < n; ++i) parent[i] = i;
+  std::vector<int> parent = Singletons(n);
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
       if (contact[a * n + b] < o.merge_min_contact) continue;
       if (std::abs(planes[a].head<3>().dot(planes[b].head<3>())) < cos_limit) continue;
-      if (near_plane(a, b) && near_plane(b, a)) parent[Find(parent, b)] = Find(parent, a);
+      if (near_plane(a, b) && near_plane(b, a)) parent[Root(parent, b)] = Root(parent, a);
     }
   }
   std::vector<int> relabel(n, -1);
   int next = 0;
   for (int i = 0; i < n; ++i) {
-    const int root = Find(parent, i);
+    const int root = Root(parent, i);
     if (relabel[root] < 0) relabel[root] = next++;
     relabel[i] = relabel[root];
   }

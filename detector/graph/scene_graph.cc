@@ -117,20 +117,29 @@ cv::Mat UpsampleLabels(const cv::Mat& labels, cv::Size size, int step) {
   return full;
 }
 
+GridSegmentation SegmentOnGrid(const sim::SensorFrame& full, const SegmentationOptions& given) {
+  if (full.intrinsics.distortion.any()) return SegmentOnGrid(sim::Undistorted(full), given);
+  given.Validate();
+  SEEKSIM_THROW_UNLESS(!full.depth.empty(), "segmentation: frame of camera '" << full.camera << "' has no depth");
+  GridSegmentation g;
+  g.options = given.ForWidth(full.depth.cols);
+  const auto t0 = std::chrono::steady_clock::now();
+  g.frame = Subsample(full, g.options.downsample);
+  g.planes = SegmentPlanes(g.frame, g.options.OnDownsampledGrid());
+  g.ms = MsSince(t0);
+  return g;
+}
+
 SceneGraph SceneGraph::Build(const sim::SensorFrame& full, const SegmentationOptions& given) {
   // A calibrated lens's frame is seen as the pinhole image of its K.
   if (full.intrinsics.distortion.any()) return Build(sim::Undistorted(full), given);
   given.Validate();
   SEEKSIM_THROW_UNLESS(!full.depth.empty(), "SceneGraph: frame of camera '" << full.camera << "' has no depth");
-  const SegmentationOptions options = given.ForWidth(full.depth.cols);
-  const auto t0 = std::chrono::steady_clock::now();
-  const sim::SensorFrame frame = Subsample(full, options.downsample);
-  const PlaneSegments segments = SegmentPlanes(frame, options.OnDownsampledGrid());
-  const double seg_ms = MsSince(t0);
+  const GridSegmentation grid = SegmentOnGrid(full, given);
   const auto t1 = std::chrono::steady_clock::now();
-  SceneGraph g = FromLabels(frame, segments.labels, segments.count);
-  g.AttachFullFrame(full, options.downsample);
-  g.segmentation_ms = seg_ms;
+  SceneGraph g = FromLabels(grid.frame, grid.planes.labels, grid.planes.count);
+  g.AttachFullFrame(full, grid.options.downsample);
+  g.segmentation_ms = grid.ms;
   g.build_ms = MsSince(t1);
   return g;
 }

@@ -132,6 +132,17 @@ sim::SensorFrame Subsample(const sim::SensorFrame& frame, int step);
 // pixel taking the label of the subsampled pixel it fell on.
 cv::Mat UpsampleLabels(const cv::Mat& labels, cv::Size size, int step);
 
+// A full-resolution frame's planes as the scene graph finds them: a calibrated lens's frame seen as the
+// pinhole image of its K, the options for its width (ForWidth), the frame subsampled to their grid
+// and segmented there (SegmentPlanes with OnDownsampledGrid).
+struct GridSegmentation {
+  sim::SensorFrame frame;       // on the grid
+  SegmentationOptions options;  // for the full frame's width: options.downsample is the grid's step
+  PlaneSegments planes;         // on the grid
+  double ms = 0;                // subsampling and segmentation
+};
+GridSegmentation SegmentOnGrid(const sim::SensorFrame& full, const SegmentationOptions& given);
+
 // Principal extents: PCA of points; axes, full extents (1st to 99th
 // percentile along each) and the centre of that extent box (in the plane
 // through the centroid).

@@ -38,11 +38,8 @@ DetectBenchmarkResult RunDetectBenchmark(const DetectBenchmarkOptions& o) {
     sim::RgbdFrame& frame = *view;
     sim::ApplySensorNoise(noise, rng, frame);
     // Bare segmentation, then the whole detection, on the same frame.
-    auto t0 = Clock::now();
-    const graph::SegmentationOptions here = segmentation.ForWidth(frame.width());
-    graph::SegmentPlanes(graph::Subsample(frame, here.downsample), here.OnDownsampledGrid());
-    const double seg = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    t0 = Clock::now();
+    const double seg = graph::SegmentOnGrid(frame, segmentation).ms;
+    const auto t0 = Clock::now();
     const graph::SceneGraph g = graph::SceneGraph::Build(frame, segmentation);
     const graph::GraphDetections found = detector.Detect(g);
     const double all = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

@@ -34,15 +34,13 @@ struct Segmented {
 
 Segmented Segment(const sim::SensorFrame& frame, graph::SegmentationOptions o, graph::SegmentationMethod method, int repeats) {
   o.method = method;
-  const graph::SegmentationOptions here = o.ForWidth(frame.width());
-  const sim::SensorFrame small = graph::Subsample(frame, here.downsample);
   Segmented s;
-  s.downsample = here.downsample;
   std::vector<double> ms;
   for (int i = 0; i < repeats; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    s.planes = graph::SegmentPlanes(small, here.OnDownsampledGrid());
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    const graph::GridSegmentation grid = graph::SegmentOnGrid(frame, o);
+    s.planes = grid.planes;
+    s.downsample = grid.options.downsample;
+    ms.push_back(grid.ms);
   }
   s.ms = Median(ms);
   return s;

@@ -41,12 +41,11 @@ PreparedFrame Prepare(const FrameRequest& r) {
   p.captured = ReadFrameFile(r.file);
   p.frame = p.captured.frame;
   r.segmentation.Validate();
-  const graph::SegmentationOptions segmentation = r.segmentation.ForWidth(p.frame.width());
-  const int ds = segmentation.downsample;
-  sim::SensorFrame small = graph::Subsample(p.frame, ds);
-  const auto t0 = std::chrono::steady_clock::now();
-  const graph::PlaneSegments planes = graph::SegmentPlanes(small, segmentation.OnDownsampledGrid());
-  const double segmentation_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const graph::GridSegmentation grid = graph::SegmentOnGrid(p.frame, r.segmentation);
+  const int ds = grid.options.downsample;
+  sim::SensorFrame small = grid.frame;
+  const graph::PlaneSegments& planes = grid.planes;
+  const double segmentation_ms = grid.ms;
   if (r.up == "auto" || (r.up.empty() && !p.captured.has_pose)) {
     sim::SensorFrame in_camera = small;
     in_camera.X_BC = Eigen::Isometry3d::Identity();
