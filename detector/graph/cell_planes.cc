@@ -107,11 +107,17 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
   }
   std::vector<Plane> cell_plane(cells);
   std::vector<char> planar(cells, 0);
+  const double cos_incidence = std::cos(c.max_incidence_deg * M_PI / 180);
   for (int i = 0; i < cells; ++i) {
     const int cw = std::min(side, W - (i % cols) * side), ch = std::min(side, H - (i / cols) * side);
     if (sums[i].n < c.min_valid_fraction * cw * ch || sums[i].n < 4) continue;
     cell_plane[i] = Fit(sums[i]);
-    planar[i] = cell_plane[i].rms < c.planar_sigmas * sigma(cell_plane[i].centroid.z());
+    // Planar: flat within the sensor's sigmas, and facing the camera by less than the largest
+    // incidence. A cell across a depth edge, a thin strip of the nearer surface before the farther,
+    // fits a plane that contains the line of sight and can pass the rms test; no sensor sees a real
+    // surface at such a grazing angle.
+    const Plane& f = cell_plane[i];
+    planar[i] = f.rms < c.planar_sigmas * sigma(f.centroid.z()) && std::abs(f.normal.dot(f.centroid.normalized())) >= cos_incidence;
   }
 
   // 2. Region growing from the flattest cells.
@@ -241,25 +247,92 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
   }
   cv::Mat labels(H, W, CV_32SC1, cv::Scalar(-1));
   std::vector<int> pixels(n, 0);
+  // Per cell: the planes its pixels took, and whether valid pixels without a plane remain (open).
+  std::vector<std::vector<int>> took(cells);
+  std::vector<char> open(cells, 0);
+  auto note = [&](int cell, int label) {
+    if (label < 0) open[cell] = 1;
+    else if (std::find(took[cell].begin(), took[cell].end(), label) == took[cell].end()) took[cell].push_back(label);
+  };
   for (int v = 0; v < H; ++v) {
     const cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
     int* l = labels.ptr<int>(v);
     for (int cell = (v / side) * cols, cu = 0; cu < cols; ++cu, ++cell) {
-      if (near_count[cell] == 0) continue;
+      int last = -2;  // the label noted last in this run of the row
       for (int u = cu * side, end = std::min(W, u + side); u < end; ++u) {
         if (!std::isfinite(p[u][2])) continue;
-        const Eigen::Vector3d q(p[u][0], p[u][1], p[u][2]);
         int best = -1;
-        double nearest = reach(q.z());
-        for (int m = 0; m < near_count[cell]; ++m) {
-          const int r = near[cell][m];
-          const double d = region_plane[r].Distance(q);
-          if (d <= nearest) nearest = d, best = r;
+        if (near_count[cell] > 0) {
+          const Eigen::Vector3d q(p[u][0], p[u][1], p[u][2]);
+          double nearest = reach(q.z());
+          for (int m = 0; m < near_count[cell]; ++m) {
+            const int r = near[cell][m];
+            const double d = region_plane[r].Distance(q);
+            if (d <= nearest) nearest = d, best = r;
+          }
         }
         l[u] = best;
         if (best >= 0) ++pixels[best];
+        if (best != last) note(cell, best), last = best;
       }
     }
+  }
+  // Then, pass by pass, the pixels still without a plane try the planes that the neighbouring cells'
+  // pixels took in the pass before (and this cell has not tried): a surface narrower than a cell (a
+  // finger beside the palm, a handle's bar) follows its plane past the cells that fit it, as far as
+  // its pixels stay within reach of the plane.
+  std::vector<std::vector<int>> tried(cells);
+  std::vector<char> changed(cells, 0);
+  for (int i = 0; i < cells; ++i) {
+    tried[i].assign(near[i].begin(), near[i].begin() + near_count[i]);
+    changed[i] = !took[i].empty();
+  }
+  auto each_pixel = [&](int cell, auto&& f) {
+    const int cu = cell % cols, cv_ = cell / cols;
+    for (int v = cv_ * side, v_end = std::min(H, v + side); v < v_end; ++v) {
+      const cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+      int* l = labels.ptr<int>(v);
+      for (int u = cu * side, u_end = std::min(W, u + side); u < u_end; ++u) {
+        if (std::isfinite(p[u][2])) f(p[u], l[u]);
+      }
+    }
+  };
+  for (int pass = 0; pass < c.refine_passes; ++pass) {
+    std::vector<char> now(cells, 0);
+    std::vector<std::vector<int>> fresh(cells);  // this pass's new candidates per cell
+    for (int i = 0; i < cells; ++i) {
+      if (!open[i]) continue;
+      const int cu = i % cols, cv_ = i / cols;
+      for (int dv = -1; dv <= 1; ++dv) {
+        for (int du = -1; du <= 1; ++du) {
+          const int nu = cu + du, nv = cv_ + dv;
+          if (nu < 0 || nv < 0 || nu >= cols || nv >= rows || !changed[nv * cols + nu]) continue;
+          for (int r : took[nv * cols + nu]) {
+            if (std::find(tried[i].begin(), tried[i].end(), r) == tried[i].end()) tried[i].push_back(r), fresh[i].push_back(r);
+          }
+        }
+      }
+    }
+    bool any = false;
+    for (int i = 0; i < cells; ++i) {
+      if (fresh[i].empty()) continue;
+      bool gained = false, left = false;
+      each_pixel(i, [&](const cv::Vec3f& p, int& l) {
+        if (l >= 0) return;
+        const Eigen::Vector3d q(p[0], p[1], p[2]);
+        double nearest = reach(q.z());
+        for (int r : fresh[i]) {
+          const double d = region_plane[r].Distance(q);
+          if (d <= nearest) nearest = d, l = r;
+        }
+        if (l >= 0) ++pixels[l], gained = true, note(i, l);
+        else left = true;
+      });
+      open[i] = left;
+      if (gained) now[i] = 1, any = true;
+    }
+    if (!any) break;
+    changed = now;
   }
 
   // Regions of at least min_inliers pixels, largest first.

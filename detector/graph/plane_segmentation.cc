@@ -53,6 +53,12 @@ void CellPlaneOptions::Validate() const {
                        "segmentation.cells: sigma_c = " << sigma_c << " and sigma_q = " << sigma_q << " must be > 0 and >= 0");
   SEEKSIM_THROW_UNLESS(planar_sigmas > 0 && std::isfinite(planar_sigmas),
                        "segmentation.cells.planar_sigmas = " << planar_sigmas << " must be > 0");
+  SEEKSIM_THROW_UNLESS(bilateral_diameter >= 0 && bilateral_diameter <= 15,
+                       "segmentation.cells.bilateral_diameter = " << bilateral_diameter << " must be in [0, 15]");
+  SEEKSIM_THROW_UNLESS(max_incidence_deg > 0 && max_incidence_deg <= 90,
+                       "segmentation.cells.max_incidence_deg = " << max_incidence_deg << " must be in (0, 90]");
+  SEEKSIM_THROW_UNLESS(refine_passes >= 0 && refine_passes <= 16,
+                       "segmentation.cells.refine_passes = " << refine_passes << " must be in [0, 16]");
 }
 
 void ClusterOptions::Validate() const {

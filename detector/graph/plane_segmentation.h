@@ -25,10 +25,14 @@ struct CellPlaneOptions {
   double sigma_c = 0.002;           // m: the sensor's depth sigma(z) = sigma_c + sigma_q z^2
   double sigma_q = 0.0015;          // 1/m
   double planar_sigmas = 3;         // a cell is planar within this many sigmas rms; and points within this many belong
+  double max_incidence_deg = 80;    // and where its plane's normal is within this of its line of sight
   // The depth smoothing before the cells (SegmentationOptions::bilateral_diameter's, for this backend):
   // a cell's fit averages its hundred points, so a narrower filter than the per-pixel normals need
   // serves (bench segment: 3 px keeps 5 px's planes, coverage and table IoU within 0.006, in 0.5 ms less).
   int bilateral_diameter = 3;
+  // Passes in which the pixels left without a plane try the planes their neighbouring cells' pixels
+  // took (cell_planes.h, step 4): each reaches one cell further along a surface thinner than a cell.
+  int refine_passes = 3;
   void Validate() const;
 };
 

@@ -142,6 +142,42 @@ TEST(CellPlanesTest, CoplanarRegionsJoinAcrossWhatStandsInFrontNotAcrossAGap) {
   EXPECT_NE(left_r, right_r);
 }
 
+// A plate facing the camera 1 m away, 60 x 60 px (six cells a side), with a finger 4 px wide along its
+// plane for 36 px beyond its edge, before a wall 2 m away: no cell of the finger is planar (each is
+// mostly wall), so only the refinement's passes carry the plate's plane along it.
+TEST(CellPlanesTest, ASurfaceThinnerThanACellFollowsItsPlanePastTheCellsThatFitIt) {
+  const sim::CameraIntrinsics k = Camera();
+  sim::SensorFrame frame;
+  frame.intrinsics = k;
+  frame.depth = cv::Mat(k.height, k.width, CV_32FC1);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> unit(0, 1);
+  auto plate = [](int u, int v) { return (u >= 100 && u < 160 && v >= 90 && v < 150) || (u >= 160 && u < 196 && v >= 118 && v < 122); };
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      const double z = plate(u, v) ? 1.0 : 2.0;
+      frame.depth.at<float>(v, u) = static_cast<float>(z + (0.0005 + 0.0012 * z * z) * unit(rng));
+    }
+  }
+  SegmentationOptions o;
+  o.method = SegmentationMethod::kCells;
+  o.min_inliers = 200;
+  auto finger_share = [&](int passes) {
+    o.cells.refine_passes = passes;
+    const PlaneSegments planes = SegmentWithCells(frame, o);
+    const int label = planes.labels.at<int>(120, 130);
+    EXPECT_GE(label, 0);
+    EXPECT_NE(label, planes.labels.at<int>(40, 40));  // the plate is not the wall
+    int on = 0, all = 0;
+    for (int v = 118; v < 122; ++v) {
+      for (int u = 160; u < 196; ++u) on += planes.labels.at<int>(v, u) == label, ++all;
+    }
+    return static_cast<double>(on) / all;
+  };
+  EXPECT_LT(finger_share(0), 0.5);  // the 3 x 3 block reaches one cell past the plate's
+  EXPECT_GT(finger_share(3), 0.95);
+}
+
 TEST(CellPlanesTest, BadSettingsAreRefusedNamingTheField) {
   SegmentationOptions o;
   o.cells.cell_px = 1;
@@ -151,6 +187,12 @@ TEST(CellPlanesTest, BadSettingsAreRefusedNamingTheField) {
   EXPECT_THROW(o.Validate(), Error);
   o = {};
   o.cells.sigma_c = -1;
+  EXPECT_THROW(o.Validate(), Error);
+  o = {};
+  o.cells.refine_passes = -1;
+  EXPECT_THROW(o.Validate(), Error);
+  o = {};
+  o.cells.bilateral_diameter = 16;
   EXPECT_THROW(o.Validate(), Error);
   o = {};
   o.cells.planar_sigmas = NAN;
