@@ -63,16 +63,18 @@ std::string FormatInteractBenchmark(const InteractBenchmarkResult& r, const Inte
   os << line;
   std::snprintf(line, sizeof line, "goal: whole loop >= %.0f fps: %s (hand found in %d of %zu frames; command %s)\n", o.goal_fps,
                 r.goal_met ? "met" : "NOT met", s.detected_frames, s.frames.size(), s.command ? s.command->c_str() : "none");
-  os << line;
+  os << line << FormatDirectionErrors(s);
   return os.str();
 }
 
 nlohmann::json InteractBenchmarkJson(const InteractBenchmarkResult& r, const InteractBenchmarkOptions& o) {
   const InteractionResult& s = r.session;
-  return {{"schema_version", 1}, {"scenario", s.scenario}, {"seed", s.seed}, {"git_revision", kGitRevision},
+  nlohmann::json j = {{"schema_version", 1}, {"scenario", s.scenario}, {"seed", s.seed}, {"git_revision", kGitRevision},
           {"width", s.width}, {"height", s.height}, {"frames", s.frames.size()}, {"loop_fps", s.loop_fps}, {"fps", s.fps},
           {"bare_render_fps", r.bare_render_fps}, {"render_fps", s.render_fps}, {"detect_ms", s.detect_ms}, {"interact_ms", s.interact_ms},
           {"render_ms", s.render_ms}, {"ratio", r.ratio}, {"goal_fps", o.goal_fps}, {"goal_met", r.goal_met}, {"pipelined", o.pipelined}};
+  j.update(DirectionErrorsJson(s));
+  return j;
 }
 
 }  // namespace seeksim::scenarios

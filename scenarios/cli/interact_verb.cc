@@ -24,7 +24,7 @@ Verb AddInteractVerb(CLI::App& parent) {
   c->add_flag("--no-frames", a->no_frames, "do not write the PNG sequence");
   c->add_flag("--no-video", a->no_video, "do not write the MP4");
   c->add_flag("--pipelined,!--serial", a->run.pipelined, "one frame after the other (the default senses frame k + 1 while frame k is detected; the same results)");
-  AddJsonOption(*c, a->json, "write command, command_time_s, expected_time_s, states, fps as JSON");
+  AddJsonOption(*c, a->json, "write command, command_time_s, expected_time_s, states, fps, direction_error_deg_median, direction_error_deg_p95 and by_state as JSON");
   return {c, [a] {
             a->run.write_frames = !a->no_frames;
             a->run.write_video = !a->no_video;

@@ -22,7 +22,40 @@ nlohmann::json ObjectJson(const planner::WorldObject& o) {
           {"movable", o.movable}, {"source", o.source}};
 }
 
+// The state machine's states by number (seed 000 VII.B's five).
+const char* StateName(int state) {
+  static const char* names[] = {"", "waiting", "selected", "confirmed", "moving", "done"};
+  return state >= 1 && state <= 5 ? names[state] : "?";
+}
+
 }  // namespace
+
+std::string FormatDirectionErrors(const InteractionResult& r) {
+  std::ostringstream os;
+  char line[160];
+  std::snprintf(line, sizeof line, "direction error over %d frames with the hand: %.2f deg median, %.2f deg p95\n",
+                r.direction_errors.frames, r.direction_errors.median_deg, r.direction_errors.p95_deg);
+  os << line;
+  for (const auto& [state, e] : r.direction_errors_by_state) {
+    std::snprintf(line, sizeof line, "  state %d (%s): %d frames, %.2f deg median, %.2f deg p95\n", state, StateName(state), e.frames,
+                  e.median_deg, e.p95_deg);
+    os << line;
+  }
+  return os.str();
+}
+
+nlohmann::json DirectionErrorsJson(const InteractionResult& r) {
+  nlohmann::json by_state = nlohmann::json::object();
+  for (const auto& [state, e] : r.direction_errors_by_state) {
+    by_state[std::to_string(state)] = {{"state", StateName(state)},
+                                       {"frames", e.frames},
+                                       {"direction_error_deg_median", NumberOrNull(e.median_deg)},
+                                       {"direction_error_deg_p95", NumberOrNull(e.p95_deg)}};
+  }
+  return {{"direction_error_deg_median", NumberOrNull(r.direction_errors.median_deg)},
+          {"direction_error_deg_p95", NumberOrNull(r.direction_errors.p95_deg)},
+          {"by_state", by_state}};
+}
 
 std::string FormatInteraction(const InteractionResult& r) {
   std::ostringstream os;
@@ -69,9 +102,9 @@ std::string FormatInteraction(const InteractionResult& r) {
   os << "\nscenario expects: " << (r.scenario_expects.empty() ? "no command" : r.scenario_expects) << " -> "
      << (r.passed ? "PASS" : "FAIL") << "\n";
   std::snprintf(line, sizeof line,
-                "hand detected in %d of %zu frames; median fingertip error %.1f mm, direction error %.2f deg\n",
-                r.detected_frames, r.frames.size(), 1000 * r.median_fingertip_error_m, r.median_direction_error_deg);
-  os << line;
+                "hand detected in %d of %zu frames; median fingertip error %.1f mm\n", r.detected_frames, r.frames.size(),
+                1000 * r.median_fingertip_error_m);
+  os << line << FormatDirectionErrors(r);
   std::snprintf(line, sizeof line, "hand in view (palm and finger >= %d pixels at 640x480) in %d frames, detected in %d of them (%.1f%%)\n",
                 kVisibleHandPixels, r.visible_frames, r.detected_in_visible,
                 r.visible_frames ? 100.0 * r.detected_in_visible / r.visible_frames : 0.0);
@@ -107,7 +140,7 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
   }
   const auto optional_number = [](const std::optional<double>& v) { return v ? NumberOrNull(*v) : nlohmann::json(nullptr); };
   const auto optional_text = [](const std::optional<std::string>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
-  return {{"schema_version", 1},
+  nlohmann::json j = {{"schema_version", 1},
           {"scenario", r.scenario},
           {"file", r.file},
           {"seed", r.seed},
@@ -134,10 +167,11 @@ nlohmann::json InteractionJson(const InteractionResult& r) {
           {"visible_frames", r.visible_frames},
           {"detected_in_visible", r.detected_in_visible},
           {"median_fingertip_error_m", NumberOrNull(r.median_fingertip_error_m)},
-          {"median_direction_error_deg", NumberOrNull(r.median_direction_error_deg)},
           {"frames", frames},
           {"world_model_objects", perceived},
           {"world_objects", objects}};
+  j.update(DirectionErrorsJson(r));
+  return j;
 }
 
 }  // namespace seeksim::scenarios

@@ -31,6 +31,13 @@ namespace graph = detector::graph;
 
 namespace {
 
+DirectionErrors Summarize(const std::vector<double>& errors_deg) {
+  DirectionErrors e;
+  e.frames = static_cast<int>(errors_deg.size());
+  if (!errors_deg.empty()) e.median_deg = Median(errors_deg), e.p95_deg = Quantile(errors_deg, 0.95);
+  return e;
+}
+
 using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
@@ -260,10 +267,13 @@ class Session {
     r_.fps = 1000.0 / std::max(r_.detect_ms + r_.interact_ms, 1e-6);
     r_.render_fps = 1000.0 / std::max(r_.render_ms, 1e-6);
     r_.loop_fps = 1000.0 * frames_ / std::max(loop_ms, 1e-6);
-    if (!tip_errors_.empty()) {
-      r_.median_fingertip_error_m = Median(tip_errors_);
-      r_.median_direction_error_deg = Median(angle_errors_);
+    if (!tip_errors_.empty()) r_.median_fingertip_error_m = Median(tip_errors_);
+    std::map<int, std::vector<double>> by_state;
+    for (const InteractionFrame& f : r_.frames) {
+      if (std::isfinite(f.direction_error_deg)) by_state[f.state].push_back(f.direction_error_deg);
     }
+    r_.direction_errors = Summarize(angle_errors_);
+    for (const auto& [state, errors] : by_state) r_.direction_errors_by_state[state] = Summarize(errors);
     if (s_.expected_command.empty()) {
       r_.passed = !r_.command;
     } else {

@@ -7,6 +7,7 @@
 // view is drawn. The same state machine fed with the script's ground-truth ray
 // gives the time the script implies (expected_time_s), for scoring only.
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -42,6 +43,13 @@ struct InteractionFrame {
   double direction_error_deg = NAN;
 };
 
+// The pointing direction's error, detection against the hand's truth, over the frames with a detection
+// (scoring only): how many, their median and 95th percentile (NaN where there are none).
+struct DirectionErrors {
+  int frames = 0;
+  double median_deg = NAN, p95_deg = NAN;
+};
+
 struct InteractionResult {
   std::string scenario, file;
   std::string world_model;              // where the world model came from: ground_truth | detection
@@ -73,7 +81,9 @@ struct InteractionResult {
   // Frames in which the palm and finger show at least kVisibleHandPixels (at 640x480; scaled with the
   // image's area), and of those, the frames in which the hand was detected (scoring only).
   int visible_frames = 0, detected_in_visible = 0;
-  double median_fingertip_error_m = NAN, median_direction_error_deg = NAN;
+  double median_fingertip_error_m = NAN;
+  DirectionErrors direction_errors;                  // over the session
+  std::map<int, DirectionErrors> direction_errors_by_state;  // by the state each frame ended in
   // Whether the session did what the scenario expects (the command, within 0.2 s of expected_time_s).
   bool passed = false;
 };
@@ -82,5 +92,9 @@ InteractionResult RunInteraction(const InteractionScenario& scenario, const Inte
 
 std::string FormatInteraction(const InteractionResult& result);
 nlohmann::json InteractionJson(const InteractionResult& result);
+// The direction error over the session and by state: lines of a table, and JSON (direction_error_deg_median,
+// direction_error_deg_p95, by_state: each state's number to its name, frames, median and p95).
+std::string FormatDirectionErrors(const InteractionResult& result);
+nlohmann::json DirectionErrorsJson(const InteractionResult& result);
 
 }  // namespace seeksim::scenarios

@@ -3,6 +3,7 @@
 // tracker and the interaction state machine. The time each command should
 // come comes from the same machine on the script's ground-truth ray.
 
+#include <cmath>
 #include "scenarios/interaction/interaction_session.h"
 
 #include <gtest/gtest.h>
@@ -49,7 +50,25 @@ TEST_F(InteractionSessionTest, HeatTheMugWithinATenthOfASecondOfTheScript) {
   EXPECT_LE(r.detected_in_visible, r.detected_frames);
   EXPECT_GE(r.detected_in_visible, 0.9 * r.visible_frames) << FormatInteraction(r);
   EXPECT_LT(r.median_fingertip_error_m, 0.02);
-  EXPECT_LT(r.median_direction_error_deg, 5.0);
+  EXPECT_LT(r.direction_errors.median_deg, 5.0);
+  // The direction error by state: every frame with the hand counts once, in the state it ended in;
+  // each state's median and p95 lie within the session's range, in order.
+  EXPECT_EQ(r.direction_errors.frames, r.detected_frames);
+  int by_state = 0;
+  for (const auto& [state, e] : r.direction_errors_by_state) {
+    by_state += e.frames;
+    EXPECT_GE(state, 1);
+    EXPECT_LE(state, 5);
+    EXPECT_LE(e.median_deg, e.p95_deg);
+    int in_state = 0;
+    for (const InteractionFrame& f : r.frames) in_state += f.state == state && std::isfinite(f.direction_error_deg);
+    EXPECT_EQ(e.frames, in_state);
+  }
+  EXPECT_EQ(by_state, r.detected_frames);
+  EXPECT_LE(r.direction_errors.median_deg, r.direction_errors.p95_deg);
+  const nlohmann::json j = InteractionJson(r);
+  EXPECT_DOUBLE_EQ(j.at("direction_error_deg_p95").get<double>(), r.direction_errors.p95_deg);
+  EXPECT_EQ(j.at("by_state").at("2").at("state"), "selected");
   // The dragged mug ended inside the microwave's area.
   const planner::WorldObject& mug = r.world.objects[r.world.IndexOf("mug")];
   EXPECT_EQ(r.world.areas[*r.world.AreaAt(mug.centre_B)].name, "microwave");
