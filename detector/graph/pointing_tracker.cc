@@ -13,6 +13,7 @@ void PointingTrackerOptions::Validate() const {
   SEEKSIM_THROW_UNLESS(margin_px >= 0, "pointing tracker: margin_px = " << margin_px << " must be >= 0");
   SEEKSIM_THROW_UNLESS(arm_reach_m >= 0 && arm_reach_m < 5, "pointing tracker: arm_reach_m = " << arm_reach_m << " must be in [0, 5)");
   SEEKSIM_THROW_UNLESS(max_lost_frames >= 0, "pointing tracker: max_lost_frames = " << max_lost_frames << " must be >= 0");
+  SEEKSIM_THROW_UNLESS(max_turn_deg > 0 && max_turn_deg <= 180, "pointing tracker: max_turn_deg = " << max_turn_deg << " must be in (0, 180]");
   SEEKSIM_THROW_UNLESS(retry_angular_threshold_deg >= 0 && retry_angular_threshold_deg < search.angular_threshold_deg,
                        "pointing tracker: retry_angular_threshold_deg = " << retry_angular_threshold_deg
                                                                           << " must be in [0, the segmentation's "
@@ -26,6 +27,7 @@ PointingTracker::PointingTracker(TargetDetector detector, PointingTrackerOptions
 
 void PointingTracker::Reset() {
   roi_.reset();
+  last_.reset();
   lost_ = 0;
 }
 
@@ -51,8 +53,21 @@ TrackedPointing PointingTracker::Update(const sim::SensorFrame& frame) {
     d = detector_.Detect(g);
   }
   out.surfaces = g.size();
-  if (!d.pointing.empty()) {
-    out.detection = d.pointing.front();
+  // While a hand is tracked, the detection that continues its track: the one whose direction is
+  // nearest the last one's, and none whose direction turned by more than max_turn_deg since (a hand
+  // surface paired with the wrong arm, or the arm's end taken for the hand, points back along it).
+  const PointingDetection* chosen = d.pointing.empty() ? nullptr : &d.pointing.front();
+  if (last_ && !d.pointing.empty()) {
+    chosen = nullptr;
+    double best = std::cos(options_.max_turn_deg * M_PI / 180);
+    for (const PointingDetection& p : d.pointing) {
+      const double c = p.direction_B.dot(last_->direction_B);
+      if (c >= best) best = c, chosen = &p;
+    }
+  }
+  if (chosen) {
+    out.detection = *chosen;
+    last_ = *chosen;
     // The next region: this detection's arm and hand, in full-resolution pixels, grown by the margin.
     const int step = segmentation.downsample;
     const cv::Rect nodes = g.node(out.detection->arm, 0).bbox | g.node(out.detection->hand, 0).bbox;
@@ -66,7 +81,7 @@ TrackedPointing PointingTracker::Update(const sim::SensorFrame& frame) {
                    box.height + 2 * options_.margin_px);
     roi_ = box & cv::Rect(0, 0, frame.width(), frame.height());
     lost_ = 0;
-  } else if (roi_ && ++lost_ > options_.max_lost_frames) {
+  } else if ((roi_ || last_) && ++lost_ > options_.max_lost_frames) {
     Reset();
   }
   return out;

@@ -8,7 +8,9 @@
 // stays. The region keeps the cost of the full-resolution graph near that of
 // the downsampled whole frame. A region without a hand is segmented once more
 // with a finer angle, for a palm nearly in line with its sleeve. The region is the last arm and hand surfaces, the
-// pointing line back from the fingertip over the forearm's reach, and a margin.
+// pointing line back from the fingertip over the forearm's reach, and a margin. While a hand is
+// tracked, the detection kept is the one that continues the track (nearest the last direction), and
+// none that turned round since (max_turn_deg).
 
 #include <opencv2/core.hpp>
 #include <optional>
@@ -28,6 +30,10 @@ struct PointingTrackerOptions {
   // where the last region cut it short, which would bias the arm's direction).
   double arm_reach_m = 0.45;
   int max_lost_frames = 4;       // frames without a detection in the region before searching again
+  // While a hand is tracked, a detection whose direction turned by more than this since the last
+  // one is none: a hand does not turn round within a few frames, but a hand surface paired with
+  // the wrong arm points back along it. Among several, the one nearest the last direction.
+  double max_turn_deg = 90;
   // A region that shows no hand is segmented once more with normals within this angle (0 = never):
   // a palm bent less than the usual 8 degrees off the sleeve grows into the sleeve's surface. On the
   // shipped sessions the hand is then found in 98-99% of the frames, against 83-97% without.
@@ -56,6 +62,7 @@ class PointingTracker {
   TargetDetector detector_;
   PointingTrackerOptions options_;
   std::optional<cv::Rect> roi_;
+  std::optional<PointingDetection> last_;  // the track's last detection, until it is lost
   int lost_ = 0;
 };
 

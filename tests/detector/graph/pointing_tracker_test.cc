@@ -58,6 +58,27 @@ TEST_F(PointingTrackerTest, SearchesTheFrameThenTracksARegionAndSearchesAgainWhe
   EXPECT_FALSE(searched.detection.has_value());
 }
 
+// A detection whose direction turned by more than max_turn_deg since the track's last is none (a
+// hand paired with the wrong arm points back along it); once the track is lost the gate opens again.
+// With a gate far finer than the noise, the next frame's detection of the same still hand is refused.
+TEST_F(PointingTrackerTest, ADetectionThatTurnedFurtherThanTheGateSinceTheLastOneIsNone) {
+  sim::World world = sim::World::FromFile(testing::ScenePath("baxter_pointing"));
+  PointingTrackerOptions options;
+  options.max_lost_frames = 1;
+  options.max_turn_deg = 1e-4;
+  PointingTracker tracker(TargetDetector::Load("pointing_hand"), options);
+  const TrackedPointing first = tracker.Update(HomeView(world, true, 2));
+  ASSERT_TRUE(first.detection.has_value());
+  const TrackedPointing second = tracker.Update(HomeView(world, true, 5));
+  EXPECT_TRUE(second.tracking);
+  EXPECT_FALSE(second.detection.has_value());  // the noise turned it by more than 1e-4 degrees
+  EXPECT_FALSE(tracker.Update(HomeView(world, true, 6)).detection.has_value());
+  // Lost for more than max_lost_frames: the whole frame is searched, with no track to continue.
+  const TrackedPointing again = tracker.Update(HomeView(world, true, 2));
+  EXPECT_FALSE(again.tracking);
+  EXPECT_TRUE(again.detection.has_value());
+}
+
 TEST_F(PointingTrackerTest, BadOptionsAndEmptyFramesAreErrors) {
   PointingTrackerOptions bad;
   bad.margin_px = -1;
@@ -68,6 +89,9 @@ TEST_F(PointingTrackerTest, BadOptionsAndEmptyFramesAreErrors) {
   PointingTrackerOptions coarse;
   coarse.retry_angular_threshold_deg = coarse.search.angular_threshold_deg;  // a retry must be finer
   EXPECT_THROW(coarse.Validate(), Error);
+  PointingTrackerOptions no_turn;
+  no_turn.max_turn_deg = 0;
+  EXPECT_THROW(no_turn.Validate(), Error);
 }
 
 }  // namespace
