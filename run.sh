@@ -94,6 +94,9 @@ SANITIZE_SKIP+='|ShapeSensorTest\.KeypointsVerifyThePrintThroughAPlausibleHomogr
 # dl-open and glib's thread-local blocks). The second look runs sanitized in NextViewTest and the
 # detection experiment's tests (DetectionExperimentTest, RunVerbTest).
 SANITIZE_SKIP+='|SecondLookTest\.FindsADrawerWhoseFirstViewShowsOnlyItsSide'
+# The same tracer crash at exit, after the test passed, in a clean clone's build at stop 53 (under ctest
+# every time; run directly, never). The label pass's cull runs sanitized in the other RendererTest tests.
+SANITIZE_SKIP+='|RendererTest\.TheLabelPassCullsOnlyGeomsOutsideTheView'
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
