@@ -1,7 +1,7 @@
-#include <array>
 #include "sim/colour_camera.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 

@@ -1,9 +1,9 @@
 #include "sim/lens_distortion.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <cmath>
 #include <memory>
 #include <mutex>
 #include <utility>
