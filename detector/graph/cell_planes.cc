@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <queue>
 #include <vector>
 
@@ -231,8 +230,7 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
 
   // 4. Each valid pixel to the nearest plane among its cell's and the neighbouring cells' regions
   // (each cell's distinct ones listed once, in the order of the 3 x 3 block).
-  std::vector<std::array<int, 9>> near(cells);
-  std::vector<int> near_count(cells, 0);
+  std::vector<std::vector<int>> tried(cells);  // the regions each cell's pixels have been compared with
   for (int i = 0; i < cells; ++i) {
     const int cu = i % cols, cv_ = i / cols;
     for (int dv = -1; dv <= 1; ++dv) {
@@ -240,11 +238,21 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
         const int nu = cu + du, nv = cv_ + dv;
         if (nu < 0 || nv < 0 || nu >= cols || nv >= rows) continue;
         const int r = region[nv * cols + nu];
-        if (r < 0 || std::find(near[i].begin(), near[i].begin() + near_count[i], r) != near[i].begin() + near_count[i]) continue;
-        near[i][near_count[i]++] = r;
+        if (r >= 0 && std::find(tried[i].begin(), tried[i].end(), r) == tried[i].end()) tried[i].push_back(r);
       }
     }
   }
+  // The region among `candidates` whose plane lies nearest to q, within reach; -1 for none.
+  auto nearest_region = [&](const cv::Vec3f& p, const std::vector<int>& candidates) {
+    const Eigen::Vector3d q(p[0], p[1], p[2]);
+    int best = -1;
+    double nearest = reach(q.z());
+    for (int r : candidates) {
+      const double d = region_plane[r].Distance(q);
+      if (d <= nearest) nearest = d, best = r;
+    }
+    return best;
+  };
   cv::Mat labels(H, W, CV_32SC1, cv::Scalar(-1));
   std::vector<int> pixels(n, 0);
   // Per cell: the planes its pixels took, and whether valid pixels without a plane remain (open).
@@ -261,16 +269,7 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
       int last = -2;  // the label noted last in this run of the row
       for (int u = cu * side, end = std::min(W, u + side); u < end; ++u) {
         if (!std::isfinite(p[u][2])) continue;
-        int best = -1;
-        if (near_count[cell] > 0) {
-          const Eigen::Vector3d q(p[u][0], p[u][1], p[u][2]);
-          double nearest = reach(q.z());
-          for (int m = 0; m < near_count[cell]; ++m) {
-            const int r = near[cell][m];
-            const double d = region_plane[r].Distance(q);
-            if (d <= nearest) nearest = d, best = r;
-          }
-        }
+        const int best = tried[cell].empty() ? -1 : nearest_region(p[u], tried[cell]);
         l[u] = best;
         if (best >= 0) ++pixels[best];
         if (best != last) note(cell, best), last = best;
@@ -281,12 +280,8 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
   // pixels took in the pass before (and this cell has not tried): a surface narrower than a cell (a
   // finger beside the palm, a handle's bar) follows its plane past the cells that fit it, as far as
   // its pixels stay within reach of the plane.
-  std::vector<std::vector<int>> tried(cells);
   std::vector<char> changed(cells, 0);
-  for (int i = 0; i < cells; ++i) {
-    tried[i].assign(near[i].begin(), near[i].begin() + near_count[i]);
-    changed[i] = !took[i].empty();
-  }
+  for (int i = 0; i < cells; ++i) changed[i] = !took[i].empty();
   auto each_pixel = [&](int cell, auto&& f) {
     const int cu = cell % cols, cv_ = cell / cols;
     for (int v = cv_ * side, v_end = std::min(H, v + side); v < v_end; ++v) {
@@ -319,12 +314,7 @@ PlaneSegments SegmentWithCells(const sim::SensorFrame& frame, const Segmentation
       bool gained = false, left = false;
       each_pixel(i, [&](const cv::Vec3f& p, int& l) {
         if (l >= 0) return;
-        const Eigen::Vector3d q(p[0], p[1], p[2]);
-        double nearest = reach(q.z());
-        for (int r : fresh[i]) {
-          const double d = region_plane[r].Distance(q);
-          if (d <= nearest) nearest = d, l = r;
-        }
+        l = nearest_region(p, fresh[i]);
         if (l >= 0) ++pixels[l], gained = true, note(i, l);
         else left = true;
       });
