@@ -237,7 +237,6 @@ class Session {
       f.fingertip_error_m = (ray->origin_B - truth.fingertip_B).norm();
       f.direction_error_deg = std::acos(std::clamp(ray->direction_B.dot(truth.direction_B), -1.0, 1.0)) * 180 / M_PI;
       tip_errors_.push_back(f.fingertip_error_m);
-      angle_errors_.push_back(f.direction_error_deg);
       ++r_.detected_frames;
     }
     r_.frames.push_back(f);
@@ -268,11 +267,12 @@ class Session {
     r_.render_fps = 1000.0 / std::max(r_.render_ms, 1e-6);
     r_.loop_fps = 1000.0 * frames_ / std::max(loop_ms, 1e-6);
     if (!tip_errors_.empty()) r_.median_fingertip_error_m = Median(tip_errors_);
+    std::vector<double> all;
     std::map<int, std::vector<double>> by_state;
     for (const InteractionFrame& f : r_.frames) {
-      if (std::isfinite(f.direction_error_deg)) by_state[f.state].push_back(f.direction_error_deg);
+      if (std::isfinite(f.direction_error_deg)) all.push_back(f.direction_error_deg), by_state[f.state].push_back(f.direction_error_deg);
     }
-    r_.direction_errors = Summarize(angle_errors_);
+    r_.direction_errors = Summarize(all);
     for (const auto& [state, errors] : by_state) r_.direction_errors_by_state[state] = Summarize(errors);
     if (s_.expected_command.empty()) {
       r_.passed = !r_.command;
@@ -300,7 +300,7 @@ class Session {
   InteractionResult r_;
   std::unique_ptr<sim::VideoFile> video_;
   sim::WriteQueue writes_;              // declared after video_: it finishes its jobs before video_ goes
-  std::vector<double> render_ms_, detect_ms_, interact_ms_, tip_errors_, angle_errors_;
+  std::vector<double> render_ms_, detect_ms_, interact_ms_, tip_errors_;
   size_t logged_ = 0;
 };
 
